@@ -18,7 +18,7 @@ PLOT = ROOT / "build" / "GearPair_dte.png"
 
 def main():
     md = read_model_description(str(FMU))
-    modes = [v.name for v in md.modelVariables if v.name.startswith("mode[")]
+    modes = [v.name for v in md.modelVariables if v.name.startswith("mode[") and v.name.endswith(".frequency")]
     k_mean = next(float(v.start) for v in md.modelVariables if v.name == "mesh.k_mean")
     outputs = ["mesh.dte", "mesh.ste", "mesh.force", "input.speed", "input.torque", "output.torque"] + modes
     step = 2e-5  # 26 samples per mesh period at 1900 Hz

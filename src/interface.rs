@@ -107,6 +107,15 @@ pub enum Output {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Calculated {
     ModeFrequency(usize),
+    /// Fractions of a mode's kinetic energy in rotations, lateral and axial translations.
+    ModeTorsional(usize),
+    ModeLateral(usize),
+    ModeAxial(usize),
+    /// Fractions of a mode's strain energy in the tooth springs and in the bearings.
+    ModeMeshStrain(usize),
+    ModeBearingStrain(usize),
+    /// The part (1-based: gears, ports, beams) with the largest share of kinetic energy.
+    ModePart(usize),
     GearBaseRadius(usize),
     MeshBaseHelixAngle(usize),
     MeshContactRatio(usize),
@@ -181,7 +190,11 @@ fn physical_range(unit: Option<&str>, positive: bool) -> Bound {
         Some("N.m") => (1e-6, 1e10),
         _ => (1e-9, 1e6),
     };
-    if positive { Bound(small, large) } else { Bound(-large, large) }
+    if positive {
+        Bound(small, large)
+    } else {
+        Bound(-large, large)
+    }
 }
 
 /// A unit of the FMU: name, SI base-unit exponents (kg, m, s, rad) and its display units
@@ -199,16 +212,86 @@ const DEG: f64 = 180.0 / std::f64::consts::PI;
 const RPM: f64 = 30.0 / std::f64::consts::PI;
 
 pub const UNITS: &[UnitDefinition] = &[
-    UnitDefinition { name: "m", kg: 0, m: 1, s: 0, rad: 0, display_units: &[("um", 1e6), ("mm", 1e3)] },
-    UnitDefinition { name: "rad", kg: 0, m: 0, s: 0, rad: 1, display_units: &[("deg", DEG)] },
-    UnitDefinition { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1, display_units: &[("rpm", RPM)] },
-    UnitDefinition { name: "N", kg: 1, m: 1, s: -2, rad: 0, display_units: &[("kN", 1e-3)] },
-    UnitDefinition { name: "N.m", kg: 1, m: 2, s: -2, rad: 0, display_units: &[] },
-    UnitDefinition { name: "N/m", kg: 1, m: 0, s: -2, rad: 0, display_units: &[] },
-    UnitDefinition { name: "N.m/rad", kg: 1, m: 2, s: -2, rad: -1, display_units: &[] },
-    UnitDefinition { name: "kg", kg: 1, m: 0, s: 0, rad: 0, display_units: &[] },
-    UnitDefinition { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0, display_units: &[] },
-    UnitDefinition { name: "Hz", kg: 0, m: 0, s: -1, rad: 0, display_units: &[] },
+    UnitDefinition {
+        name: "m",
+        kg: 0,
+        m: 1,
+        s: 0,
+        rad: 0,
+        display_units: &[("um", 1e6), ("mm", 1e3)],
+    },
+    UnitDefinition {
+        name: "rad",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 1,
+        display_units: &[("deg", DEG)],
+    },
+    UnitDefinition {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 1,
+        display_units: &[("rpm", RPM)],
+    },
+    UnitDefinition {
+        name: "N",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: 0,
+        display_units: &[("kN", 1e-3)],
+    },
+    UnitDefinition {
+        name: "N.m",
+        kg: 1,
+        m: 2,
+        s: -2,
+        rad: 0,
+        display_units: &[],
+    },
+    UnitDefinition {
+        name: "N/m",
+        kg: 1,
+        m: 0,
+        s: -2,
+        rad: 0,
+        display_units: &[],
+    },
+    UnitDefinition {
+        name: "N.m/rad",
+        kg: 1,
+        m: 2,
+        s: -2,
+        rad: -1,
+        display_units: &[],
+    },
+    UnitDefinition {
+        name: "kg",
+        kg: 1,
+        m: 0,
+        s: 0,
+        rad: 0,
+        display_units: &[],
+    },
+    UnitDefinition {
+        name: "kg.m2",
+        kg: 1,
+        m: 2,
+        s: 0,
+        rad: 0,
+        display_units: &[],
+    },
+    UnitDefinition {
+        name: "Hz",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 0,
+        display_units: &[],
+    },
 ];
 
 struct Table {
@@ -216,7 +299,15 @@ struct Table {
 }
 
 impl Table {
-    fn push(&mut self, name: String, description: String, binding: Binding, causality: Causality, unit: Option<&'static str>, display_unit: Option<&'static str>) -> &mut Variable {
+    fn push(
+        &mut self,
+        name: String,
+        description: String,
+        binding: Binding,
+        causality: Causality,
+        unit: Option<&'static str>,
+        display_unit: Option<&'static str>,
+    ) -> &mut Variable {
         let (variability, initial) = match causality {
             Causality::Parameter => (Variability::Fixed, Some(Initial::Exact)),
             Causality::CalculatedParameter => (Variability::Fixed, Some(Initial::Calculated)),
@@ -239,19 +330,63 @@ impl Table {
         self.variables.last_mut().expect("just pushed")
     }
 
-    fn output(&mut self, name: String, description: String, output: Output, unit: Option<&'static str>, display_unit: Option<&'static str>) {
-        self.push(name, description, Binding::Output(output), Causality::Output, unit, display_unit);
+    fn output(
+        &mut self,
+        name: String,
+        description: String,
+        output: Output,
+        unit: Option<&'static str>,
+        display_unit: Option<&'static str>,
+    ) {
+        self.push(
+            name,
+            description,
+            Binding::Output(output),
+            Causality::Output,
+            unit,
+            display_unit,
+        );
     }
 
-    fn calculated(&mut self, name: String, description: String, calculated: Calculated, unit: Option<&'static str>, display_unit: Option<&'static str>) {
-        self.push(name, description, Binding::Calculated(calculated), Causality::CalculatedParameter, unit, display_unit);
+    fn calculated(
+        &mut self,
+        name: String,
+        description: String,
+        calculated: Calculated,
+        unit: Option<&'static str>,
+        display_unit: Option<&'static str>,
+    ) {
+        self.push(
+            name,
+            description,
+            Binding::Calculated(calculated),
+            Causality::CalculatedParameter,
+            unit,
+            display_unit,
+        );
     }
 
     /// A parameter with its start value from the train and its admissible range.
     #[allow(clippy::too_many_arguments)]
-    fn parameter(&mut self, train: &Train, name: String, description: String, parameter: Parameter, unit: Option<&'static str>, display_unit: Option<&'static str>, bound: Bound) {
+    fn parameter(
+        &mut self,
+        train: &Train,
+        name: String,
+        description: String,
+        parameter: Parameter,
+        unit: Option<&'static str>,
+        display_unit: Option<&'static str>,
+        bound: Bound,
+    ) {
         let start = read_parameter(train, parameter);
-        let v = self.push(name, description, Binding::Parameter(parameter), Causality::Parameter, unit, display_unit);
+        let v = self.push(
+            name,
+            description,
+            Binding::Parameter(parameter),
+            Causality::Parameter,
+            unit,
+            display_unit,
+        );
         v.start = Some(start);
         v.bound = if bound == POSITIVE {
             physical_range(unit, true)
@@ -273,159 +408,708 @@ const RATIO: Bound = Bound(0.0, 1.0);
 
 /// The variable table of a validated train.
 pub fn variables(train: &Train) -> Vec<Variable> {
-    let mut t = Table { variables: Vec::new() };
+    let mut t = Table {
+        variables: Vec::new(),
+    };
     for (p, port) in train.ports.iter().enumerate() {
         let n = &port.name;
         match port.drive {
             Drive::Speed => {
-                let v = t.push(format!("{n}.speed"), format!("prescribed speed at port {n}"), Binding::PortInput(p), Causality::Input, Some("rad/s"), Some("rpm"));
+                let v = t.push(
+                    format!("{n}.speed"),
+                    format!("prescribed speed at port {n}"),
+                    Binding::PortInput(p),
+                    Causality::Input,
+                    Some("rad/s"),
+                    Some("rpm"),
+                );
                 v.start = Some(port.start_input());
                 t.output(format!("{n}.torque"), format!("torque the port shaft applies to the train at {n}, positive in the running direction"), Output::PortTorque(p), Some("N.m"), None);
             }
             Drive::Torque => {
                 let v = t.push(format!("{n}.torque"), format!("torque applied at port {n}, positive in the running direction (a load is negative)"), Binding::PortInput(p), Causality::Input, Some("N.m"), None);
                 v.start = Some(port.start_input());
-                t.output(format!("{n}.speed"), format!("speed of port node {n}"), Output::PortSpeed(p), Some("rad/s"), Some("rpm"));
+                t.output(
+                    format!("{n}.speed"),
+                    format!("speed of port node {n}"),
+                    Output::PortSpeed(p),
+                    Some("rad/s"),
+                    Some("rpm"),
+                );
             }
         }
-        t.output(format!("{n}.angle"), format!("angle of port node {n}"), Output::PortAngle(p), Some("rad"), Some("deg"));
+        t.output(
+            format!("{n}.angle"),
+            format!("angle of port node {n}"),
+            Output::PortAngle(p),
+            Some("rad"),
+            Some("deg"),
+        );
     }
     for (m, mesh) in train.meshes.iter().enumerate() {
         let n = &mesh.name;
-        t.output(format!("{n}.dte"), "dynamic transmission error along the tooth normal, v^T q".into(), Output::MeshDte(m), Some("m"), Some("um"));
-        t.output(format!("{n}.force"), "dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt".into(), Output::MeshForce(m), Some("N"), Some("kN"));
-        t.output(format!("{n}.stiffness"), "mesh stiffness k(phi) now".into(), Output::MeshStiffness(m), Some("N/m"), None);
-        t.output(format!("{n}.ste"), "static transmission error e(phi) now".into(), Output::MeshSte(m), Some("m"), Some("um"));
-        t.output(format!("{n}.dte_rms"), "RMS of dte over the last communication step".into(), Output::MeshDteRms(m), Some("m"), Some("um"));
-        t.output(format!("{n}.dte_pp"), "peak-to-peak of dte over the last communication step".into(), Output::MeshDtePeakToPeak(m), Some("m"), Some("um"));
-        t.output(format!("{n}.force_max"), "largest tooth force over the last communication step".into(), Output::MeshForceMax(m), Some("N"), Some("kN"));
+        t.output(
+            format!("{n}.dte"),
+            "dynamic transmission error along the tooth normal, v^T q".into(),
+            Output::MeshDte(m),
+            Some("m"),
+            Some("um"),
+        );
+        t.output(
+            format!("{n}.force"),
+            "dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt".into(),
+            Output::MeshForce(m),
+            Some("N"),
+            Some("kN"),
+        );
+        t.output(
+            format!("{n}.stiffness"),
+            "mesh stiffness k(phi) now".into(),
+            Output::MeshStiffness(m),
+            Some("N/m"),
+            None,
+        );
+        t.output(
+            format!("{n}.ste"),
+            "static transmission error e(phi) now".into(),
+            Output::MeshSte(m),
+            Some("m"),
+            Some("um"),
+        );
+        t.output(
+            format!("{n}.dte_rms"),
+            "RMS of dte over the last communication step".into(),
+            Output::MeshDteRms(m),
+            Some("m"),
+            Some("um"),
+        );
+        t.output(
+            format!("{n}.dte_pp"),
+            "peak-to-peak of dte over the last communication step".into(),
+            Output::MeshDtePeakToPeak(m),
+            Some("m"),
+            Some("um"),
+        );
+        t.output(
+            format!("{n}.force_max"),
+            "largest tooth force over the last communication step".into(),
+            Output::MeshForceMax(m),
+            Some("N"),
+            Some("kN"),
+        );
     }
     for (b, bearing) in train.bearings.iter().enumerate() {
         for (axis, a) in [(Axis::X, "fx"), (Axis::Y, "fy"), (Axis::Z, "fz")] {
-            t.output(format!("{}.{a}", bearing.name), format!("force bearing {} transmits to the housing along {}", bearing.name, &a[1..]), Output::BearingForce(b, axis), Some("N"), Some("kN"));
+            t.output(
+                format!("{}.{a}", bearing.name),
+                format!(
+                    "force bearing {} transmits to the housing along {}",
+                    bearing.name,
+                    &a[1..]
+                ),
+                Output::BearingForce(b, axis),
+                Some("N"),
+                Some("kN"),
+            );
         }
     }
     for (g, gear) in train.gears.iter().enumerate() {
         for (axis, a) in [(Axis::X, "x"), (Axis::Y, "y"), (Axis::Z, "z")] {
-            t.output(format!("{}.{a}", gear.name), format!("translation of the body of gear {} along {a}", gear.name), Output::GearTranslation(g, axis), Some("m"), Some("um"));
+            t.output(
+                format!("{}.{a}", gear.name),
+                format!("translation of the body of gear {} along {a}", gear.name),
+                Output::GearTranslation(g, axis),
+                Some("m"),
+                Some("um"),
+            );
         }
-        t.output(format!("{}.speed", gear.name), format!("speed of gear {}", gear.name), Output::GearSpeed(g), Some("rad/s"), Some("rpm"));
+        t.output(
+            format!("{}.speed", gear.name),
+            format!("speed of gear {}", gear.name),
+            Output::GearSpeed(g),
+            Some("rad/s"),
+            Some("rpm"),
+        );
     }
     for (b, beam) in train.beams.iter().enumerate() {
-        t.output(format!("{}.angle", beam.name), "tilt of the balance beam".into(), Output::BeamTilt(b), Some("rad"), Some("deg"));
-        t.output(format!("{}.z", beam.name), "axial translation of the balance beam".into(), Output::BeamTranslation(b), Some("m"), Some("um"));
+        t.output(
+            format!("{}.angle", beam.name),
+            "tilt of the balance beam".into(),
+            Output::BeamTilt(b),
+            Some("rad"),
+            Some("deg"),
+        );
+        t.output(
+            format!("{}.z", beam.name),
+            "axial translation of the balance beam".into(),
+            Output::BeamTranslation(b),
+            Some("m"),
+            Some("um"),
+        );
     }
     for (s, stage) in train.stages.iter().enumerate() {
         t.output(format!("{}.load_sharing", stage.name), "load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)".into(), Output::StageLoadSharing(s), None, None);
-        t.output(format!("{}.load_sharing_period", stage.name), "N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)".into(), Output::StageLoadSharingPeriod(s), None, None);
+        t.output(
+            format!("{}.load_sharing_period", stage.name),
+            "N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)"
+                .into(),
+            Output::StageLoadSharingPeriod(s),
+            None,
+            None,
+        );
     }
-    let assembly = crate::physics::assembly::Assembly::new(train).expect("the table is built for a validated train");
+    let assembly = crate::physics::assembly::Assembly::new(train)
+        .expect("the table is built for a validated train");
     let mode_count = crate::physics::modal::mode_count(&assembly);
+    let part_names = train
+        .gears
+        .iter()
+        .map(|g| g.name.as_str())
+        .chain(train.ports.iter().map(|p| p.name.as_str()))
+        .chain(train.beams.iter().map(|b| b.name.as_str()));
+    let parts = part_names
+        .enumerate()
+        .map(|(i, name)| format!("{} = {name}", i + 1))
+        .collect::<Vec<_>>()
+        .join(", ");
     for i in 0..mode_count {
-        t.calculated(format!("mode[{}].frequency", i + 1), format!("natural frequency {} of the mean-stiffness system (ascending, rigid-body modes left out)", i + 1), Calculated::ModeFrequency(i), Some("Hz"), None);
+        let n = i + 1;
+        t.calculated(format!("mode[{n}].frequency"), format!("natural frequency {n} of the mean-stiffness system (ascending, rigid-body modes left out)"), Calculated::ModeFrequency(i), Some("Hz"), None);
+        t.calculated(
+            format!("mode[{n}].torsional"),
+            format!("fraction of the kinetic energy of mode {n} in rotations"),
+            Calculated::ModeTorsional(i),
+            None,
+            None,
+        );
+        t.calculated(
+            format!("mode[{n}].lateral"),
+            format!("fraction of the kinetic energy of mode {n} in lateral (x, y) translations"),
+            Calculated::ModeLateral(i),
+            None,
+            None,
+        );
+        t.calculated(format!("mode[{n}].axial"), format!("fraction of the kinetic energy of mode {n} in axial translations and balance beams"), Calculated::ModeAxial(i), None, None);
+        t.calculated(
+            format!("mode[{n}].mesh_strain"),
+            format!(
+                "fraction of the strain energy of mode {n} in the tooth springs (mean stiffness)"
+            ),
+            Calculated::ModeMeshStrain(i),
+            None,
+            None,
+        );
+        t.calculated(format!("mode[{n}].bearing_strain"), format!("fraction of the strain energy of mode {n} in the bearings (the rest is in shafts and beams)"), Calculated::ModeBearingStrain(i), None, None);
+        t.calculated(
+            format!("mode[{n}].part"),
+            format!("part with the largest share of the kinetic energy of mode {n}: {parts}"),
+            Calculated::ModePart(i),
+            None,
+            None,
+        );
+        t.variables.last_mut().expect("pushed").value_type = ValueType::Integer;
     }
     for (g, gear) in train.gears.iter().enumerate() {
-        t.calculated(format!("{}.base_radius", gear.name), "transverse base radius".into(), Calculated::GearBaseRadius(g), Some("m"), Some("mm"));
+        t.calculated(
+            format!("{}.base_radius", gear.name),
+            "transverse base radius".into(),
+            Calculated::GearBaseRadius(g),
+            Some("m"),
+            Some("mm"),
+        );
     }
     for (m, mesh) in train.meshes.iter().enumerate() {
-        t.calculated(format!("{}.base_helix_angle", mesh.name), "helix angle at the base cylinder".into(), Calculated::MeshBaseHelixAngle(m), Some("rad"), Some("deg"));
-        t.calculated(format!("{}.contact_ratio", mesh.name), "total contact ratio eps_alpha + eps_beta".into(), Calculated::MeshContactRatio(m), None, None);
-        t.calculated(format!("{}.transverse_contact_ratio", mesh.name), "transverse contact ratio eps_alpha".into(), Calculated::MeshTransverseContactRatio(m), None, None);
-        t.calculated(format!("{}.overlap_ratio", mesh.name), "overlap ratio eps_beta = b sin(beta) / (pi m_n)".into(), Calculated::MeshOverlapRatio(m), None, None);
-        t.calculated(format!("{}.working_pressure_angle", mesh.name), "transverse working pressure angle".into(), Calculated::MeshWorkingPressureAngle(m), Some("rad"), Some("deg"));
+        t.calculated(
+            format!("{}.base_helix_angle", mesh.name),
+            "helix angle at the base cylinder".into(),
+            Calculated::MeshBaseHelixAngle(m),
+            Some("rad"),
+            Some("deg"),
+        );
+        t.calculated(
+            format!("{}.contact_ratio", mesh.name),
+            "total contact ratio eps_alpha + eps_beta".into(),
+            Calculated::MeshContactRatio(m),
+            None,
+            None,
+        );
+        t.calculated(
+            format!("{}.transverse_contact_ratio", mesh.name),
+            "transverse contact ratio eps_alpha".into(),
+            Calculated::MeshTransverseContactRatio(m),
+            None,
+            None,
+        );
+        t.calculated(
+            format!("{}.overlap_ratio", mesh.name),
+            "overlap ratio eps_beta = b sin(beta) / (pi m_n)".into(),
+            Calculated::MeshOverlapRatio(m),
+            None,
+            None,
+        );
+        t.calculated(
+            format!("{}.working_pressure_angle", mesh.name),
+            "transverse working pressure angle".into(),
+            Calculated::MeshWorkingPressureAngle(m),
+            Some("rad"),
+            Some("deg"),
+        );
         if mesh.k_mean.is_none() && mesh.waveform != Waveform::Table {
-            t.calculated(format!("{}.k_mean", mesh.name), "mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)".into(), Calculated::MeshMeanStiffness(m), Some("N/m"), None);
+            t.calculated(
+                format!("{}.k_mean", mesh.name),
+                "mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)"
+                    .into(),
+                Calculated::MeshMeanStiffness(m),
+                Some("N/m"),
+                None,
+            );
         }
     }
     for (g, gear) in train.gears.iter().enumerate() {
         let n = &gear.name;
-        t.parameter(train, format!("{n}.teeth"), "number of teeth".into(), Parameter::GearTeeth(g), None, None, Bound(3.0, 1e6));
-        t.parameter(train, format!("{n}.normal_module"), "normal module".into(), Parameter::GearNormalModule(g), Some("m"), Some("mm"), POSITIVE);
-        t.parameter(train, format!("{n}.normal_pressure_angle"), "normal pressure angle".into(), Parameter::GearNormalPressureAngle(g), Some("rad"), Some("deg"), Bound(5.0 / DEG, 45.0 / DEG));
-        t.parameter(train, format!("{n}.helix_angle"), "reference helix angle".into(), Parameter::GearHelixAngle(g), Some("rad"), Some("deg"), Bound(0.0, 60.0 / DEG));
-        t.parameter(train, format!("{n}.face_width"), "face width".into(), Parameter::GearFaceWidth(g), Some("m"), Some("mm"), POSITIVE);
-        t.parameter(train, format!("{n}.profile_shift"), "profile shift coefficient".into(), Parameter::GearProfileShift(g), None, None, Bound(-1.5, 1.5));
-        t.parameter(train, format!("{n}.addendum_coefficient"), "addendum coefficient".into(), Parameter::GearAddendumCoefficient(g), None, None, Bound(0.0, 2.0));
-        t.parameter(train, format!("{n}.dedendum_coefficient"), "basic-rack dedendum h_fP / m_n".into(), Parameter::GearDedendumCoefficient(g), None, None, Bound(0.5, 2.0));
-        t.parameter(train, format!("{n}.mass"), "mass of the gear's body".into(), Parameter::GearMass(g), Some("kg"), None, POSITIVE);
-        t.parameter(train, format!("{n}.inertia"), "polar moment of inertia".into(), Parameter::GearInertia(g), Some("kg.m2"), None, POSITIVE);
+        t.parameter(
+            train,
+            format!("{n}.teeth"),
+            "number of teeth".into(),
+            Parameter::GearTeeth(g),
+            None,
+            None,
+            Bound(3.0, 1e6),
+        );
+        t.parameter(
+            train,
+            format!("{n}.normal_module"),
+            "normal module".into(),
+            Parameter::GearNormalModule(g),
+            Some("m"),
+            Some("mm"),
+            POSITIVE,
+        );
+        t.parameter(
+            train,
+            format!("{n}.normal_pressure_angle"),
+            "normal pressure angle".into(),
+            Parameter::GearNormalPressureAngle(g),
+            Some("rad"),
+            Some("deg"),
+            Bound(5.0 / DEG, 45.0 / DEG),
+        );
+        t.parameter(
+            train,
+            format!("{n}.helix_angle"),
+            "reference helix angle".into(),
+            Parameter::GearHelixAngle(g),
+            Some("rad"),
+            Some("deg"),
+            Bound(0.0, 60.0 / DEG),
+        );
+        t.parameter(
+            train,
+            format!("{n}.face_width"),
+            "face width".into(),
+            Parameter::GearFaceWidth(g),
+            Some("m"),
+            Some("mm"),
+            POSITIVE,
+        );
+        t.parameter(
+            train,
+            format!("{n}.profile_shift"),
+            "profile shift coefficient".into(),
+            Parameter::GearProfileShift(g),
+            None,
+            None,
+            Bound(-1.5, 1.5),
+        );
+        t.parameter(
+            train,
+            format!("{n}.addendum_coefficient"),
+            "addendum coefficient".into(),
+            Parameter::GearAddendumCoefficient(g),
+            None,
+            None,
+            Bound(0.0, 2.0),
+        );
+        t.parameter(
+            train,
+            format!("{n}.dedendum_coefficient"),
+            "basic-rack dedendum h_fP / m_n".into(),
+            Parameter::GearDedendumCoefficient(g),
+            None,
+            None,
+            Bound(0.5, 2.0),
+        );
+        t.parameter(
+            train,
+            format!("{n}.mass"),
+            "mass of the gear's body".into(),
+            Parameter::GearMass(g),
+            Some("kg"),
+            None,
+            POSITIVE,
+        );
+        t.parameter(
+            train,
+            format!("{n}.inertia"),
+            "polar moment of inertia".into(),
+            Parameter::GearInertia(g),
+            Some("kg.m2"),
+            None,
+            POSITIVE,
+        );
     }
     for (b, bearing) in train.bearings.iter().enumerate() {
         let n = &bearing.name;
-        for (axis, k, name) in [(Axis::X, bearing.kx, "kx"), (Axis::Y, bearing.ky, "ky"), (Axis::Z, bearing.kz, "kz")] {
+        for (axis, k, name) in [
+            (Axis::X, bearing.kx, "kx"),
+            (Axis::Y, bearing.ky, "ky"),
+            (Axis::Z, bearing.kz, "kz"),
+        ] {
             if k.is_some() {
-                t.parameter(train, format!("{n}.{name}"), format!("bearing stiffness along {}", &name[1..]), Parameter::BearingStiffness(b, axis), Some("N/m"), None, POSITIVE);
+                t.parameter(
+                    train,
+                    format!("{n}.{name}"),
+                    format!("bearing stiffness along {}", &name[1..]),
+                    Parameter::BearingStiffness(b, axis),
+                    Some("N/m"),
+                    None,
+                    POSITIVE,
+                );
             }
         }
-        t.parameter(train, format!("{n}.damping_ratio"), "damping ratio of the bearing springs".into(), Parameter::BearingDampingRatio(b), None, None, RATIO);
+        t.parameter(
+            train,
+            format!("{n}.damping_ratio"),
+            "damping ratio of the bearing springs".into(),
+            Parameter::BearingDampingRatio(b),
+            None,
+            None,
+            RATIO,
+        );
     }
     for (s, shaft) in train.shafts.iter().enumerate() {
         let n = &shaft.name;
-        t.parameter(train, format!("{n}.k"), "torsional stiffness".into(), Parameter::ShaftStiffness(s), Some("N.m/rad"), None, POSITIVE);
-        t.parameter(train, format!("{n}.damping_ratio"), "damping ratio".into(), Parameter::ShaftDampingRatio(s), None, None, RATIO);
+        t.parameter(
+            train,
+            format!("{n}.k"),
+            "torsional stiffness".into(),
+            Parameter::ShaftStiffness(s),
+            Some("N.m/rad"),
+            None,
+            POSITIVE,
+        );
+        t.parameter(
+            train,
+            format!("{n}.damping_ratio"),
+            "damping ratio".into(),
+            Parameter::ShaftDampingRatio(s),
+            None,
+            None,
+            RATIO,
+        );
     }
     for (m, mesh) in train.meshes.iter().enumerate() {
         let n = &mesh.name;
         if mesh.installation_angle_deg.is_expression() {
             t.calculated(format!("{n}.installation_angle"), "direction of the centre line from the driving gear to the driven one (from the design angles)".into(), Calculated::MeshInstallationAngle(m), Some("rad"), Some("deg"));
         } else {
-            t.parameter(train, format!("{n}.installation_angle"), "direction of the centre line from the driving gear to the driven one".into(), Parameter::MeshInstallationAngle(m), Some("rad"), Some("deg"), ANY);
+            t.parameter(
+                train,
+                format!("{n}.installation_angle"),
+                "direction of the centre line from the driving gear to the driven one".into(),
+                Parameter::MeshInstallationAngle(m),
+                Some("rad"),
+                Some("deg"),
+                ANY,
+            );
         }
-        t.parameter(train, format!("{n}.center_distance"), "working centre distance".into(), Parameter::MeshCenterDistance(m), Some("m"), Some("mm"), POSITIVE);
+        t.parameter(
+            train,
+            format!("{n}.center_distance"),
+            "working centre distance".into(),
+            Parameter::MeshCenterDistance(m),
+            Some("m"),
+            Some("mm"),
+            POSITIVE,
+        );
         if mesh.k_mean.is_some() {
-            t.parameter(train, format!("{n}.k_mean"), "mean normal-plane mesh stiffness".into(), Parameter::MeshMeanStiffness(m), Some("N/m"), None, POSITIVE);
+            t.parameter(
+                train,
+                format!("{n}.k_mean"),
+                "mean normal-plane mesh stiffness".into(),
+                Parameter::MeshMeanStiffness(m),
+                Some("N/m"),
+                None,
+                POSITIVE,
+            );
         }
         if mesh.double_pair_ratio.is_some() {
-            t.parameter(train, format!("{n}.double_pair_ratio"), "stiffness with one more tooth pair in contact over the stiffness without".into(), Parameter::MeshDoublePairRatio(m), None, None, Bound(1.0, 10.0));
+            t.parameter(
+                train,
+                format!("{n}.double_pair_ratio"),
+                "stiffness with one more tooth pair in contact over the stiffness without".into(),
+                Parameter::MeshDoublePairRatio(m),
+                None,
+                None,
+                Bound(1.0, 10.0),
+            );
         }
-        t.parameter(train, format!("{n}.k_scale"), "scale of the whole mesh stiffness".into(), Parameter::MeshStiffnessScale(m), None, None, POSITIVE);
-        t.parameter(train, format!("{n}.ripple_scale"), "scale of the stiffness ripple about its mean".into(), Parameter::MeshRippleScale(m), None, None, Bound(0.0, 100.0));
-        t.parameter(train, format!("{n}.te_scale"), "scale of the static-TE variation about its mean".into(), Parameter::MeshTeScale(m), None, None, Bound(0.0, 100.0));
-        t.parameter(train, format!("{n}.te_amplitude"), "amplitude of the path error te_amplitude sin(2 pi phi + te_phase)".into(), Parameter::MeshTeAmplitude(m), Some("m"), Some("um"), Bound(0.0, 1e-2));
-        t.parameter(train, format!("{n}.te_phase"), "phase of the path error (2 pi = one mesh cycle)".into(), Parameter::MeshTePhase(m), Some("rad"), Some("deg"), ANY);
+        t.parameter(
+            train,
+            format!("{n}.k_scale"),
+            "scale of the whole mesh stiffness".into(),
+            Parameter::MeshStiffnessScale(m),
+            None,
+            None,
+            POSITIVE,
+        );
+        t.parameter(
+            train,
+            format!("{n}.ripple_scale"),
+            "scale of the stiffness ripple about its mean".into(),
+            Parameter::MeshRippleScale(m),
+            None,
+            None,
+            Bound(0.0, 100.0),
+        );
+        t.parameter(
+            train,
+            format!("{n}.te_scale"),
+            "scale of the static-TE variation about its mean".into(),
+            Parameter::MeshTeScale(m),
+            None,
+            None,
+            Bound(0.0, 100.0),
+        );
+        t.parameter(
+            train,
+            format!("{n}.te_amplitude"),
+            "amplitude of the path error te_amplitude sin(2 pi phi + te_phase)".into(),
+            Parameter::MeshTeAmplitude(m),
+            Some("m"),
+            Some("um"),
+            Bound(0.0, 1e-2),
+        );
+        t.parameter(
+            train,
+            format!("{n}.te_phase"),
+            "phase of the path error (2 pi = one mesh cycle)".into(),
+            Parameter::MeshTePhase(m),
+            Some("rad"),
+            Some("deg"),
+            ANY,
+        );
         for i in 0..mesh.stiffness_cos.len() {
-            t.parameter(train, format!("{n}.stiffness_cos[{}]", i + 1), format!("cosine amplitude of stiffness harmonic {}", i + 1), Parameter::MeshStiffnessCos(m, i), Some("N/m"), None, ANY);
+            t.parameter(
+                train,
+                format!("{n}.stiffness_cos[{}]", i + 1),
+                format!("cosine amplitude of stiffness harmonic {}", i + 1),
+                Parameter::MeshStiffnessCos(m, i),
+                Some("N/m"),
+                None,
+                ANY,
+            );
         }
         for i in 0..mesh.stiffness_sin.len() {
-            t.parameter(train, format!("{n}.stiffness_sin[{}]", i + 1), format!("sine amplitude of stiffness harmonic {}", i + 1), Parameter::MeshStiffnessSin(m, i), Some("N/m"), None, ANY);
+            t.parameter(
+                train,
+                format!("{n}.stiffness_sin[{}]", i + 1),
+                format!("sine amplitude of stiffness harmonic {}", i + 1),
+                Parameter::MeshStiffnessSin(m, i),
+                Some("N/m"),
+                None,
+                ANY,
+            );
         }
-        t.parameter(train, format!("{n}.ste_mean"), "mean static transmission error".into(), Parameter::MeshSteMean(m), Some("m"), Some("um"), ANY);
+        t.parameter(
+            train,
+            format!("{n}.ste_mean"),
+            "mean static transmission error".into(),
+            Parameter::MeshSteMean(m),
+            Some("m"),
+            Some("um"),
+            ANY,
+        );
         for i in 0..mesh.ste_cos.len() {
-            t.parameter(train, format!("{n}.ste_cos[{}]", i + 1), format!("cosine amplitude of static TE harmonic {}", i + 1), Parameter::MeshSteCos(m, i), Some("m"), Some("um"), ANY);
+            t.parameter(
+                train,
+                format!("{n}.ste_cos[{}]", i + 1),
+                format!("cosine amplitude of static TE harmonic {}", i + 1),
+                Parameter::MeshSteCos(m, i),
+                Some("m"),
+                Some("um"),
+                ANY,
+            );
         }
         for i in 0..mesh.ste_sin.len() {
-            t.parameter(train, format!("{n}.ste_sin[{}]", i + 1), format!("sine amplitude of static TE harmonic {}", i + 1), Parameter::MeshSteSin(m, i), Some("m"), Some("um"), ANY);
+            t.parameter(
+                train,
+                format!("{n}.ste_sin[{}]", i + 1),
+                format!("sine amplitude of static TE harmonic {}", i + 1),
+                Parameter::MeshSteSin(m, i),
+                Some("m"),
+                Some("um"),
+                ANY,
+            );
         }
-        t.parameter(train, format!("{n}.damping_ratio"), "mesh damping ratio".into(), Parameter::MeshDampingRatio(m), None, None, RATIO);
+        t.parameter(
+            train,
+            format!("{n}.damping_ratio"),
+            "mesh damping ratio".into(),
+            Parameter::MeshDampingRatio(m),
+            None,
+            None,
+            RATIO,
+        );
         if mesh.phase_deg.is_expression() {
-            t.calculated(format!("{n}.phase"), "mesh phase offset (2 pi = one mesh cycle), from the design angles".into(), Calculated::MeshPhase(m), Some("rad"), Some("deg"));
+            t.calculated(
+                format!("{n}.phase"),
+                "mesh phase offset (2 pi = one mesh cycle), from the design angles".into(),
+                Calculated::MeshPhase(m),
+                Some("rad"),
+                Some("deg"),
+            );
         } else {
-            t.parameter(train, format!("{n}.phase"), "mesh phase offset (2 pi = one mesh cycle)".into(), Parameter::MeshPhase(m), Some("rad"), Some("deg"), ANY);
+            t.parameter(
+                train,
+                format!("{n}.phase"),
+                "mesh phase offset (2 pi = one mesh cycle)".into(),
+                Parameter::MeshPhase(m),
+                Some("rad"),
+                Some("deg"),
+                ANY,
+            );
         }
     }
     for (p, port) in train.ports.iter().enumerate() {
         let n = &port.name;
         if port.drive == Drive::Torque {
-            t.parameter(train, format!("{n}.inertia"), "inertia of the port node".into(), Parameter::PortInertia(p), Some("kg.m2"), None, POSITIVE);
+            t.parameter(
+                train,
+                format!("{n}.inertia"),
+                "inertia of the port node".into(),
+                Parameter::PortInertia(p),
+                Some("kg.m2"),
+                None,
+                POSITIVE,
+            );
         }
-        t.parameter(train, format!("{n}.shaft_k"), "torsional stiffness of the port shaft".into(), Parameter::PortShaftStiffness(p), Some("N.m/rad"), None, POSITIVE);
-        t.parameter(train, format!("{n}.shaft_damping_ratio"), "damping ratio of the port shaft".into(), Parameter::PortShaftDampingRatio(p), None, None, RATIO);
+        t.parameter(
+            train,
+            format!("{n}.shaft_k"),
+            "torsional stiffness of the port shaft".into(),
+            Parameter::PortShaftStiffness(p),
+            Some("N.m/rad"),
+            None,
+            POSITIVE,
+        );
+        t.parameter(
+            train,
+            format!("{n}.shaft_damping_ratio"),
+            "damping ratio of the port shaft".into(),
+            Parameter::PortShaftDampingRatio(p),
+            None,
+            None,
+            RATIO,
+        );
     }
     for (i, p) in train.parameters.iter().enumerate() {
-        let description = if p.description.is_empty() { "design angle".to_string() } else { p.description.clone() };
-        t.parameter(train, p.name.clone(), description, Parameter::DesignAngle(i), Some("rad"), Some("deg"), ANY);
+        let description = if p.description.is_empty() {
+            "design angle".to_string()
+        } else {
+            p.description.clone()
+        };
+        t.parameter(
+            train,
+            p.name.clone(),
+            description,
+            Parameter::DesignAngle(i),
+            Some("rad"),
+            Some("deg"),
+            ANY,
+        );
     }
     for (b, beam) in train.beams.iter().enumerate() {
         let n = &beam.name;
-        t.parameter(train, format!("{n}.arm"), "distance from the pivot to each beam end".into(), Parameter::BeamArm(b), Some("m"), Some("mm"), POSITIVE);
-        t.parameter(train, format!("{n}.k_a"), format!("axial spring from gear {}'s body to the beam", beam.gears[0]), Parameter::BeamStiffness(b, 0), Some("N/m"), None, POSITIVE);
-        t.parameter(train, format!("{n}.k_b"), format!("axial spring from gear {}'s body to the beam", beam.gears[1]), Parameter::BeamStiffness(b, 1), Some("N/m"), None, POSITIVE);
-        t.parameter(train, format!("{n}.k_pivot"), "axial stiffness of the beam pivot".into(), Parameter::BeamPivotStiffness(b), Some("N/m"), None, POSITIVE);
-        t.parameter(train, format!("{n}.mass"), "beam mass".into(), Parameter::BeamMass(b), Some("kg"), None, POSITIVE);
-        t.parameter(train, format!("{n}.inertia"), "beam tilt inertia".into(), Parameter::BeamInertia(b), Some("kg.m2"), None, POSITIVE);
-        t.parameter(train, format!("{n}.damping_ratio"), "damping ratio of the beam springs".into(), Parameter::BeamDampingRatio(b), None, None, RATIO);
+        t.parameter(
+            train,
+            format!("{n}.arm"),
+            "distance from the pivot to each beam end".into(),
+            Parameter::BeamArm(b),
+            Some("m"),
+            Some("mm"),
+            POSITIVE,
+        );
+        t.parameter(
+            train,
+            format!("{n}.k_a"),
+            format!(
+                "axial spring from gear {}'s body to the beam",
+                beam.gears[0]
+            ),
+            Parameter::BeamStiffness(b, 0),
+            Some("N/m"),
+            None,
+            POSITIVE,
+        );
+        t.parameter(
+            train,
+            format!("{n}.k_b"),
+            format!(
+                "axial spring from gear {}'s body to the beam",
+                beam.gears[1]
+            ),
+            Parameter::BeamStiffness(b, 1),
+            Some("N/m"),
+            None,
+            POSITIVE,
+        );
+        t.parameter(
+            train,
+            format!("{n}.k_pivot"),
+            "axial stiffness of the beam pivot".into(),
+            Parameter::BeamPivotStiffness(b),
+            Some("N/m"),
+            None,
+            POSITIVE,
+        );
+        t.parameter(
+            train,
+            format!("{n}.mass"),
+            "beam mass".into(),
+            Parameter::BeamMass(b),
+            Some("kg"),
+            None,
+            POSITIVE,
+        );
+        t.parameter(
+            train,
+            format!("{n}.inertia"),
+            "beam tilt inertia".into(),
+            Parameter::BeamInertia(b),
+            Some("kg.m2"),
+            None,
+            POSITIVE,
+        );
+        t.parameter(
+            train,
+            format!("{n}.damping_ratio"),
+            "damping ratio of the beam springs".into(),
+            Parameter::BeamDampingRatio(b),
+            None,
+            None,
+            RATIO,
+        );
     }
-    t.parameter(train, "solver.tolerance".into(), "relative tolerance of the error-controlled integrator".into(), Parameter::SolverTolerance, None, None, Bound(1e-14, 1e-2));
+    t.parameter(
+        train,
+        "solver.tolerance".into(),
+        "relative tolerance of the error-controlled integrator".into(),
+        Parameter::SolverTolerance,
+        None,
+        None,
+        Bound(1e-14, 1e-2),
+    );
     t.variables
 }
 
@@ -438,11 +1122,16 @@ fn harmonic(list: &[f64], i: usize) -> f64 {
 pub fn guid(train: &Train, variables: &[Variable]) -> String {
     let mut text = format!("{}\n", train.name);
     for v in variables {
-        text += &format!("{}|{:?}|{:?}|{:?}|{:?}\n", v.name, v.value_type, v.causality, v.variability, v.unit);
+        text += &format!(
+            "{}|{:?}|{:?}|{:?}|{:?}\n",
+            v.name, v.value_type, v.causality, v.variability, v.unit
+        );
     }
     // Two FNV-1a 64-bit hashes with different offset bases make 128 bits.
     let fnv = |offset: u64| {
-        text.bytes().fold(offset, |h, b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3))
+        text.bytes().fold(offset, |h, b| {
+            (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
+        })
     };
     let (a, b) = (fnv(0xcbf2_9ce4_8422_2325), fnv(0x6c62_272e_07bb_0142));
     format!(
@@ -475,7 +1164,12 @@ pub fn read_parameter(train: &Train, p: Parameter) -> f64 {
         Parameter::BearingDampingRatio(b) => train.bearings[b].damping_ratio,
         Parameter::ShaftStiffness(s) => train.shafts[s].k,
         Parameter::ShaftDampingRatio(s) => train.shafts[s].damping_ratio,
-        Parameter::MeshInstallationAngle(m) => train.degrees(&train.meshes[m].installation_angle_deg).expect("validated") / DEG,
+        Parameter::MeshInstallationAngle(m) => {
+            train
+                .degrees(&train.meshes[m].installation_angle_deg)
+                .expect("validated")
+                / DEG
+        }
         Parameter::DesignAngle(i) => train.parameters[i].value_deg / DEG,
         Parameter::BeamArm(b) => train.beams[b].arm,
         Parameter::BeamStiffness(b, 0) => train.beams[b].k_a,
@@ -498,7 +1192,12 @@ pub fn read_parameter(train: &Train, p: Parameter) -> f64 {
         Parameter::MeshSteCos(m, i) => harmonic(&train.meshes[m].ste_cos, i),
         Parameter::MeshSteSin(m, i) => harmonic(&train.meshes[m].ste_sin, i),
         Parameter::MeshDampingRatio(m) => train.meshes[m].damping_ratio,
-        Parameter::MeshPhase(m) => train.degrees(&train.meshes[m].phase_deg).expect("validated") / DEG,
+        Parameter::MeshPhase(m) => {
+            train
+                .degrees(&train.meshes[m].phase_deg)
+                .expect("validated")
+                / DEG
+        }
         Parameter::PortInertia(p) => train.ports[p].inertia.unwrap_or(0.0),
         Parameter::PortShaftStiffness(p) => train.ports[p].shaft_k,
         Parameter::PortShaftDampingRatio(p) => train.ports[p].shaft_damping_ratio,
@@ -511,7 +1210,9 @@ pub fn write_parameter(train: &mut Train, p: Parameter, value: f64) {
     match p {
         Parameter::GearTeeth(g) => train.gears[g].teeth = value as u32,
         Parameter::GearNormalModule(g) => train.gears[g].normal_module = value,
-        Parameter::GearNormalPressureAngle(g) => train.gears[g].normal_pressure_angle_deg = value * DEG,
+        Parameter::GearNormalPressureAngle(g) => {
+            train.gears[g].normal_pressure_angle_deg = value * DEG
+        }
         Parameter::GearHelixAngle(g) => train.gears[g].helix_angle_deg = value * DEG,
         Parameter::GearFaceWidth(g) => train.gears[g].face_width = value,
         Parameter::GearProfileShift(g) => train.gears[g].profile_shift = value,
@@ -526,7 +1227,9 @@ pub fn write_parameter(train: &mut Train, p: Parameter, value: f64) {
         Parameter::BearingDampingRatio(b) => train.bearings[b].damping_ratio = value,
         Parameter::ShaftStiffness(s) => train.shafts[s].k = value,
         Parameter::ShaftDampingRatio(s) => train.shafts[s].damping_ratio = value,
-        Parameter::MeshInstallationAngle(m) => train.meshes[m].installation_angle_deg = Angle::Value(value * DEG),
+        Parameter::MeshInstallationAngle(m) => {
+            train.meshes[m].installation_angle_deg = Angle::Value(value * DEG)
+        }
         Parameter::DesignAngle(i) => train.parameters[i].value_deg = value * DEG,
         Parameter::BeamArm(b) => train.beams[b].arm = value,
         Parameter::BeamStiffness(b, 0) => train.beams[b].k_a = value,
@@ -559,7 +1262,10 @@ pub fn write_parameter(train: &mut Train, p: Parameter, value: f64) {
 
 fn mesh_gears(train: &Train, m: usize) -> (&crate::train::Gear, &crate::train::Gear) {
     let mesh = &train.meshes[m];
-    (&train.gears[train.gear_index(&mesh.gears[0]).expect("validated")], &train.gears[train.gear_index(&mesh.gears[1]).expect("validated")])
+    (
+        &train.gears[train.gear_index(&mesh.gears[0]).expect("validated")],
+        &train.gears[train.gear_index(&mesh.gears[1]).expect("validated")],
+    )
 }
 
 fn mesh_geometry(train: &Train, m: usize) -> MeshGeometry {
@@ -568,17 +1274,35 @@ fn mesh_geometry(train: &Train, m: usize) -> MeshGeometry {
 }
 
 /// The calculated parameters of a built model.
-pub fn calculated_value(train: &Train, modes: &[crate::physics::modal::Mode], c: Calculated) -> f64 {
+pub fn calculated_value(train: &Train, sim: &crate::simulation::Simulation, c: Calculated) -> f64 {
     match c {
-        Calculated::ModeFrequency(i) => modes[i].frequency,
+        Calculated::ModeFrequency(i) => sim.modes[i].frequency,
+        Calculated::ModeTorsional(i) => sim.mode_energies[i].torsional,
+        Calculated::ModeLateral(i) => sim.mode_energies[i].lateral,
+        Calculated::ModeAxial(i) => sim.mode_energies[i].axial,
+        Calculated::ModeMeshStrain(i) => sim.mode_energies[i].mesh_strain,
+        Calculated::ModeBearingStrain(i) => sim.mode_energies[i].bearing_strain,
+        Calculated::ModePart(i) => (sim.mode_energies[i].dominant_part() + 1) as f64,
         Calculated::GearBaseRadius(g) => geometry::base_radius(&train.gears[g]),
         Calculated::MeshBaseHelixAngle(m) => mesh_geometry(train, m).base_helix_angle,
         Calculated::MeshContactRatio(m) => mesh_geometry(train, m).contact_ratio(),
-        Calculated::MeshTransverseContactRatio(m) => mesh_geometry(train, m).transverse_contact_ratio,
+        Calculated::MeshTransverseContactRatio(m) => {
+            mesh_geometry(train, m).transverse_contact_ratio
+        }
         Calculated::MeshOverlapRatio(m) => mesh_geometry(train, m).overlap_ratio,
         Calculated::MeshWorkingPressureAngle(m) => mesh_geometry(train, m).working_pressure_angle,
-        Calculated::MeshInstallationAngle(m) => train.degrees(&train.meshes[m].installation_angle_deg).expect("validated") / DEG,
-        Calculated::MeshPhase(m) => train.degrees(&train.meshes[m].phase_deg).expect("validated") / DEG,
+        Calculated::MeshInstallationAngle(m) => {
+            train
+                .degrees(&train.meshes[m].installation_angle_deg)
+                .expect("validated")
+                / DEG
+        }
+        Calculated::MeshPhase(m) => {
+            train
+                .degrees(&train.meshes[m].phase_deg)
+                .expect("validated")
+                / DEG
+        }
         Calculated::MeshMeanStiffness(m) => {
             let (a, b) = mesh_gears(train, m);
             crate::physics::stiffness::mean_mesh_stiffness(a, b, &mesh_geometry(train, m))

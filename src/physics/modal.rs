@@ -1,8 +1,8 @@
 //! Modal analysis of the mean-stiffness system: K_mean phi = omega^2 M phi, solved as the
 //! symmetric problem M^-1/2 K_mean M^-1/2 (M diagonal).
 
-use super::assembly::Assembly;
-use nalgebra::{DMatrix, SymmetricEigen};
+use super::assembly::{Assembly, Axis, Dof};
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use std::f64::consts::PI;
 
 /// A natural mode: frequency and mass-normalised shape over the coordinates of `Assembly::dofs`.
@@ -27,7 +27,9 @@ pub fn natural_modes(asm: &Assembly) -> Vec<Mode> {
         .skip(rigid_modes)
         .map(|i| Mode {
             frequency: eigen.eigenvalues[i].max(0.0).sqrt() / (2.0 * PI),
-            shape: (0..n).map(|r| eigen.eigenvectors[(r, i)] * inv_sqrt_m[r]).collect(),
+            shape: (0..n)
+                .map(|r| eigen.eigenvectors[(r, i)] * inv_sqrt_m[r])
+                .collect(),
         })
         .collect()
 }
@@ -35,4 +37,135 @@ pub fn natural_modes(asm: &Assembly) -> Vec<Mode> {
 /// Number of elastic modes of an assembly (structural: independent of parameter values).
 pub fn mode_count(asm: &Assembly) -> usize {
     asm.dimension() - usize::from(asm.is_free())
+}
+
+/// Where the energy of a mode sits, as fractions. Kinetic energy (phi^T M phi = 1 for a
+/// mass-normalised shape) is split by kind of coordinate and by part; strain energy
+/// (phi^T K_mean phi = omega^2) by kind of spring, so that a mesh mode (most strain in the tooth
+/// springs) can be told from a bearing mode.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeEnergy {
+    pub torsional: f64,
+    pub lateral: f64,
+    /// Axial translations, and the tilt and translation of balance beams.
+    pub axial: f64,
+    pub mesh_strain: f64,
+    pub bearing_strain: f64,
+    /// Kinetic energy per part: the gears (rotation; a body's translations go to its first
+    /// gear), then the port nodes, then the balance beams, in the order of the train file.
+    pub parts: Vec<f64>,
+}
+
+impl ModeEnergy {
+    /// The part with the largest share of the kinetic energy.
+    pub fn dominant_part(&self) -> usize {
+        (0..self.parts.len())
+            .max_by(|&a, &b| self.parts[a].total_cmp(&self.parts[b]))
+            .unwrap_or(0)
+    }
+}
+
+pub fn mode_energy(
+    asm: &Assembly,
+    mode: &Mode,
+    gears: usize,
+    ports: usize,
+    beams: usize,
+) -> ModeEnergy {
+    let phi = &mode.shape;
+    let kinetic: Vec<f64> = phi
+        .iter()
+        .zip(asm.mass.iter())
+        .map(|(p, m)| m * p * p)
+        .collect();
+    let total_kinetic: f64 = kinetic.iter().sum::<f64>().max(f64::MIN_POSITIVE);
+    let (mut torsional, mut lateral, mut axial) = (0.0, 0.0, 0.0);
+    let mut parts = vec![0.0; gears + ports + beams];
+    for (dof, e) in asm.dofs.iter().zip(&kinetic) {
+        let e = e / total_kinetic;
+        let part = match *dof {
+            Dof::Rotation(g) => {
+                torsional += e;
+                g
+            }
+            Dof::PortRotation(p) => {
+                torsional += e;
+                gears + p
+            }
+            Dof::Translation(g, Axis::Z) => {
+                axial += e;
+                g
+            }
+            Dof::Translation(g, _) => {
+                lateral += e;
+                g
+            }
+            Dof::BeamTilt(b) | Dof::BeamTranslation(b) => {
+                axial += e;
+                gears + ports + b
+            }
+        };
+        parts[part] += e;
+    }
+    let k = asm.mean_stiffness();
+    let total_strain = (DVector::from_column_slice(phi)
+        .dot(&(&k * DVector::from_column_slice(phi))))
+    .max(f64::MIN_POSITIVE);
+    let mesh_strain: f64 = asm
+        .meshes
+        .iter()
+        .map(|m| m.excitation.mean_stiffness() * m.project(phi).powi(2))
+        .sum();
+    let bearing_strain: f64 = asm
+        .bearings
+        .iter()
+        .flat_map(|b| {
+            (0..3).filter_map(move |axis| {
+                Some((asm.gear_dofs[b.gear].translation[axis]?, b.springs[axis]?.0))
+            })
+        })
+        .map(|(i, k)| k * phi[i] * phi[i])
+        .sum();
+    ModeEnergy {
+        torsional,
+        lateral,
+        axial,
+        mesh_strain: mesh_strain / total_strain,
+        bearing_strain: bearing_strain / total_strain,
+        parts,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::train::{preset_text, Train};
+
+    #[test]
+    fn energy_fractions_partition_each_mode() {
+        for name in crate::train::PRESET_NAMES {
+            let train = Train::from_toml(preset_text(name).unwrap(), name).unwrap();
+            let asm = Assembly::new(&train).unwrap();
+            for mode in natural_modes(&asm) {
+                let e = mode_energy(
+                    &asm,
+                    &mode,
+                    train.gears.len(),
+                    train.ports.len(),
+                    train.beams.len(),
+                );
+                assert!(
+                    (e.torsional + e.lateral + e.axial - 1.0).abs() < 1e-9,
+                    "{name}"
+                );
+                assert!((e.parts.iter().sum::<f64>() - 1.0).abs() < 1e-9, "{name}");
+                assert!(
+                    e.mesh_strain >= 0.0
+                        && e.bearing_strain >= 0.0
+                        && e.mesh_strain + e.bearing_strain <= 1.0 + 1e-9,
+                    "{name}"
+                );
+            }
+        }
+    }
 }

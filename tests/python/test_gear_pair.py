@@ -119,18 +119,45 @@ def independent_modes(p):
     v = np.zeros(9)
     v[0], v[4] = math.cos(beta_b) * r_b[0], -math.cos(beta_b) * r_b[1]
     v[1:4], v[5:8] = normal, -normal
-    k += p["mesh.k_mean"] * np.outer(v, v)
-    eigenvalues = np.linalg.eigvalsh(k / np.sqrt(np.outer(mass, mass)))
-    return np.sort(np.sqrt(eigenvalues)) / (2 * math.pi)
+    k_mesh = p["mesh.k_mean"] * np.outer(v, v)
+    eigenvalues, vectors = np.linalg.eigh((k + k_mesh) / np.sqrt(np.outer(mass, mass)))
+    order = np.argsort(eigenvalues)
+    shapes = vectors[:, order] / np.sqrt(mass)[:, None]  # mass-normalised
+    return np.sqrt(eigenvalues[order]) / (2 * math.pi), shapes, mass, k, k_mesh
+
+
+def independent_mode_energies(p):
+    """Energy fractions of every mode of `independent_modes`: kinetic by kind of motion,
+    strain in the mesh and in the bearings (k without the two shafts is the bearings), and the
+    part that moves most (1 pinion, 2 wheel, 3 input port, 4 output port node)."""
+    _, shapes, mass, k, k_mesh = independent_modes(p)
+    bearings = np.zeros(9)
+    bearings[[1, 2, 3, 5, 6, 7]] = np.diag(k)[[1, 2, 3, 5, 6, 7]]
+    rows = []
+    for phi in shapes.T:
+        kinetic = mass * phi**2 / np.sum(mass * phi**2)
+        strain = phi @ (k + k_mesh) @ phi
+        parts = [kinetic[0:4].sum(), kinetic[4:8].sum(), 0.0, kinetic[8]]
+        rows.append({
+            "torsional": kinetic[[0, 4, 8]].sum(), "lateral": kinetic[[1, 2, 5, 6]].sum(), "axial": kinetic[[3, 7]].sum(),
+            "mesh_strain": phi @ k_mesh @ phi / strain, "bearing_strain": np.sum(bearings * phi**2) / strain,
+            "part": 1 + int(np.argmax(parts)),
+        })
+    return rows
 
 
 def test_natural_frequencies_match_an_independent_eigen_solution(gear_pair):
     p = start_values(gear_pair)
-    expected = independent_modes(p)
+    expected = independent_modes(p)[0]
     slave = Slave(gear_pair)
     slave.initialize()
     names = [f"mode[{i + 1}].frequency" for i in range(len(expected))]
     frequencies = slave.get(names)
+    # Where each mode's energy sits, against the same independent eigenvectors.
+    for n, e in enumerate(independent_mode_energies(p), start=1):
+        got = slave.get([f"mode[{n}].{key}" for key in ("torsional", "lateral", "axial", "mesh_strain", "bearing_strain")])
+        np.testing.assert_allclose(got, [e[key] for key in ("torsional", "lateral", "axial", "mesh_strain", "bearing_strain")], atol=1e-6, err_msg=f"mode {n}")
+        assert slave.fmu.getInteger([slave.vr[f"mode[{n}].part"]])[0] == e["part"], f"mode {n}"
     slave.close()
     np.testing.assert_allclose(frequencies, expected, rtol=1e-6)
     assert f"mode[{len(expected) + 1}].frequency" not in slave.vr
@@ -140,7 +167,7 @@ def test_ringing_after_a_load_step_is_at_a_natural_frequency(gear_pair):
     slave = Slave(gear_pair)
     # Constant stiffness and no static TE: the only excitation is the load step.
     slave.initialize({"mesh.stiffness_cos[1]": 0.0, "mesh.ste_cos[1]": 0.0})
-    modes = slave.get([n for n in slave.vr if n.startswith("mode[")])
+    modes = slave.get([n for n in slave.vr if n.startswith("mode[") and n.endswith(".frequency")])
     slave.run(0.01, 1e-3, ["mesh.dte"])
     slave.set({"output.torque": -200.0})
     step = 5e-5
