@@ -1,9 +1,10 @@
 //! Packaging: release cdylib + modelDescription.xml + resources + documentation -> .fmu.
 
+use crate::documentation::documentation;
 use crate::{root, run};
 use geartrain::fmi2::exports::TRAIN_FILE;
 use geartrain::fmi2::model_description::model_description;
-use geartrain::interface::{self, Causality, Variable};
+use geartrain::interface;
 use geartrain::train::{preset_text, Train, PRESET_NAMES};
 use std::io::Write;
 use std::path::PathBuf;
@@ -31,23 +32,50 @@ fn sources(args: &[String]) -> Result<Vec<Source>, String> {
                 let tables = train
                     .table_files()
                     .into_iter()
-                    .map(|f| std::fs::read(folder.join(f)).map(|bytes| (f.to_string(), bytes)).map_err(|e| format!("{f}: {e}")))
+                    .map(|f| {
+                        std::fs::read(folder.join(f))
+                            .map(|bytes| (f.to_string(), bytes))
+                            .map_err(|e| format!("{f}: {e}"))
+                    })
                     .collect::<Result<_, _>>()?;
-                out.push(Source { train, text, tables });
+                out.push(Source {
+                    train,
+                    text,
+                    tables,
+                });
             }
             "--preset" => {
-                let text = preset_text(value).ok_or_else(|| format!("unknown preset '{value}' (presets: {})", PRESET_NAMES.join(", ")))?;
-                let train = Train::from_toml(text, &format!("preset {value}")).map_err(|e| e.to_string())?;
-                out.push(Source { train, text: text.to_string(), tables: Vec::new() });
+                let text = preset_text(value).ok_or_else(|| {
+                    format!(
+                        "unknown preset '{value}' (presets: {})",
+                        PRESET_NAMES.join(", ")
+                    )
+                })?;
+                let train = Train::from_toml(text, &format!("preset {value}"))
+                    .map_err(|e| e.to_string())?;
+                out.push(Source {
+                    train,
+                    text: text.to_string(),
+                    tables: Vec::new(),
+                });
             }
-            other => return Err(format!("unknown option '{other}' (fmu takes --config FILE and --preset NAME)")),
+            other => {
+                return Err(format!(
+                    "unknown option '{other}' (fmu takes --config FILE and --preset NAME)"
+                ))
+            }
         }
     }
     if out.is_empty() {
         for name in PRESET_NAMES {
             let text = preset_text(name).expect("listed preset");
-            let train = Train::from_toml(text, &format!("preset {name}")).map_err(|e| e.to_string())?;
-            out.push(Source { train, text: text.to_string(), tables: Vec::new() });
+            let train =
+                Train::from_toml(text, &format!("preset {name}")).map_err(|e| e.to_string())?;
+            out.push(Source {
+                train,
+                text: text.to_string(),
+                tables: Vec::new(),
+            });
         }
     }
     Ok(out)
@@ -56,7 +84,9 @@ fn sources(args: &[String]) -> Result<Vec<Source>, String> {
 /// `cargo xtask fmu`: returns the paths of the packaged FMUs.
 pub fn fmu_command(args: &[String]) -> Result<Vec<PathBuf>, String> {
     let sources = sources(args)?;
-    run(Command::new(env!("CARGO")).args(["build", "--release", "--lib", "-p", "geartrain"]).current_dir(root()))?;
+    run(Command::new(env!("CARGO"))
+        .args(["build", "--release", "--lib", "-p", "geartrain"])
+        .current_dir(root()))?;
     let binary = root().join("target/release/libgeartrain.so");
     let binary = std::fs::read(&binary).map_err(|e| format!("{}: {e}", binary.display()))?;
     let build = root().join("build");
@@ -76,9 +106,10 @@ fn write_fmu(path: &PathBuf, source: &Source, binary: &[u8]) -> Result<(), Strin
     let name = &source.train.name;
     let file = std::fs::File::create(path).map_err(|e| e.to_string())?;
     let mut zip = zip::ZipWriter::new(file);
-    let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let options = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
     let xml = model_description(&source.train, &variables);
-    let html = documentation(&source.train, &variables);
+    let html = documentation(&source.train, &variables, &source.text);
     let mut entries: Vec<(String, &[u8])> = vec![
         ("modelDescription.xml".into(), xml.as_bytes()),
         (format!("binaries/linux64/{name}.so"), binary),
@@ -90,7 +121,11 @@ fn write_fmu(path: &PathBuf, source: &Source, binary: &[u8]) -> Result<(), Strin
     }
     for (entry, bytes) in entries {
         let exec = entry.ends_with(".so");
-        let opts = if exec { options.unix_permissions(0o755) } else { options };
+        let opts = if exec {
+            options.unix_permissions(0o755)
+        } else {
+            options
+        };
         zip.start_file(entry, opts).map_err(|e| e.to_string())?;
         zip.write_all(bytes).map_err(|e| e.to_string())?;
     }
@@ -98,49 +133,19 @@ fn write_fmu(path: &PathBuf, source: &Source, binary: &[u8]) -> Result<(), Strin
     Ok(())
 }
 
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
-}
-
-/// documentation/index.html: what the FMU models and every variable with unit and meaning.
-fn documentation(train: &Train, variables: &[Variable]) -> String {
-    let mut rows = String::new();
-    for (vr, v) in variables.iter().enumerate() {
-        let causality = match v.causality {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculated parameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-        };
-        rows += &format!(
-            "<tr><td><code>{}</code></td><td>{vr}</td><td>{causality}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            escape(&v.name),
-            v.unit.unwrap_or("1"),
-            v.display_unit.unwrap_or(""),
-            escape(&v.description)
-        );
-    }
-    format!(
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>{name}</title></head>\n<body>\n\
-         <h1>{name}</h1>\n<p>{description}</p>\n\
-         <p>Lumped-parameter gear-train dynamics: M u'' + C u' + (K0 + sum k_i(phi_i) v_i v_i<sup>T</sup>) u = f + sum k_i e_i v_i, \
-         with time-varying mesh stiffness k_i and static transmission error e_i driven by the mesh phase of the driving gear. \
-         The gear-train file is <code>resources/{TRAIN_FILE}</code>; the source of every number is written beside it there.</p>\n\
-         <table>\n<tr><th>variable</th><th>value reference</th><th>causality</th><th>unit</th><th>display unit</th><th>meaning</th></tr>\n{rows}</table>\n\
-         </body>\n</html>\n",
-        name = escape(&train.name),
-        description = escape(&train.description),
-    )
-}
-
 /// `cargo xtask model-descriptions`: the checked-in XML of every preset.
 pub fn write_model_descriptions() -> Result<(), String> {
     let folder = root().join("modelDescription");
     std::fs::create_dir_all(&folder).map_err(|e| e.to_string())?;
     for name in PRESET_NAMES {
-        let train = Train::from_toml(preset_text(name).expect("listed preset"), name).map_err(|e| e.to_string())?;
+        let train = Train::from_toml(preset_text(name).expect("listed preset"), name)
+            .map_err(|e| e.to_string())?;
         let path = folder.join(format!("{name}.xml"));
-        std::fs::write(&path, model_description(&train, &interface::variables(&train))).map_err(|e| format!("{}: {e}", path.display()))?;
+        std::fs::write(
+            &path,
+            model_description(&train, &interface::variables(&train)),
+        )
+        .map_err(|e| format!("{}: {e}", path.display()))?;
         println!("wrote {}", path.display());
     }
     Ok(())

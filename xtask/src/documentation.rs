@@ -1,0 +1,299 @@
+//! documentation/index.html of an FMU: the train's schematic (an SVG drawn from the gear-train
+//! file), the equations, every variable with unit and meaning, and the gear-train file itself,
+//! whose comments give the source of every number.
+
+use geartrain::fmi2::exports::TRAIN_FILE;
+use geartrain::interface::{Causality, Variable};
+use geartrain::physics::geometry::{reference_diameter, MeshGeometry};
+use geartrain::train::{Drive, Train};
+use std::f64::consts::PI;
+use std::fmt::Write;
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// Centres of the gears in the transverse plane, m: the first gear at the origin, every other
+/// placed from a meshing neighbour by the centre distance along the installation angle (the
+/// centre line from the first gear of a mesh to the second); gears on one body share a centre.
+fn gear_centres(train: &Train) -> Vec<[f64; 2]> {
+    let n = train.gears.len();
+    let mut centre: Vec<Option<[f64; 2]>> = vec![None; n];
+    let mut placed_any = true;
+    while centre.iter().any(Option::is_none) {
+        if !placed_any {
+            // A gear no mesh reaches from the placed ones: start a new group beside them.
+            let right = centre.iter().flatten().map(|c| c[0]).fold(0.0, f64::max);
+            let g = centre
+                .iter()
+                .position(Option::is_none)
+                .expect("some unplaced");
+            centre[g] = Some([
+                right + 0.6 * reference_diameter(&train.gears[g]) + 0.05,
+                0.0,
+            ]);
+        }
+        if centre.iter().all(Option::is_none) {
+            centre[0] = Some([0.0, 0.0]);
+        }
+        placed_any = false;
+        for g in 0..n {
+            if centre[g].is_none() {
+                if let Some(c) = (0..n)
+                    .filter(|&h| train.body_of(h) == train.body_of(g))
+                    .find_map(|h| centre[h])
+                {
+                    centre[g] = Some(c);
+                    placed_any = true;
+                }
+            }
+        }
+        for m in &train.meshes {
+            let (a, b) = (
+                train.gear_index(&m.gears[0]).expect("validated"),
+                train.gear_index(&m.gears[1]).expect("validated"),
+            );
+            let distance = MeshGeometry::new(&train.gears[a], &train.gears[b], m.center_distance)
+                .map_or(0.0, |g| g.center_distance);
+            let psi = train.degrees(&m.installation_angle_deg).unwrap_or(0.0) * PI / 180.0;
+            let offset = [distance * psi.cos(), distance * psi.sin()];
+            match (centre[a], centre[b]) {
+                (Some(c), None) => {
+                    centre[b] = Some([c[0] + offset[0], c[1] + offset[1]]);
+                    placed_any = true;
+                }
+                (None, Some(c)) => {
+                    centre[a] = Some([c[0] - offset[0], c[1] - offset[1]]);
+                    placed_any = true;
+                }
+                _ => {}
+            }
+        }
+    }
+    centre.into_iter().map(|c| c.expect("placed")).collect()
+}
+
+/// The schematic: pitch circles at their centres, each mesh as a line between centres marked at
+/// the pitch point, bearings as hatched grounds, ports as arrows; every element named.
+fn schematic(train: &Train) -> String {
+    let centres = gear_centres(train);
+    let radius: Vec<f64> = train
+        .gears
+        .iter()
+        .map(|g| 0.5 * reference_diameter(g))
+        .collect();
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for (c, r) in centres.iter().zip(&radius) {
+        for k in 0..2 {
+            lo[k] = lo[k].min(c[k] - r);
+            hi[k] = hi[k].max(c[k] + r);
+        }
+    }
+    let span = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-3);
+    let scale = 560.0 / span;
+    let (width, height) = (
+        (hi[0] - lo[0]) * scale + 240.0,
+        (hi[1] - lo[1]) * scale + 160.0,
+    );
+    // SVG y runs down: flip.
+    let at = |p: [f64; 2]| {
+        (
+            (p[0] - lo[0]) * scale + 120.0,
+            (hi[1] - p[1]) * scale + 80.0,
+        )
+    };
+    let mut svg = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.0}\" height=\"{height:.0}\" viewBox=\"0 0 {width:.0} {height:.0}\" font-family=\"sans-serif\" font-size=\"11\">\n\
+         <title>{} in the transverse plane (x right, y up), pitch circles to scale</title>\n",
+        escape(&train.name)
+    );
+    // Bodies: the pitch circles of their gears, concentric when a body carries several.
+    let mut labelled_centre: Vec<[f64; 2]> = Vec::new();
+    for (g, gear) in train.gears.iter().enumerate() {
+        let (x, y) = at(centres[g]);
+        let dash = if gear.internal {
+            " stroke-dasharray=\"6 3\""
+        } else {
+            ""
+        };
+        let _ = writeln!(svg, "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"{:.1}\" fill=\"none\" stroke=\"#1f4e79\" stroke-width=\"1.5\"{dash}/>", radius[g] * scale);
+        let repeats = labelled_centre.iter().filter(|c| **c == centres[g]).count();
+        labelled_centre.push(centres[g]);
+        let _ = writeln!(
+            svg,
+            "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" fill=\"#1f4e79\">{}</text>",
+            x,
+            y - 6.0 + 13.0 * repeats as f64,
+            escape(&gear.name)
+        );
+    }
+    for m in &train.meshes {
+        let (a, b) = (
+            train.gear_index(&m.gears[0]).expect("validated"),
+            train.gear_index(&m.gears[1]).expect("validated"),
+        );
+        let (pa, pb) = (at(centres[a]), at(centres[b]));
+        let distance = ((centres[b][0] - centres[a][0]).powi(2)
+            + (centres[b][1] - centres[a][1]).powi(2))
+        .sqrt()
+        .max(1e-12);
+        let s = if train.gears[b].internal {
+            -radius[a] / distance
+        } else {
+            radius[a] / distance
+        };
+        let pitch = (pa.0 + s * (pb.0 - pa.0), pa.1 + s * (pb.1 - pa.1));
+        let _ = writeln!(svg, "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"#999\" stroke-dasharray=\"3 3\"/>", pa.0, pa.1, pb.0, pb.1);
+        let _ = writeln!(
+            svg,
+            "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"4\" fill=\"#c00000\"/>",
+            pitch.0, pitch.1
+        );
+        let _ = writeln!(
+            svg,
+            "<text x=\"{:.1}\" y=\"{:.1}\" fill=\"#c00000\">{}</text>",
+            pitch.0 + 6.0,
+            pitch.1 - 6.0,
+            escape(&m.name)
+        );
+    }
+    let mut per_body: Vec<usize> = vec![0; train.gears.len()];
+    for bearing in &train.bearings {
+        let g = train.gear_index(&bearing.gear).expect("validated");
+        let (x, y) = at(centres[g]);
+        let k = per_body[g];
+        per_body[g] += 1;
+        let (x, y) = (x - 40.0 - 90.0 * k as f64, y + 28.0);
+        let dirs: String = [("x", bearing.kx), ("y", bearing.ky), ("z", bearing.kz)]
+            .iter()
+            .filter(|(_, k)| k.is_some())
+            .map(|(d, _)| *d)
+            .collect();
+        let _ = writeln!(svg, "<path d=\"M{:.1} {:.1} l-7 10 h14 z M{:.1} {:.1} h24 M{:.1} {:.1} l-5 5 M{:.1} {:.1} l-5 5 M{:.1} {:.1} l-5 5\" fill=\"#666\" stroke=\"#444\"/>", x, y, x - 12.0, y + 10.0, x - 4.0, y + 10.0, x + 4.0, y + 10.0, x + 12.0, y + 10.0);
+        let _ = writeln!(svg, "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" fill=\"#444\" font-size=\"9\">{}</text>", x, y + 24.0, escape(&bearing.name));
+        let _ = writeln!(svg, "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" fill=\"#444\" font-size=\"9\">k {dirs}</text>", x, y + 35.0);
+    }
+    for port in &train.ports {
+        let g = train.gear_index(&port.gear).expect("validated");
+        let (x, y) = at(centres[g]);
+        let (x, y) = (x + 18.0, y + 30.0);
+        let drive = match port.drive {
+            Drive::Speed => "speed in",
+            Drive::Torque => "torque in",
+        };
+        let _ = writeln!(svg, "<path d=\"M{:.1} {:.1} l30 0 m-6 -4 l6 4 l-6 4\" fill=\"none\" stroke=\"#2e7d32\" stroke-width=\"2\"/>", x, y);
+        let _ = writeln!(
+            svg,
+            "<text x=\"{:.1}\" y=\"{:.1}\" fill=\"#2e7d32\">{}</text>",
+            x + 34.0,
+            y + 4.0,
+            escape(&port.name)
+        );
+        let _ = writeln!(
+            svg,
+            "<text x=\"{:.1}\" y=\"{:.1}\" fill=\"#2e7d32\" font-size=\"9\">port: {drive}</text>",
+            x + 34.0,
+            y + 15.0
+        );
+    }
+    svg += "</svg>\n";
+    svg
+}
+
+/// What the schematic cannot show: shafts, balance beams, stages.
+fn connections(train: &Train) -> String {
+    let mut items = String::new();
+    for s in &train.shafts {
+        let _ = writeln!(items, "<li>shaft <code>{}</code>: torsional spring between <code>{}</code> and <code>{}</code>, {:.4e} N m/rad</li>", escape(&s.name), escape(&s.gears[0]), escape(&s.gears[1]), s.k);
+    }
+    for b in &train.beams {
+        let _ = writeln!(items, "<li>balance beam <code>{}</code>: axial balance of <code>{}</code> and <code>{}</code>, arm {:.4} m</li>", escape(&b.name), escape(&b.gears[0]), escape(&b.gears[1]), b.arm);
+    }
+    for s in &train.stages {
+        let _ = writeln!(
+            items,
+            "<li>stage <code>{}</code>: parallel meshes {}</li>",
+            escape(&s.name),
+            s.meshes
+                .iter()
+                .map(|m| format!("<code>{}</code>", escape(m)))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
+    for (g, gear) in train.gears.iter().enumerate() {
+        if gear.body.is_some() {
+            let _ = writeln!(
+                items,
+                "<li>gear <code>{}</code> on body <code>{}</code></li>",
+                escape(&gear.name),
+                escape(train.body_of(g))
+            );
+        }
+    }
+    if items.is_empty() {
+        String::new()
+    } else {
+        format!("<ul>\n{items}</ul>\n")
+    }
+}
+
+const EQUATIONS: &str = "<h2>Equations</h2>\n\
+<p>Coordinates: the rotation of every gear, the translations (x, y, z axial) its bearings allow (gears on one body share them), \
+the rotation of each torque-driven port's node and the tilt and translation of balance beams. They are written as the deviation \
+u = q &minus; r &Theta; from the rigid-body rotation &Theta; of the train (r: the speed ratios), so the transmission error keeps its precision however far the train turns:</p>\n\
+<pre>M u'' + C u' + (K0 + &Sigma;<sub>i</sub> k<sub>i</sub>(&phi;<sub>i</sub>) v<sub>i</sub> v<sub>i</sub><sup>T</sup>) u = f &minus; M r &Theta;'' + &Sigma;<sub>i</sub> v<sub>i</sub> (k<sub>i</sub> e<sub>i</sub> + c<sub>i</sub> e<sub>i</sub>')</pre>\n\
+<ul>\n\
+<li>M diagonal: masses and inertias; K0, C0: bearings (springs from a body to the housing, seed 000 eq. 7), shafts (torsional springs, eq. 8), balance beams (eq. 9), port shafts; proportional element damping c = 2 &zeta; &radic;(k m).</li>\n\
+<li>Mesh i: deflection along the tooth normal &delta;<sub>i</sub> = v<sub>i</sub><sup>T</sup> u &minus; e<sub>i</sub>(&phi;<sub>i</sub>), tooth force F<sub>i</sub> = k<sub>i</sub>(&phi;<sub>i</sub>) &delta;<sub>i</sub> + c<sub>i</sub> &delta;<sub>i</sub>' (seed 000 eq. 4-6, seed 001 eq. 5); \
+v<sub>i</sub> holds the base radii (rotations), the line of action turned by the working pressure angle (translations) and the base helix angle (axial). \
+The mesh phase &phi;<sub>i</sub> = z<sub>a</sub> &theta;<sub>a</sub> / 2&pi; follows the driving gear's angle.</li>\n\
+<li>Mesh stiffness k(&phi;): mean from the file or ISO 6336-1 method B, shaped as a Fourier series, a rectangular single/double-contact wave, the length of the contact lines, or a table per torque; \
+static transmission error e(&phi;) = mean + ripple + path error te_amplitude sin(2&pi;&phi; + te_phase).</li>\n\
+<li>Outputs: dynamic transmission error <code>dte</code> = v<sup>T</sup> u (the relative displacement along the tooth normal), static TE <code>ste</code>, tooth force, bearing forces, gear speeds and translations; \
+load sharing &Omega; = N max P<sub>k</sub> / &Sigma; max P<sub>k</sub> of each stage (seed 001 eq. 10-12).</li>\n\
+<li>Natural modes of the mean-stiffness system: K<sub>mean</sub> &phi; = &omega;<sup>2</sup> M &phi;; <code>mode[n].torsional/lateral/axial</code> split its kinetic energy by kind of motion, \
+<code>mode[n].mesh_strain/bearing_strain</code> its strain energy by kind of spring, <code>mode[n].part</code> names the part that moves most.</li>\n\
+<li>Integration: Dormand-Prince 5(4) with error control (<code>solver.tolerance</code>), internal steps stop at every jump of a rectangular wave.</li>\n\
+</ul>\n";
+
+/// documentation/index.html.
+pub fn documentation(train: &Train, variables: &[Variable], train_text: &str) -> String {
+    let mut rows = String::new();
+    for (vr, v) in variables.iter().enumerate() {
+        let causality = match v.causality {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculated parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        };
+        let _ = writeln!(
+            rows,
+            "<tr><td><code>{}</code></td><td>{vr}</td><td>{causality}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            escape(&v.name),
+            v.unit.unwrap_or("1"),
+            v.display_unit.unwrap_or(""),
+            escape(&v.description)
+        );
+    }
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>{name}</title>\n\
+         <style>body{{font-family:sans-serif;max-width:70em;margin:auto}} td,th{{border-bottom:1px solid #ddd;padding:2px 6px;text-align:left}} pre{{background:#f6f6f6;padding:8px;overflow-x:auto}}</style></head>\n\
+         <body>\n<h1>{name}</h1>\n<p>{description}</p>\n\
+         <h2>Schematic</h2>\n{svg}{connections}\
+         {EQUATIONS}\
+         <h2>Variables</h2>\n<p>SI units at the interface; display units for people.</p>\n\
+         <table>\n<tr><th>variable</th><th>value reference</th><th>causality</th><th>unit</th><th>display unit</th><th>meaning</th></tr>\n{rows}</table>\n\
+         <h2>Sources of the numbers</h2>\n<p>The gear-train file of this FMU (<code>resources/{TRAIN_FILE}</code>); the comment beside each number gives its source \
+         (a seed paper and its section or equation) or says that it was chosen, and why.</p>\n<pre>{text}</pre>\n\
+         </body>\n</html>\n",
+        name = escape(&train.name),
+        description = escape(&train.description),
+        svg = schematic(train),
+        connections = connections(train),
+        text = escape(train_text),
+    )
+}
