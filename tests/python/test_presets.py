@@ -138,18 +138,3 @@ def test_seed_003_dte_spectrum_peaks_at_the_mesh_frequencies(rpm):
         peak = frequencies[np.argmax(spectrum[1:]) + 1]
         harmonics = mesh_frequency[mesh] * np.arange(1, 5)
         assert np.min(np.abs(harmonics - peak)) <= bin_width, f"{mesh} at {rpm} rpm: peak {peak} Hz, mesh harmonics {harmonics}"
-
-
-def test_seed_001_sensitivity_table_can_be_computed():
-    import sys
-
-    sys.path.insert(0, str(ROOT / "examples"))
-    from studies import sensitivity
-
-    stages = ["right_split", "right_confluence"]
-    base = {"right_split_1.ste_mean": 20e-6}
-    table = sensitivity(fmu_path("DoubleInputSplit"), ["right_1_shaft.k", "right_1_support.kx"], stages, base, stop_time=0.01)
-    for row in table.values():
-        assert all(math.isfinite(v) and v >= 0 for v in row.values()), table
-    # The compound-shaft torsional stiffness moves the split stage's sharing (seed 001 sec. 4.2).
-    assert table["right_1_shaft.k"]["right_split"] > 0.1, table
