@@ -17,7 +17,8 @@ fn main() {
     let resources = CString::new(format!("file://{}", dir.join("resources").display())).expect("uri");
     let name = CString::new("lifecycle").expect("name");
     // No logger at all: the FMU must cope (FMI2-CHECKLIST).
-    let callbacks = Fmi2CallbackFunctions { logger: None, allocate_memory: None, free_memory: None, step_finished: None, component_environment: std::ptr::null_mut() };
+    let callbacks =
+        Fmi2CallbackFunctions { logger: None, allocate_memory: None, free_memory: None, step_finished: None, component_environment: std::ptr::null_mut() };
     let iterations = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(20);
     for _ in 0..iterations {
         unsafe {

@@ -212,86 +212,16 @@ const DEG: f64 = 180.0 / std::f64::consts::PI;
 const RPM: f64 = 30.0 / std::f64::consts::PI;
 
 pub const UNITS: &[UnitDefinition] = &[
-    UnitDefinition {
-        name: "m",
-        kg: 0,
-        m: 1,
-        s: 0,
-        rad: 0,
-        display_units: &[("um", 1e6), ("mm", 1e3)],
-    },
-    UnitDefinition {
-        name: "rad",
-        kg: 0,
-        m: 0,
-        s: 0,
-        rad: 1,
-        display_units: &[("deg", DEG)],
-    },
-    UnitDefinition {
-        name: "rad/s",
-        kg: 0,
-        m: 0,
-        s: -1,
-        rad: 1,
-        display_units: &[("rpm", RPM)],
-    },
-    UnitDefinition {
-        name: "N",
-        kg: 1,
-        m: 1,
-        s: -2,
-        rad: 0,
-        display_units: &[("kN", 1e-3)],
-    },
-    UnitDefinition {
-        name: "N.m",
-        kg: 1,
-        m: 2,
-        s: -2,
-        rad: 0,
-        display_units: &[],
-    },
-    UnitDefinition {
-        name: "N/m",
-        kg: 1,
-        m: 0,
-        s: -2,
-        rad: 0,
-        display_units: &[],
-    },
-    UnitDefinition {
-        name: "N.m/rad",
-        kg: 1,
-        m: 2,
-        s: -2,
-        rad: -1,
-        display_units: &[],
-    },
-    UnitDefinition {
-        name: "kg",
-        kg: 1,
-        m: 0,
-        s: 0,
-        rad: 0,
-        display_units: &[],
-    },
-    UnitDefinition {
-        name: "kg.m2",
-        kg: 1,
-        m: 2,
-        s: 0,
-        rad: 0,
-        display_units: &[],
-    },
-    UnitDefinition {
-        name: "Hz",
-        kg: 0,
-        m: 0,
-        s: -1,
-        rad: 0,
-        display_units: &[],
-    },
+    UnitDefinition { name: "m", kg: 0, m: 1, s: 0, rad: 0, display_units: &[("um", 1e6), ("mm", 1e3)] },
+    UnitDefinition { name: "rad", kg: 0, m: 0, s: 0, rad: 1, display_units: &[("deg", DEG)] },
+    UnitDefinition { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1, display_units: &[("rpm", RPM)] },
+    UnitDefinition { name: "N", kg: 1, m: 1, s: -2, rad: 0, display_units: &[("kN", 1e-3)] },
+    UnitDefinition { name: "N.m", kg: 1, m: 2, s: -2, rad: 0, display_units: &[] },
+    UnitDefinition { name: "N/m", kg: 1, m: 0, s: -2, rad: 0, display_units: &[] },
+    UnitDefinition { name: "N.m/rad", kg: 1, m: 2, s: -2, rad: -1, display_units: &[] },
+    UnitDefinition { name: "kg", kg: 1, m: 0, s: 0, rad: 0, display_units: &[] },
+    UnitDefinition { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0, display_units: &[] },
+    UnitDefinition { name: "Hz", kg: 0, m: 0, s: -1, rad: 0, display_units: &[] },
 ];
 
 struct Table {
@@ -330,40 +260,12 @@ impl Table {
         self.variables.last_mut().expect("just pushed")
     }
 
-    fn output(
-        &mut self,
-        name: String,
-        description: String,
-        output: Output,
-        unit: Option<&'static str>,
-        display_unit: Option<&'static str>,
-    ) {
-        self.push(
-            name,
-            description,
-            Binding::Output(output),
-            Causality::Output,
-            unit,
-            display_unit,
-        );
+    fn output(&mut self, name: String, description: String, output: Output, unit: Option<&'static str>, display_unit: Option<&'static str>) {
+        self.push(name, description, Binding::Output(output), Causality::Output, unit, display_unit);
     }
 
-    fn calculated(
-        &mut self,
-        name: String,
-        description: String,
-        calculated: Calculated,
-        unit: Option<&'static str>,
-        display_unit: Option<&'static str>,
-    ) {
-        self.push(
-            name,
-            description,
-            Binding::Calculated(calculated),
-            Causality::CalculatedParameter,
-            unit,
-            display_unit,
-        );
+    fn calculated(&mut self, name: String, description: String, calculated: Calculated, unit: Option<&'static str>, display_unit: Option<&'static str>) {
+        self.push(name, description, Binding::Calculated(calculated), Causality::CalculatedParameter, unit, display_unit);
     }
 
     /// A parameter with its start value from the train and its admissible range.
@@ -379,14 +281,7 @@ impl Table {
         bound: Bound,
     ) {
         let start = read_parameter(train, parameter);
-        let v = self.push(
-            name,
-            description,
-            Binding::Parameter(parameter),
-            Causality::Parameter,
-            unit,
-            display_unit,
-        );
+        let v = self.push(name, description, Binding::Parameter(parameter), Causality::Parameter, unit, display_unit);
         v.start = Some(start);
         v.bound = if bound == POSITIVE {
             physical_range(unit, true)
@@ -408,105 +303,52 @@ const RATIO: Bound = Bound(0.0, 1.0);
 
 /// The variable table of a validated train.
 pub fn variables(train: &Train) -> Vec<Variable> {
-    let mut t = Table {
-        variables: Vec::new(),
-    };
+    let mut t = Table { variables: Vec::new() };
     for (p, port) in train.ports.iter().enumerate() {
         let n = &port.name;
         match port.drive {
             Drive::Speed => {
-                let v = t.push(
-                    format!("{n}.speed"),
-                    format!("prescribed speed at port {n}"),
-                    Binding::PortInput(p),
-                    Causality::Input,
-                    Some("rad/s"),
-                    Some("rpm"),
-                );
-                v.start = Some(port.start_input());
-                t.output(format!("{n}.torque"), format!("torque the port shaft applies to the train at {n}, positive in the running direction"), Output::PortTorque(p), Some("N.m"), None);
-            }
-            Drive::Torque => {
-                let v = t.push(format!("{n}.torque"), format!("torque applied at port {n}, positive in the running direction (a load is negative)"), Binding::PortInput(p), Causality::Input, Some("N.m"), None);
+                let v =
+                    t.push(format!("{n}.speed"), format!("prescribed speed at port {n}"), Binding::PortInput(p), Causality::Input, Some("rad/s"), Some("rpm"));
                 v.start = Some(port.start_input());
                 t.output(
-                    format!("{n}.speed"),
-                    format!("speed of port node {n}"),
-                    Output::PortSpeed(p),
-                    Some("rad/s"),
-                    Some("rpm"),
+                    format!("{n}.torque"),
+                    format!("torque the port shaft applies to the train at {n}, positive in the running direction"),
+                    Output::PortTorque(p),
+                    Some("N.m"),
+                    None,
                 );
             }
+            Drive::Torque => {
+                let v = t.push(
+                    format!("{n}.torque"),
+                    format!("torque applied at port {n}, positive in the running direction (a load is negative)"),
+                    Binding::PortInput(p),
+                    Causality::Input,
+                    Some("N.m"),
+                    None,
+                );
+                v.start = Some(port.start_input());
+                t.output(format!("{n}.speed"), format!("speed of port node {n}"), Output::PortSpeed(p), Some("rad/s"), Some("rpm"));
+            }
         }
-        t.output(
-            format!("{n}.angle"),
-            format!("angle of port node {n}"),
-            Output::PortAngle(p),
-            Some("rad"),
-            Some("deg"),
-        );
+        t.output(format!("{n}.angle"), format!("angle of port node {n}"), Output::PortAngle(p), Some("rad"), Some("deg"));
     }
     for (m, mesh) in train.meshes.iter().enumerate() {
         let n = &mesh.name;
-        t.output(
-            format!("{n}.dte"),
-            "dynamic transmission error along the tooth normal, v^T q".into(),
-            Output::MeshDte(m),
-            Some("m"),
-            Some("um"),
-        );
-        t.output(
-            format!("{n}.force"),
-            "dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt".into(),
-            Output::MeshForce(m),
-            Some("N"),
-            Some("kN"),
-        );
-        t.output(
-            format!("{n}.stiffness"),
-            "mesh stiffness k(phi) now".into(),
-            Output::MeshStiffness(m),
-            Some("N/m"),
-            None,
-        );
-        t.output(
-            format!("{n}.ste"),
-            "static transmission error e(phi) now".into(),
-            Output::MeshSte(m),
-            Some("m"),
-            Some("um"),
-        );
-        t.output(
-            format!("{n}.dte_rms"),
-            "RMS of dte over the last communication step".into(),
-            Output::MeshDteRms(m),
-            Some("m"),
-            Some("um"),
-        );
-        t.output(
-            format!("{n}.dte_pp"),
-            "peak-to-peak of dte over the last communication step".into(),
-            Output::MeshDtePeakToPeak(m),
-            Some("m"),
-            Some("um"),
-        );
-        t.output(
-            format!("{n}.force_max"),
-            "largest tooth force over the last communication step".into(),
-            Output::MeshForceMax(m),
-            Some("N"),
-            Some("kN"),
-        );
+        t.output(format!("{n}.dte"), "dynamic transmission error along the tooth normal, v^T q".into(), Output::MeshDte(m), Some("m"), Some("um"));
+        t.output(format!("{n}.force"), "dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt".into(), Output::MeshForce(m), Some("N"), Some("kN"));
+        t.output(format!("{n}.stiffness"), "mesh stiffness k(phi) now".into(), Output::MeshStiffness(m), Some("N/m"), None);
+        t.output(format!("{n}.ste"), "static transmission error e(phi) now".into(), Output::MeshSte(m), Some("m"), Some("um"));
+        t.output(format!("{n}.dte_rms"), "RMS of dte over the last communication step".into(), Output::MeshDteRms(m), Some("m"), Some("um"));
+        t.output(format!("{n}.dte_pp"), "peak-to-peak of dte over the last communication step".into(), Output::MeshDtePeakToPeak(m), Some("m"), Some("um"));
+        t.output(format!("{n}.force_max"), "largest tooth force over the last communication step".into(), Output::MeshForceMax(m), Some("N"), Some("kN"));
     }
     for (b, bearing) in train.bearings.iter().enumerate() {
         for (axis, a) in [(Axis::X, "fx"), (Axis::Y, "fy"), (Axis::Z, "fz")] {
             t.output(
                 format!("{}.{a}", bearing.name),
-                format!(
-                    "force bearing {} transmits to the housing along {}",
-                    bearing.name,
-                    &a[1..]
-                ),
+                format!("force bearing {} transmits to the housing along {}", bearing.name, &a[1..]),
                 Output::BearingForce(b, axis),
                 Some("N"),
                 Some("kN"),
@@ -523,58 +365,42 @@ pub fn variables(train: &Train) -> Vec<Variable> {
                 Some("um"),
             );
         }
-        t.output(
-            format!("{}.speed", gear.name),
-            format!("speed of gear {}", gear.name),
-            Output::GearSpeed(g),
-            Some("rad/s"),
-            Some("rpm"),
-        );
+        t.output(format!("{}.speed", gear.name), format!("speed of gear {}", gear.name), Output::GearSpeed(g), Some("rad/s"), Some("rpm"));
     }
     for (b, beam) in train.beams.iter().enumerate() {
-        t.output(
-            format!("{}.angle", beam.name),
-            "tilt of the balance beam".into(),
-            Output::BeamTilt(b),
-            Some("rad"),
-            Some("deg"),
-        );
-        t.output(
-            format!("{}.z", beam.name),
-            "axial translation of the balance beam".into(),
-            Output::BeamTranslation(b),
-            Some("m"),
-            Some("um"),
-        );
+        t.output(format!("{}.angle", beam.name), "tilt of the balance beam".into(), Output::BeamTilt(b), Some("rad"), Some("deg"));
+        t.output(format!("{}.z", beam.name), "axial translation of the balance beam".into(), Output::BeamTranslation(b), Some("m"), Some("um"));
     }
     for (s, stage) in train.stages.iter().enumerate() {
-        t.output(format!("{}.load_sharing", stage.name), "load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)".into(), Output::StageLoadSharing(s), None, None);
+        t.output(
+            format!("{}.load_sharing", stage.name),
+            "load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)".into(),
+            Output::StageLoadSharing(s),
+            None,
+            None,
+        );
         t.output(
             format!("{}.load_sharing_period", stage.name),
-            "N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)"
-                .into(),
+            "N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)".into(),
             Output::StageLoadSharingPeriod(s),
             None,
             None,
         );
     }
-    let assembly = crate::physics::assembly::Assembly::new(train)
-        .expect("the table is built for a validated train");
+    let assembly = crate::physics::assembly::Assembly::new(train).expect("the table is built for a validated train");
     let mode_count = crate::physics::modal::mode_count(&assembly);
-    let part_names = train
-        .gears
-        .iter()
-        .map(|g| g.name.as_str())
-        .chain(train.ports.iter().map(|p| p.name.as_str()))
-        .chain(train.beams.iter().map(|b| b.name.as_str()));
-    let parts = part_names
-        .enumerate()
-        .map(|(i, name)| format!("{} = {name}", i + 1))
-        .collect::<Vec<_>>()
-        .join(", ");
+    let part_names =
+        train.gears.iter().map(|g| g.name.as_str()).chain(train.ports.iter().map(|p| p.name.as_str())).chain(train.beams.iter().map(|b| b.name.as_str()));
+    let parts = part_names.enumerate().map(|(i, name)| format!("{} = {name}", i + 1)).collect::<Vec<_>>().join(", ");
     for i in 0..mode_count {
         let n = i + 1;
-        t.calculated(format!("mode[{n}].frequency"), format!("natural frequency {n} of the mean-stiffness system (ascending, rigid-body modes left out)"), Calculated::ModeFrequency(i), Some("Hz"), None);
+        t.calculated(
+            format!("mode[{n}].frequency"),
+            format!("natural frequency {n} of the mean-stiffness system (ascending, rigid-body modes left out)"),
+            Calculated::ModeFrequency(i),
+            Some("Hz"),
+            None,
+        );
         t.calculated(
             format!("mode[{n}].torsional"),
             format!("fraction of the kinetic energy of mode {n} in rotations"),
@@ -589,17 +415,27 @@ pub fn variables(train: &Train) -> Vec<Variable> {
             None,
             None,
         );
-        t.calculated(format!("mode[{n}].axial"), format!("fraction of the kinetic energy of mode {n} in axial translations and balance beams"), Calculated::ModeAxial(i), None, None);
+        t.calculated(
+            format!("mode[{n}].axial"),
+            format!("fraction of the kinetic energy of mode {n} in axial translations and balance beams"),
+            Calculated::ModeAxial(i),
+            None,
+            None,
+        );
         t.calculated(
             format!("mode[{n}].mesh_strain"),
-            format!(
-                "fraction of the strain energy of mode {n} in the tooth springs (mean stiffness)"
-            ),
+            format!("fraction of the strain energy of mode {n} in the tooth springs (mean stiffness)"),
             Calculated::ModeMeshStrain(i),
             None,
             None,
         );
-        t.calculated(format!("mode[{n}].bearing_strain"), format!("fraction of the strain energy of mode {n} in the bearings (the rest is in shafts and beams)"), Calculated::ModeBearingStrain(i), None, None);
+        t.calculated(
+            format!("mode[{n}].bearing_strain"),
+            format!("fraction of the strain energy of mode {n} in the bearings (the rest is in shafts and beams)"),
+            Calculated::ModeBearingStrain(i),
+            None,
+            None,
+        );
         t.calculated(
             format!("mode[{n}].part"),
             format!("part with the largest share of the kinetic energy of mode {n}: {parts}"),
@@ -610,13 +446,7 @@ pub fn variables(train: &Train) -> Vec<Variable> {
         t.variables.last_mut().expect("pushed").value_type = ValueType::Integer;
     }
     for (g, gear) in train.gears.iter().enumerate() {
-        t.calculated(
-            format!("{}.base_radius", gear.name),
-            "transverse base radius".into(),
-            Calculated::GearBaseRadius(g),
-            Some("m"),
-            Some("mm"),
-        );
+        t.calculated(format!("{}.base_radius", gear.name), "transverse base radius".into(), Calculated::GearBaseRadius(g), Some("m"), Some("mm"));
     }
     for (m, mesh) in train.meshes.iter().enumerate() {
         t.calculated(
@@ -626,13 +456,7 @@ pub fn variables(train: &Train) -> Vec<Variable> {
             Some("rad"),
             Some("deg"),
         );
-        t.calculated(
-            format!("{}.contact_ratio", mesh.name),
-            "total contact ratio eps_alpha + eps_beta".into(),
-            Calculated::MeshContactRatio(m),
-            None,
-            None,
-        );
+        t.calculated(format!("{}.contact_ratio", mesh.name), "total contact ratio eps_alpha + eps_beta".into(), Calculated::MeshContactRatio(m), None, None);
         t.calculated(
             format!("{}.transverse_contact_ratio", mesh.name),
             "transverse contact ratio eps_alpha".into(),
@@ -657,8 +481,7 @@ pub fn variables(train: &Train) -> Vec<Variable> {
         if mesh.k_mean.is_none() && mesh.waveform != Waveform::Table {
             t.calculated(
                 format!("{}.k_mean", mesh.name),
-                "mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)"
-                    .into(),
+                "mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)".into(),
                 Calculated::MeshMeanStiffness(m),
                 Some("N/m"),
                 None,
@@ -667,24 +490,8 @@ pub fn variables(train: &Train) -> Vec<Variable> {
     }
     for (g, gear) in train.gears.iter().enumerate() {
         let n = &gear.name;
-        t.parameter(
-            train,
-            format!("{n}.teeth"),
-            "number of teeth".into(),
-            Parameter::GearTeeth(g),
-            None,
-            None,
-            Bound(3.0, 1e6),
-        );
-        t.parameter(
-            train,
-            format!("{n}.normal_module"),
-            "normal module".into(),
-            Parameter::GearNormalModule(g),
-            Some("m"),
-            Some("mm"),
-            POSITIVE,
-        );
+        t.parameter(train, format!("{n}.teeth"), "number of teeth".into(), Parameter::GearTeeth(g), None, None, Bound(3.0, 1e6));
+        t.parameter(train, format!("{n}.normal_module"), "normal module".into(), Parameter::GearNormalModule(g), Some("m"), Some("mm"), POSITIVE);
         t.parameter(
             train,
             format!("{n}.normal_pressure_angle"),
@@ -703,24 +510,8 @@ pub fn variables(train: &Train) -> Vec<Variable> {
             Some("deg"),
             Bound(0.0, 60.0 / DEG),
         );
-        t.parameter(
-            train,
-            format!("{n}.face_width"),
-            "face width".into(),
-            Parameter::GearFaceWidth(g),
-            Some("m"),
-            Some("mm"),
-            POSITIVE,
-        );
-        t.parameter(
-            train,
-            format!("{n}.profile_shift"),
-            "profile shift coefficient".into(),
-            Parameter::GearProfileShift(g),
-            None,
-            None,
-            Bound(-1.5, 1.5),
-        );
+        t.parameter(train, format!("{n}.face_width"), "face width".into(), Parameter::GearFaceWidth(g), Some("m"), Some("mm"), POSITIVE);
+        t.parameter(train, format!("{n}.profile_shift"), "profile shift coefficient".into(), Parameter::GearProfileShift(g), None, None, Bound(-1.5, 1.5));
         t.parameter(
             train,
             format!("{n}.addendum_coefficient"),
@@ -739,32 +530,12 @@ pub fn variables(train: &Train) -> Vec<Variable> {
             None,
             Bound(0.5, 2.0),
         );
-        t.parameter(
-            train,
-            format!("{n}.mass"),
-            "mass of the gear's body".into(),
-            Parameter::GearMass(g),
-            Some("kg"),
-            None,
-            POSITIVE,
-        );
-        t.parameter(
-            train,
-            format!("{n}.inertia"),
-            "polar moment of inertia".into(),
-            Parameter::GearInertia(g),
-            Some("kg.m2"),
-            None,
-            POSITIVE,
-        );
+        t.parameter(train, format!("{n}.mass"), "mass of the gear's body".into(), Parameter::GearMass(g), Some("kg"), None, POSITIVE);
+        t.parameter(train, format!("{n}.inertia"), "polar moment of inertia".into(), Parameter::GearInertia(g), Some("kg.m2"), None, POSITIVE);
     }
     for (b, bearing) in train.bearings.iter().enumerate() {
         let n = &bearing.name;
-        for (axis, k, name) in [
-            (Axis::X, bearing.kx, "kx"),
-            (Axis::Y, bearing.ky, "ky"),
-            (Axis::Z, bearing.kz, "kz"),
-        ] {
+        for (axis, k, name) in [(Axis::X, bearing.kx, "kx"), (Axis::Y, bearing.ky, "ky"), (Axis::Z, bearing.kz, "kz")] {
             if k.is_some() {
                 t.parameter(
                     train,
@@ -777,41 +548,23 @@ pub fn variables(train: &Train) -> Vec<Variable> {
                 );
             }
         }
-        t.parameter(
-            train,
-            format!("{n}.damping_ratio"),
-            "damping ratio of the bearing springs".into(),
-            Parameter::BearingDampingRatio(b),
-            None,
-            None,
-            RATIO,
-        );
+        t.parameter(train, format!("{n}.damping_ratio"), "damping ratio of the bearing springs".into(), Parameter::BearingDampingRatio(b), None, None, RATIO);
     }
     for (s, shaft) in train.shafts.iter().enumerate() {
         let n = &shaft.name;
-        t.parameter(
-            train,
-            format!("{n}.k"),
-            "torsional stiffness".into(),
-            Parameter::ShaftStiffness(s),
-            Some("N.m/rad"),
-            None,
-            POSITIVE,
-        );
-        t.parameter(
-            train,
-            format!("{n}.damping_ratio"),
-            "damping ratio".into(),
-            Parameter::ShaftDampingRatio(s),
-            None,
-            None,
-            RATIO,
-        );
+        t.parameter(train, format!("{n}.k"), "torsional stiffness".into(), Parameter::ShaftStiffness(s), Some("N.m/rad"), None, POSITIVE);
+        t.parameter(train, format!("{n}.damping_ratio"), "damping ratio".into(), Parameter::ShaftDampingRatio(s), None, None, RATIO);
     }
     for (m, mesh) in train.meshes.iter().enumerate() {
         let n = &mesh.name;
         if mesh.installation_angle_deg.is_expression() {
-            t.calculated(format!("{n}.installation_angle"), "direction of the centre line from the driving gear to the driven one (from the design angles)".into(), Calculated::MeshInstallationAngle(m), Some("rad"), Some("deg"));
+            t.calculated(
+                format!("{n}.installation_angle"),
+                "direction of the centre line from the driving gear to the driven one (from the design angles)".into(),
+                Calculated::MeshInstallationAngle(m),
+                Some("rad"),
+                Some("deg"),
+            );
         } else {
             t.parameter(
                 train,
@@ -823,25 +576,9 @@ pub fn variables(train: &Train) -> Vec<Variable> {
                 ANY,
             );
         }
-        t.parameter(
-            train,
-            format!("{n}.center_distance"),
-            "working centre distance".into(),
-            Parameter::MeshCenterDistance(m),
-            Some("m"),
-            Some("mm"),
-            POSITIVE,
-        );
+        t.parameter(train, format!("{n}.center_distance"), "working centre distance".into(), Parameter::MeshCenterDistance(m), Some("m"), Some("mm"), POSITIVE);
         if mesh.k_mean.is_some() {
-            t.parameter(
-                train,
-                format!("{n}.k_mean"),
-                "mean normal-plane mesh stiffness".into(),
-                Parameter::MeshMeanStiffness(m),
-                Some("N/m"),
-                None,
-                POSITIVE,
-            );
+            t.parameter(train, format!("{n}.k_mean"), "mean normal-plane mesh stiffness".into(), Parameter::MeshMeanStiffness(m), Some("N/m"), None, POSITIVE);
         }
         if mesh.double_pair_ratio.is_some() {
             t.parameter(
@@ -854,15 +591,7 @@ pub fn variables(train: &Train) -> Vec<Variable> {
                 Bound(1.0, 10.0),
             );
         }
-        t.parameter(
-            train,
-            format!("{n}.k_scale"),
-            "scale of the whole mesh stiffness".into(),
-            Parameter::MeshStiffnessScale(m),
-            None,
-            None,
-            POSITIVE,
-        );
+        t.parameter(train, format!("{n}.k_scale"), "scale of the whole mesh stiffness".into(), Parameter::MeshStiffnessScale(m), None, None, POSITIVE);
         t.parameter(
             train,
             format!("{n}.ripple_scale"),
@@ -921,15 +650,7 @@ pub fn variables(train: &Train) -> Vec<Variable> {
                 ANY,
             );
         }
-        t.parameter(
-            train,
-            format!("{n}.ste_mean"),
-            "mean static transmission error".into(),
-            Parameter::MeshSteMean(m),
-            Some("m"),
-            Some("um"),
-            ANY,
-        );
+        t.parameter(train, format!("{n}.ste_mean"), "mean static transmission error".into(), Parameter::MeshSteMean(m), Some("m"), Some("um"), ANY);
         for i in 0..mesh.ste_cos.len() {
             t.parameter(
                 train,
@@ -952,15 +673,7 @@ pub fn variables(train: &Train) -> Vec<Variable> {
                 ANY,
             );
         }
-        t.parameter(
-            train,
-            format!("{n}.damping_ratio"),
-            "mesh damping ratio".into(),
-            Parameter::MeshDampingRatio(m),
-            None,
-            None,
-            RATIO,
-        );
+        t.parameter(train, format!("{n}.damping_ratio"), "mesh damping ratio".into(), Parameter::MeshDampingRatio(m), None, None, RATIO);
         if mesh.phase_deg.is_expression() {
             t.calculated(
                 format!("{n}.phase"),
@@ -984,15 +697,7 @@ pub fn variables(train: &Train) -> Vec<Variable> {
     for (p, port) in train.ports.iter().enumerate() {
         let n = &port.name;
         if port.drive == Drive::Torque {
-            t.parameter(
-                train,
-                format!("{n}.inertia"),
-                "inertia of the port node".into(),
-                Parameter::PortInertia(p),
-                Some("kg.m2"),
-                None,
-                POSITIVE,
-            );
+            t.parameter(train, format!("{n}.inertia"), "inertia of the port node".into(), Parameter::PortInertia(p), Some("kg.m2"), None, POSITIVE);
         }
         t.parameter(
             train,
@@ -1014,39 +719,16 @@ pub fn variables(train: &Train) -> Vec<Variable> {
         );
     }
     for (i, p) in train.parameters.iter().enumerate() {
-        let description = if p.description.is_empty() {
-            "design angle".to_string()
-        } else {
-            p.description.clone()
-        };
-        t.parameter(
-            train,
-            p.name.clone(),
-            description,
-            Parameter::DesignAngle(i),
-            Some("rad"),
-            Some("deg"),
-            ANY,
-        );
+        let description = if p.description.is_empty() { "design angle".to_string() } else { p.description.clone() };
+        t.parameter(train, p.name.clone(), description, Parameter::DesignAngle(i), Some("rad"), Some("deg"), ANY);
     }
     for (b, beam) in train.beams.iter().enumerate() {
         let n = &beam.name;
-        t.parameter(
-            train,
-            format!("{n}.arm"),
-            "distance from the pivot to each beam end".into(),
-            Parameter::BeamArm(b),
-            Some("m"),
-            Some("mm"),
-            POSITIVE,
-        );
+        t.parameter(train, format!("{n}.arm"), "distance from the pivot to each beam end".into(), Parameter::BeamArm(b), Some("m"), Some("mm"), POSITIVE);
         t.parameter(
             train,
             format!("{n}.k_a"),
-            format!(
-                "axial spring from gear {}'s body to the beam",
-                beam.gears[0]
-            ),
+            format!("axial spring from gear {}'s body to the beam", beam.gears[0]),
             Parameter::BeamStiffness(b, 0),
             Some("N/m"),
             None,
@@ -1055,51 +737,16 @@ pub fn variables(train: &Train) -> Vec<Variable> {
         t.parameter(
             train,
             format!("{n}.k_b"),
-            format!(
-                "axial spring from gear {}'s body to the beam",
-                beam.gears[1]
-            ),
+            format!("axial spring from gear {}'s body to the beam", beam.gears[1]),
             Parameter::BeamStiffness(b, 1),
             Some("N/m"),
             None,
             POSITIVE,
         );
-        t.parameter(
-            train,
-            format!("{n}.k_pivot"),
-            "axial stiffness of the beam pivot".into(),
-            Parameter::BeamPivotStiffness(b),
-            Some("N/m"),
-            None,
-            POSITIVE,
-        );
-        t.parameter(
-            train,
-            format!("{n}.mass"),
-            "beam mass".into(),
-            Parameter::BeamMass(b),
-            Some("kg"),
-            None,
-            POSITIVE,
-        );
-        t.parameter(
-            train,
-            format!("{n}.inertia"),
-            "beam tilt inertia".into(),
-            Parameter::BeamInertia(b),
-            Some("kg.m2"),
-            None,
-            POSITIVE,
-        );
-        t.parameter(
-            train,
-            format!("{n}.damping_ratio"),
-            "damping ratio of the beam springs".into(),
-            Parameter::BeamDampingRatio(b),
-            None,
-            None,
-            RATIO,
-        );
+        t.parameter(train, format!("{n}.k_pivot"), "axial stiffness of the beam pivot".into(), Parameter::BeamPivotStiffness(b), Some("N/m"), None, POSITIVE);
+        t.parameter(train, format!("{n}.mass"), "beam mass".into(), Parameter::BeamMass(b), Some("kg"), None, POSITIVE);
+        t.parameter(train, format!("{n}.inertia"), "beam tilt inertia".into(), Parameter::BeamInertia(b), Some("kg.m2"), None, POSITIVE);
+        t.parameter(train, format!("{n}.damping_ratio"), "damping ratio of the beam springs".into(), Parameter::BeamDampingRatio(b), None, None, RATIO);
     }
     t.parameter(
         train,
@@ -1122,26 +769,12 @@ fn harmonic(list: &[f64], i: usize) -> f64 {
 pub fn guid(train: &Train, variables: &[Variable]) -> String {
     let mut text = format!("{}\n", train.name);
     for v in variables {
-        text += &format!(
-            "{}|{:?}|{:?}|{:?}|{:?}\n",
-            v.name, v.value_type, v.causality, v.variability, v.unit
-        );
+        text += &format!("{}|{:?}|{:?}|{:?}|{:?}\n", v.name, v.value_type, v.causality, v.variability, v.unit);
     }
     // Two FNV-1a 64-bit hashes with different offset bases make 128 bits.
-    let fnv = |offset: u64| {
-        text.bytes().fold(offset, |h, b| {
-            (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
-        })
-    };
+    let fnv = |offset: u64| text.bytes().fold(offset, |h, b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3));
     let (a, b) = (fnv(0xcbf2_9ce4_8422_2325), fnv(0x6c62_272e_07bb_0142));
-    format!(
-        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
-        a >> 32,
-        (a >> 16) & 0xffff,
-        a & 0xffff,
-        b >> 48,
-        b & 0xffff_ffff_ffff
-    )
+    format!("{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}", a >> 32, (a >> 16) & 0xffff, a & 0xffff, b >> 48, b & 0xffff_ffff_ffff)
 }
 
 /// The value of a parameter in SI units.
@@ -1164,12 +797,7 @@ pub fn read_parameter(train: &Train, p: Parameter) -> f64 {
         Parameter::BearingDampingRatio(b) => train.bearings[b].damping_ratio,
         Parameter::ShaftStiffness(s) => train.shafts[s].k,
         Parameter::ShaftDampingRatio(s) => train.shafts[s].damping_ratio,
-        Parameter::MeshInstallationAngle(m) => {
-            train
-                .degrees(&train.meshes[m].installation_angle_deg)
-                .expect("validated")
-                / DEG
-        }
+        Parameter::MeshInstallationAngle(m) => train.degrees(&train.meshes[m].installation_angle_deg).expect("validated") / DEG,
         Parameter::DesignAngle(i) => train.parameters[i].value_deg / DEG,
         Parameter::BeamArm(b) => train.beams[b].arm,
         Parameter::BeamStiffness(b, 0) => train.beams[b].k_a,
@@ -1192,12 +820,7 @@ pub fn read_parameter(train: &Train, p: Parameter) -> f64 {
         Parameter::MeshSteCos(m, i) => harmonic(&train.meshes[m].ste_cos, i),
         Parameter::MeshSteSin(m, i) => harmonic(&train.meshes[m].ste_sin, i),
         Parameter::MeshDampingRatio(m) => train.meshes[m].damping_ratio,
-        Parameter::MeshPhase(m) => {
-            train
-                .degrees(&train.meshes[m].phase_deg)
-                .expect("validated")
-                / DEG
-        }
+        Parameter::MeshPhase(m) => train.degrees(&train.meshes[m].phase_deg).expect("validated") / DEG,
         Parameter::PortInertia(p) => train.ports[p].inertia.unwrap_or(0.0),
         Parameter::PortShaftStiffness(p) => train.ports[p].shaft_k,
         Parameter::PortShaftDampingRatio(p) => train.ports[p].shaft_damping_ratio,
@@ -1210,9 +833,7 @@ pub fn write_parameter(train: &mut Train, p: Parameter, value: f64) {
     match p {
         Parameter::GearTeeth(g) => train.gears[g].teeth = value as u32,
         Parameter::GearNormalModule(g) => train.gears[g].normal_module = value,
-        Parameter::GearNormalPressureAngle(g) => {
-            train.gears[g].normal_pressure_angle_deg = value * DEG
-        }
+        Parameter::GearNormalPressureAngle(g) => train.gears[g].normal_pressure_angle_deg = value * DEG,
         Parameter::GearHelixAngle(g) => train.gears[g].helix_angle_deg = value * DEG,
         Parameter::GearFaceWidth(g) => train.gears[g].face_width = value,
         Parameter::GearProfileShift(g) => train.gears[g].profile_shift = value,
@@ -1227,9 +848,7 @@ pub fn write_parameter(train: &mut Train, p: Parameter, value: f64) {
         Parameter::BearingDampingRatio(b) => train.bearings[b].damping_ratio = value,
         Parameter::ShaftStiffness(s) => train.shafts[s].k = value,
         Parameter::ShaftDampingRatio(s) => train.shafts[s].damping_ratio = value,
-        Parameter::MeshInstallationAngle(m) => {
-            train.meshes[m].installation_angle_deg = Angle::Value(value * DEG)
-        }
+        Parameter::MeshInstallationAngle(m) => train.meshes[m].installation_angle_deg = Angle::Value(value * DEG),
         Parameter::DesignAngle(i) => train.parameters[i].value_deg = value * DEG,
         Parameter::BeamArm(b) => train.beams[b].arm = value,
         Parameter::BeamStiffness(b, 0) => train.beams[b].k_a = value,
@@ -1262,10 +881,7 @@ pub fn write_parameter(train: &mut Train, p: Parameter, value: f64) {
 
 fn mesh_gears(train: &Train, m: usize) -> (&crate::train::Gear, &crate::train::Gear) {
     let mesh = &train.meshes[m];
-    (
-        &train.gears[train.gear_index(&mesh.gears[0]).expect("validated")],
-        &train.gears[train.gear_index(&mesh.gears[1]).expect("validated")],
-    )
+    (&train.gears[train.gear_index(&mesh.gears[0]).expect("validated")], &train.gears[train.gear_index(&mesh.gears[1]).expect("validated")])
 }
 
 fn mesh_geometry(train: &Train, m: usize) -> MeshGeometry {
@@ -1286,23 +902,11 @@ pub fn calculated_value(train: &Train, sim: &crate::simulation::Simulation, c: C
         Calculated::GearBaseRadius(g) => geometry::base_radius(&train.gears[g]),
         Calculated::MeshBaseHelixAngle(m) => mesh_geometry(train, m).base_helix_angle,
         Calculated::MeshContactRatio(m) => mesh_geometry(train, m).contact_ratio(),
-        Calculated::MeshTransverseContactRatio(m) => {
-            mesh_geometry(train, m).transverse_contact_ratio
-        }
+        Calculated::MeshTransverseContactRatio(m) => mesh_geometry(train, m).transverse_contact_ratio,
         Calculated::MeshOverlapRatio(m) => mesh_geometry(train, m).overlap_ratio,
         Calculated::MeshWorkingPressureAngle(m) => mesh_geometry(train, m).working_pressure_angle,
-        Calculated::MeshInstallationAngle(m) => {
-            train
-                .degrees(&train.meshes[m].installation_angle_deg)
-                .expect("validated")
-                / DEG
-        }
-        Calculated::MeshPhase(m) => {
-            train
-                .degrees(&train.meshes[m].phase_deg)
-                .expect("validated")
-                / DEG
-        }
+        Calculated::MeshInstallationAngle(m) => train.degrees(&train.meshes[m].installation_angle_deg).expect("validated") / DEG,
+        Calculated::MeshPhase(m) => train.degrees(&train.meshes[m].phase_deg).expect("validated") / DEG,
         Calculated::MeshMeanStiffness(m) => {
             let (a, b) = mesh_gears(train, m);
             crate::physics::stiffness::mean_mesh_stiffness(a, b, &mesh_geometry(train, m))

@@ -33,14 +33,7 @@ impl Model {
     pub fn new(train: Train) -> Model {
         let variables = interface::variables(&train);
         let port_input = train.ports.iter().map(Port::start_input).collect();
-        Model {
-            train,
-            variables,
-            port_input,
-            simulation: None,
-            start_time: 0.0,
-            stepped: false,
-        }
+        Model { train, variables, port_input, simulation: None, start_time: 0.0, stepped: false }
     }
 
     pub fn train(&self) -> &Train {
@@ -64,15 +57,9 @@ impl Model {
     /// whole-model check of the parameters happens here.
     pub fn prepare(&mut self) -> Result<&mut Simulation, Refusal> {
         if self.simulation.is_none() {
-            self.train
-                .validate()
-                .map_err(|e| format!("the parameters do not form a valid gear train: {e}"))?;
+            self.train.validate().map_err(|e| format!("the parameters do not form a valid gear train: {e}"))?;
             let mut sim = Simulation::new(&self.train).map_err(|e| e.to_string())?;
-            if let Some(highest) = sim
-                .modes
-                .last()
-                .filter(|m| m.frequency > MAX_NATURAL_FREQUENCY)
-            {
+            if let Some(highest) = sim.modes.last().filter(|m| m.frequency > MAX_NATURAL_FREQUENCY) {
                 return Err(format!(
                     "the highest natural frequency is {:.3e} Hz, above {MAX_NATURAL_FREQUENCY:e} Hz: some mass or inertia is far too small for its stiffnesses",
                     highest.frequency
@@ -88,9 +75,7 @@ impl Model {
     }
 
     pub fn time(&self) -> f64 {
-        self.simulation
-            .as_ref()
-            .map_or(self.start_time, |s| s.time())
+        self.simulation.as_ref().map_or(self.start_time, |s| s.time())
     }
 
     pub fn step(&mut self, h: f64) -> Result<(), Refusal> {
@@ -103,28 +88,17 @@ impl Model {
     /// Sets a parameter or an input (SI). Values outside the variable's bound are refused with
     /// the bound named; nothing changes then.
     pub fn set(&mut self, vr: u32, value: f64) -> Result<(), Refusal> {
-        let v = self
-            .variable(vr)
-            .ok_or_else(|| format!("unknown value reference {vr}"))?;
+        let v = self.variable(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
         if !value.is_finite() {
-            return Err(format!(
-                "{} = {value} refused: the value must be finite",
-                v.name
-            ));
+            return Err(format!("{} = {value} refused: the value must be finite", v.name));
         }
         match v.binding {
             Binding::Parameter(p) => {
                 if !v.bound.admits(value) {
-                    return Err(format!(
-                        "{} = {value} refused: the value must be {}",
-                        v.name, v.bound
-                    ));
+                    return Err(format!("{} = {value} refused: the value must be {}", v.name, v.bound));
                 }
                 if v.value_type == interface::ValueType::Integer && value.fract() != 0.0 {
-                    return Err(format!(
-                        "{} = {value} refused: the value must be an integer",
-                        v.name
-                    ));
+                    return Err(format!("{} = {value} refused: the value must be an integer", v.name));
                 }
                 interface::write_parameter(&mut self.train, p, value);
                 self.simulation = None;
@@ -132,10 +106,7 @@ impl Model {
             }
             Binding::PortInput(port) => {
                 if !v.bound.admits(value) {
-                    return Err(format!(
-                        "{} = {value} refused: the value must be {}",
-                        v.name, v.bound
-                    ));
+                    return Err(format!("{} = {value} refused: the value must be {}", v.name, v.bound));
                 }
                 self.port_input[port] = value;
                 match &mut self.simulation {
@@ -145,11 +116,7 @@ impl Model {
                 Ok(())
             }
             Binding::Output(_) | Binding::Calculated(_) => {
-                let kind = if v.causality == Causality::Output {
-                    "an output"
-                } else {
-                    "a calculated parameter"
-                };
+                let kind = if v.causality == Causality::Output { "an output" } else { "a calculated parameter" };
                 Err(format!("{} is {kind} and cannot be set", v.name))
             }
         }
@@ -157,20 +124,12 @@ impl Model {
 
     /// Sets the time derivative of an input over the next step (first order).
     pub fn set_input_rate(&mut self, vr: u32, rate: f64) -> Result<(), Refusal> {
-        let v = self
-            .variable(vr)
-            .ok_or_else(|| format!("unknown value reference {vr}"))?;
+        let v = self.variable(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
         let Binding::PortInput(port) = v.binding else {
-            return Err(format!(
-                "{} is not an input: only inputs take derivatives",
-                v.name
-            ));
+            return Err(format!("{} is not an input: only inputs take derivatives", v.name));
         };
         if !rate.is_finite() {
-            return Err(format!(
-                "the derivative of {} = {rate} refused: it must be finite",
-                v.name
-            ));
+            return Err(format!("the derivative of {} = {rate} refused: it must be finite", v.name));
         }
         let sim = self.prepare()?;
         sim.set_port_input_rate(port, rate);
@@ -189,11 +148,7 @@ impl Model {
             })
             .collect();
         out.extend(&self.port_input);
-        out.extend([
-            self.start_time,
-            f64::from(u8::from(self.stepped)),
-            f64::from(u8::from(self.simulation.is_some())),
-        ]);
+        out.extend([self.start_time, f64::from(u8::from(self.stepped)), f64::from(u8::from(self.simulation.is_some()))]);
         if let Some(sim) = &self.simulation {
             sim.save(&mut out);
         }
@@ -207,10 +162,7 @@ impl Model {
             if let Binding::Parameter(p) = v.binding {
                 let value = r.number()?;
                 if !v.bound.admits(value) {
-                    return Err(format!(
-                        "the state holds {} = {value}, outside its bound",
-                        v.name
-                    ));
+                    return Err(format!("the state holds {} = {value}, outside its bound", v.name));
                 }
                 interface::write_parameter(&mut train, p, value);
             }
@@ -220,9 +172,7 @@ impl Model {
         let start_time = r.number()?;
         let stepped = r.number()? != 0.0;
         let simulation = if r.number()? != 0.0 {
-            train.validate().map_err(|e| {
-                format!("the state's parameters do not form a valid gear train: {e}")
-            })?;
+            train.validate().map_err(|e| format!("the state's parameters do not form a valid gear train: {e}"))?;
             let mut sim = Simulation::new(&train).map_err(|e| e.to_string())?;
             sim.load(&mut r)?;
             Some(sim)
@@ -232,39 +182,24 @@ impl Model {
         if !r.finished() {
             return Err("the state holds more numbers than this model has".into());
         }
-        *self = Model {
-            train,
-            variables: self.variables.clone(),
-            port_input,
-            simulation,
-            start_time,
-            stepped,
-        };
+        *self = Model { train, variables: self.variables.clone(), port_input, simulation, start_time, stepped };
         Ok(())
     }
 
     /// The value of any variable (SI); outputs and calculated parameters build the model first.
     pub fn get(&mut self, vr: u32) -> Result<f64, Refusal> {
-        let v = self
-            .variable(vr)
-            .ok_or_else(|| format!("unknown value reference {vr}"))?;
+        let v = self.variable(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
         let name = v.name.clone();
         match v.binding {
             Binding::Parameter(p) => Ok(interface::read_parameter(&self.train, p)),
-            Binding::PortInput(port) => Ok(self
-                .simulation
-                .as_ref()
-                .map_or(self.port_input[port], |s| s.port_input(port))),
+            Binding::PortInput(port) => Ok(self.simulation.as_ref().map_or(self.port_input[port], |s| s.port_input(port))),
             Binding::Calculated(c) => {
-                self.prepare()
-                    .map_err(|e| format!("{name} cannot be computed: {e}"))?;
+                self.prepare().map_err(|e| format!("{name} cannot be computed: {e}"))?;
                 let sim = self.simulation.as_ref().expect("prepared");
                 Ok(interface::calculated_value(&self.train, sim, c))
             }
             Binding::Output(o) => {
-                let sim = self
-                    .prepare()
-                    .map_err(|e| format!("{name} cannot be computed: {e}"))?;
+                let sim = self.prepare().map_err(|e| format!("{name} cannot be computed: {e}"))?;
                 Ok(output(sim, o))
             }
         }

@@ -62,21 +62,9 @@ impl Simulation {
     pub fn new(train: &Train) -> Result<Simulation, TrainError> {
         let assembly = Assembly::new(train)?;
         let modes = natural_modes(&assembly);
-        let mode_energies = modes
-            .iter()
-            .map(|m| {
-                mode_energy(
-                    &assembly,
-                    m,
-                    train.gears.len(),
-                    train.ports.len(),
-                    train.beams.len(),
-                )
-            })
-            .collect();
+        let mode_energies = modes.iter().map(|m| mode_energy(&assembly, m, train.gears.len(), train.ports.len(), train.beams.len())).collect();
         let n = assembly.dimension();
-        let omega_max =
-            2.0 * std::f64::consts::PI * modes.last().map_or(1.0, |m| m.frequency.max(1.0));
+        let omega_max = 2.0 * std::f64::consts::PI * modes.last().map_or(1.0, |m| m.frequency.max(1.0));
         let mut error_scale = vec![0.0; 2 * n];
         for (i, dof) in assembly.dofs.iter().enumerate() {
             let length_per_unit = match dof {
@@ -91,12 +79,7 @@ impl Simulation {
             error_scale[i] = DISPLACEMENT_SCALE / length_per_unit;
             error_scale[n + i] = omega_max * DISPLACEMENT_SCALE / length_per_unit;
         }
-        let harmonics = assembly
-            .meshes
-            .iter()
-            .map(|m| m.excitation.harmonics())
-            .max()
-            .unwrap_or(1);
+        let harmonics = assembly.meshes.iter().map(|m| m.excitation.harmonics()).max().unwrap_or(1);
         let port_input = train.ports.iter().map(Port::start_input).collect();
         let mut sim = Simulation {
             modes,
@@ -113,27 +96,14 @@ impl Simulation {
             integrator: DormandPrince::new(train.solver.tolerance, f64::INFINITY),
             harmonics,
             statistics: vec![StepStatistics::default(); assembly.meshes.len()],
-            stages: train
-                .stages
-                .iter()
-                .map(|s| {
-                    LoadSharing::new(
-                        s.meshes
-                            .iter()
-                            .map(|m| train.mesh_index(m).expect("validated"))
-                            .collect(),
-                    )
-                })
-                .collect(),
+            stages: train.stages.iter().map(|s| LoadSharing::new(s.meshes.iter().map(|m| train.mesh_index(m).expect("validated")).collect())).collect(),
             mesh_states: Vec::with_capacity(assembly.meshes.len()),
             mesh_names: train.meshes.iter().map(|m| m.name.clone()).collect(),
             port_names: train.ports.iter().map(|p| p.name.clone()).collect(),
             runaway_limit: f64::INFINITY,
             assembly,
         };
-        sim.omega = sim
-            .reference_speed_input()
-            .unwrap_or_else(|| train.ports[sim.assembly.kinematics.reference_port].start_speed());
+        sim.omega = sim.reference_speed_input().unwrap_or_else(|| train.ports[sim.assembly.kinematics.reference_port].start_speed());
         Ok(sim)
     }
 
@@ -159,20 +129,12 @@ impl Simulation {
 
     fn reference_speed_rate(&self) -> f64 {
         let reference = self.assembly.kinematics.reference_port;
-        self.assembly
-            .speed_ports
-            .iter()
-            .find(|sp| sp.port == reference)
-            .map_or(0.0, |sp| self.port_input_rate[sp.port])
+        self.assembly.speed_ports.iter().find(|sp| sp.port == reference).map_or(0.0, |sp| self.port_input_rate[sp.port])
     }
 
     fn reference_speed_input(&self) -> Option<f64> {
         let reference = self.assembly.kinematics.reference_port;
-        self.assembly
-            .speed_ports
-            .iter()
-            .find(|sp| sp.port == reference)
-            .map(|sp| self.port_input[sp.port])
+        self.assembly.speed_ports.iter().find(|sp| sp.port == reference).map(|sp| self.port_input[sp.port])
     }
 
     fn drive(&self) -> PortDrive {
@@ -183,30 +145,10 @@ impl Simulation {
             omega0: self.omega,
             acceleration,
             speed_offset0: self.speed_offset.clone(),
-            speed_offset_rate: self
-                .assembly
-                .speed_ports
-                .iter()
-                .map(|sp| self.port_input[sp.port] - sp.ratio * self.omega)
-                .collect(),
-            speed_offset_acceleration: self
-                .assembly
-                .speed_ports
-                .iter()
-                .map(|sp| self.port_input_rate[sp.port] - sp.ratio * acceleration)
-                .collect(),
-            port_torque: self
-                .assembly
-                .torque_ports
-                .iter()
-                .map(|tp| self.port_input[tp.port])
-                .collect(),
-            port_torque_rate: self
-                .assembly
-                .torque_ports
-                .iter()
-                .map(|tp| self.port_input_rate[tp.port])
-                .collect(),
+            speed_offset_rate: self.assembly.speed_ports.iter().map(|sp| self.port_input[sp.port] - sp.ratio * self.omega).collect(),
+            speed_offset_acceleration: self.assembly.speed_ports.iter().map(|sp| self.port_input_rate[sp.port] - sp.ratio * acceleration).collect(),
+            port_torque: self.assembly.torque_ports.iter().map(|tp| self.port_input[tp.port]).collect(),
+            port_torque_rate: self.assembly.torque_ports.iter().map(|tp| self.port_input_rate[tp.port]).collect(),
         }
     }
 
@@ -225,18 +167,11 @@ impl Simulation {
         let mut u = self.static_equilibrium()?;
         // Tables that follow the torque: the equilibrium load selects the table, which changes
         // the equilibrium a little; a few fixed-point passes settle both.
-        if self
-            .assembly
-            .meshes
-            .iter()
-            .any(|m| m.excitation.follows_torque())
-        {
+        if self.assembly.meshes.iter().any(|m| m.excitation.follows_torque()) {
             for _ in 0..4 {
                 for m in &mut self.assembly.meshes {
-                    let force = m.excitation.mean_stiffness()
-                        * (m.project(u.as_slice()) - m.excitation.mean_ste());
-                    m.excitation
-                        .set_torque(force * m.driving_torque_per_force());
+                    let force = m.excitation.mean_stiffness() * (m.project(u.as_slice()) - m.excitation.mean_ste());
+                    m.excitation.set_torque(force * m.driving_torque_per_force());
                 }
                 u = self.static_equilibrium()?;
             }
@@ -245,9 +180,7 @@ impl Simulation {
         self.state[..n].copy_from_slice(u.as_slice());
         self.integrator.restart();
         self.reset_statistics();
-        let states: Vec<MeshState> = (0..self.assembly.meshes.len())
-            .map(|i| self.mesh(i))
-            .collect();
+        let states: Vec<MeshState> = (0..self.assembly.meshes.len()).map(|i| self.mesh(i)).collect();
         for stage in &mut self.stages {
             stage.start(&states);
         }
@@ -319,17 +252,10 @@ impl Simulation {
     /// The shortest period of the excitation: the highest harmonic of the fastest mesh.
     fn max_step(&self) -> f64 {
         let modal_limit = 0.5 / self.modes.last().map_or(1.0, |m| m.frequency.max(1.0));
-        let fastest_mesh = self
-            .assembly
-            .meshes
-            .iter()
-            .map(|m| {
-                (m.driver_teeth * m.driver_ratio * self.omega).abs() / (2.0 * std::f64::consts::PI)
-            })
-            .fold(0.0, f64::max);
+        let fastest_mesh =
+            self.assembly.meshes.iter().map(|m| (m.driver_teeth * m.driver_ratio * self.omega).abs() / (2.0 * std::f64::consts::PI)).fold(0.0, f64::max);
         if fastest_mesh > 0.0 {
-            modal_limit
-                .min(1.0 / (fastest_mesh * self.harmonics as f64 * STEPS_PER_HARMONIC_PERIOD))
+            modal_limit.min(1.0 / (fastest_mesh * self.harmonics as f64 * STEPS_PER_HARMONIC_PERIOD))
         } else {
             modal_limit
         }
@@ -360,11 +286,7 @@ impl Simulation {
         let drive = self.drive();
         let segments = self.jump_times(&drive, self.time + h);
         self.integrator.max_step = max_step;
-        let dynamics = Dynamics {
-            assembly: &self.assembly,
-            drive: &drive,
-            error_scale: &self.error_scale,
-        };
+        let dynamics = Dynamics { assembly: &self.assembly, drive: &drive, error_scale: &self.error_scale };
         let meshes = &self.assembly.meshes;
         let statistics = &mut self.statistics;
         let stages = &mut self.stages;
@@ -385,10 +307,7 @@ impl Simulation {
                 stage.add(states);
             }
             // NaN counts as a runaway too.
-            match states
-                .iter()
-                .position(|s| s.dte.is_nan() || s.dte.abs() > limit)
-            {
+            match states.iter().position(|s| s.dte.is_nan() || s.dte.abs() > limit) {
                 Some(m) => {
                     runaway = Some((t, m, states[m].dte));
                     false
@@ -430,11 +349,7 @@ impl Simulation {
             *d = drive.speed_offset(p, t_end);
         }
         // The ramped inputs hold their end values.
-        for (value, rate) in self
-            .port_input
-            .iter_mut()
-            .zip(self.port_input_rate.iter_mut())
-        {
+        for (value, rate) in self.port_input.iter_mut().zip(self.port_input_rate.iter_mut()) {
             *value += *rate * h;
             *rate = 0.0;
         }
@@ -444,8 +359,7 @@ impl Simulation {
         // Tables that follow the torque take the mean load of the step just done.
         for (m, stats) in self.assembly.meshes.iter_mut().zip(&self.statistics) {
             if m.excitation.follows_torque() {
-                m.excitation
-                    .set_torque(stats.force_mean() * m.driving_torque_per_force());
+                m.excitation.set_torque(stats.force_mean() * m.driving_torque_per_force());
             }
         }
         Ok(())
@@ -471,11 +385,7 @@ impl Simulation {
             for &f in jumps {
                 // The jumps at phases k + f ahead of the current phase, in the direction of turning.
                 let direction = rate.signum();
-                let mut k = if direction > 0.0 {
-                    (phase - f).floor() + 1.0
-                } else {
-                    (phase - f).ceil() - 1.0
-                };
+                let mut k = if direction > 0.0 { (phase - f).floor() + 1.0 } else { (phase - f).ceil() - 1.0 };
                 loop {
                     let dt = (k + f - phase) / rate;
                     if dt >= span || times.len() > 100_000 {
@@ -501,10 +411,8 @@ impl Simulation {
         let mr = self.assembly.mass.component_mul(&self.assembly.rigid);
         let generalized_mass = self.assembly.rigid.dot(&mr);
         let (u, du) = self.state.split_at_mut(n);
-        let angle: f64 =
-            mr.iter().zip(u.iter()).map(|(a, b)| a * b).sum::<f64>() / generalized_mass;
-        let rate: f64 =
-            mr.iter().zip(du.iter()).map(|(a, b)| a * b).sum::<f64>() / generalized_mass;
+        let angle: f64 = mr.iter().zip(u.iter()).map(|(a, b)| a * b).sum::<f64>() / generalized_mass;
+        let rate: f64 = mr.iter().zip(du.iter()).map(|(a, b)| a * b).sum::<f64>() / generalized_mass;
         for i in 0..n {
             u[i] -= self.assembly.rigid[i] * angle;
             du[i] -= self.assembly.rigid[i] * rate;
@@ -547,10 +455,7 @@ impl Simulation {
         let (u, du) = self.split_state();
         let bearing = &self.assembly.bearings[b];
         let a = axis as usize;
-        if let (Some((k, c)), Some(i)) = (
-            bearing.springs[a],
-            self.assembly.gear_dofs[bearing.gear].translation[a],
-        ) {
+        if let (Some((k, c)), Some(i)) = (bearing.springs[a], self.assembly.gear_dofs[bearing.gear].translation[a]) {
             return k * u[i] + c * du[i];
         }
         if !bearing.carries_rigid[a] {
@@ -572,20 +477,10 @@ impl Simulation {
     /// Angle (rad), speed (rad/s) and torque on the train (N m) at a port.
     pub fn port_angle(&self, port: usize) -> f64 {
         let (u, _) = self.split_state();
-        if let Some(p) = self
-            .assembly
-            .speed_ports
-            .iter()
-            .position(|sp| sp.port == port)
-        {
+        if let Some(p) = self.assembly.speed_ports.iter().position(|sp| sp.port == port) {
             return self.assembly.speed_ports[p].ratio * self.theta + self.speed_offset[p];
         }
-        let tp = self
-            .assembly
-            .torque_ports
-            .iter()
-            .find(|tp| tp.port == port)
-            .expect("every port is speed or torque driven");
+        let tp = self.assembly.torque_ports.iter().find(|tp| tp.port == port).expect("every port is speed or torque driven");
         tp.ratio * self.theta + u[tp.node]
     }
 
@@ -594,30 +489,19 @@ impl Simulation {
             return self.port_input[port];
         }
         let (_, du) = self.split_state();
-        let tp = self
-            .assembly
-            .torque_ports
-            .iter()
-            .find(|tp| tp.port == port)
-            .expect("every port is speed or torque driven");
+        let tp = self.assembly.torque_ports.iter().find(|tp| tp.port == port).expect("every port is speed or torque driven");
         tp.ratio * self.omega + du[tp.node]
     }
 
     /// Torque the port shaft applies to the train, positive in the running direction: the
     /// reaction of a speed-driven port, the input of a torque-driven one.
     pub fn port_torque(&self, port: usize) -> f64 {
-        match self
-            .assembly
-            .speed_ports
-            .iter()
-            .position(|sp| sp.port == port)
-        {
+        match self.assembly.speed_ports.iter().position(|sp| sp.port == port) {
             Some(p) => {
                 let sp = &self.assembly.speed_ports[p];
                 let (u, du) = self.split_state();
                 let rate = self.port_input[port] - sp.ratio * self.omega;
-                sp.k * (self.speed_offset[p] - u[sp.gear_rotation])
-                    + sp.c * (rate - du[sp.gear_rotation])
+                sp.k * (self.speed_offset[p] - u[sp.gear_rotation]) + sp.c * (rate - du[sp.gear_rotation])
             }
             None => self.port_input[port],
         }
@@ -629,25 +513,14 @@ impl Simulation {
 
     /// Value of a coordinate of the deviation u (beam tilt and translation, for instance).
     pub fn coordinate(&self, dof: Dof) -> f64 {
-        let i = self
-            .assembly
-            .dofs
-            .iter()
-            .position(|d| *d == dof)
-            .expect("a coordinate of this model");
+        let i = self.assembly.dofs.iter().position(|d| *d == dof).expect("a coordinate of this model");
         self.state[i]
     }
 
     /// The running state as numbers (FMU-state serialization); `load` of a simulation built
     /// from the same parameters restores it exactly.
     pub fn save(&self, out: &mut Vec<f64>) {
-        out.extend([
-            self.time,
-            self.theta,
-            self.theta_compensation,
-            self.omega,
-            self.runaway_limit,
-        ]);
+        out.extend([self.time, self.theta, self.theta_compensation, self.omega, self.runaway_limit]);
         out.extend(&self.port_input);
         out.extend(&self.port_input_rate);
         out.extend(&self.speed_offset);

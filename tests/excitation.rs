@@ -41,12 +41,9 @@ fn iso_6336_example_1_stiffness() {
     let (p, w) = iso_example();
     let g = MeshGeometry::new(&p, &w, Some(0.5)).unwrap();
     let s = iso6336(&p, &w, &g);
-    for (name, value, expected) in [
-        ("c'_th", s.single_theoretical, 17.8558),
-        ("c'", s.single, 12.3705),
-        ("c_gamma_alpha", s.mesh_alpha, 17.4648),
-        ("c_gamma_beta", s.mesh_beta, 14.8451),
-    ] {
+    for (name, value, expected) in
+        [("c'_th", s.single_theoretical, 17.8558), ("c'", s.single, 12.3705), ("c_gamma_alpha", s.mesh_alpha, 17.4648), ("c_gamma_beta", s.mesh_beta, 14.8451)]
+    {
         assert!(relative(value, expected) < 1e-3, "{name} = {value}, ISO/TR 6336-30: {expected}");
     }
     // The example's c_gamma_alpha / c' = 0.75 eps_alpha + 0.25 implies its eps_alpha.

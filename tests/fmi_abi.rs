@@ -33,7 +33,9 @@ type FixedLogger = unsafe extern "C" fn(*mut c_void, Fmi2String, Fmi2Status, Fmi
 fn callbacks(log: &Log) -> Fmi2CallbackFunctions {
     Fmi2CallbackFunctions {
         // SAFETY: see `logger`.
-        logger: Some(unsafe { std::mem::transmute::<FixedLogger, unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, ...)>(logger) }),
+        logger: Some(unsafe {
+            std::mem::transmute::<FixedLogger, unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, ...)>(logger)
+        }),
         allocate_memory: None,
         free_memory: None,
         step_finished: None,
@@ -269,7 +271,8 @@ fn a_parametric_instability_ends_in_an_error_naming_time_and_mesh() {
     let log = Log::default();
     let inst = Instance::new(&fmu, &log);
     let set = |name: &str, v: f64| assert_eq!(inst.set(&[fmu.vr[name]], &[v]), Fmi2Status::Ok, "{name}");
-    for name in ["mesh.damping_ratio", "pinion_bearing.damping_ratio", "wheel_bearing.damping_ratio", "input.shaft_damping_ratio", "output.shaft_damping_ratio"] {
+    for name in ["mesh.damping_ratio", "pinion_bearing.damping_ratio", "wheel_bearing.damping_ratio", "input.shaft_damping_ratio", "output.shaft_damping_ratio"]
+    {
         set(name, 0.0);
     }
     set("mesh.stiffness_cos[1]", 0.6 * 4.19e8);

@@ -13,9 +13,8 @@ fn fmi_crate_runs_gear_pair() {
     assert!(path.exists(), "{} is missing: run `cargo xtask fmu` first (`cargo xtask test` does)", path.display());
     let import: Fmi2Import = fmi::import::from_path(&path).expect("the fmi crate reads the FMU");
     let md = import.model_description();
-    let vr = |name: &str| {
-        md.model_variables.variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{name} in the modelDescription")).value_reference
-    };
+    let vr =
+        |name: &str| md.model_variables.variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{name} in the modelDescription")).value_reference;
     let (dte, force, speed_in, speed_out, k_mean) = (vr("mesh.dte"), vr("mesh.force"), vr("input.speed"), vr("output.speed"), vr("mesh.k_mean"));
     let (dte_vr, force_vr) = (dte, force);
     let mut instance = import.instantiate_cs("gear_pair", false, true).expect("instantiate");

@@ -38,10 +38,7 @@ fn solve(h: f64, rtol: f64) -> Vec<f64> {
 fn dormand_prince_converges_at_fifth_order() {
     let reference = solve(1e-4, 1e-13);
     let steps = [0.02, 0.01, 0.005, 0.0025];
-    let errors: Vec<f64> = steps
-        .iter()
-        .map(|&h| solve(h, 1e30).iter().zip(&reference).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max))
-        .collect();
+    let errors: Vec<f64> = steps.iter().map(|&h| solve(h, 1e30).iter().zip(&reference).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max)).collect();
     // Least-squares slope of log(error) over log(h).
     let xs: Vec<f64> = steps.iter().map(|h| h.ln()).collect();
     let ys: Vec<f64> = errors.iter().map(|e| e.ln()).collect();

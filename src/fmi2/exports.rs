@@ -6,8 +6,8 @@
 
 use super::instance::{Instance, Logger, State};
 use super::state::SavedState;
-use crate::interface::guid;
 use super::types::*;
+use crate::interface::guid;
 use crate::interface::ValueType;
 use crate::train::Train;
 use std::ffi::{c_char, c_int, CStr};
@@ -18,11 +18,7 @@ use std::path::PathBuf;
 pub const TRAIN_FILE: &str = "train.toml";
 
 fn panic_text(payload: Box<dyn std::any::Any + Send>) -> String {
-    payload
-        .downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".into())
+    payload.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| payload.downcast_ref::<String>().cloned()).unwrap_or_else(|| "unknown panic".into())
 }
 
 /// Runs `f` on the instance behind `c`; NULL is an error, a panic poisons the instance.
@@ -137,7 +133,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return std::ptr::null_mut();
         };
         if fmu_type != FMI2_CO_SIMULATION {
-            logger.error(&format!("fmi2Instantiate: fmuType {fmu_type} refused: this FMU supports Co-Simulation (fmi2CoSimulation = {FMI2_CO_SIMULATION}) only"));
+            logger
+                .error(&format!("fmi2Instantiate: fmuType {fmu_type} refused: this FMU supports Co-Simulation (fmi2CoSimulation = {FMI2_CO_SIMULATION}) only"));
             return std::ptr::null_mut();
         }
         let train = match load_train(text(fmu_resource_location)) {

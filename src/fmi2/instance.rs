@@ -1,8 +1,8 @@
 //! One FMU instance: the FMI 2.0 state machine around a `Model`, and its logger.
 
+use super::state::{self, SavedState};
 use super::types::*;
 use crate::interface::{Causality, ValueType};
-use super::state::{self, SavedState};
 use crate::model::Model;
 use crate::train::Train;
 use std::ffi::CString;
@@ -82,14 +82,7 @@ const TIME_TOLERANCE: f64 = 1e-9;
 impl Instance {
     pub fn new(logger: Logger, train: Train) -> Instance {
         let model = Model::new(train.clone());
-        Instance {
-            guid: crate::interface::guid(model.train(), model.variables()),
-            logger,
-            state: State::Instantiated,
-            model,
-            original: train,
-            stop_time: None,
-        }
+        Instance { guid: crate::interface::guid(model.train(), model.variables()), logger, state: State::Instantiated, model, original: train, stop_time: None }
     }
 
     /// Logs a refusal and returns fmi2Error.
@@ -258,7 +251,9 @@ impl Instance {
         }
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
             if order != 1 {
-                return self.error(&format!("fmi2SetRealInputDerivatives: derivative order {order} refused for value reference {vr}: this FMU interpolates inputs to first order"));
+                return self.error(&format!(
+                    "fmi2SetRealInputDerivatives: derivative order {order} refused for value reference {vr}: this FMU interpolates inputs to first order"
+                ));
             }
             if let Err(e) = self.model.set_input_rate(vr, value) {
                 return self.error(&format!("fmi2SetRealInputDerivatives: {e}"));

@@ -10,7 +10,11 @@ use quick_xml::Writer;
 fn real(x: f64) -> String {
     let plain = format!("{x}");
     let exp = format!("{x:e}");
-    if exp.len() < plain.len() { exp } else { plain }
+    if exp.len() < plain.len() {
+        exp
+    } else {
+        plain
+    }
 }
 
 fn causality(c: Causality) -> &'static str {
@@ -100,10 +104,7 @@ pub fn model_description(train: &Train, variables: &[Variable]) -> String {
     }
     x.close("LogCategories");
     let e = &train.experiment;
-    x.empty(
-        "DefaultExperiment",
-        &[("startTime", real(e.start_time)), ("stopTime", real(e.stop_time)), ("stepSize", real(e.step_size))],
-    );
+    x.empty("DefaultExperiment", &[("startTime", real(e.start_time)), ("stopTime", real(e.stop_time)), ("stepSize", real(e.step_size))]);
     x.open("ModelVariables", &[]);
     for (vr, v) in variables.iter().enumerate() {
         let mut attributes = vec![
@@ -155,18 +156,15 @@ pub fn model_description(train: &Train, variables: &[Variable]) -> String {
     }
     x.close("ModelVariables");
     x.open("ModelStructure", &[]);
-    let index_of = |pred: &dyn Fn(&Variable) -> bool| -> Vec<usize> {
-        variables.iter().enumerate().filter(|(_, v)| pred(v)).map(|(i, _)| i + 1).collect()
-    };
+    let index_of = |pred: &dyn Fn(&Variable) -> bool| -> Vec<usize> { variables.iter().enumerate().filter(|(_, v)| pred(v)).map(|(i, _)| i + 1).collect() };
     let outputs = index_of(&|v| v.causality == Causality::Output);
     x.open("Outputs", &[]);
     for i in &outputs {
         x.empty("Unknown", &[("index", i.to_string())]);
     }
     x.close("Outputs");
-    let initial_unknowns = index_of(&|v| {
-        v.causality == Causality::CalculatedParameter || (v.causality == Causality::Output && v.initial == Some(Initial::Calculated))
-    });
+    let initial_unknowns =
+        index_of(&|v| v.causality == Causality::CalculatedParameter || (v.causality == Causality::Output && v.initial == Some(Initial::Calculated)));
     x.open("InitialUnknowns", &[]);
     for i in &initial_unknowns {
         x.empty("Unknown", &[("index", i.to_string())]);

@@ -10,8 +10,8 @@
 
 use super::excitation::MeshExcitation;
 use super::geometry::{self, MeshGeometry};
-use super::stiffness;
 use super::kinematics::Kinematics;
+use super::stiffness;
 use crate::train::{Drive, Hand, LineOfAction, Train, TrainError};
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
@@ -251,7 +251,9 @@ impl Assembly {
         }
         // Balance beams (seed 000 eq. 9): z_a - arm phi - z, z_b + arm phi - z, and z itself.
         for (beam, &(tilt, axial)) in train.beams.iter().zip(&beam_dofs) {
-            let z_of = |gear: &String| gear_dofs[train.gear_index(gear).expect("validated")].translation[Axis::Z as usize].expect("a beam gives its bodies an axial coordinate");
+            let z_of = |gear: &String| {
+                gear_dofs[train.gear_index(gear).expect("validated")].translation[Axis::Z as usize].expect("a beam gives its bodies an axial coordinate")
+            };
             let springs = [
                 (beam.k_a, vec![(z_of(&beam.gears[0]), 1.0), (tilt, -beam.arm), (axial, -1.0)]),
                 (beam.k_b, vec![(z_of(&beam.gears[1]), 1.0), (tilt, beam.arm), (axial, -1.0)]),
@@ -297,14 +299,17 @@ impl Assembly {
         for m in &train.meshes {
             let a = train.gear_index(&m.gears[0]).expect("validated");
             let b = train.gear_index(&m.gears[1]).expect("validated");
-            let geom = MeshGeometry::new(&train.gears[a], &train.gears[b], m.center_distance)
-                .map_err(|e| TrainError::invalid(format!("mesh '{}'", m.name), e))?;
+            let geom =
+                MeshGeometry::new(&train.gears[a], &train.gears[b], m.center_distance).map_err(|e| TrainError::invalid(format!("mesh '{}'", m.name), e))?;
             let k_mean = m.k_mean.unwrap_or_else(|| stiffness::mean_mesh_stiffness(&train.gears[a], &train.gears[b], &geom));
             let sense_a = kinematics.gear_sense[a];
             // The driving flank of gear a pushes gear b along the line of action, which leaves the
             // centre line (angle psi) at psi + s_a (90 deg - alpha_wt), s_a the sense of gear a;
             // for an internal pair the pitch point lies behind the pinion: the opposite direction.
-            let psi = train.degrees(&m.installation_angle_deg).map_err(|e| TrainError::invalid(format!("mesh '{}'", m.name), format!("installation_angle_deg {e}")))?.to_radians();
+            let psi = train
+                .degrees(&m.installation_angle_deg)
+                .map_err(|e| TrainError::invalid(format!("mesh '{}'", m.name), format!("installation_angle_deg {e}")))?
+                .to_radians();
             let behind = if geom.internal { PI } else { 0.0 };
             let pressure_angle = match m.line_of_action {
                 LineOfAction::PressureAngle => geom.working_pressure_angle,
@@ -319,10 +324,7 @@ impl Assembly {
                 None => 0.0,
             };
             let normal = [cb * lambda.cos(), cb * lambda.sin(), -sense_a * hand * sb];
-            let mut v = vec![
-                (gear_dofs[a].rotation, cb * geom.base_radius[0]),
-                (gear_dofs[b].rotation, -cb * geom.base_radius[1]),
-            ];
+            let mut v = vec![(gear_dofs[a].rotation, cb * geom.base_radius[0]), (gear_dofs[b].rotation, -cb * geom.base_radius[1])];
             for axis in 0..3 {
                 if normal[axis] != 0.0 {
                     if let Some(i) = gear_dofs[a].translation[axis] {

@@ -57,11 +57,22 @@ impl FourierSeries {
 pub enum Shape {
     Fourier(FourierSeries),
     /// `high` for phi in [0, duty) of each cycle (one more pair in contact), `low` elsewhere.
-    Rectangular { low: f64, high: f64, duty: f64 },
+    Rectangular {
+        low: f64,
+        high: f64,
+        duty: f64,
+    },
     /// mean * (contact-line length at phi) / (its mean), lines inclined by the base helix.
-    ContactLines { mean: f64, eps_alpha: f64, eps_beta: f64 },
+    ContactLines {
+        mean: f64,
+        eps_alpha: f64,
+        eps_beta: f64,
+    },
     /// Periodic linear interpolation between tabulated points.
-    Table { positions: Vec<f64>, values: Vec<f64> },
+    Table {
+        positions: Vec<f64>,
+        values: Vec<f64>,
+    },
 }
 
 /// Length (in units of the face width over eps_beta) of the contact line at offset c in the

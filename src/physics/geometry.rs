@@ -177,7 +177,9 @@ impl MeshGeometry {
         let eps_alpha = (approach[0] + sign * approach[1] - sign * line_of_action) / transverse_base_pitch;
         let eps_beta = a.face_width.min(b.face_width) * beta.sin() / (PI * a.normal_module);
         if eps_alpha < 1.0 && eps_beta == 0.0 {
-            return Err(format!("the transverse contact ratio eps_alpha = {eps_alpha:.4} of the spur pair is below 1: the pair cannot transmit motion continuously"));
+            return Err(format!(
+                "the transverse contact ratio eps_alpha = {eps_alpha:.4} of the spur pair is below 1: the pair cannot transmit motion continuously"
+            ));
         }
         if eps_alpha + eps_beta < 1.0 {
             return Err(format!(

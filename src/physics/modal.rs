@@ -27,9 +27,7 @@ pub fn natural_modes(asm: &Assembly) -> Vec<Mode> {
         .skip(rigid_modes)
         .map(|i| Mode {
             frequency: eigen.eigenvalues[i].max(0.0).sqrt() / (2.0 * PI),
-            shape: (0..n)
-                .map(|r| eigen.eigenvectors[(r, i)] * inv_sqrt_m[r])
-                .collect(),
+            shape: (0..n).map(|r| eigen.eigenvectors[(r, i)] * inv_sqrt_m[r]).collect(),
         })
         .collect()
 }
@@ -59,25 +57,13 @@ pub struct ModeEnergy {
 impl ModeEnergy {
     /// The part with the largest share of the kinetic energy.
     pub fn dominant_part(&self) -> usize {
-        (0..self.parts.len())
-            .max_by(|&a, &b| self.parts[a].total_cmp(&self.parts[b]))
-            .unwrap_or(0)
+        (0..self.parts.len()).max_by(|&a, &b| self.parts[a].total_cmp(&self.parts[b])).unwrap_or(0)
     }
 }
 
-pub fn mode_energy(
-    asm: &Assembly,
-    mode: &Mode,
-    gears: usize,
-    ports: usize,
-    beams: usize,
-) -> ModeEnergy {
+pub fn mode_energy(asm: &Assembly, mode: &Mode, gears: usize, ports: usize, beams: usize) -> ModeEnergy {
     let phi = &mode.shape;
-    let kinetic: Vec<f64> = phi
-        .iter()
-        .zip(asm.mass.iter())
-        .map(|(p, m)| m * p * p)
-        .collect();
+    let kinetic: Vec<f64> = phi.iter().zip(asm.mass.iter()).map(|(p, m)| m * p * p).collect();
     let total_kinetic: f64 = kinetic.iter().sum::<f64>().max(f64::MIN_POSITIVE);
     let (mut torsional, mut lateral, mut axial) = (0.0, 0.0, 0.0);
     let mut parts = vec![0.0; gears + ports + beams];
@@ -108,32 +94,15 @@ pub fn mode_energy(
         parts[part] += e;
     }
     let k = asm.mean_stiffness();
-    let total_strain = (DVector::from_column_slice(phi)
-        .dot(&(&k * DVector::from_column_slice(phi))))
-    .max(f64::MIN_POSITIVE);
-    let mesh_strain: f64 = asm
-        .meshes
-        .iter()
-        .map(|m| m.excitation.mean_stiffness() * m.project(phi).powi(2))
-        .sum();
+    let total_strain = (DVector::from_column_slice(phi).dot(&(&k * DVector::from_column_slice(phi)))).max(f64::MIN_POSITIVE);
+    let mesh_strain: f64 = asm.meshes.iter().map(|m| m.excitation.mean_stiffness() * m.project(phi).powi(2)).sum();
     let bearing_strain: f64 = asm
         .bearings
         .iter()
-        .flat_map(|b| {
-            (0..3).filter_map(move |axis| {
-                Some((asm.gear_dofs[b.gear].translation[axis]?, b.springs[axis]?.0))
-            })
-        })
+        .flat_map(|b| (0..3).filter_map(move |axis| Some((asm.gear_dofs[b.gear].translation[axis]?, b.springs[axis]?.0))))
         .map(|(i, k)| k * phi[i] * phi[i])
         .sum();
-    ModeEnergy {
-        torsional,
-        lateral,
-        axial,
-        mesh_strain: mesh_strain / total_strain,
-        bearing_strain: bearing_strain / total_strain,
-        parts,
-    }
+    ModeEnergy { torsional, lateral, axial, mesh_strain: mesh_strain / total_strain, bearing_strain: bearing_strain / total_strain, parts }
 }
 
 #[cfg(test)]
@@ -147,24 +116,10 @@ mod tests {
             let train = Train::from_toml(preset_text(name).unwrap(), name).unwrap();
             let asm = Assembly::new(&train).unwrap();
             for mode in natural_modes(&asm) {
-                let e = mode_energy(
-                    &asm,
-                    &mode,
-                    train.gears.len(),
-                    train.ports.len(),
-                    train.beams.len(),
-                );
-                assert!(
-                    (e.torsional + e.lateral + e.axial - 1.0).abs() < 1e-9,
-                    "{name}"
-                );
+                let e = mode_energy(&asm, &mode, train.gears.len(), train.ports.len(), train.beams.len());
+                assert!((e.torsional + e.lateral + e.axial - 1.0).abs() < 1e-9, "{name}");
                 assert!((e.parts.iter().sum::<f64>() - 1.0).abs() < 1e-9, "{name}");
-                assert!(
-                    e.mesh_strain >= 0.0
-                        && e.bearing_strain >= 0.0
-                        && e.mesh_strain + e.bearing_strain <= 1.0 + 1e-9,
-                    "{name}"
-                );
+                assert!(e.mesh_strain >= 0.0 && e.bearing_strain >= 0.0 && e.mesh_strain + e.bearing_strain <= 1.0 + 1e-9, "{name}");
             }
         }
     }

@@ -21,7 +21,17 @@ pub struct StepStatistics {
 
 impl StepStatistics {
     pub fn save(&self, out: &mut Vec<f64>) {
-        out.extend([self.t_last, self.dte_last, self.t_start, self.dte_min, self.dte_max, self.dte_square_integral, self.force_last, self.force_integral, self.force_max]);
+        out.extend([
+            self.t_last,
+            self.dte_last,
+            self.t_start,
+            self.dte_min,
+            self.dte_max,
+            self.dte_square_integral,
+            self.force_last,
+            self.force_integral,
+            self.force_max,
+        ]);
     }
 
     pub fn load(&mut self, r: &mut Reader) -> Result<(), String> {
@@ -108,7 +118,11 @@ impl LoadSharing {
     fn share(maxima: &[f64]) -> f64 {
         let total: f64 = maxima.iter().sum();
         let largest = maxima.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        if total > 0.0 { maxima.len() as f64 * largest / total } else { 1.0 }
+        if total > 0.0 {
+            maxima.len() as f64 * largest / total
+        } else {
+            1.0
+        }
     }
 
     /// Starts from a static state: its forces give the first value.

@@ -14,15 +14,7 @@ const A: [[f64; 6]; 7] = [
     [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
 ];
 /// Fifth-order solution minus the embedded fourth-order one.
-const E: [f64; 7] = [
-    71.0 / 57600.0,
-    0.0,
-    -71.0 / 16695.0,
-    71.0 / 1920.0,
-    -17253.0 / 339200.0,
-    22.0 / 525.0,
-    -1.0 / 40.0,
-];
+const E: [f64; 7] = [71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0];
 const SAFETY: f64 = 0.9;
 const FAC_MIN: f64 = 0.2;
 const FAC_MAX: f64 = 10.0;
@@ -70,9 +62,7 @@ impl DormandPrince {
 
     fn initial_step(&self, system: &dyn OdeSystem, y: &[f64], f0: &[f64], span: f64) -> f64 {
         let scale = system.error_scale();
-        let norm = |x: &[f64]| {
-            (x.iter().zip(y).zip(scale).map(|((v, yi), s)| (v / (s + yi.abs())).powi(2)).sum::<f64>() / x.len() as f64).sqrt()
-        };
+        let norm = |x: &[f64]| (x.iter().zip(y).zip(scale).map(|((v, yi), s)| (v / (s + yi.abs())).powi(2)).sum::<f64>() / x.len() as f64).sqrt();
         let d0 = norm(y);
         let d1 = norm(f0);
         let h = if d1 > 1e-300 { 0.01 * d0.max(1.0) / d1 } else { span };
@@ -151,10 +141,7 @@ impl Integrator for DormandPrince {
                 let fac = (SAFETY * err.powf(-ALPHA)).clamp(FAC_MIN, 1.0);
                 h = h_try * fac;
                 if h < 1e-14 * t.abs().max(1.0) {
-                    return Err(SolverError::Diverged {
-                        time: t,
-                        reason: format!("the step size collapsed to {h:e} s (error estimate {err:e})"),
-                    });
+                    return Err(SolverError::Diverged { time: t, reason: format!("the step size collapsed to {h:e} s (error estimate {err:e})") });
                 }
             }
         }

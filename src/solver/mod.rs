@@ -35,14 +35,7 @@ impl std::fmt::Display for SolverError {
 /// accepted internal step (for the statistics over a communication step); `observe` returns
 /// false to stop the run, which then ends in `SolverError::Diverged` at that time.
 pub trait Integrator {
-    fn advance(
-        &mut self,
-        system: &dyn OdeSystem,
-        t: f64,
-        y: &mut [f64],
-        t_end: f64,
-        observe: &mut dyn FnMut(f64, &[f64]) -> bool,
-    ) -> Result<(), SolverError>;
+    fn advance(&mut self, system: &dyn OdeSystem, t: f64, y: &mut [f64], t_end: f64, observe: &mut dyn FnMut(f64, &[f64]) -> bool) -> Result<(), SolverError>;
 
     /// Accepted internal steps since construction.
     fn steps(&self) -> u64;

@@ -117,7 +117,11 @@ impl Angle {
                 if parser.peek().is_some() {
                     return Err(format!("in \"{text}\": unexpected text at position {}", parser.at + 1));
                 }
-                if value.is_finite() { Ok(value) } else { Err(format!("\"{text}\" is not finite")) }
+                if value.is_finite() {
+                    Ok(value)
+                } else {
+                    Err(format!("\"{text}\" is not finite"))
+                }
             }
         }
     }

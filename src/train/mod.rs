@@ -8,8 +8,8 @@ mod presets;
 pub mod table;
 mod validate;
 
-pub use presets::{preset, preset_text, PRESET_NAMES};
 pub use expression::{Angle, DesignParameter};
+pub use presets::{preset, preset_text, PRESET_NAMES};
 pub use validate::TrainError;
 
 use serde::Deserialize;
@@ -370,10 +370,7 @@ impl Train {
     /// Reads and validates a gear-train file and the tables it names (beside it); errors name
     /// the file.
     pub fn from_file(path: &Path) -> Result<Train, TrainError> {
-        let text = std::fs::read_to_string(path).map_err(|e| TrainError::Io {
-            file: path.display().to_string(),
-            message: e.to_string(),
-        })?;
+        let text = std::fs::read_to_string(path).map_err(|e| TrainError::Io { file: path.display().to_string(), message: e.to_string() })?;
         Train::parse(&text, &path.display().to_string(), path.parent())
     }
 
@@ -383,10 +380,7 @@ impl Train {
     }
 
     fn parse(text: &str, origin: &str, folder: Option<&Path>) -> Result<Train, TrainError> {
-        let mut train: Train = toml::from_str(text).map_err(|e| TrainError::Syntax {
-            file: origin.to_string(),
-            message: e.to_string(),
-        })?;
+        let mut train: Train = toml::from_str(text).map_err(|e| TrainError::Syntax { file: origin.to_string(), message: e.to_string() })?;
         for mesh in &mut train.meshes {
             if let Some(file) = &mesh.table {
                 let entry = format!("mesh '{}'", mesh.name);

@@ -55,9 +55,7 @@ impl MeshTable {
         let with_torque = match columns.as_slice() {
             ["position", "stiffness", "ste"] => false,
             ["torque", "position", "stiffness", "ste"] => true,
-            _ => {
-                return Err(at_line(shown, header_line, format!("header '{header}' must be 'position,stiffness,ste' or 'torque,position,stiffness,ste'")))
-            }
+            _ => return Err(at_line(shown, header_line, format!("header '{header}' must be 'position,stiffness,ste' or 'torque,position,stiffness,ste'"))),
         };
         // Rows: (line, torque, position, stiffness, ste).
         let mut rows = Vec::new();
@@ -86,7 +84,8 @@ impl MeshTable {
             return Err(at_line(shown, header_line, "the table has no rows".into()));
         }
         // Blocks of consecutive rows with one torque.
-        let mut table = MeshTable { file: file.to_string(), positions: Vec::new(), torques: with_torque.then(Vec::new), stiffness: Vec::new(), ste: Vec::new() };
+        let mut table =
+            MeshTable { file: file.to_string(), positions: Vec::new(), torques: with_torque.then(Vec::new), stiffness: Vec::new(), ste: Vec::new() };
         let mut block_positions: Vec<f64> = Vec::new();
         let mut previous: Option<(usize, f64)> = None;
         for &(line, torque, position, stiffness, ste) in &rows {

@@ -21,9 +21,7 @@ impl TrainError {
     /// Attaches the file name to an error found after parsing.
     pub fn in_file(self, origin: &str) -> TrainError {
         match self {
-            TrainError::Invalid { entry, message, .. } => {
-                TrainError::Invalid { file: Some(origin.to_string()), entry, message }
-            }
+            TrainError::Invalid { entry, message, .. } => TrainError::Invalid { file: Some(origin.to_string()), entry, message },
             other => other,
         }
     }
@@ -73,14 +71,9 @@ fn check_finite(entry: &str, quantity: &str, value: f64) -> Result<(), TrainErro
 
 fn check_name(kind: &str, name: &str, seen: &mut Vec<String>) -> Result<(), TrainError> {
     let entry = format!("{kind} '{name}'");
-    let valid = !name.is_empty()
-        && name.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
-        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+    let valid = !name.is_empty() && name.chars().next().is_some_and(|c| c.is_ascii_alphabetic()) && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
     if !valid {
-        return Err(TrainError::invalid(
-            entry,
-            "a name must start with a letter and hold only letters, digits and '_'",
-        ));
+        return Err(TrainError::invalid(entry, "a name must start with a letter and hold only letters, digits and '_'"));
     }
     if RESERVED_NAMES.contains(&name) {
         return Err(TrainError::invalid(entry, format!("the name '{name}' is reserved")));
@@ -128,7 +121,9 @@ impl Train {
             }
             check_positive(&entry, "face_width", g.face_width)?;
             if let Some(body) = &g.body {
-                check_name("body", body, &mut Vec::new()).map_err(|_| TrainError::invalid(&entry, format!("body = \"{body}\": a name must start with a letter and hold only letters, digits and '_'")))?;
+                check_name("body", body, &mut Vec::new()).map_err(|_| {
+                    TrainError::invalid(&entry, format!("body = \"{body}\": a name must start with a letter and hold only letters, digits and '_'"))
+                })?;
             }
             check_range(&entry, "profile_shift", g.profile_shift, -1.5, 1.5)?;
             check_range(&entry, "addendum_coefficient", g.addendum_coefficient, 0.0, 2.0)?;
@@ -144,7 +139,10 @@ impl Train {
             check_finite(&entry, "bore_diameter", g.bore_diameter)?;
             let pitch_diameter = crate::physics::geometry::reference_diameter(g);
             if g.bore_diameter < 0.0 || g.bore_diameter >= pitch_diameter {
-                return Err(TrainError::invalid(&entry, format!("bore_diameter = {} must lie in [0, {pitch_diameter}) (the reference diameter)", g.bore_diameter)));
+                return Err(TrainError::invalid(
+                    &entry,
+                    format!("bore_diameter = {} must lie in [0, {pitch_diameter}) (the reference diameter)", g.bore_diameter),
+                ));
             }
             if let Some(m) = g.mass {
                 check_positive(&entry, "mass", m)?;
@@ -210,10 +208,16 @@ impl Train {
                         return Err(TrainError::invalid(&entry, "the table file was not read (a gear-train file with tables is read from disk)"));
                     };
                     if m.table_te == TableTe::Loaded && table.torques.is_none() {
-                        return Err(TrainError::invalid(&entry, format!("table_te = \"loaded\" needs the torque of the table: a torque column in {}", table.file)));
+                        return Err(TrainError::invalid(
+                            &entry,
+                            format!("table_te = \"loaded\" needs the torque of the table: a torque column in {}", table.file),
+                        ));
                     }
                     if !(m.ste_mean == 0.0 && m.ste_cos.is_empty() && m.ste_sin.is_empty()) {
-                        return Err(TrainError::invalid(&entry, "ste_mean, ste_cos and ste_sin do not apply to waveform = \"table\": the table gives the static TE (te_amplitude adds an error)"));
+                        return Err(TrainError::invalid(
+                            &entry,
+                            "ste_mean, ste_cos and ste_sin do not apply to waveform = \"table\": the table gives the static TE (te_amplitude adds an error)",
+                        ));
                     }
                 }
                 (None, Waveform::Table) => return Err(TrainError::invalid(&entry, "waveform = \"table\" needs table = \"<file>.csv\"")),
@@ -225,12 +229,8 @@ impl Train {
             check_range(&entry, "te_scale", m.te_scale, 0.0, 100.0)?;
             check_range(&entry, "te_amplitude", m.te_amplitude, 0.0, 1e-2)?;
             check_finite(&entry, "te_phase_deg", m.te_phase_deg)?;
-            for (quantity, list) in [
-                ("stiffness_cos", &m.stiffness_cos),
-                ("stiffness_sin", &m.stiffness_sin),
-                ("ste_cos", &m.ste_cos),
-                ("ste_sin", &m.ste_sin),
-            ] {
+            for (quantity, list) in [("stiffness_cos", &m.stiffness_cos), ("stiffness_sin", &m.stiffness_sin), ("ste_cos", &m.ste_cos), ("ste_sin", &m.ste_sin)]
+            {
                 for (n, v) in list.iter().enumerate() {
                     check_finite(&entry, &format!("{quantity}[{}]", n + 1), *v)?;
                 }
@@ -260,12 +260,8 @@ impl Train {
             check_range(&entry, "shaft_damping_ratio", p.shaft_damping_ratio, 0.0, 1.0)?;
             match (p.drive, p.inertia) {
                 (Drive::Torque, Some(j)) => check_positive(&entry, "inertia", j)?,
-                (Drive::Torque, None) => {
-                    return Err(TrainError::invalid(&entry, "a torque-driven port needs the inertia of its port node"))
-                }
-                (Drive::Speed, Some(_)) => {
-                    return Err(TrainError::invalid(&entry, "a speed-driven port has a prescribed motion: its node takes no inertia"))
-                }
+                (Drive::Torque, None) => return Err(TrainError::invalid(&entry, "a torque-driven port needs the inertia of its port node")),
+                (Drive::Speed, Some(_)) => return Err(TrainError::invalid(&entry, "a speed-driven port has a prescribed motion: its node takes no inertia")),
                 (Drive::Speed, None) => {}
             }
         }

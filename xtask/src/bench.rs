@@ -128,16 +128,15 @@ fn long_run_precision(t1: f64, t2: f64, tolerance: f64) -> f64 {
 }
 
 fn resident_kib() -> u64 {
-    std::fs::read_to_string("/proc/self/statm")
-        .ok()
-        .and_then(|s| s.split_whitespace().nth(1).and_then(|p| p.parse::<u64>().ok()))
-        .map_or(0, |pages| pages * 4)
+    std::fs::read_to_string("/proc/self/statm").ok().and_then(|s| s.split_whitespace().nth(1).and_then(|p| p.parse::<u64>().ok())).map_or(0, |pages| pages * 4)
 }
 
 pub fn bench(args: &[String]) -> Result<(), String> {
     if cfg!(debug_assertions) {
         // Timings of an unoptimised model say nothing: measure in a release build of xtask.
-        return crate::run(Command::new(env!("CARGO")).args(["run", "--quiet", "--release", "-p", "xtask", "--", "bench"]).args(args).current_dir(crate::root()));
+        return crate::run(
+            Command::new(env!("CARGO")).args(["run", "--quiet", "--release", "-p", "xtask", "--", "bench"]).args(args).current_dir(crate::root()),
+        );
     }
     let smoke = args.iter().any(|a| a == "--smoke");
     let sizes = if smoke {

@@ -10,10 +10,7 @@ use std::f64::consts::PI;
 use std::fmt::Write;
 
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
 /// Centres of the gears in the transverse plane, m: the first gear at the origin, every other
@@ -27,14 +24,8 @@ fn gear_centres(train: &Train) -> Vec<[f64; 2]> {
         if !placed_any {
             // A gear no mesh reaches from the placed ones: start a new group beside them.
             let right = centre.iter().flatten().map(|c| c[0]).fold(0.0, f64::max);
-            let g = centre
-                .iter()
-                .position(Option::is_none)
-                .expect("some unplaced");
-            centre[g] = Some([
-                right + 0.6 * reference_diameter(&train.gears[g]) + 0.05,
-                0.0,
-            ]);
+            let g = centre.iter().position(Option::is_none).expect("some unplaced");
+            centre[g] = Some([right + 0.6 * reference_diameter(&train.gears[g]) + 0.05, 0.0]);
         }
         if centre.iter().all(Option::is_none) {
             centre[0] = Some([0.0, 0.0]);
@@ -42,22 +33,15 @@ fn gear_centres(train: &Train) -> Vec<[f64; 2]> {
         placed_any = false;
         for g in 0..n {
             if centre[g].is_none() {
-                if let Some(c) = (0..n)
-                    .filter(|&h| train.body_of(h) == train.body_of(g))
-                    .find_map(|h| centre[h])
-                {
+                if let Some(c) = (0..n).filter(|&h| train.body_of(h) == train.body_of(g)).find_map(|h| centre[h]) {
                     centre[g] = Some(c);
                     placed_any = true;
                 }
             }
         }
         for m in &train.meshes {
-            let (a, b) = (
-                train.gear_index(&m.gears[0]).expect("validated"),
-                train.gear_index(&m.gears[1]).expect("validated"),
-            );
-            let distance = MeshGeometry::new(&train.gears[a], &train.gears[b], m.center_distance)
-                .map_or(0.0, |g| g.center_distance);
+            let (a, b) = (train.gear_index(&m.gears[0]).expect("validated"), train.gear_index(&m.gears[1]).expect("validated"));
+            let distance = MeshGeometry::new(&train.gears[a], &train.gears[b], m.center_distance).map_or(0.0, |g| g.center_distance);
             let psi = train.degrees(&m.installation_angle_deg).unwrap_or(0.0) * PI / 180.0;
             let offset = [distance * psi.cos(), distance * psi.sin()];
             match (centre[a], centre[b]) {
@@ -80,11 +64,7 @@ fn gear_centres(train: &Train) -> Vec<[f64; 2]> {
 /// the pitch point, bearings as hatched grounds, ports as arrows; every element named.
 fn schematic(train: &Train) -> String {
     let centres = gear_centres(train);
-    let radius: Vec<f64> = train
-        .gears
-        .iter()
-        .map(|g| 0.5 * reference_diameter(g))
-        .collect();
+    let radius: Vec<f64> = train.gears.iter().map(|g| 0.5 * reference_diameter(g)).collect();
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
     for (c, r) in centres.iter().zip(&radius) {
         for k in 0..2 {
@@ -94,17 +74,9 @@ fn schematic(train: &Train) -> String {
     }
     let span = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-3);
     let scale = 560.0 / span;
-    let (width, height) = (
-        (hi[0] - lo[0]) * scale + 240.0,
-        (hi[1] - lo[1]) * scale + 160.0,
-    );
+    let (width, height) = ((hi[0] - lo[0]) * scale + 240.0, (hi[1] - lo[1]) * scale + 160.0);
     // SVG y runs down: flip.
-    let at = |p: [f64; 2]| {
-        (
-            (p[0] - lo[0]) * scale + 120.0,
-            (hi[1] - p[1]) * scale + 80.0,
-        )
-    };
+    let at = |p: [f64; 2]| ((p[0] - lo[0]) * scale + 120.0, (hi[1] - p[1]) * scale + 80.0);
     let mut svg = format!(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.0}\" height=\"{height:.0}\" viewBox=\"0 0 {width:.0} {height:.0}\" font-family=\"sans-serif\" font-size=\"11\">\n\
          <title>{} in the transverse plane (x right, y up), pitch circles to scale</title>\n",
@@ -114,12 +86,9 @@ fn schematic(train: &Train) -> String {
     let mut labelled_centre: Vec<[f64; 2]> = Vec::new();
     for (g, gear) in train.gears.iter().enumerate() {
         let (x, y) = at(centres[g]);
-        let dash = if gear.internal {
-            " stroke-dasharray=\"6 3\""
-        } else {
-            ""
-        };
-        let _ = writeln!(svg, "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"{:.1}\" fill=\"none\" stroke=\"#1f4e79\" stroke-width=\"1.5\"{dash}/>", radius[g] * scale);
+        let dash = if gear.internal { " stroke-dasharray=\"6 3\"" } else { "" };
+        let _ =
+            writeln!(svg, "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"{:.1}\" fill=\"none\" stroke=\"#1f4e79\" stroke-width=\"1.5\"{dash}/>", radius[g] * scale);
         let repeats = labelled_centre.iter().filter(|c| **c == centres[g]).count();
         labelled_centre.push(centres[g]);
         let _ = writeln!(
@@ -131,34 +100,14 @@ fn schematic(train: &Train) -> String {
         );
     }
     for m in &train.meshes {
-        let (a, b) = (
-            train.gear_index(&m.gears[0]).expect("validated"),
-            train.gear_index(&m.gears[1]).expect("validated"),
-        );
+        let (a, b) = (train.gear_index(&m.gears[0]).expect("validated"), train.gear_index(&m.gears[1]).expect("validated"));
         let (pa, pb) = (at(centres[a]), at(centres[b]));
-        let distance = ((centres[b][0] - centres[a][0]).powi(2)
-            + (centres[b][1] - centres[a][1]).powi(2))
-        .sqrt()
-        .max(1e-12);
-        let s = if train.gears[b].internal {
-            -radius[a] / distance
-        } else {
-            radius[a] / distance
-        };
+        let distance = ((centres[b][0] - centres[a][0]).powi(2) + (centres[b][1] - centres[a][1]).powi(2)).sqrt().max(1e-12);
+        let s = if train.gears[b].internal { -radius[a] / distance } else { radius[a] / distance };
         let pitch = (pa.0 + s * (pb.0 - pa.0), pa.1 + s * (pb.1 - pa.1));
         let _ = writeln!(svg, "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"#999\" stroke-dasharray=\"3 3\"/>", pa.0, pa.1, pb.0, pb.1);
-        let _ = writeln!(
-            svg,
-            "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"4\" fill=\"#c00000\"/>",
-            pitch.0, pitch.1
-        );
-        let _ = writeln!(
-            svg,
-            "<text x=\"{:.1}\" y=\"{:.1}\" fill=\"#c00000\">{}</text>",
-            pitch.0 + 6.0,
-            pitch.1 - 6.0,
-            escape(&m.name)
-        );
+        let _ = writeln!(svg, "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"4\" fill=\"#c00000\"/>", pitch.0, pitch.1);
+        let _ = writeln!(svg, "<text x=\"{:.1}\" y=\"{:.1}\" fill=\"#c00000\">{}</text>", pitch.0 + 6.0, pitch.1 - 6.0, escape(&m.name));
     }
     let mut per_body: Vec<usize> = vec![0; train.gears.len()];
     for bearing in &train.bearings {
@@ -167,13 +116,23 @@ fn schematic(train: &Train) -> String {
         let k = per_body[g];
         per_body[g] += 1;
         let (x, y) = (x - 40.0 - 90.0 * k as f64, y + 28.0);
-        let dirs: String = [("x", bearing.kx), ("y", bearing.ky), ("z", bearing.kz)]
-            .iter()
-            .filter(|(_, k)| k.is_some())
-            .map(|(d, _)| *d)
-            .collect();
-        let _ = writeln!(svg, "<path d=\"M{:.1} {:.1} l-7 10 h14 z M{:.1} {:.1} h24 M{:.1} {:.1} l-5 5 M{:.1} {:.1} l-5 5 M{:.1} {:.1} l-5 5\" fill=\"#666\" stroke=\"#444\"/>", x, y, x - 12.0, y + 10.0, x - 4.0, y + 10.0, x + 4.0, y + 10.0, x + 12.0, y + 10.0);
-        let _ = writeln!(svg, "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" fill=\"#444\" font-size=\"9\">{}</text>", x, y + 24.0, escape(&bearing.name));
+        let dirs: String = [("x", bearing.kx), ("y", bearing.ky), ("z", bearing.kz)].iter().filter(|(_, k)| k.is_some()).map(|(d, _)| *d).collect();
+        let _ = writeln!(
+            svg,
+            "<path d=\"M{:.1} {:.1} l-7 10 h14 z M{:.1} {:.1} h24 M{:.1} {:.1} l-5 5 M{:.1} {:.1} l-5 5 M{:.1} {:.1} l-5 5\" fill=\"#666\" stroke=\"#444\"/>",
+            x,
+            y,
+            x - 12.0,
+            y + 10.0,
+            x - 4.0,
+            y + 10.0,
+            x + 4.0,
+            y + 10.0,
+            x + 12.0,
+            y + 10.0
+        );
+        let _ =
+            writeln!(svg, "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" fill=\"#444\" font-size=\"9\">{}</text>", x, y + 24.0, escape(&bearing.name));
         let _ = writeln!(svg, "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" fill=\"#444\" font-size=\"9\">k {dirs}</text>", x, y + 35.0);
     }
     for port in &train.ports {
@@ -185,19 +144,8 @@ fn schematic(train: &Train) -> String {
             Drive::Torque => "torque in",
         };
         let _ = writeln!(svg, "<path d=\"M{:.1} {:.1} l30 0 m-6 -4 l6 4 l-6 4\" fill=\"none\" stroke=\"#2e7d32\" stroke-width=\"2\"/>", x, y);
-        let _ = writeln!(
-            svg,
-            "<text x=\"{:.1}\" y=\"{:.1}\" fill=\"#2e7d32\">{}</text>",
-            x + 34.0,
-            y + 4.0,
-            escape(&port.name)
-        );
-        let _ = writeln!(
-            svg,
-            "<text x=\"{:.1}\" y=\"{:.1}\" fill=\"#2e7d32\" font-size=\"9\">port: {drive}</text>",
-            x + 34.0,
-            y + 15.0
-        );
+        let _ = writeln!(svg, "<text x=\"{:.1}\" y=\"{:.1}\" fill=\"#2e7d32\">{}</text>", x + 34.0, y + 4.0, escape(&port.name));
+        let _ = writeln!(svg, "<text x=\"{:.1}\" y=\"{:.1}\" fill=\"#2e7d32\" font-size=\"9\">port: {drive}</text>", x + 34.0, y + 15.0);
     }
     svg += "</svg>\n";
     svg
@@ -207,31 +155,36 @@ fn schematic(train: &Train) -> String {
 fn connections(train: &Train) -> String {
     let mut items = String::new();
     for s in &train.shafts {
-        let _ = writeln!(items, "<li>shaft <code>{}</code>: torsional spring between <code>{}</code> and <code>{}</code>, {:.4e} N m/rad</li>", escape(&s.name), escape(&s.gears[0]), escape(&s.gears[1]), s.k);
+        let _ = writeln!(
+            items,
+            "<li>shaft <code>{}</code>: torsional spring between <code>{}</code> and <code>{}</code>, {:.4e} N m/rad</li>",
+            escape(&s.name),
+            escape(&s.gears[0]),
+            escape(&s.gears[1]),
+            s.k
+        );
     }
     for b in &train.beams {
-        let _ = writeln!(items, "<li>balance beam <code>{}</code>: axial balance of <code>{}</code> and <code>{}</code>, arm {:.4} m</li>", escape(&b.name), escape(&b.gears[0]), escape(&b.gears[1]), b.arm);
+        let _ = writeln!(
+            items,
+            "<li>balance beam <code>{}</code>: axial balance of <code>{}</code> and <code>{}</code>, arm {:.4} m</li>",
+            escape(&b.name),
+            escape(&b.gears[0]),
+            escape(&b.gears[1]),
+            b.arm
+        );
     }
     for s in &train.stages {
         let _ = writeln!(
             items,
             "<li>stage <code>{}</code>: parallel meshes {}</li>",
             escape(&s.name),
-            s.meshes
-                .iter()
-                .map(|m| format!("<code>{}</code>", escape(m)))
-                .collect::<Vec<_>>()
-                .join(", ")
+            s.meshes.iter().map(|m| format!("<code>{}</code>", escape(m))).collect::<Vec<_>>().join(", ")
         );
     }
     for (g, gear) in train.gears.iter().enumerate() {
         if gear.body.is_some() {
-            let _ = writeln!(
-                items,
-                "<li>gear <code>{}</code> on body <code>{}</code></li>",
-                escape(&gear.name),
-                escape(train.body_of(g))
-            );
+            let _ = writeln!(items, "<li>gear <code>{}</code> on body <code>{}</code></li>", escape(&gear.name), escape(train.body_of(g)));
         }
     }
     if items.is_empty() {

@@ -17,16 +17,11 @@ use std::path::{Path, PathBuf};
 use std::process::{exit, Command};
 
 fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("xtask lives in the workspace")
-        .to_path_buf()
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
 }
 
 fn run(command: &mut Command) -> Result<(), String> {
-    let status = command
-        .status()
-        .map_err(|e| format!("cannot start {command:?}: {e}"))?;
+    let status = command.status().map_err(|e| format!("cannot start {command:?}: {e}"))?;
     if status.success() {
         Ok(())
     } else {
@@ -61,25 +56,16 @@ fn main() {
 fn demo() -> Result<(), String> {
     let python = setup::python_environment()?;
     package::fmu_command(&["--preset".into(), "GearPair".into()])?;
-    run(Command::new(python)
-        .arg(root().join("examples/demo.py"))
-        .current_dir(root()))
+    run(Command::new(python).arg(root().join("examples/demo.py")).current_dir(root()))
 }
 
 /// The FMI lifecycle and FMU-state loop under valgrind: no definite leak, no invalid access.
 fn memory_check() -> Result<(), String> {
     setup::valgrind()?;
-    run(Command::new(env!("CARGO"))
-        .args(["build", "--release", "--example", "lifecycle_loop"])
-        .current_dir(root()))?;
+    run(Command::new(env!("CARGO")).args(["build", "--release", "--example", "lifecycle_loop"]).current_dir(root()))?;
     println!("valgrind: FMI lifecycle and FMU states");
     run(Command::new("valgrind")
-        .args([
-            "--leak-check=full",
-            "--errors-for-leak-kinds=definite",
-            "--error-exitcode=3",
-            "-q",
-        ])
+        .args(["--leak-check=full", "--errors-for-leak-kinds=definite", "--error-exitcode=3", "-q"])
         .arg(root().join("target/release/examples/lifecycle_loop"))
         .arg("20"))
 }
@@ -90,18 +76,11 @@ fn test() -> Result<(), String> {
     package::fmu_command(&[])?;
     // The example gear-train files too: the tests drive them as FMUs.
     for example in EXAMPLE_TRAINS {
-        package::fmu_command(&[
-            "--config".into(),
-            root().join(example).display().to_string(),
-        ])?;
+        package::fmu_command(&["--config".into(), root().join(example).display().to_string()])?;
     }
-    run(Command::new(env!("CARGO"))
-        .args(["test", "--workspace", "--release"])
-        .current_dir(root()))?;
+    run(Command::new(env!("CARGO")).args(["test", "--workspace", "--release"]).current_dir(root()))?;
     memory_check()?;
     // The benchmark's smoke run: every part of it works (its numbers are no test).
     bench::bench(&["--smoke".to_string()])?;
-    run(Command::new(python)
-        .args(["-m", "pytest", "-q", "tests/python"])
-        .current_dir(root()))
+    run(Command::new(python).args(["-m", "pytest", "-q", "tests/python"]).current_dir(root()))
 }

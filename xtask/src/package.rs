@@ -32,50 +32,23 @@ fn sources(args: &[String]) -> Result<Vec<Source>, String> {
                 let tables = train
                     .table_files()
                     .into_iter()
-                    .map(|f| {
-                        std::fs::read(folder.join(f))
-                            .map(|bytes| (f.to_string(), bytes))
-                            .map_err(|e| format!("{f}: {e}"))
-                    })
+                    .map(|f| std::fs::read(folder.join(f)).map(|bytes| (f.to_string(), bytes)).map_err(|e| format!("{f}: {e}")))
                     .collect::<Result<_, _>>()?;
-                out.push(Source {
-                    train,
-                    text,
-                    tables,
-                });
+                out.push(Source { train, text, tables });
             }
             "--preset" => {
-                let text = preset_text(value).ok_or_else(|| {
-                    format!(
-                        "unknown preset '{value}' (presets: {})",
-                        PRESET_NAMES.join(", ")
-                    )
-                })?;
-                let train = Train::from_toml(text, &format!("preset {value}"))
-                    .map_err(|e| e.to_string())?;
-                out.push(Source {
-                    train,
-                    text: text.to_string(),
-                    tables: Vec::new(),
-                });
+                let text = preset_text(value).ok_or_else(|| format!("unknown preset '{value}' (presets: {})", PRESET_NAMES.join(", ")))?;
+                let train = Train::from_toml(text, &format!("preset {value}")).map_err(|e| e.to_string())?;
+                out.push(Source { train, text: text.to_string(), tables: Vec::new() });
             }
-            other => {
-                return Err(format!(
-                    "unknown option '{other}' (fmu takes --config FILE and --preset NAME)"
-                ))
-            }
+            other => return Err(format!("unknown option '{other}' (fmu takes --config FILE and --preset NAME)")),
         }
     }
     if out.is_empty() {
         for name in PRESET_NAMES {
             let text = preset_text(name).expect("listed preset");
-            let train =
-                Train::from_toml(text, &format!("preset {name}")).map_err(|e| e.to_string())?;
-            out.push(Source {
-                train,
-                text: text.to_string(),
-                tables: Vec::new(),
-            });
+            let train = Train::from_toml(text, &format!("preset {name}")).map_err(|e| e.to_string())?;
+            out.push(Source { train, text: text.to_string(), tables: Vec::new() });
         }
     }
     Ok(out)
@@ -84,9 +57,7 @@ fn sources(args: &[String]) -> Result<Vec<Source>, String> {
 /// `cargo xtask fmu`: returns the paths of the packaged FMUs.
 pub fn fmu_command(args: &[String]) -> Result<Vec<PathBuf>, String> {
     let sources = sources(args)?;
-    run(Command::new(env!("CARGO"))
-        .args(["build", "--release", "--lib", "-p", "geartrain"])
-        .current_dir(root()))?;
+    run(Command::new(env!("CARGO")).args(["build", "--release", "--lib", "-p", "geartrain"]).current_dir(root()))?;
     let binary = root().join("target/release/libgeartrain.so");
     let binary = std::fs::read(&binary).map_err(|e| format!("{}: {e}", binary.display()))?;
     let build = root().join("build");
@@ -106,8 +77,7 @@ fn write_fmu(path: &PathBuf, source: &Source, binary: &[u8]) -> Result<(), Strin
     let name = &source.train.name;
     let file = std::fs::File::create(path).map_err(|e| e.to_string())?;
     let mut zip = zip::ZipWriter::new(file);
-    let options = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated);
+    let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     let xml = model_description(&source.train, &variables);
     let html = documentation(&source.train, &variables, &source.text);
     let mut entries: Vec<(String, &[u8])> = vec![
@@ -121,11 +91,7 @@ fn write_fmu(path: &PathBuf, source: &Source, binary: &[u8]) -> Result<(), Strin
     }
     for (entry, bytes) in entries {
         let exec = entry.ends_with(".so");
-        let opts = if exec {
-            options.unix_permissions(0o755)
-        } else {
-            options
-        };
+        let opts = if exec { options.unix_permissions(0o755) } else { options };
         zip.start_file(entry, opts).map_err(|e| e.to_string())?;
         zip.write_all(bytes).map_err(|e| e.to_string())?;
     }
@@ -138,14 +104,9 @@ pub fn write_model_descriptions() -> Result<(), String> {
     let folder = root().join("modelDescription");
     std::fs::create_dir_all(&folder).map_err(|e| e.to_string())?;
     for name in PRESET_NAMES {
-        let train = Train::from_toml(preset_text(name).expect("listed preset"), name)
-            .map_err(|e| e.to_string())?;
+        let train = Train::from_toml(preset_text(name).expect("listed preset"), name).map_err(|e| e.to_string())?;
         let path = folder.join(format!("{name}.xml"));
-        std::fs::write(
-            &path,
-            model_description(&train, &interface::variables(&train)),
-        )
-        .map_err(|e| format!("{}: {e}", path.display()))?;
+        std::fs::write(&path, model_description(&train, &interface::variables(&train))).map_err(|e| format!("{}: {e}", path.display()))?;
         println!("wrote {}", path.display());
     }
     Ok(())

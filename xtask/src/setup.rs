@@ -31,11 +31,7 @@ fn libclang_present() -> bool {
     if std::env::var_os("LIBCLANG_PATH").is_some() {
         return true;
     }
-    Command::new("ldconfig")
-        .arg("-p")
-        .output()
-        .map(|o| String::from_utf8_lossy(&o.stdout).contains("libclang"))
-        .unwrap_or(false)
+    Command::new("ldconfig").arg("-p").output().map(|o| String::from_utf8_lossy(&o.stdout).contains("libclang")).unwrap_or(false)
 }
 
 /// Installs a Debian package as root, or explains what is missing.
