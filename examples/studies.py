@@ -108,14 +108,15 @@ def start_values(fmu_file):
 EV_RATIO = (51 / 19) * (83 / 23)  # output torque / motor torque of EvReducer (seed 003 sec. 1.2)
 
 
+# Maximum continuous motor torque of seed 003 Fig. 3.9 at the speeds its text names (rpm, N m):
+# 165.5 N m at 100 rpm, 158 N m at 6000 rpm and 102.5 N m at 9000 rpm (sec. 4.1),
+# 60 N m at 12000 rpm (sec. 3.3); linear between them (the bench's sweep uses the same points).
+MOTOR_CURVE = ([100.0, 6000.0, 9000.0, 12000.0], [165.5, 158.0, 102.5, 60.0])
+
+
 def motor_torque(rpm):
-    """Maximum continuous motor torque of seed 003 Fig. 3.9, N m: 165.5 N m at 100 rpm falling
-    to 158 N m at 6000 rpm (sec. 4.1 names both), then falling to 60 N m at 12000 rpm (sec. 3.3);
-    chosen: linear below 6000 rpm, T = 158 (6000 / n)^p above, p fitted to the 12000 rpm point."""
-    rpm = np.asarray(rpm, dtype=float)
-    p = np.log(158 / 60) / np.log(2)
-    low = 165.5 + (158 - 165.5) * (rpm - 100) / (6000 - 100)
-    return np.where(rpm <= 6000, low, 158 * (6000 / np.maximum(rpm, 1)) ** p)
+    """Motor torque on the curve of seed 003 Fig. 3.9, N m."""
+    return np.interp(rpm, *MOTOR_CURVE)
 
 
 def ev_operating_point(rpm):

@@ -1521,7 +1521,7 @@
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="solver.tolerance" valueReference="491" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1e-14" max="0.01" start="1e-7"/>
+      <Real min="1e-14" max="0.01" start="1e-5"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

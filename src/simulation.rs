@@ -14,8 +14,10 @@ use nalgebra::DVector;
 /// Displacement scale of the error control, m: errors are controlled relative to
 /// max(|u|, this) along the line of action (1 um, the scale of a transmission-error ripple).
 const DISPLACEMENT_SCALE: f64 = 1e-6;
-/// Internal steps per period of the highest excited mesh harmonic, at most.
-const STEPS_PER_HARMONIC_PERIOD: f64 = 8.0;
+/// Internal steps per period of the highest excited mesh harmonic, at least: a guard against
+/// steps that skip whole excitation periods; each step samples the excitation at six stages,
+/// and error control decides below it (`cargo xtask bench` measures the DTE error).
+const STEPS_PER_HARMONIC_PERIOD: f64 = 2.0;
 
 #[derive(Debug, Clone)]
 pub struct Simulation {
@@ -47,6 +49,55 @@ pub struct Simulation {
     port_names: Vec<String>,
     /// |dte| beyond which a run is taken to grow without bound, m.
     runaway_limit: f64,
+}
+
+/// Stiffness jumps closer in time than this, s, are taken as one instant.
+const SIMULTANEOUS_JUMPS: f64 = 1e-9;
+/// A communication step that meets more stiffness jumps than this is refused.
+const MAX_JUMP_SEGMENTS: usize = 400_000;
+
+/// The interval between two jumps of a mesh's stiffness that its phase is in: the level of the
+/// rectangular wave is held over it (evaluated at `level`, its middle), and `next` is the
+/// phase of its end in the direction of turning (+1 or -1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct JumpInterval {
+    next: f64,
+    level: f64,
+    direction: f64,
+}
+
+impl JumpInterval {
+    /// The interval at `phase`; a jump exactly at `phase` counts as behind.
+    fn at(jumps: &[f64], phase: f64, direction: f64) -> JumpInterval {
+        let (mut ahead, mut behind) = (f64::INFINITY, f64::INFINITY);
+        let (mut next, mut previous) = (phase, phase);
+        let base = phase.floor();
+        for k in [base - 1.0, base, base + 1.0, base + 2.0] {
+            for &f in jumps {
+                let distance = (k + f - phase) * direction;
+                if distance > 0.0 && distance < ahead {
+                    (ahead, next) = (distance, k + f);
+                } else if distance <= 0.0 && -distance < behind {
+                    (behind, previous) = (-distance, k + f);
+                }
+            }
+        }
+        JumpInterval { next, level: 0.5 * (previous + next), direction }
+    }
+
+    /// The interval after `next`.
+    fn following(self, jumps: &[f64]) -> JumpInterval {
+        JumpInterval::at(jumps, self.next, self.direction)
+    }
+
+    /// Time until the phase reaches `next`, from the phase and its rate (0 when already there;
+    /// infinite when the mesh does not move toward it).
+    fn time_to_next(self, (phase, rate): (f64, f64)) -> f64 {
+        if rate * self.direction <= 0.0 {
+            return f64::INFINITY;
+        }
+        ((self.next - phase) / rate).max(0.0)
+    }
 }
 
 /// A run is taken to grow without bound when a dynamic TE exceeds this many times the
@@ -284,9 +335,14 @@ impl Simulation {
         }
         self.reset_statistics();
         let drive = self.drive();
-        let segments = self.jump_times(&drive, self.time + h);
+        let mut intervals = self.jump_intervals(&drive);
         self.integrator.max_step = max_step;
-        let dynamics = Dynamics { assembly: &self.assembly, drive: &drive, error_scale: &self.error_scale };
+        let dynamics = Dynamics {
+            assembly: &self.assembly,
+            drive: &drive,
+            error_scale: &self.error_scale,
+            level_phases: std::cell::RefCell::new(intervals.iter().map(|i| i.map(|i| i.level)).collect()),
+        };
         let meshes = &self.assembly.meshes;
         let statistics = &mut self.statistics;
         let stages = &mut self.stages;
@@ -297,9 +353,8 @@ impl Simulation {
         let integrator = &mut self.integrator;
         let mut observe = |t: f64, y: &[f64]| {
             let (u, du) = y.split_at(n);
-            let (theta, omega) = (drive.theta(t), drive.omega(t));
             states.clear();
-            states.extend(meshes.iter().map(|m| mesh_state(m, theta, omega, u, du)));
+            states.extend((0..meshes.len()).map(|m| dynamics.mesh_state(m, t, u, du)));
             for (s, stats) in states.iter().zip(statistics.iter_mut()) {
                 stats.add(t, s);
             }
@@ -316,16 +371,57 @@ impl Simulation {
             }
         };
         // Integrate from jump to jump of the stiffness waveforms, so that no internal step
-        // straddles a discontinuity (the derivative after a jump is a new start).
+        // straddles a discontinuity (the derivative after a jump is a new start). A jump's time
+        // is predicted from the phase and its rate; the integration stops at 90 % of the way,
+        // predicts again over the short rest (error ~ u'' tau^2, far below a nanosecond) and
+        // switches the level there.
         let mut result = Ok(());
         let mut t = self.time;
-        for end in segments {
-            result = integrator.advance(&dynamics, t, &mut self.state, end, &mut observe);
-            if result.is_err() {
+        let mut approached = None;
+        let mut segments = 0usize;
+        while t < t_end {
+            let (u, du) = self.state.split_at(n);
+            let (theta, omega) = (drive.theta(t), drive.omega(t));
+            let due: Vec<f64> = meshes
+                .iter()
+                .zip(&intervals)
+                .map(|(mesh, interval)| interval.map_or(f64::INFINITY, |i| i.time_to_next(mesh.phase(theta, omega, u, du))))
+                .collect();
+            let next = due.iter().copied().enumerate().min_by(|a, b| a.1.total_cmp(&b.1));
+            let (target, switch) = match next {
+                Some((m, dt)) if t + dt < t_end => {
+                    if approached != Some(m) && dt > SIMULTANEOUS_JUMPS {
+                        approached = Some(m);
+                        (t + 0.99 * dt, None)
+                    } else {
+                        (t + dt, Some(dt))
+                    }
+                }
+                _ => (t_end, None),
+            };
+            if target > t {
+                result = integrator.advance(&dynamics, t, &mut self.state, target, &mut observe);
+                if result.is_err() {
+                    break;
+                }
+                integrator.restart();
+                t = target;
+            }
+            // Every mesh whose jump falls on this instant switches with it (meshes driven by
+            // one pinion jump together): no sample may see one switched and the other not.
+            if let Some(dt) = switch {
+                for m in (0..due.len()).filter(|&m| due[m] <= dt + SIMULTANEOUS_JUMPS) {
+                    let jumps = meshes[m].excitation.jumps();
+                    intervals[m] = intervals[m].map(|i| i.following(jumps));
+                    dynamics.level_phases.borrow_mut()[m] = intervals[m].map(|i| i.level);
+                }
+                approached = None;
+            }
+            segments += 1;
+            if segments > MAX_JUMP_SEGMENTS {
+                result = Err(SolverError::Refused(format!("a step of {h} s meets over {MAX_JUMP_SEGMENTS} stiffness jumps: use shorter communication steps")));
                 break;
             }
-            integrator.restart();
-            t = end;
         }
         if let Some((t, m, dte)) = runaway {
             return Err(SolverError::Diverged {
@@ -365,43 +461,20 @@ impl Simulation {
         Ok(())
     }
 
-    /// The ends of the integration segments of a step: the times in (t, t_end) at which a
-    /// stiffness waveform jumps (predicted from the mesh phase and its rate at the step's
-    /// start), then t_end.
-    fn jump_times(&self, drive: &PortDrive, t_end: f64) -> Vec<f64> {
+    /// Per mesh whose stiffness jumps, the interval between jumps that its phase is in at the
+    /// step's start, in the direction the driving gear turns.
+    fn jump_intervals(&self, drive: &PortDrive) -> Vec<Option<JumpInterval>> {
         let n = self.assembly.dimension();
         let (u, du) = self.state.split_at(n);
-        let mut times = Vec::new();
-        for m in &self.assembly.meshes {
-            let jumps = m.excitation.jumps();
-            if jumps.is_empty() {
-                continue;
-            }
-            let (phase, rate) = m.phase(drive.theta0, drive.omega0, u, du);
-            if rate == 0.0 || !rate.is_finite() {
-                continue;
-            }
-            let span = t_end - self.time;
-            for &f in jumps {
-                // The jumps at phases k + f ahead of the current phase, in the direction of turning.
-                let direction = rate.signum();
-                let mut k = if direction > 0.0 { (phase - f).floor() + 1.0 } else { (phase - f).ceil() - 1.0 };
-                loop {
-                    let dt = (k + f - phase) / rate;
-                    if dt >= span || times.len() > 100_000 {
-                        break;
-                    }
-                    times.push(self.time + dt);
-                    k += direction;
-                }
-            }
-        }
-        times.sort_by(f64::total_cmp);
-        // Segments shorter than a nanosecond merge into their neighbours.
-        times.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
-        times.retain(|&t| t_end - t > 1e-9);
-        times.push(t_end);
-        times
+        self.assembly
+            .meshes
+            .iter()
+            .map(|m| {
+                let jumps = m.excitation.jumps();
+                let direction = (m.driver_ratio * drive.omega0).signum();
+                (!jumps.is_empty() && drive.omega0 != 0.0).then(|| JumpInterval::at(jumps, m.phase(drive.theta0, drive.omega0, u, du).0, direction))
+            })
+            .collect()
     }
 
     /// Moves the rigid-body part of u (its M-projection on r) into Theta and Omega, so that u
@@ -571,5 +644,10 @@ impl Simulation {
     /// Accepted internal integration steps so far.
     pub fn internal_steps(&self) -> u64 {
         self.integrator.steps()
+    }
+
+    /// Rejected internal steps so far (each cost a right-hand side evaluation series).
+    pub fn rejected_steps(&self) -> u64 {
+        self.integrator.rejected_steps()
     }
 }

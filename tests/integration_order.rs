@@ -119,3 +119,57 @@ fn parametric_instability_fills_the_first_region_and_nothing_else() {
         assert!(!grows(0.2, 0.06, r), "zeta 0.06 must not grow at r = {r}");
     }
 }
+
+/// DTE of every mesh after each of `steps` communication steps of length h.
+fn dte_run(train: &Train, h: f64, steps: usize) -> Vec<Vec<f64>> {
+    let mut sim = Simulation::new(train).unwrap();
+    sim.initialize(0.0).unwrap();
+    (0..steps)
+        .map(|_| {
+            sim.step(h).unwrap();
+            (0..train.meshes.len()).map(|m| sim.mesh(m).dte).collect()
+        })
+        .collect()
+}
+
+/// Largest |a - b| over the run relative to b's peak-to-peak, worst mesh.
+fn relative_error(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
+    (0..b[0].len())
+        .map(|m| {
+            let pp = b.iter().map(|r| r[m]).fold(f64::MIN, f64::max) - b.iter().map(|r| r[m]).fold(f64::MAX, f64::min);
+            a.iter().zip(b).map(|(x, y)| (x[m] - y[m]).abs()).fold(0.0, f64::max) / pp
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn rectangular_stiffness_jumps_are_integrated_to_the_accuracy_target() {
+    // DoubleInputSplit's split meshes jump between one and two tooth pairs ~41000 times a
+    // second. The integrator stops at every jump predicted at the step's start and holds the
+    // level between jumps: the default tolerance stays within 0.1 % of the DTE p-p of a
+    // converged run, and the result does not depend on the communication step.
+    let train = Train::from_toml(preset_text("DoubleInputSplit").unwrap(), "preset").unwrap();
+    let mut tight = train.clone();
+    tight.solver.tolerance = 1e-10;
+    let reference = dte_run(&tight, 1e-3, 20);
+    let default = dte_run(&train, 1e-3, 20);
+    assert!(relative_error(&default, &reference) < 1e-3, "{}", relative_error(&default, &reference));
+    let fine: Vec<Vec<f64>> = dte_run(&tight, 1e-4, 200).into_iter().skip(9).step_by(10).collect();
+    assert!(relative_error(&fine, &reference) < 1e-5, "{}", relative_error(&fine, &reference));
+    // The two split meshes of one pinion jump at the same instant and switch together: the
+    // stage's load sharing (a maximum over sampled forces, which a half-switched sample
+    // would spoil) does not depend on the tolerance.
+    let sharing = |tolerance: f64| {
+        let mut train = train.clone();
+        train.solver.tolerance = tolerance;
+        train.meshes[train.mesh_index("right_split_1").unwrap()].ste_mean = 20e-6;
+        let mut sim = Simulation::new(&train).unwrap();
+        sim.initialize(0.0).unwrap();
+        for _ in 0..10 {
+            sim.step(1e-3).unwrap();
+        }
+        sim.stage(0).coefficient()
+    };
+    let (loose, tight) = (sharing(1e-5), sharing(1e-10));
+    assert!((loose - tight).abs() < 1e-6 * tight, "{loose} vs {tight}");
+}

@@ -18,6 +18,9 @@ fn conservative_gear_pair() -> Train {
     for p in &mut t.ports {
         p.shaft_damping_ratio = 0.0;
     }
+    // The energy balance is checked at a tolerance tighter than the default 1e-5 (which keeps
+    // DTE errors under 0.1 % and lets the energy drift by 2.7e-6 over these 1000 cycles).
+    t.solver.tolerance = 1e-7;
     t
 }
 

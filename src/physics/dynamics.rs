@@ -65,8 +65,13 @@ pub struct MeshState {
 }
 
 pub fn mesh_state(m: &MeshElement, theta: f64, omega: f64, u: &[f64], du: &[f64]) -> MeshState {
+    mesh_state_at_level(m, theta, omega, u, du, None)
+}
+
+/// `mesh_state` with the level of a jumping stiffness taken at `level_phase` when given.
+pub fn mesh_state_at_level(m: &MeshElement, theta: f64, omega: f64, u: &[f64], du: &[f64], level_phase: Option<f64>) -> MeshState {
     let (phase, phase_rate) = m.phase(theta, omega, u, du);
-    let (stiffness, ste, ste_slope) = m.excitation.at(phase);
+    let (stiffness, ste, ste_slope) = m.excitation.at_level(phase, level_phase.unwrap_or(phase));
     let dte = m.project(u);
     let deformation_rate = m.project(du) - ste_slope * phase_rate;
     let force = stiffness * (dte - ste) + m.damping * deformation_rate;
@@ -78,6 +83,16 @@ pub struct Dynamics<'a> {
     pub assembly: &'a Assembly,
     pub drive: &'a PortDrive,
     pub error_scale: &'a [f64],
+    /// Per mesh, the phase at which a jumping stiffness takes its level during the current
+    /// integration segment (None: the mesh has no jumps).
+    pub level_phases: std::cell::RefCell<Vec<Option<f64>>>,
+}
+
+impl Dynamics<'_> {
+    pub fn mesh_state(&self, mesh: usize, t: f64, u: &[f64], du: &[f64]) -> MeshState {
+        let level = self.level_phases.borrow().get(mesh).copied().flatten();
+        mesh_state_at_level(&self.assembly.meshes[mesh], self.drive.theta(t), self.drive.omega(t), u, du, level)
+    }
 }
 
 impl OdeSystem for Dynamics<'_> {
@@ -107,9 +122,8 @@ impl OdeSystem for Dynamics<'_> {
                 acc[i] -= asm.mass[i] * asm.rigid[i] * self.drive.acceleration;
             }
         }
-        let (theta, omega) = (self.drive.theta(t), self.drive.omega(t));
-        for m in &asm.meshes {
-            let force = mesh_state(m, theta, omega, u, du).force;
+        for (index, m) in asm.meshes.iter().enumerate() {
+            let force = self.mesh_state(index, t, u, du).force;
             for &(i, c) in &m.v {
                 acc[i] -= c * force;
             }

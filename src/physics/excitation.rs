@@ -288,8 +288,18 @@ impl MeshExcitation {
     /// e(phi) = e_mean + te_scale (w_e(phi) - e_mean) + te_amplitude sin(2 pi phi + te_phase)
     /// and d e / d phi, from one sin/cos pair (this runs in every right-hand side).
     pub fn at(&self, phi: f64) -> (f64, f64, f64) {
+        self.at_level(phi, phi)
+    }
+
+    /// The same with a stiffness that jumps (rectangular wave) taken at `level_phi`: the
+    /// integrator holds its level over a segment between jumps (`Simulation::step`), so that no
+    /// internal step meets the jump whatever the small vibratory part of the phase does.
+    pub fn at_level(&self, phi: f64, level_phi: f64) -> (f64, f64, f64) {
         let (s1, c1) = (2.0 * PI * phi).sin_cos();
-        let w_k = self.stiffness.eval_at(phi, s1, c1).0;
+        let w_k = match self.stiffness {
+            Shape::Rectangular { .. } => self.stiffness.eval_at(level_phi, s1, c1).0,
+            _ => self.stiffness.eval_at(phi, s1, c1).0,
+        };
         let (w_e, slope) = self.ste.eval_at(phi, s1, c1);
         let (sp, cp) = self.te_phase;
         let (s, c) = (s1 * cp + c1 * sp, c1 * cp - s1 * sp);
@@ -343,8 +353,10 @@ impl MeshExcitation {
     pub fn harmonics(&self) -> usize {
         let count = |s: &Shape| match s {
             Shape::Fourier(f) => f.harmonics(),
-            // Kinks and jumps: resolve them to about 1/40 of the cycle.
-            _ => 5,
+            // Jumps end the integration segments and the level holds within one: nothing to resolve.
+            Shape::Rectangular { .. } => 1,
+            // Kinks: resolve them to about 1/40 of the cycle.
+            Shape::ContactLines { .. } | Shape::Table { .. } => 5,
         };
         count(&self.stiffness).max(count(&self.ste)).max(1)
     }

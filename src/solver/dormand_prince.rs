@@ -31,6 +31,7 @@ pub struct DormandPrince {
     h: Option<f64>,
     err_old: f64,
     steps: u64,
+    rejected: u64,
     k: Vec<Vec<f64>>,
     stage: Vec<f64>,
     fsal_valid: bool,
@@ -38,7 +39,7 @@ pub struct DormandPrince {
 
 impl DormandPrince {
     pub fn new(rtol: f64, max_step: f64) -> DormandPrince {
-        DormandPrince { rtol, max_step, h: None, err_old: 1e-4, steps: 0, k: Vec::new(), stage: Vec::new(), fsal_valid: false }
+        DormandPrince { rtol, max_step, h: None, err_old: 1e-4, steps: 0, rejected: 0, k: Vec::new(), stage: Vec::new(), fsal_valid: false }
     }
 
     /// The step-size history (next step, last error, step count), for saving a state; the
@@ -140,6 +141,7 @@ impl Integrator for DormandPrince {
             } else {
                 let fac = (SAFETY * err.powf(-ALPHA)).clamp(FAC_MIN, 1.0);
                 h = h_try * fac;
+                self.rejected += 1;
                 if h < 1e-14 * t.abs().max(1.0) {
                     return Err(SolverError::Diverged { time: t, reason: format!("the step size collapsed to {h:e} s (error estimate {err:e})") });
                 }
@@ -151,5 +153,9 @@ impl Integrator for DormandPrince {
 
     fn steps(&self) -> u64 {
         self.steps
+    }
+
+    fn rejected_steps(&self) -> u64 {
+        self.rejected
     }
 }

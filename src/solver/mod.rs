@@ -39,4 +39,6 @@ pub trait Integrator {
 
     /// Accepted internal steps since construction.
     fn steps(&self) -> u64;
+    /// Rejected (repeated with a shorter step) internal steps since construction.
+    fn rejected_steps(&self) -> u64;
 }

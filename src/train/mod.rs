@@ -103,8 +103,10 @@ pub struct SolverSettings {
     pub tolerance: f64,
 }
 
+/// The fastest tolerance that keeps every preset's DTE within 0.1 % of its peak-to-peak of a
+/// converged run (measured by `cargo xtask bench`: at most 0.02 %).
 fn default_tolerance() -> f64 {
-    1e-7
+    1e-5
 }
 
 impl Default for SolverSettings {

@@ -3,10 +3,11 @@ kinematics, seed 000's shaft-angle and mesh-phase studies (Tables I and II), see
 frequencies in the DTE spectrum."""
 
 import math
+import sys
 
 import numpy as np
 import pytest
-from fmpy import simulate_fmu
+from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
 from conftest import ROOT, Slave, fmu_path
@@ -138,3 +139,19 @@ def test_seed_003_dte_spectrum_peaks_at_the_mesh_frequencies(rpm):
         peak = frequencies[np.argmax(spectrum[1:]) + 1]
         harmonics = mesh_frequency[mesh] * np.arange(1, 5)
         assert np.min(np.abs(harmonics - peak)) <= bin_width, f"{mesh} at {rpm} rpm: peak {peak} Hz, mesh harmonics {harmonics}"
+
+
+@pytest.mark.parametrize("name", ["GearPair", "EvReducer"])
+def test_fmu_agrees_with_the_independent_scipy_peer(name):
+    """The bench's peer (xtask/peer/scipy_peer.py) assembles the equations in numpy from the
+    gear-train file and integrates them with scipy; at tight tolerances both give one DTE."""
+    import subprocess
+
+    path = fmu_path(name)
+    out = subprocess.run([sys.executable, str(ROOT / "xtask/peer/scipy_peer.py"), path, "0.03", "1e-10"], capture_output=True, text=True, check=True).stdout
+    peer = np.array([[float(x) for x in line.split(",")] for line in out.splitlines()[2:]])
+    meshes = [v.name for v in read_model_description(path).modelVariables if v.name.endswith(".dte")]
+    result = simulate_fmu(path, stop_time=0.03, step_size=1e-3, output_interval=1e-3, output=meshes, start_values={"solver.tolerance": 1e-10})
+    for j, mesh in enumerate(meshes):
+        dte = result[mesh][1:]
+        assert np.max(np.abs(dte - peer[:, j])) < 1e-6 * np.ptp(dte), mesh

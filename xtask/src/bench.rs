@@ -3,7 +3,8 @@
 //! Per preset at its nominal operating point: real-time factor and internal steps per second
 //! of the native simulation (1 ms communication steps), the largest DTE error against a
 //! converged reference (tolerance 1e-11) relative to the DTE peak-to-peak, the same FMU driven
-//! by fmpy at 1 ms, cost per simulated second per coordinate (scaling), the seed 003 sweep
+//! by fmpy at 1 ms, the scipy DOP853 peer (xtask/peer/scipy_peer.py) at the same accuracy, cost
+//! per simulated second per coordinate (scaling), the seed 003 sweep
 //! (EvReducer at 120 speeds on both cores) and the resident-size growth of live instances.
 //! `--smoke` runs everything short, for CI: numbers, not targets.
 
@@ -21,8 +22,8 @@ struct Sizes {
 }
 
 /// Runs a train for `duration` at 1 ms communication steps; the DTE of every mesh after each
-/// step, the wall time and the internal steps.
-fn run(train: &Train, duration: f64) -> (Vec<Vec<f64>>, f64, u64) {
+/// step, the wall time and the accepted and rejected internal steps.
+fn run(train: &Train, duration: f64) -> (Vec<Vec<f64>>, f64, u64, u64) {
     let mut sim = Simulation::new(train).expect("presets are valid");
     sim.initialize(0.0).expect("presets initialise");
     let steps = (duration / 1e-3).round() as usize;
@@ -32,7 +33,7 @@ fn run(train: &Train, duration: f64) -> (Vec<Vec<f64>>, f64, u64) {
         sim.step(1e-3).expect("presets run");
         dte.push((0..train.meshes.len()).map(|m| sim.mesh(m).dte).collect());
     }
-    (dte, start.elapsed().as_secs_f64(), sim.internal_steps())
+    (dte, start.elapsed().as_secs_f64(), sim.internal_steps(), sim.rejected_steps())
 }
 
 /// Largest |dte - reference| over the run, relative to the reference's DTE peak-to-peak, in %.
@@ -66,6 +67,47 @@ fn fmpy_wall(python: &std::path::Path, fmu: &std::path::Path, duration: f64) -> 
         return Err(String::from_utf8_lossy(&out.stderr).into_owned());
     }
     String::from_utf8_lossy(&out.stdout).trim().parse().map_err(|e| format!("fmpy timing: {e}"))
+}
+
+/// The scipy peer (xtask/peer/scipy_peer.py) on an FMU: its wall time and DTE of every mesh after
+/// each 1 ms, or None for a train it does not cover (it says why on stderr).
+fn scipy_peer(python: &std::path::Path, fmu: &std::path::Path, duration: f64, rtol: f64) -> Result<Option<(f64, Vec<Vec<f64>>)>, String> {
+    let script = crate::root().join("xtask/peer/scipy_peer.py");
+    let out = Command::new(python).arg(script).arg(fmu).arg(duration.to_string()).arg(rtol.to_string()).output().map_err(|e| e.to_string())?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    if !out.status.success() {
+        let reason = String::from_utf8_lossy(&out.stderr);
+        return if reason.contains("the peer covers") { Ok(None) } else { Err(format!("scipy peer: {reason}")) };
+    }
+    let mut lines = text.lines();
+    let wall = lines.next().and_then(|l| l.strip_prefix("wall ")).and_then(|w| w.parse().ok()).ok_or("scipy peer: no wall time")?;
+    let _rhs = lines.next();
+    let dte = lines.map(|l| l.split(',').map(|x| x.parse().unwrap_or(f64::NAN)).collect()).collect();
+    Ok(Some((wall, dte)))
+}
+
+/// The fastest peer run whose DTE error is at most `error` (in % of the p-p, against
+/// `reference`): (rtol, wall). Tolerances from 1e-3 down to 1e-11.
+fn scipy_at_equal_accuracy(
+    python: &std::path::Path,
+    fmu: &std::path::Path,
+    duration: f64,
+    reference: &[Vec<f64>],
+    error: f64,
+) -> Result<Option<(f64, f64, f64)>, String> {
+    for exponent in 3..=11 {
+        let rtol = 10f64.powi(-exponent);
+        match scipy_peer(python, fmu, duration, rtol)? {
+            None => return Ok(None),
+            Some((wall, dte)) => {
+                let peer_error = dte_error(&dte, reference);
+                if peer_error <= error {
+                    return Ok(Some((rtol, wall, peer_error)));
+                }
+            }
+        }
+    }
+    Ok(None)
 }
 
 /// Motor torque of seed 003 Fig. 3.9 at a speed, N m (linear between its points).
@@ -147,26 +189,46 @@ pub fn bench(args: &[String]) -> Result<(), String> {
     let python = setup::python_environment()?;
     let fmus = package::fmu_command(&[])?;
     println!("\nbench{}: native at 1 ms communication steps, {} s simulated per preset", if smoke { " (smoke)" } else { "" }, sizes.duration);
-    println!("{:<18}{:>6}{:>12}{:>16}{:>14}{:>14}{:>18}", "preset", "dofs", "real-time x", "steps/s wall", "DTE err %pp", "fmpy/native", "us/(sim s dof)");
+    println!(
+        "{:<18}{:>6}{:>12}{:>16}{:>10}{:>14}{:>14}{:>18}{:>30}",
+        "preset", "dofs", "real-time x", "steps/s wall", "rejected", "DTE err %pp", "fmpy/native", "us/(sim s dof)", "scipy DOP853/native (rtol)"
+    );
+    let mut peer_notes = Vec::new();
     for (name, fmu) in PRESET_NAMES.iter().zip(&fmus) {
         let train = preset(name).expect("listed preset");
-        let (dte, wall, steps) = run(&train, sizes.duration);
+        // The fastest of three runs: the machine is shared, and noise only ever adds time.
+        let (dte, wall, steps, rejected) =
+            (0..3).map(|_| run(&train, sizes.duration)).min_by(|a, b| a.1.total_cmp(&b.1)).expect("three runs");
         let mut tight = train.clone();
         tight.solver.tolerance = 1e-11;
-        let (reference, _, _) = run(&tight, sizes.duration);
+        let (reference, ..) = run(&tight, sizes.duration);
         let dofs = Simulation::new(&train).expect("valid").assembly.dimension();
-        let fmpy = fmpy_wall(&python, fmu, sizes.duration)?;
+        let fmpy = fmpy_wall(&python, fmu, sizes.duration)?.min(fmpy_wall(&python, fmu, sizes.duration)?);
+        let error = dte_error(&dte, &reference);
+        let peer = match scipy_at_equal_accuracy(&python, fmu, sizes.duration, &reference, error)? {
+            Some((rtol, peer_wall, peer_error)) => {
+                peer_notes.push(format!("{name}: scipy at rtol {rtol:e} has DTE error {peer_error:.4} % of the p-p (native {error:.4} %)"));
+                format!("{:.0} ({rtol:e})", peer_wall / wall)
+            }
+            None => "not covered".to_string(),
+        };
         println!(
-            "{:<18}{:>6}{:>12.2}{:>16.0}{:>14.4}{:>14.2}{:>18.1}",
+            "{:<18}{:>6}{:>12.2}{:>16.0}{:>10}{:>14.4}{:>14.2}{:>18.1}{:>30}",
             name,
             dofs,
             sizes.duration / wall,
             steps as f64 / wall,
-            dte_error(&dte, &reference),
+            rejected,
+            error,
             fmpy / wall,
-            1e6 * wall / sizes.duration / dofs as f64
+            1e6 * wall / sizes.duration / dofs as f64,
+            peer
         );
     }
+    for note in peer_notes {
+        println!("  {note}");
+    }
+    println!("  the scipy peer (xtask/peer/scipy_peer.py) covers Fourier waveforms on the pressure-angle line of action without beams");
     let wall = sweep(sizes.sweep_points, sizes.sweep_duration);
     println!(
         "\nseed 003 sweep: EvReducer at {} speeds, 100-12000 rpm on the motor curve, {} s each, 2 threads: {wall:.2} s wall (seed 003's FE approach: 4,900 s per point)",
@@ -175,8 +237,9 @@ pub fn bench(args: &[String]) -> Result<(), String> {
     // The first second against 100 s, and 50 s against 100 s: a difference that shrinks with
     // the later start is a transient still decaying, one that does not is drift.
     let windows: &[(f64, f64)] = if smoke { &[(0.01, 0.02)] } else { &[(1.0, 100.0), (50.0, 100.0)] };
-    let tolerance = preset("GearPair").expect("preset").solver.tolerance;
-    for &(t1, t2) in windows {
+    let default_tolerance = preset("GearPair").expect("preset").solver.tolerance;
+    let tolerances: &[f64] = if smoke { &[default_tolerance] } else { &[default_tolerance, 1e-9] };
+    for (&(t1, t2), &tolerance) in windows.iter().flat_map(|w| tolerances.iter().map(move |t| (w, t))) {
         let start = Instant::now();
         let precision = long_run_precision(t1, t2, tolerance);
         println!(
