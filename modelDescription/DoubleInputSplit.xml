@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DoubleInputSplit" guid="{cea45b9a-de29-ee61-8d87-b26dd4783406}" description="Double-input split-torque transmission (seed 001 Table 1): two speed-driven engines, torque-driven rotor" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DoubleInputSplit" guid="{c1c954f8-14f5-9795-bac2-f30a76c579f2}" description="Double-input split-torque transmission (seed 001 Table 1): two speed-driven engines, torque-driven rotor" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DoubleInputSplit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -92,1777 +92,1825 @@
     <ScalarVariable name="right_split_1.dte_pp" valueReference="14" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.force_max" valueReference="15" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.contact" valueReference="15" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.force_max" valueReference="16" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.dte" valueReference="16" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.dte" valueReference="17" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.force" valueReference="17" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.force" valueReference="18" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.stiffness" valueReference="18" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.stiffness" valueReference="19" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.ste" valueReference="19" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.ste" valueReference="20" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.dte_rms" valueReference="20" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.dte_rms" valueReference="21" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.dte_pp" valueReference="21" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.dte_pp" valueReference="22" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.force_max" valueReference="22" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.contact" valueReference="23" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.force_max" valueReference="24" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.dte" valueReference="23" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.dte" valueReference="25" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.force" valueReference="24" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.force" valueReference="26" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.stiffness" valueReference="25" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.stiffness" valueReference="27" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.ste" valueReference="26" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.ste" valueReference="28" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.dte_rms" valueReference="27" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.dte_rms" valueReference="29" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.dte_pp" valueReference="28" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.dte_pp" valueReference="30" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.force_max" valueReference="29" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.contact" valueReference="31" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.force_max" valueReference="32" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.dte" valueReference="30" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.dte" valueReference="33" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.force" valueReference="31" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.force" valueReference="34" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.stiffness" valueReference="32" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.stiffness" valueReference="35" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.ste" valueReference="33" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.ste" valueReference="36" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.dte_rms" valueReference="34" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.dte_rms" valueReference="37" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.dte_pp" valueReference="35" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.dte_pp" valueReference="38" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.force_max" valueReference="36" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.contact" valueReference="39" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.force_max" valueReference="40" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.dte" valueReference="37" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.dte" valueReference="41" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.force" valueReference="38" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.force" valueReference="42" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.stiffness" valueReference="39" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.stiffness" valueReference="43" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.ste" valueReference="40" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.ste" valueReference="44" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.dte_rms" valueReference="41" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.dte_rms" valueReference="45" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.dte_pp" valueReference="42" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.dte_pp" valueReference="46" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.force_max" valueReference="43" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.contact" valueReference="47" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.force_max" valueReference="48" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.dte" valueReference="44" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.dte" valueReference="49" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.force" valueReference="45" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.force" valueReference="50" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.stiffness" valueReference="46" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.stiffness" valueReference="51" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.ste" valueReference="47" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.ste" valueReference="52" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.dte_rms" valueReference="48" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.dte_rms" valueReference="53" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.dte_pp" valueReference="49" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.dte_pp" valueReference="54" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.force_max" valueReference="50" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.contact" valueReference="55" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.force_max" valueReference="56" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.dte" valueReference="51" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.dte" valueReference="57" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.force" valueReference="52" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.force" valueReference="58" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.stiffness" valueReference="53" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.stiffness" valueReference="59" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.ste" valueReference="54" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.ste" valueReference="60" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.dte_rms" valueReference="55" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.dte_rms" valueReference="61" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.dte_pp" valueReference="56" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.dte_pp" valueReference="62" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.force_max" valueReference="57" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.contact" valueReference="63" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.force_max" valueReference="64" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.dte" valueReference="58" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.dte" valueReference="65" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.force" valueReference="59" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.force" valueReference="66" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.stiffness" valueReference="60" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.stiffness" valueReference="67" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.ste" valueReference="61" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.ste" valueReference="68" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.dte_rms" valueReference="62" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.dte_rms" valueReference="69" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.dte_pp" valueReference="63" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.dte_pp" valueReference="70" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.force_max" valueReference="64" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.contact" valueReference="71" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.force_max" valueReference="72" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion_support.fx" valueReference="65" description="force bearing right_pinion_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_pinion_support.fx" valueReference="73" description="force bearing right_pinion_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion_support.fy" valueReference="66" description="force bearing right_pinion_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_pinion_support.fy" valueReference="74" description="force bearing right_pinion_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion_support.fz" valueReference="67" description="force bearing right_pinion_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_pinion_support.fz" valueReference="75" description="force bearing right_pinion_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_support.fx" valueReference="68" description="force bearing right_1_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_support.fx" valueReference="76" description="force bearing right_1_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_support.fy" valueReference="69" description="force bearing right_1_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_support.fy" valueReference="77" description="force bearing right_1_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_support.fz" valueReference="70" description="force bearing right_1_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_support.fz" valueReference="78" description="force bearing right_1_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_support.fx" valueReference="71" description="force bearing right_2_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_support.fx" valueReference="79" description="force bearing right_2_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_support.fy" valueReference="72" description="force bearing right_2_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_support.fy" valueReference="80" description="force bearing right_2_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_support.fz" valueReference="73" description="force bearing right_2_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_support.fz" valueReference="81" description="force bearing right_2_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion_support.fx" valueReference="74" description="force bearing left_pinion_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_pinion_support.fx" valueReference="82" description="force bearing left_pinion_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion_support.fy" valueReference="75" description="force bearing left_pinion_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_pinion_support.fy" valueReference="83" description="force bearing left_pinion_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion_support.fz" valueReference="76" description="force bearing left_pinion_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_pinion_support.fz" valueReference="84" description="force bearing left_pinion_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_support.fx" valueReference="77" description="force bearing left_1_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_support.fx" valueReference="85" description="force bearing left_1_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_support.fy" valueReference="78" description="force bearing left_1_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_support.fy" valueReference="86" description="force bearing left_1_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_support.fz" valueReference="79" description="force bearing left_1_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_support.fz" valueReference="87" description="force bearing left_1_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_support.fx" valueReference="80" description="force bearing left_2_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_support.fx" valueReference="88" description="force bearing left_2_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_support.fy" valueReference="81" description="force bearing left_2_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_support.fy" valueReference="89" description="force bearing left_2_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_support.fz" valueReference="82" description="force bearing left_2_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_support.fz" valueReference="90" description="force bearing left_2_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="output_support.fx" valueReference="83" description="force bearing output_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_support.fx" valueReference="91" description="force bearing output_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="output_support.fy" valueReference="84" description="force bearing output_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_support.fy" valueReference="92" description="force bearing output_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="output_support.fz" valueReference="85" description="force bearing output_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_support.fz" valueReference="93" description="force bearing output_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.x" valueReference="86" description="translation of the body of gear right_pinion along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_pinion.x" valueReference="94" description="translation of the body of gear right_pinion along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.y" valueReference="87" description="translation of the body of gear right_pinion along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_pinion.y" valueReference="95" description="translation of the body of gear right_pinion along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.z" valueReference="88" description="translation of the body of gear right_pinion along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_pinion.z" valueReference="96" description="translation of the body of gear right_pinion along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.speed" valueReference="89" description="speed of gear right_pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_pinion.speed" valueReference="97" description="speed of gear right_pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.x" valueReference="90" description="translation of the body of gear right_1_spur along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_spur.x" valueReference="98" description="translation of the body of gear right_1_spur along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.y" valueReference="91" description="translation of the body of gear right_1_spur along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_spur.y" valueReference="99" description="translation of the body of gear right_1_spur along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.z" valueReference="92" description="translation of the body of gear right_1_spur along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_spur.z" valueReference="100" description="translation of the body of gear right_1_spur along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.speed" valueReference="93" description="speed of gear right_1_spur" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_spur.speed" valueReference="101" description="speed of gear right_1_spur" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.x" valueReference="94" description="translation of the body of gear right_1_helix along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_helix.x" valueReference="102" description="translation of the body of gear right_1_helix along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.y" valueReference="95" description="translation of the body of gear right_1_helix along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_helix.y" valueReference="103" description="translation of the body of gear right_1_helix along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.z" valueReference="96" description="translation of the body of gear right_1_helix along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_helix.z" valueReference="104" description="translation of the body of gear right_1_helix along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.speed" valueReference="97" description="speed of gear right_1_helix" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_helix.speed" valueReference="105" description="speed of gear right_1_helix" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.x" valueReference="98" description="translation of the body of gear right_2_spur along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_spur.x" valueReference="106" description="translation of the body of gear right_2_spur along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.y" valueReference="99" description="translation of the body of gear right_2_spur along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_spur.y" valueReference="107" description="translation of the body of gear right_2_spur along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.z" valueReference="100" description="translation of the body of gear right_2_spur along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_spur.z" valueReference="108" description="translation of the body of gear right_2_spur along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.speed" valueReference="101" description="speed of gear right_2_spur" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_spur.speed" valueReference="109" description="speed of gear right_2_spur" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.x" valueReference="102" description="translation of the body of gear right_2_helix along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_helix.x" valueReference="110" description="translation of the body of gear right_2_helix along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.y" valueReference="103" description="translation of the body of gear right_2_helix along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_helix.y" valueReference="111" description="translation of the body of gear right_2_helix along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.z" valueReference="104" description="translation of the body of gear right_2_helix along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_helix.z" valueReference="112" description="translation of the body of gear right_2_helix along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.speed" valueReference="105" description="speed of gear right_2_helix" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_helix.speed" valueReference="113" description="speed of gear right_2_helix" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.x" valueReference="106" description="translation of the body of gear left_pinion along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_pinion.x" valueReference="114" description="translation of the body of gear left_pinion along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.y" valueReference="107" description="translation of the body of gear left_pinion along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_pinion.y" valueReference="115" description="translation of the body of gear left_pinion along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.z" valueReference="108" description="translation of the body of gear left_pinion along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_pinion.z" valueReference="116" description="translation of the body of gear left_pinion along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.speed" valueReference="109" description="speed of gear left_pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_pinion.speed" valueReference="117" description="speed of gear left_pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.x" valueReference="110" description="translation of the body of gear left_1_spur along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_spur.x" valueReference="118" description="translation of the body of gear left_1_spur along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.y" valueReference="111" description="translation of the body of gear left_1_spur along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_spur.y" valueReference="119" description="translation of the body of gear left_1_spur along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.z" valueReference="112" description="translation of the body of gear left_1_spur along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_spur.z" valueReference="120" description="translation of the body of gear left_1_spur along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.speed" valueReference="113" description="speed of gear left_1_spur" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_spur.speed" valueReference="121" description="speed of gear left_1_spur" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.x" valueReference="114" description="translation of the body of gear left_1_helix along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_helix.x" valueReference="122" description="translation of the body of gear left_1_helix along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.y" valueReference="115" description="translation of the body of gear left_1_helix along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_helix.y" valueReference="123" description="translation of the body of gear left_1_helix along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.z" valueReference="116" description="translation of the body of gear left_1_helix along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_helix.z" valueReference="124" description="translation of the body of gear left_1_helix along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.speed" valueReference="117" description="speed of gear left_1_helix" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_helix.speed" valueReference="125" description="speed of gear left_1_helix" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.x" valueReference="118" description="translation of the body of gear left_2_spur along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_spur.x" valueReference="126" description="translation of the body of gear left_2_spur along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.y" valueReference="119" description="translation of the body of gear left_2_spur along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_spur.y" valueReference="127" description="translation of the body of gear left_2_spur along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.z" valueReference="120" description="translation of the body of gear left_2_spur along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_spur.z" valueReference="128" description="translation of the body of gear left_2_spur along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.speed" valueReference="121" description="speed of gear left_2_spur" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_spur.speed" valueReference="129" description="speed of gear left_2_spur" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.x" valueReference="122" description="translation of the body of gear left_2_helix along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_helix.x" valueReference="130" description="translation of the body of gear left_2_helix along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.y" valueReference="123" description="translation of the body of gear left_2_helix along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_helix.y" valueReference="131" description="translation of the body of gear left_2_helix along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.z" valueReference="124" description="translation of the body of gear left_2_helix along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_helix.z" valueReference="132" description="translation of the body of gear left_2_helix along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.speed" valueReference="125" description="speed of gear left_2_helix" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_helix.speed" valueReference="133" description="speed of gear left_2_helix" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="output.x" valueReference="126" description="translation of the body of gear output along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.x" valueReference="134" description="translation of the body of gear output along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="output.y" valueReference="127" description="translation of the body of gear output along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.y" valueReference="135" description="translation of the body of gear output along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="output.z" valueReference="128" description="translation of the body of gear output along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.z" valueReference="136" description="translation of the body of gear output along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="output.speed" valueReference="129" description="speed of gear output" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.speed" valueReference="137" description="speed of gear output" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split.load_sharing" valueReference="130" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split.load_sharing" valueReference="138" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split.load_sharing_period" valueReference="131" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split.load_sharing_period" valueReference="139" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence.load_sharing" valueReference="132" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence.load_sharing" valueReference="140" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence.load_sharing_period" valueReference="133" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence.load_sharing_period" valueReference="141" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split.load_sharing" valueReference="134" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split.load_sharing" valueReference="142" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split.load_sharing_period" valueReference="135" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split.load_sharing_period" valueReference="143" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence.load_sharing" valueReference="136" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence.load_sharing" valueReference="144" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence.load_sharing_period" valueReference="137" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence.load_sharing_period" valueReference="145" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].frequency" valueReference="138" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].frequency" valueReference="146" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].torsional" valueReference="139" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].torsional" valueReference="147" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].lateral" valueReference="140" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].lateral" valueReference="148" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].axial" valueReference="141" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].axial" valueReference="149" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].mesh_strain" valueReference="142" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].mesh_strain" valueReference="150" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].bearing_strain" valueReference="143" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].bearing_strain" valueReference="151" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].part" valueReference="144" description="part with the largest share of the kinetic energy of mode 1: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].part" valueReference="152" description="part with the largest share of the kinetic energy of mode 1: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].frequency" valueReference="145" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].frequency" valueReference="153" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].torsional" valueReference="146" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].torsional" valueReference="154" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].lateral" valueReference="147" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].lateral" valueReference="155" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].axial" valueReference="148" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].axial" valueReference="156" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].mesh_strain" valueReference="149" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].mesh_strain" valueReference="157" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].bearing_strain" valueReference="150" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].bearing_strain" valueReference="158" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].part" valueReference="151" description="part with the largest share of the kinetic energy of mode 2: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].part" valueReference="159" description="part with the largest share of the kinetic energy of mode 2: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].frequency" valueReference="152" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].frequency" valueReference="160" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].torsional" valueReference="153" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].torsional" valueReference="161" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].lateral" valueReference="154" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].lateral" valueReference="162" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].axial" valueReference="155" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].axial" valueReference="163" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].mesh_strain" valueReference="156" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].mesh_strain" valueReference="164" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].bearing_strain" valueReference="157" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].bearing_strain" valueReference="165" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].part" valueReference="158" description="part with the largest share of the kinetic energy of mode 3: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].part" valueReference="166" description="part with the largest share of the kinetic energy of mode 3: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].frequency" valueReference="159" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].frequency" valueReference="167" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].torsional" valueReference="160" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].torsional" valueReference="168" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].lateral" valueReference="161" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].lateral" valueReference="169" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].axial" valueReference="162" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].axial" valueReference="170" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].mesh_strain" valueReference="163" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].mesh_strain" valueReference="171" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].bearing_strain" valueReference="164" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].bearing_strain" valueReference="172" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].part" valueReference="165" description="part with the largest share of the kinetic energy of mode 4: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].part" valueReference="173" description="part with the largest share of the kinetic energy of mode 4: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].frequency" valueReference="166" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].frequency" valueReference="174" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].torsional" valueReference="167" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].torsional" valueReference="175" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].lateral" valueReference="168" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].lateral" valueReference="176" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].axial" valueReference="169" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].axial" valueReference="177" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].mesh_strain" valueReference="170" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].mesh_strain" valueReference="178" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].bearing_strain" valueReference="171" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].bearing_strain" valueReference="179" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].part" valueReference="172" description="part with the largest share of the kinetic energy of mode 5: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].part" valueReference="180" description="part with the largest share of the kinetic energy of mode 5: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].frequency" valueReference="173" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].frequency" valueReference="181" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].torsional" valueReference="174" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].torsional" valueReference="182" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].lateral" valueReference="175" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].lateral" valueReference="183" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].axial" valueReference="176" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].axial" valueReference="184" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].mesh_strain" valueReference="177" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].mesh_strain" valueReference="185" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].bearing_strain" valueReference="178" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].bearing_strain" valueReference="186" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].part" valueReference="179" description="part with the largest share of the kinetic energy of mode 6: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].part" valueReference="187" description="part with the largest share of the kinetic energy of mode 6: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].frequency" valueReference="180" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].frequency" valueReference="188" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].torsional" valueReference="181" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].torsional" valueReference="189" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].lateral" valueReference="182" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].lateral" valueReference="190" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].axial" valueReference="183" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].axial" valueReference="191" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].mesh_strain" valueReference="184" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].mesh_strain" valueReference="192" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].bearing_strain" valueReference="185" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].bearing_strain" valueReference="193" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].part" valueReference="186" description="part with the largest share of the kinetic energy of mode 7: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].part" valueReference="194" description="part with the largest share of the kinetic energy of mode 7: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].frequency" valueReference="187" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].frequency" valueReference="195" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].torsional" valueReference="188" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].torsional" valueReference="196" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].lateral" valueReference="189" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].lateral" valueReference="197" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].axial" valueReference="190" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].axial" valueReference="198" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].mesh_strain" valueReference="191" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].mesh_strain" valueReference="199" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].bearing_strain" valueReference="192" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].bearing_strain" valueReference="200" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].part" valueReference="193" description="part with the largest share of the kinetic energy of mode 8: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].part" valueReference="201" description="part with the largest share of the kinetic energy of mode 8: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].frequency" valueReference="194" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].frequency" valueReference="202" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].torsional" valueReference="195" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].torsional" valueReference="203" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].lateral" valueReference="196" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].lateral" valueReference="204" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].axial" valueReference="197" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].axial" valueReference="205" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].mesh_strain" valueReference="198" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].mesh_strain" valueReference="206" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].bearing_strain" valueReference="199" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].bearing_strain" valueReference="207" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].part" valueReference="200" description="part with the largest share of the kinetic energy of mode 9: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].part" valueReference="208" description="part with the largest share of the kinetic energy of mode 9: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].frequency" valueReference="201" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].frequency" valueReference="209" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].torsional" valueReference="202" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].torsional" valueReference="210" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].lateral" valueReference="203" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].lateral" valueReference="211" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].axial" valueReference="204" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].axial" valueReference="212" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].mesh_strain" valueReference="205" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].mesh_strain" valueReference="213" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].bearing_strain" valueReference="206" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].bearing_strain" valueReference="214" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].part" valueReference="207" description="part with the largest share of the kinetic energy of mode 10: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].part" valueReference="215" description="part with the largest share of the kinetic energy of mode 10: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].frequency" valueReference="208" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].frequency" valueReference="216" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].torsional" valueReference="209" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].torsional" valueReference="217" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].lateral" valueReference="210" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].lateral" valueReference="218" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].axial" valueReference="211" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].axial" valueReference="219" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].mesh_strain" valueReference="212" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].mesh_strain" valueReference="220" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].bearing_strain" valueReference="213" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].bearing_strain" valueReference="221" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].part" valueReference="214" description="part with the largest share of the kinetic energy of mode 11: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].part" valueReference="222" description="part with the largest share of the kinetic energy of mode 11: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].frequency" valueReference="215" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].frequency" valueReference="223" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].torsional" valueReference="216" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].torsional" valueReference="224" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].lateral" valueReference="217" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].lateral" valueReference="225" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].axial" valueReference="218" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].axial" valueReference="226" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].mesh_strain" valueReference="219" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].mesh_strain" valueReference="227" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].bearing_strain" valueReference="220" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].bearing_strain" valueReference="228" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].part" valueReference="221" description="part with the largest share of the kinetic energy of mode 12: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].part" valueReference="229" description="part with the largest share of the kinetic energy of mode 12: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].frequency" valueReference="222" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].frequency" valueReference="230" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].torsional" valueReference="223" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].torsional" valueReference="231" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].lateral" valueReference="224" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].lateral" valueReference="232" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].axial" valueReference="225" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].axial" valueReference="233" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].mesh_strain" valueReference="226" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].mesh_strain" valueReference="234" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].bearing_strain" valueReference="227" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].bearing_strain" valueReference="235" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].part" valueReference="228" description="part with the largest share of the kinetic energy of mode 13: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].part" valueReference="236" description="part with the largest share of the kinetic energy of mode 13: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].frequency" valueReference="229" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].frequency" valueReference="237" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].torsional" valueReference="230" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].torsional" valueReference="238" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].lateral" valueReference="231" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].lateral" valueReference="239" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].axial" valueReference="232" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].axial" valueReference="240" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].mesh_strain" valueReference="233" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].mesh_strain" valueReference="241" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].bearing_strain" valueReference="234" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].bearing_strain" valueReference="242" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].part" valueReference="235" description="part with the largest share of the kinetic energy of mode 14: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].part" valueReference="243" description="part with the largest share of the kinetic energy of mode 14: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].frequency" valueReference="236" description="natural frequency 15 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].frequency" valueReference="244" description="natural frequency 15 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].torsional" valueReference="237" description="fraction of the kinetic energy of mode 15 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].torsional" valueReference="245" description="fraction of the kinetic energy of mode 15 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].lateral" valueReference="238" description="fraction of the kinetic energy of mode 15 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].lateral" valueReference="246" description="fraction of the kinetic energy of mode 15 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].axial" valueReference="239" description="fraction of the kinetic energy of mode 15 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].axial" valueReference="247" description="fraction of the kinetic energy of mode 15 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].mesh_strain" valueReference="240" description="fraction of the strain energy of mode 15 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].mesh_strain" valueReference="248" description="fraction of the strain energy of mode 15 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].bearing_strain" valueReference="241" description="fraction of the strain energy of mode 15 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].bearing_strain" valueReference="249" description="fraction of the strain energy of mode 15 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].part" valueReference="242" description="part with the largest share of the kinetic energy of mode 15: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].part" valueReference="250" description="part with the largest share of the kinetic energy of mode 15: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].frequency" valueReference="243" description="natural frequency 16 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].frequency" valueReference="251" description="natural frequency 16 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].torsional" valueReference="244" description="fraction of the kinetic energy of mode 16 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].torsional" valueReference="252" description="fraction of the kinetic energy of mode 16 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].lateral" valueReference="245" description="fraction of the kinetic energy of mode 16 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].lateral" valueReference="253" description="fraction of the kinetic energy of mode 16 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].axial" valueReference="246" description="fraction of the kinetic energy of mode 16 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].axial" valueReference="254" description="fraction of the kinetic energy of mode 16 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].mesh_strain" valueReference="247" description="fraction of the strain energy of mode 16 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].mesh_strain" valueReference="255" description="fraction of the strain energy of mode 16 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].bearing_strain" valueReference="248" description="fraction of the strain energy of mode 16 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].bearing_strain" valueReference="256" description="fraction of the strain energy of mode 16 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].part" valueReference="249" description="part with the largest share of the kinetic energy of mode 16: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].part" valueReference="257" description="part with the largest share of the kinetic energy of mode 16: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].frequency" valueReference="250" description="natural frequency 17 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].frequency" valueReference="258" description="natural frequency 17 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].torsional" valueReference="251" description="fraction of the kinetic energy of mode 17 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].torsional" valueReference="259" description="fraction of the kinetic energy of mode 17 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].lateral" valueReference="252" description="fraction of the kinetic energy of mode 17 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].lateral" valueReference="260" description="fraction of the kinetic energy of mode 17 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].axial" valueReference="253" description="fraction of the kinetic energy of mode 17 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].axial" valueReference="261" description="fraction of the kinetic energy of mode 17 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].mesh_strain" valueReference="254" description="fraction of the strain energy of mode 17 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].mesh_strain" valueReference="262" description="fraction of the strain energy of mode 17 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].bearing_strain" valueReference="255" description="fraction of the strain energy of mode 17 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].bearing_strain" valueReference="263" description="fraction of the strain energy of mode 17 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].part" valueReference="256" description="part with the largest share of the kinetic energy of mode 17: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].part" valueReference="264" description="part with the largest share of the kinetic energy of mode 17: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].frequency" valueReference="257" description="natural frequency 18 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].frequency" valueReference="265" description="natural frequency 18 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].torsional" valueReference="258" description="fraction of the kinetic energy of mode 18 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].torsional" valueReference="266" description="fraction of the kinetic energy of mode 18 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].lateral" valueReference="259" description="fraction of the kinetic energy of mode 18 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].lateral" valueReference="267" description="fraction of the kinetic energy of mode 18 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].axial" valueReference="260" description="fraction of the kinetic energy of mode 18 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].axial" valueReference="268" description="fraction of the kinetic energy of mode 18 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].mesh_strain" valueReference="261" description="fraction of the strain energy of mode 18 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].mesh_strain" valueReference="269" description="fraction of the strain energy of mode 18 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].bearing_strain" valueReference="262" description="fraction of the strain energy of mode 18 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].bearing_strain" valueReference="270" description="fraction of the strain energy of mode 18 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].part" valueReference="263" description="part with the largest share of the kinetic energy of mode 18: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].part" valueReference="271" description="part with the largest share of the kinetic energy of mode 18: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].frequency" valueReference="264" description="natural frequency 19 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].frequency" valueReference="272" description="natural frequency 19 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].torsional" valueReference="265" description="fraction of the kinetic energy of mode 19 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].torsional" valueReference="273" description="fraction of the kinetic energy of mode 19 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].lateral" valueReference="266" description="fraction of the kinetic energy of mode 19 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].lateral" valueReference="274" description="fraction of the kinetic energy of mode 19 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].axial" valueReference="267" description="fraction of the kinetic energy of mode 19 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].axial" valueReference="275" description="fraction of the kinetic energy of mode 19 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].mesh_strain" valueReference="268" description="fraction of the strain energy of mode 19 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].mesh_strain" valueReference="276" description="fraction of the strain energy of mode 19 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].bearing_strain" valueReference="269" description="fraction of the strain energy of mode 19 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].bearing_strain" valueReference="277" description="fraction of the strain energy of mode 19 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].part" valueReference="270" description="part with the largest share of the kinetic energy of mode 19: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].part" valueReference="278" description="part with the largest share of the kinetic energy of mode 19: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].frequency" valueReference="271" description="natural frequency 20 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].frequency" valueReference="279" description="natural frequency 20 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].torsional" valueReference="272" description="fraction of the kinetic energy of mode 20 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].torsional" valueReference="280" description="fraction of the kinetic energy of mode 20 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].lateral" valueReference="273" description="fraction of the kinetic energy of mode 20 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].lateral" valueReference="281" description="fraction of the kinetic energy of mode 20 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].axial" valueReference="274" description="fraction of the kinetic energy of mode 20 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].axial" valueReference="282" description="fraction of the kinetic energy of mode 20 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].mesh_strain" valueReference="275" description="fraction of the strain energy of mode 20 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].mesh_strain" valueReference="283" description="fraction of the strain energy of mode 20 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].bearing_strain" valueReference="276" description="fraction of the strain energy of mode 20 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].bearing_strain" valueReference="284" description="fraction of the strain energy of mode 20 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].part" valueReference="277" description="part with the largest share of the kinetic energy of mode 20: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].part" valueReference="285" description="part with the largest share of the kinetic energy of mode 20: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].frequency" valueReference="278" description="natural frequency 21 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].frequency" valueReference="286" description="natural frequency 21 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].torsional" valueReference="279" description="fraction of the kinetic energy of mode 21 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].torsional" valueReference="287" description="fraction of the kinetic energy of mode 21 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].lateral" valueReference="280" description="fraction of the kinetic energy of mode 21 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].lateral" valueReference="288" description="fraction of the kinetic energy of mode 21 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].axial" valueReference="281" description="fraction of the kinetic energy of mode 21 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].axial" valueReference="289" description="fraction of the kinetic energy of mode 21 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].mesh_strain" valueReference="282" description="fraction of the strain energy of mode 21 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].mesh_strain" valueReference="290" description="fraction of the strain energy of mode 21 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].bearing_strain" valueReference="283" description="fraction of the strain energy of mode 21 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].bearing_strain" valueReference="291" description="fraction of the strain energy of mode 21 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].part" valueReference="284" description="part with the largest share of the kinetic energy of mode 21: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].part" valueReference="292" description="part with the largest share of the kinetic energy of mode 21: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].frequency" valueReference="285" description="natural frequency 22 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].frequency" valueReference="293" description="natural frequency 22 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].torsional" valueReference="286" description="fraction of the kinetic energy of mode 22 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].torsional" valueReference="294" description="fraction of the kinetic energy of mode 22 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].lateral" valueReference="287" description="fraction of the kinetic energy of mode 22 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].lateral" valueReference="295" description="fraction of the kinetic energy of mode 22 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].axial" valueReference="288" description="fraction of the kinetic energy of mode 22 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].axial" valueReference="296" description="fraction of the kinetic energy of mode 22 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].mesh_strain" valueReference="289" description="fraction of the strain energy of mode 22 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].mesh_strain" valueReference="297" description="fraction of the strain energy of mode 22 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].bearing_strain" valueReference="290" description="fraction of the strain energy of mode 22 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].bearing_strain" valueReference="298" description="fraction of the strain energy of mode 22 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].part" valueReference="291" description="part with the largest share of the kinetic energy of mode 22: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].part" valueReference="299" description="part with the largest share of the kinetic energy of mode 22: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].frequency" valueReference="292" description="natural frequency 23 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].frequency" valueReference="300" description="natural frequency 23 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].torsional" valueReference="293" description="fraction of the kinetic energy of mode 23 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].torsional" valueReference="301" description="fraction of the kinetic energy of mode 23 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].lateral" valueReference="294" description="fraction of the kinetic energy of mode 23 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].lateral" valueReference="302" description="fraction of the kinetic energy of mode 23 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].axial" valueReference="295" description="fraction of the kinetic energy of mode 23 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].axial" valueReference="303" description="fraction of the kinetic energy of mode 23 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].mesh_strain" valueReference="296" description="fraction of the strain energy of mode 23 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].mesh_strain" valueReference="304" description="fraction of the strain energy of mode 23 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].bearing_strain" valueReference="297" description="fraction of the strain energy of mode 23 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].bearing_strain" valueReference="305" description="fraction of the strain energy of mode 23 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].part" valueReference="298" description="part with the largest share of the kinetic energy of mode 23: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].part" valueReference="306" description="part with the largest share of the kinetic energy of mode 23: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].frequency" valueReference="299" description="natural frequency 24 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].frequency" valueReference="307" description="natural frequency 24 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].torsional" valueReference="300" description="fraction of the kinetic energy of mode 24 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].torsional" valueReference="308" description="fraction of the kinetic energy of mode 24 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].lateral" valueReference="301" description="fraction of the kinetic energy of mode 24 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].lateral" valueReference="309" description="fraction of the kinetic energy of mode 24 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].axial" valueReference="302" description="fraction of the kinetic energy of mode 24 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].axial" valueReference="310" description="fraction of the kinetic energy of mode 24 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].mesh_strain" valueReference="303" description="fraction of the strain energy of mode 24 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].mesh_strain" valueReference="311" description="fraction of the strain energy of mode 24 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].bearing_strain" valueReference="304" description="fraction of the strain energy of mode 24 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].bearing_strain" valueReference="312" description="fraction of the strain energy of mode 24 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].part" valueReference="305" description="part with the largest share of the kinetic energy of mode 24: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].part" valueReference="313" description="part with the largest share of the kinetic energy of mode 24: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].frequency" valueReference="306" description="natural frequency 25 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].frequency" valueReference="314" description="natural frequency 25 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].torsional" valueReference="307" description="fraction of the kinetic energy of mode 25 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].torsional" valueReference="315" description="fraction of the kinetic energy of mode 25 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].lateral" valueReference="308" description="fraction of the kinetic energy of mode 25 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].lateral" valueReference="316" description="fraction of the kinetic energy of mode 25 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].axial" valueReference="309" description="fraction of the kinetic energy of mode 25 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].axial" valueReference="317" description="fraction of the kinetic energy of mode 25 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].mesh_strain" valueReference="310" description="fraction of the strain energy of mode 25 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].mesh_strain" valueReference="318" description="fraction of the strain energy of mode 25 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].bearing_strain" valueReference="311" description="fraction of the strain energy of mode 25 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].bearing_strain" valueReference="319" description="fraction of the strain energy of mode 25 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].part" valueReference="312" description="part with the largest share of the kinetic energy of mode 25: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].part" valueReference="320" description="part with the largest share of the kinetic energy of mode 25: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].frequency" valueReference="313" description="natural frequency 26 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].frequency" valueReference="321" description="natural frequency 26 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].torsional" valueReference="314" description="fraction of the kinetic energy of mode 26 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].torsional" valueReference="322" description="fraction of the kinetic energy of mode 26 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].lateral" valueReference="315" description="fraction of the kinetic energy of mode 26 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].lateral" valueReference="323" description="fraction of the kinetic energy of mode 26 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].axial" valueReference="316" description="fraction of the kinetic energy of mode 26 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].axial" valueReference="324" description="fraction of the kinetic energy of mode 26 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].mesh_strain" valueReference="317" description="fraction of the strain energy of mode 26 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].mesh_strain" valueReference="325" description="fraction of the strain energy of mode 26 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].bearing_strain" valueReference="318" description="fraction of the strain energy of mode 26 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].bearing_strain" valueReference="326" description="fraction of the strain energy of mode 26 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].part" valueReference="319" description="part with the largest share of the kinetic energy of mode 26: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].part" valueReference="327" description="part with the largest share of the kinetic energy of mode 26: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.base_radius" valueReference="320" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_pinion.base_radius" valueReference="328" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.base_radius" valueReference="321" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_1_spur.base_radius" valueReference="329" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.base_radius" valueReference="322" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_1_helix.base_radius" valueReference="330" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.base_radius" valueReference="323" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_2_spur.base_radius" valueReference="331" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.base_radius" valueReference="324" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_2_helix.base_radius" valueReference="332" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.base_radius" valueReference="325" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_pinion.base_radius" valueReference="333" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.base_radius" valueReference="326" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_1_spur.base_radius" valueReference="334" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.base_radius" valueReference="327" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_1_helix.base_radius" valueReference="335" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.base_radius" valueReference="328" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_2_spur.base_radius" valueReference="336" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.base_radius" valueReference="329" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_2_helix.base_radius" valueReference="337" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="output.base_radius" valueReference="330" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="output.base_radius" valueReference="338" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.base_helix_angle" valueReference="331" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.base_helix_angle" valueReference="339" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.contact_ratio" valueReference="332" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.contact_ratio" valueReference="340" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.transverse_contact_ratio" valueReference="333" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.transverse_contact_ratio" valueReference="341" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.overlap_ratio" valueReference="334" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.overlap_ratio" valueReference="342" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.working_pressure_angle" valueReference="335" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.working_pressure_angle" valueReference="343" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.k_mean" valueReference="336" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.k_mean" valueReference="344" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.base_helix_angle" valueReference="337" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.base_helix_angle" valueReference="345" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.contact_ratio" valueReference="338" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.contact_ratio" valueReference="346" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.transverse_contact_ratio" valueReference="339" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.transverse_contact_ratio" valueReference="347" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.overlap_ratio" valueReference="340" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.overlap_ratio" valueReference="348" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.working_pressure_angle" valueReference="341" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.working_pressure_angle" valueReference="349" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.k_mean" valueReference="342" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.k_mean" valueReference="350" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.base_helix_angle" valueReference="343" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.base_helix_angle" valueReference="351" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.contact_ratio" valueReference="344" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.contact_ratio" valueReference="352" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.transverse_contact_ratio" valueReference="345" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.transverse_contact_ratio" valueReference="353" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.overlap_ratio" valueReference="346" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.overlap_ratio" valueReference="354" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.working_pressure_angle" valueReference="347" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.working_pressure_angle" valueReference="355" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.k_mean" valueReference="348" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.k_mean" valueReference="356" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.base_helix_angle" valueReference="349" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.base_helix_angle" valueReference="357" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.contact_ratio" valueReference="350" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.contact_ratio" valueReference="358" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.transverse_contact_ratio" valueReference="351" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.transverse_contact_ratio" valueReference="359" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.overlap_ratio" valueReference="352" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.overlap_ratio" valueReference="360" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.working_pressure_angle" valueReference="353" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.working_pressure_angle" valueReference="361" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.k_mean" valueReference="354" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.k_mean" valueReference="362" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.base_helix_angle" valueReference="355" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.base_helix_angle" valueReference="363" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.contact_ratio" valueReference="356" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.contact_ratio" valueReference="364" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.transverse_contact_ratio" valueReference="357" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.transverse_contact_ratio" valueReference="365" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.overlap_ratio" valueReference="358" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.overlap_ratio" valueReference="366" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.working_pressure_angle" valueReference="359" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.working_pressure_angle" valueReference="367" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.k_mean" valueReference="360" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.k_mean" valueReference="368" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.base_helix_angle" valueReference="361" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.base_helix_angle" valueReference="369" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.contact_ratio" valueReference="362" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.contact_ratio" valueReference="370" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.transverse_contact_ratio" valueReference="363" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.transverse_contact_ratio" valueReference="371" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.overlap_ratio" valueReference="364" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.overlap_ratio" valueReference="372" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.working_pressure_angle" valueReference="365" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.working_pressure_angle" valueReference="373" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.k_mean" valueReference="366" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.k_mean" valueReference="374" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.base_helix_angle" valueReference="367" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.base_helix_angle" valueReference="375" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.contact_ratio" valueReference="368" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.contact_ratio" valueReference="376" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.transverse_contact_ratio" valueReference="369" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.transverse_contact_ratio" valueReference="377" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.overlap_ratio" valueReference="370" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.overlap_ratio" valueReference="378" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.working_pressure_angle" valueReference="371" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.working_pressure_angle" valueReference="379" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.k_mean" valueReference="372" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.k_mean" valueReference="380" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.base_helix_angle" valueReference="373" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.base_helix_angle" valueReference="381" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.contact_ratio" valueReference="374" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.contact_ratio" valueReference="382" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.transverse_contact_ratio" valueReference="375" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.transverse_contact_ratio" valueReference="383" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.overlap_ratio" valueReference="376" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.overlap_ratio" valueReference="384" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.working_pressure_angle" valueReference="377" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.working_pressure_angle" valueReference="385" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.k_mean" valueReference="378" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.k_mean" valueReference="386" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.teeth" valueReference="379" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.teeth" valueReference="387" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="31"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.normal_module" valueReference="380" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.normal_module" valueReference="388" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.normal_pressure_angle" valueReference="381" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.normal_pressure_angle" valueReference="389" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.helix_angle" valueReference="382" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.helix_angle" valueReference="390" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.face_width" valueReference="383" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.face_width" valueReference="391" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.profile_shift" valueReference="384" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.profile_shift" valueReference="392" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.addendum_coefficient" valueReference="385" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.addendum_coefficient" valueReference="393" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.dedendum_coefficient" valueReference="386" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.dedendum_coefficient" valueReference="394" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.mass" valueReference="387" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.mass" valueReference="395" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="3.0103556049991003"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.inertia" valueReference="388" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.inertia" valueReference="396" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.005031903467368652"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.teeth" valueReference="389" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.teeth" valueReference="397" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="98"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.normal_module" valueReference="390" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.normal_module" valueReference="398" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.normal_pressure_angle" valueReference="391" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.normal_pressure_angle" valueReference="399" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.helix_angle" valueReference="392" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.helix_angle" valueReference="400" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.face_width" valueReference="393" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.face_width" valueReference="401" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.profile_shift" valueReference="394" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.profile_shift" valueReference="402" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.addendum_coefficient" valueReference="395" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.addendum_coefficient" valueReference="403" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.dedendum_coefficient" valueReference="396" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.dedendum_coefficient" valueReference="404" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.mass" valueReference="397" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.mass" valueReference="405" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="16.32068630441598"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.inertia" valueReference="398" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.inertia" valueReference="406" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.3675194146317793"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.teeth" valueReference="399" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.teeth" valueReference="407" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.normal_module" valueReference="400" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.normal_module" valueReference="408" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.00394"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.normal_pressure_angle" valueReference="401" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.normal_pressure_angle" valueReference="409" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.helix_angle" valueReference="402" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.helix_angle" valueReference="410" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.face_width" valueReference="403" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.face_width" valueReference="411" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.profile_shift" valueReference="404" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.profile_shift" valueReference="412" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.addendum_coefficient" valueReference="405" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.addendum_coefficient" valueReference="413" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.dedendum_coefficient" valueReference="406" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.dedendum_coefficient" valueReference="414" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.mass" valueReference="407" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.mass" valueReference="415" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="6.917042784931634"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.inertia" valueReference="408" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.inertia" valueReference="416" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.01085051646431818"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.teeth" valueReference="409" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.teeth" valueReference="417" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="98"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.normal_module" valueReference="410" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.normal_module" valueReference="418" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.normal_pressure_angle" valueReference="411" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.normal_pressure_angle" valueReference="419" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.helix_angle" valueReference="412" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.helix_angle" valueReference="420" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.face_width" valueReference="413" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.face_width" valueReference="421" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.profile_shift" valueReference="414" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.profile_shift" valueReference="422" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.addendum_coefficient" valueReference="415" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.addendum_coefficient" valueReference="423" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.dedendum_coefficient" valueReference="416" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.dedendum_coefficient" valueReference="424" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.mass" valueReference="417" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.mass" valueReference="425" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="16.32068630441598"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.inertia" valueReference="418" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.inertia" valueReference="426" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.3675194146317793"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.teeth" valueReference="419" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.teeth" valueReference="427" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.normal_module" valueReference="420" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.normal_module" valueReference="428" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.00394"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.normal_pressure_angle" valueReference="421" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.normal_pressure_angle" valueReference="429" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.helix_angle" valueReference="422" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.helix_angle" valueReference="430" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.face_width" valueReference="423" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.face_width" valueReference="431" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.profile_shift" valueReference="424" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.profile_shift" valueReference="432" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.addendum_coefficient" valueReference="425" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.addendum_coefficient" valueReference="433" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.dedendum_coefficient" valueReference="426" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.dedendum_coefficient" valueReference="434" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.mass" valueReference="427" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.mass" valueReference="435" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="6.917042784931634"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.inertia" valueReference="428" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.inertia" valueReference="436" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.01085051646431818"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.teeth" valueReference="429" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.teeth" valueReference="437" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="31"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.normal_module" valueReference="430" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.normal_module" valueReference="438" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.normal_pressure_angle" valueReference="431" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.normal_pressure_angle" valueReference="439" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.helix_angle" valueReference="432" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.helix_angle" valueReference="440" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.face_width" valueReference="433" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.face_width" valueReference="441" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.profile_shift" valueReference="434" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.profile_shift" valueReference="442" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.addendum_coefficient" valueReference="435" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.addendum_coefficient" valueReference="443" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.dedendum_coefficient" valueReference="436" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.dedendum_coefficient" valueReference="444" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.mass" valueReference="437" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.mass" valueReference="445" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="3.0103556049991003"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.inertia" valueReference="438" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.inertia" valueReference="446" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.005031903467368652"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.teeth" valueReference="439" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.teeth" valueReference="447" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="98"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.normal_module" valueReference="440" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.normal_module" valueReference="448" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.normal_pressure_angle" valueReference="441" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.normal_pressure_angle" valueReference="449" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.helix_angle" valueReference="442" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.helix_angle" valueReference="450" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.face_width" valueReference="443" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.face_width" valueReference="451" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.profile_shift" valueReference="444" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.profile_shift" valueReference="452" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.addendum_coefficient" valueReference="445" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.addendum_coefficient" valueReference="453" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.dedendum_coefficient" valueReference="446" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.dedendum_coefficient" valueReference="454" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.mass" valueReference="447" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.mass" valueReference="455" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="16.32068630441598"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.inertia" valueReference="448" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.inertia" valueReference="456" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.3675194146317793"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.teeth" valueReference="449" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.teeth" valueReference="457" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.normal_module" valueReference="450" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.normal_module" valueReference="458" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.00394"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.normal_pressure_angle" valueReference="451" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.normal_pressure_angle" valueReference="459" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.helix_angle" valueReference="452" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.helix_angle" valueReference="460" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.face_width" valueReference="453" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.face_width" valueReference="461" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.profile_shift" valueReference="454" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.profile_shift" valueReference="462" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.addendum_coefficient" valueReference="455" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.addendum_coefficient" valueReference="463" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.dedendum_coefficient" valueReference="456" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.dedendum_coefficient" valueReference="464" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.mass" valueReference="457" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.mass" valueReference="465" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="6.917042784931634"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.inertia" valueReference="458" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.inertia" valueReference="466" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.01085051646431818"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.teeth" valueReference="459" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.teeth" valueReference="467" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="98"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.normal_module" valueReference="460" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.normal_module" valueReference="468" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.normal_pressure_angle" valueReference="461" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.normal_pressure_angle" valueReference="469" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.helix_angle" valueReference="462" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.helix_angle" valueReference="470" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.face_width" valueReference="463" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.face_width" valueReference="471" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.profile_shift" valueReference="464" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.profile_shift" valueReference="472" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.addendum_coefficient" valueReference="465" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.addendum_coefficient" valueReference="473" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.dedendum_coefficient" valueReference="466" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.dedendum_coefficient" valueReference="474" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.mass" valueReference="467" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.mass" valueReference="475" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="16.32068630441598"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.inertia" valueReference="468" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.inertia" valueReference="476" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.3675194146317793"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.teeth" valueReference="469" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.teeth" valueReference="477" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.normal_module" valueReference="470" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.normal_module" valueReference="478" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.00394"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.normal_pressure_angle" valueReference="471" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.normal_pressure_angle" valueReference="479" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.helix_angle" valueReference="472" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.helix_angle" valueReference="480" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.face_width" valueReference="473" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.face_width" valueReference="481" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.profile_shift" valueReference="474" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.profile_shift" valueReference="482" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.addendum_coefficient" valueReference="475" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.addendum_coefficient" valueReference="483" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.dedendum_coefficient" valueReference="476" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.dedendum_coefficient" valueReference="484" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.mass" valueReference="477" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.mass" valueReference="485" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="6.917042784931634"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.inertia" valueReference="478" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.inertia" valueReference="486" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.01085051646431818"/>
     </ScalarVariable>
-    <ScalarVariable name="output.teeth" valueReference="479" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.teeth" valueReference="487" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="215"/>
     </ScalarVariable>
-    <ScalarVariable name="output.normal_module" valueReference="480" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.normal_module" valueReference="488" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.00394"/>
     </ScalarVariable>
-    <ScalarVariable name="output.normal_pressure_angle" valueReference="481" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.normal_pressure_angle" valueReference="489" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="output.helix_angle" valueReference="482" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.helix_angle" valueReference="490" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="output.face_width" valueReference="483" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.face_width" valueReference="491" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="output.profile_shift" valueReference="484" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.profile_shift" valueReference="492" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="output.addendum_coefficient" valueReference="485" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.addendum_coefficient" valueReference="493" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="output.dedendum_coefficient" valueReference="486" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.dedendum_coefficient" valueReference="494" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="output.mass" valueReference="487" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.mass" valueReference="495" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="108.58795859090114"/>
     </ScalarVariable>
-    <ScalarVariable name="output.inertia" valueReference="488" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.inertia" valueReference="496" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="23.981259919129517"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion_support.kx" valueReference="489" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion_support.kx" valueReference="497" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion_support.ky" valueReference="490" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion_support.ky" valueReference="498" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion_support.damping_ratio" valueReference="491" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion_support.damping_ratio" valueReference="499" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_support.kx" valueReference="492" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_support.kx" valueReference="500" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_support.ky" valueReference="493" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_support.ky" valueReference="501" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_support.damping_ratio" valueReference="494" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_support.damping_ratio" valueReference="502" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_support.kx" valueReference="495" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_support.kx" valueReference="503" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_support.ky" valueReference="496" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_support.ky" valueReference="504" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_support.damping_ratio" valueReference="497" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_support.damping_ratio" valueReference="505" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion_support.kx" valueReference="498" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion_support.kx" valueReference="506" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion_support.ky" valueReference="499" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion_support.ky" valueReference="507" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion_support.damping_ratio" valueReference="500" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion_support.damping_ratio" valueReference="508" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_support.kx" valueReference="501" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_support.kx" valueReference="509" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_support.ky" valueReference="502" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_support.ky" valueReference="510" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_support.damping_ratio" valueReference="503" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_support.damping_ratio" valueReference="511" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_support.kx" valueReference="504" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_support.kx" valueReference="512" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_support.ky" valueReference="505" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_support.ky" valueReference="513" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_support.damping_ratio" valueReference="506" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_support.damping_ratio" valueReference="514" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="output_support.kx" valueReference="507" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_support.kx" valueReference="515" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="output_support.ky" valueReference="508" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_support.ky" valueReference="516" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="output_support.damping_ratio" valueReference="509" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_support.damping_ratio" valueReference="517" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_shaft.k" valueReference="510" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_shaft.k" valueReference="518" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_shaft.damping_ratio" valueReference="511" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_shaft.damping_ratio" valueReference="519" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_shaft.k" valueReference="512" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_shaft.k" valueReference="520" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_shaft.damping_ratio" valueReference="513" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_shaft.damping_ratio" valueReference="521" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_shaft.k" valueReference="514" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_shaft.k" valueReference="522" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_shaft.damping_ratio" valueReference="515" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_shaft.damping_ratio" valueReference="523" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_shaft.k" valueReference="516" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_shaft.k" valueReference="524" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_shaft.damping_ratio" valueReference="517" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_shaft.damping_ratio" valueReference="525" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.installation_angle" valueReference="518" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.installation_angle" valueReference="526" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.229666846069016"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.center_distance" valueReference="519" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.center_distance" valueReference="527" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.22574999999999998"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.k_scale" valueReference="520" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.k_scale" valueReference="528" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.ripple_scale" valueReference="521" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.ripple_scale" valueReference="529" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.te_scale" valueReference="522" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.te_scale" valueReference="530" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.te_amplitude" valueReference="523" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.te_amplitude" valueReference="531" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.te_phase" valueReference="524" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.te_phase" valueReference="532" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.ste_mean" valueReference="525" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.ste_mean" valueReference="533" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.damping_ratio" valueReference="526" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.damping_ratio" valueReference="534" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.phase" valueReference="527" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.backlash" valueReference="535" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.phase" valueReference="536" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.installation_angle" valueReference="528" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.installation_angle" valueReference="537" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="4.053518461110571"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.center_distance" valueReference="529" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.center_distance" valueReference="538" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.22574999999999998"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.k_scale" valueReference="530" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.k_scale" valueReference="539" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.ripple_scale" valueReference="531" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.ripple_scale" valueReference="540" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.te_scale" valueReference="532" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.te_scale" valueReference="541" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.te_amplitude" valueReference="533" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.te_amplitude" valueReference="542" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.te_phase" valueReference="534" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.te_phase" valueReference="543" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.ste_mean" valueReference="535" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.ste_mean" valueReference="544" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.damping_ratio" valueReference="536" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.damping_ratio" valueReference="545" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.phase" valueReference="537" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.backlash" valueReference="546" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.phase" valueReference="547" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.installation_angle" valueReference="538" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.installation_angle" valueReference="548" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.9119258075207771"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.center_distance" valueReference="539" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.center_distance" valueReference="549" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.22574999999999998"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.k_scale" valueReference="540" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.k_scale" valueReference="550" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.ripple_scale" valueReference="541" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.ripple_scale" valueReference="551" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.te_scale" valueReference="542" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.te_scale" valueReference="552" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.te_amplitude" valueReference="543" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.te_amplitude" valueReference="553" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.te_phase" valueReference="544" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.te_phase" valueReference="554" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.ste_mean" valueReference="545" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.ste_mean" valueReference="555" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.damping_ratio" valueReference="546" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.damping_ratio" valueReference="556" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.phase" valueReference="547" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.backlash" valueReference="557" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.phase" valueReference="558" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.installation_angle" valueReference="548" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.installation_angle" valueReference="559" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.371259499658809"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.center_distance" valueReference="549" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.center_distance" valueReference="560" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.22574999999999998"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.k_scale" valueReference="550" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.k_scale" valueReference="561" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.ripple_scale" valueReference="551" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.ripple_scale" valueReference="562" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.te_scale" valueReference="552" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.te_scale" valueReference="563" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.te_amplitude" valueReference="553" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.te_amplitude" valueReference="564" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.te_phase" valueReference="554" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.te_phase" valueReference="565" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.ste_mean" valueReference="555" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.ste_mean" valueReference="566" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.damping_ratio" valueReference="556" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.damping_ratio" valueReference="567" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.phase" valueReference="557" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.backlash" valueReference="568" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.phase" valueReference="569" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.installation_angle" valueReference="558" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.installation_angle" valueReference="570" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="3.4775772612449614"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.center_distance" valueReference="559" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.center_distance" valueReference="571" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.5413928944244958"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.k_scale" valueReference="560" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.k_scale" valueReference="572" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.ripple_scale" valueReference="561" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.ripple_scale" valueReference="573" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.te_scale" valueReference="562" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.te_scale" valueReference="574" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.te_amplitude" valueReference="563" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.te_amplitude" valueReference="575" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.te_phase" valueReference="564" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.te_phase" valueReference="576" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.ste_mean" valueReference="565" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.ste_mean" valueReference="577" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.damping_ratio" valueReference="566" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.damping_ratio" valueReference="578" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.phase" valueReference="567" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.backlash" valueReference="579" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.phase" valueReference="580" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.installation_angle" valueReference="568" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.installation_angle" valueReference="581" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.805608045934625"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.center_distance" valueReference="569" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.center_distance" valueReference="582" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.5413928944244958"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.k_scale" valueReference="570" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.k_scale" valueReference="583" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.ripple_scale" valueReference="571" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.ripple_scale" valueReference="584" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.te_scale" valueReference="572" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.te_scale" valueReference="585" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.te_amplitude" valueReference="573" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.te_amplitude" valueReference="586" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.te_phase" valueReference="574" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.te_phase" valueReference="587" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.ste_mean" valueReference="575" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.ste_mean" valueReference="588" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.damping_ratio" valueReference="576" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.damping_ratio" valueReference="589" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.phase" valueReference="577" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.backlash" valueReference="590" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.phase" valueReference="591" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.installation_angle" valueReference="578" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.installation_angle" valueReference="592" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.947200699524418"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.center_distance" valueReference="579" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.center_distance" valueReference="593" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.5413928944244958"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.k_scale" valueReference="580" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.k_scale" valueReference="594" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.ripple_scale" valueReference="581" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.ripple_scale" valueReference="595" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.te_scale" valueReference="582" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.te_scale" valueReference="596" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.te_amplitude" valueReference="583" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.te_amplitude" valueReference="597" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.te_phase" valueReference="584" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.te_phase" valueReference="598" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.ste_mean" valueReference="585" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.ste_mean" valueReference="599" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.damping_ratio" valueReference="586" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.damping_ratio" valueReference="600" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.phase" valueReference="587" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.backlash" valueReference="601" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.phase" valueReference="602" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.installation_angle" valueReference="588" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.installation_angle" valueReference="603" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.3359846076551684"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.center_distance" valueReference="589" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.center_distance" valueReference="604" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.5413928944244958"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.k_scale" valueReference="590" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.k_scale" valueReference="605" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.ripple_scale" valueReference="591" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.ripple_scale" valueReference="606" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.te_scale" valueReference="592" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.te_scale" valueReference="607" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.te_amplitude" valueReference="593" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.te_amplitude" valueReference="608" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.te_phase" valueReference="594" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.te_phase" valueReference="609" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.ste_mean" valueReference="595" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.ste_mean" valueReference="610" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.damping_ratio" valueReference="596" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.damping_ratio" valueReference="611" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.phase" valueReference="597" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.backlash" valueReference="612" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.phase" valueReference="613" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.shaft_k" valueReference="598" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.shaft_k" valueReference="614" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.shaft_damping_ratio" valueReference="599" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.shaft_damping_ratio" valueReference="615" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.shaft_k" valueReference="600" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.shaft_k" valueReference="616" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.shaft_damping_ratio" valueReference="601" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.shaft_damping_ratio" valueReference="617" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.inertia" valueReference="602" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor.inertia" valueReference="618" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="200"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.shaft_k" valueReference="603" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor.shaft_k" valueReference="619" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.shaft_damping_ratio" valueReference="604" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor.shaft_damping_ratio" valueReference="620" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.tolerance" valueReference="605" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.tolerance" valueReference="621" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-14" max="0.01" start="1e-5"/>
     </ScalarVariable>
   </ModelVariables>
@@ -2003,6 +2051,14 @@
       <Unknown index="136"/>
       <Unknown index="137"/>
       <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -2381,6 +2437,14 @@
       <Unknown index="377"/>
       <Unknown index="378"/>
       <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

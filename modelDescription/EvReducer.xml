@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EvReducer" guid="{75201f95-4b8d-b582-2abb-8fb4eada8303}" description="Two-stage helical EV reducer z 19/51 and 23/83 (seed 003): speed-driven motor input, torque-driven differential output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="EvReducer" guid="{b1caecfb-3c55-11bc-4533-d55cf824c6a9}" description="Two-stage helical EV reducer z 19/51 and 23/83 (seed 003): speed-driven motor input, torque-driven differential output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="EvReducer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -83,697 +83,709 @@
     <ScalarVariable name="first_contact.dte_pp" valueReference="11" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.force_max" valueReference="12" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="first_contact.contact" valueReference="12" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="first_contact.force_max" valueReference="13" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.dte" valueReference="13" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="second_contact.dte" valueReference="14" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.force" valueReference="14" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="second_contact.force" valueReference="15" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.stiffness" valueReference="15" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="second_contact.stiffness" valueReference="16" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.ste" valueReference="16" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="second_contact.ste" valueReference="17" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.dte_rms" valueReference="17" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="second_contact.dte_rms" valueReference="18" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.dte_pp" valueReference="18" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="second_contact.dte_pp" valueReference="19" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.force_max" valueReference="19" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="second_contact.contact" valueReference="20" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="second_contact.force_max" valueReference="21" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.fx" valueReference="20" description="force bearing input_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_bearing.fx" valueReference="22" description="force bearing input_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.fy" valueReference="21" description="force bearing input_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_bearing.fy" valueReference="23" description="force bearing input_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.fz" valueReference="22" description="force bearing input_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_bearing.fz" valueReference="24" description="force bearing input_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="main_bearing.fx" valueReference="23" description="force bearing main_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="main_bearing.fx" valueReference="25" description="force bearing main_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="main_bearing.fy" valueReference="24" description="force bearing main_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="main_bearing.fy" valueReference="26" description="force bearing main_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="main_bearing.fz" valueReference="25" description="force bearing main_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="main_bearing.fz" valueReference="27" description="force bearing main_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="differential_bearing.fx" valueReference="26" description="force bearing differential_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="differential_bearing.fx" valueReference="28" description="force bearing differential_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="differential_bearing.fy" valueReference="27" description="force bearing differential_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="differential_bearing.fy" valueReference="29" description="force bearing differential_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="differential_bearing.fz" valueReference="28" description="force bearing differential_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="differential_bearing.fz" valueReference="30" description="force bearing differential_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.x" valueReference="29" description="translation of the body of gear pinion along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion.x" valueReference="31" description="translation of the body of gear pinion along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.y" valueReference="30" description="translation of the body of gear pinion along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion.y" valueReference="32" description="translation of the body of gear pinion along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.z" valueReference="31" description="translation of the body of gear pinion along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion.z" valueReference="33" description="translation of the body of gear pinion along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.speed" valueReference="32" description="speed of gear pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion.speed" valueReference="34" description="speed of gear pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.x" valueReference="33" description="translation of the body of gear wheel along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.x" valueReference="35" description="translation of the body of gear wheel along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.y" valueReference="34" description="translation of the body of gear wheel along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.y" valueReference="36" description="translation of the body of gear wheel along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.z" valueReference="35" description="translation of the body of gear wheel along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.z" valueReference="37" description="translation of the body of gear wheel along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.speed" valueReference="36" description="speed of gear wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.speed" valueReference="38" description="speed of gear wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.x" valueReference="37" description="translation of the body of gear pinion2 along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion2.x" valueReference="39" description="translation of the body of gear pinion2 along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.y" valueReference="38" description="translation of the body of gear pinion2 along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion2.y" valueReference="40" description="translation of the body of gear pinion2 along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.z" valueReference="39" description="translation of the body of gear pinion2 along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion2.z" valueReference="41" description="translation of the body of gear pinion2 along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.speed" valueReference="40" description="speed of gear pinion2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion2.speed" valueReference="42" description="speed of gear pinion2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.x" valueReference="41" description="translation of the body of gear ring along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.x" valueReference="43" description="translation of the body of gear ring along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.y" valueReference="42" description="translation of the body of gear ring along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.y" valueReference="44" description="translation of the body of gear ring along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.z" valueReference="43" description="translation of the body of gear ring along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.z" valueReference="45" description="translation of the body of gear ring along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.speed" valueReference="44" description="speed of gear ring" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.speed" valueReference="46" description="speed of gear ring" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].frequency" valueReference="45" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].frequency" valueReference="47" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].torsional" valueReference="46" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].torsional" valueReference="48" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].lateral" valueReference="47" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].lateral" valueReference="49" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].axial" valueReference="48" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].axial" valueReference="50" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].mesh_strain" valueReference="49" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].mesh_strain" valueReference="51" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].bearing_strain" valueReference="50" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].bearing_strain" valueReference="52" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].part" valueReference="51" description="part with the largest share of the kinetic energy of mode 1: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].part" valueReference="53" description="part with the largest share of the kinetic energy of mode 1: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].frequency" valueReference="52" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].frequency" valueReference="54" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].torsional" valueReference="53" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].torsional" valueReference="55" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].lateral" valueReference="54" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].lateral" valueReference="56" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].axial" valueReference="55" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].axial" valueReference="57" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].mesh_strain" valueReference="56" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].mesh_strain" valueReference="58" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].bearing_strain" valueReference="57" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].bearing_strain" valueReference="59" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].part" valueReference="58" description="part with the largest share of the kinetic energy of mode 2: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].part" valueReference="60" description="part with the largest share of the kinetic energy of mode 2: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].frequency" valueReference="59" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].frequency" valueReference="61" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].torsional" valueReference="60" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].torsional" valueReference="62" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].lateral" valueReference="61" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].lateral" valueReference="63" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].axial" valueReference="62" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].axial" valueReference="64" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].mesh_strain" valueReference="63" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].mesh_strain" valueReference="65" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].bearing_strain" valueReference="64" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].bearing_strain" valueReference="66" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].part" valueReference="65" description="part with the largest share of the kinetic energy of mode 3: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].part" valueReference="67" description="part with the largest share of the kinetic energy of mode 3: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].frequency" valueReference="66" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].frequency" valueReference="68" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].torsional" valueReference="67" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].torsional" valueReference="69" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].lateral" valueReference="68" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].lateral" valueReference="70" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].axial" valueReference="69" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].axial" valueReference="71" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].mesh_strain" valueReference="70" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].mesh_strain" valueReference="72" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].bearing_strain" valueReference="71" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].bearing_strain" valueReference="73" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].part" valueReference="72" description="part with the largest share of the kinetic energy of mode 4: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].part" valueReference="74" description="part with the largest share of the kinetic energy of mode 4: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].frequency" valueReference="73" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].frequency" valueReference="75" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].torsional" valueReference="74" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].torsional" valueReference="76" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].lateral" valueReference="75" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].lateral" valueReference="77" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].axial" valueReference="76" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].axial" valueReference="78" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].mesh_strain" valueReference="77" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].mesh_strain" valueReference="79" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].bearing_strain" valueReference="78" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].bearing_strain" valueReference="80" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].part" valueReference="79" description="part with the largest share of the kinetic energy of mode 5: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].part" valueReference="81" description="part with the largest share of the kinetic energy of mode 5: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].frequency" valueReference="80" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].frequency" valueReference="82" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].torsional" valueReference="81" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].torsional" valueReference="83" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].lateral" valueReference="82" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].lateral" valueReference="84" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].axial" valueReference="83" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].axial" valueReference="85" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].mesh_strain" valueReference="84" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].mesh_strain" valueReference="86" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].bearing_strain" valueReference="85" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].bearing_strain" valueReference="87" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].part" valueReference="86" description="part with the largest share of the kinetic energy of mode 6: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].part" valueReference="88" description="part with the largest share of the kinetic energy of mode 6: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].frequency" valueReference="87" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].frequency" valueReference="89" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].torsional" valueReference="88" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].torsional" valueReference="90" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].lateral" valueReference="89" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].lateral" valueReference="91" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].axial" valueReference="90" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].axial" valueReference="92" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].mesh_strain" valueReference="91" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].mesh_strain" valueReference="93" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].bearing_strain" valueReference="92" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].bearing_strain" valueReference="94" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].part" valueReference="93" description="part with the largest share of the kinetic energy of mode 7: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].part" valueReference="95" description="part with the largest share of the kinetic energy of mode 7: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].frequency" valueReference="94" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].frequency" valueReference="96" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].torsional" valueReference="95" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].torsional" valueReference="97" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].lateral" valueReference="96" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].lateral" valueReference="98" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].axial" valueReference="97" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].axial" valueReference="99" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].mesh_strain" valueReference="98" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].mesh_strain" valueReference="100" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].bearing_strain" valueReference="99" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].bearing_strain" valueReference="101" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].part" valueReference="100" description="part with the largest share of the kinetic energy of mode 8: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].part" valueReference="102" description="part with the largest share of the kinetic energy of mode 8: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].frequency" valueReference="101" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].frequency" valueReference="103" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].torsional" valueReference="102" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].torsional" valueReference="104" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].lateral" valueReference="103" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].lateral" valueReference="105" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].axial" valueReference="104" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].axial" valueReference="106" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].mesh_strain" valueReference="105" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].mesh_strain" valueReference="107" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].bearing_strain" valueReference="106" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].bearing_strain" valueReference="108" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].part" valueReference="107" description="part with the largest share of the kinetic energy of mode 9: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].part" valueReference="109" description="part with the largest share of the kinetic energy of mode 9: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].frequency" valueReference="108" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].frequency" valueReference="110" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].torsional" valueReference="109" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].torsional" valueReference="111" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].lateral" valueReference="110" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].lateral" valueReference="112" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].axial" valueReference="111" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].axial" valueReference="113" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].mesh_strain" valueReference="112" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].mesh_strain" valueReference="114" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].bearing_strain" valueReference="113" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].bearing_strain" valueReference="115" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].part" valueReference="114" description="part with the largest share of the kinetic energy of mode 10: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].part" valueReference="116" description="part with the largest share of the kinetic energy of mode 10: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].frequency" valueReference="115" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].frequency" valueReference="117" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].torsional" valueReference="116" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].torsional" valueReference="118" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].lateral" valueReference="117" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].lateral" valueReference="119" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].axial" valueReference="118" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].axial" valueReference="120" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].mesh_strain" valueReference="119" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].mesh_strain" valueReference="121" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].bearing_strain" valueReference="120" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].bearing_strain" valueReference="122" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].part" valueReference="121" description="part with the largest share of the kinetic energy of mode 11: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].part" valueReference="123" description="part with the largest share of the kinetic energy of mode 11: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].frequency" valueReference="122" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].frequency" valueReference="124" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].torsional" valueReference="123" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].torsional" valueReference="125" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].lateral" valueReference="124" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].lateral" valueReference="126" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].axial" valueReference="125" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].axial" valueReference="127" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].mesh_strain" valueReference="126" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].mesh_strain" valueReference="128" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].bearing_strain" valueReference="127" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].bearing_strain" valueReference="129" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].part" valueReference="128" description="part with the largest share of the kinetic energy of mode 12: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].part" valueReference="130" description="part with the largest share of the kinetic energy of mode 12: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].frequency" valueReference="129" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].frequency" valueReference="131" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].torsional" valueReference="130" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].torsional" valueReference="132" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].lateral" valueReference="131" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].lateral" valueReference="133" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].axial" valueReference="132" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].axial" valueReference="134" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].mesh_strain" valueReference="133" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].mesh_strain" valueReference="135" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].bearing_strain" valueReference="134" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].bearing_strain" valueReference="136" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].part" valueReference="135" description="part with the largest share of the kinetic energy of mode 13: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].part" valueReference="137" description="part with the largest share of the kinetic energy of mode 13: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].frequency" valueReference="136" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].frequency" valueReference="138" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].torsional" valueReference="137" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].torsional" valueReference="139" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].lateral" valueReference="138" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].lateral" valueReference="140" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].axial" valueReference="139" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].axial" valueReference="141" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].mesh_strain" valueReference="140" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].mesh_strain" valueReference="142" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].bearing_strain" valueReference="141" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].bearing_strain" valueReference="143" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].part" valueReference="142" description="part with the largest share of the kinetic energy of mode 14: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].part" valueReference="144" description="part with the largest share of the kinetic energy of mode 14: 1 = pinion, 2 = wheel, 3 = pinion2, 4 = ring, 5 = input, 6 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.base_radius" valueReference="143" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion.base_radius" valueReference="145" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.base_radius" valueReference="144" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="wheel.base_radius" valueReference="146" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.base_radius" valueReference="145" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion2.base_radius" valueReference="147" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.base_radius" valueReference="146" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="ring.base_radius" valueReference="148" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.base_helix_angle" valueReference="147" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="first_contact.base_helix_angle" valueReference="149" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.contact_ratio" valueReference="148" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="first_contact.contact_ratio" valueReference="150" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.transverse_contact_ratio" valueReference="149" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="first_contact.transverse_contact_ratio" valueReference="151" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.overlap_ratio" valueReference="150" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="first_contact.overlap_ratio" valueReference="152" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.working_pressure_angle" valueReference="151" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="first_contact.working_pressure_angle" valueReference="153" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.base_helix_angle" valueReference="152" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="second_contact.base_helix_angle" valueReference="154" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.contact_ratio" valueReference="153" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="second_contact.contact_ratio" valueReference="155" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.transverse_contact_ratio" valueReference="154" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="second_contact.transverse_contact_ratio" valueReference="156" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.overlap_ratio" valueReference="155" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="second_contact.overlap_ratio" valueReference="157" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.working_pressure_angle" valueReference="156" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="second_contact.working_pressure_angle" valueReference="158" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.teeth" valueReference="157" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.teeth" valueReference="159" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="19"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.normal_module" valueReference="158" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.normal_module" valueReference="160" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.normal_pressure_angle" valueReference="159" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.normal_pressure_angle" valueReference="161" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.helix_angle" valueReference="160" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.helix_angle" valueReference="162" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5610657586508612"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.face_width" valueReference="161" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.face_width" valueReference="163" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0312"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.profile_shift" valueReference="162" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.profile_shift" valueReference="164" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.addendum_coefficient" valueReference="163" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.addendum_coefficient" valueReference="165" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.dedendum_coefficient" valueReference="164" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.dedendum_coefficient" valueReference="166" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.mass" valueReference="165" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.mass" valueReference="167" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="0.96"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.inertia" valueReference="166" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.inertia" valueReference="168" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="3.776775143112103e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.teeth" valueReference="167" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.teeth" valueReference="169" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="51"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.normal_module" valueReference="168" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.normal_module" valueReference="170" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.normal_pressure_angle" valueReference="169" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.normal_pressure_angle" valueReference="171" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.helix_angle" valueReference="170" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.helix_angle" valueReference="172" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5610657586508612"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.face_width" valueReference="171" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.face_width" valueReference="173" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0312"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.profile_shift" valueReference="172" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.profile_shift" valueReference="174" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.addendum_coefficient" valueReference="173" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.addendum_coefficient" valueReference="175" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.dedendum_coefficient" valueReference="174" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.dedendum_coefficient" valueReference="176" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.mass" valueReference="175" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.mass" valueReference="177" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.inertia" valueReference="176" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.inertia" valueReference="178" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.004251814468159012"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.teeth" valueReference="177" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion2.teeth" valueReference="179" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.normal_module" valueReference="178" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion2.normal_module" valueReference="180" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.normal_pressure_angle" valueReference="179" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion2.normal_pressure_angle" valueReference="181" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.helix_angle" valueReference="180" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion2.helix_angle" valueReference="182" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5610657586508612"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.face_width" valueReference="181" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion2.face_width" valueReference="183" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05839"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.profile_shift" valueReference="182" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion2.profile_shift" valueReference="184" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.addendum_coefficient" valueReference="183" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion2.addendum_coefficient" valueReference="185" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.dedendum_coefficient" valueReference="184" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion2.dedendum_coefficient" valueReference="186" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.mass" valueReference="185" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion2.mass" valueReference="187" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1.17"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.inertia" valueReference="186" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion2.inertia" valueReference="188" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="6.745035316615807e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.teeth" valueReference="187" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ring.teeth" valueReference="189" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="83"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.normal_module" valueReference="188" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ring.normal_module" valueReference="190" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.normal_pressure_angle" valueReference="189" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ring.normal_pressure_angle" valueReference="191" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.helix_angle" valueReference="190" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ring.helix_angle" valueReference="192" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5610657586508612"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.face_width" valueReference="191" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ring.face_width" valueReference="193" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05839"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.profile_shift" valueReference="192" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ring.profile_shift" valueReference="194" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.addendum_coefficient" valueReference="193" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ring.addendum_coefficient" valueReference="195" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.dedendum_coefficient" valueReference="194" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ring.dedendum_coefficient" valueReference="196" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.mass" valueReference="195" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ring.mass" valueReference="197" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="4.39"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.inertia" valueReference="196" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ring.inertia" valueReference="198" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.032958193498484493"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.kx" valueReference="197" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_bearing.kx" valueReference="199" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.ky" valueReference="198" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_bearing.ky" valueReference="200" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.kz" valueReference="199" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_bearing.kz" valueReference="201" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e8"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.damping_ratio" valueReference="200" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_bearing.damping_ratio" valueReference="202" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="main_bearing.kx" valueReference="201" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="main_bearing.kx" valueReference="203" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="3e8"/>
     </ScalarVariable>
-    <ScalarVariable name="main_bearing.ky" valueReference="202" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="main_bearing.ky" valueReference="204" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="3e8"/>
     </ScalarVariable>
-    <ScalarVariable name="main_bearing.kz" valueReference="203" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="main_bearing.kz" valueReference="205" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1.5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="main_bearing.damping_ratio" valueReference="204" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="main_bearing.damping_ratio" valueReference="206" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="differential_bearing.kx" valueReference="205" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="differential_bearing.kx" valueReference="207" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4e8"/>
     </ScalarVariable>
-    <ScalarVariable name="differential_bearing.ky" valueReference="206" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="differential_bearing.ky" valueReference="208" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4e8"/>
     </ScalarVariable>
-    <ScalarVariable name="differential_bearing.kz" valueReference="207" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="differential_bearing.kz" valueReference="209" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="differential_bearing.damping_ratio" valueReference="208" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="differential_bearing.damping_ratio" valueReference="210" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="main_shaft_torsion.k" valueReference="209" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="main_shaft_torsion.k" valueReference="211" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e5"/>
     </ScalarVariable>
-    <ScalarVariable name="main_shaft_torsion.damping_ratio" valueReference="210" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="main_shaft_torsion.damping_ratio" valueReference="212" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.installation_angle" valueReference="211" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.installation_angle" valueReference="213" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.center_distance" valueReference="212" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.center_distance" valueReference="214" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.1033437900576159"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.k_mean" valueReference="213" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.k_mean" valueReference="215" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4.19e8"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.k_scale" valueReference="214" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.k_scale" valueReference="216" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.ripple_scale" valueReference="215" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.ripple_scale" valueReference="217" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.te_scale" valueReference="216" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.te_scale" valueReference="218" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.te_amplitude" valueReference="217" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.te_amplitude" valueReference="219" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.te_phase" valueReference="218" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.te_phase" valueReference="220" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.stiffness_cos[1]" valueReference="219" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.stiffness_cos[1]" valueReference="221" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.15e7"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.ste_mean" valueReference="220" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.ste_mean" valueReference="222" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.ste_cos[1]" valueReference="221" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.ste_cos[1]" valueReference="223" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.damping_ratio" valueReference="222" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.damping_ratio" valueReference="224" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.phase" valueReference="223" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="second_contact.installation_angle" valueReference="224" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-1.5707963267948966"/>
-    </ScalarVariable>
-    <ScalarVariable name="second_contact.center_distance" valueReference="225" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.15649202494438982"/>
-    </ScalarVariable>
-    <ScalarVariable name="second_contact.k_mean" valueReference="226" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="1" max="1e14" start="7.6e8"/>
-    </ScalarVariable>
-    <ScalarVariable name="second_contact.k_scale" valueReference="227" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1e-9" max="1e6" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="second_contact.ripple_scale" valueReference="228" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="100" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="second_contact.te_scale" valueReference="229" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="100" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="second_contact.te_amplitude" valueReference="230" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.backlash" valueReference="225" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.te_phase" valueReference="231" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.phase" valueReference="226" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.stiffness_cos[1]" valueReference="232" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.installation_angle" valueReference="227" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="second_contact.center_distance" valueReference="228" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.15649202494438982"/>
+    </ScalarVariable>
+    <ScalarVariable name="second_contact.k_mean" valueReference="229" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="7.6e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="second_contact.k_scale" valueReference="230" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="second_contact.ripple_scale" valueReference="231" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="second_contact.te_scale" valueReference="232" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="second_contact.te_amplitude" valueReference="233" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="second_contact.te_phase" valueReference="234" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="second_contact.stiffness_cos[1]" valueReference="235" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.5e7"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.ste_mean" valueReference="233" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.ste_mean" valueReference="236" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.ste_cos[1]" valueReference="234" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.ste_cos[1]" valueReference="237" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.5e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.damping_ratio" valueReference="235" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.damping_ratio" valueReference="238" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.phase" valueReference="236" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.backlash" valueReference="239" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="second_contact.phase" valueReference="240" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.shaft_k" valueReference="237" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.shaft_k" valueReference="241" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e4"/>
     </ScalarVariable>
-    <ScalarVariable name="input.shaft_damping_ratio" valueReference="238" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.shaft_damping_ratio" valueReference="242" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="output.inertia" valueReference="239" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.inertia" valueReference="243" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="output.shaft_k" valueReference="240" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.shaft_k" valueReference="244" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e5"/>
     </ScalarVariable>
-    <ScalarVariable name="output.shaft_damping_ratio" valueReference="241" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.shaft_damping_ratio" valueReference="245" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.tolerance" valueReference="242" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.tolerance" valueReference="246" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-14" max="0.01" start="1e-5"/>
     </ScalarVariable>
   </ModelVariables>
@@ -822,6 +834,8 @@
       <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -979,6 +993,8 @@
       <Unknown index="155"/>
       <Unknown index="156"/>
       <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

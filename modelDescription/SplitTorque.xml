@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SplitTorque" guid="{ca596c60-645c-7359-2ef7-9a40c9d02e20}" description="Split-torque helicopter transmission with balance beam (seed 000): speed-driven pinion, torque-driven bull gear" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SplitTorque" guid="{32617536-0812-2431-3bdb-da55ad218080}" description="Split-torque helicopter transmission with balance beam (seed 000): speed-driven pinion, torque-driven bull gear" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SplitTorque" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -83,1444 +83,1468 @@
     <ScalarVariable name="pinion_compound_1.dte_pp" valueReference="11" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.force_max" valueReference="12" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.contact" valueReference="12" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_1.force_max" valueReference="13" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.dte" valueReference="13" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.dte" valueReference="14" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.force" valueReference="14" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.force" valueReference="15" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness" valueReference="15" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.stiffness" valueReference="16" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste" valueReference="16" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.ste" valueReference="17" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.dte_rms" valueReference="17" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.dte_rms" valueReference="18" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.dte_pp" valueReference="18" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.dte_pp" valueReference="19" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.force_max" valueReference="19" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.contact" valueReference="20" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_2.force_max" valueReference="21" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.dte" valueReference="20" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bull.dte" valueReference="22" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.force" valueReference="21" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bull.force" valueReference="23" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness" valueReference="22" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bull.stiffness" valueReference="24" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste" valueReference="23" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bull.ste" valueReference="25" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.dte_rms" valueReference="24" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bull.dte_rms" valueReference="26" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.dte_pp" valueReference="25" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bull.dte_pp" valueReference="27" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.force_max" valueReference="26" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bull.contact" valueReference="28" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_1_bull.force_max" valueReference="29" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.dte" valueReference="27" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bull.dte" valueReference="30" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.force" valueReference="28" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bull.force" valueReference="31" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness" valueReference="29" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bull.stiffness" valueReference="32" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste" valueReference="30" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bull.ste" valueReference="33" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.dte_rms" valueReference="31" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bull.dte_rms" valueReference="34" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.dte_pp" valueReference="32" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bull.dte_pp" valueReference="35" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.force_max" valueReference="33" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bull.contact" valueReference="36" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.force_max" valueReference="37" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.fx" valueReference="34" description="force bearing pinion_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_bearing.fx" valueReference="38" description="force bearing pinion_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.fy" valueReference="35" description="force bearing pinion_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_bearing.fy" valueReference="39" description="force bearing pinion_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.fz" valueReference="36" description="force bearing pinion_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_bearing.fz" valueReference="40" description="force bearing pinion_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.fx" valueReference="37" description="force bearing compound_1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bearing.fx" valueReference="41" description="force bearing compound_1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.fy" valueReference="38" description="force bearing compound_1_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bearing.fy" valueReference="42" description="force bearing compound_1_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.fz" valueReference="39" description="force bearing compound_1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bearing.fz" valueReference="43" description="force bearing compound_1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.fx" valueReference="40" description="force bearing compound_2_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bearing.fx" valueReference="44" description="force bearing compound_2_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.fy" valueReference="41" description="force bearing compound_2_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bearing.fy" valueReference="45" description="force bearing compound_2_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.fz" valueReference="42" description="force bearing compound_2_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bearing.fz" valueReference="46" description="force bearing compound_2_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.fx" valueReference="43" description="force bearing bull_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bull_bearing.fx" valueReference="47" description="force bearing bull_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.fy" valueReference="44" description="force bearing bull_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bull_bearing.fy" valueReference="48" description="force bearing bull_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.fz" valueReference="45" description="force bearing bull_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bull_bearing.fz" valueReference="49" description="force bearing bull_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.x" valueReference="46" description="translation of the body of gear pinion along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion.x" valueReference="50" description="translation of the body of gear pinion along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.y" valueReference="47" description="translation of the body of gear pinion along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion.y" valueReference="51" description="translation of the body of gear pinion along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.z" valueReference="48" description="translation of the body of gear pinion along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion.z" valueReference="52" description="translation of the body of gear pinion along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.speed" valueReference="49" description="speed of gear pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion.speed" valueReference="53" description="speed of gear pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.x" valueReference="50" description="translation of the body of gear compound_1_helix along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_helix.x" valueReference="54" description="translation of the body of gear compound_1_helix along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.y" valueReference="51" description="translation of the body of gear compound_1_helix along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_helix.y" valueReference="55" description="translation of the body of gear compound_1_helix along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.z" valueReference="52" description="translation of the body of gear compound_1_helix along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_helix.z" valueReference="56" description="translation of the body of gear compound_1_helix along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.speed" valueReference="53" description="speed of gear compound_1_helix" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_helix.speed" valueReference="57" description="speed of gear compound_1_helix" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.x" valueReference="54" description="translation of the body of gear compound_1_spur along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_spur.x" valueReference="58" description="translation of the body of gear compound_1_spur along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.y" valueReference="55" description="translation of the body of gear compound_1_spur along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_spur.y" valueReference="59" description="translation of the body of gear compound_1_spur along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.z" valueReference="56" description="translation of the body of gear compound_1_spur along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_spur.z" valueReference="60" description="translation of the body of gear compound_1_spur along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.speed" valueReference="57" description="speed of gear compound_1_spur" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_spur.speed" valueReference="61" description="speed of gear compound_1_spur" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.x" valueReference="58" description="translation of the body of gear compound_2_helix along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_helix.x" valueReference="62" description="translation of the body of gear compound_2_helix along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.y" valueReference="59" description="translation of the body of gear compound_2_helix along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_helix.y" valueReference="63" description="translation of the body of gear compound_2_helix along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.z" valueReference="60" description="translation of the body of gear compound_2_helix along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_helix.z" valueReference="64" description="translation of the body of gear compound_2_helix along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.speed" valueReference="61" description="speed of gear compound_2_helix" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_helix.speed" valueReference="65" description="speed of gear compound_2_helix" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.x" valueReference="62" description="translation of the body of gear compound_2_spur along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_spur.x" valueReference="66" description="translation of the body of gear compound_2_spur along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.y" valueReference="63" description="translation of the body of gear compound_2_spur along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_spur.y" valueReference="67" description="translation of the body of gear compound_2_spur along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.z" valueReference="64" description="translation of the body of gear compound_2_spur along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_spur.z" valueReference="68" description="translation of the body of gear compound_2_spur along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.speed" valueReference="65" description="speed of gear compound_2_spur" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_spur.speed" valueReference="69" description="speed of gear compound_2_spur" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.x" valueReference="66" description="translation of the body of gear bull along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bull.x" valueReference="70" description="translation of the body of gear bull along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.y" valueReference="67" description="translation of the body of gear bull along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bull.y" valueReference="71" description="translation of the body of gear bull along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.z" valueReference="68" description="translation of the body of gear bull along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bull.z" valueReference="72" description="translation of the body of gear bull along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.speed" valueReference="69" description="speed of gear bull" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bull.speed" valueReference="73" description="speed of gear bull" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.angle" valueReference="70" description="tilt of the balance beam" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="beam.angle" valueReference="74" description="tilt of the balance beam" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.z" valueReference="71" description="axial translation of the balance beam" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="beam.z" valueReference="75" description="axial translation of the balance beam" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="split.load_sharing" valueReference="72" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="split.load_sharing" valueReference="76" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="split.load_sharing_period" valueReference="73" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="split.load_sharing_period" valueReference="77" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="confluence.load_sharing" valueReference="74" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="confluence.load_sharing" valueReference="78" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="confluence.load_sharing_period" valueReference="75" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="confluence.load_sharing_period" valueReference="79" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].frequency" valueReference="76" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].frequency" valueReference="80" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].torsional" valueReference="77" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].torsional" valueReference="81" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].lateral" valueReference="78" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].lateral" valueReference="82" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].axial" valueReference="79" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].axial" valueReference="83" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].mesh_strain" valueReference="80" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].mesh_strain" valueReference="84" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].bearing_strain" valueReference="81" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].bearing_strain" valueReference="85" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].part" valueReference="82" description="part with the largest share of the kinetic energy of mode 1: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].part" valueReference="86" description="part with the largest share of the kinetic energy of mode 1: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].frequency" valueReference="83" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].frequency" valueReference="87" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].torsional" valueReference="84" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].torsional" valueReference="88" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].lateral" valueReference="85" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].lateral" valueReference="89" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].axial" valueReference="86" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].axial" valueReference="90" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].mesh_strain" valueReference="87" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].mesh_strain" valueReference="91" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].bearing_strain" valueReference="88" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].bearing_strain" valueReference="92" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].part" valueReference="89" description="part with the largest share of the kinetic energy of mode 2: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].part" valueReference="93" description="part with the largest share of the kinetic energy of mode 2: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].frequency" valueReference="90" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].frequency" valueReference="94" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].torsional" valueReference="91" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].torsional" valueReference="95" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].lateral" valueReference="92" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].lateral" valueReference="96" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].axial" valueReference="93" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].axial" valueReference="97" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].mesh_strain" valueReference="94" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].mesh_strain" valueReference="98" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].bearing_strain" valueReference="95" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].bearing_strain" valueReference="99" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].part" valueReference="96" description="part with the largest share of the kinetic energy of mode 3: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].part" valueReference="100" description="part with the largest share of the kinetic energy of mode 3: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].frequency" valueReference="97" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].frequency" valueReference="101" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].torsional" valueReference="98" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].torsional" valueReference="102" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].lateral" valueReference="99" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].lateral" valueReference="103" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].axial" valueReference="100" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].axial" valueReference="104" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].mesh_strain" valueReference="101" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].mesh_strain" valueReference="105" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].bearing_strain" valueReference="102" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].bearing_strain" valueReference="106" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].part" valueReference="103" description="part with the largest share of the kinetic energy of mode 4: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].part" valueReference="107" description="part with the largest share of the kinetic energy of mode 4: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].frequency" valueReference="104" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].frequency" valueReference="108" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].torsional" valueReference="105" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].torsional" valueReference="109" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].lateral" valueReference="106" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].lateral" valueReference="110" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].axial" valueReference="107" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].axial" valueReference="111" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].mesh_strain" valueReference="108" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].mesh_strain" valueReference="112" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].bearing_strain" valueReference="109" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].bearing_strain" valueReference="113" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].part" valueReference="110" description="part with the largest share of the kinetic energy of mode 5: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].part" valueReference="114" description="part with the largest share of the kinetic energy of mode 5: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].frequency" valueReference="111" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].frequency" valueReference="115" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].torsional" valueReference="112" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].torsional" valueReference="116" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].lateral" valueReference="113" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].lateral" valueReference="117" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].axial" valueReference="114" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].axial" valueReference="118" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].mesh_strain" valueReference="115" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].mesh_strain" valueReference="119" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].bearing_strain" valueReference="116" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].bearing_strain" valueReference="120" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].part" valueReference="117" description="part with the largest share of the kinetic energy of mode 6: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].part" valueReference="121" description="part with the largest share of the kinetic energy of mode 6: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].frequency" valueReference="118" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].frequency" valueReference="122" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].torsional" valueReference="119" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].torsional" valueReference="123" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].lateral" valueReference="120" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].lateral" valueReference="124" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].axial" valueReference="121" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].axial" valueReference="125" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].mesh_strain" valueReference="122" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].mesh_strain" valueReference="126" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].bearing_strain" valueReference="123" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].bearing_strain" valueReference="127" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].part" valueReference="124" description="part with the largest share of the kinetic energy of mode 7: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].part" valueReference="128" description="part with the largest share of the kinetic energy of mode 7: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].frequency" valueReference="125" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].frequency" valueReference="129" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].torsional" valueReference="126" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].torsional" valueReference="130" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].lateral" valueReference="127" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].lateral" valueReference="131" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].axial" valueReference="128" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].axial" valueReference="132" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].mesh_strain" valueReference="129" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].mesh_strain" valueReference="133" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].bearing_strain" valueReference="130" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].bearing_strain" valueReference="134" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].part" valueReference="131" description="part with the largest share of the kinetic energy of mode 8: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].part" valueReference="135" description="part with the largest share of the kinetic energy of mode 8: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].frequency" valueReference="132" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].frequency" valueReference="136" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].torsional" valueReference="133" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].torsional" valueReference="137" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].lateral" valueReference="134" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].lateral" valueReference="138" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].axial" valueReference="135" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].axial" valueReference="139" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].mesh_strain" valueReference="136" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].mesh_strain" valueReference="140" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].bearing_strain" valueReference="137" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].bearing_strain" valueReference="141" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].part" valueReference="138" description="part with the largest share of the kinetic energy of mode 9: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].part" valueReference="142" description="part with the largest share of the kinetic energy of mode 9: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].frequency" valueReference="139" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].frequency" valueReference="143" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].torsional" valueReference="140" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].torsional" valueReference="144" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].lateral" valueReference="141" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].lateral" valueReference="145" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].axial" valueReference="142" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].axial" valueReference="146" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].mesh_strain" valueReference="143" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].mesh_strain" valueReference="147" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].bearing_strain" valueReference="144" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].bearing_strain" valueReference="148" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].part" valueReference="145" description="part with the largest share of the kinetic energy of mode 10: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].part" valueReference="149" description="part with the largest share of the kinetic energy of mode 10: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].frequency" valueReference="146" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].frequency" valueReference="150" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].torsional" valueReference="147" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].torsional" valueReference="151" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].lateral" valueReference="148" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].lateral" valueReference="152" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].axial" valueReference="149" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].axial" valueReference="153" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].mesh_strain" valueReference="150" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].mesh_strain" valueReference="154" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].bearing_strain" valueReference="151" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].bearing_strain" valueReference="155" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].part" valueReference="152" description="part with the largest share of the kinetic energy of mode 11: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].part" valueReference="156" description="part with the largest share of the kinetic energy of mode 11: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].frequency" valueReference="153" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].frequency" valueReference="157" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].torsional" valueReference="154" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].torsional" valueReference="158" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].lateral" valueReference="155" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].lateral" valueReference="159" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].axial" valueReference="156" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].axial" valueReference="160" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].mesh_strain" valueReference="157" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].mesh_strain" valueReference="161" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].bearing_strain" valueReference="158" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].bearing_strain" valueReference="162" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].part" valueReference="159" description="part with the largest share of the kinetic energy of mode 12: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].part" valueReference="163" description="part with the largest share of the kinetic energy of mode 12: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].frequency" valueReference="160" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].frequency" valueReference="164" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].torsional" valueReference="161" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].torsional" valueReference="165" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].lateral" valueReference="162" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].lateral" valueReference="166" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].axial" valueReference="163" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].axial" valueReference="167" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].mesh_strain" valueReference="164" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].mesh_strain" valueReference="168" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].bearing_strain" valueReference="165" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].bearing_strain" valueReference="169" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].part" valueReference="166" description="part with the largest share of the kinetic energy of mode 13: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].part" valueReference="170" description="part with the largest share of the kinetic energy of mode 13: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].frequency" valueReference="167" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].frequency" valueReference="171" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].torsional" valueReference="168" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].torsional" valueReference="172" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].lateral" valueReference="169" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].lateral" valueReference="173" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].axial" valueReference="170" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].axial" valueReference="174" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].mesh_strain" valueReference="171" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].mesh_strain" valueReference="175" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].bearing_strain" valueReference="172" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].bearing_strain" valueReference="176" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].part" valueReference="173" description="part with the largest share of the kinetic energy of mode 14: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].part" valueReference="177" description="part with the largest share of the kinetic energy of mode 14: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].frequency" valueReference="174" description="natural frequency 15 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].frequency" valueReference="178" description="natural frequency 15 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].torsional" valueReference="175" description="fraction of the kinetic energy of mode 15 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].torsional" valueReference="179" description="fraction of the kinetic energy of mode 15 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].lateral" valueReference="176" description="fraction of the kinetic energy of mode 15 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].lateral" valueReference="180" description="fraction of the kinetic energy of mode 15 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].axial" valueReference="177" description="fraction of the kinetic energy of mode 15 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].axial" valueReference="181" description="fraction of the kinetic energy of mode 15 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].mesh_strain" valueReference="178" description="fraction of the strain energy of mode 15 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].mesh_strain" valueReference="182" description="fraction of the strain energy of mode 15 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].bearing_strain" valueReference="179" description="fraction of the strain energy of mode 15 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].bearing_strain" valueReference="183" description="fraction of the strain energy of mode 15 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].part" valueReference="180" description="part with the largest share of the kinetic energy of mode 15: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].part" valueReference="184" description="part with the largest share of the kinetic energy of mode 15: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].frequency" valueReference="181" description="natural frequency 16 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].frequency" valueReference="185" description="natural frequency 16 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].torsional" valueReference="182" description="fraction of the kinetic energy of mode 16 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].torsional" valueReference="186" description="fraction of the kinetic energy of mode 16 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].lateral" valueReference="183" description="fraction of the kinetic energy of mode 16 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].lateral" valueReference="187" description="fraction of the kinetic energy of mode 16 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].axial" valueReference="184" description="fraction of the kinetic energy of mode 16 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].axial" valueReference="188" description="fraction of the kinetic energy of mode 16 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].mesh_strain" valueReference="185" description="fraction of the strain energy of mode 16 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].mesh_strain" valueReference="189" description="fraction of the strain energy of mode 16 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].bearing_strain" valueReference="186" description="fraction of the strain energy of mode 16 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].bearing_strain" valueReference="190" description="fraction of the strain energy of mode 16 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].part" valueReference="187" description="part with the largest share of the kinetic energy of mode 16: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].part" valueReference="191" description="part with the largest share of the kinetic energy of mode 16: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].frequency" valueReference="188" description="natural frequency 17 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].frequency" valueReference="192" description="natural frequency 17 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].torsional" valueReference="189" description="fraction of the kinetic energy of mode 17 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].torsional" valueReference="193" description="fraction of the kinetic energy of mode 17 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].lateral" valueReference="190" description="fraction of the kinetic energy of mode 17 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].lateral" valueReference="194" description="fraction of the kinetic energy of mode 17 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].axial" valueReference="191" description="fraction of the kinetic energy of mode 17 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].axial" valueReference="195" description="fraction of the kinetic energy of mode 17 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].mesh_strain" valueReference="192" description="fraction of the strain energy of mode 17 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].mesh_strain" valueReference="196" description="fraction of the strain energy of mode 17 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].bearing_strain" valueReference="193" description="fraction of the strain energy of mode 17 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].bearing_strain" valueReference="197" description="fraction of the strain energy of mode 17 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].part" valueReference="194" description="part with the largest share of the kinetic energy of mode 17: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].part" valueReference="198" description="part with the largest share of the kinetic energy of mode 17: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].frequency" valueReference="195" description="natural frequency 18 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].frequency" valueReference="199" description="natural frequency 18 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].torsional" valueReference="196" description="fraction of the kinetic energy of mode 18 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].torsional" valueReference="200" description="fraction of the kinetic energy of mode 18 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].lateral" valueReference="197" description="fraction of the kinetic energy of mode 18 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].lateral" valueReference="201" description="fraction of the kinetic energy of mode 18 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].axial" valueReference="198" description="fraction of the kinetic energy of mode 18 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].axial" valueReference="202" description="fraction of the kinetic energy of mode 18 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].mesh_strain" valueReference="199" description="fraction of the strain energy of mode 18 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].mesh_strain" valueReference="203" description="fraction of the strain energy of mode 18 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].bearing_strain" valueReference="200" description="fraction of the strain energy of mode 18 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].bearing_strain" valueReference="204" description="fraction of the strain energy of mode 18 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].part" valueReference="201" description="part with the largest share of the kinetic energy of mode 18: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].part" valueReference="205" description="part with the largest share of the kinetic energy of mode 18: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].frequency" valueReference="202" description="natural frequency 19 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].frequency" valueReference="206" description="natural frequency 19 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].torsional" valueReference="203" description="fraction of the kinetic energy of mode 19 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].torsional" valueReference="207" description="fraction of the kinetic energy of mode 19 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].lateral" valueReference="204" description="fraction of the kinetic energy of mode 19 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].lateral" valueReference="208" description="fraction of the kinetic energy of mode 19 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].axial" valueReference="205" description="fraction of the kinetic energy of mode 19 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].axial" valueReference="209" description="fraction of the kinetic energy of mode 19 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].mesh_strain" valueReference="206" description="fraction of the strain energy of mode 19 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].mesh_strain" valueReference="210" description="fraction of the strain energy of mode 19 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].bearing_strain" valueReference="207" description="fraction of the strain energy of mode 19 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].bearing_strain" valueReference="211" description="fraction of the strain energy of mode 19 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].part" valueReference="208" description="part with the largest share of the kinetic energy of mode 19: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].part" valueReference="212" description="part with the largest share of the kinetic energy of mode 19: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].frequency" valueReference="209" description="natural frequency 20 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].frequency" valueReference="213" description="natural frequency 20 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].torsional" valueReference="210" description="fraction of the kinetic energy of mode 20 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].torsional" valueReference="214" description="fraction of the kinetic energy of mode 20 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].lateral" valueReference="211" description="fraction of the kinetic energy of mode 20 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].lateral" valueReference="215" description="fraction of the kinetic energy of mode 20 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].axial" valueReference="212" description="fraction of the kinetic energy of mode 20 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].axial" valueReference="216" description="fraction of the kinetic energy of mode 20 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].mesh_strain" valueReference="213" description="fraction of the strain energy of mode 20 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].mesh_strain" valueReference="217" description="fraction of the strain energy of mode 20 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].bearing_strain" valueReference="214" description="fraction of the strain energy of mode 20 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].bearing_strain" valueReference="218" description="fraction of the strain energy of mode 20 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].part" valueReference="215" description="part with the largest share of the kinetic energy of mode 20: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].part" valueReference="219" description="part with the largest share of the kinetic energy of mode 20: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.base_radius" valueReference="216" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion.base_radius" valueReference="220" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.base_radius" valueReference="217" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_helix.base_radius" valueReference="221" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.base_radius" valueReference="218" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_spur.base_radius" valueReference="222" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.base_radius" valueReference="219" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_helix.base_radius" valueReference="223" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.base_radius" valueReference="220" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_spur.base_radius" valueReference="224" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.base_radius" valueReference="221" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="bull.base_radius" valueReference="225" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.base_helix_angle" valueReference="222" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.base_helix_angle" valueReference="226" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.contact_ratio" valueReference="223" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.contact_ratio" valueReference="227" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.transverse_contact_ratio" valueReference="224" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.transverse_contact_ratio" valueReference="228" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.overlap_ratio" valueReference="225" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.overlap_ratio" valueReference="229" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.working_pressure_angle" valueReference="226" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.working_pressure_angle" valueReference="230" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.base_helix_angle" valueReference="227" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.base_helix_angle" valueReference="231" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.contact_ratio" valueReference="228" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.contact_ratio" valueReference="232" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.transverse_contact_ratio" valueReference="229" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.transverse_contact_ratio" valueReference="233" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.overlap_ratio" valueReference="230" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.overlap_ratio" valueReference="234" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.working_pressure_angle" valueReference="231" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.working_pressure_angle" valueReference="235" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.base_helix_angle" valueReference="232" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.base_helix_angle" valueReference="236" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.contact_ratio" valueReference="233" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.contact_ratio" valueReference="237" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.transverse_contact_ratio" valueReference="234" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.transverse_contact_ratio" valueReference="238" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.overlap_ratio" valueReference="235" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.overlap_ratio" valueReference="239" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.working_pressure_angle" valueReference="236" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.working_pressure_angle" valueReference="240" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.base_helix_angle" valueReference="237" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.base_helix_angle" valueReference="241" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.contact_ratio" valueReference="238" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.contact_ratio" valueReference="242" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.transverse_contact_ratio" valueReference="239" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.transverse_contact_ratio" valueReference="243" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.overlap_ratio" valueReference="240" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.overlap_ratio" valueReference="244" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.working_pressure_angle" valueReference="241" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.working_pressure_angle" valueReference="245" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.teeth" valueReference="242" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.teeth" valueReference="246" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="28"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.normal_module" valueReference="243" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.normal_module" valueReference="247" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.normal_pressure_angle" valueReference="244" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.normal_pressure_angle" valueReference="248" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.helix_angle" valueReference="245" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.helix_angle" valueReference="249" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.2617993877991494"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.face_width" valueReference="246" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.face_width" valueReference="250" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.038"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.profile_shift" valueReference="247" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.profile_shift" valueReference="251" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.addendum_coefficient" valueReference="248" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.addendum_coefficient" valueReference="252" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.dedendum_coefficient" valueReference="249" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.dedendum_coefficient" valueReference="253" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.mass" valueReference="250" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.mass" valueReference="254" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1.0195592728571858"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.inertia" valueReference="251" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.inertia" valueReference="255" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="7.840161235009104e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.teeth" valueReference="252" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.teeth" valueReference="256" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="106"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.normal_module" valueReference="253" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.normal_module" valueReference="257" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.normal_pressure_angle" valueReference="254" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.normal_pressure_angle" valueReference="258" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.helix_angle" valueReference="255" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.helix_angle" valueReference="259" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.2617993877991494"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.face_width" valueReference="256" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.face_width" valueReference="260" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.038"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.profile_shift" valueReference="257" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.profile_shift" valueReference="261" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.addendum_coefficient" valueReference="258" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.addendum_coefficient" valueReference="262" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.dedendum_coefficient" valueReference="259" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.dedendum_coefficient" valueReference="263" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.mass" valueReference="260" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.mass" valueReference="264" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="10.043047061477228"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.inertia" valueReference="261" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.inertia" valueReference="265" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.13516300330179115"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.teeth" valueReference="262" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.teeth" valueReference="266" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="30"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.normal_module" valueReference="263" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.normal_module" valueReference="267" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.normal_pressure_angle" valueReference="264" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.normal_pressure_angle" valueReference="268" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.helix_angle" valueReference="265" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.helix_angle" valueReference="269" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.face_width" valueReference="266" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.face_width" valueReference="270" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.profile_shift" valueReference="267" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.profile_shift" valueReference="271" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.addendum_coefficient" valueReference="268" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.addendum_coefficient" valueReference="272" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.dedendum_coefficient" valueReference="269" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.dedendum_coefficient" valueReference="273" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.mass" valueReference="270" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.mass" valueReference="274" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="2.9054332433332224"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.inertia" valueReference="271" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.inertia" valueReference="275" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.004585136837135241"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.teeth" valueReference="272" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.teeth" valueReference="276" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="106"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.normal_module" valueReference="273" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.normal_module" valueReference="277" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.normal_pressure_angle" valueReference="274" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.normal_pressure_angle" valueReference="278" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.helix_angle" valueReference="275" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.helix_angle" valueReference="279" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.2617993877991494"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.face_width" valueReference="276" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.face_width" valueReference="280" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.038"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.profile_shift" valueReference="277" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.profile_shift" valueReference="281" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.addendum_coefficient" valueReference="278" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.addendum_coefficient" valueReference="282" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.dedendum_coefficient" valueReference="279" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.dedendum_coefficient" valueReference="283" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.mass" valueReference="280" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.mass" valueReference="284" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="10.043047061477228"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.inertia" valueReference="281" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.inertia" valueReference="285" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.13516300330179115"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.teeth" valueReference="282" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.teeth" valueReference="286" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="30"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.normal_module" valueReference="283" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.normal_module" valueReference="287" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.normal_pressure_angle" valueReference="284" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.normal_pressure_angle" valueReference="288" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.helix_angle" valueReference="285" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.helix_angle" valueReference="289" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.face_width" valueReference="286" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.face_width" valueReference="290" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.profile_shift" valueReference="287" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.profile_shift" valueReference="291" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.addendum_coefficient" valueReference="288" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.addendum_coefficient" valueReference="292" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.dedendum_coefficient" valueReference="289" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.dedendum_coefficient" valueReference="293" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.mass" valueReference="290" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.mass" valueReference="294" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="2.9054332433332224"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.inertia" valueReference="291" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.inertia" valueReference="295" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.004585136837135241"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.teeth" valueReference="292" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.teeth" valueReference="296" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="160"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.normal_module" valueReference="293" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.normal_module" valueReference="297" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.normal_pressure_angle" valueReference="294" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.normal_pressure_angle" valueReference="298" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.helix_angle" valueReference="295" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.helix_angle" valueReference="299" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.face_width" valueReference="296" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.face_width" valueReference="300" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.profile_shift" valueReference="297" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.profile_shift" valueReference="301" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.addendum_coefficient" valueReference="298" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.addendum_coefficient" valueReference="302" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.dedendum_coefficient" valueReference="299" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.dedendum_coefficient" valueReference="303" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.mass" valueReference="300" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.mass" valueReference="304" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="34.24866136173169"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.inertia" valueReference="301" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.inertia" valueReference="305" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="2.209466766098716"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.kx" valueReference="302" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.kx" valueReference="306" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.ky" valueReference="303" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.ky" valueReference="307" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.kz" valueReference="304" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.kz" valueReference="308" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.damping_ratio" valueReference="305" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.damping_ratio" valueReference="309" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.kx" valueReference="306" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bearing.kx" valueReference="310" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.ky" valueReference="307" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bearing.ky" valueReference="311" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.damping_ratio" valueReference="308" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bearing.damping_ratio" valueReference="312" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.kx" valueReference="309" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bearing.kx" valueReference="313" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.ky" valueReference="310" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bearing.ky" valueReference="314" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.damping_ratio" valueReference="311" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bearing.damping_ratio" valueReference="315" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.kx" valueReference="312" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull_bearing.kx" valueReference="316" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.ky" valueReference="313" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull_bearing.ky" valueReference="317" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.damping_ratio" valueReference="314" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull_bearing.damping_ratio" valueReference="318" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_shaft.k" valueReference="315" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_shaft.k" valueReference="319" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e5"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_shaft.damping_ratio" valueReference="316" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_shaft.damping_ratio" valueReference="320" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_shaft.k" valueReference="317" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_shaft.k" valueReference="321" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e5"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_shaft.damping_ratio" valueReference="318" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_shaft.damping_ratio" valueReference="322" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.installation_angle" valueReference="319" description="direction of the centre line from the driving gear to the driven one (from the design angles)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.installation_angle" valueReference="323" description="direction of the centre line from the driving gear to the driven one (from the design angles)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.center_distance" valueReference="320" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.center_distance" valueReference="324" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.17340876021868895"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.k_mean" valueReference="321" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.k_mean" valueReference="325" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.k_scale" valueReference="322" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.k_scale" valueReference="326" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ripple_scale" valueReference="323" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ripple_scale" valueReference="327" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.te_scale" valueReference="324" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.te_scale" valueReference="328" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.te_amplitude" valueReference="325" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.te_amplitude" valueReference="329" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.te_phase" valueReference="326" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.te_phase" valueReference="330" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[1]" valueReference="327" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[1]" valueReference="331" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-2.414e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[2]" valueReference="328" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[2]" valueReference="332" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.953e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[3]" valueReference="329" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[3]" valueReference="333" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-1.302e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[4]" valueReference="330" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[4]" valueReference="334" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="6035000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[5]" valueReference="331" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[5]" valueReference="335" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[6]" valueReference="332" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[6]" valueReference="336" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-4024000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[7]" valueReference="333" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[7]" valueReference="337" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="5.58e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[1]" valueReference="334" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[1]" valueReference="338" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="7.43e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[2]" valueReference="335" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[2]" valueReference="339" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.419e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[3]" valueReference="336" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[3]" valueReference="340" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="9.46e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[4]" valueReference="337" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[4]" valueReference="341" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.858e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[5]" valueReference="338" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[5]" valueReference="342" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[6]" valueReference="339" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[6]" valueReference="343" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.238e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[7]" valueReference="340" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[7]" valueReference="344" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="4054000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_mean" valueReference="341" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_mean" valueReference="345" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[1]" valueReference="342" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[1]" valueReference="346" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[2]" valueReference="343" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[2]" valueReference="347" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[3]" valueReference="344" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[3]" valueReference="348" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[4]" valueReference="345" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[4]" valueReference="349" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[5]" valueReference="346" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[5]" valueReference="350" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[6]" valueReference="347" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[6]" valueReference="351" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[7]" valueReference="348" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[7]" valueReference="352" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[1]" valueReference="349" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[1]" valueReference="353" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[2]" valueReference="350" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[2]" valueReference="354" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[3]" valueReference="351" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[3]" valueReference="355" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[4]" valueReference="352" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[4]" valueReference="356" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[5]" valueReference="353" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[5]" valueReference="357" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[6]" valueReference="354" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[6]" valueReference="358" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[7]" valueReference="355" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[7]" valueReference="359" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.damping_ratio" valueReference="356" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.damping_ratio" valueReference="360" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.phase" valueReference="357" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.backlash" valueReference="361" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_1.phase" valueReference="362" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.installation_angle" valueReference="358" description="direction of the centre line from the driving gear to the driven one (from the design angles)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.installation_angle" valueReference="363" description="direction of the centre line from the driving gear to the driven one (from the design angles)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.center_distance" valueReference="359" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.center_distance" valueReference="364" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.17340876021868895"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.k_mean" valueReference="360" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.k_mean" valueReference="365" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.k_scale" valueReference="361" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.k_scale" valueReference="366" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ripple_scale" valueReference="362" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ripple_scale" valueReference="367" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.te_scale" valueReference="363" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.te_scale" valueReference="368" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.te_amplitude" valueReference="364" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.te_amplitude" valueReference="369" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.te_phase" valueReference="365" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.te_phase" valueReference="370" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[1]" valueReference="366" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[1]" valueReference="371" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-2.414e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[2]" valueReference="367" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[2]" valueReference="372" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.953e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[3]" valueReference="368" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[3]" valueReference="373" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-1.302e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[4]" valueReference="369" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[4]" valueReference="374" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="6035000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[5]" valueReference="370" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[5]" valueReference="375" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[6]" valueReference="371" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[6]" valueReference="376" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-4024000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[7]" valueReference="372" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[7]" valueReference="377" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="5.58e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[1]" valueReference="373" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[1]" valueReference="378" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="7.43e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[2]" valueReference="374" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[2]" valueReference="379" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.419e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[3]" valueReference="375" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[3]" valueReference="380" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="9.46e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[4]" valueReference="376" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[4]" valueReference="381" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.858e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[5]" valueReference="377" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[5]" valueReference="382" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[6]" valueReference="378" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[6]" valueReference="383" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.238e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[7]" valueReference="379" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[7]" valueReference="384" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="4054000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_mean" valueReference="380" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_mean" valueReference="385" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[1]" valueReference="381" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[1]" valueReference="386" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[2]" valueReference="382" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[2]" valueReference="387" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[3]" valueReference="383" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[3]" valueReference="388" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[4]" valueReference="384" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[4]" valueReference="389" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[5]" valueReference="385" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[5]" valueReference="390" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[6]" valueReference="386" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[6]" valueReference="391" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[7]" valueReference="387" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[7]" valueReference="392" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[1]" valueReference="388" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[1]" valueReference="393" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[2]" valueReference="389" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[2]" valueReference="394" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[3]" valueReference="390" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[3]" valueReference="395" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[4]" valueReference="391" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[4]" valueReference="396" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[5]" valueReference="392" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[5]" valueReference="397" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[6]" valueReference="393" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[6]" valueReference="398" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[7]" valueReference="394" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[7]" valueReference="399" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.damping_ratio" valueReference="395" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.damping_ratio" valueReference="400" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.phase" valueReference="396" description="mesh phase offset (2 pi = one mesh cycle), from the design angles" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.installation_angle" valueReference="397" description="direction of the centre line from the driving gear to the driven one (from the design angles)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.center_distance" valueReference="398" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.3325"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.k_mean" valueReference="399" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.k_scale" valueReference="400" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1e-9" max="1e6" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ripple_scale" valueReference="401" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="100" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.te_scale" valueReference="402" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="100" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.te_amplitude" valueReference="403" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.backlash" valueReference="401" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.te_phase" valueReference="404" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[1]" valueReference="405" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1e14" max="1e14" start="-3.018e7"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[2]" valueReference="406" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1e14" max="1e14" start="2.441e7"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[3]" valueReference="407" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1e14" max="1e14" start="-1.628e7"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[4]" valueReference="408" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1e14" max="1e14" start="7544000"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[5]" valueReference="409" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[6]" valueReference="410" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1e14" max="1e14" start="-5.03e6"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[7]" valueReference="411" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1e14" max="1e14" start="6975000"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[1]" valueReference="412" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1e14" max="1e14" start="9.288e7"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[2]" valueReference="413" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1e14" max="1e14" start="1.774e7"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[3]" valueReference="414" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1e14" max="1e14" start="1.183e7"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[4]" valueReference="415" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1e14" max="1e14" start="2.322e7"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[5]" valueReference="416" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[6]" valueReference="417" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1e14" max="1e14" start="1.548e7"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[7]" valueReference="418" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1e14" max="1e14" start="5068000"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_mean" valueReference="419" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[1]" valueReference="420" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[2]" valueReference="421" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[3]" valueReference="422" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[4]" valueReference="423" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[5]" valueReference="424" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[6]" valueReference="425" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[7]" valueReference="426" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[1]" valueReference="427" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[2]" valueReference="428" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[3]" valueReference="429" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[4]" valueReference="430" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[5]" valueReference="431" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[6]" valueReference="432" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[7]" valueReference="433" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.damping_ratio" valueReference="434" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.phase" valueReference="435" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.installation_angle" valueReference="436" description="direction of the centre line from the driving gear to the driven one (from the design angles)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.phase" valueReference="402" description="mesh phase offset (2 pi = one mesh cycle), from the design angles" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.center_distance" valueReference="437" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.installation_angle" valueReference="403" description="direction of the centre line from the driving gear to the driven one (from the design angles)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_1_bull.center_distance" valueReference="404" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.3325"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.k_mean" valueReference="438" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.k_mean" valueReference="405" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.k_scale" valueReference="439" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.k_scale" valueReference="406" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ripple_scale" valueReference="440" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ripple_scale" valueReference="407" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.te_scale" valueReference="441" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.te_scale" valueReference="408" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.te_amplitude" valueReference="442" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.te_amplitude" valueReference="409" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.te_phase" valueReference="443" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.te_phase" valueReference="410" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[1]" valueReference="444" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[1]" valueReference="411" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-3.018e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[2]" valueReference="445" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[2]" valueReference="412" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="2.441e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[3]" valueReference="446" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[3]" valueReference="413" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-1.628e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[4]" valueReference="447" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[4]" valueReference="414" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="7544000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[5]" valueReference="448" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[5]" valueReference="415" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[6]" valueReference="449" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[6]" valueReference="416" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-5.03e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[7]" valueReference="450" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[7]" valueReference="417" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="6975000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[1]" valueReference="451" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[1]" valueReference="418" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="9.288e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[2]" valueReference="452" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[2]" valueReference="419" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.774e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[3]" valueReference="453" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[3]" valueReference="420" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.183e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[4]" valueReference="454" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[4]" valueReference="421" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="2.322e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[5]" valueReference="455" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[5]" valueReference="422" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[6]" valueReference="456" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[6]" valueReference="423" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.548e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[7]" valueReference="457" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[7]" valueReference="424" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="5068000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_mean" valueReference="458" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_mean" valueReference="425" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[1]" valueReference="459" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[1]" valueReference="426" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[2]" valueReference="460" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[2]" valueReference="427" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[3]" valueReference="461" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[3]" valueReference="428" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[4]" valueReference="462" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[4]" valueReference="429" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[5]" valueReference="463" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[5]" valueReference="430" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[6]" valueReference="464" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[6]" valueReference="431" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[7]" valueReference="465" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[7]" valueReference="432" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[1]" valueReference="466" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[1]" valueReference="433" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[2]" valueReference="467" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[2]" valueReference="434" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[3]" valueReference="468" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[3]" valueReference="435" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[4]" valueReference="469" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[4]" valueReference="436" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[5]" valueReference="470" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[5]" valueReference="437" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[6]" valueReference="471" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[6]" valueReference="438" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[7]" valueReference="472" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[7]" valueReference="439" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.damping_ratio" valueReference="473" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.damping_ratio" valueReference="440" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.phase" valueReference="474" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.backlash" valueReference="441" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_1_bull.phase" valueReference="442" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.shaft_k" valueReference="475" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.installation_angle" valueReference="443" description="direction of the centre line from the driving gear to the driven one (from the design angles)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.center_distance" valueReference="444" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.3325"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.k_mean" valueReference="445" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.k_scale" valueReference="446" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.ripple_scale" valueReference="447" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.te_scale" valueReference="448" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.te_amplitude" valueReference="449" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.te_phase" valueReference="450" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.stiffness_cos[1]" valueReference="451" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="-1e14" max="1e14" start="-3.018e7"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.stiffness_cos[2]" valueReference="452" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="-1e14" max="1e14" start="2.441e7"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.stiffness_cos[3]" valueReference="453" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="-1e14" max="1e14" start="-1.628e7"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.stiffness_cos[4]" valueReference="454" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="-1e14" max="1e14" start="7544000"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.stiffness_cos[5]" valueReference="455" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.stiffness_cos[6]" valueReference="456" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="-1e14" max="1e14" start="-5.03e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.stiffness_cos[7]" valueReference="457" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="-1e14" max="1e14" start="6975000"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.stiffness_sin[1]" valueReference="458" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="-1e14" max="1e14" start="9.288e7"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.stiffness_sin[2]" valueReference="459" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="-1e14" max="1e14" start="1.774e7"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.stiffness_sin[3]" valueReference="460" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="-1e14" max="1e14" start="1.183e7"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.stiffness_sin[4]" valueReference="461" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="-1e14" max="1e14" start="2.322e7"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.stiffness_sin[5]" valueReference="462" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.stiffness_sin[6]" valueReference="463" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="-1e14" max="1e14" start="1.548e7"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.stiffness_sin[7]" valueReference="464" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="-1e14" max="1e14" start="5068000"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.ste_mean" valueReference="465" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.ste_cos[1]" valueReference="466" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.ste_cos[2]" valueReference="467" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.ste_cos[3]" valueReference="468" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.ste_cos[4]" valueReference="469" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.ste_cos[5]" valueReference="470" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.ste_cos[6]" valueReference="471" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.ste_cos[7]" valueReference="472" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.ste_sin[1]" valueReference="473" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.ste_sin[2]" valueReference="474" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.ste_sin[3]" valueReference="475" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.ste_sin[4]" valueReference="476" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.ste_sin[5]" valueReference="477" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.ste_sin[6]" valueReference="478" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.ste_sin[7]" valueReference="479" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.damping_ratio" valueReference="480" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.backlash" valueReference="481" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.phase" valueReference="482" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.shaft_k" valueReference="483" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e4"/>
     </ScalarVariable>
-    <ScalarVariable name="input.shaft_damping_ratio" valueReference="476" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.shaft_damping_ratio" valueReference="484" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="output.inertia" valueReference="477" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.inertia" valueReference="485" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="output.shaft_k" valueReference="478" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.shaft_k" valueReference="486" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e6"/>
     </ScalarVariable>
-    <ScalarVariable name="output.shaft_damping_ratio" valueReference="479" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.shaft_damping_ratio" valueReference="487" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_1" valueReference="480" description="angle at each compound gear between its centre lines to the pinion and to the bull gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_1" valueReference="488" description="angle at each compound gear between its centre lines to the pinion and to the bull gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="1.1903145498601329"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_2" valueReference="481" description="angle at the bull gear between its centre lines to the two compound gears" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_2" valueReference="489" description="angle at the bull gear between its centre lines to the two compound gears" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="1.0000736613927508"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_p" valueReference="482" description="angle at the pinion between its centre lines to the two compound gears" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_p" valueReference="490" description="angle at the pinion between its centre lines to the two compound gears" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.9007372168145755"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh_phase_difference" valueReference="483" description="phase of the second helical mesh&apos;s stiffness relative to the first (360 deg = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh_phase_difference" valueReference="491" description="phase of the second helical mesh&apos;s stiffness relative to the first (360 deg = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.arm" valueReference="484" description="distance from the pivot to each beam end" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.arm" valueReference="492" description="distance from the pivot to each beam end" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.k_a" valueReference="485" description="axial spring from gear compound_1_helix&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.k_a" valueReference="493" description="axial spring from gear compound_1_helix&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.k_b" valueReference="486" description="axial spring from gear compound_2_helix&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.k_b" valueReference="494" description="axial spring from gear compound_2_helix&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.k_pivot" valueReference="487" description="axial stiffness of the beam pivot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.k_pivot" valueReference="495" description="axial stiffness of the beam pivot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.mass" valueReference="488" description="beam mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.mass" valueReference="496" description="beam mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.inertia" valueReference="489" description="beam tilt inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.inertia" valueReference="497" description="beam tilt inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="5e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.damping_ratio" valueReference="490" description="damping ratio of the beam springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.damping_ratio" valueReference="498" description="damping ratio of the beam springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.tolerance" valueReference="491" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.tolerance" valueReference="499" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-14" max="0.01" start="1e-5"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1600,6 +1624,10 @@
       <Unknown index="74"/>
       <Unknown index="75"/>
       <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -1842,11 +1870,15 @@
       <Unknown index="240"/>
       <Unknown index="241"/>
       <Unknown index="242"/>
-      <Unknown index="320"/>
-      <Unknown index="359"/>
-      <Unknown index="397"/>
-      <Unknown index="398"/>
-      <Unknown index="437"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="324"/>
+      <Unknown index="364"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="444"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

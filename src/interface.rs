@@ -17,6 +17,8 @@ pub enum Causality {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Variability {
     Fixed,
+    /// Changes only at communication points (FMI 2.0 requires it of Integer outputs).
+    Discrete,
     Continuous,
 }
 
@@ -72,6 +74,7 @@ pub enum Parameter {
     MeshTeAmplitude(usize),
     MeshTePhase(usize),
     MeshDampingRatio(usize),
+    MeshBacklash(usize),
     MeshPhase(usize),
     PortInertia(usize),
     PortShaftStiffness(usize),
@@ -91,6 +94,8 @@ pub enum Output {
     MeshSte(usize),
     MeshDteRms(usize),
     MeshDtePeakToPeak(usize),
+    /// Which flanks touch at the communication point: 1, 0 or -1.
+    MeshContact(usize),
     MeshForceMax(usize),
     BearingForce(usize, Axis),
     GearTranslation(usize, Axis),
@@ -342,6 +347,16 @@ pub fn variables(train: &Train) -> Vec<Variable> {
         t.output(format!("{n}.ste"), "static transmission error e(phi) now".into(), Output::MeshSte(m), Some("m"), Some("um"));
         t.output(format!("{n}.dte_rms"), "RMS of dte over the last communication step".into(), Output::MeshDteRms(m), Some("m"), Some("um"));
         t.output(format!("{n}.dte_pp"), "peak-to-peak of dte over the last communication step".into(), Output::MeshDtePeakToPeak(m), Some("m"), Some("um"));
+        t.output(
+            format!("{n}.contact"),
+            "flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks".into(),
+            Output::MeshContact(m),
+            None,
+            None,
+        );
+        let contact = t.variables.last_mut().expect("pushed");
+        contact.value_type = ValueType::Integer;
+        contact.variability = Variability::Discrete;
         t.output(format!("{n}.force_max"), "largest tooth force over the last communication step".into(), Output::MeshForceMax(m), Some("N"), Some("kN"));
     }
     for (b, bearing) in train.bearings.iter().enumerate() {
@@ -674,6 +689,15 @@ pub fn variables(train: &Train) -> Vec<Variable> {
             );
         }
         t.parameter(train, format!("{n}.damping_ratio"), "mesh damping ratio".into(), Parameter::MeshDampingRatio(m), None, None, RATIO);
+        t.parameter(
+            train,
+            format!("{n}.backlash"),
+            "clearance between the flanks along the tooth normal (0: always in contact)".into(),
+            Parameter::MeshBacklash(m),
+            Some("m"),
+            Some("um"),
+            Bound(0.0, 1e-2),
+        );
         if mesh.phase_deg.is_expression() {
             t.calculated(
                 format!("{n}.phase"),
@@ -820,6 +844,7 @@ pub fn read_parameter(train: &Train, p: Parameter) -> f64 {
         Parameter::MeshSteCos(m, i) => harmonic(&train.meshes[m].ste_cos, i),
         Parameter::MeshSteSin(m, i) => harmonic(&train.meshes[m].ste_sin, i),
         Parameter::MeshDampingRatio(m) => train.meshes[m].damping_ratio,
+        Parameter::MeshBacklash(m) => train.meshes[m].backlash,
         Parameter::MeshPhase(m) => train.degrees(&train.meshes[m].phase_deg).expect("validated") / DEG,
         Parameter::PortInertia(p) => train.ports[p].inertia.unwrap_or(0.0),
         Parameter::PortShaftStiffness(p) => train.ports[p].shaft_k,
@@ -871,6 +896,7 @@ pub fn write_parameter(train: &mut Train, p: Parameter, value: f64) {
         Parameter::MeshSteCos(m, i) => train.meshes[m].ste_cos[i] = value,
         Parameter::MeshSteSin(m, i) => train.meshes[m].ste_sin[i] = value,
         Parameter::MeshDampingRatio(m) => train.meshes[m].damping_ratio = value,
+        Parameter::MeshBacklash(m) => train.meshes[m].backlash = value,
         Parameter::MeshPhase(m) => train.meshes[m].phase_deg = Angle::Value(value * DEG),
         Parameter::PortInertia(p) => train.ports[p].inertia = Some(value),
         Parameter::PortShaftStiffness(p) => train.ports[p].shaft_k = value,

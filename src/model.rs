@@ -217,6 +217,7 @@ fn output(sim: &Simulation, o: Output) -> f64 {
         Output::MeshSte(m) => sim.mesh(m).ste,
         Output::MeshDteRms(m) => sim.mesh_statistics(m).dte_rms(),
         Output::MeshDtePeakToPeak(m) => sim.mesh_statistics(m).dte_peak_to_peak(),
+        Output::MeshContact(m) => sim.mesh(m).contact,
         Output::MeshForceMax(m) => sim.mesh_statistics(m).force_max(),
         Output::BearingForce(b, axis) => sim.bearing_force(b, axis),
         Output::GearTranslation(g, axis) => sim.gear_translation(g, axis),

@@ -162,7 +162,8 @@ fn rectangular_stiffness_jumps_are_integrated_to_the_accuracy_target() {
     let sharing = |tolerance: f64| {
         let mut train = train.clone();
         train.solver.tolerance = tolerance;
-        train.meshes[train.mesh_index("right_split_1").unwrap()].ste_mean = 20e-6;
+        let faulty = train.mesh_index("right_split_1").unwrap();
+        train.meshes[faulty].ste_mean = 20e-6;
         let mut sim = Simulation::new(&train).unwrap();
         sim.initialize(0.0).unwrap();
         for _ in 0..10 {

@@ -116,6 +116,7 @@ pub fn model_description(train: &Train, variables: &[Variable]) -> String {
                 "variability",
                 match v.variability {
                     Variability::Fixed => "fixed",
+                    Variability::Discrete => "discrete",
                     Variability::Continuous => "continuous",
                 }
                 .into(),

@@ -63,6 +63,8 @@ pub struct MeshElement {
     pub driver_ratio: f64,
     /// Phase offset, cycles.
     pub phase: f64,
+    /// Clearance along the tooth normal, m (0: always in contact).
+    pub backlash: f64,
 }
 
 impl MeshElement {
@@ -351,6 +353,7 @@ impl Assembly {
                 driver_ratio: kinematics.gear_ratio[a],
                 phase: train.degrees(&m.phase_deg).map_err(|e| TrainError::invalid(format!("mesh '{}'", m.name), format!("phase_deg {e}")))? / 360.0,
                 geometry: geom,
+                backlash: m.backlash,
             });
         }
         let coupling = (0..n)

@@ -60,8 +60,26 @@ pub struct MeshState {
     pub ste: f64,
     /// Dynamic transmission error v^T q, m.
     pub dte: f64,
-    /// Normal tooth force k (dte - ste) + c d(dte - ste)/dt, N.
+    /// Normal tooth force k f(delta) + c delta', delta = dte - ste, N.
     pub force: f64,
+    /// Which flanks touch: 1 the driving flanks, 0 none (inside the backlash), -1 the back flanks.
+    pub contact: f64,
+}
+
+/// The dead zone of a mesh with backlash b (seed 002): the compression of the tooth spring for
+/// an approach delta along the normal, and which flanks touch. With b = 0 it is delta itself.
+/// The viscous term c delta' (oil film and tooth damping) acts throughout, as in the classic
+/// backlash model of a gear pair, so the force stays continuous when the teeth part or meet
+/// and the error-controlled integrator sees kinks, not jumps: it neither chatters nor steps
+/// over a contact change without noticing.
+pub fn dead_zone(delta: f64, backlash: f64) -> (f64, f64) {
+    if delta >= 0.0 {
+        (delta, 1.0)
+    } else if delta > -backlash {
+        (0.0, 0.0)
+    } else {
+        (delta + backlash, -1.0)
+    }
 }
 
 pub fn mesh_state(m: &MeshElement, theta: f64, omega: f64, u: &[f64], du: &[f64]) -> MeshState {
@@ -74,8 +92,9 @@ pub fn mesh_state_at_level(m: &MeshElement, theta: f64, omega: f64, u: &[f64], d
     let (stiffness, ste, ste_slope) = m.excitation.at_level(phase, level_phase.unwrap_or(phase));
     let dte = m.project(u);
     let deformation_rate = m.project(du) - ste_slope * phase_rate;
-    let force = stiffness * (dte - ste) + m.damping * deformation_rate;
-    MeshState { phase, stiffness, ste, dte, force }
+    let (compression, contact) = dead_zone(dte - ste, m.backlash);
+    let force = stiffness * compression + m.damping * deformation_rate;
+    MeshState { phase, stiffness, ste, dte, force, contact }
 }
 
 /// The right-hand side M^-1 (f - C0 u' - K0 u - sum_i F_i v_i) of DESIGN.md sec. 3.

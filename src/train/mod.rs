@@ -308,6 +308,11 @@ pub struct Mesh {
     pub phase_deg: Angle,
     #[serde(default)]
     pub line_of_action: LineOfAction,
+    /// Clearance between the flanks along the tooth normal, m (seed 002's b): the tooth spring
+    /// carries no force while the approach delta lies in (-backlash, 0) and the back flanks
+    /// touch beyond it. 0: the teeth never part (the linear model).
+    #[serde(default)]
+    pub backlash: f64,
 }
 
 /// The direction of the mesh force in the transverse plane.

@@ -237,6 +237,7 @@ impl Train {
             }
             check_finite(&entry, "ste_mean", m.ste_mean)?;
             check_range(&entry, "damping_ratio", m.damping_ratio, 0.0, 1.0)?;
+            check_range(&entry, "backlash", m.backlash, 0.0, 1e-2)?;
             let a = &self.gears[self.gear_index(&m.gears[0]).unwrap()];
             let b = &self.gears[self.gear_index(&m.gears[1]).unwrap()];
             let geometry = MeshGeometry::new(a, b, m.center_distance).map_err(|message| TrainError::invalid(&entry, message))?;

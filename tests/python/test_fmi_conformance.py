@@ -8,8 +8,10 @@ from conftest import Slave
 
 
 def outputs(slave):
-    names = [v.name for v in slave.md.modelVariables if v.causality == "output"]
-    return slave.get(names)
+    """Every output: the Real ones and the Integer ones (contact flags) as floats."""
+    reals = [v.valueReference for v in slave.md.modelVariables if v.causality == "output" and v.type == "Real"]
+    integers = [v.valueReference for v in slave.md.modelVariables if v.causality == "output" and v.type == "Integer"]
+    return np.concatenate([slave.fmu.getReal(reals), np.array(slave.fmu.getInteger(integers), dtype=float)])
 
 
 def test_fmpy_state_save_restore_and_serialization_are_bit_identical(gear_pair):

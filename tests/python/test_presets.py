@@ -34,7 +34,7 @@ def test_preset_validates_and_runs_with_fmpy(name):
     path = fmu_path(name)
     assert validate_fmu(path) == []
     result = simulate_fmu(path)
-    assert np.all(np.isfinite(result.view((float, len(result.dtype.names)))))
+    assert all(np.all(np.isfinite(result[n].astype(float))) for n in result.dtype.names)
 
 
 @pytest.mark.parametrize("name", PRESETS)

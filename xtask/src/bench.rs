@@ -197,8 +197,7 @@ pub fn bench(args: &[String]) -> Result<(), String> {
     for (name, fmu) in PRESET_NAMES.iter().zip(&fmus) {
         let train = preset(name).expect("listed preset");
         // The fastest of three runs: the machine is shared, and noise only ever adds time.
-        let (dte, wall, steps, rejected) =
-            (0..3).map(|_| run(&train, sizes.duration)).min_by(|a, b| a.1.total_cmp(&b.1)).expect("three runs");
+        let (dte, wall, steps, rejected) = (0..3).map(|_| run(&train, sizes.duration)).min_by(|a, b| a.1.total_cmp(&b.1)).expect("three runs");
         let mut tight = train.clone();
         tight.solver.tolerance = 1e-11;
         let (reference, ..) = run(&tight, sizes.duration);

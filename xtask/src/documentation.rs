@@ -202,6 +202,7 @@ u = q &minus; r &Theta; from the rigid-body rotation &Theta; of the train (r: th
 <ul>\n\
 <li>M diagonal: masses and inertias; K0, C0: bearings (springs from a body to the housing, seed 000 eq. 7), shafts (torsional springs, eq. 8), balance beams (eq. 9), port shafts; proportional element damping c = 2 &zeta; &radic;(k m).</li>\n\
 <li>Mesh i: deflection along the tooth normal &delta;<sub>i</sub> = v<sub>i</sub><sup>T</sup> u &minus; e<sub>i</sub>(&phi;<sub>i</sub>), tooth force F<sub>i</sub> = k<sub>i</sub>(&phi;<sub>i</sub>) &delta;<sub>i</sub> + c<sub>i</sub> &delta;<sub>i</sub>' (seed 000 eq. 4-6, seed 001 eq. 5); \
+with backlash b the spring term is k<sub>i</sub> f(&delta;<sub>i</sub>), f = &delta; (driving flanks), 0 (apart), &delta; + b (back flanks), reported by <code>contact</code>; \
 v<sub>i</sub> holds the base radii (rotations), the line of action turned by the working pressure angle (translations) and the base helix angle (axial). \
 The mesh phase &phi;<sub>i</sub> = z<sub>a</sub> &theta;<sub>a</sub> / 2&pi; follows the driving gear's angle.</li>\n\
 <li>Mesh stiffness k(&phi;): mean from the file or ISO 6336-1 method B, shaped as a Fourier series, a rectangular single/double-contact wave, the length of the contact lines, or a table per torque; \
