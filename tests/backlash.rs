@@ -136,3 +136,26 @@ fn zero_backlash_is_the_linear_model() {
     let with_backlash = defect(40e-6);
     assert!(with_backlash > 0.1, "superposition defect {with_backlash} with backlash");
 }
+
+#[test]
+fn contact_changes_are_resolved_at_the_default_tolerance() {
+    // A load reversal with 40 um backlash: the teeth part, cross the clearance and land on the
+    // back flanks, with impacts in between. The default tolerance follows the tight one.
+    let run = |tolerance: f64| -> Vec<f64> {
+        let mut train = pair(40e-6, -48.0, 16000.0);
+        train.solver.tolerance = tolerance;
+        let mut sim = Simulation::new(&train).unwrap();
+        sim.initialize(0.0).unwrap();
+        sim.set_port_input(1, 72.0);
+        (0..400)
+            .map(|_| {
+                sim.step(2.5e-5).unwrap();
+                sim.mesh(0).dte
+            })
+            .collect()
+    };
+    let (default, tight) = (run(1e-5), run(1e-11));
+    let swing = tight.iter().copied().fold(f64::MIN, f64::max) - tight.iter().copied().fold(f64::MAX, f64::min);
+    let error = default.iter().zip(&tight).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / swing;
+    assert!(error < 1e-3, "default tolerance off by {error:e} of the swing");
+}
