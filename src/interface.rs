@@ -80,6 +80,8 @@ pub enum Parameter {
     PortShaftStiffness(usize),
     PortShaftDampingRatio(usize),
     SolverTolerance,
+    /// 1 Dormand-Prince 5(4), 2 TR-BDF2.
+    SolverMethod,
 }
 
 /// A quantity of the running model.
@@ -295,7 +297,7 @@ impl Table {
         } else {
             bound
         };
-        if matches!(parameter, Parameter::GearTeeth(_)) {
+        if matches!(parameter, Parameter::GearTeeth(_) | Parameter::SolverMethod) {
             v.value_type = ValueType::Integer;
         }
     }
@@ -781,6 +783,15 @@ pub fn variables(train: &Train) -> Vec<Variable> {
         None,
         Bound(1e-14, 1e-2),
     );
+    t.parameter(
+        train,
+        "solver.method".into(),
+        "integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)".into(),
+        Parameter::SolverMethod,
+        None,
+        None,
+        Bound(1.0, 2.0),
+    );
     t.variables
 }
 
@@ -850,6 +861,7 @@ pub fn read_parameter(train: &Train, p: Parameter) -> f64 {
         Parameter::PortShaftStiffness(p) => train.ports[p].shaft_k,
         Parameter::PortShaftDampingRatio(p) => train.ports[p].shaft_damping_ratio,
         Parameter::SolverTolerance => train.solver.tolerance,
+        Parameter::SolverMethod => train.solver.method.number(),
     }
 }
 
@@ -902,6 +914,7 @@ pub fn write_parameter(train: &mut Train, p: Parameter, value: f64) {
         Parameter::PortShaftStiffness(p) => train.ports[p].shaft_k = value,
         Parameter::PortShaftDampingRatio(p) => train.ports[p].shaft_damping_ratio = value,
         Parameter::SolverTolerance => train.solver.tolerance = value,
+        Parameter::SolverMethod => train.solver.method = crate::solver::Method::from_number(value).expect("the bound admits 1 and 2 only"),
     }
 }
 

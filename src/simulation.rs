@@ -7,7 +7,7 @@ use crate::physics::geometry;
 use crate::physics::modal::{mode_energy, natural_modes, Mode, ModeEnergy};
 use crate::signals::{LoadSharing, StepStatistics};
 use crate::snapshot::Reader;
-use crate::solver::{DormandPrince, Integrator, SolverError};
+use crate::solver::{Integrator, Solver, SolverError};
 use crate::train::{Port, Train, TrainError};
 use nalgebra::DVector;
 
@@ -39,7 +39,7 @@ pub struct Simulation {
     /// [u, u'].
     state: Vec<f64>,
     error_scale: Vec<f64>,
-    integrator: DormandPrince,
+    integrator: Solver,
     harmonics: usize,
     statistics: Vec<StepStatistics>,
     stages: Vec<LoadSharing>,
@@ -144,7 +144,7 @@ impl Simulation {
             speed_offset: vec![0.0; assembly.speed_ports.len()],
             state: vec![0.0; 2 * n],
             error_scale,
-            integrator: DormandPrince::new(train.solver.tolerance, f64::INFINITY),
+            integrator: Solver::new(train.solver.method, train.solver.tolerance),
             harmonics,
             statistics: vec![StepStatistics::default(); assembly.meshes.len()],
             stages: train.stages.iter().map(|s| LoadSharing::new(s.meshes.iter().map(|m| train.mesh_index(m).expect("validated")).collect())).collect(),
@@ -302,7 +302,9 @@ impl Simulation {
 
     /// The shortest period of the excitation: the highest harmonic of the fastest mesh.
     fn max_step(&self) -> f64 {
-        let modal_limit = 0.5 / self.modes.last().map_or(1.0, |m| m.frequency.max(1.0));
+        // An explicit method resolves every mode (half a period of the highest); an L-stable
+        // implicit one damps what it does not resolve.
+        let modal_limit = if self.integrator.resolves_every_mode() { 0.5 / self.modes.last().map_or(1.0, |m| m.frequency.max(1.0)) } else { f64::INFINITY };
         let fastest_mesh =
             self.assembly.meshes.iter().map(|m| (m.driver_teeth * m.driver_ratio * self.omega).abs() / (2.0 * std::f64::consts::PI)).fold(0.0, f64::max);
         if fastest_mesh > 0.0 {
@@ -333,10 +335,14 @@ impl Simulation {
                 self.integrator.restart();
             }
         }
+        // Each communication step starts the integrator afresh (what it derived from the last
+        // step, such as an implicit method's Jacobian, is taken again): a restored FMU state
+        // then continues exactly as the original.
+        self.integrator.restart();
         self.reset_statistics();
         let drive = self.drive();
         let mut intervals = self.jump_intervals(&drive);
-        self.integrator.max_step = max_step;
+        self.integrator.set_max_step(max_step);
         let dynamics = Dynamics {
             assembly: &self.assembly,
             drive: &drive,
@@ -404,7 +410,7 @@ impl Simulation {
                 if result.is_err() {
                     break;
                 }
-                integrator.restart();
+                integrator.new_segment();
                 t = target;
             }
             // Every mesh whose jump falls on this instant switches with it (meshes driven by
@@ -492,7 +498,7 @@ impl Simulation {
         }
         self.theta += angle;
         self.omega += rate;
-        self.integrator.restart();
+        self.integrator.new_segment();
     }
 
     fn split_state(&self) -> (&[f64], &[f64]) {

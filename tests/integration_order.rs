@@ -2,7 +2,7 @@
 //! instability region of a gear pair with k = k0 (1 + eps cos(Omega t)).
 
 use geartrain::simulation::Simulation;
-use geartrain::solver::{DormandPrince, Integrator, OdeSystem};
+use geartrain::solver::{DormandPrince, Integrator, Method, OdeSystem, TrBdf2};
 use geartrain::train::{preset_text, Train};
 
 /// Two coupled undamped oscillators with a forcing term, y = [x1, x2, v1, v2].
@@ -26,25 +26,37 @@ impl OdeSystem for Oscillators {
 }
 
 /// Fixed steps of size h: a tolerance no step can fail, the step capped at h.
-fn solve(h: f64, rtol: f64) -> Vec<f64> {
+fn solve(integrator: &mut dyn Integrator) -> Vec<f64> {
     let system = Oscillators { scale: vec![1.0; 4] };
-    let mut integrator = DormandPrince::new(rtol, h);
     let mut y = vec![1.0, 0.0, 0.0, 0.5];
     integrator.advance(&system, 0.0, &mut y, 1.0, &mut |_, _| true).unwrap();
     y
 }
 
-#[test]
-fn dormand_prince_converges_at_fifth_order() {
-    let reference = solve(1e-4, 1e-13);
-    let steps = [0.02, 0.01, 0.005, 0.0025];
-    let errors: Vec<f64> = steps.iter().map(|&h| solve(h, 1e30).iter().zip(&reference).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max)).collect();
-    // Least-squares slope of log(error) over log(h).
+/// Least-squares slope of log(error) over log(h), the errors of fixed steps h against a
+/// tight DP5 reference.
+fn order(steps: &[f64], fixed: &dyn Fn(f64) -> Vec<f64>) -> (f64, Vec<f64>) {
+    let reference = solve(&mut DormandPrince::new(1e-13, 1e-4));
+    let errors: Vec<f64> = steps.iter().map(|&h| fixed(h).iter().zip(&reference).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max)).collect();
     let xs: Vec<f64> = steps.iter().map(|h| h.ln()).collect();
     let ys: Vec<f64> = errors.iter().map(|e| e.ln()).collect();
-    let (mx, my) = (xs.iter().sum::<f64>() / 4.0, ys.iter().sum::<f64>() / 4.0);
+    let count = steps.len() as f64;
+    let (mx, my) = (xs.iter().sum::<f64>() / count, ys.iter().sum::<f64>() / count);
     let slope = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum::<f64>() / xs.iter().map(|x| (x - mx).powi(2)).sum::<f64>();
+    (slope, errors)
+}
+
+#[test]
+fn dormand_prince_converges_at_fifth_order() {
+    // A tolerance no step can fail: the steps are the cap h.
+    let (slope, errors) = order(&[0.02, 0.01, 0.005, 0.0025], &|h| solve(&mut DormandPrince::new(1e30, h)));
     assert!((slope - 5.0).abs() < 0.5, "order {slope} from errors {errors:?}");
+}
+
+#[test]
+fn tr_bdf2_converges_at_second_order() {
+    let (slope, errors) = order(&[0.01, 0.005, 0.0025, 0.00125], &|h| solve(&mut TrBdf2::new(1e30, h)));
+    assert!((slope - 2.0).abs() < 0.5, "order {slope} from errors {errors:?}");
 }
 
 /// A spur pair turning freely (one torque-driven port at zero torque, rigid supports), with
@@ -173,4 +185,94 @@ fn rectangular_stiffness_jumps_are_integrated_to_the_accuracy_target() {
     };
     let (loose, tight) = (sharing(1e-5), sharing(1e-10));
     assert!((loose - tight).abs() < 1e-6 * tight, "{loose} vs {tight}");
+}
+
+#[test]
+fn tr_bdf2_steps_over_stiff_bearings() {
+    // GearPair with bearings 1e5 times stiffer: modes up to ~0.2 MHz that the mesh barely
+    // excites. Dormand-Prince must resolve them (half a period per step at most); TR-BDF2
+    // damps them and steps at the pace of the mesh, at the DTE accuracy target.
+    let mut train = Train::from_toml(preset_text("GearPair").unwrap(), "preset").unwrap();
+    for b in &mut train.bearings {
+        for k in [&mut b.kx, &mut b.ky, &mut b.kz] {
+            *k = k.map(|k| k * 1e5);
+        }
+    }
+    let mut reference = train.clone();
+    reference.solver.tolerance = 1e-11;
+    let run = |train: &Train| {
+        let mut sim = Simulation::new(train).unwrap();
+        sim.initialize(0.0).unwrap();
+        let dte: Vec<Vec<f64>> = (0..20)
+            .map(|_| {
+                sim.step(1e-3).unwrap();
+                vec![sim.mesh(0).dte]
+            })
+            .collect();
+        (dte, sim.internal_steps())
+    };
+    let (exact, _) = run(&reference);
+    let (_, explicit_steps) = run(&train);
+    let mut implicit = train.clone();
+    implicit.solver.method = Method::TrBdf2;
+    implicit.solver.tolerance = 1e-8;
+    let (dte, implicit_steps) = run(&implicit);
+    assert!(relative_error(&dte, &exact) < 1e-3, "TR-BDF2 DTE error {}", relative_error(&dte, &exact));
+    assert!(implicit_steps * 10 < explicit_steps, "TR-BDF2 {implicit_steps} steps, Dormand-Prince {explicit_steps}");
+}
+
+#[test]
+fn tr_bdf2_reproduces_the_energy_balance_and_the_static_load() {
+    // Zero damping, constant stiffness: a free vibration after releasing half the load keeps
+    // its energy (TR-BDF2 damps only what its steps do not resolve); and the mean tooth force
+    // under a static load is T / (r_b cos beta_b), as with Dormand-Prince.
+    let mut train = Train::from_toml(preset_text("GearPair").unwrap(), "preset").unwrap();
+    train.solver.method = Method::TrBdf2;
+    train.solver.tolerance = 1e-9;
+    train.meshes[0].stiffness_cos.clear();
+    train.meshes[0].ste_cos.clear();
+    let output = train.ports.iter().position(|p| p.name == "output").unwrap();
+    let mut static_run = Simulation::new(&train).unwrap();
+    static_run.set_port_input(output, -300.0);
+    static_run.initialize(0.0).unwrap();
+    for _ in 0..20 {
+        static_run.step(1e-3).unwrap();
+    }
+    let geometry = &static_run.assembly.meshes[0].geometry;
+    let expected = 300.0 / (geometry.base_radius[1] * geometry.base_helix_angle.cos());
+    assert!((static_run.mesh_statistics(0).force_mean() - expected).abs() < 1e-3 * expected);
+    for m in &mut train.meshes {
+        m.damping_ratio = 0.0;
+    }
+    for b in &mut train.bearings {
+        b.damping_ratio = 0.0;
+    }
+    for p in &mut train.ports {
+        p.shaft_damping_ratio = 0.0;
+    }
+    let mut sim = Simulation::new(&train).unwrap();
+    sim.initialize(0.0).unwrap();
+    let half = 0.5 * train.ports[output].torque;
+    let mut equilibrium = Simulation::new(&train).unwrap();
+    equilibrium.set_port_input(output, half);
+    equilibrium.initialize(0.0).unwrap();
+    let n = sim.assembly.dimension();
+    let u_eq: Vec<f64> = equilibrium.state()[..n].to_vec();
+    sim.set_port_input(output, half);
+    let k = sim.assembly.mean_stiffness();
+    let energy = |sim: &Simulation| {
+        let (u, du) = sim.state().split_at(n);
+        let d: Vec<f64> = u.iter().zip(&u_eq).map(|(a, b)| a - b).collect();
+        let kinetic: f64 = du.iter().zip(sim.assembly.mass.iter()).map(|(v, m)| m * v * v).sum();
+        let potential: f64 = (0..n).map(|i| d[i] * (0..n).map(|j| k[(i, j)] * d[j]).sum::<f64>()).sum();
+        0.5 * (kinetic + potential)
+    };
+    let e0 = energy(&sim);
+    let mesh_period = 60.0 / (6000.0 * 19.0);
+    let mut drift: f64 = 0.0;
+    for _ in 0..100 {
+        sim.step(10.0 * mesh_period).unwrap();
+        drift = drift.max((energy(&sim) - e0).abs() / e0);
+    }
+    assert!(drift < 1e-6, "energy drift {drift:e} over 1000 mesh cycles");
 }

@@ -101,6 +101,9 @@ pub struct SolverSettings {
     /// Relative tolerance of the error-controlled integrator.
     #[serde(default = "default_tolerance")]
     pub tolerance: f64,
+    /// "dormand_prince" (default) or "tr_bdf2".
+    #[serde(default)]
+    pub method: crate::solver::Method,
 }
 
 /// The fastest tolerance that keeps every preset's DTE within 0.1 % of its peak-to-peak of a
@@ -111,7 +114,7 @@ fn default_tolerance() -> f64 {
 
 impl Default for SolverSettings {
     fn default() -> Self {
-        SolverSettings { tolerance: default_tolerance() }
+        SolverSettings { tolerance: default_tolerance(), method: crate::solver::Method::default() }
     }
 }
 

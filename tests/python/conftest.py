@@ -58,8 +58,13 @@ class Slave:
         self.time = 0.0
 
     def set(self, values):
-        names = list(values)
-        self.fmu.setReal([self.vr[n] for n in names], [float(values[n]) for n in names])
+        types = {v.name: v.type for v in self.md.modelVariables}
+        reals = [n for n in values if types[n] == "Real"]
+        integers = [n for n in values if types[n] == "Integer"]
+        if reals:
+            self.fmu.setReal([self.vr[n] for n in reals], [float(values[n]) for n in reals])
+        if integers:
+            self.fmu.setInteger([self.vr[n] for n in integers], [int(values[n]) for n in integers])
 
     def get(self, names):
         return np.array(self.fmu.getReal([self.vr[n] for n in names]))

@@ -46,13 +46,14 @@ def test_default_experiment_runs_independently_of_the_communication_step(gear_pa
     assert abs(result["mesh.dte"][-1] - reference["mesh.dte"][-1]) < 1e-3 * ripple
 
 
-def test_static_mesh_force_loaded_te_and_torque_ratio(gear_pair):
+@pytest.mark.parametrize("method", [1, 2], ids=["dormand_prince", "tr_bdf2"])
+def test_static_mesh_force_loaded_te_and_torque_ratio(gear_pair, method):
     p = start_values(gear_pair)
     r_b, beta_b, _ = geometry(p)
-    # Low speed (60 rpm), load T on the output, constant mesh stiffness.
+    # Low speed (60 rpm), load T on the output, constant mesh stiffness; either integrator.
     torque = 300.0
     slave = Slave(gear_pair)
-    slave.initialize({"input.speed": 2 * math.pi, "output.torque": -torque, "mesh.stiffness_cos[1]": 0.0})
+    slave.initialize({"input.speed": 2 * math.pi, "output.torque": -torque, "mesh.stiffness_cos[1]": 0.0, "solver.method": method})
     # The FMU's calculated parameters agree with the geometry computed here.
     assert slave.get(["wheel.base_radius"])[0] == pytest.approx(r_b[1], rel=1e-12)
     assert slave.get(["mesh.base_helix_angle"])[0] == pytest.approx(beta_b, rel=1e-12)
@@ -82,9 +83,10 @@ def test_mean_force_holds_with_stiffness_ripple(gear_pair):
     assert y[window, 0].mean() == pytest.approx(torque / (r_b[1] * math.cos(beta_b)), rel=0.01)
 
 
-def test_speed_ratio_at_steady_state(gear_pair):
+@pytest.mark.parametrize("method", [1, 2], ids=["dormand_prince", "tr_bdf2"])
+def test_speed_ratio_at_steady_state(gear_pair, method):
     slave = Slave(gear_pair)
-    slave.initialize()
+    slave.initialize({"solver.method": method})
     t, y = slave.run(0.1, 1e-4, ["input.angle", "output.angle", "input.speed", "output.speed"])
     slave.close()
     # Over whole mesh periods after the start, the angle increments keep the tooth ratio.

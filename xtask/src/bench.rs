@@ -2,7 +2,8 @@
 //!
 //! Per preset at its nominal operating point: real-time factor and internal steps per second
 //! of the native simulation (1 ms communication steps), the largest DTE error against a
-//! converged reference (tolerance 1e-11) relative to the DTE peak-to-peak, the same FMU driven
+//! converged reference (tolerance 1e-11) relative to the DTE peak-to-peak, the exported FMI
+//! functions called in-process as a C master calls them, the same FMU driven
 //! by fmpy at 1 ms, the scipy DOP853 peer (xtask/peer/scipy_peer.py) at the same accuracy, cost
 //! per simulated second per coordinate (scaling), the seed 003 sweep
 //! (EvReducer at 120 speeds on both cores) and the resident-size growth of live instances.
@@ -10,7 +11,8 @@
 
 use crate::{package, setup};
 use geartrain::simulation::Simulation;
-use geartrain::train::{preset, Train, PRESET_NAMES};
+use geartrain::solver::Method;
+use geartrain::train::{preset, preset_text, Train, PRESET_NAMES};
 use std::process::Command;
 use std::time::Instant;
 
@@ -34,6 +36,57 @@ fn run(train: &Train, duration: f64) -> (Vec<Vec<f64>>, f64, u64, u64) {
         dte.push((0..train.meshes.len()).map(|m| sim.mesh(m).dte).collect());
     }
     (dte, start.elapsed().as_secs_f64(), sim.internal_steps(), sim.rejected_steps())
+}
+
+/// The same run through the exported FMI 2.0 functions, called in this process as a C master
+/// calls them (instantiate from resources, 1 ms fmi2DoStep, fmi2GetReal of every DTE): the wall
+/// time, which shows what the FMI layer adds to the native run.
+#[cfg(target_arch = "x86_64")]
+fn c_abi_wall(train: &Train, text: &str, duration: f64) -> f64 {
+    use geartrain::fmi2::exports::*;
+    use geartrain::fmi2::types::*;
+    use std::ffi::{c_char, c_void, CString};
+    // The FMU's logger is variadic with one "%s" argument; on x86-64 System V it arrives as a
+    // sixth fixed argument. The bench ignores messages.
+    unsafe extern "C" fn quiet(_: *mut c_void, _: Fmi2String, _: Fmi2Status, _: Fmi2String, _: Fmi2String, _: *const c_char) {}
+    type Fixed = unsafe extern "C" fn(*mut c_void, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, *const c_char);
+    let dir = std::env::temp_dir().join(format!("geartrain-bench-{}-{}", std::process::id(), train.name));
+    std::fs::create_dir_all(dir.join("resources")).expect("temporary folder");
+    std::fs::write(dir.join("resources").join(TRAIN_FILE), text).expect("train file");
+    let variables = geartrain::interface::variables(train);
+    let guid = CString::new(geartrain::interface::guid(train, &variables)).expect("guid");
+    let dte: Vec<u32> = variables.iter().enumerate().filter(|(_, v)| v.name.ends_with(".dte")).map(|(i, _)| i as u32).collect();
+    let resources = CString::new(format!("file://{}", dir.join("resources").display())).expect("uri");
+    let name = CString::new("bench").expect("name");
+    let callbacks = Fmi2CallbackFunctions {
+        // SAFETY: see `quiet`.
+        logger: Some(unsafe {
+            std::mem::transmute::<Fixed, unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, ...)>(quiet)
+        }),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: std::ptr::null_mut(),
+    };
+    let steps = (duration / 1e-3).round() as usize;
+    let mut values = vec![0.0; dte.len()];
+    // SAFETY: valid strings, callbacks and buffers that outlive the instance.
+    unsafe {
+        let c = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), resources.as_ptr(), &callbacks, 0, 0);
+        assert!(!c.is_null(), "the bench instance");
+        fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
+        fmi2EnterInitializationMode(c);
+        fmi2ExitInitializationMode(c);
+        let start = Instant::now();
+        for i in 0..steps {
+            assert_eq!(fmi2DoStep(c, i as f64 * 1e-3, 1e-3, 1), Fmi2Status::Ok);
+            fmi2GetReal(c, dte.as_ptr(), dte.len(), values.as_mut_ptr());
+        }
+        let wall = start.elapsed().as_secs_f64();
+        fmi2FreeInstance(c);
+        let _ = std::fs::remove_dir_all(&dir);
+        wall
+    }
 }
 
 /// Largest |dte - reference| over the run, relative to the reference's DTE peak-to-peak, in %.
@@ -190,8 +243,17 @@ pub fn bench(args: &[String]) -> Result<(), String> {
     let fmus = package::fmu_command(&[])?;
     println!("\nbench{}: native at 1 ms communication steps, {} s simulated per preset", if smoke { " (smoke)" } else { "" }, sizes.duration);
     println!(
-        "{:<18}{:>6}{:>12}{:>16}{:>10}{:>14}{:>14}{:>18}{:>30}",
-        "preset", "dofs", "real-time x", "steps/s wall", "rejected", "DTE err %pp", "fmpy/native", "us/(sim s dof)", "scipy DOP853/native (rtol)"
+        "{:<18}{:>6}{:>12}{:>16}{:>10}{:>14}{:>14}{:>14}{:>18}{:>30}",
+        "preset",
+        "dofs",
+        "real-time x",
+        "steps/s wall",
+        "rejected",
+        "DTE err %pp",
+        "C ABI/native",
+        "fmpy/native",
+        "us/(sim s dof)",
+        "scipy DOP853/native (rtol)"
     );
     let mut peer_notes = Vec::new();
     for (name, fmu) in PRESET_NAMES.iter().zip(&fmus) {
@@ -203,6 +265,11 @@ pub fn bench(args: &[String]) -> Result<(), String> {
         let (reference, ..) = run(&tight, sizes.duration);
         let dofs = Simulation::new(&train).expect("valid").assembly.dimension();
         let fmpy = fmpy_wall(&python, fmu, sizes.duration)?.min(fmpy_wall(&python, fmu, sizes.duration)?);
+        #[cfg(target_arch = "x86_64")]
+        let c_abi =
+            format!("{:.2}", (0..5).map(|_| c_abi_wall(&train, preset_text(name).expect("listed"), sizes.duration)).fold(f64::INFINITY, f64::min) / wall);
+        #[cfg(not(target_arch = "x86_64"))]
+        let c_abi = "-".to_string();
         let error = dte_error(&dte, &reference);
         let peer = match scipy_at_equal_accuracy(&python, fmu, sizes.duration, &reference, error)? {
             Some((rtol, peer_wall, peer_error)) => {
@@ -212,13 +279,14 @@ pub fn bench(args: &[String]) -> Result<(), String> {
             None => "not covered".to_string(),
         };
         println!(
-            "{:<18}{:>6}{:>12.2}{:>16.0}{:>10}{:>14.4}{:>14.2}{:>18.1}{:>30}",
+            "{:<18}{:>6}{:>12.2}{:>16.0}{:>10}{:>14.4}{:>14}{:>14.2}{:>18.1}{:>30}",
             name,
             dofs,
             sizes.duration / wall,
             steps as f64 / wall,
             rejected,
             error,
+            c_abi,
             fmpy / wall,
             1e6 * wall / sizes.duration / dofs as f64,
             peer
@@ -228,6 +296,28 @@ pub fn bench(args: &[String]) -> Result<(), String> {
         println!("  {note}");
     }
     println!("  the scipy peer (xtask/peer/scipy_peer.py) covers Fourier waveforms on the pressure-angle line of action without beams");
+    // Both methods where the explicit one is at its worst: GearPair with bearings 1e5 times
+    // stiffer (modes up to ~0.2 MHz that the mesh barely excites).
+    let mut stiff = preset("GearPair").expect("preset");
+    for b in &mut stiff.bearings {
+        for k in [&mut b.kx, &mut b.ky, &mut b.kz] {
+            *k = k.map(|k| k * 1e5);
+        }
+    }
+    let mut tight = stiff.clone();
+    tight.solver.tolerance = 1e-11;
+    let (reference, ..) = run(&tight, sizes.duration);
+    for (method, tolerance) in [(Method::DormandPrince, stiff.solver.tolerance), (Method::TrBdf2, 1e-8)] {
+        let mut train = stiff.clone();
+        train.solver.method = method;
+        train.solver.tolerance = tolerance;
+        let (dte, wall, steps, rejected) = (0..3).map(|_| run(&train, sizes.duration)).min_by(|a, b| a.1.total_cmp(&b.1)).expect("three runs");
+        println!(
+            "stiff bearings (GearPair, bearings x1e5), {method:?} at tolerance {tolerance:e}: {:.2}x real time, {steps} steps ({rejected} rejected), DTE error {:.4} % of the p-p",
+            sizes.duration / wall,
+            dte_error(&dte, &reference)
+        );
+    }
     let wall = sweep(sizes.sweep_points, sizes.sweep_duration);
     println!(
         "\nseed 003 sweep: EvReducer at {} speeds, 100-12000 rpm on the motor curve, {} s each, 2 threads: {wall:.2} s wall (seed 003's FE approach: 4,900 s per point)",

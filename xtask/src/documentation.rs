@@ -211,7 +211,7 @@ static transmission error e(&phi;) = mean + ripple + path error te_amplitude sin
 load sharing &Omega; = N max P<sub>k</sub> / &Sigma; max P<sub>k</sub> of each stage (seed 001 eq. 10-12).</li>\n\
 <li>Natural modes of the mean-stiffness system: K<sub>mean</sub> &phi; = &omega;<sup>2</sup> M &phi;; <code>mode[n].torsional/lateral/axial</code> split its kinetic energy by kind of motion, \
 <code>mode[n].mesh_strain/bearing_strain</code> its strain energy by kind of spring, <code>mode[n].part</code> names the part that moves most.</li>\n\
-<li>Integration: Dormand-Prince 5(4) with error control (<code>solver.tolerance</code>), internal steps stop at every jump of a rectangular wave.</li>\n\
+<li>Integration (<code>solver.method</code>): 1 Dormand-Prince 5(4), explicit; 2 TR-BDF2, implicit and L-stable, for very stiff bearings; both error-controlled (<code>solver.tolerance</code>); internal steps stop at every jump of a rectangular wave.</li>\n\
 </ul>\n";
 
 /// documentation/index.html.
