@@ -2,7 +2,7 @@
 //! communication step and the integrator. This is what the FMI layer steps; it knows no FMI.
 
 use crate::physics::assembly::{Assembly, Axis, Dof};
-use crate::physics::dynamics::{mesh_state, Dynamics, MeshState, PortDrive};
+use crate::physics::dynamics::{dead_zone, mesh_state, Dynamics, MeshState, PortDrive};
 use crate::physics::geometry;
 use crate::physics::modal::{mode_energy, natural_modes, Mode, ModeEnergy};
 use crate::signals::{LoadSharing, StepStatistics};
@@ -260,21 +260,66 @@ impl Simulation {
         Ok(())
     }
 
-    /// u of the static equilibrium of the mean-stiffness system under the current inputs.
+    /// u of the static equilibrium of the mean-stiffness system under the current inputs. A
+    /// mesh with backlash may rest on its back flanks (a reversed load) or, in a parallel path,
+    /// apart: the flanks in contact are found by repeating the linear solve with each mesh's
+    /// dead-zone branch until no branch changes.
     fn static_equilibrium(&self) -> Result<DVector<f64>, SolverError> {
+        let mut contact = vec![1.0; self.assembly.meshes.len()];
+        let mut u = self.static_equilibrium_with(&contact)?;
+        for _ in 0..2 * contact.len() + 2 {
+            let next: Vec<f64> = self
+                .assembly
+                .meshes
+                .iter()
+                .zip(&contact)
+                .map(|(m, &flank)| {
+                    let delta = m.project(u.as_slice()) - m.excitation.mean_ste();
+                    // A driving contact that would pull carries a reversed load: try the back
+                    // flanks first (the gap in between holds no load).
+                    if flank > 0.0 && delta < 0.0 {
+                        -1.0
+                    } else {
+                        dead_zone(delta, m.backlash).1
+                    }
+                })
+                .collect();
+            if next == contact {
+                break;
+            }
+            contact = next;
+            match self.static_equilibrium_with(&contact) {
+                Ok(v) => u = v,
+                // The meshes apart leave some body unheld: keep the last solution.
+                Err(_) => break,
+            }
+        }
+        Ok(u)
+    }
+
+    /// The static equilibrium with the given flanks in contact (1 driving, 0 apart, -1 back).
+    fn static_equilibrium_with(&self, contact: &[f64]) -> Result<DVector<f64>, SolverError> {
         let n = self.assembly.dimension();
         let drive = self.drive();
         let mut f = DVector::zeros(n);
         for (tp, torque) in self.assembly.torque_ports.iter().zip(&drive.port_torque) {
             f[tp.node] += torque;
         }
-        for m in &self.assembly.meshes {
-            let preload = m.excitation.mean_stiffness() * m.excitation.mean_ste();
+        let mut k = self.assembly.k0.clone();
+        for (m, &flank) in self.assembly.meshes.iter().zip(contact) {
+            if flank == 0.0 {
+                continue;
+            }
+            // k (v.u - e - b) on the back flanks, k (v.u - e) on the driving ones.
+            let k_mean = m.excitation.mean_stiffness();
+            let preload = k_mean * (m.excitation.mean_ste() - if flank < 0.0 { m.backlash } else { 0.0 });
             for &(i, c) in &m.v {
                 f[i] += c * preload;
+                for &(j, cj) in &m.v {
+                    k[(i, j)] += k_mean * c * cj;
+                }
             }
         }
-        let mut k = self.assembly.mean_stiffness();
         if self.assembly.is_free() {
             // K u = f - M r a with a = r^T f / r^T M r; the term gamma M r r^T M fixes r^T M u = 0.
             let mr = self.assembly.mass.component_mul(&self.assembly.rigid);

@@ -159,3 +159,27 @@ fn contact_changes_are_resolved_at_the_default_tolerance() {
     let error = default.iter().zip(&tight).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / swing;
     assert!(error < 1e-3, "default tolerance off by {error:e} of the swing");
 }
+
+#[test]
+fn a_reversed_load_starts_at_rest_on_the_back_flanks() {
+    // The static start finds the flanks in contact: under a driving torque on the output the
+    // back flanks carry it, the approach is -(b + F/k), and the pair stays at rest.
+    let train = pair(40e-6, 48.0, 6000.0);
+    let mut sim = Simulation::new(&train).unwrap();
+    sim.initialize(0.0).unwrap();
+    let start = sim.mesh(0);
+    assert_eq!(start.contact, -1.0);
+    let mut low_speed = pair(40e-6, 48.0, 60.0);
+    low_speed.meshes[0].ste_cos.clear();
+    let mut sim = Simulation::new(&low_speed).unwrap();
+    sim.initialize(0.0).unwrap();
+    let d0 = sim.mesh(0).dte;
+    for _ in 0..20 {
+        sim.step(1e-3).unwrap();
+    }
+    let m = sim.mesh(0);
+    let geometry = &sim.assembly.meshes[0].geometry;
+    let force = 48.0 / geometry.base_radius[1];
+    assert!((m.dte - d0).abs() < 1e-9, "the start was not at rest: moved {:e} m", m.dte - d0);
+    assert!((m.dte + 40e-6 + force / 4.0e8).abs() < 1e-8, "approach {:e} m", m.dte);
+}
