@@ -295,7 +295,8 @@ impl MeshExcitation {
     /// integrator holds its level over a segment between jumps (`Simulation::step`), so that no
     /// internal step meets the jump whatever the small vibratory part of the phase does.
     pub fn at_level(&self, phi: f64, level_phi: f64) -> (f64, f64, f64) {
-        let (s1, c1) = (2.0 * PI * phi).sin_cos();
+        // The phase grows without bound; its fraction gives the same sine, faster and exactly.
+        let (s1, c1) = (2.0 * PI * (phi - phi.floor())).sin_cos();
         let w_k = match self.stiffness {
             Shape::Rectangular { .. } => self.stiffness.eval_at(level_phi, s1, c1).0,
             _ => self.stiffness.eval_at(phi, s1, c1).0,

@@ -100,23 +100,25 @@ impl Integrator for DormandPrince {
             let last = t + 1.01 * h >= t_end;
             let h_try = if last { t_end - t } else { h };
             for s in 1..7 {
-                for i in 0..n {
-                    let mut acc = 0.0;
-                    for (j, a) in A[s][..s].iter().enumerate() {
-                        acc += a * self.k[j][i];
+                // stage = y + h sum_j a_sj k_j, one slice pass per nonzero coefficient.
+                let (done, rest) = self.k.split_at_mut(s);
+                self.stage.copy_from_slice(y);
+                for (kj, a) in done.iter().zip(&A[s][..s]) {
+                    if *a != 0.0 {
+                        let c = h_try * a;
+                        for (st, k) in self.stage.iter_mut().zip(kj) {
+                            *st += c * k;
+                        }
                     }
-                    self.stage[i] = y[i] + h_try * acc;
                 }
-                system.derivative(t + C[s] * h_try, &self.stage, &mut self.k[s]);
+                system.derivative(t + C[s] * h_try, &self.stage, &mut rest[0]);
             }
             // Stage 7 was evaluated at the fifth-order solution (FSAL).
             y_new.copy_from_slice(&self.stage);
             let mut err = 0.0;
+            let [k0, _, k2, k3, k4, k5, k6] = &self.k[..] else { unreachable!("seven stages") };
             for i in 0..n {
-                let mut e = 0.0;
-                for (s, coeff) in E.iter().enumerate() {
-                    e += coeff * self.k[s][i];
-                }
+                let e = E[0] * k0[i] + E[2] * k2[i] + E[3] * k3[i] + E[4] * k4[i] + E[5] * k5[i] + E[6] * k6[i];
                 let sc = self.rtol * (scale[i] + y[i].abs().max(y_new[i].abs()));
                 err += (h_try * e / sc).powi(2);
             }
