@@ -1,10 +1,12 @@
 """The studies gear engineers run on the gear-train FMUs, with fmpy: a speed sweep with spectra
-and a waterfall plot (seed 003 sec. 3.3), a Campbell diagram with labelled modes, and seed 001's
-load-sharing sensitivity study (eq. 8). Importable (`import studies`) and runnable:
+and a waterfall plot (seed 003 sec. 3.3), a Campbell diagram with labelled modes, seed 001's
+load-sharing sensitivity study (eq. 8) and seed 004's coupling degree (eq. 18). Importable
+(`import studies`) and runnable:
 
     python examples/studies.py sweep        [--speeds 100:12000:100] [--dask [ADDRESS]]
     python examples/studies.py campbell     [--speeds 100:12000:100]
     python examples/studies.py sensitivity  [--dask [ADDRESS]]
+    python examples/studies.py coupling     [--dask [ADDRESS]]
 
 Every operating point is an independent FMU instance. `--dask` runs the points as tasks of a
 dask.distributed cluster: a LocalCluster on this machine, or the scheduler at ADDRESS
@@ -473,6 +475,34 @@ def plot_sensitivity(table, path):
 
 
 # ---------------------------------------------------------------------------------------------
+# Coupling degree (seed 004 eq. 18)
+
+
+def dynamic_te(fmu, values, mesh, stop_time=0.04, discard=0.02, step=2.5e-5):
+    """Peak-to-peak dynamic TE of `mesh` over the run after `discard`, m."""
+    inst = instance(local_fmu(fmu))
+    inst.start(values)
+    rows = inst.record(stop_time, step, [f"{mesh}.dte"])[int(round(discard / step)):, 0]
+    return float(np.ptp(rows))
+
+
+def _dynamic_te_task(fmu, point):
+    values, mesh = point
+    return dynamic_te(fmu, values, mesh)
+
+
+def coupling_degrees(fmu_file, target, sources, change=1e-6, base=None, client=None, progress=True):
+    """Seed 004 eq. 18: delta = (TE_dyn2 - TE_dyn1) / TE_dyn2 x 100 %, TE_dyn1 the dynamic TE
+    (peak-to-peak) of `target` as it is and TE_dyn2 with one excitation source changed: here a
+    path error of `change` (m) at mesh frequency added to that source mesh (seed 004 changes a
+    helix slope deviation by 1 um). Returns TE_dyn1 and {source: (TE_dyn2, delta in %)}."""
+    base = dict(base or {})
+    runs = [(base, target)] + [({**base, f"{s}.te_amplitude": change}, target) for s in sources]
+    te = run_points(fmu_file, _dynamic_te_task, runs, client, progress, "coupling")
+    return te[0], {s: (t, (t - te[0]) / t * 100) for s, t in zip(sources, te[1:])}
+
+
+# ---------------------------------------------------------------------------------------------
 # Command line
 
 
@@ -493,7 +523,7 @@ def speed_grid(text):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("study", choices=["sweep", "campbell", "sensitivity"])
+    parser.add_argument("study", choices=["sweep", "campbell", "sensitivity", "coupling"])
     parser.add_argument("--speeds", default="100:12000:100", help="first:last:step in rpm (sweep, campbell)")
     parser.add_argument("--dask", nargs="?", const="local", metavar="ADDRESS", help="run on a Dask cluster: a LocalCluster, or the scheduler at ADDRESS")
     parser.add_argument("--out", default=str(OUT), help="folder of the CSV and PNG files")
@@ -518,6 +548,23 @@ def main(argv=None):
             print("rpm".rjust(8) + "  mesh".ljust(17) + "order  mode  frequency  where the energy sits")
             for c in crossings:
                 print(f"{c['rpm']:8.0f}  {c['mesh']:15s}{c['order']:5d}{c['mode']:6d}{c['frequency']:9.0f} Hz  {c['label']}")
+        elif args.study == "coupling":
+            fmu = str(ROOT / "build" / "DoubleInputSplit.fmu")
+            target = "right_confluence_1"
+            sources = [m["name"] for m in train_description(fmu)["mesh"] if m["name"] != target]
+            te1, rows = coupling_degrees(fmu, target, sources, client=client)
+            out.mkdir(parents=True, exist_ok=True)
+            with open(out / "coupling_degree.csv", "w", newline="") as fh:
+                w = csv.writer(fh)
+                w.writerow(["changed source", "TE_dyn_um", "difference_um", "coupling_degree_percent"])
+                w.writerow(["none", f"{te1 * 1e6:.4f}", "0", "0"])
+                for s, (te2, degree) in rows.items():
+                    w.writerow([s, f"{te2 * 1e6:.4f}", f"{(te2 - te1) * 1e6:.4f}", f"{degree:.3f}"])
+            print(f"dynamic TE (p-p) of {target}, DoubleInputSplit, a 1 um path error added to one mesh at a time (seed 004 Tables 3, 4)")
+            print("changed source".ljust(22) + "TE_dyn [um]".rjust(13) + "difference".rjust(12) + "coupling degree [%]".rjust(21))
+            print("none".ljust(22) + f"{te1 * 1e6:13.4f}" + f"{0:12.4f}" + f"{0:21.3f}")
+            for s, (te2, degree) in sorted(rows.items(), key=lambda r: -abs(r[1][1])):
+                print(s.ljust(22) + f"{te2 * 1e6:13.4f}" + f"{(te2 - te1) * 1e6:12.4f}" + f"{degree:21.3f}")
         else:
             fmu = str(ROOT / "build" / "DoubleInputSplit.fmu")
             table = sensitivity(fmu, client=client)

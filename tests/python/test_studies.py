@@ -171,3 +171,17 @@ def assert_png(path, min_bytes, width, height):
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) >= min_bytes, len(data)
     w, h = int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
     assert (w, h) == (width, height), (w, h)
+
+
+def test_coupling_degree_of_seed_004_follows_the_load_paths():
+    # DoubleInputSplit: the two sides meet only at the output gear. A path error added to a
+    # mesh of the right side changes the dynamic TE of right_confluence_1 far more than one on
+    # the left side: the excitation reaches it through the shared pinion and compound shafts.
+    fmu = fmu_path("DoubleInputSplit")
+    target = "right_confluence_1"
+    sources = [m["name"] for m in studies.train_description(fmu)["mesh"] if m["name"] != target]
+    te1, rows = studies.coupling_degrees(fmu, target, sources, progress=False)
+    assert te1 > 0 and all(math.isfinite(d) for _, d in rows.values())
+    right = [abs(rows[s][1]) for s in sources if s.startswith("right")]
+    left = [abs(rows[s][1]) for s in sources if s.startswith("left")]
+    assert min(right) > 2 * max(left), rows
