@@ -222,57 +222,22 @@ fn tr_bdf2_steps_over_stiff_bearings() {
 }
 
 #[test]
-fn tr_bdf2_reproduces_the_energy_balance_and_the_static_load() {
-    // Zero damping, constant stiffness: a free vibration after releasing half the load keeps
-    // its energy (TR-BDF2 damps only what its steps do not resolve); and the mean tooth force
-    // under a static load is T / (r_b cos beta_b), as with Dormand-Prince.
+fn tr_bdf2_reproduces_the_static_load() {
+    // The mean tooth force under a static load is T / (r_b cos beta_b), as with Dormand-Prince
+    // (the energy balance of both methods is in tests/physics.rs).
     let mut train = Train::from_toml(preset_text("GearPair").unwrap(), "preset").unwrap();
     train.solver.method = Method::TrBdf2;
     train.solver.tolerance = 1e-9;
     train.meshes[0].stiffness_cos.clear();
     train.meshes[0].ste_cos.clear();
     let output = train.ports.iter().position(|p| p.name == "output").unwrap();
-    let mut static_run = Simulation::new(&train).unwrap();
-    static_run.set_port_input(output, -300.0);
-    static_run.initialize(0.0).unwrap();
-    for _ in 0..20 {
-        static_run.step(1e-3).unwrap();
-    }
-    let geometry = &static_run.assembly.meshes[0].geometry;
-    let expected = 300.0 / (geometry.base_radius[1] * geometry.base_helix_angle.cos());
-    assert!((static_run.mesh_statistics(0).force_mean() - expected).abs() < 1e-3 * expected);
-    for m in &mut train.meshes {
-        m.damping_ratio = 0.0;
-    }
-    for b in &mut train.bearings {
-        b.damping_ratio = 0.0;
-    }
-    for p in &mut train.ports {
-        p.shaft_damping_ratio = 0.0;
-    }
     let mut sim = Simulation::new(&train).unwrap();
+    sim.set_port_input(output, -300.0);
     sim.initialize(0.0).unwrap();
-    let half = 0.5 * train.ports[output].torque;
-    let mut equilibrium = Simulation::new(&train).unwrap();
-    equilibrium.set_port_input(output, half);
-    equilibrium.initialize(0.0).unwrap();
-    let n = sim.assembly.dimension();
-    let u_eq: Vec<f64> = equilibrium.state()[..n].to_vec();
-    sim.set_port_input(output, half);
-    let k = sim.assembly.mean_stiffness();
-    let energy = |sim: &Simulation| {
-        let (u, du) = sim.state().split_at(n);
-        let d: Vec<f64> = u.iter().zip(&u_eq).map(|(a, b)| a - b).collect();
-        let kinetic: f64 = du.iter().zip(sim.assembly.mass.iter()).map(|(v, m)| m * v * v).sum();
-        let potential: f64 = (0..n).map(|i| d[i] * (0..n).map(|j| k[(i, j)] * d[j]).sum::<f64>()).sum();
-        0.5 * (kinetic + potential)
-    };
-    let e0 = energy(&sim);
-    let mesh_period = 60.0 / (6000.0 * 19.0);
-    let mut drift: f64 = 0.0;
-    for _ in 0..100 {
-        sim.step(10.0 * mesh_period).unwrap();
-        drift = drift.max((energy(&sim) - e0).abs() / e0);
+    for _ in 0..20 {
+        sim.step(1e-3).unwrap();
     }
-    assert!(drift < 1e-6, "energy drift {drift:e} over 1000 mesh cycles");
+    let geometry = &sim.assembly.meshes[0].geometry;
+    let expected = 300.0 / (geometry.base_radius[1] * geometry.base_helix_angle.cos());
+    assert!((sim.mesh_statistics(0).force_mean() - expected).abs() < 1e-3 * expected);
 }

@@ -1,6 +1,7 @@
 //! Physics checks on the model itself (the FMU-level checks are in tests/python).
 
 use geartrain::simulation::Simulation;
+use geartrain::solver::Method;
 use geartrain::train::{preset, Train};
 use nalgebra::{DMatrix, DVector};
 
@@ -33,16 +34,15 @@ fn vibration_energy(sim: &Simulation, k: &DMatrix<f64>, u_eq: &DVector<f64>) -> 
     0.5 * du.component_mul(&sim.assembly.mass).dot(&du) + 0.5 * d.dot(&(k * &d))
 }
 
-#[test]
-fn energy_is_conserved_without_damping_and_with_constant_stiffness() {
-    let train = conservative_gear_pair();
+/// The largest relative energy drift over 1000 mesh cycles of free vibration.
+fn energy_drift(train: &Train) -> f64 {
     let output = train.ports.iter().position(|p| p.name == "output").unwrap();
     // Start in equilibrium under the full load, then release half of it: free vibration about
     // the new equilibrium, in the frame turning at the constant input speed.
-    let mut sim = Simulation::new(&train).unwrap();
+    let mut sim = Simulation::new(train).unwrap();
     sim.initialize(0.0).unwrap();
     let half_load = 0.5 * train.ports[output].torque;
-    let mut reference = Simulation::new(&train).unwrap();
+    let mut reference = Simulation::new(train).unwrap();
     reference.set_port_input(output, half_load);
     reference.initialize(0.0).unwrap();
     let n = sim.assembly.dimension();
@@ -58,7 +58,20 @@ fn energy_is_conserved_without_damping_and_with_constant_stiffness() {
         sim.step(1000.0 * mesh_period / steps as f64).unwrap();
         max_drift = max_drift.max((vibration_energy(&sim, &k, &u_eq) - e0).abs() / e0);
     }
-    assert!(max_drift < 1e-6, "energy drift {max_drift:e} over 1000 mesh cycles");
+    max_drift
+}
+
+#[test]
+fn energy_is_conserved_without_damping_and_with_constant_stiffness() {
+    // Both integrators; TR-BDF2 damps only what its steps do not resolve.
+    let explicit = conservative_gear_pair();
+    let drift = energy_drift(&explicit);
+    assert!(drift < 1e-6, "Dormand-Prince: energy drift {drift:e} over 1000 mesh cycles");
+    let mut implicit = conservative_gear_pair();
+    implicit.solver.method = Method::TrBdf2;
+    implicit.solver.tolerance = 1e-9;
+    let drift = energy_drift(&implicit);
+    assert!(drift < 1e-6, "TR-BDF2: energy drift {drift:e} over 1000 mesh cycles");
 }
 
 #[test]

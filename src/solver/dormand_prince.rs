@@ -144,8 +144,8 @@ impl Integrator for DormandPrince {
                 let fac = (SAFETY * err.powf(-ALPHA)).clamp(FAC_MIN, 1.0);
                 h = h_try * fac;
                 self.rejected += 1;
-                if h < 1e-14 * t.abs().max(1.0) {
-                    return Err(SolverError::Diverged { time: t, reason: format!("the step size collapsed to {h:e} s (error estimate {err:e})") });
+                if let Some(refusal) = super::collapsed(t, h, err) {
+                    return Err(refusal);
                 }
             }
         }

@@ -138,6 +138,12 @@ pub enum SolverError {
     Refused(String),
 }
 
+/// The refusal of a step size that shrank to nothing (the dynamics or the tolerance are out of
+/// reach); None while the step is still usable.
+fn collapsed(t: f64, h: f64, err: f64) -> Option<SolverError> {
+    (h < 1e-14 * t.abs().max(1.0)).then(|| SolverError::Diverged { time: t, reason: format!("the step size collapsed to {h:e} s (error estimate {err:e})") })
+}
+
 impl std::fmt::Display for SolverError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {

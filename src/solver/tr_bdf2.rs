@@ -207,8 +207,8 @@ impl Integrator for TrBdf2 {
             } else {
                 self.rejected += 1;
                 h = h_try * factor.min(1.0);
-                if h < 1e-14 * t.abs().max(1.0) {
-                    return Err(SolverError::Diverged { time: t, reason: format!("the step size collapsed to {h:e} s (error estimate {err:e})") });
+                if let Some(refusal) = super::collapsed(t, h, err) {
+                    return Err(refusal);
                 }
             }
         }
