@@ -88,7 +88,30 @@ fn contact_line(c: f64, eps_alpha: f64, eps_beta: f64) -> (f64, f64) {
     (upper - lower, slope)
 }
 
+/// phi - floor(phi) without the libm call that `floor` is on the baseline x86-64 target (the
+/// phases stay far below 2^63).
+fn fraction(phi: f64) -> f64 {
+    let f = phi - (phi as i64) as f64;
+    if f < 0.0 {
+        f + 1.0
+    } else {
+        f
+    }
+}
+
 impl Shape {
+    /// The contact-line length as the piecewise-linear table it is: its kinks lie where a line
+    /// enters or leaves the plane of action or meets a corner, at the phases 0, -eps_beta,
+    /// eps_alpha - eps_beta and eps_alpha (mod 1). Equal values, fewer operations.
+    fn as_table(&self) -> Shape {
+        let Shape::ContactLines { eps_alpha, eps_beta, .. } = *self else { return self.clone() };
+        let mut positions: Vec<f64> = [0.0, -eps_beta, eps_alpha - eps_beta, eps_alpha].iter().map(|&p| fraction(p)).collect();
+        positions.sort_by(f64::total_cmp);
+        positions.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
+        let values = positions.iter().map(|&p| self.eval(p).0).collect();
+        Shape::Table { positions, values }
+    }
+
     /// Value and d/dphi at phase phi (cycles).
     pub fn eval(&self, phi: f64) -> (f64, f64) {
         let (s1, c1) = (2.0 * PI * phi).sin_cos();
@@ -100,12 +123,12 @@ impl Shape {
         match self {
             Shape::Fourier(f) => f.eval_at(s1, c1),
             Shape::Rectangular { low, high, duty } => {
-                let x = phi - phi.floor();
+                let x = fraction(phi);
                 (if x < *duty { *high } else { *low }, 0.0)
             }
             Shape::ContactLines { mean, eps_alpha, eps_beta } => {
                 // Sum over the lines k = ..., -1, 0, 1, ... that cross the plane of action now.
-                let x = phi - phi.floor();
+                let x = fraction(phi);
                 let first = (-eps_beta - x).ceil() as i64;
                 let last = (eps_alpha - x).floor() as i64;
                 let (mut length, mut slope) = (0.0, 0.0);
@@ -118,7 +141,7 @@ impl Shape {
                 (scale * length, scale * slope)
             }
             Shape::Table { positions, values } => {
-                let x = phi - phi.floor();
+                let x = fraction(phi);
                 let n = positions.len();
                 // Interval [p_i, p_i+1) holding x, with the wrap from the last point to 1 + p_0.
                 let i = positions.partition_point(|&p| p <= x);
@@ -222,7 +245,7 @@ impl MeshExcitation {
                 (Shape::Rectangular { low, high: ratio * low, duty }, fourier_ste)
             }
             Waveform::ContactLines if geometry.overlap_ratio > 0.0 => {
-                (Shape::ContactLines { mean: k_mean, eps_alpha, eps_beta: geometry.overlap_ratio }, fourier_ste)
+                (Shape::ContactLines { mean: k_mean, eps_alpha, eps_beta: geometry.overlap_ratio }.as_table(), fourier_ste)
             }
             // Spur gears: the contact lines are whole tooth pairs, the rectangular wave.
             Waveform::ContactLines => {
@@ -296,7 +319,7 @@ impl MeshExcitation {
     /// internal step meets the jump whatever the small vibratory part of the phase does.
     pub fn at_level(&self, phi: f64, level_phi: f64) -> (f64, f64, f64) {
         // The phase grows without bound; its fraction gives the same sine, faster and exactly.
-        let (s1, c1) = (2.0 * PI * (phi - phi.floor())).sin_cos();
+        let (s1, c1) = (2.0 * PI * fraction(phi)).sin_cos();
         let w_k = match self.stiffness {
             Shape::Rectangular { .. } => self.stiffness.eval_at(level_phi, s1, c1).0,
             _ => self.stiffness.eval_at(phi, s1, c1).0,
@@ -360,5 +383,30 @@ impl MeshExcitation {
             Shape::ContactLines { .. } | Shape::Table { .. } => 5,
         };
         count(&self.stiffness).max(count(&self.ste)).max(1)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_contact_line_table_equals_the_contact_lines() {
+        for (eps_alpha, eps_beta) in [(1.55, 1.87), (1.4, 0.3), (2.0, 1.0), (1.62, 2.41), (1.3, 0.999999)] {
+            let exact = Shape::ContactLines { mean: 3.0e8, eps_alpha, eps_beta };
+            let table = exact.as_table();
+            for i in 0..2000 {
+                let phi = -3.0 + 7.0 * i as f64 / 1999.0 + 1e-4;
+                let (a, b) = (exact.eval(phi), table.eval(phi));
+                assert!((a.0 - b.0).abs() < 1e-9 * 3.0e8, "eps {eps_alpha} {eps_beta} phi {phi}: {a:?} vs {b:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn fraction_is_phi_minus_floor() {
+        for phi in [-2.75, -1.0, -1e-3, 0.0, 0.25, 1.0, 3.5, 123456.125, -98765.5] {
+            assert_eq!(fraction(phi), phi - phi.floor(), "{phi}");
+        }
     }
 }
