@@ -52,6 +52,24 @@ impl FourierSeries {
     }
 }
 
+/// k(phi) of one series and e(phi), de/dphi of another from one run of the harmonic recurrence
+/// (a mesh's stiffness and static TE share the phase): the value of `k` needs no slope.
+fn fourier_pair(k: &FourierSeries, e: &FourierSeries, s1: f64, c1: f64) -> (f64, f64, f64) {
+    let (mut s, mut c) = (s1, c1);
+    let (mut k_value, mut e_value, mut e_slope) = (k.mean, e.mean, 0.0);
+    let coefficient = |list: &[f64], n: usize| if n < list.len() { list[n] } else { 0.0 };
+    for n in 0..k.harmonics().max(e.harmonics()) {
+        k_value += coefficient(&k.cos, n) * c + coefficient(&k.sin, n) * s;
+        let (a, b) = (coefficient(&e.cos, n), coefficient(&e.sin, n));
+        e_value += a * c + b * s;
+        e_slope += 2.0 * PI * (n + 1) as f64 * (b * c - a * s);
+        let next_c = c * c1 - s * s1;
+        s = s * c1 + c * s1;
+        c = next_c;
+    }
+    (k_value, e_value, e_slope)
+}
+
 /// One periodic waveform over the mesh cycle.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Shape {
@@ -320,11 +338,14 @@ impl MeshExcitation {
     pub fn at_level(&self, phi: f64, level_phi: f64) -> (f64, f64, f64) {
         // The phase grows without bound; its fraction gives the same sine, faster and exactly.
         let (s1, c1) = (2.0 * PI * fraction(phi)).sin_cos();
-        let w_k = match self.stiffness {
-            Shape::Rectangular { .. } => self.stiffness.eval_at(level_phi, s1, c1).0,
-            _ => self.stiffness.eval_at(phi, s1, c1).0,
+        let (w_k, w_e, slope) = match (&self.stiffness, &self.ste) {
+            (Shape::Fourier(k), Shape::Fourier(e)) => fourier_pair(k, e, s1, c1),
+            (stiffness, ste) => {
+                let w_k = stiffness.eval_at(if matches!(stiffness, Shape::Rectangular { .. }) { level_phi } else { phi }, s1, c1).0;
+                let (w_e, slope) = ste.eval_at(phi, s1, c1);
+                (w_k, w_e, slope)
+            }
         };
-        let (w_e, slope) = self.ste.eval_at(phi, s1, c1);
         let (sp, cp) = self.te_phase;
         let (s, c) = (s1 * cp + c1 * sp, c1 * cp - s1 * sp);
         (
@@ -400,6 +421,19 @@ mod tests {
                 let (a, b) = (exact.eval(phi), table.eval(phi));
                 assert!((a.0 - b.0).abs() < 1e-9 * 3.0e8, "eps {eps_alpha} {eps_beta} phi {phi}: {a:?} vs {b:?}");
             }
+        }
+    }
+
+    #[test]
+    fn the_joint_fourier_evaluation_equals_the_separate_ones() {
+        let k = FourierSeries { mean: 4e8, cos: vec![1e7, -3e6, 2e5], sin: vec![5e6] };
+        let e = FourierSeries { mean: 1e-6, cos: vec![-2e-7], sin: vec![1e-7, 0.0, 0.0, 4e-8, 1e-8] };
+        for i in 0..500 {
+            let phi = -2.0 + 5.0 * i as f64 / 499.0;
+            let (s1, c1) = (2.0 * PI * phi).sin_cos();
+            let (kv, ev, es) = fourier_pair(&k, &e, s1, c1);
+            let ((k1, _), (e1, s)) = (k.eval_at(s1, c1), e.eval_at(s1, c1));
+            assert!((kv - k1).abs() < 1e-12 * 4e8 && (ev - e1).abs() < 1e-20 && (es - s).abs() < 1e-18, "{phi}");
         }
     }
 
