@@ -235,6 +235,17 @@ struct Table {
     variables: Vec<Variable>,
 }
 
+impl Variable {
+    /// Makes the variable an Integer; a continuous one becomes discrete, as FMI 2.0 requires
+    /// of Integer variables.
+    fn make_integer(&mut self) {
+        self.value_type = ValueType::Integer;
+        if self.variability == Variability::Continuous {
+            self.variability = Variability::Discrete;
+        }
+    }
+}
+
 impl Table {
     fn push(
         &mut self,
@@ -298,7 +309,7 @@ impl Table {
             bound
         };
         if matches!(parameter, Parameter::GearTeeth(_) | Parameter::SolverMethod) {
-            v.value_type = ValueType::Integer;
+            v.make_integer();
         }
     }
 }
@@ -356,9 +367,7 @@ pub fn variables(train: &Train) -> Vec<Variable> {
             None,
             None,
         );
-        let contact = t.variables.last_mut().expect("pushed");
-        contact.value_type = ValueType::Integer;
-        contact.variability = Variability::Discrete;
+        t.variables.last_mut().expect("pushed").make_integer();
         t.output(format!("{n}.force_max"), "largest tooth force over the last communication step".into(), Output::MeshForceMax(m), Some("N"), Some("kN"));
     }
     for (b, bearing) in train.bearings.iter().enumerate() {
@@ -460,7 +469,7 @@ pub fn variables(train: &Train) -> Vec<Variable> {
             None,
             None,
         );
-        t.variables.last_mut().expect("pushed").value_type = ValueType::Integer;
+        t.variables.last_mut().expect("pushed").make_integer();
     }
     for (g, gear) in train.gears.iter().enumerate() {
         t.calculated(format!("{}.base_radius", gear.name), "transverse base radius".into(), Calculated::GearBaseRadius(g), Some("m"), Some("mm"));

@@ -229,7 +229,6 @@ impl Simulation {
         }
         self.state.iter_mut().for_each(|s| *s = 0.0);
         self.state[..n].copy_from_slice(u.as_slice());
-        self.integrator.restart();
         self.reset_statistics();
         let states: Vec<MeshState> = (0..self.assembly.meshes.len()).map(|i| self.mesh(i)).collect();
         for stage in &mut self.stages {
@@ -305,21 +304,14 @@ impl Simulation {
         for (tp, torque) in self.assembly.torque_ports.iter().zip(&drive.port_torque) {
             f[tp.node] += torque;
         }
-        let mut k = self.assembly.k0.clone();
-        for (m, &flank) in self.assembly.meshes.iter().zip(contact) {
-            if flank == 0.0 {
-                continue;
-            }
-            // k (v.u - e - b) on the back flanks, k (v.u - e) on the driving ones.
-            let k_mean = m.excitation.mean_stiffness();
-            let preload = k_mean * (m.excitation.mean_ste() - if flank < 0.0 { m.backlash } else { 0.0 });
+        // k (v.u - e - b) on the back flanks, k (v.u - e) on the driving ones.
+        for (m, &flank) in self.assembly.meshes.iter().zip(contact).filter(|(_, &flank)| flank != 0.0) {
+            let preload = m.excitation.mean_stiffness() * (m.excitation.mean_ste() - if flank < 0.0 { m.backlash } else { 0.0 });
             for &(i, c) in &m.v {
                 f[i] += c * preload;
-                for &(j, cj) in &m.v {
-                    k[(i, j)] += k_mean * c * cj;
-                }
             }
         }
+        let mut k = self.assembly.mean_stiffness_with(|m| contact[m] != 0.0);
         if self.assembly.is_free() {
             // K u = f - M r a with a = r^T f / r^T M r; the term gamma M r r^T M fixes r^T M u = 0.
             let mr = self.assembly.mass.component_mul(&self.assembly.rigid);
@@ -377,7 +369,6 @@ impl Simulation {
                     self.state[n + i] -= self.assembly.rigid[i] * jump;
                 }
                 self.omega = speed;
-                self.integrator.restart();
             }
         }
         // Each communication step starts the integrator afresh (what it derived from the last
@@ -392,7 +383,7 @@ impl Simulation {
             assembly: &self.assembly,
             drive: &drive,
             error_scale: &self.error_scale,
-            level_phases: std::cell::RefCell::new(intervals.iter().map(|i| i.map(|i| i.level)).collect()),
+            level_phases: intervals.iter().map(|i| std::cell::Cell::new(i.map(|i| i.level))).collect(),
         };
         let meshes = &self.assembly.meshes;
         let statistics = &mut self.statistics;
@@ -430,14 +421,14 @@ impl Simulation {
         let mut t = self.time;
         let mut approached = None;
         let mut segments = 0usize;
+        let mut due = Vec::with_capacity(meshes.len());
         while t < t_end {
             let (u, du) = self.state.split_at(n);
             let (theta, omega) = (drive.theta(t), drive.omega(t));
-            let due: Vec<f64> = meshes
-                .iter()
-                .zip(&intervals)
-                .map(|(mesh, interval)| interval.map_or(f64::INFINITY, |i| i.time_to_next(mesh.phase(theta, omega, u, du))))
-                .collect();
+            due.clear();
+            due.extend(
+                meshes.iter().zip(&intervals).map(|(mesh, interval)| interval.map_or(f64::INFINITY, |i| i.time_to_next(mesh.phase(theta, omega, u, du)))),
+            );
             let next = due.iter().copied().enumerate().min_by(|a, b| a.1.total_cmp(&b.1));
             let (target, switch) = match next {
                 Some((m, dt)) if t + dt < t_end => {
@@ -464,7 +455,7 @@ impl Simulation {
                 for m in (0..due.len()).filter(|&m| due[m] <= dt + SIMULTANEOUS_JUMPS) {
                     let jumps = meshes[m].excitation.jumps();
                     intervals[m] = intervals[m].map(|i| i.following(jumps));
-                    dynamics.level_phases.borrow_mut()[m] = intervals[m].map(|i| i.level);
+                    dynamics.level_phases[m].set(intervals[m].map(|i| i.level));
                 }
                 approached = None;
             }
@@ -543,7 +534,6 @@ impl Simulation {
         }
         self.theta += angle;
         self.omega += rate;
-        self.integrator.new_segment();
     }
 
     fn split_state(&self) -> (&[f64], &[f64]) {

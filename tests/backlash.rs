@@ -51,19 +51,20 @@ shaft_damping_ratio = 0.3
 }
 
 /// A slow speed ramp from `lo` to `hi` rpm and back (seconds each way); the DTE peak-to-peak
-/// over each 1 ms step (um) up and down, on one speed grid, and whether the teeth ever parted.
-fn sweep(train: &Train, lo: f64, hi: f64, seconds: f64) -> (Vec<f64>, Vec<f64>, bool) {
+/// over each 1 ms step (um) up and down, on one speed grid, and the lowest contact flag seen
+/// at the ends of the steps (1 driving flanks, 0 apart, -1 back flanks).
+fn sweep(train: &Train, lo: f64, hi: f64, seconds: f64) -> (Vec<f64>, Vec<f64>, f64) {
     let mut sim = Simulation::new(train).unwrap();
     sim.initialize(0.0).unwrap();
     let rate = (hi - lo) * std::f64::consts::PI / 30.0 / seconds;
     let n = (seconds / 1e-3).round() as usize;
-    let mut parted = false;
+    let mut lowest: f64 = 1.0;
     let mut run = |rate: f64| -> Vec<f64> {
         (0..n)
             .map(|_| {
                 sim.set_port_input_rate(0, rate);
                 sim.step(1e-3).unwrap();
-                parted |= sim.mesh(0).contact == 0.0;
+                lowest = lowest.min(sim.mesh(0).contact);
                 sim.mesh_statistics(0).dte_peak_to_peak() * 1e6
             })
             .collect()
@@ -74,7 +75,7 @@ fn sweep(train: &Train, lo: f64, hi: f64, seconds: f64) -> (Vec<f64>, Vec<f64>, 
     // Up sample i ends at lo + (i + 1) / n of the way, down sample i (reversed) starts there:
     // shift by one so both describe the same millisecond of the ramp.
     down.rotate_left(1);
-    (up, down, parted)
+    (up, down, lowest)
 }
 
 #[test]
@@ -82,16 +83,18 @@ fn backlash_bends_the_resonance_and_sweeps_up_and_down_differ() {
     // Mesh mode 5177 Hz, i.e. mesh order 1 at 16350 rpm; a 2 um static TE harmonic against a
     // 2.2 um static deflection (48 N m): near resonance the teeth part.
     let (lo, hi, seconds) = (11000.0, 19000.0, 0.4);
-    let (up, down, parted) = sweep(&pair(0.0, -48.0, lo), lo, hi, seconds);
-    assert!(!parted, "without backlash the teeth never part");
+    let (up, down, lowest) = sweep(&pair(0.0, -48.0, lo), lo, hi, seconds);
+    // Without backlash the vibration near resonance swings the approach below zero: the back
+    // flanks take load, where any clearance would let the teeth part.
+    assert_eq!(lowest, -1.0, "the sweep must exceed the static deflection");
     let settled = 20..up.len() - 2;
     let peak = up[settled.clone()].iter().copied().fold(0.0, f64::max);
     for i in settled.clone() {
         assert!((up[i] - down[i]).abs() < 0.03 * peak, "linear pair: up {} vs down {} at sample {i}", up[i], down[i]);
     }
     let linear_peak_at = settled.clone().max_by(|&a, &b| up[a].total_cmp(&up[b])).unwrap();
-    let (up_b, down_b, parted_b) = sweep(&pair(40e-6, -48.0, lo), lo, hi, seconds);
-    assert!(parted_b, "with 40 um backlash the teeth part near resonance");
+    let (up_b, down_b, lowest_b) = sweep(&pair(40e-6, -48.0, lo), lo, hi, seconds);
+    assert!(lowest_b <= 0.0, "with 40 um backlash the teeth part near resonance");
     // Softening: contact loss lowers the effective stiffness, the peak moves to lower speeds.
     let peak_at = settled.clone().max_by(|&a, &b| up_b[a].total_cmp(&up_b[b])).unwrap();
     assert!(peak_at + 40 < linear_peak_at, "peak at sample {peak_at}, linear at {linear_peak_at}");

@@ -375,8 +375,13 @@ impl Assembly {
 
     /// K0 + sum_i k_mean,i v_i v_i^T: the stiffness of the mean-stiffness system.
     pub fn mean_stiffness(&self) -> DMatrix<f64> {
+        self.mean_stiffness_with(|_| true)
+    }
+
+    /// The same with only the meshes whose teeth touch (`in_contact(mesh index)`).
+    pub fn mean_stiffness_with(&self, in_contact: impl Fn(usize) -> bool) -> DMatrix<f64> {
         let mut k = self.k0.clone();
-        for m in &self.meshes {
+        for m in self.meshes.iter().enumerate().filter(|(i, _)| in_contact(*i)).map(|(_, m)| m) {
             for &(i, ci) in &m.v {
                 for &(j, cj) in &m.v {
                     k[(i, j)] += m.excitation.mean_stiffness() * ci * cj;

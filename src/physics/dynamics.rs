@@ -104,12 +104,12 @@ pub struct Dynamics<'a> {
     pub error_scale: &'a [f64],
     /// Per mesh, the phase at which a jumping stiffness takes its level during the current
     /// integration segment (None: the mesh has no jumps).
-    pub level_phases: std::cell::RefCell<Vec<Option<f64>>>,
+    pub level_phases: Vec<std::cell::Cell<Option<f64>>>,
 }
 
 impl Dynamics<'_> {
     pub fn mesh_state(&self, mesh: usize, t: f64, u: &[f64], du: &[f64]) -> MeshState {
-        let level = self.level_phases.borrow().get(mesh).copied().flatten();
+        let level = self.level_phases.get(mesh).and_then(std::cell::Cell::get);
         mesh_state_at_level(&self.assembly.meshes[mesh], self.drive.theta(t), self.drive.omega(t), u, du, level)
     }
 }

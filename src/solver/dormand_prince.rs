@@ -90,12 +90,11 @@ impl Integrator for DormandPrince {
             system.derivative(t, y, &mut self.k[0]);
             self.fsal_valid = true;
         }
-        let scale = system.error_scale().to_vec();
+        let scale = system.error_scale();
         let mut h = match self.h {
             Some(h) => h.min(self.max_step),
             None => self.initial_step(system, y, &self.k[0], t_end - t),
         };
-        let mut y_new = vec![0.0; n];
         while t < t_end {
             let last = t + 1.01 * h >= t_end;
             let h_try = if last { t_end - t } else { h };
@@ -113,8 +112,8 @@ impl Integrator for DormandPrince {
                 }
                 system.derivative(t + C[s] * h_try, &self.stage, &mut rest[0]);
             }
-            // Stage 7 was evaluated at the fifth-order solution (FSAL).
-            y_new.copy_from_slice(&self.stage);
+            // The last stage is the fifth-order solution, and its derivative k[6] (FSAL).
+            let y_new = &self.stage;
             let mut err = 0.0;
             let [k0, _, k2, k3, k4, k5, k6] = &self.k[..] else { unreachable!("seven stages") };
             for i in 0..n {
@@ -130,12 +129,12 @@ impl Integrator for DormandPrince {
                 let fac = (SAFETY * err.max(1e-10).powf(-ALPHA) * self.err_old.powf(BETA)).clamp(FAC_MIN, FAC_MAX);
                 self.err_old = err.max(1e-4);
                 t = if last { t_end } else { t + h_try };
-                y.copy_from_slice(&y_new);
+                y.copy_from_slice(y_new);
                 self.k.swap(0, 6);
                 self.steps += 1;
                 if !observe(t, y) {
                     self.fsal_valid = false;
-                    return Err(SolverError::Diverged { time: t, reason: "stopped: the response grows without bound".into() });
+                    return Err(super::stopped(t));
                 }
                 if !last || h_try >= h {
                     h = (h_try * fac).min(self.max_step);

@@ -138,6 +138,11 @@ pub enum SolverError {
     Refused(String),
 }
 
+/// The end of a run the observer stopped (its response grows without bound).
+fn stopped(t: f64) -> SolverError {
+    SolverError::Diverged { time: t, reason: "stopped: the response grows without bound".into() }
+}
+
 /// The refusal of a step size that shrank to nothing (the dynamics or the tolerance are out of
 /// reach); None while the step is still usable.
 fn collapsed(t: f64, h: f64, err: f64) -> Option<SolverError> {

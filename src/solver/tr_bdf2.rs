@@ -199,7 +199,7 @@ impl Integrator for TrBdf2 {
                 refreshed = false;
                 if !observe(t, y) {
                     self.f0_valid = false;
-                    return Err(SolverError::Diverged { time: t, reason: "stopped: the response grows without bound".into() });
+                    return Err(super::stopped(t));
                 }
                 if !last || h_try >= h {
                     h = (h_try * factor).min(self.max_step);
