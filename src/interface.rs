@@ -76,6 +76,15 @@ pub enum Parameter {
     MeshDampingRatio(usize),
     MeshBacklash(usize),
     MeshPhase(usize),
+    PlanetPinStiffness(usize),
+    PlanetPinAxialStiffness(usize),
+    PlanetPinDampingRatio(usize),
+    CarrierMass(usize),
+    CarrierInertia(usize),
+    ClutchStiffness(usize),
+    ClutchDampingRatio(usize),
+    BrakeStiffness(usize),
+    BrakeDampingRatio(usize),
     PortInertia(usize),
     PortShaftStiffness(usize),
     PortShaftDampingRatio(usize),
@@ -100,8 +109,11 @@ pub enum Output {
     MeshContact(usize),
     MeshForceMax(usize),
     BearingForce(usize, Axis),
+    /// Of a member (gears, then carriers).
     GearTranslation(usize, Axis),
     GearSpeed(usize),
+    ClutchTorque(usize),
+    BrakeTorque(usize),
     BeamTilt(usize),
     BeamTranslation(usize),
     /// Omega of seed 001 eq. 11-12: the largest b over the tooth periods so far.
@@ -121,7 +133,7 @@ pub enum Calculated {
     /// Fractions of a mode's strain energy in the tooth springs and in the bearings.
     ModeMeshStrain(usize),
     ModeBearingStrain(usize),
-    /// The part (1-based: gears, ports, beams) with the largest share of kinetic energy.
+    /// The part (1-based: gears, ports, beams, carriers) with the largest share of kinetic energy.
     ModePart(usize),
     GearBaseRadius(usize),
     MeshBaseHelixAngle(usize),
@@ -381,17 +393,40 @@ pub fn variables(train: &Train) -> Vec<Variable> {
             );
         }
     }
-    for (g, gear) in train.gears.iter().enumerate() {
+    // The bodies of a planetary set translate in its carrier frame.
+    let in_set = |name: &str| train.planetary_sets.iter().any(|s| s.sun == name || s.ring == name || s.carrier == name);
+    for g in 0..train.member_count() {
+        let name = train.member_name(g);
+        let kind = if train.carrier_set(g).is_some() { "carrier" } else { "gear" };
+        let frame = if in_set(name) || train.gears.get(g).is_some_and(|g| g.planet_of.is_some()) { " in the carrier frame" } else { "" };
         for (axis, a) in [(Axis::X, "x"), (Axis::Y, "y"), (Axis::Z, "z")] {
             t.output(
-                format!("{}.{a}", gear.name),
-                format!("translation of the body of gear {} along {a}", gear.name),
+                format!("{name}.{a}"),
+                format!("translation of the body of {kind} {name} along {a}{frame}"),
                 Output::GearTranslation(g, axis),
                 Some("m"),
                 Some("um"),
             );
         }
-        t.output(format!("{}.speed", gear.name), format!("speed of gear {}", gear.name), Output::GearSpeed(g), Some("rad/s"), Some("rpm"));
+        t.output(format!("{name}.speed"), format!("speed of {kind} {name}"), Output::GearSpeed(g), Some("rad/s"), Some("rpm"));
+    }
+    for (c, clutch) in train.clutches.iter().enumerate() {
+        t.output(
+            format!("{}.torque", clutch.name),
+            format!("torque clutch {} transmits from {} to {} (0 while open)", clutch.name, clutch.members[0], clutch.members[1]),
+            Output::ClutchTorque(c),
+            Some("N.m"),
+            None,
+        );
+    }
+    for (b, brake) in train.brakes.iter().enumerate() {
+        t.output(
+            format!("{}.torque", brake.name),
+            format!("torque brake {} takes from {} to the housing (0 while open)", brake.name, brake.member),
+            Output::BrakeTorque(b),
+            Some("N.m"),
+            None,
+        );
     }
     for (b, beam) in train.beams.iter().enumerate() {
         t.output(format!("{}.angle", beam.name), "tilt of the balance beam".into(), Output::BeamTilt(b), Some("rad"), Some("deg"));
@@ -415,8 +450,13 @@ pub fn variables(train: &Train) -> Vec<Variable> {
     }
     let assembly = crate::physics::assembly::Assembly::new(train).expect("the table is built for a validated train");
     let mode_count = crate::physics::modal::mode_count(&assembly);
-    let part_names =
-        train.gears.iter().map(|g| g.name.as_str()).chain(train.ports.iter().map(|p| p.name.as_str())).chain(train.beams.iter().map(|b| b.name.as_str()));
+    let part_names = train
+        .gears
+        .iter()
+        .map(|g| g.name.as_str())
+        .chain(train.ports.iter().map(|p| p.name.as_str()))
+        .chain(train.beams.iter().map(|b| b.name.as_str()))
+        .chain(train.planetary_sets.iter().map(|s| s.carrier.as_str()));
     let parts = part_names.enumerate().map(|(i, name)| format!("{} = {name}", i + 1)).collect::<Vec<_>>().join(", ");
     for i in 0..mode_count {
         let n = i + 1;
@@ -580,6 +620,50 @@ pub fn variables(train: &Train) -> Vec<Variable> {
         let n = &shaft.name;
         t.parameter(train, format!("{n}.k"), "torsional stiffness".into(), Parameter::ShaftStiffness(s), Some("N.m/rad"), None, POSITIVE);
         t.parameter(train, format!("{n}.damping_ratio"), "damping ratio".into(), Parameter::ShaftDampingRatio(s), None, None, RATIO);
+    }
+    for (c, clutch) in train.clutches.iter().enumerate() {
+        let n = &clutch.name;
+        t.parameter(train, format!("{n}.k"), "torsional stiffness of the closed clutch".into(), Parameter::ClutchStiffness(c), Some("N.m/rad"), None, POSITIVE);
+        t.parameter(train, format!("{n}.damping_ratio"), "damping ratio".into(), Parameter::ClutchDampingRatio(c), None, None, RATIO);
+    }
+    for (b, brake) in train.brakes.iter().enumerate() {
+        let n = &brake.name;
+        t.parameter(train, format!("{n}.k"), "torsional stiffness of the closed brake".into(), Parameter::BrakeStiffness(b), Some("N.m/rad"), None, POSITIVE);
+        t.parameter(train, format!("{n}.damping_ratio"), "damping ratio".into(), Parameter::BrakeDampingRatio(b), None, None, RATIO);
+    }
+    for (s, set) in train.planetary_sets.iter().enumerate() {
+        let (n, c) = (&set.name, &set.carrier);
+        t.parameter(
+            train,
+            format!("{n}.pin_k"),
+            "radial and tangential stiffness of each planet pin".into(),
+            Parameter::PlanetPinStiffness(s),
+            Some("N/m"),
+            None,
+            POSITIVE,
+        );
+        if set.pin_kz.is_some() {
+            t.parameter(
+                train,
+                format!("{n}.pin_kz"),
+                "axial stiffness of each planet pin".into(),
+                Parameter::PlanetPinAxialStiffness(s),
+                Some("N/m"),
+                None,
+                POSITIVE,
+            );
+        }
+        t.parameter(train, format!("{n}.pin_damping_ratio"), "damping ratio of the pin springs".into(), Parameter::PlanetPinDampingRatio(s), None, None, RATIO);
+        t.parameter(train, format!("{c}.mass"), "mass of the carrier".into(), Parameter::CarrierMass(s), Some("kg"), None, POSITIVE);
+        t.parameter(
+            train,
+            format!("{c}.inertia"),
+            "polar moment of inertia of the carrier".into(),
+            Parameter::CarrierInertia(s),
+            Some("kg.m2"),
+            None,
+            POSITIVE,
+        );
     }
     for (m, mesh) in train.meshes.iter().enumerate() {
         let n = &mesh.name;
@@ -841,6 +925,15 @@ pub fn read_parameter(train: &Train, p: Parameter) -> f64 {
         Parameter::BearingDampingRatio(b) => train.bearings[b].damping_ratio,
         Parameter::ShaftStiffness(s) => train.shafts[s].k,
         Parameter::ShaftDampingRatio(s) => train.shafts[s].damping_ratio,
+        Parameter::ClutchStiffness(c) => train.clutches[c].k,
+        Parameter::ClutchDampingRatio(c) => train.clutches[c].damping_ratio,
+        Parameter::BrakeStiffness(b) => train.brakes[b].k,
+        Parameter::BrakeDampingRatio(b) => train.brakes[b].damping_ratio,
+        Parameter::PlanetPinStiffness(s) => train.planetary_sets[s].pin_k,
+        Parameter::PlanetPinAxialStiffness(s) => train.planetary_sets[s].pin_kz.unwrap_or(0.0),
+        Parameter::PlanetPinDampingRatio(s) => train.planetary_sets[s].pin_damping_ratio,
+        Parameter::CarrierMass(s) => train.planetary_sets[s].carrier_mass,
+        Parameter::CarrierInertia(s) => train.planetary_sets[s].carrier_inertia,
         Parameter::MeshInstallationAngle(m) => train.degrees(&train.meshes[m].installation_angle_deg).expect("validated") / DEG,
         Parameter::DesignAngle(i) => train.parameters[i].value_deg / DEG,
         Parameter::BeamArm(b) => train.beams[b].arm,
@@ -894,6 +987,15 @@ pub fn write_parameter(train: &mut Train, p: Parameter, value: f64) {
         Parameter::BearingDampingRatio(b) => train.bearings[b].damping_ratio = value,
         Parameter::ShaftStiffness(s) => train.shafts[s].k = value,
         Parameter::ShaftDampingRatio(s) => train.shafts[s].damping_ratio = value,
+        Parameter::ClutchStiffness(c) => train.clutches[c].k = value,
+        Parameter::ClutchDampingRatio(c) => train.clutches[c].damping_ratio = value,
+        Parameter::BrakeStiffness(b) => train.brakes[b].k = value,
+        Parameter::BrakeDampingRatio(b) => train.brakes[b].damping_ratio = value,
+        Parameter::PlanetPinStiffness(s) => train.planetary_sets[s].pin_k = value,
+        Parameter::PlanetPinAxialStiffness(s) => train.planetary_sets[s].pin_kz = Some(value),
+        Parameter::PlanetPinDampingRatio(s) => train.planetary_sets[s].pin_damping_ratio = value,
+        Parameter::CarrierMass(s) => train.planetary_sets[s].carrier_mass = value,
+        Parameter::CarrierInertia(s) => train.planetary_sets[s].carrier_inertia = value,
         Parameter::MeshInstallationAngle(m) => train.meshes[m].installation_angle_deg = Angle::Value(value * DEG),
         Parameter::DesignAngle(i) => train.parameters[i].value_deg = value * DEG,
         Parameter::BeamArm(b) => train.beams[b].arm = value,

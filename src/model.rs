@@ -222,6 +222,8 @@ fn output(sim: &Simulation, o: Output) -> f64 {
         Output::BearingForce(b, axis) => sim.bearing_force(b, axis),
         Output::GearTranslation(g, axis) => sim.gear_translation(g, axis),
         Output::GearSpeed(g) => sim.gear_speed(g),
+        Output::ClutchTorque(c) => sim.clutch_torque(c),
+        Output::BrakeTorque(b) => sim.brake_torque(b),
         Output::BeamTilt(b) => sim.coordinate(Dof::BeamTilt(b)),
         Output::BeamTranslation(b) => sim.coordinate(Dof::BeamTranslation(b)),
         Output::StageLoadSharing(s) => sim.stage(s).coefficient(),

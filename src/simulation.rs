@@ -108,22 +108,28 @@ const RUNAWAY_FACTOR: f64 = 1e3;
 /// for minutes) rather than started.
 const MAX_INTERNAL_STEPS: f64 = 2e6;
 
+/// The radius that turns a member's rotation into a length: a gear's reference radius, a
+/// carrier's radius.
+fn member_radius(train: &Train, assembly: &Assembly, member: usize) -> f64 {
+    match train.carrier_set(member) {
+        Some(s) => assembly.carrier_radius[s],
+        None => 0.5 * geometry::reference_diameter(&train.gears[member]),
+    }
+}
+
 impl Simulation {
     /// Assembles the model of a validated train, with the ports' start values as inputs.
     pub fn new(train: &Train) -> Result<Simulation, TrainError> {
         let assembly = Assembly::new(train)?;
         let modes = natural_modes(&assembly);
-        let mode_energies = modes.iter().map(|m| mode_energy(&assembly, m, train.gears.len(), train.ports.len(), train.beams.len())).collect();
+        let mode_energies = modes.iter().map(|m| mode_energy(&assembly, m, train)).collect();
         let n = assembly.dimension();
         let omega_max = 2.0 * std::f64::consts::PI * modes.last().map_or(1.0, |m| m.frequency.max(1.0));
         let mut error_scale = vec![0.0; 2 * n];
         for (i, dof) in assembly.dofs.iter().enumerate() {
             let length_per_unit = match dof {
-                Dof::Rotation(g) => 0.5 * geometry::reference_diameter(&train.gears[*g]),
-                Dof::PortRotation(p) => {
-                    let g = train.gear_index(&train.ports[*p].gear).expect("validated");
-                    0.5 * geometry::reference_diameter(&train.gears[g])
-                }
+                Dof::Rotation(m) => member_radius(train, &assembly, *m),
+                Dof::PortRotation(p) => member_radius(train, &assembly, train.member_index(&train.ports[*p].gear).expect("validated")),
                 Dof::Translation(..) | Dof::BeamTranslation(_) => 1.0,
                 Dof::BeamTilt(b) => train.beams[*b].arm,
             };
@@ -312,6 +318,17 @@ impl Simulation {
             }
         }
         let mut k = self.assembly.mean_stiffness_with(|m| contact[m] != 0.0);
+        // In a turning carrier frame: the centrifugal load m Omega^2 (p + x) at the start speed.
+        for frame in &self.assembly.frames {
+            let rate = frame.rate_per_theta * drive.omega0;
+            for b in &frame.bodies {
+                f[b.x] += b.mass * rate * rate * b.place[0];
+                f[b.y] += b.mass * rate * rate * b.place[1];
+            }
+            for (i, value) in frame.stiffness(drive.omega0) {
+                k[(i, i)] += value;
+            }
+        }
         if self.assembly.is_free() {
             // K u = f - M r a with a = r^T f / r^T M r; the term gamma M r r^T M fixes r^T M u = 0.
             let mr = self.assembly.mass.component_mul(&self.assembly.rigid);
@@ -342,8 +359,7 @@ impl Simulation {
         // An explicit method resolves every mode (half a period of the highest); an L-stable
         // implicit one damps what it does not resolve.
         let modal_limit = if self.integrator.resolves_every_mode() { 0.5 / self.modes.last().map_or(1.0, |m| m.frequency.max(1.0)) } else { f64::INFINITY };
-        let fastest_mesh =
-            self.assembly.meshes.iter().map(|m| (m.driver_teeth * m.driver_ratio * self.omega).abs() / (2.0 * std::f64::consts::PI)).fold(0.0, f64::max);
+        let fastest_mesh = self.assembly.meshes.iter().map(|m| (m.cycles_per_theta * self.omega).abs()).fold(0.0, f64::max);
         if fastest_mesh > 0.0 {
             modal_limit.min(1.0 / (fastest_mesh * self.harmonics as f64 * STEPS_PER_HARMONIC_PERIOD))
         } else {
@@ -513,7 +529,7 @@ impl Simulation {
             .iter()
             .map(|m| {
                 let jumps = m.excitation.jumps();
-                let direction = (m.driver_ratio * drive.omega0).signum();
+                let direction = (m.cycles_per_theta * drive.omega0).signum();
                 (!jumps.is_empty() && drive.omega0 != 0.0).then(|| JumpInterval::at(jumps, m.phase(drive.theta0, drive.omega0, u, du).0, direction))
             })
             .collect()
@@ -552,14 +568,26 @@ impl Simulation {
     /// Speed of a gear, rad/s.
     pub fn gear_speed(&self, g: usize) -> f64 {
         let (_, du) = self.split_state();
-        let i = self.assembly.gear_dofs[g].rotation;
+        let i = self.assembly.member_dofs[g].rotation;
         self.assembly.rigid[i] * self.omega + du[i]
+    }
+
+    /// Torque a closed clutch transmits, N m (0 while open).
+    pub fn clutch_torque(&self, c: usize) -> f64 {
+        let (u, du) = self.split_state();
+        self.assembly.clutches[c].as_ref().map_or(0.0, |s| s.torque(u, du))
+    }
+
+    /// Torque a closed brake takes from its member, N m (0 while open).
+    pub fn brake_torque(&self, b: usize) -> f64 {
+        let (u, du) = self.split_state();
+        self.assembly.brakes[b].as_ref().map_or(0.0, |s| s.torque(u, du))
     }
 
     /// Translation of a gear's body, m (0 in a rigid direction).
     pub fn gear_translation(&self, g: usize, axis: Axis) -> f64 {
         let (u, _) = self.split_state();
-        self.assembly.gear_dofs[g].translation[axis as usize].map_or(0.0, |i| u[i])
+        self.assembly.member_dofs[g].translation[axis as usize].map_or(0.0, |i| u[i])
     }
 
     /// Force a bearing transmits to the housing along a global axis, N: spring and damper in a
@@ -569,7 +597,7 @@ impl Simulation {
         let (u, du) = self.split_state();
         let bearing = &self.assembly.bearings[b];
         let a = axis as usize;
-        if let (Some((k, c)), Some(i)) = (bearing.springs[a], self.assembly.gear_dofs[bearing.gear].translation[a]) {
+        if let (Some((k, c)), Some(i)) = (bearing.springs[a], self.assembly.member_dofs[bearing.gear].translation[a]) {
             return k * u[i] + c * du[i];
         }
         if !bearing.carries_rigid[a] {

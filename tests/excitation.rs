@@ -28,6 +28,7 @@ fn iso_example() -> (Gear, Gear) {
         bore_diameter: 0.0,
         mass: None,
         inertia: None,
+        planet_of: None,
     };
     (gear("pinion", 17, 0.145, geartrain::train::Hand::Right), gear("wheel", 103, 0.0, geartrain::train::Hand::Left))
 }

@@ -127,14 +127,14 @@ fn gears_on_one_body_share_its_translations_and_mass() {
     let sim = Simulation::new(&train).unwrap();
     let wheel = train.gear_index("wheel").unwrap();
     let pinion2 = train.gear_index("pinion2").unwrap();
-    let (a, b) = (&sim.assembly.gear_dofs[wheel], &sim.assembly.gear_dofs[pinion2]);
+    let (a, b) = (&sim.assembly.member_dofs[wheel], &sim.assembly.member_dofs[pinion2]);
     assert_eq!(a.translation, b.translation);
     assert_ne!(a.rotation, b.rotation);
     let x = a.translation[0].unwrap();
     let body_mass = train.gears[wheel].mass.unwrap() + train.gears[pinion2].mass.unwrap();
     assert!((sim.assembly.mass[x] - body_mass).abs() < 1e-12);
     // The main shaft's two gears turn at one speed ratio, the shaft spring between them.
-    assert_eq!(sim.assembly.kinematics.gear_ratio[wheel], sim.assembly.kinematics.gear_ratio[pinion2]);
+    assert_eq!(sim.assembly.kinematics.ratio[wheel], sim.assembly.kinematics.ratio[pinion2]);
 }
 
 #[test]

@@ -135,6 +135,10 @@ impl OdeSystem for Dynamics<'_> {
         for (p, sp) in asm.speed_ports.iter().enumerate() {
             acc[sp.gear_rotation] += sp.k * self.drive.speed_offset(p, t) + sp.c * self.drive.speed_offset_rate(p, t);
         }
+        let omega = self.drive.omega(t);
+        for frame in &asm.frames {
+            frame.add_inertial_forces(omega, self.drive.acceleration, u, du, acc);
+        }
         // -M r Theta'': the inertia of the prescribed rigid-body acceleration.
         if self.drive.acceleration != 0.0 {
             for i in 0..n {

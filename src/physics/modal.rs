@@ -2,6 +2,7 @@
 //! symmetric problem M^-1/2 K_mean M^-1/2 (M diagonal).
 
 use super::assembly::{Assembly, Axis, Dof};
+use crate::train::Train;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use std::f64::consts::PI;
 
@@ -50,7 +51,8 @@ pub struct ModeEnergy {
     pub mesh_strain: f64,
     pub bearing_strain: f64,
     /// Kinetic energy per part: the gears (rotation; a body's translations go to its first
-    /// gear), then the port nodes, then the balance beams, in the order of the train file.
+    /// gear), then the port nodes, then the balance beams, then the carriers, in the order of
+    /// the train file.
     pub parts: Vec<f64>,
 }
 
@@ -61,18 +63,21 @@ impl ModeEnergy {
     }
 }
 
-pub fn mode_energy(asm: &Assembly, mode: &Mode, gears: usize, ports: usize, beams: usize) -> ModeEnergy {
+pub fn mode_energy(asm: &Assembly, mode: &Mode, train: &Train) -> ModeEnergy {
+    let (gears, ports, beams) = (train.gears.len(), train.ports.len(), train.beams.len());
+    // A member's part: a gear's own, a carrier's after the beams.
+    let member_part = |m: usize| if m < gears { m } else { gears + ports + beams + (m - gears) };
     let phi = &mode.shape;
     let kinetic: Vec<f64> = phi.iter().zip(asm.mass.iter()).map(|(p, m)| m * p * p).collect();
     let total_kinetic: f64 = kinetic.iter().sum::<f64>().max(f64::MIN_POSITIVE);
     let (mut torsional, mut lateral, mut axial) = (0.0, 0.0, 0.0);
-    let mut parts = vec![0.0; gears + ports + beams];
+    let mut parts = vec![0.0; gears + ports + beams + train.planetary_sets.len()];
     for (dof, e) in asm.dofs.iter().zip(&kinetic) {
         let e = e / total_kinetic;
         let part = match *dof {
             Dof::Rotation(g) => {
                 torsional += e;
-                g
+                member_part(g)
             }
             Dof::PortRotation(p) => {
                 torsional += e;
@@ -80,11 +85,11 @@ pub fn mode_energy(asm: &Assembly, mode: &Mode, gears: usize, ports: usize, beam
             }
             Dof::Translation(g, Axis::Z) => {
                 axial += e;
-                g
+                member_part(g)
             }
             Dof::Translation(g, _) => {
                 lateral += e;
-                g
+                member_part(g)
             }
             Dof::BeamTilt(b) | Dof::BeamTranslation(b) => {
                 axial += e;
@@ -99,7 +104,7 @@ pub fn mode_energy(asm: &Assembly, mode: &Mode, gears: usize, ports: usize, beam
     let bearing_strain: f64 = asm
         .bearings
         .iter()
-        .flat_map(|b| (0..3).filter_map(move |axis| Some((asm.gear_dofs[b.gear].translation[axis]?, b.springs[axis]?.0))))
+        .flat_map(|b| (0..3).filter_map(move |axis| Some((asm.member_dofs[b.gear].translation[axis]?, b.springs[axis]?.0))))
         .map(|(i, k)| k * phi[i] * phi[i])
         .sum();
     ModeEnergy { torsional, lateral, axial, mesh_strain: mesh_strain / total_strain, bearing_strain: bearing_strain / total_strain, parts }
@@ -108,7 +113,7 @@ pub fn mode_energy(asm: &Assembly, mode: &Mode, gears: usize, ports: usize, beam
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::train::{preset_text, Train};
+    use crate::train::preset_text;
 
     #[test]
     fn energy_fractions_partition_each_mode() {
@@ -116,7 +121,7 @@ mod tests {
             let train = Train::from_toml(preset_text(name).unwrap(), name).unwrap();
             let asm = Assembly::new(&train).unwrap();
             for mode in natural_modes(&asm) {
-                let e = mode_energy(&asm, &mode, train.gears.len(), train.ports.len(), train.beams.len());
+                let e = mode_energy(&asm, &mode, &train);
                 assert!((e.torsional + e.lateral + e.axial - 1.0).abs() < 1e-9, "{name}");
                 assert!((e.parts.iter().sum::<f64>() - 1.0).abs() < 1e-9, "{name}");
                 assert!(e.mesh_strain >= 0.0 && e.bearing_strain >= 0.0 && e.mesh_strain + e.bearing_strain <= 1.0 + 1e-9, "{name}");

@@ -37,7 +37,7 @@ pub struct Train {
     pub bearings: Vec<Bearing>,
     #[serde(rename = "shaft", default)]
     pub shafts: Vec<Shaft>,
-    #[serde(rename = "mesh")]
+    #[serde(rename = "mesh", default)]
     pub meshes: Vec<Mesh>,
     #[serde(rename = "port")]
     pub ports: Vec<Port>,
@@ -47,6 +47,101 @@ pub struct Train {
     /// Stages: meshes that share one load, for the load sharing coefficient (seed 001).
     #[serde(rename = "stage", default)]
     pub stages: Vec<Stage>,
+    /// Planetary gear sets (seed 004); each adds its planets, their meshes and its carrier.
+    #[serde(rename = "planetary", default)]
+    pub planetary_sets: Vec<PlanetarySet>,
+    /// Clutches: torsional connections that lock two members together when closed (seed 004).
+    #[serde(rename = "clutch", default)]
+    pub clutches: Vec<Clutch>,
+    /// Brakes: torsional connections that hold a member to the housing when closed (seed 004).
+    #[serde(rename = "brake", default)]
+    pub brakes: Vec<Brake>,
+}
+
+/// Which central member drives the planets in the frame of the carrier: it selects the loaded
+/// flanks of both meshes of every planet.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum SetDriver {
+    /// The sun drives the planets, the planets drive the ring.
+    #[default]
+    Sun,
+    /// The ring drives the planets, the planets drive the sun.
+    Ring,
+}
+
+/// A simple planetary set (seed 004): a sun and a ring gear of the train, `planets` equally
+/// spaced planets on the pins of a carrier. Reading the file adds the planets as gears
+/// `<name>.planet[n]`, their meshes as `<name>.sun_planet[n]` and `<name>.ring_planet[n]`, and a
+/// stage `<name>.planets` over the sun meshes; the carrier is a member named `carrier` that
+/// shafts, clutches, brakes, bearings and ports may name like a gear.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PlanetarySet {
+    pub name: String,
+    pub sun: String,
+    pub ring: String,
+    /// Name of the carrier member.
+    pub carrier: String,
+    pub planets: u32,
+    /// The planet gear: the keys of a `[[gear]]` without name, body or bearings.
+    pub planet: Gear,
+    /// The settings of every sun-planet and every ring-planet mesh: the keys of a `[[mesh]]`
+    /// without name, gears, installation angle or centre distance (the set places the planets).
+    /// `phase_deg` shifts all meshes of the kind; the planets' own phases follow their spacing.
+    pub sun_mesh: Mesh,
+    pub ring_mesh: Mesh,
+    #[serde(default)]
+    pub driver: SetDriver,
+    /// Mass (kg) and polar moment of inertia (kg m^2) of the carrier.
+    pub carrier_mass: f64,
+    pub carrier_inertia: f64,
+    /// Radial and tangential stiffness of each planet pin, N/m, and its axial one (a helical
+    /// set needs it).
+    pub pin_k: f64,
+    #[serde(default)]
+    pub pin_kz: Option<f64>,
+    #[serde(default = "default_damping_ratio")]
+    pub pin_damping_ratio: f64,
+}
+
+/// A clutch between two members (gears or carriers): a torsional spring k while closed,
+/// nothing while open (seed 004 eq. 12 treats a closed clutch pack torsionally only).
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Clutch {
+    pub name: String,
+    pub members: [String; 2],
+    #[serde(default = "yes")]
+    pub closed: bool,
+    /// Torsional stiffness of the closed clutch, N m/rad.
+    pub k: f64,
+    #[serde(default = "default_damping_ratio")]
+    pub damping_ratio: f64,
+}
+
+/// A brake: a torsional spring k from a member to the housing while closed.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Brake {
+    pub name: String,
+    pub member: String,
+    #[serde(default = "yes")]
+    pub closed: bool,
+    pub k: f64,
+    #[serde(default = "default_damping_ratio")]
+    pub damping_ratio: f64,
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// What a planetary set added to the train: the set and the planet's number (from 0).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PlanetOf {
+    pub set: usize,
+    pub planet: usize,
 }
 
 /// A pivoting balance beam (seed 000 eq. 9): springs k_a, k_b from the axial motion of two
@@ -76,6 +171,9 @@ pub struct Beam {
 pub struct Stage {
     pub name: String,
     pub meshes: Vec<String>,
+    /// Added by a planetary set.
+    #[serde(skip)]
+    pub generated: bool,
 }
 
 /// The default experiment written into modelDescription.xml.
@@ -130,6 +228,7 @@ pub enum Hand {
 #[derive(Debug, Clone, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Gear {
+    #[serde(default)]
     pub name: String,
     pub teeth: u32,
     /// Normal module m_n, m.
@@ -174,6 +273,9 @@ pub struct Gear {
     /// Polar moment of inertia, kg m^2; derived from the blank when omitted.
     #[serde(default)]
     pub inertia: Option<f64>,
+    /// Set for the planets a planetary set adds.
+    #[serde(skip)]
+    pub planet_of: Option<PlanetOf>,
 }
 
 fn default_pressure_angle() -> f64 {
@@ -249,7 +351,9 @@ pub enum TableTe {
 #[derive(Debug, Clone, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Mesh {
+    #[serde(default)]
     pub name: String,
+    #[serde(default)]
     pub gears: [String; 2],
     /// Direction of the centre line from the first gear to the second, in the global frame
     /// (a number, or an expression of the design parameters).
@@ -316,6 +420,9 @@ pub struct Mesh {
     /// touch beyond it. 0: the teeth never part (the linear model).
     #[serde(default)]
     pub backlash: f64,
+    /// Set for the meshes a planetary set adds: the set and the planet.
+    #[serde(skip)]
+    pub planet_of: Option<PlanetOf>,
 }
 
 /// The direction of the mesh force in the transverse plane.
@@ -391,6 +498,7 @@ impl Train {
 
     fn parse(text: &str, origin: &str, folder: Option<&Path>) -> Result<Train, TrainError> {
         let mut train: Train = toml::from_str(text).map_err(|e| TrainError::Syntax { file: origin.to_string(), message: e.to_string() })?;
+        train.add_planetary_sets();
         for mesh in &mut train.meshes {
             if let Some(file) = &mesh.table {
                 let entry = format!("mesh '{}'", mesh.name);
@@ -405,9 +513,67 @@ impl Train {
         Ok(train)
     }
 
+    /// Adds what each planetary set holds: its planets as gears, equally spaced at
+    /// psi_n = 360 deg (n - 1) / N in the frame of the carrier, their sun and ring meshes (the
+    /// installation angle is the centre-line direction in that frame) and a stage over the sun
+    /// meshes.
+    fn add_planetary_sets(&mut self) {
+        for (s, set) in self.planetary_sets.iter().enumerate() {
+            let mut sun_meshes = Vec::new();
+            for n in 0..set.planets as usize {
+                let planet_of = Some(PlanetOf { set: s, planet: n });
+                let planet = format!("{}.planet[{}]", set.name, n + 1);
+                self.gears.push(Gear { name: planet.clone(), body: None, planet_of, ..set.planet.clone() });
+                let psi = 360.0 * n as f64 / set.planets as f64;
+                let (sun_gears, sun_angle, ring_gears, ring_angle) = match set.driver {
+                    SetDriver::Sun => ([set.sun.clone(), planet.clone()], psi, [planet.clone(), set.ring.clone()], psi + 180.0),
+                    SetDriver::Ring => ([planet.clone(), set.sun.clone()], psi + 180.0, [set.ring.clone(), planet.clone()], psi),
+                };
+                for (kind, template, gears, angle) in [("sun", &set.sun_mesh, sun_gears, sun_angle), ("ring", &set.ring_mesh, ring_gears, ring_angle)] {
+                    let name = format!("{}.{kind}_planet[{}]", set.name, n + 1);
+                    if kind == "sun" {
+                        sun_meshes.push(name.clone());
+                    }
+                    self.meshes.push(Mesh { name, gears, installation_angle_deg: Angle::Value(angle), planet_of, ..template.clone() });
+                }
+            }
+            if sun_meshes.len() >= 2 {
+                self.stages.push(Stage { name: format!("{}.planets", set.name), meshes: sun_meshes, generated: true });
+            }
+        }
+    }
+
+    /// Members are what turns: the gears, then the carriers of the planetary sets.
+    pub fn member_count(&self) -> usize {
+        self.gears.len() + self.planetary_sets.len()
+    }
+
+    /// The member a gear, shaft, clutch, brake, bearing or port names: a gear or a carrier.
+    pub fn member_index(&self, name: &str) -> Option<usize> {
+        self.gear_index(name).or_else(|| self.planetary_sets.iter().position(|s| s.carrier == name).map(|s| self.gears.len() + s))
+    }
+
+    pub fn member_name(&self, member: usize) -> &str {
+        match member.checked_sub(self.gears.len()) {
+            Some(s) => &self.planetary_sets[s].carrier,
+            None => &self.gears[member].name,
+        }
+    }
+
+    /// The planetary set whose carrier a member is.
+    pub fn carrier_set(&self, member: usize) -> Option<usize> {
+        member.checked_sub(self.gears.len())
+    }
+
     /// The table files the train names, relative to its file.
     pub fn table_files(&self) -> Vec<&str> {
-        self.meshes.iter().filter_map(|m| m.table.as_deref()).collect()
+        let mut files: Vec<&str> = Vec::new();
+        for file in self.meshes.iter().filter_map(|m| m.table.as_deref()) {
+            if !files.contains(&file) {
+                files.push(file);
+            }
+        }
+        files
     }
 
     pub fn gear_index(&self, name: &str) -> Option<usize> {
@@ -418,9 +584,12 @@ impl Train {
         self.meshes.iter().position(|m| m.name == name)
     }
 
-    /// The body that carries a gear.
-    pub fn body_of(&self, gear: usize) -> &str {
-        self.gears[gear].body.as_deref().unwrap_or(&self.gears[gear].name)
+    /// The body that carries a member (a carrier is its own body).
+    pub fn body_of(&self, member: usize) -> &str {
+        match self.carrier_set(member) {
+            Some(s) => &self.planetary_sets[s].carrier,
+            None => self.gears[member].body.as_deref().unwrap_or(&self.gears[member].name),
+        }
     }
 
     /// An angle of the file in degrees, expressions evaluated.

@@ -2,7 +2,7 @@
 //! quantity and the bound it broke, so that the same text serves a file's author and an FMU
 //! user who set a parameter.
 
-use super::{Drive, TableTe, Train, Waveform};
+use super::{Angle, Drive, TableTe, Train, Waveform};
 use crate::physics::{excitation::MeshExcitation, geometry::MeshGeometry, kinematics::Kinematics, stiffness::mean_mesh_stiffness};
 use std::fmt;
 
@@ -79,7 +79,10 @@ fn check_name(kind: &str, name: &str, seen: &mut Vec<String>) -> Result<(), Trai
         return Err(TrainError::invalid(entry, format!("the name '{name}' is reserved")));
     }
     if seen.iter().any(|s| s == name) {
-        return Err(TrainError::invalid(entry, "the name is used twice (names are unique across gears, bearings, shafts, meshes and ports)"));
+        return Err(TrainError::invalid(
+            entry,
+            "the name is used twice (names are unique across gears, bearings, shafts, clutches, brakes, meshes, ports, planetary sets and carriers)",
+        ));
     }
     seen.push(name.to_string());
     Ok(())
@@ -107,8 +110,12 @@ impl Train {
         if self.gears.is_empty() {
             return Err(TrainError::invalid("gear", "a train needs at least one gear"));
         }
+        self.validate_planetary_sets(&mut seen)?;
         for g in &self.gears {
-            check_name("gear", &g.name, &mut seen)?;
+            // A planet's name is the set's name with ".planet[n]".
+            if g.planet_of.is_none() {
+                check_name("gear", &g.name, &mut seen)?;
+            }
             let entry = format!("gear '{}'", g.name);
             if g.teeth < 3 {
                 return Err(TrainError::invalid(&entry, format!("teeth = {} must be >= 3", g.teeth)));
@@ -154,7 +161,10 @@ impl Train {
         for b in &self.bearings {
             check_name("bearing", &b.name, &mut seen)?;
             let entry = format!("bearing '{}'", b.name);
-            self.expect_gear(&entry, &b.gear)?;
+            self.expect_member(&entry, &b.gear)?;
+            if self.gear_index(&b.gear).is_some_and(|g| self.gears[g].planet_of.is_some()) {
+                return Err(TrainError::invalid(&entry, format!("gear '{}' is a planet: its planetary set's pin_k holds it", b.gear)));
+            }
             for (quantity, k) in [("kx", b.kx), ("ky", b.ky), ("kz", b.kz)] {
                 if let Some(k) = k {
                     check_positive(&entry, quantity, k)?;
@@ -165,16 +175,36 @@ impl Train {
         for s in &self.shafts {
             check_name("shaft", &s.name, &mut seen)?;
             let entry = format!("shaft '{}'", s.name);
-            self.expect_gear(&entry, &s.gears[0])?;
-            self.expect_gear(&entry, &s.gears[1])?;
+            self.expect_member(&entry, &s.gears[0])?;
+            self.expect_member(&entry, &s.gears[1])?;
             if s.gears[0] == s.gears[1] {
                 return Err(TrainError::invalid(&entry, "a shaft connects two different gears"));
             }
             check_positive(&entry, "k", s.k)?;
             check_range(&entry, "damping_ratio", s.damping_ratio, 0.0, 1.0)?;
         }
+        for c in &self.clutches {
+            check_name("clutch", &c.name, &mut seen)?;
+            let entry = format!("clutch '{}'", c.name);
+            self.expect_member(&entry, &c.members[0])?;
+            self.expect_member(&entry, &c.members[1])?;
+            if c.members[0] == c.members[1] {
+                return Err(TrainError::invalid(&entry, "a clutch connects two different members"));
+            }
+            check_positive(&entry, "k", c.k)?;
+            check_range(&entry, "damping_ratio", c.damping_ratio, 0.0, 1.0)?;
+        }
+        for b in &self.brakes {
+            check_name("brake", &b.name, &mut seen)?;
+            let entry = format!("brake '{}'", b.name);
+            self.expect_member(&entry, &b.member)?;
+            check_positive(&entry, "k", b.k)?;
+            check_range(&entry, "damping_ratio", b.damping_ratio, 0.0, 1.0)?;
+        }
         for m in &self.meshes {
-            check_name("mesh", &m.name, &mut seen)?;
+            if m.planet_of.is_none() {
+                check_name("mesh", &m.name, &mut seen)?;
+            }
             let entry = format!("mesh '{}'", m.name);
             self.expect_gear(&entry, &m.gears[0])?;
             self.expect_gear(&entry, &m.gears[1])?;
@@ -254,7 +284,7 @@ impl Train {
         for p in &self.ports {
             check_name("port", &p.name, &mut seen)?;
             let entry = format!("port '{}'", p.name);
-            self.expect_gear(&entry, &p.gear)?;
+            self.expect_member(&entry, &p.gear)?;
             check_finite(&entry, "speed_rpm", p.speed_rpm)?;
             check_finite(&entry, "torque", p.torque)?;
             check_positive(&entry, "shaft_k", p.shaft_k)?;
@@ -282,7 +312,9 @@ impl Train {
         }
         let kinematics = Kinematics::new(self)?;
         for s in &self.stages {
-            check_name("stage", &s.name, &mut seen)?;
+            if !s.generated {
+                check_name("stage", &s.name, &mut seen)?;
+            }
             let entry = format!("stage '{}'", s.name);
             if s.meshes.len() < 2 {
                 return Err(TrainError::invalid(&entry, "a stage shares its load between at least two meshes"));
@@ -293,9 +325,8 @@ impl Train {
                     let known: Vec<&str> = self.meshes.iter().map(|m| m.name.as_str()).collect();
                     TrainError::invalid(&entry, format!("unknown mesh '{name}' (meshes: {})", known.join(", ")))
                 })?;
-                let driver = self.gear_index(&self.meshes[m].gears[0]).expect("checked");
                 // Mesh cycles per reference revolution: the meshes of a stage share their tooth period.
-                let f = self.gears[driver].teeth as f64 * kinematics.gear_ratio[driver];
+                let f = 2.0 * std::f64::consts::PI * kinematics.mesh_cycles_per_radian(self, m);
                 match frequency {
                     None => frequency = Some(f),
                     Some(f0) if (f - f0).abs() > 1e-9 * f0 => {
@@ -305,7 +336,79 @@ impl Train {
                 }
             }
         }
+        // What only the assembled model shows: one carrier radius per planet, and the bodies
+        // that translate in a turning carrier frame held isotropically and nowhere else.
+        crate::physics::assembly::Assembly::new(self)?;
         Ok(())
+    }
+
+    /// The sets' own entries: names, the sun and ring they name, their numbers, the templates
+    /// of planet and meshes, and whether the planets can be assembled equally spaced.
+    fn validate_planetary_sets(&self, seen: &mut Vec<String>) -> Result<(), TrainError> {
+        for set in &self.planetary_sets {
+            check_name("planetary set", &set.name, seen)?;
+            check_name("carrier", &set.carrier, seen)?;
+            let entry = format!("planetary set '{}'", set.name);
+            self.expect_gear(&entry, &set.sun)?;
+            self.expect_gear(&entry, &set.ring)?;
+            let (sun, ring) = (&self.gears[self.gear_index(&set.sun).expect("checked")], &self.gears[self.gear_index(&set.ring).expect("checked")]);
+            if sun.internal || sun.planet_of.is_some() {
+                return Err(TrainError::invalid(&entry, format!("sun = \"{}\" must be an external gear of the train, not a ring or a planet", set.sun)));
+            }
+            if !ring.internal {
+                return Err(TrainError::invalid(&entry, format!("ring = \"{}\" must be an internal gear (internal = true)", set.ring)));
+            }
+            if !(1..=64).contains(&set.planets) {
+                return Err(TrainError::invalid(&entry, format!("planets = {} must lie in [1, 64]", set.planets)));
+            }
+            // Equal spacing: every planet meets sun and ring teeth alike when (z_s + z_r) / N is
+            // a whole number (the assembly condition of a simple planetary set).
+            let teeth_sum = sun.teeth + ring.teeth;
+            if teeth_sum % set.planets != 0 {
+                return Err(TrainError::invalid(
+                    &entry,
+                    format!(
+                        "{} planets cannot be assembled equally spaced: (z_sun + z_ring) / N = ({} + {}) / {} = {:.3} must be a whole number",
+                        set.planets,
+                        sun.teeth,
+                        ring.teeth,
+                        set.planets,
+                        teeth_sum as f64 / set.planets as f64
+                    ),
+                ));
+            }
+            let p = &set.planet;
+            if !p.name.is_empty() || p.body.is_some() || p.internal {
+                return Err(TrainError::invalid(&entry, "planet takes the keys of an external [[gear]] without name and body: the set names its planets"));
+            }
+            for (kind, m) in [("sun_mesh", &set.sun_mesh), ("ring_mesh", &set.ring_mesh)] {
+                if !m.name.is_empty() || m.gears.iter().any(|g| !g.is_empty()) || m.center_distance.is_some() || m.installation_angle_deg != Angle::Value(0.0) {
+                    return Err(TrainError::invalid(
+                        &entry,
+                        format!(
+                            "{kind} takes the keys of a [[mesh]] without name, gears, installation_angle_deg and center_distance: the set places its planets"
+                        ),
+                    ));
+                }
+            }
+            for (quantity, value) in [("carrier_mass", set.carrier_mass), ("carrier_inertia", set.carrier_inertia), ("pin_k", set.pin_k)] {
+                check_positive(&entry, quantity, value)?;
+            }
+            if let Some(kz) = set.pin_kz {
+                check_positive(&entry, "pin_kz", kz)?;
+            }
+            check_range(&entry, "pin_damping_ratio", set.pin_damping_ratio, 0.0, 1.0)?;
+        }
+        Ok(())
+    }
+
+    fn expect_member(&self, entry: &str, member: &str) -> Result<(), TrainError> {
+        if self.member_index(member).is_some() {
+            Ok(())
+        } else {
+            let known: Vec<&str> = (0..self.member_count()).map(|m| self.member_name(m)).collect();
+            Err(TrainError::invalid(entry, format!("unknown gear or carrier '{member}' (members: {})", known.join(", "))))
+        }
     }
 
     fn expect_gear(&self, entry: &str, gear: &str) -> Result<(), TrainError> {
