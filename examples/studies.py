@@ -491,15 +491,28 @@ def _dynamic_te_task(fmu, point):
     return dynamic_te(fmu, values, mesh)
 
 
+def excitation_sources(fmu_file, target):
+    """Seed 004's excitation sources other than `target`: each parallel mesh, and each
+    planetary set with all its sun and ring meshes, as {source: [mesh, ...]}."""
+    meshes = [v.name[: -len(".te_amplitude")] for v in read_model_description(fmu_file).modelVariables if v.name.endswith(".te_amplitude")]
+    sources = {}
+    for m in meshes:
+        if m != target:
+            sources.setdefault(m.split(".")[0], []).append(m)
+    return sources
+
+
 def coupling_degrees(fmu_file, target, sources, change=1e-6, base=None, client=None, progress=True):
     """Seed 004 eq. 18: delta = (TE_dyn2 - TE_dyn1) / TE_dyn2 x 100 %, TE_dyn1 the dynamic TE
     (peak-to-peak) of `target` as it is and TE_dyn2 with one excitation source changed: here a
-    path error of `change` (m) at mesh frequency added to that source mesh (seed 004 changes a
-    helix slope deviation by 1 um). Returns TE_dyn1 and {source: (TE_dyn2, delta in %)}."""
+    path error of `change` (m) at mesh frequency added to every mesh of that source (seed 004
+    changes a helix slope deviation by 1 um). `sources` maps a source to its meshes. Returns
+    TE_dyn1 and {source: (TE_dyn2, delta in %)}."""
     base = dict(base or {})
-    runs = [(base, target)] + [({**base, f"{s}.te_amplitude": change}, target) for s in sources]
+    names = list(sources)
+    runs = [(base, target)] + [({**base, **{f"{m}.te_amplitude": change for m in sources[s]}}, target) for s in names]
     te = run_points(fmu_file, _dynamic_te_task, runs, client, progress, "coupling")
-    return te[0], {s: (t, (t - te[0]) / t * 100) for s, t in zip(sources, te[1:])}
+    return te[0], {s: (t, (t - te[0]) / t * 100) for s, t in zip(names, te[1:])}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -549,9 +562,9 @@ def main(argv=None):
             for c in crossings:
                 print(f"{c['rpm']:8.0f}  {c['mesh']:15s}{c['order']:5d}{c['mode']:6d}{c['frequency']:9.0f} Hz  {c['label']}")
         elif args.study == "coupling":
-            fmu = str(ROOT / "build" / "DoubleInputSplit.fmu")
-            target = "right_confluence_1"
-            sources = [m["name"] for m in train_description(fmu)["mesh"] if m["name"] != target]
+            fmu = str(ROOT / "build" / "AutomaticD4.fmu")
+            target = "G47"
+            sources = excitation_sources(fmu, target)
             te1, rows = coupling_degrees(fmu, target, sources, client=client)
             out.mkdir(parents=True, exist_ok=True)
             with open(out / "coupling_degree.csv", "w", newline="") as fh:
@@ -560,11 +573,13 @@ def main(argv=None):
                 w.writerow(["none", f"{te1 * 1e6:.4f}", "0", "0"])
                 for s, (te2, degree) in rows.items():
                     w.writerow([s, f"{te2 * 1e6:.4f}", f"{(te2 - te1) * 1e6:.4f}", f"{degree:.3f}"])
-            print(f"dynamic TE (p-p) of {target}, DoubleInputSplit, a 1 um path error added to one mesh at a time (seed 004 Tables 3, 4)")
-            print("changed source".ljust(22) + "TE_dyn [um]".rjust(13) + "difference".rjust(12) + "coupling degree [%]".rjust(21))
-            print("none".ljust(22) + f"{te1 * 1e6:13.4f}" + f"{0:12.4f}" + f"{0:21.3f}")
-            for s, (te2, degree) in sorted(rows.items(), key=lambda r: -abs(r[1][1])):
-                print(s.ljust(22) + f"{te2 * 1e6:13.4f}" + f"{(te2 - te1) * 1e6:12.4f}" + f"{degree:21.3f}")
+            print(f"dynamic TE (p-p) of {target}, AutomaticD4, a 1 um path error added to one excitation source at a time (seed 004 Tables 3, 4)")
+            print("condition".ljust(22) + "TE_dyn [um]".rjust(13) + "difference".rjust(12) + "coupling degree [%]".rjust(21))
+            print("1 (as it is)".ljust(22) + f"{te1 * 1e6:13.4f}" + f"{0:12.4f}" + f"{0:21.3f}")
+            for i, (s, (te2, degree)) in enumerate(rows.items()):
+                print(f"{i + 2} ({s})".ljust(22) + f"{te2 * 1e6:13.4f}" + f"{(te2 - te1) * 1e6:12.4f}" + f"{degree:21.3f}")
+            order = sorted(rows, key=lambda s: -abs(rows[s][1]))
+            print("order of |coupling degree|: " + " > ".join(order))
         else:
             fmu = str(ROOT / "build" / "DoubleInputSplit.fmu")
             table = sensitivity(fmu, client=client)

@@ -189,3 +189,183 @@ fn sets_that_cannot_be_built_are_refused_with_the_reason() {
     let bearing = refusal(|t| format!("{t}\n[[bearing]]\nname = \"planet_bearing\"\ngear = \"set.planet[1]\"\nkx = 1.0e8\n"));
     assert!(bearing.contains("is a planet"), "{bearing}");
 }
+
+/// The natural frequencies and mode shapes of the example set from the model of Lin and Parker
+/// (J. Vib. Acoust. 121, 1999; seed 004 ref. 10), written here independently: every translation
+/// in fixed x, y (the carrier at rest), rotations counter-clockwise, and for the flanks
+/// `sigma` (+1 when the sun drives, -1 when the ring does) the lines of action at
+/// psi_n -+ sigma alpha + 90 deg: delta_sn = d_s . (x_s - x_n) + r_s theta_s + r_p theta_n,
+/// delta_rn = d_r . (x_r - x_n) + r_r theta_r - r_p theta_n; pins (x_n - x_c) . e_r and
+/// (x_n - x_c) . e_t - R_c theta_c; the sun's load port a spring to a node.
+fn lin_parker_modes(train: &Train, sigma: f64) -> (Vec<f64>, DMatrix<f64>, usize) {
+    let set = &train.planetary_sets[0];
+    let gear = |name: &str| &train.gears[train.gear_index(name).unwrap()];
+    let (sun, ring) = (gear("sun"), gear("ring"));
+    let planet = &set.planet;
+    let alpha = planet.normal_pressure_angle_deg.to_radians();
+    let base = |z: u32| 0.5 * z as f64 * planet.normal_module * alpha.cos();
+    let (rs, rr, rp) = (base(sun.teeth), base(ring.teeth), base(planet.teeth));
+    let carrier_radius = 0.5 * (sun.teeth + planet.teeth) as f64 * planet.normal_module;
+    let n = set.planets as usize;
+    let size = 9 + 3 * n + 1;
+    let node = size - 1;
+    let mut m: DVector<f64> = DVector::zeros(size);
+    for (i, (mass, inertia)) in
+        [(sun.mass.unwrap(), sun.inertia.unwrap()), (ring.mass.unwrap(), ring.inertia.unwrap()), (set.carrier_mass, set.carrier_inertia)]
+            .into_iter()
+            .chain(std::iter::repeat((planet.mass.unwrap(), planet.inertia.unwrap())).take(n))
+            .enumerate()
+    {
+        m[3 * i] = mass;
+        m[3 * i + 1] = mass;
+        m[3 * i + 2] = inertia;
+    }
+    let output = train.ports.iter().find(|p| p.name == "output").unwrap();
+    let input = train.ports.iter().find(|p| p.name == "input").unwrap();
+    m[node] = output.inertia.unwrap();
+    let mut k: DMatrix<f64> = DMatrix::zeros(size, size);
+    let mut spring = |value: f64, v: &[(usize, f64)]| {
+        for &(i, a) in v {
+            for &(j, b) in v {
+                k[(i, j)] += value * a * b;
+            }
+        }
+    };
+    let bearing = |name: &str| train.bearings.iter().find(|b| b.name == name).unwrap().kx.unwrap();
+    for (body, name) in [(0, "sun_bearing"), (1, "ring_bearing"), (2, "carrier_bearing")] {
+        spring(bearing(name), &[(3 * body, 1.0)]);
+        spring(bearing(name), &[(3 * body + 1, 1.0)]);
+    }
+    spring(train.brakes[0].k, &[(5, 1.0)]);
+    spring(input.shaft_k, &[(8, 1.0)]);
+    spring(output.shaft_k, &[(2, 1.0), (node, -1.0)]);
+    let (k_sun, k_ring) = (set.sun_mesh.k_mean.unwrap(), set.ring_mesh.k_mean.unwrap());
+    for p in 0..n {
+        let psi = 2.0 * std::f64::consts::PI * p as f64 / n as f64;
+        let (x, y, t) = (9 + 3 * p, 10 + 3 * p, 11 + 3 * p);
+        let unit = |angle: f64| (angle.cos(), angle.sin());
+        let d_s = unit(psi - sigma * alpha + std::f64::consts::FRAC_PI_2);
+        let d_r = unit(psi + sigma * alpha + std::f64::consts::FRAC_PI_2);
+        spring(k_sun, &[(0, d_s.0), (1, d_s.1), (x, -d_s.0), (y, -d_s.1), (2, rs), (t, rp)]);
+        spring(k_ring, &[(3, d_r.0), (4, d_r.1), (x, -d_r.0), (y, -d_r.1), (5, rr), (t, -rp)]);
+        let (e_r, e_t) = (unit(psi), unit(psi + std::f64::consts::FRAC_PI_2));
+        spring(set.pin_k, &[(x, e_r.0), (y, e_r.1), (6, -e_r.0), (7, -e_r.1)]);
+        spring(set.pin_k, &[(x, e_t.0), (y, e_t.1), (6, -e_t.0), (7, -e_t.1), (8, -carrier_radius)]);
+    }
+    let scale = m.map(|v: f64| 1.0 / v.sqrt());
+    let a = DMatrix::from_fn(size, size, |i, j| k[(i, j)] * scale[i] * scale[j]);
+    let eigen = a.symmetric_eigen();
+    let mut order: Vec<usize> = (0..size).collect();
+    order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
+    let frequencies = order.iter().map(|&i| eigen.eigenvalues[i].sqrt() / (2.0 * std::f64::consts::PI)).collect();
+    let shapes = DMatrix::from_fn(size, size, |r, c| eigen.eigenvectors[(r, order[c])] * scale[r]);
+    (frequencies, shapes, n)
+}
+
+/// Groups ascending frequencies that agree to 1e-7: (frequency, multiplicity, first index).
+fn multiplets(frequencies: &[f64]) -> Vec<(f64, usize, usize)> {
+    let mut groups: Vec<(f64, usize, usize)> = Vec::new();
+    for (i, &f) in frequencies.iter().enumerate() {
+        match groups.last_mut() {
+            Some((f0, count, _)) if (f - *f0).abs() < 1e-7 * f0.abs() => *count += 1,
+            _ => groups.push((f, 1, i)),
+        }
+    }
+    groups
+}
+
+#[test]
+fn natural_modes_have_the_structure_of_lin_and_parker() {
+    for planets in [3, 4] {
+        let text =
+            std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(EXAMPLE)).unwrap().replace("planets = 3", &format!("planets = {planets}"));
+        let train = Train::from_toml(&text, "example").unwrap();
+        let sim = Simulation::new(&train).unwrap();
+        // The example's ring drives the planets: its flanks are the mirror image of a sun drive.
+        let (expected, shapes, n) = lin_parker_modes(&train, -1.0);
+        let model: Vec<f64> = sim.modes.iter().map(|m| m.frequency).collect();
+        assert_eq!(model.len(), expected.len(), "{planets} planets");
+        for (i, (a, b)) in model.iter().zip(&expected).enumerate() {
+            assert!((a - b).abs() < 1e-6 * b, "{planets} planets, mode {}: {a} Hz, independent {b} Hz", i + 1);
+        }
+        // Lin and Parker: rotational modes (simple; central members turn, do not translate),
+        // translational modes (pairs; the planets' rotation sums to zero) and, from four
+        // planets on, planet modes (multiplicity N - 3; central members at rest).
+        let central_translation = |c: usize| [0, 1, 3, 4, 6, 7].iter().map(|&r| shapes[(r, c)].powi(2)).sum::<f64>().sqrt();
+        let central_rotation = |c: usize| [2, 5, 8, 9 + 3 * n].iter().map(|&r| shapes[(r, c)].powi(2)).sum::<f64>().sqrt();
+        let norm = |c: usize| shapes.column(c).norm();
+        let groups = multiplets(&expected);
+        let (mut rotational, mut translational, mut planet_modes) = (0, 0, 0);
+        for &(f, count, first) in &groups {
+            match count {
+                1 if central_translation(first) < 1e-9 * norm(first) && central_rotation(first) > 1e-6 * norm(first) => rotational += 1,
+                1 if central_translation(first) < 1e-9 * norm(first) && central_rotation(first) < 1e-9 * norm(first) => planet_modes += 1,
+                2 if central_rotation(first) < 1e-9 * norm(first) && central_rotation(first + 1) < 1e-9 * norm(first + 1) => translational += 1,
+                _ => panic!("{planets} planets: the mode at {f} Hz (multiplicity {count}) fits no class"),
+            }
+        }
+        // 3 (N + 3) coordinates and the load port's node: N + 3 + 1 rotational modes ...
+        assert_eq!(rotational, 7, "{planets} planets: {groups:?}");
+        assert_eq!(translational, 6, "{planets} planets: {groups:?}");
+        assert_eq!(planet_modes, if planets > 3 { 3 } else { 0 }, "{planets} planets: {groups:?}");
+        // The model's frequencies show the same multiplicities.
+        let model_groups: Vec<usize> = multiplets(&model).iter().map(|g| g.1).collect();
+        assert_eq!(model_groups, groups.iter().map(|g| g.1).collect::<Vec<_>>(), "{planets} planets");
+    }
+}
+
+#[test]
+fn every_d4_path_turns_at_its_tooth_count_ratio() {
+    // The power flow of the preset's header: engine at H1; P1 splits to R1 = G4 (G47, and C3 to
+    // G5, G58 to G8 = R2) and S1 (C4 to G6, G61 to G1 = S3); P2 joins S2 = G7 and R2 into
+    // H2 = R3; P3 joins S3 and R3 into H3, which C2 ties to R2; H3 = G2 drives G11. Willis per
+    // set, z_s (w_s - w_c) = -z_r (w_r - w_c), and w_b = -(z_a / z_b) w_a per external pair:
+    // every speed is affine in w_R1, and P3's equation fixes it.
+    let train = preset("AutomaticD4").unwrap();
+    let sim = Simulation::new(&train).unwrap();
+    let z = |name: &str| train.gears[train.gear_index(name).unwrap()].teeth as f64;
+    let speeds = |r1: f64| {
+        let s1 = 1.0 - z("R1") / z("S1") * (r1 - 1.0);
+        let (s2, r2, s3) = (-z("G4") / z("G7") * r1, -z("G5") / z("G8") * r1, -z("G6") / z("G1") * s1);
+        let h2 = (z("S2") * s2 + z("R2") * r2) / (z("S2") + z("R2"));
+        (s1, s2, r2, s3, h2)
+    };
+    let p3 = |r1: f64| {
+        let (_, _, r2, s3, h2) = speeds(r1);
+        z("S3") * (s3 - r2) + z("R3") * (h2 - r2)
+    };
+    let r1 = -p3(0.0) / (p3(1.0) - p3(0.0));
+    let (s1, s2, r2, s3, h2) = speeds(r1);
+    let wheels = -z("G2") / z("G11") * r2;
+    let mut expected = vec![
+        ("H1", 1.0),
+        ("R1", r1),
+        ("G4", r1),
+        ("G5", r1),
+        ("S1", s1),
+        ("G6", s1),
+        ("S2", s2),
+        ("G7", s2),
+        ("R2", r2),
+        ("G8", r2),
+        ("H3", r2),
+        ("G2", r2),
+        ("S3", s3),
+        ("G1", s3),
+        ("H2", h2),
+        ("R3", h2),
+        ("G11", wheels),
+    ];
+    let planet = |carrier: f64, sun: f64, sun_teeth: f64| carrier - sun_teeth / 18.0 * (sun - carrier);
+    let planets = [("P1", planet(1.0, s1, z("S1"))), ("P2", planet(h2, s2, z("S2"))), ("P3", planet(r2, s3, z("S3")))];
+    let planet_names: Vec<(String, f64)> = planets.iter().flat_map(|&(set, w)| (1..=3).map(move |n| (format!("{set}.planet[{n}]"), w))).collect();
+    expected.extend(planet_names.iter().map(|(n, w)| (n.as_str(), *w)));
+    let k = &sim.assembly.kinematics;
+    for (name, w) in expected {
+        let m = member(&train, name);
+        let model = k.ratio[m] * k.sense[m];
+        assert!((model - w).abs() < 1e-12 * w.abs().max(1.0), "{name}: {model} against {w}");
+    }
+    // D4: 1.1148 from the engine to G2, 4.0230 to the wheels (the preset's header).
+    assert!((1.0 / r2.abs() - 1.1148).abs() < 1e-4 && (1.0 / wheels - 4.0230).abs() < 1e-4, "{} {}", 1.0 / r2, 1.0 / wheels);
+}

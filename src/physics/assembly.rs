@@ -605,16 +605,22 @@ impl Assembly {
             let frame = m.planet_of.map_or(0.0, |p| w(ng + p.set));
             let relative_sense = |g: usize| if w(g) - frame < 0.0 { -1.0 } else { 1.0 };
             let sense_a = relative_sense(a);
-            // The driving flank of gear a pushes gear b along the line of action, which leaves the
-            // centre line (angle psi) at psi + s_a (90 deg - alpha_wt), s_a the sense of gear a;
-            // when b is a ring the pitch point lies behind the pinion: the opposite direction.
+            // The driving flank of gear a pushes gear b along the line of action: along a's motion
+            // at the pitch point, tilted by the pressure angle so that it pushes the gears apart.
+            // From the centre line (angle psi, a to b) that is psi + s_a (90 deg - alpha_wt), s_a
+            // the sense of gear a; when b is a ring the pitch point lies behind the pinion: the
+            // opposite direction; when a is the ring it lies beyond b, and the force on b points
+            // back toward the ring's centre: psi + 180 deg - s_a (90 deg - alpha_wt).
             let psi = train.degrees(&m.installation_angle_deg).map_err(|e| TrainError::invalid(entry(), format!("installation_angle_deg {e}")))?.to_radians();
-            let behind = if train.gears[b].internal { PI } else { 0.0 };
             let pressure_angle = match m.line_of_action {
                 LineOfAction::PressureAngle => geom.working_pressure_angle,
                 LineOfAction::Tangential => 0.0,
             };
-            let lambda = psi + sense_a * (0.5 * PI - pressure_angle) + behind;
+            let lambda = match (train.gears[a].internal, train.gears[b].internal) {
+                (true, _) => psi + PI - sense_a * (0.5 * PI - pressure_angle),
+                (false, true) => psi + sense_a * (0.5 * PI - pressure_angle) + PI,
+                (false, false) => psi + sense_a * (0.5 * PI - pressure_angle),
+            };
             let (cb, sb) = (geom.base_helix_angle.cos(), geom.base_helix_angle.sin());
             // Axial share of the tooth normal: -s_a h_a sin(beta_b), h = +1 right hand.
             let hand = match train.gears[a].hand {

@@ -12,13 +12,39 @@ from fmpy.validation import validate_fmu
 
 from conftest import ROOT, Slave, fmu_path
 
-PRESETS = ["GearPair", "EvReducer", "SplitTorque", "DoubleInputSplit"]
+PRESETS = ["GearPair", "EvReducer", "SplitTorque", "DoubleInputSplit", "AutomaticD4"]
+
+
+def d4_ratio():
+    """Engine over wheel speed of AutomaticD4 from its tooth counts: Willis' equation
+    z_s (w_s - w_c) + z_r (w_r - w_c) = 0 for P1 (S1, R1, H1), P2 (G7 = S2, G8 = R2, H2) and P3
+    (G1 = S3, H2 = R3, C2: R2 = H3), z_a w_a + z_b w_b = 0 for G47, G58, G61, G211, with
+    C3: G5 = G4 = R1, C4: G6 = S1, H3 = G2 (the preset file's header)."""
+    unknowns = ["H1", "S1", "R1", "S2", "R2", "H2", "S3", "G11"]
+    col = {n: i for i, n in enumerate(unknowns)}
+    rows, rhs = [], []
+
+    def equation(terms, value=0.0):
+        row = np.zeros(len(unknowns))
+        for name, z in terms:
+            row[col[name]] += z
+        rows.append(row)
+        rhs.append(value)
+
+    equation([("H1", 1)], 1.0)
+    for sun, ring, carrier, zs, zr in [("S1", "R1", "H1", 30, 66), ("S2", "R2", "H2", 30, 66), ("S3", "H2", "R2", 36, 72)]:
+        equation([(sun, zs), (ring, zr), (carrier, -(zs + zr))])
+    for a, b, za, zb in [("R1", "S2", 60, 40), ("R1", "R2", 40, 60), ("S1", "S3", 45, 55), ("R2", "G11", 23, 83)]:
+        equation([(a, za), (b, zb)])
+    w = np.linalg.solve(np.array(rows), np.array(rhs))
+    return 1.0 / w[col["G11"]]
 # Overall ratio (input speed over output speed) from the tooth counts of each preset file.
 RATIOS = {
     "GearPair": 51 / 19,
     "EvReducer": (51 / 19) * (83 / 23),
     "SplitTorque": (106 / 28) * (160 / 30),
     "DoubleInputSplit": (98 / 31) * (215 / 23),
+    "AutomaticD4": d4_ratio(),
 }
 # (speed-driven input ports, torque-driven output port)
 PORTS = {
@@ -26,6 +52,7 @@ PORTS = {
     "EvReducer": (["input"], "output"),
     "SplitTorque": (["input"], "output"),
     "DoubleInputSplit": (["right_input", "left_input"], "rotor"),
+    "AutomaticD4": (["engine"], "wheels"),
 }
 
 
@@ -155,3 +182,31 @@ def test_fmu_agrees_with_the_independent_scipy_peer(name):
     for j, mesh in enumerate(meshes):
         dte = result[mesh][1:]
         assert np.max(np.abs(dte - peer[:, j])) < 1e-6 * np.ptp(dte), mesh
+
+
+def test_planetary_example_through_fmpy_and_libcosimpy():
+    # examples/planetary_set: ring braked, carrier driven. Willis: the sun turns at
+    # 1 + z_r / z_s = 4 times the carrier; the three planets share the sun's load equally; the
+    # modes come in Lin and Parker's simple and double frequencies.
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    path = fmu_path("PlanetarySet")
+    assert validate_fmu(path) == []
+    meshes = [f"set.sun_planet[{n}].force" for n in (1, 2, 3)]
+    r = simulate_fmu(path, stop_time=0.05, output_interval=1e-4, output=["carrier.speed", "sun.speed", "ring.speed"] + meshes)
+    tail = r["time"] > 0.02
+    assert np.mean(r["sun.speed"][tail]) / np.mean(r["carrier.speed"][tail]) == pytest.approx(4.0, rel=1e-6)
+    assert np.max(np.abs(r["ring.speed"][tail])) < 1e-3 * np.mean(r["carrier.speed"][tail])
+    forces = [np.mean(r[m][tail]) for m in meshes]
+    assert max(forces) - min(forces) < 1e-6 * forces[0] and forces[0] > 0
+    execution = CosimExecution.from_step_size(step_size=int(1e-4 * 1e9))
+    index = execution.add_local_slave(CosimLocalSlave(fmu_path=path, instance_name="planetary"))
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer)
+    variables = {v.name.decode(): v.reference for v in execution.slave_variables(index)}
+    assert execution.simulate_until(target_time=int(0.01 * 1e9))
+    modes = observer.last_real_values(index, [variables[f"mode[{n}].frequency"] for n in range(1, 20)])
+    pairs = sum(1 for a, b in zip(modes, modes[1:]) if abs(a - b) < 1e-7 * b)
+    assert pairs == 6, modes

@@ -146,7 +146,7 @@ class _Page(html.parser.HTMLParser):
             self.code.append(data)
 
 
-@pytest.mark.parametrize("name", ["GearPair", "EvReducer", "SplitTorque", "DoubleInputSplit"])
+@pytest.mark.parametrize("name", ["GearPair", "EvReducer", "SplitTorque", "DoubleInputSplit", "AutomaticD4"])
 def test_documentation_lists_every_variable_and_draws_the_train(name):
     path = fmu_path(name)
     with zipfile.ZipFile(path) as z:
@@ -159,10 +159,12 @@ def test_documentation_lists_every_variable_and_draws_the_train(name):
     assert parser.svg == 1
     names = {v.name for v in read_model_description(path).modelVariables}
     assert names <= set(parser.code), sorted(names - set(parser.code))[:5]
-    # The schematic names every gear, bearing and port of the train file.
+    # The schematic names every gear, bearing and port of the train file, and every carrier.
     for key in ("gear", "bearing", "port"):
         for item in train.get(key, []):
             assert f">{item['name']}<" in page, item["name"]
+    for s in train.get("planetary", []):
+        assert f">{s['carrier']}<" in page and f">{s['name']}.planet[1]<" in page, s["name"]
     assert "sources" in page.lower() and "seed" in page
 
 
@@ -179,9 +181,35 @@ def test_coupling_degree_of_seed_004_follows_the_load_paths():
     # the left side: the excitation reaches it through the shared pinion and compound shafts.
     fmu = fmu_path("DoubleInputSplit")
     target = "right_confluence_1"
-    sources = [m["name"] for m in studies.train_description(fmu)["mesh"] if m["name"] != target]
+    sources = {m["name"]: [m["name"]] for m in studies.train_description(fmu)["mesh"] if m["name"] != target}
     te1, rows = studies.coupling_degrees(fmu, target, sources, progress=False)
     assert te1 > 0 and all(math.isfinite(d) for _, d in rows.values())
     right = [abs(rows[s][1]) for s in sources if s.startswith("right")]
     left = [abs(rows[s][1]) for s in sources if s.startswith("left")]
     assert min(right) > 2 * max(left), rows
+
+
+def test_coupling_of_the_d4_sources_to_g47_superposes():
+    # Seed 004 Tables 3 and 4 on AutomaticD4: the six other excitation sources (three parallel
+    # pairs, three planetary sets with all their meshes) each change the dynamic TE of G47,
+    # since in D4 every element carries load. Without backlash the model is linear but for the
+    # mesh phases, which follow the bodies' angles: the response to all the added path errors
+    # is the sum of the responses to each to second order (measured: 4e-4 of the p-p).
+    fmu = fmu_path("AutomaticD4")
+    sources = studies.excitation_sources(fmu, "G47")
+    assert sorted(sources) == ["G211", "G58", "G61", "P1", "P2", "P3"], sorted(sources)
+    assert len(sources["P1"]) == 6
+    te1, rows = studies.coupling_degrees(fmu, "G47", sources, progress=False)
+    assert all(abs(d) > 0.1 for _, d in rows.values()), rows
+
+    def dte(values):
+        # A tight tolerance: the runs' integration errors stay far below the sum's test.
+        inst = studies.instance(fmu)
+        inst.start({**values, "solver.tolerance": 1e-10})
+        return inst.record(0.02, 2.5e-5, ["G47.dte"])[:, 0]
+
+    change = {f"{m}.te_amplitude": 1e-6 for meshes in sources.values() for m in meshes}
+    base = dte({})
+    each = sum(dte({f"{m}.te_amplitude": 1e-6 for m in meshes}) - base for meshes in sources.values())
+    together = dte(change) - base
+    assert np.max(np.abs(together - each)) < 2e-3 * np.ptp(base), np.max(np.abs(together - each))

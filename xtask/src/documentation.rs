@@ -13,34 +13,41 @@ fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
-/// Centres of the gears in the transverse plane, m: the first gear at the origin, every other
-/// placed from a meshing neighbour by the centre distance along the installation angle (the
-/// centre line from the first gear of a mesh to the second); gears on one body share a centre.
-fn gear_centres(train: &Train) -> Vec<[f64; 2]> {
-    let n = train.gears.len();
+/// Centres of the members (gears, then carriers) in the transverse plane, m: the first gear at
+/// the origin, every other placed from a meshing neighbour by the centre distance along the
+/// installation angle (the centre line from the first gear of a mesh to the second; a planet's
+/// in the frame of its carrier at rest); members on one body, joined by a shaft or a clutch, or
+/// a carrier and its sun share a centre.
+fn member_centres(train: &Train) -> Vec<[f64; 2]> {
+    let n = train.member_count();
+    let member = |name: &str| train.member_index(name).expect("validated");
+    let mut coaxial: Vec<(usize, usize)> = train.shafts.iter().map(|s| (member(&s.gears[0]), member(&s.gears[1]))).collect();
+    coaxial.extend(train.clutches.iter().map(|c| (member(&c.members[0]), member(&c.members[1]))));
+    coaxial.extend(train.planetary_sets.iter().map(|s| (member(&s.carrier), member(&s.sun))));
+    coaxial.extend((0..n).flat_map(|g| (0..n).filter(move |&h| h != g).map(move |h| (g, h))).filter(|&(g, h)| train.body_of(g) == train.body_of(h)));
     let mut centre: Vec<Option<[f64; 2]>> = vec![None; n];
     let mut placed_any = true;
     while centre.iter().any(Option::is_none) {
         if !placed_any {
-            // A gear no mesh reaches from the placed ones: start a new group beside them.
+            // A member nothing reaches from the placed ones: start a new group beside them.
             let right = centre.iter().flatten().map(|c| c[0]).fold(0.0, f64::max);
             let g = centre.iter().position(Option::is_none).expect("some unplaced");
-            centre[g] = Some([right + 0.6 * reference_diameter(&train.gears[g]) + 0.05, 0.0]);
+            centre[g] = Some([right + 0.6 * member_radius(train, g) + 0.05, 0.0]);
         }
         if centre.iter().all(Option::is_none) {
             centre[0] = Some([0.0, 0.0]);
         }
         placed_any = false;
-        for g in 0..n {
-            if centre[g].is_none() {
-                if let Some(c) = (0..n).filter(|&h| train.body_of(h) == train.body_of(g)).find_map(|h| centre[h]) {
-                    centre[g] = Some(c);
-                    placed_any = true;
-                }
+        for &(g, h) in &coaxial {
+            match (centre[g], centre[h]) {
+                (Some(c), None) => centre[h] = Some(c),
+                (None, Some(c)) => centre[g] = Some(c),
+                _ => continue,
             }
+            placed_any = true;
         }
         for m in &train.meshes {
-            let (a, b) = (train.gear_index(&m.gears[0]).expect("validated"), train.gear_index(&m.gears[1]).expect("validated"));
+            let (a, b) = (member(&m.gears[0]), member(&m.gears[1]));
             let distance = MeshGeometry::new(&train.gears[a], &train.gears[b], m.center_distance).map_or(0.0, |g| g.center_distance);
             let psi = train.degrees(&m.installation_angle_deg).unwrap_or(0.0) * PI / 180.0;
             let offset = [distance * psi.cos(), distance * psi.sin()];
@@ -60,11 +67,23 @@ fn gear_centres(train: &Train) -> Vec<[f64; 2]> {
     centre.into_iter().map(|c| c.expect("placed")).collect()
 }
 
+/// A gear's pitch radius; a carrier's radius, the centre distance of its sun and planets.
+fn member_radius(train: &Train, member: usize) -> f64 {
+    match train.carrier_set(member) {
+        Some(s) => {
+            let set = &train.planetary_sets[s];
+            let sun = &train.gears[train.gear_index(&set.sun).expect("validated")];
+            0.5 * (reference_diameter(sun) + reference_diameter(&set.planet))
+        }
+        None => 0.5 * reference_diameter(&train.gears[member]),
+    }
+}
+
 /// The schematic: pitch circles at their centres, each mesh as a line between centres marked at
 /// the pitch point, bearings as hatched grounds, ports as arrows; every element named.
 fn schematic(train: &Train) -> String {
-    let centres = gear_centres(train);
-    let radius: Vec<f64> = train.gears.iter().map(|g| 0.5 * reference_diameter(g)).collect();
+    let centres = member_centres(train);
+    let radius: Vec<f64> = (0..train.member_count()).map(|m| member_radius(train, m)).collect();
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
     for (c, r) in centres.iter().zip(&radius) {
         for k in 0..2 {
@@ -82,21 +101,26 @@ fn schematic(train: &Train) -> String {
          <title>{} in the transverse plane (x right, y up), pitch circles to scale</title>\n",
         escape(&train.name)
     );
-    // Bodies: the pitch circles of their gears, concentric when a body carries several.
+    // Bodies: the pitch circles of their gears, concentric when a body carries several; a
+    // carrier as the dotted circle of its planets' centres.
     let mut labelled_centre: Vec<[f64; 2]> = Vec::new();
-    for (g, gear) in train.gears.iter().enumerate() {
+    for g in 0..train.member_count() {
         let (x, y) = at(centres[g]);
-        let dash = if gear.internal { " stroke-dasharray=\"6 3\"" } else { "" };
+        let (dash, colour) = match train.gears.get(g) {
+            Some(gear) if gear.internal => (" stroke-dasharray=\"6 3\"", "#1f4e79"),
+            Some(_) => ("", "#1f4e79"),
+            None => (" stroke-dasharray=\"1 3\"", "#7b3f00"),
+        };
         let _ =
-            writeln!(svg, "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"{:.1}\" fill=\"none\" stroke=\"#1f4e79\" stroke-width=\"1.5\"{dash}/>", radius[g] * scale);
+            writeln!(svg, "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"{:.1}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"1.5\"{dash}/>", radius[g] * scale);
         let repeats = labelled_centre.iter().filter(|c| **c == centres[g]).count();
         labelled_centre.push(centres[g]);
         let _ = writeln!(
             svg,
-            "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" fill=\"#1f4e79\">{}</text>",
+            "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" fill=\"{colour}\">{}</text>",
             x,
             y - 6.0 + 13.0 * repeats as f64,
-            escape(&gear.name)
+            escape(train.member_name(g))
         );
     }
     for m in &train.meshes {
@@ -109,9 +133,9 @@ fn schematic(train: &Train) -> String {
         let _ = writeln!(svg, "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"4\" fill=\"#c00000\"/>", pitch.0, pitch.1);
         let _ = writeln!(svg, "<text x=\"{:.1}\" y=\"{:.1}\" fill=\"#c00000\">{}</text>", pitch.0 + 6.0, pitch.1 - 6.0, escape(&m.name));
     }
-    let mut per_body: Vec<usize> = vec![0; train.gears.len()];
+    let mut per_body: Vec<usize> = vec![0; train.member_count()];
     for bearing in &train.bearings {
-        let g = train.gear_index(&bearing.gear).expect("validated");
+        let g = train.member_index(&bearing.gear).expect("validated");
         let (x, y) = at(centres[g]);
         let k = per_body[g];
         per_body[g] += 1;
@@ -136,7 +160,7 @@ fn schematic(train: &Train) -> String {
         let _ = writeln!(svg, "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" fill=\"#444\" font-size=\"9\">k {dirs}</text>", x, y + 35.0);
     }
     for port in &train.ports {
-        let g = train.gear_index(&port.gear).expect("validated");
+        let g = train.member_index(&port.gear).expect("validated");
         let (x, y) = at(centres[g]);
         let (x, y) = (x + 18.0, y + 30.0);
         let drive = match port.drive {
@@ -151,9 +175,41 @@ fn schematic(train: &Train) -> String {
     svg
 }
 
-/// What the schematic cannot show: shafts, balance beams, stages.
+/// What the schematic cannot show: shafts, clutches, brakes, planetary sets, balance beams,
+/// stages.
 fn connections(train: &Train) -> String {
     let mut items = String::new();
+    for c in &train.clutches {
+        let state = if c.closed { format!("closed, {:.4e} N m/rad", c.k) } else { "open".to_string() };
+        let _ = writeln!(
+            items,
+            "<li>clutch <code>{}</code> between <code>{}</code> and <code>{}</code>: {state}</li>",
+            escape(&c.name),
+            escape(&c.members[0]),
+            escape(&c.members[1])
+        );
+    }
+    for b in &train.brakes {
+        let state = if b.closed { format!("closed, {:.4e} N m/rad", b.k) } else { "open".to_string() };
+        let _ = writeln!(items, "<li>brake <code>{}</code> on <code>{}</code>: {state}</li>", escape(&b.name), escape(&b.member));
+    }
+    for s in &train.planetary_sets {
+        let _ = writeln!(
+            items,
+            "<li>planetary set <code>{}</code>: sun <code>{}</code>, ring <code>{}</code>, carrier <code>{}</code>, {} planets <code>{}.planet[n]</code> on pins of {:.4e} N/m; in the carrier frame the {} drives</li>",
+            escape(&s.name),
+            escape(&s.sun),
+            escape(&s.ring),
+            escape(&s.carrier),
+            s.planets,
+            escape(&s.name),
+            s.pin_k,
+            match s.driver {
+                geartrain::train::SetDriver::Sun => "sun",
+                geartrain::train::SetDriver::Ring => "ring",
+            }
+        );
+    }
     for s in &train.shafts {
         let _ = writeln!(
             items,
@@ -211,6 +267,7 @@ static transmission error e(&phi;) = mean + ripple + path error te_amplitude sin
 load sharing &Omega; = N max P<sub>k</sub> / &Sigma; max P<sub>k</sub> of each stage (seed 001 eq. 10-12).</li>\n\
 <li>Natural modes of the mean-stiffness system: K<sub>mean</sub> &phi; = &omega;<sup>2</sup> M &phi;; <code>mode[n].torsional/lateral/axial</code> split its kinetic energy by kind of motion, \
 <code>mode[n].mesh_strain/bearing_strain</code> its strain energy by kind of spring, <code>mode[n].part</code> names the part that moves most.</li>\n\
+<li>Planetary sets: the translations of a set's bodies (sun, ring, carrier, planets on their pins) are taken in the frame of its carrier, which turns at the rigid-body rate &Omega; = w<sub>c</sub> &Theta;'; there the meshes' lines of action stand still, and each body of mass m at place p feels m (2 &Omega; J x' + &Omega;' J x &minus; &Omega;<sup>2</sup> (p + x)) on the right (Coriolis, Euler, centrifugal; J the quarter turn), the carrier the stiffness &Omega;<sup>2</sup> &Sigma; m<sub>p</sub> R<sub>c</sub><sup>2</sup> of the pins turning the planets' centrifugal loads. A planet mesh's phase follows the sun or ring against the carrier, z s (&phi; &minus; &phi;<sub>c</sub>) / 2&pi;, shifted by the planet's place. Speeds follow from Willis' equation z<sub>s</sub> (w<sub>s</sub> &minus; w<sub>c</sub>) = &minus;z<sub>r</sub> (w<sub>r</sub> &minus; w<sub>c</sub>) with the closed clutches and brakes (torsional springs between members, or to the housing).</li>\n\
 <li>Integration (<code>solver.method</code>): 1 Dormand-Prince 5(4), explicit; 2 TR-BDF2, implicit and L-stable, for very stiff bearings; both error-controlled (<code>solver.tolerance</code>); internal steps stop at every jump of a rectangular wave.</li>\n\
 </ul>\n";
 

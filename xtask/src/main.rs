@@ -30,7 +30,7 @@ fn run(command: &mut Command) -> Result<(), String> {
 }
 
 /// Example gear-train files the Python tests use as FMUs.
-const EXAMPLE_TRAINS: [&str; 1] = ["examples/tabulated_pair/TabulatedPair.toml"];
+const EXAMPLE_TRAINS: [&str; 2] = ["examples/tabulated_pair/TabulatedPair.toml", "examples/planetary_set/PlanetarySet.toml"];
 
 fn usage() -> ! {
     eprintln!("usage: cargo xtask fmu [--config FILE]... [--preset NAME]... | model-descriptions | demo | test | bench [--smoke]");

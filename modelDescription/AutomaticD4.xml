@@ -1,0 +1,6067 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="AutomaticD4" guid="{8725a542-0df4-280c-8ec6-781657f37a6b}" description="Eight-speed automatic transmission in D4 (seed 004): sets P1-P3, helical pairs G58, G47, G61, G2-11, clutches C2, C3, C4 closed" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="AutomaticD4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="um" factor="1e6"/>
+      <DisplayUnit name="mm" factor="1e3"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="1e-3"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="lifecycle and step events"/>
+    <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
+    <Category name="logStatusError" description="calls that returned fmi2Error, with the reason"/>
+    <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
+    <Category name="logAll" description="everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="0.05" stepSize="1e-4"/>
+  <ModelVariables>
+    <ScalarVariable name="engine.speed" valueReference="0" description="prescribed speed at port engine" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5" start="209.43951023931953"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.torque" valueReference="1" description="torque the port shaft applies to the train at engine, positive in the running direction" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.angle" valueReference="2" description="angle of port node engine" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheels.torque" valueReference="3" description="torque applied at port wheels, positive in the running direction (a load is negative)" causality="input" variability="continuous">
+      <Real unit="N.m" min="-1e10" max="1e10" start="-804.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheels.speed" valueReference="4" description="speed of port node wheels" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheels.angle" valueReference="5" description="angle of port node wheels" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.dte" valueReference="6" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.force" valueReference="7" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.stiffness" valueReference="8" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.ste" valueReference="9" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.dte_rms" valueReference="10" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.dte_pp" valueReference="11" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.contact" valueReference="12" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.force_max" valueReference="13" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.dte" valueReference="14" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.force" valueReference="15" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.stiffness" valueReference="16" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.ste" valueReference="17" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.dte_rms" valueReference="18" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.dte_pp" valueReference="19" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.contact" valueReference="20" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.force_max" valueReference="21" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.dte" valueReference="22" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.force" valueReference="23" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.stiffness" valueReference="24" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.ste" valueReference="25" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.dte_rms" valueReference="26" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.dte_pp" valueReference="27" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.contact" valueReference="28" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.force_max" valueReference="29" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.dte" valueReference="30" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.force" valueReference="31" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.stiffness" valueReference="32" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.ste" valueReference="33" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.dte_rms" valueReference="34" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.dte_pp" valueReference="35" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.contact" valueReference="36" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.force_max" valueReference="37" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].dte" valueReference="38" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].force" valueReference="39" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].stiffness" valueReference="40" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].ste" valueReference="41" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].dte_rms" valueReference="42" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].dte_pp" valueReference="43" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].contact" valueReference="44" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].force_max" valueReference="45" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].dte" valueReference="46" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].force" valueReference="47" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].stiffness" valueReference="48" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].ste" valueReference="49" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].dte_rms" valueReference="50" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].dte_pp" valueReference="51" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].contact" valueReference="52" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].force_max" valueReference="53" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].dte" valueReference="54" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].force" valueReference="55" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].stiffness" valueReference="56" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].ste" valueReference="57" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].dte_rms" valueReference="58" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].dte_pp" valueReference="59" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].contact" valueReference="60" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].force_max" valueReference="61" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].dte" valueReference="62" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].force" valueReference="63" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].stiffness" valueReference="64" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].ste" valueReference="65" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].dte_rms" valueReference="66" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].dte_pp" valueReference="67" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].contact" valueReference="68" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].force_max" valueReference="69" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].dte" valueReference="70" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].force" valueReference="71" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].stiffness" valueReference="72" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].ste" valueReference="73" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].dte_rms" valueReference="74" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].dte_pp" valueReference="75" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].contact" valueReference="76" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].force_max" valueReference="77" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].dte" valueReference="78" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].force" valueReference="79" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].stiffness" valueReference="80" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].ste" valueReference="81" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].dte_rms" valueReference="82" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].dte_pp" valueReference="83" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].contact" valueReference="84" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].force_max" valueReference="85" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].dte" valueReference="86" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].force" valueReference="87" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].stiffness" valueReference="88" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].ste" valueReference="89" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].dte_rms" valueReference="90" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].dte_pp" valueReference="91" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].contact" valueReference="92" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].force_max" valueReference="93" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].dte" valueReference="94" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].force" valueReference="95" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].stiffness" valueReference="96" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].ste" valueReference="97" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].dte_rms" valueReference="98" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].dte_pp" valueReference="99" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].contact" valueReference="100" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].force_max" valueReference="101" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].dte" valueReference="102" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].force" valueReference="103" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].stiffness" valueReference="104" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].ste" valueReference="105" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].dte_rms" valueReference="106" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].dte_pp" valueReference="107" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].contact" valueReference="108" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].force_max" valueReference="109" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].dte" valueReference="110" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].force" valueReference="111" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].stiffness" valueReference="112" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].ste" valueReference="113" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].dte_rms" valueReference="114" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].dte_pp" valueReference="115" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].contact" valueReference="116" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].force_max" valueReference="117" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].dte" valueReference="118" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].force" valueReference="119" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].stiffness" valueReference="120" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].ste" valueReference="121" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].dte_rms" valueReference="122" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].dte_pp" valueReference="123" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].contact" valueReference="124" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].force_max" valueReference="125" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].dte" valueReference="126" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].force" valueReference="127" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].stiffness" valueReference="128" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].ste" valueReference="129" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].dte_rms" valueReference="130" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].dte_pp" valueReference="131" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].contact" valueReference="132" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].force_max" valueReference="133" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].dte" valueReference="134" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].force" valueReference="135" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].stiffness" valueReference="136" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].ste" valueReference="137" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].dte_rms" valueReference="138" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].dte_pp" valueReference="139" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].contact" valueReference="140" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].force_max" valueReference="141" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].dte" valueReference="142" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].force" valueReference="143" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].stiffness" valueReference="144" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].ste" valueReference="145" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].dte_rms" valueReference="146" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].dte_pp" valueReference="147" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].contact" valueReference="148" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].force_max" valueReference="149" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].dte" valueReference="150" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].force" valueReference="151" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].stiffness" valueReference="152" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].ste" valueReference="153" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].dte_rms" valueReference="154" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].dte_pp" valueReference="155" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].contact" valueReference="156" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].force_max" valueReference="157" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].dte" valueReference="158" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].force" valueReference="159" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].stiffness" valueReference="160" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].ste" valueReference="161" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].dte_rms" valueReference="162" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].dte_pp" valueReference="163" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].contact" valueReference="164" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].force_max" valueReference="165" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].dte" valueReference="166" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].force" valueReference="167" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].stiffness" valueReference="168" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].ste" valueReference="169" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].dte_rms" valueReference="170" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].dte_pp" valueReference="171" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].contact" valueReference="172" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].force_max" valueReference="173" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].dte" valueReference="174" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].force" valueReference="175" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].stiffness" valueReference="176" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].ste" valueReference="177" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].dte_rms" valueReference="178" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].dte_pp" valueReference="179" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].contact" valueReference="180" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].force_max" valueReference="181" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5_bearing.fx" valueReference="182" description="force bearing G5_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5_bearing.fy" valueReference="183" description="force bearing G5_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5_bearing.fz" valueReference="184" description="force bearing G5_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6_bearing.fx" valueReference="185" description="force bearing G6_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6_bearing.fy" valueReference="186" description="force bearing G6_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6_bearing.fz" valueReference="187" description="force bearing G6_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1_bearing.fx" valueReference="188" description="force bearing G1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1_bearing.fy" valueReference="189" description="force bearing G1_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1_bearing.fz" valueReference="190" description="force bearing G1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2_bearing.fx" valueReference="191" description="force bearing G2_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2_bearing.fy" valueReference="192" description="force bearing G2_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2_bearing.fz" valueReference="193" description="force bearing G2_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11_bearing.fx" valueReference="194" description="force bearing G11_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11_bearing.fy" valueReference="195" description="force bearing G11_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11_bearing.fz" valueReference="196" description="force bearing G11_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1_G4_bearing.fx" valueReference="197" description="force bearing R1_G4_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1_G4_bearing.fy" valueReference="198" description="force bearing R1_G4_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1_G4_bearing.fz" valueReference="199" description="force bearing R1_G4_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2_G7_bearing.fx" valueReference="200" description="force bearing S2_G7_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2_G7_bearing.fy" valueReference="201" description="force bearing S2_G7_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2_G7_bearing.fz" valueReference="202" description="force bearing S2_G7_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2_G8_bearing.fx" valueReference="203" description="force bearing R2_G8_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2_G8_bearing.fy" valueReference="204" description="force bearing R2_G8_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2_G8_bearing.fz" valueReference="205" description="force bearing R2_G8_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1_bearing.fx" valueReference="206" description="force bearing S1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1_bearing.fy" valueReference="207" description="force bearing S1_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1_bearing.fz" valueReference="208" description="force bearing S1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3_bearing.fx" valueReference="209" description="force bearing S3_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3_bearing.fy" valueReference="210" description="force bearing S3_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3_bearing.fz" valueReference="211" description="force bearing S3_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3_bearing.fx" valueReference="212" description="force bearing R3_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3_bearing.fy" valueReference="213" description="force bearing R3_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3_bearing.fz" valueReference="214" description="force bearing R3_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G4.x" valueReference="215" description="translation of the body of gear G4 along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G4.y" valueReference="216" description="translation of the body of gear G4 along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G4.z" valueReference="217" description="translation of the body of gear G4 along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G4.speed" valueReference="218" description="speed of gear G4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="G7.x" valueReference="219" description="translation of the body of gear G7 along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G7.y" valueReference="220" description="translation of the body of gear G7 along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G7.z" valueReference="221" description="translation of the body of gear G7 along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G7.speed" valueReference="222" description="speed of gear G7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5.x" valueReference="223" description="translation of the body of gear G5 along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5.y" valueReference="224" description="translation of the body of gear G5 along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5.z" valueReference="225" description="translation of the body of gear G5 along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5.speed" valueReference="226" description="speed of gear G5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="G8.x" valueReference="227" description="translation of the body of gear G8 along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G8.y" valueReference="228" description="translation of the body of gear G8 along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G8.z" valueReference="229" description="translation of the body of gear G8 along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G8.speed" valueReference="230" description="speed of gear G8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.x" valueReference="231" description="translation of the body of gear G6 along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.y" valueReference="232" description="translation of the body of gear G6 along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.z" valueReference="233" description="translation of the body of gear G6 along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.speed" valueReference="234" description="speed of gear G6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.x" valueReference="235" description="translation of the body of gear G1 along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.y" valueReference="236" description="translation of the body of gear G1 along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.z" valueReference="237" description="translation of the body of gear G1 along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.speed" valueReference="238" description="speed of gear G1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.x" valueReference="239" description="translation of the body of gear G2 along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.y" valueReference="240" description="translation of the body of gear G2 along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.z" valueReference="241" description="translation of the body of gear G2 along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.speed" valueReference="242" description="speed of gear G2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.x" valueReference="243" description="translation of the body of gear G11 along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.y" valueReference="244" description="translation of the body of gear G11 along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.z" valueReference="245" description="translation of the body of gear G11 along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.speed" valueReference="246" description="speed of gear G11" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1.x" valueReference="247" description="translation of the body of gear S1 along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1.y" valueReference="248" description="translation of the body of gear S1 along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1.z" valueReference="249" description="translation of the body of gear S1 along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1.speed" valueReference="250" description="speed of gear S1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1.x" valueReference="251" description="translation of the body of gear R1 along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1.y" valueReference="252" description="translation of the body of gear R1 along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1.z" valueReference="253" description="translation of the body of gear R1 along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1.speed" valueReference="254" description="speed of gear R1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2.x" valueReference="255" description="translation of the body of gear S2 along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2.y" valueReference="256" description="translation of the body of gear S2 along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2.z" valueReference="257" description="translation of the body of gear S2 along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2.speed" valueReference="258" description="speed of gear S2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2.x" valueReference="259" description="translation of the body of gear R2 along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2.y" valueReference="260" description="translation of the body of gear R2 along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2.z" valueReference="261" description="translation of the body of gear R2 along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2.speed" valueReference="262" description="speed of gear R2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3.x" valueReference="263" description="translation of the body of gear S3 along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3.y" valueReference="264" description="translation of the body of gear S3 along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3.z" valueReference="265" description="translation of the body of gear S3 along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3.speed" valueReference="266" description="speed of gear S3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3.x" valueReference="267" description="translation of the body of gear R3 along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3.y" valueReference="268" description="translation of the body of gear R3 along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3.z" valueReference="269" description="translation of the body of gear R3 along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3.speed" valueReference="270" description="speed of gear R3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].x" valueReference="271" description="translation of the body of gear P1.planet[1] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].y" valueReference="272" description="translation of the body of gear P1.planet[1] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].z" valueReference="273" description="translation of the body of gear P1.planet[1] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].speed" valueReference="274" description="speed of gear P1.planet[1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].x" valueReference="275" description="translation of the body of gear P1.planet[2] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].y" valueReference="276" description="translation of the body of gear P1.planet[2] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].z" valueReference="277" description="translation of the body of gear P1.planet[2] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].speed" valueReference="278" description="speed of gear P1.planet[2]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].x" valueReference="279" description="translation of the body of gear P1.planet[3] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].y" valueReference="280" description="translation of the body of gear P1.planet[3] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].z" valueReference="281" description="translation of the body of gear P1.planet[3] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].speed" valueReference="282" description="speed of gear P1.planet[3]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].x" valueReference="283" description="translation of the body of gear P2.planet[1] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].y" valueReference="284" description="translation of the body of gear P2.planet[1] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].z" valueReference="285" description="translation of the body of gear P2.planet[1] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].speed" valueReference="286" description="speed of gear P2.planet[1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].x" valueReference="287" description="translation of the body of gear P2.planet[2] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].y" valueReference="288" description="translation of the body of gear P2.planet[2] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].z" valueReference="289" description="translation of the body of gear P2.planet[2] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].speed" valueReference="290" description="speed of gear P2.planet[2]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].x" valueReference="291" description="translation of the body of gear P2.planet[3] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].y" valueReference="292" description="translation of the body of gear P2.planet[3] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].z" valueReference="293" description="translation of the body of gear P2.planet[3] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].speed" valueReference="294" description="speed of gear P2.planet[3]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].x" valueReference="295" description="translation of the body of gear P3.planet[1] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].y" valueReference="296" description="translation of the body of gear P3.planet[1] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].z" valueReference="297" description="translation of the body of gear P3.planet[1] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].speed" valueReference="298" description="speed of gear P3.planet[1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].x" valueReference="299" description="translation of the body of gear P3.planet[2] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].y" valueReference="300" description="translation of the body of gear P3.planet[2] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].z" valueReference="301" description="translation of the body of gear P3.planet[2] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].speed" valueReference="302" description="speed of gear P3.planet[2]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].x" valueReference="303" description="translation of the body of gear P3.planet[3] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].y" valueReference="304" description="translation of the body of gear P3.planet[3] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].z" valueReference="305" description="translation of the body of gear P3.planet[3] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].speed" valueReference="306" description="speed of gear P3.planet[3]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="H1.x" valueReference="307" description="translation of the body of carrier H1 along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="H1.y" valueReference="308" description="translation of the body of carrier H1 along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="H1.z" valueReference="309" description="translation of the body of carrier H1 along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="H1.speed" valueReference="310" description="speed of carrier H1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="H2.x" valueReference="311" description="translation of the body of carrier H2 along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="H2.y" valueReference="312" description="translation of the body of carrier H2 along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="H2.z" valueReference="313" description="translation of the body of carrier H2 along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="H2.speed" valueReference="314" description="speed of carrier H2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="H3.x" valueReference="315" description="translation of the body of carrier H3 along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="H3.y" valueReference="316" description="translation of the body of carrier H3 along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="H3.z" valueReference="317" description="translation of the body of carrier H3 along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="H3.speed" valueReference="318" description="speed of carrier H3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="C2.torque" valueReference="319" description="torque clutch C2 transmits from R2 to H3 (0 while open)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="C3.torque" valueReference="320" description="torque clutch C3 transmits from G4 to G5 (0 while open)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="C4.torque" valueReference="321" description="torque clutch C4 transmits from S1 to G6 (0 while open)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="C1.torque" valueReference="322" description="torque clutch C1 transmits from G5 to H1 (0 while open)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="B1.torque" valueReference="323" description="torque brake B1 takes from S1 to the housing (0 while open)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planets.load_sharing" valueReference="324" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planets.load_sharing_period" valueReference="325" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planets.load_sharing" valueReference="326" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planets.load_sharing_period" valueReference="327" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planets.load_sharing" valueReference="328" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planets.load_sharing_period" valueReference="329" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].frequency" valueReference="330" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].torsional" valueReference="331" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].lateral" valueReference="332" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].axial" valueReference="333" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].mesh_strain" valueReference="334" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].bearing_strain" valueReference="335" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].part" valueReference="336" description="part with the largest share of the kinetic energy of mode 1: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].frequency" valueReference="337" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].torsional" valueReference="338" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].lateral" valueReference="339" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].axial" valueReference="340" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].mesh_strain" valueReference="341" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].bearing_strain" valueReference="342" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].part" valueReference="343" description="part with the largest share of the kinetic energy of mode 2: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].frequency" valueReference="344" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].torsional" valueReference="345" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].lateral" valueReference="346" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].axial" valueReference="347" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].mesh_strain" valueReference="348" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].bearing_strain" valueReference="349" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].part" valueReference="350" description="part with the largest share of the kinetic energy of mode 3: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].frequency" valueReference="351" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].torsional" valueReference="352" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].lateral" valueReference="353" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].axial" valueReference="354" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].mesh_strain" valueReference="355" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].bearing_strain" valueReference="356" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].part" valueReference="357" description="part with the largest share of the kinetic energy of mode 4: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].frequency" valueReference="358" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].torsional" valueReference="359" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].lateral" valueReference="360" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].axial" valueReference="361" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].mesh_strain" valueReference="362" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].bearing_strain" valueReference="363" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].part" valueReference="364" description="part with the largest share of the kinetic energy of mode 5: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].frequency" valueReference="365" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].torsional" valueReference="366" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].lateral" valueReference="367" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].axial" valueReference="368" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].mesh_strain" valueReference="369" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].bearing_strain" valueReference="370" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].part" valueReference="371" description="part with the largest share of the kinetic energy of mode 6: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].frequency" valueReference="372" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].torsional" valueReference="373" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].lateral" valueReference="374" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].axial" valueReference="375" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].mesh_strain" valueReference="376" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].bearing_strain" valueReference="377" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].part" valueReference="378" description="part with the largest share of the kinetic energy of mode 7: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].frequency" valueReference="379" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].torsional" valueReference="380" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].lateral" valueReference="381" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].axial" valueReference="382" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].mesh_strain" valueReference="383" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].bearing_strain" valueReference="384" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].part" valueReference="385" description="part with the largest share of the kinetic energy of mode 8: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].frequency" valueReference="386" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].torsional" valueReference="387" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].lateral" valueReference="388" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].axial" valueReference="389" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].mesh_strain" valueReference="390" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].bearing_strain" valueReference="391" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].part" valueReference="392" description="part with the largest share of the kinetic energy of mode 9: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].frequency" valueReference="393" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].torsional" valueReference="394" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].lateral" valueReference="395" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].axial" valueReference="396" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].mesh_strain" valueReference="397" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].bearing_strain" valueReference="398" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].part" valueReference="399" description="part with the largest share of the kinetic energy of mode 10: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].frequency" valueReference="400" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].torsional" valueReference="401" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].lateral" valueReference="402" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].axial" valueReference="403" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].mesh_strain" valueReference="404" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].bearing_strain" valueReference="405" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].part" valueReference="406" description="part with the largest share of the kinetic energy of mode 11: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].frequency" valueReference="407" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].torsional" valueReference="408" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].lateral" valueReference="409" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].axial" valueReference="410" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].mesh_strain" valueReference="411" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].bearing_strain" valueReference="412" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].part" valueReference="413" description="part with the largest share of the kinetic energy of mode 12: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].frequency" valueReference="414" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].torsional" valueReference="415" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].lateral" valueReference="416" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].axial" valueReference="417" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].mesh_strain" valueReference="418" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].bearing_strain" valueReference="419" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].part" valueReference="420" description="part with the largest share of the kinetic energy of mode 13: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].frequency" valueReference="421" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].torsional" valueReference="422" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].lateral" valueReference="423" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].axial" valueReference="424" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].mesh_strain" valueReference="425" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].bearing_strain" valueReference="426" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].part" valueReference="427" description="part with the largest share of the kinetic energy of mode 14: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].frequency" valueReference="428" description="natural frequency 15 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].torsional" valueReference="429" description="fraction of the kinetic energy of mode 15 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].lateral" valueReference="430" description="fraction of the kinetic energy of mode 15 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].axial" valueReference="431" description="fraction of the kinetic energy of mode 15 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].mesh_strain" valueReference="432" description="fraction of the strain energy of mode 15 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].bearing_strain" valueReference="433" description="fraction of the strain energy of mode 15 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].part" valueReference="434" description="part with the largest share of the kinetic energy of mode 15: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].frequency" valueReference="435" description="natural frequency 16 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].torsional" valueReference="436" description="fraction of the kinetic energy of mode 16 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].lateral" valueReference="437" description="fraction of the kinetic energy of mode 16 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].axial" valueReference="438" description="fraction of the kinetic energy of mode 16 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].mesh_strain" valueReference="439" description="fraction of the strain energy of mode 16 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].bearing_strain" valueReference="440" description="fraction of the strain energy of mode 16 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].part" valueReference="441" description="part with the largest share of the kinetic energy of mode 16: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].frequency" valueReference="442" description="natural frequency 17 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].torsional" valueReference="443" description="fraction of the kinetic energy of mode 17 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].lateral" valueReference="444" description="fraction of the kinetic energy of mode 17 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].axial" valueReference="445" description="fraction of the kinetic energy of mode 17 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].mesh_strain" valueReference="446" description="fraction of the strain energy of mode 17 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].bearing_strain" valueReference="447" description="fraction of the strain energy of mode 17 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].part" valueReference="448" description="part with the largest share of the kinetic energy of mode 17: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].frequency" valueReference="449" description="natural frequency 18 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].torsional" valueReference="450" description="fraction of the kinetic energy of mode 18 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].lateral" valueReference="451" description="fraction of the kinetic energy of mode 18 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].axial" valueReference="452" description="fraction of the kinetic energy of mode 18 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].mesh_strain" valueReference="453" description="fraction of the strain energy of mode 18 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].bearing_strain" valueReference="454" description="fraction of the strain energy of mode 18 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].part" valueReference="455" description="part with the largest share of the kinetic energy of mode 18: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].frequency" valueReference="456" description="natural frequency 19 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].torsional" valueReference="457" description="fraction of the kinetic energy of mode 19 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].lateral" valueReference="458" description="fraction of the kinetic energy of mode 19 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].axial" valueReference="459" description="fraction of the kinetic energy of mode 19 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].mesh_strain" valueReference="460" description="fraction of the strain energy of mode 19 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].bearing_strain" valueReference="461" description="fraction of the strain energy of mode 19 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].part" valueReference="462" description="part with the largest share of the kinetic energy of mode 19: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].frequency" valueReference="463" description="natural frequency 20 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].torsional" valueReference="464" description="fraction of the kinetic energy of mode 20 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].lateral" valueReference="465" description="fraction of the kinetic energy of mode 20 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].axial" valueReference="466" description="fraction of the kinetic energy of mode 20 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].mesh_strain" valueReference="467" description="fraction of the strain energy of mode 20 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].bearing_strain" valueReference="468" description="fraction of the strain energy of mode 20 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].part" valueReference="469" description="part with the largest share of the kinetic energy of mode 20: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].frequency" valueReference="470" description="natural frequency 21 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].torsional" valueReference="471" description="fraction of the kinetic energy of mode 21 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].lateral" valueReference="472" description="fraction of the kinetic energy of mode 21 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].axial" valueReference="473" description="fraction of the kinetic energy of mode 21 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].mesh_strain" valueReference="474" description="fraction of the strain energy of mode 21 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].bearing_strain" valueReference="475" description="fraction of the strain energy of mode 21 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].part" valueReference="476" description="part with the largest share of the kinetic energy of mode 21: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].frequency" valueReference="477" description="natural frequency 22 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].torsional" valueReference="478" description="fraction of the kinetic energy of mode 22 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].lateral" valueReference="479" description="fraction of the kinetic energy of mode 22 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].axial" valueReference="480" description="fraction of the kinetic energy of mode 22 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].mesh_strain" valueReference="481" description="fraction of the strain energy of mode 22 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].bearing_strain" valueReference="482" description="fraction of the strain energy of mode 22 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].part" valueReference="483" description="part with the largest share of the kinetic energy of mode 22: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].frequency" valueReference="484" description="natural frequency 23 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].torsional" valueReference="485" description="fraction of the kinetic energy of mode 23 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].lateral" valueReference="486" description="fraction of the kinetic energy of mode 23 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].axial" valueReference="487" description="fraction of the kinetic energy of mode 23 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].mesh_strain" valueReference="488" description="fraction of the strain energy of mode 23 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].bearing_strain" valueReference="489" description="fraction of the strain energy of mode 23 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].part" valueReference="490" description="part with the largest share of the kinetic energy of mode 23: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].frequency" valueReference="491" description="natural frequency 24 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].torsional" valueReference="492" description="fraction of the kinetic energy of mode 24 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].lateral" valueReference="493" description="fraction of the kinetic energy of mode 24 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].axial" valueReference="494" description="fraction of the kinetic energy of mode 24 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].mesh_strain" valueReference="495" description="fraction of the strain energy of mode 24 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].bearing_strain" valueReference="496" description="fraction of the strain energy of mode 24 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].part" valueReference="497" description="part with the largest share of the kinetic energy of mode 24: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].frequency" valueReference="498" description="natural frequency 25 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].torsional" valueReference="499" description="fraction of the kinetic energy of mode 25 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].lateral" valueReference="500" description="fraction of the kinetic energy of mode 25 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].axial" valueReference="501" description="fraction of the kinetic energy of mode 25 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].mesh_strain" valueReference="502" description="fraction of the strain energy of mode 25 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].bearing_strain" valueReference="503" description="fraction of the strain energy of mode 25 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].part" valueReference="504" description="part with the largest share of the kinetic energy of mode 25: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].frequency" valueReference="505" description="natural frequency 26 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].torsional" valueReference="506" description="fraction of the kinetic energy of mode 26 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].lateral" valueReference="507" description="fraction of the kinetic energy of mode 26 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].axial" valueReference="508" description="fraction of the kinetic energy of mode 26 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].mesh_strain" valueReference="509" description="fraction of the strain energy of mode 26 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].bearing_strain" valueReference="510" description="fraction of the strain energy of mode 26 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].part" valueReference="511" description="part with the largest share of the kinetic energy of mode 26: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].frequency" valueReference="512" description="natural frequency 27 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].torsional" valueReference="513" description="fraction of the kinetic energy of mode 27 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].lateral" valueReference="514" description="fraction of the kinetic energy of mode 27 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].axial" valueReference="515" description="fraction of the kinetic energy of mode 27 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].mesh_strain" valueReference="516" description="fraction of the strain energy of mode 27 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].bearing_strain" valueReference="517" description="fraction of the strain energy of mode 27 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].part" valueReference="518" description="part with the largest share of the kinetic energy of mode 27: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].frequency" valueReference="519" description="natural frequency 28 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].torsional" valueReference="520" description="fraction of the kinetic energy of mode 28 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].lateral" valueReference="521" description="fraction of the kinetic energy of mode 28 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].axial" valueReference="522" description="fraction of the kinetic energy of mode 28 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].mesh_strain" valueReference="523" description="fraction of the strain energy of mode 28 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].bearing_strain" valueReference="524" description="fraction of the strain energy of mode 28 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].part" valueReference="525" description="part with the largest share of the kinetic energy of mode 28: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[29].frequency" valueReference="526" description="natural frequency 29 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[29].torsional" valueReference="527" description="fraction of the kinetic energy of mode 29 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[29].lateral" valueReference="528" description="fraction of the kinetic energy of mode 29 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[29].axial" valueReference="529" description="fraction of the kinetic energy of mode 29 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[29].mesh_strain" valueReference="530" description="fraction of the strain energy of mode 29 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[29].bearing_strain" valueReference="531" description="fraction of the strain energy of mode 29 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[29].part" valueReference="532" description="part with the largest share of the kinetic energy of mode 29: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[30].frequency" valueReference="533" description="natural frequency 30 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[30].torsional" valueReference="534" description="fraction of the kinetic energy of mode 30 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[30].lateral" valueReference="535" description="fraction of the kinetic energy of mode 30 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[30].axial" valueReference="536" description="fraction of the kinetic energy of mode 30 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[30].mesh_strain" valueReference="537" description="fraction of the strain energy of mode 30 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[30].bearing_strain" valueReference="538" description="fraction of the strain energy of mode 30 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[30].part" valueReference="539" description="part with the largest share of the kinetic energy of mode 30: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[31].frequency" valueReference="540" description="natural frequency 31 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[31].torsional" valueReference="541" description="fraction of the kinetic energy of mode 31 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[31].lateral" valueReference="542" description="fraction of the kinetic energy of mode 31 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[31].axial" valueReference="543" description="fraction of the kinetic energy of mode 31 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[31].mesh_strain" valueReference="544" description="fraction of the strain energy of mode 31 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[31].bearing_strain" valueReference="545" description="fraction of the strain energy of mode 31 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[31].part" valueReference="546" description="part with the largest share of the kinetic energy of mode 31: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[32].frequency" valueReference="547" description="natural frequency 32 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[32].torsional" valueReference="548" description="fraction of the kinetic energy of mode 32 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[32].lateral" valueReference="549" description="fraction of the kinetic energy of mode 32 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[32].axial" valueReference="550" description="fraction of the kinetic energy of mode 32 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[32].mesh_strain" valueReference="551" description="fraction of the strain energy of mode 32 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[32].bearing_strain" valueReference="552" description="fraction of the strain energy of mode 32 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[32].part" valueReference="553" description="part with the largest share of the kinetic energy of mode 32: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[33].frequency" valueReference="554" description="natural frequency 33 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[33].torsional" valueReference="555" description="fraction of the kinetic energy of mode 33 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[33].lateral" valueReference="556" description="fraction of the kinetic energy of mode 33 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[33].axial" valueReference="557" description="fraction of the kinetic energy of mode 33 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[33].mesh_strain" valueReference="558" description="fraction of the strain energy of mode 33 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[33].bearing_strain" valueReference="559" description="fraction of the strain energy of mode 33 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[33].part" valueReference="560" description="part with the largest share of the kinetic energy of mode 33: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[34].frequency" valueReference="561" description="natural frequency 34 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[34].torsional" valueReference="562" description="fraction of the kinetic energy of mode 34 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[34].lateral" valueReference="563" description="fraction of the kinetic energy of mode 34 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[34].axial" valueReference="564" description="fraction of the kinetic energy of mode 34 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[34].mesh_strain" valueReference="565" description="fraction of the strain energy of mode 34 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[34].bearing_strain" valueReference="566" description="fraction of the strain energy of mode 34 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[34].part" valueReference="567" description="part with the largest share of the kinetic energy of mode 34: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[35].frequency" valueReference="568" description="natural frequency 35 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[35].torsional" valueReference="569" description="fraction of the kinetic energy of mode 35 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[35].lateral" valueReference="570" description="fraction of the kinetic energy of mode 35 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[35].axial" valueReference="571" description="fraction of the kinetic energy of mode 35 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[35].mesh_strain" valueReference="572" description="fraction of the strain energy of mode 35 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[35].bearing_strain" valueReference="573" description="fraction of the strain energy of mode 35 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[35].part" valueReference="574" description="part with the largest share of the kinetic energy of mode 35: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[36].frequency" valueReference="575" description="natural frequency 36 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[36].torsional" valueReference="576" description="fraction of the kinetic energy of mode 36 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[36].lateral" valueReference="577" description="fraction of the kinetic energy of mode 36 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[36].axial" valueReference="578" description="fraction of the kinetic energy of mode 36 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[36].mesh_strain" valueReference="579" description="fraction of the strain energy of mode 36 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[36].bearing_strain" valueReference="580" description="fraction of the strain energy of mode 36 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[36].part" valueReference="581" description="part with the largest share of the kinetic energy of mode 36: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[37].frequency" valueReference="582" description="natural frequency 37 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[37].torsional" valueReference="583" description="fraction of the kinetic energy of mode 37 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[37].lateral" valueReference="584" description="fraction of the kinetic energy of mode 37 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[37].axial" valueReference="585" description="fraction of the kinetic energy of mode 37 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[37].mesh_strain" valueReference="586" description="fraction of the strain energy of mode 37 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[37].bearing_strain" valueReference="587" description="fraction of the strain energy of mode 37 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[37].part" valueReference="588" description="part with the largest share of the kinetic energy of mode 37: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[38].frequency" valueReference="589" description="natural frequency 38 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[38].torsional" valueReference="590" description="fraction of the kinetic energy of mode 38 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[38].lateral" valueReference="591" description="fraction of the kinetic energy of mode 38 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[38].axial" valueReference="592" description="fraction of the kinetic energy of mode 38 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[38].mesh_strain" valueReference="593" description="fraction of the strain energy of mode 38 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[38].bearing_strain" valueReference="594" description="fraction of the strain energy of mode 38 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[38].part" valueReference="595" description="part with the largest share of the kinetic energy of mode 38: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[39].frequency" valueReference="596" description="natural frequency 39 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[39].torsional" valueReference="597" description="fraction of the kinetic energy of mode 39 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[39].lateral" valueReference="598" description="fraction of the kinetic energy of mode 39 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[39].axial" valueReference="599" description="fraction of the kinetic energy of mode 39 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[39].mesh_strain" valueReference="600" description="fraction of the strain energy of mode 39 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[39].bearing_strain" valueReference="601" description="fraction of the strain energy of mode 39 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[39].part" valueReference="602" description="part with the largest share of the kinetic energy of mode 39: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[40].frequency" valueReference="603" description="natural frequency 40 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[40].torsional" valueReference="604" description="fraction of the kinetic energy of mode 40 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[40].lateral" valueReference="605" description="fraction of the kinetic energy of mode 40 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[40].axial" valueReference="606" description="fraction of the kinetic energy of mode 40 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[40].mesh_strain" valueReference="607" description="fraction of the strain energy of mode 40 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[40].bearing_strain" valueReference="608" description="fraction of the strain energy of mode 40 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[40].part" valueReference="609" description="part with the largest share of the kinetic energy of mode 40: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[41].frequency" valueReference="610" description="natural frequency 41 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[41].torsional" valueReference="611" description="fraction of the kinetic energy of mode 41 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[41].lateral" valueReference="612" description="fraction of the kinetic energy of mode 41 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[41].axial" valueReference="613" description="fraction of the kinetic energy of mode 41 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[41].mesh_strain" valueReference="614" description="fraction of the strain energy of mode 41 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[41].bearing_strain" valueReference="615" description="fraction of the strain energy of mode 41 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[41].part" valueReference="616" description="part with the largest share of the kinetic energy of mode 41: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[42].frequency" valueReference="617" description="natural frequency 42 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[42].torsional" valueReference="618" description="fraction of the kinetic energy of mode 42 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[42].lateral" valueReference="619" description="fraction of the kinetic energy of mode 42 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[42].axial" valueReference="620" description="fraction of the kinetic energy of mode 42 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[42].mesh_strain" valueReference="621" description="fraction of the strain energy of mode 42 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[42].bearing_strain" valueReference="622" description="fraction of the strain energy of mode 42 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[42].part" valueReference="623" description="part with the largest share of the kinetic energy of mode 42: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[43].frequency" valueReference="624" description="natural frequency 43 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[43].torsional" valueReference="625" description="fraction of the kinetic energy of mode 43 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[43].lateral" valueReference="626" description="fraction of the kinetic energy of mode 43 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[43].axial" valueReference="627" description="fraction of the kinetic energy of mode 43 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[43].mesh_strain" valueReference="628" description="fraction of the strain energy of mode 43 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[43].bearing_strain" valueReference="629" description="fraction of the strain energy of mode 43 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[43].part" valueReference="630" description="part with the largest share of the kinetic energy of mode 43: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[44].frequency" valueReference="631" description="natural frequency 44 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[44].torsional" valueReference="632" description="fraction of the kinetic energy of mode 44 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[44].lateral" valueReference="633" description="fraction of the kinetic energy of mode 44 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[44].axial" valueReference="634" description="fraction of the kinetic energy of mode 44 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[44].mesh_strain" valueReference="635" description="fraction of the strain energy of mode 44 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[44].bearing_strain" valueReference="636" description="fraction of the strain energy of mode 44 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[44].part" valueReference="637" description="part with the largest share of the kinetic energy of mode 44: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[45].frequency" valueReference="638" description="natural frequency 45 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[45].torsional" valueReference="639" description="fraction of the kinetic energy of mode 45 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[45].lateral" valueReference="640" description="fraction of the kinetic energy of mode 45 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[45].axial" valueReference="641" description="fraction of the kinetic energy of mode 45 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[45].mesh_strain" valueReference="642" description="fraction of the strain energy of mode 45 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[45].bearing_strain" valueReference="643" description="fraction of the strain energy of mode 45 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[45].part" valueReference="644" description="part with the largest share of the kinetic energy of mode 45: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[46].frequency" valueReference="645" description="natural frequency 46 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[46].torsional" valueReference="646" description="fraction of the kinetic energy of mode 46 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[46].lateral" valueReference="647" description="fraction of the kinetic energy of mode 46 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[46].axial" valueReference="648" description="fraction of the kinetic energy of mode 46 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[46].mesh_strain" valueReference="649" description="fraction of the strain energy of mode 46 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[46].bearing_strain" valueReference="650" description="fraction of the strain energy of mode 46 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[46].part" valueReference="651" description="part with the largest share of the kinetic energy of mode 46: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[47].frequency" valueReference="652" description="natural frequency 47 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[47].torsional" valueReference="653" description="fraction of the kinetic energy of mode 47 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[47].lateral" valueReference="654" description="fraction of the kinetic energy of mode 47 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[47].axial" valueReference="655" description="fraction of the kinetic energy of mode 47 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[47].mesh_strain" valueReference="656" description="fraction of the strain energy of mode 47 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[47].bearing_strain" valueReference="657" description="fraction of the strain energy of mode 47 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[47].part" valueReference="658" description="part with the largest share of the kinetic energy of mode 47: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[48].frequency" valueReference="659" description="natural frequency 48 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[48].torsional" valueReference="660" description="fraction of the kinetic energy of mode 48 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[48].lateral" valueReference="661" description="fraction of the kinetic energy of mode 48 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[48].axial" valueReference="662" description="fraction of the kinetic energy of mode 48 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[48].mesh_strain" valueReference="663" description="fraction of the strain energy of mode 48 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[48].bearing_strain" valueReference="664" description="fraction of the strain energy of mode 48 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[48].part" valueReference="665" description="part with the largest share of the kinetic energy of mode 48: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[49].frequency" valueReference="666" description="natural frequency 49 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[49].torsional" valueReference="667" description="fraction of the kinetic energy of mode 49 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[49].lateral" valueReference="668" description="fraction of the kinetic energy of mode 49 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[49].axial" valueReference="669" description="fraction of the kinetic energy of mode 49 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[49].mesh_strain" valueReference="670" description="fraction of the strain energy of mode 49 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[49].bearing_strain" valueReference="671" description="fraction of the strain energy of mode 49 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[49].part" valueReference="672" description="part with the largest share of the kinetic energy of mode 49: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[50].frequency" valueReference="673" description="natural frequency 50 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[50].torsional" valueReference="674" description="fraction of the kinetic energy of mode 50 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[50].lateral" valueReference="675" description="fraction of the kinetic energy of mode 50 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[50].axial" valueReference="676" description="fraction of the kinetic energy of mode 50 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[50].mesh_strain" valueReference="677" description="fraction of the strain energy of mode 50 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[50].bearing_strain" valueReference="678" description="fraction of the strain energy of mode 50 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[50].part" valueReference="679" description="part with the largest share of the kinetic energy of mode 50: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[51].frequency" valueReference="680" description="natural frequency 51 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[51].torsional" valueReference="681" description="fraction of the kinetic energy of mode 51 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[51].lateral" valueReference="682" description="fraction of the kinetic energy of mode 51 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[51].axial" valueReference="683" description="fraction of the kinetic energy of mode 51 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[51].mesh_strain" valueReference="684" description="fraction of the strain energy of mode 51 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[51].bearing_strain" valueReference="685" description="fraction of the strain energy of mode 51 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[51].part" valueReference="686" description="part with the largest share of the kinetic energy of mode 51: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[52].frequency" valueReference="687" description="natural frequency 52 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[52].torsional" valueReference="688" description="fraction of the kinetic energy of mode 52 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[52].lateral" valueReference="689" description="fraction of the kinetic energy of mode 52 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[52].axial" valueReference="690" description="fraction of the kinetic energy of mode 52 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[52].mesh_strain" valueReference="691" description="fraction of the strain energy of mode 52 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[52].bearing_strain" valueReference="692" description="fraction of the strain energy of mode 52 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[52].part" valueReference="693" description="part with the largest share of the kinetic energy of mode 52: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[53].frequency" valueReference="694" description="natural frequency 53 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[53].torsional" valueReference="695" description="fraction of the kinetic energy of mode 53 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[53].lateral" valueReference="696" description="fraction of the kinetic energy of mode 53 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[53].axial" valueReference="697" description="fraction of the kinetic energy of mode 53 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[53].mesh_strain" valueReference="698" description="fraction of the strain energy of mode 53 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[53].bearing_strain" valueReference="699" description="fraction of the strain energy of mode 53 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[53].part" valueReference="700" description="part with the largest share of the kinetic energy of mode 53: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[54].frequency" valueReference="701" description="natural frequency 54 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[54].torsional" valueReference="702" description="fraction of the kinetic energy of mode 54 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[54].lateral" valueReference="703" description="fraction of the kinetic energy of mode 54 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[54].axial" valueReference="704" description="fraction of the kinetic energy of mode 54 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[54].mesh_strain" valueReference="705" description="fraction of the strain energy of mode 54 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[54].bearing_strain" valueReference="706" description="fraction of the strain energy of mode 54 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[54].part" valueReference="707" description="part with the largest share of the kinetic energy of mode 54: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[55].frequency" valueReference="708" description="natural frequency 55 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[55].torsional" valueReference="709" description="fraction of the kinetic energy of mode 55 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[55].lateral" valueReference="710" description="fraction of the kinetic energy of mode 55 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[55].axial" valueReference="711" description="fraction of the kinetic energy of mode 55 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[55].mesh_strain" valueReference="712" description="fraction of the strain energy of mode 55 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[55].bearing_strain" valueReference="713" description="fraction of the strain energy of mode 55 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[55].part" valueReference="714" description="part with the largest share of the kinetic energy of mode 55: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[56].frequency" valueReference="715" description="natural frequency 56 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[56].torsional" valueReference="716" description="fraction of the kinetic energy of mode 56 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[56].lateral" valueReference="717" description="fraction of the kinetic energy of mode 56 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[56].axial" valueReference="718" description="fraction of the kinetic energy of mode 56 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[56].mesh_strain" valueReference="719" description="fraction of the strain energy of mode 56 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[56].bearing_strain" valueReference="720" description="fraction of the strain energy of mode 56 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[56].part" valueReference="721" description="part with the largest share of the kinetic energy of mode 56: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[57].frequency" valueReference="722" description="natural frequency 57 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[57].torsional" valueReference="723" description="fraction of the kinetic energy of mode 57 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[57].lateral" valueReference="724" description="fraction of the kinetic energy of mode 57 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[57].axial" valueReference="725" description="fraction of the kinetic energy of mode 57 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[57].mesh_strain" valueReference="726" description="fraction of the strain energy of mode 57 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[57].bearing_strain" valueReference="727" description="fraction of the strain energy of mode 57 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[57].part" valueReference="728" description="part with the largest share of the kinetic energy of mode 57: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[58].frequency" valueReference="729" description="natural frequency 58 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[58].torsional" valueReference="730" description="fraction of the kinetic energy of mode 58 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[58].lateral" valueReference="731" description="fraction of the kinetic energy of mode 58 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[58].axial" valueReference="732" description="fraction of the kinetic energy of mode 58 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[58].mesh_strain" valueReference="733" description="fraction of the strain energy of mode 58 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[58].bearing_strain" valueReference="734" description="fraction of the strain energy of mode 58 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[58].part" valueReference="735" description="part with the largest share of the kinetic energy of mode 58: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[59].frequency" valueReference="736" description="natural frequency 59 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[59].torsional" valueReference="737" description="fraction of the kinetic energy of mode 59 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[59].lateral" valueReference="738" description="fraction of the kinetic energy of mode 59 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[59].axial" valueReference="739" description="fraction of the kinetic energy of mode 59 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[59].mesh_strain" valueReference="740" description="fraction of the strain energy of mode 59 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[59].bearing_strain" valueReference="741" description="fraction of the strain energy of mode 59 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[59].part" valueReference="742" description="part with the largest share of the kinetic energy of mode 59: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[60].frequency" valueReference="743" description="natural frequency 60 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[60].torsional" valueReference="744" description="fraction of the kinetic energy of mode 60 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[60].lateral" valueReference="745" description="fraction of the kinetic energy of mode 60 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[60].axial" valueReference="746" description="fraction of the kinetic energy of mode 60 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[60].mesh_strain" valueReference="747" description="fraction of the strain energy of mode 60 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[60].bearing_strain" valueReference="748" description="fraction of the strain energy of mode 60 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[60].part" valueReference="749" description="part with the largest share of the kinetic energy of mode 60: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[61].frequency" valueReference="750" description="natural frequency 61 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[61].torsional" valueReference="751" description="fraction of the kinetic energy of mode 61 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[61].lateral" valueReference="752" description="fraction of the kinetic energy of mode 61 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[61].axial" valueReference="753" description="fraction of the kinetic energy of mode 61 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[61].mesh_strain" valueReference="754" description="fraction of the strain energy of mode 61 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[61].bearing_strain" valueReference="755" description="fraction of the strain energy of mode 61 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[61].part" valueReference="756" description="part with the largest share of the kinetic energy of mode 61: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[62].frequency" valueReference="757" description="natural frequency 62 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[62].torsional" valueReference="758" description="fraction of the kinetic energy of mode 62 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[62].lateral" valueReference="759" description="fraction of the kinetic energy of mode 62 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[62].axial" valueReference="760" description="fraction of the kinetic energy of mode 62 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[62].mesh_strain" valueReference="761" description="fraction of the strain energy of mode 62 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[62].bearing_strain" valueReference="762" description="fraction of the strain energy of mode 62 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[62].part" valueReference="763" description="part with the largest share of the kinetic energy of mode 62: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[63].frequency" valueReference="764" description="natural frequency 63 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[63].torsional" valueReference="765" description="fraction of the kinetic energy of mode 63 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[63].lateral" valueReference="766" description="fraction of the kinetic energy of mode 63 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[63].axial" valueReference="767" description="fraction of the kinetic energy of mode 63 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[63].mesh_strain" valueReference="768" description="fraction of the strain energy of mode 63 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[63].bearing_strain" valueReference="769" description="fraction of the strain energy of mode 63 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[63].part" valueReference="770" description="part with the largest share of the kinetic energy of mode 63: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[64].frequency" valueReference="771" description="natural frequency 64 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[64].torsional" valueReference="772" description="fraction of the kinetic energy of mode 64 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[64].lateral" valueReference="773" description="fraction of the kinetic energy of mode 64 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[64].axial" valueReference="774" description="fraction of the kinetic energy of mode 64 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[64].mesh_strain" valueReference="775" description="fraction of the strain energy of mode 64 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[64].bearing_strain" valueReference="776" description="fraction of the strain energy of mode 64 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[64].part" valueReference="777" description="part with the largest share of the kinetic energy of mode 64: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[65].frequency" valueReference="778" description="natural frequency 65 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[65].torsional" valueReference="779" description="fraction of the kinetic energy of mode 65 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[65].lateral" valueReference="780" description="fraction of the kinetic energy of mode 65 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[65].axial" valueReference="781" description="fraction of the kinetic energy of mode 65 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[65].mesh_strain" valueReference="782" description="fraction of the strain energy of mode 65 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[65].bearing_strain" valueReference="783" description="fraction of the strain energy of mode 65 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[65].part" valueReference="784" description="part with the largest share of the kinetic energy of mode 65: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[66].frequency" valueReference="785" description="natural frequency 66 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[66].torsional" valueReference="786" description="fraction of the kinetic energy of mode 66 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[66].lateral" valueReference="787" description="fraction of the kinetic energy of mode 66 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[66].axial" valueReference="788" description="fraction of the kinetic energy of mode 66 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[66].mesh_strain" valueReference="789" description="fraction of the strain energy of mode 66 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[66].bearing_strain" valueReference="790" description="fraction of the strain energy of mode 66 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[66].part" valueReference="791" description="part with the largest share of the kinetic energy of mode 66: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[67].frequency" valueReference="792" description="natural frequency 67 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[67].torsional" valueReference="793" description="fraction of the kinetic energy of mode 67 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[67].lateral" valueReference="794" description="fraction of the kinetic energy of mode 67 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[67].axial" valueReference="795" description="fraction of the kinetic energy of mode 67 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[67].mesh_strain" valueReference="796" description="fraction of the strain energy of mode 67 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[67].bearing_strain" valueReference="797" description="fraction of the strain energy of mode 67 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[67].part" valueReference="798" description="part with the largest share of the kinetic energy of mode 67: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[68].frequency" valueReference="799" description="natural frequency 68 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[68].torsional" valueReference="800" description="fraction of the kinetic energy of mode 68 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[68].lateral" valueReference="801" description="fraction of the kinetic energy of mode 68 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[68].axial" valueReference="802" description="fraction of the kinetic energy of mode 68 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[68].mesh_strain" valueReference="803" description="fraction of the strain energy of mode 68 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[68].bearing_strain" valueReference="804" description="fraction of the strain energy of mode 68 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[68].part" valueReference="805" description="part with the largest share of the kinetic energy of mode 68: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[69].frequency" valueReference="806" description="natural frequency 69 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[69].torsional" valueReference="807" description="fraction of the kinetic energy of mode 69 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[69].lateral" valueReference="808" description="fraction of the kinetic energy of mode 69 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[69].axial" valueReference="809" description="fraction of the kinetic energy of mode 69 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[69].mesh_strain" valueReference="810" description="fraction of the strain energy of mode 69 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[69].bearing_strain" valueReference="811" description="fraction of the strain energy of mode 69 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[69].part" valueReference="812" description="part with the largest share of the kinetic energy of mode 69: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[70].frequency" valueReference="813" description="natural frequency 70 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[70].torsional" valueReference="814" description="fraction of the kinetic energy of mode 70 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[70].lateral" valueReference="815" description="fraction of the kinetic energy of mode 70 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[70].axial" valueReference="816" description="fraction of the kinetic energy of mode 70 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[70].mesh_strain" valueReference="817" description="fraction of the strain energy of mode 70 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[70].bearing_strain" valueReference="818" description="fraction of the strain energy of mode 70 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[70].part" valueReference="819" description="part with the largest share of the kinetic energy of mode 70: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[71].frequency" valueReference="820" description="natural frequency 71 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[71].torsional" valueReference="821" description="fraction of the kinetic energy of mode 71 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[71].lateral" valueReference="822" description="fraction of the kinetic energy of mode 71 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[71].axial" valueReference="823" description="fraction of the kinetic energy of mode 71 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[71].mesh_strain" valueReference="824" description="fraction of the strain energy of mode 71 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[71].bearing_strain" valueReference="825" description="fraction of the strain energy of mode 71 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[71].part" valueReference="826" description="part with the largest share of the kinetic energy of mode 71: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[72].frequency" valueReference="827" description="natural frequency 72 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[72].torsional" valueReference="828" description="fraction of the kinetic energy of mode 72 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[72].lateral" valueReference="829" description="fraction of the kinetic energy of mode 72 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[72].axial" valueReference="830" description="fraction of the kinetic energy of mode 72 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[72].mesh_strain" valueReference="831" description="fraction of the strain energy of mode 72 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[72].bearing_strain" valueReference="832" description="fraction of the strain energy of mode 72 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[72].part" valueReference="833" description="part with the largest share of the kinetic energy of mode 72: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[73].frequency" valueReference="834" description="natural frequency 73 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[73].torsional" valueReference="835" description="fraction of the kinetic energy of mode 73 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[73].lateral" valueReference="836" description="fraction of the kinetic energy of mode 73 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[73].axial" valueReference="837" description="fraction of the kinetic energy of mode 73 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[73].mesh_strain" valueReference="838" description="fraction of the strain energy of mode 73 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[73].bearing_strain" valueReference="839" description="fraction of the strain energy of mode 73 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[73].part" valueReference="840" description="part with the largest share of the kinetic energy of mode 73: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[74].frequency" valueReference="841" description="natural frequency 74 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[74].torsional" valueReference="842" description="fraction of the kinetic energy of mode 74 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[74].lateral" valueReference="843" description="fraction of the kinetic energy of mode 74 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[74].axial" valueReference="844" description="fraction of the kinetic energy of mode 74 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[74].mesh_strain" valueReference="845" description="fraction of the strain energy of mode 74 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[74].bearing_strain" valueReference="846" description="fraction of the strain energy of mode 74 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[74].part" valueReference="847" description="part with the largest share of the kinetic energy of mode 74: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[75].frequency" valueReference="848" description="natural frequency 75 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[75].torsional" valueReference="849" description="fraction of the kinetic energy of mode 75 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[75].lateral" valueReference="850" description="fraction of the kinetic energy of mode 75 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[75].axial" valueReference="851" description="fraction of the kinetic energy of mode 75 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[75].mesh_strain" valueReference="852" description="fraction of the strain energy of mode 75 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[75].bearing_strain" valueReference="853" description="fraction of the strain energy of mode 75 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[75].part" valueReference="854" description="part with the largest share of the kinetic energy of mode 75: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="G4.base_radius" valueReference="855" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G7.base_radius" valueReference="856" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5.base_radius" valueReference="857" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G8.base_radius" valueReference="858" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.base_radius" valueReference="859" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.base_radius" valueReference="860" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.base_radius" valueReference="861" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.base_radius" valueReference="862" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1.base_radius" valueReference="863" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1.base_radius" valueReference="864" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2.base_radius" valueReference="865" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2.base_radius" valueReference="866" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3.base_radius" valueReference="867" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3.base_radius" valueReference="868" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].base_radius" valueReference="869" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].base_radius" valueReference="870" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].base_radius" valueReference="871" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].base_radius" valueReference="872" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].base_radius" valueReference="873" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].base_radius" valueReference="874" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].base_radius" valueReference="875" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].base_radius" valueReference="876" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].base_radius" valueReference="877" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.base_helix_angle" valueReference="878" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.contact_ratio" valueReference="879" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.transverse_contact_ratio" valueReference="880" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.overlap_ratio" valueReference="881" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.working_pressure_angle" valueReference="882" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.k_mean" valueReference="883" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.base_helix_angle" valueReference="884" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.contact_ratio" valueReference="885" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.transverse_contact_ratio" valueReference="886" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.overlap_ratio" valueReference="887" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.working_pressure_angle" valueReference="888" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.k_mean" valueReference="889" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.base_helix_angle" valueReference="890" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.contact_ratio" valueReference="891" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.transverse_contact_ratio" valueReference="892" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.overlap_ratio" valueReference="893" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.working_pressure_angle" valueReference="894" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.k_mean" valueReference="895" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.base_helix_angle" valueReference="896" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.contact_ratio" valueReference="897" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.transverse_contact_ratio" valueReference="898" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.overlap_ratio" valueReference="899" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.working_pressure_angle" valueReference="900" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.k_mean" valueReference="901" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].base_helix_angle" valueReference="902" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].contact_ratio" valueReference="903" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].transverse_contact_ratio" valueReference="904" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].overlap_ratio" valueReference="905" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].working_pressure_angle" valueReference="906" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].k_mean" valueReference="907" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].base_helix_angle" valueReference="908" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].contact_ratio" valueReference="909" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].transverse_contact_ratio" valueReference="910" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].overlap_ratio" valueReference="911" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].working_pressure_angle" valueReference="912" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].k_mean" valueReference="913" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].base_helix_angle" valueReference="914" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].contact_ratio" valueReference="915" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].transverse_contact_ratio" valueReference="916" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].overlap_ratio" valueReference="917" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].working_pressure_angle" valueReference="918" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].k_mean" valueReference="919" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].base_helix_angle" valueReference="920" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].contact_ratio" valueReference="921" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].transverse_contact_ratio" valueReference="922" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].overlap_ratio" valueReference="923" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].working_pressure_angle" valueReference="924" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].k_mean" valueReference="925" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].base_helix_angle" valueReference="926" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].contact_ratio" valueReference="927" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].transverse_contact_ratio" valueReference="928" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].overlap_ratio" valueReference="929" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].working_pressure_angle" valueReference="930" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].k_mean" valueReference="931" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].base_helix_angle" valueReference="932" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].contact_ratio" valueReference="933" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].transverse_contact_ratio" valueReference="934" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].overlap_ratio" valueReference="935" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].working_pressure_angle" valueReference="936" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].k_mean" valueReference="937" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].base_helix_angle" valueReference="938" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].contact_ratio" valueReference="939" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].transverse_contact_ratio" valueReference="940" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].overlap_ratio" valueReference="941" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].working_pressure_angle" valueReference="942" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].k_mean" valueReference="943" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].base_helix_angle" valueReference="944" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].contact_ratio" valueReference="945" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].transverse_contact_ratio" valueReference="946" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].overlap_ratio" valueReference="947" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].working_pressure_angle" valueReference="948" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].k_mean" valueReference="949" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].base_helix_angle" valueReference="950" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].contact_ratio" valueReference="951" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].transverse_contact_ratio" valueReference="952" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].overlap_ratio" valueReference="953" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].working_pressure_angle" valueReference="954" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].k_mean" valueReference="955" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].base_helix_angle" valueReference="956" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].contact_ratio" valueReference="957" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].transverse_contact_ratio" valueReference="958" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].overlap_ratio" valueReference="959" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].working_pressure_angle" valueReference="960" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].k_mean" valueReference="961" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].base_helix_angle" valueReference="962" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].contact_ratio" valueReference="963" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].transverse_contact_ratio" valueReference="964" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].overlap_ratio" valueReference="965" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].working_pressure_angle" valueReference="966" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].k_mean" valueReference="967" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].base_helix_angle" valueReference="968" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].contact_ratio" valueReference="969" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].transverse_contact_ratio" valueReference="970" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].overlap_ratio" valueReference="971" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].working_pressure_angle" valueReference="972" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].k_mean" valueReference="973" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].base_helix_angle" valueReference="974" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].contact_ratio" valueReference="975" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].transverse_contact_ratio" valueReference="976" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].overlap_ratio" valueReference="977" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].working_pressure_angle" valueReference="978" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].k_mean" valueReference="979" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].base_helix_angle" valueReference="980" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].contact_ratio" valueReference="981" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].transverse_contact_ratio" valueReference="982" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].overlap_ratio" valueReference="983" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].working_pressure_angle" valueReference="984" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].k_mean" valueReference="985" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].base_helix_angle" valueReference="986" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].contact_ratio" valueReference="987" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].transverse_contact_ratio" valueReference="988" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].overlap_ratio" valueReference="989" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].working_pressure_angle" valueReference="990" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].k_mean" valueReference="991" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].base_helix_angle" valueReference="992" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].contact_ratio" valueReference="993" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].transverse_contact_ratio" valueReference="994" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].overlap_ratio" valueReference="995" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].working_pressure_angle" valueReference="996" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].k_mean" valueReference="997" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].base_helix_angle" valueReference="998" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].contact_ratio" valueReference="999" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].transverse_contact_ratio" valueReference="1000" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].overlap_ratio" valueReference="1001" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].working_pressure_angle" valueReference="1002" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].k_mean" valueReference="1003" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].base_helix_angle" valueReference="1004" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].contact_ratio" valueReference="1005" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].transverse_contact_ratio" valueReference="1006" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].overlap_ratio" valueReference="1007" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].working_pressure_angle" valueReference="1008" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].k_mean" valueReference="1009" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="G4.teeth" valueReference="1010" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="60"/>
+    </ScalarVariable>
+    <ScalarVariable name="G4.normal_module" valueReference="1011" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
+    </ScalarVariable>
+    <ScalarVariable name="G4.normal_pressure_angle" valueReference="1012" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="G4.helix_angle" valueReference="1013" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
+    </ScalarVariable>
+    <ScalarVariable name="G4.face_width" valueReference="1014" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="G4.profile_shift" valueReference="1015" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G4.addendum_coefficient" valueReference="1016" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G4.dedendum_coefficient" valueReference="1017" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="G4.mass" valueReference="1018" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.3563805071747626"/>
+    </ScalarVariable>
+    <ScalarVariable name="G4.inertia" valueReference="1019" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.0014331920847918426"/>
+    </ScalarVariable>
+    <ScalarVariable name="G7.teeth" valueReference="1020" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="G7.normal_module" valueReference="1021" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
+    </ScalarVariable>
+    <ScalarVariable name="G7.normal_pressure_angle" valueReference="1022" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="G7.helix_angle" valueReference="1023" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
+    </ScalarVariable>
+    <ScalarVariable name="G7.face_width" valueReference="1024" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="G7.profile_shift" valueReference="1025" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G7.addendum_coefficient" valueReference="1026" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G7.dedendum_coefficient" valueReference="1027" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="G7.mass" valueReference="1028" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.6524982365519163"/>
+    </ScalarVariable>
+    <ScalarVariable name="G7.inertia" valueReference="1029" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="8.394091397368782e-4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5.teeth" valueReference="1030" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5.normal_module" valueReference="1031" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5.normal_pressure_angle" valueReference="1032" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5.helix_angle" valueReference="1033" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5.face_width" valueReference="1034" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5.profile_shift" valueReference="1035" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5.addendum_coefficient" valueReference="1036" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5.dedendum_coefficient" valueReference="1037" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5.mass" valueReference="1038" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.7634749970399759"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5.inertia" valueReference="1039" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="8.962847294870089e-4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G8.teeth" valueReference="1040" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="60"/>
+    </ScalarVariable>
+    <ScalarVariable name="G8.normal_module" valueReference="1041" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
+    </ScalarVariable>
+    <ScalarVariable name="G8.normal_pressure_angle" valueReference="1042" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="G8.helix_angle" valueReference="1043" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
+    </ScalarVariable>
+    <ScalarVariable name="G8.face_width" valueReference="1044" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="G8.profile_shift" valueReference="1045" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G8.addendum_coefficient" valueReference="1046" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G8.dedendum_coefficient" valueReference="1047" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="G8.mass" valueReference="1048" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.3563805071747626"/>
+    </ScalarVariable>
+    <ScalarVariable name="G8.inertia" valueReference="1049" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.0014331920847918426"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.teeth" valueReference="1050" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="45"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.normal_module" valueReference="1051" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.normal_pressure_angle" valueReference="1052" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.helix_angle" valueReference="1053" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.face_width" valueReference="1054" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.profile_shift" valueReference="1055" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.addendum_coefficient" valueReference="1056" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.dedendum_coefficient" valueReference="1057" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.mass" valueReference="1058" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="1.0186787355814138"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.inertia" valueReference="1059" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.001459421160975699"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.teeth" valueReference="1060" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="55"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.normal_module" valueReference="1061" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.normal_pressure_angle" valueReference="1062" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.helix_angle" valueReference="1063" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.face_width" valueReference="1064" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.profile_shift" valueReference="1065" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.addendum_coefficient" valueReference="1066" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.dedendum_coefficient" valueReference="1067" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.mass" valueReference="1068" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="1.5081813598967386"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.inertia" valueReference="1069" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.0032484451113588835"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.teeth" valueReference="1070" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="23"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.normal_module" valueReference="1071" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.normal_pressure_angle" valueReference="1072" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.helix_angle" valueReference="1073" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.face_width" valueReference="1074" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.profile_shift" valueReference="1075" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.addendum_coefficient" valueReference="1076" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.dedendum_coefficient" valueReference="1077" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.mass" valueReference="1078" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.5260748380762234"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.inertia" valueReference="1079" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="3.0540244001185684e-4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.teeth" valueReference="1080" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="83"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.normal_module" valueReference="1081" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.normal_pressure_angle" valueReference="1082" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.helix_angle" valueReference="1083" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.face_width" valueReference="1084" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.profile_shift" valueReference="1085" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.addendum_coefficient" valueReference="1086" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.dedendum_coefficient" valueReference="1087" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.mass" valueReference="1088" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.inertia" valueReference="1089" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1.teeth" valueReference="1090" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="30"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1.normal_module" valueReference="1091" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1.normal_pressure_angle" valueReference="1092" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1.helix_angle" valueReference="1093" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1.face_width" valueReference="1094" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1.profile_shift" valueReference="1095" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1.addendum_coefficient" valueReference="1096" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1.dedendum_coefficient" valueReference="1097" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1.mass" valueReference="1098" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.21010791939709364"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1.inertia" valueReference="1099" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="7.073442056162862e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1.teeth" valueReference="1100" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="66"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1.normal_module" valueReference="1101" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1.normal_pressure_angle" valueReference="1102" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1.helix_angle" valueReference="1103" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1.face_width" valueReference="1104" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1.profile_shift" valueReference="1105" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1.addendum_coefficient" valueReference="1106" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1.dedendum_coefficient" valueReference="1107" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1.mass" valueReference="1108" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1.inertia" valueReference="1109" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.0013"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2.teeth" valueReference="1110" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="30"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2.normal_module" valueReference="1111" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2.normal_pressure_angle" valueReference="1112" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2.helix_angle" valueReference="1113" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2.face_width" valueReference="1114" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2.profile_shift" valueReference="1115" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2.addendum_coefficient" valueReference="1116" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2.dedendum_coefficient" valueReference="1117" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2.mass" valueReference="1118" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.21010791939709364"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2.inertia" valueReference="1119" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="7.073442056162862e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2.teeth" valueReference="1120" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="66"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2.normal_module" valueReference="1121" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2.normal_pressure_angle" valueReference="1122" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2.helix_angle" valueReference="1123" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2.face_width" valueReference="1124" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2.profile_shift" valueReference="1125" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2.addendum_coefficient" valueReference="1126" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2.dedendum_coefficient" valueReference="1127" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2.mass" valueReference="1128" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2.inertia" valueReference="1129" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.0013"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3.teeth" valueReference="1130" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="36"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3.normal_module" valueReference="1131" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3.normal_pressure_angle" valueReference="1132" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3.helix_angle" valueReference="1133" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3.face_width" valueReference="1134" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3.profile_shift" valueReference="1135" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3.addendum_coefficient" valueReference="1136" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3.dedendum_coefficient" valueReference="1137" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3.mass" valueReference="1138" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.29711754266789997"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3.inertia" valueReference="1139" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="1.4585853555434792e-4"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3.teeth" valueReference="1140" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="72"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3.normal_module" valueReference="1141" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3.normal_pressure_angle" valueReference="1142" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3.helix_angle" valueReference="1143" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3.face_width" valueReference="1144" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3.profile_shift" valueReference="1145" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3.addendum_coefficient" valueReference="1146" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3.dedendum_coefficient" valueReference="1147" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3.mass" valueReference="1148" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.44"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3.inertia" valueReference="1149" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.00166"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].teeth" valueReference="1150" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].normal_module" valueReference="1151" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].normal_pressure_angle" valueReference="1152" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].helix_angle" valueReference="1153" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].face_width" valueReference="1154" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].profile_shift" valueReference="1155" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].addendum_coefficient" valueReference="1156" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].dedendum_coefficient" valueReference="1157" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].mass" valueReference="1158" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].inertia" valueReference="1159" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].teeth" valueReference="1160" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].normal_module" valueReference="1161" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].normal_pressure_angle" valueReference="1162" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].helix_angle" valueReference="1163" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].face_width" valueReference="1164" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].profile_shift" valueReference="1165" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].addendum_coefficient" valueReference="1166" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].dedendum_coefficient" valueReference="1167" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].mass" valueReference="1168" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].inertia" valueReference="1169" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].teeth" valueReference="1170" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].normal_module" valueReference="1171" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].normal_pressure_angle" valueReference="1172" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].helix_angle" valueReference="1173" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].face_width" valueReference="1174" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].profile_shift" valueReference="1175" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].addendum_coefficient" valueReference="1176" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].dedendum_coefficient" valueReference="1177" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].mass" valueReference="1178" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].inertia" valueReference="1179" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].teeth" valueReference="1180" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].normal_module" valueReference="1181" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].normal_pressure_angle" valueReference="1182" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].helix_angle" valueReference="1183" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].face_width" valueReference="1184" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].profile_shift" valueReference="1185" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].addendum_coefficient" valueReference="1186" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].dedendum_coefficient" valueReference="1187" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].mass" valueReference="1188" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].inertia" valueReference="1189" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].teeth" valueReference="1190" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].normal_module" valueReference="1191" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].normal_pressure_angle" valueReference="1192" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].helix_angle" valueReference="1193" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].face_width" valueReference="1194" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].profile_shift" valueReference="1195" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].addendum_coefficient" valueReference="1196" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].dedendum_coefficient" valueReference="1197" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].mass" valueReference="1198" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].inertia" valueReference="1199" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].teeth" valueReference="1200" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].normal_module" valueReference="1201" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].normal_pressure_angle" valueReference="1202" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].helix_angle" valueReference="1203" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].face_width" valueReference="1204" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].profile_shift" valueReference="1205" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].addendum_coefficient" valueReference="1206" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].dedendum_coefficient" valueReference="1207" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].mass" valueReference="1208" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].inertia" valueReference="1209" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].teeth" valueReference="1210" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].normal_module" valueReference="1211" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].normal_pressure_angle" valueReference="1212" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].helix_angle" valueReference="1213" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].face_width" valueReference="1214" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].profile_shift" valueReference="1215" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].addendum_coefficient" valueReference="1216" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].dedendum_coefficient" valueReference="1217" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].mass" valueReference="1218" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].inertia" valueReference="1219" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].teeth" valueReference="1220" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].normal_module" valueReference="1221" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].normal_pressure_angle" valueReference="1222" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].helix_angle" valueReference="1223" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].face_width" valueReference="1224" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].profile_shift" valueReference="1225" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].addendum_coefficient" valueReference="1226" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].dedendum_coefficient" valueReference="1227" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].mass" valueReference="1228" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].inertia" valueReference="1229" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].teeth" valueReference="1230" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].normal_module" valueReference="1231" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].normal_pressure_angle" valueReference="1232" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].helix_angle" valueReference="1233" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].face_width" valueReference="1234" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].profile_shift" valueReference="1235" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].addendum_coefficient" valueReference="1236" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].dedendum_coefficient" valueReference="1237" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].mass" valueReference="1238" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].inertia" valueReference="1239" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5_bearing.kx" valueReference="1240" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5_bearing.ky" valueReference="1241" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5_bearing.kz" valueReference="1242" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="2e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5_bearing.damping_ratio" valueReference="1243" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6_bearing.kx" valueReference="1244" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6_bearing.ky" valueReference="1245" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6_bearing.kz" valueReference="1246" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="2e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6_bearing.damping_ratio" valueReference="1247" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1_bearing.kx" valueReference="1248" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1_bearing.ky" valueReference="1249" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1_bearing.kz" valueReference="1250" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="2e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1_bearing.damping_ratio" valueReference="1251" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2_bearing.kx" valueReference="1252" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2_bearing.ky" valueReference="1253" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2_bearing.kz" valueReference="1254" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="2e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2_bearing.damping_ratio" valueReference="1255" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11_bearing.kx" valueReference="1256" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11_bearing.ky" valueReference="1257" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11_bearing.kz" valueReference="1258" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11_bearing.damping_ratio" valueReference="1259" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1_G4_bearing.kz" valueReference="1260" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="2e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1_G4_bearing.damping_ratio" valueReference="1261" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2_G7_bearing.kz" valueReference="1262" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="2e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2_G7_bearing.damping_ratio" valueReference="1263" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2_G8_bearing.kz" valueReference="1264" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="2e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2_G8_bearing.damping_ratio" valueReference="1265" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1_bearing.kz" valueReference="1266" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="2e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1_bearing.damping_ratio" valueReference="1267" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3_bearing.kz" valueReference="1268" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="2e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3_bearing.damping_ratio" valueReference="1269" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3_bearing.kz" valueReference="1270" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="2e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3_bearing.damping_ratio" valueReference="1271" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1_G4_web.k" valueReference="1272" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1_G4_web.damping_ratio" valueReference="1273" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2_G7_web.k" valueReference="1274" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2_G7_web.damping_ratio" valueReference="1275" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2_G8_web.k" valueReference="1276" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2_G8_web.damping_ratio" valueReference="1277" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1_S3_spline.k" valueReference="1278" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1_S3_spline.damping_ratio" valueReference="1279" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="H2_R3.k" valueReference="1280" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="H2_R3.damping_ratio" valueReference="1281" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="H3_G2.k" valueReference="1282" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="H3_G2.damping_ratio" valueReference="1283" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="C2.k" valueReference="1284" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="3e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="C2.damping_ratio" valueReference="1285" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="C3.k" valueReference="1286" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="3e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="C3.damping_ratio" valueReference="1287" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="C4.k" valueReference="1288" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="3e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="C4.damping_ratio" valueReference="1289" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="C1.k" valueReference="1290" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="3e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="C1.damping_ratio" valueReference="1291" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="B1.k" valueReference="1292" description="torsional stiffness of the closed brake" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="B1.damping_ratio" valueReference="1293" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.pin_k" valueReference="1294" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="2e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.pin_kz" valueReference="1295" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="1e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.pin_damping_ratio" valueReference="1296" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="H1.mass" valueReference="1297" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="H1.inertia" valueReference="1298" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="2e-3"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.pin_k" valueReference="1299" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="2e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.pin_kz" valueReference="1300" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="1e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.pin_damping_ratio" valueReference="1301" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="H2.mass" valueReference="1302" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="H2.inertia" valueReference="1303" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="2e-3"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.pin_k" valueReference="1304" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="2e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.pin_kz" valueReference="1305" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="1e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.pin_damping_ratio" valueReference="1306" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="H3.mass" valueReference="1307" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="1.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="H3.inertia" valueReference="1308" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.0025"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.installation_angle" valueReference="1309" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.center_distance" valueReference="1310" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.11033779189624918"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.k_scale" valueReference="1311" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.ripple_scale" valueReference="1312" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.te_scale" valueReference="1313" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.te_amplitude" valueReference="1314" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.te_phase" valueReference="1315" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.ste_mean" valueReference="1316" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.damping_ratio" valueReference="1317" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.backlash" valueReference="1318" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.phase" valueReference="1319" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.installation_angle" valueReference="1320" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.center_distance" valueReference="1321" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.11033779189624918"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.k_scale" valueReference="1322" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.ripple_scale" valueReference="1323" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.te_scale" valueReference="1324" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.te_amplitude" valueReference="1325" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.te_phase" valueReference="1326" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.ste_mean" valueReference="1327" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.damping_ratio" valueReference="1328" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.backlash" valueReference="1329" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.phase" valueReference="1330" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.installation_angle" valueReference="1331" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.center_distance" valueReference="1332" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.11033779189624916"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.k_scale" valueReference="1333" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.ripple_scale" valueReference="1334" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.te_scale" valueReference="1335" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.te_amplitude" valueReference="1336" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.te_phase" valueReference="1337" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.ste_mean" valueReference="1338" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.damping_ratio" valueReference="1339" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.backlash" valueReference="1340" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.phase" valueReference="1341" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.installation_angle" valueReference="1342" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.235987755982989"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.center_distance" valueReference="1343" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.14100355485305838"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.k_scale" valueReference="1344" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.ripple_scale" valueReference="1345" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.te_scale" valueReference="1346" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.te_amplitude" valueReference="1347" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.te_phase" valueReference="1348" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.ste_mean" valueReference="1349" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.damping_ratio" valueReference="1350" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.backlash" valueReference="1351" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.phase" valueReference="1352" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].installation_angle" valueReference="1353" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].center_distance" valueReference="1354" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913283"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].k_scale" valueReference="1355" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].ripple_scale" valueReference="1356" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].te_scale" valueReference="1357" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].te_amplitude" valueReference="1358" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].te_phase" valueReference="1359" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].ste_mean" valueReference="1360" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].damping_ratio" valueReference="1361" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].backlash" valueReference="1362" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].phase" valueReference="1363" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].installation_angle" valueReference="1364" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].center_distance" valueReference="1365" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913284"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].k_scale" valueReference="1366" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].ripple_scale" valueReference="1367" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].te_scale" valueReference="1368" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].te_amplitude" valueReference="1369" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].te_phase" valueReference="1370" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].ste_mean" valueReference="1371" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].damping_ratio" valueReference="1372" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].backlash" valueReference="1373" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].phase" valueReference="1374" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].installation_angle" valueReference="1375" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.0943951023931953"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].center_distance" valueReference="1376" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913283"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].k_scale" valueReference="1377" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].ripple_scale" valueReference="1378" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].te_scale" valueReference="1379" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].te_amplitude" valueReference="1380" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].te_phase" valueReference="1381" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].ste_mean" valueReference="1382" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].damping_ratio" valueReference="1383" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].backlash" valueReference="1384" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].phase" valueReference="1385" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].installation_angle" valueReference="1386" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.235987755982989"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].center_distance" valueReference="1387" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913284"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].k_scale" valueReference="1388" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].ripple_scale" valueReference="1389" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].te_scale" valueReference="1390" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].te_amplitude" valueReference="1391" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].te_phase" valueReference="1392" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].ste_mean" valueReference="1393" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].damping_ratio" valueReference="1394" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].backlash" valueReference="1395" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].phase" valueReference="1396" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].installation_angle" valueReference="1397" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="4.1887902047863905"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].center_distance" valueReference="1398" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913283"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].k_scale" valueReference="1399" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].ripple_scale" valueReference="1400" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].te_scale" valueReference="1401" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].te_amplitude" valueReference="1402" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].te_phase" valueReference="1403" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].ste_mean" valueReference="1404" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].damping_ratio" valueReference="1405" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].backlash" valueReference="1406" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].phase" valueReference="1407" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].installation_angle" valueReference="1408" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="7.330382858376184"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].center_distance" valueReference="1409" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913284"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].k_scale" valueReference="1410" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].ripple_scale" valueReference="1411" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].te_scale" valueReference="1412" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].te_amplitude" valueReference="1413" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].te_phase" valueReference="1414" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].ste_mean" valueReference="1415" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].damping_ratio" valueReference="1416" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].backlash" valueReference="1417" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].phase" valueReference="1418" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].installation_angle" valueReference="1419" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].center_distance" valueReference="1420" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913283"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].k_scale" valueReference="1421" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].ripple_scale" valueReference="1422" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].te_scale" valueReference="1423" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].te_amplitude" valueReference="1424" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].te_phase" valueReference="1425" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].ste_mean" valueReference="1426" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].damping_ratio" valueReference="1427" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].backlash" valueReference="1428" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].phase" valueReference="1429" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].installation_angle" valueReference="1430" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].center_distance" valueReference="1431" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913284"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].k_scale" valueReference="1432" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].ripple_scale" valueReference="1433" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].te_scale" valueReference="1434" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].te_amplitude" valueReference="1435" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].te_phase" valueReference="1436" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].ste_mean" valueReference="1437" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].damping_ratio" valueReference="1438" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].backlash" valueReference="1439" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].phase" valueReference="1440" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].installation_angle" valueReference="1441" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.0943951023931953"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].center_distance" valueReference="1442" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913283"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].k_scale" valueReference="1443" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].ripple_scale" valueReference="1444" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].te_scale" valueReference="1445" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].te_amplitude" valueReference="1446" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].te_phase" valueReference="1447" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].ste_mean" valueReference="1448" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].damping_ratio" valueReference="1449" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].backlash" valueReference="1450" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].phase" valueReference="1451" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].installation_angle" valueReference="1452" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.235987755982989"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].center_distance" valueReference="1453" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913284"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].k_scale" valueReference="1454" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].ripple_scale" valueReference="1455" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].te_scale" valueReference="1456" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].te_amplitude" valueReference="1457" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].te_phase" valueReference="1458" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].ste_mean" valueReference="1459" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].damping_ratio" valueReference="1460" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].backlash" valueReference="1461" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].phase" valueReference="1462" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].installation_angle" valueReference="1463" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="4.1887902047863905"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].center_distance" valueReference="1464" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913283"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].k_scale" valueReference="1465" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].ripple_scale" valueReference="1466" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].te_scale" valueReference="1467" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].te_amplitude" valueReference="1468" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].te_phase" valueReference="1469" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].ste_mean" valueReference="1470" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].damping_ratio" valueReference="1471" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].backlash" valueReference="1472" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].phase" valueReference="1473" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].installation_angle" valueReference="1474" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="7.330382858376184"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].center_distance" valueReference="1475" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913284"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].k_scale" valueReference="1476" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].ripple_scale" valueReference="1477" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].te_scale" valueReference="1478" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].te_amplitude" valueReference="1479" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].te_phase" valueReference="1480" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].ste_mean" valueReference="1481" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].damping_ratio" valueReference="1482" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].backlash" valueReference="1483" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].phase" valueReference="1484" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].installation_angle" valueReference="1485" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].center_distance" valueReference="1486" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.043099199785274434"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].k_scale" valueReference="1487" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].ripple_scale" valueReference="1488" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].te_scale" valueReference="1489" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].te_amplitude" valueReference="1490" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].te_phase" valueReference="1491" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].ste_mean" valueReference="1492" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].damping_ratio" valueReference="1493" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].backlash" valueReference="1494" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].phase" valueReference="1495" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].installation_angle" valueReference="1496" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].center_distance" valueReference="1497" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.043099199785274434"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].k_scale" valueReference="1498" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].ripple_scale" valueReference="1499" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].te_scale" valueReference="1500" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].te_amplitude" valueReference="1501" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].te_phase" valueReference="1502" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].ste_mean" valueReference="1503" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].damping_ratio" valueReference="1504" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].backlash" valueReference="1505" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].phase" valueReference="1506" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].installation_angle" valueReference="1507" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.235987755982989"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].center_distance" valueReference="1508" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.043099199785274434"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].k_scale" valueReference="1509" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].ripple_scale" valueReference="1510" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].te_scale" valueReference="1511" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].te_amplitude" valueReference="1512" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].te_phase" valueReference="1513" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].ste_mean" valueReference="1514" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].damping_ratio" valueReference="1515" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].backlash" valueReference="1516" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].phase" valueReference="1517" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].installation_angle" valueReference="1518" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.0943951023931953"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].center_distance" valueReference="1519" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.043099199785274434"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].k_scale" valueReference="1520" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].ripple_scale" valueReference="1521" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].te_scale" valueReference="1522" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].te_amplitude" valueReference="1523" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].te_phase" valueReference="1524" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].ste_mean" valueReference="1525" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].damping_ratio" valueReference="1526" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].backlash" valueReference="1527" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].phase" valueReference="1528" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].installation_angle" valueReference="1529" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="7.330382858376184"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].center_distance" valueReference="1530" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.043099199785274434"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].k_scale" valueReference="1531" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].ripple_scale" valueReference="1532" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].te_scale" valueReference="1533" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].te_amplitude" valueReference="1534" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].te_phase" valueReference="1535" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].ste_mean" valueReference="1536" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].damping_ratio" valueReference="1537" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].backlash" valueReference="1538" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].phase" valueReference="1539" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].installation_angle" valueReference="1540" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="4.1887902047863905"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].center_distance" valueReference="1541" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.043099199785274434"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].k_scale" valueReference="1542" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].ripple_scale" valueReference="1543" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].te_scale" valueReference="1544" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].te_amplitude" valueReference="1545" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].te_phase" valueReference="1546" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].ste_mean" valueReference="1547" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].damping_ratio" valueReference="1548" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].backlash" valueReference="1549" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].phase" valueReference="1550" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.shaft_k" valueReference="1551" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.shaft_damping_ratio" valueReference="1552" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheels.inertia" valueReference="1553" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheels.shaft_k" valueReference="1554" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheels.shaft_damping_ratio" valueReference="1555" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.tolerance" valueReference="1556" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-14" max="0.01" start="1e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method" valueReference="1557" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
+      <Unknown index="434"/>
+      <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="483"/>
+      <Unknown index="484"/>
+      <Unknown index="485"/>
+      <Unknown index="486"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="490"/>
+      <Unknown index="491"/>
+      <Unknown index="492"/>
+      <Unknown index="493"/>
+      <Unknown index="494"/>
+      <Unknown index="495"/>
+      <Unknown index="496"/>
+      <Unknown index="497"/>
+      <Unknown index="498"/>
+      <Unknown index="499"/>
+      <Unknown index="500"/>
+      <Unknown index="501"/>
+      <Unknown index="502"/>
+      <Unknown index="503"/>
+      <Unknown index="504"/>
+      <Unknown index="505"/>
+      <Unknown index="506"/>
+      <Unknown index="507"/>
+      <Unknown index="508"/>
+      <Unknown index="509"/>
+      <Unknown index="510"/>
+      <Unknown index="511"/>
+      <Unknown index="512"/>
+      <Unknown index="513"/>
+      <Unknown index="514"/>
+      <Unknown index="515"/>
+      <Unknown index="516"/>
+      <Unknown index="517"/>
+      <Unknown index="518"/>
+      <Unknown index="519"/>
+      <Unknown index="520"/>
+      <Unknown index="521"/>
+      <Unknown index="522"/>
+      <Unknown index="523"/>
+      <Unknown index="524"/>
+      <Unknown index="525"/>
+      <Unknown index="526"/>
+      <Unknown index="527"/>
+      <Unknown index="528"/>
+      <Unknown index="529"/>
+      <Unknown index="530"/>
+      <Unknown index="531"/>
+      <Unknown index="532"/>
+      <Unknown index="533"/>
+      <Unknown index="534"/>
+      <Unknown index="535"/>
+      <Unknown index="536"/>
+      <Unknown index="537"/>
+      <Unknown index="538"/>
+      <Unknown index="539"/>
+      <Unknown index="540"/>
+      <Unknown index="541"/>
+      <Unknown index="542"/>
+      <Unknown index="543"/>
+      <Unknown index="544"/>
+      <Unknown index="545"/>
+      <Unknown index="546"/>
+      <Unknown index="547"/>
+      <Unknown index="548"/>
+      <Unknown index="549"/>
+      <Unknown index="550"/>
+      <Unknown index="551"/>
+      <Unknown index="552"/>
+      <Unknown index="553"/>
+      <Unknown index="554"/>
+      <Unknown index="555"/>
+      <Unknown index="556"/>
+      <Unknown index="557"/>
+      <Unknown index="558"/>
+      <Unknown index="559"/>
+      <Unknown index="560"/>
+      <Unknown index="561"/>
+      <Unknown index="562"/>
+      <Unknown index="563"/>
+      <Unknown index="564"/>
+      <Unknown index="565"/>
+      <Unknown index="566"/>
+      <Unknown index="567"/>
+      <Unknown index="568"/>
+      <Unknown index="569"/>
+      <Unknown index="570"/>
+      <Unknown index="571"/>
+      <Unknown index="572"/>
+      <Unknown index="573"/>
+      <Unknown index="574"/>
+      <Unknown index="575"/>
+      <Unknown index="576"/>
+      <Unknown index="577"/>
+      <Unknown index="578"/>
+      <Unknown index="579"/>
+      <Unknown index="580"/>
+      <Unknown index="581"/>
+      <Unknown index="582"/>
+      <Unknown index="583"/>
+      <Unknown index="584"/>
+      <Unknown index="585"/>
+      <Unknown index="586"/>
+      <Unknown index="587"/>
+      <Unknown index="588"/>
+      <Unknown index="589"/>
+      <Unknown index="590"/>
+      <Unknown index="591"/>
+      <Unknown index="592"/>
+      <Unknown index="593"/>
+      <Unknown index="594"/>
+      <Unknown index="595"/>
+      <Unknown index="596"/>
+      <Unknown index="597"/>
+      <Unknown index="598"/>
+      <Unknown index="599"/>
+      <Unknown index="600"/>
+      <Unknown index="601"/>
+      <Unknown index="602"/>
+      <Unknown index="603"/>
+      <Unknown index="604"/>
+      <Unknown index="605"/>
+      <Unknown index="606"/>
+      <Unknown index="607"/>
+      <Unknown index="608"/>
+      <Unknown index="609"/>
+      <Unknown index="610"/>
+      <Unknown index="611"/>
+      <Unknown index="612"/>
+      <Unknown index="613"/>
+      <Unknown index="614"/>
+      <Unknown index="615"/>
+      <Unknown index="616"/>
+      <Unknown index="617"/>
+      <Unknown index="618"/>
+      <Unknown index="619"/>
+      <Unknown index="620"/>
+      <Unknown index="621"/>
+      <Unknown index="622"/>
+      <Unknown index="623"/>
+      <Unknown index="624"/>
+      <Unknown index="625"/>
+      <Unknown index="626"/>
+      <Unknown index="627"/>
+      <Unknown index="628"/>
+      <Unknown index="629"/>
+      <Unknown index="630"/>
+      <Unknown index="631"/>
+      <Unknown index="632"/>
+      <Unknown index="633"/>
+      <Unknown index="634"/>
+      <Unknown index="635"/>
+      <Unknown index="636"/>
+      <Unknown index="637"/>
+      <Unknown index="638"/>
+      <Unknown index="639"/>
+      <Unknown index="640"/>
+      <Unknown index="641"/>
+      <Unknown index="642"/>
+      <Unknown index="643"/>
+      <Unknown index="644"/>
+      <Unknown index="645"/>
+      <Unknown index="646"/>
+      <Unknown index="647"/>
+      <Unknown index="648"/>
+      <Unknown index="649"/>
+      <Unknown index="650"/>
+      <Unknown index="651"/>
+      <Unknown index="652"/>
+      <Unknown index="653"/>
+      <Unknown index="654"/>
+      <Unknown index="655"/>
+      <Unknown index="656"/>
+      <Unknown index="657"/>
+      <Unknown index="658"/>
+      <Unknown index="659"/>
+      <Unknown index="660"/>
+      <Unknown index="661"/>
+      <Unknown index="662"/>
+      <Unknown index="663"/>
+      <Unknown index="664"/>
+      <Unknown index="665"/>
+      <Unknown index="666"/>
+      <Unknown index="667"/>
+      <Unknown index="668"/>
+      <Unknown index="669"/>
+      <Unknown index="670"/>
+      <Unknown index="671"/>
+      <Unknown index="672"/>
+      <Unknown index="673"/>
+      <Unknown index="674"/>
+      <Unknown index="675"/>
+      <Unknown index="676"/>
+      <Unknown index="677"/>
+      <Unknown index="678"/>
+      <Unknown index="679"/>
+      <Unknown index="680"/>
+      <Unknown index="681"/>
+      <Unknown index="682"/>
+      <Unknown index="683"/>
+      <Unknown index="684"/>
+      <Unknown index="685"/>
+      <Unknown index="686"/>
+      <Unknown index="687"/>
+      <Unknown index="688"/>
+      <Unknown index="689"/>
+      <Unknown index="690"/>
+      <Unknown index="691"/>
+      <Unknown index="692"/>
+      <Unknown index="693"/>
+      <Unknown index="694"/>
+      <Unknown index="695"/>
+      <Unknown index="696"/>
+      <Unknown index="697"/>
+      <Unknown index="698"/>
+      <Unknown index="699"/>
+      <Unknown index="700"/>
+      <Unknown index="701"/>
+      <Unknown index="702"/>
+      <Unknown index="703"/>
+      <Unknown index="704"/>
+      <Unknown index="705"/>
+      <Unknown index="706"/>
+      <Unknown index="707"/>
+      <Unknown index="708"/>
+      <Unknown index="709"/>
+      <Unknown index="710"/>
+      <Unknown index="711"/>
+      <Unknown index="712"/>
+      <Unknown index="713"/>
+      <Unknown index="714"/>
+      <Unknown index="715"/>
+      <Unknown index="716"/>
+      <Unknown index="717"/>
+      <Unknown index="718"/>
+      <Unknown index="719"/>
+      <Unknown index="720"/>
+      <Unknown index="721"/>
+      <Unknown index="722"/>
+      <Unknown index="723"/>
+      <Unknown index="724"/>
+      <Unknown index="725"/>
+      <Unknown index="726"/>
+      <Unknown index="727"/>
+      <Unknown index="728"/>
+      <Unknown index="729"/>
+      <Unknown index="730"/>
+      <Unknown index="731"/>
+      <Unknown index="732"/>
+      <Unknown index="733"/>
+      <Unknown index="734"/>
+      <Unknown index="735"/>
+      <Unknown index="736"/>
+      <Unknown index="737"/>
+      <Unknown index="738"/>
+      <Unknown index="739"/>
+      <Unknown index="740"/>
+      <Unknown index="741"/>
+      <Unknown index="742"/>
+      <Unknown index="743"/>
+      <Unknown index="744"/>
+      <Unknown index="745"/>
+      <Unknown index="746"/>
+      <Unknown index="747"/>
+      <Unknown index="748"/>
+      <Unknown index="749"/>
+      <Unknown index="750"/>
+      <Unknown index="751"/>
+      <Unknown index="752"/>
+      <Unknown index="753"/>
+      <Unknown index="754"/>
+      <Unknown index="755"/>
+      <Unknown index="756"/>
+      <Unknown index="757"/>
+      <Unknown index="758"/>
+      <Unknown index="759"/>
+      <Unknown index="760"/>
+      <Unknown index="761"/>
+      <Unknown index="762"/>
+      <Unknown index="763"/>
+      <Unknown index="764"/>
+      <Unknown index="765"/>
+      <Unknown index="766"/>
+      <Unknown index="767"/>
+      <Unknown index="768"/>
+      <Unknown index="769"/>
+      <Unknown index="770"/>
+      <Unknown index="771"/>
+      <Unknown index="772"/>
+      <Unknown index="773"/>
+      <Unknown index="774"/>
+      <Unknown index="775"/>
+      <Unknown index="776"/>
+      <Unknown index="777"/>
+      <Unknown index="778"/>
+      <Unknown index="779"/>
+      <Unknown index="780"/>
+      <Unknown index="781"/>
+      <Unknown index="782"/>
+      <Unknown index="783"/>
+      <Unknown index="784"/>
+      <Unknown index="785"/>
+      <Unknown index="786"/>
+      <Unknown index="787"/>
+      <Unknown index="788"/>
+      <Unknown index="789"/>
+      <Unknown index="790"/>
+      <Unknown index="791"/>
+      <Unknown index="792"/>
+      <Unknown index="793"/>
+      <Unknown index="794"/>
+      <Unknown index="795"/>
+      <Unknown index="796"/>
+      <Unknown index="797"/>
+      <Unknown index="798"/>
+      <Unknown index="799"/>
+      <Unknown index="800"/>
+      <Unknown index="801"/>
+      <Unknown index="802"/>
+      <Unknown index="803"/>
+      <Unknown index="804"/>
+      <Unknown index="805"/>
+      <Unknown index="806"/>
+      <Unknown index="807"/>
+      <Unknown index="808"/>
+      <Unknown index="809"/>
+      <Unknown index="810"/>
+      <Unknown index="811"/>
+      <Unknown index="812"/>
+      <Unknown index="813"/>
+      <Unknown index="814"/>
+      <Unknown index="815"/>
+      <Unknown index="816"/>
+      <Unknown index="817"/>
+      <Unknown index="818"/>
+      <Unknown index="819"/>
+      <Unknown index="820"/>
+      <Unknown index="821"/>
+      <Unknown index="822"/>
+      <Unknown index="823"/>
+      <Unknown index="824"/>
+      <Unknown index="825"/>
+      <Unknown index="826"/>
+      <Unknown index="827"/>
+      <Unknown index="828"/>
+      <Unknown index="829"/>
+      <Unknown index="830"/>
+      <Unknown index="831"/>
+      <Unknown index="832"/>
+      <Unknown index="833"/>
+      <Unknown index="834"/>
+      <Unknown index="835"/>
+      <Unknown index="836"/>
+      <Unknown index="837"/>
+      <Unknown index="838"/>
+      <Unknown index="839"/>
+      <Unknown index="840"/>
+      <Unknown index="841"/>
+      <Unknown index="842"/>
+      <Unknown index="843"/>
+      <Unknown index="844"/>
+      <Unknown index="845"/>
+      <Unknown index="846"/>
+      <Unknown index="847"/>
+      <Unknown index="848"/>
+      <Unknown index="849"/>
+      <Unknown index="850"/>
+      <Unknown index="851"/>
+      <Unknown index="852"/>
+      <Unknown index="853"/>
+      <Unknown index="854"/>
+      <Unknown index="855"/>
+      <Unknown index="856"/>
+      <Unknown index="857"/>
+      <Unknown index="858"/>
+      <Unknown index="859"/>
+      <Unknown index="860"/>
+      <Unknown index="861"/>
+      <Unknown index="862"/>
+      <Unknown index="863"/>
+      <Unknown index="864"/>
+      <Unknown index="865"/>
+      <Unknown index="866"/>
+      <Unknown index="867"/>
+      <Unknown index="868"/>
+      <Unknown index="869"/>
+      <Unknown index="870"/>
+      <Unknown index="871"/>
+      <Unknown index="872"/>
+      <Unknown index="873"/>
+      <Unknown index="874"/>
+      <Unknown index="875"/>
+      <Unknown index="876"/>
+      <Unknown index="877"/>
+      <Unknown index="878"/>
+      <Unknown index="879"/>
+      <Unknown index="880"/>
+      <Unknown index="881"/>
+      <Unknown index="882"/>
+      <Unknown index="883"/>
+      <Unknown index="884"/>
+      <Unknown index="885"/>
+      <Unknown index="886"/>
+      <Unknown index="887"/>
+      <Unknown index="888"/>
+      <Unknown index="889"/>
+      <Unknown index="890"/>
+      <Unknown index="891"/>
+      <Unknown index="892"/>
+      <Unknown index="893"/>
+      <Unknown index="894"/>
+      <Unknown index="895"/>
+      <Unknown index="896"/>
+      <Unknown index="897"/>
+      <Unknown index="898"/>
+      <Unknown index="899"/>
+      <Unknown index="900"/>
+      <Unknown index="901"/>
+      <Unknown index="902"/>
+      <Unknown index="903"/>
+      <Unknown index="904"/>
+      <Unknown index="905"/>
+      <Unknown index="906"/>
+      <Unknown index="907"/>
+      <Unknown index="908"/>
+      <Unknown index="909"/>
+      <Unknown index="910"/>
+      <Unknown index="911"/>
+      <Unknown index="912"/>
+      <Unknown index="913"/>
+      <Unknown index="914"/>
+      <Unknown index="915"/>
+      <Unknown index="916"/>
+      <Unknown index="917"/>
+      <Unknown index="918"/>
+      <Unknown index="919"/>
+      <Unknown index="920"/>
+      <Unknown index="921"/>
+      <Unknown index="922"/>
+      <Unknown index="923"/>
+      <Unknown index="924"/>
+      <Unknown index="925"/>
+      <Unknown index="926"/>
+      <Unknown index="927"/>
+      <Unknown index="928"/>
+      <Unknown index="929"/>
+      <Unknown index="930"/>
+      <Unknown index="931"/>
+      <Unknown index="932"/>
+      <Unknown index="933"/>
+      <Unknown index="934"/>
+      <Unknown index="935"/>
+      <Unknown index="936"/>
+      <Unknown index="937"/>
+      <Unknown index="938"/>
+      <Unknown index="939"/>
+      <Unknown index="940"/>
+      <Unknown index="941"/>
+      <Unknown index="942"/>
+      <Unknown index="943"/>
+      <Unknown index="944"/>
+      <Unknown index="945"/>
+      <Unknown index="946"/>
+      <Unknown index="947"/>
+      <Unknown index="948"/>
+      <Unknown index="949"/>
+      <Unknown index="950"/>
+      <Unknown index="951"/>
+      <Unknown index="952"/>
+      <Unknown index="953"/>
+      <Unknown index="954"/>
+      <Unknown index="955"/>
+      <Unknown index="956"/>
+      <Unknown index="957"/>
+      <Unknown index="958"/>
+      <Unknown index="959"/>
+      <Unknown index="960"/>
+      <Unknown index="961"/>
+      <Unknown index="962"/>
+      <Unknown index="963"/>
+      <Unknown index="964"/>
+      <Unknown index="965"/>
+      <Unknown index="966"/>
+      <Unknown index="967"/>
+      <Unknown index="968"/>
+      <Unknown index="969"/>
+      <Unknown index="970"/>
+      <Unknown index="971"/>
+      <Unknown index="972"/>
+      <Unknown index="973"/>
+      <Unknown index="974"/>
+      <Unknown index="975"/>
+      <Unknown index="976"/>
+      <Unknown index="977"/>
+      <Unknown index="978"/>
+      <Unknown index="979"/>
+      <Unknown index="980"/>
+      <Unknown index="981"/>
+      <Unknown index="982"/>
+      <Unknown index="983"/>
+      <Unknown index="984"/>
+      <Unknown index="985"/>
+      <Unknown index="986"/>
+      <Unknown index="987"/>
+      <Unknown index="988"/>
+      <Unknown index="989"/>
+      <Unknown index="990"/>
+      <Unknown index="991"/>
+      <Unknown index="992"/>
+      <Unknown index="993"/>
+      <Unknown index="994"/>
+      <Unknown index="995"/>
+      <Unknown index="996"/>
+      <Unknown index="997"/>
+      <Unknown index="998"/>
+      <Unknown index="999"/>
+      <Unknown index="1000"/>
+      <Unknown index="1001"/>
+      <Unknown index="1002"/>
+      <Unknown index="1003"/>
+      <Unknown index="1004"/>
+      <Unknown index="1005"/>
+      <Unknown index="1006"/>
+      <Unknown index="1007"/>
+      <Unknown index="1008"/>
+      <Unknown index="1009"/>
+      <Unknown index="1010"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
