@@ -29,6 +29,8 @@ fn iso_example() -> (Gear, Gear) {
         mass: None,
         inertia: None,
         planet_of: None,
+        face: None,
+        axis_deg: None,
     };
     (gear("pinion", 17, 0.145, geartrain::train::Hand::Right), gear("wheel", 103, 0.0, geartrain::train::Hand::Left))
 }

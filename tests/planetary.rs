@@ -213,7 +213,7 @@ fn lin_parker_modes(train: &Train, sigma: f64) -> (Vec<f64>, DMatrix<f64>, usize
     for (i, (mass, inertia)) in
         [(sun.mass.unwrap(), sun.inertia.unwrap()), (ring.mass.unwrap(), ring.inertia.unwrap()), (set.carrier_mass, set.carrier_inertia)]
             .into_iter()
-            .chain(std::iter::repeat((planet.mass.unwrap(), planet.inertia.unwrap())).take(n))
+            .chain(std::iter::repeat_n((planet.mass.unwrap(), planet.inertia.unwrap()), n))
             .enumerate()
     {
         m[3 * i] = mass;

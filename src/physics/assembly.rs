@@ -628,10 +628,26 @@ impl Assembly {
                 Some(Hand::Left) => -1.0,
                 None => 0.0,
             };
-            let normal = [cb * lambda.cos(), cb * lambda.sin(), -sense_a * hand * sb];
+            let normal = match train.gears[b].face {
+                // A face gear: along the pinion's surface motion at the contact, t_p = z (e_a x
+                // e_z) with z = +1 above the pinion, tilted by alpha_n toward the face gear's axis
+                // direction z e_z, which pushes the two apart.
+                Some(side) => {
+                    let above = side.above();
+                    let axis = train.gears[a].axis_deg.expect("a face gear's pinion has an axis").to_radians();
+                    let (c, s) = (pressure_angle.cos(), pressure_angle.sin());
+                    [c * sense_a * above * axis.sin(), -c * sense_a * above * axis.cos(), s * above]
+                }
+                None => [cb * lambda.cos(), cb * lambda.sin(), -sense_a * hand * sb],
+            };
             // delta = cos(beta_b) s_a (r_b,a phi_a +- r_b,b phi_b) + n . (x_a - x_b) in physical
-            // angles phi = sense * theta (+ for an external pair, - for an internal one).
-            let pair_sign = if geom.internal { -1.0 } else { 1.0 };
+            // angles phi = sense * theta (+ for an external pair, - for an internal one, -s for
+            // a face gear).
+            let pair_sign = match train.gears[b].face {
+                Some(side) => -crate::physics::kinematics::face_sense(train, m, side),
+                None if geom.internal => -1.0,
+                None => 1.0,
+            };
             let mut v = vec![
                 (member_dofs[a].rotation, cb * sense_a * geom.base_radius[0] * kinematics.sense[a]),
                 (member_dofs[b].rotation, cb * sense_a * pair_sign * geom.base_radius[1] * kinematics.sense[b]),

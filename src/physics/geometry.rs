@@ -93,8 +93,58 @@ pub struct MeshGeometry {
 }
 
 impl MeshGeometry {
-    /// Geometry of the pair; an error text when the two gears cannot mesh.
+    /// Geometry of the pair; an error text when the two gears cannot mesh. A pinion whose axis
+    /// lies in the xy-plane (`axis_deg`) and a face gear form a face-gear mesh.
     pub fn new(a: &Gear, b: &Gear, center_distance: Option<f64>) -> Result<MeshGeometry, String> {
+        let pair = format!("gears '{}' and '{}'", a.name, b.name);
+        match (a.axis_deg.is_some(), b.face.is_some(), a.face.is_some() || b.axis_deg.is_some()) {
+            (true, true, false) if center_distance.is_none() => MeshGeometry::face(a, b),
+            (true, true, false) => Err(format!("{pair} form a face-gear mesh, whose centre distance is the face gear's pitch radius: give no center_distance")),
+            (false, false, false) => MeshGeometry::cylindrical(a, b, center_distance),
+            (_, _, true) => Err(format!("{pair}: in a face-gear mesh the pinion (axis_deg) drives the face gear: list the pinion first")),
+            _ => Err(format!("{pair}: a pinion with axis_deg meshes face gears only, and a face gear such a pinion only")),
+        }
+    }
+
+    /// An orthogonal face-gear mesh with a spur pinion (seed 002). At the pitch point, at the
+    /// face gear's pitch radius r_f = m z_f / 2, the face gear moves with the pinion's pitch
+    /// circle (r_p = m z_p / 2): the tooth normal lies in the pinion's transverse plane,
+    /// inclined by alpha_n from the common tangent, so the base radii along it are r_p cos
+    /// alpha_n and r_f cos alpha_n. The face gear's profile meets the pinion like a rack:
+    /// eps_alpha = (sqrt(r_a^2 - r_b^2) - r_p sin alpha + h_a* m / sin alpha) / (pi m cos alpha).
+    fn face(p: &Gear, f: &Gear) -> Result<MeshGeometry, String> {
+        let pair = format!("gears '{}' and '{}'", p.name, f.name);
+        let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs());
+        if !close(p.normal_module, f.normal_module) || !close(p.normal_pressure_angle_deg, f.normal_pressure_angle_deg) {
+            return Err(format!("{pair} need one module and one pressure angle"));
+        }
+        if p.helix_angle_deg != 0.0 || f.helix_angle_deg != 0.0 || p.internal || f.internal || p.profile_shift != 0.0 || f.profile_shift != 0.0 {
+            return Err(format!(
+                "{pair}: a face-gear mesh takes a spur pinion without profile shift (helix_angle_deg = 0, profile_shift = 0) and an external face gear"
+            ));
+        }
+        let m = p.normal_module;
+        let alpha = p.normal_pressure_angle_deg.to_radians();
+        let (r_p, r_f) = (0.5 * m * p.teeth as f64, 0.5 * m * f.teeth as f64);
+        let (r_a, r_b) = (tip_radius(p), r_p * alpha.cos());
+        let eps_alpha = ((r_a * r_a - r_b * r_b).sqrt() - r_p * alpha.sin() + f.addendum_coefficient * m / alpha.sin()) / (PI * m * alpha.cos());
+        if eps_alpha < 1.0 {
+            return Err(format!("{pair}: the contact ratio eps_alpha = {eps_alpha:.4} of the face-gear mesh is below 1"));
+        }
+        Ok(MeshGeometry {
+            base_radius: [r_b, r_f * alpha.cos()],
+            base_helix_angle: 0.0,
+            transverse_pressure_angle: alpha,
+            working_pressure_angle: alpha,
+            center_distance: r_f,
+            internal: false,
+            transverse_contact_ratio: eps_alpha,
+            overlap_ratio: 0.0,
+        })
+    }
+
+    /// A cylindrical pair, external or internal.
+    fn cylindrical(a: &Gear, b: &Gear, center_distance: Option<f64>) -> Result<MeshGeometry, String> {
         let pair = format!("gears '{}' and '{}'", a.name, b.name);
         let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs());
         if !close(a.normal_module, b.normal_module) {

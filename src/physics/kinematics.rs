@@ -10,7 +10,8 @@
 //! - an external mesh: z_a w_a + z_b w_b = 0, r_b,a theta_a = r_b,b theta_b (seed 003 eq. 2.14
 //!   with zero TE); an internal one: z_a w_a - z_b w_b = 0;
 //! - a mesh of a planetary set the same in the frame of its carrier c: w - w_c in place of w
-//!   (Willis' equation).
+//!   (Willis' equation);
+//! - a face-gear mesh: z_f w_f = s z_p w_p (`face_sense`).
 
 use crate::train::{Drive, Train, TrainError};
 use nalgebra::{DMatrix, DVector};
@@ -49,7 +50,15 @@ fn constraints(train: &Train) -> Vec<Constraint> {
     for m in &train.meshes {
         let (a, b) = (member(&m.gears[0]), member(&m.gears[1]));
         let (za, zb) = (train.gears[a].teeth as f64, train.gears[b].teeth as f64);
-        let zb = if train.gears[a].internal || train.gears[b].internal { -zb } else { zb };
+        let zb = if train.gears[a].internal || train.gears[b].internal {
+            -zb
+        } else if let Some(side) = train.gears[b].face {
+            // A face gear: z_f w_f = s z_p w_p, s = +1 when it lies above the pinion's axis and
+            // on the side the axis points to (each sense about the gear's own axis).
+            -zb / face_sense(train, m, side)
+        } else {
+            zb
+        };
         let mut terms = vec![(a, za), (b, zb)];
         if let Some(p) = m.planet_of {
             terms.push((train.gears.len() + p.set, -(za + zb)));
@@ -57,6 +66,14 @@ fn constraints(train: &Train) -> Vec<Constraint> {
         list.push(Constraint { terms, element: format!("mesh '{}'", m.name) });
     }
     list
+}
+
+/// s of a face-gear mesh: +-1, the sense of the face gear per sense of its pinion.
+pub fn face_sense(train: &Train, mesh: &crate::train::Mesh, side: crate::train::FaceSide) -> f64 {
+    let pinion = &train.gears[train.gear_index(&mesh.gears[0]).expect("validated")];
+    let psi = train.degrees(&mesh.installation_angle_deg).expect("validated").to_radians();
+    let axis = pinion.axis_deg.expect("a face gear's pinion has an axis").to_radians();
+    side.above() * (psi - axis).cos().signum()
 }
 
 impl Kinematics {

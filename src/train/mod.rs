@@ -273,9 +273,37 @@ pub struct Gear {
     /// Polar moment of inertia, kg m^2; derived from the blank when omitted.
     #[serde(default)]
     pub inertia: Option<f64>,
+    /// A face gear (seed 002): teeth on its face, its axis global z, facing `down` (it lies
+    /// above its pinion) or `up` (below).
+    #[serde(default)]
+    pub face: Option<FaceSide>,
+    /// The pinion of a face-gear mesh: its axis lies in the global xy-plane at this angle (deg)
+    /// and meets the face gear's axis; omitted: the axis is global z.
+    #[serde(default)]
+    pub axis_deg: Option<f64>,
     /// Set for the planets a planetary set adds.
     #[serde(skip)]
     pub planet_of: Option<PlanetOf>,
+}
+
+/// Which way a face gear's teeth face along global z.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum FaceSide {
+    /// Toward -z: the face gear lies above its pinion's axis.
+    Down,
+    /// Toward +z: the face gear lies below it.
+    Up,
+}
+
+impl FaceSide {
+    /// +1 when the face gear lies above the pinion's axis, -1 below.
+    pub fn above(self) -> f64 {
+        match self {
+            FaceSide::Down => 1.0,
+            FaceSide::Up => -1.0,
+        }
+    }
 }
 
 fn default_pressure_angle() -> f64 {

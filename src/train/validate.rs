@@ -157,6 +157,9 @@ impl Train {
             if let Some(j) = g.inertia {
                 check_positive(&entry, "inertia", j)?;
             }
+            if let Some(axis) = g.axis_deg {
+                check_finite(&entry, "axis_deg", axis)?;
+            }
         }
         for b in &self.bearings {
             check_name("bearing", &b.name, &mut seen)?;
@@ -271,6 +274,22 @@ impl Train {
             let a = &self.gears[self.gear_index(&m.gears[0]).unwrap()];
             let b = &self.gears[self.gear_index(&m.gears[1]).unwrap()];
             let geometry = MeshGeometry::new(a, b, m.center_distance).map_err(|message| TrainError::invalid(&entry, message))?;
+            if b.face.is_some() {
+                let psi = self.degrees(&m.installation_angle_deg).expect("checked");
+                let axis = a.axis_deg.expect("a face-gear mesh has a pinion axis");
+                if (psi - axis).to_radians().sin().abs() > 1e-9 {
+                    return Err(TrainError::invalid(
+                        &entry,
+                        format!("installation_angle_deg = {psi} must lie along the pinion's axis_deg = {axis} (or opposite): the face gear's axis meets the pinion's"),
+                    ));
+                }
+                if m.k_mean.is_none() || m.waveform == Waveform::ContactLines {
+                    return Err(TrainError::invalid(
+                        &entry,
+                        "a face-gear mesh needs k_mean (ISO 6336-1 does not cover face gears) and a fourier, rectangular or table waveform",
+                    ));
+                }
+            }
             let k_mean = m.k_mean.unwrap_or_else(|| mean_mesh_stiffness(a, b, &geometry));
             let excitation = MeshExcitation::new(m, &geometry, k_mean, 0.0);
             let k_min = excitation.minimum_stiffness();

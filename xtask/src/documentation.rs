@@ -111,8 +111,26 @@ fn schematic(train: &Train) -> String {
             Some(_) => ("", "#1f4e79"),
             None => (" stroke-dasharray=\"1 3\"", "#7b3f00"),
         };
-        let _ =
-            writeln!(svg, "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"{:.1}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"1.5\"{dash}/>", radius[g] * scale);
+        match train.gears.get(g).and_then(|gear| gear.axis_deg.map(|axis| (gear, axis))) {
+            // A face gear's pinion, its axis in the plane: the outline of its pitch cylinder.
+            Some((gear, axis)) => {
+                let (length, diameter) = (gear.face_width * scale, 2.0 * radius[g] * scale);
+                let _ = writeln!(
+                    svg,
+                    "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"{length:.1}\" height=\"{diameter:.1}\" transform=\"rotate({:.1} {x:.1} {y:.1})\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"1.5\"/>",
+                    x - 0.5 * length,
+                    y - 0.5 * diameter,
+                    -axis
+                );
+            }
+            None => {
+                let _ = writeln!(
+                    svg,
+                    "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"{:.1}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"1.5\"{dash}/>",
+                    radius[g] * scale
+                );
+            }
+        }
         let repeats = labelled_centre.iter().filter(|c| **c == centres[g]).count();
         labelled_centre.push(centres[g]);
         let _ = writeln!(
@@ -127,7 +145,14 @@ fn schematic(train: &Train) -> String {
         let (a, b) = (train.gear_index(&m.gears[0]).expect("validated"), train.gear_index(&m.gears[1]).expect("validated"));
         let (pa, pb) = (at(centres[a]), at(centres[b]));
         let distance = ((centres[b][0] - centres[a][0]).powi(2) + (centres[b][1] - centres[a][1]).powi(2)).sqrt().max(1e-12);
-        let s = if train.gears[b].internal { -radius[a] / distance } else { radius[a] / distance };
+        // A face mesh's pitch point lies over (or under) its pinion's axis.
+        let s = if train.gears[b].face.is_some() {
+            0.0
+        } else if train.gears[b].internal {
+            -radius[a] / distance
+        } else {
+            radius[a] / distance
+        };
         let pitch = (pa.0 + s * (pb.0 - pa.0), pa.1 + s * (pb.1 - pa.1));
         let _ = writeln!(svg, "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"#999\" stroke-dasharray=\"3 3\"/>", pa.0, pa.1, pb.0, pb.1);
         let _ = writeln!(svg, "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"4\" fill=\"#c00000\"/>", pitch.0, pitch.1);
@@ -220,6 +245,19 @@ fn connections(train: &Train) -> String {
             s.k
         );
     }
+    for m in &train.meshes {
+        let (pinion, face) = (&train.gears[train.gear_index(&m.gears[0]).expect("validated")], &train.gears[train.gear_index(&m.gears[1]).expect("validated")]);
+        if let (Some(axis), Some(side)) = (pinion.axis_deg, face.face) {
+            let _ = writeln!(
+                items,
+                "<li>face-gear mesh <code>{}</code>: pinion <code>{}</code>, its axis in the plane at {axis} deg, drives face gear <code>{}</code> {} it</li>",
+                escape(&m.name),
+                escape(&pinion.name),
+                escape(&face.name),
+                if side.above() > 0.0 { "above" } else { "below" }
+            );
+        }
+    }
     for b in &train.beams {
         let _ = writeln!(
             items,
@@ -268,6 +306,7 @@ load sharing &Omega; = N max P<sub>k</sub> / &Sigma; max P<sub>k</sub> of each s
 <li>Natural modes of the mean-stiffness system: K<sub>mean</sub> &phi; = &omega;<sup>2</sup> M &phi;; <code>mode[n].torsional/lateral/axial</code> split its kinetic energy by kind of motion, \
 <code>mode[n].mesh_strain/bearing_strain</code> its strain energy by kind of spring, <code>mode[n].part</code> names the part that moves most.</li>\n\
 <li>Planetary sets: the translations of a set's bodies (sun, ring, carrier, planets on their pins) are taken in the frame of its carrier, which turns at the rigid-body rate &Omega; = w<sub>c</sub> &Theta;'; there the meshes' lines of action stand still, and each body of mass m at place p feels m (2 &Omega; J x' + &Omega;' J x &minus; &Omega;<sup>2</sup> (p + x)) on the right (Coriolis, Euler, centrifugal; J the quarter turn), the carrier the stiffness &Omega;<sup>2</sup> &Sigma; m<sub>p</sub> R<sub>c</sub><sup>2</sup> of the pins turning the planets' centrifugal loads. A planet mesh's phase follows the sun or ring against the carrier, z s (&phi; &minus; &phi;<sub>c</sub>) / 2&pi;, shifted by the planet's place. Speeds follow from Willis' equation z<sub>s</sub> (w<sub>s</sub> &minus; w<sub>c</sub>) = &minus;z<sub>r</sub> (w<sub>r</sub> &minus; w<sub>c</sub>) with the closed clutches and brakes (torsional springs between members, or to the housing).</li>\n\
+<li>Face-gear meshes (seed 002): a spur pinion whose axis lies in the plane drives a face gear whose axis is z and meets the pinion's; the tooth normal lies in the pinion's transverse plane at the pressure angle &alpha; from the common tangent, n = cos &alpha; t + sin &alpha; e<sub>z</sub> (toward the face gear), so the mesh couples both rotations (base radii r cos &alpha;, r<sub>f</sub> = m z<sub>f</sub> / 2), the lateral translations along t and the axial ones; z<sub>f</sub> w<sub>f</sub> = z<sub>p</sub> w<sub>p</sub> with the senses of the pitch-point velocity.</li>\n\
 <li>Integration (<code>solver.method</code>): 1 Dormand-Prince 5(4), explicit; 2 TR-BDF2, implicit and L-stable, for very stiff bearings; both error-controlled (<code>solver.tolerance</code>); internal steps stop at every jump of a rectangular wave.</li>\n\
 </ul>\n";
 
