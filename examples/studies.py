@@ -1,12 +1,13 @@
 """The studies gear engineers run on the gear-train FMUs, with fmpy: a speed sweep with spectra
 and a waterfall plot (seed 003 sec. 3.3), a Campbell diagram with labelled modes, seed 001's
-load-sharing sensitivity study (eq. 8) and seed 004's coupling degree (eq. 18). Importable
-(`import studies`) and runnable:
+load-sharing sensitivity study (eq. 8), seed 002's compound-shaft stiffness study and seed 004's
+coupling degree (eq. 18). Importable (`import studies`) and runnable:
 
     python examples/studies.py sweep        [--speeds 100:12000:100] [--dask [ADDRESS]]
     python examples/studies.py campbell     [--speeds 100:12000:100]
     python examples/studies.py sensitivity  [--dask [ADDRESS]]
     python examples/studies.py coupling     [--dask [ADDRESS]]
+    python examples/studies.py compound-shafts [--dask [ADDRESS]]
 
 Every operating point is an independent FMU instance. `--dask` runs the points as tasks of a
 dask.distributed cluster: a LocalCluster on this machine, or the scheduler at ADDRESS
@@ -475,6 +476,45 @@ def plot_sensitivity(table, path):
 
 
 # ---------------------------------------------------------------------------------------------
+# Seed 002 compound-shaft stiffness study (FaceGearSplit)
+
+FGS_COMPOUND_SHAFTS = ["right_1_shaft.k", "right_2_shaft.k", "left_1_shaft.k", "left_2_shaft.k"]
+FGS_SPLIT_SHAFTS = ["right_split_torsion.k", "left_split_torsion.k"]
+
+
+def stage_shares(fmu, values, stop_time=0.06, step=2e-5):
+    """Load sharing N max_k F_k / sum_k F_k of every stage: of the static start, and of the
+    mesh forces averaged over the second half of a run from `values`. Returns (static, mean),
+    each {stage: share}."""
+    stages = {st["name"]: st["meshes"] for st in train_description(local_fmu(fmu)).get("stage", [])}
+    names = [f"{m}.force" for meshes in stages.values() for m in meshes]
+    inst = instance(local_fmu(fmu))
+    inst.start(values)
+    start = inst.get(names)
+    rows = inst.record(stop_time, step, names)
+    mean = dict(zip(names, rows[len(rows) // 2 :].mean(axis=0))) if len(rows) else start
+
+    def share(forces):
+        return len(forces) * max(forces) / sum(forces)
+
+    return (
+        {st: share([start[f"{m}.force"] for m in meshes]) for st, meshes in stages.items()},
+        {st: share([mean[f"{m}.force"] for m in meshes]) for st, meshes in stages.items()},
+    )
+
+
+def _stage_shares_task(fmu, values):
+    return stage_shares(fmu, values)
+
+
+def compound_shaft_study(fmu_file, stiffnesses, shafts=FGS_COMPOUND_SHAFTS, base=None, client=None, progress=True):
+    """Seed 002 sec. 4.2 (its Fig. 5): the stages' load sharing with every shaft of `shafts` at
+    each torsional stiffness of `stiffnesses` (N m/rad). Returns {k: (static, mean)}."""
+    runs = [{**(base or {}), **{s: k for s in shafts}} for k in stiffnesses]
+    return dict(zip(stiffnesses, run_points(fmu_file, _stage_shares_task, runs, client, progress, "compound shafts")))
+
+
+# ---------------------------------------------------------------------------------------------
 # Coupling degree (seed 004 eq. 18)
 
 
@@ -536,7 +576,7 @@ def speed_grid(text):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("study", choices=["sweep", "campbell", "sensitivity", "coupling"])
+    parser.add_argument("study", choices=["sweep", "campbell", "sensitivity", "coupling", "compound-shafts"])
     parser.add_argument("--speeds", default="100:12000:100", help="first:last:step in rpm (sweep, campbell)")
     parser.add_argument("--dask", nargs="?", const="local", metavar="ADDRESS", help="run on a Dask cluster: a LocalCluster, or the scheduler at ADDRESS")
     parser.add_argument("--out", default=str(OUT), help="folder of the CSV and PNG files")
@@ -580,6 +620,21 @@ def main(argv=None):
                 print(f"{i + 2} ({s})".ljust(22) + f"{te2 * 1e6:13.4f}" + f"{(te2 - te1) * 1e6:12.4f}" + f"{degree:21.3f}")
             order = sorted(rows, key=lambda s: -abs(rows[s][1]))
             print("order of |coupling degree|: " + " > ".join(order))
+        elif args.study == "compound-shafts":
+            fmu = str(ROOT / "build" / "FaceGearSplit.fmu")
+            table = compound_shaft_study(fmu, [5e4, 1e5, 2e5, 5e5, 1e6, 2e6], client=client)
+            stages = list(next(iter(table.values()))[0])
+            out.mkdir(parents=True, exist_ok=True)
+            with open(out / "compound_shafts.csv", "w", newline="") as fh:
+                w = csv.writer(fh)
+                w.writerow(["compound_shaft_k"] + [f"{st}_{kind}" for st in stages for kind in ("static", "mean")])
+                for k, (static, mean) in table.items():
+                    w.writerow([f"{k:g}"] + [f"{row[st]:.6f}" for st in stages for row in (static, mean)])
+            print("FaceGearSplit: load sharing N max F / sum F per stage against the compound shafts' torsional stiffness (seed 002 Fig. 5)")
+            print("static start | mean force over 0.03-0.06 s")
+            print("k [N m/rad]".ljust(12) + "".join(st.rjust(22) for st in stages))
+            for k, (static, mean) in table.items():
+                print(f"{k:<12.3g}" + "".join(f"{static[st]:11.5f} |{mean[st]:9.5f}" for st in stages))
         else:
             fmu = str(ROOT / "build" / "DoubleInputSplit.fmu")
             table = sensitivity(fmu, client=client)

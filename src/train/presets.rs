@@ -2,7 +2,7 @@
 
 use super::Train;
 
-pub const PRESET_NAMES: [&str; 5] = ["GearPair", "EvReducer", "SplitTorque", "DoubleInputSplit", "AutomaticD4"];
+pub const PRESET_NAMES: [&str; 6] = ["GearPair", "EvReducer", "SplitTorque", "DoubleInputSplit", "FaceGearSplit", "AutomaticD4"];
 
 /// The text of a preset's gear-train file.
 pub fn preset_text(name: &str) -> Option<&'static str> {
@@ -11,6 +11,7 @@ pub fn preset_text(name: &str) -> Option<&'static str> {
         "EvReducer" => Some(include_str!("presets/EvReducer.toml")),
         "SplitTorque" => Some(include_str!("presets/SplitTorque.toml")),
         "DoubleInputSplit" => Some(include_str!("presets/DoubleInputSplit.toml")),
+        "FaceGearSplit" => Some(include_str!("presets/FaceGearSplit.toml")),
         "AutomaticD4" => Some(include_str!("presets/AutomaticD4.toml")),
         _ => None,
     }

@@ -12,7 +12,10 @@ from fmpy.validation import validate_fmu
 
 from conftest import ROOT, Slave, fmu_path
 
-PRESETS = ["GearPair", "EvReducer", "SplitTorque", "DoubleInputSplit", "AutomaticD4"]
+sys.path.insert(0, str(ROOT / "examples"))
+import studies  # noqa: E402
+
+PRESETS = ["GearPair", "EvReducer", "SplitTorque", "DoubleInputSplit", "FaceGearSplit", "AutomaticD4"]
 
 
 def d4_ratio():
@@ -44,6 +47,7 @@ RATIOS = {
     "EvReducer": (51 / 19) * (83 / 23),
     "SplitTorque": (106 / 28) * (160 / 30),
     "DoubleInputSplit": (98 / 31) * (215 / 23),
+    "FaceGearSplit": (100 / 25) * (60 / 27) * (100 / 25),
     "AutomaticD4": d4_ratio(),
 }
 # (speed-driven input ports, torque-driven output port)
@@ -52,6 +56,7 @@ PORTS = {
     "EvReducer": (["input"], "output"),
     "SplitTorque": (["input"], "output"),
     "DoubleInputSplit": (["right_input", "left_input"], "rotor"),
+    "FaceGearSplit": (["input"], "output_shaft"),
     "AutomaticD4": (["engine"], "wheels"),
 }
 
@@ -94,9 +99,11 @@ def test_torque_balance_and_kinematics_at_steady_state(name):
     load = -y[-1, -1]
     assert input_torque * RATIOS[name] == pytest.approx(load, rel=0.005)
     # The slope of output angle over input angle: the residual torsional ringing of the load
-    # averages out over its periods.
+    # averages out over its periods. FaceGearSplit's load keeps a forced speed ripple of 0.4 %
+    # near 85 Hz (its rectangular meshes' combination tones at its 87 Hz load mode), which
+    # leaves 1.4e-6 in the slope over these 0.08 s; a wrong tooth count would leave 1e-2.
     slope = np.polyfit(y[window, -3] - y[window, -3][0], y[window, -2] - y[window, -2][0], 1)[0]
-    assert abs(slope * RATIOS[name] - 1) < 1e-6
+    assert abs(slope * RATIOS[name] - 1) < 5e-6
 
 
 def split_torque_orbits(start_values, duration=0.04):
@@ -210,3 +217,38 @@ def test_planetary_example_through_fmpy_and_libcosimpy():
     modes = observer.last_real_values(index, [variables[f"mode[{n}].frequency"] for n in range(1, 20)])
     pairs = sum(1 for a, b in zip(modes, modes[1:]) if abs(a - b) < 1e-7 * b)
     assert pairs == 6, modes
+
+
+
+def test_seed_002_stiffer_compound_shafts_unbalance_the_split_and_confluence_stages():
+    # Seed 002 sec. 4.2, Fig. 5: as the compound gear shafts K_ijsjh stiffen, the split-torque
+    # and confluence stages share their load worse. Their load sharing comes from the lateral
+    # micro-displacements of the gear centres (the two sides turn alike but are mirrored in
+    # layout); a stiffer shaft leaves less torsional give to even them out. A compound gear passes
+    # its spur's torque to its pinion, so each side's split and confluence stages share alike.
+    stiffnesses = [5e4, 2e5, 1e6, 2e6]
+    fmu = fmu_path("FaceGearSplit")
+    rows = studies.compound_shaft_study(fmu, stiffnesses, progress=False)
+    # The seed also finds the input stage improving; here it does not (see the note in the
+    # preset file): the same load-proportional mismatch over a stiffer loop. What the seed gives
+    # as the cause, the flexibility of the split-torque shafts K_ifp, does even it out.
+    stiff_compound = {s: 2e6 for s in studies.FGS_COMPOUND_SHAFTS}
+    soft, _ = studies.stage_shares(fmu, {**stiff_compound, **{s: 5e4 for s in studies.FGS_SPLIT_SHAFTS}}, stop_time=0.0)
+    stiff, _ = studies.stage_shares(fmu, {**stiff_compound, **{s: 5e6 for s in studies.FGS_SPLIT_SHAFTS}}, stop_time=0.0)
+    report = ROOT / "build" / "seed002_load_sharing.txt"
+    stages = list(rows[stiffnesses[0]][0])
+    with report.open("w") as f:
+        f.write("FaceGearSplit against seed 002 Fig. 5: load sharing N max F / sum F per stage (static start | mean over 0.03-0.06 s)\n")
+        f.write("compound shaft k (N m/rad)  " + "  ".join(f"{s:>22}" for s in stages) + "\n")
+        for k, (static, mean) in rows.items():
+            f.write(f"{k:26.3g}  " + "  ".join(f"{static[s]:10.5f} | {mean[s]:9.5f}" for s in stages) + "\n")
+        f.write(f"input stage at compound k 2e6, split-torque shafts 5e4 / 5e6: {soft['input_stage']:.5f} / {stiff['input_stage']:.5f}\n")
+    for side in ("right", "left"):
+        for stage in (f"{side}_split", f"{side}_confluence"):
+            for which in (0, 1):
+                values = [rows[k][which][stage] for k in stiffnesses]
+                assert all(b > a for a, b in zip(values, values[1:])), (stage, which, values)
+            assert rows[stiffnesses[-1]][0][stage] > rows[stiffnesses[0]][0][stage] + 0.05, stage
+        for k in stiffnesses:
+            assert rows[k][0][f"{side}_split"] == pytest.approx(rows[k][0][f"{side}_confluence"], rel=1e-9)
+    assert soft["input_stage"] - 1 < 0.5 * (stiff["input_stage"] - 1), (soft, stiff)

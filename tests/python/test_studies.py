@@ -146,7 +146,7 @@ class _Page(html.parser.HTMLParser):
             self.code.append(data)
 
 
-@pytest.mark.parametrize("name", ["GearPair", "EvReducer", "SplitTorque", "DoubleInputSplit", "AutomaticD4"])
+@pytest.mark.parametrize("name", ["GearPair", "EvReducer", "SplitTorque", "DoubleInputSplit", "FaceGearSplit", "AutomaticD4"])
 def test_documentation_lists_every_variable_and_draws_the_train(name):
     path = fmu_path(name)
     with zipfile.ZipFile(path) as z:

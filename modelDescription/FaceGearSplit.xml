@@ -1,0 +1,3036 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="FaceGearSplit" guid="{06df4233-8de9-d7a5-ac6b-b769fc5c8eac}" description="Face-gear / spur double split drive (seed 002): input pinion, two face gears, four compound gears, output gear; stages input_stage, &lt;side&gt;_split, &lt;side&gt;_confluence" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="FaceGearSplit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="um" factor="1e6"/>
+      <DisplayUnit name="mm" factor="1e3"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="1e-3"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="lifecycle and step events"/>
+    <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
+    <Category name="logStatusError" description="calls that returned fmi2Error, with the reason"/>
+    <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
+    <Category name="logAll" description="everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="0.05" stepSize="1e-4"/>
+  <ModelVariables>
+    <ScalarVariable name="input.speed" valueReference="0" description="prescribed speed at port input" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5" start="628.3185307179587"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.torque" valueReference="1" description="torque the port shaft applies to the train at input, positive in the running direction" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.angle" valueReference="2" description="angle of port node input" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_shaft.torque" valueReference="3" description="torque applied at port output_shaft, positive in the running direction (a load is negative)" causality="input" variability="continuous">
+      <Real unit="N.m" min="-1e10" max="1e10" start="-28294"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_shaft.speed" valueReference="4" description="speed of port node output_shaft" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_shaft.angle" valueReference="5" description="angle of port node output_shaft" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.dte" valueReference="6" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.force" valueReference="7" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.stiffness" valueReference="8" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.ste" valueReference="9" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.dte_rms" valueReference="10" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.dte_pp" valueReference="11" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.contact" valueReference="12" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.force_max" valueReference="13" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.dte" valueReference="14" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.force" valueReference="15" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.stiffness" valueReference="16" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.ste" valueReference="17" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.dte_rms" valueReference="18" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.dte_pp" valueReference="19" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.contact" valueReference="20" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.force_max" valueReference="21" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.dte" valueReference="22" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.force" valueReference="23" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.stiffness" valueReference="24" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.ste" valueReference="25" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.dte_rms" valueReference="26" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.dte_pp" valueReference="27" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.contact" valueReference="28" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.force_max" valueReference="29" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.dte" valueReference="30" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.force" valueReference="31" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.stiffness" valueReference="32" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.ste" valueReference="33" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.dte_rms" valueReference="34" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.dte_pp" valueReference="35" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.contact" valueReference="36" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.force_max" valueReference="37" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.dte" valueReference="38" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.force" valueReference="39" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.stiffness" valueReference="40" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.ste" valueReference="41" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.dte_rms" valueReference="42" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.dte_pp" valueReference="43" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.contact" valueReference="44" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.force_max" valueReference="45" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.dte" valueReference="46" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.force" valueReference="47" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.stiffness" valueReference="48" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.ste" valueReference="49" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.dte_rms" valueReference="50" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.dte_pp" valueReference="51" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.contact" valueReference="52" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.force_max" valueReference="53" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.dte" valueReference="54" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.force" valueReference="55" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.stiffness" valueReference="56" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.ste" valueReference="57" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.dte_rms" valueReference="58" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.dte_pp" valueReference="59" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.contact" valueReference="60" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.force_max" valueReference="61" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.dte" valueReference="62" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.force" valueReference="63" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.stiffness" valueReference="64" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.ste" valueReference="65" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.dte_rms" valueReference="66" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.dte_pp" valueReference="67" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.contact" valueReference="68" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.force_max" valueReference="69" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.dte" valueReference="70" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.force" valueReference="71" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.stiffness" valueReference="72" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.ste" valueReference="73" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.dte_rms" valueReference="74" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.dte_pp" valueReference="75" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.contact" valueReference="76" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.force_max" valueReference="77" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.dte" valueReference="78" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.force" valueReference="79" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.stiffness" valueReference="80" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.ste" valueReference="81" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.dte_rms" valueReference="82" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.dte_pp" valueReference="83" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.contact" valueReference="84" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.force_max" valueReference="85" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_bearing.fx" valueReference="86" description="force bearing input_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_bearing.fy" valueReference="87" description="force bearing input_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_bearing.fz" valueReference="88" description="force bearing input_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_bearing.fx" valueReference="89" description="force bearing right_split_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_bearing.fy" valueReference="90" description="force bearing right_split_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_bearing.fz" valueReference="91" description="force bearing right_split_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_bearing.fx" valueReference="92" description="force bearing left_split_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_bearing.fy" valueReference="93" description="force bearing left_split_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_bearing.fz" valueReference="94" description="force bearing left_split_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_bearing.fx" valueReference="95" description="force bearing right_1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_bearing.fy" valueReference="96" description="force bearing right_1_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_bearing.fz" valueReference="97" description="force bearing right_1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_bearing.fx" valueReference="98" description="force bearing right_2_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_bearing.fy" valueReference="99" description="force bearing right_2_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_bearing.fz" valueReference="100" description="force bearing right_2_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_bearing.fx" valueReference="101" description="force bearing left_1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_bearing.fy" valueReference="102" description="force bearing left_1_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_bearing.fz" valueReference="103" description="force bearing left_1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_bearing.fx" valueReference="104" description="force bearing left_2_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_bearing.fy" valueReference="105" description="force bearing left_2_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_bearing.fz" valueReference="106" description="force bearing left_2_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_bearing.fx" valueReference="107" description="force bearing output_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_bearing.fy" valueReference="108" description="force bearing output_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_bearing.fz" valueReference="109" description="force bearing output_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_pinion.x" valueReference="110" description="translation of the body of gear input_pinion along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_pinion.y" valueReference="111" description="translation of the body of gear input_pinion along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_pinion.z" valueReference="112" description="translation of the body of gear input_pinion along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_pinion.speed" valueReference="113" description="speed of gear input_pinion" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_face.x" valueReference="114" description="translation of the body of gear right_face along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_face.y" valueReference="115" description="translation of the body of gear right_face along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_face.z" valueReference="116" description="translation of the body of gear right_face along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_face.speed" valueReference="117" description="speed of gear right_face" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_face.x" valueReference="118" description="translation of the body of gear left_face along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_face.y" valueReference="119" description="translation of the body of gear left_face along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_face.z" valueReference="120" description="translation of the body of gear left_face along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_face.speed" valueReference="121" description="speed of gear left_face" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_pinion.x" valueReference="122" description="translation of the body of gear right_split_pinion along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_pinion.y" valueReference="123" description="translation of the body of gear right_split_pinion along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_pinion.z" valueReference="124" description="translation of the body of gear right_split_pinion along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_pinion.speed" valueReference="125" description="speed of gear right_split_pinion" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_pinion.x" valueReference="126" description="translation of the body of gear left_split_pinion along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_pinion.y" valueReference="127" description="translation of the body of gear left_split_pinion along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_pinion.z" valueReference="128" description="translation of the body of gear left_split_pinion along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_pinion.speed" valueReference="129" description="speed of gear left_split_pinion" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_spur.x" valueReference="130" description="translation of the body of gear right_1_spur along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_spur.y" valueReference="131" description="translation of the body of gear right_1_spur along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_spur.z" valueReference="132" description="translation of the body of gear right_1_spur along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_spur.speed" valueReference="133" description="speed of gear right_1_spur" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_spur.x" valueReference="134" description="translation of the body of gear right_2_spur along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_spur.y" valueReference="135" description="translation of the body of gear right_2_spur along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_spur.z" valueReference="136" description="translation of the body of gear right_2_spur along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_spur.speed" valueReference="137" description="speed of gear right_2_spur" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_spur.x" valueReference="138" description="translation of the body of gear left_1_spur along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_spur.y" valueReference="139" description="translation of the body of gear left_1_spur along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_spur.z" valueReference="140" description="translation of the body of gear left_1_spur along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_spur.speed" valueReference="141" description="speed of gear left_1_spur" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_spur.x" valueReference="142" description="translation of the body of gear left_2_spur along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_spur.y" valueReference="143" description="translation of the body of gear left_2_spur along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_spur.z" valueReference="144" description="translation of the body of gear left_2_spur along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_spur.speed" valueReference="145" description="speed of gear left_2_spur" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_pinion.x" valueReference="146" description="translation of the body of gear right_1_pinion along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_pinion.y" valueReference="147" description="translation of the body of gear right_1_pinion along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_pinion.z" valueReference="148" description="translation of the body of gear right_1_pinion along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_pinion.speed" valueReference="149" description="speed of gear right_1_pinion" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_pinion.x" valueReference="150" description="translation of the body of gear right_2_pinion along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_pinion.y" valueReference="151" description="translation of the body of gear right_2_pinion along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_pinion.z" valueReference="152" description="translation of the body of gear right_2_pinion along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_pinion.speed" valueReference="153" description="speed of gear right_2_pinion" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_pinion.x" valueReference="154" description="translation of the body of gear left_1_pinion along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_pinion.y" valueReference="155" description="translation of the body of gear left_1_pinion along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_pinion.z" valueReference="156" description="translation of the body of gear left_1_pinion along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_pinion.speed" valueReference="157" description="speed of gear left_1_pinion" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_pinion.x" valueReference="158" description="translation of the body of gear left_2_pinion along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_pinion.y" valueReference="159" description="translation of the body of gear left_2_pinion along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_pinion.z" valueReference="160" description="translation of the body of gear left_2_pinion along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_pinion.speed" valueReference="161" description="speed of gear left_2_pinion" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.x" valueReference="162" description="translation of the body of gear output along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.y" valueReference="163" description="translation of the body of gear output along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.z" valueReference="164" description="translation of the body of gear output along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.speed" valueReference="165" description="speed of gear output" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_stage.load_sharing" valueReference="166" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_stage.load_sharing_period" valueReference="167" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split.load_sharing" valueReference="168" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split.load_sharing_period" valueReference="169" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split.load_sharing" valueReference="170" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split.load_sharing_period" valueReference="171" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence.load_sharing" valueReference="172" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence.load_sharing_period" valueReference="173" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence.load_sharing" valueReference="174" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence.load_sharing_period" valueReference="175" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].frequency" valueReference="176" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].torsional" valueReference="177" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].lateral" valueReference="178" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].axial" valueReference="179" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].mesh_strain" valueReference="180" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].bearing_strain" valueReference="181" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].part" valueReference="182" description="part with the largest share of the kinetic energy of mode 1: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].frequency" valueReference="183" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].torsional" valueReference="184" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].lateral" valueReference="185" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].axial" valueReference="186" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].mesh_strain" valueReference="187" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].bearing_strain" valueReference="188" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].part" valueReference="189" description="part with the largest share of the kinetic energy of mode 2: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].frequency" valueReference="190" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].torsional" valueReference="191" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].lateral" valueReference="192" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].axial" valueReference="193" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].mesh_strain" valueReference="194" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].bearing_strain" valueReference="195" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].part" valueReference="196" description="part with the largest share of the kinetic energy of mode 3: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].frequency" valueReference="197" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].torsional" valueReference="198" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].lateral" valueReference="199" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].axial" valueReference="200" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].mesh_strain" valueReference="201" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].bearing_strain" valueReference="202" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].part" valueReference="203" description="part with the largest share of the kinetic energy of mode 4: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].frequency" valueReference="204" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].torsional" valueReference="205" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].lateral" valueReference="206" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].axial" valueReference="207" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].mesh_strain" valueReference="208" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].bearing_strain" valueReference="209" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].part" valueReference="210" description="part with the largest share of the kinetic energy of mode 5: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].frequency" valueReference="211" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].torsional" valueReference="212" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].lateral" valueReference="213" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].axial" valueReference="214" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].mesh_strain" valueReference="215" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].bearing_strain" valueReference="216" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].part" valueReference="217" description="part with the largest share of the kinetic energy of mode 6: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].frequency" valueReference="218" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].torsional" valueReference="219" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].lateral" valueReference="220" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].axial" valueReference="221" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].mesh_strain" valueReference="222" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].bearing_strain" valueReference="223" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].part" valueReference="224" description="part with the largest share of the kinetic energy of mode 7: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].frequency" valueReference="225" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].torsional" valueReference="226" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].lateral" valueReference="227" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].axial" valueReference="228" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].mesh_strain" valueReference="229" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].bearing_strain" valueReference="230" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].part" valueReference="231" description="part with the largest share of the kinetic energy of mode 8: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].frequency" valueReference="232" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].torsional" valueReference="233" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].lateral" valueReference="234" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].axial" valueReference="235" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].mesh_strain" valueReference="236" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].bearing_strain" valueReference="237" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].part" valueReference="238" description="part with the largest share of the kinetic energy of mode 9: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].frequency" valueReference="239" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].torsional" valueReference="240" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].lateral" valueReference="241" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].axial" valueReference="242" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].mesh_strain" valueReference="243" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].bearing_strain" valueReference="244" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].part" valueReference="245" description="part with the largest share of the kinetic energy of mode 10: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].frequency" valueReference="246" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].torsional" valueReference="247" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].lateral" valueReference="248" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].axial" valueReference="249" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].mesh_strain" valueReference="250" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].bearing_strain" valueReference="251" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].part" valueReference="252" description="part with the largest share of the kinetic energy of mode 11: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].frequency" valueReference="253" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].torsional" valueReference="254" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].lateral" valueReference="255" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].axial" valueReference="256" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].mesh_strain" valueReference="257" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].bearing_strain" valueReference="258" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].part" valueReference="259" description="part with the largest share of the kinetic energy of mode 12: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].frequency" valueReference="260" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].torsional" valueReference="261" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].lateral" valueReference="262" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].axial" valueReference="263" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].mesh_strain" valueReference="264" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].bearing_strain" valueReference="265" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].part" valueReference="266" description="part with the largest share of the kinetic energy of mode 13: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].frequency" valueReference="267" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].torsional" valueReference="268" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].lateral" valueReference="269" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].axial" valueReference="270" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].mesh_strain" valueReference="271" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].bearing_strain" valueReference="272" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].part" valueReference="273" description="part with the largest share of the kinetic energy of mode 14: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].frequency" valueReference="274" description="natural frequency 15 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].torsional" valueReference="275" description="fraction of the kinetic energy of mode 15 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].lateral" valueReference="276" description="fraction of the kinetic energy of mode 15 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].axial" valueReference="277" description="fraction of the kinetic energy of mode 15 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].mesh_strain" valueReference="278" description="fraction of the strain energy of mode 15 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].bearing_strain" valueReference="279" description="fraction of the strain energy of mode 15 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].part" valueReference="280" description="part with the largest share of the kinetic energy of mode 15: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].frequency" valueReference="281" description="natural frequency 16 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].torsional" valueReference="282" description="fraction of the kinetic energy of mode 16 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].lateral" valueReference="283" description="fraction of the kinetic energy of mode 16 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].axial" valueReference="284" description="fraction of the kinetic energy of mode 16 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].mesh_strain" valueReference="285" description="fraction of the strain energy of mode 16 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].bearing_strain" valueReference="286" description="fraction of the strain energy of mode 16 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].part" valueReference="287" description="part with the largest share of the kinetic energy of mode 16: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].frequency" valueReference="288" description="natural frequency 17 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].torsional" valueReference="289" description="fraction of the kinetic energy of mode 17 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].lateral" valueReference="290" description="fraction of the kinetic energy of mode 17 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].axial" valueReference="291" description="fraction of the kinetic energy of mode 17 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].mesh_strain" valueReference="292" description="fraction of the strain energy of mode 17 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].bearing_strain" valueReference="293" description="fraction of the strain energy of mode 17 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].part" valueReference="294" description="part with the largest share of the kinetic energy of mode 17: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].frequency" valueReference="295" description="natural frequency 18 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].torsional" valueReference="296" description="fraction of the kinetic energy of mode 18 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].lateral" valueReference="297" description="fraction of the kinetic energy of mode 18 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].axial" valueReference="298" description="fraction of the kinetic energy of mode 18 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].mesh_strain" valueReference="299" description="fraction of the strain energy of mode 18 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].bearing_strain" valueReference="300" description="fraction of the strain energy of mode 18 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].part" valueReference="301" description="part with the largest share of the kinetic energy of mode 18: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].frequency" valueReference="302" description="natural frequency 19 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].torsional" valueReference="303" description="fraction of the kinetic energy of mode 19 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].lateral" valueReference="304" description="fraction of the kinetic energy of mode 19 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].axial" valueReference="305" description="fraction of the kinetic energy of mode 19 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].mesh_strain" valueReference="306" description="fraction of the strain energy of mode 19 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].bearing_strain" valueReference="307" description="fraction of the strain energy of mode 19 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].part" valueReference="308" description="part with the largest share of the kinetic energy of mode 19: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].frequency" valueReference="309" description="natural frequency 20 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].torsional" valueReference="310" description="fraction of the kinetic energy of mode 20 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].lateral" valueReference="311" description="fraction of the kinetic energy of mode 20 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].axial" valueReference="312" description="fraction of the kinetic energy of mode 20 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].mesh_strain" valueReference="313" description="fraction of the strain energy of mode 20 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].bearing_strain" valueReference="314" description="fraction of the strain energy of mode 20 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].part" valueReference="315" description="part with the largest share of the kinetic energy of mode 20: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].frequency" valueReference="316" description="natural frequency 21 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].torsional" valueReference="317" description="fraction of the kinetic energy of mode 21 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].lateral" valueReference="318" description="fraction of the kinetic energy of mode 21 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].axial" valueReference="319" description="fraction of the kinetic energy of mode 21 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].mesh_strain" valueReference="320" description="fraction of the strain energy of mode 21 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].bearing_strain" valueReference="321" description="fraction of the strain energy of mode 21 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].part" valueReference="322" description="part with the largest share of the kinetic energy of mode 21: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].frequency" valueReference="323" description="natural frequency 22 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].torsional" valueReference="324" description="fraction of the kinetic energy of mode 22 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].lateral" valueReference="325" description="fraction of the kinetic energy of mode 22 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].axial" valueReference="326" description="fraction of the kinetic energy of mode 22 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].mesh_strain" valueReference="327" description="fraction of the strain energy of mode 22 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].bearing_strain" valueReference="328" description="fraction of the strain energy of mode 22 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].part" valueReference="329" description="part with the largest share of the kinetic energy of mode 22: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].frequency" valueReference="330" description="natural frequency 23 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].torsional" valueReference="331" description="fraction of the kinetic energy of mode 23 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].lateral" valueReference="332" description="fraction of the kinetic energy of mode 23 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].axial" valueReference="333" description="fraction of the kinetic energy of mode 23 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].mesh_strain" valueReference="334" description="fraction of the strain energy of mode 23 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].bearing_strain" valueReference="335" description="fraction of the strain energy of mode 23 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].part" valueReference="336" description="part with the largest share of the kinetic energy of mode 23: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].frequency" valueReference="337" description="natural frequency 24 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].torsional" valueReference="338" description="fraction of the kinetic energy of mode 24 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].lateral" valueReference="339" description="fraction of the kinetic energy of mode 24 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].axial" valueReference="340" description="fraction of the kinetic energy of mode 24 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].mesh_strain" valueReference="341" description="fraction of the strain energy of mode 24 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].bearing_strain" valueReference="342" description="fraction of the strain energy of mode 24 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].part" valueReference="343" description="part with the largest share of the kinetic energy of mode 24: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].frequency" valueReference="344" description="natural frequency 25 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].torsional" valueReference="345" description="fraction of the kinetic energy of mode 25 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].lateral" valueReference="346" description="fraction of the kinetic energy of mode 25 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].axial" valueReference="347" description="fraction of the kinetic energy of mode 25 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].mesh_strain" valueReference="348" description="fraction of the strain energy of mode 25 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].bearing_strain" valueReference="349" description="fraction of the strain energy of mode 25 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].part" valueReference="350" description="part with the largest share of the kinetic energy of mode 25: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].frequency" valueReference="351" description="natural frequency 26 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].torsional" valueReference="352" description="fraction of the kinetic energy of mode 26 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].lateral" valueReference="353" description="fraction of the kinetic energy of mode 26 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].axial" valueReference="354" description="fraction of the kinetic energy of mode 26 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].mesh_strain" valueReference="355" description="fraction of the strain energy of mode 26 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].bearing_strain" valueReference="356" description="fraction of the strain energy of mode 26 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].part" valueReference="357" description="part with the largest share of the kinetic energy of mode 26: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].frequency" valueReference="358" description="natural frequency 27 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].torsional" valueReference="359" description="fraction of the kinetic energy of mode 27 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].lateral" valueReference="360" description="fraction of the kinetic energy of mode 27 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].axial" valueReference="361" description="fraction of the kinetic energy of mode 27 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].mesh_strain" valueReference="362" description="fraction of the strain energy of mode 27 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].bearing_strain" valueReference="363" description="fraction of the strain energy of mode 27 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].part" valueReference="364" description="part with the largest share of the kinetic energy of mode 27: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].frequency" valueReference="365" description="natural frequency 28 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].torsional" valueReference="366" description="fraction of the kinetic energy of mode 28 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].lateral" valueReference="367" description="fraction of the kinetic energy of mode 28 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].axial" valueReference="368" description="fraction of the kinetic energy of mode 28 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].mesh_strain" valueReference="369" description="fraction of the strain energy of mode 28 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].bearing_strain" valueReference="370" description="fraction of the strain energy of mode 28 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].part" valueReference="371" description="part with the largest share of the kinetic energy of mode 28: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[29].frequency" valueReference="372" description="natural frequency 29 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[29].torsional" valueReference="373" description="fraction of the kinetic energy of mode 29 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[29].lateral" valueReference="374" description="fraction of the kinetic energy of mode 29 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[29].axial" valueReference="375" description="fraction of the kinetic energy of mode 29 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[29].mesh_strain" valueReference="376" description="fraction of the strain energy of mode 29 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[29].bearing_strain" valueReference="377" description="fraction of the strain energy of mode 29 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[29].part" valueReference="378" description="part with the largest share of the kinetic energy of mode 29: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[30].frequency" valueReference="379" description="natural frequency 30 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[30].torsional" valueReference="380" description="fraction of the kinetic energy of mode 30 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[30].lateral" valueReference="381" description="fraction of the kinetic energy of mode 30 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[30].axial" valueReference="382" description="fraction of the kinetic energy of mode 30 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[30].mesh_strain" valueReference="383" description="fraction of the strain energy of mode 30 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[30].bearing_strain" valueReference="384" description="fraction of the strain energy of mode 30 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[30].part" valueReference="385" description="part with the largest share of the kinetic energy of mode 30: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[31].frequency" valueReference="386" description="natural frequency 31 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[31].torsional" valueReference="387" description="fraction of the kinetic energy of mode 31 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[31].lateral" valueReference="388" description="fraction of the kinetic energy of mode 31 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[31].axial" valueReference="389" description="fraction of the kinetic energy of mode 31 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[31].mesh_strain" valueReference="390" description="fraction of the strain energy of mode 31 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[31].bearing_strain" valueReference="391" description="fraction of the strain energy of mode 31 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[31].part" valueReference="392" description="part with the largest share of the kinetic energy of mode 31: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[32].frequency" valueReference="393" description="natural frequency 32 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[32].torsional" valueReference="394" description="fraction of the kinetic energy of mode 32 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[32].lateral" valueReference="395" description="fraction of the kinetic energy of mode 32 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[32].axial" valueReference="396" description="fraction of the kinetic energy of mode 32 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[32].mesh_strain" valueReference="397" description="fraction of the strain energy of mode 32 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[32].bearing_strain" valueReference="398" description="fraction of the strain energy of mode 32 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[32].part" valueReference="399" description="part with the largest share of the kinetic energy of mode 32: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[33].frequency" valueReference="400" description="natural frequency 33 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[33].torsional" valueReference="401" description="fraction of the kinetic energy of mode 33 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[33].lateral" valueReference="402" description="fraction of the kinetic energy of mode 33 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[33].axial" valueReference="403" description="fraction of the kinetic energy of mode 33 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[33].mesh_strain" valueReference="404" description="fraction of the strain energy of mode 33 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[33].bearing_strain" valueReference="405" description="fraction of the strain energy of mode 33 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[33].part" valueReference="406" description="part with the largest share of the kinetic energy of mode 33: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_pinion.base_radius" valueReference="407" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_face.base_radius" valueReference="408" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_face.base_radius" valueReference="409" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_pinion.base_radius" valueReference="410" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_pinion.base_radius" valueReference="411" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_spur.base_radius" valueReference="412" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_spur.base_radius" valueReference="413" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_spur.base_radius" valueReference="414" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_spur.base_radius" valueReference="415" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_pinion.base_radius" valueReference="416" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_pinion.base_radius" valueReference="417" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_pinion.base_radius" valueReference="418" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_pinion.base_radius" valueReference="419" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.base_radius" valueReference="420" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.base_helix_angle" valueReference="421" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.contact_ratio" valueReference="422" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.transverse_contact_ratio" valueReference="423" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.overlap_ratio" valueReference="424" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.working_pressure_angle" valueReference="425" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.base_helix_angle" valueReference="426" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.contact_ratio" valueReference="427" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.transverse_contact_ratio" valueReference="428" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.overlap_ratio" valueReference="429" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.working_pressure_angle" valueReference="430" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.base_helix_angle" valueReference="431" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.contact_ratio" valueReference="432" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.transverse_contact_ratio" valueReference="433" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.overlap_ratio" valueReference="434" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.working_pressure_angle" valueReference="435" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.k_mean" valueReference="436" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.base_helix_angle" valueReference="437" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.contact_ratio" valueReference="438" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.transverse_contact_ratio" valueReference="439" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.overlap_ratio" valueReference="440" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.working_pressure_angle" valueReference="441" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.k_mean" valueReference="442" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.base_helix_angle" valueReference="443" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.contact_ratio" valueReference="444" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.transverse_contact_ratio" valueReference="445" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.overlap_ratio" valueReference="446" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.working_pressure_angle" valueReference="447" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.k_mean" valueReference="448" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.base_helix_angle" valueReference="449" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.contact_ratio" valueReference="450" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.transverse_contact_ratio" valueReference="451" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.overlap_ratio" valueReference="452" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.working_pressure_angle" valueReference="453" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.k_mean" valueReference="454" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.base_helix_angle" valueReference="455" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.contact_ratio" valueReference="456" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.transverse_contact_ratio" valueReference="457" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.overlap_ratio" valueReference="458" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.working_pressure_angle" valueReference="459" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.k_mean" valueReference="460" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.base_helix_angle" valueReference="461" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.contact_ratio" valueReference="462" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.transverse_contact_ratio" valueReference="463" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.overlap_ratio" valueReference="464" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.working_pressure_angle" valueReference="465" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.k_mean" valueReference="466" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.base_helix_angle" valueReference="467" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.contact_ratio" valueReference="468" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.transverse_contact_ratio" valueReference="469" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.overlap_ratio" valueReference="470" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.working_pressure_angle" valueReference="471" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.k_mean" valueReference="472" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.base_helix_angle" valueReference="473" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.contact_ratio" valueReference="474" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.transverse_contact_ratio" valueReference="475" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.overlap_ratio" valueReference="476" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.working_pressure_angle" valueReference="477" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.k_mean" valueReference="478" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="-1e14" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_pinion.teeth" valueReference="479" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="25"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_pinion.normal_module" valueReference="480" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="3e-3"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_pinion.normal_pressure_angle" valueReference="481" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.4363323129985824"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_pinion.helix_angle" valueReference="482" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_pinion.face_width" valueReference="483" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.04"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_pinion.profile_shift" valueReference="484" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_pinion.addendum_coefficient" valueReference="485" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_pinion.dedendum_coefficient" valueReference="486" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_pinion.mass" valueReference="487" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="1.165255985124624"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_pinion.inertia" valueReference="488" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.504119128672714e-4"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_face.teeth" valueReference="489" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_face.normal_module" valueReference="490" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="3e-3"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_face.normal_pressure_angle" valueReference="491" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.4363323129985824"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_face.helix_angle" valueReference="492" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_face.face_width" valueReference="493" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.04"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_face.profile_shift" valueReference="494" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_face.addendum_coefficient" valueReference="495" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_face.dedendum_coefficient" valueReference="496" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_face.mass" valueReference="497" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_face.inertia" valueReference="498" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.09"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_face.teeth" valueReference="499" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_face.normal_module" valueReference="500" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="3e-3"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_face.normal_pressure_angle" valueReference="501" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.4363323129985824"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_face.helix_angle" valueReference="502" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_face.face_width" valueReference="503" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.04"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_face.profile_shift" valueReference="504" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_face.addendum_coefficient" valueReference="505" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_face.dedendum_coefficient" valueReference="506" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_face.mass" valueReference="507" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_face.inertia" valueReference="508" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.09"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_pinion.teeth" valueReference="509" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="27"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_pinion.normal_module" valueReference="510" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_pinion.normal_pressure_angle" valueReference="511" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_pinion.helix_angle" valueReference="512" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_pinion.face_width" valueReference="513" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_pinion.profile_shift" valueReference="514" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_pinion.addendum_coefficient" valueReference="515" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_pinion.dedendum_coefficient" valueReference="516" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_pinion.mass" valueReference="517" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="2.2596872182433274"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_pinion.inertia" valueReference="518" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.00297438391623835"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_pinion.teeth" valueReference="519" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="27"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_pinion.normal_module" valueReference="520" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_pinion.normal_pressure_angle" valueReference="521" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_pinion.helix_angle" valueReference="522" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_pinion.face_width" valueReference="523" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_pinion.profile_shift" valueReference="524" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_pinion.addendum_coefficient" valueReference="525" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_pinion.dedendum_coefficient" valueReference="526" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_pinion.mass" valueReference="527" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="2.2596872182433274"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_pinion.inertia" valueReference="528" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.00297438391623835"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_spur.teeth" valueReference="529" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="60"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_spur.normal_module" valueReference="530" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_spur.normal_pressure_angle" valueReference="531" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_spur.helix_angle" valueReference="532" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_spur.face_width" valueReference="533" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_spur.profile_shift" valueReference="534" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_spur.addendum_coefficient" valueReference="535" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_spur.dedendum_coefficient" valueReference="536" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_spur.mass" valueReference="537" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_spur.inertia" valueReference="538" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_spur.teeth" valueReference="539" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="60"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_spur.normal_module" valueReference="540" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_spur.normal_pressure_angle" valueReference="541" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_spur.helix_angle" valueReference="542" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_spur.face_width" valueReference="543" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_spur.profile_shift" valueReference="544" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_spur.addendum_coefficient" valueReference="545" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_spur.dedendum_coefficient" valueReference="546" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_spur.mass" valueReference="547" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_spur.inertia" valueReference="548" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_spur.teeth" valueReference="549" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="60"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_spur.normal_module" valueReference="550" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_spur.normal_pressure_angle" valueReference="551" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_spur.helix_angle" valueReference="552" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_spur.face_width" valueReference="553" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_spur.profile_shift" valueReference="554" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_spur.addendum_coefficient" valueReference="555" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_spur.dedendum_coefficient" valueReference="556" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_spur.mass" valueReference="557" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_spur.inertia" valueReference="558" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_spur.teeth" valueReference="559" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="60"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_spur.normal_module" valueReference="560" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_spur.normal_pressure_angle" valueReference="561" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_spur.helix_angle" valueReference="562" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_spur.face_width" valueReference="563" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_spur.profile_shift" valueReference="564" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_spur.addendum_coefficient" valueReference="565" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_spur.dedendum_coefficient" valueReference="566" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_spur.mass" valueReference="567" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_spur.inertia" valueReference="568" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_pinion.teeth" valueReference="569" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="25"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_pinion.normal_module" valueReference="570" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="4e-3"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_pinion.normal_pressure_angle" valueReference="571" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_pinion.helix_angle" valueReference="572" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_pinion.face_width" valueReference="573" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_pinion.profile_shift" valueReference="574" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_pinion.addendum_coefficient" valueReference="575" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_pinion.dedendum_coefficient" valueReference="576" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_pinion.mass" valueReference="577" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="3.107349293665665"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_pinion.inertia" valueReference="578" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.004505656475815215"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_pinion.teeth" valueReference="579" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="25"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_pinion.normal_module" valueReference="580" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="4e-3"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_pinion.normal_pressure_angle" valueReference="581" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_pinion.helix_angle" valueReference="582" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_pinion.face_width" valueReference="583" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_pinion.profile_shift" valueReference="584" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_pinion.addendum_coefficient" valueReference="585" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_pinion.dedendum_coefficient" valueReference="586" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_pinion.mass" valueReference="587" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="3.107349293665665"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_pinion.inertia" valueReference="588" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.004505656475815215"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_pinion.teeth" valueReference="589" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="25"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_pinion.normal_module" valueReference="590" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="4e-3"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_pinion.normal_pressure_angle" valueReference="591" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_pinion.helix_angle" valueReference="592" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_pinion.face_width" valueReference="593" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_pinion.profile_shift" valueReference="594" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_pinion.addendum_coefficient" valueReference="595" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_pinion.dedendum_coefficient" valueReference="596" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_pinion.mass" valueReference="597" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="3.107349293665665"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_pinion.inertia" valueReference="598" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.004505656475815215"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_pinion.teeth" valueReference="599" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="25"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_pinion.normal_module" valueReference="600" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="4e-3"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_pinion.normal_pressure_angle" valueReference="601" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_pinion.helix_angle" valueReference="602" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_pinion.face_width" valueReference="603" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_pinion.profile_shift" valueReference="604" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_pinion.addendum_coefficient" valueReference="605" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_pinion.dedendum_coefficient" valueReference="606" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_pinion.mass" valueReference="607" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="3.107349293665665"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_pinion.inertia" valueReference="608" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.004505656475815215"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.teeth" valueReference="609" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="3" max="1000000" start="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.normal_module" valueReference="610" description="normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="4e-3"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.normal_pressure_angle" valueReference="611" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.helix_angle" valueReference="612" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.face_width" valueReference="613" description="face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.profile_shift" valueReference="614" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.addendum_coefficient" valueReference="615" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.dedendum_coefficient" valueReference="616" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.5" max="2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.mass" valueReference="617" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e7" start="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.inertia" valueReference="618" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.35"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_bearing.kx" valueReference="619" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_bearing.kz" valueReference="620" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_bearing.damping_ratio" valueReference="621" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_bearing.kx" valueReference="622" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_bearing.ky" valueReference="623" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_bearing.kz" valueReference="624" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="3e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_bearing.damping_ratio" valueReference="625" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_bearing.kx" valueReference="626" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_bearing.ky" valueReference="627" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_bearing.kz" valueReference="628" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="3e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_bearing.damping_ratio" valueReference="629" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_bearing.kx" valueReference="630" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_bearing.ky" valueReference="631" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_bearing.damping_ratio" valueReference="632" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_bearing.kx" valueReference="633" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_bearing.ky" valueReference="634" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_bearing.damping_ratio" valueReference="635" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_bearing.kx" valueReference="636" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_bearing.ky" valueReference="637" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_bearing.damping_ratio" valueReference="638" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_bearing.kx" valueReference="639" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_bearing.ky" valueReference="640" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_bearing.damping_ratio" valueReference="641" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_bearing.kx" valueReference="642" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_bearing.ky" valueReference="643" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_bearing.damping_ratio" valueReference="644" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_torsion.k" valueReference="645" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_torsion.damping_ratio" valueReference="646" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_torsion.k" valueReference="647" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_torsion.damping_ratio" valueReference="648" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_shaft.k" valueReference="649" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_shaft.damping_ratio" valueReference="650" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_shaft.k" valueReference="651" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_shaft.damping_ratio" valueReference="652" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_shaft.k" valueReference="653" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_shaft.damping_ratio" valueReference="654" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_shaft.k" valueReference="655" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_shaft.damping_ratio" valueReference="656" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.installation_angle" valueReference="657" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.center_distance" valueReference="658" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.k_mean" valueReference="659" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5.6e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.k_scale" valueReference="660" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.ripple_scale" valueReference="661" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.te_scale" valueReference="662" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.te_amplitude" valueReference="663" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.te_phase" valueReference="664" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.ste_mean" valueReference="665" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.damping_ratio" valueReference="666" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.backlash" valueReference="667" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.phase" valueReference="668" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.installation_angle" valueReference="669" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="4.71238898038469"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.center_distance" valueReference="670" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.k_mean" valueReference="671" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e14" start="5.6e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.k_scale" valueReference="672" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.ripple_scale" valueReference="673" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.te_scale" valueReference="674" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.te_amplitude" valueReference="675" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.te_phase" valueReference="676" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.ste_mean" valueReference="677" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.damping_ratio" valueReference="678" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.backlash" valueReference="679" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.phase" valueReference="680" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.installation_angle" valueReference="681" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.02621135470645084"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.center_distance" valueReference="682" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.15225"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.k_scale" valueReference="683" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.ripple_scale" valueReference="684" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.te_scale" valueReference="685" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.te_amplitude" valueReference="686" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.te_phase" valueReference="687" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.ste_mean" valueReference="688" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.damping_ratio" valueReference="689" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.backlash" valueReference="690" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.phase" valueReference="691" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.installation_angle" valueReference="692" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-0.837775494249798"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.center_distance" valueReference="693" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.15225"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.k_scale" valueReference="694" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.ripple_scale" valueReference="695" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.te_scale" valueReference="696" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.te_amplitude" valueReference="697" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.te_phase" valueReference="698" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.ste_mean" valueReference="699" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.damping_ratio" valueReference="700" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.backlash" valueReference="701" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.phase" valueReference="702" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.installation_angle" valueReference="703" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-0.02621135470645084"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.center_distance" valueReference="704" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.15225"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.k_scale" valueReference="705" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.ripple_scale" valueReference="706" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.te_scale" valueReference="707" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.te_amplitude" valueReference="708" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.te_phase" valueReference="709" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.ste_mean" valueReference="710" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.damping_ratio" valueReference="711" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.backlash" valueReference="712" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.phase" valueReference="713" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.installation_angle" valueReference="714" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.837775494249798"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.center_distance" valueReference="715" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.15225"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.k_scale" valueReference="716" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.ripple_scale" valueReference="717" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.te_scale" valueReference="718" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.te_amplitude" valueReference="719" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.te_phase" valueReference="720" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.ste_mean" valueReference="721" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.damping_ratio" valueReference="722" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.backlash" valueReference="723" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.phase" valueReference="724" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.installation_angle" valueReference="725" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-0.66360559753478"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.center_distance" valueReference="726" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.25000000000000006"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.k_scale" valueReference="727" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.ripple_scale" valueReference="728" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.te_scale" valueReference="729" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.te_amplitude" valueReference="730" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.te_phase" valueReference="731" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.ste_mean" valueReference="732" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.damping_ratio" valueReference="733" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.backlash" valueReference="734" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.phase" valueReference="735" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.installation_angle" valueReference="736" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-0.1479567966793153"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.center_distance" valueReference="737" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.25000000000000006"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.k_scale" valueReference="738" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.ripple_scale" valueReference="739" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.te_scale" valueReference="740" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.te_amplitude" valueReference="741" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.te_phase" valueReference="742" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.ste_mean" valueReference="743" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.damping_ratio" valueReference="744" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.backlash" valueReference="745" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.phase" valueReference="746" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.installation_angle" valueReference="747" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.66360559753478"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.center_distance" valueReference="748" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.25000000000000006"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.k_scale" valueReference="749" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.ripple_scale" valueReference="750" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.te_scale" valueReference="751" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.te_amplitude" valueReference="752" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.te_phase" valueReference="753" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.ste_mean" valueReference="754" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.damping_ratio" valueReference="755" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.backlash" valueReference="756" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.phase" valueReference="757" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.installation_angle" valueReference="758" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.1479567966793153"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.center_distance" valueReference="759" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.25000000000000006"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.k_scale" valueReference="760" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-9" max="1e6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.ripple_scale" valueReference="761" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.te_scale" valueReference="762" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.te_amplitude" valueReference="763" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.te_phase" valueReference="764" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.ste_mean" valueReference="765" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.damping_ratio" valueReference="766" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.backlash" valueReference="767" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.phase" valueReference="768" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.shaft_k" valueReference="769" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="input.shaft_damping_ratio" valueReference="770" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_shaft.inertia" valueReference="771" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1e7" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_shaft.shaft_k" valueReference="772" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_shaft.shaft_damping_ratio" valueReference="773" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.tolerance" valueReference="774" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-14" max="0.01" start="1e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method" valueReference="775" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
+      <Unknown index="434"/>
+      <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
