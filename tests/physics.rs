@@ -1,9 +1,12 @@
 //! Physics checks on the model itself (the FMU-level checks are in tests/python).
 
+mod common;
+
+use common::vibration_energy;
 use geartrain::simulation::Simulation;
 use geartrain::solver::Method;
 use geartrain::train::{preset, Train};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 
 /// The preset with constant stiffness, no static TE and no damping anywhere.
 fn conservative_gear_pair() -> Train {
@@ -23,15 +26,6 @@ fn conservative_gear_pair() -> Train {
     // DTE errors under 0.1 % and lets the energy drift by 2.7e-6 over these 1000 cycles).
     t.solver.tolerance = 1e-7;
     t
-}
-
-/// Vibration energy about the equilibrium u_eq: 1/2 u'^T M u' + 1/2 (u - u_eq)^T K (u - u_eq).
-fn vibration_energy(sim: &Simulation, k: &DMatrix<f64>, u_eq: &DVector<f64>) -> f64 {
-    let n = sim.assembly.dimension();
-    let (u, du) = sim.state().split_at(n);
-    let d = DVector::from_column_slice(u) - u_eq;
-    let du = DVector::from_column_slice(du);
-    0.5 * du.component_mul(&sim.assembly.mass).dot(&du) + 0.5 * d.dot(&(k * &d))
 }
 
 /// The largest relative energy drift over 1000 mesh cycles of free vibration.

@@ -2,6 +2,9 @@
 //! load sharing of equally spaced planets, the energy of free vibration in the turning frame,
 //! and the refusals of sets that cannot be built.
 
+mod common;
+
+use common::vibration_energy;
 use geartrain::physics::assembly::Axis;
 use geartrain::simulation::Simulation;
 use geartrain::train::{preset, Train, PRESET_NAMES};
@@ -118,18 +121,6 @@ fn conservative_set(carrier_rpm: f64) -> Train {
     t
 }
 
-/// The energy of the motion relative to the carrier frame turning at the constant rate Omega
-/// (the Jacobi integral): 1/2 u'^T M u' + 1/2 (u - u_eq)^T (K + K_frame) (u - u_eq), K_frame the
-/// centrifugal softening and the turning pin loads.
-/// The Coriolis forces do no work on it; with constant stiffness and no damping it is constant.
-fn frame_energy(sim: &Simulation, k: &DMatrix<f64>, u_eq: &DVector<f64>) -> f64 {
-    let n = sim.assembly.dimension();
-    let (u, du) = sim.state().split_at(n);
-    let d = DVector::from_column_slice(u) - u_eq;
-    let du = DVector::from_column_slice(du);
-    0.5 * du.component_mul(&sim.assembly.mass).dot(&du) + 0.5 * d.dot(&(k * &d))
-}
-
 #[test]
 fn free_vibration_keeps_its_energy_in_the_turning_carrier_frame() {
     // A fast carrier (the sun at 120000 rpm): Coriolis and centrifugal terms of a few per cent
@@ -148,12 +139,16 @@ fn free_vibration_keeps_its_energy_in_the_turning_carrier_frame() {
     let u_eq = DVector::from_column_slice(&reference.state()[..n]);
     sim.set_port_input(output, half_load);
     let omega = carrier_rpm * std::f64::consts::PI / 30.0;
+    // The energy of the motion relative to the carrier frame turning at the constant rate
+    // Omega (the Jacobi integral) takes K + K_frame, the centrifugal softening and the turning
+    // pin loads; the Coriolis forces do no work on it: with constant stiffness and no damping
+    // it is constant.
     let mut k = sim.assembly.mean_stiffness();
     for (i, value) in sim.assembly.frames.iter().flat_map(|f| f.stiffness(omega)) {
         k[(i, i)] += value;
     }
     assert_eq!(sim.assembly.frames.len(), 1);
-    let e0 = frame_energy(&sim, &k, &u_eq);
+    let e0 = vibration_energy(&sim, &k, &u_eq);
     assert!(e0 > 0.0);
     // 1000 carrier revolutions.
     let revolutions = 1000.0;
@@ -161,7 +156,7 @@ fn free_vibration_keeps_its_energy_in_the_turning_carrier_frame() {
     let mut drift: f64 = 0.0;
     for _ in 0..steps {
         sim.step(revolutions * 60.0 / carrier_rpm / steps as f64).unwrap();
-        drift = drift.max((frame_energy(&sim, &k, &u_eq) - e0).abs() / e0);
+        drift = drift.max((vibration_energy(&sim, &k, &u_eq) - e0).abs() / e0);
     }
     eprintln!("energy drift {drift:e} over 1000 carrier revolutions");
     assert!(drift < 1e-6, "energy drift {drift:e} over 1000 carrier revolutions");
