@@ -4716,7 +4716,7 @@
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="solver.tolerance" valueReference="1556" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1e-14" max="0.01" start="1e-5"/>
+      <Real min="1e-14" max="0.01" start="2e-6"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="1557" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
