@@ -200,4 +200,12 @@ fn face_meshes_that_cannot_be_built_are_refused() {
     assert!(reversed.contains("list the pinion first"), "{reversed}");
     let two_modules = refusal(&|t| t.replacen("normal_module = 0.003", "normal_module = 0.004", 1));
     assert!(two_modules.contains("one module"), "{two_modules}");
+    let both = refusal(&|t| t.replace("face = \"down\"", "face = \"down\"\naxis_deg = 0.0"));
+    assert!(both.contains("face or axis_deg"), "{both}");
+    // A spur gear about global z beside the pinion, whose axis lies in the plane.
+    let spur = "\n[[gear]]\nname = \"spur\"\nteeth = 30\nnormal_module = 0.003\nface_width = 0.04\n";
+    let on_body = refusal(&|t| format!("{t}{spur}body = \"pinion\"\n"));
+    assert!(on_body.contains("body 'pinion'") && on_body.contains("one axis"), "{on_body}");
+    let shaft = refusal(&|t| format!("{t}{spur}\n[[shaft]]\nname = \"crossed\"\ngears = [\"pinion\", \"spur\"]\nk = 1.0e4\n"));
+    assert!(shaft.contains("shaft 'crossed'") && shaft.contains("coaxial"), "{shaft}");
 }

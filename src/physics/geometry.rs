@@ -97,11 +97,13 @@ impl MeshGeometry {
     /// lies in the xy-plane (`axis_deg`) and a face gear form a face-gear mesh.
     pub fn new(a: &Gear, b: &Gear, center_distance: Option<f64>) -> Result<MeshGeometry, String> {
         let pair = format!("gears '{}' and '{}'", a.name, b.name);
-        match (a.axis_deg.is_some(), b.face.is_some(), a.face.is_some() || b.axis_deg.is_some()) {
-            (true, true, false) if center_distance.is_none() => MeshGeometry::face(a, b),
-            (true, true, false) => Err(format!("{pair} form a face-gear mesh, whose centre distance is the face gear's pitch radius: give no center_distance")),
-            (false, false, false) => MeshGeometry::cylindrical(a, b, center_distance),
-            (_, _, true) => Err(format!("{pair}: in a face-gear mesh the pinion (axis_deg) drives the face gear: list the pinion first")),
+        match (a.axis_deg.is_some(), b.face.is_some(), a.face.is_some(), b.axis_deg.is_some()) {
+            (true, true, false, false) if center_distance.is_none() => MeshGeometry::face(a, b),
+            (true, true, false, false) => {
+                Err(format!("{pair} form a face-gear mesh, whose centre distance is the face gear's pitch radius: give no center_distance"))
+            }
+            (false, false, false, false) => MeshGeometry::cylindrical(a, b, center_distance),
+            (false, false, true, true) => Err(format!("{pair}: in a face-gear mesh the pinion (axis_deg) drives the face gear: list the pinion first")),
             _ => Err(format!("{pair}: a pinion with axis_deg meshes face gears only, and a face gear such a pinion only")),
         }
     }

@@ -159,6 +159,24 @@ impl Train {
             }
             if let Some(axis) = g.axis_deg {
                 check_finite(&entry, "axis_deg", axis)?;
+                if g.face.is_some() {
+                    return Err(TrainError::invalid(&entry, "a face gear turns about global z: give it face or axis_deg, not both"));
+                }
+            }
+        }
+        // One body turns about one axis: its gears share the axis of rotation.
+        for (i, g) in self.gears.iter().enumerate() {
+            if let Some(other) = self.gears[..i].iter().enumerate().find(|&(j, o)| self.body_of(j) == self.body_of(i) && o.axis_deg != g.axis_deg) {
+                return Err(TrainError::invalid(
+                    format!("gear '{}'", g.name),
+                    format!(
+                        "it shares body '{}' with gear '{}' but not its axis ({} against {}): a body turns about one axis",
+                        self.body_of(i),
+                        other.1.name,
+                        axis_text(g.axis_deg),
+                        axis_text(other.1.axis_deg)
+                    ),
+                ));
             }
         }
         for b in &self.bearings {
@@ -183,6 +201,12 @@ impl Train {
             if s.gears[0] == s.gears[1] {
                 return Err(TrainError::invalid(&entry, "a shaft connects two different gears"));
             }
+            if self.member_axis(&s.gears[0]) != self.member_axis(&s.gears[1]) {
+                return Err(TrainError::invalid(
+                    &entry,
+                    format!("gears '{}' and '{}' turn about different axes (axis_deg): a shaft joins coaxial gears", s.gears[0], s.gears[1]),
+                ));
+            }
             check_positive(&entry, "k", s.k)?;
             check_range(&entry, "damping_ratio", s.damping_ratio, 0.0, 1.0)?;
         }
@@ -193,6 +217,12 @@ impl Train {
             self.expect_member(&entry, &c.members[1])?;
             if c.members[0] == c.members[1] {
                 return Err(TrainError::invalid(&entry, "a clutch connects two different members"));
+            }
+            if self.member_axis(&c.members[0]) != self.member_axis(&c.members[1]) {
+                return Err(TrainError::invalid(
+                    &entry,
+                    format!("members '{}' and '{}' turn about different axes (axis_deg): a clutch joins coaxial members", c.members[0], c.members[1]),
+                ));
             }
             check_positive(&entry, "k", c.k)?;
             check_range(&entry, "damping_ratio", c.damping_ratio, 0.0, 1.0)?;
@@ -397,8 +427,11 @@ impl Train {
                 ));
             }
             let p = &set.planet;
-            if !p.name.is_empty() || p.body.is_some() || p.internal {
-                return Err(TrainError::invalid(&entry, "planet takes the keys of an external [[gear]] without name and body: the set names its planets"));
+            if !p.name.is_empty() || p.body.is_some() || p.internal || p.face.is_some() || p.axis_deg.is_some() {
+                return Err(TrainError::invalid(
+                    &entry,
+                    "planet takes the keys of an external cylindrical [[gear]] without name, body, face and axis_deg: the set names its planets",
+                ));
             }
             for (kind, m) in [("sun_mesh", &set.sun_mesh), ("ring_mesh", &set.ring_mesh)] {
                 if !m.name.is_empty() || m.gears.iter().any(|g| !g.is_empty()) || m.center_distance.is_some() || m.installation_angle_deg != Angle::Value(0.0) {
@@ -438,4 +471,9 @@ impl Train {
             Err(TrainError::invalid(entry, format!("unknown gear '{gear}' (gears: {})", known.join(", "))))
         }
     }
+}
+
+/// A gear's axis for messages: `axis_deg = a` in the plane, or global z.
+fn axis_text(axis_deg: Option<f64>) -> String {
+    axis_deg.map_or("global z".to_string(), |a| format!("axis_deg = {a}"))
 }
