@@ -629,9 +629,10 @@ impl Assembly {
                 None => 0.0,
             };
             let normal = match train.gears[b].face {
-                // A face gear: along the pinion's surface motion at the contact, t_p = z (e_a x
-                // e_z) with z = +1 above the pinion, tilted by alpha_n toward the face gear's axis
-                // direction z e_z, which pushes the two apart.
+                // A face gear (seed 002 eq. 2: its F_mx, F_mz on the pinion): along the pinion's
+                // surface motion at the pitch point, t = s_a h (e_a x e_z) with h = +1 when the
+                // face gear lies above the pinion (-1 below), tilted by alpha_n toward h e_z,
+                // which pushes the two apart.
                 Some(side) => {
                     let above = side.above();
                     let axis = train.gears[a].axis_deg.expect("a face gear's pinion has an axis").to_radians();
