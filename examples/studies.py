@@ -483,24 +483,20 @@ FGS_SPLIT_SHAFTS = ["right_split_torsion.k", "left_split_torsion.k"]
 
 
 def stage_shares(fmu, values, stop_time=0.06, step=2e-5):
-    """Load sharing N max_k F_k / sum_k F_k of every stage: of the static start, and of the
-    mesh forces averaged over the second half of a run from `values`. Returns (static, mean),
-    each {stage: share}."""
+    """Load sharing N max_k F_k / sum_k F_k of every stage: of the static start (the FMU's
+    `<stage>.load_sharing` before the first step), and of the mesh forces averaged over the
+    second half of a run from `values`. Returns (static, mean), each {stage: share}."""
     stages = {st["name"]: st["meshes"] for st in train_description(local_fmu(fmu)).get("stage", [])}
     names = [f"{m}.force" for meshes in stages.values() for m in meshes]
     inst = instance(local_fmu(fmu))
     inst.start(values)
-    start = inst.get(names)
+    start = inst.get([f"{st}.load_sharing" for st in stages])
+    static = {st: float(start[f"{st}.load_sharing"]) for st in stages}
     rows = inst.record(stop_time, step, names)
-    mean = dict(zip(names, rows[len(rows) // 2 :].mean(axis=0))) if len(rows) else start
-
-    def share(forces):
-        return len(forces) * max(forces) / sum(forces)
-
-    return (
-        {st: share([start[f"{m}.force"] for m in meshes]) for st, meshes in stages.items()},
-        {st: share([mean[f"{m}.force"] for m in meshes]) for st, meshes in stages.items()},
-    )
+    if not len(rows):
+        return static, static
+    mean = dict(zip(names, rows[len(rows) // 2 :].mean(axis=0)))
+    return static, {st: len(meshes) * max(mean[f"{m}.force"] for m in meshes) / sum(mean[f"{m}.force"] for m in meshes) for st, meshes in stages.items()}
 
 
 def _stage_shares_task(fmu, values):

@@ -612,12 +612,12 @@ impl Train {
         self.meshes.iter().position(|m| m.name == name)
     }
 
-    /// The body that carries a member (a carrier is its own body).
     /// The axis_deg of a member (None: global z, a carrier's too); None for an unknown name.
     pub fn member_axis(&self, name: &str) -> Option<f64> {
         self.gear_index(name).and_then(|g| self.gears[g].axis_deg)
     }
 
+    /// The body that carries a member (a carrier is its own body).
     pub fn body_of(&self, member: usize) -> &str {
         match self.carrier_set(member) {
             Some(s) => &self.planetary_sets[s].carrier,
