@@ -87,10 +87,69 @@ pub enum Shape {
         eps_beta: f64,
     },
     /// Periodic linear interpolation between tabulated points.
-    Table {
-        positions: Vec<f64>,
-        values: Vec<f64>,
-    },
+    Table(Polyline),
+}
+
+/// A periodic piecewise-linear waveform through points (p_i, v_i), 0 <= p_0 < ... < p_n-1 < 1,
+/// closed from the last point round to (1 + p_0, v_0). It is held as pieces over [0, 1), each
+/// the line v + b (x - p) from its first point (p, v), and a uniform grid that names the piece
+/// at each cell's start: an evaluation in the right-hand side is a lookup and at most a few
+/// comparisons, not a search, and it returns a point's value exactly.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Polyline {
+    positions: Vec<f64>,
+    values: Vec<f64>,
+    /// Start of each piece: 0, p_0, ..., p_n-1 (piece 0 runs from 0 to p_0 on the closing line).
+    starts: Vec<f64>,
+    /// Per piece: its first point (p, v) and its slope b.
+    lines: Vec<(f64, f64, f64)>,
+    /// Per cell [c / CELLS, (c + 1) / CELLS): the last piece that starts at or before it.
+    cells: Vec<usize>,
+}
+
+impl Polyline {
+    const CELLS: usize = 64;
+
+    /// Points in increasing position within [0, 1), at least one (validated by the caller).
+    pub fn new(positions: Vec<f64>, values: Vec<f64>) -> Polyline {
+        let n = positions.len();
+        let line = |(p0, v0): (f64, f64), (p1, v1): (f64, f64)| (p0, v0, (v1 - v0) / (p1 - p0));
+        let closing_start = (positions[n - 1] - 1.0, values[n - 1]);
+        let closing_end = (positions[0] + 1.0, values[0]);
+        let mut lines = vec![line(closing_start, (positions[0], values[0]))];
+        lines.extend((1..n).map(|i| line((positions[i - 1], values[i - 1]), (positions[i], values[i]))));
+        lines.push(line((positions[n - 1], values[n - 1]), closing_end));
+        let starts: Vec<f64> = std::iter::once(0.0).chain(positions.iter().copied()).collect();
+        let cells = (0..Self::CELLS).map(|c| starts.partition_point(|&p| p <= c as f64 / Self::CELLS as f64) - 1).collect();
+        Polyline { positions, values, starts, lines, cells }
+    }
+
+    pub fn positions(&self) -> &[f64] {
+        &self.positions
+    }
+
+    /// Value and slope at x in [0, 1).
+    #[inline(always)]
+    fn eval(&self, x: f64) -> (f64, f64) {
+        let mut piece = self.cells[((x * Self::CELLS as f64) as usize).min(Self::CELLS - 1)];
+        while piece + 1 < self.starts.len() && x >= self.starts[piece + 1] {
+            piece += 1;
+        }
+        let (p, v, slope) = self.lines[piece];
+        (v + slope * (x - p), slope)
+    }
+
+    /// Mean over one cycle (trapezoids between the points).
+    fn mean(&self) -> f64 {
+        let (positions, values) = (&self.positions, &self.values);
+        let n = positions.len();
+        (0..n)
+            .map(|i| {
+                let (p1, v1) = if i + 1 < n { (positions[i + 1], values[i + 1]) } else { (positions[0] + 1.0, values[0]) };
+                0.5 * (values[i] + v1) * (p1 - positions[i])
+            })
+            .sum()
+    }
 }
 
 /// Length (in units of the face width over eps_beta) of the contact line at offset c in the
@@ -104,6 +163,24 @@ fn contact_line(c: f64, eps_alpha: f64, eps_beta: f64) -> (f64, f64) {
     }
     let slope = -f64::from(u8::from(eps_alpha - c < eps_beta)) + f64::from(u8::from(c < 0.0));
     (upper - lower, slope)
+}
+
+/// The stiffness of mean `mean` proportional to the total contact-line length at phase phi,
+/// and its slope.
+#[inline(never)]
+fn contact_line_length(phi: f64, mean: f64, eps_alpha: f64, eps_beta: f64) -> (f64, f64) {
+    // Sum over the lines k = ..., -1, 0, 1, ... that cross the plane of action now.
+    let x = fraction(phi);
+    let first = (-eps_beta - x).ceil() as i64;
+    let last = (eps_alpha - x).floor() as i64;
+    let (mut length, mut slope) = (0.0, 0.0);
+    for k in first..=last {
+        let (l, s) = contact_line(x + k as f64, eps_alpha, eps_beta);
+        length += l;
+        slope += s;
+    }
+    let scale = mean / (eps_alpha * eps_beta);
+    (scale * length, scale * slope)
 }
 
 /// phi - floor(phi) without the libm call that `floor` is on the baseline x86-64 target (the
@@ -127,7 +204,7 @@ impl Shape {
         positions.sort_by(f64::total_cmp);
         positions.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
         let values = positions.iter().map(|&p| self.eval(p).0).collect();
-        Shape::Table { positions, values }
+        Shape::Table(Polyline::new(positions, values))
     }
 
     /// Value and d/dphi at phase phi (cycles).
@@ -137,6 +214,9 @@ impl Shape {
     }
 
     /// The same with sin(2 pi phi), cos(2 pi phi) given (shared by the waveforms of a mesh).
+    /// Inlined into the right-hand side; the contact lines, which run only while a mesh is
+    /// built (`as_table`), are not.
+    #[inline(always)]
     fn eval_at(&self, phi: f64, s1: f64, c1: f64) -> (f64, f64) {
         match self {
             Shape::Fourier(f) => f.eval_at(s1, c1),
@@ -144,35 +224,8 @@ impl Shape {
                 let x = fraction(phi);
                 (if x < *duty { *high } else { *low }, 0.0)
             }
-            Shape::ContactLines { mean, eps_alpha, eps_beta } => {
-                // Sum over the lines k = ..., -1, 0, 1, ... that cross the plane of action now.
-                let x = fraction(phi);
-                let first = (-eps_beta - x).ceil() as i64;
-                let last = (eps_alpha - x).floor() as i64;
-                let (mut length, mut slope) = (0.0, 0.0);
-                for k in first..=last {
-                    let (l, s) = contact_line(x + k as f64, *eps_alpha, *eps_beta);
-                    length += l;
-                    slope += s;
-                }
-                let scale = mean / (eps_alpha * eps_beta);
-                (scale * length, scale * slope)
-            }
-            Shape::Table { positions, values } => {
-                let x = fraction(phi);
-                let n = positions.len();
-                // Interval [p_i, p_i+1) holding x, with the wrap from the last point to 1 + p_0.
-                let i = positions.partition_point(|&p| p <= x);
-                let (p0, v0, p1, v1) = if i == 0 {
-                    (positions[n - 1] - 1.0, values[n - 1], positions[0], values[0])
-                } else if i == n {
-                    (positions[n - 1], values[n - 1], positions[0] + 1.0, values[0])
-                } else {
-                    (positions[i - 1], values[i - 1], positions[i], values[i])
-                };
-                let slope = (v1 - v0) / (p1 - p0);
-                (v0 + slope * (x - p0), slope)
-            }
+            Shape::ContactLines { mean, eps_alpha, eps_beta } => contact_line_length(phi, *mean, *eps_alpha, *eps_beta),
+            Shape::Table(line) => line.eval(fraction(phi)),
         }
     }
 
@@ -182,15 +235,7 @@ impl Shape {
             Shape::Fourier(f) => f.mean,
             Shape::Rectangular { low, high, duty } => low + duty * (high - low),
             Shape::ContactLines { mean, .. } => *mean,
-            Shape::Table { positions, values } => {
-                let n = positions.len();
-                (0..n)
-                    .map(|i| {
-                        let (p1, v1) = if i + 1 < n { (positions[i + 1], values[i + 1]) } else { (positions[0] + 1.0, values[0]) };
-                        0.5 * (values[i] + v1) * (p1 - positions[i])
-                    })
-                    .sum()
-            }
+            Shape::Table(line) => line.mean(),
         }
     }
 }
@@ -222,7 +267,7 @@ impl TorqueTables {
     fn shapes(&self, torque: f64) -> (Shape, Shape) {
         let (k, e) = self.table.at_torque(torque);
         let positions = self.table.positions.clone();
-        (Shape::Table { positions: positions.clone(), values: k }, Shape::Table { positions, values: e })
+        (Shape::Table(Polyline::new(positions.clone(), k)), Shape::Table(Polyline::new(positions, e)))
     }
 }
 
@@ -244,6 +289,9 @@ pub struct MeshExcitation {
     torque: f64,
     /// Phases of the stiffness jumps (rectangular waves).
     jump_phases: Vec<f64>,
+    /// Whether k(phi) or e(phi) has a harmonic (a Fourier series with terms, the sinusoidal TE):
+    /// without one the right-hand side needs no sine of the phase.
+    harmonic: bool,
 }
 
 impl MeshExcitation {
@@ -287,7 +335,7 @@ impl MeshExcitation {
             Shape::Rectangular { duty, .. } if duty > 0.0 => vec![0.0, duty],
             _ => Vec::new(),
         };
-        MeshExcitation {
+        let mut excitation = MeshExcitation {
             jump_phases,
             stiffness_mean: stiffness.mean(),
             ste_mean: ste.mean(),
@@ -300,7 +348,10 @@ impl MeshExcitation {
             te_phase: m.te_phase_deg.to_radians().sin_cos(),
             tables,
             torque,
-        }
+            harmonic: false,
+        };
+        excitation.harmonic = excitation.has_harmonic();
+        excitation
     }
 
     /// The torque of the last `set_torque`, N m.
@@ -322,6 +373,7 @@ impl MeshExcitation {
             self.ste_mean = e.mean();
             self.stiffness = k;
             self.ste = e;
+            self.harmonic = self.has_harmonic();
         }
     }
 
@@ -335,9 +387,11 @@ impl MeshExcitation {
     /// The same with a stiffness that jumps (rectangular wave) taken at `level_phi`: the
     /// integrator holds its level over a segment between jumps (`Simulation::step`), so that no
     /// internal step meets the jump whatever the small vibratory part of the phase does.
+    #[inline(always)]
     pub fn at_level(&self, phi: f64, level_phi: f64) -> (f64, f64, f64) {
         // The phase grows without bound; its fraction gives the same sine, faster and exactly.
-        let (s1, c1) = (2.0 * PI * fraction(phi)).sin_cos();
+        // Waveforms without harmonics (rectangular, tabulated, a constant TE) need none.
+        let (s1, c1) = if self.harmonic { (2.0 * PI * fraction(phi)).sin_cos() } else { (0.0, 1.0) };
         let (w_k, w_e, slope) = match (&self.stiffness, &self.ste) {
             (Shape::Fourier(k), Shape::Fourier(e)) => fourier_pair(k, e, s1, c1),
             (stiffness, ste) => {
@@ -353,6 +407,11 @@ impl MeshExcitation {
             self.ste_mean + self.te_scale * (w_e - self.ste_mean) + self.te_amplitude * s,
             self.te_scale * slope + 2.0 * PI * self.te_amplitude * c,
         )
+    }
+
+    fn has_harmonic(&self) -> bool {
+        let harmonic = |s: &Shape| matches!(s, Shape::Fourier(f) if f.harmonics() > 0);
+        self.te_amplitude != 0.0 || harmonic(&self.stiffness) || harmonic(&self.ste)
     }
 
     /// k(phi).
@@ -378,8 +437,8 @@ impl MeshExcitation {
     pub fn minimum_stiffness(&self) -> f64 {
         const SAMPLES: usize = 4096;
         let mut phases: Vec<f64> = (0..SAMPLES).map(|i| i as f64 / SAMPLES as f64).collect();
-        if let Shape::Table { positions, .. } = &self.stiffness {
-            phases.extend(positions);
+        if let Shape::Table(line) = &self.stiffness {
+            phases.extend(line.positions());
         }
         phases.into_iter().map(|phi| self.stiffness(phi)).fold(f64::INFINITY, f64::min)
     }
@@ -401,7 +460,7 @@ impl MeshExcitation {
             // Jumps end the integration segments and the level holds within one: nothing to resolve.
             Shape::Rectangular { .. } => 1,
             // Kinks: resolve them to about 1/40 of the cycle.
-            Shape::ContactLines { .. } | Shape::Table { .. } => 5,
+            Shape::ContactLines { .. } | Shape::Table(_) => 5,
         };
         count(&self.stiffness).max(count(&self.ste)).max(1)
     }
@@ -422,6 +481,29 @@ mod tests {
                 assert!((a.0 - b.0).abs() < 1e-9 * 3.0e8, "eps {eps_alpha} {eps_beta} phi {phi}: {a:?} vs {b:?}");
             }
         }
+    }
+
+    #[test]
+    fn the_polyline_interpolates_between_its_points_and_round_the_cycle() {
+        // Points closer together than a grid cell, one at 0, one just below 1.
+        let positions = vec![0.0, 0.003, 0.005, 0.4, 0.41, 0.999];
+        let values = vec![2.0, -1.0, 4.0, 0.5, 3.0, 7.0];
+        let line = Polyline::new(positions.clone(), values.clone());
+        let n = positions.len();
+        for i in 0..=20000 {
+            let x = i as f64 / 20001.0;
+            // The bracketing points by a plain search, the closing line from p_n-1 to 1 + p_0.
+            let k = positions.iter().rposition(|&p| p <= x).expect("p_0 = 0");
+            let (p0, v0) = (positions[k], values[k]);
+            let (p1, v1) = if k + 1 < n { (positions[k + 1], values[k + 1]) } else { (1.0 + positions[0], values[0]) };
+            let slope = (v1 - v0) / (p1 - p0);
+            let (v, s) = line.eval(x);
+            assert!((v - (v0 + slope * (x - p0))).abs() < 1e-12 && (s - slope).abs() < 1e-9 * slope.abs().max(1.0), "x {x}: {v} {s}");
+        }
+        // Without a point at 0 the first piece is the closing line.
+        let line = Polyline::new(vec![0.25, 0.75], vec![1.0, 3.0]);
+        assert!((line.eval(0.0).0 - 2.0).abs() < 1e-15 && (line.eval(0.9).0 - 2.4).abs() < 1e-15);
+        assert!((line.mean() - 2.0).abs() < 1e-15);
     }
 
     #[test]
