@@ -430,9 +430,11 @@ impl Simulation {
         };
         // Integrate from jump to jump of the stiffness waveforms, so that no internal step
         // straddles a discontinuity (the derivative after a jump is a new start). A jump's time
-        // is predicted from the phase and its rate; the integration stops at 90 % of the way,
+        // is predicted from the phase and its rate; the integration stops at 99 % of the way,
         // predicts again over the short rest (error ~ u'' tau^2, far below a nanosecond) and
-        // switches the level there.
+        // switches the level there. The second prediction is needed: from a whole step away
+        // the phase's vibration puts the jump tens of nanoseconds off, and FaceGearSplit's DTE
+        // then errs by several per cent.
         let mut result = Ok(());
         let mut t = self.time;
         let mut approached = None;
@@ -462,7 +464,6 @@ impl Simulation {
                 if result.is_err() {
                     break;
                 }
-                integrator.new_segment();
                 t = target;
             }
             // Every mesh whose jump falls on this instant switches with it (meshes driven by
@@ -473,6 +474,9 @@ impl Simulation {
                     intervals[m] = intervals[m].map(|i| i.following(jumps));
                     dynamics.level_phases[m].set(intervals[m].map(|i| i.level));
                 }
+                // A new start after the jump; the approach point before it is none (the
+                // integrator keeps its last derivative there).
+                integrator.new_segment();
                 approached = None;
             }
             segments += 1;

@@ -316,6 +316,8 @@ pub struct Assembly {
     pub member_dofs: Vec<MemberDofs>,
     /// Diagonal of M.
     pub mass: DVector<f64>,
+    /// 1 / M_ii: the right-hand side multiplies (a division costs several multiplications).
+    pub inverse_mass: Vec<f64>,
     pub k0: DMatrix<f64>,
     pub c0: DMatrix<f64>,
     /// The nonzero entries (i, j, K0_ij, C0_ij): K0 and C0 are sparse (springs couple few
@@ -709,6 +711,7 @@ impl Assembly {
             kinematics,
             dofs,
             member_dofs,
+            inverse_mass: mass.iter().map(|m| 1.0 / m).collect(),
             mass,
             k0,
             c0,

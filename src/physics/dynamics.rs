@@ -87,6 +87,7 @@ pub fn mesh_state(m: &MeshElement, theta: f64, omega: f64, u: &[f64], du: &[f64]
 }
 
 /// `mesh_state` with the level of a jumping stiffness taken at `level_phase` when given.
+#[inline(always)]
 pub fn mesh_state_at_level(m: &MeshElement, theta: f64, omega: f64, u: &[f64], du: &[f64], level_phase: Option<f64>) -> MeshState {
     let (phase, phase_rate) = m.phase(theta, omega, u, du);
     let (stiffness, ste, ste_slope) = m.excitation.at_level(phase, level_phase.unwrap_or(phase));
@@ -145,14 +146,15 @@ impl OdeSystem for Dynamics<'_> {
                 acc[i] -= asm.mass[i] * asm.rigid[i] * self.drive.acceleration;
             }
         }
-        for (index, m) in asm.meshes.iter().enumerate() {
-            let force = self.mesh_state(index, t, u, du).force;
+        let theta = self.drive.theta(t);
+        for (m, level) in asm.meshes.iter().zip(&self.level_phases) {
+            let force = mesh_state_at_level(m, theta, omega, u, du, level.get()).force;
             for &(i, c) in &m.v {
                 acc[i] -= c * force;
             }
         }
-        for (a, m) in acc.iter_mut().zip(asm.mass.iter()) {
-            *a /= m;
+        for (a, inverse) in acc.iter_mut().zip(&asm.inverse_mass) {
+            *a *= inverse;
         }
     }
 

@@ -71,6 +71,29 @@ impl DormandPrince {
     }
 }
 
+/// stage = y + h sum_j a_j k_j in one pass over the state (the Dormand-Prince stages have at
+/// most five nonzero a_j).
+fn stage_state(stage: &mut [f64], y: &[f64], k: &[Vec<f64>], a: &[f64], h: f64) {
+    let mut terms: [(&[f64], f64); 5] = [(&[], 0.0); 5];
+    let mut count = 0;
+    for (kj, &aj) in k.iter().zip(a) {
+        if aj != 0.0 {
+            terms[count] = (kj, h * aj);
+            count += 1;
+        }
+    }
+    let n = stage.len();
+    let [(k0, c0), (k1, c1), (k2, c2), (k3, c3), (k4, c4)] = terms;
+    let (stage, y) = (&mut stage[..n], &y[..n]);
+    match count {
+        1 => (0..n).for_each(|i| stage[i] = y[i] + c0 * k0[i]),
+        2 => (0..n).for_each(|i| stage[i] = y[i] + c0 * k0[i] + c1 * k1[i]),
+        3 => (0..n).for_each(|i| stage[i] = y[i] + c0 * k0[i] + c1 * k1[i] + c2 * k2[i]),
+        4 => (0..n).for_each(|i| stage[i] = y[i] + c0 * k0[i] + c1 * k1[i] + c2 * k2[i] + c3 * k3[i]),
+        _ => (0..n).for_each(|i| stage[i] = y[i] + c0 * k0[i] + c1 * k1[i] + c2 * k2[i] + c3 * k3[i] + c4 * k4[i]),
+    }
+}
+
 impl Integrator for DormandPrince {
     fn advance(
         &mut self,
@@ -99,17 +122,8 @@ impl Integrator for DormandPrince {
             let last = t + 1.01 * h >= t_end;
             let h_try = if last { t_end - t } else { h };
             for s in 1..7 {
-                // stage = y + h sum_j a_sj k_j, one slice pass per nonzero coefficient.
                 let (done, rest) = self.k.split_at_mut(s);
-                self.stage.copy_from_slice(y);
-                for (kj, a) in done.iter().zip(&A[s][..s]) {
-                    if *a != 0.0 {
-                        let c = h_try * a;
-                        for (st, k) in self.stage.iter_mut().zip(kj) {
-                            *st += c * k;
-                        }
-                    }
-                }
+                stage_state(&mut self.stage, y, done, &A[s][..s], h_try);
                 system.derivative(t + C[s] * h_try, &self.stage, &mut rest[0]);
             }
             // The last stage is the fifth-order solution, and its derivative k[6] (FSAL).
