@@ -377,16 +377,7 @@ impl Simulation {
             )));
         }
         let n = self.assembly.dimension();
-        if let Some(speed) = self.reference_speed_input() {
-            // The bodies keep their absolute speeds r Omega + u' when the prescribed speed jumps.
-            let jump = speed - self.omega;
-            if jump != 0.0 {
-                for i in 0..n {
-                    self.state[n + i] -= self.assembly.rigid[i] * jump;
-                }
-                self.omega = speed;
-            }
-        }
+        self.take_reference_speed();
         // Each communication step starts the integrator afresh (what it derived from the last
         // step, such as an implicit method's Jacobian, is taken again): a restored FMU state
         // then continues exactly as the original.
@@ -521,6 +512,41 @@ impl Simulation {
             }
         }
         Ok(())
+    }
+
+    /// A prescribed reference speed that differs from the current one takes effect: the bodies
+    /// keep their absolute speeds r Omega + u'.
+    fn take_reference_speed(&mut self) {
+        let n = self.assembly.dimension();
+        if let Some(speed) = self.reference_speed_input() {
+            let jump = speed - self.omega;
+            if jump != 0.0 {
+                for i in 0..n {
+                    self.state[n + i] -= self.assembly.rigid[i] * jump;
+                }
+                self.omega = speed;
+            }
+        }
+    }
+
+    /// The equations of motion with the inputs held as they are now (as the next `step` takes
+    /// them), the state they start from and the largest internal step, handed to `run`: for
+    /// integrating the same model with another integrator (`cargo xtask bench` compares a
+    /// crate's). None for a train whose stiffness jumps: its segments between jumps are this
+    /// simulation's own.
+    pub fn with_equations<R>(&mut self, run: impl FnOnce(&Dynamics, &[f64], f64) -> R) -> Option<R> {
+        self.take_reference_speed();
+        let drive = self.drive();
+        if self.jump_intervals(&drive).iter().any(Option::is_some) {
+            return None;
+        }
+        let dynamics = Dynamics {
+            assembly: &self.assembly,
+            drive: &drive,
+            error_scale: &self.error_scale,
+            level_phases: self.assembly.meshes.iter().map(|_| std::cell::Cell::new(None)).collect(),
+        };
+        Some(run(&dynamics, &self.state, self.max_step()))
     }
 
     /// Per mesh whose stiffness jumps, the interval between jumps that its phase is in at the

@@ -104,7 +104,7 @@ pub struct Polyline {
     /// Per piece: its first point (p, v) and its slope b.
     lines: Vec<(f64, f64, f64)>,
     /// Per cell [c / CELLS, (c + 1) / CELLS): the last piece that starts at or before it.
-    cells: Vec<usize>,
+    cells: Vec<u32>,
 }
 
 impl Polyline {
@@ -120,7 +120,7 @@ impl Polyline {
         lines.extend((1..n).map(|i| line((positions[i - 1], values[i - 1]), (positions[i], values[i]))));
         lines.push(line((positions[n - 1], values[n - 1]), closing_end));
         let starts: Vec<f64> = std::iter::once(0.0).chain(positions.iter().copied()).collect();
-        let cells = (0..Self::CELLS).map(|c| starts.partition_point(|&p| p <= c as f64 / Self::CELLS as f64) - 1).collect();
+        let cells = (0..Self::CELLS).map(|c| (starts.partition_point(|&p| p <= c as f64 / Self::CELLS as f64) - 1) as u32).collect();
         Polyline { positions, values, starts, lines, cells }
     }
 
@@ -131,7 +131,7 @@ impl Polyline {
     /// Value and slope at x in [0, 1).
     #[inline(always)]
     fn eval(&self, x: f64) -> (f64, f64) {
-        let mut piece = self.cells[((x * Self::CELLS as f64) as usize).min(Self::CELLS - 1)];
+        let mut piece = self.cells[((x * Self::CELLS as f64) as usize).min(Self::CELLS - 1)] as usize;
         while piece + 1 < self.starts.len() && x >= self.starts[piece + 1] {
             piece += 1;
         }

@@ -3,21 +3,27 @@
 //! Per preset at its nominal operating point: real-time factor and internal steps per second
 //! of the native simulation (1 ms communication steps), the largest DTE error against a
 //! converged reference (tolerance 1e-11) relative to the DTE peak-to-peak, the exported FMI
-//! functions called in-process as a C master calls them, the same FMU driven
-//! by fmpy at 1 ms, the scipy DOP853 peer (xtask/peer/scipy_peer.py) at the same accuracy, cost
-//! per simulated second per coordinate (scaling), the seed 003 sweep
-//! (EvReducer at 120 speeds on both cores) and the resident-size growth of live instances.
-//! `--smoke` runs everything short, for CI: numbers, not targets.
+//! functions called in-process as a C master calls them, the same FMU driven by fmpy at 1 ms
+//! (its stepping loop, and `simulate_fmu` whole), the scipy DOP853 peer
+//! (xtask/peer/scipy_peer.py) at the same accuracy, cost per simulated second and per internal
+//! step per coordinate (scaling), the seed 003 sweep (EvReducer at 120 speeds on both cores) and the resident-size
+//! growth of live instances. `--smoke` runs everything short, for CI: numbers, not targets.
 
 use crate::{package, setup};
+use geartrain::physics::dynamics::Dynamics;
 use geartrain::simulation::Simulation;
-use geartrain::solver::Method;
+use geartrain::solver::{Method, OdeSystem};
 use geartrain::train::{preset, preset_text, Train, PRESET_NAMES};
 use std::process::Command;
 use std::time::Instant;
 
+/// The DTE of every mesh after each 1 ms, m.
+type DteSeries = Vec<Vec<f64>>;
+
 struct Sizes {
     duration: f64,
+    /// Turns of native, C ABI and fmpy runs per preset.
+    rounds: usize,
     sweep_points: usize,
     sweep_duration: f64,
     instances: usize,
@@ -25,7 +31,7 @@ struct Sizes {
 
 /// Runs a train for `duration` at 1 ms communication steps; the DTE of every mesh after each
 /// step, the wall time and the accepted and rejected internal steps.
-fn run(train: &Train, duration: f64) -> (Vec<Vec<f64>>, f64, u64, u64) {
+fn run(train: &Train, duration: f64) -> (DteSeries, f64, u64, u64) {
     let mut sim = Simulation::new(train).expect("presets are valid");
     sim.initialize(0.0).expect("presets initialise");
     let steps = (duration / 1e-3).round() as usize;
@@ -89,6 +95,67 @@ fn c_abi_wall(train: &Train, text: &str, duration: f64) -> f64 {
     }
 }
 
+/// Elsewhere the variadic logger cannot be stood in for this way: no C ABI timing.
+#[cfg(not(target_arch = "x86_64"))]
+fn c_abi_wall(_: &Train, _: &str, _: f64) -> f64 {
+    f64::INFINITY
+}
+
+/// The ode_solvers crate's Dopri5 on the same equations (inputs held, as in the bench's native
+/// runs), with the same tolerance, error norm and largest step: the state is scaled by the error
+/// scale, so that the crate's single absolute tolerance rtol gives our weights
+/// rtol (scale_i + |y_i|). Dense output every 1 ms. The DTE of every mesh after each ms, the
+/// wall time of the integration (over duration + 1 ms) and its step counts; None for a train
+/// whose stiffness jumps (its segments need the simulation's own loop).
+fn ode_solvers_run(train: &Train, duration: f64) -> Option<(DteSeries, f64, ode_solvers::dop_shared::Stats)> {
+    use ode_solvers::{DVector, Dopri5, OutputType, System};
+    use std::cell::RefCell;
+    struct Scaled<'a> {
+        system: &'a Dynamics<'a>,
+        scale: Vec<f64>,
+        y: RefCell<Vec<f64>>,
+        dy: RefCell<Vec<f64>>,
+    }
+    impl System<f64, DVector<f64>> for Scaled<'_> {
+        fn system(&self, t: f64, z: &DVector<f64>, dz: &mut DVector<f64>) {
+            let (mut y, mut dy) = (self.y.borrow_mut(), self.dy.borrow_mut());
+            for ((y, z), s) in y.iter_mut().zip(z.iter()).zip(&self.scale) {
+                *y = z * s;
+            }
+            self.system.derivative(t, &y, &mut dy);
+            for ((dz, dy), s) in dz.iter_mut().zip(dy.iter()).zip(&self.scale) {
+                *dz = dy / s;
+            }
+        }
+    }
+    let mut sim = Simulation::new(train).expect("presets are valid");
+    sim.initialize(0.0).expect("presets initialise");
+    let rtol = train.solver.tolerance;
+    sim.with_equations(|system, y0, max_step| {
+        let assembly = system.assembly;
+        let scale = system.error_scale().to_vec();
+        let z0 = DVector::from_iterator(y0.len(), y0.iter().zip(&scale).map(|(y, s)| y / s));
+        let scaled = Scaled { system, scale: scale.clone(), y: RefCell::new(y0.to_vec()), dy: RefCell::new(y0.to_vec()) };
+        // Hairer's DOPRI5 controller constants, as ours; h = 0: the crate's initial step. The
+        // run goes 1 ms past the last sample: the crate's dense output at the end point itself
+        // is not the solution (0.6.2, measured: -1.8e-3 m against a DTE of 1.6e-5 m).
+        let mut solver =
+            Dopri5::from_param(scaled, 0.0, duration + 1e-3, 1e-3, z0, rtol, rtol, 0.9, 0.04, 0.2, 10.0, max_step, 0.0, u32::MAX, 1000, OutputType::Dense);
+        let start = Instant::now();
+        let stats = solver.integrate().expect("the crate integrates the preset");
+        let wall = start.elapsed().as_secs_f64();
+        let n = assembly.dimension();
+        let dte = (1..=(duration / 1e-3).round() as usize)
+            .map(|k| {
+                let at = solver.x_out().iter().position(|&x| (x - k as f64 * 1e-3).abs() < 1e-9).expect("dense output every ms");
+                let u: Vec<f64> = solver.y_out()[at].iter().zip(&scale).take(n).map(|(z, s)| z * s).collect();
+                assembly.meshes.iter().map(|m| m.project(&u)).collect()
+            })
+            .collect();
+        (dte, wall, stats)
+    })
+}
+
 /// Largest |dte - reference| over the run, relative to the reference's DTE peak-to-peak, in %.
 fn dte_error(dte: &[Vec<f64>], reference: &[Vec<f64>]) -> f64 {
     let meshes = reference[0].len();
@@ -102,29 +169,51 @@ fn dte_error(dte: &[Vec<f64>], reference: &[Vec<f64>]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// Wall seconds of an fmpy simulation of an FMU at 1 ms communication steps (extraction and
-/// instantiation included).
-fn fmpy_wall(python: &std::path::Path, fmu: &std::path::Path, duration: f64) -> Result<f64, String> {
-    // Records what the native run records: the DTE of every mesh.
+/// fmpy on an FMU at 1 ms communication steps, recording what the native run records (the DTE
+/// of every mesh after each step), in wall seconds: (a) the stepping loop alone, fmpy's FMU2Slave
+/// doStep and getReal, which is what the native run times; (b) `simulate_fmu` whole, with
+/// extraction, instantiation, initialisation and fmpy's recorder.
+fn fmpy_wall(python: &std::path::Path, fmu: &std::path::Path, duration: f64) -> Result<(f64, f64), String> {
     let script = format!(
-        "import time\nfrom fmpy import read_model_description, simulate_fmu\n\
+        "import time\nfrom fmpy import read_model_description, extract, simulate_fmu\n\
+         from fmpy.fmi2 import FMU2Slave\n\
          fmu = r'{fmu}'\n\
-         names = [v.name for v in read_model_description(fmu).modelVariables if v.name.endswith('.dte')]\n\
+         md = read_model_description(fmu)\n\
+         names = [v.name for v in md.modelVariables if v.name.endswith('.dte')]\n\
+         refs = [v.valueReference for v in md.modelVariables if v.name.endswith('.dte')]\n\
+         slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier=md.coSimulation.modelIdentifier, instanceName='bench')\n\
+         slave.instantiate()\n\
+         slave.setupExperiment(startTime=0.0)\n\
+         slave.enterInitializationMode()\n\
+         slave.exitInitializationMode()\n\
+         rows = []\n\
+         t = time.perf_counter()\n\
+         for i in range(round({duration} / 1e-3)):\n\
+         \x20   slave.doStep(currentCommunicationPoint=i * 1e-3, communicationStepSize=1e-3)\n\
+         \x20   rows.append(slave.getReal(refs))\n\
+         loop = time.perf_counter() - t\n\
+         slave.terminate()\n\
+         slave.freeInstance()\n\
          t = time.perf_counter()\n\
          simulate_fmu(fmu, stop_time={duration}, step_size=1e-3, output_interval=1e-3, output=names)\n\
-         print(time.perf_counter() - t)\n",
+         print(loop, time.perf_counter() - t)\n",
         fmu = fmu.display()
     );
     let out = Command::new(python).args(["-c", &script]).output().map_err(|e| e.to_string())?;
     if !out.status.success() {
         return Err(String::from_utf8_lossy(&out.stderr).into_owned());
     }
-    String::from_utf8_lossy(&out.stdout).trim().parse().map_err(|e| format!("fmpy timing: {e}"))
+    let text = String::from_utf8_lossy(&out.stdout);
+    let times: Vec<f64> = text.split_whitespace().map(|w| w.parse().map_err(|e| format!("fmpy timing '{text}': {e}"))).collect::<Result<_, _>>()?;
+    match times[..] {
+        [looped, whole] => Ok((looped, whole)),
+        _ => Err(format!("fmpy timing: '{text}'")),
+    }
 }
 
 /// The scipy peer (xtask/peer/scipy_peer.py) on an FMU: its wall time and DTE of every mesh after
 /// each 1 ms, or None for a train it does not cover (it says why on stderr).
-fn scipy_peer(python: &std::path::Path, fmu: &std::path::Path, duration: f64, rtol: f64) -> Result<Option<(f64, Vec<Vec<f64>>)>, String> {
+fn scipy_peer(python: &std::path::Path, fmu: &std::path::Path, duration: f64, rtol: f64) -> Result<Option<(f64, DteSeries)>, String> {
     let script = crate::root().join("xtask/peer/scipy_peer.py");
     let out = Command::new(python).arg(script).arg(fmu).arg(duration.to_string()).arg(rtol.to_string()).output().map_err(|e| e.to_string())?;
     let text = String::from_utf8_lossy(&out.stdout);
@@ -235,15 +324,15 @@ pub fn bench(args: &[String]) -> Result<(), String> {
     }
     let smoke = args.iter().any(|a| a == "--smoke");
     let sizes = if smoke {
-        Sizes { duration: 0.01, sweep_points: 4, sweep_duration: 0.01, instances: 10 }
+        Sizes { duration: 0.01, rounds: 1, sweep_points: 4, sweep_duration: 0.01, instances: 10 }
     } else {
-        Sizes { duration: 0.2, sweep_points: 120, sweep_duration: 0.508, instances: 1000 }
+        Sizes { duration: 0.2, rounds: 5, sweep_points: 120, sweep_duration: 0.508, instances: 1000 }
     };
     let python = setup::python_environment()?;
     let fmus = package::fmu_command(&[])?;
     println!("\nbench{}: native at 1 ms communication steps, {} s simulated per preset", if smoke { " (smoke)" } else { "" }, sizes.duration);
     println!(
-        "{:<18}{:>6}{:>12}{:>16}{:>10}{:>14}{:>14}{:>14}{:>18}{:>30}",
+        "{:<18}{:>6}{:>12}{:>16}{:>10}{:>14}{:>14}{:>14}{:>21}{:>18}{:>16}{:>30}",
         "preset",
         "dofs",
         "real-time x",
@@ -252,24 +341,33 @@ pub fn bench(args: &[String]) -> Result<(), String> {
         "DTE err %pp",
         "C ABI/native",
         "fmpy/native",
+        "simulate_fmu/native",
         "us/(sim s dof)",
+        "ns/(step dof)",
         "scipy DOP853/native (rtol)"
     );
-    let mut peer_notes = Vec::new();
+    let (mut peer_notes, mut crate_notes) = (Vec::new(), Vec::new());
     for (name, fmu) in PRESET_NAMES.iter().zip(&fmus) {
         let train = preset(name).expect("listed preset");
-        // The fastest of three runs: the machine is shared, and noise only ever adds time.
-        let (dte, wall, steps, rejected) = (0..3).map(|_| run(&train, sizes.duration)).min_by(|a, b| a.1.total_cmp(&b.1)).expect("three runs");
+        // The native run, the C ABI run and fmpy take turns, and each keeps its fastest round:
+        // the machine is shared, and noise only ever adds time, to whichever ran then.
+        let mut native: Option<(DteSeries, f64, u64, u64)> = None;
+        let (mut c_abi, mut fmpy, mut fmpy_whole) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
+        for _ in 0..sizes.rounds {
+            // Three native runs back to back: the first after a Python process often starts cold.
+            let round = (0..3).map(|_| run(&train, sizes.duration)).min_by(|a, b| a.1.total_cmp(&b.1)).expect("three runs");
+            if native.as_ref().is_none_or(|n| round.1 < n.1) {
+                native = Some(round);
+            }
+            c_abi = c_abi.min(c_abi_wall(&train, preset_text(name).expect("listed"), sizes.duration));
+            let (looped, whole) = fmpy_wall(&python, fmu, sizes.duration)?;
+            (fmpy, fmpy_whole) = (fmpy.min(looped), fmpy_whole.min(whole));
+        }
+        let (dte, wall, steps, rejected) = native.expect("at least one round");
         let mut tight = train.clone();
         tight.solver.tolerance = 1e-11;
         let (reference, ..) = run(&tight, sizes.duration);
         let dofs = Simulation::new(&train).expect("valid").assembly.dimension();
-        let fmpy = fmpy_wall(&python, fmu, sizes.duration)?.min(fmpy_wall(&python, fmu, sizes.duration)?);
-        #[cfg(target_arch = "x86_64")]
-        let c_abi =
-            format!("{:.2}", (0..5).map(|_| c_abi_wall(&train, preset_text(name).expect("listed"), sizes.duration)).fold(f64::INFINITY, f64::min) / wall);
-        #[cfg(not(target_arch = "x86_64"))]
-        let c_abi = "-".to_string();
         let error = dte_error(&dte, &reference);
         let peer = match scipy_at_equal_accuracy(&python, fmu, sizes.duration, &reference, error)? {
             Some((rtol, peer_wall, peer_error)) => {
@@ -278,17 +376,31 @@ pub fn bench(args: &[String]) -> Result<(), String> {
             }
             None => "not covered".to_string(),
         };
+        let fastest_crate_run = (0..sizes.rounds).filter_map(|_| ode_solvers_run(&train, sizes.duration)).min_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some((crate_dte, crate_wall, stats)) = fastest_crate_run {
+            crate_notes.push(format!(
+                "{name}: ode_solvers Dopri5 {:.2}x the native wall, {} steps ({} rejected) against {steps} ({rejected}), DTE error {:.4} % of the p-p (native {error:.4} %)",
+                // Per simulated second: the crate ran 1 ms longer.
+                crate_wall / (sizes.duration + 1e-3) / (wall / sizes.duration),
+                stats.accepted_steps,
+                stats.rejected_steps,
+                dte_error(&crate_dte, &reference)
+            ));
+        }
         println!(
-            "{:<18}{:>6}{:>12.2}{:>16.0}{:>10}{:>14.4}{:>14}{:>14.2}{:>18.1}{:>30}",
+            "{:<18}{:>6}{:>12.2}{:>16.0}{:>10}{:>14.4}{:>14.2}{:>14.2}{:>21.2}{:>18.1}{:>16.1}{:>30}",
             name,
             dofs,
             sizes.duration / wall,
             steps as f64 / wall,
             rejected,
             error,
-            c_abi,
+            c_abi / wall,
             fmpy / wall,
+            fmpy_whole / wall,
             1e6 * wall / sizes.duration / dofs as f64,
+            // Scaling: the cost of one attempted step per coordinate.
+            1e9 * wall / (steps + rejected) as f64 / dofs as f64,
             peer
         );
     }
@@ -296,6 +408,10 @@ pub fn bench(args: &[String]) -> Result<(), String> {
         println!("  {note}");
     }
     println!("  the scipy peer (xtask/peer/scipy_peer.py) covers Fourier waveforms on the pressure-angle line of action without beams");
+    println!("the ode_solvers crate's Dopri5 on the same equations, tolerance, error norm and largest step (presets without stiffness jumps):");
+    for note in crate_notes {
+        println!("  {note}");
+    }
     // Both methods where the explicit one is at its worst: GearPair with bearings 1e5 times
     // stiffer (modes up to ~0.2 MHz that the mesh barely excites).
     let mut stiff = preset("GearPair").expect("preset");
