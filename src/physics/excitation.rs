@@ -459,7 +459,7 @@ impl MeshExcitation {
             Shape::Fourier(f) => f.harmonics(),
             // Jumps end the integration segments and the level holds within one: nothing to resolve.
             Shape::Rectangular { .. } => 1,
-            // Kinks: resolve them to about 1/40 of the cycle.
+            // Kinks: steps of at most a tenth of the cycle (five harmonics, two steps each).
             Shape::ContactLines { .. } | Shape::Table(_) => 5,
         };
         count(&self.stiffness).max(count(&self.ste)).max(1)

@@ -171,8 +171,9 @@ fn dte_error(dte: &[Vec<f64>], reference: &[Vec<f64>]) -> f64 {
 
 /// fmpy on an FMU at 1 ms communication steps, recording what the native run records (the DTE
 /// of every mesh after each step), in wall seconds: (a) the stepping loop alone, fmpy's FMU2Slave
-/// doStep and getReal, which is what the native run times; (b) `simulate_fmu` whole, with
-/// extraction, instantiation, initialisation and fmpy's recorder.
+/// doStep and getReal, which is what the native run times (the fastest of three instances in
+/// one Python process); (b) `simulate_fmu` whole, with extraction, instantiation,
+/// initialisation and fmpy's recorder.
 fn fmpy_wall(python: &std::path::Path, fmu: &std::path::Path, duration: f64) -> Result<(f64, f64), String> {
     let script = format!(
         "import time\nfrom fmpy import read_model_description, extract, simulate_fmu\n\
@@ -181,19 +182,22 @@ fn fmpy_wall(python: &std::path::Path, fmu: &std::path::Path, duration: f64) -> 
          md = read_model_description(fmu)\n\
          names = [v.name for v in md.modelVariables if v.name.endswith('.dte')]\n\
          refs = [v.valueReference for v in md.modelVariables if v.name.endswith('.dte')]\n\
-         slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier=md.coSimulation.modelIdentifier, instanceName='bench')\n\
-         slave.instantiate()\n\
-         slave.setupExperiment(startTime=0.0)\n\
-         slave.enterInitializationMode()\n\
-         slave.exitInitializationMode()\n\
-         rows = []\n\
-         t = time.perf_counter()\n\
-         for i in range(round({duration} / 1e-3)):\n\
-         \x20   slave.doStep(currentCommunicationPoint=i * 1e-3, communicationStepSize=1e-3)\n\
-         \x20   rows.append(slave.getReal(refs))\n\
-         loop = time.perf_counter() - t\n\
-         slave.terminate()\n\
-         slave.freeInstance()\n\
+         unzipped = extract(fmu)\n\
+         loop = float('inf')\n\
+         for run in range(3):\n\
+         \x20   slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier, instanceName='bench')\n\
+         \x20   slave.instantiate()\n\
+         \x20   slave.setupExperiment(startTime=0.0)\n\
+         \x20   slave.enterInitializationMode()\n\
+         \x20   slave.exitInitializationMode()\n\
+         \x20   rows = []\n\
+         \x20   t = time.perf_counter()\n\
+         \x20   for i in range(round({duration} / 1e-3)):\n\
+         \x20       slave.doStep(currentCommunicationPoint=i * 1e-3, communicationStepSize=1e-3)\n\
+         \x20       rows.append(slave.getReal(refs))\n\
+         \x20   loop = min(loop, time.perf_counter() - t)\n\
+         \x20   slave.terminate()\n\
+         \x20   slave.freeInstance()\n\
          t = time.perf_counter()\n\
          simulate_fmu(fmu, stop_time={duration}, step_size=1e-3, output_interval=1e-3, output=names)\n\
          print(loop, time.perf_counter() - t)\n",
