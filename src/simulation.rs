@@ -354,12 +354,13 @@ impl Simulation {
         }
     }
 
-    /// The shortest period of the excitation: the highest harmonic of the fastest mesh.
-    fn max_step(&self) -> f64 {
+    /// The largest internal step at reference speed `omega`: a fraction of the shortest period of
+    /// the excitation (the highest harmonic of the fastest mesh).
+    fn max_step(&self, omega: f64) -> f64 {
         // An explicit method resolves every mode (half a period of the highest); an L-stable
         // implicit one damps what it does not resolve.
         let modal_limit = if self.integrator.resolves_every_mode() { 0.5 / self.modes.last().map_or(1.0, |m| m.frequency.max(1.0)) } else { f64::INFINITY };
-        let fastest_mesh = self.assembly.meshes.iter().map(|m| (m.cycles_per_theta * self.omega).abs()).fold(0.0, f64::max);
+        let fastest_mesh = self.assembly.meshes.iter().map(|m| (m.cycles_per_theta * omega).abs()).fold(0.0, f64::max);
         if fastest_mesh > 0.0 {
             modal_limit.min(1.0 / (fastest_mesh * self.harmonics as f64 * STEPS_PER_HARMONIC_PERIOD))
         } else {
@@ -370,7 +371,9 @@ impl Simulation {
     /// Advances by h with the inputs held; the statistics then cover this step.
     pub fn step(&mut self, h: f64) -> Result<(), SolverError> {
         self.check_port_speeds()?;
-        let max_step = self.max_step();
+        // At the fastest the reference turns during the step: a new prescribed speed, ramped.
+        let speed = self.reference_speed_input().unwrap_or(self.omega);
+        let max_step = self.max_step(speed.abs().max((speed + self.reference_speed_rate() * h).abs()));
         if h / max_step > MAX_INTERNAL_STEPS {
             return Err(SolverError::Refused(format!(
                 "a step of {h} s needs over {MAX_INTERNAL_STEPS:e} internal steps (the dynamics need steps below {max_step:.3e} s): use shorter communication steps"
@@ -546,7 +549,7 @@ impl Simulation {
             error_scale: &self.error_scale,
             level_phases: self.assembly.meshes.iter().map(|_| std::cell::Cell::new(None)).collect(),
         };
-        Some(run(&dynamics, &self.state, self.max_step()))
+        Some(run(&dynamics, &self.state, self.max_step(self.omega)))
     }
 
     /// Per mesh whose stiffness jumps, the interval between jumps that its phase is in at the

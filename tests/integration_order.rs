@@ -241,3 +241,24 @@ fn tr_bdf2_reproduces_the_static_load() {
     let expected = 300.0 / (geometry.base_radius[1] * geometry.base_helix_angle.cos());
     assert!((sim.mesh_statistics(0).force_mean() - expected).abs() < 1e-3 * expected);
 }
+
+#[test]
+fn a_step_too_long_for_its_new_speed_is_refused_before_it_runs() {
+    // GearPair from 100 rpm to 60000 rpm: 100 s at the new speed needs ~4e6 internal steps
+    // (two per mesh period, 19 kHz), over the bound of 2e6; at the old speed it would need
+    // ~1.2e6 (the modal limit), pass the bound and run for minutes.
+    let train = geartrain::train::preset("GearPair").unwrap();
+    let rpm = std::f64::consts::PI / 30.0;
+    let mut sim = Simulation::new(&train).unwrap();
+    sim.set_port_input(0, 100.0 * rpm);
+    sim.initialize(0.0).unwrap();
+    sim.step(1e-3).unwrap();
+    let state = sim.state().to_vec();
+    sim.set_port_input(0, 60000.0 * rpm);
+    let refusal = sim.step(100.0).unwrap_err().to_string();
+    assert!(refusal.contains("internal steps") && refusal.contains("use shorter communication steps"), "{refusal}");
+    // Nothing moved: the same step can be taken again in shorter pieces.
+    assert_eq!(sim.state(), &state[..]);
+    assert_eq!(sim.time(), 1e-3);
+    sim.step(1e-3).unwrap();
+}
