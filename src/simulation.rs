@@ -538,11 +538,11 @@ impl Simulation {
     /// crate's). None for a train whose stiffness jumps: its segments between jumps are this
     /// simulation's own.
     pub fn with_equations<R>(&mut self, run: impl FnOnce(&Dynamics, &[f64], f64) -> R) -> Option<R> {
-        self.take_reference_speed();
-        let drive = self.drive();
-        if self.jump_intervals(&drive).iter().any(Option::is_some) {
+        if self.assembly.meshes.iter().any(|m| !m.excitation.jumps().is_empty()) {
             return None;
         }
+        self.take_reference_speed();
+        let drive = self.drive();
         let dynamics = Dynamics {
             assembly: &self.assembly,
             drive: &drive,

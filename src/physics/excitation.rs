@@ -97,14 +97,14 @@ pub enum Shape {
 /// comparisons, not a search, and it returns a point's value exactly.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Polyline {
-    positions: Vec<f64>,
-    values: Vec<f64>,
     /// Start of each piece: 0, p_0, ..., p_n-1 (piece 0 runs from 0 to p_0 on the closing line).
     starts: Vec<f64>,
     /// Per piece: its first point (p, v) and its slope b.
     lines: Vec<(f64, f64, f64)>,
     /// Per cell [c / CELLS, (c + 1) / CELLS): the last piece that starts at or before it.
     cells: Vec<u32>,
+    /// Mean over one cycle (trapezoids between the points).
+    mean: f64,
 }
 
 impl Polyline {
@@ -121,11 +121,18 @@ impl Polyline {
         lines.push(line((positions[n - 1], values[n - 1]), closing_end));
         let starts: Vec<f64> = std::iter::once(0.0).chain(positions.iter().copied()).collect();
         let cells = (0..Self::CELLS).map(|c| (starts.partition_point(|&p| p <= c as f64 / Self::CELLS as f64) - 1) as u32).collect();
-        Polyline { positions, values, starts, lines, cells }
+        let mean = (0..n)
+            .map(|i| {
+                let (p1, v1) = if i + 1 < n { (positions[i + 1], values[i + 1]) } else { closing_end };
+                0.5 * (values[i] + v1) * (p1 - positions[i])
+            })
+            .sum();
+        Polyline { starts, lines, cells, mean }
     }
 
+    /// p_0, ..., p_n-1.
     pub fn positions(&self) -> &[f64] {
-        &self.positions
+        &self.starts[1..]
     }
 
     /// Value and slope at x in [0, 1).
@@ -137,18 +144,6 @@ impl Polyline {
         }
         let (p, v, slope) = self.lines[piece];
         (v + slope * (x - p), slope)
-    }
-
-    /// Mean over one cycle (trapezoids between the points).
-    fn mean(&self) -> f64 {
-        let (positions, values) = (&self.positions, &self.values);
-        let n = positions.len();
-        (0..n)
-            .map(|i| {
-                let (p1, v1) = if i + 1 < n { (positions[i + 1], values[i + 1]) } else { (positions[0] + 1.0, values[0]) };
-                0.5 * (values[i] + v1) * (p1 - positions[i])
-            })
-            .sum()
     }
 }
 
@@ -235,7 +230,7 @@ impl Shape {
             Shape::Fourier(f) => f.mean,
             Shape::Rectangular { low, high, duty } => low + duty * (high - low),
             Shape::ContactLines { mean, .. } => *mean,
-            Shape::Table(line) => line.mean(),
+            Shape::Table(line) => line.mean,
         }
     }
 }
@@ -503,7 +498,7 @@ mod tests {
         // Without a point at 0 the first piece is the closing line.
         let line = Polyline::new(vec![0.25, 0.75], vec![1.0, 3.0]);
         assert!((line.eval(0.0).0 - 2.0).abs() < 1e-15 && (line.eval(0.9).0 - 2.4).abs() < 1e-15);
-        assert!((line.mean() - 2.0).abs() < 1e-15);
+        assert!((line.mean - 2.0).abs() < 1e-15);
     }
 
     #[test]

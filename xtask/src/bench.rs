@@ -6,8 +6,9 @@
 //! functions called in-process as a C master calls them, the same FMU driven by fmpy at 1 ms
 //! (its stepping loop, and `simulate_fmu` whole), the scipy DOP853 peer
 //! (xtask/peer/scipy_peer.py) at the same accuracy, cost per simulated second and per internal
-//! step per coordinate (scaling), the seed 003 sweep (EvReducer at 120 speeds on both cores) and the resident-size
-//! growth of live instances. `--smoke` runs everything short, for CI: numbers, not targets.
+//! step per coordinate (scaling), the ode_solvers crate's Dopri5 on the same equations, the
+//! seed 003 sweep (EvReducer at 120 speeds on both cores) and the resident-size growth of live
+//! instances. `--smoke` runs everything short, for CI: numbers, not targets.
 
 use crate::{package, setup};
 use geartrain::physics::dynamics::Dynamics;
