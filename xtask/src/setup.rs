@@ -27,11 +27,32 @@ pub fn python_environment() -> Result<PathBuf, String> {
     Ok(python)
 }
 
+/// Whether a file name is one of the libraries bindgen (clang-sys) loads: `libclang.so`,
+/// `libclang.so.<v>` or `libclang-<v>.so[.<v>]`; not `libclang-cpp.so`, the C++ library that
+/// Debian installs with LLVM and that bindgen cannot use.
+fn is_loadable_libclang(file_name: &str) -> bool {
+    let Some(rest) = file_name.strip_prefix("libclang") else { return false };
+    match rest.strip_prefix('-') {
+        Some(versioned) => versioned.starts_with(|c: char| c.is_ascii_digit()) && versioned.contains(".so"),
+        None => rest.starts_with(".so"),
+    }
+}
+
+/// libclang as bindgen finds it: LIBCLANG_PATH, the dynamic linker's cache, or the library
+/// folder `llvm-config` names.
 fn libclang_present() -> bool {
     if std::env::var_os("LIBCLANG_PATH").is_some() {
         return true;
     }
-    Command::new("ldconfig").arg("-p").output().map(|o| String::from_utf8_lossy(&o.stdout).contains("libclang")).unwrap_or(false)
+    let in_cache = Command::new("ldconfig").arg("-p").output().is_ok_and(|o| {
+        String::from_utf8_lossy(&o.stdout).lines().filter_map(|line| line.split_whitespace().next()).any(is_loadable_libclang)
+    });
+    let in_llvm_libdir = || {
+        let Ok(output) = Command::new("llvm-config").arg("--libdir").output() else { return false };
+        let libdir = String::from_utf8_lossy(&output.stdout).trim().to_string();
+        std::fs::read_dir(libdir).is_ok_and(|entries| entries.flatten().any(|e| is_loadable_libclang(&e.file_name().to_string_lossy())))
+    };
+    in_cache || in_llvm_libdir()
 }
 
 /// Installs a Debian package as root, or explains what is missing.
@@ -59,4 +80,19 @@ pub fn valgrind() -> Result<(), String> {
         return Ok(());
     }
     debian_package("valgrind", "the memory check of the FMI lifecycle")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::is_loadable_libclang;
+
+    #[test]
+    fn libclang_cpp_is_not_the_libclang_bindgen_loads() {
+        for name in ["libclang.so", "libclang.so.14", "libclang-14.so", "libclang-14.so.1", "libclang.so.14.0.6"] {
+            assert!(is_loadable_libclang(name), "{name}");
+        }
+        for name in ["libclang-cpp.so.14", "libclang-cpp.so", "libclangBasic.a", "libclang.a", "libLLVM-14.so"] {
+            assert!(!is_loadable_libclang(name), "{name}");
+        }
+    }
 }
