@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AutomaticD4" guid="{8725a542-0df4-280c-8ec6-781657f37a6b}" description="Eight-speed automatic transmission in D4 (seed 004): sets P1-P3, helical pairs G58, G47, G61, G2-11, clutches C2, C3, C4 closed" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AutomaticD4" guid="{5e0726fd-569d-84fc-b1fe-5a3431049ccf}" description="Eight-speed automatic transmission in D4 (seed 004): sets P1-P3, helical pairs G58, G47, G61, G2-11, clutches C2, C3, C4 closed" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AutomaticD4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -41,6 +41,7 @@
   <LogCategories>
     <Category name="logEvents" description="lifecycle and step events"/>
     <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="steps refused before they ran (fmi2Discard), with the reason"/>
     <Category name="logStatusError" description="calls that returned fmi2Error, with the reason"/>
     <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
     <Category name="logAll" description="everything"/>
@@ -2696,1982 +2697,1982 @@
     <ScalarVariable name="G47.working_pressure_angle" valueReference="882" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.k_mean" valueReference="883" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="G58.base_helix_angle" valueReference="884" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G58.base_helix_angle" valueReference="883" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.contact_ratio" valueReference="885" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G58.contact_ratio" valueReference="884" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.transverse_contact_ratio" valueReference="886" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G58.transverse_contact_ratio" valueReference="885" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.overlap_ratio" valueReference="887" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G58.overlap_ratio" valueReference="886" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.working_pressure_angle" valueReference="888" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G58.working_pressure_angle" valueReference="887" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.k_mean" valueReference="889" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="G61.base_helix_angle" valueReference="890" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G61.base_helix_angle" valueReference="888" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.contact_ratio" valueReference="891" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G61.contact_ratio" valueReference="889" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.transverse_contact_ratio" valueReference="892" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G61.transverse_contact_ratio" valueReference="890" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.overlap_ratio" valueReference="893" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G61.overlap_ratio" valueReference="891" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.working_pressure_angle" valueReference="894" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G61.working_pressure_angle" valueReference="892" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.k_mean" valueReference="895" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="G211.base_helix_angle" valueReference="896" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G211.base_helix_angle" valueReference="893" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.contact_ratio" valueReference="897" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G211.contact_ratio" valueReference="894" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.transverse_contact_ratio" valueReference="898" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G211.transverse_contact_ratio" valueReference="895" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.overlap_ratio" valueReference="899" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G211.overlap_ratio" valueReference="896" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.working_pressure_angle" valueReference="900" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G211.working_pressure_angle" valueReference="897" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.k_mean" valueReference="901" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].base_helix_angle" valueReference="902" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].base_helix_angle" valueReference="898" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].contact_ratio" valueReference="903" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].contact_ratio" valueReference="899" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].transverse_contact_ratio" valueReference="904" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].transverse_contact_ratio" valueReference="900" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].overlap_ratio" valueReference="905" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].overlap_ratio" valueReference="901" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].working_pressure_angle" valueReference="906" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].working_pressure_angle" valueReference="902" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].k_mean" valueReference="907" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].base_helix_angle" valueReference="908" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].base_helix_angle" valueReference="903" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].contact_ratio" valueReference="909" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].contact_ratio" valueReference="904" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].transverse_contact_ratio" valueReference="910" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].transverse_contact_ratio" valueReference="905" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].overlap_ratio" valueReference="911" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].overlap_ratio" valueReference="906" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].working_pressure_angle" valueReference="912" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].working_pressure_angle" valueReference="907" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].k_mean" valueReference="913" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].base_helix_angle" valueReference="914" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].base_helix_angle" valueReference="908" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].contact_ratio" valueReference="915" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].contact_ratio" valueReference="909" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].transverse_contact_ratio" valueReference="916" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].transverse_contact_ratio" valueReference="910" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].overlap_ratio" valueReference="917" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].overlap_ratio" valueReference="911" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].working_pressure_angle" valueReference="918" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].working_pressure_angle" valueReference="912" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].k_mean" valueReference="919" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].base_helix_angle" valueReference="920" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].base_helix_angle" valueReference="913" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].contact_ratio" valueReference="921" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].contact_ratio" valueReference="914" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].transverse_contact_ratio" valueReference="922" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].transverse_contact_ratio" valueReference="915" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].overlap_ratio" valueReference="923" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].overlap_ratio" valueReference="916" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].working_pressure_angle" valueReference="924" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].working_pressure_angle" valueReference="917" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].k_mean" valueReference="925" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].base_helix_angle" valueReference="926" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].base_helix_angle" valueReference="918" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].contact_ratio" valueReference="927" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].contact_ratio" valueReference="919" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].transverse_contact_ratio" valueReference="928" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].transverse_contact_ratio" valueReference="920" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].overlap_ratio" valueReference="929" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].overlap_ratio" valueReference="921" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].working_pressure_angle" valueReference="930" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].working_pressure_angle" valueReference="922" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].k_mean" valueReference="931" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].base_helix_angle" valueReference="932" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].base_helix_angle" valueReference="923" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].contact_ratio" valueReference="933" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].contact_ratio" valueReference="924" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].transverse_contact_ratio" valueReference="934" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].transverse_contact_ratio" valueReference="925" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].overlap_ratio" valueReference="935" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].overlap_ratio" valueReference="926" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].working_pressure_angle" valueReference="936" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].working_pressure_angle" valueReference="927" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].k_mean" valueReference="937" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].base_helix_angle" valueReference="938" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].base_helix_angle" valueReference="928" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].contact_ratio" valueReference="939" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].contact_ratio" valueReference="929" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].transverse_contact_ratio" valueReference="940" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].transverse_contact_ratio" valueReference="930" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].overlap_ratio" valueReference="941" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].overlap_ratio" valueReference="931" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].working_pressure_angle" valueReference="942" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].working_pressure_angle" valueReference="932" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].k_mean" valueReference="943" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].base_helix_angle" valueReference="944" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].base_helix_angle" valueReference="933" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].contact_ratio" valueReference="945" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].contact_ratio" valueReference="934" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].transverse_contact_ratio" valueReference="946" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].transverse_contact_ratio" valueReference="935" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].overlap_ratio" valueReference="947" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].overlap_ratio" valueReference="936" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].working_pressure_angle" valueReference="948" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].working_pressure_angle" valueReference="937" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].k_mean" valueReference="949" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].base_helix_angle" valueReference="950" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].base_helix_angle" valueReference="938" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].contact_ratio" valueReference="951" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].contact_ratio" valueReference="939" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].transverse_contact_ratio" valueReference="952" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].transverse_contact_ratio" valueReference="940" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].overlap_ratio" valueReference="953" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].overlap_ratio" valueReference="941" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].working_pressure_angle" valueReference="954" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].working_pressure_angle" valueReference="942" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].k_mean" valueReference="955" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].base_helix_angle" valueReference="956" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].base_helix_angle" valueReference="943" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].contact_ratio" valueReference="957" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].contact_ratio" valueReference="944" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].transverse_contact_ratio" valueReference="958" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].transverse_contact_ratio" valueReference="945" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].overlap_ratio" valueReference="959" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].overlap_ratio" valueReference="946" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].working_pressure_angle" valueReference="960" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].working_pressure_angle" valueReference="947" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].k_mean" valueReference="961" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].base_helix_angle" valueReference="962" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].base_helix_angle" valueReference="948" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].contact_ratio" valueReference="963" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].contact_ratio" valueReference="949" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].transverse_contact_ratio" valueReference="964" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].transverse_contact_ratio" valueReference="950" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].overlap_ratio" valueReference="965" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].overlap_ratio" valueReference="951" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].working_pressure_angle" valueReference="966" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].working_pressure_angle" valueReference="952" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].k_mean" valueReference="967" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].base_helix_angle" valueReference="968" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].base_helix_angle" valueReference="953" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].contact_ratio" valueReference="969" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].contact_ratio" valueReference="954" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].transverse_contact_ratio" valueReference="970" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].transverse_contact_ratio" valueReference="955" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].overlap_ratio" valueReference="971" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].overlap_ratio" valueReference="956" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].working_pressure_angle" valueReference="972" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].working_pressure_angle" valueReference="957" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].k_mean" valueReference="973" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].base_helix_angle" valueReference="974" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].base_helix_angle" valueReference="958" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].contact_ratio" valueReference="975" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].contact_ratio" valueReference="959" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].transverse_contact_ratio" valueReference="976" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].transverse_contact_ratio" valueReference="960" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].overlap_ratio" valueReference="977" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].overlap_ratio" valueReference="961" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].working_pressure_angle" valueReference="978" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].working_pressure_angle" valueReference="962" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].k_mean" valueReference="979" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].base_helix_angle" valueReference="980" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].base_helix_angle" valueReference="963" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].contact_ratio" valueReference="981" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].contact_ratio" valueReference="964" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].transverse_contact_ratio" valueReference="982" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].transverse_contact_ratio" valueReference="965" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].overlap_ratio" valueReference="983" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].overlap_ratio" valueReference="966" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].working_pressure_angle" valueReference="984" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].working_pressure_angle" valueReference="967" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].k_mean" valueReference="985" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].base_helix_angle" valueReference="986" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].base_helix_angle" valueReference="968" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].contact_ratio" valueReference="987" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].contact_ratio" valueReference="969" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].transverse_contact_ratio" valueReference="988" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].transverse_contact_ratio" valueReference="970" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].overlap_ratio" valueReference="989" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].overlap_ratio" valueReference="971" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].working_pressure_angle" valueReference="990" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].working_pressure_angle" valueReference="972" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].k_mean" valueReference="991" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].base_helix_angle" valueReference="992" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].base_helix_angle" valueReference="973" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].contact_ratio" valueReference="993" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].contact_ratio" valueReference="974" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].transverse_contact_ratio" valueReference="994" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].transverse_contact_ratio" valueReference="975" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].overlap_ratio" valueReference="995" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].overlap_ratio" valueReference="976" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].working_pressure_angle" valueReference="996" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].working_pressure_angle" valueReference="977" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].k_mean" valueReference="997" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].base_helix_angle" valueReference="998" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].base_helix_angle" valueReference="978" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].contact_ratio" valueReference="999" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].contact_ratio" valueReference="979" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].transverse_contact_ratio" valueReference="1000" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].transverse_contact_ratio" valueReference="980" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].overlap_ratio" valueReference="1001" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].overlap_ratio" valueReference="981" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].working_pressure_angle" valueReference="1002" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].working_pressure_angle" valueReference="982" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].k_mean" valueReference="1003" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].base_helix_angle" valueReference="1004" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].base_helix_angle" valueReference="983" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].contact_ratio" valueReference="1005" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].contact_ratio" valueReference="984" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].transverse_contact_ratio" valueReference="1006" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].transverse_contact_ratio" valueReference="985" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].overlap_ratio" valueReference="1007" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].overlap_ratio" valueReference="986" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].working_pressure_angle" valueReference="1008" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].working_pressure_angle" valueReference="987" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].k_mean" valueReference="1009" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="G4.teeth" valueReference="1010" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G4.teeth" valueReference="988" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="60"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.normal_module" valueReference="1011" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G4.normal_module" valueReference="989" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.normal_pressure_angle" valueReference="1012" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G4.normal_pressure_angle" valueReference="990" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.helix_angle" valueReference="1013" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G4.helix_angle" valueReference="991" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.face_width" valueReference="1014" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G4.face_width" valueReference="992" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.profile_shift" valueReference="1015" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G4.profile_shift" valueReference="993" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.addendum_coefficient" valueReference="1016" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G4.addendum_coefficient" valueReference="994" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.dedendum_coefficient" valueReference="1017" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G4.dedendum_coefficient" valueReference="995" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.mass" valueReference="1018" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.3563805071747626"/>
+    <ScalarVariable name="G4.mass" valueReference="996" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.inertia" valueReference="1019" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.0014331920847918426"/>
+    <ScalarVariable name="G4.inertia" valueReference="997" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.teeth" valueReference="1020" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G7.teeth" valueReference="998" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.normal_module" valueReference="1021" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G7.normal_module" valueReference="999" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.normal_pressure_angle" valueReference="1022" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G7.normal_pressure_angle" valueReference="1000" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.helix_angle" valueReference="1023" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G7.helix_angle" valueReference="1001" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.face_width" valueReference="1024" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G7.face_width" valueReference="1002" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.profile_shift" valueReference="1025" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G7.profile_shift" valueReference="1003" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.addendum_coefficient" valueReference="1026" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G7.addendum_coefficient" valueReference="1004" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.dedendum_coefficient" valueReference="1027" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G7.dedendum_coefficient" valueReference="1005" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.mass" valueReference="1028" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.6524982365519163"/>
+    <ScalarVariable name="G7.mass" valueReference="1006" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.inertia" valueReference="1029" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="8.394091397368782e-4"/>
+    <ScalarVariable name="G7.inertia" valueReference="1007" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.teeth" valueReference="1030" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.teeth" valueReference="1008" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.normal_module" valueReference="1031" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.normal_module" valueReference="1009" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.normal_pressure_angle" valueReference="1032" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.normal_pressure_angle" valueReference="1010" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.helix_angle" valueReference="1033" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.helix_angle" valueReference="1011" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.face_width" valueReference="1034" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.face_width" valueReference="1012" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.profile_shift" valueReference="1035" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.profile_shift" valueReference="1013" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.addendum_coefficient" valueReference="1036" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.addendum_coefficient" valueReference="1014" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.dedendum_coefficient" valueReference="1037" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.dedendum_coefficient" valueReference="1015" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.mass" valueReference="1038" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.7634749970399759"/>
+    <ScalarVariable name="G5.mass" valueReference="1016" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.inertia" valueReference="1039" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="8.962847294870089e-4"/>
+    <ScalarVariable name="G5.inertia" valueReference="1017" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.teeth" valueReference="1040" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G8.teeth" valueReference="1018" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="60"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.normal_module" valueReference="1041" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G8.normal_module" valueReference="1019" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.normal_pressure_angle" valueReference="1042" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G8.normal_pressure_angle" valueReference="1020" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.helix_angle" valueReference="1043" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G8.helix_angle" valueReference="1021" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.face_width" valueReference="1044" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G8.face_width" valueReference="1022" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.profile_shift" valueReference="1045" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G8.profile_shift" valueReference="1023" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.addendum_coefficient" valueReference="1046" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G8.addendum_coefficient" valueReference="1024" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.dedendum_coefficient" valueReference="1047" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G8.dedendum_coefficient" valueReference="1025" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.mass" valueReference="1048" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.3563805071747626"/>
+    <ScalarVariable name="G8.mass" valueReference="1026" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.inertia" valueReference="1049" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.0014331920847918426"/>
+    <ScalarVariable name="G8.inertia" valueReference="1027" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.teeth" valueReference="1050" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.teeth" valueReference="1028" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="45"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.normal_module" valueReference="1051" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.normal_module" valueReference="1029" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.normal_pressure_angle" valueReference="1052" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.normal_pressure_angle" valueReference="1030" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.helix_angle" valueReference="1053" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.helix_angle" valueReference="1031" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.face_width" valueReference="1054" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.face_width" valueReference="1032" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.profile_shift" valueReference="1055" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.profile_shift" valueReference="1033" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.addendum_coefficient" valueReference="1056" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.addendum_coefficient" valueReference="1034" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.dedendum_coefficient" valueReference="1057" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.dedendum_coefficient" valueReference="1035" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.mass" valueReference="1058" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="1.0186787355814138"/>
+    <ScalarVariable name="G6.mass" valueReference="1036" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.inertia" valueReference="1059" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.001459421160975699"/>
+    <ScalarVariable name="G6.inertia" valueReference="1037" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.teeth" valueReference="1060" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1.teeth" valueReference="1038" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="55"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.normal_module" valueReference="1061" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1.normal_module" valueReference="1039" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.normal_pressure_angle" valueReference="1062" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1.normal_pressure_angle" valueReference="1040" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.helix_angle" valueReference="1063" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1.helix_angle" valueReference="1041" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.face_width" valueReference="1064" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1.face_width" valueReference="1042" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.profile_shift" valueReference="1065" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1.profile_shift" valueReference="1043" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.addendum_coefficient" valueReference="1066" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1.addendum_coefficient" valueReference="1044" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.dedendum_coefficient" valueReference="1067" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1.dedendum_coefficient" valueReference="1045" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.mass" valueReference="1068" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="1.5081813598967386"/>
+    <ScalarVariable name="G1.mass" valueReference="1046" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.inertia" valueReference="1069" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.0032484451113588835"/>
+    <ScalarVariable name="G1.inertia" valueReference="1047" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.teeth" valueReference="1070" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2.teeth" valueReference="1048" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.normal_module" valueReference="1071" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2.normal_module" valueReference="1049" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.normal_pressure_angle" valueReference="1072" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2.normal_pressure_angle" valueReference="1050" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.helix_angle" valueReference="1073" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2.helix_angle" valueReference="1051" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.face_width" valueReference="1074" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2.face_width" valueReference="1052" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.profile_shift" valueReference="1075" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2.profile_shift" valueReference="1053" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.addendum_coefficient" valueReference="1076" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2.addendum_coefficient" valueReference="1054" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.dedendum_coefficient" valueReference="1077" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2.dedendum_coefficient" valueReference="1055" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.mass" valueReference="1078" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.5260748380762234"/>
+    <ScalarVariable name="G2.mass" valueReference="1056" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.inertia" valueReference="1079" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="3.0540244001185684e-4"/>
+    <ScalarVariable name="G2.inertia" valueReference="1057" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.teeth" valueReference="1080" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.teeth" valueReference="1058" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="83"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.normal_module" valueReference="1081" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.normal_module" valueReference="1059" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.normal_pressure_angle" valueReference="1082" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.normal_pressure_angle" valueReference="1060" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.helix_angle" valueReference="1083" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.helix_angle" valueReference="1061" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.face_width" valueReference="1084" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.face_width" valueReference="1062" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.profile_shift" valueReference="1085" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.profile_shift" valueReference="1063" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.addendum_coefficient" valueReference="1086" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.addendum_coefficient" valueReference="1064" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.dedendum_coefficient" valueReference="1087" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.dedendum_coefficient" valueReference="1065" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.mass" valueReference="1088" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.mass" valueReference="1066" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="6"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.inertia" valueReference="1089" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.inertia" valueReference="1067" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.teeth" valueReference="1090" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1.teeth" valueReference="1068" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="30"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.normal_module" valueReference="1091" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1.normal_module" valueReference="1069" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.normal_pressure_angle" valueReference="1092" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1.normal_pressure_angle" valueReference="1070" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.helix_angle" valueReference="1093" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1.helix_angle" valueReference="1071" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.face_width" valueReference="1094" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1.face_width" valueReference="1072" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.profile_shift" valueReference="1095" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1.profile_shift" valueReference="1073" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.addendum_coefficient" valueReference="1096" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1.addendum_coefficient" valueReference="1074" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.dedendum_coefficient" valueReference="1097" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1.dedendum_coefficient" valueReference="1075" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.mass" valueReference="1098" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.21010791939709364"/>
+    <ScalarVariable name="S1.mass" valueReference="1076" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.inertia" valueReference="1099" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="7.073442056162862e-5"/>
+    <ScalarVariable name="S1.inertia" valueReference="1077" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.teeth" valueReference="1100" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.teeth" valueReference="1078" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="66"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.normal_module" valueReference="1101" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.normal_module" valueReference="1079" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.normal_pressure_angle" valueReference="1102" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.normal_pressure_angle" valueReference="1080" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.helix_angle" valueReference="1103" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.helix_angle" valueReference="1081" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.face_width" valueReference="1104" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.face_width" valueReference="1082" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.profile_shift" valueReference="1105" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.profile_shift" valueReference="1083" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.addendum_coefficient" valueReference="1106" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.addendum_coefficient" valueReference="1084" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.dedendum_coefficient" valueReference="1107" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.dedendum_coefficient" valueReference="1085" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.mass" valueReference="1108" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.mass" valueReference="1086" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.inertia" valueReference="1109" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.inertia" valueReference="1087" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.0013"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.teeth" valueReference="1110" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2.teeth" valueReference="1088" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="30"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.normal_module" valueReference="1111" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2.normal_module" valueReference="1089" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.normal_pressure_angle" valueReference="1112" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2.normal_pressure_angle" valueReference="1090" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.helix_angle" valueReference="1113" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2.helix_angle" valueReference="1091" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.face_width" valueReference="1114" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2.face_width" valueReference="1092" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.profile_shift" valueReference="1115" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2.profile_shift" valueReference="1093" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.addendum_coefficient" valueReference="1116" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2.addendum_coefficient" valueReference="1094" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.dedendum_coefficient" valueReference="1117" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2.dedendum_coefficient" valueReference="1095" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.mass" valueReference="1118" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.21010791939709364"/>
+    <ScalarVariable name="S2.mass" valueReference="1096" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.inertia" valueReference="1119" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="7.073442056162862e-5"/>
+    <ScalarVariable name="S2.inertia" valueReference="1097" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.teeth" valueReference="1120" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.teeth" valueReference="1098" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="66"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.normal_module" valueReference="1121" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.normal_module" valueReference="1099" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.normal_pressure_angle" valueReference="1122" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.normal_pressure_angle" valueReference="1100" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.helix_angle" valueReference="1123" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.helix_angle" valueReference="1101" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.face_width" valueReference="1124" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.face_width" valueReference="1102" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.profile_shift" valueReference="1125" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.profile_shift" valueReference="1103" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.addendum_coefficient" valueReference="1126" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.addendum_coefficient" valueReference="1104" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.dedendum_coefficient" valueReference="1127" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.dedendum_coefficient" valueReference="1105" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.mass" valueReference="1128" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.mass" valueReference="1106" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.inertia" valueReference="1129" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.inertia" valueReference="1107" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.0013"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.teeth" valueReference="1130" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3.teeth" valueReference="1108" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="36"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.normal_module" valueReference="1131" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3.normal_module" valueReference="1109" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.normal_pressure_angle" valueReference="1132" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3.normal_pressure_angle" valueReference="1110" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.helix_angle" valueReference="1133" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3.helix_angle" valueReference="1111" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.face_width" valueReference="1134" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3.face_width" valueReference="1112" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.profile_shift" valueReference="1135" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3.profile_shift" valueReference="1113" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.addendum_coefficient" valueReference="1136" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3.addendum_coefficient" valueReference="1114" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.dedendum_coefficient" valueReference="1137" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3.dedendum_coefficient" valueReference="1115" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.mass" valueReference="1138" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.29711754266789997"/>
+    <ScalarVariable name="S3.mass" valueReference="1116" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.inertia" valueReference="1139" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="1.4585853555434792e-4"/>
+    <ScalarVariable name="S3.inertia" valueReference="1117" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.teeth" valueReference="1140" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.teeth" valueReference="1118" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="72"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.normal_module" valueReference="1141" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.normal_module" valueReference="1119" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.normal_pressure_angle" valueReference="1142" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.normal_pressure_angle" valueReference="1120" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.helix_angle" valueReference="1143" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.helix_angle" valueReference="1121" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.face_width" valueReference="1144" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.face_width" valueReference="1122" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.profile_shift" valueReference="1145" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.profile_shift" valueReference="1123" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.addendum_coefficient" valueReference="1146" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.addendum_coefficient" valueReference="1124" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.dedendum_coefficient" valueReference="1147" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.dedendum_coefficient" valueReference="1125" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.mass" valueReference="1148" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.mass" valueReference="1126" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="0.44"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.inertia" valueReference="1149" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.inertia" valueReference="1127" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.00166"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].teeth" valueReference="1150" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].teeth" valueReference="1128" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].normal_module" valueReference="1151" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].normal_module" valueReference="1129" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].normal_pressure_angle" valueReference="1152" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].normal_pressure_angle" valueReference="1130" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].helix_angle" valueReference="1153" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].helix_angle" valueReference="1131" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].face_width" valueReference="1154" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].face_width" valueReference="1132" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].profile_shift" valueReference="1155" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].profile_shift" valueReference="1133" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].addendum_coefficient" valueReference="1156" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].addendum_coefficient" valueReference="1134" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].dedendum_coefficient" valueReference="1157" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].dedendum_coefficient" valueReference="1135" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].mass" valueReference="1158" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    <ScalarVariable name="P1.planet[1].mass" valueReference="1136" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].inertia" valueReference="1159" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    <ScalarVariable name="P1.planet[1].inertia" valueReference="1137" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].teeth" valueReference="1160" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[2].teeth" valueReference="1138" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].normal_module" valueReference="1161" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[2].normal_module" valueReference="1139" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].normal_pressure_angle" valueReference="1162" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[2].normal_pressure_angle" valueReference="1140" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].helix_angle" valueReference="1163" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[2].helix_angle" valueReference="1141" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].face_width" valueReference="1164" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[2].face_width" valueReference="1142" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].profile_shift" valueReference="1165" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[2].profile_shift" valueReference="1143" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].addendum_coefficient" valueReference="1166" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[2].addendum_coefficient" valueReference="1144" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].dedendum_coefficient" valueReference="1167" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[2].dedendum_coefficient" valueReference="1145" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].mass" valueReference="1168" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    <ScalarVariable name="P1.planet[2].mass" valueReference="1146" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].inertia" valueReference="1169" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    <ScalarVariable name="P1.planet[2].inertia" valueReference="1147" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].teeth" valueReference="1170" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[3].teeth" valueReference="1148" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].normal_module" valueReference="1171" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[3].normal_module" valueReference="1149" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].normal_pressure_angle" valueReference="1172" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[3].normal_pressure_angle" valueReference="1150" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].helix_angle" valueReference="1173" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[3].helix_angle" valueReference="1151" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].face_width" valueReference="1174" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[3].face_width" valueReference="1152" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].profile_shift" valueReference="1175" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[3].profile_shift" valueReference="1153" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].addendum_coefficient" valueReference="1176" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[3].addendum_coefficient" valueReference="1154" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].dedendum_coefficient" valueReference="1177" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[3].dedendum_coefficient" valueReference="1155" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].mass" valueReference="1178" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    <ScalarVariable name="P1.planet[3].mass" valueReference="1156" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].inertia" valueReference="1179" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    <ScalarVariable name="P1.planet[3].inertia" valueReference="1157" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].teeth" valueReference="1180" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[1].teeth" valueReference="1158" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].normal_module" valueReference="1181" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[1].normal_module" valueReference="1159" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].normal_pressure_angle" valueReference="1182" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[1].normal_pressure_angle" valueReference="1160" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].helix_angle" valueReference="1183" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[1].helix_angle" valueReference="1161" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].face_width" valueReference="1184" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[1].face_width" valueReference="1162" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].profile_shift" valueReference="1185" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[1].profile_shift" valueReference="1163" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].addendum_coefficient" valueReference="1186" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[1].addendum_coefficient" valueReference="1164" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].dedendum_coefficient" valueReference="1187" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[1].dedendum_coefficient" valueReference="1165" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].mass" valueReference="1188" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    <ScalarVariable name="P2.planet[1].mass" valueReference="1166" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].inertia" valueReference="1189" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    <ScalarVariable name="P2.planet[1].inertia" valueReference="1167" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].teeth" valueReference="1190" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[2].teeth" valueReference="1168" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].normal_module" valueReference="1191" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[2].normal_module" valueReference="1169" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].normal_pressure_angle" valueReference="1192" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[2].normal_pressure_angle" valueReference="1170" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].helix_angle" valueReference="1193" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[2].helix_angle" valueReference="1171" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].face_width" valueReference="1194" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[2].face_width" valueReference="1172" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].profile_shift" valueReference="1195" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[2].profile_shift" valueReference="1173" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].addendum_coefficient" valueReference="1196" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[2].addendum_coefficient" valueReference="1174" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].dedendum_coefficient" valueReference="1197" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[2].dedendum_coefficient" valueReference="1175" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].mass" valueReference="1198" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    <ScalarVariable name="P2.planet[2].mass" valueReference="1176" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].inertia" valueReference="1199" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    <ScalarVariable name="P2.planet[2].inertia" valueReference="1177" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].teeth" valueReference="1200" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[3].teeth" valueReference="1178" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].normal_module" valueReference="1201" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[3].normal_module" valueReference="1179" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].normal_pressure_angle" valueReference="1202" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[3].normal_pressure_angle" valueReference="1180" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].helix_angle" valueReference="1203" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[3].helix_angle" valueReference="1181" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].face_width" valueReference="1204" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[3].face_width" valueReference="1182" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].profile_shift" valueReference="1205" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[3].profile_shift" valueReference="1183" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].addendum_coefficient" valueReference="1206" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[3].addendum_coefficient" valueReference="1184" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].dedendum_coefficient" valueReference="1207" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[3].dedendum_coefficient" valueReference="1185" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].mass" valueReference="1208" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    <ScalarVariable name="P2.planet[3].mass" valueReference="1186" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].inertia" valueReference="1209" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    <ScalarVariable name="P2.planet[3].inertia" valueReference="1187" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].teeth" valueReference="1210" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[1].teeth" valueReference="1188" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].normal_module" valueReference="1211" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[1].normal_module" valueReference="1189" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].normal_pressure_angle" valueReference="1212" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[1].normal_pressure_angle" valueReference="1190" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].helix_angle" valueReference="1213" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[1].helix_angle" valueReference="1191" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].face_width" valueReference="1214" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[1].face_width" valueReference="1192" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].profile_shift" valueReference="1215" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[1].profile_shift" valueReference="1193" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].addendum_coefficient" valueReference="1216" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[1].addendum_coefficient" valueReference="1194" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].dedendum_coefficient" valueReference="1217" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[1].dedendum_coefficient" valueReference="1195" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].mass" valueReference="1218" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    <ScalarVariable name="P3.planet[1].mass" valueReference="1196" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].inertia" valueReference="1219" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    <ScalarVariable name="P3.planet[1].inertia" valueReference="1197" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].teeth" valueReference="1220" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[2].teeth" valueReference="1198" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].normal_module" valueReference="1221" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[2].normal_module" valueReference="1199" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].normal_pressure_angle" valueReference="1222" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[2].normal_pressure_angle" valueReference="1200" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].helix_angle" valueReference="1223" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[2].helix_angle" valueReference="1201" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].face_width" valueReference="1224" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[2].face_width" valueReference="1202" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].profile_shift" valueReference="1225" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[2].profile_shift" valueReference="1203" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].addendum_coefficient" valueReference="1226" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[2].addendum_coefficient" valueReference="1204" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].dedendum_coefficient" valueReference="1227" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[2].dedendum_coefficient" valueReference="1205" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].mass" valueReference="1228" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    <ScalarVariable name="P3.planet[2].mass" valueReference="1206" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].inertia" valueReference="1229" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    <ScalarVariable name="P3.planet[2].inertia" valueReference="1207" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].teeth" valueReference="1230" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[3].teeth" valueReference="1208" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].normal_module" valueReference="1231" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[3].normal_module" valueReference="1209" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].normal_pressure_angle" valueReference="1232" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[3].normal_pressure_angle" valueReference="1210" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].helix_angle" valueReference="1233" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[3].helix_angle" valueReference="1211" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].face_width" valueReference="1234" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[3].face_width" valueReference="1212" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].profile_shift" valueReference="1235" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[3].profile_shift" valueReference="1213" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].addendum_coefficient" valueReference="1236" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[3].addendum_coefficient" valueReference="1214" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].dedendum_coefficient" valueReference="1237" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[3].dedendum_coefficient" valueReference="1215" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].mass" valueReference="1238" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="0.07563885098295371"/>
+    <ScalarVariable name="P3.planet[3].mass" valueReference="1216" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].inertia" valueReference="1239" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.16718090478707e-6"/>
+    <ScalarVariable name="P3.planet[3].inertia" valueReference="1217" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G5_bearing.kx" valueReference="1240" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5_bearing.kx" valueReference="1218" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G5_bearing.ky" valueReference="1241" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5_bearing.ky" valueReference="1219" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G5_bearing.kz" valueReference="1242" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5_bearing.kz" valueReference="1220" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G5_bearing.damping_ratio" valueReference="1243" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5_bearing.damping_ratio" valueReference="1221" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.kx" valueReference="1244" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6_bearing.kx" valueReference="1222" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.ky" valueReference="1245" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6_bearing.ky" valueReference="1223" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.kz" valueReference="1246" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6_bearing.kz" valueReference="1224" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.damping_ratio" valueReference="1247" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6_bearing.damping_ratio" valueReference="1225" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.kx" valueReference="1248" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_bearing.kx" valueReference="1226" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.ky" valueReference="1249" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_bearing.ky" valueReference="1227" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.kz" valueReference="1250" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_bearing.kz" valueReference="1228" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.damping_ratio" valueReference="1251" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_bearing.damping_ratio" valueReference="1229" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.kx" valueReference="1252" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2_bearing.kx" valueReference="1230" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.ky" valueReference="1253" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2_bearing.ky" valueReference="1231" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.kz" valueReference="1254" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2_bearing.kz" valueReference="1232" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.damping_ratio" valueReference="1255" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2_bearing.damping_ratio" valueReference="1233" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.kx" valueReference="1256" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11_bearing.kx" valueReference="1234" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.ky" valueReference="1257" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11_bearing.ky" valueReference="1235" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.kz" valueReference="1258" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11_bearing.kz" valueReference="1236" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.damping_ratio" valueReference="1259" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11_bearing.damping_ratio" valueReference="1237" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="R1_G4_bearing.kz" valueReference="1260" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1_G4_bearing.kz" valueReference="1238" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="R1_G4_bearing.damping_ratio" valueReference="1261" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1_G4_bearing.damping_ratio" valueReference="1239" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="S2_G7_bearing.kz" valueReference="1262" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2_G7_bearing.kz" valueReference="1240" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="S2_G7_bearing.damping_ratio" valueReference="1263" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2_G7_bearing.damping_ratio" valueReference="1241" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="R2_G8_bearing.kz" valueReference="1264" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2_G8_bearing.kz" valueReference="1242" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="R2_G8_bearing.damping_ratio" valueReference="1265" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2_G8_bearing.damping_ratio" valueReference="1243" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="S1_bearing.kz" valueReference="1266" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1_bearing.kz" valueReference="1244" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="S1_bearing.damping_ratio" valueReference="1267" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1_bearing.damping_ratio" valueReference="1245" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="S3_bearing.kz" valueReference="1268" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3_bearing.kz" valueReference="1246" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="S3_bearing.damping_ratio" valueReference="1269" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3_bearing.damping_ratio" valueReference="1247" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="R3_bearing.kz" valueReference="1270" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3_bearing.kz" valueReference="1248" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="R3_bearing.damping_ratio" valueReference="1271" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3_bearing.damping_ratio" valueReference="1249" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="R1_G4_web.k" valueReference="1272" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1_G4_web.k" valueReference="1250" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e6"/>
     </ScalarVariable>
-    <ScalarVariable name="R1_G4_web.damping_ratio" valueReference="1273" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1_G4_web.damping_ratio" valueReference="1251" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="S2_G7_web.k" valueReference="1274" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2_G7_web.k" valueReference="1252" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e6"/>
     </ScalarVariable>
-    <ScalarVariable name="S2_G7_web.damping_ratio" valueReference="1275" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2_G7_web.damping_ratio" valueReference="1253" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="R2_G8_web.k" valueReference="1276" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2_G8_web.k" valueReference="1254" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e6"/>
     </ScalarVariable>
-    <ScalarVariable name="R2_G8_web.damping_ratio" valueReference="1277" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2_G8_web.damping_ratio" valueReference="1255" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_S3_spline.k" valueReference="1278" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_S3_spline.k" valueReference="1256" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_S3_spline.damping_ratio" valueReference="1279" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_S3_spline.damping_ratio" valueReference="1257" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="H2_R3.k" valueReference="1280" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H2_R3.k" valueReference="1258" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e6"/>
     </ScalarVariable>
-    <ScalarVariable name="H2_R3.damping_ratio" valueReference="1281" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H2_R3.damping_ratio" valueReference="1259" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="H3_G2.k" valueReference="1282" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H3_G2.k" valueReference="1260" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="H3_G2.damping_ratio" valueReference="1283" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H3_G2.damping_ratio" valueReference="1261" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="C2.k" valueReference="1284" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C2.k" valueReference="1262" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="3e5"/>
     </ScalarVariable>
-    <ScalarVariable name="C2.damping_ratio" valueReference="1285" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C2.damping_ratio" valueReference="1263" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="C3.k" valueReference="1286" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C3.k" valueReference="1264" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="3e5"/>
     </ScalarVariable>
-    <ScalarVariable name="C3.damping_ratio" valueReference="1287" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C3.damping_ratio" valueReference="1265" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="C4.k" valueReference="1288" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C4.k" valueReference="1266" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="3e5"/>
     </ScalarVariable>
-    <ScalarVariable name="C4.damping_ratio" valueReference="1289" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C4.damping_ratio" valueReference="1267" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="C1.k" valueReference="1290" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C1.k" valueReference="1268" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="3e5"/>
     </ScalarVariable>
-    <ScalarVariable name="C1.damping_ratio" valueReference="1291" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C1.damping_ratio" valueReference="1269" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="B1.k" valueReference="1292" description="torsional stiffness of the closed brake" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="B1.k" valueReference="1270" description="torsional stiffness of the closed brake" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="B1.damping_ratio" valueReference="1293" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="B1.damping_ratio" valueReference="1271" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.pin_k" valueReference="1294" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.pin_k" valueReference="1272" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.pin_kz" valueReference="1295" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.pin_kz" valueReference="1273" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.pin_damping_ratio" valueReference="1296" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.pin_damping_ratio" valueReference="1274" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="H1.mass" valueReference="1297" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H1.mass" valueReference="1275" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="H1.inertia" valueReference="1298" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H1.inertia" valueReference="1276" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.pin_k" valueReference="1299" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.pin_k" valueReference="1277" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.pin_kz" valueReference="1300" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.pin_kz" valueReference="1278" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.pin_damping_ratio" valueReference="1301" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.pin_damping_ratio" valueReference="1279" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="H2.mass" valueReference="1302" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H2.mass" valueReference="1280" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="H2.inertia" valueReference="1303" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H2.inertia" valueReference="1281" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.pin_k" valueReference="1304" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.pin_k" valueReference="1282" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.pin_kz" valueReference="1305" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.pin_kz" valueReference="1283" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.pin_damping_ratio" valueReference="1306" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.pin_damping_ratio" valueReference="1284" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="H3.mass" valueReference="1307" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H3.mass" valueReference="1285" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1.1"/>
     </ScalarVariable>
-    <ScalarVariable name="H3.inertia" valueReference="1308" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H3.inertia" valueReference="1286" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.installation_angle" valueReference="1309" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.installation_angle" valueReference="1287" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.center_distance" valueReference="1310" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.11033779189624918"/>
+    <ScalarVariable name="G47.center_distance" valueReference="1288" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.k_scale" valueReference="1311" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.k_mean" valueReference="1289" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.k_scale" valueReference="1290" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.ripple_scale" valueReference="1312" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.ripple_scale" valueReference="1291" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.te_scale" valueReference="1313" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.te_scale" valueReference="1292" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.te_amplitude" valueReference="1314" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.te_amplitude" valueReference="1293" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.te_phase" valueReference="1315" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.te_phase" valueReference="1294" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.ste_mean" valueReference="1316" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.ste_mean" valueReference="1295" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.damping_ratio" valueReference="1317" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.damping_ratio" valueReference="1296" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.backlash" valueReference="1318" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.backlash" valueReference="1297" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.phase" valueReference="1319" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.phase" valueReference="1298" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.installation_angle" valueReference="1320" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.installation_angle" valueReference="1299" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.center_distance" valueReference="1321" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.11033779189624918"/>
+    <ScalarVariable name="G58.center_distance" valueReference="1300" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.k_scale" valueReference="1322" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.k_mean" valueReference="1301" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.k_scale" valueReference="1302" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.ripple_scale" valueReference="1323" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.ripple_scale" valueReference="1303" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.te_scale" valueReference="1324" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.te_scale" valueReference="1304" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.te_amplitude" valueReference="1325" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.te_amplitude" valueReference="1305" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.te_phase" valueReference="1326" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.te_phase" valueReference="1306" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.ste_mean" valueReference="1327" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.ste_mean" valueReference="1307" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.damping_ratio" valueReference="1328" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.damping_ratio" valueReference="1308" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.backlash" valueReference="1329" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.backlash" valueReference="1309" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.phase" valueReference="1330" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.phase" valueReference="1310" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.installation_angle" valueReference="1331" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.installation_angle" valueReference="1311" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.center_distance" valueReference="1332" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.11033779189624916"/>
+    <ScalarVariable name="G61.center_distance" valueReference="1312" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.k_scale" valueReference="1333" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.k_mean" valueReference="1313" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.k_scale" valueReference="1314" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.ripple_scale" valueReference="1334" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.ripple_scale" valueReference="1315" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.te_scale" valueReference="1335" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.te_scale" valueReference="1316" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.te_amplitude" valueReference="1336" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.te_amplitude" valueReference="1317" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.te_phase" valueReference="1337" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.te_phase" valueReference="1318" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.ste_mean" valueReference="1338" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.ste_mean" valueReference="1319" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.damping_ratio" valueReference="1339" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.damping_ratio" valueReference="1320" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.backlash" valueReference="1340" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.backlash" valueReference="1321" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.phase" valueReference="1341" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.phase" valueReference="1322" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.installation_angle" valueReference="1342" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.installation_angle" valueReference="1323" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.235987755982989"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.center_distance" valueReference="1343" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.14100355485305838"/>
+    <ScalarVariable name="G211.center_distance" valueReference="1324" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.k_scale" valueReference="1344" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.k_mean" valueReference="1325" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.k_scale" valueReference="1326" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.ripple_scale" valueReference="1345" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.ripple_scale" valueReference="1327" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.te_scale" valueReference="1346" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.te_scale" valueReference="1328" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.te_amplitude" valueReference="1347" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.te_amplitude" valueReference="1329" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.te_phase" valueReference="1348" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.te_phase" valueReference="1330" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.ste_mean" valueReference="1349" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.ste_mean" valueReference="1331" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.damping_ratio" valueReference="1350" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.damping_ratio" valueReference="1332" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.backlash" valueReference="1351" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.backlash" valueReference="1333" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.phase" valueReference="1352" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.phase" valueReference="1334" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].installation_angle" valueReference="1353" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].installation_angle" valueReference="1335" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].center_distance" valueReference="1354" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913283"/>
+    <ScalarVariable name="P1.sun_planet[1].center_distance" valueReference="1336" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].k_scale" valueReference="1355" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].k_mean" valueReference="1337" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].k_scale" valueReference="1338" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].ripple_scale" valueReference="1356" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].ripple_scale" valueReference="1339" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].te_scale" valueReference="1357" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].te_scale" valueReference="1340" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].te_amplitude" valueReference="1358" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].te_amplitude" valueReference="1341" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].te_phase" valueReference="1359" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].te_phase" valueReference="1342" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].ste_mean" valueReference="1360" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].ste_mean" valueReference="1343" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].damping_ratio" valueReference="1361" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].damping_ratio" valueReference="1344" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].backlash" valueReference="1362" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].backlash" valueReference="1345" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].phase" valueReference="1363" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].phase" valueReference="1346" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].installation_angle" valueReference="1364" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].installation_angle" valueReference="1347" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="3.141592653589793"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].center_distance" valueReference="1365" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913284"/>
+    <ScalarVariable name="P1.ring_planet[1].center_distance" valueReference="1348" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].k_scale" valueReference="1366" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].k_mean" valueReference="1349" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].k_scale" valueReference="1350" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].ripple_scale" valueReference="1367" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].ripple_scale" valueReference="1351" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].te_scale" valueReference="1368" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].te_scale" valueReference="1352" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].te_amplitude" valueReference="1369" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].te_amplitude" valueReference="1353" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].te_phase" valueReference="1370" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].te_phase" valueReference="1354" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].ste_mean" valueReference="1371" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].ste_mean" valueReference="1355" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].damping_ratio" valueReference="1372" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].damping_ratio" valueReference="1356" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].backlash" valueReference="1373" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].backlash" valueReference="1357" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].phase" valueReference="1374" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].phase" valueReference="1358" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].installation_angle" valueReference="1375" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].installation_angle" valueReference="1359" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.0943951023931953"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].center_distance" valueReference="1376" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913283"/>
+    <ScalarVariable name="P1.sun_planet[2].center_distance" valueReference="1360" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].k_scale" valueReference="1377" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].k_mean" valueReference="1361" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].k_scale" valueReference="1362" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].ripple_scale" valueReference="1378" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].ripple_scale" valueReference="1363" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].te_scale" valueReference="1379" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].te_scale" valueReference="1364" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].te_amplitude" valueReference="1380" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].te_amplitude" valueReference="1365" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].te_phase" valueReference="1381" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].te_phase" valueReference="1366" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].ste_mean" valueReference="1382" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].ste_mean" valueReference="1367" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].damping_ratio" valueReference="1383" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].damping_ratio" valueReference="1368" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].backlash" valueReference="1384" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].backlash" valueReference="1369" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].phase" valueReference="1385" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].phase" valueReference="1370" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].installation_angle" valueReference="1386" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].installation_angle" valueReference="1371" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.235987755982989"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].center_distance" valueReference="1387" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913284"/>
+    <ScalarVariable name="P1.ring_planet[2].center_distance" valueReference="1372" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].k_scale" valueReference="1388" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].k_mean" valueReference="1373" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].k_scale" valueReference="1374" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].ripple_scale" valueReference="1389" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].ripple_scale" valueReference="1375" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].te_scale" valueReference="1390" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].te_scale" valueReference="1376" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].te_amplitude" valueReference="1391" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].te_amplitude" valueReference="1377" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].te_phase" valueReference="1392" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].te_phase" valueReference="1378" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].ste_mean" valueReference="1393" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].ste_mean" valueReference="1379" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].damping_ratio" valueReference="1394" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].damping_ratio" valueReference="1380" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].backlash" valueReference="1395" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].backlash" valueReference="1381" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].phase" valueReference="1396" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].phase" valueReference="1382" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].installation_angle" valueReference="1397" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].installation_angle" valueReference="1383" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="4.1887902047863905"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].center_distance" valueReference="1398" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913283"/>
+    <ScalarVariable name="P1.sun_planet[3].center_distance" valueReference="1384" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].k_scale" valueReference="1399" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].k_mean" valueReference="1385" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].k_scale" valueReference="1386" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].ripple_scale" valueReference="1400" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].ripple_scale" valueReference="1387" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].te_scale" valueReference="1401" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].te_scale" valueReference="1388" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].te_amplitude" valueReference="1402" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].te_amplitude" valueReference="1389" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].te_phase" valueReference="1403" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].te_phase" valueReference="1390" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].ste_mean" valueReference="1404" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].ste_mean" valueReference="1391" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].damping_ratio" valueReference="1405" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].damping_ratio" valueReference="1392" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].backlash" valueReference="1406" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].backlash" valueReference="1393" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].phase" valueReference="1407" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].phase" valueReference="1394" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].installation_angle" valueReference="1408" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="7.330382858376184"/>
+    <ScalarVariable name="P1.ring_planet[3].installation_angle" valueReference="1395" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="7.3303828583761845"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].center_distance" valueReference="1409" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913284"/>
+    <ScalarVariable name="P1.ring_planet[3].center_distance" valueReference="1396" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].k_scale" valueReference="1410" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].k_mean" valueReference="1397" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].k_scale" valueReference="1398" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].ripple_scale" valueReference="1411" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].ripple_scale" valueReference="1399" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].te_scale" valueReference="1412" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].te_scale" valueReference="1400" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].te_amplitude" valueReference="1413" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].te_amplitude" valueReference="1401" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].te_phase" valueReference="1414" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].te_phase" valueReference="1402" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].ste_mean" valueReference="1415" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].ste_mean" valueReference="1403" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].damping_ratio" valueReference="1416" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].damping_ratio" valueReference="1404" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].backlash" valueReference="1417" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].backlash" valueReference="1405" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].phase" valueReference="1418" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].phase" valueReference="1406" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].installation_angle" valueReference="1419" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].installation_angle" valueReference="1407" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].center_distance" valueReference="1420" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913283"/>
+    <ScalarVariable name="P2.sun_planet[1].center_distance" valueReference="1408" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].k_scale" valueReference="1421" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].k_mean" valueReference="1409" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].k_scale" valueReference="1410" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].ripple_scale" valueReference="1422" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].ripple_scale" valueReference="1411" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].te_scale" valueReference="1423" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].te_scale" valueReference="1412" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].te_amplitude" valueReference="1424" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].te_amplitude" valueReference="1413" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].te_phase" valueReference="1425" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].te_phase" valueReference="1414" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].ste_mean" valueReference="1426" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].ste_mean" valueReference="1415" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].damping_ratio" valueReference="1427" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].damping_ratio" valueReference="1416" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].backlash" valueReference="1428" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].backlash" valueReference="1417" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].phase" valueReference="1429" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].phase" valueReference="1418" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].installation_angle" valueReference="1430" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].installation_angle" valueReference="1419" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="3.141592653589793"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].center_distance" valueReference="1431" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913284"/>
+    <ScalarVariable name="P2.ring_planet[1].center_distance" valueReference="1420" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].k_scale" valueReference="1432" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].k_mean" valueReference="1421" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].k_scale" valueReference="1422" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].ripple_scale" valueReference="1433" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].ripple_scale" valueReference="1423" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].te_scale" valueReference="1434" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].te_scale" valueReference="1424" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].te_amplitude" valueReference="1435" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].te_amplitude" valueReference="1425" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].te_phase" valueReference="1436" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].te_phase" valueReference="1426" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].ste_mean" valueReference="1437" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].ste_mean" valueReference="1427" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].damping_ratio" valueReference="1438" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].damping_ratio" valueReference="1428" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].backlash" valueReference="1439" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].backlash" valueReference="1429" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].phase" valueReference="1440" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].phase" valueReference="1430" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].installation_angle" valueReference="1441" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].installation_angle" valueReference="1431" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.0943951023931953"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].center_distance" valueReference="1442" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913283"/>
+    <ScalarVariable name="P2.sun_planet[2].center_distance" valueReference="1432" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].k_scale" valueReference="1443" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].k_mean" valueReference="1433" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].k_scale" valueReference="1434" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].ripple_scale" valueReference="1444" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].ripple_scale" valueReference="1435" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].te_scale" valueReference="1445" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].te_scale" valueReference="1436" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].te_amplitude" valueReference="1446" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].te_amplitude" valueReference="1437" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].te_phase" valueReference="1447" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].te_phase" valueReference="1438" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].ste_mean" valueReference="1448" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].ste_mean" valueReference="1439" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].damping_ratio" valueReference="1449" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].damping_ratio" valueReference="1440" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].backlash" valueReference="1450" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].backlash" valueReference="1441" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].phase" valueReference="1451" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].phase" valueReference="1442" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].installation_angle" valueReference="1452" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].installation_angle" valueReference="1443" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.235987755982989"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].center_distance" valueReference="1453" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913284"/>
+    <ScalarVariable name="P2.ring_planet[2].center_distance" valueReference="1444" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].k_scale" valueReference="1454" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].k_mean" valueReference="1445" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].k_scale" valueReference="1446" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].ripple_scale" valueReference="1455" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].ripple_scale" valueReference="1447" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].te_scale" valueReference="1456" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].te_scale" valueReference="1448" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].te_amplitude" valueReference="1457" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].te_amplitude" valueReference="1449" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].te_phase" valueReference="1458" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].te_phase" valueReference="1450" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].ste_mean" valueReference="1459" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].ste_mean" valueReference="1451" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].damping_ratio" valueReference="1460" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].damping_ratio" valueReference="1452" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].backlash" valueReference="1461" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].backlash" valueReference="1453" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].phase" valueReference="1462" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].phase" valueReference="1454" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].installation_angle" valueReference="1463" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].installation_angle" valueReference="1455" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="4.1887902047863905"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].center_distance" valueReference="1464" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913283"/>
+    <ScalarVariable name="P2.sun_planet[3].center_distance" valueReference="1456" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].k_scale" valueReference="1465" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].k_mean" valueReference="1457" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].k_scale" valueReference="1458" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].ripple_scale" valueReference="1466" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].ripple_scale" valueReference="1459" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].te_scale" valueReference="1467" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].te_scale" valueReference="1460" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].te_amplitude" valueReference="1468" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].te_amplitude" valueReference="1461" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].te_phase" valueReference="1469" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].te_phase" valueReference="1462" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].ste_mean" valueReference="1470" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].ste_mean" valueReference="1463" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].damping_ratio" valueReference="1471" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].damping_ratio" valueReference="1464" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].backlash" valueReference="1472" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].backlash" valueReference="1465" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].phase" valueReference="1473" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].phase" valueReference="1466" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].installation_angle" valueReference="1474" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="7.330382858376184"/>
+    <ScalarVariable name="P2.ring_planet[3].installation_angle" valueReference="1467" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="7.3303828583761845"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].center_distance" valueReference="1475" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03831039980913284"/>
+    <ScalarVariable name="P2.ring_planet[3].center_distance" valueReference="1468" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].k_scale" valueReference="1476" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].k_mean" valueReference="1469" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].k_scale" valueReference="1470" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].ripple_scale" valueReference="1477" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].ripple_scale" valueReference="1471" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].te_scale" valueReference="1478" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].te_scale" valueReference="1472" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].te_amplitude" valueReference="1479" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].te_amplitude" valueReference="1473" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].te_phase" valueReference="1480" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].te_phase" valueReference="1474" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].ste_mean" valueReference="1481" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].ste_mean" valueReference="1475" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].damping_ratio" valueReference="1482" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].damping_ratio" valueReference="1476" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].backlash" valueReference="1483" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].backlash" valueReference="1477" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].phase" valueReference="1484" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].phase" valueReference="1478" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].installation_angle" valueReference="1485" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].installation_angle" valueReference="1479" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="3.141592653589793"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].center_distance" valueReference="1486" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.043099199785274434"/>
+    <ScalarVariable name="P3.sun_planet[1].center_distance" valueReference="1480" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].k_scale" valueReference="1487" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].k_mean" valueReference="1481" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].k_scale" valueReference="1482" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].ripple_scale" valueReference="1488" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].ripple_scale" valueReference="1483" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].te_scale" valueReference="1489" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].te_scale" valueReference="1484" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].te_amplitude" valueReference="1490" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].te_amplitude" valueReference="1485" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].te_phase" valueReference="1491" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].te_phase" valueReference="1486" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].ste_mean" valueReference="1492" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].ste_mean" valueReference="1487" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].damping_ratio" valueReference="1493" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].damping_ratio" valueReference="1488" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].backlash" valueReference="1494" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].backlash" valueReference="1489" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].phase" valueReference="1495" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].phase" valueReference="1490" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].installation_angle" valueReference="1496" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].installation_angle" valueReference="1491" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].center_distance" valueReference="1497" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.043099199785274434"/>
+    <ScalarVariable name="P3.ring_planet[1].center_distance" valueReference="1492" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].k_scale" valueReference="1498" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].k_mean" valueReference="1493" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].k_scale" valueReference="1494" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].ripple_scale" valueReference="1499" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].ripple_scale" valueReference="1495" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].te_scale" valueReference="1500" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].te_scale" valueReference="1496" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].te_amplitude" valueReference="1501" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].te_amplitude" valueReference="1497" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].te_phase" valueReference="1502" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].te_phase" valueReference="1498" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].ste_mean" valueReference="1503" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].ste_mean" valueReference="1499" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].damping_ratio" valueReference="1504" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].damping_ratio" valueReference="1500" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].backlash" valueReference="1505" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].backlash" valueReference="1501" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].phase" valueReference="1506" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].phase" valueReference="1502" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].installation_angle" valueReference="1507" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].installation_angle" valueReference="1503" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.235987755982989"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].center_distance" valueReference="1508" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.043099199785274434"/>
+    <ScalarVariable name="P3.sun_planet[2].center_distance" valueReference="1504" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].k_scale" valueReference="1509" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].k_mean" valueReference="1505" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].k_scale" valueReference="1506" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].ripple_scale" valueReference="1510" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].ripple_scale" valueReference="1507" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].te_scale" valueReference="1511" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].te_scale" valueReference="1508" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].te_amplitude" valueReference="1512" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].te_amplitude" valueReference="1509" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].te_phase" valueReference="1513" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].te_phase" valueReference="1510" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].ste_mean" valueReference="1514" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].ste_mean" valueReference="1511" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].damping_ratio" valueReference="1515" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].damping_ratio" valueReference="1512" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].backlash" valueReference="1516" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].backlash" valueReference="1513" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].phase" valueReference="1517" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].phase" valueReference="1514" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].installation_angle" valueReference="1518" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].installation_angle" valueReference="1515" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.0943951023931953"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].center_distance" valueReference="1519" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.043099199785274434"/>
+    <ScalarVariable name="P3.ring_planet[2].center_distance" valueReference="1516" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].k_scale" valueReference="1520" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].k_mean" valueReference="1517" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].k_scale" valueReference="1518" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].ripple_scale" valueReference="1521" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].ripple_scale" valueReference="1519" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].te_scale" valueReference="1522" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].te_scale" valueReference="1520" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].te_amplitude" valueReference="1523" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].te_amplitude" valueReference="1521" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].te_phase" valueReference="1524" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].te_phase" valueReference="1522" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].ste_mean" valueReference="1525" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].ste_mean" valueReference="1523" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].damping_ratio" valueReference="1526" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].damping_ratio" valueReference="1524" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].backlash" valueReference="1527" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].backlash" valueReference="1525" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].phase" valueReference="1528" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].phase" valueReference="1526" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].installation_angle" valueReference="1529" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="7.330382858376184"/>
+    <ScalarVariable name="P3.sun_planet[3].installation_angle" valueReference="1527" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="7.3303828583761845"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].center_distance" valueReference="1530" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.043099199785274434"/>
+    <ScalarVariable name="P3.sun_planet[3].center_distance" valueReference="1528" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].k_scale" valueReference="1531" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].k_mean" valueReference="1529" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].k_scale" valueReference="1530" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].ripple_scale" valueReference="1532" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].ripple_scale" valueReference="1531" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].te_scale" valueReference="1533" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].te_scale" valueReference="1532" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].te_amplitude" valueReference="1534" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].te_amplitude" valueReference="1533" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].te_phase" valueReference="1535" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].te_phase" valueReference="1534" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].ste_mean" valueReference="1536" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].ste_mean" valueReference="1535" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].damping_ratio" valueReference="1537" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].damping_ratio" valueReference="1536" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].backlash" valueReference="1538" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].backlash" valueReference="1537" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].phase" valueReference="1539" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].phase" valueReference="1538" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].installation_angle" valueReference="1540" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].installation_angle" valueReference="1539" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="4.1887902047863905"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].center_distance" valueReference="1541" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.043099199785274434"/>
+    <ScalarVariable name="P3.ring_planet[3].center_distance" valueReference="1540" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].k_mean" valueReference="1541" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
     <ScalarVariable name="P3.ring_planet[3].k_scale" valueReference="1542" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
@@ -6040,28 +6041,88 @@
       <Unknown index="986"/>
       <Unknown index="987"/>
       <Unknown index="988"/>
-      <Unknown index="989"/>
-      <Unknown index="990"/>
-      <Unknown index="991"/>
-      <Unknown index="992"/>
-      <Unknown index="993"/>
-      <Unknown index="994"/>
-      <Unknown index="995"/>
-      <Unknown index="996"/>
       <Unknown index="997"/>
       <Unknown index="998"/>
-      <Unknown index="999"/>
-      <Unknown index="1000"/>
-      <Unknown index="1001"/>
-      <Unknown index="1002"/>
-      <Unknown index="1003"/>
-      <Unknown index="1004"/>
-      <Unknown index="1005"/>
-      <Unknown index="1006"/>
       <Unknown index="1007"/>
       <Unknown index="1008"/>
-      <Unknown index="1009"/>
-      <Unknown index="1010"/>
+      <Unknown index="1017"/>
+      <Unknown index="1018"/>
+      <Unknown index="1027"/>
+      <Unknown index="1028"/>
+      <Unknown index="1037"/>
+      <Unknown index="1038"/>
+      <Unknown index="1047"/>
+      <Unknown index="1048"/>
+      <Unknown index="1057"/>
+      <Unknown index="1058"/>
+      <Unknown index="1077"/>
+      <Unknown index="1078"/>
+      <Unknown index="1097"/>
+      <Unknown index="1098"/>
+      <Unknown index="1117"/>
+      <Unknown index="1118"/>
+      <Unknown index="1137"/>
+      <Unknown index="1138"/>
+      <Unknown index="1147"/>
+      <Unknown index="1148"/>
+      <Unknown index="1157"/>
+      <Unknown index="1158"/>
+      <Unknown index="1167"/>
+      <Unknown index="1168"/>
+      <Unknown index="1177"/>
+      <Unknown index="1178"/>
+      <Unknown index="1187"/>
+      <Unknown index="1188"/>
+      <Unknown index="1197"/>
+      <Unknown index="1198"/>
+      <Unknown index="1207"/>
+      <Unknown index="1208"/>
+      <Unknown index="1217"/>
+      <Unknown index="1218"/>
+      <Unknown index="1289"/>
+      <Unknown index="1290"/>
+      <Unknown index="1301"/>
+      <Unknown index="1302"/>
+      <Unknown index="1313"/>
+      <Unknown index="1314"/>
+      <Unknown index="1325"/>
+      <Unknown index="1326"/>
+      <Unknown index="1337"/>
+      <Unknown index="1338"/>
+      <Unknown index="1349"/>
+      <Unknown index="1350"/>
+      <Unknown index="1361"/>
+      <Unknown index="1362"/>
+      <Unknown index="1373"/>
+      <Unknown index="1374"/>
+      <Unknown index="1385"/>
+      <Unknown index="1386"/>
+      <Unknown index="1397"/>
+      <Unknown index="1398"/>
+      <Unknown index="1409"/>
+      <Unknown index="1410"/>
+      <Unknown index="1421"/>
+      <Unknown index="1422"/>
+      <Unknown index="1433"/>
+      <Unknown index="1434"/>
+      <Unknown index="1445"/>
+      <Unknown index="1446"/>
+      <Unknown index="1457"/>
+      <Unknown index="1458"/>
+      <Unknown index="1469"/>
+      <Unknown index="1470"/>
+      <Unknown index="1481"/>
+      <Unknown index="1482"/>
+      <Unknown index="1493"/>
+      <Unknown index="1494"/>
+      <Unknown index="1505"/>
+      <Unknown index="1506"/>
+      <Unknown index="1517"/>
+      <Unknown index="1518"/>
+      <Unknown index="1529"/>
+      <Unknown index="1530"/>
+      <Unknown index="1541"/>
+      <Unknown index="1542"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

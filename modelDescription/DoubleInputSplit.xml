@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DoubleInputSplit" guid="{3772c938-87df-b256-bf6c-54143d9d5a27}" description="Double-input split-torque transmission (seed 001 Table 1): two speed-driven engines, torque-driven rotor" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DoubleInputSplit" guid="{c086f7e2-02d5-b216-fe86-17c40d46647f}" description="Double-input split-torque transmission (seed 001 Table 1): two speed-driven engines, torque-driven rotor" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DoubleInputSplit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -41,6 +41,7 @@
   <LogCategories>
     <Category name="logEvents" description="lifecycle and step events"/>
     <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="steps refused before they ran (fmi2Discard), with the reason"/>
     <Category name="logStatusError" description="calls that returned fmi2Error, with the reason"/>
     <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
     <Category name="logAll" description="everything"/>
@@ -1079,788 +1080,788 @@
     <ScalarVariable name="right_split_1.working_pressure_angle" valueReference="343" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.k_mean" valueReference="344" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="right_split_2.base_helix_angle" valueReference="345" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.base_helix_angle" valueReference="344" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.contact_ratio" valueReference="346" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.contact_ratio" valueReference="345" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.transverse_contact_ratio" valueReference="347" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.transverse_contact_ratio" valueReference="346" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.overlap_ratio" valueReference="348" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.overlap_ratio" valueReference="347" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.working_pressure_angle" valueReference="349" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.working_pressure_angle" valueReference="348" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.k_mean" valueReference="350" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="left_split_1.base_helix_angle" valueReference="351" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.base_helix_angle" valueReference="349" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.contact_ratio" valueReference="352" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.contact_ratio" valueReference="350" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.transverse_contact_ratio" valueReference="353" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.transverse_contact_ratio" valueReference="351" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.overlap_ratio" valueReference="354" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.overlap_ratio" valueReference="352" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.working_pressure_angle" valueReference="355" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.working_pressure_angle" valueReference="353" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.k_mean" valueReference="356" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="left_split_2.base_helix_angle" valueReference="357" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.base_helix_angle" valueReference="354" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.contact_ratio" valueReference="358" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.contact_ratio" valueReference="355" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.transverse_contact_ratio" valueReference="359" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.transverse_contact_ratio" valueReference="356" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.overlap_ratio" valueReference="360" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.overlap_ratio" valueReference="357" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.working_pressure_angle" valueReference="361" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.working_pressure_angle" valueReference="358" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.k_mean" valueReference="362" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.base_helix_angle" valueReference="363" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.base_helix_angle" valueReference="359" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.contact_ratio" valueReference="364" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.contact_ratio" valueReference="360" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.transverse_contact_ratio" valueReference="365" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.transverse_contact_ratio" valueReference="361" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.overlap_ratio" valueReference="366" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.overlap_ratio" valueReference="362" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.working_pressure_angle" valueReference="367" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.working_pressure_angle" valueReference="363" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.k_mean" valueReference="368" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.base_helix_angle" valueReference="369" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.base_helix_angle" valueReference="364" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.contact_ratio" valueReference="370" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.contact_ratio" valueReference="365" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.transverse_contact_ratio" valueReference="371" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.transverse_contact_ratio" valueReference="366" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.overlap_ratio" valueReference="372" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.overlap_ratio" valueReference="367" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.working_pressure_angle" valueReference="373" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.working_pressure_angle" valueReference="368" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.k_mean" valueReference="374" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.base_helix_angle" valueReference="375" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.base_helix_angle" valueReference="369" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.contact_ratio" valueReference="376" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.contact_ratio" valueReference="370" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.transverse_contact_ratio" valueReference="377" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.transverse_contact_ratio" valueReference="371" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.overlap_ratio" valueReference="378" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.overlap_ratio" valueReference="372" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.working_pressure_angle" valueReference="379" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.working_pressure_angle" valueReference="373" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.k_mean" valueReference="380" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.base_helix_angle" valueReference="381" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.base_helix_angle" valueReference="374" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.contact_ratio" valueReference="382" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.contact_ratio" valueReference="375" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.transverse_contact_ratio" valueReference="383" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.transverse_contact_ratio" valueReference="376" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.overlap_ratio" valueReference="384" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.overlap_ratio" valueReference="377" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.working_pressure_angle" valueReference="385" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.working_pressure_angle" valueReference="378" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.k_mean" valueReference="386" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="right_pinion.teeth" valueReference="387" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.teeth" valueReference="379" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="31"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.normal_module" valueReference="388" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.normal_module" valueReference="380" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.normal_pressure_angle" valueReference="389" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.normal_pressure_angle" valueReference="381" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.helix_angle" valueReference="390" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.helix_angle" valueReference="382" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.face_width" valueReference="391" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.face_width" valueReference="383" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.profile_shift" valueReference="392" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.profile_shift" valueReference="384" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.addendum_coefficient" valueReference="393" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.addendum_coefficient" valueReference="385" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.dedendum_coefficient" valueReference="394" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.dedendum_coefficient" valueReference="386" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.mass" valueReference="395" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="3.0103556049991003"/>
+    <ScalarVariable name="right_pinion.mass" valueReference="387" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.inertia" valueReference="396" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.005031903467368652"/>
+    <ScalarVariable name="right_pinion.inertia" valueReference="388" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.teeth" valueReference="397" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.teeth" valueReference="389" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="98"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.normal_module" valueReference="398" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.normal_module" valueReference="390" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.normal_pressure_angle" valueReference="399" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.normal_pressure_angle" valueReference="391" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.helix_angle" valueReference="400" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.helix_angle" valueReference="392" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.face_width" valueReference="401" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.face_width" valueReference="393" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.profile_shift" valueReference="402" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.profile_shift" valueReference="394" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.addendum_coefficient" valueReference="403" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.addendum_coefficient" valueReference="395" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.dedendum_coefficient" valueReference="404" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.dedendum_coefficient" valueReference="396" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.mass" valueReference="405" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="16.32068630441598"/>
+    <ScalarVariable name="right_1_spur.mass" valueReference="397" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.inertia" valueReference="406" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.3675194146317793"/>
+    <ScalarVariable name="right_1_spur.inertia" valueReference="398" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.teeth" valueReference="407" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.teeth" valueReference="399" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.normal_module" valueReference="408" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.normal_module" valueReference="400" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.00394"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.normal_pressure_angle" valueReference="409" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.normal_pressure_angle" valueReference="401" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.helix_angle" valueReference="410" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.helix_angle" valueReference="402" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.face_width" valueReference="411" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.face_width" valueReference="403" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.profile_shift" valueReference="412" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.profile_shift" valueReference="404" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.addendum_coefficient" valueReference="413" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.addendum_coefficient" valueReference="405" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.dedendum_coefficient" valueReference="414" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.dedendum_coefficient" valueReference="406" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.mass" valueReference="415" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="6.917042784931634"/>
+    <ScalarVariable name="right_1_helix.mass" valueReference="407" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.inertia" valueReference="416" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.01085051646431818"/>
+    <ScalarVariable name="right_1_helix.inertia" valueReference="408" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.teeth" valueReference="417" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.teeth" valueReference="409" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="98"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.normal_module" valueReference="418" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.normal_module" valueReference="410" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.normal_pressure_angle" valueReference="419" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.normal_pressure_angle" valueReference="411" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.helix_angle" valueReference="420" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.helix_angle" valueReference="412" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.face_width" valueReference="421" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.face_width" valueReference="413" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.profile_shift" valueReference="422" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.profile_shift" valueReference="414" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.addendum_coefficient" valueReference="423" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.addendum_coefficient" valueReference="415" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.dedendum_coefficient" valueReference="424" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.dedendum_coefficient" valueReference="416" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.mass" valueReference="425" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="16.32068630441598"/>
+    <ScalarVariable name="right_2_spur.mass" valueReference="417" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.inertia" valueReference="426" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.3675194146317793"/>
+    <ScalarVariable name="right_2_spur.inertia" valueReference="418" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.teeth" valueReference="427" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.teeth" valueReference="419" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.normal_module" valueReference="428" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.normal_module" valueReference="420" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.00394"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.normal_pressure_angle" valueReference="429" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.normal_pressure_angle" valueReference="421" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.helix_angle" valueReference="430" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.helix_angle" valueReference="422" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.face_width" valueReference="431" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.face_width" valueReference="423" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.profile_shift" valueReference="432" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.profile_shift" valueReference="424" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.addendum_coefficient" valueReference="433" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.addendum_coefficient" valueReference="425" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.dedendum_coefficient" valueReference="434" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.dedendum_coefficient" valueReference="426" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.mass" valueReference="435" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="6.917042784931634"/>
+    <ScalarVariable name="right_2_helix.mass" valueReference="427" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.inertia" valueReference="436" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.01085051646431818"/>
+    <ScalarVariable name="right_2_helix.inertia" valueReference="428" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.teeth" valueReference="437" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.teeth" valueReference="429" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="31"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.normal_module" valueReference="438" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.normal_module" valueReference="430" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.normal_pressure_angle" valueReference="439" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.normal_pressure_angle" valueReference="431" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.helix_angle" valueReference="440" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.helix_angle" valueReference="432" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.face_width" valueReference="441" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.face_width" valueReference="433" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.profile_shift" valueReference="442" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.profile_shift" valueReference="434" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.addendum_coefficient" valueReference="443" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.addendum_coefficient" valueReference="435" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.dedendum_coefficient" valueReference="444" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.dedendum_coefficient" valueReference="436" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.mass" valueReference="445" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="3.0103556049991003"/>
+    <ScalarVariable name="left_pinion.mass" valueReference="437" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.inertia" valueReference="446" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.005031903467368652"/>
+    <ScalarVariable name="left_pinion.inertia" valueReference="438" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.teeth" valueReference="447" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.teeth" valueReference="439" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="98"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.normal_module" valueReference="448" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.normal_module" valueReference="440" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.normal_pressure_angle" valueReference="449" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.normal_pressure_angle" valueReference="441" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.helix_angle" valueReference="450" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.helix_angle" valueReference="442" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.face_width" valueReference="451" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.face_width" valueReference="443" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.profile_shift" valueReference="452" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.profile_shift" valueReference="444" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.addendum_coefficient" valueReference="453" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.addendum_coefficient" valueReference="445" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.dedendum_coefficient" valueReference="454" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.dedendum_coefficient" valueReference="446" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.mass" valueReference="455" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="16.32068630441598"/>
+    <ScalarVariable name="left_1_spur.mass" valueReference="447" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.inertia" valueReference="456" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.3675194146317793"/>
+    <ScalarVariable name="left_1_spur.inertia" valueReference="448" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.teeth" valueReference="457" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.teeth" valueReference="449" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.normal_module" valueReference="458" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.normal_module" valueReference="450" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.00394"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.normal_pressure_angle" valueReference="459" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.normal_pressure_angle" valueReference="451" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.helix_angle" valueReference="460" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.helix_angle" valueReference="452" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.face_width" valueReference="461" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.face_width" valueReference="453" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.profile_shift" valueReference="462" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.profile_shift" valueReference="454" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.addendum_coefficient" valueReference="463" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.addendum_coefficient" valueReference="455" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.dedendum_coefficient" valueReference="464" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.dedendum_coefficient" valueReference="456" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.mass" valueReference="465" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="6.917042784931634"/>
+    <ScalarVariable name="left_1_helix.mass" valueReference="457" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.inertia" valueReference="466" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.01085051646431818"/>
+    <ScalarVariable name="left_1_helix.inertia" valueReference="458" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.teeth" valueReference="467" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.teeth" valueReference="459" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="98"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.normal_module" valueReference="468" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.normal_module" valueReference="460" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.normal_pressure_angle" valueReference="469" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.normal_pressure_angle" valueReference="461" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.helix_angle" valueReference="470" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.helix_angle" valueReference="462" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.face_width" valueReference="471" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.face_width" valueReference="463" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.profile_shift" valueReference="472" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.profile_shift" valueReference="464" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.addendum_coefficient" valueReference="473" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.addendum_coefficient" valueReference="465" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.dedendum_coefficient" valueReference="474" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.dedendum_coefficient" valueReference="466" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.mass" valueReference="475" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="16.32068630441598"/>
+    <ScalarVariable name="left_2_spur.mass" valueReference="467" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.inertia" valueReference="476" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.3675194146317793"/>
+    <ScalarVariable name="left_2_spur.inertia" valueReference="468" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.teeth" valueReference="477" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.teeth" valueReference="469" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.normal_module" valueReference="478" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.normal_module" valueReference="470" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.00394"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.normal_pressure_angle" valueReference="479" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.normal_pressure_angle" valueReference="471" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.helix_angle" valueReference="480" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.helix_angle" valueReference="472" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.face_width" valueReference="481" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.face_width" valueReference="473" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.profile_shift" valueReference="482" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.profile_shift" valueReference="474" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.addendum_coefficient" valueReference="483" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.addendum_coefficient" valueReference="475" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.dedendum_coefficient" valueReference="484" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.dedendum_coefficient" valueReference="476" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.mass" valueReference="485" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="6.917042784931634"/>
+    <ScalarVariable name="left_2_helix.mass" valueReference="477" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.inertia" valueReference="486" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.01085051646431818"/>
+    <ScalarVariable name="left_2_helix.inertia" valueReference="478" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="output.teeth" valueReference="487" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.teeth" valueReference="479" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="215"/>
     </ScalarVariable>
-    <ScalarVariable name="output.normal_module" valueReference="488" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.normal_module" valueReference="480" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.00394"/>
     </ScalarVariable>
-    <ScalarVariable name="output.normal_pressure_angle" valueReference="489" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.normal_pressure_angle" valueReference="481" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="output.helix_angle" valueReference="490" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.helix_angle" valueReference="482" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="output.face_width" valueReference="491" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.face_width" valueReference="483" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="output.profile_shift" valueReference="492" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.profile_shift" valueReference="484" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="output.addendum_coefficient" valueReference="493" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.addendum_coefficient" valueReference="485" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="output.dedendum_coefficient" valueReference="494" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.dedendum_coefficient" valueReference="486" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="output.mass" valueReference="495" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="108.58795859090114"/>
+    <ScalarVariable name="output.mass" valueReference="487" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="output.inertia" valueReference="496" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="23.981259919129517"/>
+    <ScalarVariable name="output.inertia" valueReference="488" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion_support.kx" valueReference="497" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion_support.kx" valueReference="489" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion_support.ky" valueReference="498" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion_support.ky" valueReference="490" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion_support.damping_ratio" valueReference="499" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion_support.damping_ratio" valueReference="491" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_support.kx" valueReference="500" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_support.kx" valueReference="492" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_support.ky" valueReference="501" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_support.ky" valueReference="493" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_support.damping_ratio" valueReference="502" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_support.damping_ratio" valueReference="494" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_support.kx" valueReference="503" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_support.kx" valueReference="495" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_support.ky" valueReference="504" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_support.ky" valueReference="496" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_support.damping_ratio" valueReference="505" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_support.damping_ratio" valueReference="497" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion_support.kx" valueReference="506" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion_support.kx" valueReference="498" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion_support.ky" valueReference="507" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion_support.ky" valueReference="499" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion_support.damping_ratio" valueReference="508" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion_support.damping_ratio" valueReference="500" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_support.kx" valueReference="509" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_support.kx" valueReference="501" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_support.ky" valueReference="510" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_support.ky" valueReference="502" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_support.damping_ratio" valueReference="511" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_support.damping_ratio" valueReference="503" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_support.kx" valueReference="512" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_support.kx" valueReference="504" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_support.ky" valueReference="513" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_support.ky" valueReference="505" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_support.damping_ratio" valueReference="514" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_support.damping_ratio" valueReference="506" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="output_support.kx" valueReference="515" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_support.kx" valueReference="507" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="output_support.ky" valueReference="516" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_support.ky" valueReference="508" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="output_support.damping_ratio" valueReference="517" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_support.damping_ratio" valueReference="509" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_shaft.k" valueReference="518" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_shaft.k" valueReference="510" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_shaft.damping_ratio" valueReference="519" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_shaft.damping_ratio" valueReference="511" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_shaft.k" valueReference="520" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_shaft.k" valueReference="512" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_shaft.damping_ratio" valueReference="521" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_shaft.damping_ratio" valueReference="513" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_shaft.k" valueReference="522" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_shaft.k" valueReference="514" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_shaft.damping_ratio" valueReference="523" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_shaft.damping_ratio" valueReference="515" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_shaft.k" valueReference="524" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_shaft.k" valueReference="516" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_shaft.damping_ratio" valueReference="525" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_shaft.damping_ratio" valueReference="517" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.installation_angle" valueReference="526" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.installation_angle" valueReference="518" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.229666846069016"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.center_distance" valueReference="527" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.22574999999999998"/>
+    <ScalarVariable name="right_split_1.center_distance" valueReference="519" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.k_scale" valueReference="528" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.k_mean" valueReference="520" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.k_scale" valueReference="521" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.ripple_scale" valueReference="529" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.ripple_scale" valueReference="522" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.te_scale" valueReference="530" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.te_scale" valueReference="523" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.te_amplitude" valueReference="531" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.te_amplitude" valueReference="524" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.te_phase" valueReference="532" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.te_phase" valueReference="525" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.ste_mean" valueReference="533" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.ste_mean" valueReference="526" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.damping_ratio" valueReference="534" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.damping_ratio" valueReference="527" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.backlash" valueReference="535" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.backlash" valueReference="528" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.phase" valueReference="536" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.phase" valueReference="529" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.installation_angle" valueReference="537" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.installation_angle" valueReference="530" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="4.053518461110571"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.center_distance" valueReference="538" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.22574999999999998"/>
+    <ScalarVariable name="right_split_2.center_distance" valueReference="531" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.k_scale" valueReference="539" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.k_mean" valueReference="532" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.k_scale" valueReference="533" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.ripple_scale" valueReference="540" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.ripple_scale" valueReference="534" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.te_scale" valueReference="541" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.te_scale" valueReference="535" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.te_amplitude" valueReference="542" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.te_amplitude" valueReference="536" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.te_phase" valueReference="543" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.te_phase" valueReference="537" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.ste_mean" valueReference="544" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.ste_mean" valueReference="538" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.damping_ratio" valueReference="545" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.damping_ratio" valueReference="539" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.backlash" valueReference="546" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.backlash" valueReference="540" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.phase" valueReference="547" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.phase" valueReference="541" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.installation_angle" valueReference="548" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.installation_angle" valueReference="542" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.9119258075207771"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.center_distance" valueReference="549" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.22574999999999998"/>
+    <ScalarVariable name="left_split_1.center_distance" valueReference="543" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.k_scale" valueReference="550" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.k_mean" valueReference="544" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.k_scale" valueReference="545" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.ripple_scale" valueReference="551" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.ripple_scale" valueReference="546" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.te_scale" valueReference="552" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.te_scale" valueReference="547" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.te_amplitude" valueReference="553" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.te_amplitude" valueReference="548" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.te_phase" valueReference="554" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.te_phase" valueReference="549" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.ste_mean" valueReference="555" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.ste_mean" valueReference="550" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.damping_ratio" valueReference="556" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.damping_ratio" valueReference="551" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.backlash" valueReference="557" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.backlash" valueReference="552" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.phase" valueReference="558" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.phase" valueReference="553" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.installation_angle" valueReference="559" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.installation_angle" valueReference="554" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.371259499658809"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.center_distance" valueReference="560" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.22574999999999998"/>
+    <ScalarVariable name="left_split_2.center_distance" valueReference="555" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.k_scale" valueReference="561" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.k_mean" valueReference="556" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.k_scale" valueReference="557" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.ripple_scale" valueReference="562" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.ripple_scale" valueReference="558" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.te_scale" valueReference="563" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.te_scale" valueReference="559" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.te_amplitude" valueReference="564" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.te_amplitude" valueReference="560" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.te_phase" valueReference="565" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.te_phase" valueReference="561" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.ste_mean" valueReference="566" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.ste_mean" valueReference="562" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.damping_ratio" valueReference="567" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.damping_ratio" valueReference="563" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.backlash" valueReference="568" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.backlash" valueReference="564" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.phase" valueReference="569" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.phase" valueReference="565" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.installation_angle" valueReference="570" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.installation_angle" valueReference="566" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="3.4775772612449614"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.center_distance" valueReference="571" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.5413928944244958"/>
+    <ScalarVariable name="right_confluence_1.center_distance" valueReference="567" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.k_scale" valueReference="572" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.k_mean" valueReference="568" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.k_scale" valueReference="569" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.ripple_scale" valueReference="573" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.ripple_scale" valueReference="570" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.te_scale" valueReference="574" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.te_scale" valueReference="571" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.te_amplitude" valueReference="575" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.te_amplitude" valueReference="572" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.te_phase" valueReference="576" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.te_phase" valueReference="573" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.ste_mean" valueReference="577" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.ste_mean" valueReference="574" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.damping_ratio" valueReference="578" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.damping_ratio" valueReference="575" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.backlash" valueReference="579" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.backlash" valueReference="576" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.phase" valueReference="580" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.phase" valueReference="577" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.installation_angle" valueReference="581" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.installation_angle" valueReference="578" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.805608045934625"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.center_distance" valueReference="582" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.5413928944244958"/>
+    <ScalarVariable name="right_confluence_2.center_distance" valueReference="579" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.k_scale" valueReference="583" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.k_mean" valueReference="580" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.k_scale" valueReference="581" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.ripple_scale" valueReference="584" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.ripple_scale" valueReference="582" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.te_scale" valueReference="585" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.te_scale" valueReference="583" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.te_amplitude" valueReference="586" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.te_amplitude" valueReference="584" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.te_phase" valueReference="587" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.te_phase" valueReference="585" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.ste_mean" valueReference="588" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.ste_mean" valueReference="586" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.damping_ratio" valueReference="589" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.damping_ratio" valueReference="587" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.backlash" valueReference="590" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.backlash" valueReference="588" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.phase" valueReference="591" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.phase" valueReference="589" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.installation_angle" valueReference="592" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.installation_angle" valueReference="590" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.947200699524418"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.center_distance" valueReference="593" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.5413928944244958"/>
+    <ScalarVariable name="left_confluence_1.center_distance" valueReference="591" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.k_scale" valueReference="594" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.k_mean" valueReference="592" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.k_scale" valueReference="593" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.ripple_scale" valueReference="595" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.ripple_scale" valueReference="594" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.te_scale" valueReference="596" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.te_scale" valueReference="595" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.te_amplitude" valueReference="597" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.te_amplitude" valueReference="596" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.te_phase" valueReference="598" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.te_phase" valueReference="597" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.ste_mean" valueReference="599" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.ste_mean" valueReference="598" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.damping_ratio" valueReference="600" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.damping_ratio" valueReference="599" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.backlash" valueReference="601" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.backlash" valueReference="600" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.phase" valueReference="602" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.phase" valueReference="601" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.installation_angle" valueReference="603" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.installation_angle" valueReference="602" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.3359846076551684"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.center_distance" valueReference="604" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.5413928944244958"/>
+    <ScalarVariable name="left_confluence_2.center_distance" valueReference="603" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.k_mean" valueReference="604" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
     <ScalarVariable name="left_confluence_2.k_scale" valueReference="605" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
@@ -2440,14 +2441,44 @@
       <Unknown index="377"/>
       <Unknown index="378"/>
       <Unknown index="379"/>
-      <Unknown index="380"/>
-      <Unknown index="381"/>
-      <Unknown index="382"/>
-      <Unknown index="383"/>
-      <Unknown index="384"/>
-      <Unknown index="385"/>
-      <Unknown index="386"/>
-      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="520"/>
+      <Unknown index="521"/>
+      <Unknown index="532"/>
+      <Unknown index="533"/>
+      <Unknown index="544"/>
+      <Unknown index="545"/>
+      <Unknown index="556"/>
+      <Unknown index="557"/>
+      <Unknown index="568"/>
+      <Unknown index="569"/>
+      <Unknown index="580"/>
+      <Unknown index="581"/>
+      <Unknown index="592"/>
+      <Unknown index="593"/>
+      <Unknown index="604"/>
+      <Unknown index="605"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

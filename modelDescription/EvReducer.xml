@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EvReducer" guid="{3a587bda-d1df-11f5-3e6f-8ea9b4506d02}" description="Two-stage helical EV reducer z 19/51 and 23/83 (seed 003): speed-driven motor input, torque-driven differential output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="EvReducer" guid="{ac0fa3dc-99ff-5665-5ab9-084097a638e2}" description="Two-stage helical EV reducer z 19/51 and 23/83 (seed 003): speed-driven motor input, torque-driven differential output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="EvReducer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -41,6 +41,7 @@
   <LogCategories>
     <Category name="logEvents" description="lifecycle and step events"/>
     <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="steps refused before they ran (fmi2Discard), with the reason"/>
     <Category name="logStatusError" description="calls that returned fmi2Error, with the reason"/>
     <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
     <Category name="logAll" description="everything"/>
@@ -548,11 +549,11 @@
     <ScalarVariable name="pinion.dedendum_coefficient" valueReference="166" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.mass" valueReference="167" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.mass" valueReference="167" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="0.96"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.inertia" valueReference="168" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="3.776775143112103e-4"/>
+    <ScalarVariable name="pinion.inertia" valueReference="168" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="wheel.teeth" valueReference="169" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="51"/>
@@ -578,11 +579,11 @@
     <ScalarVariable name="wheel.dedendum_coefficient" valueReference="176" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.mass" valueReference="177" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.mass" valueReference="177" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.inertia" valueReference="178" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.004251814468159012"/>
+    <ScalarVariable name="wheel.inertia" valueReference="178" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="pinion2.teeth" valueReference="179" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
@@ -608,11 +609,11 @@
     <ScalarVariable name="pinion2.dedendum_coefficient" valueReference="186" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.mass" valueReference="187" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion2.mass" valueReference="187" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1.17"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion2.inertia" valueReference="188" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="6.745035316615807e-4"/>
+    <ScalarVariable name="pinion2.inertia" valueReference="188" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="ring.teeth" valueReference="189" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="83"/>
@@ -638,11 +639,11 @@
     <ScalarVariable name="ring.dedendum_coefficient" valueReference="196" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.mass" valueReference="197" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ring.mass" valueReference="197" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="4.39"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.inertia" valueReference="198" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.032958193498484493"/>
+    <ScalarVariable name="ring.inertia" valueReference="198" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="input_bearing.kx" valueReference="199" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
@@ -689,8 +690,8 @@
     <ScalarVariable name="first_contact.installation_angle" valueReference="213" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.center_distance" valueReference="214" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.1033437900576159"/>
+    <ScalarVariable name="first_contact.center_distance" valueReference="214" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="first_contact.k_mean" valueReference="215" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4.19e8"/>
@@ -731,8 +732,8 @@
     <ScalarVariable name="second_contact.installation_angle" valueReference="227" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-1.5707963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.center_distance" valueReference="228" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.15649202494438982"/>
+    <ScalarVariable name="second_contact.center_distance" valueReference="228" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="second_contact.k_mean" valueReference="229" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="7.6e8"/>
@@ -998,6 +999,12 @@
       <Unknown index="157"/>
       <Unknown index="158"/>
       <Unknown index="159"/>
+      <Unknown index="169"/>
+      <Unknown index="179"/>
+      <Unknown index="189"/>
+      <Unknown index="199"/>
+      <Unknown index="215"/>
+      <Unknown index="229"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

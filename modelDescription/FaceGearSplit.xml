@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FaceGearSplit" guid="{06df4233-8de9-d7a5-ac6b-b769fc5c8eac}" description="Face-gear / spur double split drive (seed 002): input pinion, two face gears, four compound gears, output gear; stages input_stage, &lt;side&gt;_split, &lt;side&gt;_confluence" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FaceGearSplit" guid="{3ccadb2b-bc26-7445-6aee-a47412641f84}" description="Face-gear / spur double split drive (seed 002): input pinion, two face gears, four compound gears, output gear; stages input_stage, &lt;side&gt;_split, &lt;side&gt;_confluence" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FaceGearSplit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -41,6 +41,7 @@
   <LogCategories>
     <Category name="logEvents" description="lifecycle and step events"/>
     <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="steps refused before they ran (fmi2Discard), with the reason"/>
     <Category name="logStatusError" description="calls that returned fmi2Error, with the reason"/>
     <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
     <Category name="logAll" description="everything"/>
@@ -1355,977 +1356,977 @@
     <ScalarVariable name="right_split_1.working_pressure_angle" valueReference="435" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.k_mean" valueReference="436" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="right_split_2.base_helix_angle" valueReference="437" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.base_helix_angle" valueReference="436" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.contact_ratio" valueReference="438" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.contact_ratio" valueReference="437" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.transverse_contact_ratio" valueReference="439" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.transverse_contact_ratio" valueReference="438" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.overlap_ratio" valueReference="440" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.overlap_ratio" valueReference="439" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.working_pressure_angle" valueReference="441" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.working_pressure_angle" valueReference="440" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.k_mean" valueReference="442" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="left_split_1.base_helix_angle" valueReference="443" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.base_helix_angle" valueReference="441" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.contact_ratio" valueReference="444" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.contact_ratio" valueReference="442" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.transverse_contact_ratio" valueReference="445" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.transverse_contact_ratio" valueReference="443" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.overlap_ratio" valueReference="446" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.overlap_ratio" valueReference="444" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.working_pressure_angle" valueReference="447" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.working_pressure_angle" valueReference="445" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.k_mean" valueReference="448" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="left_split_2.base_helix_angle" valueReference="449" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.base_helix_angle" valueReference="446" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.contact_ratio" valueReference="450" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.contact_ratio" valueReference="447" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.transverse_contact_ratio" valueReference="451" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.transverse_contact_ratio" valueReference="448" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.overlap_ratio" valueReference="452" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.overlap_ratio" valueReference="449" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.working_pressure_angle" valueReference="453" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.working_pressure_angle" valueReference="450" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.k_mean" valueReference="454" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.base_helix_angle" valueReference="455" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.base_helix_angle" valueReference="451" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.contact_ratio" valueReference="456" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.contact_ratio" valueReference="452" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.transverse_contact_ratio" valueReference="457" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.transverse_contact_ratio" valueReference="453" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.overlap_ratio" valueReference="458" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.overlap_ratio" valueReference="454" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.working_pressure_angle" valueReference="459" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.working_pressure_angle" valueReference="455" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.k_mean" valueReference="460" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.base_helix_angle" valueReference="461" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.base_helix_angle" valueReference="456" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.contact_ratio" valueReference="462" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.contact_ratio" valueReference="457" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.transverse_contact_ratio" valueReference="463" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.transverse_contact_ratio" valueReference="458" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.overlap_ratio" valueReference="464" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.overlap_ratio" valueReference="459" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.working_pressure_angle" valueReference="465" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.working_pressure_angle" valueReference="460" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.k_mean" valueReference="466" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.base_helix_angle" valueReference="467" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.base_helix_angle" valueReference="461" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.contact_ratio" valueReference="468" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.contact_ratio" valueReference="462" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.transverse_contact_ratio" valueReference="469" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.transverse_contact_ratio" valueReference="463" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.overlap_ratio" valueReference="470" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.overlap_ratio" valueReference="464" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.working_pressure_angle" valueReference="471" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.working_pressure_angle" valueReference="465" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.k_mean" valueReference="472" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.base_helix_angle" valueReference="473" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.base_helix_angle" valueReference="466" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.contact_ratio" valueReference="474" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.contact_ratio" valueReference="467" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.transverse_contact_ratio" valueReference="475" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.transverse_contact_ratio" valueReference="468" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.overlap_ratio" valueReference="476" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.overlap_ratio" valueReference="469" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.working_pressure_angle" valueReference="477" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.working_pressure_angle" valueReference="470" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.k_mean" valueReference="478" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N/m" min="-1e14" max="1e14"/>
-    </ScalarVariable>
-    <ScalarVariable name="input_pinion.teeth" valueReference="479" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_pinion.teeth" valueReference="471" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="25"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.normal_module" valueReference="480" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_pinion.normal_module" valueReference="472" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="3e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.normal_pressure_angle" valueReference="481" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_pinion.normal_pressure_angle" valueReference="473" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.helix_angle" valueReference="482" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_pinion.helix_angle" valueReference="474" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.face_width" valueReference="483" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_pinion.face_width" valueReference="475" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.04"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.profile_shift" valueReference="484" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_pinion.profile_shift" valueReference="476" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.addendum_coefficient" valueReference="485" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_pinion.addendum_coefficient" valueReference="477" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.dedendum_coefficient" valueReference="486" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_pinion.dedendum_coefficient" valueReference="478" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.mass" valueReference="487" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="1.165255985124624"/>
+    <ScalarVariable name="input_pinion.mass" valueReference="479" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.inertia" valueReference="488" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="9.504119128672714e-4"/>
+    <ScalarVariable name="input_pinion.inertia" valueReference="480" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.teeth" valueReference="489" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.teeth" valueReference="481" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.normal_module" valueReference="490" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.normal_module" valueReference="482" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="3e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.normal_pressure_angle" valueReference="491" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.normal_pressure_angle" valueReference="483" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.helix_angle" valueReference="492" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.helix_angle" valueReference="484" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.face_width" valueReference="493" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.face_width" valueReference="485" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.04"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.profile_shift" valueReference="494" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.profile_shift" valueReference="486" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.addendum_coefficient" valueReference="495" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.addendum_coefficient" valueReference="487" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.dedendum_coefficient" valueReference="496" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.dedendum_coefficient" valueReference="488" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.mass" valueReference="497" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.mass" valueReference="489" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.inertia" valueReference="498" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.inertia" valueReference="490" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.09"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.teeth" valueReference="499" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.teeth" valueReference="491" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.normal_module" valueReference="500" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.normal_module" valueReference="492" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="3e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.normal_pressure_angle" valueReference="501" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.normal_pressure_angle" valueReference="493" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.helix_angle" valueReference="502" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.helix_angle" valueReference="494" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.face_width" valueReference="503" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.face_width" valueReference="495" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.04"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.profile_shift" valueReference="504" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.profile_shift" valueReference="496" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.addendum_coefficient" valueReference="505" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.addendum_coefficient" valueReference="497" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.dedendum_coefficient" valueReference="506" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.dedendum_coefficient" valueReference="498" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.mass" valueReference="507" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.mass" valueReference="499" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.inertia" valueReference="508" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.inertia" valueReference="500" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.09"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.teeth" valueReference="509" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_pinion.teeth" valueReference="501" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="27"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.normal_module" valueReference="510" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_pinion.normal_module" valueReference="502" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.normal_pressure_angle" valueReference="511" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_pinion.normal_pressure_angle" valueReference="503" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.helix_angle" valueReference="512" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_pinion.helix_angle" valueReference="504" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.face_width" valueReference="513" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_pinion.face_width" valueReference="505" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.profile_shift" valueReference="514" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_pinion.profile_shift" valueReference="506" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.addendum_coefficient" valueReference="515" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_pinion.addendum_coefficient" valueReference="507" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.dedendum_coefficient" valueReference="516" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_pinion.dedendum_coefficient" valueReference="508" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.mass" valueReference="517" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="2.2596872182433274"/>
+    <ScalarVariable name="right_split_pinion.mass" valueReference="509" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.inertia" valueReference="518" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.00297438391623835"/>
+    <ScalarVariable name="right_split_pinion.inertia" valueReference="510" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.teeth" valueReference="519" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_pinion.teeth" valueReference="511" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="27"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.normal_module" valueReference="520" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_pinion.normal_module" valueReference="512" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.normal_pressure_angle" valueReference="521" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_pinion.normal_pressure_angle" valueReference="513" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.helix_angle" valueReference="522" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_pinion.helix_angle" valueReference="514" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.face_width" valueReference="523" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_pinion.face_width" valueReference="515" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.profile_shift" valueReference="524" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_pinion.profile_shift" valueReference="516" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.addendum_coefficient" valueReference="525" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_pinion.addendum_coefficient" valueReference="517" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.dedendum_coefficient" valueReference="526" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_pinion.dedendum_coefficient" valueReference="518" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.mass" valueReference="527" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="2.2596872182433274"/>
+    <ScalarVariable name="left_split_pinion.mass" valueReference="519" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.inertia" valueReference="528" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.00297438391623835"/>
+    <ScalarVariable name="left_split_pinion.inertia" valueReference="520" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.teeth" valueReference="529" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.teeth" valueReference="521" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="60"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.normal_module" valueReference="530" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.normal_module" valueReference="522" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.normal_pressure_angle" valueReference="531" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.normal_pressure_angle" valueReference="523" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.helix_angle" valueReference="532" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.helix_angle" valueReference="524" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.face_width" valueReference="533" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.face_width" valueReference="525" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.profile_shift" valueReference="534" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.profile_shift" valueReference="526" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.addendum_coefficient" valueReference="535" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.addendum_coefficient" valueReference="527" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.dedendum_coefficient" valueReference="536" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.dedendum_coefficient" valueReference="528" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.mass" valueReference="537" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.mass" valueReference="529" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.inertia" valueReference="538" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.inertia" valueReference="530" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.teeth" valueReference="539" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.teeth" valueReference="531" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="60"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.normal_module" valueReference="540" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.normal_module" valueReference="532" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.normal_pressure_angle" valueReference="541" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.normal_pressure_angle" valueReference="533" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.helix_angle" valueReference="542" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.helix_angle" valueReference="534" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.face_width" valueReference="543" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.face_width" valueReference="535" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.profile_shift" valueReference="544" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.profile_shift" valueReference="536" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.addendum_coefficient" valueReference="545" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.addendum_coefficient" valueReference="537" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.dedendum_coefficient" valueReference="546" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.dedendum_coefficient" valueReference="538" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.mass" valueReference="547" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.mass" valueReference="539" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.inertia" valueReference="548" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.inertia" valueReference="540" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.teeth" valueReference="549" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.teeth" valueReference="541" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="60"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.normal_module" valueReference="550" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.normal_module" valueReference="542" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.normal_pressure_angle" valueReference="551" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.normal_pressure_angle" valueReference="543" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.helix_angle" valueReference="552" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.helix_angle" valueReference="544" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.face_width" valueReference="553" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.face_width" valueReference="545" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.profile_shift" valueReference="554" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.profile_shift" valueReference="546" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.addendum_coefficient" valueReference="555" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.addendum_coefficient" valueReference="547" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.dedendum_coefficient" valueReference="556" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.dedendum_coefficient" valueReference="548" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.mass" valueReference="557" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.mass" valueReference="549" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.inertia" valueReference="558" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.inertia" valueReference="550" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.teeth" valueReference="559" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.teeth" valueReference="551" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="60"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.normal_module" valueReference="560" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.normal_module" valueReference="552" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.normal_pressure_angle" valueReference="561" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.normal_pressure_angle" valueReference="553" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.helix_angle" valueReference="562" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.helix_angle" valueReference="554" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.face_width" valueReference="563" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.face_width" valueReference="555" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.profile_shift" valueReference="564" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.profile_shift" valueReference="556" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.addendum_coefficient" valueReference="565" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.addendum_coefficient" valueReference="557" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.dedendum_coefficient" valueReference="566" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.dedendum_coefficient" valueReference="558" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.mass" valueReference="567" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.mass" valueReference="559" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.inertia" valueReference="568" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.inertia" valueReference="560" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.teeth" valueReference="569" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_pinion.teeth" valueReference="561" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.normal_module" valueReference="570" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_pinion.normal_module" valueReference="562" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="4e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.normal_pressure_angle" valueReference="571" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_pinion.normal_pressure_angle" valueReference="563" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.helix_angle" valueReference="572" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_pinion.helix_angle" valueReference="564" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.face_width" valueReference="573" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_pinion.face_width" valueReference="565" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.profile_shift" valueReference="574" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_pinion.profile_shift" valueReference="566" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.addendum_coefficient" valueReference="575" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_pinion.addendum_coefficient" valueReference="567" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.dedendum_coefficient" valueReference="576" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_pinion.dedendum_coefficient" valueReference="568" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.mass" valueReference="577" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="3.107349293665665"/>
+    <ScalarVariable name="right_1_pinion.mass" valueReference="569" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.inertia" valueReference="578" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.004505656475815215"/>
+    <ScalarVariable name="right_1_pinion.inertia" valueReference="570" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.teeth" valueReference="579" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_pinion.teeth" valueReference="571" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.normal_module" valueReference="580" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_pinion.normal_module" valueReference="572" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="4e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.normal_pressure_angle" valueReference="581" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_pinion.normal_pressure_angle" valueReference="573" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.helix_angle" valueReference="582" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_pinion.helix_angle" valueReference="574" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.face_width" valueReference="583" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_pinion.face_width" valueReference="575" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.profile_shift" valueReference="584" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_pinion.profile_shift" valueReference="576" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.addendum_coefficient" valueReference="585" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_pinion.addendum_coefficient" valueReference="577" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.dedendum_coefficient" valueReference="586" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_pinion.dedendum_coefficient" valueReference="578" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.mass" valueReference="587" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="3.107349293665665"/>
+    <ScalarVariable name="right_2_pinion.mass" valueReference="579" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.inertia" valueReference="588" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.004505656475815215"/>
+    <ScalarVariable name="right_2_pinion.inertia" valueReference="580" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.teeth" valueReference="589" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_pinion.teeth" valueReference="581" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.normal_module" valueReference="590" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_pinion.normal_module" valueReference="582" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="4e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.normal_pressure_angle" valueReference="591" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_pinion.normal_pressure_angle" valueReference="583" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.helix_angle" valueReference="592" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_pinion.helix_angle" valueReference="584" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.face_width" valueReference="593" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_pinion.face_width" valueReference="585" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.profile_shift" valueReference="594" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_pinion.profile_shift" valueReference="586" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.addendum_coefficient" valueReference="595" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_pinion.addendum_coefficient" valueReference="587" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.dedendum_coefficient" valueReference="596" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_pinion.dedendum_coefficient" valueReference="588" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.mass" valueReference="597" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="3.107349293665665"/>
+    <ScalarVariable name="left_1_pinion.mass" valueReference="589" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.inertia" valueReference="598" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.004505656475815215"/>
+    <ScalarVariable name="left_1_pinion.inertia" valueReference="590" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.teeth" valueReference="599" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_pinion.teeth" valueReference="591" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.normal_module" valueReference="600" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_pinion.normal_module" valueReference="592" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="4e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.normal_pressure_angle" valueReference="601" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_pinion.normal_pressure_angle" valueReference="593" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.helix_angle" valueReference="602" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_pinion.helix_angle" valueReference="594" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.face_width" valueReference="603" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_pinion.face_width" valueReference="595" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.profile_shift" valueReference="604" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_pinion.profile_shift" valueReference="596" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.addendum_coefficient" valueReference="605" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_pinion.addendum_coefficient" valueReference="597" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.dedendum_coefficient" valueReference="606" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_pinion.dedendum_coefficient" valueReference="598" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.mass" valueReference="607" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="3.107349293665665"/>
+    <ScalarVariable name="left_2_pinion.mass" valueReference="599" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.inertia" valueReference="608" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.004505656475815215"/>
+    <ScalarVariable name="left_2_pinion.inertia" valueReference="600" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="output.teeth" valueReference="609" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.teeth" valueReference="601" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="output.normal_module" valueReference="610" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.normal_module" valueReference="602" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="4e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="output.normal_pressure_angle" valueReference="611" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.normal_pressure_angle" valueReference="603" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="output.helix_angle" valueReference="612" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.helix_angle" valueReference="604" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="output.face_width" valueReference="613" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.face_width" valueReference="605" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="output.profile_shift" valueReference="614" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.profile_shift" valueReference="606" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="output.addendum_coefficient" valueReference="615" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.addendum_coefficient" valueReference="607" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="output.dedendum_coefficient" valueReference="616" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.dedendum_coefficient" valueReference="608" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="output.mass" valueReference="617" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.mass" valueReference="609" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="15"/>
     </ScalarVariable>
-    <ScalarVariable name="output.inertia" valueReference="618" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.inertia" valueReference="610" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.35"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.kx" valueReference="619" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_bearing.kx" valueReference="611" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.kz" valueReference="620" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_bearing.kz" valueReference="612" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.damping_ratio" valueReference="621" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_bearing.damping_ratio" valueReference="613" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_bearing.kx" valueReference="622" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_bearing.kx" valueReference="614" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_bearing.ky" valueReference="623" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_bearing.ky" valueReference="615" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_bearing.kz" valueReference="624" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_bearing.kz" valueReference="616" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="3e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_bearing.damping_ratio" valueReference="625" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_bearing.damping_ratio" valueReference="617" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_bearing.kx" valueReference="626" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_bearing.kx" valueReference="618" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_bearing.ky" valueReference="627" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_bearing.ky" valueReference="619" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_bearing.kz" valueReference="628" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_bearing.kz" valueReference="620" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="3e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_bearing.damping_ratio" valueReference="629" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_bearing.damping_ratio" valueReference="621" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_bearing.kx" valueReference="630" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_bearing.kx" valueReference="622" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_bearing.ky" valueReference="631" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_bearing.ky" valueReference="623" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_bearing.damping_ratio" valueReference="632" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_bearing.damping_ratio" valueReference="624" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_bearing.kx" valueReference="633" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_bearing.kx" valueReference="625" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_bearing.ky" valueReference="634" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_bearing.ky" valueReference="626" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_bearing.damping_ratio" valueReference="635" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_bearing.damping_ratio" valueReference="627" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_bearing.kx" valueReference="636" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_bearing.kx" valueReference="628" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_bearing.ky" valueReference="637" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_bearing.ky" valueReference="629" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_bearing.damping_ratio" valueReference="638" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_bearing.damping_ratio" valueReference="630" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_bearing.kx" valueReference="639" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_bearing.kx" valueReference="631" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_bearing.ky" valueReference="640" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_bearing.ky" valueReference="632" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_bearing.damping_ratio" valueReference="641" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_bearing.damping_ratio" valueReference="633" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="output_bearing.kx" valueReference="642" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_bearing.kx" valueReference="634" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="output_bearing.ky" valueReference="643" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_bearing.ky" valueReference="635" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="output_bearing.damping_ratio" valueReference="644" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_bearing.damping_ratio" valueReference="636" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_torsion.k" valueReference="645" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_torsion.k" valueReference="637" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_torsion.damping_ratio" valueReference="646" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_torsion.damping_ratio" valueReference="638" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_torsion.k" valueReference="647" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_torsion.k" valueReference="639" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_torsion.damping_ratio" valueReference="648" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_torsion.damping_ratio" valueReference="640" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_shaft.k" valueReference="649" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_shaft.k" valueReference="641" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_shaft.damping_ratio" valueReference="650" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_shaft.damping_ratio" valueReference="642" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_shaft.k" valueReference="651" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_shaft.k" valueReference="643" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_shaft.damping_ratio" valueReference="652" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_shaft.damping_ratio" valueReference="644" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_shaft.k" valueReference="653" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_shaft.k" valueReference="645" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_shaft.damping_ratio" valueReference="654" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_shaft.damping_ratio" valueReference="646" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_shaft.k" valueReference="655" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_shaft.k" valueReference="647" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_shaft.damping_ratio" valueReference="656" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_shaft.damping_ratio" valueReference="648" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.installation_angle" valueReference="657" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.installation_angle" valueReference="649" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="1.5707963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.center_distance" valueReference="658" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.15"/>
+    <ScalarVariable name="right_input.center_distance" valueReference="650" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.k_mean" valueReference="659" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.k_mean" valueReference="651" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5.6e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.k_scale" valueReference="660" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.k_scale" valueReference="652" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.ripple_scale" valueReference="661" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.ripple_scale" valueReference="653" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.te_scale" valueReference="662" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.te_scale" valueReference="654" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.te_amplitude" valueReference="663" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.te_amplitude" valueReference="655" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.te_phase" valueReference="664" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.te_phase" valueReference="656" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.ste_mean" valueReference="665" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.ste_mean" valueReference="657" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.damping_ratio" valueReference="666" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.damping_ratio" valueReference="658" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.backlash" valueReference="667" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.backlash" valueReference="659" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.phase" valueReference="668" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.phase" valueReference="660" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.installation_angle" valueReference="669" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.installation_angle" valueReference="661" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="4.71238898038469"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.center_distance" valueReference="670" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.15"/>
+    <ScalarVariable name="left_input.center_distance" valueReference="662" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.k_mean" valueReference="671" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.k_mean" valueReference="663" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5.6e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.k_scale" valueReference="672" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.k_scale" valueReference="664" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.ripple_scale" valueReference="673" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.ripple_scale" valueReference="665" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.te_scale" valueReference="674" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.te_scale" valueReference="666" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.te_amplitude" valueReference="675" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.te_amplitude" valueReference="667" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.te_phase" valueReference="676" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.te_phase" valueReference="668" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.ste_mean" valueReference="677" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.ste_mean" valueReference="669" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.damping_ratio" valueReference="678" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.damping_ratio" valueReference="670" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.backlash" valueReference="679" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.backlash" valueReference="671" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.phase" valueReference="680" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.phase" valueReference="672" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.installation_angle" valueReference="681" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.installation_angle" valueReference="673" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.02621135470645084"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.center_distance" valueReference="682" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.15225"/>
+    <ScalarVariable name="right_split_1.center_distance" valueReference="674" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.k_scale" valueReference="683" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.k_mean" valueReference="675" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.k_scale" valueReference="676" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.ripple_scale" valueReference="684" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.ripple_scale" valueReference="677" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.te_scale" valueReference="685" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.te_scale" valueReference="678" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.te_amplitude" valueReference="686" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.te_amplitude" valueReference="679" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.te_phase" valueReference="687" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.te_phase" valueReference="680" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.ste_mean" valueReference="688" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.ste_mean" valueReference="681" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.damping_ratio" valueReference="689" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.damping_ratio" valueReference="682" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.backlash" valueReference="690" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.backlash" valueReference="683" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.phase" valueReference="691" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.phase" valueReference="684" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.installation_angle" valueReference="692" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-0.837775494249798"/>
+    <ScalarVariable name="right_split_2.installation_angle" valueReference="685" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-0.8377754942497981"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.center_distance" valueReference="693" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.15225"/>
+    <ScalarVariable name="right_split_2.center_distance" valueReference="686" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.k_scale" valueReference="694" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.k_mean" valueReference="687" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.k_scale" valueReference="688" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.ripple_scale" valueReference="695" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.ripple_scale" valueReference="689" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.te_scale" valueReference="696" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.te_scale" valueReference="690" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.te_amplitude" valueReference="697" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.te_amplitude" valueReference="691" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.te_phase" valueReference="698" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.te_phase" valueReference="692" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.ste_mean" valueReference="699" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.ste_mean" valueReference="693" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.damping_ratio" valueReference="700" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.damping_ratio" valueReference="694" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.backlash" valueReference="701" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.backlash" valueReference="695" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.phase" valueReference="702" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.phase" valueReference="696" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.installation_angle" valueReference="703" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.installation_angle" valueReference="697" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-0.02621135470645084"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.center_distance" valueReference="704" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.15225"/>
+    <ScalarVariable name="left_split_1.center_distance" valueReference="698" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.k_scale" valueReference="705" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.k_mean" valueReference="699" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.k_scale" valueReference="700" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.ripple_scale" valueReference="706" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.ripple_scale" valueReference="701" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.te_scale" valueReference="707" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.te_scale" valueReference="702" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.te_amplitude" valueReference="708" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.te_amplitude" valueReference="703" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.te_phase" valueReference="709" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.te_phase" valueReference="704" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.ste_mean" valueReference="710" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.ste_mean" valueReference="705" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.damping_ratio" valueReference="711" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.damping_ratio" valueReference="706" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.backlash" valueReference="712" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.backlash" valueReference="707" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.phase" valueReference="713" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.phase" valueReference="708" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.installation_angle" valueReference="714" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.837775494249798"/>
+    <ScalarVariable name="left_split_2.installation_angle" valueReference="709" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.8377754942497981"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.center_distance" valueReference="715" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.15225"/>
+    <ScalarVariable name="left_split_2.center_distance" valueReference="710" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.k_scale" valueReference="716" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.k_mean" valueReference="711" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.k_scale" valueReference="712" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.ripple_scale" valueReference="717" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.ripple_scale" valueReference="713" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.te_scale" valueReference="718" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.te_scale" valueReference="714" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.te_amplitude" valueReference="719" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.te_amplitude" valueReference="715" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.te_phase" valueReference="720" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.te_phase" valueReference="716" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.ste_mean" valueReference="721" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.ste_mean" valueReference="717" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.damping_ratio" valueReference="722" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.damping_ratio" valueReference="718" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.backlash" valueReference="723" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.backlash" valueReference="719" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.phase" valueReference="724" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.phase" valueReference="720" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.installation_angle" valueReference="725" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.installation_angle" valueReference="721" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-0.66360559753478"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.center_distance" valueReference="726" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.25000000000000006"/>
+    <ScalarVariable name="right_confluence_1.center_distance" valueReference="722" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.k_scale" valueReference="727" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.k_mean" valueReference="723" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.k_scale" valueReference="724" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.ripple_scale" valueReference="728" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.ripple_scale" valueReference="725" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.te_scale" valueReference="729" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.te_scale" valueReference="726" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.te_amplitude" valueReference="730" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.te_amplitude" valueReference="727" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.te_phase" valueReference="731" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.te_phase" valueReference="728" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.ste_mean" valueReference="732" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.ste_mean" valueReference="729" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.damping_ratio" valueReference="733" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.damping_ratio" valueReference="730" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.backlash" valueReference="734" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.backlash" valueReference="731" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.phase" valueReference="735" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.phase" valueReference="732" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.installation_angle" valueReference="736" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.installation_angle" valueReference="733" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-0.1479567966793153"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.center_distance" valueReference="737" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.25000000000000006"/>
+    <ScalarVariable name="right_confluence_2.center_distance" valueReference="734" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.k_scale" valueReference="738" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.k_mean" valueReference="735" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.k_scale" valueReference="736" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.ripple_scale" valueReference="739" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.ripple_scale" valueReference="737" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.te_scale" valueReference="740" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.te_scale" valueReference="738" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.te_amplitude" valueReference="741" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.te_amplitude" valueReference="739" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.te_phase" valueReference="742" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.te_phase" valueReference="740" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.ste_mean" valueReference="743" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.ste_mean" valueReference="741" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.damping_ratio" valueReference="744" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.damping_ratio" valueReference="742" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.backlash" valueReference="745" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.backlash" valueReference="743" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.phase" valueReference="746" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.phase" valueReference="744" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.installation_angle" valueReference="747" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.installation_angle" valueReference="745" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.66360559753478"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.center_distance" valueReference="748" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.25000000000000006"/>
+    <ScalarVariable name="left_confluence_1.center_distance" valueReference="746" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.k_scale" valueReference="749" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.k_mean" valueReference="747" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.k_scale" valueReference="748" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.ripple_scale" valueReference="750" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.ripple_scale" valueReference="749" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.te_scale" valueReference="751" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.te_scale" valueReference="750" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.te_amplitude" valueReference="752" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.te_amplitude" valueReference="751" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.te_phase" valueReference="753" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.te_phase" valueReference="752" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.ste_mean" valueReference="754" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.ste_mean" valueReference="753" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.damping_ratio" valueReference="755" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.damping_ratio" valueReference="754" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.backlash" valueReference="756" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.backlash" valueReference="755" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.phase" valueReference="757" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.phase" valueReference="756" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.installation_angle" valueReference="758" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.installation_angle" valueReference="757" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.1479567966793153"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.center_distance" valueReference="759" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.25000000000000006"/>
+    <ScalarVariable name="left_confluence_2.center_distance" valueReference="758" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.k_mean" valueReference="759" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
     <ScalarVariable name="left_confluence_2.k_scale" valueReference="760" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
@@ -3023,14 +3024,38 @@
       <Unknown index="469"/>
       <Unknown index="470"/>
       <Unknown index="471"/>
-      <Unknown index="472"/>
-      <Unknown index="473"/>
-      <Unknown index="474"/>
-      <Unknown index="475"/>
-      <Unknown index="476"/>
-      <Unknown index="477"/>
-      <Unknown index="478"/>
-      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="510"/>
+      <Unknown index="511"/>
+      <Unknown index="520"/>
+      <Unknown index="521"/>
+      <Unknown index="570"/>
+      <Unknown index="571"/>
+      <Unknown index="580"/>
+      <Unknown index="581"/>
+      <Unknown index="590"/>
+      <Unknown index="591"/>
+      <Unknown index="600"/>
+      <Unknown index="601"/>
+      <Unknown index="651"/>
+      <Unknown index="663"/>
+      <Unknown index="675"/>
+      <Unknown index="676"/>
+      <Unknown index="687"/>
+      <Unknown index="688"/>
+      <Unknown index="699"/>
+      <Unknown index="700"/>
+      <Unknown index="711"/>
+      <Unknown index="712"/>
+      <Unknown index="723"/>
+      <Unknown index="724"/>
+      <Unknown index="735"/>
+      <Unknown index="736"/>
+      <Unknown index="747"/>
+      <Unknown index="748"/>
+      <Unknown index="759"/>
+      <Unknown index="760"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GearPair" guid="{26f7d55c-a658-2c20-cf75-91bb5d61c8cf}" description="Helical gear pair z 19/51 (seed 003, first contact): speed-driven input, torque-driven output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GearPair" guid="{3786763b-3df8-6478-6e47-4862076b661b}" description="Helical gear pair z 19/51 (seed 003, first contact): speed-driven input, torque-driven output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="GearPair" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -41,6 +41,7 @@
   <LogCategories>
     <Category name="logEvents" description="lifecycle and step events"/>
     <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="steps refused before they ran (fmi2Discard), with the reason"/>
     <Category name="logStatusError" description="calls that returned fmi2Error, with the reason"/>
     <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
     <Category name="logAll" description="everything"/>
@@ -365,11 +366,11 @@
     <ScalarVariable name="pinion.dedendum_coefficient" valueReference="105" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.mass" valueReference="106" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.mass" valueReference="106" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="0.96"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.inertia" valueReference="107" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="3.776775143112103e-4"/>
+    <ScalarVariable name="pinion.inertia" valueReference="107" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="wheel.teeth" valueReference="108" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="51"/>
@@ -395,11 +396,11 @@
     <ScalarVariable name="wheel.dedendum_coefficient" valueReference="115" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.mass" valueReference="116" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.mass" valueReference="116" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="2.67"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.inertia" valueReference="117" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.007568229753323041"/>
+    <ScalarVariable name="wheel.inertia" valueReference="117" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="pinion_bearing.kx" valueReference="118" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
@@ -428,8 +429,8 @@
     <ScalarVariable name="mesh.installation_angle" valueReference="126" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.center_distance" valueReference="127" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.1033437900576159"/>
+    <ScalarVariable name="mesh.center_distance" valueReference="127" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="mesh.k_mean" valueReference="128" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4.19e8"/>
@@ -615,6 +616,9 @@
       <Unknown index="96"/>
       <Unknown index="97"/>
       <Unknown index="98"/>
+      <Unknown index="108"/>
+      <Unknown index="118"/>
+      <Unknown index="128"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

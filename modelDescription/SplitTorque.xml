@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SplitTorque" guid="{0c2a442d-7569-ec8a-fb06-333a1abcc451}" description="Split-torque helicopter transmission with balance beam (seed 000): speed-driven pinion, torque-driven bull gear" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SplitTorque" guid="{990c7b08-641d-a2e2-1ace-f5518926fcb9}" description="Split-torque helicopter transmission with balance beam (seed 000): speed-driven pinion, torque-driven bull gear" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SplitTorque" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -41,6 +41,7 @@
   <LogCategories>
     <Category name="logEvents" description="lifecycle and step events"/>
     <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="steps refused before they ran (fmi2Discard), with the reason"/>
     <Category name="logStatusError" description="calls that returned fmi2Error, with the reason"/>
     <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
     <Category name="logAll" description="everything"/>
@@ -809,11 +810,11 @@
     <ScalarVariable name="pinion.dedendum_coefficient" valueReference="253" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.mass" valueReference="254" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="1.0195592728571858"/>
+    <ScalarVariable name="pinion.mass" valueReference="254" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.inertia" valueReference="255" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="7.840161235009104e-4"/>
+    <ScalarVariable name="pinion.inertia" valueReference="255" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="compound_1_helix.teeth" valueReference="256" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="106"/>
@@ -839,11 +840,11 @@
     <ScalarVariable name="compound_1_helix.dedendum_coefficient" valueReference="263" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.mass" valueReference="264" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="10.043047061477228"/>
+    <ScalarVariable name="compound_1_helix.mass" valueReference="264" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.inertia" valueReference="265" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.13516300330179115"/>
+    <ScalarVariable name="compound_1_helix.inertia" valueReference="265" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="compound_1_spur.teeth" valueReference="266" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="30"/>
@@ -869,11 +870,11 @@
     <ScalarVariable name="compound_1_spur.dedendum_coefficient" valueReference="273" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.mass" valueReference="274" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="2.9054332433332224"/>
+    <ScalarVariable name="compound_1_spur.mass" valueReference="274" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.inertia" valueReference="275" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.004585136837135241"/>
+    <ScalarVariable name="compound_1_spur.inertia" valueReference="275" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="compound_2_helix.teeth" valueReference="276" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="106"/>
@@ -899,11 +900,11 @@
     <ScalarVariable name="compound_2_helix.dedendum_coefficient" valueReference="283" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.mass" valueReference="284" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="10.043047061477228"/>
+    <ScalarVariable name="compound_2_helix.mass" valueReference="284" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.inertia" valueReference="285" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.13516300330179115"/>
+    <ScalarVariable name="compound_2_helix.inertia" valueReference="285" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="compound_2_spur.teeth" valueReference="286" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="30"/>
@@ -929,11 +930,11 @@
     <ScalarVariable name="compound_2_spur.dedendum_coefficient" valueReference="293" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.mass" valueReference="294" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="2.9054332433332224"/>
+    <ScalarVariable name="compound_2_spur.mass" valueReference="294" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.inertia" valueReference="295" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="0.004585136837135241"/>
+    <ScalarVariable name="compound_2_spur.inertia" valueReference="295" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="bull.teeth" valueReference="296" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="160"/>
@@ -959,11 +960,11 @@
     <ScalarVariable name="bull.dedendum_coefficient" valueReference="303" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.mass" valueReference="304" description="mass of the gear&apos;s body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="1e-6" max="1e7" start="34.24866136173169"/>
+    <ScalarVariable name="bull.mass" valueReference="304" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.inertia" valueReference="305" description="polar moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-9" max="1e7" start="2.209466766098716"/>
+    <ScalarVariable name="bull.inertia" valueReference="305" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="pinion_bearing.kx" valueReference="306" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
@@ -1019,8 +1020,8 @@
     <ScalarVariable name="pinion_compound_1.installation_angle" valueReference="323" description="direction of the centre line from the driving gear to the driven one (from the design angles)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.center_distance" valueReference="324" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.17340876021868895"/>
+    <ScalarVariable name="pinion_compound_1.center_distance" valueReference="324" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="pinion_compound_1.k_mean" valueReference="325" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4e8"/>
@@ -1139,8 +1140,8 @@
     <ScalarVariable name="pinion_compound_2.installation_angle" valueReference="363" description="direction of the centre line from the driving gear to the driven one (from the design angles)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.center_distance" valueReference="364" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.17340876021868895"/>
+    <ScalarVariable name="pinion_compound_2.center_distance" valueReference="364" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="pinion_compound_2.k_mean" valueReference="365" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4e8"/>
@@ -1259,8 +1260,8 @@
     <ScalarVariable name="compound_1_bull.installation_angle" valueReference="403" description="direction of the centre line from the driving gear to the driven one (from the design angles)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.center_distance" valueReference="404" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.3325"/>
+    <ScalarVariable name="compound_1_bull.center_distance" valueReference="404" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="compound_1_bull.k_mean" valueReference="405" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
@@ -1379,8 +1380,8 @@
     <ScalarVariable name="compound_2_bull.installation_angle" valueReference="443" description="direction of the centre line from the driving gear to the driven one (from the design angles)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.center_distance" valueReference="444" description="working centre distance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.3325"/>
+    <ScalarVariable name="compound_2_bull.center_distance" valueReference="444" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="compound_2_bull.k_mean" valueReference="445" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
@@ -1526,10 +1527,10 @@
     <ScalarVariable name="beam.arm" valueReference="492" description="distance from the pivot to each beam end" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.k_a" valueReference="493" description="axial spring from gear compound_1_helix&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.k_a" valueReference="493" description="axial spring from the first gear&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.k_b" valueReference="494" description="axial spring from gear compound_2_helix&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.k_b" valueReference="494" description="axial spring from the second gear&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
     <ScalarVariable name="beam.k_pivot" valueReference="495" description="axial stiffness of the beam pivot" causality="parameter" variability="fixed" initial="exact">
@@ -1877,11 +1878,27 @@
       <Unknown index="244"/>
       <Unknown index="245"/>
       <Unknown index="246"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
       <Unknown index="324"/>
+      <Unknown index="325"/>
       <Unknown index="364"/>
+      <Unknown index="365"/>
       <Unknown index="403"/>
       <Unknown index="404"/>
+      <Unknown index="405"/>
       <Unknown index="444"/>
+      <Unknown index="445"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,6 +1,8 @@
 //! The state of a running model as a flat list of numbers, for FMU-state serialization: each
 //! part writes its numbers in a fixed order and reads them back in the same order.
 
+use crate::error::{Error, Result};
+
 /// Reads the numbers back in the order they were written; running short is an error.
 pub struct Reader<'a> {
     data: &'a [f64],
@@ -12,13 +14,13 @@ impl<'a> Reader<'a> {
         Reader { data, at: 0 }
     }
 
-    pub fn number(&mut self) -> Result<f64, String> {
-        let v = *self.data.get(self.at).ok_or_else(|| format!("the state ends after {} numbers", self.data.len()))?;
+    pub fn number(&mut self) -> Result<f64> {
+        let v = *self.data.get(self.at).ok_or_else(|| Error::SavedState { reason: format!("the state ends after {} numbers", self.data.len()) })?;
         self.at += 1;
         Ok(v)
     }
 
-    pub fn fill(&mut self, out: &mut [f64]) -> Result<(), String> {
+    pub fn fill(&mut self, out: &mut [f64]) -> Result<()> {
         for v in out {
             *v = self.number()?;
         }

@@ -1,6 +1,9 @@
 //! Backlash (seed 002): the dead-zone mesh force, contact loss and its jump phenomenon.
 
-use geartrain::simulation::Simulation;
+mod common;
+
+use common::{parse, simulation};
+
 use geartrain::train::Train;
 
 /// A spur pair turning on rigid bearings: the pinion driven at a speed, the wheel loaded by
@@ -47,14 +50,14 @@ shaft_k = 5.0e4
 shaft_damping_ratio = 0.3
 "#
     );
-    Train::from_toml(&text, "test pair").unwrap()
+    parse(&text, "test pair").unwrap()
 }
 
 /// A slow speed ramp from `lo` to `hi` rpm and back (seconds each way); the DTE peak-to-peak
 /// over each 1 ms step (um) up and down, on one speed grid, and the lowest contact flag seen
 /// at the ends of the steps (1 driving flanks, 0 apart, -1 back flanks).
 fn sweep(train: &Train, lo: f64, hi: f64, seconds: f64) -> (Vec<f64>, Vec<f64>, f64) {
-    let mut sim = Simulation::new(train).unwrap();
+    let mut sim = simulation(train).unwrap();
     sim.initialize(0.0).unwrap();
     let rate = (hi - lo) * std::f64::consts::PI / 30.0 / seconds;
     let n = (seconds / 1e-3).round() as usize;
@@ -115,7 +118,7 @@ fn zero_backlash_is_the_linear_model() {
         let mut train = pair(backlash, -48.0, 16000.0);
         train.meshes[0].ste_cos.clear();
         train.solver.tolerance = 1e-12;
-        let mut sim = Simulation::new(&train).unwrap();
+        let mut sim = simulation(&train).unwrap();
         sim.initialize(0.0).unwrap();
         sim.set_port_input(1, -48.0 + step);
         let mut lowest_contact: f64 = 1.0;
@@ -147,7 +150,7 @@ fn contact_changes_are_resolved_at_the_default_tolerance() {
     let run = |tolerance: f64| -> Vec<f64> {
         let mut train = pair(40e-6, -48.0, 16000.0);
         train.solver.tolerance = tolerance;
-        let mut sim = Simulation::new(&train).unwrap();
+        let mut sim = simulation(&train).unwrap();
         sim.initialize(0.0).unwrap();
         sim.set_port_input(1, 72.0);
         (0..400)
@@ -168,20 +171,20 @@ fn a_reversed_load_starts_at_rest_on_the_back_flanks() {
     // The static start finds the flanks in contact: under a driving torque on the output the
     // back flanks carry it, the approach is -(b + F/k), and the pair stays at rest.
     let train = pair(40e-6, 48.0, 6000.0);
-    let mut sim = Simulation::new(&train).unwrap();
+    let mut sim = simulation(&train).unwrap();
     sim.initialize(0.0).unwrap();
     let start = sim.mesh(0);
     assert_eq!(start.contact, -1.0);
     let mut low_speed = pair(40e-6, 48.0, 60.0);
     low_speed.meshes[0].ste_cos.clear();
-    let mut sim = Simulation::new(&low_speed).unwrap();
+    let mut sim = simulation(&low_speed).unwrap();
     sim.initialize(0.0).unwrap();
     let d0 = sim.mesh(0).dte;
     for _ in 0..20 {
         sim.step(1e-3).unwrap();
     }
     let m = sim.mesh(0);
-    let geometry = &sim.assembly.meshes[0].geometry;
+    let geometry = &sim.assembly().meshes[0].geometry;
     let force = 48.0 / geometry.base_radius[1];
     assert!((m.dte - d0).abs() < 1e-9, "the start was not at rest: moved {:e} m", m.dte - d0);
     assert!((m.dte + 40e-6 + force / 4.0e8).abs() < 1e-8, "approach {:e} m", m.dte);

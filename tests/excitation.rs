@@ -1,11 +1,15 @@
 //! Mesh excitation from geometry and from data: ISO 6336-1 stiffness against ISO/TR 6336-30
 //! Example 1, the waveform models, tables over the mesh cycle and per torque.
 
+mod common;
+
+use common::{parse, simulation};
+use geartrain::model::{BodyId, Gear, GearForm, MeshId, Model};
 use geartrain::physics::excitation::{MeshExcitation, Shape};
 use geartrain::physics::geometry::MeshGeometry;
 use geartrain::physics::stiffness::{iso6336, mean_mesh_stiffness};
 use geartrain::simulation::Simulation;
-use geartrain::train::{preset_text, Gear, Train};
+use geartrain::train::{preset_text, Train};
 
 /// ISO/TR 6336-30 Example 1: m_n 8 mm, alpha_n 20 deg, z 17/103, x 0.145/0, beta 15.8 deg,
 /// b 100 mm, a_w 500 mm, basic rack h_fP = 1.4 m_n, h_aP = 1.0 m_n.
@@ -14,23 +18,21 @@ fn iso_example() -> (Gear, Gear) {
         name: name.into(),
         teeth,
         normal_module: 8e-3,
-        normal_pressure_angle_deg: 20.0,
-        helix_angle_deg: 15.8,
+        normal_pressure_angle: 20f64.to_radians(),
+        helix_angle: 15.8f64.to_radians(),
         hand: Some(hand),
         face_width: 0.1,
         profile_shift: x,
         addendum_coefficient: 1.0,
         dedendum_coefficient: 1.4,
-        internal: false,
-        web_width: None,
-        rim_thickness: None,
-        body: None,
+        form: GearForm::External,
+        axis: None,
+        webbed: None,
+        body: BodyId(0),
         bore_diameter: 0.0,
         mass: None,
         inertia: None,
         planet_of: None,
-        face: None,
-        axis_deg: None,
     };
     (gear("pinion", 17, 0.145, geartrain::train::Hand::Right), gear("wheel", 103, 0.0, geartrain::train::Hand::Left))
 }
@@ -42,7 +44,7 @@ fn relative(a: f64, b: f64) -> f64 {
 #[test]
 fn iso_6336_example_1_stiffness() {
     let (p, w) = iso_example();
-    let g = MeshGeometry::new(&p, &w, Some(0.5)).unwrap();
+    let g = MeshGeometry::cylindrical(&p, &w, Some(0.5)).unwrap();
     let s = iso6336(&p, &w, &g);
     for (name, value, expected) in
         [("c'_th", s.single_theoretical, 17.8558), ("c'", s.single, 12.3705), ("c_gamma_alpha", s.mesh_alpha, 17.4648), ("c_gamma_beta", s.mesh_beta, 14.8451)]
@@ -55,7 +57,7 @@ fn iso_6336_example_1_stiffness() {
     let eps_beta = 0.1 * 15.8f64.to_radians().sin() / (std::f64::consts::PI * 8e-3);
     assert!(relative(g.overlap_ratio, eps_beta) < 1e-12);
     // The profile shifts alone give the example's centre distance (no backlash).
-    let from_shifts = MeshGeometry::new(&p, &w, None).unwrap();
+    let from_shifts = MeshGeometry::cylindrical(&p, &w, None).unwrap();
     assert!(relative(from_shifts.center_distance, 0.5) < 1e-5, "a_w = {}", from_shifts.center_distance);
     // k_n = c_gamma_alpha b / cos^2(beta_b), N/m.
     let k = mean_mesh_stiffness(&p, &w, &g);
@@ -66,15 +68,15 @@ fn iso_6336_example_1_stiffness() {
 fn internal_pair_contact_ratio_matches_the_textbook_formula() {
     let (mut p, mut ring) = iso_example();
     for g in [&mut p, &mut ring] {
-        g.helix_angle_deg = 0.0;
+        g.helix_angle = 0.0;
         g.hand = None;
         g.profile_shift = 0.0;
     }
-    ring.internal = true;
+    ring.form = GearForm::Internal;
     ring.teeth = 80;
     // 24 teeth keep the ring's tips out of the pinion's base circle (17 would interfere).
     p.teeth = 24;
-    let g = MeshGeometry::new(&p, &ring, None).unwrap();
+    let g = MeshGeometry::cylindrical(&p, &ring, None).unwrap();
     // eps_alpha = (sqrt(ra1^2 - rb1^2) - sqrt(ra2^2 - rb2^2) + a sin(alpha)) / (pi m cos(alpha)),
     // ra2 = r2 - m for the ring, a = r2 - r1.
     let (m, alpha) = (8e-3, 20f64.to_radians());
@@ -85,7 +87,7 @@ fn internal_pair_contact_ratio_matches_the_textbook_formula() {
     assert!(relative(g.transverse_contact_ratio, expected) < 1e-12, "{} vs {expected}", g.transverse_contact_ratio);
     assert!(relative(g.center_distance, r2 - r1) < 1e-12);
     p.teeth = 17;
-    let e = MeshGeometry::new(&p, &ring, None).unwrap_err();
+    let e = MeshGeometry::cylindrical(&p, &ring, None).unwrap_err();
     assert!(e.contains("interference"), "{e}");
 }
 
@@ -118,20 +120,21 @@ fn iso_mesh(waveform: &str) -> Train {
         .unwrap()
         .replace("k_mean = 4.19e8                     ", "")
         .replace("stiffness_cos = [1.15e7]", &format!("waveform = \"{waveform}\""));
-    Train::from_toml(&text, "test").unwrap()
+    parse(&text, "test").unwrap()
 }
 
 #[test]
 fn contact_line_waveform_mean_is_the_iso_stiffness() {
-    let train = iso_mesh("contact_lines");
-    let sim = Simulation::new(&train).unwrap();
-    let mesh = &sim.assembly.meshes[0];
-    let (a, b) = (&train.gears[0], &train.gears[1]);
+    let model = common::model(&iso_mesh("contact_lines")).unwrap();
+    let sim = Simulation::new(&model).unwrap();
+    let mesh = &sim.assembly().meshes[0];
+    let (a, b) = (&model.gears.values().next().unwrap(), &model.gears.values().nth(1).unwrap());
     let iso = mean_mesh_stiffness(a, b, &mesh.geometry);
     let n = 20000;
-    let mean = (0..n).map(|i| mesh.excitation.stiffness(i as f64 / n as f64)).sum::<f64>() / n as f64;
+    let w = mesh.excitation.waveforms();
+    let mean = (0..n).map(|i| mesh.excitation.at(w, i as f64 / n as f64).0).sum::<f64>() / n as f64;
     assert!(relative(mean, iso) < 1e-6, "mean {mean} vs ISO {iso}");
-    assert!(relative(mesh.excitation.mean_stiffness(), iso) < 1e-12);
+    assert!(relative(mesh.excitation.mean_stiffness(w), iso) < 1e-12);
 }
 
 #[test]
@@ -143,13 +146,13 @@ fn rectangular_wave_duty_and_mean() {
         .replace("hand = \"right\"", "")
         .replace("hand = \"left\"", "")
         .replace("stiffness_cos = [1.15e7]", "waveform = \"rectangular\"\ndouble_pair_ratio = 1.6");
-    let train = Train::from_toml(&text, "spur").unwrap();
-    let sim = Simulation::new(&train).unwrap();
-    let mesh = &sim.assembly.meshes[0];
+    let train = parse(&text, "spur").unwrap();
+    let sim = simulation(&train).unwrap();
+    let mesh = &sim.assembly().meshes[0];
     let eps_alpha = mesh.geometry.transverse_contact_ratio;
     assert!(eps_alpha > 1.0 && eps_alpha < 2.0);
     let n = 100000;
-    let values: Vec<f64> = (0..n).map(|i| mesh.excitation.stiffness((i as f64 + 0.5) / n as f64)).collect();
+    let values: Vec<f64> = (0..n).map(|i| mesh.excitation.at(mesh.excitation.waveforms(), (i as f64 + 0.5) / n as f64).0).collect();
     let k_d = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let k_s = values.iter().copied().fold(f64::INFINITY, f64::min);
     assert!(relative(k_d / k_s, 1.6) < 1e-12);
@@ -161,7 +164,7 @@ fn rectangular_wave_duty_and_mean() {
     assert!(relative(mean, 4.19e8) < 1e-4);
 }
 
-fn write_table(name: &str, csv: &str, mesh_extra: &str) -> Result<Train, String> {
+fn write_table(name: &str, csv: &str, mesh_extra: &str) -> Result<Model, String> {
     let dir = std::env::temp_dir().join(format!("geartrain-excitation-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("mesh.csv"), csv).unwrap();
@@ -172,7 +175,7 @@ fn write_table(name: &str, csv: &str, mesh_extra: &str) -> Result<Train, String>
         .replace("ste_cos = [-2.0e-7]", "");
     let path = dir.join("train.toml");
     std::fs::write(&path, text).unwrap();
-    Train::from_file(&path).map_err(|e| e.to_string())
+    Model::from_file(&path).map_err(|e| e.to_string())
 }
 
 #[test]
@@ -184,19 +187,22 @@ fn table_is_reproduced_at_its_positions_and_interpolated_between() {
     for i in 0..5 {
         csv += &format!("{},{:e},{:e}\n", positions[i], k[i], e[i]);
     }
-    let train = write_table("exact", &csv, "").unwrap();
-    let sim = Simulation::new(&train).unwrap();
-    let x = &sim.assembly.meshes[0].excitation;
+    let model = write_table("exact", &csv, "").unwrap();
+    let sim = Simulation::new(&model).unwrap();
+    let x = &sim.assembly().meshes[0].excitation;
+    let w = x.waveforms();
+    let stiffness = |phi| x.at(w, phi).0;
+    let ste = |phi| x.at(w, phi).1;
     for i in 0..5 {
-        assert_eq!(x.stiffness(positions[i]), k[i]);
-        assert_eq!(x.ste(positions[i]).0, e[i]);
+        assert_eq!(stiffness(positions[i]), k[i]);
+        assert_eq!(ste(positions[i]), e[i]);
         // A whole mesh cycle later: the same.
-        assert!(relative(x.stiffness(positions[i] + 3.0), k[i]) < 1e-12);
+        assert!(relative(stiffness(positions[i] + 3.0), k[i]) < 1e-12);
     }
     // Linear between the points, and across the wrap from 0.8 to 1.0.
-    assert!(relative(x.stiffness(0.225), 0.5 * (k[1] + k[2])) < 1e-12);
-    assert!(relative(x.stiffness(0.9), 0.5 * (k[4] + k[0])) < 1e-12);
-    assert!((x.ste(0.7).0 - 0.5 * (e[3] + e[4])).abs() < 1e-20);
+    assert!(relative(stiffness(0.225), 0.5 * (k[1] + k[2])) < 1e-12);
+    assert!(relative(stiffness(0.9), 0.5 * (k[4] + k[0])) < 1e-12);
+    assert!((ste(0.7) - 0.5 * (e[3] + e[4])).abs() < 1e-20);
 }
 
 /// Torque blocks whose TE ripple grows with torque (as seed 003 Fig. 4.2 and 4.4).
@@ -214,13 +220,13 @@ fn torque_table() -> String {
     csv
 }
 
-fn ste_ripple_at_load(train: &Train, load: f64) -> f64 {
-    let mut sim = Simulation::new(train).unwrap();
-    let output = train.ports.iter().position(|p| p.name == "output").unwrap();
+fn ste_ripple_at_load(model: &Model, load: f64) -> f64 {
+    let mut sim = Simulation::new(model).unwrap();
+    let output = model.ports.position(|p| p.name == "output").unwrap().0;
     sim.set_port_input(output, -load);
     sim.initialize(0.0).unwrap();
-    let x = &sim.assembly.meshes[0].excitation;
-    let values: Vec<f64> = (0..500).map(|i| x.ste(i as f64 / 500.0).0).collect();
+    let x = &sim.assembly().meshes[0].excitation;
+    let values: Vec<f64> = (0..500).map(|i| x.at(sim.mesh_waveforms(0), i as f64 / 500.0).1).collect();
     values.iter().copied().fold(f64::NEG_INFINITY, f64::max) - values.iter().copied().fold(f64::INFINITY, f64::min)
 }
 
@@ -246,7 +252,7 @@ fn loaded_te_table_is_the_static_loaded_te() {
     let (rb1, beta_b) = {
         let t = write_table("probe", &torque_table(), "").unwrap();
         let sim = Simulation::new(&t).unwrap();
-        (sim.assembly.meshes[0].geometry.base_radius[0], sim.assembly.meshes[0].geometry.base_helix_angle)
+        (sim.assembly().meshes[0].geometry.base_radius[0], sim.assembly().meshes[0].geometry.base_helix_angle)
     };
     for torque in [100.0, 200.0] {
         let force = torque / (rb1 * beta_b.cos());
@@ -257,7 +263,7 @@ fn loaded_te_table_is_the_static_loaded_te() {
     }
     let train = write_table("loaded", &csv, "table_te = \"loaded\"").unwrap();
     let mut sim = Simulation::new(&train).unwrap();
-    let output = train.ports.iter().position(|p| p.name == "output").unwrap();
+    let output = train.ports.position(|p| p.name == "output").unwrap().0;
     sim.set_port_input(output, -100.0 * 51.0 / 19.0);
     sim.initialize(0.0).unwrap();
     let mesh = sim.mesh(0);
@@ -287,20 +293,22 @@ fn malformed_tables_are_refused_with_file_and_line() {
 
 #[test]
 fn scales_and_path_error_shape_the_waveforms() {
-    let mut train = Train::from_toml(preset_text("GearPair").unwrap(), "GearPair").unwrap();
-    let base = MeshExcitation::new(&train.meshes[0], &Simulation::new(&train).unwrap().assembly.meshes[0].geometry, 4.19e8, 0.0);
+    let mut train = parse(preset_text("GearPair").unwrap(), "GearPair").unwrap();
+    let model = common::model(&train).unwrap();
+    let base = MeshExcitation::new(&model.meshes[MeshId(0)], &Simulation::new(&model).unwrap().assembly().meshes[0].geometry, 4.19e8);
     let m = &mut train.meshes[0];
     m.k_scale = 1.1;
     m.ripple_scale = 0.0;
     m.te_scale = 2.0;
     m.te_amplitude = 1e-7;
     m.te_phase_deg = 90.0;
-    let sim = Simulation::new(&train).unwrap();
-    let x = &sim.assembly.meshes[0].excitation;
+    let sim = simulation(&train).unwrap();
+    let x = &sim.assembly().meshes[0].excitation;
+    let w = x.waveforms();
     for phi in [0.0, 0.13, 0.5, 0.77] {
-        assert!(relative(x.stiffness(phi), 1.1 * 4.19e8) < 1e-12);
+        assert!(relative(x.at(w, phi).0, 1.1 * 4.19e8) < 1e-12);
         // 2 x (-2e-7 cos) + 1e-7 sin(2 pi phi + pi/2).
-        let expected = 2.0 * base.ste(phi).0 + 1e-7 * (2.0 * std::f64::consts::PI * phi).cos();
-        assert!((x.ste(phi).0 - expected).abs() < 1e-18, "phi {phi}");
+        let expected = 2.0 * base.at(base.waveforms(), phi).1 + 1e-7 * (2.0 * std::f64::consts::PI * phi).cos();
+        assert!((x.at(w, phi).1 - expected).abs() < 1e-18, "phi {phi}");
     }
 }

@@ -2,8 +2,11 @@
 //! the static tooth force along the tooth normal with its bearing reactions, the torsional
 //! natural frequencies against an independent eigen-solution, and the refusals.
 
+mod common;
+
+use common::{parse, simulation};
+
 use geartrain::physics::assembly::Axis;
-use geartrain::simulation::Simulation;
 use geartrain::train::Train;
 use nalgebra::{DMatrix, Vector3};
 
@@ -90,7 +93,7 @@ kz = 4.0e8
 }
 
 fn face_pair(axis_deg: f64, psi_deg: f64, face: &str, bearings: bool) -> Train {
-    Train::from_toml(&face_pair_text(axis_deg, psi_deg, face, bearings), "face pair").unwrap()
+    parse(&face_pair_text(axis_deg, psi_deg, face, bearings), "face pair").unwrap()
 }
 
 /// The layouts tried: the face gear above or below the pinion, on either side along its axis.
@@ -118,14 +121,14 @@ fn the_face_gear_turns_at_the_tooth_ratio_in_the_sense_of_the_pitch_point() {
         let (expected, _, _) = pitch_point(axis, psi, face);
         assert!((expected.abs() - Z_PINION / Z_FACE).abs() < 1e-12);
         let train = face_pair(axis, psi, face, true);
-        let mut sim = Simulation::new(&train).unwrap();
+        let mut sim = simulation(&train).unwrap();
         sim.initialize(0.0).unwrap();
-        let (pinion, gear) = (train.gear_index("pinion").unwrap(), train.gear_index("face").unwrap());
+        let (pinion, gear) = (common::gear_index(&train, "pinion"), common::gear_index(&train, "face"));
         // Speeds are positive in each body's running direction; the sense (+-1) says which
         // that is: about +z for the face gear, about the axis a for the pinion.
         let w_pinion = sim.gear_speed(pinion);
         assert!((w_pinion - 3000.0 * std::f64::consts::PI / 30.0).abs() < 1e-9 * w_pinion, "pinion {w_pinion}");
-        let sense = &sim.assembly.kinematics.sense;
+        let sense = &sim.assembly().kinematics.sense;
         let ratio = sim.gear_speed(gear) * sense[gear] / (w_pinion * sense[pinion]);
         assert!((ratio - expected).abs() < 1e-9, "axis {axis}, psi {psi}, {face}: {ratio} against {expected}");
     }
@@ -141,7 +144,7 @@ fn the_static_tooth_force_lies_along_the_normal_and_the_bearings_carry_it() {
     for (axis, psi, face) in LAYOUTS {
         let (_, direction, above) = pitch_point(axis, psi, face);
         let train = face_pair(axis, psi, face, true);
-        let mut sim = Simulation::new(&train).unwrap();
+        let mut sim = simulation(&train).unwrap();
         sim.initialize(0.0).unwrap();
         let force = sim.mesh(0).force;
         let expected = LOAD / (r_f * alpha.cos());
@@ -174,8 +177,8 @@ fn torsional_frequencies_match_an_independent_eigen_solution() {
         (&m_inv_sqrt * k * &m_inv_sqrt).symmetric_eigen().eigenvalues.iter().map(|l| l.sqrt() / (2.0 * std::f64::consts::PI)).collect();
     expected.sort_by(f64::total_cmp);
     for (axis, psi, face) in LAYOUTS {
-        let sim = Simulation::new(&face_pair(axis, psi, face, false)).unwrap();
-        let found: Vec<f64> = sim.modes.iter().map(|m| m.frequency).collect();
+        let sim = simulation(&face_pair(axis, psi, face, false)).unwrap();
+        let found: Vec<f64> = sim.modes().iter().map(|m| m.frequency).collect();
         assert_eq!(found.len(), 3, "{found:?}");
         for (f, e) in found.iter().zip(&expected) {
             assert!((f - e).abs() < 1e-9 * e, "{axis} {psi} {face}: {found:?} against {expected:?}");
@@ -186,7 +189,7 @@ fn torsional_frequencies_match_an_independent_eigen_solution() {
 #[test]
 fn face_meshes_that_cannot_be_built_are_refused() {
     let refusal = |edit: &dyn Fn(String) -> String| {
-        Train::from_toml(&edit(face_pair_text(90.0, 90.0, "down", true)), "edited").map(|_| ()).expect_err("must be refused").to_string()
+        parse(&edit(face_pair_text(90.0, 90.0, "down", true)), "edited").map(|_| ()).expect_err("must be refused").to_string()
     };
     let across = refusal(&|t| t.replace("installation_angle_deg = 90", "installation_angle_deg = 135"));
     assert!(across.contains("installation_angle_deg = 135") && across.contains("axis_deg = 90"), "{across}");

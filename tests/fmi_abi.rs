@@ -5,129 +5,56 @@
 #![cfg(target_arch = "x86_64")]
 
 use geartrain::fmi2::exports::*;
+use geartrain::fmi2::host::{Host, Log, Unpacked};
 use geartrain::fmi2::types::*;
-use geartrain::interface::{guid, variables};
-use geartrain::train::{preset, preset_text};
-use std::ffi::{c_char, c_void, CStr, CString};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-/// Log messages of one instance, reached through the componentEnvironment pointer.
-#[derive(Default)]
-struct Log {
-    messages: std::sync::Mutex<Vec<(Fmi2Status, String)>>,
-    count: AtomicUsize,
-}
-
-/// The logger takes the FMU's one "%s" argument as a sixth fixed argument: on x86-64 System V
-/// a variadic call passes it exactly as a fixed one (stable Rust cannot define variadic
-/// functions), which is why this file is x86-64 only.
-unsafe extern "C" fn logger(env: *mut c_void, _name: Fmi2String, status: Fmi2Status, _category: Fmi2String, _format: Fmi2String, message: *const c_char) {
-    let log = &*(env as *const Log);
-    let text = CStr::from_ptr(message).to_string_lossy().into_owned();
-    log.messages.lock().unwrap().push((status, text));
-    log.count.fetch_add(1, Ordering::SeqCst);
-}
-
-type FixedLogger = unsafe extern "C" fn(*mut c_void, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, *const c_char);
-
-fn callbacks(log: &Log) -> Fmi2CallbackFunctions {
-    Fmi2CallbackFunctions {
-        // SAFETY: see `logger`.
-        logger: Some(unsafe {
-            std::mem::transmute::<FixedLogger, unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, ...)>(logger)
-        }),
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: log as *const Log as *mut c_void,
-    }
-}
-
-/// An FMU of a preset unpacked enough for its binary: resources/train.toml and the GUID.
-struct Unpacked {
-    resources: String,
-    guid: CString,
-    vr: std::collections::HashMap<String, u32>,
-}
+use geartrain::train::preset;
+use std::ffi::{c_char, CString};
+use std::sync::atomic::Ordering;
 
 fn unpack(name: &str) -> Unpacked {
-    // One folder per call: the tests run on parallel threads.
-    static CALLS: AtomicUsize = AtomicUsize::new(0);
-    let call = CALLS.fetch_add(1, Ordering::SeqCst);
-    let dir = std::env::temp_dir().join(format!("geartrain-abi-{}-{name}-{call}", std::process::id()));
-    std::fs::create_dir_all(dir.join("resources")).unwrap();
-    std::fs::write(dir.join("resources").join(TRAIN_FILE), preset_text(name).unwrap()).unwrap();
-    let train = preset(name).unwrap();
-    let vars = variables(&train);
-    Unpacked {
-        resources: format!("file://{}", dir.join("resources").display()),
-        guid: CString::new(guid(&train, &vars)).unwrap(),
-        vr: vars.iter().enumerate().map(|(i, v)| (v.name.clone(), i as u32)).collect(),
-    }
+    Unpacked::preset(name)
 }
 
+/// The instance of the tests: the shared host.
 struct Instance<'a> {
+    host: Host<'a>,
     c: Fmi2Component,
-    log: &'a Log,
-    _callbacks: Box<Fmi2CallbackFunctions>,
 }
 
 impl<'a> Instance<'a> {
     fn new(fmu: &Unpacked, log: &'a Log) -> Instance<'a> {
-        let callbacks = Box::new(callbacks(log));
-        let name = CString::new("test").unwrap();
-        let resources = CString::new(fmu.resources.clone()).unwrap();
-        let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, fmu.guid.as_ptr(), resources.as_ptr(), &*callbacks, 0, 0) };
-        assert!(!c.is_null(), "instantiate: {:?}", log.messages.lock().unwrap());
-        Instance { c, log, _callbacks: callbacks }
+        let host = Host::new(fmu, Some(log));
+        Instance { c: host.c, host }
     }
 
     fn init(&self) {
-        assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
-        assert_eq!(fmi2EnterInitializationMode(self.c), Fmi2Status::Ok);
-        assert_eq!(fmi2ExitInitializationMode(self.c), Fmi2Status::Ok, "{:?}", self.log.messages.lock().unwrap());
+        self.host.init()
     }
 
     fn step(&self, t: f64, h: f64) -> Fmi2Status {
-        fmi2DoStep(self.c, t, h, 1)
+        self.host.step(t, h)
     }
 
     fn get(&self, vrs: &[u32]) -> Vec<f64> {
-        let mut v = vec![0.0; vrs.len()];
-        assert_eq!(unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) }, Fmi2Status::Ok);
-        v
+        self.host.get(vrs)
     }
 
     fn set(&self, vrs: &[u32], values: &[f64]) -> Fmi2Status {
-        unsafe { fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
+        self.host.set(vrs, values)
     }
 
     fn last_error(&self) -> String {
-        self.log.messages.lock().unwrap().iter().rev().find(|(s, _)| *s == Fmi2Status::Error).map(|(_, m)| m.clone()).unwrap_or_default()
+        self.host.last_error()
     }
 }
 
-impl Drop for Instance<'_> {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) };
-    }
-}
-
-/// Every output of the model, bit for bit.
+/// Every Real output of the model, bit for bit.
 fn outputs(fmu: &Unpacked, inst: &Instance) -> Vec<u64> {
-    let mut vrs: Vec<u32> = fmu.vr.values().copied().collect();
-    vrs.sort();
-    let train = preset("GearPair").unwrap();
-    let vars = variables(&train);
-    let real: Vec<u32> = vrs.into_iter().filter(|&v| vars[v as usize].value_type == geartrain::interface::ValueType::Real).collect();
-    inst.get(&real).into_iter().map(f64::to_bits).collect()
+    inst.get(&fmu.reals()).into_iter().map(f64::to_bits).collect()
 }
 
 fn run(inst: &Instance, from: f64, to: f64, h: f64) {
-    let n = ((to - from) / h).round() as usize;
-    for i in 0..n {
-        assert_eq!(inst.step(from + i as f64 * h, h), Fmi2Status::Ok, "{}", inst.last_error());
-    }
+    inst.host.run(from, to, h)
 }
 
 #[test]
@@ -208,7 +135,7 @@ fn reset_gives_the_fresh_instance_back() {
     let fresh = outputs(&fmu, &inst);
     assert_eq!(inst.set(&[fmu.vr["output.torque"]], &[-100.0]), Fmi2Status::Ok);
     run(&inst, 0.01, 0.02, 1e-3);
-    assert_eq!(fmi2Reset(inst.c), Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2Reset(inst.c) }, Fmi2Status::Ok);
     inst.init();
     run(&inst, 0.0, 0.01, 1e-3);
     assert!(fresh == outputs(&fmu, &inst));
@@ -242,12 +169,12 @@ fn bad_models_are_refused_at_exit_initialization_with_the_variable_named() {
     // Contact ratio below 1 from a tip-shortened spur pair is found when the model is built.
     let log = Log::default();
     let inst = Instance::new(&fmu, &log);
-    assert_eq!(fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
-    assert_eq!(fmi2EnterInitializationMode(inst.c), Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(inst.c) }, Fmi2Status::Ok);
     for (name, value) in [("pinion.helix_angle", 0.0), ("wheel.helix_angle", 0.0), ("pinion.addendum_coefficient", 0.3), ("wheel.addendum_coefficient", 0.3)] {
         assert_eq!(inst.set(&[fmu.vr[name]], &[value]), Fmi2Status::Ok);
     }
-    assert_eq!(fmi2ExitInitializationMode(inst.c), Fmi2Status::Error);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Error);
     assert!(inst.last_error().contains("contact ratio") && inst.last_error().contains("mesh 'mesh'"), "{}", inst.last_error());
     // A non-positive mass is refused when set, with the bound.
     assert_eq!(inst.set(&[fmu.vr["wheel.mass"]], &[0.0]), Fmi2Status::Error);
@@ -257,9 +184,9 @@ fn bad_models_are_refused_at_exit_initialization_with_the_variable_named() {
     let log = Log::default();
     let inst = Instance::new(&split, &log);
     assert_eq!(inst.set(&[split.vr["left_input.speed"]], &[900.0]), Fmi2Status::Ok);
-    assert_eq!(fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
-    assert_eq!(fmi2EnterInitializationMode(inst.c), Fmi2Status::Ok);
-    assert_eq!(fmi2ExitInitializationMode(inst.c), Fmi2Status::Error);
+    assert_eq!(unsafe { fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(inst.c) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Error);
     assert!(inst.last_error().contains("left_input.speed") && inst.last_error().contains("disagree"), "{}", inst.last_error());
 }
 
@@ -276,15 +203,15 @@ fn a_parametric_instability_ends_in_an_error_naming_time_and_mesh() {
         set(name, 0.0);
     }
     set("mesh.stiffness_cos[1]", 0.6 * 4.19e8);
-    assert_eq!(fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
-    assert_eq!(fmi2EnterInitializationMode(inst.c), Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(inst.c) }, Fmi2Status::Ok);
     // The highest mode (the mesh mode): mesh frequency = 2 f_n.
     let train = preset("GearPair").unwrap();
     let modes: Vec<u32> = (1..).map(|i| format!("mode[{i}].frequency")).take_while(|n| fmu.vr.contains_key(n)).map(|n| fmu.vr[&n]).collect();
     let f_n = *inst.get(&modes).last().unwrap();
     let speed = 2.0 * f_n / train.gears[0].teeth as f64 * 2.0 * std::f64::consts::PI;
     set("input.speed", speed);
-    assert_eq!(fmi2ExitInitializationMode(inst.c), Fmi2Status::Ok, "{}", inst.last_error());
+    assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Ok, "{}", inst.last_error());
     let mut status = Fmi2Status::Ok;
     let mut t = 0.0;
     while status == Fmi2Status::Ok && t < 2.0 {
@@ -341,9 +268,9 @@ fn hostile_call_sequences_never_crash_and_every_refusal_logs() {
             let mut out = [0.0f64];
             let mut iout = [0i32];
             let status = match rng.below(14) {
-                0 => fmi2SetupExperiment(inst.c, 0, 0.0, rng.value(), rng.below(2) as i32, rng.value()),
-                1 => fmi2EnterInitializationMode(inst.c),
-                2 => fmi2ExitInitializationMode(inst.c),
+                0 => unsafe { fmi2SetupExperiment(inst.c, 0, 0.0, rng.value(), rng.below(2) as i32, rng.value()) },
+                1 => unsafe { fmi2EnterInitializationMode(inst.c) },
+                2 => unsafe { fmi2ExitInitializationMode(inst.c) },
                 3 | 4 => {
                     // Hostile step sizes, or ordinary ones (long legal steps only cost time).
                     const HOSTILE: [f64; 6] = [f64::NAN, f64::INFINITY, -1e-3, 0.0, 1e300, 1e6];
@@ -358,10 +285,10 @@ fn hostile_call_sequences_never_crash_and_every_refusal_logs() {
                 5 | 6 => unsafe { fmi2GetReal(inst.c, vr.as_ptr(), 1, out.as_mut_ptr()) },
                 7 | 8 => inst.set(&vr, &[rng.value()]),
                 9 => unsafe { fmi2GetInteger(inst.c, vr.as_ptr(), 1, iout.as_mut_ptr()) },
-                10 => fmi2Terminate(inst.c),
+                10 => unsafe { fmi2Terminate(inst.c) },
                 11 => {
                     time = 0.0;
-                    fmi2Reset(inst.c)
+                    unsafe { fmi2Reset(inst.c) }
                 }
                 12 => {
                     let order = [rng.below(3) as i32];
@@ -403,7 +330,7 @@ fn debug_logging_categories_are_honoured_and_null_instances_refused() {
     let category = CString::new("logEvents").unwrap();
     let categories = [category.as_ptr()];
     assert_eq!(unsafe { fmi2SetDebugLogging(inst.c, 1, 1, categories.as_ptr()) }, Fmi2Status::Ok);
-    assert_eq!(fmi2Reset(inst.c), Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2Reset(inst.c) }, Fmi2Status::Ok);
     inst.init();
     assert!(events(&log) > 0, "logEvents switched on must log the initialization");
     let unknown = CString::new("logNothing").unwrap();
@@ -414,7 +341,7 @@ fn debug_logging_categories_are_honoured_and_null_instances_refused() {
     assert_eq!(unsafe { fmi2SetDebugLogging(inst.c, 0, 0, std::ptr::null()) }, Fmi2Status::Ok);
     assert_eq!(inst.step(5.0, 1e-3), Fmi2Status::Error);
     assert!(inst.last_error().contains("does not match"));
-    assert_eq!(fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, 1), Fmi2Status::Error);
+    assert_eq!(unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, 1) }, Fmi2Status::Error);
     unsafe { fmi2FreeInstance(std::ptr::null_mut()) };
     // Status queries.
     let mut last = 0.0;
@@ -422,7 +349,7 @@ fn debug_logging_categories_are_honoured_and_null_instances_refused() {
     let mut terminated = 1;
     assert_eq!(unsafe { fmi2GetBooleanStatus(inst.c, 3, &mut terminated) }, Fmi2Status::Ok);
     assert_eq!(terminated, 0);
-    assert_eq!(fmi2CancelStep(inst.c), Fmi2Status::Error);
+    assert_eq!(unsafe { fmi2CancelStep(inst.c) }, Fmi2Status::Error);
 }
 
 #[test]
@@ -440,7 +367,13 @@ fn instantiation_refuses_wrong_guid_type_and_resources_with_a_reason() {
         (1, &fmu.guid, &not_a_uri, "not a file URI"),
     ] {
         let log = Log::default();
-        let cb = callbacks(&log);
+        let cb = Fmi2CallbackFunctions {
+            logger: geartrain::fmi2::host::logger(),
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: &log as *const Log as *mut std::ffi::c_void,
+        };
         let c = unsafe { fmi2Instantiate(name.as_ptr(), kind, guid.as_ptr(), location.as_ptr(), &cb, 0, 0) };
         assert!(c.is_null());
         let messages = log.messages.lock().unwrap();

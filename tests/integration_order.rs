@@ -1,7 +1,10 @@
 //! The integrator against theory: its order of convergence, and the first parametric
 //! instability region of a gear pair with k = k0 (1 + eps cos(Omega t)).
 
-use geartrain::simulation::Simulation;
+mod common;
+
+use common::{parse, simulation};
+
 use geartrain::solver::{DormandPrince, Integrator, Method, OdeSystem, TrBdf2};
 use geartrain::train::{preset_text, Train};
 
@@ -71,7 +74,7 @@ fn mathieu_pair(eps: f64, zeta: f64) -> Train {
         .replace("stiffness_cos = [1.15e7]", &format!("stiffness_cos = [{:e}]", eps * 4.19e8))
         .replace("ste_cos = [-2.0e-7]", "te_amplitude = 1.0e-8")
         .replace("damping_ratio = 0.05", &format!("damping_ratio = {zeta}"));
-    let mut train = Train::from_toml(&text, "mathieu").unwrap();
+    let mut train = parse(&text, "mathieu").unwrap();
     train.bearings.clear();
     train.ports.retain(|p| p.name == "input");
     let port = &mut train.ports[0];
@@ -86,12 +89,12 @@ fn mathieu_pair(eps: f64, zeta: f64) -> Train {
 /// (or runs away, which the model reports as an error).
 fn grows(eps: f64, zeta: f64, r: f64) -> bool {
     let mut train = mathieu_pair(eps, zeta);
-    let probe = Simulation::new(&train).unwrap();
+    let probe = simulation(&train).unwrap();
     // The mesh mode: the highest one (the port mode sits near 1 Hz).
-    let f_n = probe.modes.last().unwrap().frequency;
+    let f_n = probe.modes().last().unwrap().frequency;
     let teeth = train.gears[0].teeth as f64;
     train.ports[0].speed_rpm = r * f_n / teeth * 60.0;
-    let mut sim = Simulation::new(&train).unwrap();
+    let mut sim = simulation(&train).unwrap();
     sim.initialize(0.0).unwrap();
     let period = 1.0 / f_n;
     let mut amplitude = Vec::new();
@@ -134,7 +137,7 @@ fn parametric_instability_fills_the_first_region_and_nothing_else() {
 
 /// DTE of every mesh after each of `steps` communication steps of length h.
 fn dte_run(train: &Train, h: f64, steps: usize) -> Vec<Vec<f64>> {
-    let mut sim = Simulation::new(train).unwrap();
+    let mut sim = simulation(train).unwrap();
     sim.initialize(0.0).unwrap();
     (0..steps)
         .map(|_| {
@@ -160,7 +163,7 @@ fn rectangular_stiffness_jumps_are_integrated_to_the_accuracy_target() {
     // second. The integrator stops at every jump predicted at the step's start and holds the
     // level between jumps: the default tolerance stays within 0.1 % of the DTE p-p of a
     // converged run, and the result does not depend on the communication step.
-    let train = Train::from_toml(preset_text("DoubleInputSplit").unwrap(), "preset").unwrap();
+    let train = parse(preset_text("DoubleInputSplit").unwrap(), "preset").unwrap();
     let mut tight = train.clone();
     tight.solver.tolerance = 1e-10;
     let reference = dte_run(&tight, 1e-3, 20);
@@ -174,9 +177,9 @@ fn rectangular_stiffness_jumps_are_integrated_to_the_accuracy_target() {
     let sharing = |tolerance: f64| {
         let mut train = train.clone();
         train.solver.tolerance = tolerance;
-        let faulty = train.mesh_index("right_split_1").unwrap();
+        let faulty = common::mesh_index(&train, "right_split_1");
         train.meshes[faulty].ste_mean = 20e-6;
-        let mut sim = Simulation::new(&train).unwrap();
+        let mut sim = simulation(&train).unwrap();
         sim.initialize(0.0).unwrap();
         for _ in 0..10 {
             sim.step(1e-3).unwrap();
@@ -192,7 +195,7 @@ fn tr_bdf2_steps_over_stiff_bearings() {
     // GearPair with bearings 1e5 times stiffer: modes up to ~0.2 MHz that the mesh barely
     // excites. Dormand-Prince must resolve them (half a period per step at most); TR-BDF2
     // damps them and steps at the pace of the mesh, at the DTE accuracy target.
-    let mut train = Train::from_toml(preset_text("GearPair").unwrap(), "preset").unwrap();
+    let mut train = parse(preset_text("GearPair").unwrap(), "preset").unwrap();
     for b in &mut train.bearings {
         for k in [&mut b.kx, &mut b.ky, &mut b.kz] {
             *k = k.map(|k| k * 1e5);
@@ -201,7 +204,7 @@ fn tr_bdf2_steps_over_stiff_bearings() {
     let mut reference = train.clone();
     reference.solver.tolerance = 1e-11;
     let run = |train: &Train| {
-        let mut sim = Simulation::new(train).unwrap();
+        let mut sim = simulation(train).unwrap();
         sim.initialize(0.0).unwrap();
         let dte: Vec<Vec<f64>> = (0..20)
             .map(|_| {
@@ -225,19 +228,19 @@ fn tr_bdf2_steps_over_stiff_bearings() {
 fn tr_bdf2_reproduces_the_static_load() {
     // The mean tooth force under a static load is T / (r_b cos beta_b), as with Dormand-Prince
     // (the energy balance of both methods is in tests/physics.rs).
-    let mut train = Train::from_toml(preset_text("GearPair").unwrap(), "preset").unwrap();
+    let mut train = parse(preset_text("GearPair").unwrap(), "preset").unwrap();
     train.solver.method = Method::TrBdf2;
     train.solver.tolerance = 1e-9;
     train.meshes[0].stiffness_cos.clear();
     train.meshes[0].ste_cos.clear();
     let output = train.ports.iter().position(|p| p.name == "output").unwrap();
-    let mut sim = Simulation::new(&train).unwrap();
+    let mut sim = simulation(&train).unwrap();
     sim.set_port_input(output, -300.0);
     sim.initialize(0.0).unwrap();
     for _ in 0..20 {
         sim.step(1e-3).unwrap();
     }
-    let geometry = &sim.assembly.meshes[0].geometry;
+    let geometry = &sim.assembly().meshes[0].geometry;
     let expected = 300.0 / (geometry.base_radius[1] * geometry.base_helix_angle.cos());
     assert!((sim.mesh_statistics(0).force_mean() - expected).abs() < 1e-3 * expected);
 }
@@ -249,7 +252,7 @@ fn a_step_too_long_for_its_new_speed_is_refused_before_it_runs() {
     // ~1.2e6 (the modal limit), pass the bound and run for minutes.
     let train = geartrain::train::preset("GearPair").unwrap();
     let rpm = std::f64::consts::PI / 30.0;
-    let mut sim = Simulation::new(&train).unwrap();
+    let mut sim = simulation(&train).unwrap();
     sim.set_port_input(0, 100.0 * rpm);
     sim.initialize(0.0).unwrap();
     sim.step(1e-3).unwrap();

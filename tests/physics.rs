@@ -2,8 +2,9 @@
 
 mod common;
 
+use common::simulation;
+
 use common::vibration_energy;
-use geartrain::simulation::Simulation;
 use geartrain::solver::Method;
 use geartrain::train::{preset, Train};
 use nalgebra::DVector;
@@ -33,16 +34,16 @@ fn energy_drift(train: &Train) -> f64 {
     let output = train.ports.iter().position(|p| p.name == "output").unwrap();
     // Start in equilibrium under the full load, then release half of it: free vibration about
     // the new equilibrium, in the frame turning at the constant input speed.
-    let mut sim = Simulation::new(train).unwrap();
+    let mut sim = simulation(train).unwrap();
     sim.initialize(0.0).unwrap();
     let half_load = 0.5 * train.ports[output].torque;
-    let mut reference = Simulation::new(train).unwrap();
+    let mut reference = simulation(train).unwrap();
     reference.set_port_input(output, half_load);
     reference.initialize(0.0).unwrap();
-    let n = sim.assembly.dimension();
+    let n = sim.assembly().dimension();
     let u_eq = DVector::from_column_slice(&reference.state()[..n]);
     sim.set_port_input(output, half_load);
-    let k = sim.assembly.mean_stiffness();
+    let k = sim.assembly().mean_stiffness();
     let e0 = vibration_energy(&sim, &k, &u_eq);
     assert!(e0 > 0.0);
     let mesh_period = 60.0 / (6000.0 * 19.0);
@@ -70,16 +71,16 @@ fn energy_is_conserved_without_damping_and_with_constant_stiffness() {
 
 #[test]
 fn mesh_vectors_are_orthogonal_to_the_rigid_rotation() {
-    let sim = Simulation::new(&preset("GearPair").unwrap()).unwrap();
-    for m in &sim.assembly.meshes {
-        let v_dot_r: f64 = m.v.iter().map(|&(i, c)| c * sim.assembly.rigid[i]).sum();
-        let scale: f64 = m.v.iter().map(|&(i, c)| (c * sim.assembly.rigid[i]).abs()).sum();
+    let sim = simulation(&preset("GearPair").unwrap()).unwrap();
+    for m in &sim.assembly().meshes {
+        let v_dot_r: f64 = m.v.iter().map(|&(i, c)| c * sim.assembly().rigid[i]).sum();
+        let scale: f64 = m.v.iter().map(|&(i, c)| (c * sim.assembly().rigid[i]).abs()).sum();
         assert!(v_dot_r.abs() < 1e-14 * scale, "v.r = {v_dot_r:e}");
     }
-    let k0r = &sim.assembly.k0 * &sim.assembly.rigid;
+    let k0r = &sim.assembly().k0 * &sim.assembly().rigid;
     // Speed-port shaft springs ground the rotation; everything else must not load r.
     for (i, value) in k0r.iter().enumerate() {
-        let grounded = sim.assembly.speed_ports.iter().any(|sp| sp.gear_rotation == i);
+        let grounded = sim.assembly().speed_ports.iter().any(|sp| sp.gear_rotation == i);
         if !grounded {
             assert!(value.abs() < 1e-9, "K0 r [{i}] = {value:e}");
         }
@@ -95,22 +96,22 @@ fn a_free_train_keeps_its_rigid_rotation_out_of_the_deviation() {
     input.torque = 10.0;
     input.inertia = Some(0.01);
     train.ports[1].torque = 0.0;
-    let mut sim = Simulation::new(&train).unwrap();
-    assert!(sim.assembly.is_free());
-    assert_eq!(sim.modes.len(), sim.assembly.dimension() - 1);
+    let mut sim = simulation(&train).unwrap();
+    assert!(sim.assembly().is_free());
+    assert_eq!(sim.modes().len(), sim.assembly().dimension() - 1);
     sim.initialize(0.0).unwrap();
     let w0 = sim.port_speed(0);
     for _ in 0..200 {
         sim.step(1e-3).unwrap();
     }
     // Rigid-body acceleration a = T / J_total(reduced to the input), J from the model's masses.
-    let r = &sim.assembly.rigid;
-    let generalized_inertia = r.component_mul(&sim.assembly.mass).dot(r);
+    let r = &sim.assembly().rigid;
+    let generalized_inertia = r.component_mul(&sim.assembly().mass).dot(r);
     let expected = w0 + 10.0 / generalized_inertia * 0.2;
     let speed = sim.port_speed(0);
     assert!((speed - expected).abs() < 1e-3 * expected.abs(), "speed {speed} vs {expected}");
     // The deviation stays a small elastic deflection although the train turned ~ 20 rad.
-    let n = sim.assembly.dimension();
+    let n = sim.assembly().dimension();
     let largest = sim.state()[..n].iter().fold(0.0f64, |a, b| a.max(b.abs()));
     assert!(largest < 1e-2, "largest deviation {largest}");
 }
@@ -118,17 +119,17 @@ fn a_free_train_keeps_its_rigid_rotation_out_of_the_deviation() {
 #[test]
 fn gears_on_one_body_share_its_translations_and_mass() {
     let train = preset("EvReducer").unwrap();
-    let sim = Simulation::new(&train).unwrap();
-    let wheel = train.gear_index("wheel").unwrap();
-    let pinion2 = train.gear_index("pinion2").unwrap();
-    let (a, b) = (&sim.assembly.member_dofs[wheel], &sim.assembly.member_dofs[pinion2]);
+    let sim = simulation(&train).unwrap();
+    let wheel = common::gear_index(&train, "wheel");
+    let pinion2 = common::gear_index(&train, "pinion2");
+    let (a, b) = (&sim.assembly().member_dofs[wheel], &sim.assembly().member_dofs[pinion2]);
     assert_eq!(a.translation, b.translation);
     assert_ne!(a.rotation, b.rotation);
     let x = a.translation[0].unwrap();
     let body_mass = train.gears[wheel].mass.unwrap() + train.gears[pinion2].mass.unwrap();
-    assert!((sim.assembly.mass[x] - body_mass).abs() < 1e-12);
+    assert!((sim.assembly().mass[x] - body_mass).abs() < 1e-12);
     // The main shaft's two gears turn at one speed ratio, the shaft spring between them.
-    assert_eq!(sim.assembly.kinematics.ratio[wheel], sim.assembly.kinematics.ratio[pinion2]);
+    assert_eq!(sim.assembly().kinematics.ratio[wheel], sim.assembly().kinematics.ratio[pinion2]);
 }
 
 #[test]
@@ -138,7 +139,7 @@ fn the_balance_beam_equalises_the_static_thrusts() {
     let mut train = preset("SplitTorque").unwrap();
     train.meshes[1].te_amplitude = 0.0;
     train.meshes[2].ste_mean = 5e-6; // an error in one confluence mesh
-    let mut sim = Simulation::new(&train).unwrap();
+    let mut sim = simulation(&train).unwrap();
     sim.initialize(0.0).unwrap();
     let (f1, f2) = (sim.mesh(0).force, sim.mesh(1).force);
     // Static: the beam tilts until k_a (z_1 - L phi - z) = k_b (z_2 + L phi - z); with equal arms
@@ -151,7 +152,7 @@ fn the_balance_beam_equalises_the_static_thrusts() {
             b.kz = Some(5e8);
         }
     }
-    let mut without = Simulation::new(&rigid).unwrap();
+    let mut without = simulation(&rigid).unwrap();
     without.initialize(0.0).unwrap();
     let (g1, g2) = (without.mesh(0).force, without.mesh(1).force);
     assert!((g1 - g2).abs() > 10.0 * (f1 - f2).abs(), "without the beam {g1} and {g2}");

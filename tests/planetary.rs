@@ -4,9 +4,10 @@
 
 mod common;
 
+use common::{parse, simulation};
+
 use common::vibration_energy;
 use geartrain::physics::assembly::Axis;
-use geartrain::simulation::Simulation;
 use geartrain::train::{preset, Train, PRESET_NAMES};
 use nalgebra::{DMatrix, DVector};
 use std::path::Path;
@@ -14,16 +15,16 @@ use std::path::Path;
 const EXAMPLE: &str = "examples/planetary_set/PlanetarySet.toml";
 
 fn planetary_set() -> Train {
-    Train::from_file(&Path::new(env!("CARGO_MANIFEST_DIR")).join(EXAMPLE)).unwrap()
+    Train::read(&Path::new(env!("CARGO_MANIFEST_DIR")).join(EXAMPLE)).unwrap()
 }
 
 fn refusal(edit: impl Fn(&str) -> String) -> String {
     let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(EXAMPLE)).unwrap();
-    Train::from_toml(&edit(&text), "edited").map(|_| ()).expect_err("the edited train must be refused").to_string()
+    parse(&edit(&text), "edited").map(|_| ()).expect_err("the edited train must be refused").to_string()
 }
 
 fn member(train: &Train, name: &str) -> usize {
-    train.member_index(name).unwrap()
+    common::model(train).unwrap().member_named(name).unwrap().0
 }
 
 #[test]
@@ -31,8 +32,8 @@ fn speeds_follow_willis_equation() {
     // Ring held, carrier driven: w_s = (1 + z_r / z_s) w_c; the planet turns against the carrier
     // at -(z_s / z_p) (w_s - w_c).
     let train = planetary_set();
-    let sim = Simulation::new(&train).unwrap();
-    let k = &sim.assembly.kinematics;
+    let sim = simulation(&train).unwrap();
+    let k = &sim.assembly().kinematics;
     let w = |name: &str| k.ratio[member(&train, name)] * k.sense[member(&train, name)];
     let (zs, zr, zp) = (24.0, 72.0, 24.0);
     assert_eq!(w("carrier"), 1.0);
@@ -51,20 +52,21 @@ fn the_rigid_rotation_loads_no_element() {
     let trains: Vec<(String, Train)> =
         PRESET_NAMES.iter().map(|n| (n.to_string(), preset(n).unwrap())).chain([("PlanetarySet".to_string(), planetary_set())]).collect();
     for (name, train) in trains {
-        let sim = Simulation::new(&train).unwrap();
-        let r = &sim.assembly.rigid;
-        for (m, mesh) in sim.assembly.meshes.iter().enumerate() {
+        let sim = simulation(&train).unwrap();
+        let model = common::model(&train).unwrap();
+        let r = &sim.assembly().rigid;
+        for ((_, m), mesh) in model.meshes.iter().zip(&sim.assembly().meshes) {
             let scale: f64 = mesh.v.iter().map(|&(i, c)| (c * r[i]).abs()).sum();
             assert!(
                 mesh.project(r.as_slice()).abs() < 1e-12 * scale.max(1e-30),
                 "{name}: mesh {} v.r = {:e}",
-                train.meshes[m].name,
+                m.name,
                 mesh.project(r.as_slice())
             );
         }
-        let k0r = &sim.assembly.k0 * r;
+        let k0r = &sim.assembly().k0 * r;
         for (i, value) in k0r.iter().enumerate() {
-            if !sim.assembly.speed_ports.iter().any(|sp| sp.gear_rotation == i) {
+            if !sim.assembly().speed_ports.iter().any(|sp| sp.gear_rotation == i) {
                 assert!(value.abs() < 1e-6, "{name}: K0 r [{i}] = {value:e}");
             }
         }
@@ -76,7 +78,7 @@ fn equally_spaced_planets_share_the_static_load_equally() {
     // Sun torque T_s on N planets: each sun mesh carries T_s / (N r_b,s); the ring's brake takes
     // T_s z_r / z_s and the carrier's input T_s (1 + z_r / z_s), the torque balance of the set.
     let train = planetary_set();
-    let mut sim = Simulation::new(&train).unwrap();
+    let mut sim = simulation(&train).unwrap();
     sim.initialize(0.0).unwrap();
     let t_sun = 20.0;
     let base_radius = 0.5 * 24.0 * 2e-3 * 20f64.to_radians().cos();
@@ -100,6 +102,11 @@ fn equally_spaced_planets_share_the_static_load_equally() {
 /// The preset with constant stiffness, no static TE and no damping anywhere.
 fn conservative_set(carrier_rpm: f64) -> Train {
     let mut t = planetary_set();
+    // The set's meshes are its templates' in the file.
+    for set in &mut t.planetary_sets {
+        set.sun_mesh.damping_ratio = 0.0;
+        set.ring_mesh.damping_ratio = 0.0;
+    }
     for m in &mut t.meshes {
         m.damping_ratio = 0.0;
     }
@@ -129,13 +136,13 @@ fn free_vibration_keeps_its_energy_in_the_turning_carrier_frame() {
     let train = conservative_set(carrier_rpm);
     let output = train.ports.iter().position(|p| p.name == "output").unwrap();
     // Start in equilibrium under the full sun load, then release half of it.
-    let mut sim = Simulation::new(&train).unwrap();
+    let mut sim = simulation(&train).unwrap();
     sim.initialize(0.0).unwrap();
     let half_load = 0.5 * train.ports[output].torque;
-    let mut reference = Simulation::new(&train).unwrap();
+    let mut reference = simulation(&train).unwrap();
     reference.set_port_input(output, half_load);
     reference.initialize(0.0).unwrap();
-    let n = sim.assembly.dimension();
+    let n = sim.assembly().dimension();
     let u_eq = DVector::from_column_slice(&reference.state()[..n]);
     sim.set_port_input(output, half_load);
     let omega = carrier_rpm * std::f64::consts::PI / 30.0;
@@ -143,11 +150,11 @@ fn free_vibration_keeps_its_energy_in_the_turning_carrier_frame() {
     // Omega (the Jacobi integral) takes K + K_frame, the centrifugal softening and the turning
     // pin loads; the Coriolis forces do no work on it: with constant stiffness and no damping
     // it is constant.
-    let mut k = sim.assembly.mean_stiffness();
-    for (i, value) in sim.assembly.frames.iter().flat_map(|f| f.stiffness(omega)) {
+    let mut k = sim.assembly().mean_stiffness();
+    for (i, value) in sim.assembly().frames.iter().flat_map(|f| f.stiffness(omega)) {
         k[(i, i)] += value;
     }
-    assert_eq!(sim.assembly.frames.len(), 1);
+    assert_eq!(sim.assembly().frames.len(), 1);
     let e0 = vibration_energy(&sim, &k, &u_eq);
     assert!(e0 > 0.0);
     // 1000 carrier revolutions.
@@ -194,7 +201,7 @@ fn sets_that_cannot_be_built_are_refused_with_the_reason() {
 /// (x_n - x_c) . e_t - R_c theta_c; the sun's load port a spring to a node.
 fn lin_parker_modes(train: &Train, sigma: f64) -> (Vec<f64>, DMatrix<f64>, usize) {
     let set = &train.planetary_sets[0];
-    let gear = |name: &str| &train.gears[train.gear_index(name).unwrap()];
+    let gear = |name: &str| &train.gears[common::gear_index(train, name)];
     let (sun, ring) = (gear("sun"), gear("ring"));
     let planet = &set.planet;
     let alpha = planet.normal_pressure_angle_deg.to_radians();
@@ -274,11 +281,11 @@ fn natural_modes_have_the_structure_of_lin_and_parker() {
     for planets in [3, 4] {
         let text =
             std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(EXAMPLE)).unwrap().replace("planets = 3", &format!("planets = {planets}"));
-        let train = Train::from_toml(&text, "example").unwrap();
-        let sim = Simulation::new(&train).unwrap();
+        let train = parse(&text, "example").unwrap();
+        let sim = simulation(&train).unwrap();
         // The example's ring drives the planets: its flanks are the mirror image of a sun drive.
         let (expected, shapes, n) = lin_parker_modes(&train, -1.0);
-        let model: Vec<f64> = sim.modes.iter().map(|m| m.frequency).collect();
+        let model: Vec<f64> = sim.modes().iter().map(|m| m.frequency).collect();
         assert_eq!(model.len(), expected.len(), "{planets} planets");
         for (i, (a, b)) in model.iter().zip(&expected).enumerate() {
             assert!((a - b).abs() < 1e-6 * b, "{planets} planets, mode {}: {a} Hz, independent {b} Hz", i + 1);
@@ -317,8 +324,8 @@ fn every_d4_path_turns_at_its_tooth_count_ratio() {
     // set, z_s (w_s - w_c) = -z_r (w_r - w_c), and w_b = -(z_a / z_b) w_a per external pair:
     // every speed is affine in w_R1, and P3's equation fixes it.
     let train = preset("AutomaticD4").unwrap();
-    let sim = Simulation::new(&train).unwrap();
-    let z = |name: &str| train.gears[train.gear_index(name).unwrap()].teeth as f64;
+    let sim = simulation(&train).unwrap();
+    let z = |name: &str| train.gears[common::gear_index(&train, name)].teeth as f64;
     let speeds = |r1: f64| {
         let s1 = 1.0 - z("R1") / z("S1") * (r1 - 1.0);
         let (s2, r2, s3) = (-z("G4") / z("G7") * r1, -z("G5") / z("G8") * r1, -z("G6") / z("G1") * s1);
@@ -355,7 +362,7 @@ fn every_d4_path_turns_at_its_tooth_count_ratio() {
     let planets = [("P1", planet(1.0, s1, z("S1"))), ("P2", planet(h2, s2, z("S2"))), ("P3", planet(r2, s3, z("S3")))];
     let planet_names: Vec<(String, f64)> = planets.iter().flat_map(|&(set, w)| (1..=3).map(move |n| (format!("{set}.planet[{n}]"), w))).collect();
     expected.extend(planet_names.iter().map(|(n, w)| (n.as_str(), *w)));
-    let k = &sim.assembly.kinematics;
+    let k = &sim.assembly().kinematics;
     for (name, w) in expected {
         let m = member(&train, name);
         let model = k.ratio[m] * k.sense[m];

@@ -1,6 +1,11 @@
 //! Bad gear-train files are refused with the file, the entry and what is wrong named.
 
-use geartrain::train::{preset_text, Train};
+mod common;
+
+use common::parse;
+
+use geartrain::component::Component;
+use geartrain::train::preset_text;
 
 fn gear_pair() -> String {
     preset_text("GearPair").expect("preset").to_string()
@@ -12,14 +17,14 @@ fn refusal(text: &str) -> String {
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join(format!("case-{:x}.toml", text.len() * 31 + text.bytes().map(|b| b as usize).sum::<usize>()));
     std::fs::write(&path, text).unwrap();
-    let error = Train::from_file(&path).expect_err("the file must be refused").to_string();
+    let error = Component::from_file(&path).map(|_| ()).expect_err("the file must be refused").to_string();
     assert!(error.contains(&path.display().to_string()), "the error names the file: {error}");
     error
 }
 
 #[test]
 fn the_preset_file_is_accepted() {
-    Train::from_toml(&gear_pair(), "GearPair").expect("valid preset");
+    parse(&gear_pair(), "GearPair").expect("valid preset");
 }
 
 #[test]

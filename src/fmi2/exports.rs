@@ -1,15 +1,25 @@
 //! The 34 functions of the FMI 2.0 common and Co-Simulation API with C linkage. Each converts
 //! its pointers, catches any panic (which then poisons the instance and returns fmi2Error) and
 //! hands over to `Instance`.
+//!
+//! # Safety
+//!
+//! The contract of every function that takes pointers is the FMI 2.0 standard's: `c` is NULL or
+//! a component returned by `fmi2Instantiate` of this library and not yet freed, used by one
+//! thread at a time; a string is NULL or NUL-terminated; an array of `n` elements is NULL (for
+//! n > 0, refused) or valid for n reads (or writes, for outputs); an FMU state is NULL or one
+//! this library returned and the master did not free. Under that contract no function reads or
+//! writes out of bounds, and a NULL where a value is needed is refused with fmi2Error.
 
-#![allow(non_snake_case, clippy::missing_safety_doc)]
+#![allow(non_snake_case)]
 
-use super::instance::{Instance, Logger, State};
-use super::state::SavedState;
+use super::calls::{Call, State};
+use super::fmu_state::SavedState;
+use super::instance::Instance;
+use super::logger::Logger;
 use super::types::*;
-use crate::interface::guid;
+use crate::component::Component;
 use crate::interface::ValueType;
-use crate::train::Train;
 use std::ffi::{c_char, c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
@@ -22,11 +32,14 @@ fn panic_text(payload: Box<dyn std::any::Any + Send>) -> String {
 }
 
 /// Runs `f` on the instance behind `c`; NULL is an error, a panic poisons the instance.
-fn with_instance(c: Fmi2Component, f: impl FnOnce(&mut Instance) -> Fmi2Status) -> Fmi2Status {
+///
+/// # Safety
+/// `c` is NULL or a live component of this library, used by one thread at a time.
+unsafe fn with_instance(c: Fmi2Component, f: impl FnOnce(&mut Instance) -> Fmi2Status) -> Fmi2Status {
     if c.is_null() {
         return Fmi2Status::Error;
     }
-    // SAFETY: a non-NULL component is a pointer returned by fmi2Instantiate and not yet freed.
+    // SAFETY: the caller's contract: a live component of this library, not shared.
     let instance = unsafe { &mut *(c as *mut Instance) };
     match catch_unwind(AssertUnwindSafe(|| f(instance))) {
         Ok(status) => status,
@@ -37,7 +50,8 @@ fn with_instance(c: Fmi2Component, f: impl FnOnce(&mut Instance) -> Fmi2Status) 
     }
 }
 
-/// # Safety: `p` is NULL or a NUL-terminated string.
+/// # Safety
+/// `p` is NULL or a NUL-terminated string.
 unsafe fn text(p: *const c_char) -> Option<String> {
     if p.is_null() {
         None
@@ -46,7 +60,8 @@ unsafe fn text(p: *const c_char) -> Option<String> {
     }
 }
 
-/// # Safety: `p` points to `n` elements when `n > 0`.
+/// # Safety
+/// `p` is NULL or points to `n` readable elements when `n > 0`.
 unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
@@ -57,7 +72,8 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     }
 }
 
-/// # Safety: `p` points to `n` writable elements when `n > 0`.
+/// # Safety
+/// `p` is NULL or points to `n` writable elements when `n > 0`.
 unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
@@ -98,10 +114,11 @@ pub fn resource_folder(uri: &str) -> Result<PathBuf, String> {
     Ok(PathBuf::from(percent_decode(&rest)))
 }
 
-fn load_train(resource_location: Option<String>) -> Result<Train, String> {
+/// The component of the gear-train file in the FMU's resources.
+fn load_component(resource_location: Option<String>) -> Result<Component, String> {
     let uri = resource_location.ok_or("fmuResourceLocation is NULL: the gear-train file of the FMU cannot be found")?;
     let path = resource_folder(&uri)?.join(TRAIN_FILE);
-    Train::from_file(&path).map_err(|e| e.to_string())
+    Component::from_file(&path).map_err(|e| e.to_string())
 }
 
 #[no_mangle]
@@ -114,6 +131,8 @@ pub extern "C" fn fmi2GetVersion() -> Fmi2String {
     c"2.0".as_ptr()
 }
 
+/// # Safety
+/// The module's contract for `instance_name`, `fmu_guid`, `fmu_resource_location`, `functions`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Instantiate(
     instance_name: Fmi2String,
@@ -137,19 +156,21 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 .error(&format!("fmi2Instantiate: fmuType {fmu_type} refused: this FMU supports Co-Simulation (fmi2CoSimulation = {FMI2_CO_SIMULATION}) only"));
             return std::ptr::null_mut();
         }
-        let train = match load_train(text(fmu_resource_location)) {
-            Ok(train) => train,
+        let component = match load_component(text(fmu_resource_location)) {
+            Ok(component) => component,
             Err(e) => {
                 logger.error(&format!("fmi2Instantiate: {e}"));
                 return std::ptr::null_mut();
             }
         };
-        let instance = Instance::new(logger, train);
-        let expected = guid(instance.model.train(), instance.model.variables());
+        let instance = Instance::new(logger, component);
         match text(fmu_guid) {
-            Some(g) if g == expected => {}
+            Some(g) if g == instance.guid => {}
             given => {
-                instance.error(&format!("fmi2Instantiate: GUID {given:?} does not match this model's {expected} (modelDescription.xml and resources/{TRAIN_FILE} come from different builds)"));
+                instance.error(&format!(
+                    "fmi2Instantiate: GUID {given:?} does not match this model's {} (modelDescription.xml and resources/{TRAIN_FILE} come from different builds)",
+                    instance.guid
+                ));
                 return std::ptr::null_mut();
             }
         }
@@ -159,6 +180,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
     result.unwrap_or(std::ptr::null_mut())
 }
 
+/// # Safety
+/// The module's contract for `c`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
     if !c.is_null() {
@@ -166,6 +189,8 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
     }
 }
 
+/// # Safety
+/// The module's contract for `c`, `categories`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetDebugLogging(c: Fmi2Component, logging_on: Fmi2Boolean, n: usize, categories: *const Fmi2String) -> Fmi2Status {
     with_instance(c, |inst| {
@@ -181,8 +206,10 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(c: Fmi2Component, logging_on: Fmi2B
     })
 }
 
+/// # Safety
+/// The module's contract for `c`.
 #[no_mangle]
-pub extern "C" fn fmi2SetupExperiment(
+pub unsafe extern "C" fn fmi2SetupExperiment(
     c: Fmi2Component,
     _tolerance_defined: Fmi2Boolean,
     _tolerance: Fmi2Real,
@@ -193,26 +220,36 @@ pub extern "C" fn fmi2SetupExperiment(
     with_instance(c, |inst| inst.setup_experiment(start_time, (stop_time_defined != FMI2_FALSE).then_some(stop_time)))
 }
 
+/// # Safety
+/// The module's contract for `c`.
 #[no_mangle]
-pub extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
     with_instance(c, |inst| inst.enter_initialization_mode())
 }
 
+/// # Safety
+/// The module's contract for `c`.
 #[no_mangle]
-pub extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
     with_instance(c, |inst| inst.exit_initialization_mode())
 }
 
+/// # Safety
+/// The module's contract for `c`.
 #[no_mangle]
-pub extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
     with_instance(c, |inst| inst.terminate())
 }
 
+/// # Safety
+/// The module's contract for `c`.
 #[no_mangle]
-pub extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
     with_instance(c, |inst| inst.reset())
 }
 
+/// # Safety
+/// The module's contract for `c`, `vr`, `value`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *mut Fmi2Real) -> Fmi2Status {
     with_instance(c, |inst| match (slice(vr, n), slice_mut(value, n)) {
@@ -221,6 +258,8 @@ pub unsafe extern "C" fn fmi2GetReal(c: Fmi2Component, vr: *const Fmi2ValueRefer
     })
 }
 
+/// # Safety
+/// The module's contract for `c`, `vr`, `value`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *mut Fmi2Integer) -> Fmi2Status {
     with_instance(c, |inst| match (slice(vr, n), slice_mut(value, n)) {
@@ -239,16 +278,22 @@ fn no_variables_of_type(inst: &Instance, call: &str, n: usize, vr: *const Fmi2Va
     inst.error(&format!("{call}: unknown value reference {first:?}: this model has no variables of that type"))
 }
 
+/// # Safety
+/// The module's contract for `c`, `vr` (unused: `_value`).
 #[no_mangle]
-pub extern "C" fn fmi2GetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, _value: *mut Fmi2Boolean) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, _value: *mut Fmi2Boolean) -> Fmi2Status {
     with_instance(c, |inst| no_variables_of_type(inst, "fmi2GetBoolean", n, vr))
 }
 
+/// # Safety
+/// The module's contract for `c`, `vr` (unused: `_value`).
 #[no_mangle]
-pub extern "C" fn fmi2GetString(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, _value: *mut Fmi2String) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, _value: *mut Fmi2String) -> Fmi2Status {
     with_instance(c, |inst| no_variables_of_type(inst, "fmi2GetString", n, vr))
 }
 
+/// # Safety
+/// The module's contract for `c`, `vr`, `value`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *const Fmi2Real) -> Fmi2Status {
     with_instance(c, |inst| match (slice(vr, n), slice(value, n)) {
@@ -257,6 +302,8 @@ pub unsafe extern "C" fn fmi2SetReal(c: Fmi2Component, vr: *const Fmi2ValueRefer
     })
 }
 
+/// # Safety
+/// The module's contract for `c`, `vr`, `value`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *const Fmi2Integer) -> Fmi2Status {
     with_instance(c, |inst| match (slice(vr, n), slice(value, n)) {
@@ -265,20 +312,28 @@ pub unsafe extern "C" fn fmi2SetInteger(c: Fmi2Component, vr: *const Fmi2ValueRe
     })
 }
 
+/// # Safety
+/// The module's contract for `c`, `vr` (unused: `_value`).
 #[no_mangle]
-pub extern "C" fn fmi2SetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, _value: *const Fmi2Boolean) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, _value: *const Fmi2Boolean) -> Fmi2Status {
     with_instance(c, |inst| no_variables_of_type(inst, "fmi2SetBoolean", n, vr))
 }
 
+/// # Safety
+/// The module's contract for `c`, `vr` (unused: `_value`).
 #[no_mangle]
-pub extern "C" fn fmi2SetString(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, _value: *const Fmi2String) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SetString(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, _value: *const Fmi2String) -> Fmi2Status {
     with_instance(c, |inst| no_variables_of_type(inst, "fmi2SetString", n, vr))
 }
 
-fn unsupported(c: Fmi2Component, call: &str) -> Fmi2Status {
+/// # Safety
+/// `c` as `with_instance` takes it.
+unsafe fn unsupported(c: Fmi2Component, call: &str) -> Fmi2Status {
     with_instance(c, |inst| inst.error(&format!("{call} is not supported by this FMU (see the capability flags of modelDescription.xml)")))
 }
 
+/// # Safety
+/// The module's contract for `c`, `state`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
     with_instance(c, |inst| {
@@ -296,6 +351,8 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
     })
 }
 
+/// # Safety
+/// The module's contract for `c`, `state`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
     with_instance(c, |inst| {
@@ -308,6 +365,8 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) 
     })
 }
 
+/// # Safety
+/// The module's contract for `c`, `state`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
     with_instance(c, |_| {
@@ -319,6 +378,8 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuS
     })
 }
 
+/// # Safety
+/// The module's contract for `c`, `state`, `size`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi2FmuState, size: *mut usize) -> Fmi2Status {
     with_instance(c, |inst| {
@@ -330,6 +391,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi
     })
 }
 
+/// # Safety
+/// The module's contract for `c`, `state`, `bytes`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuState, bytes: *mut Fmi2Byte, size: usize) -> Fmi2Status {
     with_instance(c, |inst| {
@@ -345,6 +408,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuS
     })
 }
 
+/// # Safety
+/// The module's contract for `c`, `bytes`, `state`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, bytes: *const Fmi2Byte, size: usize, state: *mut Fmi2FmuState) -> Fmi2Status {
     with_instance(c, |inst| {
@@ -368,8 +433,10 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, bytes: *const
     })
 }
 
+/// # Safety
+/// The module's contract for `c` (unused: `_unknown`, `_known`, `_dv_known`, `_dv_unknown`).
 #[no_mangle]
-pub extern "C" fn fmi2GetDirectionalDerivative(
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: Fmi2Component,
     _unknown: *const Fmi2ValueReference,
     _n_unknown: usize,
@@ -381,6 +448,8 @@ pub extern "C" fn fmi2GetDirectionalDerivative(
     unsupported(c, "fmi2GetDirectionalDerivative")
 }
 
+/// # Safety
+/// The module's contract for `c`, `vr`, `order`, `value`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: Fmi2Component,
@@ -395,8 +464,10 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     })
 }
 
+/// # Safety
+/// The module's contract for `c` (unused: `_vr`, `_order`, `_value`).
 #[no_mangle]
-pub extern "C" fn fmi2GetRealOutputDerivatives(
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: Fmi2Component,
     _vr: *const Fmi2ValueReference,
     _n: usize,
@@ -406,8 +477,10 @@ pub extern "C" fn fmi2GetRealOutputDerivatives(
     unsupported(c, "fmi2GetRealOutputDerivatives")
 }
 
+/// # Safety
+/// The module's contract for `c`.
 #[no_mangle]
-pub extern "C" fn fmi2DoStep(
+pub unsafe extern "C" fn fmi2DoStep(
     c: Fmi2Component,
     current_communication_point: Fmi2Real,
     communication_step_size: Fmi2Real,
@@ -416,24 +489,33 @@ pub extern "C" fn fmi2DoStep(
     with_instance(c, |inst| inst.do_step(current_communication_point, communication_step_size))
 }
 
+/// # Safety
+/// The module's contract for `c`.
 #[no_mangle]
-pub extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
     with_instance(c, |inst| inst.error("fmi2CancelStep: fmi2DoStep never returns fmi2Pending here, so there is no step to cancel"))
 }
 
+/// # Safety
+/// The module's contract for `c` (unused: `_value`).
 #[no_mangle]
-pub extern "C" fn fmi2GetStatus(c: Fmi2Component, _kind: c_int, _value: *mut Fmi2Status) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, _kind: c_int, _value: *mut Fmi2Status) -> Fmi2Status {
     with_instance(c, |inst| inst.error("fmi2GetStatus: fmi2DoStep never returns fmi2Pending here, so there is no status to query"))
 }
 
+/// # Safety
+/// The module's contract for `c`, `value`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Real) -> Fmi2Status {
     with_instance(c, |inst| {
+        if let Err(status) = inst.require(Call::GetStatus, "fmi2GetRealStatus") {
+            return status;
+        }
         if value.is_null() {
             return inst.error("fmi2GetRealStatus: value is NULL");
         }
         if kind == FMI2_LAST_SUCCESSFUL_TIME {
-            *value = inst.model.time();
+            *value = inst.last_successful_time();
             Fmi2Status::Ok
         } else {
             inst.error(&format!("fmi2GetRealStatus: status kind {kind} has no real value (fmi2LastSuccessfulTime = {FMI2_LAST_SUCCESSFUL_TIME})"))
@@ -441,14 +523,21 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: c_int, value:
     })
 }
 
+/// # Safety
+/// The module's contract for `c` (unused: `_value`).
 #[no_mangle]
-pub extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, kind: c_int, _value: *mut Fmi2Integer) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, kind: c_int, _value: *mut Fmi2Integer) -> Fmi2Status {
     with_instance(c, |inst| inst.error(&format!("fmi2GetIntegerStatus: status kind {kind} has no integer value")))
 }
 
+/// # Safety
+/// The module's contract for `c`, `value`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Boolean) -> Fmi2Status {
     with_instance(c, |inst| {
+        if let Err(status) = inst.require(Call::GetStatus, "fmi2GetBooleanStatus") {
+            return status;
+        }
         if value.is_null() {
             return inst.error("fmi2GetBooleanStatus: value is NULL");
         }
@@ -462,8 +551,10 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, val
     })
 }
 
+/// # Safety
+/// The module's contract for `c` (unused: `_value`).
 #[no_mangle]
-pub extern "C" fn fmi2GetStringStatus(c: Fmi2Component, kind: c_int, _value: *mut Fmi2String) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, kind: c_int, _value: *mut Fmi2String) -> Fmi2Status {
     with_instance(c, |inst| {
         let pending = if kind == FMI2_PENDING_STATUS { " (fmi2DoStep never returns fmi2Pending here)" } else { "" };
         inst.error(&format!("fmi2GetStringStatus: status kind {kind} has no string value{pending}"))

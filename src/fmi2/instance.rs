@@ -1,88 +1,38 @@
-//! One FMU instance: the FMI 2.0 state machine around a `Model`, and its logger.
+//! One FMU instance: the FMI 2.0 state machine (`calls`) around a `Component`, its logger,
+//! and the mapping of the model's errors to statuses: a step refused before it ran is
+//! fmi2Discard (the instance stays usable), every other failure fmi2Error.
 
-use super::state::{self, SavedState};
+use super::calls::{allowed, Call, State};
+use super::fmu_state::{self, SavedState};
+use super::logger::{Category, Logger};
 use super::types::*;
+use crate::component::Component;
+use crate::error::Error;
 use crate::interface::{Causality, ValueType};
-use crate::model::Model;
-use crate::train::Train;
-use std::ffi::CString;
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum State {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    /// A step failed (fmi2Error from DoStep, or a panic): only Get*, Reset and FreeInstance.
-    Error,
-    Terminated,
-}
-
-/// The log categories declared in modelDescription.xml.
-pub const LOG_CATEGORIES: [(&str, &str); 5] = [
-    ("logEvents", "lifecycle and step events"),
-    ("logStatusWarning", "calls that returned fmi2Warning"),
-    ("logStatusError", "calls that returned fmi2Error, with the reason"),
-    ("logStatusFatal", "calls that returned fmi2Fatal"),
-    ("logAll", "everything"),
-];
-
-/// The master's logger with the instance name and the categories switched on.
-pub struct Logger {
-    name: CString,
-    callback: Fmi2CallbackLogger,
-    environment: Fmi2ComponentEnvironment,
-    /// Categories on, per LOG_CATEGORIES; errors are logged whatever the setting.
-    categories: [bool; 5],
-}
-
-impl Logger {
-    pub fn new(name: &str, callbacks: Option<&Fmi2CallbackFunctions>, logging_on: bool) -> Logger {
-        Logger {
-            name: CString::new(name.replace('\0', "")).expect("nul bytes removed"),
-            callback: callbacks.and_then(|c| c.logger),
-            environment: callbacks.map_or(std::ptr::null_mut(), |c| c.component_environment),
-            categories: [logging_on; 5],
-        }
-    }
-
-    /// Sends one message through the master's logger ("%s" format, the master's environment).
-    pub fn log(&self, status: Fmi2Status, category: &str, message: &str) {
-        let Some(callback) = self.callback else { return };
-        let index = LOG_CATEGORIES.iter().position(|(c, _)| *c == category).unwrap_or(4);
-        let always = matches!(status, Fmi2Status::Error | Fmi2Status::Fatal);
-        if !(always || self.categories[index] || self.categories[4]) {
-            return;
-        }
-        let category = CString::new(category).expect("static category names");
-        let message = CString::new(message.replace('\0', " ")).expect("nul bytes removed");
-        // SAFETY: the master's logger, called with a "%s" format and one C string argument.
-        unsafe { callback(self.environment, self.name.as_ptr(), status, category.as_ptr(), c"%s".as_ptr(), message.as_ptr()) };
-    }
-
-    pub fn error(&self, message: &str) -> Fmi2Status {
-        self.log(Fmi2Status::Error, "logStatusError", message);
-        Fmi2Status::Error
-    }
-}
 
 pub struct Instance {
     pub logger: Logger,
     /// The interface fingerprint, checked in serialized states.
     pub guid: String,
     pub state: State,
-    /// The train as loaded, for fmi2Reset.
-    original: Train,
-    pub model: Model,
+    component: Component,
     stop_time: Option<f64>,
+    /// The last step refused before it ran: (communication point, step size). A master that
+    /// repeats it unchanged gets fmi2Error, so that none retries it forever (fmpy's
+    /// simulate_fmu does after fmi2Discard).
+    refused: Option<(f64, f64)>,
 }
 
 /// Relative tolerance on the master's communication point against the instance's time.
 const TIME_TOLERANCE: f64 = 1e-9;
 
 impl Instance {
-    pub fn new(logger: Logger, train: Train) -> Instance {
-        let model = Model::new(train.clone());
-        Instance { guid: crate::interface::guid(model.train(), model.variables()), logger, state: State::Instantiated, model, original: train, stop_time: None }
+    pub fn new(logger: Logger, component: Component) -> Instance {
+        Instance { guid: component.guid(), logger, state: State::Instantiated, component, stop_time: None, refused: None }
+    }
+
+    pub fn component(&self) -> &Component {
+        &self.component
     }
 
     /// Logs a refusal and returns fmi2Error.
@@ -91,37 +41,31 @@ impl Instance {
     }
 
     pub fn event(&self, message: &str) {
-        self.logger.log(Fmi2Status::Ok, "logEvents", message);
+        self.logger.log(Fmi2Status::Ok, Category::Events, message);
     }
 
     /// Refuses a call made in a state where the standard does not allow it.
-    pub fn require(&self, call: &str, allowed: &[State]) -> Result<(), Fmi2Status> {
-        if allowed.contains(&self.state) {
+    pub fn require(&self, call: Call, name: &str) -> Result<(), Fmi2Status> {
+        let states = allowed(call);
+        if states.contains(&self.state) {
             Ok(())
         } else {
-            Err(self.error(&format!("{call} is not allowed in state {:?} (allowed: {allowed:?})", self.state)))
+            Err(self.error(&format!("{name} is not allowed in state {:?} (allowed: {states:?})", self.state)))
         }
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Fmi2Status {
-        if categories.is_empty() {
-            self.logger.categories = [on; 5];
-            return Fmi2Status::Ok;
-        }
-        for c in categories {
-            match LOG_CATEGORIES.iter().position(|(name, _)| name == c) {
-                Some(i) => self.logger.categories[i] = on,
-                None => {
-                    let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
-                    return self.error(&format!("fmi2SetDebugLogging: unknown log category '{c}' (categories: {})", known.join(", ")));
-                }
+        match self.logger.switch(on, categories) {
+            Ok(()) => Fmi2Status::Ok,
+            Err(unknown) => {
+                let known: Vec<&str> = super::logger::CATEGORIES.iter().map(|(_, n, _)| *n).collect();
+                self.error(&format!("fmi2SetDebugLogging: unknown log category '{unknown}' (categories: {})", known.join(", ")))
             }
         }
-        Fmi2Status::Ok
     }
 
     pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Fmi2Status {
-        if let Err(s) = self.require("fmi2SetupExperiment", &[State::Instantiated]) {
+        if let Err(s) = self.require(Call::SetupExperiment, "fmi2SetupExperiment") {
             return s;
         }
         if !start_time.is_finite() {
@@ -132,13 +76,13 @@ impl Instance {
                 return self.error(&format!("fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start_time}"));
             }
         }
-        self.model.set_start_time(start_time);
+        self.component.set_start_time(start_time);
         self.stop_time = stop_time;
         Fmi2Status::Ok
     }
 
     pub fn enter_initialization_mode(&mut self) -> Fmi2Status {
-        if let Err(s) = self.require("fmi2EnterInitializationMode", &[State::Instantiated]) {
+        if let Err(s) = self.require(Call::EnterInitializationMode, "fmi2EnterInitializationMode") {
             return s;
         }
         self.state = State::InitializationMode;
@@ -146,21 +90,21 @@ impl Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Fmi2Status {
-        if let Err(s) = self.require("fmi2ExitInitializationMode", &[State::InitializationMode]) {
+        if let Err(s) = self.require(Call::ExitInitializationMode, "fmi2ExitInitializationMode") {
             return s;
         }
-        match self.model.prepare() {
+        match self.component.prepare() {
             Ok(_) => {
                 self.state = State::StepComplete;
                 self.event("initialization done");
                 Fmi2Status::Ok
             }
-            Err(e) => self.error(&format!("fmi2ExitInitializationMode: {e}")),
+            Err(e) => self.error(&format!("fmi2ExitInitializationMode: the parameters and inputs do not form a valid gear train: {e}")),
         }
     }
 
     pub fn terminate(&mut self) -> Fmi2Status {
-        if let Err(s) = self.require("fmi2Terminate", &[State::StepComplete, State::Error]) {
+        if let Err(s) = self.require(Call::Terminate, "fmi2Terminate") {
             return s;
         }
         self.state = State::Terminated;
@@ -168,25 +112,23 @@ impl Instance {
     }
 
     pub fn reset(&mut self) -> Fmi2Status {
-        self.model = Model::new(self.original.clone());
+        self.component.reset();
         self.stop_time = None;
+        self.refused = None;
         self.state = State::Instantiated;
         Fmi2Status::Ok
     }
 
-    const GET_STATES: [State; 4] = [State::InitializationMode, State::StepComplete, State::Error, State::Terminated];
-    const SET_STATES: [State; 3] = [State::Instantiated, State::InitializationMode, State::StepComplete];
-
     /// Reads variables of one type; `store(i, value)` receives each value.
     pub fn get(&mut self, call: &str, value_type: ValueType, vrs: &[u32], store: &mut dyn FnMut(usize, f64)) -> Fmi2Status {
-        if let Err(s) = self.require(call, &Self::GET_STATES) {
+        if let Err(s) = self.require(Call::Get, call) {
             return s;
         }
         for (i, &vr) in vrs.iter().enumerate() {
             if let Err(s) = self.check_type(call, vr, value_type) {
                 return s;
             }
-            match self.model.get(vr) {
+            match self.component.get(vr) {
                 Ok(v) => store(i, v),
                 Err(e) => return self.error(&format!("{call}: {e}")),
             }
@@ -195,14 +137,14 @@ impl Instance {
     }
 
     pub fn set(&mut self, call: &str, value_type: ValueType, vrs: &[u32], values: &dyn Fn(usize) -> f64) -> Fmi2Status {
-        if let Err(s) = self.require(call, &Self::SET_STATES) {
+        if let Err(s) = self.require(Call::Set, call) {
             return s;
         }
         for (i, &vr) in vrs.iter().enumerate() {
             if let Err(s) = self.check_type(call, vr, value_type) {
                 return s;
             }
-            let v = self.model.variable(vr).expect("checked");
+            let v = self.component.variable(vr).expect("checked");
             match (v.causality, self.state) {
                 (Causality::Input, _) | (Causality::Parameter, State::Instantiated | State::InitializationMode) => {}
                 (Causality::Parameter, _) => {
@@ -210,7 +152,7 @@ impl Instance {
                 }
                 _ => return self.error(&format!("{call}: {} is {:?} and cannot be set", v.name, v.causality)),
             }
-            if let Err(e) = self.model.set(vr, values(i)) {
+            if let Err(e) = self.component.set(vr, values(i)) {
                 return self.error(&format!("{call}: {e}"));
             }
         }
@@ -218,35 +160,36 @@ impl Instance {
     }
 
     fn check_type(&self, call: &str, vr: u32, value_type: ValueType) -> Result<(), Fmi2Status> {
-        match self.model.variable(vr) {
-            None => Err(self.error(&format!("{call}: unknown value reference {vr} (this model has {} variables)", self.model.variables().len()))),
-            Some(v) if v.value_type != value_type => {
+        match self.component.variable(vr) {
+            Err(e) => Err(self.error(&format!("{call}: {e}"))),
+            Ok(v) if v.value_type != value_type => {
                 Err(self.error(&format!("{call}: {} (value reference {vr}) is of type {:?}, not {value_type:?}", v.name, v.value_type)))
             }
-            Some(_) => Ok(()),
+            Ok(_) => Ok(()),
         }
     }
 
     pub fn save(&self) -> SavedState {
-        SavedState { model: self.model.clone(), state: self.state, stop_time: self.stop_time }
+        SavedState { component: self.component.save(), state: self.state, stop_time: self.stop_time }
     }
 
     pub fn restore(&mut self, saved: &SavedState) {
-        self.model = saved.model.clone();
+        self.component.restore(&saved.component);
         self.state = saved.state;
         self.stop_time = saved.stop_time;
+        self.refused = None;
     }
 
     pub fn serialize(&self, saved: &SavedState) -> Vec<u8> {
-        state::serialize(saved, &self.guid)
+        fmu_state::serialize(saved, &self.guid)
     }
 
-    pub fn deserialize(&self, bytes: &[u8]) -> Result<SavedState, String> {
-        state::deserialize(bytes, &self.guid, &Model::new(self.original.clone()))
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<SavedState, Error> {
+        fmu_state::deserialize(bytes, &self.guid, &self.component)
     }
 
     pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Fmi2Status {
-        if let Err(s) = self.require("fmi2SetRealInputDerivatives", &Self::SET_STATES) {
+        if let Err(s) = self.require(Call::SetRealInputDerivatives, "fmi2SetRealInputDerivatives") {
             return s;
         }
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
@@ -255,21 +198,26 @@ impl Instance {
                     "fmi2SetRealInputDerivatives: derivative order {order} refused for value reference {vr}: this FMU interpolates inputs to first order"
                 ));
             }
-            if let Err(e) = self.model.set_input_rate(vr, value) {
+            if let Err(e) = self.component.set_input_rate(vr, value) {
                 return self.error(&format!("fmi2SetRealInputDerivatives: {e}"));
             }
         }
         Fmi2Status::Ok
     }
 
+    /// The time up to which the last step computed: the instance's time.
+    pub fn last_successful_time(&self) -> f64 {
+        self.component.time()
+    }
+
     pub fn do_step(&mut self, current: f64, h: f64) -> Fmi2Status {
-        if let Err(s) = self.require("fmi2DoStep", &[State::StepComplete]) {
+        if let Err(s) = self.require(Call::DoStep, "fmi2DoStep") {
             return s;
         }
         if !(h.is_finite() && h > 0.0) {
             return self.error(&format!("fmi2DoStep: communicationStepSize = {h} must be finite and > 0"));
         }
-        let time = self.model.time();
+        let time = self.component.time();
         if !current.is_finite() || (current - time).abs() > TIME_TOLERANCE * time.abs().max(1.0) {
             return self.error(&format!("fmi2DoStep: currentCommunicationPoint = {current} does not match the instance's time {time}"));
         }
@@ -279,8 +227,18 @@ impl Instance {
                 return self.error(&format!("fmi2DoStep: the step to {end} s goes beyond stopTime = {stop} s"));
             }
         }
-        match self.model.step(end - time) {
-            Ok(()) => Fmi2Status::Ok,
+        match self.component.step(end - time) {
+            Ok(()) => {
+                self.refused = None;
+                Fmi2Status::Ok
+            }
+            Err(e) if e.refuses_step() && self.refused == Some((current, h)) => self.error(&format!(
+                "fmi2DoStep from t = {time} s: {e}; this step was refused before (fmi2Discard) and is repeated unchanged: nothing was computed, the instance is still at t = {time} s"
+            )),
+            Err(e) if e.refuses_step() => {
+                self.refused = Some((current, h));
+                self.logger.discard(&format!("fmi2DoStep from t = {time} s: {e} (refused before it ran: fmi2LastSuccessfulTime is {time} s and a shorter step may follow)"))
+            }
             Err(e) => {
                 self.state = State::Error;
                 self.error(&format!("fmi2DoStep from t = {time} s: {e}"))

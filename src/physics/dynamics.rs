@@ -2,12 +2,14 @@
 //! communication step, with the port motions prescribed by the master held over the step.
 
 use super::assembly::{Assembly, MeshElement};
+use super::excitation::Waveforms;
 use crate::solver::OdeSystem;
+use std::cell::Cell;
 
 /// The prescribed motion and loads over one communication step: values at its start and
 /// their first derivatives (inputs ramp linearly within a step when the master gives
 /// derivatives, FMI 2.0 canInterpolateInputs).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct PortDrive {
     /// Start of the step, s.
     pub t0: f64,
@@ -82,15 +84,16 @@ pub fn dead_zone(delta: f64, backlash: f64) -> (f64, f64) {
     }
 }
 
-pub fn mesh_state(m: &MeshElement, theta: f64, omega: f64, u: &[f64], du: &[f64]) -> MeshState {
-    mesh_state_at_level(m, theta, omega, u, du, None)
+/// The state of a mesh with waveforms `w` at reference angle and speed theta, omega.
+pub fn mesh_state(m: &MeshElement, w: &Waveforms, theta: f64, omega: f64, u: &[f64], du: &[f64]) -> MeshState {
+    mesh_state_at_level(m, w, theta, omega, u, du, None)
 }
 
 /// `mesh_state` with the level of a jumping stiffness taken at `level_phase` when given.
 #[inline(always)]
-pub fn mesh_state_at_level(m: &MeshElement, theta: f64, omega: f64, u: &[f64], du: &[f64], level_phase: Option<f64>) -> MeshState {
+pub fn mesh_state_at_level(m: &MeshElement, w: &Waveforms, theta: f64, omega: f64, u: &[f64], du: &[f64], level_phase: Option<f64>) -> MeshState {
     let (phase, phase_rate) = m.phase(theta, omega, u, du);
-    let (stiffness, ste, ste_slope) = m.excitation.at_level(phase, level_phase.unwrap_or(phase));
+    let (stiffness, ste, ste_slope) = m.excitation.at_level(w, phase, level_phase.unwrap_or(phase));
     let dte = m.project(u);
     let deformation_rate = m.project(du) - ste_slope * phase_rate;
     let (compression, contact) = dead_zone(dte - ste, m.backlash);
@@ -98,20 +101,22 @@ pub fn mesh_state_at_level(m: &MeshElement, theta: f64, omega: f64, u: &[f64], d
     MeshState { phase, stiffness, ste, dte, force, contact }
 }
 
-/// The right-hand side M^-1 (f - C0 u' - K0 u - sum_i F_i v_i) of DESIGN.md sec. 3.
+/// The right-hand side M^-1 (f - C0 u' - K0 u - sum_i F_i v_i) of the assembled equations.
 pub struct Dynamics<'a> {
     pub assembly: &'a Assembly,
+    /// Per mesh, its waveforms at the load it carries.
+    pub waveforms: &'a [Waveforms],
     pub drive: &'a PortDrive,
     pub error_scale: &'a [f64],
     /// Per mesh, the phase at which a jumping stiffness takes its level during the current
     /// integration segment (None: the mesh has no jumps).
-    pub level_phases: Vec<std::cell::Cell<Option<f64>>>,
+    pub level_phases: &'a [Cell<Option<f64>>],
 }
 
 impl Dynamics<'_> {
     pub fn mesh_state(&self, mesh: usize, t: f64, u: &[f64], du: &[f64]) -> MeshState {
-        let level = self.level_phases.get(mesh).and_then(std::cell::Cell::get);
-        mesh_state_at_level(&self.assembly.meshes[mesh], self.drive.theta(t), self.drive.omega(t), u, du, level)
+        let level = self.level_phases.get(mesh).and_then(Cell::get);
+        mesh_state_at_level(&self.assembly.meshes[mesh], &self.waveforms[mesh], self.drive.theta(t), self.drive.omega(t), u, du, level)
     }
 }
 
@@ -147,8 +152,8 @@ impl OdeSystem for Dynamics<'_> {
             }
         }
         let theta = self.drive.theta(t);
-        for (m, level) in asm.meshes.iter().zip(&self.level_phases) {
-            let force = mesh_state_at_level(m, theta, omega, u, du, level.get()).force;
+        for ((m, w), level) in asm.meshes.iter().zip(self.waveforms).zip(self.level_phases) {
+            let force = mesh_state_at_level(m, w, theta, omega, u, du, level.get()).force;
             for &(i, c) in &m.v {
                 acc[i] -= c * force;
             }

@@ -9,8 +9,9 @@
 //! per path, te_amplitude sin(2 pi phi + te_phase) (seed 001).
 
 use super::geometry::MeshGeometry;
+use crate::model::{Mesh, Waveform};
 use crate::train::table::MeshTable;
-use crate::train::{Mesh, TableTe, Waveform};
+use crate::train::TableTe;
 use std::f64::consts::PI;
 
 /// A real Fourier series f(phi) = mean + sum_n a_n cos(2 pi n phi) + b_n sin(2 pi n phi).
@@ -247,7 +248,7 @@ impl TorqueTables {
     fn new(mut table: MeshTable, te: TableTe, force_per_torque: f64) -> TorqueTables {
         if te == TableTe::Loaded {
             // A loaded TE holds the deflection F/k at the block's own torque: e = TE - F/k.
-            let torques = table.torques.clone().expect("validated: a loaded table has a torque column");
+            let torques = table.torques.clone().expect("resolved: a loaded table has a torque column");
             for (b, torque) in torques.iter().enumerate() {
                 let force = torque * force_per_torque;
                 for (e, k) in table.ste[b].iter_mut().zip(&table.stiffness[b]) {
@@ -266,13 +267,45 @@ impl TorqueTables {
     }
 }
 
-/// The stiffness and static-TE waveforms of one mesh with the study scales applied.
+/// The stiffness and static-TE waveforms of a mesh at one transmitted torque (tables follow the
+/// torque; every other waveform is the same at any): what a running simulation keeps per mesh.
 #[derive(Debug, Clone, PartialEq)]
-pub struct MeshExcitation {
+pub struct Waveforms {
     stiffness: Shape,
     ste: Shape,
     stiffness_mean: f64,
     ste_mean: f64,
+    /// Whether k(phi) or e(phi) has a harmonic (a Fourier series with terms, the sinusoidal TE):
+    /// without one the right-hand side needs no sine of the phase.
+    harmonic: bool,
+    /// The driving-gear torque the tables were interpolated at, N m.
+    torque: f64,
+}
+
+impl Waveforms {
+    fn new(stiffness: Shape, ste: Shape, te_amplitude: f64, torque: f64) -> Waveforms {
+        let harmonic = |s: &Shape| matches!(s, Shape::Fourier(f) if f.harmonics() > 0);
+        Waveforms {
+            stiffness_mean: stiffness.mean(),
+            ste_mean: ste.mean(),
+            harmonic: te_amplitude != 0.0 || harmonic(&stiffness) || harmonic(&ste),
+            stiffness,
+            ste,
+            torque,
+        }
+    }
+
+    /// The torque the waveforms were taken at, N m.
+    pub fn torque(&self) -> f64 {
+        self.torque
+    }
+}
+
+/// The excitation of one mesh: its waveforms (at no load for tables that follow the torque)
+/// and the study scales applied to them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshExcitation {
+    waveforms: Waveforms,
     k_scale: f64,
     ripple_scale: f64,
     te_scale: f64,
@@ -280,48 +313,42 @@ pub struct MeshExcitation {
     /// sin and cos of 2 pi te_phase.
     te_phase: (f64, f64),
     tables: Option<TorqueTables>,
-    /// The driving-gear torque the tables were last interpolated at, N m.
-    torque: f64,
     /// Phases of the stiffness jumps (rectangular waves).
     jump_phases: Vec<f64>,
-    /// Whether k(phi) or e(phi) has a harmonic (a Fourier series with terms, the sinusoidal TE):
-    /// without one the right-hand side needs no sine of the phase.
-    harmonic: bool,
+}
+
+/// A rectangular wave between n and n + 1 pairs in contact with mean k_mean, the second level
+/// `ratio` times the first ((n + 1) / n when None).
+fn rectangular(k_mean: f64, eps_alpha: f64, ratio: Option<f64>) -> Shape {
+    let pairs = eps_alpha.floor();
+    let duty = eps_alpha - pairs;
+    let ratio = ratio.unwrap_or((pairs + 1.0) / pairs);
+    let low = k_mean / (1.0 + duty * (ratio - 1.0));
+    Shape::Rectangular { low, high: ratio * low, duty }
 }
 
 impl MeshExcitation {
-    /// The excitation of a mesh with mean stiffness `k_mean` (given or from ISO 6336); tables
-    /// start at `torque` on the driving gear.
-    pub fn new(m: &Mesh, geometry: &MeshGeometry, k_mean: f64, torque: f64) -> MeshExcitation {
-        let fourier_ste = Shape::Fourier(FourierSeries { mean: m.ste_mean, cos: m.ste_cos.clone(), sin: m.ste_sin.clone() });
+    /// The excitation of a mesh with mean stiffness `k_mean` (given or from ISO 6336).
+    pub fn new(m: &Mesh, geometry: &MeshGeometry, k_mean: f64) -> MeshExcitation {
+        let fourier_ste = Shape::Fourier(FourierSeries { mean: m.ste.mean, cos: m.ste.cos.clone(), sin: m.ste.sin.clone() });
         let eps_alpha = geometry.transverse_contact_ratio;
         let mut tables = None;
-        let (stiffness, ste) = match m.waveform {
-            Waveform::Fourier => (Shape::Fourier(FourierSeries { mean: k_mean, cos: m.stiffness_cos.clone(), sin: m.stiffness_sin.clone() }), fourier_ste),
-            Waveform::Rectangular => {
-                let pairs = eps_alpha.floor();
-                let duty = eps_alpha - pairs;
-                let ratio = m.double_pair_ratio.unwrap_or((pairs + 1.0) / pairs);
-                let low = k_mean / (1.0 + duty * (ratio - 1.0));
-                (Shape::Rectangular { low, high: ratio * low, duty }, fourier_ste)
-            }
+        let (stiffness, ste) = match &m.waveform {
+            Waveform::Fourier { cos, sin } => (Shape::Fourier(FourierSeries { mean: k_mean, cos: cos.clone(), sin: sin.clone() }), fourier_ste),
+            Waveform::Rectangular { double_pair_ratio } => (rectangular(k_mean, eps_alpha, *double_pair_ratio), fourier_ste),
             Waveform::ContactLines if geometry.overlap_ratio > 0.0 => {
                 (Shape::ContactLines { mean: k_mean, eps_alpha, eps_beta: geometry.overlap_ratio }.as_table(), fourier_ste)
             }
-            // Spur gears: the contact lines are whole tooth pairs, the rectangular wave.
+            // Spur gears: the contact lines are whole tooth pairs, the rectangular wave of equal pairs.
             Waveform::ContactLines => {
                 let pairs = eps_alpha.floor();
                 let duty = eps_alpha - pairs;
                 let low = k_mean / (1.0 + duty / pairs);
                 (Shape::Rectangular { low, high: low * (pairs + 1.0) / pairs, duty }, fourier_ste)
             }
-            Waveform::Table => {
-                let source = TorqueTables::new(
-                    m.table_data.clone().expect("validated: table waveforms carry their table"),
-                    m.table_te,
-                    1.0 / (geometry.base_radius[0] * geometry.base_helix_angle.cos()),
-                );
-                let shapes = source.shapes(torque);
+            Waveform::Table { table, te } => {
+                let source = TorqueTables::new((**table).clone(), *te, 1.0 / (geometry.base_radius[0] * geometry.base_helix_angle.cos()));
+                let shapes = source.shapes(0.0);
                 tables = Some(source);
                 shapes
             }
@@ -330,28 +357,21 @@ impl MeshExcitation {
             Shape::Rectangular { duty, .. } if duty > 0.0 => vec![0.0, duty],
             _ => Vec::new(),
         };
-        let mut excitation = MeshExcitation {
+        MeshExcitation {
+            waveforms: Waveforms::new(stiffness, ste, m.te_amplitude, 0.0),
             jump_phases,
-            stiffness_mean: stiffness.mean(),
-            ste_mean: ste.mean(),
-            stiffness,
-            ste,
             k_scale: m.k_scale,
             ripple_scale: m.ripple_scale,
             te_scale: m.te_scale,
             te_amplitude: m.te_amplitude,
-            te_phase: m.te_phase_deg.to_radians().sin_cos(),
+            te_phase: m.te_phase.sin_cos(),
             tables,
-            torque,
-            harmonic: false,
-        };
-        excitation.harmonic = excitation.has_harmonic();
-        excitation
+        }
     }
 
-    /// The torque of the last `set_torque`, N m.
-    pub fn torque(&self) -> f64 {
-        self.torque
+    /// The waveforms at no load.
+    pub fn waveforms(&self) -> &Waveforms {
+        &self.waveforms
     }
 
     /// Whether the waveforms depend on the transmitted torque (tables with a torque column).
@@ -359,35 +379,34 @@ impl MeshExcitation {
         self.tables.as_ref().is_some_and(|t| t.table.torques.is_some())
     }
 
-    /// Re-interpolates torque-dependent tables at a driving-gear torque, N m.
-    pub fn set_torque(&mut self, torque: f64) {
-        self.torque = torque;
-        if let Some(tables) = &self.tables {
-            let (k, e) = tables.shapes(torque);
-            self.stiffness_mean = k.mean();
-            self.ste_mean = e.mean();
-            self.stiffness = k;
-            self.ste = e;
-            self.harmonic = self.has_harmonic();
+    /// The waveforms at a driving-gear torque, N m: tables interpolated between their blocks,
+    /// every other waveform as it is.
+    pub fn waveforms_at(&self, torque: f64) -> Waveforms {
+        match &self.tables {
+            Some(tables) if self.follows_torque() => {
+                let (k, e) = tables.shapes(torque);
+                Waveforms::new(k, e, self.te_amplitude, torque)
+            }
+            _ => self.waveforms.clone(),
         }
     }
 
     /// At phase phi: k(phi) = k_scale (k_mean + ripple_scale (w_k(phi) - k_mean)),
     /// e(phi) = e_mean + te_scale (w_e(phi) - e_mean) + te_amplitude sin(2 pi phi + te_phase)
     /// and d e / d phi, from one sin/cos pair (this runs in every right-hand side).
-    pub fn at(&self, phi: f64) -> (f64, f64, f64) {
-        self.at_level(phi, phi)
+    pub fn at(&self, w: &Waveforms, phi: f64) -> (f64, f64, f64) {
+        self.at_level(w, phi, phi)
     }
 
     /// The same with a stiffness that jumps (rectangular wave) taken at `level_phi`: the
-    /// integrator holds its level over a segment between jumps (`Simulation::step`), so that no
+    /// integrator holds its level over a segment between jumps (`simulation::jumps`), so that no
     /// internal step meets the jump whatever the small vibratory part of the phase does.
     #[inline(always)]
-    pub fn at_level(&self, phi: f64, level_phi: f64) -> (f64, f64, f64) {
+    pub fn at_level(&self, w: &Waveforms, phi: f64, level_phi: f64) -> (f64, f64, f64) {
         // The phase grows without bound; its fraction gives the same sine, faster and exactly.
         // Waveforms without harmonics (rectangular, tabulated, a constant TE) need none.
-        let (s1, c1) = if self.harmonic { (2.0 * PI * fraction(phi)).sin_cos() } else { (0.0, 1.0) };
-        let (w_k, w_e, slope) = match (&self.stiffness, &self.ste) {
+        let (s1, c1) = if w.harmonic { (2.0 * PI * fraction(phi)).sin_cos() } else { (0.0, 1.0) };
+        let (w_k, w_e, slope) = match (&w.stiffness, &w.ste) {
             (Shape::Fourier(k), Shape::Fourier(e)) => fourier_pair(k, e, s1, c1),
             (stiffness, ste) => {
                 let w_k = stiffness.eval_at(if matches!(stiffness, Shape::Rectangular { .. }) { level_phi } else { phi }, s1, c1).0;
@@ -398,44 +417,30 @@ impl MeshExcitation {
         let (sp, cp) = self.te_phase;
         let (s, c) = (s1 * cp + c1 * sp, c1 * cp - s1 * sp);
         (
-            self.k_scale * (self.stiffness_mean + self.ripple_scale * (w_k - self.stiffness_mean)),
-            self.ste_mean + self.te_scale * (w_e - self.ste_mean) + self.te_amplitude * s,
+            self.k_scale * (w.stiffness_mean + self.ripple_scale * (w_k - w.stiffness_mean)),
+            w.ste_mean + self.te_scale * (w_e - w.ste_mean) + self.te_amplitude * s,
             self.te_scale * slope + 2.0 * PI * self.te_amplitude * c,
         )
     }
 
-    fn has_harmonic(&self) -> bool {
-        let harmonic = |s: &Shape| matches!(s, Shape::Fourier(f) if f.harmonics() > 0);
-        self.te_amplitude != 0.0 || harmonic(&self.stiffness) || harmonic(&self.ste)
+    /// The mean stiffness k_scale k_mean of the waveforms.
+    pub fn mean_stiffness(&self, w: &Waveforms) -> f64 {
+        self.k_scale * w.stiffness_mean
     }
 
-    /// k(phi).
-    pub fn stiffness(&self, phi: f64) -> f64 {
-        self.at(phi).0
+    pub fn mean_ste(&self, w: &Waveforms) -> f64 {
+        w.ste_mean
     }
 
-    /// e(phi) and d e / d phi.
-    pub fn ste(&self, phi: f64) -> (f64, f64) {
-        let (_, e, slope) = self.at(phi);
-        (e, slope)
-    }
-
-    pub fn mean_stiffness(&self) -> f64 {
-        self.k_scale * self.stiffness_mean
-    }
-
-    pub fn mean_ste(&self) -> f64 {
-        self.ste_mean
-    }
-
-    /// Smallest stiffness over the cycle (sampled finely, and at every table point).
+    /// Smallest stiffness over the cycle at no load (sampled finely, and at every table point).
     pub fn minimum_stiffness(&self) -> f64 {
         const SAMPLES: usize = 4096;
+        let w = &self.waveforms;
         let mut phases: Vec<f64> = (0..SAMPLES).map(|i| i as f64 / SAMPLES as f64).collect();
-        if let Shape::Table(line) = &self.stiffness {
+        if let Shape::Table(line) = &w.stiffness {
             phases.extend(line.positions());
         }
-        phases.into_iter().map(|phi| self.stiffness(phi)).fold(f64::INFINITY, f64::min)
+        phases.into_iter().map(|phi| self.at(w, phi).0).fold(f64::INFINITY, f64::min)
     }
 
     /// Phases (fractions of the mesh cycle) at which the stiffness jumps: the ends of the
@@ -457,7 +462,7 @@ impl MeshExcitation {
             // Kinks: steps of at most a tenth of the cycle (five harmonics, two steps each).
             Shape::ContactLines { .. } | Shape::Table(_) => 5,
         };
-        count(&self.stiffness).max(count(&self.ste)).max(1)
+        count(&self.waveforms.stiffness).max(count(&self.waveforms.ste)).max(1)
     }
 }
 

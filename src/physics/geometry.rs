@@ -1,17 +1,18 @@
 //! Involute geometry of a cylindrical gear pair: transverse and base angles, radii, working
 //! pressure angle and contact ratios (ISO 21771 / ISO 6336-1 definitions; seed 003 sec. 2.2-2.3).
 
-use crate::train::{Gear, Hand};
+use crate::model::{Gear, GearForm};
+use crate::train::Hand;
 use std::f64::consts::PI;
 
 /// Reference (pitch) diameter d = z m_n / cos(beta).
 pub fn reference_diameter(g: &Gear) -> f64 {
-    g.teeth as f64 * g.normal_module / g.helix_angle_deg.to_radians().cos()
+    f64::from(g.teeth) * g.normal_module / g.helix_angle.cos()
 }
 
 /// Transverse pressure angle: tan(alpha_t) = tan(alpha_n) / cos(beta).
 pub fn transverse_pressure_angle(g: &Gear) -> f64 {
-    (g.normal_pressure_angle_deg.to_radians().tan() / g.helix_angle_deg.to_radians().cos()).atan()
+    (g.normal_pressure_angle.tan() / g.helix_angle.cos()).atan()
 }
 
 /// Transverse base radius r_b = (d/2) cos(alpha_t) (seed 003 eq. 2.5).
@@ -21,7 +22,7 @@ pub fn base_radius(g: &Gear) -> f64 {
 
 /// Tip radius r_a = d/2 + m_n (h_a* + x); for an internal gear d/2 - m_n (h_a* - x).
 pub fn tip_radius(g: &Gear) -> f64 {
-    if g.internal {
+    if g.form == GearForm::Internal {
         0.5 * reference_diameter(g) - g.normal_module * (g.addendum_coefficient - g.profile_shift)
     } else {
         0.5 * reference_diameter(g) + g.normal_module * (g.addendum_coefficient + g.profile_shift)
@@ -48,7 +49,7 @@ pub fn inverse_involute(value: f64) -> f64 {
 
 /// Base helix angle: tan(beta_b) = tan(beta) cos(alpha_t).
 pub fn base_helix_angle(g: &Gear) -> f64 {
-    (g.helix_angle_deg.to_radians().tan() * transverse_pressure_angle(g).cos()).atan()
+    (g.helix_angle.tan() * transverse_pressure_angle(g).cos()).atan()
 }
 
 /// Mass of a steel blank (density 7850 kg/m^3): a disc of the reference diameter and the
@@ -73,7 +74,8 @@ pub fn inertia(g: &Gear) -> f64 {
     g.inertia.unwrap_or_else(|| disc_inertia(g, mass(g)))
 }
 
-/// The geometry of one mesh, the first gear driving; external or internal (one ring gear).
+/// The geometry of one mesh, the first gear driving: a cylindrical pair (external or internal)
+/// or a face-gear pair (`mesh::face`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct MeshGeometry {
     pub base_radius: [f64; 2],
@@ -93,76 +95,25 @@ pub struct MeshGeometry {
 }
 
 impl MeshGeometry {
-    /// Geometry of the pair; an error text when the two gears cannot mesh. A pinion whose axis
-    /// lies in the xy-plane (`axis_deg`) and a face gear form a face-gear mesh.
-    pub fn new(a: &Gear, b: &Gear, center_distance: Option<f64>) -> Result<MeshGeometry, String> {
-        let pair = format!("gears '{}' and '{}'", a.name, b.name);
-        match (a.axis_deg.is_some(), b.face.is_some(), a.face.is_some(), b.axis_deg.is_some()) {
-            (true, true, false, false) if center_distance.is_none() => MeshGeometry::face(a, b),
-            (true, true, false, false) => {
-                Err(format!("{pair} form a face-gear mesh, whose centre distance is the face gear's pitch radius: give no center_distance"))
-            }
-            (false, false, false, false) => MeshGeometry::cylindrical(a, b, center_distance),
-            (false, false, true, true) => Err(format!("{pair}: in a face-gear mesh the pinion (axis_deg) drives the face gear: list the pinion first")),
-            _ => Err(format!("{pair}: a pinion with axis_deg meshes face gears only, and a face gear such a pinion only")),
-        }
-    }
-
-    /// An orthogonal face-gear mesh with a spur pinion (seed 002). At the pitch point, at the
-    /// face gear's pitch radius r_f = m z_f / 2, the face gear moves with the pinion's pitch
-    /// circle (r_p = m z_p / 2): the tooth normal lies in the pinion's transverse plane,
-    /// inclined by alpha_n from the common tangent, so the base radii along it are r_p cos
-    /// alpha_n and r_f cos alpha_n. The face gear's profile meets the pinion like a rack:
-    /// eps_alpha = (sqrt(r_a^2 - r_b^2) - r_p sin alpha + h_a* m / sin alpha) / (pi m cos alpha).
-    fn face(p: &Gear, f: &Gear) -> Result<MeshGeometry, String> {
-        let pair = format!("gears '{}' and '{}'", p.name, f.name);
-        let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs());
-        if !close(p.normal_module, f.normal_module) || !close(p.normal_pressure_angle_deg, f.normal_pressure_angle_deg) {
-            return Err(format!("{pair} need one module and one pressure angle"));
-        }
-        if p.helix_angle_deg != 0.0 || f.helix_angle_deg != 0.0 || p.internal || f.internal || p.profile_shift != 0.0 || f.profile_shift != 0.0 {
-            return Err(format!(
-                "{pair}: a face-gear mesh takes a spur pinion without profile shift (helix_angle_deg = 0, profile_shift = 0) and an external face gear"
-            ));
-        }
-        let m = p.normal_module;
-        let alpha = p.normal_pressure_angle_deg.to_radians();
-        let (r_p, r_f) = (0.5 * m * p.teeth as f64, 0.5 * m * f.teeth as f64);
-        let (r_a, r_b) = (tip_radius(p), r_p * alpha.cos());
-        let eps_alpha = ((r_a * r_a - r_b * r_b).sqrt() - r_p * alpha.sin() + f.addendum_coefficient * m / alpha.sin()) / (PI * m * alpha.cos());
-        if eps_alpha < 1.0 {
-            return Err(format!("{pair}: the contact ratio eps_alpha = {eps_alpha:.4} of the face-gear mesh is below 1"));
-        }
-        Ok(MeshGeometry {
-            base_radius: [r_b, r_f * alpha.cos()],
-            base_helix_angle: 0.0,
-            transverse_pressure_angle: alpha,
-            working_pressure_angle: alpha,
-            center_distance: r_f,
-            internal: false,
-            transverse_contact_ratio: eps_alpha,
-            overlap_ratio: 0.0,
-        })
-    }
-
     /// A cylindrical pair, external or internal.
-    fn cylindrical(a: &Gear, b: &Gear, center_distance: Option<f64>) -> Result<MeshGeometry, String> {
+    pub fn cylindrical(a: &Gear, b: &Gear, center_distance: Option<f64>) -> Result<MeshGeometry, String> {
         let pair = format!("gears '{}' and '{}'", a.name, b.name);
         let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs());
         if !close(a.normal_module, b.normal_module) {
             return Err(format!("{pair} have different normal modules ({} and {} m)", a.normal_module, b.normal_module));
         }
-        if !close(a.normal_pressure_angle_deg, b.normal_pressure_angle_deg) {
-            return Err(format!("{pair} have different normal pressure angles ({} and {} deg)", a.normal_pressure_angle_deg, b.normal_pressure_angle_deg));
+        if !close(a.normal_pressure_angle, b.normal_pressure_angle) {
+            return Err(format!(
+                "{pair} have different normal pressure angles ({} and {} deg)",
+                a.normal_pressure_angle.to_degrees(),
+                b.normal_pressure_angle.to_degrees()
+            ));
         }
-        if !close(a.helix_angle_deg, b.helix_angle_deg) {
-            return Err(format!("{pair} have different helix angles ({} and {} deg)", a.helix_angle_deg, b.helix_angle_deg));
+        if !close(a.helix_angle, b.helix_angle) {
+            return Err(format!("{pair} have different helix angles ({} and {} deg)", a.helix_angle.to_degrees(), b.helix_angle.to_degrees()));
         }
-        if a.internal && b.internal {
-            return Err(format!("{pair} are both internal gears"));
-        }
-        let internal = a.internal || b.internal;
-        if a.helix_angle_deg > 0.0 {
+        let internal = a.form == GearForm::Internal || b.form == GearForm::Internal;
+        if a.helix_angle > 0.0 {
             let same_hand = a.hand == b.hand;
             let hand = if a.hand == Some(Hand::Right) { "right" } else { "left" };
             if !internal && same_hand {
@@ -173,13 +124,13 @@ impl MeshGeometry {
             }
         }
         // (pinion, ring) roles for an internal pair; the ring turns the sums into differences.
-        let (p, g) = if b.internal { (a, b) } else { (b, a) };
+        let (p, g) = if b.form == GearForm::Internal { (a, b) } else { (b, a) };
         let sign = if internal { -1.0 } else { 1.0 };
         let rb = [base_radius(a), base_radius(b)];
         let (rb_p, rb_g) = (base_radius(p), base_radius(g));
         let alpha_t = transverse_pressure_angle(a);
         // Sums of teeth and profile shifts; differences (ring minus pinion) for an internal pair.
-        let teeth = g.teeth as f64 + sign * p.teeth as f64;
+        let teeth = f64::from(g.teeth) + sign * f64::from(p.teeth);
         let shifts = g.profile_shift + sign * p.profile_shift;
         if teeth <= 0.0 {
             return Err(format!("{pair}: the internal gear needs more teeth than its pinion"));
@@ -189,7 +140,7 @@ impl MeshGeometry {
             Some(aw) => aw,
             None => {
                 // inv(alpha_wt) = inv(alpha_t) + 2 tan(alpha_n) (x_1 +- x_2) / (z_1 +- z_2) (ISO 21771).
-                let inv_wt = involute(alpha_t) + 2.0 * a.normal_pressure_angle_deg.to_radians().tan() * shifts / teeth;
+                let inv_wt = involute(alpha_t) + 2.0 * a.normal_pressure_angle.tan() * shifts / teeth;
                 if inv_wt <= 0.0 {
                     return Err(format!("{pair}: the profile shifts give no working pressure angle (inv alpha_wt = {inv_wt:e})"));
                 }
@@ -202,8 +153,8 @@ impl MeshGeometry {
         }
         let alpha_wt = cos_awt.acos();
         let line_of_action = aw * alpha_wt.sin();
-        let beta = a.helix_angle_deg.to_radians();
-        let transverse_base_pitch = 2.0 * PI * rb[0] / a.teeth as f64;
+        let beta = a.helix_angle;
+        let transverse_base_pitch = 2.0 * PI * rb[0] / f64::from(a.teeth);
         let mut approach = [0.0; 2];
         for (i, gear) in [p, g].into_iter().enumerate() {
             let (ra, rb_i) = (tip_radius(gear), base_radius(gear));

@@ -11,9 +11,12 @@
 //!   with zero TE); an internal one: z_a w_a - z_b w_b = 0;
 //! - a mesh of a planetary set the same in the frame of its carrier c: w - w_c in place of w
 //!   (Willis' equation);
-//! - a face-gear mesh: z_f w_f = s z_p w_p (`face_sense`).
+//! - a face-gear mesh: z_f w_f = s z_p w_p (`mesh::Face`).
 
-use crate::train::{Drive, Train, TrainError};
+use super::mesh::MeshKind;
+use crate::error::{Error, Result};
+use crate::model::{MemberId, MeshId, Model};
+use crate::train::Drive;
 use nalgebra::{DMatrix, DVector};
 
 #[derive(Debug, Clone, PartialEq)]
@@ -35,53 +38,38 @@ struct Constraint {
 /// Relative rounding below which two speeds agree (the ratios are products of tooth counts).
 const AGREEMENT: f64 = 1e-9;
 
-fn constraints(train: &Train) -> Vec<Constraint> {
+fn constraints(model: &Model, kinds: &[MeshKind]) -> Vec<Constraint> {
     let mut list = Vec::new();
-    let member = |name: &str| train.member_index(name).expect("validated member");
-    for s in &train.shafts {
-        list.push(Constraint { terms: vec![(member(&s.gears[0]), 1.0), (member(&s.gears[1]), -1.0)], element: format!("shaft '{}'", s.name) });
+    let pair = |[a, b]: [MemberId; 2]| vec![(a.0, 1.0), (b.0, -1.0)];
+    for s in model.shafts.values() {
+        list.push(Constraint { terms: pair(s.members), element: format!("shaft '{}'", s.name) });
     }
-    for c in train.clutches.iter().filter(|c| c.closed) {
-        list.push(Constraint { terms: vec![(member(&c.members[0]), 1.0), (member(&c.members[1]), -1.0)], element: format!("clutch '{}'", c.name) });
+    for c in model.clutches.values().filter(|c| c.closed) {
+        list.push(Constraint { terms: pair(c.members), element: format!("clutch '{}'", c.name) });
     }
-    for b in train.brakes.iter().filter(|b| b.closed) {
-        list.push(Constraint { terms: vec![(member(&b.member), 1.0)], element: format!("brake '{}'", b.name) });
+    for b in model.brakes.values().filter(|b| b.closed) {
+        list.push(Constraint { terms: vec![(b.member.0, 1.0)], element: format!("brake '{}'", b.name) });
     }
-    for m in &train.meshes {
-        let (a, b) = (member(&m.gears[0]), member(&m.gears[1]));
-        let (za, zb) = (train.gears[a].teeth as f64, train.gears[b].teeth as f64);
-        let zb = if train.gears[a].internal || train.gears[b].internal {
-            -zb
-        } else if let Some(side) = train.gears[b].face {
-            // A face gear: z_f w_f = s z_p w_p, s = +1 when it lies above the pinion's axis and
-            // on the side the axis points to (each sense about the gear's own axis).
-            -zb / face_sense(train, m, side)
-        } else {
-            zb
-        };
-        let mut terms = vec![(a, za), (b, zb)];
+    for ((_, m), kind) in model.meshes.iter().zip(kinds) {
+        let [a, b] = m.gears;
+        let (za, zb) = (f64::from(model.gears[a].teeth), f64::from(model.gears[b].teeth));
+        // z_b w_b = s z_a w_a: z_a w_a - (z_b / s) w_b = 0.
+        let zb = -zb / kind.physics().relative_sense(model, m);
+        let mut terms = vec![(a.0, za), (b.0, zb)];
         if let Some(p) = m.planet_of {
-            terms.push((train.gears.len() + p.set, -(za + zb)));
+            terms.push((model.carrier_member(p.set).0, -(za + zb)));
         }
         list.push(Constraint { terms, element: format!("mesh '{}'", m.name) });
     }
     list
 }
 
-/// s of a face-gear mesh: +-1, the sense of the face gear per sense of its pinion.
-pub fn face_sense(train: &Train, mesh: &crate::train::Mesh, side: crate::train::FaceSide) -> f64 {
-    let pinion = &train.gears[train.gear_index(&mesh.gears[0]).expect("validated")];
-    let psi = train.degrees(&mesh.installation_angle_deg).expect("validated").to_radians();
-    let axis = pinion.axis_deg.expect("a face gear's pinion has an axis").to_radians();
-    side.above() * (psi - axis).cos().signum()
-}
-
 impl Kinematics {
-    pub fn new(train: &Train) -> Result<Kinematics, TrainError> {
-        let reference_port = train.ports.iter().position(|p| p.drive == Drive::Speed).unwrap_or(0);
-        let root = train.member_index(&train.ports[reference_port].gear).expect("validated port member");
-        let constraints = constraints(train);
-        let n = train.member_count();
+    pub fn new(model: &Model, kinds: &[MeshKind]) -> Result<Kinematics> {
+        let reference_port = model.ports.position(|p| p.drive == Drive::Speed).map_or(0, |p| p.0);
+        let root = model.ports.values().nth(reference_port).expect("a train has a port").member.0;
+        let constraints = constraints(model, kinds);
+        let n = model.member_count();
         let mut w = vec![f64::NAN; n];
         w[root] = 1.0;
         // Propagate along constraints with one unknown member (exact products of tooth-count
@@ -103,7 +91,7 @@ impl Kinematics {
         }
         let unknown: Vec<usize> = (0..n).filter(|&m| w[m].is_nan()).collect();
         if !unknown.is_empty() {
-            solve_loops(train, &constraints, &unknown, &mut w, reference_port)?;
+            solve_loops(model, &constraints, &unknown, &mut w, reference_port)?;
         }
         // Every constraint holds: otherwise two paths disagree and the train locks.
         for c in &constraints {
@@ -111,8 +99,8 @@ impl Kinematics {
             let scale: f64 = c.terms.iter().map(|(m, k)| (k * w[*m]).abs()).fold(0.0, f64::max);
             if residual.abs() > AGREEMENT * scale.max(1e-300) {
                 let speeds: Vec<String> =
-                    c.terms.iter().map(|(m, _)| format!("'{}' at {:.6} times the reference speed", train.member_name(*m), w[*m])).collect();
-                return Err(TrainError::invalid(
+                    c.terms.iter().map(|(m, _)| format!("'{}' at {:.6} times the reference speed", model.member_name(MemberId(*m)), w[*m])).collect();
+                return Err(Error::invalid(
                     c.element.clone(),
                     format!("closes a loop that locks the train: the other paths turn {}, which this element does not allow", speeds.join(" and ")),
                 ));
@@ -122,23 +110,27 @@ impl Kinematics {
         Ok(Kinematics { reference_port, ratio: w.iter().map(|x| x.abs()).collect(), sense: w.iter().map(|x| if *x < 0.0 { -1.0 } else { 1.0 }).collect() })
     }
 
+    /// Physical angular velocity of a member per unit reference speed, counter-clockwise positive.
+    pub fn rate(&self, m: MemberId) -> f64 {
+        self.ratio[m.0] * self.sense[m.0]
+    }
+
     /// Mesh cycles per radian of the reference angle: z |w - w_c| / (2 pi) of the mesh's first
     /// gear, in the frame of the carrier for a mesh of a planetary set.
-    pub fn mesh_cycles_per_radian(&self, train: &Train, mesh: usize) -> f64 {
-        let m = &train.meshes[mesh];
-        let a = train.gear_index(&m.gears[0]).expect("validated");
-        let w = |i: usize| self.ratio[i] * self.sense[i];
+    pub fn mesh_cycles_per_radian(&self, model: &Model, mesh: MeshId) -> f64 {
+        let m = &model.meshes[mesh];
+        let a = m.gears[0];
         let relative = match m.planet_of {
-            Some(p) => w(a) - w(train.gears.len() + p.set),
-            None => w(a),
+            Some(p) => self.rate(a.into()) - self.rate(model.carrier_member(p.set)),
+            None => self.rate(a.into()),
         };
-        train.gears[a].teeth as f64 * relative.abs() / (2.0 * std::f64::consts::PI)
+        f64::from(model.gears[a].teeth) * relative.abs() / (2.0 * std::f64::consts::PI)
     }
 }
 
 /// Solves the constraints for the `unknown` members at once (least squares over the
 /// constraints that hold one); refuses a train in which they do not fix every speed.
-fn solve_loops(train: &Train, constraints: &[Constraint], unknown: &[usize], w: &mut [f64], reference_port: usize) -> Result<(), TrainError> {
+fn solve_loops(model: &Model, constraints: &[Constraint], unknown: &[usize], w: &mut [f64], reference_port: usize) -> Result<()> {
     let column = |m: usize| unknown.iter().position(|&u| u == m);
     let rows: Vec<&Constraint> = constraints.iter().filter(|c| c.terms.iter().any(|(m, _)| column(*m).is_some())).collect();
     let mut a = DMatrix::zeros(rows.len(), unknown.len());
@@ -158,13 +150,13 @@ fn solve_loops(train: &Train, constraints: &[Constraint], unknown: &[usize], w: 
         // The direction the constraints leave free names the members without a fixed speed.
         let free = if rows.is_empty() { DVector::from_element(unknown.len(), 1.0) } else { nullspace_vector(&a) };
         let peak = free.amax();
-        let names: Vec<&str> = unknown.iter().enumerate().filter(|(j, _)| free[*j].abs() > 1e-6 * peak).map(|(_, &m)| train.member_name(m)).collect();
-        return Err(TrainError::invalid(
+        let names: Vec<&str> = unknown.iter().enumerate().filter(|(j, _)| free[*j].abs() > 1e-6 * peak).map(|(_, &m)| model.member_name(MemberId(m))).collect();
+        return Err(Error::invalid(
             format!("member '{}'", names.first().copied().unwrap_or("?")),
             format!(
                 "the speeds of {} are not fixed by the speed of port '{}': the meshes, shafts, clutches and brakes leave them a degree of freedom (close a clutch or a brake, or connect them)",
                 names.iter().map(|n| format!("'{n}'")).collect::<Vec<_>>().join(", "),
-                train.ports[reference_port].name
+                model.ports.values().nth(reference_port).expect("the reference port").name
             ),
         ));
     }

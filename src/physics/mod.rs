@@ -5,5 +5,6 @@ pub mod dynamics;
 pub mod excitation;
 pub mod geometry;
 pub mod kinematics;
+pub mod mesh;
 pub mod modal;
 pub mod stiffness;

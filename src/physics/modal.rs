@@ -2,7 +2,7 @@
 //! symmetric problem M^-1/2 K_mean M^-1/2 (M diagonal).
 
 use super::assembly::{Assembly, Axis, Dof};
-use crate::train::Train;
+use crate::model::Model;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use std::f64::consts::PI;
 
@@ -63,15 +63,15 @@ impl ModeEnergy {
     }
 }
 
-pub fn mode_energy(asm: &Assembly, mode: &Mode, train: &Train) -> ModeEnergy {
-    let (gears, ports, beams) = (train.gears.len(), train.ports.len(), train.beams.len());
+pub fn mode_energy(asm: &Assembly, mode: &Mode, model: &Model) -> ModeEnergy {
+    let (gears, ports, beams) = (model.gears.len(), model.ports.len(), model.beams.len());
     // A member's part: a gear's own, a carrier's after the beams.
-    let member_part = |m: usize| if m < gears { m } else { gears + ports + beams + (m - gears) };
+    let member_part = |m: crate::model::MemberId| if m.0 < gears { m.0 } else { gears + ports + beams + (m.0 - gears) };
     let phi = &mode.shape;
     let kinetic: Vec<f64> = phi.iter().zip(asm.mass.iter()).map(|(p, m)| m * p * p).collect();
     let total_kinetic: f64 = kinetic.iter().sum::<f64>().max(f64::MIN_POSITIVE);
     let (mut torsional, mut lateral, mut axial) = (0.0, 0.0, 0.0);
-    let mut parts = vec![0.0; gears + ports + beams + train.planetary_sets.len()];
+    let mut parts = vec![0.0; gears + ports + beams + model.sets.len()];
     for (dof, e) in asm.dofs.iter().zip(&kinetic) {
         let e = e / total_kinetic;
         let part = match *dof {
@@ -81,7 +81,7 @@ pub fn mode_energy(asm: &Assembly, mode: &Mode, train: &Train) -> ModeEnergy {
             }
             Dof::PortRotation(p) => {
                 torsional += e;
-                gears + p
+                gears + p.0
             }
             Dof::Translation(g, Axis::Z) => {
                 axial += e;
@@ -93,18 +93,18 @@ pub fn mode_energy(asm: &Assembly, mode: &Mode, train: &Train) -> ModeEnergy {
             }
             Dof::BeamTilt(b) | Dof::BeamTranslation(b) => {
                 axial += e;
-                gears + ports + b
+                gears + ports + b.0
             }
         };
         parts[part] += e;
     }
     let k = asm.mean_stiffness();
     let total_strain = (DVector::from_column_slice(phi).dot(&(&k * DVector::from_column_slice(phi)))).max(f64::MIN_POSITIVE);
-    let mesh_strain: f64 = asm.meshes.iter().map(|m| m.excitation.mean_stiffness() * m.project(phi).powi(2)).sum();
+    let mesh_strain: f64 = asm.meshes.iter().map(|m| m.excitation.mean_stiffness(m.excitation.waveforms()) * m.project(phi).powi(2)).sum();
     let bearing_strain: f64 = asm
         .bearings
         .iter()
-        .flat_map(|b| (0..3).filter_map(move |axis| Some((asm.member_dofs[b.gear].translation[axis]?, b.springs[axis]?.0))))
+        .flat_map(|b| (0..3).filter_map(move |axis| Some((b.translation[axis]?, b.springs[axis]?.0))))
         .map(|(i, k)| k * phi[i] * phi[i])
         .sum();
     ModeEnergy { torsional, lateral, axial, mesh_strain: mesh_strain / total_strain, bearing_strain: bearing_strain / total_strain, parts }
@@ -113,15 +113,14 @@ pub fn mode_energy(asm: &Assembly, mode: &Mode, train: &Train) -> ModeEnergy {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::train::preset_text;
 
     #[test]
     fn energy_fractions_partition_each_mode() {
         for name in crate::train::PRESET_NAMES {
-            let train = Train::from_toml(preset_text(name).unwrap(), name).unwrap();
-            let asm = Assembly::new(&train).unwrap();
+            let model = Model::preset(name).unwrap();
+            let asm = Assembly::new(&model).unwrap();
             for mode in natural_modes(&asm) {
-                let e = mode_energy(&asm, &mode, &train);
+                let e = mode_energy(&asm, &mode, &model);
                 assert!((e.torsional + e.lateral + e.axial - 1.0).abs() < 1e-9, "{name}");
                 assert!((e.parts.iter().sum::<f64>() - 1.0).abs() < 1e-9, "{name}");
                 assert!(e.mesh_strain >= 0.0 && e.bearing_strain >= 0.0 && e.mesh_strain + e.bearing_strain <= 1.0 + 1e-9, "{name}");

@@ -2,7 +2,7 @@
 //! ISO/TR 6336-30 Example 1 by the tests.
 
 use super::geometry::{base_helix_angle, MeshGeometry};
-use crate::train::Gear;
+use crate::model::{Gear, GearForm};
 
 /// Coefficients C1..C9 of the fit for the minimum flexibility q' of a tooth pair, mm um/N
 /// (ISO 6336-1 Table 9).
@@ -26,28 +26,28 @@ pub struct Iso6336Stiffness {
 /// Blank factor C_R = 1 + ln(b_s / b) / (5 exp(s_R / (5 m_n))) (ISO 6336-1 eq. 70), 1 for a
 /// solid blank.
 fn blank_factor(g: &Gear) -> f64 {
-    match (g.web_width, g.rim_thickness) {
-        (Some(bs), Some(sr)) => {
-            let ratio = (bs / g.face_width).clamp(0.2, 1.2);
-            let rim = (sr / g.normal_module).max(1.0);
+    match g.webbed {
+        Some(blank) => {
+            let ratio = (blank.web_width / g.face_width).clamp(0.2, 1.2);
+            let rim = (blank.rim_thickness / g.normal_module).max(1.0);
             1.0 + ratio.ln() / (5.0 * (rim / 5.0).exp())
         }
-        _ => 1.0,
+        None => 1.0,
     }
 }
 
 /// Basic rack factor C_B = [1 + 0.5 (1.2 - h_fP/m_n)] [1 - 0.02 (20 deg - alpha_n)] (eq. 71).
 fn rack_factor(g: &Gear) -> f64 {
-    (1.0 + 0.5 * (1.2 - g.dedendum_coefficient)) * (1.0 - 0.02 * (20.0 - g.normal_pressure_angle_deg))
+    (1.0 + 0.5 * (1.2 - g.dedendum_coefficient)) * (1.0 - 0.02 * (20.0 - g.normal_pressure_angle.to_degrees()))
 }
 
 pub fn iso6336(a: &Gear, b: &Gear, geometry: &MeshGeometry) -> Iso6336Stiffness {
-    let beta = a.helix_angle_deg.to_radians();
+    let beta = a.helix_angle;
     let beta_b = base_helix_angle(a);
     // Virtual numbers of teeth z_n = z / (cos^2 beta_b cos beta); 1/z_n = 0 for an internal gear.
-    let inverse_virtual = |g: &Gear| if g.internal { 0.0 } else { beta_b.cos().powi(2) * beta.cos() / g.teeth as f64 };
+    let inverse_virtual = |g: &Gear| if g.form == GearForm::Internal { 0.0 } else { beta_b.cos().powi(2) * beta.cos() / f64::from(g.teeth) };
     // Pinion (the smaller) first, as in the fit.
-    let (p, w) = if a.teeth <= b.teeth && !a.internal { (a, b) } else { (b, a) };
+    let (p, w) = if a.teeth <= b.teeth && a.form != GearForm::Internal { (a, b) } else { (b, a) };
     let (x1, x2) = (p.profile_shift, w.profile_shift);
     let (n1, n2) = (inverse_virtual(p), inverse_virtual(w));
     let q = C[0] + C[1] * n1 + C[2] * n2 + C[3] * x1 + C[4] * x1 * n1 + C[5] * x2 + C[6] * x2 * n2 + C[7] * x1 * x1 + C[8] * x2 * x2;

@@ -34,7 +34,7 @@ impl StepStatistics {
         ]);
     }
 
-    pub fn load(&mut self, r: &mut Reader) -> Result<(), String> {
+    pub fn load(&mut self, r: &mut Reader) -> crate::error::Result<()> {
         let mut v = [0.0; 9];
         r.fill(&mut v)?;
         let [t_last, dte_last, t_start, dte_min, dte_max, dte_square_integral, force_last, force_integral, force_max] = v;
@@ -158,7 +158,7 @@ impl LoadSharing {
         out.extend(&self.period_max);
     }
 
-    pub fn load(&mut self, r: &mut Reader) -> Result<(), String> {
+    pub fn load(&mut self, r: &mut Reader) -> crate::error::Result<()> {
         self.period = r.number()?;
         self.last_period = r.number()?;
         self.omega = r.number()?;

@@ -1,7 +1,7 @@
 //! Dormand-Prince 5(4) with FSAL and a PI step-size controller (Hairer, Norsett, Wanner,
 //! "Solving ODEs I", sec. II.4-II.5: the DOPRI5 coefficients and controller constants).
 
-use super::{Integrator, OdeSystem, SolverError};
+use super::{History, Integrator, OdeSystem, SolverError};
 
 const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
 const A: [[f64; 6]; 7] = [
@@ -42,16 +42,17 @@ impl DormandPrince {
         DormandPrince { rtol, max_step, h: None, err_old: 1e-4, steps: 0, rejected: 0, k: Vec::new(), stage: Vec::new(), fsal_valid: false }
     }
 
-    /// The step-size history (next step, last error, step count), for saving a state; the
-    /// FSAL derivative is recomputed after `set_history`, which gives the same numbers.
-    pub fn history(&self) -> [f64; 3] {
-        [self.h.unwrap_or(f64::NAN), self.err_old, self.steps as f64]
+    /// The step-size history, for saving a state; the FSAL derivative is recomputed after
+    /// `set_history`, which gives the same numbers.
+    pub fn history(&self) -> History {
+        History { next_step: self.h, last_error: self.err_old, steps: self.steps, rejected: self.rejected }
     }
 
-    pub fn set_history(&mut self, [h, err_old, steps]: [f64; 3]) {
-        self.h = (!h.is_nan()).then_some(h);
-        self.err_old = err_old;
-        self.steps = steps as u64;
+    pub fn set_history(&mut self, history: History) {
+        self.h = history.next_step;
+        self.err_old = history.last_error;
+        self.steps = history.steps;
+        self.rejected = history.rejected;
         self.fsal_valid = false;
     }
 
@@ -137,7 +138,7 @@ impl Integrator for DormandPrince {
             }
             let err = (err / n as f64).sqrt();
             if !err.is_finite() || y_new.iter().any(|v| !v.is_finite()) {
-                return Err(SolverError::Diverged { time: t, reason: "the state became non-finite".into() });
+                return Err(SolverError::NonFinite { time: t });
             }
             if err <= 1.0 {
                 let fac = (SAFETY * err.max(1e-10).powf(-ALPHA) * self.err_old.powf(BETA)).clamp(FAC_MIN, FAC_MAX);
@@ -148,7 +149,7 @@ impl Integrator for DormandPrince {
                 self.steps += 1;
                 if !observe(t, y) {
                     self.fsal_valid = false;
-                    return Err(super::stopped(t));
+                    return Err(SolverError::Stopped { time: t });
                 }
                 if !last || h_try >= h {
                     h = (h_try * fac).min(self.max_step);

@@ -1,5 +1,7 @@
-//! Time integration: one trait for first-order systems y' = f(t, y), and the integrators.
+//! Time integration: one trait for first-order systems y' = f(t, y), the integrators, and the
+//! driver that integrates across the discontinuities of a system (`driver`).
 
+pub mod driver;
 mod dormand_prince;
 mod tr_bdf2;
 
@@ -82,14 +84,14 @@ impl Solver {
         }
     }
 
-    pub fn history(&self) -> [f64; 3] {
+    pub fn history(&self) -> History {
         match self {
             Solver::DormandPrince(s) => s.history(),
             Solver::TrBdf2(s) => s.history(),
         }
     }
 
-    pub fn set_history(&mut self, history: [f64; 3]) {
+    pub fn set_history(&mut self, history: History) {
         match self {
             Solver::DormandPrince(s) => s.set_history(history),
             Solver::TrBdf2(s) => s.set_history(history),
@@ -129,38 +131,76 @@ pub trait OdeSystem {
     fn error_scale(&self) -> &[f64];
 }
 
+/// What an integrator carries from one communication step to the next: the step size it
+/// would take next, its last error norm and its step counts. An FMU state saves it.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct History {
+    pub next_step: Option<f64>,
+    pub last_error: f64,
+    pub steps: u64,
+    pub rejected: u64,
+}
+
+impl History {
+    pub const NUMBERS: usize = 4;
+
+    pub fn save(&self, out: &mut Vec<f64>) {
+        out.extend([self.next_step.unwrap_or(f64::NAN), self.last_error, self.steps as f64, self.rejected as f64]);
+    }
+
+    pub fn from_numbers([next_step, last_error, steps, rejected]: [f64; 4]) -> History {
+        History { next_step: (!next_step.is_nan()).then_some(next_step), last_error, steps: steps as u64, rejected: rejected as u64 }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub enum SolverError {
-    /// The state or its derivative became non-finite, the step size collapsed, or the
-    /// observer stopped a run that grows without bound.
-    Diverged { time: f64, reason: String },
-    /// The inputs or the model do not allow a step at all.
-    Refused(String),
+    /// The state or its error estimate became non-finite.
+    NonFinite { time: f64 },
+    /// The step size shrank to nothing: the dynamics or the tolerance are out of reach.
+    StepCollapsed { time: f64, step: f64, error: f64 },
+    /// An implicit method's Newton iteration converged at no step size.
+    NewtonFails { time: f64 },
+    /// The observer stopped the run (it grows without bound).
+    Stopped { time: f64 },
+    /// More segments between events than the driver allows in one advance.
+    TooManySegments { time: f64, limit: usize },
 }
 
-/// The end of a run the observer stopped (its response grows without bound).
-fn stopped(t: f64) -> SolverError {
-    SolverError::Diverged { time: t, reason: "stopped: the response grows without bound".into() }
+impl SolverError {
+    pub fn time(&self) -> f64 {
+        match *self {
+            SolverError::NonFinite { time }
+            | SolverError::StepCollapsed { time, .. }
+            | SolverError::NewtonFails { time }
+            | SolverError::Stopped { time }
+            | SolverError::TooManySegments { time, .. } => time,
+        }
+    }
 }
 
-/// The refusal of a step size that shrank to nothing (the dynamics or the tolerance are out of
-/// reach); None while the step is still usable.
+/// The refusal of a step size that shrank to nothing; None while the step is still usable.
 fn collapsed(t: f64, h: f64, err: f64) -> Option<SolverError> {
-    (h < 1e-14 * t.abs().max(1.0)).then(|| SolverError::Diverged { time: t, reason: format!("the step size collapsed to {h:e} s (error estimate {err:e})") })
+    (h < 1e-14 * t.abs().max(1.0)).then_some(SolverError::StepCollapsed { time: t, step: h, error: err })
 }
 
 impl std::fmt::Display for SolverError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            SolverError::Diverged { time, reason } => write!(f, "integration failed at t = {time} s: {reason}"),
-            SolverError::Refused(reason) => write!(f, "{reason}"),
+            SolverError::NonFinite { .. } => write!(f, "the state became non-finite"),
+            SolverError::StepCollapsed { step, error, .. } => write!(f, "the step size collapsed to {step:e} s (error estimate {error:e})"),
+            SolverError::NewtonFails { .. } => write!(f, "TR-BDF2: Newton does not converge at any step size"),
+            SolverError::Stopped { .. } => write!(f, "stopped: the response grows without bound"),
+            SolverError::TooManySegments { limit, .. } => write!(f, "over {limit} segments between discontinuities in one step"),
         }
     }
 }
 
+impl std::error::Error for SolverError {}
+
 /// An integrator that advances a system from t to t_end, calling `observe(t, y)` after every
 /// accepted internal step (for the statistics over a communication step); `observe` returns
-/// false to stop the run, which then ends in `SolverError::Diverged` at that time.
+/// false to stop the run, which then ends in `SolverError::Stopped` at that time.
 pub trait Integrator {
     fn advance(&mut self, system: &dyn OdeSystem, t: f64, y: &mut [f64], t_end: f64, observe: &mut dyn FnMut(f64, &[f64]) -> bool) -> Result<(), SolverError>;
 

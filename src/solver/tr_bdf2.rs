@@ -11,7 +11,7 @@
 //! at the first step after `restart` and again whenever Newton stalls; between those the
 //! Newton iteration is the modified one.
 
-use super::{Integrator, OdeSystem, SolverError};
+use super::{History, Integrator, OdeSystem, SolverError};
 use nalgebra::{DMatrix, DVector};
 
 const GAMMA: f64 = 2.0 - std::f64::consts::SQRT_2;
@@ -43,14 +43,15 @@ impl TrBdf2 {
         TrBdf2 { rtol, max_step, h: None, steps: 0, rejected: 0, jacobian: None, newton: None, f0: Vec::new(), f0_valid: false }
     }
 
-    /// The step-size history (next step, unused, step count), for saving a state.
-    pub fn history(&self) -> [f64; 3] {
-        [self.h.unwrap_or(f64::NAN), 0.0, self.steps as f64]
+    /// The step-size history, for saving a state.
+    pub fn history(&self) -> History {
+        History { next_step: self.h, last_error: 0.0, steps: self.steps, rejected: self.rejected }
     }
 
-    pub fn set_history(&mut self, [h, _, steps]: [f64; 3]) {
-        self.h = (!h.is_nan()).then_some(h);
-        self.steps = steps as u64;
+    pub fn set_history(&mut self, history: History) {
+        self.h = history.next_step;
+        self.steps = history.steps;
+        self.rejected = history.rejected;
         self.restart();
     }
 
@@ -178,7 +179,7 @@ impl Integrator for TrBdf2 {
                 }
                 h = 0.25 * h_try;
                 if h < 1e-14 * t.abs().max(1.0) {
-                    return Err(SolverError::Diverged { time: t, reason: "TR-BDF2: Newton does not converge at any step size".into() });
+                    return Err(SolverError::NewtonFails { time: t });
                 }
                 continue;
             }
@@ -188,7 +189,7 @@ impl Integrator for TrBdf2 {
             let filtered = lu.solve(&estimate).unwrap_or(estimate);
             let err = (filtered.iter().zip(&weight).map(|(e, w)| (e / w).powi(2)).sum::<f64>() / n as f64).sqrt();
             if !err.is_finite() {
-                return Err(SolverError::Diverged { time: t, reason: "the state became non-finite".into() });
+                return Err(SolverError::NonFinite { time: t });
             }
             let factor = (0.9 * err.max(1e-10).powf(-1.0 / 3.0)).clamp(0.2, 5.0);
             if err <= 1.0 {
@@ -199,7 +200,7 @@ impl Integrator for TrBdf2 {
                 refreshed = false;
                 if !observe(t, y) {
                     self.f0_valid = false;
-                    return Err(super::stopped(t));
+                    return Err(SolverError::Stopped { time: t });
                 }
                 if !last || h_try >= h {
                     h = (h_try * factor).min(self.max_step);

@@ -1,5 +1,6 @@
 //! Angles of a gear-train file given as a number or as an arithmetic expression of the train's
-//! design parameters (`[[parameter]]`), in degrees: `installation_angle_deg = "180 - alpha_p / 2"`.
+//! design parameters (`[[parameter]]`), in degrees: `installation_angle_deg = "180 - alpha_p / 2"`
+//! (+, -, *, / and parentheses).
 //! This keeps a layout described by a few design angles (the shaft angles of seed 000 Table I)
 //! a set of ordinary meshes, with those angles as FMU parameters.
 
@@ -28,10 +29,48 @@ pub struct DesignParameter {
     pub description: String,
 }
 
+/// A parsed angle expression over the design parameters, in degrees; a parameter is referred to
+/// by its position in the train's `[[parameter]]` list.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Expression {
+    Number(f64),
+    Parameter(usize),
+    Negative(Box<Expression>),
+    Sum(Box<Expression>, Box<Expression>),
+    Difference(Box<Expression>, Box<Expression>),
+    Product(Box<Expression>, Box<Expression>),
+    Quotient(Box<Expression>, Box<Expression>),
+}
+
+impl Expression {
+    /// Parses `text` with `names` the design parameters it may name.
+    pub fn parse(text: &str, names: &[&str]) -> Result<Expression, String> {
+        let mut parser = Parser { text: text.as_bytes(), at: 0, names };
+        let expression = parser.expression().map_err(|e| format!("in \"{text}\": {e}"))?;
+        if parser.peek().is_some() {
+            return Err(format!("in \"{text}\": unexpected text at position {}", parser.at + 1));
+        }
+        Ok(expression)
+    }
+
+    /// The value in degrees with the design parameters at `values_deg` (degrees).
+    pub fn evaluate(&self, values_deg: &[f64]) -> f64 {
+        match self {
+            Expression::Number(x) => *x,
+            Expression::Parameter(i) => values_deg[*i],
+            Expression::Negative(a) => -a.evaluate(values_deg),
+            Expression::Sum(a, b) => a.evaluate(values_deg) + b.evaluate(values_deg),
+            Expression::Difference(a, b) => a.evaluate(values_deg) - b.evaluate(values_deg),
+            Expression::Product(a, b) => a.evaluate(values_deg) * b.evaluate(values_deg),
+            Expression::Quotient(a, b) => a.evaluate(values_deg) / b.evaluate(values_deg),
+        }
+    }
+}
+
 struct Parser<'a> {
     text: &'a [u8],
     at: usize,
-    parameters: &'a [DesignParameter],
+    names: &'a [&'a str],
 }
 
 impl Parser<'_> {
@@ -46,31 +85,31 @@ impl Parser<'_> {
         self.text.get(self.at).copied()
     }
 
-    fn expression(&mut self) -> Result<f64, String> {
+    fn expression(&mut self) -> Result<Expression, String> {
         let mut value = self.term()?;
         while let Some(op @ (b'+' | b'-')) = self.peek() {
             self.at += 1;
-            let rhs = self.term()?;
-            value = if op == b'+' { value + rhs } else { value - rhs };
+            let rhs = Box::new(self.term()?);
+            value = if op == b'+' { Expression::Sum(Box::new(value), rhs) } else { Expression::Difference(Box::new(value), rhs) };
         }
         Ok(value)
     }
 
-    fn term(&mut self) -> Result<f64, String> {
+    fn term(&mut self) -> Result<Expression, String> {
         let mut value = self.factor()?;
         while let Some(op @ (b'*' | b'/')) = self.peek() {
             self.at += 1;
-            let rhs = self.factor()?;
-            value = if op == b'*' { value * rhs } else { value / rhs };
+            let rhs = Box::new(self.factor()?);
+            value = if op == b'*' { Expression::Product(Box::new(value), rhs) } else { Expression::Quotient(Box::new(value), rhs) };
         }
         Ok(value)
     }
 
-    fn factor(&mut self) -> Result<f64, String> {
+    fn factor(&mut self) -> Result<Expression, String> {
         match self.peek() {
             Some(b'-') => {
                 self.at += 1;
-                Ok(-self.factor()?)
+                Ok(Expression::Negative(Box::new(self.factor()?)))
             }
             Some(b'(') => {
                 self.at += 1;
@@ -87,7 +126,7 @@ impl Parser<'_> {
                     self.at += 1;
                 }
                 let number = std::str::from_utf8(&self.text[start..self.at]).expect("ASCII");
-                number.parse().map_err(|_| format!("'{number}' is not a number"))
+                number.parse().map(Expression::Number).map_err(|_| format!("'{number}' is not a number"))
             }
             Some(c) if c.is_ascii_alphabetic() => {
                 let start = self.at;
@@ -95,38 +134,12 @@ impl Parser<'_> {
                     self.at += 1;
                 }
                 let name = std::str::from_utf8(&self.text[start..self.at]).expect("ASCII");
-                self.parameters.iter().find(|p| p.name == name).map(|p| p.value_deg).ok_or_else(|| {
-                    let known: Vec<&str> = self.parameters.iter().map(|p| p.name.as_str()).collect();
-                    format!("unknown parameter '{name}' (parameters: {})", if known.is_empty() { "none".into() } else { known.join(", ") })
+                self.names.iter().position(|n| *n == name).map(Expression::Parameter).ok_or_else(|| {
+                    format!("unknown parameter '{name}' (parameters: {})", if self.names.is_empty() { "none".into() } else { self.names.join(", ") })
                 })
             }
             Some(c) => Err(format!("unexpected '{}' at position {}", c as char, self.at + 1)),
             None => Err("the expression ends early".into()),
         }
-    }
-}
-
-impl Angle {
-    /// The angle in degrees.
-    pub fn degrees(&self, parameters: &[DesignParameter]) -> Result<f64, String> {
-        match self {
-            Angle::Value(v) => Ok(*v),
-            Angle::Expression(text) => {
-                let mut parser = Parser { text: text.as_bytes(), at: 0, parameters };
-                let value = parser.expression().map_err(|e| format!("in \"{text}\": {e}"))?;
-                if parser.peek().is_some() {
-                    return Err(format!("in \"{text}\": unexpected text at position {}", parser.at + 1));
-                }
-                if value.is_finite() {
-                    Ok(value)
-                } else {
-                    Err(format!("\"{text}\" is not finite"))
-                }
-            }
-        }
-    }
-
-    pub fn is_expression(&self) -> bool {
-        matches!(self, Angle::Expression(_))
     }
 }

@@ -1,17 +1,18 @@
-//! The gear-train description: what a user writes in a TOML file, read with serde.
+//! The gear-train file: what a user writes in TOML, read with serde. These types are the file's
+//! schema only: `model::resolve` turns a `Train` into the validated, typed model (planets
+//! expanded, tables loaded, names turned into ids, SI units).
 //!
 //! Units are SI, except where a key names its unit: `_deg` (degrees) and `_rpm`
-//! (revolutions per minute). Every number here becomes an FMU parameter (see `interface`).
+//! (revolutions per minute).
 
 pub mod expression;
 mod presets;
 pub mod table;
-mod validate;
 
 pub use expression::{Angle, DesignParameter};
 pub use presets::{preset, preset_text, PRESET_NAMES};
-pub use validate::TrainError;
 
+use crate::error::Error;
 use serde::Deserialize;
 use std::path::Path;
 
@@ -137,13 +138,6 @@ fn yes() -> bool {
     true
 }
 
-/// What a planetary set added to the train: the set and the planet's number (from 0).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct PlanetOf {
-    pub set: usize,
-    pub planet: usize,
-}
-
 /// A pivoting balance beam (seed 000 eq. 9): springs k_a, k_b from the axial motion of two
 /// bodies to the beam ends at +-arm, the beam held axially by k_pivot:
 /// V = k_a/2 (z_a - arm phi - z) ^2 + k_b/2 (z_b + arm phi - z)^2 + k_pivot/2 z^2.
@@ -171,9 +165,6 @@ pub struct Beam {
 pub struct Stage {
     pub name: String,
     pub meshes: Vec<String>,
-    /// Added by a planetary set.
-    #[serde(skip)]
-    pub generated: bool,
 }
 
 /// The default experiment written into modelDescription.xml.
@@ -281,9 +272,6 @@ pub struct Gear {
     /// and meets the face gear's axis; omitted: the axis is global z.
     #[serde(default)]
     pub axis_deg: Option<f64>,
-    /// Set for the planets a planetary set adds.
-    #[serde(skip)]
-    pub planet_of: Option<PlanetOf>,
 }
 
 /// Which way a face gear's teeth face along global z.
@@ -412,9 +400,6 @@ pub struct Mesh {
     pub table: Option<String>,
     #[serde(default)]
     pub table_te: TableTe,
-    /// The table's contents, read with the gear-train file.
-    #[serde(skip)]
-    pub table_data: Option<table::MeshTable>,
     /// Static transmission error along the tooth normal, m: mean and Fourier harmonics.
     #[serde(default)]
     pub ste_mean: f64,
@@ -448,9 +433,6 @@ pub struct Mesh {
     /// touch beyond it. 0: the teeth never part (the linear model).
     #[serde(default)]
     pub backlash: f64,
-    /// Set for the meshes a planetary set adds: the set and the planet.
-    #[serde(skip)]
-    pub planet_of: Option<PlanetOf>,
 }
 
 /// The direction of the mesh force in the transverse plane.
@@ -496,137 +478,28 @@ pub struct Port {
     pub shaft_damping_ratio: f64,
 }
 
-impl Port {
-    /// The start value of the port's input, SI: speed in rad/s or torque in N m.
-    pub fn start_input(&self) -> f64 {
-        match self.drive {
-            Drive::Speed => self.start_speed(),
-            Drive::Torque => self.torque,
-        }
-    }
-
-    /// The start speed of the port, rad/s.
-    pub fn start_speed(&self) -> f64 {
-        self.speed_rpm * std::f64::consts::PI / 30.0
-    }
-}
-
 impl Train {
-    /// Reads and validates a gear-train file and the tables it names (beside it); errors name
-    /// the file.
-    pub fn from_file(path: &Path) -> Result<Train, TrainError> {
-        let text = std::fs::read_to_string(path).map_err(|e| TrainError::Io { file: path.display().to_string(), message: e.to_string() })?;
-        Train::parse(&text, &path.display().to_string(), path.parent())
+    /// Reads a gear-train file; the tables it names are read when it is resolved
+    /// (`model::Model::from_file`).
+    pub fn read(path: &Path) -> Result<Train, Error> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::Read { file: path.display().to_string(), message: e.to_string() })?;
+        Train::parse(&text, &path.display().to_string())
     }
 
-    /// Parses and validates gear-train TOML without tables; `origin` names the source in errors.
-    pub fn from_toml(text: &str, origin: &str) -> Result<Train, TrainError> {
-        Train::parse(text, origin, None)
-    }
-
-    fn parse(text: &str, origin: &str, folder: Option<&Path>) -> Result<Train, TrainError> {
-        let mut train: Train = toml::from_str(text).map_err(|e| TrainError::Syntax { file: origin.to_string(), message: e.to_string() })?;
-        train.add_planetary_sets();
-        for mesh in &mut train.meshes {
-            if let Some(file) = &mesh.table {
-                let entry = format!("mesh '{}'", mesh.name);
-                let folder = folder.ok_or_else(|| {
-                    TrainError::invalid(&entry, format!("table = \"{file}\" needs a gear-train file on disk to be found beside")).in_file(origin)
-                })?;
-                table::check_relative(file).map_err(|m| TrainError::invalid(&entry, m).in_file(origin))?;
-                mesh.table_data = Some(table::MeshTable::read(&folder.join(file), file)?);
-            }
-        }
-        train.validate().map_err(|e| e.in_file(origin))?;
-        Ok(train)
-    }
-
-    /// Adds what each planetary set holds: its planets as gears, equally spaced at
-    /// psi_n = 360 deg (n - 1) / N in the frame of the carrier, their sun and ring meshes (the
-    /// installation angle is the centre-line direction in that frame) and a stage over the sun
-    /// meshes.
-    fn add_planetary_sets(&mut self) {
-        for (s, set) in self.planetary_sets.iter().enumerate() {
-            let mut sun_meshes = Vec::new();
-            for n in 0..set.planets as usize {
-                let planet_of = Some(PlanetOf { set: s, planet: n });
-                let planet = format!("{}.planet[{}]", set.name, n + 1);
-                self.gears.push(Gear { name: planet.clone(), body: None, planet_of, ..set.planet.clone() });
-                let psi = 360.0 * n as f64 / set.planets as f64;
-                let (sun_gears, sun_angle, ring_gears, ring_angle) = match set.driver {
-                    SetDriver::Sun => ([set.sun.clone(), planet.clone()], psi, [planet.clone(), set.ring.clone()], psi + 180.0),
-                    SetDriver::Ring => ([planet.clone(), set.sun.clone()], psi + 180.0, [set.ring.clone(), planet.clone()], psi),
-                };
-                for (kind, template, gears, angle) in [("sun", &set.sun_mesh, sun_gears, sun_angle), ("ring", &set.ring_mesh, ring_gears, ring_angle)] {
-                    let name = format!("{}.{kind}_planet[{}]", set.name, n + 1);
-                    if kind == "sun" {
-                        sun_meshes.push(name.clone());
-                    }
-                    self.meshes.push(Mesh { name, gears, installation_angle_deg: Angle::Value(angle), planet_of, ..template.clone() });
-                }
-            }
-            if sun_meshes.len() >= 2 {
-                self.stages.push(Stage { name: format!("{}.planets", set.name), meshes: sun_meshes, generated: true });
-            }
-        }
-    }
-
-    /// Members are what turns: the gears, then the carriers of the planetary sets.
-    pub fn member_count(&self) -> usize {
-        self.gears.len() + self.planetary_sets.len()
-    }
-
-    /// The member a gear, shaft, clutch, brake, bearing or port names: a gear or a carrier.
-    pub fn member_index(&self, name: &str) -> Option<usize> {
-        self.gear_index(name).or_else(|| self.planetary_sets.iter().position(|s| s.carrier == name).map(|s| self.gears.len() + s))
-    }
-
-    pub fn member_name(&self, member: usize) -> &str {
-        match member.checked_sub(self.gears.len()) {
-            Some(s) => &self.planetary_sets[s].carrier,
-            None => &self.gears[member].name,
-        }
-    }
-
-    /// The planetary set whose carrier a member is.
-    pub fn carrier_set(&self, member: usize) -> Option<usize> {
-        member.checked_sub(self.gears.len())
+    /// Parses gear-train TOML; `origin` names the source in errors.
+    pub fn parse(text: &str, origin: &str) -> Result<Train, Error> {
+        toml::from_str(text).map_err(|e| Error::Syntax { file: origin.to_string(), message: e.to_string() })
     }
 
     /// The table files the train names, relative to its file.
     pub fn table_files(&self) -> Vec<&str> {
+        let templates = self.planetary_sets.iter().flat_map(|s| [&s.sun_mesh, &s.ring_mesh]);
         let mut files: Vec<&str> = Vec::new();
-        for file in self.meshes.iter().filter_map(|m| m.table.as_deref()) {
+        for file in self.meshes.iter().chain(templates).filter_map(|m| m.table.as_deref()) {
             if !files.contains(&file) {
                 files.push(file);
             }
         }
         files
-    }
-
-    pub fn gear_index(&self, name: &str) -> Option<usize> {
-        self.gears.iter().position(|g| g.name == name)
-    }
-
-    pub fn mesh_index(&self, name: &str) -> Option<usize> {
-        self.meshes.iter().position(|m| m.name == name)
-    }
-
-    /// The axis_deg of a member (None: global z, a carrier's too); None for an unknown name.
-    pub fn member_axis(&self, name: &str) -> Option<f64> {
-        self.gear_index(name).and_then(|g| self.gears[g].axis_deg)
-    }
-
-    /// The body that carries a member (a carrier is its own body).
-    pub fn body_of(&self, member: usize) -> &str {
-        match self.carrier_set(member) {
-            Some(s) => &self.planetary_sets[s].carrier,
-            None => self.gears[member].body.as_deref().unwrap_or(&self.gears[member].name),
-        }
-    }
-
-    /// An angle of the file in degrees, expressions evaluated.
-    pub fn degrees(&self, angle: &Angle) -> Result<f64, String> {
-        angle.degrees(&self.parameters)
     }
 }

@@ -17,7 +17,8 @@ pub fn preset_text(name: &str) -> Option<&'static str> {
     }
 }
 
-/// A parsed preset; the presets are validated by the tests, so this only fails on an unknown name.
+/// A parsed preset's file; the presets are resolved by the tests, so this only fails on an
+/// unknown name.
 pub fn preset(name: &str) -> Option<Train> {
-    preset_text(name).map(|text| Train::from_toml(text, &format!("preset {name}")).expect("built-in presets are valid"))
+    preset_text(name).map(|text| Train::parse(text, &format!("preset {name}")).expect("built-in presets parse"))
 }

@@ -11,7 +11,7 @@
 //!
 //! Every block holds the same positions, strictly increasing.
 
-use super::TrainError;
+use crate::error::Error;
 use std::path::Path;
 
 #[derive(Debug, Clone, PartialEq)]
@@ -37,18 +37,18 @@ pub fn check_relative(file: &str) -> Result<(), String> {
     }
 }
 
-fn at_line(file: &str, line: usize, message: String) -> TrainError {
-    TrainError::Invalid { file: Some(file.to_string()), entry: format!("line {line}"), message }
+fn at_line(file: &str, line: usize, message: String) -> Error {
+    Error::InvalidTrain { file: Some(file.to_string()), entry: format!("line {line}"), message }
 }
 
 impl MeshTable {
-    pub fn read(path: &Path, file: &str) -> Result<MeshTable, TrainError> {
+    pub fn read(path: &Path, file: &str) -> Result<MeshTable, Error> {
         let shown = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| TrainError::Io { file: shown.clone(), message: e.to_string() })?;
+        let text = std::fs::read_to_string(path).map_err(|e| Error::Read { file: shown.clone(), message: e.to_string() })?;
         MeshTable::parse(&text, &shown, file)
     }
 
-    pub fn parse(text: &str, shown: &str, file: &str) -> Result<MeshTable, TrainError> {
+    pub fn parse(text: &str, shown: &str, file: &str) -> Result<MeshTable, Error> {
         let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.split('#').next().unwrap_or("").trim())).filter(|(_, l)| !l.is_empty());
         let (header_line, header) = lines.next().ok_or_else(|| at_line(shown, 1, "the table is empty".into()))?;
         let columns: Vec<&str> = header.split(',').map(str::trim).collect();
@@ -120,7 +120,7 @@ impl MeshTable {
     }
 
     /// Checks a finished block's positions against the first block's (which it defines).
-    fn close_block(&mut self, positions: &mut Vec<f64>, shown: &str, last_line: usize) -> Result<(), TrainError> {
+    fn close_block(&mut self, positions: &mut Vec<f64>, shown: &str, last_line: usize) -> Result<(), Error> {
         if positions.len() < 2 {
             return Err(at_line(shown, last_line, "a table needs at least two positions per torque".into()));
         }

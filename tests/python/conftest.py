@@ -32,6 +32,19 @@ def start_values(path):
     return {v.name: float(v.start) for v in md.modelVariables if v.start is not None}
 
 
+def parameter_values(path):
+    """Name -> value of every parameter: the start values, and the calculated parameters (what
+    the FMU derives, such as a mass the gear-train file does not give) read from an initialised
+    instance."""
+    values = start_values(path)
+    calculated = [v.name for v in read_model_description(path).modelVariables if v.causality == "calculatedParameter" and v.type == "Real"]
+    slave = Slave(path)
+    slave.initialize()
+    values.update(zip(calculated, slave.get(calculated)))
+    slave.close()
+    return values
+
+
 class Slave:
     """One FMU instance stepped by hand, with every log message kept in `messages`."""
 

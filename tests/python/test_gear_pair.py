@@ -10,7 +10,7 @@ from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from conftest import Slave, start_values
+from conftest import Slave, parameter_values
 
 Z1, Z2 = 19, 51
 
@@ -48,7 +48,7 @@ def test_default_experiment_runs_independently_of_the_communication_step(gear_pa
 
 @pytest.mark.parametrize("method", [1, 2], ids=["dormand_prince", "tr_bdf2"])
 def test_static_mesh_force_loaded_te_and_torque_ratio(gear_pair, method):
-    p = start_values(gear_pair)
+    p = parameter_values(gear_pair)
     r_b, beta_b, _ = geometry(p)
     # Low speed (60 rpm), load T on the output, constant mesh stiffness; either integrator.
     torque = 300.0
@@ -71,7 +71,7 @@ def test_static_mesh_force_loaded_te_and_torque_ratio(gear_pair, method):
 
 
 def test_mean_force_holds_with_stiffness_ripple(gear_pair):
-    p = start_values(gear_pair)
+    p = parameter_values(gear_pair)
     r_b, beta_b, _ = geometry(p)
     torque = 300.0
     slave = Slave(gear_pair)
@@ -149,7 +149,7 @@ def independent_mode_energies(p):
 
 
 def test_natural_frequencies_match_an_independent_eigen_solution(gear_pair):
-    p = start_values(gear_pair)
+    p = parameter_values(gear_pair)
     expected = independent_modes(p)[0]
     slave = Slave(gear_pair)
     slave.initialize()

@@ -177,12 +177,12 @@ def test_seed_003_dte_spectrum_peaks_at_the_mesh_frequencies(rpm):
 
 @pytest.mark.parametrize("name", ["GearPair", "EvReducer"])
 def test_fmu_agrees_with_the_independent_scipy_peer(name):
-    """The bench's peer (xtask/peer/scipy_peer.py) assembles the equations in numpy from the
+    """The bench's peer (xtask/scripts/scipy_peer.py) assembles the equations in numpy from the
     gear-train file and integrates them with scipy; at tight tolerances both give one DTE."""
     import subprocess
 
     path = fmu_path(name)
-    out = subprocess.run([sys.executable, str(ROOT / "xtask/peer/scipy_peer.py"), path, "0.03", "1e-10"], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run([sys.executable, str(ROOT / "xtask/scripts/scipy_peer.py"), path, "0.03", "1e-10"], capture_output=True, text=True, check=True).stdout
     peer = np.array([[float(x) for x in line.split(",")] for line in out.splitlines()[2:]])
     meshes = [v.name for v in read_model_description(path).modelVariables if v.name.endswith(".dte")]
     result = simulate_fmu(path, stop_time=0.03, step_size=1e-3, output_interval=1e-3, output=meshes, start_values={"solver.tolerance": 1e-10})

@@ -1,6 +1,7 @@
 """The peer a gear engineer would write: the lumped model of a parallel-axis train with Fourier
 mesh waveforms, assembled in numpy from the FMU's gear-train file (topology, resources/train.toml)
-and its parameter start values (the numbers, modelDescription.xml), integrated with scipy's
+and its parameters (the numbers: start values in modelDescription.xml, derived ones read from an
+instance), integrated with scipy's
 solve_ivp (DOP853). Written from the equations (DESIGN.md sec. 3; seed 000 eq. 4-8, seed 001
 eq. 5), not from the Rust code. `cargo xtask bench` times it beside the native run.
 
@@ -18,14 +19,32 @@ import zipfile
 from collections import deque
 
 import numpy as np
-from fmpy import read_model_description
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
 from scipy.integrate import solve_ivp
+
+
+def numbers(fmu):
+    """The FMU's numbers: the start values of its parameters, and its calculated parameters (what
+    it derives where the file gives none, such as a blank's mass), read after initialisation."""
+    md = read_model_description(fmu)
+    p = {v.name: float(v.start) for v in md.modelVariables if v.start is not None}
+    calculated = [v for v in md.modelVariables if v.causality == "calculatedParameter" and v.type == "Real"]
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="peer")
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    p.update(zip((v.name for v in calculated), slave.getReal([v.valueReference for v in calculated])))
+    slave.terminate()
+    slave.freeInstance()
+    return p
 
 
 def assemble(fmu):
     with zipfile.ZipFile(fmu) as z:
         train = tomllib.loads(z.read("resources/train.toml").decode())
-    p = {v.name: float(v.start) for v in read_model_description(fmu).modelVariables if v.start is not None}
+    p = numbers(fmu)
     gears = [g["name"] for g in train["gear"]]
     gear = {g["name"]: g for g in train["gear"]}
     body = {g: gear[g].get("body", g) for g in gears}

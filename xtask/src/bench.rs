@@ -5,16 +5,19 @@
 //! converged reference (tolerance 1e-11) relative to the DTE peak-to-peak, the exported FMI
 //! functions called in-process as a C master calls them, the same FMU driven by fmpy at 1 ms
 //! (its stepping loop, and `simulate_fmu` whole), the scipy DOP853 peer
-//! (xtask/peer/scipy_peer.py) at the same accuracy, cost per simulated second and per internal
+//! (xtask/scripts/scipy_peer.py) at the same accuracy, cost per simulated second and per internal
 //! step per coordinate (scaling), the ode_solvers crate's Dopri5 on the same equations, the
 //! seed 003 sweep (EvReducer at 120 speeds on both cores) and the resident-size growth of live
-//! instances. `--smoke` runs everything short, for CI: numbers, not targets.
+//! instances and FMU states. `--smoke` runs everything short, for CI: numbers, not targets.
 
 use crate::{package, setup};
+use geartrain::fmi2::host::{Host, Unpacked};
+use geartrain::fmi2::types::{Fmi2FmuState, Fmi2Status};
+use geartrain::model::{Model, PortId};
 use geartrain::physics::dynamics::Dynamics;
 use geartrain::simulation::Simulation;
 use geartrain::solver::{Method, OdeSystem};
-use geartrain::train::{preset, preset_text, Train, PRESET_NAMES};
+use geartrain::train::PRESET_NAMES;
 use std::process::Command;
 use std::time::Instant;
 
@@ -30,17 +33,21 @@ struct Sizes {
     instances: usize,
 }
 
+fn preset(name: &str) -> Model {
+    Model::preset(name).expect("a listed preset")
+}
+
 /// Runs a train for `duration` at 1 ms communication steps; the DTE of every mesh after each
 /// step, the wall time and the accepted and rejected internal steps.
-fn run(train: &Train, duration: f64) -> (DteSeries, f64, u64, u64) {
-    let mut sim = Simulation::new(train).expect("presets are valid");
+fn run(model: &Model, duration: f64) -> (DteSeries, f64, u64, u64) {
+    let mut sim = Simulation::new(model).expect("presets are valid");
     sim.initialize(0.0).expect("presets initialise");
     let steps = (duration / 1e-3).round() as usize;
     let mut dte = Vec::with_capacity(steps);
     let start = Instant::now();
     for _ in 0..steps {
         sim.step(1e-3).expect("presets run");
-        dte.push((0..train.meshes.len()).map(|m| sim.mesh(m).dte).collect());
+        dte.push((0..model.meshes.len()).map(|m| sim.mesh(m).dte).collect());
     }
     (dte, start.elapsed().as_secs_f64(), sim.internal_steps(), sim.rejected_steps())
 }
@@ -48,58 +55,17 @@ fn run(train: &Train, duration: f64) -> (DteSeries, f64, u64, u64) {
 /// The same run through the exported FMI 2.0 functions, called in this process as a C master
 /// calls them (instantiate from resources, 1 ms fmi2DoStep, fmi2GetReal of every DTE): the wall
 /// time, which shows what the FMI layer adds to the native run.
-#[cfg(target_arch = "x86_64")]
-fn c_abi_wall(train: &Train, text: &str, duration: f64) -> f64 {
-    use geartrain::fmi2::exports::*;
-    use geartrain::fmi2::types::*;
-    use std::ffi::{c_char, c_void, CString};
-    // The FMU's logger is variadic with one "%s" argument; on x86-64 System V it arrives as a
-    // sixth fixed argument. The bench ignores messages.
-    unsafe extern "C" fn quiet(_: *mut c_void, _: Fmi2String, _: Fmi2Status, _: Fmi2String, _: Fmi2String, _: *const c_char) {}
-    type Fixed = unsafe extern "C" fn(*mut c_void, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, *const c_char);
-    let dir = std::env::temp_dir().join(format!("geartrain-bench-{}-{}", std::process::id(), train.name));
-    std::fs::create_dir_all(dir.join("resources")).expect("temporary folder");
-    std::fs::write(dir.join("resources").join(TRAIN_FILE), text).expect("train file");
-    let variables = geartrain::interface::variables(train);
-    let guid = CString::new(geartrain::interface::guid(train, &variables)).expect("guid");
-    let dte: Vec<u32> = variables.iter().enumerate().filter(|(_, v)| v.name.ends_with(".dte")).map(|(i, _)| i as u32).collect();
-    let resources = CString::new(format!("file://{}", dir.join("resources").display())).expect("uri");
-    let name = CString::new("bench").expect("name");
-    let callbacks = Fmi2CallbackFunctions {
-        // SAFETY: see `quiet`.
-        logger: Some(unsafe {
-            std::mem::transmute::<Fixed, unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, ...)>(quiet)
-        }),
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: std::ptr::null_mut(),
-    };
-    let steps = (duration / 1e-3).round() as usize;
-    let mut values = vec![0.0; dte.len()];
-    // SAFETY: valid strings, callbacks and buffers that outlive the instance.
-    unsafe {
-        let c = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), resources.as_ptr(), &callbacks, 0, 0);
-        assert!(!c.is_null(), "the bench instance");
-        fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
-        fmi2EnterInitializationMode(c);
-        fmi2ExitInitializationMode(c);
-        let start = Instant::now();
-        for i in 0..steps {
-            assert_eq!(fmi2DoStep(c, i as f64 * 1e-3, 1e-3, 1), Fmi2Status::Ok);
-            fmi2GetReal(c, dte.as_ptr(), dte.len(), values.as_mut_ptr());
-        }
-        let wall = start.elapsed().as_secs_f64();
-        fmi2FreeInstance(c);
-        let _ = std::fs::remove_dir_all(&dir);
-        wall
+fn c_abi_wall(name: &str, duration: f64) -> f64 {
+    let fmu = Unpacked::preset(name);
+    let dte: Vec<u32> = fmu.vr.iter().filter(|(n, _)| n.ends_with(".dte")).map(|(_, &vr)| vr).collect();
+    let instance = Host::new(&fmu, None);
+    instance.init();
+    let start = Instant::now();
+    for i in 0..(duration / 1e-3).round() as usize {
+        assert_eq!(instance.step(i as f64 * 1e-3, 1e-3), Fmi2Status::Ok, "the bench's C ABI run");
+        instance.get(&dte);
     }
-}
-
-/// Elsewhere the variadic logger cannot be stood in for this way: no C ABI timing.
-#[cfg(not(target_arch = "x86_64"))]
-fn c_abi_wall(_: &Train, _: &str, _: f64) -> f64 {
-    f64::INFINITY
+    start.elapsed().as_secs_f64()
 }
 
 /// The ode_solvers crate's Dopri5 on the same equations (inputs held, as in the bench's native
@@ -108,7 +74,7 @@ fn c_abi_wall(_: &Train, _: &str, _: f64) -> f64 {
 /// rtol (scale_i + |y_i|). Dense output every 1 ms. The DTE of every mesh after each ms, the
 /// wall time of the integration (over duration + 1 ms) and its step counts; None for a train
 /// whose stiffness jumps (its segments need the simulation's own loop).
-fn ode_solvers_run(train: &Train, duration: f64) -> Option<(DteSeries, f64, ode_solvers::dop_shared::Stats)> {
+fn ode_solvers_run(model: &Model, duration: f64) -> Option<(DteSeries, f64, ode_solvers::dop_shared::Stats)> {
     use ode_solvers::{DVector, Dopri5, OutputType, System};
     use std::cell::RefCell;
     struct Scaled<'a> {
@@ -129,9 +95,9 @@ fn ode_solvers_run(train: &Train, duration: f64) -> Option<(DteSeries, f64, ode_
             }
         }
     }
-    let mut sim = Simulation::new(train).expect("presets are valid");
+    let mut sim = Simulation::new(model).expect("presets are valid");
     sim.initialize(0.0).expect("presets initialise");
-    let rtol = train.solver.tolerance;
+    let rtol = model.solver.tolerance;
     sim.with_equations(|system, y0, max_step| {
         let assembly = system.assembly;
         let scale = system.error_scale().to_vec();
@@ -170,41 +136,11 @@ fn dte_error(dte: &[Vec<f64>], reference: &[Vec<f64>]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// fmpy on an FMU at 1 ms communication steps, recording what the native run records (the DTE
-/// of every mesh after each step), in wall seconds: (a) the stepping loop alone, fmpy's FMU2Slave
-/// doStep and getReal, which is what the native run times (the fastest of three instances in
-/// one Python process); (b) `simulate_fmu` whole, with extraction, instantiation,
-/// initialisation and fmpy's recorder.
+/// fmpy on an FMU at 1 ms communication steps (xtask/scripts/fmpy_timing.py), in wall seconds:
+/// its stepping loop alone, and `simulate_fmu` whole.
 fn fmpy_wall(python: &std::path::Path, fmu: &std::path::Path, duration: f64) -> Result<(f64, f64), String> {
-    let script = format!(
-        "import time\nfrom fmpy import read_model_description, extract, simulate_fmu\n\
-         from fmpy.fmi2 import FMU2Slave\n\
-         fmu = r'{fmu}'\n\
-         md = read_model_description(fmu)\n\
-         names = [v.name for v in md.modelVariables if v.name.endswith('.dte')]\n\
-         refs = [v.valueReference for v in md.modelVariables if v.name.endswith('.dte')]\n\
-         unzipped = extract(fmu)\n\
-         loop = float('inf')\n\
-         for run in range(3):\n\
-         \x20   slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier, instanceName='bench')\n\
-         \x20   slave.instantiate()\n\
-         \x20   slave.setupExperiment(startTime=0.0)\n\
-         \x20   slave.enterInitializationMode()\n\
-         \x20   slave.exitInitializationMode()\n\
-         \x20   rows = []\n\
-         \x20   t = time.perf_counter()\n\
-         \x20   for i in range(round({duration} / 1e-3)):\n\
-         \x20       slave.doStep(currentCommunicationPoint=i * 1e-3, communicationStepSize=1e-3)\n\
-         \x20       rows.append(slave.getReal(refs))\n\
-         \x20   loop = min(loop, time.perf_counter() - t)\n\
-         \x20   slave.terminate()\n\
-         \x20   slave.freeInstance()\n\
-         t = time.perf_counter()\n\
-         simulate_fmu(fmu, stop_time={duration}, step_size=1e-3, output_interval=1e-3, output=names)\n\
-         print(loop, time.perf_counter() - t)\n",
-        fmu = fmu.display()
-    );
-    let out = Command::new(python).args(["-c", &script]).output().map_err(|e| e.to_string())?;
+    let script = crate::root().join("xtask/scripts/fmpy_timing.py");
+    let out = Command::new(python).arg(script).arg(fmu).arg(duration.to_string()).output().map_err(|e| e.to_string())?;
     if !out.status.success() {
         return Err(String::from_utf8_lossy(&out.stderr).into_owned());
     }
@@ -216,10 +152,10 @@ fn fmpy_wall(python: &std::path::Path, fmu: &std::path::Path, duration: f64) -> 
     }
 }
 
-/// The scipy peer (xtask/peer/scipy_peer.py) on an FMU: its wall time and DTE of every mesh after
+/// The scipy peer (xtask/scripts/scipy_peer.py) on an FMU: its wall time and DTE of every mesh after
 /// each 1 ms, or None for a train it does not cover (it says why on stderr).
 fn scipy_peer(python: &std::path::Path, fmu: &std::path::Path, duration: f64, rtol: f64) -> Result<Option<(f64, DteSeries)>, String> {
-    let script = crate::root().join("xtask/peer/scipy_peer.py");
+    let script = crate::root().join("xtask/scripts/scipy_peer.py");
     let out = Command::new(python).arg(script).arg(fmu).arg(duration.to_string()).arg(rtol.to_string()).output().map_err(|e| e.to_string())?;
     let text = String::from_utf8_lossy(&out.stdout);
     if !out.status.success() {
@@ -268,7 +204,7 @@ fn motor_torque(rpm: f64) -> f64 {
 /// The seed 003 sweep: EvReducer at the motor curve, each point on its own instance, spread
 /// over two threads. Returns the wall time.
 fn sweep(points: usize, duration: f64) -> f64 {
-    let base = preset("EvReducer").expect("preset");
+    let base = preset("EvReducer");
     let ratio = (51.0 / 19.0) * (83.0 / 23.0);
     let speeds: Vec<f64> = (0..points).map(|i| 100.0 + (12000.0 - 100.0) * i as f64 / (points.max(2) - 1) as f64).collect();
     let start = Instant::now();
@@ -277,10 +213,10 @@ fn sweep(points: usize, duration: f64) -> f64 {
             let base = &base;
             s.spawn(move || {
                 for &rpm in half {
-                    let mut train = base.clone();
-                    train.ports[0].speed_rpm = rpm;
-                    train.ports[1].torque = -motor_torque(rpm) * ratio;
-                    run(&train, duration);
+                    let mut model = base.clone();
+                    model.ports[PortId(0)].speed = rpm * std::f64::consts::PI / 30.0;
+                    model.ports[PortId(1)].torque = -motor_torque(rpm) * ratio;
+                    run(&model, duration);
                 }
             });
         }
@@ -291,11 +227,11 @@ fn sweep(points: usize, duration: f64) -> f64 {
 /// DTE of GearPair over one mesh period at t1 and at t2 (both whole numbers of mesh periods
 /// at 6000 rpm, the transient long gone): the largest difference relative to the p-p.
 fn long_run_precision(t1: f64, t2: f64, tolerance: f64) -> f64 {
-    let mut train = preset("GearPair").expect("preset");
-    train.solver.tolerance = tolerance;
-    let mut sim = Simulation::new(&train).expect("valid");
+    let mut model = preset("GearPair");
+    model.solver.tolerance = tolerance;
+    let mut sim = Simulation::new(&model).expect("valid");
     sim.initialize(0.0).expect("initialises");
-    let period = 60.0 / (6000.0 * train.gears[0].teeth as f64);
+    let period = 60.0 / (6000.0 * f64::from(model.gears.values().next().expect("a gear").teeth));
     let samples = 40;
     let window = |sim: &mut Simulation, start: f64| -> Vec<f64> {
         // Whole 1 ms steps up to the last one before `start`, then one step onto it.
@@ -353,7 +289,7 @@ pub fn bench(args: &[String]) -> Result<(), String> {
     );
     let (mut peer_notes, mut crate_notes) = (Vec::new(), Vec::new());
     for (name, fmu) in PRESET_NAMES.iter().zip(&fmus) {
-        let train = preset(name).expect("listed preset");
+        let train = preset(name);
         // The native run, the C ABI run and fmpy take turns, and each keeps its fastest round:
         // the machine is shared, and noise only ever adds time, to whichever ran then.
         let mut native: Option<(DteSeries, f64, u64, u64)> = None;
@@ -364,7 +300,7 @@ pub fn bench(args: &[String]) -> Result<(), String> {
             if native.as_ref().is_none_or(|n| round.1 < n.1) {
                 native = Some(round);
             }
-            c_abi = c_abi.min(c_abi_wall(&train, preset_text(name).expect("listed"), sizes.duration));
+            c_abi = c_abi.min(c_abi_wall(name, sizes.duration));
             let (looped, whole) = fmpy_wall(&python, fmu, sizes.duration)?;
             (fmpy, fmpy_whole) = (fmpy.min(looped), fmpy_whole.min(whole));
         }
@@ -372,7 +308,7 @@ pub fn bench(args: &[String]) -> Result<(), String> {
         let mut tight = train.clone();
         tight.solver.tolerance = 1e-11;
         let (reference, ..) = run(&tight, sizes.duration);
-        let dofs = Simulation::new(&train).expect("valid").assembly.dimension();
+        let dofs = Simulation::new(&train).expect("valid").assembly().dimension();
         let error = dte_error(&dte, &reference);
         let peer = match scipy_at_equal_accuracy(&python, fmu, sizes.duration, &reference, error)? {
             Some((rtol, peer_wall, peer_error)) => {
@@ -412,16 +348,16 @@ pub fn bench(args: &[String]) -> Result<(), String> {
     for note in peer_notes {
         println!("  {note}");
     }
-    println!("  the scipy peer (xtask/peer/scipy_peer.py) covers Fourier waveforms on the pressure-angle line of action without beams");
+    println!("  the scipy peer (xtask/scripts/scipy_peer.py) covers Fourier waveforms on the pressure-angle line of action without beams");
     println!("the ode_solvers crate's Dopri5 on the same equations, tolerance, error norm and largest step (presets without stiffness jumps):");
     for note in crate_notes {
         println!("  {note}");
     }
     // Both methods where the explicit one is at its worst: GearPair with bearings 1e5 times
     // stiffer (modes up to ~0.2 MHz that the mesh barely excites).
-    let mut stiff = preset("GearPair").expect("preset");
-    for b in &mut stiff.bearings {
-        for k in [&mut b.kx, &mut b.ky, &mut b.kz] {
+    let mut stiff = preset("GearPair");
+    for b in stiff.bearings.values_mut() {
+        for k in &mut b.stiffness {
             *k = k.map(|k| k * 1e5);
         }
     }
@@ -447,7 +383,7 @@ pub fn bench(args: &[String]) -> Result<(), String> {
     // The first second against 100 s, and 50 s against 100 s: a difference that shrinks with
     // the later start is a transient still decaying, one that does not is drift.
     let windows: &[(f64, f64)] = if smoke { &[(0.01, 0.02)] } else { &[(1.0, 100.0), (50.0, 100.0)] };
-    let default_tolerance = preset("GearPair").expect("preset").solver.tolerance;
+    let default_tolerance = preset("GearPair").solver.tolerance;
     let tolerances: &[f64] = if smoke { &[default_tolerance] } else { &[default_tolerance, 1e-9] };
     for (&(t1, t2), &tolerance) in windows.iter().flat_map(|w| tolerances.iter().map(move |t| (w, t))) {
         let start = Instant::now();
@@ -457,20 +393,55 @@ pub fn bench(args: &[String]) -> Result<(), String> {
             start.elapsed().as_secs_f64()
         );
     }
-    let train = preset("DoubleInputSplit").expect("preset");
-    let before = resident_kib();
-    let instances: Vec<Simulation> = (0..sizes.instances)
-        .map(|_| {
-            let mut s = Simulation::new(&train).expect("valid");
-            s.initialize(0.0).expect("initialises");
-            s
-        })
-        .collect();
-    let growth = resident_kib().saturating_sub(before);
-    println!(
-        "memory: {} live DoubleInputSplit simulations add {growth} KiB resident ({:.1} KiB each)",
-        instances.len(),
-        growth as f64 / instances.len() as f64
-    );
+    memory(sizes.instances);
     Ok(())
+}
+
+/// Resident-size growth per live object of `count` made by `make`, KiB.
+fn growth_per<T>(count: usize, make: impl Fn() -> T) -> (Vec<T>, f64) {
+    let before = resident_kib();
+    let objects: Vec<T> = (0..count).map(|_| make()).collect();
+    let growth = resident_kib().saturating_sub(before);
+    (objects, growth as f64 / count as f64)
+}
+
+/// Memory: a simulation alone, a whole FMU instance (instantiated from its resources and
+/// initialised, through the C ABI), and an FMU state of a running instance, with the size of its
+/// serialized form.
+fn memory(count: usize) {
+    let model = preset("DoubleInputSplit");
+    let (simulations, each) = growth_per(count, || {
+        let mut s = Simulation::new(&model).expect("valid");
+        s.initialize(0.0).expect("initialises");
+        s
+    });
+    println!("memory: {} live DoubleInputSplit simulations add {each:.1} KiB resident each", simulations.len());
+    drop(simulations);
+    for name in ["DoubleInputSplit", "AutomaticD4"] {
+        let fmu = Unpacked::preset(name);
+        let (instances, each) = growth_per(count, || {
+            let host = Host::new(&fmu, None);
+            host.init();
+            host
+        });
+        println!("memory: {} whole {name} FMU instances (instantiated and initialised) add {each:.1} KiB resident each", instances.len());
+        drop(instances);
+        let host = Host::new(&fmu, None);
+        host.init();
+        host.run(0.0, 0.01, 1e-3);
+        let (mut states, each) = growth_per(count, || {
+            let mut state: Fmi2FmuState = std::ptr::null_mut();
+            // SAFETY: a live instance and a fresh state pointer.
+            assert_eq!(unsafe { geartrain::fmi2::exports::fmi2GetFMUstate(host.c, &mut state) }, Fmi2Status::Ok);
+            state
+        });
+        let mut size = 0;
+        // SAFETY: a state of this instance.
+        unsafe { geartrain::fmi2::exports::fmi2SerializedFMUstateSize(host.c, states[0], &mut size) };
+        println!("memory: {} FMU states of a running {name} instance add {each:.1} KiB resident each; serialized, one takes {:.1} KiB", states.len(), size as f64 / 1024.0);
+        for state in &mut states {
+            // SAFETY: states of this instance, freed once.
+            unsafe { geartrain::fmi2::exports::fmi2FreeFMUstate(host.c, state) };
+        }
+    }
 }

@@ -4,9 +4,10 @@
 
 use geartrain::fmi2::exports::TRAIN_FILE;
 use geartrain::interface::{Causality, Variable};
-use geartrain::physics::geometry::{reference_diameter, MeshGeometry};
-use geartrain::train::{Drive, Train};
-use std::f64::consts::PI;
+use geartrain::model::{GearForm, Member, MemberId, Model};
+use geartrain::physics::geometry::reference_diameter;
+use geartrain::simulation::Equations;
+use geartrain::train::Drive;
 use std::fmt::Write;
 
 fn escape(s: &str) -> String {
@@ -18,13 +19,14 @@ fn escape(s: &str) -> String {
 /// installation angle (the centre line from the first gear of a mesh to the second; a planet's
 /// in the frame of its carrier at rest); members on one body, joined by a shaft or a clutch, or
 /// a carrier and its sun share a centre.
-fn member_centres(train: &Train) -> Vec<[f64; 2]> {
-    let n = train.member_count();
-    let member = |name: &str| train.member_index(name).expect("validated");
-    let mut coaxial: Vec<(usize, usize)> = train.shafts.iter().map(|s| (member(&s.gears[0]), member(&s.gears[1]))).collect();
-    coaxial.extend(train.clutches.iter().map(|c| (member(&c.members[0]), member(&c.members[1]))));
-    coaxial.extend(train.planetary_sets.iter().map(|s| (member(&s.carrier), member(&s.sun))));
-    coaxial.extend((0..n).flat_map(|g| (0..n).filter(move |&h| h != g).map(move |h| (g, h))).filter(|&(g, h)| train.body_of(g) == train.body_of(h)));
+fn member_centres(model: &Model, equations: &Equations) -> Vec<[f64; 2]> {
+    let n = model.member_count();
+    let mut coaxial: Vec<(usize, usize)> = model.shafts.values().map(|s| (s.members[0].0, s.members[1].0)).collect();
+    coaxial.extend(model.clutches.values().map(|c| (c.members[0].0, c.members[1].0)));
+    coaxial.extend(model.sets.iter().map(|(s, set)| (model.carrier_member(s).0, set.sun.0)));
+    for body in model.bodies.values() {
+        coaxial.extend(body.members.windows(2).map(|w| (w[0].0, w[1].0)));
+    }
     let mut centre: Vec<Option<[f64; 2]>> = vec![None; n];
     let mut placed_any = true;
     while centre.iter().any(Option::is_none) {
@@ -32,7 +34,7 @@ fn member_centres(train: &Train) -> Vec<[f64; 2]> {
             // A member nothing reaches from the placed ones: start a new group beside them.
             let right = centre.iter().flatten().map(|c| c[0]).fold(0.0, f64::max);
             let g = centre.iter().position(Option::is_none).expect("some unplaced");
-            centre[g] = Some([right + 0.6 * member_radius(train, g) + 0.05, 0.0]);
+            centre[g] = Some([right + 0.6 * member_radius(model, equations, MemberId(g)) + 0.05, 0.0]);
         }
         if centre.iter().all(Option::is_none) {
             centre[0] = Some([0.0, 0.0]);
@@ -46,10 +48,10 @@ fn member_centres(train: &Train) -> Vec<[f64; 2]> {
             }
             placed_any = true;
         }
-        for m in &train.meshes {
-            let (a, b) = (member(&m.gears[0]), member(&m.gears[1]));
-            let distance = MeshGeometry::new(&train.gears[a], &train.gears[b], m.center_distance).map_or(0.0, |g| g.center_distance);
-            let psi = train.degrees(&m.installation_angle_deg).unwrap_or(0.0) * PI / 180.0;
+        for (m, element) in model.meshes.values().zip(&equations.assembly.meshes) {
+            let (a, b) = (m.gears[0].0, m.gears[1].0);
+            let distance = element.geometry.center_distance;
+            let psi = model.angle(&m.installation_angle).unwrap_or(0.0);
             let offset = [distance * psi.cos(), distance * psi.sin()];
             match (centre[a], centre[b]) {
                 (Some(c), None) => {
@@ -68,22 +70,18 @@ fn member_centres(train: &Train) -> Vec<[f64; 2]> {
 }
 
 /// A gear's pitch radius; a carrier's radius, the centre distance of its sun and planets.
-fn member_radius(train: &Train, member: usize) -> f64 {
-    match train.carrier_set(member) {
-        Some(s) => {
-            let set = &train.planetary_sets[s];
-            let sun = &train.gears[train.gear_index(&set.sun).expect("validated")];
-            0.5 * (reference_diameter(sun) + reference_diameter(&set.planet))
-        }
-        None => 0.5 * reference_diameter(&train.gears[member]),
+fn member_radius(model: &Model, equations: &Equations, member: MemberId) -> f64 {
+    match model.member(member) {
+        Member::Carrier(s) => equations.assembly.carrier_radius[s.0],
+        Member::Gear(g) => 0.5 * reference_diameter(&model.gears[g]),
     }
 }
 
 /// The schematic: pitch circles at their centres, each mesh as a line between centres marked at
 /// the pitch point, bearings as hatched grounds, ports as arrows; every element named.
-fn schematic(train: &Train) -> String {
-    let centres = member_centres(train);
-    let radius: Vec<f64> = (0..train.member_count()).map(|m| member_radius(train, m)).collect();
+fn schematic(model: &Model, equations: &Equations) -> String {
+    let centres = member_centres(model, equations);
+    let radius: Vec<f64> = model.members().map(|m| member_radius(model, equations, m)).collect();
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
     for (c, r) in centres.iter().zip(&radius) {
         for k in 0..2 {
@@ -99,19 +97,24 @@ fn schematic(train: &Train) -> String {
     let mut svg = format!(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.0}\" height=\"{height:.0}\" viewBox=\"0 0 {width:.0} {height:.0}\" font-family=\"sans-serif\" font-size=\"11\">\n\
          <title>{} in the transverse plane (x right, y up), pitch circles to scale</title>\n",
-        escape(&train.name)
+        escape(&model.name)
     );
     // Bodies: the pitch circles of their gears, concentric when a body carries several; a
     // carrier as the dotted circle of its planets' centres.
     let mut labelled_centre: Vec<[f64; 2]> = Vec::new();
-    for g in 0..train.member_count() {
+    for member in model.members() {
+        let g = member.0;
         let (x, y) = at(centres[g]);
-        let (dash, colour) = match train.gears.get(g) {
-            Some(gear) if gear.internal => (" stroke-dasharray=\"6 3\"", "#1f4e79"),
+        let gear = match model.member(member) {
+            Member::Gear(id) => Some(&model.gears[id]),
+            Member::Carrier(_) => None,
+        };
+        let (dash, colour) = match gear {
+            Some(gear) if gear.form == GearForm::Internal => (" stroke-dasharray=\"6 3\"", "#1f4e79"),
             Some(_) => ("", "#1f4e79"),
             None => (" stroke-dasharray=\"1 3\"", "#7b3f00"),
         };
-        match train.gears.get(g).and_then(|gear| gear.axis_deg.map(|axis| (gear, axis))) {
+        match gear.and_then(|gear| gear.axis.map(|axis| (gear, axis.to_degrees()))) {
             // A face gear's pinion, its axis in the plane: the outline of its pitch cylinder.
             Some((gear, axis)) => {
                 let (length, diameter) = (gear.face_width * scale, 2.0 * radius[g] * scale);
@@ -138,17 +141,17 @@ fn schematic(train: &Train) -> String {
             "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" fill=\"{colour}\">{}</text>",
             x,
             y - 6.0 + 13.0 * repeats as f64,
-            escape(train.member_name(g))
+            escape(model.member_name(member))
         );
     }
-    for m in &train.meshes {
-        let (a, b) = (train.gear_index(&m.gears[0]).expect("validated"), train.gear_index(&m.gears[1]).expect("validated"));
+    for m in model.meshes.values() {
+        let (a, b) = (m.gears[0].0, m.gears[1].0);
         let (pa, pb) = (at(centres[a]), at(centres[b]));
         let distance = ((centres[b][0] - centres[a][0]).powi(2) + (centres[b][1] - centres[a][1]).powi(2)).sqrt().max(1e-12);
         // A face mesh's pitch point lies over (or under) its pinion's axis.
-        let s = if train.gears[b].face.is_some() {
+        let s = if matches!(model.gears[m.gears[1]].form, GearForm::Face(_)) {
             0.0
-        } else if train.gears[b].internal {
+        } else if model.gears[m.gears[1]].form == GearForm::Internal {
             -radius[a] / distance
         } else {
             radius[a] / distance
@@ -158,14 +161,14 @@ fn schematic(train: &Train) -> String {
         let _ = writeln!(svg, "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"4\" fill=\"#c00000\"/>", pitch.0, pitch.1);
         let _ = writeln!(svg, "<text x=\"{:.1}\" y=\"{:.1}\" fill=\"#c00000\">{}</text>", pitch.0 + 6.0, pitch.1 - 6.0, escape(&m.name));
     }
-    let mut per_body: Vec<usize> = vec![0; train.member_count()];
-    for bearing in &train.bearings {
-        let g = train.member_index(&bearing.gear).expect("validated");
+    let mut per_body: Vec<usize> = vec![0; model.member_count()];
+    for bearing in model.bearings.values() {
+        let g = bearing.member.0;
         let (x, y) = at(centres[g]);
         let k = per_body[g];
         per_body[g] += 1;
         let (x, y) = (x - 40.0 - 90.0 * k as f64, y + 28.0);
-        let dirs: String = [("x", bearing.kx), ("y", bearing.ky), ("z", bearing.kz)].iter().filter(|(_, k)| k.is_some()).map(|(d, _)| *d).collect();
+        let dirs: String = ["x", "y", "z"].iter().zip(bearing.stiffness).filter(|(_, k)| k.is_some()).map(|(d, _)| *d).collect();
         let _ = writeln!(
             svg,
             "<path d=\"M{:.1} {:.1} l-7 10 h14 z M{:.1} {:.1} h24 M{:.1} {:.1} l-5 5 M{:.1} {:.1} l-5 5 M{:.1} {:.1} l-5 5\" fill=\"#666\" stroke=\"#444\"/>",
@@ -184,8 +187,8 @@ fn schematic(train: &Train) -> String {
             writeln!(svg, "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" fill=\"#444\" font-size=\"9\">{}</text>", x, y + 24.0, escape(&bearing.name));
         let _ = writeln!(svg, "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" fill=\"#444\" font-size=\"9\">k {dirs}</text>", x, y + 35.0);
     }
-    for port in &train.ports {
-        let g = train.member_index(&port.gear).expect("validated");
+    for port in model.ports.values() {
+        let g = port.member.0;
         let (x, y) = at(centres[g]);
         let (x, y) = (x + 18.0, y + 30.0);
         let drive = match port.drive {
@@ -202,31 +205,32 @@ fn schematic(train: &Train) -> String {
 
 /// What the schematic cannot show: shafts, clutches, brakes, planetary sets, balance beams,
 /// stages.
-fn connections(train: &Train) -> String {
+fn connections(model: &Model) -> String {
     let mut items = String::new();
-    for c in &train.clutches {
+    let name = |m: MemberId| escape(model.member_name(m));
+    for c in model.clutches.values() {
         let state = if c.closed { format!("closed, {:.4e} N m/rad", c.k) } else { "open".to_string() };
         let _ = writeln!(
             items,
             "<li>clutch <code>{}</code> between <code>{}</code> and <code>{}</code>: {state}</li>",
             escape(&c.name),
-            escape(&c.members[0]),
-            escape(&c.members[1])
+            name(c.members[0]),
+            name(c.members[1])
         );
     }
-    for b in &train.brakes {
+    for b in model.brakes.values() {
         let state = if b.closed { format!("closed, {:.4e} N m/rad", b.k) } else { "open".to_string() };
-        let _ = writeln!(items, "<li>brake <code>{}</code> on <code>{}</code>: {state}</li>", escape(&b.name), escape(&b.member));
+        let _ = writeln!(items, "<li>brake <code>{}</code> on <code>{}</code>: {state}</li>", escape(&b.name), name(b.member));
     }
-    for s in &train.planetary_sets {
+    for s in model.sets.values() {
         let _ = writeln!(
             items,
             "<li>planetary set <code>{}</code>: sun <code>{}</code>, ring <code>{}</code>, carrier <code>{}</code>, {} planets <code>{}.planet[n]</code> on pins of {:.4e} N/m; in the carrier frame the {} drives</li>",
             escape(&s.name),
-            escape(&s.sun),
-            escape(&s.ring),
+            escape(&model.gears[s.sun].name),
+            escape(&model.gears[s.ring].name),
             escape(&s.carrier),
-            s.planets,
+            s.planets.len(),
             escape(&s.name),
             s.pin_k,
             match s.driver {
@@ -235,19 +239,19 @@ fn connections(train: &Train) -> String {
             }
         );
     }
-    for s in &train.shafts {
+    for s in model.shafts.values() {
         let _ = writeln!(
             items,
             "<li>shaft <code>{}</code>: torsional spring between <code>{}</code> and <code>{}</code>, {:.4e} N m/rad</li>",
             escape(&s.name),
-            escape(&s.gears[0]),
-            escape(&s.gears[1]),
+            name(s.members[0]),
+            name(s.members[1]),
             s.k
         );
     }
-    for m in &train.meshes {
-        let (pinion, face) = (&train.gears[train.gear_index(&m.gears[0]).expect("validated")], &train.gears[train.gear_index(&m.gears[1]).expect("validated")]);
-        if let (Some(axis), Some(side)) = (pinion.axis_deg, face.face) {
+    for m in model.meshes.values() {
+        let (pinion, face) = (&model.gears[m.gears[0]], &model.gears[m.gears[1]]);
+        if let (Some(axis), GearForm::Face(side)) = (pinion.axis.map(f64::to_degrees), face.form) {
             let _ = writeln!(
                 items,
                 "<li>face-gear mesh <code>{}</code>: pinion <code>{}</code>, its axis in the plane at {axis} deg, drives face gear <code>{}</code> {} it</li>",
@@ -258,27 +262,28 @@ fn connections(train: &Train) -> String {
             );
         }
     }
-    for b in &train.beams {
+    for b in model.beams.values() {
         let _ = writeln!(
             items,
             "<li>balance beam <code>{}</code>: axial balance of <code>{}</code> and <code>{}</code>, arm {:.4} m</li>",
             escape(&b.name),
-            escape(&b.gears[0]),
-            escape(&b.gears[1]),
+            escape(&model.gears[b.gears[0]].name),
+            escape(&model.gears[b.gears[1]].name),
             b.arm
         );
     }
-    for s in &train.stages {
+    for s in model.stages.values() {
         let _ = writeln!(
             items,
             "<li>stage <code>{}</code>: parallel meshes {}</li>",
             escape(&s.name),
-            s.meshes.iter().map(|m| format!("<code>{}</code>", escape(m))).collect::<Vec<_>>().join(", ")
+            s.meshes.iter().map(|&m| format!("<code>{}</code>", escape(&model.meshes[m].name))).collect::<Vec<_>>().join(", ")
         );
     }
-    for (g, gear) in train.gears.iter().enumerate() {
-        if gear.body.is_some() {
-            let _ = writeln!(items, "<li>gear <code>{}</code> on body <code>{}</code></li>", escape(&gear.name), escape(train.body_of(g)));
+    for gear in model.gears.values() {
+        let body = &model.bodies[gear.body].name;
+        if *body != gear.name {
+            let _ = writeln!(items, "<li>gear <code>{}</code> on body <code>{}</code></li>", escape(&gear.name), escape(body));
         }
     }
     if items.is_empty() {
@@ -311,7 +316,7 @@ load sharing &Omega; = N max P<sub>k</sub> / &Sigma; max P<sub>k</sub> of each s
 </ul>\n";
 
 /// documentation/index.html.
-pub fn documentation(train: &Train, variables: &[Variable], train_text: &str) -> String {
+pub fn documentation(model: &Model, equations: &Equations, variables: &[Variable], train_text: &str) -> String {
     let mut rows = String::new();
     for (vr, v) in variables.iter().enumerate() {
         let causality = match v.causality {
@@ -324,7 +329,7 @@ pub fn documentation(train: &Train, variables: &[Variable], train_text: &str) ->
             rows,
             "<tr><td><code>{}</code></td><td>{vr}</td><td>{causality}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
             escape(&v.name),
-            v.unit.unwrap_or("1"),
+            v.unit.name().unwrap_or("1"),
             v.display_unit.unwrap_or(""),
             escape(&v.description)
         );
@@ -340,10 +345,10 @@ pub fn documentation(train: &Train, variables: &[Variable], train_text: &str) ->
          <h2>Sources of the numbers</h2>\n<p>The gear-train file of this FMU (<code>resources/{TRAIN_FILE}</code>); the comment beside each number gives its source \
          (a seed paper and its section or equation) or says that it was chosen, and why.</p>\n<pre>{text}</pre>\n\
          </body>\n</html>\n",
-        name = escape(&train.name),
-        description = escape(&train.description),
-        svg = schematic(train),
-        connections = connections(train),
+        name = escape(&model.name),
+        description = escape(&model.description),
+        svg = schematic(model, equations),
+        connections = connections(model),
         text = escape(train_text),
     )
 }

@@ -2,20 +2,41 @@
 
 use crate::documentation::documentation;
 use crate::{root, run};
+use geartrain::component::Component;
 use geartrain::fmi2::exports::TRAIN_FILE;
 use geartrain::fmi2::model_description::model_description;
-use geartrain::interface;
+use geartrain::model::Model;
 use geartrain::train::{preset_text, Train, PRESET_NAMES};
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// A train to package: its parsed description, the text of its file and its table files
-/// (path relative to the file, contents).
+/// A train to package: its component (resolved and assembled), the text of its file and its
+/// table files (path relative to the file, contents).
 struct Source {
-    train: Train,
+    component: Component,
     text: String,
     tables: Vec<(String, Vec<u8>)>,
+}
+
+fn preset_source(name: &str) -> Result<Source, String> {
+    let text = preset_text(name).ok_or_else(|| format!("unknown preset '{name}' (presets: {})", PRESET_NAMES.join(", ")))?;
+    let origin = format!("preset {name}");
+    let component = Model::from_toml(text, &origin).and_then(Component::new).map_err(|e| e.in_file(&origin).to_string())?;
+    Ok(Source { component, text: text.to_string(), tables: Vec::new() })
+}
+
+fn file_source(path: &Path) -> Result<Source, String> {
+    let component = Component::from_file(path).map_err(|e| e.to_string())?;
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let folder = path.parent().unwrap_or(Path::new("."));
+    let train = Train::parse(&text, &path.display().to_string()).map_err(|e| e.to_string())?;
+    let tables = train
+        .table_files()
+        .into_iter()
+        .map(|f| std::fs::read(folder.join(f)).map(|bytes| (f.to_string(), bytes)).map_err(|e| format!("{f}: {e}")))
+        .collect::<Result<_, _>>()?;
+    Ok(Source { component, text, tables })
 }
 
 fn sources(args: &[String]) -> Result<Vec<Source>, String> {
@@ -24,31 +45,14 @@ fn sources(args: &[String]) -> Result<Vec<Source>, String> {
     while let Some(flag) = it.next() {
         let value = it.next().ok_or_else(|| format!("{flag} needs a value"))?;
         match flag.as_str() {
-            "--config" => {
-                let path = std::path::Path::new(value);
-                let train = Train::from_file(path).map_err(|e| e.to_string())?;
-                let text = std::fs::read_to_string(path).map_err(|e| format!("{value}: {e}"))?;
-                let folder = path.parent().unwrap_or(std::path::Path::new("."));
-                let tables = train
-                    .table_files()
-                    .into_iter()
-                    .map(|f| std::fs::read(folder.join(f)).map(|bytes| (f.to_string(), bytes)).map_err(|e| format!("{f}: {e}")))
-                    .collect::<Result<_, _>>()?;
-                out.push(Source { train, text, tables });
-            }
-            "--preset" => {
-                let text = preset_text(value).ok_or_else(|| format!("unknown preset '{value}' (presets: {})", PRESET_NAMES.join(", ")))?;
-                let train = Train::from_toml(text, &format!("preset {value}")).map_err(|e| e.to_string())?;
-                out.push(Source { train, text: text.to_string(), tables: Vec::new() });
-            }
+            "--config" => out.push(file_source(Path::new(value))?),
+            "--preset" => out.push(preset_source(value)?),
             other => return Err(format!("unknown option '{other}' (fmu takes --config FILE and --preset NAME)")),
         }
     }
     if out.is_empty() {
         for name in PRESET_NAMES {
-            let text = preset_text(name).expect("listed preset");
-            let train = Train::from_toml(text, &format!("preset {name}")).map_err(|e| e.to_string())?;
-            out.push(Source { train, text: text.to_string(), tables: Vec::new() });
+            out.push(preset_source(name)?);
         }
     }
     Ok(out)
@@ -64,22 +68,23 @@ pub fn fmu_command(args: &[String]) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(&build).map_err(|e| format!("{}: {e}", build.display()))?;
     let mut paths = Vec::new();
     for source in sources {
-        let path = build.join(format!("{}.fmu", source.train.name));
-        write_fmu(&path, &source, &binary).map_err(|e| format!("{}: {e}", path.display()))?;
+        let path = build.join(format!("{}.fmu", source.component.model().name));
+        write_fmu(&path, source, &binary).map_err(|e| format!("{}: {e}", path.display()))?;
         println!("packaged {}", path.display());
         paths.push(path);
     }
     Ok(paths)
 }
 
-fn write_fmu(path: &PathBuf, source: &Source, binary: &[u8]) -> Result<(), String> {
-    let variables = interface::variables(&source.train);
-    let name = &source.train.name;
+fn write_fmu(path: &PathBuf, mut source: Source, binary: &[u8]) -> Result<(), String> {
+    let equations = source.component.equations().map_err(|e| e.to_string())?.clone();
+    let component = &source.component;
+    let name = &component.model().name;
     let file = std::fs::File::create(path).map_err(|e| e.to_string())?;
     let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    let xml = model_description(&source.train, &variables);
-    let html = documentation(&source.train, &variables, &source.text);
+    let xml = model_description(component.model(), component.variables());
+    let html = documentation(component.model(), &equations, component.variables(), &source.text);
     let mut entries: Vec<(String, &[u8])> = vec![
         ("modelDescription.xml".into(), xml.as_bytes()),
         (format!("binaries/linux64/{name}.so"), binary),
@@ -104,9 +109,9 @@ pub fn write_model_descriptions() -> Result<(), String> {
     let folder = root().join("modelDescription");
     std::fs::create_dir_all(&folder).map_err(|e| e.to_string())?;
     for name in PRESET_NAMES {
-        let train = Train::from_toml(preset_text(name).expect("listed preset"), name).map_err(|e| e.to_string())?;
         let path = folder.join(format!("{name}.xml"));
-        std::fs::write(&path, model_description(&train, &interface::variables(&train))).map_err(|e| format!("{}: {e}", path.display()))?;
+        let component = preset_source(name)?.component;
+        std::fs::write(&path, model_description(component.model(), component.variables())).map_err(|e| format!("{}: {e}", path.display()))?;
         println!("wrote {}", path.display());
     }
     Ok(())

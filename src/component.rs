@@ -1,0 +1,301 @@
+//! A gear-train model behind the FMU interface: the parameters (a resolved `Model`), the
+//! inputs, the variable table and the running `Simulation`, addressed by value reference. The
+//! FMI layer drives it; it knows the FMI state machine no more than the physics does.
+//!
+//! The parameters and the assembled equations are shared (`Arc`) with the FMU states taken of
+//! it; a state is the run state and the inputs beside those, not a copy of them.
+
+use crate::error::{Error, Result, ValueRule};
+use crate::interface::{self, Binding, Causality, ValueType, Variable};
+use crate::model::parameters::Presence;
+use crate::model::Model;
+use crate::simulation::{Equations, RunState, Simulation};
+use crate::snapshot::Reader;
+use std::sync::Arc;
+
+pub struct Component {
+    /// The model as its file resolved it: for a reset, and the base of serialized states.
+    original: Arc<Model>,
+    /// The current parameters.
+    model: Arc<Model>,
+    variables: Arc<[Variable]>,
+    /// The assembled equations of `model`; None after a parameter changed.
+    equations: Option<Arc<Equations>>,
+    /// The inputs of every port and their rates, SI, until the simulation takes them over.
+    inputs: Vec<f64>,
+    input_rates: Vec<f64>,
+    /// Built from the current parameters and inputs and initialised at `start_time`; None
+    /// when a parameter or an input changed before the first step.
+    simulation: Option<Simulation>,
+    start_time: f64,
+    stepped: bool,
+}
+
+/// A saved component: shared parameters and equations, and the inputs and run state.
+#[derive(Clone)]
+pub struct ComponentState {
+    model: Arc<Model>,
+    equations: Option<Arc<Equations>>,
+    inputs: Vec<f64>,
+    input_rates: Vec<f64>,
+    start_time: f64,
+    stepped: bool,
+    run: Option<RunState>,
+}
+
+impl Component {
+    /// A component of a resolved model; refuses one that does not assemble.
+    pub fn new(model: Model) -> Result<Component> {
+        let equations = Arc::new(Equations::new(&model)?);
+        let variables: Arc<[Variable]> = interface::variables(&model, &equations).into();
+        let model = Arc::new(model);
+        Ok(Component::with(model.clone(), model, variables, Some(equations)))
+    }
+
+    /// The component of a gear-train file; every refusal names the file.
+    pub fn from_file(path: &std::path::Path) -> Result<Component> {
+        Model::from_file(path).and_then(Component::new).map_err(|e| e.in_file(&path.display().to_string()))
+    }
+
+    fn with(original: Arc<Model>, model: Arc<Model>, variables: Arc<[Variable]>, equations: Option<Arc<Equations>>) -> Component {
+        let inputs: Vec<f64> = model.ports.values().map(|p| p.start_input()).collect();
+        let input_rates = vec![0.0; inputs.len()];
+        Component { original, model, variables, equations, inputs, input_rates, simulation: None, start_time: 0.0, stepped: false }
+    }
+
+    /// The component as it was made: parameters, inputs and time of its file.
+    pub fn reset(&mut self) {
+        let equations = (*self.original == *self.model).then(|| self.equations.clone()).flatten();
+        *self = Component::with(self.original.clone(), self.original.clone(), self.variables.clone(), equations);
+    }
+
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    pub fn variables(&self) -> &[Variable] {
+        &self.variables
+    }
+
+    pub fn variable(&self, vr: u32) -> Result<&Variable> {
+        self.variables.get(vr as usize).ok_or(Error::UnknownVariable { reference: vr, count: self.variables.len() })
+    }
+
+    /// The interface fingerprint of modelDescription.xml.
+    pub fn guid(&self) -> String {
+        interface::guid(&self.model, &self.variables)
+    }
+
+    pub fn set_start_time(&mut self, t0: f64) {
+        self.start_time = t0;
+        self.simulation = None;
+    }
+
+    /// The assembled equations of the current parameters.
+    pub fn equations(&mut self) -> Result<&Arc<Equations>> {
+        if self.equations.is_none() {
+            self.equations = Some(Arc::new(Equations::new(&self.model)?));
+        }
+        Ok(self.equations.as_ref().expect("just built"))
+    }
+
+    /// Builds and initialises the simulation if parameters or inputs changed since.
+    pub fn prepare(&mut self) -> Result<&mut Simulation> {
+        if self.simulation.is_none() {
+            let mut sim = Simulation::of(self.equations()?.clone());
+            for (p, (&value, &rate)) in self.inputs.iter().zip(&self.input_rates).enumerate() {
+                sim.set_port_input(p, value);
+                sim.set_port_input_rate(p, rate);
+            }
+            sim.initialize(self.start_time)?;
+            self.simulation = Some(sim);
+        }
+        Ok(self.simulation.as_mut().expect("just built"))
+    }
+
+    pub fn time(&self) -> f64 {
+        self.simulation.as_ref().map_or(self.start_time, Simulation::time)
+    }
+
+    /// One communication step of h; a step refused before it runs (`Error::refuses_step`)
+    /// leaves everything as it was.
+    pub fn step(&mut self, h: f64) -> Result<()> {
+        self.prepare()?.step(h)?;
+        self.stepped = true;
+        self.input_rates.iter_mut().for_each(|r| *r = 0.0);
+        Ok(())
+    }
+
+    /// The value a variable admits: finite, within its bound, whole for an Integer.
+    fn check(v: &Variable, value: f64) -> Result<()> {
+        let refuse = |rule| Err(Error::Value { variable: v.name.clone(), value, rule });
+        if !value.is_finite() {
+            return refuse(ValueRule::Finite);
+        }
+        if !v.bound.admits(value) {
+            return refuse(ValueRule::Within(v.bound));
+        }
+        if v.value_type == ValueType::Integer && value.fract() != 0.0 {
+            return refuse(ValueRule::Integer);
+        }
+        Ok(())
+    }
+
+    /// Sets a parameter or an input (SI); a refused value changes nothing.
+    pub fn set(&mut self, vr: u32, value: f64) -> Result<()> {
+        let v = self.variable(vr)?;
+        let binding = v.binding;
+        match binding {
+            Binding::Parameter(p) => {
+                Self::check(v, value)?;
+                Arc::make_mut(&mut self.model).set_parameter(p, value);
+                self.equations = None;
+                self.simulation = None;
+            }
+            Binding::PortInput(port) => {
+                Self::check(v, value)?;
+                self.inputs[port.0] = value;
+                match &mut self.simulation {
+                    Some(sim) if self.stepped => sim.set_port_input(port.0, value),
+                    _ => self.simulation = None,
+                }
+            }
+            Binding::Output(..) | Binding::Calculated(..) | Binding::Derived(_) => {
+                let kind = if v.causality == Causality::Output { "an output" } else { "a calculated parameter" };
+                return Err(Error::NotSettable { variable: v.name.clone(), reason: format!("is {kind} and cannot be set") });
+            }
+        }
+        Ok(())
+    }
+
+    /// Sets the time derivative of an input over the next step (first order); it holds until
+    /// that step, whatever is built in between.
+    pub fn set_input_rate(&mut self, vr: u32, rate: f64) -> Result<()> {
+        let v = self.variable(vr)?;
+        let Binding::PortInput(port) = v.binding else {
+            return Err(Error::NotSettable { variable: v.name.clone(), reason: "is not an input: only inputs take derivatives".into() });
+        };
+        if !rate.is_finite() {
+            return Err(Error::Value { variable: format!("the derivative of {}", v.name), value: rate, rule: ValueRule::Finite });
+        }
+        self.input_rates[port.0] = rate;
+        if let Some(sim) = &mut self.simulation {
+            sim.set_port_input_rate(port.0, rate);
+        }
+        Ok(())
+    }
+
+    /// The value of any variable (SI); outputs build and initialise the simulation, calculated
+    /// parameters the equations.
+    pub fn get(&mut self, vr: u32) -> Result<f64> {
+        let v = self.variable(vr)?;
+        let (binding, name) = (v.binding, v.name.clone());
+        let cannot = |cause: Error| Error::CannotCompute { variable: name.clone(), cause: Box::new(cause) };
+        match binding {
+            Binding::Parameter(p) => match self.model.parameter(p) {
+                Presence::Given(value) => Ok(value),
+                _ => unreachable!("a parameter variable is given"),
+            },
+            Binding::PortInput(port) => Ok(self.simulation.as_ref().map_or(self.inputs[port.0], |s| s.port_input(port.0))),
+            Binding::Derived(p) => {
+                let equations = self.equations().map_err(cannot)?.clone();
+                Ok(interface::derived_value(&equations, &self.model, p))
+            }
+            Binding::Calculated(row, i) => {
+                let equations = self.equations().map_err(cannot)?.clone();
+                Ok((row.value)(&equations, &self.model, i))
+            }
+            Binding::Output(row, i) => {
+                let sim = self.prepare().map_err(cannot)?;
+                Ok((row.value)(sim, i))
+            }
+        }
+    }
+}
+
+/// FMU states: saved in memory, and as numbers.
+impl Component {
+    pub fn save(&self) -> ComponentState {
+        ComponentState {
+            model: self.model.clone(),
+            equations: self.equations.clone(),
+            inputs: self.inputs.clone(),
+            input_rates: self.input_rates.clone(),
+            start_time: self.start_time,
+            stepped: self.stepped,
+            run: self.simulation.as_ref().map(|s| s.run_state().clone()),
+        }
+    }
+
+    pub fn restore(&mut self, state: &ComponentState) {
+        self.model = state.model.clone();
+        self.equations = state.equations.clone();
+        self.inputs.clone_from(&state.inputs);
+        self.input_rates.clone_from(&state.input_rates);
+        self.start_time = state.start_time;
+        self.stepped = state.stepped;
+        self.simulation = match (&state.run, &state.equations) {
+            (Some(run), Some(equations)) => match self.simulation.take() {
+                Some(mut sim) if Arc::ptr_eq(sim.equations(), equations) => {
+                    sim.restore(run);
+                    Some(sim)
+                }
+                _ => Some(Simulation::restored(equations.clone(), run.clone())),
+            },
+            _ => None,
+        };
+    }
+
+    /// A saved state as numbers: the given parameters, the inputs and their rates, the start
+    /// time, and the run state. `from_numbers` on a component of the same file restores it.
+    pub fn to_numbers(state: &ComponentState) -> Vec<f64> {
+        let mut out: Vec<f64> = state.model.all_parameters().into_iter().filter_map(|p| if let Presence::Given(v) = state.model.parameter(p) { Some(v) } else { None }).collect();
+        out.extend(&state.inputs);
+        out.extend(&state.input_rates);
+        out.extend([state.start_time, f64::from(u8::from(state.stepped)), f64::from(u8::from(state.run.is_some()))]);
+        if let Some(run) = &state.run {
+            run.save(&mut out);
+        }
+        out
+    }
+
+    pub fn from_numbers(&self, numbers: &[f64]) -> Result<ComponentState> {
+        let mut r = Reader::new(numbers);
+        let mut model = (*self.original).clone();
+        for p in model.all_parameters() {
+            if let Presence::Given(_) = model.parameter(p) {
+                let value = r.number()?;
+                let info = crate::model::parameters::info_of(p);
+                if !(value.is_finite() && info.bound().admits(value)) {
+                    return Err(Error::SavedState { reason: format!("the state holds {} = {value}, outside its bound", model.parameter_name(p)) });
+                }
+                model.set_parameter(p, value);
+            }
+        }
+        let mut inputs = self.inputs.clone();
+        let mut input_rates = self.input_rates.clone();
+        r.fill(&mut inputs)?;
+        r.fill(&mut input_rates)?;
+        let start_time = r.number()?;
+        let stepped = r.number()? != 0.0;
+        let has_run = r.number()? != 0.0;
+        let model = if model == *self.model { self.model.clone() } else { Arc::new(model) };
+        let mut equations = if Arc::ptr_eq(&model, &self.model) { self.equations.clone() } else { None };
+        let run = if has_run {
+            let built = match &equations {
+                Some(e) => e.clone(),
+                None => Arc::new(Equations::new(&model).map_err(|e| Error::SavedState { reason: format!("the state's parameters do not form a valid gear train: {e}") })?),
+            };
+            let mut sim = Simulation::of(built.clone());
+            sim.load(&mut r)?;
+            equations = Some(built);
+            Some(sim.run_state().clone())
+        } else {
+            None
+        };
+        if !r.finished() {
+            return Err(Error::SavedState { reason: "the state holds more numbers than this model has".into() });
+        }
+        Ok(ComponentState { model, equations, inputs, input_rates, start_time, stepped, run })
+    }
+}

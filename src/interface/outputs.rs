@@ -1,0 +1,195 @@
+//! The outputs: one row per quantity, with its unit and its evaluation on the running
+//! simulation; one variable per row and entity (port, mesh, bearing, member, ...).
+
+use super::{Binding, Causality, Variable};
+use crate::model::{BeamId, BearingId, BrakeId, ClutchId, Member, MemberId, Model, PortId};
+use crate::physics::assembly::{Axis, Dof};
+use crate::simulation::Simulation;
+use crate::train::Drive;
+use crate::units::Unit;
+
+/// An output quantity of one kind of entity.
+pub struct OutputRow {
+    pub key: &'static str,
+    /// The description of the entity's variable.
+    pub describe: fn(&Model, usize) -> String,
+    pub unit: Unit,
+    pub display_unit: Option<&'static str>,
+    pub integer: bool,
+    /// Its value now (SI), on entity `index`.
+    pub value: fn(&Simulation, usize) -> f64,
+}
+
+impl std::fmt::Debug for OutputRow {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "OutputRow({})", self.key)
+    }
+}
+
+const UM: Option<&str> = Some("um");
+const KN: Option<&str> = Some("kN");
+
+macro_rules! row {
+    ($key:literal, $describe:expr, $unit:expr, $display:expr, $value:expr) => {
+        OutputRow { key: $key, describe: $describe, unit: $unit, display_unit: $display, integer: false, value: $value }
+    };
+}
+
+static PORT_TORQUE: OutputRow = row!(
+    "torque",
+    |m, p| format!("torque the port shaft applies to the train at {}, positive in the running direction", m.ports[PortId(p)].name),
+    Unit::NewtonMetre,
+    None,
+    |s, p| s.port_torque(p)
+);
+static PORT_SPEED: OutputRow =
+    row!("speed", |m, p| format!("speed of port node {}", m.ports[PortId(p)].name), Unit::RadianPerSecond, Some("rpm"), |s, p| s.port_speed(p));
+static PORT_ANGLE: OutputRow = row!("angle", |m, p| format!("angle of port node {}", m.ports[PortId(p)].name), Unit::Radian, Some("deg"), |s, p| s.port_angle(p));
+
+static MESH: [OutputRow; 8] = [
+    row!("dte", |_, _| "dynamic transmission error along the tooth normal, v^T q".into(), Unit::Metre, UM, |s, m| s.mesh(m).dte),
+    row!("force", |_, _| "dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt".into(), Unit::Newton, KN, |s, m| s.mesh(m).force),
+    row!("stiffness", |_, _| "mesh stiffness k(phi) now".into(), Unit::NewtonPerMetre, None, |s, m| s.mesh(m).stiffness),
+    row!("ste", |_, _| "static transmission error e(phi) now".into(), Unit::Metre, UM, |s, m| s.mesh(m).ste),
+    row!("dte_rms", |_, _| "RMS of dte over the last communication step".into(), Unit::Metre, UM, |s, m| s.mesh_statistics(m).dte_rms()),
+    row!("dte_pp", |_, _| "peak-to-peak of dte over the last communication step".into(), Unit::Metre, UM, |s, m| s.mesh_statistics(m).dte_peak_to_peak()),
+    OutputRow {
+        key: "contact",
+        describe: |_, _| "flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks".into(),
+        unit: Unit::One,
+        display_unit: None,
+        integer: true,
+        value: |s, m| s.mesh(m).contact,
+    },
+    row!("force_max", |_, _| "largest tooth force over the last communication step".into(), Unit::Newton, KN, |s, m| s.mesh_statistics(m).force_max()),
+];
+
+static BEARING: [OutputRow; 3] = [
+    row!("fx", |m, b| format!("force bearing {} transmits to the housing along x", m.bearings[BearingId(b)].name), Unit::Newton, KN, |s, b| s.bearing_force(b, Axis::X)),
+    row!("fy", |m, b| format!("force bearing {} transmits to the housing along y", m.bearings[BearingId(b)].name), Unit::Newton, KN, |s, b| s.bearing_force(b, Axis::Y)),
+    row!("fz", |m, b| format!("force bearing {} transmits to the housing along z", m.bearings[BearingId(b)].name), Unit::Newton, KN, |s, b| s.bearing_force(b, Axis::Z)),
+];
+
+/// "gear g" or "carrier c", and whether the member's body translates in a carrier frame.
+fn member_words(model: &Model, m: usize) -> (String, &'static str) {
+    let member = MemberId(m);
+    let name = model.member_name(member);
+    let (kind, planet) = match model.member(member) {
+        Member::Gear(g) => ("gear", model.gears[g].planet_of.is_some()),
+        Member::Carrier(_) => ("carrier", false),
+    };
+    let in_set = model.sets.values().any(|s| model.gears[s.sun].name == name || model.gears[s.ring].name == name || s.carrier == name);
+    (format!("{kind} {name}"), if in_set || planet { " in the carrier frame" } else { "" })
+}
+
+static MEMBER: [OutputRow; 4] = [
+    row!(
+        "x",
+        |m, i| {
+            let (who, frame) = member_words(m, i);
+            format!("translation of the body of {who} along x{frame}")
+        },
+        Unit::Metre,
+        UM,
+        |s, i| s.gear_translation(i, Axis::X)
+    ),
+    row!(
+        "y",
+        |m, i| {
+            let (who, frame) = member_words(m, i);
+            format!("translation of the body of {who} along y{frame}")
+        },
+        Unit::Metre,
+        UM,
+        |s, i| s.gear_translation(i, Axis::Y)
+    ),
+    row!(
+        "z",
+        |m, i| {
+            let (who, frame) = member_words(m, i);
+            format!("translation of the body of {who} along z{frame}")
+        },
+        Unit::Metre,
+        UM,
+        |s, i| s.gear_translation(i, Axis::Z)
+    ),
+    row!("speed", |m, i| format!("speed of {}", member_words(m, i).0), Unit::RadianPerSecond, Some("rpm"), |s, i| s.gear_speed(i)),
+];
+
+static CLUTCH: OutputRow = row!(
+    "torque",
+    |m, c| {
+        let clutch = &m.clutches[ClutchId(c)];
+        let [a, b] = clutch.members.map(|x| m.member_name(x));
+        format!("torque clutch {} transmits from {a} to {b} (0 while open)", clutch.name)
+    },
+    Unit::NewtonMetre,
+    None,
+    |s, c| s.clutch_torque(c)
+);
+
+static BRAKE: OutputRow = row!(
+    "torque",
+    |m, b| {
+        let brake = &m.brakes[BrakeId(b)];
+        format!("torque brake {} takes from {} to the housing (0 while open)", brake.name, m.member_name(brake.member))
+    },
+    Unit::NewtonMetre,
+    None,
+    |s, b| s.brake_torque(b)
+);
+
+static BEAM: [OutputRow; 2] = [
+    row!("angle", |_, _| "tilt of the balance beam".into(), Unit::Radian, Some("deg"), |s, b| s.coordinate(Dof::BeamTilt(BeamId(b)))),
+    row!("z", |_, _| "axial translation of the balance beam".into(), Unit::Metre, UM, |s, b| s.coordinate(Dof::BeamTranslation(BeamId(b)))),
+];
+
+static STAGE: [OutputRow; 2] = [
+    row!(
+        "load_sharing",
+        |_, _| "load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)".into(),
+        Unit::One,
+        None,
+        |s, i| s.stage(i).coefficient()
+    ),
+    row!(
+        "load_sharing_period",
+        |_, _| "N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)".into(),
+        Unit::One,
+        None,
+        |s, i| s.stage(i).last_period()
+    ),
+];
+
+fn variable(model: &Model, owner: &str, row: &'static OutputRow, index: usize) -> Variable {
+    Variable::new(format!("{owner}.{}", row.key), (row.describe)(model, index), Binding::Output(row, index), Causality::Output, row.unit, row.display_unit, row.integer)
+}
+
+/// A port's outputs after its input: the torque of a speed-driven port or the speed of a
+/// torque-driven one, and its angle.
+pub fn port_outputs(model: &Model, p: PortId) -> Vec<Variable> {
+    let port = &model.ports[p];
+    let reaction = match port.drive {
+        Drive::Speed => &PORT_TORQUE,
+        Drive::Torque => &PORT_SPEED,
+    };
+    vec![variable(model, &port.name, reaction, p.0), variable(model, &port.name, &PORT_ANGLE, p.0)]
+}
+
+/// The outputs of meshes, bearings, members, clutches, brakes, beams and stages.
+pub fn outputs(model: &Model) -> Vec<Variable> {
+    let mut out = Vec::new();
+    let mut add = |names: Vec<String>, rows: &'static [OutputRow]| {
+        for (i, name) in names.iter().enumerate() {
+            out.extend(rows.iter().map(|row| variable(model, name, row, i)));
+        }
+    };
+    add(model.meshes.values().map(|m| m.name.clone()).collect(), &MESH);
+    add(model.bearings.values().map(|b| b.name.clone()).collect(), &BEARING);
+    add(model.members().map(|m| model.member_name(m).to_string()).collect(), &MEMBER);
+    add(model.clutches.values().map(|c| c.name.clone()).collect(), std::slice::from_ref(&CLUTCH));
+    add(model.brakes.values().map(|b| b.name.clone()).collect(), std::slice::from_ref(&BRAKE));
+    add(model.beams.values().map(|b| b.name.clone()).collect(), &BEAM);
+    add(model.stages.values().map(|s| s.name.clone()).collect(), &STAGE);
+    out
+}

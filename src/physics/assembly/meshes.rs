@@ -1,0 +1,195 @@
+//! Meshes as rank-one elements along the tooth normal (seed 000 eq. 4-6, seed 001 eq. 5): the
+//! mesh deflection delta = v^T u - e(phi), with the mesh phase phi following the bodies' angles;
+//! a planetary set's meshes in the frame of its carrier, where its planets stand still.
+
+use super::Builder;
+use crate::error::{Error, Result};
+use crate::model::{GearId, MeshId};
+use crate::physics::excitation::MeshExcitation;
+use crate::physics::geometry::MeshGeometry;
+use crate::physics::mesh::{MeshKind, NormalFrame};
+use crate::train::{Hand, LineOfAction};
+use std::f64::consts::PI;
+
+/// A mesh as a rank-one element: delta = v^T u - e(phi) along the tooth normal.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshElement {
+    pub gears: [GearId; 2],
+    pub kind: MeshKind,
+    pub geometry: MeshGeometry,
+    pub excitation: MeshExcitation,
+    /// Nonzero entries of v (coordinate index, coefficient).
+    pub v: Vec<(usize, f64)>,
+    /// Unit normal (global x, y, z) of the force the first gear exerts on the second.
+    pub normal: [f64; 3],
+    /// Viscous mesh damping c = 2 zeta sqrt(k_mean m_eq), N s/m.
+    pub damping: f64,
+    /// Mesh phase phi = cycles_per_theta Theta + sum_j w_j u_j + phase (cycles): z_a theta_a /
+    /// (2 pi) of the driving gear, or z s (phi_g - phi_c) / (2 pi) of a planetary set's sun or
+    /// ring against its carrier; (coordinate, w_j) per rotation and the rigid-body rate >= 0.
+    pub phase_terms: Vec<(usize, f64)>,
+    pub cycles_per_theta: f64,
+    /// Phase offset, cycles.
+    pub phase: f64,
+    /// Clearance along the tooth normal, m (0: always in contact).
+    pub backlash: f64,
+}
+
+impl MeshElement {
+    /// Mesh phase phi (cycles) and its rate (cycles/s) at reference angle/speed Theta, Omega.
+    pub fn phase(&self, theta: f64, omega: f64, u: &[f64], du: &[f64]) -> (f64, f64) {
+        let (mut phi, mut rate) = (self.cycles_per_theta * theta + self.phase, self.cycles_per_theta * omega);
+        for &(i, w) in &self.phase_terms {
+            phi += w * u[i];
+            rate += w * du[i];
+        }
+        (phi, rate)
+    }
+
+    /// v^T x.
+    pub fn project(&self, x: &[f64]) -> f64 {
+        self.v.iter().map(|&(i, c)| c * x[i]).sum()
+    }
+
+    /// Torque on the driving gear per unit normal tooth force: r_b,a cos(beta_b).
+    pub fn driving_torque_per_force(&self) -> f64 {
+        self.geometry.base_radius[0] * self.geometry.base_helix_angle.cos()
+    }
+}
+
+/// A mesh's kind, geometry and mean stiffness (given, or ISO 6336-1), checked.
+pub(super) struct MeshBasis {
+    pub kind: MeshKind,
+    pub geometry: MeshGeometry,
+    pub k_mean: f64,
+}
+
+impl Builder<'_> {
+    /// The kind, geometry and mean stiffness of every mesh, with the checks of its kind.
+    pub(super) fn mesh_bases(model: &crate::model::Model) -> Result<Vec<MeshBasis>> {
+        model
+            .meshes
+            .values()
+            .map(|m| {
+                let entry = || format!("mesh '{}'", m.name);
+                let kind = MeshKind::of(model, m).map_err(|e| Error::invalid(entry(), e))?;
+                let physics = kind.physics();
+                physics.check(model, m).map_err(|e| Error::invalid(entry(), e))?;
+                let [a, b] = m.gears.map(|g| &model.gears[g]);
+                let geometry = physics.geometry(a, b, m.center_distance).map_err(|e| Error::invalid(entry(), e))?;
+                let k_mean = m.k_mean.or_else(|| physics.iso_stiffness(a, b, &geometry)).expect("a kind without ISO stiffness requires k_mean");
+                Ok(MeshBasis { kind, geometry, k_mean })
+            })
+            .collect()
+    }
+
+    /// Velocities relative to the frame of a mesh (the housing, or its carrier): the sense of
+    /// each gear there.
+    fn relative_sense(&self, mesh: MeshId, gear: GearId) -> f64 {
+        let frame = self.model.meshes[mesh].planet_of.map_or(0.0, |p| self.kinematics.rate(self.model.carrier_member(p.set)));
+        if self.kinematics.rate(gear.into()) - frame < 0.0 {
+            -1.0
+        } else {
+            1.0
+        }
+    }
+
+    pub(super) fn meshes(&mut self, bases: Vec<MeshBasis>) -> Result<()> {
+        for (basis, (id, m)) in bases.into_iter().zip(self.model.meshes.iter()) {
+            let [a, b] = m.gears;
+            let physics = basis.kind.physics();
+            let geom = &basis.geometry;
+            let sense_a = self.relative_sense(id, a);
+            let psi = self.model.angle(&m.installation_angle).map_err(|e| Error::invalid(format!("mesh '{}'", m.name), format!("installation_angle_deg {e}")))?;
+            let frame = NormalFrame {
+                installation_angle: psi,
+                sense: sense_a,
+                pressure_angle: match m.line_of_action {
+                    LineOfAction::PressureAngle => geom.working_pressure_angle,
+                    LineOfAction::Tangential => 0.0,
+                },
+                base_helix_angle: geom.base_helix_angle,
+                hand: match self.model.gears[a].hand {
+                    Some(Hand::Right) => 1.0,
+                    Some(Hand::Left) => -1.0,
+                    None => 0.0,
+                },
+                driving_axis: self.model.gears[a].axis,
+            };
+            let normal = physics.tooth_normal(&frame);
+            let v = self.mesh_vector(m.gears, geom, sense_a, -physics.relative_sense(self.model, m), normal);
+            let (phase_terms, cycles_per_theta, spacing) = self.mesh_phase(id);
+            // m_eq = I_a I_b / (I_a r_b^2 + I_b r_a^2).
+            let (ia, ib) = (self.member_inertia[a.0], self.member_inertia[b.0]);
+            let (ra, rb) = (geom.base_radius[0], geom.base_radius[1]);
+            let m_eq = ia * ib / (ia * rb * rb + ib * ra * ra);
+            let excitation = MeshExcitation::new(m, geom, basis.k_mean);
+            let phase = self.model.angle(&m.phase).map_err(|e| Error::invalid(format!("mesh '{}'", m.name), format!("phase_deg {e}")))?;
+            self.meshes.push(MeshElement {
+                gears: m.gears,
+                kind: basis.kind,
+                damping: super::element_damping(m.damping_ratio, excitation.mean_stiffness(excitation.waveforms()), m_eq),
+                excitation,
+                v,
+                normal,
+                phase_terms,
+                cycles_per_theta,
+                phase: phase / (2.0 * PI) + spacing,
+                geometry: basis.geometry,
+                backlash: m.backlash,
+            });
+        }
+        Ok(())
+    }
+
+    /// v of delta = cos(beta_b) s_a (r_b,a phi_a + f r_b,b phi_b) + n . (x_a - x_b) in physical
+    /// angles phi = sense * theta: s_a the driving gear's sense in the mesh frame, f the flank
+    /// sign of the kind (+1 external, -1 internal, -s face).
+    fn mesh_vector(&self, [a, b]: [GearId; 2], geom: &MeshGeometry, sense_a: f64, flank_sign: f64, normal: [f64; 3]) -> Vec<(usize, f64)> {
+        let dofs = &self.coordinates.member_dofs;
+        let cb = geom.base_helix_angle.cos();
+        let mut v = vec![
+            (dofs[a.0].rotation, cb * sense_a * geom.base_radius[0] * self.kinematics.sense[a.0]),
+            (dofs[b.0].rotation, cb * sense_a * flank_sign * geom.base_radius[1] * self.kinematics.sense[b.0]),
+        ];
+        for axis in 0..3 {
+            if normal[axis] != 0.0 {
+                if let Some(i) = dofs[a.0].translation[axis] {
+                    v.push((i, normal[axis]));
+                }
+                if let Some(i) = dofs[b.0].translation[axis] {
+                    v.push((i, -normal[axis]));
+                }
+            }
+        }
+        v
+    }
+
+    /// The phase follows the driving gear, or in a planetary set the sun or ring turning against
+    /// the carrier: phi = z s (phi_g - phi_c) / (2 pi) + phase. The planets' meshes are shifted by
+    /// their spacing, -s z psi_n / (2 pi) cycles (equal spacing puts the n-th planet psi_n
+    /// further round). Returns the phase terms, the cycles per reference radian and the shift.
+    fn mesh_phase(&self, id: MeshId) -> (Vec<(usize, f64)>, f64, f64) {
+        let m = &self.model.meshes[id];
+        let [a, b] = m.gears;
+        let (phase_gear, spacing) = match m.planet_of {
+            Some(p) => {
+                let central = if self.model.gears[a].planet_of.is_some() { b } else { a };
+                let s = self.relative_sense(id, central);
+                (central, -s * f64::from(self.model.gears[central].teeth) * p.planet as f64 / self.model.sets[p.set].planets.len() as f64)
+            }
+            None => (a, 0.0),
+        };
+        let cycles = f64::from(self.model.gears[phase_gear].teeth) / (2.0 * PI) * self.relative_sense(id, phase_gear);
+        let mut phase_terms = vec![(self.coordinates.member_dofs[phase_gear.0].rotation, cycles * self.kinematics.sense[phase_gear.0])];
+        let frame = match m.planet_of {
+            Some(p) => {
+                let carrier = self.model.carrier_member(p.set);
+                phase_terms.push((self.coordinates.member_dofs[carrier.0].rotation, -cycles * self.kinematics.sense[carrier.0]));
+                self.kinematics.rate(carrier)
+            }
+            None => 0.0,
+        };
+        (phase_terms, cycles * (self.kinematics.rate(phase_gear.into()) - frame), spacing)
+    }
+}

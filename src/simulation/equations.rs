@@ -1,0 +1,100 @@
+//! What every run of one parameter set shares, immutable: the assembled equations, their
+//! natural modes, the integrator's error weights and the names that messages use.
+
+use crate::error::{Error, Result};
+use crate::model::{Member, MeshId, Model};
+use crate::physics::assembly::{Assembly, Dof};
+use crate::physics::geometry;
+use crate::physics::modal::{mode_energy, natural_modes, Mode, ModeEnergy};
+use crate::solver::Method;
+
+/// Displacement scale of the error control, m: errors are controlled relative to
+/// max(|u|, this) along the line of action (1 um, the scale of a transmission-error ripple).
+const DISPLACEMENT_SCALE: f64 = 1e-6;
+
+/// Natural frequencies above this are not gear-train dynamics but a mistyped mass or
+/// stiffness; the integrator's step would follow them to a standstill.
+const MAX_NATURAL_FREQUENCY: f64 = 1e6;
+
+#[derive(Debug, Clone)]
+pub struct Equations {
+    pub assembly: Assembly,
+    /// The elastic modes of the mean-stiffness system, ascending.
+    pub modes: Vec<Mode>,
+    /// Where each mode's energy sits (same order as `modes`).
+    pub mode_energies: Vec<ModeEnergy>,
+    /// Error weight per component of [u, u'].
+    pub error_scale: Vec<f64>,
+    /// The most harmonics of any mesh's excitation, which the step must resolve.
+    pub harmonics: usize,
+    pub method: Method,
+    pub tolerance: f64,
+    /// Per stage, its meshes.
+    pub stages: Vec<Vec<MeshId>>,
+    pub mesh_names: Vec<String>,
+    pub port_names: Vec<String>,
+    /// Per port, its start speed, rad/s (the reference speed of a train without a speed port),
+    /// and the start value of its input (speed or torque).
+    pub start_speeds: Vec<f64>,
+    pub start_inputs: Vec<f64>,
+}
+
+/// The radius that turns a member's rotation into a length: a gear's reference radius, a
+/// carrier's radius.
+fn member_radius(model: &Model, assembly: &Assembly, member: crate::model::MemberId) -> f64 {
+    match model.member(member) {
+        Member::Carrier(s) => assembly.carrier_radius[s.0],
+        Member::Gear(g) => 0.5 * geometry::reference_diameter(&model.gears[g]),
+    }
+}
+
+impl Equations {
+    /// Assembles a resolved model; refuses one whose geometry, kinematics or natural
+    /// frequencies do not form a gear train.
+    pub fn new(model: &Model) -> Result<Equations> {
+        let assembly = Assembly::new(model)?;
+        let modes = natural_modes(&assembly);
+        if let Some(highest) = modes.last().filter(|m| m.frequency > MAX_NATURAL_FREQUENCY) {
+            return Err(Error::invalid(
+                "train",
+                format!(
+                    "the highest natural frequency is {:.3e} Hz, above {MAX_NATURAL_FREQUENCY:e} Hz: some mass or inertia is far too small for its stiffnesses",
+                    highest.frequency
+                ),
+            ));
+        }
+        let mode_energies = modes.iter().map(|m| mode_energy(&assembly, m, model)).collect();
+        let n = assembly.dimension();
+        let omega_max = 2.0 * std::f64::consts::PI * modes.last().map_or(1.0, |m| m.frequency.max(1.0));
+        let mut error_scale = vec![0.0; 2 * n];
+        for (i, dof) in assembly.dofs.iter().enumerate() {
+            let length_per_unit = match *dof {
+                Dof::Rotation(m) => member_radius(model, &assembly, m),
+                Dof::PortRotation(p) => member_radius(model, &assembly, model.ports[p].member),
+                Dof::Translation(..) | Dof::BeamTranslation(_) => 1.0,
+                Dof::BeamTilt(b) => model.beams[b].arm,
+            };
+            error_scale[i] = DISPLACEMENT_SCALE / length_per_unit;
+            error_scale[n + i] = omega_max * DISPLACEMENT_SCALE / length_per_unit;
+        }
+        Ok(Equations {
+            harmonics: assembly.meshes.iter().map(|m| m.excitation.harmonics()).max().unwrap_or(1),
+            modes,
+            mode_energies,
+            error_scale,
+            method: model.solver.method,
+            tolerance: model.solver.tolerance,
+            stages: model.stages.values().map(|s| s.meshes.clone()).collect(),
+            mesh_names: model.meshes.values().map(|m| m.name.clone()).collect(),
+            port_names: model.ports.values().map(|p| p.name.clone()).collect(),
+            start_speeds: model.ports.values().map(|p| p.speed).collect(),
+            start_inputs: model.ports.values().map(|p| p.start_input()).collect(),
+            assembly,
+        })
+    }
+
+    /// The highest natural frequency, Hz (1 Hz for a train without elastic modes).
+    pub fn highest_frequency(&self) -> f64 {
+        self.modes.last().map_or(1.0, |m| m.frequency.max(1.0))
+    }
+}

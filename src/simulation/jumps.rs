@@ -1,0 +1,98 @@
+//! The stiffness jumps of rectangular waves as the events of the integration (`solver::driver`):
+//! per mesh, the interval between two jumps its phase is in. The wave's level is held over the
+//! interval (evaluated at its middle), so that no internal step meets the jump whatever the
+//! small vibratory part of the phase does.
+
+use crate::physics::assembly::MeshElement;
+use crate::physics::dynamics::PortDrive;
+use crate::solver::driver::Events;
+use std::cell::Cell;
+
+/// The interval between two jumps of a mesh's stiffness that its phase is in: `level` is its
+/// middle, and `next` the phase of its end in the direction of turning (+1 or -1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JumpInterval {
+    next: f64,
+    pub level: f64,
+    direction: f64,
+}
+
+impl JumpInterval {
+    /// The interval at `phase`; a jump exactly at `phase` counts as behind.
+    fn at(jumps: &[f64], phase: f64, direction: f64) -> JumpInterval {
+        let (mut ahead, mut behind) = (f64::INFINITY, f64::INFINITY);
+        let (mut next, mut previous) = (phase, phase);
+        let base = phase.floor();
+        for k in [base - 1.0, base, base + 1.0, base + 2.0] {
+            for &f in jumps {
+                let distance = (k + f - phase) * direction;
+                if distance > 0.0 && distance < ahead {
+                    (ahead, next) = (distance, k + f);
+                } else if distance <= 0.0 && -distance < behind {
+                    (behind, previous) = (-distance, k + f);
+                }
+            }
+        }
+        JumpInterval { next, level: 0.5 * (previous + next), direction }
+    }
+
+    /// The interval after `next`.
+    fn following(self, jumps: &[f64]) -> JumpInterval {
+        JumpInterval::at(jumps, self.next, self.direction)
+    }
+
+    /// Time until the phase reaches `next`, from the phase and its rate (0 when already there;
+    /// infinite when the mesh does not move toward it).
+    fn time_to_next(self, (phase, rate): (f64, f64)) -> f64 {
+        if rate * self.direction <= 0.0 {
+            return f64::INFINITY;
+        }
+        ((self.next - phase) / rate).max(0.0)
+    }
+}
+
+/// The jumps of every mesh over one communication step.
+pub struct MeshJumps<'a> {
+    pub meshes: &'a [MeshElement],
+    pub drive: &'a PortDrive,
+    /// Per mesh whose stiffness jumps, its interval now.
+    pub intervals: &'a mut [Option<JumpInterval>],
+    /// Per mesh, the phase its wave's level is taken at (shared with the right-hand side).
+    pub levels: &'a [Cell<Option<f64>>],
+}
+
+impl MeshJumps<'_> {
+    /// Per mesh whose stiffness jumps, the interval its phase is in at the step's start, in the
+    /// direction the driving gear turns; the levels the right-hand side takes.
+    pub fn start(meshes: &[MeshElement], drive: &PortDrive, y: &[f64], intervals: &mut [Option<JumpInterval>], levels: &[Cell<Option<f64>>]) {
+        let (u, du) = y.split_at(y.len() / 2);
+        for ((m, interval), level) in meshes.iter().zip(intervals.iter_mut()).zip(levels) {
+            let jumps = m.excitation.jumps();
+            let direction = (m.cycles_per_theta * drive.omega0).signum();
+            *interval = (!jumps.is_empty() && drive.omega0 != 0.0).then(|| JumpInterval::at(jumps, m.phase(drive.theta0, drive.omega0, u, du).0, direction));
+            level.set(interval.map(|i| i.level));
+        }
+    }
+
+    /// An upper estimate of the jumps a step of length h meets at reference speeds up to
+    /// `omega` (the rigid rotation; every mesh counted, also those that jump together).
+    pub fn estimate(meshes: &[MeshElement], omega: f64, h: f64) -> f64 {
+        meshes.iter().map(|m| (m.cycles_per_theta * omega).abs() * h * m.excitation.jumps().len() as f64).sum()
+    }
+}
+
+impl Events for MeshJumps<'_> {
+    fn time_to_next(&self, t: f64, y: &[f64], due: &mut [f64]) {
+        let (u, du) = y.split_at(y.len() / 2);
+        let (theta, omega) = (self.drive.theta(t), self.drive.omega(t));
+        for ((d, m), interval) in due.iter_mut().zip(self.meshes).zip(self.intervals.iter()) {
+            *d = interval.map_or(f64::INFINITY, |i| i.time_to_next(m.phase(theta, omega, u, du)));
+        }
+    }
+
+    fn pass(&mut self, m: usize) {
+        let jumps = self.meshes[m].excitation.jumps();
+        self.intervals[m] = self.intervals[m].map(|i| i.following(jumps));
+        self.levels[m].set(self.intervals[m].map(|i| i.level));
+    }
+}

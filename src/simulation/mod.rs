@@ -1,0 +1,600 @@
+//! A running gear-train model: the fixed equations (`Equations`, shared), the state of the run
+//! (`RunState`, what an FMU state saves) and the buffers the stepping reuses. This is what the
+//! FMU steps; it knows no FMI.
+
+mod equations;
+mod equilibrium;
+mod jumps;
+mod run_state;
+
+pub use equations::Equations;
+pub use run_state::RunState;
+
+use crate::error::{Error, Result};
+use crate::model::{Model, PortId};
+use crate::physics::assembly::{Assembly, Axis, Dof};
+use crate::physics::dynamics::{mesh_state, Dynamics, MeshState, PortDrive};
+use crate::physics::excitation::Waveforms;
+use crate::physics::modal::{Mode, ModeEnergy};
+use crate::signals::{LoadSharing, StepStatistics};
+use crate::snapshot::Reader;
+use crate::solver::{driver, Solver, SolverError};
+use jumps::{JumpInterval, MeshJumps};
+use std::cell::Cell;
+use std::sync::Arc;
+
+/// Internal steps per period of the highest excited mesh harmonic, at least: a guard against
+/// steps that skip whole excitation periods; each step samples the excitation at six stages,
+/// and error control decides below it (`cargo xtask bench` measures the DTE error).
+const STEPS_PER_HARMONIC_PERIOD: f64 = 2.0;
+/// A communication step that meets more stiffness jumps than this is refused.
+const MAX_JUMP_SEGMENTS: usize = 400_000;
+/// A run is taken to grow without bound when a dynamic TE exceeds this many times the
+/// largest static TE (and 1 um): no gear pair survives that, and a linear model with
+/// parametric excitation can (seed 000, "Results and discussion").
+const RUNAWAY_FACTOR: f64 = 1e3;
+/// A communication step that needs more internal steps than this is refused (it would run
+/// for minutes) rather than started.
+const MAX_INTERNAL_STEPS: f64 = 2e6;
+
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    equations: Arc<Equations>,
+    run: RunState,
+    work: Workspace,
+}
+
+/// What the stepping reuses, rebuilt from the equations and the run state: the integrator's
+/// stages, the meshes' waveforms at their loads, and buffers.
+#[derive(Debug, Clone)]
+struct Workspace {
+    integrator: Solver,
+    waveforms: Vec<Waveforms>,
+    /// Mesh states at the latest internal step (a buffer of the step observer).
+    mesh_states: Vec<MeshState>,
+    levels: Vec<Cell<Option<f64>>>,
+    intervals: Vec<Option<JumpInterval>>,
+    due: Vec<f64>,
+    drive: PortDrive,
+}
+
+impl Workspace {
+    fn new(equations: &Equations, run: &RunState) -> Workspace {
+        let meshes = &equations.assembly.meshes;
+        let mut integrator = Solver::new(equations.method, equations.tolerance);
+        integrator.set_history(run.integrator);
+        Workspace {
+            integrator,
+            waveforms: meshes.iter().zip(&run.table_torque).map(|(m, &torque)| m.excitation.waveforms_at(torque)).collect(),
+            mesh_states: Vec::with_capacity(meshes.len()),
+            levels: vec![Cell::new(None); meshes.len()],
+            intervals: vec![None; meshes.len()],
+            due: vec![f64::INFINITY; meshes.len()],
+            drive: PortDrive::default(),
+        }
+    }
+}
+
+impl Simulation {
+    /// Assembles a resolved model, with the ports' start values as inputs.
+    pub fn new(model: &Model) -> Result<Simulation> {
+        Ok(Simulation::of(Arc::new(Equations::new(model)?)))
+    }
+
+    /// A simulation of assembled equations, with the ports' start values as inputs, not yet
+    /// initialised.
+    pub fn of(equations: Arc<Equations>) -> Simulation {
+        let asm = &equations.assembly;
+        let n = asm.dimension();
+        let ports = equations.start_speeds.len();
+        let port_input: Vec<f64> = equations.start_inputs.clone();
+        let reference = asm.kinematics.reference_port;
+        let speed_input = asm.speed_ports.iter().find(|sp| sp.port.0 == reference).map(|sp| port_input[sp.port.0]);
+        let run = RunState {
+            time: 0.0,
+            theta: 0.0,
+            theta_compensation: 0.0,
+            omega: speed_input.unwrap_or(equations.start_speeds[reference]),
+            port_input,
+            port_input_rate: vec![0.0; ports],
+            speed_offset: vec![0.0; asm.speed_ports.len()],
+            state: vec![0.0; 2 * n],
+            integrator: Default::default(),
+            statistics: vec![StepStatistics::default(); asm.meshes.len()],
+            stages: equations.stages.iter().map(|meshes| LoadSharing::new(meshes.iter().map(|m| m.0).collect())).collect(),
+            table_torque: vec![0.0; asm.meshes.len()],
+            runaway_limit: f64::INFINITY,
+        };
+        let work = Workspace::new(&equations, &run);
+        Simulation { equations, run, work }
+    }
+
+    /// A simulation of these equations in a saved run state.
+    pub fn restored(equations: Arc<Equations>, run: RunState) -> Simulation {
+        let work = Workspace::new(&equations, &run);
+        Simulation { equations, run, work }
+    }
+
+    pub fn equations(&self) -> &Arc<Equations> {
+        &self.equations
+    }
+
+    pub fn assembly(&self) -> &Assembly {
+        &self.equations.assembly
+    }
+
+    pub fn modes(&self) -> &[Mode] {
+        &self.equations.modes
+    }
+
+    pub fn mode_energies(&self) -> &[ModeEnergy] {
+        &self.equations.mode_energies
+    }
+
+    pub fn run_state(&self) -> &RunState {
+        &self.run
+    }
+
+    /// Takes a saved run state of the same equations.
+    pub fn restore(&mut self, run: &RunState) {
+        self.run.clone_from(run);
+        self.work = Workspace::new(&self.equations, &self.run);
+    }
+
+    /// Reads a run state's numbers (`RunState::save`) into this simulation.
+    pub fn load(&mut self, r: &mut Reader) -> Result<()> {
+        let mut run = self.run.clone();
+        run.load(r)?;
+        self.restore(&run);
+        Ok(())
+    }
+
+    pub fn time(&self) -> f64 {
+        self.run.time
+    }
+
+    pub fn port_input(&self, port: usize) -> f64 {
+        self.run.port_input[port]
+    }
+
+    /// Sets the speed (rad/s) of a speed-driven port or the torque (N m) of a torque-driven one;
+    /// it holds from the next step on.
+    pub fn set_port_input(&mut self, port: usize, value: f64) {
+        self.run.port_input[port] = value;
+    }
+
+    /// Sets the rate of change of a port input over the next step (rad/s^2 or N m/s); the input
+    /// then ramps linearly and, after the step, holds its end value with a zero rate.
+    pub fn set_port_input_rate(&mut self, port: usize, rate: f64) {
+        self.run.port_input_rate[port] = rate;
+    }
+
+    fn reference_speed_port(&self) -> Option<PortId> {
+        let reference = self.assembly().kinematics.reference_port;
+        self.assembly().speed_ports.iter().find(|sp| sp.port.0 == reference).map(|sp| sp.port)
+    }
+
+    fn reference_speed_rate(&self) -> f64 {
+        self.reference_speed_port().map_or(0.0, |p| self.run.port_input_rate[p.0])
+    }
+
+    fn reference_speed_input(&self) -> Option<f64> {
+        self.reference_speed_port().map(|p| self.run.port_input[p.0])
+    }
+
+    /// The prescribed motions and loads over the next step, into the workspace.
+    fn fill_drive(&mut self) {
+        let acceleration = self.reference_speed_rate();
+        let (asm, run, drive) = (&self.equations.assembly, &self.run, &mut self.work.drive);
+        drive.t0 = run.time;
+        drive.theta0 = run.theta;
+        drive.omega0 = run.omega;
+        drive.acceleration = acceleration;
+        let refill = |list: &mut Vec<f64>, values: &mut dyn Iterator<Item = f64>| {
+            list.clear();
+            list.extend(values);
+        };
+        refill(&mut drive.speed_offset0, &mut run.speed_offset.iter().copied());
+        refill(&mut drive.speed_offset_rate, &mut asm.speed_ports.iter().map(|sp| run.port_input[sp.port.0] - sp.ratio * run.omega));
+        refill(&mut drive.speed_offset_acceleration, &mut asm.speed_ports.iter().map(|sp| run.port_input_rate[sp.port.0] - sp.ratio * acceleration));
+        refill(&mut drive.port_torque, &mut asm.torque_ports.iter().map(|tp| run.port_input[tp.port.0]));
+        refill(&mut drive.port_torque_rate, &mut asm.torque_ports.iter().map(|tp| run.port_input_rate[tp.port.0]));
+    }
+
+    /// Starts at time t0 in the static equilibrium of the mean-stiffness system under the
+    /// current inputs, at rest relative to the rigid-body rotation.
+    pub fn initialize(&mut self, t0: f64) -> Result<()> {
+        self.run.time = t0;
+        self.run.theta = 0.0;
+        self.run.theta_compensation = 0.0;
+        if let Some(speed) = self.reference_speed_input() {
+            self.run.omega = speed;
+        }
+        self.run.speed_offset.iter_mut().for_each(|d| *d = 0.0);
+        self.fill_drive();
+        let equations = self.equations.clone();
+        let asm = &equations.assembly;
+        let n = asm.dimension();
+        let mut u = equilibrium::static_equilibrium(asm, &self.work.waveforms, &self.work.drive)?;
+        // Tables that follow the torque: the equilibrium load selects the table, which changes
+        // the equilibrium a little; a few fixed-point passes settle both.
+        if asm.meshes.iter().any(|m| m.excitation.follows_torque()) {
+            for _ in 0..4 {
+                for (i, m) in asm.meshes.iter().enumerate() {
+                    let w = &self.work.waveforms[i];
+                    let force = m.excitation.mean_stiffness(w) * (m.project(u.as_slice()) - m.excitation.mean_ste(w));
+                    self.run.table_torque[i] = force * m.driving_torque_per_force();
+                }
+                self.refresh_waveforms();
+                u = equilibrium::static_equilibrium(asm, &self.work.waveforms, &self.work.drive)?;
+            }
+        }
+        self.run.state.iter_mut().for_each(|s| *s = 0.0);
+        self.run.state[..n].copy_from_slice(u.as_slice());
+        self.reset_statistics();
+        let states: Vec<MeshState> = (0..asm.meshes.len()).map(|i| self.mesh(i)).collect();
+        for stage in &mut self.run.stages {
+            stage.start(&states);
+        }
+        let largest_static = states.iter().map(|s| s.dte.abs()).fold(1e-6, f64::max);
+        self.run.runaway_limit = RUNAWAY_FACTOR * largest_static;
+        self.check_port_speeds()
+    }
+
+    /// The waveforms of the meshes whose tables follow the torque, at their run's torques.
+    fn refresh_waveforms(&mut self) {
+        for ((m, w), &torque) in self.equations.assembly.meshes.iter().zip(&mut self.work.waveforms).zip(&self.run.table_torque) {
+            if m.excitation.follows_torque() {
+                *w = m.excitation.waveforms_at(torque);
+            }
+        }
+    }
+
+    /// Speed-driven ports must prescribe speeds the gear ratios allow: otherwise their shafts
+    /// wind up without bound.
+    fn check_port_speeds(&self) -> Result<()> {
+        let Some(reference) = self.reference_speed_input() else {
+            return Ok(());
+        };
+        let asm = self.assembly();
+        let names = &self.equations.port_names;
+        for sp in &asm.speed_ports {
+            let expected = sp.ratio * reference;
+            let speed = self.run.port_input[sp.port.0];
+            if (speed - expected).abs() > 1e-9 * expected.abs().max(1e-3) {
+                return Err(Error::PortSpeeds {
+                    message: format!(
+                        "the speed-driven ports disagree with the gear ratios: {}.speed must be {expected} rad/s ({} times {}.speed = {reference} rad/s), not {speed} rad/s",
+                        names[sp.port.0], sp.ratio, names[asm.kinematics.reference_port]
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn reset_statistics(&mut self) {
+        let (t, theta, omega) = (self.run.time, self.run.theta, self.run.omega);
+        let n = self.assembly().dimension();
+        let (u, du) = self.run.state.split_at(n);
+        for ((m, w), stats) in self.equations.assembly.meshes.iter().zip(&self.work.waveforms).zip(self.run.statistics.iter_mut()) {
+            stats.start(t, &mesh_state(m, w, theta, omega, u, du));
+        }
+    }
+
+    /// The largest internal step at reference speed `omega`: a fraction of the shortest period of
+    /// the excitation (the highest harmonic of the fastest mesh).
+    fn max_step(&self, omega: f64) -> f64 {
+        // An explicit method resolves every mode (half a period of the highest); an L-stable
+        // implicit one damps what it does not resolve.
+        let modal_limit = if self.work.integrator.resolves_every_mode() { 0.5 / self.equations.highest_frequency() } else { f64::INFINITY };
+        let fastest_mesh = self.assembly().meshes.iter().map(|m| (m.cycles_per_theta * omega).abs()).fold(0.0, f64::max);
+        if fastest_mesh > 0.0 {
+            modal_limit.min(1.0 / (fastest_mesh * self.equations.harmonics as f64 * STEPS_PER_HARMONIC_PERIOD))
+        } else {
+            modal_limit
+        }
+    }
+
+    /// What refuses a step of length h before it runs: speeds the ratios do not allow, too many
+    /// internal steps, too many stiffness jumps. Returns the largest internal step.
+    fn admit_step(&self, h: f64) -> Result<f64> {
+        self.check_port_speeds()?;
+        // At the fastest the reference turns during the step: a new prescribed speed, ramped.
+        let speed = self.reference_speed_input().unwrap_or(self.run.omega);
+        let fastest = speed.abs().max((speed + self.reference_speed_rate() * h).abs());
+        let max_step = self.max_step(fastest);
+        if h / max_step > MAX_INTERNAL_STEPS {
+            return Err(Error::StepTooLong { step: h, internal_step: max_step, limit: MAX_INTERNAL_STEPS });
+        }
+        let jumps = MeshJumps::estimate(&self.assembly().meshes, fastest, h);
+        if jumps > MAX_JUMP_SEGMENTS as f64 {
+            return Err(Error::TooManyJumps { step: h, jumps, limit: MAX_JUMP_SEGMENTS });
+        }
+        Ok(max_step)
+    }
+
+    /// Advances by h with the inputs held; the statistics then cover this step. A step refused
+    /// before it runs (`Error::refuses_step`) leaves the run as it was.
+    pub fn step(&mut self, h: f64) -> Result<()> {
+        let max_step = self.admit_step(h)?;
+        self.take_reference_speed();
+        // Each communication step starts the integrator afresh (what it derived from the last
+        // step, such as an implicit method's Jacobian, is taken again): a restored FMU state
+        // then continues exactly as the original.
+        self.work.integrator.set_history(self.run.integrator);
+        self.work.integrator.restart();
+        self.work.integrator.set_max_step(max_step);
+        self.reset_statistics();
+        self.fill_drive();
+        let t_end = self.run.time + h;
+        let outcome = self.integrate(t_end);
+        self.run.integrator = self.work.integrator.history();
+        outcome?;
+        self.finish_step(h);
+        Ok(())
+    }
+
+    /// Integrates the run from its time to t_end with the statistics sampled at every internal
+    /// step; a dynamic TE beyond the runaway limit ends it with the mesh named.
+    fn integrate(&mut self, t_end: f64) -> Result<()> {
+        let equations = &*self.equations;
+        let Workspace { integrator, waveforms, mesh_states, levels, intervals, due, drive } = &mut self.work;
+        let asm = &equations.assembly;
+        let n = asm.dimension();
+        MeshJumps::start(&asm.meshes, drive, &self.run.state, intervals, levels);
+        let dynamics = Dynamics { assembly: asm, waveforms, drive, error_scale: &equations.error_scale, level_phases: levels };
+        let (statistics, stages, limit) = (&mut self.run.statistics, &mut self.run.stages, self.run.runaway_limit);
+        let mut runaway = None;
+        let mut observe = |t: f64, y: &[f64]| {
+            let (u, du) = y.split_at(n);
+            mesh_states.clear();
+            mesh_states.extend((0..asm.meshes.len()).map(|m| dynamics.mesh_state(m, t, u, du)));
+            for (s, stats) in mesh_states.iter().zip(statistics.iter_mut()) {
+                stats.add(t, s);
+            }
+            for stage in stages.iter_mut() {
+                stage.add(mesh_states);
+            }
+            // NaN counts as a runaway too.
+            match mesh_states.iter().position(|s| s.dte.is_nan() || s.dte.abs() > limit) {
+                Some(m) => {
+                    runaway = Some((t, m, mesh_states[m].dte));
+                    false
+                }
+                None => true,
+            }
+        };
+        let mut events = MeshJumps { meshes: &asm.meshes, drive, intervals, levels };
+        let result = driver::advance(integrator, &dynamics, &mut events, due, self.run.time, &mut self.run.state, t_end, &mut observe, MAX_JUMP_SEGMENTS);
+        if let Some((time, m, dte)) = runaway {
+            return Err(Error::Diverged {
+                time,
+                mesh: Some(equations.mesh_names[m].clone()),
+                reason: format!(
+                    "the dynamic TE reached {dte:.3e} m, over {RUNAWAY_FACTOR} times the static TE: the response grows without bound (a parametric instability of the linear model)"
+                ),
+            });
+        }
+        result.map_err(|e: SolverError| Error::Diverged { time: e.time(), mesh: None, reason: e.to_string() })
+    }
+
+    /// The run after a step of h: time, reference angle and speed, the ramped inputs at their
+    /// end values, the rigid motion of a free train taken out of u, tables at the mean load.
+    fn finish_step(&mut self, h: f64) {
+        let run = &mut self.run;
+        let drive = &self.work.drive;
+        let t_end = run.time + h;
+        run.time = t_end;
+        // Theta grows without bound: add its increments with Kahan's compensation, so that the
+        // mesh phase after 1e5 steps carries no accumulated rounding.
+        let increment = drive.theta(t_end) - drive.theta0 - run.theta_compensation;
+        let theta = run.theta + increment;
+        run.theta_compensation = (theta - run.theta) - increment;
+        run.theta = theta;
+        run.omega = drive.omega(t_end);
+        for (p, d) in run.speed_offset.iter_mut().enumerate() {
+            *d = drive.speed_offset(p, t_end);
+        }
+        for (value, rate) in run.port_input.iter_mut().zip(run.port_input_rate.iter_mut()) {
+            *value += *rate * h;
+            *rate = 0.0;
+        }
+        if self.equations.assembly.is_free() {
+            self.rebase_rigid_motion();
+        }
+        // Tables that follow the torque take the mean load of the step just done.
+        for ((m, stats), torque) in self.equations.assembly.meshes.iter().zip(&self.run.statistics).zip(&mut self.run.table_torque) {
+            if m.excitation.follows_torque() {
+                *torque = stats.force_mean() * m.driving_torque_per_force();
+            }
+        }
+        self.refresh_waveforms();
+    }
+
+    /// A prescribed reference speed that differs from the current one takes effect: the bodies
+    /// keep their absolute speeds r Omega + u'.
+    fn take_reference_speed(&mut self) {
+        let n = self.assembly().dimension();
+        if let Some(speed) = self.reference_speed_input() {
+            let jump = speed - self.run.omega;
+            if jump != 0.0 {
+                for i in 0..n {
+                    self.run.state[n + i] -= self.equations.assembly.rigid[i] * jump;
+                }
+                self.run.omega = speed;
+            }
+        }
+    }
+
+    /// The equations of motion with the inputs held as they are now (as the next `step` takes
+    /// them), the state they start from and the largest internal step, handed to `run`: for
+    /// integrating the same model with another integrator (`cargo xtask bench` compares a
+    /// crate's). None for a train whose stiffness jumps: its segments between jumps are this
+    /// simulation's own.
+    pub fn with_equations<R>(&mut self, run: impl FnOnce(&Dynamics, &[f64], f64) -> R) -> Option<R> {
+        if self.assembly().meshes.iter().any(|m| !m.excitation.jumps().is_empty()) {
+            return None;
+        }
+        self.take_reference_speed();
+        self.fill_drive();
+        let max_step = self.max_step(self.run.omega);
+        let levels = vec![Cell::new(None); self.assembly().meshes.len()];
+        let dynamics =
+            Dynamics { assembly: &self.equations.assembly, waveforms: &self.work.waveforms, drive: &self.work.drive, error_scale: &self.equations.error_scale, level_phases: &levels };
+        Some(run(&dynamics, &self.run.state, max_step))
+    }
+
+    /// Moves the rigid-body part of u (its M-projection on r) into Theta and Omega, so that u
+    /// stays a small deviation in a train that turns freely. q itself is unchanged.
+    fn rebase_rigid_motion(&mut self) {
+        let asm = &self.equations.assembly;
+        let n = asm.dimension();
+        let mr = asm.mass.component_mul(&asm.rigid);
+        let generalized_mass = asm.rigid.dot(&mr);
+        let (u, du) = self.run.state.split_at_mut(n);
+        let angle: f64 = mr.iter().zip(u.iter()).map(|(a, b)| a * b).sum::<f64>() / generalized_mass;
+        let rate: f64 = mr.iter().zip(du.iter()).map(|(a, b)| a * b).sum::<f64>() / generalized_mass;
+        for i in 0..n {
+            u[i] -= asm.rigid[i] * angle;
+            du[i] -= asm.rigid[i] * rate;
+        }
+        self.run.theta += angle;
+        self.run.omega += rate;
+    }
+}
+
+/// The outputs of the run now.
+impl Simulation {
+    fn split_state(&self) -> (&[f64], &[f64]) {
+        self.run.state.split_at(self.assembly().dimension())
+    }
+
+    pub fn mesh(&self, i: usize) -> MeshState {
+        let (u, du) = self.split_state();
+        mesh_state(&self.assembly().meshes[i], &self.work.waveforms[i], self.run.theta, self.run.omega, u, du)
+    }
+
+    /// A mesh's waveforms at the load it carries now.
+    pub fn mesh_waveforms(&self, i: usize) -> &Waveforms {
+        &self.work.waveforms[i]
+    }
+
+    pub fn mesh_statistics(&self, i: usize) -> &StepStatistics {
+        &self.run.statistics[i]
+    }
+
+    /// Speed of a member, rad/s.
+    pub fn gear_speed(&self, member: usize) -> f64 {
+        let (_, du) = self.split_state();
+        let i = self.assembly().member_dofs[member].rotation;
+        self.assembly().rigid[i] * self.run.omega + du[i]
+    }
+
+    /// Torque a closed clutch transmits, N m (0 while open).
+    pub fn clutch_torque(&self, c: usize) -> f64 {
+        let (u, du) = self.split_state();
+        self.assembly().clutches[c].as_ref().map_or(0.0, |s| s.torque(u, du))
+    }
+
+    /// Torque a closed brake takes from its member, N m (0 while open).
+    pub fn brake_torque(&self, b: usize) -> f64 {
+        let (u, du) = self.split_state();
+        self.assembly().brakes[b].as_ref().map_or(0.0, |s| s.torque(u, du))
+    }
+
+    /// Translation of a member's body, m (0 in a rigid direction).
+    pub fn gear_translation(&self, member: usize, axis: Axis) -> f64 {
+        let (u, _) = self.split_state();
+        self.assembly().member_dofs[member].translation[axis as usize].map_or(0.0, |i| u[i])
+    }
+
+    /// Force a bearing transmits to the housing along a global axis, N: spring and damper in a
+    /// flexible direction; in a rigid direction the mesh load on the body, carried by the
+    /// body's first bearing.
+    pub fn bearing_force(&self, b: usize, axis: Axis) -> f64 {
+        let (u, du) = self.split_state();
+        let asm = self.assembly();
+        let bearing = &asm.bearings[b];
+        let a = axis as usize;
+        if let (Some((k, c)), Some(i)) = (bearing.springs[a], bearing.translation[a]) {
+            return k * u[i] + c * du[i];
+        }
+        if !bearing.carries_rigid[a] {
+            return 0.0;
+        }
+        let on_body = |m: usize| asm.body_of_member[m] == bearing.body;
+        let mut load = 0.0;
+        for (mi, m) in asm.meshes.iter().enumerate() {
+            let force = self.mesh(mi).force;
+            if on_body(m.gears[0].0) {
+                load -= force * m.normal[a];
+            }
+            if on_body(m.gears[1].0) {
+                load += force * m.normal[a];
+            }
+        }
+        load
+    }
+
+    /// Angle (rad), speed (rad/s) and torque on the train (N m) at a port.
+    pub fn port_angle(&self, port: usize) -> f64 {
+        let (u, _) = self.split_state();
+        let asm = self.assembly();
+        if let Some(p) = asm.speed_ports.iter().position(|sp| sp.port.0 == port) {
+            return asm.speed_ports[p].ratio * self.run.theta + self.run.speed_offset[p];
+        }
+        let tp = asm.torque_ports.iter().find(|tp| tp.port.0 == port).expect("every port is speed or torque driven");
+        tp.ratio * self.run.theta + u[tp.node]
+    }
+
+    pub fn port_speed(&self, port: usize) -> f64 {
+        let asm = self.assembly();
+        if asm.speed_ports.iter().any(|sp| sp.port.0 == port) {
+            return self.run.port_input[port];
+        }
+        let (_, du) = self.split_state();
+        let tp = asm.torque_ports.iter().find(|tp| tp.port.0 == port).expect("every port is speed or torque driven");
+        tp.ratio * self.run.omega + du[tp.node]
+    }
+
+    /// Torque the port shaft applies to the train, positive in the running direction: the
+    /// reaction of a speed-driven port, the input of a torque-driven one.
+    pub fn port_torque(&self, port: usize) -> f64 {
+        let asm = self.assembly();
+        match asm.speed_ports.iter().position(|sp| sp.port.0 == port) {
+            Some(p) => {
+                let sp = &asm.speed_ports[p];
+                let (u, du) = self.split_state();
+                let rate = self.run.port_input[port] - sp.ratio * self.run.omega;
+                sp.k * (self.run.speed_offset[p] - u[sp.gear_rotation]) + sp.c * (rate - du[sp.gear_rotation])
+            }
+            None => self.run.port_input[port],
+        }
+    }
+
+    pub fn stage(&self, s: usize) -> &LoadSharing {
+        &self.run.stages[s]
+    }
+
+    /// Value of a coordinate of the deviation u (beam tilt and translation, for instance).
+    pub fn coordinate(&self, dof: Dof) -> f64 {
+        let i = self.assembly().dofs.iter().position(|d| *d == dof).expect("a coordinate of this model");
+        self.run.state[i]
+    }
+
+    /// Deviation state [u, u'] (for tests and diagnostics).
+    pub fn state(&self) -> &[f64] {
+        &self.run.state
+    }
+
+    /// Accepted internal integration steps so far.
+    pub fn internal_steps(&self) -> u64 {
+        self.run.integrator.steps
+    }
+
+    /// Rejected internal steps so far (each cost a right-hand side evaluation series).
+    pub fn rejected_steps(&self) -> u64 {
+        self.run.integrator.rejected
+    }
+}

@@ -1,0 +1,78 @@
+//! The state of a run, apart from the fixed equations it runs: time, reference angle and speed,
+//! coordinates, the integrator's history, the statistics of the last communication step, the
+//! inputs and their rates. An FMU state holds a copy of it; its numbers are the serialized form.
+
+use crate::error::{Error, Result};
+use crate::signals::{LoadSharing, StepStatistics};
+use crate::snapshot::Reader;
+use crate::solver::History;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunState {
+    pub time: f64,
+    /// Reference angle Theta, the rounding its compensated sum still owes, and its rate.
+    pub theta: f64,
+    pub theta_compensation: f64,
+    pub omega: f64,
+    /// Per port: the prescribed speed (speed-driven) or torque (torque-driven) input, and its
+    /// time derivative over the next step.
+    pub port_input: Vec<f64>,
+    pub port_input_rate: Vec<f64>,
+    /// delta_p = theta_p - ratio_p Theta per speed port.
+    pub speed_offset: Vec<f64>,
+    /// [u, u'].
+    pub state: Vec<f64>,
+    pub integrator: History,
+    pub statistics: Vec<StepStatistics>,
+    pub stages: Vec<LoadSharing>,
+    /// Per mesh, the driving-gear torque its tables were last interpolated at, N m.
+    pub table_torque: Vec<f64>,
+    /// |dte| beyond which the run is taken to grow without bound, m.
+    pub runaway_limit: f64,
+}
+
+impl RunState {
+    /// The numbers of the state, in the order `load` reads them.
+    pub fn save(&self, out: &mut Vec<f64>) {
+        out.extend([self.time, self.theta, self.theta_compensation, self.omega, self.runaway_limit]);
+        out.extend(&self.port_input);
+        out.extend(&self.port_input_rate);
+        out.extend(&self.speed_offset);
+        out.extend(&self.state);
+        self.integrator.save(out);
+        for s in &self.statistics {
+            s.save(out);
+        }
+        for s in &self.stages {
+            s.save(out);
+        }
+        out.extend(&self.table_torque);
+    }
+
+    /// Reads the numbers `save` wrote into a state of the same equations (its sizes).
+    pub fn load(&mut self, r: &mut Reader) -> Result<()> {
+        self.time = r.number()?;
+        self.theta = r.number()?;
+        self.theta_compensation = r.number()?;
+        self.omega = r.number()?;
+        self.runaway_limit = r.number()?;
+        r.fill(&mut self.port_input)?;
+        r.fill(&mut self.port_input_rate)?;
+        r.fill(&mut self.speed_offset)?;
+        r.fill(&mut self.state)?;
+        let mut history = [0.0; History::NUMBERS];
+        r.fill(&mut history)?;
+        self.integrator = History::from_numbers(history);
+        for s in &mut self.statistics {
+            s.load(r)?;
+        }
+        for s in &mut self.stages {
+            s.load(r)?;
+        }
+        r.fill(&mut self.table_torque)?;
+        if !(self.time.is_finite() && self.state.iter().all(|x| x.is_finite())) {
+            return Err(Error::SavedState { reason: "the state holds a time or coordinates that are not finite".into() });
+        }
+        Ok(())
+    }
+}

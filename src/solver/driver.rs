@@ -1,0 +1,74 @@
+//! Integration across the discontinuities of a system: the right-hand side changes its law at
+//! events (a rectangular stiffness wave jumps), and no internal step may straddle one, since
+//! the derivative after an event is a new start. Each event's time is predicted from the state;
+//! the integration stops at 99 % of the way, predicts again over the short rest (the error of a
+//! prediction ~ y'' tau^2, far below a nanosecond there) and passes the event on arrival.
+//! The second prediction is needed: from a whole step away a vibrating phase puts the event
+//! tens of nanoseconds off, and a DTE errs by several per cent.
+
+use super::{Integrator, OdeSystem, Solver, SolverError};
+
+/// The events of a system, in several sources (one per mesh whose stiffness jumps).
+pub trait Events {
+    /// Per source, the time from `t` until its next event given the state y (INFINITY: none
+    /// ahead); `due` holds one entry per source.
+    fn time_to_next(&self, t: f64, y: &[f64], due: &mut [f64]);
+    /// Source `s` passes its event: the system's law changes from here on.
+    fn pass(&mut self, s: usize);
+}
+
+/// Events closer in time than this, s, are one instant: every source due then passes at once,
+/// so that no sample sees one passed and the other not (meshes of one pinion jump together).
+pub const SIMULTANEOUS: f64 = 1e-9;
+
+/// Advances y from t to t_end, segment by segment between the events; `due` is a buffer of one
+/// entry per source; at most `max_segments` segments.
+#[allow(clippy::too_many_arguments)]
+pub fn advance(
+    integrator: &mut Solver,
+    system: &dyn OdeSystem,
+    events: &mut dyn Events,
+    due: &mut [f64],
+    t0: f64,
+    y: &mut [f64],
+    t_end: f64,
+    observe: &mut dyn FnMut(f64, &[f64]) -> bool,
+    max_segments: usize,
+) -> Result<(), SolverError> {
+    let mut t = t0;
+    let mut approached = None;
+    let mut segments = 0usize;
+    while t < t_end {
+        events.time_to_next(t, y, due);
+        let next = due.iter().copied().enumerate().min_by(|a, b| a.1.total_cmp(&b.1));
+        let (target, arrival) = match next {
+            Some((s, dt)) if t + dt < t_end => {
+                if approached != Some(s) && dt > SIMULTANEOUS {
+                    approached = Some(s);
+                    (t + 0.99 * dt, None)
+                } else {
+                    (t + dt, Some(dt))
+                }
+            }
+            _ => (t_end, None),
+        };
+        if target > t {
+            integrator.advance(system, t, y, target, observe)?;
+            t = target;
+        }
+        if let Some(dt) = arrival {
+            for s in (0..due.len()).filter(|&s| due[s] <= dt + SIMULTANEOUS) {
+                events.pass(s);
+            }
+            // A new start after the event; the approach point before it is none (the
+            // integrator keeps its last derivative there).
+            integrator.new_segment();
+            approached = None;
+        }
+        segments += 1;
+        if segments > max_segments {
+            return Err(SolverError::TooManySegments { time: t, limit: max_segments });
+        }
+    }
+    Ok(())
+}
