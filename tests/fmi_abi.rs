@@ -395,3 +395,98 @@ fn resource_locations_in_every_file_uri_form_are_accepted() {
     }
     assert!(resource_folder("http://example/resources").is_err());
 }
+
+#[test]
+fn every_parameter_set_to_its_own_start_value_initialises() {
+    // A master that writes every start value (as some do) must get the model it would have
+    // got without writing any: no parameter may refuse its own start value.
+    for name in geartrain::train::PRESET_NAMES {
+        let fmu = unpack(name);
+        let log = Log::default();
+        let inst = Instance::new(&fmu, &log);
+        assert_eq!(unsafe { fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(inst.c) }, Fmi2Status::Ok);
+        for (vr, v) in fmu.variables.iter().enumerate().filter(|(_, v)| v.causality == geartrain::interface::Causality::Parameter) {
+            let vr = [vr as u32];
+            let start = v.start.expect("a parameter has a start value");
+            let status = match v.value_type {
+                geartrain::interface::ValueType::Real => unsafe { fmi2SetReal(inst.c, vr.as_ptr(), 1, &start) },
+                geartrain::interface::ValueType::Integer => unsafe { fmi2SetInteger(inst.c, vr.as_ptr(), 1, &(start as i32)) },
+            };
+            assert_eq!(status, Fmi2Status::Ok, "{name}: {} = {start}: {}", v.name, inst.last_error());
+        }
+        assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Ok, "{name}: {}", inst.last_error());
+    }
+}
+
+#[test]
+fn a_planet_mesh_takes_its_centre_distance_from_the_set() {
+    // The set places its planets at one carrier radius: a planet mesh's centre distance is
+    // derived, and setting it is refused (it used to be accepted and ignored by the layout).
+    let fmu = unpack("AutomaticD4");
+    let log = Log::default();
+    let inst = Instance::new(&fmu, &log);
+    let [sun, ring] = ["P1.sun_planet[1].center_distance", "P1.ring_planet[2].center_distance"].map(|n| fmu.vr[n]);
+    assert_eq!(unsafe { fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(inst.c) }, Fmi2Status::Ok);
+    let [a_sun, a_ring] = inst.get(&[sun, ring])[..] else { unreachable!() };
+    assert!((a_sun - a_ring).abs() < 1e-12 * a_sun, "one carrier radius: {a_sun} and {a_ring}");
+    assert_eq!(inst.set(&[sun], &[1.001 * a_sun]), Fmi2Status::Error);
+    assert!(inst.last_error().contains("P1.sun_planet[1].center_distance") && inst.last_error().contains("calculated parameter"), "{}", inst.last_error());
+    assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Ok);
+    assert_eq!(inst.get(&[sun])[0], a_sun);
+}
+
+#[test]
+fn an_input_derivative_survives_setup_and_parameter_changes() {
+    // Set while instantiated, before fmi2SetupExperiment and a parameter change: the first step
+    // still ramps the prescribed speed (it used to be dropped when the model was rebuilt).
+    let fmu = unpack("GearPair");
+    let log = Log::default();
+    let inst = Instance::new(&fmu, &log);
+    let (speed, angle, damping) = (fmu.vr["input.speed"], fmu.vr["input.angle"], fmu.vr["mesh.damping_ratio"]);
+    let a = 500.0;
+    assert_eq!(unsafe { fmi2SetRealInputDerivatives(inst.c, &speed, 1, &1, &a) }, Fmi2Status::Ok, "{}", inst.last_error());
+    assert_eq!(unsafe { fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(inst.c) }, Fmi2Status::Ok);
+    assert_eq!(inst.set(&[damping], &[0.02]), Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Ok);
+    let w0 = inst.get(&[speed])[0];
+    let h = 0.01;
+    assert_eq!(inst.step(0.0, h), Fmi2Status::Ok, "{}", inst.last_error());
+    let [w1, theta1] = inst.get(&[speed, angle])[..] else { unreachable!() };
+    assert!((w1 - (w0 + a * h)).abs() < 1e-9 * w1, "{w1} against {}", w0 + a * h);
+    assert!((theta1 - (w0 * h + 0.5 * a * h * h)).abs() < 1e-12 * theta1, "{theta1}");
+    // The ramp was the first step's: the next holds the speed reached.
+    assert_eq!(inst.step(h, h), Fmi2Status::Ok);
+    assert!((inst.get(&[speed])[0] - w1).abs() < 1e-12 * w1);
+}
+
+#[test]
+fn a_step_too_long_is_discarded_and_a_shorter_one_follows() {
+    let fmu = unpack("GearPair");
+    let log = Log::default();
+    let inst = Instance::new(&fmu, &log);
+    inst.init();
+    run(&inst, 0.0, 0.01, 1e-3);
+    let before = outputs(&fmu, &inst);
+    // 1000 s at 6000 rpm needs far more than the 2e6 internal steps a step may take.
+    assert_eq!(inst.step(0.01, 1000.0), Fmi2Status::Discard);
+    assert!(inst.last_error().contains("internal steps") && inst.last_error().contains("shorter"), "{}", inst.last_error());
+    let (mut last, mut terminated) = (f64::NAN, 1);
+    assert_eq!(unsafe { fmi2GetRealStatus(inst.c, FMI2_LAST_SUCCESSFUL_TIME, &mut last) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2GetBooleanStatus(inst.c, FMI2_TERMINATED, &mut terminated) }, Fmi2Status::Ok);
+    assert!((last - 0.01).abs() < 1e-15 && terminated == FMI2_FALSE, "the instance stays at 0.01 s and usable: {last}, {terminated}");
+    assert!(outputs(&fmu, &inst) == before, "a refused step changes nothing");
+    // A shorter step runs, and the run goes on as if nothing had been asked.
+    run(&inst, 0.01, 0.02, 1e-3);
+    let reference = Instance::new(&fmu, &log);
+    reference.init();
+    run(&reference, 0.0, 0.01, 1e-3);
+    run(&reference, 0.01, 0.02, 1e-3);
+    assert!(outputs(&fmu, &inst) == outputs(&fmu, &reference));
+    // A master that repeats the refused step unchanged gets fmi2Error instead of a loop.
+    assert_eq!(inst.step(0.02, 1000.0), Fmi2Status::Discard);
+    assert_eq!(inst.step(0.02, 1000.0), Fmi2Status::Error);
+    assert!(inst.last_error().contains("repeated unchanged"), "{}", inst.last_error());
+}

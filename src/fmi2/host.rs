@@ -5,7 +5,7 @@
 use super::exports::*;
 use super::types::*;
 use crate::component::Component;
-use crate::interface::ValueType;
+use crate::interface::{ValueType, Variable};
 use crate::model::Model;
 use std::collections::HashMap;
 use std::ffi::{c_char, c_void, CStr, CString};
@@ -60,7 +60,8 @@ pub struct Unpacked {
     pub resources: CString,
     pub guid: CString,
     pub vr: HashMap<String, u32>,
-    value_types: Vec<ValueType>,
+    /// The variable table, in value-reference order.
+    pub variables: Vec<Variable>,
     folder: PathBuf,
 }
 
@@ -78,7 +79,7 @@ impl Unpacked {
             resources: CString::new(format!("file://{}", folder.join("resources").display())).expect("no NUL"),
             guid: CString::new(component.guid()).expect("no NUL"),
             vr: component.variables().iter().enumerate().map(|(i, v)| (v.name.clone(), i as u32)).collect(),
-            value_types: component.variables().iter().map(|v| v.value_type).collect(),
+            variables: component.variables().to_vec(),
             folder,
         }
     }
@@ -89,7 +90,7 @@ impl Unpacked {
 
     /// Every Real variable's value reference, ascending.
     pub fn reals(&self) -> Vec<u32> {
-        (0..self.value_types.len() as u32).filter(|&v| self.value_types[v as usize] == ValueType::Real).collect()
+        (0..self.variables.len() as u32).filter(|&v| self.variables[v as usize].value_type == ValueType::Real).collect()
     }
 }
 

@@ -150,7 +150,10 @@ impl Instance {
                 (Causality::Parameter, _) => {
                     return self.error(&format!("{call}: {} is a fixed parameter and cannot be set after initialization", v.name));
                 }
-                _ => return self.error(&format!("{call}: {} is {:?} and cannot be set", v.name, v.causality)),
+                (causality, _) => {
+                    let kind = if causality == Causality::Output { "an output" } else { "a calculated parameter (the model derives it)" };
+                    return self.error(&format!("{call}: {} is {kind} and cannot be set", v.name));
+                }
             }
             if let Err(e) = self.component.set(vr, values(i)) {
                 return self.error(&format!("{call}: {e}"));

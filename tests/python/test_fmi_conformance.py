@@ -2,6 +2,7 @@
 continuation, and a complete simulation whose call log shows no error status."""
 
 import numpy as np
+import pytest
 from fmpy import simulate_fmu
 
 from conftest import Slave
@@ -49,3 +50,19 @@ def test_fmpy_call_log_shows_the_whole_sequence_without_error(gear_pair):
     bad = [c for c, s in status.items() if s in ("WARNING", "DISCARD", "ERROR", "FATAL", "PENDING")]
     assert not bad, bad
     assert sum(1 for c, s in status.items() if c.startswith("fmi2DoStep") and s == "OK") == 5
+
+
+def test_simulate_fmu_ends_on_a_step_too_long_instead_of_retrying_it(gear_pair):
+    """A step that needs more internal steps than the FMU takes is refused before it runs
+    (fmi2Discard, fmi2Terminated false: a master may take a shorter one). fmpy's simulate_fmu
+    repeats it unchanged; the repeat is refused with fmi2Error, so the call ends with the reason
+    instead of looping forever."""
+    messages = []
+    calls = []
+    with pytest.raises(Exception, match="fmi2DoStep"):
+        simulate_fmu(gear_pair, stop_time=1000.0, step_size=1000.0, output_interval=1000.0,
+                     logger=lambda *args: messages.append(args[-1].decode() if isinstance(args[-1], bytes) else str(args[-1])),
+                     fmi_call_logger=calls.append, timeout=60)
+    steps = [c for c in calls if c.startswith("fmi2DoStep")]
+    assert [c.rsplit("-> ", 1)[1] for c in steps] == ["DISCARD", "ERROR"], steps
+    assert any("internal steps" in m and "shorter" in m for m in messages), messages
