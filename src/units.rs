@@ -96,18 +96,22 @@ impl std::fmt::Display for Bound {
     }
 }
 
-/// A number for people: the shorter of the plain and the exponent form, rounded to 12
-/// significant digits so that a bound converted to degrees reads 45, not 45.00000000000001.
-pub fn readable(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() {
-        return format!("{x}");
-    }
-    let rounded: f64 = format!("{x:.11e}").parse().unwrap_or(x);
-    let plain = format!("{rounded}");
-    let exponent = format!("{rounded:e}");
+/// The shorter exact text of a number: plain or with an exponent.
+pub fn shortest(x: f64) -> String {
+    let plain = format!("{x}");
+    let exponent = format!("{x:e}");
     if exponent.len() < plain.len() {
         exponent
     } else {
         plain
     }
+}
+
+/// A number for people: `shortest` of it rounded to 12 significant digits, so that a bound
+/// converted to degrees reads 45, not 45.00000000000001.
+pub fn readable(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    shortest(format!("{x:.11e}").parse().unwrap_or(x))
 }

@@ -3,20 +3,10 @@
 use super::logger::CATEGORIES;
 use crate::interface::{guid, Causality, Initial, ValueType, Variability, Variable};
 use crate::model::Model;
-use crate::units::UNITS;
+use crate::units::{shortest as real, UNITS};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 
-/// The shorter exact text of a real number.
-fn real(x: f64) -> String {
-    let plain = format!("{x}");
-    let exp = format!("{x:e}");
-    if exp.len() < plain.len() {
-        exp
-    } else {
-        plain
-    }
-}
 
 fn causality(c: Causality) -> &'static str {
     match c {

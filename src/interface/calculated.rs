@@ -1,28 +1,14 @@
 //! The calculated parameters of the assembled model: natural modes and what labels them, gear
 //! and mesh geometry. (Parameters the file does not give are calculated too: `parameters`.)
 
-use super::{Binding, Causality, Variable};
+use super::{Binding, Causality, Row, Variable};
 use crate::model::{GearId, MeshId, Model};
 use crate::physics::geometry;
 use crate::simulation::Equations;
 use crate::units::Unit;
 
-/// A calculated quantity of one kind of entity.
-pub struct CalculatedRow {
-    pub key: &'static str,
-    pub describe: fn(&Model, usize) -> String,
-    pub unit: Unit,
-    pub display_unit: Option<&'static str>,
-    pub integer: bool,
-    /// Its value (SI) for entity `index` of the assembled model.
-    pub value: fn(&Equations, &Model, usize) -> f64,
-}
-
-impl std::fmt::Debug for CalculatedRow {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "CalculatedRow({})", self.key)
-    }
-}
+/// A calculated parameter: its value (SI) for entity `index` of the assembled model.
+pub type CalculatedRow = Row<fn(&Equations, &Model, usize) -> f64>;
 
 macro_rules! row {
     ($key:literal, $describe:expr, $unit:expr, $display:expr, $value:expr) => {
@@ -125,7 +111,7 @@ static MESH: [CalculatedRow; 5] = [
 ];
 
 fn variable(model: &Model, name: String, row: &'static CalculatedRow, index: usize) -> Variable {
-    Variable::new(name, (row.describe)(model, index), Binding::Calculated(row, index), Causality::CalculatedParameter, row.unit, row.display_unit, row.integer)
+    row.variable(model, name, index, Binding::Calculated(row, index), Causality::CalculatedParameter)
 }
 
 /// The modes (their count is structural: one per coordinate, less a free train's rigid-body

@@ -46,6 +46,30 @@ pub enum ValueType {
     Integer,
 }
 
+/// A quantity of one kind of entity (an output, a calculated parameter): its key after the
+/// entity's name, its description, unit, display unit, type, and how it is evaluated.
+pub struct Row<Evaluate> {
+    pub key: &'static str,
+    /// The description of the variable of entity `index`.
+    pub describe: fn(&Model, usize) -> String,
+    pub unit: Unit,
+    pub display_unit: Option<&'static str>,
+    pub integer: bool,
+    pub value: Evaluate,
+}
+
+impl<E> std::fmt::Debug for Row<E> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Row({})", self.key)
+    }
+}
+
+impl<E> Row<E> {
+    fn variable(&'static self, model: &Model, name: String, index: usize, binding: Binding, causality: Causality) -> Variable {
+        Variable::new(name, (self.describe)(model, index), binding, causality, self.unit, self.display_unit, self.integer)
+    }
+}
+
 /// What a variable is bound to.
 #[derive(Debug, Clone, Copy)]
 pub enum Binding {

@@ -1,30 +1,15 @@
 //! The outputs: one row per quantity, with its unit and its evaluation on the running
 //! simulation; one variable per row and entity (port, mesh, bearing, member, ...).
 
-use super::{Binding, Causality, Variable};
+use super::{Binding, Causality, Row, Variable};
 use crate::model::{BeamId, BearingId, BrakeId, ClutchId, Member, MemberId, Model, PortId};
 use crate::physics::assembly::{Axis, Dof};
 use crate::simulation::Simulation;
 use crate::train::Drive;
 use crate::units::Unit;
 
-/// An output quantity of one kind of entity.
-pub struct OutputRow {
-    pub key: &'static str,
-    /// The description of the entity's variable.
-    pub describe: fn(&Model, usize) -> String,
-    pub unit: Unit,
-    pub display_unit: Option<&'static str>,
-    pub integer: bool,
-    /// Its value now (SI), on entity `index`.
-    pub value: fn(&Simulation, usize) -> f64,
-}
-
-impl std::fmt::Debug for OutputRow {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "OutputRow({})", self.key)
-    }
-}
+/// An output: its value now (SI) on entity `index` of the running simulation.
+pub type OutputRow = Row<fn(&Simulation, usize) -> f64>;
 
 const UM: Option<&str> = Some("um");
 const KN: Option<&str> = Some("kN");
@@ -162,7 +147,7 @@ static STAGE: [OutputRow; 2] = [
 ];
 
 fn variable(model: &Model, owner: &str, row: &'static OutputRow, index: usize) -> Variable {
-    Variable::new(format!("{owner}.{}", row.key), (row.describe)(model, index), Binding::Output(row, index), Causality::Output, row.unit, row.display_unit, row.integer)
+    row.variable(model, format!("{owner}.{}", row.key), index, Binding::Output(row, index), Causality::Output)
 }
 
 /// A port's outputs after its input: the torque of a speed-driven port or the speed of a

@@ -37,19 +37,7 @@ fn variable(model: &Model, p: ParameterId) -> Option<Variable> {
 
 /// The parameters, owner by owner in the order of the FMU's variable table.
 pub fn parameters(model: &Model) -> Vec<Variable> {
-    let mut owners: Vec<Owner> = Vec::new();
-    owners.extend(model.gears.ids().map(Owner::Gear));
-    owners.extend(model.bearings.ids().map(Owner::Bearing));
-    owners.extend(model.shafts.ids().map(Owner::Shaft));
-    owners.extend(model.clutches.ids().map(Owner::Clutch));
-    owners.extend(model.brakes.ids().map(Owner::Brake));
-    owners.extend(model.sets.ids().flat_map(|s| [Owner::Set(s), Owner::Carrier(s)]));
-    owners.extend(model.meshes.ids().map(Owner::Mesh));
-    owners.extend(model.ports.ids().map(Owner::Port));
-    owners.extend(model.design_angles.ids().map(Owner::DesignAngle));
-    owners.extend(model.beams.ids().map(Owner::Beam));
-    owners.push(Owner::Solver);
-    owners.into_iter().flat_map(|o| model.parameters_of(o)).filter_map(|p| variable(model, p)).collect()
+    model.all_parameters().into_iter().filter_map(|p| variable(model, p)).collect()
 }
 
 /// The value of a derived parameter (SI), from the assembled equations.

@@ -667,10 +667,9 @@ impl Model {
         }
     }
 
-    /// Every parameter of the model, owner by owner.
-    pub fn all_parameters(&self) -> Vec<ParameterId> {
-        let mut owners = vec![Owner::Solver];
-        owners.extend(self.design_angles.ids().map(Owner::DesignAngle));
+    /// The owners of parameters, in the order of the FMU's variable table.
+    pub fn owners(&self) -> Vec<Owner> {
+        let mut owners: Vec<Owner> = Vec::new();
         owners.extend(self.gears.ids().map(Owner::Gear));
         owners.extend(self.bearings.ids().map(Owner::Bearing));
         owners.extend(self.shafts.ids().map(Owner::Shaft));
@@ -679,8 +678,15 @@ impl Model {
         owners.extend(self.sets.ids().flat_map(|s| [Owner::Set(s), Owner::Carrier(s)]));
         owners.extend(self.meshes.ids().map(Owner::Mesh));
         owners.extend(self.ports.ids().map(Owner::Port));
+        owners.extend(self.design_angles.ids().map(Owner::DesignAngle));
         owners.extend(self.beams.ids().map(Owner::Beam));
-        owners.into_iter().flat_map(|o| self.parameters_of(o)).collect()
+        owners.push(Owner::Solver);
+        owners
+    }
+
+    /// Every parameter of the model, owner by owner.
+    pub fn all_parameters(&self) -> Vec<ParameterId> {
+        self.owners().into_iter().flat_map(|o| self.parameters_of(o)).collect()
     }
 }
 

@@ -114,7 +114,6 @@ impl Builder<'_> {
                     Some(Hand::Left) => -1.0,
                     None => 0.0,
                 },
-                driving_axis: self.model.gears[a].axis,
             };
             let normal = physics.tooth_normal(&frame);
             let v = self.mesh_vector(m.gears, geom, sense_a, -physics.relative_sense(self.model, m), normal);

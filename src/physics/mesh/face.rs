@@ -15,6 +15,8 @@ use std::f64::consts::PI;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Face {
     pub side: FaceSide,
+    /// The pinion's axis in the xy-plane, rad.
+    pub pinion_axis: f64,
 }
 
 impl KindPhysics for Face {
@@ -30,7 +32,7 @@ impl KindPhysics for Face {
             return Err("a face-gear mesh needs k_mean (ISO 6336-1 does not cover face gears) and a fourier, rectangular or table waveform".into());
         }
         let psi = model.angle(&mesh.installation_angle)?;
-        let axis = a.axis.expect("a face-gear pinion has an axis");
+        let axis = self.pinion_axis;
         if (psi - axis).sin().abs() > 1e-9 {
             return Err(format!(
                 "installation_angle_deg = {} must lie along the pinion's axis_deg = {} (or opposite): the face gear's axis meets the pinion's",
@@ -82,16 +84,14 @@ impl KindPhysics for Face {
     /// side the axis points to (each sense about the gear's own axis).
     fn relative_sense(&self, model: &Model, mesh: &Mesh) -> f64 {
         let psi = model.angle(&mesh.installation_angle).expect("checked when assembled");
-        let axis = model.gears[mesh.gears[0]].axis.expect("a face-gear pinion has an axis");
-        self.side.above() * (psi - axis).cos().signum()
+        self.side.above() * (psi - self.pinion_axis).cos().signum()
     }
 
     /// Seed 002 eq. 2 (its F_mx, F_mz on the pinion): along the pinion's surface motion at the
     /// pitch point, t = s h (e_a x e_z), h = +1 when the face gear lies above the pinion, tilted by
     /// alpha_n toward h e_z, which pushes the two apart.
     fn tooth_normal(&self, frame: &NormalFrame) -> [f64; 3] {
-        let above = self.side.above();
-        let axis = frame.driving_axis.expect("a face-gear pinion has an axis");
+        let (above, axis) = (self.side.above(), self.pinion_axis);
         let (c, s) = (frame.pressure_angle.cos(), frame.pressure_angle.sin());
         [c * frame.sense * above * axis.sin(), -c * frame.sense * above * axis.cos(), s * above]
     }

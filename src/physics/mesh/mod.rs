@@ -35,8 +35,6 @@ pub struct NormalFrame {
     pub base_helix_angle: f64,
     /// +1 for a right-hand driving gear, -1 left, 0 spur.
     pub hand: f64,
-    /// The in-plane axis of the driving gear (a face-gear pinion), rad.
-    pub driving_axis: Option<f64>,
 }
 
 /// The physics of one kind of mesh.
@@ -65,15 +63,15 @@ impl MeshKind {
         let [a, b] = mesh.gears.map(|g| &model.gears[g]);
         let pair = format!("gears '{}' and '{}'", a.name, b.name);
         let face = |g: &Gear| matches!(g.form, GearForm::Face(_));
-        match (a.axis.is_some(), b.form, face(a), b.axis.is_some()) {
-            (true, GearForm::Face(side), false, false) => Ok(MeshKind::Face(Face { side })),
-            (false, _, false, false) if !face(b) => match (a.form, b.form) {
+        match (a.axis, b.form, face(a), b.axis.is_some()) {
+            (Some(pinion_axis), GearForm::Face(side), false, false) => Ok(MeshKind::Face(Face { side, pinion_axis })),
+            (None, _, false, false) if !face(b) => match (a.form, b.form) {
                 (GearForm::Internal, GearForm::Internal) => Err(format!("{pair} are both internal gears")),
                 (GearForm::Internal, _) => Ok(MeshKind::Internal(Internal { ring_drives: true })),
                 (_, GearForm::Internal) => Ok(MeshKind::Internal(Internal { ring_drives: false })),
                 _ => Ok(MeshKind::External(External)),
             },
-            (false, _, true, true) => Err(format!("{pair}: in a face-gear mesh the pinion (axis_deg) drives the face gear: list the pinion first")),
+            (None, _, true, true) => Err(format!("{pair}: in a face-gear mesh the pinion (axis_deg) drives the face gear: list the pinion first")),
             _ => Err(format!("{pair}: a pinion with axis_deg meshes face gears only, and a face gear such a pinion only")),
         }
     }
