@@ -407,7 +407,8 @@ fn growth_per<T>(count: usize, make: impl Fn() -> T) -> (Vec<T>, f64) {
 
 /// Memory: a simulation alone, a whole FMU instance (instantiated from its resources and
 /// initialised, through the C ABI), and an FMU state of a running instance, with the size of its
-/// serialized form.
+/// serialized form. Everything stays alive to the end: memory freed by one measurement would
+/// be reused by the next and hide its growth.
 fn memory(count: usize) {
     let model = preset("DoubleInputSplit");
     let (simulations, each) = growth_per(count, || {
@@ -416,7 +417,7 @@ fn memory(count: usize) {
         s
     });
     println!("memory: {} live DoubleInputSplit simulations add {each:.1} KiB resident each", simulations.len());
-    drop(simulations);
+    let mut alive = Vec::new();
     for name in ["DoubleInputSplit", "AutomaticD4"] {
         let fmu = Unpacked::preset(name);
         let (instances, each) = growth_per(count, || {
@@ -425,11 +426,10 @@ fn memory(count: usize) {
             host
         });
         println!("memory: {} whole {name} FMU instances (instantiated and initialised) add {each:.1} KiB resident each", instances.len());
-        drop(instances);
         let host = Host::new(&fmu, None);
         host.init();
         host.run(0.0, 0.01, 1e-3);
-        let (mut states, each) = growth_per(count, || {
+        let (states, each) = growth_per(count, || {
             let mut state: Fmi2FmuState = std::ptr::null_mut();
             // SAFETY: a live instance and a fresh state pointer.
             assert_eq!(unsafe { geartrain::fmi2::exports::fmi2GetFMUstate(host.c, &mut state) }, Fmi2Status::Ok);
@@ -439,9 +439,13 @@ fn memory(count: usize) {
         // SAFETY: a state of this instance.
         unsafe { geartrain::fmi2::exports::fmi2SerializedFMUstateSize(host.c, states[0], &mut size) };
         println!("memory: {} FMU states of a running {name} instance add {each:.1} KiB resident each; serialized, one takes {:.1} KiB", states.len(), size as f64 / 1024.0);
-        for state in &mut states {
+        alive.push((instances, host, states));
+    }
+    for (_, host, states) in &mut alive {
+        for state in states.iter_mut() {
             // SAFETY: states of this instance, freed once.
             unsafe { geartrain::fmi2::exports::fmi2FreeFMUstate(host.c, state) };
         }
     }
+    drop(simulations);
 }
