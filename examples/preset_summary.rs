@@ -11,6 +11,9 @@ fn main() {
         let sim = Simulation::new(&model).expect("presets are valid");
         let f: Vec<String> = sim.modes().iter().map(|m| format!("{:.0}", m.frequency)).collect();
         println!("{name}: {} coordinates; modes {} Hz", sim.assembly().dimension(), f.join(" "));
+        for warning in &sim.assembly().warnings {
+            println!("  warning: {warning}");
+        }
         for (m, mesh) in model.meshes.values().zip(&sim.assembly().meshes) {
             println!(
                 "  {}: eps_alpha {:.3} eps_beta {:.3} k_mean {:.3e} N/m a_w {:.2} mm",

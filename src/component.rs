@@ -27,6 +27,8 @@ pub struct Component {
     /// Built from the current parameters and inputs and initialised at `start_time`; None
     /// when a parameter or an input changed before the first step.
     simulation: Option<Simulation>,
+    /// What the static start of the simulation found unusual.
+    start_warnings: Vec<String>,
     start_time: f64,
     stepped: bool,
 }
@@ -60,7 +62,7 @@ impl Component {
     fn with(original: Arc<Model>, model: Arc<Model>, variables: Arc<[Variable]>, equations: Option<Arc<Equations>>) -> Component {
         let inputs: Vec<f64> = model.ports.values().map(|p| p.start_input()).collect();
         let input_rates = vec![0.0; inputs.len()];
-        Component { original, model, variables, equations, inputs, input_rates, simulation: None, start_time: 0.0, stepped: false }
+        Component { original, model, variables, equations, inputs, input_rates, simulation: None, start_warnings: Vec::new(), start_time: 0.0, stepped: false }
     }
 
     /// The component as it was made: parameters, inputs and time of its file.
@@ -107,10 +109,17 @@ impl Component {
                 sim.set_port_input(p, value);
                 sim.set_port_input_rate(p, rate);
             }
-            sim.initialize(self.start_time)?;
+            self.start_warnings = sim.initialize(self.start_time)?;
             self.simulation = Some(sim);
         }
         Ok(self.simulation.as_mut().expect("just built"))
+    }
+
+    /// What is unusual about the parameters and the static start, though not wrong (the
+    /// assembly's plausibility checks and the static contact stresses).
+    pub fn warnings(&self) -> Vec<String> {
+        let assembly = self.equations.as_ref().map_or(&[][..], |e| &e.assembly.warnings[..]);
+        assembly.iter().chain(&self.start_warnings).cloned().collect()
     }
 
     pub fn time(&self) -> f64 {

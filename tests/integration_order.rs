@@ -260,8 +260,12 @@ fn a_step_too_long_for_its_new_speed_is_refused_before_it_runs() {
     sim.set_port_input(0, 60000.0 * rpm);
     let refusal = sim.step(100.0).unwrap_err().to_string();
     assert!(refusal.contains("internal steps") && refusal.contains("use shorter communication steps"), "{refusal}");
-    // Nothing moved: the same step can be taken again in shorter pieces.
+    // Nothing moved: the run goes on, here with the same change of speed ramped over 1 s through
+    // the input's derivative (a jump of the speed would load the teeth beyond contact).
     assert_eq!(sim.state(), &state[..]);
     assert_eq!(sim.time(), 1e-3);
-    sim.step(1e-3).unwrap();
+    sim.set_port_input(0, 100.0 * rpm);
+    sim.set_port_input_rate(0, 59900.0 * rpm);
+    sim.step(1.0).unwrap();
+    assert!((sim.port_speed(0) - 60000.0 * rpm).abs() < 1e-6 * 60000.0 * rpm, "{}", sim.port_speed(0) / rpm);
 }

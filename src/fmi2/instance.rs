@@ -97,7 +97,15 @@ impl Instance {
             Ok(_) => {
                 self.state = State::StepComplete;
                 self.event("initialization done");
-                Fmi2Status::Ok
+                let warnings = self.component.warnings();
+                for w in &warnings {
+                    self.logger.log(Fmi2Status::Warning, Category::StatusWarning, &format!("fmi2ExitInitializationMode: {w}"));
+                }
+                if warnings.is_empty() {
+                    Fmi2Status::Ok
+                } else {
+                    Fmi2Status::Warning
+                }
             }
             Err(e) => self.error(&format!("fmi2ExitInitializationMode: the parameters and inputs do not form a valid gear train: {e}")),
         }

@@ -29,7 +29,7 @@ pub struct Logger {
     name: CString,
     callback: Fmi2CallbackLogger,
     environment: Fmi2ComponentEnvironment,
-    /// Categories on, per CATEGORIES; errors are logged whatever the setting.
+    /// Categories on, per CATEGORIES; warnings and refusals are logged whatever the setting.
     on: [bool; CATEGORIES.len()],
 }
 
@@ -61,7 +61,7 @@ impl Logger {
     pub fn log(&self, status: Fmi2Status, category: Category, message: &str) {
         let Some(callback) = self.callback else { return };
         let index = CATEGORIES.iter().position(|(c, ..)| *c == category).expect("listed");
-        let always = matches!(status, Fmi2Status::Discard | Fmi2Status::Error | Fmi2Status::Fatal);
+        let always = matches!(status, Fmi2Status::Warning | Fmi2Status::Discard | Fmi2Status::Error | Fmi2Status::Fatal);
         if !(always || self.on[index] || self.on[CATEGORIES.len() - 1]) {
             return;
         }

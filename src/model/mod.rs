@@ -260,13 +260,12 @@ pub struct Beam {
     pub damping_ratio: f64,
 }
 
-/// Meshes that share one load (seed 001's load sharing).
+/// Meshes that share one load (seed 001's load sharing); a planetary set adds one over its
+/// sun meshes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Stage {
     pub name: String,
     pub meshes: Vec<MeshId>,
-    /// Added by a planetary set.
-    pub generated: bool,
 }
 
 /// A simple planetary set (seed 004): planets equally spaced on the pins of a carrier.
@@ -276,6 +275,8 @@ pub struct PlanetarySet {
     pub sun: GearId,
     pub ring: GearId,
     pub carrier: String,
+    /// The body of the carrier (its own, unless a gear names it as its body).
+    pub carrier_body: BodyId,
     pub planets: Vec<GearId>,
     /// The meshes of each planet with the sun and with the ring, planet by planet.
     pub sun_meshes: Vec<MeshId>,
@@ -355,7 +356,10 @@ impl Model {
 
     /// The body that carries a member.
     pub fn body_of(&self, m: MemberId) -> BodyId {
-        self.bodies.position(|b| b.members.contains(&m)).expect("every member is on a body")
+        match self.member(m) {
+            Member::Gear(g) => self.gears[g].body,
+            Member::Carrier(s) => self.sets[s].carrier_body,
+        }
     }
 
     /// The in-plane axis of a member (a face-gear pinion's), rad; None: global z.
@@ -371,18 +375,23 @@ impl Model {
         self.design_angles.values().map(|a| a.value.to_degrees()).collect()
     }
 
-    /// An angle of the file, rad; an expression whose value is not finite is refused.
-    pub fn angle(&self, angle: &AngleValue) -> std::result::Result<f64, String> {
+    /// An angle of the file, rad; None for an expression whose value is not finite at the
+    /// design angles' values (a division by zero).
+    pub fn angle(&self, angle: &AngleValue) -> Option<f64> {
         match angle {
-            AngleValue::Given(value) => Ok(*value),
-            AngleValue::Expression { text, expression } => {
-                let degrees = expression.evaluate(&self.design_angles_deg());
-                if degrees.is_finite() {
-                    Ok(degrees.to_radians())
-                } else {
-                    Err(format!("\"{text}\" is not finite at the design angles' values"))
-                }
-            }
+            AngleValue::Given(value) => Some(*value),
+            AngleValue::Expression { expression, .. } => Some(expression.evaluate(&self.design_angles_deg()).to_radians()).filter(|a| a.is_finite()),
         }
+    }
+
+    /// An angle of an entry, or its refusal naming the key and the expression.
+    pub fn angle_of(&self, entry: &str, key: &str, angle: &AngleValue) -> Result<f64> {
+        self.angle(angle).ok_or_else(|| {
+            let text = match angle {
+                AngleValue::Expression { text, .. } => text.as_str(),
+                AngleValue::Given(_) => "",
+            };
+            Error::invalid(entry, format!("{key} = \"{text}\" is not finite at the design angles' values"))
+        })
     }
 }

@@ -232,6 +232,7 @@ impl Resolver<'_> {
     /// The sets, their planets (gears `<set>.planet[n]` after the file's gears) and the carriers'
     /// bodies; their meshes come with the file's meshes.
     fn planetary_sets(&mut self) -> Result<()> {
+        let mut planets = Vec::new();
         for set in &self.train.planetary_sets {
             let entry = format!("planetary set '{}'", set.name);
             let p = &set.planet;
@@ -246,24 +247,30 @@ impl Resolver<'_> {
             }
             let sun = self.gear_named(&entry, &set.sun)?;
             let ring = self.gear_named(&entry, &set.ring)?;
-            if self.model.gears[sun].form != GearForm::External {
+            if self.model.gears[sun].form != GearForm::External || self.model.gears[sun].planet_of.is_some() {
                 return Err(Error::invalid(&entry, format!("sun = \"{}\" must be an external gear of the train, not a ring or a planet", set.sun)));
             }
             if self.model.gears[ring].form != GearForm::Internal {
                 return Err(Error::invalid(&entry, format!("ring = \"{}\" must be an internal gear (internal = true)", set.ring)));
             }
-            let id = SetId(self.model.sets.len());
-            let mut planets = Vec::new();
+            let id = SetId(planets.len());
+            let mut of_set = Vec::new();
             for n in 0..set.planets as usize {
                 let name = format!("{}.planet[{}]", set.name, n + 1);
                 let gear = self.gear(p, &name, &entry, Some(PlanetOf { set: id, planet: n }))?;
-                planets.push(self.model.gears.push(gear));
+                of_set.push(self.model.gears.push(gear));
             }
+            planets.push((sun, ring, of_set));
+        }
+        // The carriers are members after every gear, planets included.
+        for (s, (set, (sun, ring, planets))) in self.train.planetary_sets.iter().zip(planets).enumerate() {
+            let carrier_body = self.body(&set.carrier, MemberId(self.model.gears.len() + s));
             self.model.sets.push(PlanetarySet {
                 name: set.name.clone(),
                 sun,
                 ring,
                 carrier: set.carrier.clone(),
+                carrier_body,
                 planets,
                 sun_meshes: Vec::new(),
                 ring_meshes: Vec::new(),
@@ -275,11 +282,6 @@ impl Resolver<'_> {
                 pin_damping_ratio: set.pin_damping_ratio,
             });
         }
-        for s in self.model.sets.ids() {
-            let carrier = self.model.carrier_member(s);
-            let name = self.model.sets[s].carrier.clone();
-            self.body(&name, carrier);
-        }
         Ok(())
     }
 
@@ -289,6 +291,9 @@ impl Resolver<'_> {
             self.names.claim("bearing", &b.name)?;
             let entry = format!("bearing '{}'", b.name);
             let member = self.member_named(&entry, &b.gear)?;
+            if [b.kx, b.ky, b.kz].iter().all(Option::is_none) {
+                return Err(Error::invalid(&entry, "the bearing has no stiffness: give kx, ky or kz in N/m (a direction without one is rigid; a body held rigidly in every direction needs no bearing)"));
+            }
             if let Member::Gear(g) = self.model.member(member) {
                 if self.model.gears[g].planet_of.is_some() {
                     return Err(Error::invalid(&entry, format!("gear '{}' is a planet: its planetary set's pin_k holds it", b.gear)));
@@ -338,7 +343,7 @@ impl Resolver<'_> {
                 AngleValue::Expression { text: text.clone(), expression }
             }
         };
-        self.model.angle(&value).map_err(|e| Error::invalid(entry, format!("{quantity} {e}")))?;
+        self.model.angle_of(entry, quantity, &value)?;
         Ok(value)
     }
 
@@ -410,6 +415,9 @@ impl Resolver<'_> {
         for m in &self.train.meshes {
             self.names.claim("mesh", &m.name)?;
             let entry = format!("mesh '{}'", m.name);
+            if m.gears.iter().any(String::is_empty) {
+                return Err(Error::invalid(&entry, "a mesh names its two gears, the driving one first: gears = [\"pinion\", \"wheel\"]"));
+            }
             let gears = [self.gear_named(&entry, &m.gears[0])?, self.gear_named(&entry, &m.gears[1])?];
             let installation = self.angle(&entry, "installation_angle_deg", &m.installation_angle_deg)?;
             let mesh = self.mesh(&entry, m, &m.name, gears, installation, None)?;
@@ -523,14 +531,14 @@ impl Resolver<'_> {
                     })
                 })
                 .collect::<Result<_>>()?;
-            self.model.stages.push(Stage { name: s.name.clone(), meshes, generated: false });
+            self.model.stages.push(Stage { name: s.name.clone(), meshes });
         }
         let generated: Vec<Stage> = self
             .model
             .sets
             .values()
             .filter(|set| set.sun_meshes.len() >= 2)
-            .map(|set| Stage { name: format!("{}.planets", set.name), meshes: set.sun_meshes.clone(), generated: true })
+            .map(|set| Stage { name: format!("{}.planets", set.name), meshes: set.sun_meshes.clone() })
             .collect();
         for stage in generated {
             self.model.stages.push(stage);

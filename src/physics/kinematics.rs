@@ -131,6 +131,14 @@ impl Kinematics {
 /// Solves the constraints for the `unknown` members at once (least squares over the
 /// constraints that hold one); refuses a train in which they do not fix every speed.
 fn solve_loops(model: &Model, constraints: &[Constraint], unknown: &[usize], w: &mut [f64], reference_port: usize) -> Result<()> {
+    // A member no mesh, shaft, clutch or brake names has no speed to find.
+    if let Some(&alone) = unknown.iter().find(|&&m| !constraints.iter().any(|c| c.terms.iter().any(|(n, _)| *n == m))) {
+        let name = model.member_name(MemberId(alone));
+        return Err(Error::invalid(
+            format!("member '{name}'"),
+            format!("'{name}' is connected to nothing: no mesh, shaft, clutch or brake names it (remove it, or mesh it with a gear of the train)"),
+        ));
+    }
     let column = |m: usize| unknown.iter().position(|&u| u == m);
     let rows: Vec<&Constraint> = constraints.iter().filter(|c| c.terms.iter().any(|(m, _)| column(*m).is_some())).collect();
     let mut a = DMatrix::zeros(rows.len(), unknown.len());
@@ -146,9 +154,9 @@ fn solve_loops(model: &Model, constraints: &[Constraint], unknown: &[usize], w: 
     let svd = a.clone().svd(true, true);
     let largest = svd.singular_values.max();
     let rank = svd.singular_values.iter().filter(|&&s| s > 1e-10 * largest).count();
-    if rows.is_empty() || rank < unknown.len() {
+    if rank < unknown.len() {
         // The direction the constraints leave free names the members without a fixed speed.
-        let free = if rows.is_empty() { DVector::from_element(unknown.len(), 1.0) } else { nullspace_vector(&a) };
+        let free = nullspace_vector(&a);
         let peak = free.amax();
         let names: Vec<&str> = unknown.iter().enumerate().filter(|(j, _)| free[*j].abs() > 1e-6 * peak).map(|(_, &m)| model.member_name(MemberId(m))).collect();
         return Err(Error::invalid(

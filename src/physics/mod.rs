@@ -7,4 +7,5 @@ pub mod geometry;
 pub mod kinematics;
 pub mod mesh;
 pub mod modal;
+pub mod plausibility;
 pub mod stiffness;

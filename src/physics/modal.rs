@@ -33,11 +33,6 @@ pub fn natural_modes(asm: &Assembly) -> Vec<Mode> {
         .collect()
 }
 
-/// Number of elastic modes of an assembly (structural: independent of parameter values).
-pub fn mode_count(asm: &Assembly) -> usize {
-    asm.dimension() - usize::from(asm.is_free())
-}
-
 /// Where the energy of a mode sits, as fractions. Kinetic energy (phi^T M phi = 1 for a
 /// mass-normalised shape) is split by kind of coordinate and by part; strain energy
 /// (phi^T K_mean phi = omega^2) by kind of spring, so that a mesh mode (most strain in the tooth
@@ -110,6 +105,54 @@ pub fn mode_energy(asm: &Assembly, mode: &Mode, model: &Model) -> ModeEnergy {
     ModeEnergy { torsional, lateral, axial, mesh_strain: mesh_strain / total_strain, bearing_strain: bearing_strain / total_strain, parts }
 }
 
+/// The springs a mode strains, by name, each with its share of the mode's strain energy
+/// phi^T K phi, largest first; what no named element holds (planet pins, balance beams, the
+/// turning pins' stiffness) is the last entry.
+pub fn strain_shares(asm: &Assembly, mode: &Mode, model: &Model) -> Vec<(String, f64)> {
+    let phi = &mode.shape;
+    let twist = |a: usize, b: Option<usize>| phi[a] - b.map_or(0.0, |b| phi[b]);
+    let mut shares: Vec<(String, f64)> = Vec::new();
+    for (m, element) in model.meshes.values().zip(&asm.meshes) {
+        shares.push((format!("mesh '{}'", m.name), element.excitation.mean_stiffness(element.excitation.waveforms()) * element.project(phi).powi(2)));
+    }
+    for (b, element) in model.bearings.values().zip(&asm.bearings) {
+        let energy: f64 = (0..3).filter_map(|axis| Some(element.springs[axis]?.0 * phi[element.translation[axis]?].powi(2))).sum();
+        shares.push((format!("bearing '{}'", b.name), energy));
+    }
+    let torsional = model.shafts.values().map(|s| format!("shaft '{}'", s.name)).zip(asm.shafts.iter().map(Some));
+    let clutches = model.clutches.values().map(|c| format!("clutch '{}'", c.name)).zip(asm.clutches.iter().map(Option::as_ref));
+    let brakes = model.brakes.values().map(|b| format!("brake '{}'", b.name)).zip(asm.brakes.iter().map(Option::as_ref));
+    for (name, spring) in torsional.chain(clutches).chain(brakes) {
+        if let Some(s) = spring {
+            shares.push((name, s.k * twist(s.a, s.b).powi(2)));
+        }
+    }
+    for sp in &asm.speed_ports {
+        shares.push((format!("the shaft of port '{}'", model.ports[sp.port].name), sp.k * phi[sp.gear_rotation].powi(2)));
+    }
+    for tp in &asm.torque_ports {
+        shares.push((format!("the shaft of port '{}'", model.ports[tp.port].name), tp.k * twist(tp.gear_rotation, Some(tp.node)).powi(2)));
+    }
+    let k = asm.mean_stiffness();
+    let total = (DVector::from_column_slice(phi).dot(&(&k * DVector::from_column_slice(phi)))).max(f64::MIN_POSITIVE);
+    let named: f64 = shares.iter().map(|(_, e)| e).sum();
+    shares.push(("planet pins and balance beams".to_string(), (total - named).max(0.0)));
+    for share in &mut shares {
+        share.1 /= total;
+    }
+    shares.sort_by(|a, b| b.1.total_cmp(&a.1));
+    shares
+}
+
+/// The name of a mode's part (`ModeEnergy::parts`): a gear, a port node, a beam, a carrier.
+pub fn part_name(model: &Model, part: usize) -> String {
+    let names = (model.gears.values().map(|g| format!("gear '{}'", g.name)))
+        .chain(model.ports.values().map(|p| format!("the node of port '{}'", p.name)))
+        .chain(model.beams.values().map(|b| format!("beam '{}'", b.name)))
+        .chain(model.sets.values().map(|s| format!("carrier '{}'", s.carrier)));
+    names.into_iter().nth(part).unwrap_or_else(|| format!("part {part}"))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -124,6 +167,17 @@ mod tests {
                 assert!((e.torsional + e.lateral + e.axial - 1.0).abs() < 1e-9, "{name}");
                 assert!((e.parts.iter().sum::<f64>() - 1.0).abs() < 1e-9, "{name}");
                 assert!(e.mesh_strain >= 0.0 && e.bearing_strain >= 0.0 && e.mesh_strain + e.bearing_strain <= 1.0 + 1e-9, "{name}");
+                // The named springs never hold more than the whole strain energy, their mesh and
+                // bearing shares are those of the mode energy, and a train without planets or
+                // beams has nothing left unnamed.
+                let shares = strain_shares(&asm, &mode, &model);
+                let total: f64 = shares.iter().map(|s| s.1).sum();
+                assert!((total - 1.0).abs() < 1e-9, "{name}: strain shares sum to {total}");
+                let of = |prefix: &str| shares.iter().filter(|s| s.0.starts_with(prefix)).map(|s| s.1).sum::<f64>();
+                assert!((of("mesh ") - e.mesh_strain).abs() < 1e-9 && (of("bearing ") - e.bearing_strain).abs() < 1e-9, "{name}");
+                if model.sets.is_empty() && model.beams.is_empty() {
+                    assert!(of("planet pins") < 1e-9, "{name}: {} of the strain energy unnamed", of("planet pins"));
+                }
             }
         }
     }

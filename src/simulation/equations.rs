@@ -5,7 +5,8 @@ use crate::error::{Error, Result};
 use crate::model::{Member, MeshId, Model};
 use crate::physics::assembly::{Assembly, Dof};
 use crate::physics::geometry;
-use crate::physics::modal::{mode_energy, natural_modes, Mode, ModeEnergy};
+use crate::physics::modal::{self, mode_energy, natural_modes, Mode, ModeEnergy};
+use crate::physics::plausibility;
 use crate::solver::Method;
 
 /// Displacement scale of the error control, m: errors are controlled relative to
@@ -32,6 +33,11 @@ pub struct Equations {
     /// Per stage, its meshes.
     pub stages: Vec<Vec<MeshId>>,
     pub mesh_names: Vec<String>,
+    /// Per mesh, the normal module of its driving gear, m: a TE beyond it has no teeth to act on.
+    pub mesh_modules: Vec<f64>,
+    /// Per mesh, the ISO 6336-2 nominal contact stress per square root of the normal tooth
+    /// force, Pa/N^0.5 (None where the standard does not cover the kind).
+    pub contact_stress_per_root_force: Vec<Option<f64>>,
     pub port_names: Vec<String>,
     /// Per port, its start speed, rad/s (the reference speed of a train without a speed port),
     /// and the start value of its input (speed or torque).
@@ -55,10 +61,14 @@ impl Equations {
         let assembly = Assembly::new(model)?;
         let modes = natural_modes(&assembly);
         if let Some(highest) = modes.last().filter(|m| m.frequency > MAX_NATURAL_FREQUENCY) {
+            let part = modal::part_name(model, mode_energy(&assembly, highest, model).dominant_part());
+            let spring = modal::strain_shares(&assembly, highest, model).into_iter().next().map_or_else(String::new, |(name, share)| {
+                format!(" and strains {name} most ({:.0} % of its strain energy)", 100.0 * share)
+            });
             return Err(Error::invalid(
                 "train",
                 format!(
-                    "the highest natural frequency is {:.3e} Hz, above {MAX_NATURAL_FREQUENCY:e} Hz: some mass or inertia is far too small for its stiffnesses",
+                    "the highest natural frequency is {:.3e} Hz, above {MAX_NATURAL_FREQUENCY:e} Hz: that mode moves {part} most{spring}. A mass or inertia far too small for its stiffnesses does this; check their units (kg, kg m^2, N/m)",
                     highest.frequency
                 ),
             ));
@@ -86,6 +96,8 @@ impl Equations {
             tolerance: model.solver.tolerance,
             stages: model.stages.values().map(|s| s.meshes.clone()).collect(),
             mesh_names: model.meshes.values().map(|m| m.name.clone()).collect(),
+            mesh_modules: model.meshes.values().map(|m| model.gears[m.gears[0]].normal_module).collect(),
+            contact_stress_per_root_force: model.meshes.values().zip(&assembly.meshes).map(|(m, e)| plausibility::contact_stress_per_root_force(model, m, e)).collect(),
             port_names: model.ports.values().map(|p| p.name.clone()).collect(),
             start_speeds: model.ports.values().map(|p| p.speed).collect(),
             start_inputs: model.ports.values().map(|p| p.start_input()).collect(),

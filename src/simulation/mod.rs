@@ -103,7 +103,8 @@ impl Simulation {
             statistics: vec![StepStatistics::default(); asm.meshes.len()],
             stages: equations.stages.iter().map(|meshes| LoadSharing::new(meshes.iter().map(|m| m.0).collect())).collect(),
             table_torque: vec![0.0; asm.meshes.len()],
-            runaway_limit: f64::INFINITY,
+            start_time: 0.0,
+            static_dte: vec![0.0; asm.meshes.len()],
         };
         let work = Workspace::new(&equations, &run);
         Simulation { equations, run, work }
@@ -202,8 +203,10 @@ impl Simulation {
     }
 
     /// Starts at time t0 in the static equilibrium of the mean-stiffness system under the
-    /// current inputs, at rest relative to the rigid-body rotation.
-    pub fn initialize(&mut self, t0: f64) -> Result<()> {
+    /// current inputs, at rest relative to the rigid-body rotation. Refuses a static load that
+    /// pushes a mesh's teeth further than a module; returns what is unusual about it (a contact
+    /// stress beyond what steel carries).
+    pub fn initialize(&mut self, t0: f64) -> Result<Vec<String>> {
         self.run.time = t0;
         self.run.theta = 0.0;
         self.run.theta_compensation = 0.0;
@@ -236,9 +239,40 @@ impl Simulation {
         for stage in &mut self.run.stages {
             stage.start(&states);
         }
-        let largest_static = states.iter().map(|s| s.dte.abs()).fold(1e-6, f64::max);
-        self.run.runaway_limit = RUNAWAY_FACTOR * largest_static;
-        self.check_port_speeds()
+        self.run.start_time = t0;
+        self.run.static_dte = states.iter().map(|s| s.dte).collect();
+        self.check_port_speeds()?;
+        self.check_static_load(&states)
+    }
+
+    /// The static start's tooth deflections against the teeth, and its contact stresses against
+    /// steel (ISO 6336-2 nominal sigma_H0).
+    fn check_static_load(&self, states: &[MeshState]) -> Result<Vec<String>> {
+        let e = &self.equations;
+        let mut warnings = Vec::new();
+        for (m, s) in states.iter().enumerate() {
+            if s.dte.abs() > e.mesh_modules[m] {
+                return Err(Error::invalid(
+                    format!("mesh '{}'", e.mesh_names[m]),
+                    format!(
+                        "at the static start its teeth deflect {:.3e} m along the tooth normal, more than the normal module {:.3e} m (tooth force {:.3e} N): a load, a stiffness or a static TE is far out, perhaps by a unit (N m, N/m, m)",
+                        s.dte, e.mesh_modules[m], s.force
+                    ),
+                ));
+            }
+            if let Some(per_root_force) = e.contact_stress_per_root_force[m] {
+                let stress = per_root_force * s.force.abs().sqrt();
+                if stress > crate::physics::plausibility::CONTACT_STRESS_WARNED {
+                    warnings.push(format!(
+                        "mesh '{}': the nominal contact stress at the static load is {:.0} MPa (ISO 6336-2 sigma_H0, tooth force {:.3e} N), beyond the about 1500 MPa case-hardened steel carries: is the load or the face width off?",
+                        e.mesh_names[m],
+                        stress / 1e6,
+                        s.force
+                    ));
+                }
+            }
+        }
+        Ok(warnings)
     }
 
     /// The waveforms of the meshes whose tables follow the torque, at their run's torques.
@@ -344,8 +378,12 @@ impl Simulation {
         let n = asm.dimension();
         MeshJumps::start(&asm.meshes, drive, &self.run.state, intervals, levels);
         let dynamics = Dynamics { assembly: asm, waveforms, drive, error_scale: &equations.error_scale, level_phases: levels };
-        let (statistics, stages, limit) = (&mut self.run.statistics, &mut self.run.stages, self.run.runaway_limit);
-        let mut runaway = None;
+        let (statistics, stages) = (&mut self.run.statistics, &mut self.run.stages);
+        // A run grows without bound when a DTE passes 1000 times the largest static one, or the
+        // teeth: its mesh's module.
+        let runaway = RUNAWAY_FACTOR * self.run.static_dte.iter().map(|d| d.abs()).fold(1e-6, f64::max);
+        let limits: Vec<f64> = equations.mesh_modules.iter().map(|&module| module.min(runaway)).collect();
+        let mut stopped = None;
         let mut observe = |t: f64, y: &[f64]| {
             let (u, du) = y.split_at(n);
             mesh_states.clear();
@@ -357,9 +395,9 @@ impl Simulation {
                 stage.add(mesh_states);
             }
             // NaN counts as a runaway too.
-            match mesh_states.iter().position(|s| s.dte.is_nan() || s.dte.abs() > limit) {
+            match mesh_states.iter().zip(&limits).position(|(s, &limit)| s.dte.is_nan() || s.dte.abs() > limit) {
                 Some(m) => {
-                    runaway = Some((t, m, mesh_states[m].dte));
+                    stopped = Some((t, m, mesh_states[m].dte));
                     false
                 }
                 None => true,
@@ -367,16 +405,27 @@ impl Simulation {
         };
         let mut events = MeshJumps { meshes: &asm.meshes, drive, intervals, levels };
         let result = driver::advance(integrator, &dynamics, &mut events, due, self.run.time, &mut self.run.state, t_end, &mut observe, MAX_JUMP_SEGMENTS);
-        if let Some((time, m, dte)) = runaway {
-            return Err(Error::Diverged {
-                time,
-                mesh: Some(equations.mesh_names[m].clone()),
-                reason: format!(
-                    "the dynamic TE reached {dte:.3e} m, over {RUNAWAY_FACTOR} times the static TE: the response grows without bound (a parametric instability of the linear model)"
-                ),
-            });
+        if let Some((time, m, dte)) = stopped {
+            return Err(Error::Diverged { time, mesh: Some(equations.mesh_names[m].clone()), reason: self.runaway_reason(time, m, dte) });
         }
         result.map_err(|e: SolverError| Error::Diverged { time: e.time(), mesh: None, reason: e.to_string() })
+    }
+
+    /// What a run that grew without bound showed, and what to try.
+    fn runaway_reason(&self, time: f64, m: usize, dte: f64) -> String {
+        let e = &self.equations;
+        let (module, start) = (e.mesh_modules[m], self.run.static_dte[m]);
+        let seen = format!("its dynamic TE grew from {start:.3e} m at the static start to {dte:.3e} m in {:.4} s", time - self.run.start_time);
+        let limit = if dte.abs() > module {
+            format!("more than the normal module {module:.3e} m, where the teeth would have left contact or run through each other (which this linear model does not follow)")
+        } else {
+            format!("over {RUNAWAY_FACTOR} times the static TE")
+        };
+        let lowest = e.modes.first().map_or(1.0, |m| m.frequency);
+        format!(
+            "{seen}, {limit}: the response grows without bound. A stiffness ripple near twice a natural frequency with little damping does this (a parametric instability), and so does a master that couples this FMU to another through a port at communication steps too long for the coupled modes (the lowest natural frequency here is {lowest:.1} Hz: try steps below {:.1e} s), or an input far beyond the loads of the static start (check its unit); more damping or less ripple help the first",
+            0.05 / lowest
+        )
     }
 
     /// The run after a step of h: time, reference angle and speed, the ramped inputs at their

@@ -27,14 +27,16 @@ pub struct RunState {
     pub stages: Vec<LoadSharing>,
     /// Per mesh, the driving-gear torque its tables were last interpolated at, N m.
     pub table_torque: Vec<f64>,
-    /// |dte| beyond which the run is taken to grow without bound, m.
-    pub runaway_limit: f64,
+    /// When the run started, and per mesh its DTE then (the static start), m: what a run that
+    /// grows without bound is measured against.
+    pub start_time: f64,
+    pub static_dte: Vec<f64>,
 }
 
 impl RunState {
     /// The numbers of the state, in the order `load` reads them.
     pub fn save(&self, out: &mut Vec<f64>) {
-        out.extend([self.time, self.theta, self.theta_compensation, self.omega, self.runaway_limit]);
+        out.extend([self.time, self.theta, self.theta_compensation, self.omega, self.start_time]);
         out.extend(&self.port_input);
         out.extend(&self.port_input_rate);
         out.extend(&self.speed_offset);
@@ -47,6 +49,7 @@ impl RunState {
             s.save(out);
         }
         out.extend(&self.table_torque);
+        out.extend(&self.static_dte);
     }
 
     /// Reads the numbers `save` wrote into a state of the same equations (its sizes).
@@ -55,7 +58,7 @@ impl RunState {
         self.theta = r.number()?;
         self.theta_compensation = r.number()?;
         self.omega = r.number()?;
-        self.runaway_limit = r.number()?;
+        self.start_time = r.number()?;
         r.fill(&mut self.port_input)?;
         r.fill(&mut self.port_input_rate)?;
         r.fill(&mut self.speed_offset)?;
@@ -70,6 +73,7 @@ impl RunState {
             s.load(r)?;
         }
         r.fill(&mut self.table_torque)?;
+        r.fill(&mut self.static_dte)?;
         if !(self.time.is_finite() && self.state.iter().all(|x| x.is_finite())) {
             return Err(Error::SavedState { reason: "the state holds a time or coordinates that are not finite".into() });
         }

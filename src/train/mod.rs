@@ -478,6 +478,23 @@ pub struct Port {
     pub shaft_damping_ratio: f64,
 }
 
+/// The types serde names in its messages, as a gear-train file's author says them.
+const TYPE_WORDS: [(&str, &str); 9] = [
+    ("expected u32", "expected a whole number, 0 or more"),
+    ("expected f64", "expected a number"),
+    ("expected a boolean", "expected true or false"),
+    ("expected a sequence", "expected a list [..]"),
+    ("expected an array of length 2", "expected a list of two names [\"a\", \"b\"]"),
+    ("expected struct ", "expected a table: "),
+    ("invalid type: floating point", "a number with a fraction,"),
+    ("invalid type: integer", "a whole number,"),
+    ("invalid type: string", "a text,"),
+];
+
+fn plain_words(message: &str) -> String {
+    TYPE_WORDS.iter().fold(message.to_string(), |m, (rust, plain)| m.replace(rust, plain))
+}
+
 impl Train {
     /// Reads a gear-train file; the tables it names are read when it is resolved
     /// (`model::Model::from_file`).
@@ -486,9 +503,10 @@ impl Train {
         Train::parse(&text, &path.display().to_string())
     }
 
-    /// Parses gear-train TOML; `origin` names the source in errors.
+    /// Parses gear-train TOML; `origin` names the source in errors, in the file's words rather
+    /// than Rust's.
     pub fn parse(text: &str, origin: &str) -> Result<Train, Error> {
-        toml::from_str(text).map_err(|e| Error::Syntax { file: origin.to_string(), message: e.to_string() })
+        toml::from_str(text).map_err(|e| Error::Syntax { file: origin.to_string(), message: plain_words(&e.to_string()) })
     }
 
     /// The table files the train names, relative to its file.

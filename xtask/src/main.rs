@@ -1,23 +1,32 @@
-//! `cargo xtask <command>`: the project's build, packaging and test driver.
-//!
-//! - `fmu [--config FILE]... [--preset NAME]...`: builds the release cdylib and packages one
-//!   `build/<Name>.fmu` per gear train (every preset when none is named);
-//! - `model-descriptions`: rewrites the checked-in `modelDescription/<Preset>.xml`;
-//! - `demo`: the main job: packages GearPair and simulates it with fmpy (examples/demo.py);
-//! - `bench [--smoke]`: speed and memory of every preset, side by side (see bench.rs);
-//! - `test`: every test: Rust (unit, integration, the `fmi` crate importer) and Python (fmpy,
-//!   libcosimpy), installing what they need first.
+//! `cargo xtask <command>`: the project's build, packaging and test driver. `cargo xtask help`
+//! lists the commands, `cargo xtask <command> --help` explains one.
 
 mod bench;
 mod documentation;
+mod info;
 mod package;
+mod reference;
 mod setup;
 
 use std::path::{Path, PathBuf};
 use std::process::{exit, Command};
 
+/// The checkout xtask runs in: the nearest folder above the working directory that holds the
+/// workspace (its Cargo.toml and xtask/). Found when it runs, so that a moved or copied
+/// checkout builds and packages into itself, not into the folder xtask was first built in.
+fn find_root(start: &Path) -> Option<PathBuf> {
+    start.ancestors().find(|d| d.join("Cargo.toml").is_file() && d.join("xtask").join("Cargo.toml").is_file()).map(Path::to_path_buf)
+}
+
 fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
+    let cwd = std::env::current_dir().unwrap_or_else(|e| {
+        eprintln!("xtask: the working directory cannot be read: {e}");
+        exit(1)
+    });
+    find_root(&cwd).unwrap_or_else(|| {
+        eprintln!("xtask: {} is not inside the geartrain checkout (no Cargo.toml with xtask/ above it): run cargo xtask there", cwd.display());
+        exit(1)
+    })
 }
 
 fn run(command: &mut Command) -> Result<(), String> {
@@ -32,20 +41,49 @@ fn run(command: &mut Command) -> Result<(), String> {
 /// Example gear-train files the Python tests use as FMUs.
 const EXAMPLE_TRAINS: [&str; 2] = ["examples/tabulated_pair/TabulatedPair.toml", "examples/planetary_set/PlanetarySet.toml"];
 
-fn usage() -> ! {
-    eprintln!("usage: cargo xtask fmu [--config FILE]... [--preset NAME]... | model-descriptions | demo | test | bench [--smoke]");
-    exit(2)
+const COMMANDS: &[(&str, &str)] = &[
+    ("fmu", package::USAGE),
+    ("info", info::USAGE),
+    ("model-descriptions", "cargo xtask model-descriptions\n\nRewrites the checked-in modelDescription/<Preset>.xml of every preset (a test keeps them in sync)."),
+    ("file-reference", reference::USAGE),
+    ("demo", "cargo xtask demo\n\nThe main job: packages GearPair and simulates it with fmpy (examples/demo.py): DTE, force, modes, build/GearPair_dte.png."),
+    ("test", "cargo xtask test\n\nEvery test: Rust (unit, integration, the `fmi` crate importer), valgrind, the bench's smoke run, Python (fmpy, libcosimpy).\nInstalls what they need first: the Python environment .venv, Debian's libclang-dev and valgrind."),
+    ("bench", "cargo xtask bench [--smoke]\n\nSpeed and memory of every preset, side by side (xtask/src/bench.rs says what it measures); --smoke runs everything short."),
+];
+
+fn usage() -> String {
+    let mut text = String::from("usage: cargo xtask <command> [options]; cargo xtask <command> --help explains one\n\ncommands:\n");
+    for (name, help) in COMMANDS {
+        let summary = help.split("\n\n").nth(1).and_then(|s| s.lines().next()).unwrap_or("");
+        text += &format!("  {name:<20}{summary}\n");
+    }
+    text
 }
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        Some("fmu") => package::fmu_command(&args[1..]).map(|_| ()),
-        Some("model-descriptions") => package::write_model_descriptions(),
-        Some("demo") => demo(),
-        Some("test") => test(),
-        Some("bench") => bench::bench(&args[1..]),
-        _ => usage(),
+    let command = args.first().map(String::as_str).unwrap_or("help");
+    let rest = &args[args.len().min(1)..];
+    if matches!(command, "help" | "--help" | "-h") {
+        print!("{}", usage());
+        return;
+    }
+    let Some((_, help)) = COMMANDS.iter().find(|(name, _)| *name == command) else {
+        eprint!("xtask: unknown command '{command}'\n\n{}", usage());
+        exit(2)
+    };
+    if rest.iter().any(|a| a == "--help" || a == "-h") {
+        println!("{help}");
+        return;
+    }
+    let result = match command {
+        "fmu" => package::fmu_command(rest).map(|_| ()),
+        "info" => info::info(rest),
+        "model-descriptions" => package::write_model_descriptions(),
+        "file-reference" => reference::write(rest),
+        "demo" => demo(),
+        "test" => test(),
+        _ => bench::bench(rest),
     };
     if let Err(e) = result {
         eprintln!("xtask: {e}");
@@ -83,4 +121,22 @@ fn test() -> Result<(), String> {
     // The benchmark's smoke run: every part of it works (its numbers are no test).
     bench::bench(&["--smoke".to_string()])?;
     run(Command::new(python).args(["-m", "pytest", "-q", "tests/python"]).current_dir(root()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::find_root;
+
+    #[test]
+    fn the_root_is_found_from_the_working_directory_not_from_where_xtask_was_built() {
+        let copy = std::env::temp_dir().join(format!("geartrain-root-{}", std::process::id()));
+        std::fs::create_dir_all(copy.join("xtask")).unwrap();
+        std::fs::create_dir_all(copy.join("src/deep")).unwrap();
+        std::fs::write(copy.join("Cargo.toml"), "[workspace]\n").unwrap();
+        std::fs::write(copy.join("xtask/Cargo.toml"), "[package]\n").unwrap();
+        assert_eq!(find_root(&copy.join("src/deep")), Some(copy.clone()));
+        assert_eq!(find_root(&copy.join("xtask")), Some(copy.clone()));
+        assert_eq!(find_root(std::path::Path::new("/")), None);
+        std::fs::remove_dir_all(&copy).unwrap();
+    }
 }

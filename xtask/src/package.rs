@@ -1,5 +1,17 @@
 //! Packaging: release cdylib + modelDescription.xml + resources + documentation -> .fmu.
 
+pub const USAGE: &str = "cargo xtask fmu [--config FILE]... [--preset NAME]... [--out DIR]
+
+Packages one FMU per gear train: each file given with --config (the tables it names go into the
+FMU's resources), each preset named with --preset, every preset when neither is given. Writes
+DIR/<name>.fmu, <name> the train's `name`; DIR is build/ of the checkout unless --out names
+another folder.
+
+A gear-train file is resolved and assembled first: a bad file is refused with the file, the
+entry and the bound named, and nothing is written. A file whose train has the name of a preset
+is refused when its FMU would go where the preset's goes (rename it, or give --out), and two
+trains of one name in one call are refused.";
+
 use crate::documentation::documentation;
 use crate::{root, run};
 use geartrain::component::Component;
@@ -39,15 +51,21 @@ fn file_source(path: &Path) -> Result<Source, String> {
     Ok(Source { component, text, tables })
 }
 
-fn sources(args: &[String]) -> Result<Vec<Source>, String> {
-    let mut out = Vec::new();
+/// What `fmu` packages and where: the sources and the output folder.
+fn sources(args: &[String]) -> Result<(Vec<Source>, PathBuf), String> {
+    let (mut out, mut folder) = (Vec::new(), None);
+    let mut from_files = Vec::new();
     let mut it = args.iter();
     while let Some(flag) = it.next() {
-        let value = it.next().ok_or_else(|| format!("{flag} needs a value"))?;
+        let value = it.next().ok_or_else(|| format!("{flag} needs a value (cargo xtask fmu --help)"))?;
         match flag.as_str() {
-            "--config" => out.push(file_source(Path::new(value))?),
+            "--config" => {
+                from_files.push((out.len(), value.clone()));
+                out.push(file_source(Path::new(value))?);
+            }
             "--preset" => out.push(preset_source(value)?),
-            other => return Err(format!("unknown option '{other}' (fmu takes --config FILE and --preset NAME)")),
+            "--out" => folder = Some(PathBuf::from(value)),
+            other => return Err(format!("unknown option '{other}' (cargo xtask fmu --help)")),
         }
     }
     if out.is_empty() {
@@ -55,16 +73,29 @@ fn sources(args: &[String]) -> Result<Vec<Source>, String> {
             out.push(preset_source(name)?);
         }
     }
-    Ok(out)
+    let default = root().join("build");
+    let folder = folder.unwrap_or_else(|| default.clone());
+    for (i, file) in from_files {
+        let name = &out[i].component.model().name;
+        if PRESET_NAMES.contains(&name.as_str()) && folder == default {
+            return Err(format!(
+                "{file}: the train is named '{name}', like a preset: its FMU would overwrite the preset's build/{name}.fmu; rename it (name = \"...\") or give --out DIR"
+            ));
+        }
+    }
+    let names: Vec<&str> = out.iter().map(|s| s.component.model().name.as_str()).collect();
+    if let Some(twice) = names.iter().enumerate().find(|(i, n)| names[..*i].contains(n)).map(|(_, n)| n) {
+        return Err(format!("two trains are named '{twice}': their FMUs would be one file {twice}.fmu"));
+    }
+    Ok((out, folder))
 }
 
 /// `cargo xtask fmu`: returns the paths of the packaged FMUs.
 pub fn fmu_command(args: &[String]) -> Result<Vec<PathBuf>, String> {
-    let sources = sources(args)?;
+    let (sources, build) = sources(args)?;
     run(Command::new(env!("CARGO")).args(["build", "--release", "--lib", "-p", "geartrain"]).current_dir(root()))?;
     let binary = root().join("target/release/libgeartrain.so");
     let binary = std::fs::read(&binary).map_err(|e| format!("{}: {e}", binary.display()))?;
-    let build = root().join("build");
     std::fs::create_dir_all(&build).map_err(|e| format!("{}: {e}", build.display()))?;
     let mut paths = Vec::new();
     for source in sources {

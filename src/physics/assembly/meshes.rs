@@ -94,13 +94,15 @@ impl Builder<'_> {
         }
     }
 
-    pub(super) fn meshes(&mut self, bases: Vec<MeshBasis>) -> Result<()> {
+    /// The mesh elements; the warnings of their plausibility checks.
+    pub(super) fn meshes(&mut self, bases: Vec<MeshBasis>) -> Result<Vec<String>> {
+        let mut warnings = Vec::new();
         for (basis, (id, m)) in bases.into_iter().zip(self.model.meshes.iter()) {
             let [a, b] = m.gears;
             let physics = basis.kind.physics();
             let geom = &basis.geometry;
             let sense_a = self.relative_sense(id, a);
-            let psi = self.model.angle(&m.installation_angle).map_err(|e| Error::invalid(format!("mesh '{}'", m.name), format!("installation_angle_deg {e}")))?;
+            let psi = self.model.angle_of(&format!("mesh '{}'", m.name), "installation_angle_deg", &m.installation_angle)?;
             let frame = NormalFrame {
                 installation_angle: psi,
                 sense: sense_a,
@@ -123,7 +125,10 @@ impl Builder<'_> {
             let (ra, rb) = (geom.base_radius[0], geom.base_radius[1]);
             let m_eq = ia * ib / (ia * rb * rb + ib * ra * ra);
             let excitation = MeshExcitation::new(m, geom, basis.k_mean);
-            let phase = self.model.angle(&m.phase).map_err(|e| Error::invalid(format!("mesh '{}'", m.name), format!("phase_deg {e}")))?;
+            let file_stiffness = excitation.mean_stiffness(excitation.waveforms()) / m.k_scale;
+            let [ga, gb] = m.gears.map(|g| &self.model.gears[g]);
+            warnings.extend(crate::physics::plausibility::check_mesh(self.model, m, file_stiffness, physics.iso_stiffness(ga, gb, geom))?);
+            let phase = self.model.angle_of(&format!("mesh '{}'", m.name), "phase_deg", &m.phase)?;
             self.meshes.push(MeshElement {
                 gears: m.gears,
                 kind: basis.kind,
@@ -138,7 +143,7 @@ impl Builder<'_> {
                 backlash: m.backlash,
             });
         }
-        Ok(())
+        Ok(warnings)
     }
 
     /// v of delta = cos(beta_b) s_a (r_b,a phi_a + f r_b,b phi_b) + n . (x_a - x_b) in physical

@@ -63,9 +63,12 @@ pub struct Assembly {
     pub frames: Vec<RotatingFrame>,
     /// Carrier radius R_c per planetary set, m.
     pub carrier_radius: Vec<f64>,
-    /// Per clutch and per brake of the model: its spring while closed.
+    /// Per shaft its spring; per clutch and per brake its spring while closed.
+    pub shafts: Vec<TorsionalSpring>,
     pub clutches: Vec<Option<TorsionalSpring>>,
     pub brakes: Vec<Option<TorsionalSpring>>,
+    /// What is unusual about the model's numbers, though not wrong (`physics::plausibility`).
+    pub warnings: Vec<String>,
 }
 
 /// c = 2 zeta sqrt(k m): proportional damping per element.
@@ -107,13 +110,17 @@ struct Builder<'a> {
     bearings: Vec<BearingElement>,
     speed_ports: Vec<SpeedPort>,
     torque_ports: Vec<TorquePort>,
+    shafts: Vec<TorsionalSpring>,
     clutches: Vec<Option<TorsionalSpring>>,
     brakes: Vec<Option<TorsionalSpring>>,
 }
 
-/// The bore of each gear lies inside its reference circle.
-fn check_gears(model: &Model) -> Result<()> {
+/// The bore of each gear lies inside its reference circle, and its size and teeth are those
+/// of a gear (`plausibility`); the warnings.
+fn check_gears(model: &Model) -> Result<Vec<String>> {
+    let mut warnings = Vec::new();
     for g in model.gears.values() {
+        warnings.extend(super::plausibility::check_gear(g)?);
         let pitch_diameter = geometry::reference_diameter(g);
         if g.bore_diameter < 0.0 || g.bore_diameter >= pitch_diameter {
             return Err(Error::invalid(
@@ -122,13 +129,13 @@ fn check_gears(model: &Model) -> Result<()> {
             ));
         }
     }
-    Ok(())
+    Ok(warnings)
 }
 
 impl Assembly {
     pub fn new(model: &Model) -> Result<Assembly> {
         model.check_values()?;
-        check_gears(model)?;
+        let mut warnings = check_gears(model)?;
         let bases = Builder::mesh_bases(model)?;
         let kinds: Vec<MeshKind> = bases.iter().map(|b| b.kind).collect();
         let kinematics = Kinematics::new(model, &kinds)?;
@@ -139,8 +146,9 @@ impl Assembly {
         b.beams();
         b.torsional_springs();
         b.ports();
-        b.meshes(bases)?;
-        let assembly = b.finish(frames);
+        warnings.extend(b.meshes(bases)?);
+        let mut assembly = b.finish(frames);
+        assembly.warnings = warnings;
         assembly.check_meshes(model)?;
         Ok(assembly)
     }
@@ -204,6 +212,7 @@ impl<'a> Builder<'a> {
             bearings: Vec::new(),
             speed_ports: Vec::new(),
             torque_ports: Vec::new(),
+            shafts: Vec::new(),
             clutches: Vec::new(),
             brakes: Vec::new(),
         })
@@ -237,8 +246,10 @@ impl<'a> Builder<'a> {
             torque_ports: self.torque_ports,
             frames,
             carrier_radius: self.layout.radius,
+            shafts: self.shafts,
             clutches: self.clutches,
             brakes: self.brakes,
+            warnings: Vec::new(),
         }
     }
 }

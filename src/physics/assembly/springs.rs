@@ -51,12 +51,15 @@ pub struct SpeedPort {
     pub c: f64,
 }
 
-/// A port whose torque the master prescribes, acting on a port node with inertia.
+/// A port whose torque the master prescribes, acting on a port node with inertia through the
+/// port shaft k from the node to its member's rotation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TorquePort {
     pub port: PortId,
     pub node: usize,
+    pub gear_rotation: usize,
     pub ratio: f64,
+    pub k: f64,
 }
 
 impl Builder<'_> {
@@ -147,7 +150,7 @@ impl Builder<'_> {
             let (ja, jb) = (b.member_inertia[m0.0], b.member_inertia[m1.0]);
             TorsionalSpring { a: rotation(b, m0), b: Some(rotation(b, m1)), k, c: element_damping(zeta, k, ja * jb / (ja + jb)) }
         };
-        let shafts: Vec<TorsionalSpring> = self.model.shafts.values().map(|s| between(self, s.members, s.k, s.damping_ratio)).collect();
+        self.shafts = self.model.shafts.values().map(|s| between(self, s.members, s.k, s.damping_ratio)).collect();
         self.clutches = self.model.clutches.values().map(|c| c.closed.then(|| between(self, c.members, c.k, c.damping_ratio))).collect();
         self.brakes = self
             .model
@@ -158,7 +161,7 @@ impl Builder<'_> {
                 b.closed.then_some(spring)
             })
             .collect();
-        let springs: Vec<TorsionalSpring> = shafts.into_iter().chain(self.clutches.iter().flatten().cloned()).chain(self.brakes.iter().flatten().cloned()).collect();
+        let springs: Vec<TorsionalSpring> = self.shafts.iter().chain(self.clutches.iter().flatten()).chain(self.brakes.iter().flatten()).cloned().collect();
         for s in springs {
             add_spring(&mut self.k0, s.a, s.b, s.k);
             add_spring(&mut self.c0, s.a, s.b, s.c);
@@ -177,7 +180,7 @@ impl Builder<'_> {
                     let j_eq = j_port * self.member_inertia[m.0] / (j_port + self.member_inertia[m.0]);
                     add_spring(&mut self.k0, ig, Some(node), port.shaft_k);
                     add_spring(&mut self.c0, ig, Some(node), element_damping(port.shaft_damping_ratio, port.shaft_k, j_eq));
-                    self.torque_ports.push(TorquePort { port: p, node, ratio });
+                    self.torque_ports.push(TorquePort { port: p, node, gear_rotation: ig, ratio, k: port.shaft_k });
                 }
                 _ => {
                     let c = element_damping(port.shaft_damping_ratio, port.shaft_k, self.member_inertia[m.0]);

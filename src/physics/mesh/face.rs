@@ -31,7 +31,7 @@ impl KindPhysics for Face {
         if mesh.k_mean.is_none() || mesh.waveform == Waveform::ContactLines {
             return Err("a face-gear mesh needs k_mean (ISO 6336-1 does not cover face gears) and a fourier, rectangular or table waveform".into());
         }
-        let psi = model.angle(&mesh.installation_angle)?;
+        let psi = model.angle(&mesh.installation_angle).ok_or("installation_angle_deg is not finite at the design angles' values")?;
         let axis = self.pinion_axis;
         if (psi - axis).sin().abs() > 1e-9 {
             return Err(format!(

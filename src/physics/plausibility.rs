@@ -1,0 +1,204 @@
+//! What a number inside its bound can still get wrong: a gear no one would build, a unit slip
+//! (a module in mm where m is meant), pointed teeth, a mesh stiffness a thousand times off
+//! ISO 6336-1, a static TE larger than the teeth. Refusals give the engineering reason and,
+//! where a slip of a thousand is likely, the value the author may have meant; warnings say what
+//! is merely unusual.
+
+use super::geometry::{involute, reference_diameter, tip_radius, transverse_pressure_angle};
+use crate::error::{Error, Result};
+use crate::model::{Gear, GearForm, Mesh, Model, Waveform};
+use crate::units::readable;
+use std::f64::consts::PI;
+
+/// The largest gear this model is meant for, m across.
+const LARGEST_DIAMETER: f64 = 20.0;
+/// Normal modules this model is meant for, m (watch gears to mill drives).
+const MODULES: (f64, f64) = (1e-5, 0.1);
+/// A mesh stiffness this many times off ISO 6336-1's estimate is refused (a unit slip), beyond
+/// the second warned about.
+const STIFFNESS_REFUSED: f64 = 1e3;
+const STIFFNESS_WARNED: f64 = 10.0;
+/// Normal tooth thickness at the tip below this share of the module: warned (ISO practice
+/// keeps s_an >= 0.2-0.4 m_n against a brittle, pointed tip).
+const THIN_TIP: f64 = 0.2;
+
+/// "0.003 m?": the value a slip of a thousand would have made, when that one is plausible.
+fn slip(value: f64, plausible: impl Fn(f64) -> bool, unit: &str) -> String {
+    [1e-3, 1e3, 1e-6, 1e6]
+        .into_iter()
+        .map(|f| value * f)
+        .find(|&v| plausible(v))
+        .map_or(String::new(), |v| format!(" ({} {unit}?)", readable(v)))
+}
+
+/// Normal tooth thickness at the tip of an external gear, m (ISO 21771: s_at = d_a (s_t / d +
+/// inv alpha_t - inv alpha_at), s_an = s_at cos beta_a).
+pub fn tip_thickness(g: &Gear) -> f64 {
+    let alpha_t = transverse_pressure_angle(g);
+    let m_t = g.normal_module / g.helix_angle.cos();
+    let d = reference_diameter(g);
+    let d_a = 2.0 * tip_radius(g);
+    let d_b = d * alpha_t.cos();
+    let s_t = m_t * (0.5 * PI + 2.0 * g.profile_shift * g.normal_pressure_angle.tan());
+    let alpha_at = (d_b / d_a).min(1.0).acos();
+    let s_at = d_a * (s_t / d + involute(alpha_t) - involute(alpha_at));
+    let beta_a = (g.helix_angle.tan() * d_a / d).atan();
+    s_at * beta_a.cos()
+}
+
+/// A gear's size and teeth: a module and a diameter of a gear, a face width in proportion,
+/// teeth that are not pointed. Returns the warnings.
+pub fn check_gear(g: &Gear) -> Result<Vec<String>> {
+    let entry = format!("gear '{}'", g.name);
+    let m = g.normal_module;
+    let in_range = |x: f64| x >= MODULES.0 && x <= MODULES.1;
+    if !in_range(m) {
+        return Err(Error::invalid(
+            &entry,
+            format!(
+                "normal_module = {} m is no gear module (they lie between {} and {} m; 2 mm is 2e-3){}",
+                readable(m),
+                MODULES.0,
+                MODULES.1,
+                slip(m, in_range, "m")
+            ),
+        ));
+    }
+    let d = reference_diameter(g);
+    if d > LARGEST_DIAMETER {
+        return Err(Error::invalid(
+            &entry,
+            format!("it would measure {} m across (z {} at m_n {} mm): the teeth or the module are off", readable(d), g.teeth, readable(1e3 * m)),
+        ));
+    }
+    let b = g.face_width;
+    let proportionate = |x: f64| x >= 0.5 * m && x <= 3.0 * d;
+    if !proportionate(b) {
+        return Err(Error::invalid(
+            &entry,
+            format!(
+                "face_width = {} m is out of proportion to its teeth (m_n {} mm, reference diameter {} mm): a face width lies between half a module and three diameters{}",
+                readable(b),
+                readable(1e3 * m),
+                readable(1e3 * d),
+                slip(b, proportionate, "m")
+            ),
+        ));
+    }
+    let mut warnings = Vec::new();
+    if g.form == GearForm::External {
+        let s_an = tip_thickness(g);
+        if s_an <= 0.0 {
+            return Err(Error::invalid(
+                &entry,
+                format!(
+                    "its teeth are pointed: the tip thickness is {} mm (profile_shift {} and addendum_coefficient {} on z {}): lower them",
+                    readable(1e3 * s_an),
+                    g.profile_shift,
+                    g.addendum_coefficient,
+                    g.teeth
+                ),
+            ));
+        }
+        if s_an < THIN_TIP * m {
+            warnings.push(format!(
+                "{entry}: the tooth tip is {} mm thick, {:.2} of the module (below {THIN_TIP} m_n tips are brittle and nearly pointed)",
+                readable(1e3 * s_an),
+                s_an / m
+            ));
+        }
+    }
+    Ok(warnings)
+}
+
+/// A mesh's stiffness against ISO 6336-1's estimate for its gears, and its static TE against
+/// the size of the teeth. Returns the warnings.
+pub fn check_mesh(model: &Model, mesh: &Mesh, k_mean: f64, iso: Option<f64>) -> Result<Vec<String>> {
+    let entry = format!("mesh '{}'", mesh.name);
+    let module = model.gears[mesh.gears[0]].normal_module;
+    let mut warnings = Vec::new();
+    if let Some(iso) = iso {
+        let ratio = k_mean / iso;
+        let what = if matches!(mesh.waveform, Waveform::Table { .. }) { "the table's mean stiffness" } else { "k_mean" };
+        if !(1.0 / STIFFNESS_REFUSED..=STIFFNESS_REFUSED).contains(&ratio) {
+            let near = |k: f64| (k / iso) > 1.0 / STIFFNESS_WARNED && (k / iso) < STIFFNESS_WARNED;
+            return Err(Error::invalid(
+                &entry,
+                format!(
+                    "{what} = {} N/m is {} times ISO 6336-1's {} N/m for these gears: a mesh stiffness is in N/m along the tooth normal (1 N/um is 1e6 N/m){}",
+                    readable(k_mean),
+                    readable(ratio),
+                    readable(iso),
+                    slip(k_mean, near, "N/m")
+                ),
+            ));
+        }
+        if !(1.0 / STIFFNESS_WARNED..=STIFFNESS_WARNED).contains(&ratio) {
+            warnings.push(format!("{entry}: {what} = {} N/m is {} times ISO 6336-1's {} N/m for these gears", readable(k_mean), readable(ratio), readable(iso)));
+        }
+    }
+    let ste = static_te_amplitude(mesh);
+    if ste > 0.5 * module {
+        let small = |e: f64| e < 0.05 * module;
+        return Err(Error::invalid(
+            &entry,
+            format!(
+                "the static transmission error reaches {} m, {} modules: TE is a few micrometres, in m (1 um is 1e-6 m){}",
+                readable(ste),
+                readable(ste / module),
+                slip(ste, small, "m")
+            ),
+        ));
+    }
+    Ok(warnings)
+}
+
+/// The largest static TE a mesh's file gives: the mean, the harmonics and the path error (the
+/// table's TE for a table), m.
+fn static_te_amplitude(mesh: &Mesh) -> f64 {
+    let harmonics: f64 = mesh.ste.cos.iter().chain(&mesh.ste.sin).map(|x| x.abs()).sum();
+    let given = mesh.ste.mean.abs() + harmonics + mesh.te_amplitude;
+    match &mesh.waveform {
+        Waveform::Table { table, .. } => table.ste.iter().flatten().fold(given, |a, e| a.max(e.abs() + mesh.te_amplitude)),
+        _ => given,
+    }
+}
+
+/// Young's modulus and Poisson's ratio of steel give the elasticity factor Z_E = 189.8 sqrt(MPa)
+/// (ISO 6336-2).
+const Z_E: f64 = 189.8e3;
+
+/// sigma_H0 / sqrt(F_n) of ISO 6336-2's nominal contact stress
+/// sigma_H0 = Z_H Z_E Z_eps Z_beta sqrt(F_t (u +- 1) / (d_1 b u)), F_t = F_n cos(beta_b) cos(alpha_t)
+/// the tangential force at the reference circle, Pa / N^0.5; None where the standard does not
+/// cover the kind of mesh (a face gear).
+pub fn contact_stress_per_root_force(model: &Model, mesh: &Mesh, element: &crate::physics::assembly::MeshElement) -> Option<f64> {
+    use crate::physics::mesh::MeshKind;
+    let internal = match element.kind {
+        MeshKind::External(_) => false,
+        MeshKind::Internal(_) => true,
+        MeshKind::Face(_) => return None,
+    };
+    let g = &element.geometry;
+    let [a, b] = mesh.gears.map(|id| &model.gears[id]);
+    // The pinion: the external gear of an internal pair, the smaller of an external one.
+    let (pinion, wheel) = match (internal, a.form == GearForm::Internal) {
+        (true, true) => (b, a),
+        (true, false) => (a, b),
+        (false, _) if a.teeth <= b.teeth => (a, b),
+        (false, _) => (b, a),
+    };
+    let u = f64::from(wheel.teeth) / f64::from(pinion.teeth);
+    let (alpha_t, alpha_wt, beta_b) = (g.transverse_pressure_angle, g.working_pressure_angle, g.base_helix_angle);
+    let z_h = (2.0 * beta_b.cos() * alpha_wt.cos() / (alpha_t.cos().powi(2) * alpha_wt.sin())).sqrt();
+    let (eps_a, eps_b) = (g.transverse_contact_ratio, g.overlap_ratio);
+    let z_eps = if eps_b < 1.0 { ((4.0 - eps_a) / 3.0 * (1.0 - eps_b) + eps_b / eps_a).sqrt() } else { (1.0 / eps_a).sqrt() };
+    let z_beta = pinion.helix_angle.cos().sqrt();
+    let ratio = if internal { (u - 1.0) / u } else { (u + 1.0) / u };
+    let width = a.face_width.min(b.face_width);
+    Some(z_h * Z_E * z_eps * z_beta * (beta_b.cos() * alpha_t.cos() * ratio / (reference_diameter(pinion) * width)).sqrt())
+}
+
+/// A nominal contact stress this far beyond what case-hardened steel carries (sigma_H,lim about
+/// 1500 MPa, ISO 6336-5) is warned about, Pa.
+pub const CONTACT_STRESS_WARNED: f64 = 2500e6;

@@ -1,0 +1,439 @@
+//! The reference of the gear-train file (docs/gear-train-file.md): every table and key with its
+//! type, default, unit, bound and meaning, and a minimal complete example per kind of train.
+//! Units and bounds come from the parameters' own descriptions (`model::parameters`); the
+//! tests hold the keys against the file's schema and resolve the examples, so that the
+//! reference cannot drift from what the FMU reads.
+
+use crate::root;
+use geartrain::model::parameters::{self as catalogue, Field, FileUnit, Info};
+use geartrain::units::readable;
+
+pub const USAGE: &str = "cargo xtask file-reference [--check]
+
+Writes docs/gear-train-file.md, the reference of the gear-train file, from the project's
+definitions; --check only compares (a test does too).";
+
+/// A key of a table: type, default (or "required"), meaning; unit and bound come from the
+/// parameter description of the same file key where there is one, else from `unit`.
+struct Key {
+    key: &'static str,
+    kind: &'static str,
+    default: &'static str,
+    unit: &'static str,
+    meaning: &'static str,
+}
+
+const fn key(key: &'static str, kind: &'static str, default: &'static str, meaning: &'static str) -> Key {
+    Key { key, kind, default, unit: "", meaning }
+}
+
+const fn with_unit(key: &'static str, kind: &'static str, default: &'static str, unit: &'static str, meaning: &'static str) -> Key {
+    Key { key, kind, default, unit, meaning }
+}
+
+/// A table of the file, the TOML that reaches it (to probe its keys against the schema) and
+/// the parameter descriptions of its numbers.
+struct Table {
+    heading: &'static str,
+    meaning: &'static str,
+    probe: &'static str,
+    descriptions: fn() -> Vec<&'static Info>,
+    keys: &'static [Key],
+}
+
+fn infos<E>(fields: &'static [Field<E>]) -> Vec<&'static Info> {
+    fields.iter().map(Field::info).collect()
+}
+
+const NUMBER: &str = "number";
+const TEXT: &str = "string";
+const REQUIRED: &str = "required";
+const DAMPING: &str = "proportional damping ratio: c = 2 zeta sqrt(k m) of the element";
+
+static TABLES: &[Table] = &[
+    Table {
+        heading: "top level",
+        meaning: "The train's name and description, and its tables.",
+        probe: "",
+        descriptions: Vec::new,
+        keys: &[
+            key("name", TEXT, REQUIRED, "the train's name, also the FMU's model identifier and file name: a letter, then letters, digits and _"),
+            key("description", TEXT, "\"\"", "one line for the FMU's description"),
+            key("experiment", "table", "see [experiment]", "the default experiment of modelDescription.xml"),
+            key("solver", "table", "see [solver]", "the integrator"),
+            key("parameter", "array of tables", "none", "design angles that angle keys may name in expressions"),
+            key("gear", "array of tables", "required, one at least", "the gears"),
+            key("bearing", "array of tables", "none", "springs from a body to the housing"),
+            key("shaft", "array of tables", "none", "torsional springs between coaxial members"),
+            key("mesh", "array of tables", "none", "the meshes"),
+            key("port", "array of tables", "required, one at least", "where the master drives the train"),
+            key("beam", "array of tables", "none", "balance beams coupling two bodies' axial motions"),
+            key("stage", "array of tables", "none", "meshes that share one load, for the load sharing coefficient"),
+            key("planetary", "array of tables", "none", "simple planetary sets"),
+            key("clutch", "array of tables", "none", "clutches between two members"),
+            key("brake", "array of tables", "none", "brakes from a member to the housing"),
+        ],
+    },
+    Table {
+        heading: "[experiment]",
+        meaning: "The default experiment written into modelDescription.xml (a master may use another).",
+        probe: "[experiment]\n",
+        descriptions: Vec::new,
+        keys: &[
+            with_unit("start_time", NUMBER, "0", "s", "start of the default experiment"),
+            with_unit("stop_time", NUMBER, "0.1 (without the table)", "s", "end of the default experiment; > start_time"),
+            with_unit("step_size", NUMBER, "1e-4 (without the table)", "s", "communication step of the default experiment; > 0"),
+        ],
+    },
+    Table {
+        heading: "[solver]",
+        meaning: "The integrator of every communication step; both keys are FMU parameters too (solver.tolerance, solver.method).",
+        probe: "[solver]\n",
+        descriptions: || infos(&catalogue::SOLVER),
+        keys: &[
+            key("tolerance", NUMBER, "1e-5", "relative tolerance of the error control"),
+            key("method", TEXT, "\"dormand_prince\"", "\"dormand_prince\" (explicit, fifth order) or \"tr_bdf2\" (implicit, L-stable: very stiff bearings)"),
+        ],
+    },
+    Table {
+        heading: "[[parameter]]",
+        meaning: "A design angle: an FMU parameter (rad) that installation_angle_deg and phase_deg may name in expressions such as \"180 - alpha_p / 2\" (+, -, *, /, parentheses, in degrees).",
+        probe: "[[parameter]]\n",
+        descriptions: || infos(&catalogue::DESIGN_ANGLE),
+        keys: &[
+            key("name", TEXT, REQUIRED, "the angle's name, also its FMU name"),
+            key("value_deg", NUMBER, REQUIRED, "its value"),
+            key("description", TEXT, "\"\"", "its meaning, for the FMU's description"),
+        ],
+    },
+    Table {
+        heading: "[[gear]]",
+        meaning: "An involute gear on a rigid body: its rotation, and the translations the bearings of its body allow.",
+        probe: "[[gear]]\n",
+        descriptions: || infos(&catalogue::GEAR),
+        keys: &[
+            key("name", TEXT, REQUIRED, "the gear's name"),
+            key("teeth", "integer", REQUIRED, "number of teeth z"),
+            key("normal_module", NUMBER, REQUIRED, "normal module m_n (m: 2 mm is 2.0e-3)"),
+            key("normal_pressure_angle_deg", NUMBER, "20", "normal pressure angle alpha_n"),
+            key("helix_angle_deg", NUMBER, "0 (spur)", "reference helix angle beta"),
+            key("hand", TEXT, "required when helical", "\"right\" or \"left\"; an external pair has opposite hands, an internal one the same"),
+            key("face_width", NUMBER, REQUIRED, "face width b"),
+            key("profile_shift", NUMBER, "0", "profile shift coefficient x"),
+            key("addendum_coefficient", NUMBER, "1", "addendum h_a* / m_n: tip radius r + m_n (h_a* + x) (r - m_n (h_a* - x) internal)"),
+            key("dedendum_coefficient", NUMBER, "1.25", "basic-rack dedendum h_fP / m_n (ISO 6336-1 factor C_B)"),
+            key("internal", "boolean", "false", "a ring gear: teeth on the inside of the rim"),
+            with_unit("web_width", NUMBER, "none (solid blank)", "m", "web width b_s of a webbed blank (ISO 6336-1 factor C_R); with rim_thickness"),
+            with_unit("rim_thickness", NUMBER, "none (solid blank)", "m", "rim thickness s_R of a webbed blank; with web_width"),
+            key("body", TEXT, "the gear's own name", "the shaft body that carries it: gears on one body share its translations (a compound gear)"),
+            with_unit("bore_diameter", NUMBER, "0", "m", "bore of the steel blank that derived mass and inertia assume; below the reference diameter"),
+            key("mass", NUMBER, "derived", "mass of the body's part that is this gear; derived from a steel blank (density 7850 kg/m^3) when omitted"),
+            key("inertia", NUMBER, "derived", "polar moment of inertia; derived from the blank when omitted"),
+            key("face", TEXT, "none", "a face gear (axis global z): \"down\" (it lies above its pinion) or \"up\" (below)"),
+            with_unit("axis_deg", NUMBER, "none (axis global z)", "deg", "a face-gear pinion: the direction of its axis in the xy-plane"),
+        ],
+    },
+    Table {
+        heading: "[[bearing]]",
+        meaning: "Springs from a body to the housing along x, y, z (axial); a direction without stiffness is rigid. A bearing needs stiffness in one direction at least.",
+        probe: "[[bearing]]\n",
+        descriptions: || infos(&catalogue::BEARING),
+        keys: &[
+            key("name", TEXT, REQUIRED, "the bearing's name"),
+            key("gear", TEXT, REQUIRED, "a gear (or a planetary set's carrier) of the body it holds"),
+            key("kx", NUMBER, "none (rigid)", "stiffness along x"),
+            key("ky", NUMBER, "none (rigid)", "stiffness along y"),
+            key("kz", NUMBER, "none (rigid)", "stiffness along z, the axis of rotation"),
+            key("damping_ratio", NUMBER, "0.01", DAMPING),
+        ],
+    },
+    Table {
+        heading: "[[shaft]]",
+        meaning: "A torsional spring between two coaxial members (compound gears on one shaft).",
+        probe: "[[shaft]]\n",
+        descriptions: || infos(&catalogue::SHAFT),
+        keys: &[
+            key("name", TEXT, REQUIRED, "the shaft's name"),
+            key("gears", "[string, string]", REQUIRED, "the two members it joins"),
+            key("k", NUMBER, REQUIRED, "torsional stiffness"),
+            key("damping_ratio", NUMBER, "0.01", DAMPING),
+        ],
+    },
+    Table {
+        heading: "[[mesh]]",
+        meaning: "A mesh between two gears, the first driving: a spring along the tooth normal whose stiffness k(phi) and static transmission error e(phi) vary over the mesh cycle.",
+        probe: "[[mesh]]\n",
+        descriptions: || infos(&catalogue::MESH),
+        keys: &[
+            key("name", TEXT, REQUIRED, "the mesh's name"),
+            key("gears", "[string, string]", REQUIRED, "the driving and the driven gear"),
+            key("installation_angle_deg", "number or expression", "0", "direction of the centre line from the first gear to the second, in the global frame"),
+            key("center_distance", NUMBER, "derived", "working centre distance; from the profile shifts without backlash when omitted; a face-gear mesh takes none"),
+            key("k_mean", NUMBER, "ISO 6336-1", "mean normal-plane mesh stiffness; ISO 6336-1 c_gamma_alpha b / cos^2(beta_b) when omitted (a face-gear mesh needs it); not with a table"),
+            key("waveform", TEXT, "\"fourier\"", "\"fourier\" (stiffness_cos, stiffness_sin), \"rectangular\" (n / n+1 pairs from eps_alpha), \"contact_lines\" (the contact-line length), \"table\""),
+            key("stiffness_cos", "list of numbers", "[]", "fourier: stiffness harmonics a_n in k = k_mean + sum a_n cos(2 pi n phi) + b_n sin(2 pi n phi)"),
+            key("stiffness_sin", "list of numbers", "[]", "fourier: the b_n"),
+            key("double_pair_ratio", NUMBER, "(n + 1) / n", "rectangular: stiffness with one pair more in contact over the stiffness without"),
+            key("table", TEXT, "none", "table: a CSV file beside the gear-train file (see Tables)"),
+            key("table_te", TEXT, "\"unloaded\"", "table: \"unloaded\" (e(phi)) or \"loaded\" (a loaded TE of a contact program, which holds the deflection F/k)"),
+            key("ste_mean", NUMBER, "0", "static transmission error along the tooth normal: its mean"),
+            key("ste_cos", "list of numbers", "[]", "static TE harmonics (cosine)"),
+            key("ste_sin", "list of numbers", "[]", "static TE harmonics (sine)"),
+            key("te_amplitude", NUMBER, "0", "path error te_amplitude sin(2 pi phi + te_phase), seed 001's manufacturing error of one path"),
+            key("te_phase_deg", NUMBER, "0", "its phase (360 = one mesh cycle)"),
+            key("k_scale", NUMBER, "1", "study scale of the whole stiffness"),
+            key("ripple_scale", NUMBER, "1", "study scale of the stiffness ripple about its mean"),
+            key("te_scale", NUMBER, "1", "study scale of the static-TE variation about its mean"),
+            key("damping_ratio", NUMBER, "0.01", "mesh damping ratio: c = 2 zeta sqrt(k_mean m_eq)"),
+            key("phase_deg", "number or expression", "0", "mesh phase offset (360 = one mesh cycle)"),
+            key("line_of_action", TEXT, "\"pressure_angle\"", "\"pressure_angle\" (tangent to both base circles) or \"tangential\" (perpendicular to the centre line)"),
+            key("backlash", NUMBER, "0", "clearance along the tooth normal: no force while the teeth are apart, back flanks beyond"),
+        ],
+    },
+    Table {
+        heading: "[[port]]",
+        meaning: "A shaft spring from a member to a port node the master drives: with its speed (the port torque is an output) or its torque (speed and angle are outputs).",
+        probe: "[[port]]\n",
+        descriptions: || catalogue::PORT.iter().chain(&catalogue::PORT_INPUT).map(Field::info).collect(),
+        keys: &[
+            key("name", TEXT, REQUIRED, "the port's name"),
+            key("gear", TEXT, REQUIRED, "the member it drives: a gear or a carrier"),
+            key("drive", TEXT, REQUIRED, "\"speed\" or \"torque\""),
+            key("speed_rpm", NUMBER, "0", "start value of the speed input (speed), the start speed (torque)"),
+            key("torque", NUMBER, "0", "start value of the torque input (torque-driven; a load is negative)"),
+            key("inertia", NUMBER, "required when torque-driven", "inertia of the port node; a speed-driven port takes none"),
+            key("shaft_k", NUMBER, REQUIRED, "torsional stiffness of the port shaft"),
+            key("shaft_damping_ratio", NUMBER, "0.01", DAMPING),
+        ],
+    },
+    Table {
+        heading: "[[beam]]",
+        meaning: "A pivoting balance beam (seed 000 eq. 9): springs k_a, k_b from the axial motions of two bodies to the beam ends at +-arm, the beam held axially by k_pivot.",
+        probe: "[[beam]]\n",
+        descriptions: || infos(&catalogue::BEAM),
+        keys: &[
+            key("name", TEXT, REQUIRED, "the beam's name"),
+            key("gears", "[string, string]", REQUIRED, "a gear on each of the two bodies"),
+            key("arm", NUMBER, REQUIRED, "distance from the pivot to each end"),
+            key("k_a", NUMBER, REQUIRED, "spring from the first body"),
+            key("k_b", NUMBER, REQUIRED, "spring from the second body"),
+            key("k_pivot", NUMBER, REQUIRED, "axial stiffness of the pivot"),
+            key("mass", NUMBER, REQUIRED, "beam mass (small but positive)"),
+            key("inertia", NUMBER, REQUIRED, "beam tilt inertia (small but positive)"),
+            key("damping_ratio", NUMBER, "0.01", DAMPING),
+        ],
+    },
+    Table {
+        heading: "[[stage]]",
+        meaning: "Meshes that share one load (a split or confluence stage): <stage>.load_sharing reports seed 001's Omega.",
+        probe: "[[stage]]\n",
+        descriptions: Vec::new,
+        keys: &[key("name", TEXT, REQUIRED, "the stage's name"), key("meshes", "list of strings", REQUIRED, "two meshes or more with one tooth period")],
+    },
+    Table {
+        heading: "[[planetary]]",
+        meaning: "A simple planetary set (seed 004): planets equally spaced on the pins of a carrier. It adds the gears <set>.planet[n], the meshes <set>.sun_planet[n] and <set>.ring_planet[n], and the stage <set>.planets.",
+        probe: "[[planetary]]\n",
+        descriptions: || catalogue::SET.iter().chain(&catalogue::CARRIER).map(Field::info).collect(),
+        keys: &[
+            key("name", TEXT, REQUIRED, "the set's name"),
+            key("sun", TEXT, REQUIRED, "an external gear of the train"),
+            key("ring", TEXT, REQUIRED, "an internal gear of the train"),
+            key("carrier", TEXT, REQUIRED, "the carrier member's name"),
+            key("planets", "integer", REQUIRED, "1 to 64; (z_sun + z_ring) / planets must be whole"),
+            key("planet", "inline table", REQUIRED, "the keys of a [[gear]] without name, body, face, axis_deg, internal"),
+            key("sun_mesh", "inline table", REQUIRED, "the keys of a [[mesh]] without name, gears, installation_angle_deg, center_distance"),
+            key("ring_mesh", "inline table", REQUIRED, "the same for the ring meshes"),
+            key("driver", TEXT, "\"sun\"", "which central member drives the planets in the carrier frame: \"sun\" or \"ring\" (it picks the loaded flanks)"),
+            key("carrier_mass", NUMBER, REQUIRED, "mass of the carrier"),
+            key("carrier_inertia", NUMBER, REQUIRED, "polar moment of inertia of the carrier"),
+            key("pin_k", NUMBER, REQUIRED, "radial and tangential stiffness of each planet pin"),
+            key("pin_kz", NUMBER, "none (axially rigid)", "axial stiffness of each pin (a helical set needs it)"),
+            key("pin_damping_ratio", NUMBER, "0.01", DAMPING),
+        ],
+    },
+    Table {
+        heading: "[[clutch]]",
+        meaning: "A torsional spring between two coaxial members while closed (seed 004 eq. 12).",
+        probe: "[[clutch]]\n",
+        descriptions: || infos(&catalogue::CLUTCH),
+        keys: &[
+            key("name", TEXT, REQUIRED, "the clutch's name"),
+            key("members", "[string, string]", REQUIRED, "the two members it joins"),
+            key("closed", "boolean", "true", "closed: the spring acts; open: nothing"),
+            key("k", NUMBER, REQUIRED, "torsional stiffness of the closed clutch"),
+            key("damping_ratio", NUMBER, "0.01", DAMPING),
+        ],
+    },
+    Table {
+        heading: "[[brake]]",
+        meaning: "A torsional spring from a member to the housing while closed.",
+        probe: "[[brake]]\n",
+        descriptions: || infos(&catalogue::BRAKE),
+        keys: &[
+            key("name", TEXT, REQUIRED, "the brake's name"),
+            key("member", TEXT, REQUIRED, "the member it holds"),
+            key("closed", "boolean", "true", "closed: the spring acts"),
+            key("k", NUMBER, REQUIRED, "torsional stiffness of the closed brake"),
+            key("damping_ratio", NUMBER, "0.01", DAMPING),
+        ],
+    },
+];
+
+/// The minimal complete examples, one per kind of train.
+pub const EXAMPLES: [(&str, &str); 4] = [
+    ("a gear pair", "examples/minimal/pair.toml"),
+    ("a two-stage reducer", "examples/minimal/two_stage.toml"),
+    ("a planetary set", "examples/minimal/planetary.toml"),
+    ("a face-gear drive", "examples/minimal/face_gear.toml"),
+];
+
+/// The unit and bound of a key in the file's terms, from its parameter description.
+fn unit_and_bound(info: &Info) -> (String, String) {
+    let unit = match info.file_unit {
+        FileUnit::Degrees => "deg".to_string(),
+        FileUnit::Rpm => "rpm".to_string(),
+        FileUnit::Si => info.unit.name().unwrap_or("1").to_string(),
+    };
+    let bound = info.bound();
+    let shown = |x: f64| readable(info.file_unit.from_si(x));
+    (unit, format!("[{}, {}]", shown(bound.0), shown(bound.1)))
+}
+
+fn table_text(t: &Table) -> String {
+    let descriptions = (t.descriptions)();
+    let mut text = format!("## {}\n\n{}\n\n| key | type | default | unit | bound | meaning |\n| --- | --- | --- | --- | --- | --- |\n", t.heading, t.meaning);
+    for k in t.keys {
+        // A string key (the method's name) shows no numeric bound.
+        let (unit, bound) = match descriptions.iter().find(|i| i.file_key == k.key && k.kind != TEXT) {
+            Some(info) => unit_and_bound(info),
+            None => (k.unit.to_string(), String::new()),
+        };
+        text += &format!("| `{}` | {} | {} | {unit} | {bound} | {} |\n", k.key, k.kind, k.default, k.meaning);
+    }
+    text + "\n"
+}
+
+const INTRODUCTION: &str = "# The gear-train file
+
+A gear train is described once, in a TOML file, and `cargo xtask fmu --config FILE` makes it an
+FMU. This page lists every table and key the file takes. It is generated from the project's own
+definitions (`cargo xtask file-reference`; a test compares it), so it says what the FMU reads.
+
+Units are SI (m, kg, N, s, rad) except where a key names its unit: `_deg` (degrees), `_rpm`
+(revolutions per minute). A module of 2 mm is `normal_module = 2.0e-3`. The bound of a key is the
+bound of its FMU parameter: a value outside it is refused when the file is read, with the file,
+the entry and the bound named. A key marked \"derived\" may be omitted: the FMU computes it and
+reports it as a calculated parameter; give it in the file to make it a parameter a master can
+set.
+
+Names (of gears, bearings, meshes, ports, ...) start with a letter and hold letters, digits and
+`_`; they are unique across the whole file, because they name the FMU's variables
+(`<mesh>.dte`, `<bearing>.fx`, ...). `mode` and `solver` are reserved.
+
+";
+
+const TABLES_TEXT: &str = "## Tables over the mesh cycle
+
+`waveform = \"table\"` reads a CSV file beside the gear-train file (packaged into the FMU's
+resources). `#` starts a comment; a header names the columns:
+
+    position,stiffness,ste            one table: position in [0, 1) of the mesh cycle, N/m, m
+    torque,position,stiffness,ste     one block per torque (N m on the driving gear), ascending
+
+Every block holds the same positions, strictly increasing; the FMU interpolates linearly in
+position (periodically) and in the torque the mesh carries.
+
+";
+
+/// The whole reference.
+pub fn text() -> String {
+    let mut text = INTRODUCTION.to_string();
+    for t in TABLES {
+        text += &table_text(t);
+    }
+    text += TABLES_TEXT;
+    text += "## Minimal complete examples\n\nEach resolves and assembles as it stands (a test makes sure): copy one and edit it.\n\n";
+    for (kind, path) in EXAMPLES {
+        let example = std::fs::read_to_string(root().join(path)).unwrap_or_else(|e| panic!("{path}: {e}"));
+        text += &format!("### {kind} (`{path}`)\n\n```toml\n{}```\n\n", example);
+    }
+    text
+}
+
+/// The keys the schema takes in a table: serde names them when it meets an unknown one.
+fn schema_keys(probe: &str) -> Vec<String> {
+    let text = format!("{probe}zz_not_a_key = 1\n");
+    let error = geartrain::train::Train::parse(&text, "probe").map(|_| ()).expect_err("an unknown key is refused").to_string();
+    // "expected one of `a`, `b`, ...", "expected `a` or `b`" or "expected `a`": the quoted words.
+    let list = error.split("expected ").nth(1).unwrap_or_default();
+    list.split('`').skip(1).step_by(2).map(str::to_string).collect()
+}
+
+/// Every key of the schema is listed, and no other.
+fn check_keys() -> Result<(), String> {
+    for t in TABLES {
+        let schema = schema_keys(t.probe);
+        let listed: Vec<&str> = t.keys.iter().map(|k| k.key).collect();
+        if let Some(key) = schema.iter().find(|k| !listed.contains(&k.as_str())) {
+            return Err(format!("{}: the file takes `{key}`, which the reference does not list", t.heading));
+        }
+        if let Some(key) = listed.iter().find(|k| !schema.iter().any(|s| s == *k)) {
+            return Err(format!("{}: the reference lists `{key}`, which the file does not take", t.heading));
+        }
+    }
+    Ok(())
+}
+
+const PATH: &str = "docs/gear-train-file.md";
+
+pub fn write(args: &[String]) -> Result<(), String> {
+    check_keys()?;
+    let path = root().join(PATH);
+    let generated = text();
+    if args.iter().any(|a| a == "--check") {
+        let current = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        return if current == generated { Ok(()) } else { Err(format!("{PATH} is out of date: run cargo xtask file-reference")) };
+    }
+    std::fs::write(&path, generated).map_err(|e| format!("{}: {e}", path.display()))?;
+    println!("wrote {}", path.display());
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use geartrain::component::Component;
+
+    #[test]
+    fn every_key_of_the_schema_is_documented_and_no_other() {
+        for t in TABLES {
+            assert!(!schema_keys(t.probe).is_empty(), "{}: the probe reaches no table", t.heading);
+        }
+        check_keys().unwrap();
+    }
+
+    #[test]
+    fn every_number_with_a_parameter_shows_its_unit_and_bound() {
+        for t in TABLES {
+            for info in (t.descriptions)() {
+                if t.keys.iter().any(|k| k.key == info.file_key && k.kind != TEXT) {
+                    let (unit, bound) = unit_and_bound(info);
+                    assert!(table_text(t).contains(&format!("| {unit} | {bound} |")), "{}: {}", t.heading, info.file_key);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_examples_resolve_and_assemble() {
+        for (kind, path) in EXAMPLES {
+            Component::from_file(&root().join(path)).unwrap_or_else(|e| panic!("{kind}: {e}"));
+        }
+    }
+
+    #[test]
+    fn the_checked_in_reference_is_the_generated_one() {
+        write(&["--check".to_string()]).unwrap();
+    }
+}
