@@ -21,6 +21,8 @@ pub enum Error {
     /// A variable that cannot be set (an output, a calculated parameter, a fixed parameter after
     /// initialization) or that takes no derivative (not an input).
     NotSettable { variable: String, reason: String },
+    /// An output derivative asked of a variable that has none.
+    NoDerivative { variable: String, reason: String },
     /// A calculated value or an output that needs the model built, which failed.
     CannotCompute { variable: String, cause: Box<Error> },
     /// Speed-driven ports prescribe speeds that the gear ratios do not allow.
@@ -29,6 +31,10 @@ pub enum Error {
     StepTooLong { step: f64, internal_step: f64, limit: f64 },
     /// A communication step that meets more stiffness jumps than `limit`: refused before it runs.
     TooManyJumps { step: f64, jumps: f64, limit: usize },
+    /// A step whose stiffness jumps took more integration segments than their count before the
+    /// step allowed (the vibration moved the mesh phases far beyond the rotation's): the run has
+    /// advanced to `time` and stops there.
+    JumpsBeyondEstimate { time: f64, segments: usize },
     /// The run grew without bound (in `mesh` where a mesh showed it) or the integration failed.
     Diverged { time: f64, mesh: Option<String>, reason: String },
     /// A saved or serialized FMU state that this model cannot take.
@@ -41,6 +47,22 @@ pub enum ValueRule {
     Finite,
     Within(Bound),
     Integer,
+}
+
+impl ValueRule {
+    /// The rule a value breaks, if any: finite, within its bound, whole for an integer. The one
+    /// check of a number wherever one arrives (the file, fmi2Set, a serialized state).
+    pub fn broken_by(value: f64, bound: Bound, integer: bool) -> Option<ValueRule> {
+        if !value.is_finite() {
+            Some(ValueRule::Finite)
+        } else if !bound.admits(value) {
+            Some(ValueRule::Within(bound))
+        } else if integer && value.fract() != 0.0 {
+            Some(ValueRule::Integer)
+        } else {
+            None
+        }
+    }
 }
 
 impl Error {
@@ -76,6 +98,7 @@ impl fmt::Display for Error {
             Error::Value { variable, value, rule: ValueRule::Within(bound) } => write!(f, "{variable} = {value} refused: the value must be {bound}"),
             Error::Value { variable, value, rule: ValueRule::Integer } => write!(f, "{variable} = {value} refused: the value must be an integer"),
             Error::NotSettable { variable, reason } => write!(f, "{variable} {reason}"),
+            Error::NoDerivative { variable, reason } => write!(f, "{variable}: no derivative: it {reason}"),
             Error::CannotCompute { variable, cause } => write!(f, "{variable} cannot be computed: {cause}"),
             Error::PortSpeeds { message } => write!(f, "{message}"),
             Error::StepTooLong { step, internal_step, limit } => write!(
@@ -85,6 +108,10 @@ impl fmt::Display for Error {
             Error::TooManyJumps { step, jumps, limit } => {
                 write!(f, "a step of {step} s meets about {jumps:.0} stiffness jumps, over {limit}: use shorter communication steps")
             }
+            Error::JumpsBeyondEstimate { time, segments } => write!(
+                f,
+                "at t = {time} s the stiffness jumps of this step needed over {segments} integration segments, more than their count at the rigid rotation allows: the vibration moves the mesh phases far beyond the rotation (check the damping and the loads) or use shorter communication steps"
+            ),
             Error::Diverged { time, mesh: Some(mesh), reason } => write!(f, "integration failed at t = {time} s: mesh {mesh}: {reason}"),
             Error::Diverged { time, mesh: None, reason } => write!(f, "integration failed at t = {time} s: {reason}"),
             Error::SavedState { reason } => write!(f, "{reason}"),

@@ -269,3 +269,22 @@ fn a_step_too_long_for_its_new_speed_is_refused_before_it_runs() {
     sim.step(1.0).unwrap();
     assert!((sim.port_speed(0) - 60000.0 * rpm).abs() < 1e-6 * 60000.0 * rpm, "{}", sim.port_speed(0) / rpm);
 }
+
+#[test]
+fn the_jumps_a_step_meets_stay_within_the_bound_its_admission_counts() {
+    // The segment limit of a step rests on this: every stiffness jump costs an approach and an
+    // arrival segment, and the jumps met never exceed the upper bound counted before the step.
+    for name in geartrain::train::PRESET_NAMES {
+        let train = geartrain::train::preset(name).unwrap();
+        let mut sim = simulation(&train).unwrap();
+        sim.initialize(0.0).unwrap();
+        let h = 2e-3;
+        let bound = sim.jump_estimate(h);
+        sim.step(h).unwrap();
+        let segments = sim.segments() as f64;
+        assert!(segments <= 2.0 * bound + 1.0, "{name}: {segments} segments for at most {bound} jumps");
+        if bound >= 8.0 {
+            assert!(segments >= 3.0, "{name}: {segments} segments, yet {bound} jumps are possible");
+        }
+    }
+}

@@ -5,9 +5,11 @@ mod common;
 use common::simulation;
 
 use common::vibration_energy;
+use geartrain::physics::assembly::{Axis, Dof};
 use geartrain::solver::Method;
 use geartrain::train::{preset, Train};
 use nalgebra::DVector;
+use std::f64::consts::PI;
 
 /// The preset with constant stiffness, no static TE and no damping anywhere.
 fn conservative_gear_pair() -> Train {
@@ -156,4 +158,104 @@ fn the_balance_beam_equalises_the_static_thrusts() {
     without.initialize(0.0).unwrap();
     let (g1, g2) = (without.mesh(0).force, without.mesh(1).force);
     assert!((g1 - g2).abs() > 10.0 * (f1 - f2).abs(), "without the beam {g1} and {g2}");
+}
+
+/// Net force the housing takes (bearing springs, rigid supports, beam pivots) less the
+/// centripetal forces of the bodies that turn with a carrier, per housing axis, and the largest
+/// of the forces summed.
+fn housing_imbalance(sim: &geartrain::simulation::Simulation, model: &geartrain::model::Model) -> [(f64, f64); 3] {
+    let asm = sim.assembly();
+    let (u, omega, theta) = (&sim.state()[..asm.dimension()], sim.run_state().omega, sim.run_state().theta);
+    [Axis::X, Axis::Y, Axis::Z].map(|axis| {
+        // Bearing springs, and the supports of every body held rigidly in this direction (by a
+        // bearing without stiffness there, or by no bearing at all).
+        let mut forces: Vec<f64> = (0..model.bearings.len()).filter(|&b| asm.bearings[b].springs[axis as usize].is_some()).map(|b| sim.bearing_force(b, axis)).collect();
+        for (body, b) in model.bodies.iter() {
+            if asm.member_dofs[b.members[0].0].translation[axis as usize].is_none() {
+                forces.push(sim.support_force(body, axis));
+            }
+        }
+        if axis == Axis::Z {
+            forces.extend(model.beams.iter().map(|(b, beam)| beam.k_pivot * sim.coordinate(Dof::BeamTranslation(b))));
+        }
+        // m Omega^2 (p + x) in the frame, turned by the frame's angle into the housing's.
+        let mut centripetal = 0.0;
+        for frame in &asm.frames {
+            let (rate, (s, c)) = (frame.rate_per_theta * omega, (frame.rate_per_theta * theta).sin_cos());
+            for b in &frame.bodies {
+                let (x, y) = (b.place[0] + u[b.x], b.place[1] + u[b.y]);
+                centripetal += b.mass * rate * rate * match axis {
+                    Axis::X => c * x - s * y,
+                    Axis::Y => s * x + c * y,
+                    Axis::Z => 0.0,
+                };
+            }
+        }
+        let scale = forces.iter().fold(0.0_f64, |m, f| m.max(f.abs()));
+        (forces.iter().sum::<f64>() - centripetal, scale)
+    })
+}
+
+/// The model of a train with every mesh at its mean stiffness and mean TE.
+fn without_ripple(train: &Train) -> geartrain::model::Model {
+    let mut model = common::model(train).unwrap();
+    for m in model.meshes.values_mut() {
+        m.ripple_scale = 0.0;
+        m.te_amplitude = 0.0;
+        m.ste.cos.clear();
+        m.ste.sin.clear();
+    }
+    model
+}
+
+#[test]
+fn the_housing_takes_no_net_force_at_equilibrium() {
+    // Ports load the train with torques about its axes only. With every mesh at its mean
+    // stiffness and TE the static start is an equilibrium (in the frame of each carrier), kept
+    // as the train turns, and Newton's law for the whole train says: the forces the bearings,
+    // rigid supports and beam pivots pass to the housing sum to the centripetal forces
+    // m Omega^2 (p + x) of the bodies that turn with a carrier, in every direction, whichever
+    // body is held rigidly and in whichever frame it moves. The planetary example is taken
+    // also with its carrier held radially (its bearing axial only), so that the carrier's
+    // bearing reports the planet pins' loads, and after its carrier has turned.
+    let planetary = Train::read(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/planetary_set/PlanetarySet.toml")).unwrap();
+    let mut held_carrier = planetary.clone();
+    let carrier_bearing = held_carrier.bearings.iter_mut().find(|b| b.name == "carrier_bearing").unwrap();
+    (carrier_bearing.kx, carrier_bearing.ky, carrier_bearing.kz) = (None, None, Some(1.0e8));
+    let trains = geartrain::train::PRESET_NAMES.iter().map(|n| (n.to_string(), preset(n).unwrap())).chain([("PlanetarySet".into(), planetary), ("PlanetarySet, carrier held radially".into(), held_carrier)]);
+    for (name, train) in trains {
+        let mut model = without_ripple(&train);
+        // A planet set 20 um deeper into the sun than the others carries more than its share:
+        // the loads on the sun and on the carrier no longer cancel.
+        if let Some(m) = model.meshes.values_mut().find(|m| m.name.ends_with("sun_planet[1]") && name.starts_with("PlanetarySet")) {
+            m.ste.mean = 20e-6;
+        }
+        let mut sim = geartrain::simulation::Simulation::new(&model).unwrap();
+        sim.initialize(0.0).unwrap();
+        let sun_bearing = model.bearings.iter().find(|(_, b)| b.name == "sun_bearing").map(|(b, _)| b.0);
+        let sun_load = |sim: &geartrain::simulation::Simulation| sun_bearing.map(|b| (sim.bearing_force(b, Axis::X), sim.bearing_force(b, Axis::Y)));
+        let (start_load, start_theta) = (sun_load(&sim), sim.run_state().theta);
+        let turning = !sim.assembly().frames.is_empty();
+        for time in [0.0, 0.013] {
+            if time > 0.0 {
+                if !turning {
+                    break;
+                }
+                sim.step(time).unwrap();
+            }
+            for (axis, (imbalance, scale)) in ["x", "y", "z"].iter().zip(housing_imbalance(&sim, &model)) {
+                let tolerance = if time == 0.0 { 1e-9 } else { 1e-5 };
+                assert!(imbalance.abs() <= tolerance * scale.max(1.0), "{name} at t = {time} s, {axis}: the housing takes {imbalance} N more than the turning bodies need, of forces up to {scale} N");
+            }
+        }
+        // The sun's load is fixed in the carrier frame: in the housing's it turns with the
+        // carrier, by the carrier's angle, at one magnitude.
+        if let (Some((fx0, fy0)), Some((fx, fy))) = (start_load, sun_load(&sim)) {
+            let carrier = model.member_named("carrier").unwrap();
+            let turned = sim.assembly().kinematics.rate(carrier) * (sim.run_state().theta - start_theta);
+            let advance = (fy.atan2(fx) - fy0.atan2(fx0) - turned + PI).rem_euclid(2.0 * PI) - PI;
+            assert!(fx0.hypot(fy0) > 1.0 && (fx.hypot(fy) / fx0.hypot(fy0) - 1.0).abs() < 1e-3, "{name}: sun bearing load {fx0}, {fy0} N at the start, {fx}, {fy} N later");
+            assert!(turned.abs() > 0.5 && advance.abs() < 1e-3, "{name}: the carrier turned {turned} rad, the sun's load {advance} rad more");
+        }
+    }
 }

@@ -166,6 +166,9 @@ pub struct Brake {
 #[derive(Debug, Clone, PartialEq)]
 pub enum AngleValue {
     Given(f64),
+    /// Set by the train's structure, not by a number of the file: a planet mesh's direction,
+    /// which its planetary set places.
+    Placed(f64),
     Expression { text: String, expression: Expression },
 }
 
@@ -379,7 +382,7 @@ impl Model {
     /// design angles' values (a division by zero).
     pub fn angle(&self, angle: &AngleValue) -> Option<f64> {
         match angle {
-            AngleValue::Given(value) => Some(*value),
+            AngleValue::Given(value) | AngleValue::Placed(value) => Some(*value),
             AngleValue::Expression { expression, .. } => Some(expression.evaluate(&self.design_angles_deg()).to_radians()).filter(|a| a.is_finite()),
         }
     }
@@ -389,7 +392,7 @@ impl Model {
         self.angle(angle).ok_or_else(|| {
             let text = match angle {
                 AngleValue::Expression { text, .. } => text.as_str(),
-                AngleValue::Given(_) => "",
+                AngleValue::Given(_) | AngleValue::Placed(_) => "",
             };
             Error::invalid(entry, format!("{key} = \"{text}\" is not finite at the design angles' values"))
         })

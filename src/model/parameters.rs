@@ -200,7 +200,7 @@ fn given_or_absent(x: Option<f64>) -> Presence {
 fn angle_presence(angle: &AngleValue) -> Presence {
     match angle {
         AngleValue::Given(x) => Presence::Given(*x),
-        AngleValue::Expression { .. } => Presence::Derived,
+        AngleValue::Expression { .. } | AngleValue::Placed(_) => Presence::Derived,
     }
 }
 
@@ -229,7 +229,9 @@ pub static SOLVER: [Field<SolverSettings>; 2] = [
             derived: None,
         },
         |s: SolverSettings| given(s.method.number()),
-        |s, v| s.method = Method::from_number(v).expect("the bound admits 1 and 2 only")
+        |s, v| if let Some(method) = Method::from_number(v) {
+            s.method = method;
+        }
     ),
 ];
 
@@ -408,7 +410,7 @@ pub static MESH: [Field<Mesh>; 17] = [
         Info {
             file_key: "installation_angle_deg",
             file_unit: FileUnit::Degrees,
-            derived: Some((Derivation::InstallationAngle, "direction of the centre line from the driving gear to the driven one (from the design angles)")),
+            derived: Some((Derivation::InstallationAngle, "direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh's from its place in its set)")),
             ..info("installation_angle", "direction of the centre line from the driving gear to the driven one", Unit::Radian, DEG_UNIT, Range::Any)
         },
         |m: Mesh| angle_presence(&m.installation_angle),

@@ -5,6 +5,7 @@
 
 use super::parameters::{bound_message, info_of, Owner, Presence, PORT_INPUT};
 use super::*;
+use crate::error::ValueRule;
 use crate::train::{self, Angle, Drive};
 use std::f64::consts::PI;
 
@@ -452,7 +453,7 @@ impl Resolver<'_> {
             };
             for (kind, template, gears, angle) in [("sun", &set.sun_mesh, sun_gears, sun_angle), ("ring", &set.ring_mesh, ring_gears, ring_angle)] {
                 let name = format!("{}.{kind}_planet[{}]", set.name, n + 1);
-                let mesh = self.mesh(&entry, template, &name, gears, AngleValue::Given(angle.to_radians()), planet_of)?;
+                let mesh = self.mesh(&entry, template, &name, gears, AngleValue::Placed(angle.to_radians()), planet_of)?;
                 let id = self.model.meshes.push(mesh);
                 let list = if kind == "sun" { &mut self.model.sets[s].sun_meshes } else { &mut self.model.sets[s].ring_meshes };
                 list.push(id);
@@ -579,7 +580,7 @@ fn check_bounds(model: &Model) -> Result<()> {
     for p in model.all_parameters() {
         let info = info_of(p);
         if let Presence::Given(value) = model.parameter(p) {
-            if !(value.is_finite() && info.bound().admits(value)) {
+            if ValueRule::broken_by(value, info.bound(), info.integer).is_some() {
                 let (entry, prefix) = file_entry(model, p.owner);
                 let element = p.element.map_or(String::new(), |i| format!("[{}]", i + 1));
                 return Err(Error::invalid(entry, format!("{prefix}{}", bound_message(info, value).replacen(info.file_key, &format!("{}{element}", info.file_key), 1))));

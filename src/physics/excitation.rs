@@ -278,12 +278,10 @@ pub struct Waveforms {
     /// Whether k(phi) or e(phi) has a harmonic (a Fourier series with terms, the sinusoidal TE):
     /// without one the right-hand side needs no sine of the phase.
     harmonic: bool,
-    /// The driving-gear torque the tables were interpolated at, N m.
-    torque: f64,
 }
 
 impl Waveforms {
-    fn new(stiffness: Shape, ste: Shape, te_amplitude: f64, torque: f64) -> Waveforms {
+    fn new(stiffness: Shape, ste: Shape, te_amplitude: f64) -> Waveforms {
         let harmonic = |s: &Shape| matches!(s, Shape::Fourier(f) if f.harmonics() > 0);
         Waveforms {
             stiffness_mean: stiffness.mean(),
@@ -291,13 +289,7 @@ impl Waveforms {
             harmonic: te_amplitude != 0.0 || harmonic(&stiffness) || harmonic(&ste),
             stiffness,
             ste,
-            torque,
         }
-    }
-
-    /// The torque the waveforms were taken at, N m.
-    pub fn torque(&self) -> f64 {
-        self.torque
     }
 }
 
@@ -358,7 +350,7 @@ impl MeshExcitation {
             _ => Vec::new(),
         };
         MeshExcitation {
-            waveforms: Waveforms::new(stiffness, ste, m.te_amplitude, 0.0),
+            waveforms: Waveforms::new(stiffness, ste, m.te_amplitude),
             jump_phases,
             k_scale: m.k_scale,
             ripple_scale: m.ripple_scale,
@@ -385,7 +377,7 @@ impl MeshExcitation {
         match &self.tables {
             Some(tables) if self.follows_torque() => {
                 let (k, e) = tables.shapes(torque);
-                Waveforms::new(k, e, self.te_amplitude, torque)
+                Waveforms::new(k, e, self.te_amplitude)
             }
             _ => self.waveforms.clone(),
         }

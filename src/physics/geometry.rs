@@ -86,8 +86,6 @@ pub struct MeshGeometry {
     /// Transverse working pressure angle alpha_wt, rad.
     pub working_pressure_angle: f64,
     pub center_distance: f64,
-    /// Whether one gear is internal (a ring): both then turn the same way.
-    pub internal: bool,
     /// Transverse contact ratio eps_alpha.
     pub transverse_contact_ratio: f64,
     /// Overlap ratio eps_beta = b sin(beta) / (pi m_n).
@@ -195,7 +193,6 @@ impl MeshGeometry {
             transverse_pressure_angle: alpha_t,
             working_pressure_angle: alpha_wt,
             center_distance: aw,
-            internal,
             transverse_contact_ratio: eps_alpha,
             overlap_ratio: eps_beta,
         })

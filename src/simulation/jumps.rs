@@ -74,10 +74,28 @@ impl MeshJumps<'_> {
         }
     }
 
-    /// An upper estimate of the jumps a step of length h meets at reference speeds up to
-    /// `omega` (the rigid rotation; every mesh counted, also those that jump together).
+    /// An upper bound of the jumps a step of length h meets at reference speeds up to `omega`
+    /// (the rigid rotation; every mesh counted, also those that jump together): a mesh whose
+    /// cycle holds n jumps meets at most (floor(L) + 1) n of them in L cycles.
     pub fn estimate(meshes: &[MeshElement], omega: f64, h: f64) -> f64 {
-        meshes.iter().map(|m| (m.cycles_per_theta * omega).abs() * h * m.excitation.jumps().len() as f64).sum()
+        meshes
+            .iter()
+            .map(|m| {
+                let per_cycle = m.excitation.jumps().len() as f64;
+                if per_cycle == 0.0 {
+                    0.0
+                } else {
+                    ((m.cycles_per_theta * omega).abs() * h).floor().mul_add(per_cycle, per_cycle)
+                }
+            })
+            .sum()
+    }
+
+    /// The integration segments the driver may take for `jumps` jumps: an approach and an
+    /// arrival per jump, the last segment, and room for the vibration to move the mesh phases
+    /// a little beyond the rigid rotation's count.
+    pub fn segment_limit(jumps: f64) -> usize {
+        (2.2 * jumps).ceil() as usize + 64
     }
 }
 

@@ -11,14 +11,14 @@ pub use equations::Equations;
 pub use run_state::RunState;
 
 use crate::error::{Error, Result};
-use crate::model::{Model, PortId};
+use crate::model::{BodyId, Model, PortId};
 use crate::physics::assembly::{Assembly, Axis, Dof};
 use crate::physics::dynamics::{mesh_state, Dynamics, MeshState, PortDrive};
 use crate::physics::excitation::Waveforms;
 use crate::physics::modal::{Mode, ModeEnergy};
 use crate::signals::{LoadSharing, StepStatistics};
 use crate::snapshot::Reader;
-use crate::solver::{driver, Solver, SolverError};
+use crate::solver::{driver, OdeSystem, Solver, SolverError};
 use jumps::{JumpInterval, MeshJumps};
 use std::cell::Cell;
 use std::sync::Arc;
@@ -28,7 +28,7 @@ use std::sync::Arc;
 /// and error control decides below it (`cargo xtask bench` measures the DTE error).
 const STEPS_PER_HARMONIC_PERIOD: f64 = 2.0;
 /// A communication step that meets more stiffness jumps than this is refused.
-const MAX_JUMP_SEGMENTS: usize = 400_000;
+const MAX_JUMPS: usize = 200_000;
 /// A run is taken to grow without bound when a dynamic TE exceeds this many times the
 /// largest static TE (and 1 um): no gear pair survives that, and a linear model with
 /// parametric excitation can (seed 000, "Results and discussion").
@@ -56,6 +56,8 @@ struct Workspace {
     intervals: Vec<Option<JumpInterval>>,
     due: Vec<f64>,
     drive: PortDrive,
+    /// Integration segments of the last step (a diagnostic: 2 per stiffness jump, and one).
+    segments: usize,
 }
 
 impl Workspace {
@@ -71,6 +73,7 @@ impl Workspace {
             intervals: vec![None; meshes.len()],
             due: vec![f64::INFINITY; meshes.len()],
             drive: PortDrive::default(),
+            segments: 0,
         }
     }
 }
@@ -186,20 +189,7 @@ impl Simulation {
     /// The prescribed motions and loads over the next step, into the workspace.
     fn fill_drive(&mut self) {
         let acceleration = self.reference_speed_rate();
-        let (asm, run, drive) = (&self.equations.assembly, &self.run, &mut self.work.drive);
-        drive.t0 = run.time;
-        drive.theta0 = run.theta;
-        drive.omega0 = run.omega;
-        drive.acceleration = acceleration;
-        let refill = |list: &mut Vec<f64>, values: &mut dyn Iterator<Item = f64>| {
-            list.clear();
-            list.extend(values);
-        };
-        refill(&mut drive.speed_offset0, &mut run.speed_offset.iter().copied());
-        refill(&mut drive.speed_offset_rate, &mut asm.speed_ports.iter().map(|sp| run.port_input[sp.port.0] - sp.ratio * run.omega));
-        refill(&mut drive.speed_offset_acceleration, &mut asm.speed_ports.iter().map(|sp| run.port_input_rate[sp.port.0] - sp.ratio * acceleration));
-        refill(&mut drive.port_torque, &mut asm.torque_ports.iter().map(|tp| run.port_input[tp.port.0]));
-        refill(&mut drive.port_torque_rate, &mut asm.torque_ports.iter().map(|tp| run.port_input_rate[tp.port.0]));
+        drive_from(&self.equations.assembly, &self.run, acceleration, &mut self.work.drive);
     }
 
     /// Starts at time t0 in the static equilibrium of the mean-stiffness system under the
@@ -331,8 +321,9 @@ impl Simulation {
     }
 
     /// What refuses a step of length h before it runs: speeds the ratios do not allow, too many
-    /// internal steps, too many stiffness jumps. Returns the largest internal step.
-    fn admit_step(&self, h: f64) -> Result<f64> {
+    /// internal steps, too many stiffness jumps. Returns the largest internal step and the
+    /// integration segments the jumps allow.
+    fn admit_step(&self, h: f64) -> Result<(f64, usize)> {
         self.check_port_speeds()?;
         // At the fastest the reference turns during the step: a new prescribed speed, ramped.
         let speed = self.reference_speed_input().unwrap_or(self.run.omega);
@@ -342,16 +333,16 @@ impl Simulation {
             return Err(Error::StepTooLong { step: h, internal_step: max_step, limit: MAX_INTERNAL_STEPS });
         }
         let jumps = MeshJumps::estimate(&self.assembly().meshes, fastest, h);
-        if jumps > MAX_JUMP_SEGMENTS as f64 {
-            return Err(Error::TooManyJumps { step: h, jumps, limit: MAX_JUMP_SEGMENTS });
+        if jumps > MAX_JUMPS as f64 {
+            return Err(Error::TooManyJumps { step: h, jumps, limit: MAX_JUMPS });
         }
-        Ok(max_step)
+        Ok((max_step, MeshJumps::segment_limit(jumps)))
     }
 
     /// Advances by h with the inputs held; the statistics then cover this step. A step refused
     /// before it runs (`Error::refuses_step`) leaves the run as it was.
     pub fn step(&mut self, h: f64) -> Result<()> {
-        let max_step = self.admit_step(h)?;
+        let (max_step, segment_limit) = self.admit_step(h)?;
         self.take_reference_speed();
         // Each communication step starts the integrator afresh (what it derived from the last
         // step, such as an implicit method's Jacobian, is taken again): a restored FMU state
@@ -362,8 +353,9 @@ impl Simulation {
         self.reset_statistics();
         self.fill_drive();
         let t_end = self.run.time + h;
-        let outcome = self.integrate(t_end);
+        let outcome = self.integrate(t_end, segment_limit);
         self.run.integrator = self.work.integrator.history();
+        self.work.segments = *outcome.as_ref().unwrap_or(&0);
         outcome?;
         self.finish_step(h);
         Ok(())
@@ -371,9 +363,9 @@ impl Simulation {
 
     /// Integrates the run from its time to t_end with the statistics sampled at every internal
     /// step; a dynamic TE beyond the runaway limit ends it with the mesh named.
-    fn integrate(&mut self, t_end: f64) -> Result<()> {
+    fn integrate(&mut self, t_end: f64, segment_limit: usize) -> Result<usize> {
         let equations = &*self.equations;
-        let Workspace { integrator, waveforms, mesh_states, levels, intervals, due, drive } = &mut self.work;
+        let Workspace { integrator, waveforms, mesh_states, levels, intervals, due, drive, .. } = &mut self.work;
         let asm = &equations.assembly;
         let n = asm.dimension();
         MeshJumps::start(&asm.meshes, drive, &self.run.state, intervals, levels);
@@ -404,11 +396,14 @@ impl Simulation {
             }
         };
         let mut events = MeshJumps { meshes: &asm.meshes, drive, intervals, levels };
-        let result = driver::advance(integrator, &dynamics, &mut events, due, self.run.time, &mut self.run.state, t_end, &mut observe, MAX_JUMP_SEGMENTS);
+        let result = driver::advance(integrator, &dynamics, &mut events, due, self.run.time, &mut self.run.state, t_end, &mut observe, segment_limit);
         if let Some((time, m, dte)) = stopped {
             return Err(Error::Diverged { time, mesh: Some(equations.mesh_names[m].clone()), reason: self.runaway_reason(time, m, dte) });
         }
-        result.map_err(|e: SolverError| Error::Diverged { time: e.time(), mesh: None, reason: e.to_string() })
+        result.map_err(|e: SolverError| match e {
+            SolverError::TooManySegments { time, limit } => Error::JumpsBeyondEstimate { time, segments: limit },
+            e => Error::Diverged { time: e.time(), mesh: None, reason: e.to_string() },
+        })
     }
 
     /// What a run that grew without bound showed, and what to try.
@@ -513,6 +508,24 @@ impl Simulation {
     }
 }
 
+/// The prescribed motions and loads from the run's time on, with its inputs held and ramped at
+/// their rates: reference acceleration `acceleration`.
+fn drive_from(asm: &Assembly, run: &RunState, acceleration: f64, drive: &mut PortDrive) {
+    drive.t0 = run.time;
+    drive.theta0 = run.theta;
+    drive.omega0 = run.omega;
+    drive.acceleration = acceleration;
+    let refill = |list: &mut Vec<f64>, values: &mut dyn Iterator<Item = f64>| {
+        list.clear();
+        list.extend(values);
+    };
+    refill(&mut drive.speed_offset0, &mut run.speed_offset.iter().copied());
+    refill(&mut drive.speed_offset_rate, &mut asm.speed_ports.iter().map(|sp| run.port_input[sp.port.0] - sp.ratio * run.omega));
+    refill(&mut drive.speed_offset_acceleration, &mut asm.speed_ports.iter().map(|sp| run.port_input_rate[sp.port.0] - sp.ratio * acceleration));
+    refill(&mut drive.port_torque, &mut asm.torque_ports.iter().map(|tp| run.port_input[tp.port.0]));
+    refill(&mut drive.port_torque_rate, &mut asm.torque_ports.iter().map(|tp| run.port_input_rate[tp.port.0]));
+}
+
 /// The outputs of the run now.
 impl Simulation {
     fn split_state(&self) -> (&[f64], &[f64]) {
@@ -558,32 +571,57 @@ impl Simulation {
         self.assembly().member_dofs[member].translation[axis as usize].map_or(0.0, |i| u[i])
     }
 
-    /// Force a bearing transmits to the housing along a global axis, N: spring and damper in a
-    /// flexible direction; in a rigid direction the mesh load on the body, carried by the
-    /// body's first bearing.
+    /// Force a bearing transmits to the housing along a housing axis, N: spring and damper in a
+    /// flexible direction; in a rigid direction the body's support force (`support_force`),
+    /// carried by the body's first bearing.
     pub fn bearing_force(&self, b: usize, axis: Axis) -> f64 {
         let (u, du) = self.split_state();
-        let asm = self.assembly();
-        let bearing = &asm.bearings[b];
+        let bearing = &self.assembly().bearings[b];
         let a = axis as usize;
-        if let (Some((k, c)), Some(i)) = (bearing.springs[a], bearing.translation[a]) {
-            return k * u[i] + c * du[i];
+        if bearing.springs[a].is_none() {
+            return if bearing.carries_rigid[a] { self.support_force(bearing.body, axis) } else { 0.0 };
         }
-        if !bearing.carries_rigid[a] {
-            return 0.0;
-        }
-        let on_body = |m: usize| asm.body_of_member[m] == bearing.body;
-        let mut load = 0.0;
+        // The springs act in the frame the body translates in: turn x, y into the housing's.
+        let spring = |axis: usize| bearing.springs[axis].zip(bearing.translation[axis]).map_or(0.0, |((k, c), i)| k * u[i] + c * du[i]);
+        let in_frame = [spring(0), spring(1), spring(2)];
+        self.to_housing(in_frame, bearing.frame_rate)[a]
+    }
+
+    /// The force (N, housing axes) a body passes to the housing along a direction in which it
+    /// is held rigidly: the loads of its meshes, and of the planet pins on a carrier's body.
+    pub fn support_force(&self, body: BodyId, axis: Axis) -> f64 {
+        let (u, du) = self.split_state();
+        let asm = self.assembly();
+        let mut load = [0.0; 3];
         for (mi, m) in asm.meshes.iter().enumerate() {
-            let force = self.mesh(mi).force;
-            if on_body(m.gears[0].0) {
-                load -= force * m.normal[a];
-            }
-            if on_body(m.gears[1].0) {
-                load += force * m.normal[a];
+            let sign = f64::from(u8::from(asm.body_of_member[m.gears[1].0] == body)) - f64::from(u8::from(asm.body_of_member[m.gears[0].0] == body));
+            if sign != 0.0 {
+                let normal = self.to_housing(m.normal, m.frame_rate);
+                let force = sign * self.mesh(mi).force;
+                for (l, n) in load.iter_mut().zip(normal) {
+                    *l += force * n;
+                }
             }
         }
-        load
+        for pin in asm.pins.iter().filter(|p| p.carrier_body == body) {
+            for (direction, v, k, c) in &pin.springs {
+                let extension: f64 = v.iter().map(|&(i, w)| k * w * u[i] + c * w * du[i]).sum();
+                let force = self.to_housing(direction.map(|d| extension * d), pin.frame_rate);
+                for (l, f) in load.iter_mut().zip(force) {
+                    *l += f;
+                }
+            }
+        }
+        load[axis as usize]
+    }
+
+    /// A vector of a frame that turns at `frame_rate` Theta, in the housing's axes.
+    fn to_housing(&self, [x, y, z]: [f64; 3], frame_rate: f64) -> [f64; 3] {
+        if frame_rate == 0.0 {
+            return [x, y, z];
+        }
+        let (s, c) = (frame_rate * self.run.theta).sin_cos();
+        [c * x - s * y, s * x + c * y, z]
     }
 
     /// Angle (rad), speed (rad/s) and torque on the train (N m) at a port.
@@ -622,6 +660,42 @@ impl Simulation {
         }
     }
 
+    /// The rate of the state now, (u', u''), with the inputs as they are set and ramped (what
+    /// the next step starts from).
+    fn state_rate(&self) -> Vec<f64> {
+        let mut drive = PortDrive::default();
+        drive_from(self.assembly(), &self.run, self.reference_speed_rate(), &mut drive);
+        let equations = &*self.equations;
+        let dynamics = Dynamics { assembly: &equations.assembly, waveforms: &self.work.waveforms, drive: &drive, error_scale: &equations.error_scale, level_phases: &self.work.levels };
+        let mut rate = vec![0.0; self.run.state.len()];
+        dynamics.derivative(self.run.time, &self.run.state, &mut rate);
+        rate
+    }
+
+    /// The rates of a port's angle, speed and torque, rad/s, rad/s^2 and N m/s, from the
+    /// equations of motion now (for a master that extrapolates the coupling).
+    pub fn port_rates(&self, port: usize) -> [f64; 3] {
+        let asm = self.assembly();
+        let n = asm.dimension();
+        let rate = self.state_rate();
+        let (du, ddu) = rate.split_at(n);
+        let alpha = self.reference_speed_rate();
+        match asm.speed_ports.iter().position(|sp| sp.port.0 == port) {
+            // T = k (delta - u_g) + c (delta' - u_g'), delta' = w_in - ratio Omega.
+            Some(p) => {
+                let sp = &asm.speed_ports[p];
+                let offset_rate = self.run.port_input[port] - sp.ratio * self.run.omega;
+                let offset_acceleration = self.run.port_input_rate[port] - sp.ratio * alpha;
+                let torque_rate = sp.k * (offset_rate - du[sp.gear_rotation]) + sp.c * (offset_acceleration - ddu[sp.gear_rotation]);
+                [self.port_speed(port), self.run.port_input_rate[port], torque_rate]
+            }
+            None => {
+                let tp = asm.torque_ports.iter().find(|tp| tp.port.0 == port).expect("every port is speed or torque driven");
+                [self.port_speed(port), tp.ratio * alpha + ddu[tp.node], self.run.port_input_rate[port]]
+            }
+        }
+    }
+
     pub fn stage(&self, s: usize) -> &LoadSharing {
         &self.run.stages[s]
     }
@@ -635,6 +709,17 @@ impl Simulation {
     /// Deviation state [u, u'] (for tests and diagnostics).
     pub fn state(&self) -> &[f64] {
         &self.run.state
+    }
+
+    /// The integration segments of the last step: one, and two per stiffness jump it met.
+    pub fn segments(&self) -> usize {
+        self.work.segments
+    }
+
+    /// Upper bound of the stiffness jumps a step of h at the present speed meets (the count its
+    /// admission checks).
+    pub fn jump_estimate(&self, h: f64) -> f64 {
+        MeshJumps::estimate(&self.assembly().meshes, self.run.omega, h)
     }
 
     /// Accepted internal integration steps so far.

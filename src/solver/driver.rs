@@ -22,7 +22,7 @@ pub trait Events {
 pub const SIMULTANEOUS: f64 = 1e-9;
 
 /// Advances y from t to t_end, segment by segment between the events; `due` is a buffer of one
-/// entry per source; at most `max_segments` segments.
+/// entry per source; at most `max_segments` segments. Returns the segments taken.
 #[allow(clippy::too_many_arguments)]
 pub fn advance(
     integrator: &mut Solver,
@@ -34,7 +34,7 @@ pub fn advance(
     t_end: f64,
     observe: &mut dyn FnMut(f64, &[f64]) -> bool,
     max_segments: usize,
-) -> Result<(), SolverError> {
+) -> Result<usize, SolverError> {
     let mut t = t0;
     let mut approached = None;
     let mut segments = 0usize;
@@ -70,5 +70,57 @@ pub fn advance(
             return Err(SolverError::TooManySegments { time: t, limit: max_segments });
         }
     }
-    Ok(())
+    Ok(segments)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solver::Method;
+
+    /// y' = 1, with an event every `period` s from t = period / 2 on.
+    struct Clock {
+        period: f64,
+        passed: usize,
+        scale: [f64; 1],
+    }
+
+    impl OdeSystem for Clock {
+        fn dimension(&self) -> usize {
+            1
+        }
+        fn derivative(&self, _: f64, _: &[f64], dy: &mut [f64]) {
+            dy[0] = 1.0;
+        }
+        fn error_scale(&self) -> &[f64] {
+            &self.scale
+        }
+    }
+
+    impl Events for Clock {
+        fn time_to_next(&self, t: f64, _: &[f64], due: &mut [f64]) {
+            due[0] = (self.passed as f64 + 0.5) * self.period - t;
+        }
+        fn pass(&mut self, _: usize) {
+            self.passed += 1;
+        }
+    }
+
+    #[test]
+    fn each_event_takes_an_approach_and_an_arrival_segment() {
+        // The bound the simulation's segment limit rests on: 2 per event, and the last one.
+        for events in [0usize, 1, 7, 40] {
+            let period = if events == 0 { 4.0 } else { 1.0 / events as f64 };
+            let mut clock = Clock { period, passed: 0, scale: [1.0] };
+            let clock_system = Clock { period: clock.period, passed: 0, scale: [1.0] };
+            let mut solver = Solver::new(Method::DormandPrince, 1e-8);
+            let (mut y, mut due) = ([0.0], [0.0]);
+            let segments = advance(&mut solver, &clock_system, &mut clock, &mut due, 0.0, &mut y, 1.0, &mut |_, _| true, 1000).unwrap();
+            assert_eq!(clock.passed, events, "{events} events");
+            assert_eq!(segments, 2 * events + 1, "{events} events");
+            assert!((y[0] - 1.0).abs() < 1e-9);
+            let refused = advance(&mut Solver::new(Method::DormandPrince, 1e-8), &clock_system, &mut Clock { passed: 0, ..clock_system }, &mut due, 0.0, &mut [0.0], 1.0, &mut |_, _| true, 2 * events);
+            assert!(matches!(refused, Err(SolverError::TooManySegments { .. })), "{events}: {refused:?}");
+        }
+    }
 }

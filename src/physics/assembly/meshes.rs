@@ -20,8 +20,11 @@ pub struct MeshElement {
     pub excitation: MeshExcitation,
     /// Nonzero entries of v (coordinate index, coefficient).
     pub v: Vec<(usize, f64)>,
-    /// Unit normal (global x, y, z) of the force the first gear exerts on the second.
+    /// Unit normal (x, y, z of the mesh's frame) of the force the first gear exerts on the second.
     pub normal: [f64; 3],
+    /// The turning rate of the mesh's frame per unit reference speed: a planet mesh's carrier's
+    /// (its frame's angle is frame_rate Theta), 0 for a mesh in the housing frame.
+    pub frame_rate: f64,
     /// Viscous mesh damping c = 2 zeta sqrt(k_mean m_eq), N s/m.
     pub damping: f64,
     /// Mesh phase phi = cycles_per_theta Theta + sum_j w_j u_j + phase (cycles): z_a theta_a /
@@ -136,6 +139,7 @@ impl Builder<'_> {
                 excitation,
                 v,
                 normal,
+                frame_rate: m.planet_of.map_or(0.0, |p| self.kinematics.rate(self.model.carrier_member(p.set))),
                 phase_terms,
                 cycles_per_theta,
                 phase: phase / (2.0 * PI) + spacing,

@@ -19,7 +19,7 @@ mod springs;
 pub use coordinates::{Axis, Coordinates, Dof, MemberDofs, AXES};
 pub use meshes::MeshElement;
 pub use planetary::{FrameBody, RotatingFrame};
-pub use springs::{BearingElement, SpeedPort, TorquePort, TorsionalSpring};
+pub use springs::{BearingElement, PinElement, SpeedPort, TorquePort, TorsionalSpring};
 
 use super::excitation::Waveforms;
 use super::geometry;
@@ -57,6 +57,7 @@ pub struct Assembly {
     pub rigid: DVector<f64>,
     pub meshes: Vec<MeshElement>,
     pub bearings: Vec<BearingElement>,
+    pub pins: Vec<PinElement>,
     pub speed_ports: Vec<SpeedPort>,
     pub torque_ports: Vec<TorquePort>,
     /// The planetary sets whose carriers turn, with the bodies in their frames.
@@ -108,6 +109,7 @@ struct Builder<'a> {
     c0: DMatrix<f64>,
     meshes: Vec<MeshElement>,
     bearings: Vec<BearingElement>,
+    pins: Vec<PinElement>,
     speed_ports: Vec<SpeedPort>,
     torque_ports: Vec<TorquePort>,
     shafts: Vec<TorsionalSpring>,
@@ -210,6 +212,7 @@ impl<'a> Builder<'a> {
             c0: DMatrix::zeros(n, n),
             meshes: Vec::new(),
             bearings: Vec::new(),
+            pins: Vec::new(),
             speed_ports: Vec::new(),
             torque_ports: Vec::new(),
             shafts: Vec::new(),
@@ -218,7 +221,11 @@ impl<'a> Builder<'a> {
         })
     }
 
-    fn finish(self, frames: Vec<RotatingFrame>) -> Assembly {
+    fn finish(mut self, frames: Vec<RotatingFrame>) -> Assembly {
+        for bearing in &mut self.bearings {
+            let in_frame = |f: &&RotatingFrame| f.bodies.iter().any(|b| Some(b.x) == bearing.translation[0]);
+            bearing.frame_rate = frames.iter().find(in_frame).map_or(0.0, |f| f.rate_per_theta);
+        }
         let n = self.coordinates.dofs.len();
         let (k0, c0) = (&self.k0, &self.c0);
         let coupling = (0..n)
@@ -242,6 +249,7 @@ impl<'a> Builder<'a> {
             rigid: self.rigid,
             meshes: self.meshes,
             bearings: self.bearings,
+            pins: self.pins,
             speed_ports: self.speed_ports,
             torque_ports: self.torque_ports,
             frames,

@@ -18,6 +18,20 @@ pub struct BearingElement {
     pub springs: [Option<(f64, f64)>; 3],
     /// Per direction: whether this bearing carries the load of a rigid direction of its body.
     pub carries_rigid: [bool; 3],
+    /// The turning rate per unit reference speed of the frame its body translates in (a turning
+    /// carrier's, or 0: the housing).
+    pub frame_rate: f64,
+}
+
+/// A planet's pin on its carrier: the springs whose reactions load the carrier.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PinElement {
+    pub carrier_body: BodyId,
+    /// The carrier's turning rate per unit reference speed (its frame's angle: rate Theta).
+    pub frame_rate: f64,
+    /// Per spring: its direction in the carrier frame, v (coordinate, coefficient) of its
+    /// extension, k and c. The carrier takes (k v.u + c v.u') along the direction.
+    pub springs: Vec<([f64; 3], Vec<(usize, f64)>, f64, f64)>,
 }
 
 /// A torsional spring and damper between two rotations, or from one to the housing.
@@ -89,7 +103,8 @@ impl Builder<'_> {
                 }
             }
             let translation = self.coordinates.member_dofs[owner.0].translation;
-            self.bearings.push(BearingElement { body, translation, springs, carries_rigid });
+            // The frame's rate follows with the frames (`Builder::finish`).
+            self.bearings.push(BearingElement { body, translation, springs, carries_rigid, frame_rate: 0.0 });
         }
     }
 
@@ -104,6 +119,7 @@ impl Builder<'_> {
             let planet = self.coordinates.member_dofs[g.0].clone();
             let (e_r, e_t) = self.layout.directions(p);
             let c = element_damping(set.pin_damping_ratio, set.pin_k, self.member_mass[g.0]);
+            let mut pin = PinElement { carrier_body: self.model.body_of(carrier_member), frame_rate: self.kinematics.rate(carrier_member), springs: Vec::new() };
             for (direction, rotation) in [(e_r, 0.0), (e_t, -self.layout.radius[p.set.0] * self.kinematics.sense[carrier_member.0])] {
                 let mut v = Vec::new();
                 for axis in 0..2 {
@@ -117,12 +133,16 @@ impl Builder<'_> {
                 }
                 add_rank_one(&mut self.k0, &v, set.pin_k);
                 add_rank_one(&mut self.c0, &v, c);
+                pin.springs.push(([direction[0], direction[1], 0.0], v, set.pin_k, c));
             }
             if let (Some(kz), Some(i)) = (set.pin_kz, planet.translation[2]) {
                 let v: Vec<(usize, f64)> = std::iter::once((i, 1.0)).chain(carrier.translation[2].map(|j| (j, -1.0))).collect();
+                let c = element_damping(set.pin_damping_ratio, kz, self.member_mass[g.0]);
                 add_rank_one(&mut self.k0, &v, kz);
-                add_rank_one(&mut self.c0, &v, element_damping(set.pin_damping_ratio, kz, self.member_mass[g.0]));
+                add_rank_one(&mut self.c0, &v, c);
+                pin.springs.push(([0.0, 0.0, 1.0], v, kz, c));
             }
+            self.pins.push(pin);
         }
     }
 

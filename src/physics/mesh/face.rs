@@ -70,7 +70,6 @@ impl KindPhysics for Face {
             transverse_pressure_angle: alpha,
             working_pressure_angle: alpha,
             center_distance: r_f,
-            internal: false,
             transverse_contact_ratio: eps_alpha,
             overlap_ratio: 0.0,
         })
