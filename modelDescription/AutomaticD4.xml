@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AutomaticD4" guid="{5e0726fd-569d-84fc-b1fe-5a3431049ccf}" description="Eight-speed automatic transmission in D4 (seed 004): sets P1-P3, helical pairs G58, G47, G61, G2-11, clutches C2, C3, C4 closed" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="AutomaticD4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="AutomaticD4" guid="{e3851d65-6a70-dc3c-dea6-210f2e59b267}" description="Eight-speed automatic transmission in D4 (seed 004): sets P1-P3, helical pairs G58, G47, G61, G2-11, clutches C2, C3, C4 closed" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="AutomaticD4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -46,7 +46,7 @@
     <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
     <Category name="logAll" description="everything"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="0.05" stepSize="1e-4"/>
+  <DefaultExperiment startTime="0" stopTime="0.05" tolerance="2e-6" stepSize="1e-4"/>
   <ModelVariables>
     <ScalarVariable name="engine.speed" valueReference="0" description="prescribed speed at port engine" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5" start="209.43951023931953"/>
@@ -4053,8 +4053,8 @@
     <ScalarVariable name="G211.phase" valueReference="1334" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].installation_angle" valueReference="1335" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    <ScalarVariable name="P1.sun_planet[1].installation_angle" valueReference="1335" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P1.sun_planet[1].center_distance" valueReference="1336" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4089,8 +4089,8 @@
     <ScalarVariable name="P1.sun_planet[1].phase" valueReference="1346" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].installation_angle" valueReference="1347" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="3.141592653589793"/>
+    <ScalarVariable name="P1.ring_planet[1].installation_angle" valueReference="1347" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P1.ring_planet[1].center_distance" valueReference="1348" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4125,8 +4125,8 @@
     <ScalarVariable name="P1.ring_planet[1].phase" valueReference="1358" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].installation_angle" valueReference="1359" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.0943951023931953"/>
+    <ScalarVariable name="P1.sun_planet[2].installation_angle" valueReference="1359" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P1.sun_planet[2].center_distance" valueReference="1360" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4161,8 +4161,8 @@
     <ScalarVariable name="P1.sun_planet[2].phase" valueReference="1370" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].installation_angle" valueReference="1371" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.235987755982989"/>
+    <ScalarVariable name="P1.ring_planet[2].installation_angle" valueReference="1371" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P1.ring_planet[2].center_distance" valueReference="1372" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4197,8 +4197,8 @@
     <ScalarVariable name="P1.ring_planet[2].phase" valueReference="1382" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].installation_angle" valueReference="1383" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="4.1887902047863905"/>
+    <ScalarVariable name="P1.sun_planet[3].installation_angle" valueReference="1383" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P1.sun_planet[3].center_distance" valueReference="1384" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4233,8 +4233,8 @@
     <ScalarVariable name="P1.sun_planet[3].phase" valueReference="1394" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].installation_angle" valueReference="1395" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="7.3303828583761845"/>
+    <ScalarVariable name="P1.ring_planet[3].installation_angle" valueReference="1395" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P1.ring_planet[3].center_distance" valueReference="1396" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4269,8 +4269,8 @@
     <ScalarVariable name="P1.ring_planet[3].phase" valueReference="1406" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].installation_angle" valueReference="1407" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    <ScalarVariable name="P2.sun_planet[1].installation_angle" valueReference="1407" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P2.sun_planet[1].center_distance" valueReference="1408" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4305,8 +4305,8 @@
     <ScalarVariable name="P2.sun_planet[1].phase" valueReference="1418" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].installation_angle" valueReference="1419" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="3.141592653589793"/>
+    <ScalarVariable name="P2.ring_planet[1].installation_angle" valueReference="1419" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P2.ring_planet[1].center_distance" valueReference="1420" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4341,8 +4341,8 @@
     <ScalarVariable name="P2.ring_planet[1].phase" valueReference="1430" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].installation_angle" valueReference="1431" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.0943951023931953"/>
+    <ScalarVariable name="P2.sun_planet[2].installation_angle" valueReference="1431" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P2.sun_planet[2].center_distance" valueReference="1432" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4377,8 +4377,8 @@
     <ScalarVariable name="P2.sun_planet[2].phase" valueReference="1442" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].installation_angle" valueReference="1443" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.235987755982989"/>
+    <ScalarVariable name="P2.ring_planet[2].installation_angle" valueReference="1443" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P2.ring_planet[2].center_distance" valueReference="1444" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4413,8 +4413,8 @@
     <ScalarVariable name="P2.ring_planet[2].phase" valueReference="1454" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].installation_angle" valueReference="1455" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="4.1887902047863905"/>
+    <ScalarVariable name="P2.sun_planet[3].installation_angle" valueReference="1455" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P2.sun_planet[3].center_distance" valueReference="1456" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4449,8 +4449,8 @@
     <ScalarVariable name="P2.sun_planet[3].phase" valueReference="1466" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].installation_angle" valueReference="1467" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="7.3303828583761845"/>
+    <ScalarVariable name="P2.ring_planet[3].installation_angle" valueReference="1467" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P2.ring_planet[3].center_distance" valueReference="1468" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4485,8 +4485,8 @@
     <ScalarVariable name="P2.ring_planet[3].phase" valueReference="1478" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].installation_angle" valueReference="1479" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="3.141592653589793"/>
+    <ScalarVariable name="P3.sun_planet[1].installation_angle" valueReference="1479" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P3.sun_planet[1].center_distance" valueReference="1480" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4521,8 +4521,8 @@
     <ScalarVariable name="P3.sun_planet[1].phase" valueReference="1490" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].installation_angle" valueReference="1491" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
+    <ScalarVariable name="P3.ring_planet[1].installation_angle" valueReference="1491" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P3.ring_planet[1].center_distance" valueReference="1492" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4557,8 +4557,8 @@
     <ScalarVariable name="P3.ring_planet[1].phase" valueReference="1502" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].installation_angle" valueReference="1503" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.235987755982989"/>
+    <ScalarVariable name="P3.sun_planet[2].installation_angle" valueReference="1503" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P3.sun_planet[2].center_distance" valueReference="1504" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4593,8 +4593,8 @@
     <ScalarVariable name="P3.sun_planet[2].phase" valueReference="1514" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].installation_angle" valueReference="1515" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.0943951023931953"/>
+    <ScalarVariable name="P3.ring_planet[2].installation_angle" valueReference="1515" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P3.ring_planet[2].center_distance" valueReference="1516" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4629,8 +4629,8 @@
     <ScalarVariable name="P3.ring_planet[2].phase" valueReference="1526" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].installation_angle" valueReference="1527" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="7.3303828583761845"/>
+    <ScalarVariable name="P3.sun_planet[3].installation_angle" valueReference="1527" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P3.sun_planet[3].center_distance" valueReference="1528" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4665,8 +4665,8 @@
     <ScalarVariable name="P3.sun_planet[3].phase" valueReference="1538" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].installation_angle" valueReference="1539" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="4.1887902047863905"/>
+    <ScalarVariable name="P3.ring_planet[3].installation_angle" valueReference="1539" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <ScalarVariable name="P3.ring_planet[3].center_distance" valueReference="1540" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
@@ -4725,334 +4725,334 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="2"/>
-      <Unknown index="3"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
-      <Unknown index="96"/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
-      <Unknown index="108"/>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
-      <Unknown index="113"/>
-      <Unknown index="114"/>
-      <Unknown index="115"/>
-      <Unknown index="116"/>
-      <Unknown index="117"/>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
-      <Unknown index="120"/>
-      <Unknown index="121"/>
-      <Unknown index="122"/>
-      <Unknown index="123"/>
-      <Unknown index="124"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
-      <Unknown index="127"/>
-      <Unknown index="128"/>
-      <Unknown index="129"/>
-      <Unknown index="130"/>
-      <Unknown index="131"/>
-      <Unknown index="132"/>
-      <Unknown index="133"/>
-      <Unknown index="134"/>
-      <Unknown index="135"/>
-      <Unknown index="136"/>
-      <Unknown index="137"/>
-      <Unknown index="138"/>
-      <Unknown index="139"/>
-      <Unknown index="140"/>
-      <Unknown index="141"/>
-      <Unknown index="142"/>
-      <Unknown index="143"/>
-      <Unknown index="144"/>
-      <Unknown index="145"/>
-      <Unknown index="146"/>
-      <Unknown index="147"/>
-      <Unknown index="148"/>
-      <Unknown index="149"/>
-      <Unknown index="150"/>
-      <Unknown index="151"/>
-      <Unknown index="152"/>
-      <Unknown index="153"/>
-      <Unknown index="154"/>
-      <Unknown index="155"/>
-      <Unknown index="156"/>
-      <Unknown index="157"/>
-      <Unknown index="158"/>
-      <Unknown index="159"/>
-      <Unknown index="160"/>
-      <Unknown index="161"/>
-      <Unknown index="162"/>
-      <Unknown index="163"/>
-      <Unknown index="164"/>
-      <Unknown index="165"/>
-      <Unknown index="166"/>
-      <Unknown index="167"/>
-      <Unknown index="168"/>
-      <Unknown index="169"/>
-      <Unknown index="170"/>
-      <Unknown index="171"/>
-      <Unknown index="172"/>
-      <Unknown index="173"/>
-      <Unknown index="174"/>
-      <Unknown index="175"/>
-      <Unknown index="176"/>
-      <Unknown index="177"/>
-      <Unknown index="178"/>
-      <Unknown index="179"/>
-      <Unknown index="180"/>
-      <Unknown index="181"/>
-      <Unknown index="182"/>
-      <Unknown index="183"/>
-      <Unknown index="184"/>
-      <Unknown index="185"/>
-      <Unknown index="186"/>
-      <Unknown index="187"/>
-      <Unknown index="188"/>
-      <Unknown index="189"/>
-      <Unknown index="190"/>
-      <Unknown index="191"/>
-      <Unknown index="192"/>
-      <Unknown index="193"/>
-      <Unknown index="194"/>
-      <Unknown index="195"/>
-      <Unknown index="196"/>
-      <Unknown index="197"/>
-      <Unknown index="198"/>
-      <Unknown index="199"/>
-      <Unknown index="200"/>
-      <Unknown index="201"/>
-      <Unknown index="202"/>
-      <Unknown index="203"/>
-      <Unknown index="204"/>
-      <Unknown index="205"/>
-      <Unknown index="206"/>
-      <Unknown index="207"/>
-      <Unknown index="208"/>
-      <Unknown index="209"/>
-      <Unknown index="210"/>
-      <Unknown index="211"/>
-      <Unknown index="212"/>
-      <Unknown index="213"/>
-      <Unknown index="214"/>
-      <Unknown index="215"/>
-      <Unknown index="216"/>
-      <Unknown index="217"/>
-      <Unknown index="218"/>
-      <Unknown index="219"/>
-      <Unknown index="220"/>
-      <Unknown index="221"/>
-      <Unknown index="222"/>
-      <Unknown index="223"/>
-      <Unknown index="224"/>
-      <Unknown index="225"/>
-      <Unknown index="226"/>
-      <Unknown index="227"/>
-      <Unknown index="228"/>
-      <Unknown index="229"/>
-      <Unknown index="230"/>
-      <Unknown index="231"/>
-      <Unknown index="232"/>
-      <Unknown index="233"/>
-      <Unknown index="234"/>
-      <Unknown index="235"/>
-      <Unknown index="236"/>
-      <Unknown index="237"/>
-      <Unknown index="238"/>
-      <Unknown index="239"/>
-      <Unknown index="240"/>
-      <Unknown index="241"/>
-      <Unknown index="242"/>
-      <Unknown index="243"/>
-      <Unknown index="244"/>
-      <Unknown index="245"/>
-      <Unknown index="246"/>
-      <Unknown index="247"/>
-      <Unknown index="248"/>
-      <Unknown index="249"/>
-      <Unknown index="250"/>
-      <Unknown index="251"/>
-      <Unknown index="252"/>
-      <Unknown index="253"/>
-      <Unknown index="254"/>
-      <Unknown index="255"/>
-      <Unknown index="256"/>
-      <Unknown index="257"/>
-      <Unknown index="258"/>
-      <Unknown index="259"/>
-      <Unknown index="260"/>
-      <Unknown index="261"/>
-      <Unknown index="262"/>
-      <Unknown index="263"/>
-      <Unknown index="264"/>
-      <Unknown index="265"/>
-      <Unknown index="266"/>
-      <Unknown index="267"/>
-      <Unknown index="268"/>
-      <Unknown index="269"/>
-      <Unknown index="270"/>
-      <Unknown index="271"/>
-      <Unknown index="272"/>
-      <Unknown index="273"/>
-      <Unknown index="274"/>
-      <Unknown index="275"/>
-      <Unknown index="276"/>
-      <Unknown index="277"/>
-      <Unknown index="278"/>
-      <Unknown index="279"/>
-      <Unknown index="280"/>
-      <Unknown index="281"/>
-      <Unknown index="282"/>
-      <Unknown index="283"/>
-      <Unknown index="284"/>
-      <Unknown index="285"/>
-      <Unknown index="286"/>
-      <Unknown index="287"/>
-      <Unknown index="288"/>
-      <Unknown index="289"/>
-      <Unknown index="290"/>
-      <Unknown index="291"/>
-      <Unknown index="292"/>
-      <Unknown index="293"/>
-      <Unknown index="294"/>
-      <Unknown index="295"/>
-      <Unknown index="296"/>
-      <Unknown index="297"/>
-      <Unknown index="298"/>
-      <Unknown index="299"/>
-      <Unknown index="300"/>
-      <Unknown index="301"/>
-      <Unknown index="302"/>
-      <Unknown index="303"/>
-      <Unknown index="304"/>
-      <Unknown index="305"/>
-      <Unknown index="306"/>
-      <Unknown index="307"/>
-      <Unknown index="308"/>
-      <Unknown index="309"/>
-      <Unknown index="310"/>
-      <Unknown index="311"/>
-      <Unknown index="312"/>
-      <Unknown index="313"/>
-      <Unknown index="314"/>
-      <Unknown index="315"/>
-      <Unknown index="316"/>
-      <Unknown index="317"/>
-      <Unknown index="318"/>
-      <Unknown index="319"/>
-      <Unknown index="320"/>
-      <Unknown index="321"/>
-      <Unknown index="322"/>
-      <Unknown index="323"/>
-      <Unknown index="324"/>
-      <Unknown index="325"/>
-      <Unknown index="326"/>
-      <Unknown index="327"/>
-      <Unknown index="328"/>
-      <Unknown index="329"/>
-      <Unknown index="330"/>
+      <Unknown index="2" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="3" dependencies="" dependenciesKind=""/>
+      <Unknown index="5" dependencies="" dependenciesKind=""/>
+      <Unknown index="6" dependencies="" dependenciesKind=""/>
+      <Unknown index="7" dependencies="" dependenciesKind=""/>
+      <Unknown index="8" dependencies="" dependenciesKind=""/>
+      <Unknown index="9" dependencies="" dependenciesKind=""/>
+      <Unknown index="10" dependencies="" dependenciesKind=""/>
+      <Unknown index="11" dependencies="" dependenciesKind=""/>
+      <Unknown index="12" dependencies="" dependenciesKind=""/>
+      <Unknown index="13" dependencies="" dependenciesKind=""/>
+      <Unknown index="14" dependencies="" dependenciesKind=""/>
+      <Unknown index="15" dependencies="" dependenciesKind=""/>
+      <Unknown index="16" dependencies="" dependenciesKind=""/>
+      <Unknown index="17" dependencies="" dependenciesKind=""/>
+      <Unknown index="18" dependencies="" dependenciesKind=""/>
+      <Unknown index="19" dependencies="" dependenciesKind=""/>
+      <Unknown index="20" dependencies="" dependenciesKind=""/>
+      <Unknown index="21" dependencies="" dependenciesKind=""/>
+      <Unknown index="22" dependencies="" dependenciesKind=""/>
+      <Unknown index="23" dependencies="" dependenciesKind=""/>
+      <Unknown index="24" dependencies="" dependenciesKind=""/>
+      <Unknown index="25" dependencies="" dependenciesKind=""/>
+      <Unknown index="26" dependencies="" dependenciesKind=""/>
+      <Unknown index="27" dependencies="" dependenciesKind=""/>
+      <Unknown index="28" dependencies="" dependenciesKind=""/>
+      <Unknown index="29" dependencies="" dependenciesKind=""/>
+      <Unknown index="30" dependencies="" dependenciesKind=""/>
+      <Unknown index="31" dependencies="" dependenciesKind=""/>
+      <Unknown index="32" dependencies="" dependenciesKind=""/>
+      <Unknown index="33" dependencies="" dependenciesKind=""/>
+      <Unknown index="34" dependencies="" dependenciesKind=""/>
+      <Unknown index="35" dependencies="" dependenciesKind=""/>
+      <Unknown index="36" dependencies="" dependenciesKind=""/>
+      <Unknown index="37" dependencies="" dependenciesKind=""/>
+      <Unknown index="38" dependencies="" dependenciesKind=""/>
+      <Unknown index="39" dependencies="" dependenciesKind=""/>
+      <Unknown index="40" dependencies="" dependenciesKind=""/>
+      <Unknown index="41" dependencies="" dependenciesKind=""/>
+      <Unknown index="42" dependencies="" dependenciesKind=""/>
+      <Unknown index="43" dependencies="" dependenciesKind=""/>
+      <Unknown index="44" dependencies="" dependenciesKind=""/>
+      <Unknown index="45" dependencies="" dependenciesKind=""/>
+      <Unknown index="46" dependencies="" dependenciesKind=""/>
+      <Unknown index="47" dependencies="" dependenciesKind=""/>
+      <Unknown index="48" dependencies="" dependenciesKind=""/>
+      <Unknown index="49" dependencies="" dependenciesKind=""/>
+      <Unknown index="50" dependencies="" dependenciesKind=""/>
+      <Unknown index="51" dependencies="" dependenciesKind=""/>
+      <Unknown index="52" dependencies="" dependenciesKind=""/>
+      <Unknown index="53" dependencies="" dependenciesKind=""/>
+      <Unknown index="54" dependencies="" dependenciesKind=""/>
+      <Unknown index="55" dependencies="" dependenciesKind=""/>
+      <Unknown index="56" dependencies="" dependenciesKind=""/>
+      <Unknown index="57" dependencies="" dependenciesKind=""/>
+      <Unknown index="58" dependencies="" dependenciesKind=""/>
+      <Unknown index="59" dependencies="" dependenciesKind=""/>
+      <Unknown index="60" dependencies="" dependenciesKind=""/>
+      <Unknown index="61" dependencies="" dependenciesKind=""/>
+      <Unknown index="62" dependencies="" dependenciesKind=""/>
+      <Unknown index="63" dependencies="" dependenciesKind=""/>
+      <Unknown index="64" dependencies="" dependenciesKind=""/>
+      <Unknown index="65" dependencies="" dependenciesKind=""/>
+      <Unknown index="66" dependencies="" dependenciesKind=""/>
+      <Unknown index="67" dependencies="" dependenciesKind=""/>
+      <Unknown index="68" dependencies="" dependenciesKind=""/>
+      <Unknown index="69" dependencies="" dependenciesKind=""/>
+      <Unknown index="70" dependencies="" dependenciesKind=""/>
+      <Unknown index="71" dependencies="" dependenciesKind=""/>
+      <Unknown index="72" dependencies="" dependenciesKind=""/>
+      <Unknown index="73" dependencies="" dependenciesKind=""/>
+      <Unknown index="74" dependencies="" dependenciesKind=""/>
+      <Unknown index="75" dependencies="" dependenciesKind=""/>
+      <Unknown index="76" dependencies="" dependenciesKind=""/>
+      <Unknown index="77" dependencies="" dependenciesKind=""/>
+      <Unknown index="78" dependencies="" dependenciesKind=""/>
+      <Unknown index="79" dependencies="" dependenciesKind=""/>
+      <Unknown index="80" dependencies="" dependenciesKind=""/>
+      <Unknown index="81" dependencies="" dependenciesKind=""/>
+      <Unknown index="82" dependencies="" dependenciesKind=""/>
+      <Unknown index="83" dependencies="" dependenciesKind=""/>
+      <Unknown index="84" dependencies="" dependenciesKind=""/>
+      <Unknown index="85" dependencies="" dependenciesKind=""/>
+      <Unknown index="86" dependencies="" dependenciesKind=""/>
+      <Unknown index="87" dependencies="" dependenciesKind=""/>
+      <Unknown index="88" dependencies="" dependenciesKind=""/>
+      <Unknown index="89" dependencies="" dependenciesKind=""/>
+      <Unknown index="90" dependencies="" dependenciesKind=""/>
+      <Unknown index="91" dependencies="" dependenciesKind=""/>
+      <Unknown index="92" dependencies="" dependenciesKind=""/>
+      <Unknown index="93" dependencies="" dependenciesKind=""/>
+      <Unknown index="94" dependencies="" dependenciesKind=""/>
+      <Unknown index="95" dependencies="" dependenciesKind=""/>
+      <Unknown index="96" dependencies="" dependenciesKind=""/>
+      <Unknown index="97" dependencies="" dependenciesKind=""/>
+      <Unknown index="98" dependencies="" dependenciesKind=""/>
+      <Unknown index="99" dependencies="" dependenciesKind=""/>
+      <Unknown index="100" dependencies="" dependenciesKind=""/>
+      <Unknown index="101" dependencies="" dependenciesKind=""/>
+      <Unknown index="102" dependencies="" dependenciesKind=""/>
+      <Unknown index="103" dependencies="" dependenciesKind=""/>
+      <Unknown index="104" dependencies="" dependenciesKind=""/>
+      <Unknown index="105" dependencies="" dependenciesKind=""/>
+      <Unknown index="106" dependencies="" dependenciesKind=""/>
+      <Unknown index="107" dependencies="" dependenciesKind=""/>
+      <Unknown index="108" dependencies="" dependenciesKind=""/>
+      <Unknown index="109" dependencies="" dependenciesKind=""/>
+      <Unknown index="110" dependencies="" dependenciesKind=""/>
+      <Unknown index="111" dependencies="" dependenciesKind=""/>
+      <Unknown index="112" dependencies="" dependenciesKind=""/>
+      <Unknown index="113" dependencies="" dependenciesKind=""/>
+      <Unknown index="114" dependencies="" dependenciesKind=""/>
+      <Unknown index="115" dependencies="" dependenciesKind=""/>
+      <Unknown index="116" dependencies="" dependenciesKind=""/>
+      <Unknown index="117" dependencies="" dependenciesKind=""/>
+      <Unknown index="118" dependencies="" dependenciesKind=""/>
+      <Unknown index="119" dependencies="" dependenciesKind=""/>
+      <Unknown index="120" dependencies="" dependenciesKind=""/>
+      <Unknown index="121" dependencies="" dependenciesKind=""/>
+      <Unknown index="122" dependencies="" dependenciesKind=""/>
+      <Unknown index="123" dependencies="" dependenciesKind=""/>
+      <Unknown index="124" dependencies="" dependenciesKind=""/>
+      <Unknown index="125" dependencies="" dependenciesKind=""/>
+      <Unknown index="126" dependencies="" dependenciesKind=""/>
+      <Unknown index="127" dependencies="" dependenciesKind=""/>
+      <Unknown index="128" dependencies="" dependenciesKind=""/>
+      <Unknown index="129" dependencies="" dependenciesKind=""/>
+      <Unknown index="130" dependencies="" dependenciesKind=""/>
+      <Unknown index="131" dependencies="" dependenciesKind=""/>
+      <Unknown index="132" dependencies="" dependenciesKind=""/>
+      <Unknown index="133" dependencies="" dependenciesKind=""/>
+      <Unknown index="134" dependencies="" dependenciesKind=""/>
+      <Unknown index="135" dependencies="" dependenciesKind=""/>
+      <Unknown index="136" dependencies="" dependenciesKind=""/>
+      <Unknown index="137" dependencies="" dependenciesKind=""/>
+      <Unknown index="138" dependencies="" dependenciesKind=""/>
+      <Unknown index="139" dependencies="" dependenciesKind=""/>
+      <Unknown index="140" dependencies="" dependenciesKind=""/>
+      <Unknown index="141" dependencies="" dependenciesKind=""/>
+      <Unknown index="142" dependencies="" dependenciesKind=""/>
+      <Unknown index="143" dependencies="" dependenciesKind=""/>
+      <Unknown index="144" dependencies="" dependenciesKind=""/>
+      <Unknown index="145" dependencies="" dependenciesKind=""/>
+      <Unknown index="146" dependencies="" dependenciesKind=""/>
+      <Unknown index="147" dependencies="" dependenciesKind=""/>
+      <Unknown index="148" dependencies="" dependenciesKind=""/>
+      <Unknown index="149" dependencies="" dependenciesKind=""/>
+      <Unknown index="150" dependencies="" dependenciesKind=""/>
+      <Unknown index="151" dependencies="" dependenciesKind=""/>
+      <Unknown index="152" dependencies="" dependenciesKind=""/>
+      <Unknown index="153" dependencies="" dependenciesKind=""/>
+      <Unknown index="154" dependencies="" dependenciesKind=""/>
+      <Unknown index="155" dependencies="" dependenciesKind=""/>
+      <Unknown index="156" dependencies="" dependenciesKind=""/>
+      <Unknown index="157" dependencies="" dependenciesKind=""/>
+      <Unknown index="158" dependencies="" dependenciesKind=""/>
+      <Unknown index="159" dependencies="" dependenciesKind=""/>
+      <Unknown index="160" dependencies="" dependenciesKind=""/>
+      <Unknown index="161" dependencies="" dependenciesKind=""/>
+      <Unknown index="162" dependencies="" dependenciesKind=""/>
+      <Unknown index="163" dependencies="" dependenciesKind=""/>
+      <Unknown index="164" dependencies="" dependenciesKind=""/>
+      <Unknown index="165" dependencies="" dependenciesKind=""/>
+      <Unknown index="166" dependencies="" dependenciesKind=""/>
+      <Unknown index="167" dependencies="" dependenciesKind=""/>
+      <Unknown index="168" dependencies="" dependenciesKind=""/>
+      <Unknown index="169" dependencies="" dependenciesKind=""/>
+      <Unknown index="170" dependencies="" dependenciesKind=""/>
+      <Unknown index="171" dependencies="" dependenciesKind=""/>
+      <Unknown index="172" dependencies="" dependenciesKind=""/>
+      <Unknown index="173" dependencies="" dependenciesKind=""/>
+      <Unknown index="174" dependencies="" dependenciesKind=""/>
+      <Unknown index="175" dependencies="" dependenciesKind=""/>
+      <Unknown index="176" dependencies="" dependenciesKind=""/>
+      <Unknown index="177" dependencies="" dependenciesKind=""/>
+      <Unknown index="178" dependencies="" dependenciesKind=""/>
+      <Unknown index="179" dependencies="" dependenciesKind=""/>
+      <Unknown index="180" dependencies="" dependenciesKind=""/>
+      <Unknown index="181" dependencies="" dependenciesKind=""/>
+      <Unknown index="182" dependencies="" dependenciesKind=""/>
+      <Unknown index="183" dependencies="" dependenciesKind=""/>
+      <Unknown index="184" dependencies="" dependenciesKind=""/>
+      <Unknown index="185" dependencies="" dependenciesKind=""/>
+      <Unknown index="186" dependencies="" dependenciesKind=""/>
+      <Unknown index="187" dependencies="" dependenciesKind=""/>
+      <Unknown index="188" dependencies="" dependenciesKind=""/>
+      <Unknown index="189" dependencies="" dependenciesKind=""/>
+      <Unknown index="190" dependencies="" dependenciesKind=""/>
+      <Unknown index="191" dependencies="" dependenciesKind=""/>
+      <Unknown index="192" dependencies="" dependenciesKind=""/>
+      <Unknown index="193" dependencies="" dependenciesKind=""/>
+      <Unknown index="194" dependencies="" dependenciesKind=""/>
+      <Unknown index="195" dependencies="" dependenciesKind=""/>
+      <Unknown index="196" dependencies="" dependenciesKind=""/>
+      <Unknown index="197" dependencies="" dependenciesKind=""/>
+      <Unknown index="198" dependencies="" dependenciesKind=""/>
+      <Unknown index="199" dependencies="" dependenciesKind=""/>
+      <Unknown index="200" dependencies="" dependenciesKind=""/>
+      <Unknown index="201" dependencies="" dependenciesKind=""/>
+      <Unknown index="202" dependencies="" dependenciesKind=""/>
+      <Unknown index="203" dependencies="" dependenciesKind=""/>
+      <Unknown index="204" dependencies="" dependenciesKind=""/>
+      <Unknown index="205" dependencies="" dependenciesKind=""/>
+      <Unknown index="206" dependencies="" dependenciesKind=""/>
+      <Unknown index="207" dependencies="" dependenciesKind=""/>
+      <Unknown index="208" dependencies="" dependenciesKind=""/>
+      <Unknown index="209" dependencies="" dependenciesKind=""/>
+      <Unknown index="210" dependencies="" dependenciesKind=""/>
+      <Unknown index="211" dependencies="" dependenciesKind=""/>
+      <Unknown index="212" dependencies="" dependenciesKind=""/>
+      <Unknown index="213" dependencies="" dependenciesKind=""/>
+      <Unknown index="214" dependencies="" dependenciesKind=""/>
+      <Unknown index="215" dependencies="" dependenciesKind=""/>
+      <Unknown index="216" dependencies="" dependenciesKind=""/>
+      <Unknown index="217" dependencies="" dependenciesKind=""/>
+      <Unknown index="218" dependencies="" dependenciesKind=""/>
+      <Unknown index="219" dependencies="" dependenciesKind=""/>
+      <Unknown index="220" dependencies="" dependenciesKind=""/>
+      <Unknown index="221" dependencies="" dependenciesKind=""/>
+      <Unknown index="222" dependencies="" dependenciesKind=""/>
+      <Unknown index="223" dependencies="" dependenciesKind=""/>
+      <Unknown index="224" dependencies="" dependenciesKind=""/>
+      <Unknown index="225" dependencies="" dependenciesKind=""/>
+      <Unknown index="226" dependencies="" dependenciesKind=""/>
+      <Unknown index="227" dependencies="" dependenciesKind=""/>
+      <Unknown index="228" dependencies="" dependenciesKind=""/>
+      <Unknown index="229" dependencies="" dependenciesKind=""/>
+      <Unknown index="230" dependencies="" dependenciesKind=""/>
+      <Unknown index="231" dependencies="" dependenciesKind=""/>
+      <Unknown index="232" dependencies="" dependenciesKind=""/>
+      <Unknown index="233" dependencies="" dependenciesKind=""/>
+      <Unknown index="234" dependencies="" dependenciesKind=""/>
+      <Unknown index="235" dependencies="" dependenciesKind=""/>
+      <Unknown index="236" dependencies="" dependenciesKind=""/>
+      <Unknown index="237" dependencies="" dependenciesKind=""/>
+      <Unknown index="238" dependencies="" dependenciesKind=""/>
+      <Unknown index="239" dependencies="" dependenciesKind=""/>
+      <Unknown index="240" dependencies="" dependenciesKind=""/>
+      <Unknown index="241" dependencies="" dependenciesKind=""/>
+      <Unknown index="242" dependencies="" dependenciesKind=""/>
+      <Unknown index="243" dependencies="" dependenciesKind=""/>
+      <Unknown index="244" dependencies="" dependenciesKind=""/>
+      <Unknown index="245" dependencies="" dependenciesKind=""/>
+      <Unknown index="246" dependencies="" dependenciesKind=""/>
+      <Unknown index="247" dependencies="" dependenciesKind=""/>
+      <Unknown index="248" dependencies="" dependenciesKind=""/>
+      <Unknown index="249" dependencies="" dependenciesKind=""/>
+      <Unknown index="250" dependencies="" dependenciesKind=""/>
+      <Unknown index="251" dependencies="" dependenciesKind=""/>
+      <Unknown index="252" dependencies="" dependenciesKind=""/>
+      <Unknown index="253" dependencies="" dependenciesKind=""/>
+      <Unknown index="254" dependencies="" dependenciesKind=""/>
+      <Unknown index="255" dependencies="" dependenciesKind=""/>
+      <Unknown index="256" dependencies="" dependenciesKind=""/>
+      <Unknown index="257" dependencies="" dependenciesKind=""/>
+      <Unknown index="258" dependencies="" dependenciesKind=""/>
+      <Unknown index="259" dependencies="" dependenciesKind=""/>
+      <Unknown index="260" dependencies="" dependenciesKind=""/>
+      <Unknown index="261" dependencies="" dependenciesKind=""/>
+      <Unknown index="262" dependencies="" dependenciesKind=""/>
+      <Unknown index="263" dependencies="" dependenciesKind=""/>
+      <Unknown index="264" dependencies="" dependenciesKind=""/>
+      <Unknown index="265" dependencies="" dependenciesKind=""/>
+      <Unknown index="266" dependencies="" dependenciesKind=""/>
+      <Unknown index="267" dependencies="" dependenciesKind=""/>
+      <Unknown index="268" dependencies="" dependenciesKind=""/>
+      <Unknown index="269" dependencies="" dependenciesKind=""/>
+      <Unknown index="270" dependencies="" dependenciesKind=""/>
+      <Unknown index="271" dependencies="" dependenciesKind=""/>
+      <Unknown index="272" dependencies="" dependenciesKind=""/>
+      <Unknown index="273" dependencies="" dependenciesKind=""/>
+      <Unknown index="274" dependencies="" dependenciesKind=""/>
+      <Unknown index="275" dependencies="" dependenciesKind=""/>
+      <Unknown index="276" dependencies="" dependenciesKind=""/>
+      <Unknown index="277" dependencies="" dependenciesKind=""/>
+      <Unknown index="278" dependencies="" dependenciesKind=""/>
+      <Unknown index="279" dependencies="" dependenciesKind=""/>
+      <Unknown index="280" dependencies="" dependenciesKind=""/>
+      <Unknown index="281" dependencies="" dependenciesKind=""/>
+      <Unknown index="282" dependencies="" dependenciesKind=""/>
+      <Unknown index="283" dependencies="" dependenciesKind=""/>
+      <Unknown index="284" dependencies="" dependenciesKind=""/>
+      <Unknown index="285" dependencies="" dependenciesKind=""/>
+      <Unknown index="286" dependencies="" dependenciesKind=""/>
+      <Unknown index="287" dependencies="" dependenciesKind=""/>
+      <Unknown index="288" dependencies="" dependenciesKind=""/>
+      <Unknown index="289" dependencies="" dependenciesKind=""/>
+      <Unknown index="290" dependencies="" dependenciesKind=""/>
+      <Unknown index="291" dependencies="" dependenciesKind=""/>
+      <Unknown index="292" dependencies="" dependenciesKind=""/>
+      <Unknown index="293" dependencies="" dependenciesKind=""/>
+      <Unknown index="294" dependencies="" dependenciesKind=""/>
+      <Unknown index="295" dependencies="" dependenciesKind=""/>
+      <Unknown index="296" dependencies="" dependenciesKind=""/>
+      <Unknown index="297" dependencies="" dependenciesKind=""/>
+      <Unknown index="298" dependencies="" dependenciesKind=""/>
+      <Unknown index="299" dependencies="" dependenciesKind=""/>
+      <Unknown index="300" dependencies="" dependenciesKind=""/>
+      <Unknown index="301" dependencies="" dependenciesKind=""/>
+      <Unknown index="302" dependencies="" dependenciesKind=""/>
+      <Unknown index="303" dependencies="" dependenciesKind=""/>
+      <Unknown index="304" dependencies="" dependenciesKind=""/>
+      <Unknown index="305" dependencies="" dependenciesKind=""/>
+      <Unknown index="306" dependencies="" dependenciesKind=""/>
+      <Unknown index="307" dependencies="" dependenciesKind=""/>
+      <Unknown index="308" dependencies="" dependenciesKind=""/>
+      <Unknown index="309" dependencies="" dependenciesKind=""/>
+      <Unknown index="310" dependencies="" dependenciesKind=""/>
+      <Unknown index="311" dependencies="" dependenciesKind=""/>
+      <Unknown index="312" dependencies="" dependenciesKind=""/>
+      <Unknown index="313" dependencies="" dependenciesKind=""/>
+      <Unknown index="314" dependencies="" dependenciesKind=""/>
+      <Unknown index="315" dependencies="" dependenciesKind=""/>
+      <Unknown index="316" dependencies="" dependenciesKind=""/>
+      <Unknown index="317" dependencies="" dependenciesKind=""/>
+      <Unknown index="318" dependencies="" dependenciesKind=""/>
+      <Unknown index="319" dependencies="" dependenciesKind=""/>
+      <Unknown index="320" dependencies="" dependenciesKind=""/>
+      <Unknown index="321" dependencies="" dependenciesKind=""/>
+      <Unknown index="322" dependencies="" dependenciesKind=""/>
+      <Unknown index="323" dependencies="" dependenciesKind=""/>
+      <Unknown index="324" dependencies="" dependenciesKind=""/>
+      <Unknown index="325" dependencies="" dependenciesKind=""/>
+      <Unknown index="326" dependencies="" dependenciesKind=""/>
+      <Unknown index="327" dependencies="" dependenciesKind=""/>
+      <Unknown index="328" dependencies="" dependenciesKind=""/>
+      <Unknown index="329" dependencies="" dependenciesKind=""/>
+      <Unknown index="330" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -6087,40 +6087,58 @@
       <Unknown index="1314"/>
       <Unknown index="1325"/>
       <Unknown index="1326"/>
+      <Unknown index="1336"/>
       <Unknown index="1337"/>
       <Unknown index="1338"/>
+      <Unknown index="1348"/>
       <Unknown index="1349"/>
       <Unknown index="1350"/>
+      <Unknown index="1360"/>
       <Unknown index="1361"/>
       <Unknown index="1362"/>
+      <Unknown index="1372"/>
       <Unknown index="1373"/>
       <Unknown index="1374"/>
+      <Unknown index="1384"/>
       <Unknown index="1385"/>
       <Unknown index="1386"/>
+      <Unknown index="1396"/>
       <Unknown index="1397"/>
       <Unknown index="1398"/>
+      <Unknown index="1408"/>
       <Unknown index="1409"/>
       <Unknown index="1410"/>
+      <Unknown index="1420"/>
       <Unknown index="1421"/>
       <Unknown index="1422"/>
+      <Unknown index="1432"/>
       <Unknown index="1433"/>
       <Unknown index="1434"/>
+      <Unknown index="1444"/>
       <Unknown index="1445"/>
       <Unknown index="1446"/>
+      <Unknown index="1456"/>
       <Unknown index="1457"/>
       <Unknown index="1458"/>
+      <Unknown index="1468"/>
       <Unknown index="1469"/>
       <Unknown index="1470"/>
+      <Unknown index="1480"/>
       <Unknown index="1481"/>
       <Unknown index="1482"/>
+      <Unknown index="1492"/>
       <Unknown index="1493"/>
       <Unknown index="1494"/>
+      <Unknown index="1504"/>
       <Unknown index="1505"/>
       <Unknown index="1506"/>
+      <Unknown index="1516"/>
       <Unknown index="1517"/>
       <Unknown index="1518"/>
+      <Unknown index="1528"/>
       <Unknown index="1529"/>
       <Unknown index="1530"/>
+      <Unknown index="1540"/>
       <Unknown index="1541"/>
       <Unknown index="1542"/>
     </InitialUnknowns>

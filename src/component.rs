@@ -7,7 +7,7 @@
 
 use crate::error::{Error, Result, ValueRule};
 use crate::interface::{self, Binding, Causality, ValueType, Variable};
-use crate::model::parameters::Presence;
+use crate::model::parameters::{info_of, Owner, Presence};
 use crate::model::Model;
 use crate::simulation::{Equations, RunState, Simulation};
 use crate::snapshot::Reader;
@@ -88,6 +88,21 @@ impl Component {
         interface::guid(&self.model, &self.variables)
     }
 
+    /// The integrator's relative tolerance from the master (fmi2SetupExperiment), within the
+    /// bound of the `solver.tolerance` parameter: the tolerance taken, and whether the bound
+    /// changed it.
+    pub fn use_tolerance(&mut self, tolerance: f64) -> (f64, bool) {
+        let p = self.model.all_parameters().into_iter().find(|&p| p.owner == Owner::Solver && info_of(p).key == "tolerance").expect("the solver has a tolerance");
+        let bound = info_of(p).bound();
+        let taken = if tolerance.is_finite() { tolerance.clamp(bound.0, bound.1) } else { self.model.solver.tolerance };
+        if taken != self.model.solver.tolerance {
+            Arc::make_mut(&mut self.model).set_parameter(p, taken);
+            self.equations = None;
+            self.simulation = None;
+        }
+        (taken, taken != tolerance)
+    }
+
     pub fn set_start_time(&mut self, t0: f64) {
         self.start_time = t0;
         self.simulation = None;
@@ -137,17 +152,10 @@ impl Component {
 
     /// The value a variable admits: finite, within its bound, whole for an Integer.
     fn check(v: &Variable, value: f64) -> Result<()> {
-        let refuse = |rule| Err(Error::Value { variable: v.name.clone(), value, rule });
-        if !value.is_finite() {
-            return refuse(ValueRule::Finite);
+        match ValueRule::broken_by(value, v.bound, v.value_type == ValueType::Integer) {
+            Some(rule) => Err(Error::Value { variable: v.name.clone(), value, rule }),
+            None => Ok(()),
         }
-        if !v.bound.admits(value) {
-            return refuse(ValueRule::Within(v.bound));
-        }
-        if v.value_type == ValueType::Integer && value.fract() != 0.0 {
-            return refuse(ValueRule::Integer);
-        }
-        Ok(())
     }
 
     /// Sets a parameter or an input (SI); a refused value changes nothing.
@@ -216,9 +224,24 @@ impl Component {
             }
             Binding::Output(row, i) => {
                 let sim = self.prepare().map_err(cannot)?;
-                Ok((row.value)(sim, i))
+                Ok((row.value.now)(sim, i))
             }
         }
+    }
+
+    /// The first derivative of an output now, SI per second: the ports' angles, speeds and
+    /// torques have one.
+    pub fn output_rate(&mut self, vr: u32) -> Result<f64> {
+        let v = self.variable(vr)?;
+        let name = v.name.clone();
+        let Binding::Output(row, i) = v.binding else {
+            return Err(Error::NoDerivative { variable: name, reason: "is no output".into() });
+        };
+        let Some(rate) = row.value.rate else {
+            return Err(Error::NoDerivative { variable: name, reason: "has none here: the first derivatives are those of the ports' angle, speed and torque outputs".into() });
+        };
+        let sim = self.prepare().map_err(|cause| Error::CannotCompute { variable: name, cause: Box::new(cause) })?;
+        Ok(rate(sim, i))
     }
 }
 
@@ -274,9 +297,10 @@ impl Component {
         for p in model.all_parameters() {
             if let Presence::Given(_) = model.parameter(p) {
                 let value = r.number()?;
-                let info = crate::model::parameters::info_of(p);
-                if !(value.is_finite() && info.bound().admits(value)) {
-                    return Err(Error::SavedState { reason: format!("the state holds {} = {value}, outside its bound", model.parameter_name(p)) });
+                let info = info_of(p);
+                if let Some(rule) = ValueRule::broken_by(value, info.bound(), info.integer) {
+                    let variable = model.parameter_name(p);
+                    return Err(Error::SavedState { reason: format!("the state holds a value this model refuses: {}", Error::Value { variable, value, rule }) });
                 }
                 model.set_parameter(p, value);
             }
@@ -306,5 +330,27 @@ impl Component {
             return Err(Error::SavedState { reason: "the state holds more numbers than this model has".into() });
         }
         Ok(ComponentState { model, equations, inputs, input_rates, start_time, stepped, run })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_saved_state_is_checked_like_a_value_set() {
+        // A serialized state comes from outside: each of its parameters meets the rules of
+        // fmi2SetReal (a method number between 1 and 2 that is not whole used to panic).
+        let component = Component::new(Model::preset("GearPair").unwrap()).unwrap();
+        let numbers = Component::to_numbers(&component.save());
+        let given: Vec<String> = component.model().all_parameters().into_iter().filter(|&p| matches!(component.model().parameter(p), Presence::Given(_))).map(|p| component.model().parameter_name(p)).collect();
+        let method = given.iter().position(|n| n == "solver.method").expect("the method is a parameter");
+        for (value, rule) in [(1.5, "integer"), (3.0, "must be"), (f64::NAN, "finite")] {
+            let mut bad = numbers.clone();
+            bad[method] = value;
+            let refusal = component.from_numbers(&bad).err().expect("refused").to_string();
+            assert!(refusal.contains("solver.method") && refusal.contains(rule), "{value}: {refusal}");
+        }
+        assert!(component.from_numbers(&numbers).is_ok());
     }
 }

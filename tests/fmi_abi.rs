@@ -420,7 +420,7 @@ fn every_parameter_set_to_its_own_start_value_initialises() {
 }
 
 #[test]
-fn a_planet_mesh_takes_its_centre_distance_from_the_set() {
+fn a_planet_mesh_takes_its_centre_distance_and_direction_from_the_set() {
     // The set places its planets at one carrier radius: a planet mesh's centre distance is
     // derived, and setting it is refused (it used to be accepted and ignored by the layout).
     let fmu = unpack("AutomaticD4");
@@ -433,6 +433,15 @@ fn a_planet_mesh_takes_its_centre_distance_from_the_set() {
     assert!((a_sun - a_ring).abs() < 1e-12 * a_sun, "one carrier radius: {a_sun} and {a_ring}");
     assert_eq!(inst.set(&[sun], &[1.001 * a_sun]), Fmi2Status::Error);
     assert!(inst.last_error().contains("P1.sun_planet[1].center_distance") && inst.last_error().contains("calculated parameter"), "{}", inst.last_error());
+    // Its direction too: the set spaces its planets evenly (planet 2 of P1's three at 120
+    // degrees from planet 1), and the direction is no parameter to set.
+    let count = (1..).take_while(|i| fmu.vr.contains_key(&format!("P1.sun_planet[{i}].installation_angle"))).count();
+    let [psi_1, psi_2] = ["P1.sun_planet[1].installation_angle", "P1.sun_planet[2].installation_angle"].map(|n| fmu.vr[n]);
+    let [psi_1_value, psi_2_value] = inst.get(&[psi_1, psi_2])[..] else { unreachable!() };
+    let spacing = (psi_2_value - psi_1_value).rem_euclid(2.0 * std::f64::consts::PI);
+    assert!(count >= 2 && (spacing - 2.0 * std::f64::consts::PI / count as f64).abs() < 1e-12, "{count} planets, spacing {spacing}");
+    assert_eq!(inst.set(&[psi_2], &[psi_2_value + 0.1]), Fmi2Status::Error);
+    assert!(inst.last_error().contains("P1.sun_planet[2].installation_angle") && inst.last_error().contains("calculated parameter"), "{}", inst.last_error());
     assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Ok);
     assert_eq!(inst.get(&[sun])[0], a_sun);
 }
@@ -489,4 +498,115 @@ fn a_step_too_long_is_discarded_and_a_shorter_one_follows() {
     assert_eq!(inst.step(0.02, 1000.0), Fmi2Status::Discard);
     assert_eq!(inst.step(0.02, 1000.0), Fmi2Status::Error);
     assert!(inst.last_error().contains("repeated unchanged"), "{}", inst.last_error());
+    // With an input set in between it is a new request: refused again as too long, not as a
+    // repetition.
+    assert_eq!(inst.step(0.02, 1000.0), Fmi2Status::Error);
+    let speed = fmu.vr["input.speed"];
+    let w = inst.get(&[speed])[0];
+    assert_eq!(inst.set(&[speed], &[w]), Fmi2Status::Ok);
+    assert_eq!(inst.step(0.02, 1000.0), Fmi2Status::Discard, "{}", inst.last_error());
+    assert_eq!(unsafe { fmi2SetRealInputDerivatives(inst.c, [speed].as_ptr(), 1, [1].as_ptr(), [0.0].as_ptr()) }, Fmi2Status::Ok);
+    assert_eq!(inst.step(0.02, 1000.0), Fmi2Status::Discard, "{}", inst.last_error());
+    assert_eq!(inst.step(0.02, 1e-3), Fmi2Status::Ok);
+}
+
+#[test]
+fn port_output_derivatives_are_the_rates_of_the_outputs() {
+    // What a master extrapolates with: d/dt of each port's angle, speed and torque from the
+    // equations of motion, against the change over a short step (the mean of the rates at its
+    // two ends: second order in the step).
+    use geartrain::interface::{Binding, Causality};
+    for name in geartrain::train::PRESET_NAMES {
+        let fmu = unpack(name);
+        let log = Log::default();
+        let inst = Instance::new(&fmu, &log);
+        inst.init();
+        run(&inst, 0.0, 0.01, 1e-3);
+        let ports: Vec<u32> = (0..fmu.variables.len() as u32)
+            .filter(|&vr| {
+                let v = &fmu.variables[vr as usize];
+                v.causality == Causality::Output && matches!(v.binding, Binding::Output(row, _) if row.value.rate.is_some())
+            })
+            .collect();
+        assert!(ports.len() >= 2 * fmu.variables.iter().filter(|v| matches!(v.binding, Binding::PortInput(_))).count(), "{name}: every port has a reaction and an angle with rates");
+        let rates = |inst: &Instance| {
+            let mut rate = vec![f64::NAN; ports.len()];
+            let orders = vec![1; ports.len()];
+            assert_eq!(unsafe { fmi2GetRealOutputDerivatives(inst.c, ports.as_ptr(), ports.len(), orders.as_ptr(), rate.as_mut_ptr()) }, Fmi2Status::Ok, "{}", inst.last_error());
+            rate
+        };
+        let h = 1e-6;
+        let (y0, d0) = (inst.get(&ports), rates(&inst));
+        assert_eq!(inst.step(0.01, h), Fmi2Status::Ok);
+        let (y1, d1) = (inst.get(&ports), rates(&inst));
+        for i in 0..ports.len() {
+            let (change, mean) = ((y1[i] - y0[i]) / h, 0.5 * (d0[i] + d1[i]));
+            let scale = d0[i].abs().max(d1[i].abs()).max(1e-9);
+            assert!((change - mean).abs() <= 1e-3 * scale, "{name} {}: changed at {change}/s, rates {} and {}", fmu.variables[ports[i] as usize].name, d0[i], d1[i]);
+        }
+        // Other outputs and other orders are refused with the reason.
+        let dte = [fmu.vr[&format!("{}.dte", geartrain::model::Model::preset(name).unwrap().meshes.values().next().unwrap().name)]];
+        let mut value = [0.0];
+        assert_eq!(unsafe { fmi2GetRealOutputDerivatives(inst.c, dte.as_ptr(), 1, [1].as_ptr(), value.as_mut_ptr()) }, Fmi2Status::Error);
+        assert!(inst.last_error().contains("no derivative") && inst.last_error().contains("ports"), "{}", inst.last_error());
+        assert_eq!(unsafe { fmi2GetRealOutputDerivatives(inst.c, ports.as_ptr(), 1, [2].as_ptr(), value.as_mut_ptr()) }, Fmi2Status::Error);
+    }
+}
+
+#[test]
+fn the_outputs_that_follow_an_input_at_once_are_the_declared_ones() {
+    // ModelStructure's dependencies: set an input and read every output before any step. What
+    // changes must be exactly what the variable table declares (a master orders its algebraic
+    // loops by it); nothing else may move.
+    use geartrain::interface::{Binding, Causality};
+    for name in geartrain::train::PRESET_NAMES {
+        let fmu = unpack(name);
+        let log = Log::default();
+        let inst = Instance::new(&fmu, &log);
+        inst.init();
+        run(&inst, 0.0, 0.005, 1e-3);
+        let outputs: Vec<u32> = fmu.reals().into_iter().filter(|&vr| fmu.variables[vr as usize].causality == Causality::Output).collect();
+        for (vr, v) in fmu.variables.iter().enumerate() {
+            let Binding::PortInput(port) = v.binding else { continue };
+            let before = inst.get(&outputs);
+            let value = inst.get(&[vr as u32])[0];
+            assert_eq!(inst.set(&[vr as u32], &[value * 1.001 + 1.0]), Fmi2Status::Ok);
+            let after = inst.get(&outputs);
+            assert_eq!(inst.set(&[vr as u32], &[value]), Fmi2Status::Ok);
+            for (i, &o) in outputs.iter().enumerate() {
+                let declared = fmu.variables[o as usize].direct_input == Some(port);
+                let moved = before[i].to_bits() != after[i].to_bits();
+                assert_eq!(moved, declared, "{name}: {} after {} changed: {moved}, declared: {declared}", fmu.variables[o as usize].name, v.name);
+            }
+        }
+    }
+}
+
+#[test]
+fn the_masters_tolerance_governs_the_integrator() {
+    // fmi2SetupExperiment's tolerance is the integrator's relative tolerance (within the range
+    // of solver.tolerance, with a warning beyond it); without one, the train file's holds. A
+    // looser tolerance gives a DTE further from a tight reference.
+    let fmu = unpack("GearPair");
+    let log = Log::default();
+    let (tolerance, dte) = (fmu.vr["solver.tolerance"], fmu.vr["mesh.dte"]);
+    let file_tolerance = preset("GearPair").unwrap().solver.tolerance;
+    let run_with = |defined: bool, asked: f64| {
+        let inst = Instance::new(&fmu, &log);
+        let status = unsafe { fmi2SetupExperiment(inst.c, i32::from(defined), asked, 0.0, 0, 0.0) };
+        assert_eq!(unsafe { fmi2EnterInitializationMode(inst.c) }, Fmi2Status::Ok);
+        assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Ok);
+        let taken = inst.get(&[tolerance])[0];
+        run(&inst, 0.0, 0.02, 1e-3);
+        (status, taken, inst.get(&[dte])[0])
+    };
+    let (status, taken, _) = run_with(false, 0.0);
+    assert!(status == Fmi2Status::Ok && taken == file_tolerance, "{status:?} {taken}");
+    let (status, taken, _) = run_with(true, 0.5);
+    assert!(status == Fmi2Status::Warning && taken == 1e-2, "{status:?} {taken}");
+    let (_, _, reference) = run_with(true, 1e-12);
+    let (status, taken, loose) = run_with(true, 1e-3);
+    let (_, _, tight) = run_with(true, 1e-8);
+    assert!(status == Fmi2Status::Ok && taken == 1e-3);
+    assert!((loose - reference).abs() > 10.0 * (tight - reference).abs(), "errors {} (1e-3) and {} (1e-8)", loose - reference, tight - reference);
 }

@@ -211,13 +211,13 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(c: Fmi2Component, logging_on: Fmi2B
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetupExperiment(
     c: Fmi2Component,
-    _tolerance_defined: Fmi2Boolean,
-    _tolerance: Fmi2Real,
+    tolerance_defined: Fmi2Boolean,
+    tolerance: Fmi2Real,
     start_time: Fmi2Real,
     stop_time_defined: Fmi2Boolean,
     stop_time: Fmi2Real,
 ) -> Fmi2Status {
-    with_instance(c, |inst| inst.setup_experiment(start_time, (stop_time_defined != FMI2_FALSE).then_some(stop_time)))
+    with_instance(c, |inst| inst.setup_experiment((tolerance_defined != FMI2_FALSE).then_some(tolerance), start_time, (stop_time_defined != FMI2_FALSE).then_some(stop_time)))
 }
 
 /// # Safety
@@ -269,11 +269,14 @@ pub unsafe extern "C" fn fmi2GetInteger(c: Fmi2Component, vr: *const Fmi2ValueRe
 }
 
 /// This model has no Boolean or String variables: every value reference is unknown.
-fn no_variables_of_type(inst: &Instance, call: &str, n: usize, vr: *const Fmi2ValueReference) -> Fmi2Status {
+///
+/// # Safety
+/// `vr` is NULL or points to n value references.
+unsafe fn no_variables_of_type(inst: &Instance, call: &str, n: usize, vr: *const Fmi2ValueReference) -> Fmi2Status {
     if n == 0 {
         return Fmi2Status::Ok;
     }
-    // SAFETY: vr points to n value references (checked for NULL).
+    // SAFETY: n > 0 and vr, when not NULL, points to n value references.
     let first = if vr.is_null() { None } else { Some(unsafe { *vr }) };
     inst.error(&format!("{call}: unknown value reference {first:?}: this model has no variables of that type"))
 }
@@ -282,14 +285,14 @@ fn no_variables_of_type(inst: &Instance, call: &str, n: usize, vr: *const Fmi2Va
 /// The module's contract for `c`, `vr` (unused: `_value`).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, _value: *mut Fmi2Boolean) -> Fmi2Status {
-    with_instance(c, |inst| no_variables_of_type(inst, "fmi2GetBoolean", n, vr))
+    with_instance(c, |inst| unsafe { no_variables_of_type(inst, "fmi2GetBoolean", n, vr) })
 }
 
 /// # Safety
 /// The module's contract for `c`, `vr` (unused: `_value`).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetString(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, _value: *mut Fmi2String) -> Fmi2Status {
-    with_instance(c, |inst| no_variables_of_type(inst, "fmi2GetString", n, vr))
+    with_instance(c, |inst| unsafe { no_variables_of_type(inst, "fmi2GetString", n, vr) })
 }
 
 /// # Safety
@@ -316,14 +319,14 @@ pub unsafe extern "C" fn fmi2SetInteger(c: Fmi2Component, vr: *const Fmi2ValueRe
 /// The module's contract for `c`, `vr` (unused: `_value`).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, _value: *const Fmi2Boolean) -> Fmi2Status {
-    with_instance(c, |inst| no_variables_of_type(inst, "fmi2SetBoolean", n, vr))
+    with_instance(c, |inst| unsafe { no_variables_of_type(inst, "fmi2SetBoolean", n, vr) })
 }
 
 /// # Safety
 /// The module's contract for `c`, `vr` (unused: `_value`).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetString(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, _value: *const Fmi2String) -> Fmi2Status {
-    with_instance(c, |inst| no_variables_of_type(inst, "fmi2SetString", n, vr))
+    with_instance(c, |inst| unsafe { no_variables_of_type(inst, "fmi2SetString", n, vr) })
 }
 
 /// # Safety
@@ -337,6 +340,9 @@ unsafe fn unsupported(c: Fmi2Component, call: &str) -> Fmi2Status {
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
     with_instance(c, |inst| {
+        if let Err(status) = inst.require(Call::FmuState, "fmi2GetFMUstate") {
+            return status;
+        }
         if state.is_null() {
             return inst.error("fmi2GetFMUstate: FMUstate is NULL");
         }
@@ -356,6 +362,9 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
     with_instance(c, |inst| {
+        if let Err(status) = inst.require(Call::FmuState, "fmi2SetFMUstate") {
+            return status;
+        }
         if state.is_null() {
             return inst.error("fmi2SetFMUstate: FMUstate is NULL");
         }
@@ -369,7 +378,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) 
 /// The module's contract for `c`, `state`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
-    with_instance(c, |_| {
+    with_instance(c, |inst| {
+        if let Err(status) = inst.require(Call::FmuState, "fmi2FreeFMUstate") {
+            return status;
+        }
         if !state.is_null() && !(*state).is_null() {
             drop(Box::from_raw((*state) as *mut SavedState));
             *state = std::ptr::null_mut();
@@ -383,6 +395,9 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuS
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi2FmuState, size: *mut usize) -> Fmi2Status {
     with_instance(c, |inst| {
+        if let Err(status) = inst.require(Call::FmuState, "fmi2SerializedFMUstateSize") {
+            return status;
+        }
         if state.is_null() || size.is_null() {
             return inst.error("fmi2SerializedFMUstateSize: FMUstate or size is NULL");
         }
@@ -396,6 +411,9 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuState, bytes: *mut Fmi2Byte, size: usize) -> Fmi2Status {
     with_instance(c, |inst| {
+        if let Err(status) = inst.require(Call::FmuState, "fmi2SerializeFMUstate") {
+            return status;
+        }
         if state.is_null() || bytes.is_null() {
             return inst.error("fmi2SerializeFMUstate: FMUstate or serializedState is NULL");
         }
@@ -413,6 +431,9 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuS
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, bytes: *const Fmi2Byte, size: usize, state: *mut Fmi2FmuState) -> Fmi2Status {
     with_instance(c, |inst| {
+        if let Err(status) = inst.require(Call::FmuState, "fmi2DeSerializeFMUstate") {
+            return status;
+        }
         if state.is_null() {
             return inst.error("fmi2DeSerializeFMUstate: FMUstate is NULL");
         }
@@ -465,16 +486,19 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 }
 
 /// # Safety
-/// The module's contract for `c` (unused: `_vr`, `_order`, `_value`).
+/// The module's contract for `c`, `vr`, `order`, `value`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: Fmi2Component,
-    _vr: *const Fmi2ValueReference,
-    _n: usize,
-    _order: *const Fmi2Integer,
-    _value: *mut Fmi2Real,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    order: *const Fmi2Integer,
+    value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    unsupported(c, "fmi2GetRealOutputDerivatives")
+    with_instance(c, |inst| match (slice(vr, n), slice(order, n), slice_mut(value, n)) {
+        (Some(vrs), Some(orders), Some(values)) => inst.get_output_derivatives(vrs, orders, &mut |i, v| values[i] = v),
+        _ => inst.error("fmi2GetRealOutputDerivatives: vr, order or value is NULL"),
+    })
 }
 
 /// # Safety

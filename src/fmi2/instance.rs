@@ -18,8 +18,10 @@ pub struct Instance {
     component: Component,
     stop_time: Option<f64>,
     /// The last step refused before it ran: (communication point, step size). A master that
-    /// repeats it unchanged gets fmi2Error, so that none retries it forever (fmpy's
-    /// simulate_fmu does after fmi2Discard).
+    /// repeats it unchanged (no value set in between) gets fmi2Error, so that none retries it
+    /// forever (fmpy's simulate_fmu does after fmi2Discard). Nothing was computed: the instance
+    /// stays at its time and takes a shorter step or new inputs, though the standard lets the
+    /// master end the run after fmi2Error.
     refused: Option<(f64, f64)>,
 }
 
@@ -55,6 +57,9 @@ impl Instance {
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Fmi2Status {
+        if let Err(s) = self.require(Call::SetDebugLogging, "fmi2SetDebugLogging") {
+            return s;
+        }
         match self.logger.switch(on, categories) {
             Ok(()) => Fmi2Status::Ok,
             Err(unknown) => {
@@ -64,7 +69,7 @@ impl Instance {
         }
     }
 
-    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Fmi2Status {
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64, stop_time: Option<f64>) -> Fmi2Status {
         if let Err(s) = self.require(Call::SetupExperiment, "fmi2SetupExperiment") {
             return s;
         }
@@ -78,7 +83,26 @@ impl Instance {
         }
         self.component.set_start_time(start_time);
         self.stop_time = stop_time;
-        Fmi2Status::Ok
+        // The master's tolerance governs the integrator (a later fmi2SetReal of
+        // solver.tolerance overrides it); without one, the train file's.
+        match tolerance.map(|t| (t, self.component.use_tolerance(t))) {
+            Some((asked, (taken, true))) => {
+                self.logger.log(
+                    Fmi2Status::Warning,
+                    Category::StatusWarning,
+                    &format!("fmi2SetupExperiment: tolerance = {asked} lies outside the integrator's range of solver.tolerance: the relative tolerance is {taken}"),
+                );
+                Fmi2Status::Warning
+            }
+            Some((_, (taken, false))) => {
+                self.event(&format!("fmi2SetupExperiment: the integrator's relative tolerance is the master's, {taken}"));
+                Fmi2Status::Ok
+            }
+            None => {
+                self.event(&format!("fmi2SetupExperiment: no tolerance given: the integrator's relative tolerance is solver.tolerance = {}", self.component.model().solver.tolerance));
+                Fmi2Status::Ok
+            }
+        }
     }
 
     pub fn enter_initialization_mode(&mut self) -> Fmi2Status {
@@ -120,6 +144,9 @@ impl Instance {
     }
 
     pub fn reset(&mut self) -> Fmi2Status {
+        if let Err(s) = self.require(Call::Reset, "fmi2Reset") {
+            return s;
+        }
         self.component.reset();
         self.stop_time = None;
         self.refused = None;
@@ -166,6 +193,8 @@ impl Instance {
             if let Err(e) = self.component.set(vr, values(i)) {
                 return self.error(&format!("{call}: {e}"));
             }
+            // New inputs make a refused step a new request.
+            self.refused = None;
         }
         Fmi2Status::Ok
     }
@@ -211,6 +240,28 @@ impl Instance {
             }
             if let Err(e) = self.component.set_input_rate(vr, value) {
                 return self.error(&format!("fmi2SetRealInputDerivatives: {e}"));
+            }
+            self.refused = None;
+        }
+        Fmi2Status::Ok
+    }
+
+    /// First derivatives of outputs (order 1, maxOutputDerivativeOrder) at the current time.
+    pub fn get_output_derivatives(&mut self, vrs: &[u32], orders: &[i32], store: &mut dyn FnMut(usize, f64)) -> Fmi2Status {
+        const CALL: &str = "fmi2GetRealOutputDerivatives";
+        if let Err(s) = self.require(Call::GetRealOutputDerivatives, CALL) {
+            return s;
+        }
+        for (i, (&vr, &order)) in vrs.iter().zip(orders).enumerate() {
+            if order != 1 {
+                return self.error(&format!("{CALL}: derivative order {order} refused for value reference {vr}: this FMU gives first derivatives (maxOutputDerivativeOrder = 1)"));
+            }
+            if let Err(s) = self.check_type(CALL, vr, ValueType::Real) {
+                return s;
+            }
+            match self.component.output_rate(vr) {
+                Ok(rate) => store(i, rate),
+                Err(e) => return self.error(&format!("{CALL}: {e}")),
             }
         }
         Fmi2Status::Ok

@@ -1,7 +1,7 @@
 //! modelDescription.xml (FMI 2.0 Co-Simulation), written from the variable table.
 
 use super::logger::CATEGORIES;
-use crate::interface::{guid, Causality, Initial, ValueType, Variability, Variable};
+use crate::interface::{guid, Binding, Causality, Initial, ValueType, Variability, Variable};
 use crate::model::Model;
 use crate::units::{shortest as real, UNITS};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
@@ -101,22 +101,24 @@ impl Xml {
         self.close("ScalarVariable");
     }
 
-    /// ModelStructure: the outputs, and the initial unknowns (calculated outputs and parameters),
-    /// by their 1-based index in ModelVariables.
+    /// ModelStructure: the outputs with the inputs they follow at once (none for most: they
+    /// change through the steps only), and the initial unknowns (calculated outputs and
+    /// parameters), by their 1-based index in ModelVariables.
     fn model_structure(&mut self, variables: &[Variable]) {
         let index_of = |pred: &dyn Fn(&Variable) -> bool| -> Vec<usize> { variables.iter().enumerate().filter(|(_, v)| pred(v)).map(|(i, _)| i + 1).collect() };
         self.open("ModelStructure", &[]);
-        let lists: [(&str, Vec<usize>); 2] = [
-            ("Outputs", index_of(&|v| v.causality == Causality::Output)),
-            ("InitialUnknowns", index_of(&|v| v.causality == Causality::CalculatedParameter || (v.causality == Causality::Output && v.initial == Some(Initial::Calculated)))),
-        ];
-        for (tag, indices) in lists {
-            self.open(tag, &[]);
-            for i in indices {
-                self.empty("Unknown", &[("index", i.to_string())]);
-            }
-            self.close(tag);
+        self.open("Outputs", &[]);
+        for i in index_of(&|v| v.causality == Causality::Output) {
+            let inputs = variables[i - 1].direct_input.map_or_else(Vec::new, |port| index_of(&|v| matches!(v.binding, Binding::PortInput(q) if q == port)));
+            let list = |f: &dyn Fn(&usize) -> String| inputs.iter().map(f).collect::<Vec<_>>().join(" ");
+            self.empty("Unknown", &[("index", i.to_string()), ("dependencies", list(&|j| j.to_string())), ("dependenciesKind", list(&|_| "dependent".to_string()))]);
         }
+        self.close("Outputs");
+        self.open("InitialUnknowns", &[]);
+        for i in index_of(&|v| v.causality == Causality::CalculatedParameter || (v.causality == Causality::Output && v.initial == Some(Initial::Calculated))) {
+            self.empty("Unknown", &[("index", i.to_string())]);
+        }
+        self.close("InitialUnknowns");
         self.close("ModelStructure");
     }
 }
@@ -142,7 +144,7 @@ pub fn model_description(model: &Model, variables: &[Variable]) -> String {
         ("needsExecutionTool", "false"),
         ("canHandleVariableCommunicationStepSize", "true"),
         ("canInterpolateInputs", "true"),
-        ("maxOutputDerivativeOrder", "0"),
+        ("maxOutputDerivativeOrder", "1"),
         ("canRunAsynchronuously", "false"),
         ("canBeInstantiatedOnlyOncePerProcess", "false"),
         ("canNotUseMemoryManagementFunctions", "true"),
@@ -153,7 +155,10 @@ pub fn model_description(model: &Model, variables: &[Variable]) -> String {
     x.empty("CoSimulation", &capabilities.map(|(k, v)| (k, v.to_string())));
     x.units();
     let e = &model.experiment;
-    x.empty("DefaultExperiment", &[("startTime", real(e.start_time)), ("stopTime", real(e.stop_time)), ("stepSize", real(e.step_size))]);
+    x.empty(
+        "DefaultExperiment",
+        &[("startTime", real(e.start_time)), ("stopTime", real(e.stop_time)), ("tolerance", real(model.solver.tolerance)), ("stepSize", real(e.step_size))],
+    );
     x.open("ModelVariables", &[]);
     for (vr, v) in variables.iter().enumerate() {
         x.variable(vr, v);

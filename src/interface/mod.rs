@@ -98,6 +98,10 @@ pub struct Variable {
     pub start: Option<f64>,
     pub bound: Bound,
     pub binding: Binding,
+    /// An output that follows its port's input at once, before any step (the damper of a
+    /// speed-driven port's shaft passes the speed to the torque): the port. Every other output
+    /// depends on inputs through the steps only.
+    pub direct_input: Option<PortId>,
 }
 
 impl Variable {
@@ -122,6 +126,7 @@ impl Variable {
             start: None,
             bound: unit.physical_range(false),
             binding,
+            direct_input: None,
         }
     }
 }

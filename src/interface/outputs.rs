@@ -8,15 +8,25 @@ use crate::simulation::Simulation;
 use crate::train::Drive;
 use crate::units::Unit;
 
-/// An output: its value now (SI) on entity `index` of the running simulation.
-pub type OutputRow = Row<fn(&Simulation, usize) -> f64>;
+/// How an output is evaluated on entity `index` of the running simulation: its value now
+/// (SI), and its rate (SI per second) where a master may ask for it (the ports' coupling
+/// variables, which masters extrapolate: fmi2GetRealOutputDerivatives).
+pub struct Evaluation {
+    pub now: fn(&Simulation, usize) -> f64,
+    pub rate: Option<fn(&Simulation, usize) -> f64>,
+}
+
+pub type OutputRow = Row<Evaluation>;
 
 const UM: Option<&str> = Some("um");
 const KN: Option<&str> = Some("kN");
 
 macro_rules! row {
     ($key:literal, $describe:expr, $unit:expr, $display:expr, $value:expr) => {
-        OutputRow { key: $key, describe: $describe, unit: $unit, display_unit: $display, integer: false, value: $value }
+        OutputRow { key: $key, describe: $describe, unit: $unit, display_unit: $display, integer: false, value: Evaluation { now: $value, rate: None } }
+    };
+    ($key:literal, $describe:expr, $unit:expr, $display:expr, $value:expr, rate: $rate:expr) => {
+        OutputRow { key: $key, describe: $describe, unit: $unit, display_unit: $display, integer: false, value: Evaluation { now: $value, rate: Some($rate) } }
     };
 }
 
@@ -25,11 +35,25 @@ static PORT_TORQUE: OutputRow = row!(
     |m, p| format!("torque the port shaft applies to the train at {}, positive in the running direction", m.ports[PortId(p)].name),
     Unit::NewtonMetre,
     None,
-    |s, p| s.port_torque(p)
+    |s, p| s.port_torque(p),
+    rate: |s, p| s.port_rates(p)[2]
 );
-static PORT_SPEED: OutputRow =
-    row!("speed", |m, p| format!("speed of port node {}", m.ports[PortId(p)].name), Unit::RadianPerSecond, Some("rpm"), |s, p| s.port_speed(p));
-static PORT_ANGLE: OutputRow = row!("angle", |m, p| format!("angle of port node {}", m.ports[PortId(p)].name), Unit::Radian, Some("deg"), |s, p| s.port_angle(p));
+static PORT_SPEED: OutputRow = row!(
+    "speed",
+    |m, p| format!("speed of port node {}", m.ports[PortId(p)].name),
+    Unit::RadianPerSecond,
+    Some("rpm"),
+    |s, p| s.port_speed(p),
+    rate: |s, p| s.port_rates(p)[1]
+);
+static PORT_ANGLE: OutputRow = row!(
+    "angle",
+    |m, p| format!("angle of port node {}", m.ports[PortId(p)].name),
+    Unit::Radian,
+    Some("deg"),
+    |s, p| s.port_angle(p),
+    rate: |s, p| s.port_speed(p)
+);
 
 static MESH: [OutputRow; 8] = [
     row!("dte", |_, _| "dynamic transmission error along the tooth normal, v^T q".into(), Unit::Metre, UM, |s, m| s.mesh(m).dte),
@@ -44,7 +68,7 @@ static MESH: [OutputRow; 8] = [
         unit: Unit::One,
         display_unit: None,
         integer: true,
-        value: |s, m| s.mesh(m).contact,
+        value: Evaluation { now: |s, m| s.mesh(m).contact, rate: None },
     },
     row!("force_max", |_, _| "largest tooth force over the last communication step".into(), Unit::Newton, KN, |s, m| s.mesh_statistics(m).force_max()),
 ];
@@ -158,7 +182,10 @@ pub fn port_outputs(model: &Model, p: PortId) -> Vec<Variable> {
         Drive::Speed => &PORT_TORQUE,
         Drive::Torque => &PORT_SPEED,
     };
-    vec![variable(model, &port.name, reaction, p.0), variable(model, &port.name, &PORT_ANGLE, p.0)]
+    let mut reaction = variable(model, &port.name, reaction, p.0);
+    // T = k (angle offset - u) + c (w_in - ratio Omega - u'): the input speed acts at once.
+    reaction.direct_input = (port.drive == Drive::Speed).then_some(p);
+    vec![reaction, variable(model, &port.name, &PORT_ANGLE, p.0)]
 }
 
 /// The outputs of meshes, bearings, members, clutches, brakes, beams and stages.
