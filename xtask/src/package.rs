@@ -7,10 +7,11 @@ FMU's resources), each preset named with --preset, every preset when neither is 
 DIR/<name>.fmu, <name> the train's `name`; DIR is build/ of the checkout unless --out names
 another folder.
 
-A gear-train file is resolved and assembled first: a bad file is refused with the file, the
-entry and the bound named, and nothing is written. A file whose train has the name of a preset
-is refused when its FMU would go where the preset's goes (rename it, or give --out), and two
-trains of one name in one call are refused.";
+A gear-train file is resolved, assembled and started (its static equilibrium) first: a bad file
+is refused with the file, the entry and the bound named, and nothing is written; what is
+unusual though not wrong is printed as a warning (the FMU logs it too). A file whose train has
+the name of a preset is refused when its FMU would go where the preset's goes (rename it, or
+give --out), and two trains of one name in one call are refused.";
 
 use crate::documentation::documentation;
 use crate::{root, run};
@@ -34,12 +35,23 @@ struct Source {
 fn preset_source(name: &str) -> Result<Source, String> {
     let text = preset_text(name).ok_or_else(|| format!("unknown preset '{name}' (presets: {})", PRESET_NAMES.join(", ")))?;
     let origin = format!("preset {name}");
-    let component = Model::from_toml(text, &origin).and_then(Component::new).map_err(|e| e.in_file(&origin).to_string())?;
+    let component = Model::from_toml(text, &origin).and_then(Component::new).and_then(started).map_err(|e| e.in_file(&origin).to_string())?;
     Ok(Source { component, text: text.to_string(), tables: Vec::new() })
 }
 
+/// The component after its static start at the file's values, which refuses what only the
+/// start shows (a static TE beyond the teeth); its warnings printed.
+fn started(mut component: Component) -> geartrain::error::Result<Component> {
+    component.prepare()?;
+    for warning in component.warnings() {
+        eprintln!("warning: {}: {warning}", component.model().name);
+    }
+    component.reset();
+    Ok(component)
+}
+
 fn file_source(path: &Path) -> Result<Source, String> {
-    let component = Component::from_file(path).map_err(|e| e.to_string())?;
+    let component = Component::from_file(path).and_then(started).map_err(|e| e.in_file(&path.display().to_string()).to_string())?;
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let folder = path.parent().unwrap_or(Path::new("."));
     let train = Train::parse(&text, &path.display().to_string()).map_err(|e| e.to_string())?;

@@ -9,7 +9,7 @@ use std::path::Path;
 
 #[test]
 fn fmi_crate_runs_gear_pair() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("build/GearPair.fmu");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../build/GearPair.fmu");
     assert!(path.exists(), "{} is missing: run `cargo xtask fmu` first (`cargo xtask test` does)", path.display());
     let import: Fmi2Import = fmi::import::from_path(&path).expect("the fmi crate reads the FMU");
     let md = import.model_description();
