@@ -309,8 +309,9 @@ fn hostile_call_sequences_never_crash_and_every_refusal_logs() {
             match status {
                 // A value read is always finite (unread out stays 0.0).
                 Fmi2Status::Ok => assert!(out[0].is_finite(), "a read returned {}", out[0]),
-                Fmi2Status::Error | Fmi2Status::Discard => {
-                    assert!(log.count.load(Ordering::SeqCst) > before, "a refused call logged nothing");
+                // A refusal, and a warning (about unusual random values), says why in the log.
+                Fmi2Status::Error | Fmi2Status::Discard | Fmi2Status::Warning => {
+                    assert!(log.count.load(Ordering::SeqCst) > before, "a {status:?} logged nothing");
                 }
                 other => panic!("unexpected status {other:?}"),
             }

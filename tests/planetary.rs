@@ -178,7 +178,7 @@ fn sets_that_cannot_be_built_are_refused_with_the_reason() {
     let radius = refusal(|t| t.replace("teeth = 72 ", "teeth = 75 "));
     assert!(radius.contains("centre distance"), "{radius}");
     let pin = refusal(|t| t.replace("pin_k = 1.0e8", "pin_k = -1.0e8"));
-    assert!(pin.contains("pin_k = -100000000 must be finite and > 0"), "{pin}");
+    assert!(pin.contains("pin_k = -100000000 N/m must be finite and > 0"), "{pin}");
     // Without the brake the ring turns freely: the set keeps a degree of freedom.
     let free =
         refusal(|t| t.replace("[[brake]]\nname = \"ring_brake\"\nmember = \"ring\"", "[[brake]]\nname = \"ring_brake\"\nmember = \"ring\"\nclosed = false"));

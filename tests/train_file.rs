@@ -53,13 +53,13 @@ fn contact_ratio_below_one_is_refused() {
 #[test]
 fn missing_field_is_named_with_its_line() {
     let e = refusal(&gear_pair().replace("teeth = 19", ""));
-    assert!(e.contains("missing field `teeth`") && e.contains("line"), "{e}");
+    assert!(e.contains("missing key `teeth`") && e.contains("line"), "{e}");
 }
 
 #[test]
 fn unknown_key_is_refused() {
     let e = refusal(&gear_pair().replace("k_mean = 4.19e8", "k_mean = 4.19e8\nk_maen = 1.0"));
-    assert!(e.contains("unknown field"), "{e}");
+    assert!(e.contains("unknown key"), "{e}");
     assert!(e.contains("k_maen"), "{e}");
 }
 

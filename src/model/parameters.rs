@@ -718,16 +718,16 @@ pub fn bound_message(info: &Info, value_si: f64) -> String {
     // A number of the file as it was written; a converted one rounded.
     let value = if info.file_unit == FileUnit::Si { format!("{value_si}") } else { shown(value_si) };
     let bound = info.bound();
+    let unit = match info.file_unit {
+        FileUnit::Si => info.unit.name().map_or(String::new(), |u| format!(" {u}")),
+        FileUnit::Degrees => " deg".to_string(),
+        FileUnit::Rpm => " rpm".to_string(),
+    };
     if info.range == Range::Positive && !(value_si > 0.0 && value_si.is_finite()) {
-        format!("{key} = {value} must be finite and > 0")
+        format!("{key} = {value}{unit} must be finite and > 0")
     } else if !value_si.is_finite() {
-        format!("{key} = {value} must be finite")
+        format!("{key} = {value}{unit} must be finite")
     } else {
-        let unit = match info.file_unit {
-            FileUnit::Si => info.unit.name().map_or(String::new(), |u| format!(" {u}")),
-            FileUnit::Degrees => " deg".to_string(),
-            FileUnit::Rpm => " rpm".to_string(),
-        };
-        format!("{key} = {value} must lie in [{}, {}]{unit}", shown(bound.0), shown(bound.1))
+        format!("{key} = {value}{unit} must lie in [{}, {}]{unit}", shown(bound.0), shown(bound.1))
     }
 }

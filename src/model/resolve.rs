@@ -325,7 +325,7 @@ impl Resolver<'_> {
     fn coaxial_pair(&self, entry: &str, names: &[String; 2], different: &str, kind: &str, coaxial: &str) -> Result<[MemberId; 2]> {
         let members = [self.member_named(entry, &names[0])?, self.member_named(entry, &names[1])?];
         if members[0] == members[1] {
-            return Err(Error::invalid(entry, different));
+            return Err(Error::invalid(entry, format!("{different}, not '{}' with itself", names[0])));
         }
         if self.model.member_axis(members[0]) != self.model.member_axis(members[1]) {
             return Err(Error::invalid(entry, format!("{kind} '{}' and '{}' turn about different axes (axis_deg): {coaxial}", names[0], names[1])));
@@ -389,7 +389,7 @@ impl Resolver<'_> {
     /// A mesh of the file, or of a set from its template (`gears`, `installation` and `name` given).
     fn mesh(&self, entry: &str, m: &train::Mesh, name: &str, gears: [GearId; 2], installation: AngleValue, planet_of: Option<PlanetOf>) -> Result<Mesh> {
         if gears[0] == gears[1] {
-            return Err(Error::invalid(entry, "a mesh connects two different gears"));
+            return Err(Error::invalid(entry, format!("a mesh connects two different gears, not '{}' with itself", self.model.gears[gears[0]].name)));
         }
         Ok(Mesh {
             name: name.to_string(),
@@ -475,6 +475,12 @@ impl Resolver<'_> {
             match (p.drive, p.inertia) {
                 (Drive::Torque, None) => return Err(Error::invalid(&entry, "a torque-driven port needs the inertia of its port node")),
                 (Drive::Speed, Some(_)) => return Err(Error::invalid(&entry, "a speed-driven port has a prescribed motion: its node takes no inertia")),
+                (Drive::Speed, _) if p.torque != 0.0 => {
+                    return Err(Error::invalid(
+                        &entry,
+                        format!("a speed-driven port takes no torque: the train gives it ({}.torque, an output); give its speed_rpm, or drive = \"torque\"", p.name),
+                    ))
+                }
                 _ => {}
             }
             self.model.ports.push(Port {

@@ -145,9 +145,27 @@ impl MeshGeometry {
                 base_sum.abs() / inverse_involute(inv_wt).cos()
             }
         };
+        // The teeth must reach each other: an external pair's tip circles overlap (a < r_a1 +
+        // r_a2), an internal pinion's tip circle passes the ring's (a + r_a1 > r_a2).
+        let apart = if internal { aw + tip_radius(p) <= tip_radius(g) } else { aw >= tip_radius(p) + tip_radius(g) };
+        if apart {
+            let reference = 0.5 * (reference_diameter(g) + sign * reference_diameter(p)).abs();
+            let plausible = |a: f64| (0.5..2.0).contains(&(a / reference));
+            let hint = [1e-3, 1e-6].into_iter().map(|f| aw * f).find(|&a| plausible(a)).map_or(String::new(), |a| format!(" ({} m?)", crate::units::readable(a)));
+            return Err(format!(
+                "center_distance = {} m leaves the teeth apart (the reference centre distance is {} m){hint}",
+                crate::units::readable(aw),
+                crate::units::readable(reference)
+            ));
+        }
         let cos_awt = base_sum.abs() / aw;
         if aw.is_nan() || aw <= 0.0 || cos_awt >= 1.0 {
-            return Err(format!("center_distance = {aw} m must exceed {} m, the base radii {}", base_sum.abs(), if internal { "difference" } else { "sum" }));
+            return Err(format!(
+                "center_distance = {} m must exceed {} m, the base radii {}",
+                crate::units::readable(aw),
+                crate::units::readable(base_sum.abs()),
+                if internal { "difference" } else { "sum" }
+            ));
         }
         let alpha_wt = cos_awt.acos();
         let line_of_action = aw * alpha_wt.sin();

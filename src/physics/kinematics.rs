@@ -134,8 +134,12 @@ fn solve_loops(model: &Model, constraints: &[Constraint], unknown: &[usize], w: 
     // A member no mesh, shaft, clutch or brake names has no speed to find.
     if let Some(&alone) = unknown.iter().find(|&&m| !constraints.iter().any(|c| c.terms.iter().any(|(n, _)| *n == m))) {
         let name = model.member_name(MemberId(alone));
+        let kind = match model.member(MemberId(alone)) {
+            crate::model::Member::Gear(_) => "gear",
+            crate::model::Member::Carrier(_) => "carrier",
+        };
         return Err(Error::invalid(
-            format!("member '{name}'"),
+            format!("{kind} '{name}'"),
             format!("'{name}' is connected to nothing: no mesh, shaft, clutch or brake names it (remove it, or mesh it with a gear of the train)"),
         ));
     }

@@ -4,7 +4,7 @@
 //! where a slip of a thousand is likely, the value the author may have meant; warnings say what
 //! is merely unusual.
 
-use super::geometry::{involute, reference_diameter, tip_radius, transverse_pressure_angle};
+use super::geometry::{blank_mass, disc_inertia, involute, reference_diameter, tip_radius, transverse_pressure_angle};
 use crate::error::{Error, Result};
 use crate::model::{Gear, GearForm, Mesh, Model, Waveform};
 use crate::units::readable;
@@ -21,6 +21,11 @@ const STIFFNESS_WARNED: f64 = 10.0;
 /// Normal tooth thickness at the tip below this share of the module: warned (ISO practice
 /// keeps s_an >= 0.2-0.4 m_n against a brittle, pointed tip).
 const THIN_TIP: f64 = 0.2;
+/// A given mass or inertia this many times the steel blank's of the gear's size is refused (a
+/// unit slip: g for kg), beyond the second (a gear with its shaft and hub lumped in, or a
+/// light rim) warned about.
+const BLANK_REFUSED: f64 = 1e3;
+const BLANK_WARNED: f64 = 10.0;
 
 /// "0.003 m?": the value a slip of a thousand would have made, when that one is plausible.
 fn slip(value: f64, plausible: impl Fn(f64) -> bool, unit: &str) -> String {
@@ -86,6 +91,19 @@ pub fn check_gear(g: &Gear) -> Result<Vec<String>> {
         ));
     }
     let mut warnings = Vec::new();
+    let blank = blank_mass(g);
+    for (key, given, of_blank, unit) in [("mass", g.mass, blank, "kg"), ("inertia", g.inertia, disc_inertia(g, blank), "kg m^2")] {
+        let Some(value) = given else { continue };
+        let ratio = value / of_blank;
+        let what = format!("{key} = {} {unit} is {} times a solid steel disc of its reference diameter and face width ({} {unit})", readable(value), readable(ratio), readable(of_blank));
+        if ratio > BLANK_REFUSED {
+            let plausible = |x: f64| x / of_blank <= BLANK_WARNED;
+            return Err(Error::invalid(&entry, format!("{what}: a gear's {key} is in {unit}{}", slip(value, plausible, unit))));
+        }
+        if ratio > BLANK_WARNED || ratio < 1.0 / BLANK_REFUSED {
+            warnings.push(format!("{entry}: {what}"));
+        }
+    }
     if g.form == GearForm::External {
         let s_an = tip_thickness(g);
         if s_an <= 0.0 {
@@ -137,31 +155,34 @@ pub fn check_mesh(model: &Model, mesh: &Mesh, k_mean: f64, iso: Option<f64>) -> 
             warnings.push(format!("{entry}: {what} = {} N/m is {} times ISO 6336-1's {} N/m for these gears", readable(k_mean), readable(ratio), readable(iso)));
         }
     }
-    let ste = static_te_amplitude(mesh);
+    let parts = static_te_parts(mesh);
+    let ste: f64 = parts.iter().map(|p| p.1).sum();
     if ste > 0.5 * module {
         let small = |e: f64| e < 0.05 * module;
+        let (key, largest) = parts.iter().copied().fold(("", 0.0), |a, p| if p.1 > a.1 { p } else { a });
         return Err(Error::invalid(
             &entry,
             format!(
-                "the static transmission error reaches {} m, {} modules: TE is a few micrometres, in m (1 um is 1e-6 m){}",
+                "the static transmission error reaches {} m, {} modules, {} m of it from {key}: TE is a few micrometres, in m (1 um is 1e-6 m){}",
                 readable(ste),
                 readable(ste / module),
-                slip(ste, small, "m")
+                readable(largest),
+                slip(largest, small, "m")
             ),
         ));
     }
     Ok(warnings)
 }
 
-/// The largest static TE a mesh's file gives: the mean, the harmonics and the path error (the
-/// table's TE for a table), m.
-fn static_te_amplitude(mesh: &Mesh) -> f64 {
+/// The parts of the largest static TE a mesh's file gives, m, by the keys that give them: the
+/// mean, the harmonics, the path error, a table's TE column.
+fn static_te_parts(mesh: &Mesh) -> [(&'static str, f64); 4] {
     let harmonics: f64 = mesh.ste.cos.iter().chain(&mesh.ste.sin).map(|x| x.abs()).sum();
-    let given = mesh.ste.mean.abs() + harmonics + mesh.te_amplitude;
-    match &mesh.waveform {
-        Waveform::Table { table, .. } => table.ste.iter().flatten().fold(given, |a, e| a.max(e.abs() + mesh.te_amplitude)),
-        _ => given,
-    }
+    let table = match &mesh.waveform {
+        Waveform::Table { table, .. } => table.ste.iter().flatten().fold(0.0, |a: f64, e| a.max(e.abs())),
+        _ => 0.0,
+    };
+    [("ste_mean", mesh.ste.mean.abs()), ("ste_cos and ste_sin", harmonics), ("te_amplitude", mesh.te_amplitude.abs()), ("the table's TE column", table)]
 }
 
 /// Young's modulus and Poisson's ratio of steel give the elasticity factor Z_E = 189.8 sqrt(MPa)

@@ -479,7 +479,7 @@ pub struct Port {
 }
 
 /// The types serde names in its messages, as a gear-train file's author says them.
-const TYPE_WORDS: [(&str, &str); 9] = [
+const TYPE_WORDS: [(&str, &str); 13] = [
     ("expected u32", "expected a whole number, 0 or more"),
     ("expected f64", "expected a number"),
     ("expected a boolean", "expected true or false"),
@@ -489,6 +489,10 @@ const TYPE_WORDS: [(&str, &str); 9] = [
     ("invalid type: floating point", "a number with a fraction,"),
     ("invalid type: integer", "a whole number,"),
     ("invalid type: string", "a text,"),
+    ("invalid value: integer", "a whole number,"),
+    ("unknown field", "unknown key"),
+    ("missing field", "missing key"),
+    ("unknown variant", "unknown choice"),
 ];
 
 fn plain_words(message: &str) -> String {

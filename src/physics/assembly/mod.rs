@@ -127,7 +127,7 @@ fn check_gears(model: &Model) -> Result<Vec<String>> {
         if g.bore_diameter < 0.0 || g.bore_diameter >= pitch_diameter {
             return Err(Error::invalid(
                 format!("gear '{}'", g.name),
-                format!("bore_diameter = {} must lie in [0, {pitch_diameter}) (the reference diameter)", g.bore_diameter),
+                format!("bore_diameter = {} m must lie in [0, {}) m (the reference diameter)", g.bore_diameter, crate::units::readable(pitch_diameter)),
             ));
         }
     }

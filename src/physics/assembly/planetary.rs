@@ -7,6 +7,7 @@ use crate::model::{BodyId, Member, Model, PlanetOf, SetId};
 use crate::physics::geometry::MeshGeometry;
 use crate::physics::kinematics::Kinematics;
 use nalgebra::DVector;
+use crate::units::readable;
 use std::f64::consts::PI;
 
 /// A body that translates in the frame of a turning carrier: in that frame (angle w_c Theta,
@@ -190,7 +191,11 @@ fn check_isotropic(model: &Model, body: BodyId, set: &str) -> Result<()> {
         if kx != ky {
             return Err(Error::invalid(
                 format!("bearing '{}'", b.name),
-                format!("holds a body in the turning carrier frame of set '{set}': it must be isotropic, kx = ky (here {kx:?} and {ky:?})"),
+                format!(
+                    "holds a body in the turning carrier frame of set '{set}': it must be isotropic, kx = ky (here {} and {} N/m)",
+                    kx.map_or("none".into(), readable),
+                    ky.map_or("none".into(), readable)
+                ),
             ));
         }
     }

@@ -1,0 +1,166 @@
+//! Bad gear-train files, one edit each of a valid minimal file: every one is refused (or
+//! warned about) with a message that names the entry, the key and the bound, and suggests the
+//! unit where a unit slip is likely; none panics. The table is the usability check of the
+//! file format: what a new user's mistakes get as an answer.
+
+use geartrain::component::Component;
+use geartrain::model::Model;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+const PAIR: &str = include_str!("../examples/minimal/pair.toml");
+const PLANETARY: &str = include_str!("../examples/minimal/planetary.toml");
+const TWO_STAGE: &str = include_str!("../examples/minimal/two_stage.toml");
+
+/// What the project answers to a file: the refusal, the warnings of an accepted file, or that
+/// it panicked.
+enum Answer {
+    Refused(String),
+    Warned(Vec<String>),
+    Accepted,
+    Panicked(String),
+}
+
+fn answer(text: &str) -> Answer {
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        // As the packager and the FMU answer: every refusal names the file.
+        let mut component = Model::from_toml(text, "bad.toml").and_then(Component::new).map_err(|e| e.in_file("bad.toml"))?;
+        component.prepare().map_err(|e| e.in_file("bad.toml"))?;
+        Ok::<_, geartrain::error::Error>(component.warnings())
+    }));
+    match outcome {
+        Err(payload) => Answer::Panicked(payload.downcast_ref::<String>().cloned().or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string())).unwrap_or_default()),
+        Ok(Err(e)) => Answer::Refused(e.to_string()),
+        Ok(Ok(w)) if w.is_empty() => Answer::Accepted,
+        Ok(Ok(w)) => Answer::Warned(w),
+    }
+}
+
+/// `base` with `from` replaced by `to` (which must occur).
+fn edit(base: &str, from: &str, to: &str) -> String {
+    assert!(base.contains(from), "the base file holds {from:?}");
+    base.replacen(from, to, 1)
+}
+
+/// Each case: what it is, the file, and what the answer must contain: a refusal that names the
+/// file, unless the first word starts with "warning:" (accepted with a warning) or is
+/// "accepted".
+fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
+    let pair = |from: &str, to: &str| edit(PAIR, from, to);
+    let planetary = |from: &str, to: &str| edit(PLANETARY, from, to);
+    let two_stage = |from: &str, to: &str| edit(TWO_STAGE, from, to);
+    let pinion = "name = \"pinion\"\nteeth = 21\nnormal_module = 2.0e-3      # m, not mm\nhelix_angle_deg = 20.0\nhand = \"right\"\nface_width = 0.025";
+    let mesh = "[[mesh]]\nname = \"mesh\"\ngears = [\"pinion\", \"wheel\"]  # the first drives\nwaveform = \"contact_lines\"   # stiffness from the contact-line length, its mean from ISO 6336-1";
+    let wheel_bearing = "[[bearing]]\nname = \"wheel_bearing\"\ngear = \"wheel\"\nkx = 5.0e8\nky = 5.0e8\nkz = 3.0e8";
+    vec![
+        // The file itself.
+        ("not TOML", "name = \"x\"\n[[gear]\nname = 1".into(), &["bad.toml", "line"]),
+        ("empty file", String::new(), &["bad.toml", "name"]),
+        ("unknown top-level key", pair("description =", "descripton = \"typo\"\ndescription ="), &["descripton", "`description`"]),
+        ("unknown gear key", pair("face_width = 0.025\n\n[[gear]]", "face_width = 0.025\nteth = 3\n\n[[gear]]"), &["teth", "teeth"]),
+        ("teeth as text", pair("teeth = 21", "teeth = \"21\""), &["teeth", "a whole number"]),
+        ("fractional teeth", pair("teeth = 21", "teeth = 21.5"), &["teeth", "a whole number"]),
+        ("negative teeth", pair("teeth = 21", "teeth = -21"), &["teeth", "a whole number"]),
+        ("module as text", pair("normal_module = 2.0e-3      # m, not mm", "normal_module = \"2 mm\""), &["normal_module", "a number"]),
+        ("unknown drive", pair("drive = \"speed\"", "drive = \"velocity\""), &["velocity", "speed", "torque"]),
+        ("unknown waveform", pair("waveform = \"contact_lines\"", "waveform = \"sine\""), &["sine", "contact_lines"]),
+        ("unknown hand", pair("hand = \"right\"", "hand = \"clockwise\""), &["clockwise", "right", "left"]),
+        // Names and references.
+        ("no name", pair("name = \"MinimalPair\"\n", ""), &["name"]),
+        ("two gears of one name", pair("name = \"wheel\"", "name = \"pinion\""), &["pinion", "twice"]),
+        ("mesh names an unknown gear", pair("gears = [\"pinion\", \"wheel\"]", "gears = [\"pinion\", \"whee\"]"), &["mesh 'mesh'", "whee", "wheel"]),
+        ("mesh without gears", pair("gears = [\"pinion\", \"wheel\"]  # the first drives\n", ""), &["mesh 'mesh'", "gears"]),
+        ("mesh of one gear", pair("gears = [\"pinion\", \"wheel\"]", "gears = [\"pinion\", \"pinion\"]"), &["mesh 'mesh'", "'pinion' with itself"]),
+        ("bearing of an unknown gear", pair("gear = \"wheel\"\nkx", "gear = \"wheal\"\nkx"), &["wheel_bearing", "wheal"]),
+        ("port of an unknown gear", pair("gear = \"wheel\"\ndrive", "gear = \"wheal\"\ndrive"), &["port 'output'", "wheal"]),
+        ("no port", edit(&pair("[[port]]\nname = \"input\"", "[[porter]]\nname = \"input\""), "", ""), &["porter"]),
+        ("a gear meshing with nothing", pair("[[bearing]]\nname = \"pinion_bearing\"", "[[gear]]\nname = \"idle\"\nteeth = 30\nnormal_module = 2.0e-3\nface_width = 0.02\n\n[[bearing]]\nname = \"pinion_bearing\""), &["idle", "nothing"]),
+        ("a train without a mesh", pair(mesh, ""), &["wheel", "nothing"]),
+        // Gear geometry and plausibility.
+        ("module in mm", pair("normal_module = 2.0e-3      # m, not mm", "normal_module = 2.0"), &["normal_module", "2e-3 m?"]),
+        ("module in mm on both", edit(&pair("normal_module = 2.0e-3      # m, not mm", "normal_module = 3.0"), "normal_module = 2.0e-3\n", "normal_module = 3.0\n"), &["normal_module", "3e-3 m?"]),
+        ("zero module", pair("normal_module = 2.0e-3      # m, not mm", "normal_module = 0.0"), &["normal_module", "pinion"]),
+        ("negative module", pair("normal_module = 2.0e-3      # m, not mm", "normal_module = -2.0e-3"), &["normal_module", "pinion"]),
+        ("face width in mm", pair("face_width = 0.025\n\n[[gear]]", "face_width = 25.0\n\n[[gear]]"), &["face_width", "0.025 m?"]),
+        ("face width of 30 m", pair("face_width = 0.025\n\n[[gear]]", "face_width = 30.0\n\n[[gear]]"), &["face_width", "pinion"]),
+        ("face width of a micrometre", pair("face_width = 0.025\n\n[[gear]]", "face_width = 1.0e-6\n\n[[gear]]"), &["face_width", "pinion"]),
+        ("a million teeth", pair("teeth = 63", "teeth = 1000000"), &["wheel"]),
+        ("two teeth", pair("teeth = 21", "teeth = 2"), &["teeth", "pinion"]),
+        ("profile shift 1.5 on z 21: pointed teeth", pair("hand = \"right\"", "hand = \"right\"\nprofile_shift = 1.5"), &["pinion", "pointed"]),
+        ("profile shift 1.3: thin tips", pair("hand = \"right\"", "hand = \"right\"\nprofile_shift = 1.3"), &["warning:pinion", "tip"]),
+        ("helix of 80 degrees", pair("helix_angle_deg = 20.0\nhand = \"right\"", "helix_angle_deg = 80.0\nhand = \"right\""), &["helix_angle_deg", "pinion"]),
+        ("helical without hand", pair("hand = \"right\"\n", ""), &["pinion", "hand"]),
+        ("external helical pair of one hand", pair("hand = \"left\" ", "hand = \"right\" "), &["mesh 'mesh'", "hand"]),
+        ("modules differ", pair("normal_module = 2.0e-3\nhelix", "normal_module = 2.5e-3\nhelix"), &["mesh 'mesh'", "module"]),
+        ("pressure angle of 60 degrees", pair("hand = \"right\"", "hand = \"right\"\nnormal_pressure_angle_deg = 60.0"), &["normal_pressure_angle_deg", "pinion"]),
+        ("bore larger than the gear", pair("hand = \"right\"", "hand = \"right\"\nbore_diameter = 0.5"), &["bore_diameter", "pinion"]),
+        ("negative mass", pair("hand = \"right\"", "hand = \"right\"\nmass = -1.0"), &["mass", "pinion"]),
+        ("mass in grams", pair("hand = \"right\"", "hand = \"right\"\nmass = 800.0"), &["pinion", "mass = 800 kg", "0.8 kg?"]),
+        ("mass of a gear with its shaft", pair("hand = \"right\"", "hand = \"right\"\nmass = 8.0"), &["warning:pinion", "mass = 8 kg"]),
+        // Bearings, shafts, ports.
+        ("negative bearing stiffness", pair("kx = 3.0e8                   # N/m", "kx = -3.0e8"), &["pinion_bearing", "kx"]),
+        ("NaN bearing stiffness", pair("kx = 3.0e8                   # N/m", "kx = nan"), &["pinion_bearing", "kx"]),
+        ("bearing without stiffness", pair("kx = 5.0e8\nky = 5.0e8\nkz = 3.0e8", ""), &["wheel_bearing", "stiffness"]),
+        ("bearing of 1e14 N/m", pair("kx = 3.0e8                   # N/m\nky = 3.0e8", "kx = 1.0e14\nky = 1.0e14"), &["pinion_bearing"]),
+        ("damping ratio of 5", pair("kz = 3.0e8", "kz = 3.0e8\ndamping_ratio = 5.0"), &["damping_ratio", "wheel_bearing"]),
+        ("port speed of 1e9 rpm", pair("speed_rpm = 3000.0", "speed_rpm = 1.0e9"), &["speed", "input"]),
+        ("port shaft of zero stiffness", pair("shaft_k = 5.0e3              # N m/rad", "shaft_k = 0.0"), &["shaft_k", "input"]),
+        ("torque port without inertia", pair("inertia = 0.05               # kg m^2 of the load's port node\n", ""), &["output", "inertia"]),
+        ("speed port with a torque", pair("speed_rpm = 3000.0", "speed_rpm = 3000.0\ntorque = 10.0"), &["port 'input'", "no torque"]),
+        ("a load of 1e9 N m", pair("torque = -300.0", "torque = -1.0e9"), &["mesh", "module"]),
+        ("a load of 1e6 N m", pair("torque = -300.0", "torque = -1.0e6"), &["mesh 'mesh'", "module", "a unit"]),
+        ("a load of 5e3 N m", pair("torque = -300.0", "torque = -5.0e3"), &["warning:mesh 'mesh'", "contact stress"]),
+        ("NaN load", pair("torque = -300.0", "torque = nan"), &["output", "torque"]),
+        ("infinite speed", pair("speed_rpm = 3000.0", "speed_rpm = inf"), &["input", "speed"]),
+        ("shaft of 1e13 N m/rad", two_stage("k = 1.0e6 ", "k = 1.0e13 "), &["intermediate_shaft"]),
+        ("a shaft from a gear to itself", two_stage("gears = [\"wheel\", \"pinion2\"]", "gears = [\"wheel\", \"wheel\"]"), &["intermediate_shaft", "'wheel' with itself"]),
+        // Meshes.
+        ("k_mean in N/mm", pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = 4.0e5"), &["mesh 'mesh'", "k_mean"]),
+        ("k_mean 1e6 times ISO", pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = 4.0e14"), &["mesh 'mesh'", "k_mean"]),
+        ("k_mean 20 times ISO", pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = 8.0e9"), &["warning:mesh 'mesh'", "k_mean"]),
+        ("negative k_mean", pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = -4.0e8"), &["k_mean", "mesh 'mesh'"]),
+        ("TE amplitude of 10 mm", pair("waveform = \"contact_lines\"", "waveform = \"contact_lines\"\nte_amplitude = 0.01"), &["mesh 'mesh'", "from te_amplitude", "1e-5 m?"]),
+        ("static TE mean in um as m", pair("waveform = \"contact_lines\"", "waveform = \"contact_lines\"\nste_mean = 5.0"), &["mesh 'mesh'", "from ste_mean", "5e-6 m?"]),
+        ("fourier terms with contact lines", pair("waveform = \"contact_lines\"", "waveform = \"contact_lines\"\nstiffness_cos = [1.0e7]"), &["mesh 'mesh'", "stiffness_cos"]),
+        ("ripple beyond the mean", pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = 4.0e8\nstiffness_cos = [6.0e8]"), &["mesh 'mesh'", "stiffness"]),
+        ("centre distance too small", pair("gears = [\"pinion\", \"wheel\"]", "gears = [\"pinion\", \"wheel\"]\ncenter_distance = 0.05"), &["mesh 'mesh'", "center_distance"]),
+        ("centre distance in mm", pair("gears = [\"pinion\", \"wheel\"]", "gears = [\"pinion\", \"wheel\"]\ncenter_distance = 89.4"), &["mesh 'mesh'", "center_distance = 89.4 m", "0.0894 m?"]),
+        ("negative backlash", pair("gears = [\"pinion\", \"wheel\"]", "gears = [\"pinion\", \"wheel\"]\nbacklash = -1.0e-4"), &["backlash", "mesh 'mesh'"]),
+        ("a table file that does not exist", pair("waveform = \"contact_lines\"", "waveform = \"table\"\ntable = \"missing.csv\""), &["missing.csv"]),
+        // Planetary sets.
+        ("planets that cannot be spaced", planetary("planets = 3 ", "planets = 5 "), &["planetary set 'set'", "equally spaced"]),
+        ("ring too small for the planets", planetary("teeth = 72 ", "teeth = 70 "), &["planetary set 'set'"]),
+        ("ring not internal", planetary("internal = true\n", ""), &["ring"]),
+        ("set names an unknown sun", planetary("sun = \"sun\"", "sun = \"sunn\""), &["sunn"]),
+        ("planet mesh given a centre distance", planetary("sun_mesh = { k_mean = 5.0e8 }", "sun_mesh = { k_mean = 5.0e8, center_distance = 0.05 }"), &["planetary set 'set'", "center_distance"]),
+        ("anisotropic bearing in a turning frame", planetary("ky = 1.0e8\n", "ky = 2.0e8\n"), &["sun_bearing", "isotropic"]),
+        ("no pin stiffness", planetary("pin_k = 1.0e8\n", ""), &["[[planetary]]", "missing key `pin_k`"]),
+        ("bearing of a carrier-frame body without ky", planetary("ky = 1.0e8\n", ""), &["kx", "ky"]),
+        // Kept for a check that the base files are good.
+        ("the pinion as given", pair(pinion, pinion), &["accepted"]),
+        ("the wheel bearing as given", pair(wheel_bearing, wheel_bearing), &["accepted"]),
+    ]
+}
+
+#[test]
+fn every_bad_file_gets_a_clear_answer_and_none_panics() {
+    let mut failures = Vec::new();
+    for (what, text, expected) in cases() {
+        let (kind, message) = match answer(&text) {
+            Answer::Refused(m) => ("refused", m),
+            Answer::Warned(w) => ("warning", w.join(" | ")),
+            Answer::Accepted => ("accepted", String::new()),
+            Answer::Panicked(m) => ("PANICKED", m),
+        };
+        println!("{what}: {kind}: {}", message.replace('\n', " / "));
+        let kind_ok = match expected.first() {
+            Some(&"accepted") => kind == "accepted",
+            Some(e) if e.starts_with("warning:") => kind == "warning",
+            _ => kind == "refused" && message.starts_with("bad.toml: "),
+        };
+        let words: Vec<&str> = expected.iter().filter(|e| **e != "accepted").map(|e| e.trim_start_matches("warning:")).collect();
+        if !kind_ok || words.iter().any(|w| !message.contains(w)) {
+            failures.push(format!("{what}: {kind}: {message} (expected {expected:?})"));
+        }
+    }
+    assert!(failures.is_empty(), "{} of {} cases answered badly:\n{}", failures.len(), cases().len(), failures.join("\n"));
+}
