@@ -45,6 +45,16 @@ def parameter_values(path):
     return values
 
 
+_MESSAGES = {}
+
+
+def _log(environment, _name, status, category, message):
+    _MESSAGES.get(environment, []).append((status, category.decode(), message.decode()))
+
+
+_LOGGER = fmi2CallbackLoggerTYPE(_log)
+
+
 class Slave:
     """One FMU instance stepped by hand, with every log message kept in `messages`."""
 
@@ -54,12 +64,14 @@ class Slave:
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.messages = []
 
-        def log(_env, _name, status, category, message):
-            self.messages.append((status, category.decode(), message.decode()))
-
-        self._logger = fmi2CallbackLoggerTYPE(log)
+        # fmpy's native logger proxy keeps the last logger it was given in one global, through
+        # which every instance of the process then logs (also after its own was freed). One
+        # logger for all, alive for the whole process, sends each message to its instance by
+        # the componentEnvironment the FMU passes back.
+        _MESSAGES[id(self)] = self.messages
         self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = self._logger
+        self.callbacks.logger = _LOGGER
+        self.callbacks.componentEnvironment = id(self)
         addLoggerProxy(byref(self.callbacks))
         self.fmu = FMU2Slave(
             guid=self.md.guid,
@@ -112,4 +124,23 @@ class Slave:
         except Exception:
             pass
         self.fmu.freeInstance()
+        _MESSAGES.pop(id(self), None)
         shutil.rmtree(self.dir, ignore_errors=True)
+
+
+@pytest.fixture(scope="session")
+def user_pair(tmp_path_factory):
+    """A user's FMU: examples/minimal/pair.toml as the train UserPair with its ports renamed
+    `motor` (speed-driven) and `load` (torque-driven, -300 N m), packaged by `cargo xtask fmu`:
+    no preset's name, ports or load."""
+    import subprocess
+
+    folder = tmp_path_factory.mktemp("user_pair")
+    text = (ROOT / "examples" / "minimal" / "pair.toml").read_text()
+    for old, new in (('name = "MinimalPair"', 'name = "UserPair"'), ('name = "input"', 'name = "motor"'), ('name = "output"', 'name = "load"')):
+        assert text.count(old) == 1, old
+        text = text.replace(old, new)
+    config = folder / "user_pair.toml"
+    config.write_text(text)
+    subprocess.run(["cargo", "xtask", "fmu", "--config", str(config), "--out", str(folder)], cwd=ROOT, check=True)
+    return str(folder / "UserPair.fmu")

@@ -1,8 +1,12 @@
-"""The study workflows of examples/studies.py: sweep and waterfall, Campbell diagram,
-seed 001's sensitivity study, the same through a Dask LocalCluster, and the FMU documentation."""
+"""The study workflows of examples/studies.py: sweep, waterfall and order tracks, Campbell
+diagram, the load-sharing sensitivity and coupling-degree studies, the same through a Dask
+LocalCluster, the command line on a user's FMU (ports, load, options, what a study needs), and
+the FMU documentation."""
 
+import csv
 import html.parser
 import math
+import subprocess
 import sys
 import zipfile
 
@@ -80,7 +84,7 @@ def test_campbell_crossings_are_where_the_sweep_resonates(ev, tmp_path):
     assert_png(png, min_bytes=30_000, width=1200, height=700)
 
 
-def test_sensitivity_ranking_of_seed_001(tmp_path):
+def test_sensitivity_ranking_of_the_double_input_split_paper(tmp_path):
     fmu = fmu_path("DoubleInputSplit")
     table = studies.sensitivity(fmu, progress=False)
     assert list(table) == studies.DIS_SUPPORTS + studies.DIS_SHAFTS
@@ -89,10 +93,11 @@ def test_sensitivity_ranking_of_seed_001(tmp_path):
     def largest(keys, stages):
         return max(table[k][s] for k in keys for s in stages)
 
-    # Seed 001 (abstract, sec. 4): load sharing is most sensitive to the compound ("duplicate")
-    # gear shafts' torsional and support stiffnesses, little to the input and output shafts;
-    # and a side's stiffnesses barely affect the other side's stages. In a force-closed path
-    # the compound shaft's twist and its bearings' give decide how a path error is shared.
+    # [Double-input split n.d.] (its abstract, sec. 4): load sharing is most sensitive to the
+    # compound ("duplicate") gear shafts' torsional and support stiffnesses, little to the input
+    # and output shafts; and a side's stiffnesses barely affect the other side's stages. In a
+    # force-closed path the compound shaft's twist and its bearings' give decide how a path
+    # error is shared.
     for side, other in (("right", "left"), ("left", "right")):
         own = [f"{side}_split", f"{side}_confluence"]
         others = [f"{other}_split", f"{other}_confluence"]
@@ -165,7 +170,7 @@ def test_documentation_lists_every_variable_and_draws_the_train(name):
             assert f">{item['name']}<" in page, item["name"]
     for s in train.get("planetary", []):
         assert f">{s['carrier']}<" in page and f">{s['name']}.planet[1]<" in page, s["name"]
-    assert "sources" in page.lower() and "seed" in page
+    assert "sources" in page.lower()
 
 
 def assert_png(path, min_bytes, width, height):
@@ -175,7 +180,7 @@ def assert_png(path, min_bytes, width, height):
     assert (w, h) == (width, height), (w, h)
 
 
-def test_coupling_degree_of_seed_004_follows_the_load_paths():
+def test_coupling_degree_follows_the_load_paths():
     # DoubleInputSplit: the two sides meet only at the output gear. A path error added to a
     # mesh of the right side changes the dynamic TE of right_confluence_1 far more than one on
     # the left side: the excitation reaches it through the shared pinion and compound shafts.
@@ -190,11 +195,11 @@ def test_coupling_degree_of_seed_004_follows_the_load_paths():
 
 
 def test_coupling_of_the_d4_sources_to_g47_superposes():
-    # Seed 004 Tables 3 and 4 on AutomaticD4: the six other excitation sources (three parallel
-    # pairs, three planetary sets with all their meshes) each change the dynamic TE of G47,
-    # since in D4 every element carries load. Without backlash the model is linear but for the
-    # mesh phases, which follow the bodies' angles: the response to all the added path errors
-    # is the sum of the responses to each to second order (measured: 4e-4 of the p-p).
+    # [Su et al. 2019] Tables 3 and 4 on AutomaticD4: the six other excitation sources (three
+    # parallel pairs, three planetary sets with all their meshes) each change the dynamic TE of
+    # G47, since in D4 every element carries load. Without backlash the model is linear but for
+    # the mesh phases, which follow the bodies' angles: the response to all the added path
+    # errors is the sum of the responses to each to second order (measured: 4e-4 of the p-p).
     fmu = fmu_path("AutomaticD4")
     sources = studies.excitation_sources(fmu, "G47")
     assert sorted(sources) == ["G211", "G58", "G61", "P1", "P2", "P3"], sorted(sources)
@@ -213,3 +218,262 @@ def test_coupling_of_the_d4_sources_to_g47_superposes():
     each = sum(dte({f"{m}.te_amplitude": 1e-6 for m in meshes}) - base for meshes in sources.values())
     together = dte(change) - base
     assert np.max(np.abs(together - each)) < 2e-3 * np.ptp(base), np.max(np.abs(together - each))
+
+
+# ---------------------------------------------------------------------------------------------
+# The command line on any FMU
+
+
+def run_command(argv, capsys):
+    """studies.main(argv): (exit code, stdout, stderr)."""
+    code = 0
+    try:
+        studies.main(argv)
+    except SystemExit as e:
+        code = e.code
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def read_rows(path):
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def parameters(fmu):
+    """Every parameter and calculated parameter of the FMU (teeth, base radii, modes, ...) as
+    an initialised instance reports it. Read through the studies' own instance: a conftest
+    Slave, once closed, leaves fmpy's process-wide logger proxy pointing at its freed logger,
+    and the next message an FMU logs would crash the process."""
+    inst = studies.instance(fmu)
+    inst.start({})
+    return inst.get([n for n, v in studies.variables(fmu).items() if v.causality in ("parameter", "calculatedParameter")])
+
+
+def normal_force(fmu, torque):
+    """The mean tooth force along the normal of a helical pair that balances `torque` on its
+    wheel: F = |T| / (r_b cos beta_b), from the FMU's calculated base radius and base helix
+    angle."""
+    p = parameters(fmu)
+    return abs(torque) / (p["wheel.base_radius"] * math.cos(p["mesh.base_helix_angle"]))
+
+
+def test_user_fmu_sweep_applies_its_own_load_and_balances_it(user_pair, tmp_path, capsys):
+    # Ports `motor`/`load` and a -300 N m load: the sweep sets the motor's speed, keeps the
+    # FMU's own load (no preset curve) and says so; the mean tooth force then balances that
+    # load on the wheel's base circle, and the order tracks lie at z n / 60.
+    code, out, err = run_command(["sweep", "--fmu", user_pair, "--speeds", "1000:3000:1000", "--stop-time", "0.2", "--discard", "0.05", "--out", str(tmp_path)], capsys)
+    assert code == 0, err
+    assert "speed set on motor" in out and "load: the FMU's start values: load.torque = -300 N m" in out, out
+    rows = read_rows(tmp_path / "sweep_mean.csv")
+    assert [float(r["rpm"]) for r in rows] == [1000.0, 2000.0, 3000.0]
+    force = normal_force(user_pair, -300.0)
+    for r in rows:
+        assert float(r["load.torque_Nm"]) == -300.0
+        assert float(r["mesh.force_SI"]) == pytest.approx(force, rel=1e-3), (r["rpm"], r["mesh.force_SI"], force)
+    teeth = parameters(user_pair)["pinion.teeth"]
+    tracks = [r for r in read_rows(tmp_path / "sweep_orders.csv") if r["signal"] == "mesh.dte"]
+    assert {(r["mesh"], int(r["order"])) for r in tracks} == {("mesh", k) for k in (1, 2, 3)}
+    for r in tracks:
+        assert float(r["frequency_Hz"]) == pytest.approx(int(r["order"]) * teeth * float(r["rpm"]) / 60, rel=1e-6)
+    for png, size in (("UserPair_waterfall.png", (1200, 500)), ("UserPair_order_tracks.png", (1200, 450))):
+        assert_png(tmp_path / png, min_bytes=20_000, width=size[0], height=size[1])
+
+
+def test_load_curve_sets_the_load_port_torque_at_each_speed(user_pair, tmp_path, capsys):
+    # rpm,torque rows with a header: linear between them, held beyond the last; the mean tooth
+    # force follows the load torque of each speed.
+    curve = tmp_path / "curve.csv"
+    curve.write_text("rpm,torque_Nm\n1000,-100\n2500,-250\n")
+    code, out, err = run_command(["sweep", "--fmu", user_pair, "--speeds", "1000:3000:1000", "--stop-time", "0.1", "--discard", "0.05", "--load-curve", str(curve), "--out", str(tmp_path)], capsys)
+    assert code == 0, err
+    assert f"load.torque from {curve}" in out, out
+    for r, torque in zip(read_rows(tmp_path / "sweep_mean.csv"), (-100.0, -200.0, -250.0)):
+        assert float(r["load.torque_Nm"]) == torque
+        assert float(r["mesh.force_SI"]) == pytest.approx(normal_force(user_pair, torque), rel=2e-3), r
+
+
+def test_the_preset_curve_applies_only_to_the_preset(ev, user_pair):
+    # EvReducer itself: the motor torque curve through the ratio (51/19)(83/23); any other FMU:
+    # its own start torque at every speed.
+    drive = studies.operating_drive(ev)
+    assert "motor torque curve of the EvReducer preset" in drive.source
+    assert drive.values(6000.0)["output.torque"] == pytest.approx(-158.0 * (51 / 19) * (83 / 23), rel=1e-9)
+    assert drive.values(12000.0)["output.torque"] == pytest.approx(-60.0 * (51 / 19) * (83 / 23), rel=1e-9)
+    user = studies.operating_drive(user_pair)
+    assert user.curve is None and user.input == "motor"
+    assert user.values(7000.0) == {"motor.speed": pytest.approx(7000 * math.pi / 30), "load.torque": -300.0}
+
+
+def test_ports_are_found_or_asked_for(ev, user_pair, tmp_path, capsys):
+    dis = fmu_path("DoubleInputSplit")
+    # Two speed-driven engines: the command asks which one the speeds are of, naming both.
+    code, _, err = run_command(["sweep", "--fmu", dis, "--speeds", "1000:2000:1000", "--out", str(tmp_path)], capsys)
+    assert code == 2 and "right_input, left_input" in err and "--input-port NAME" in err and "Traceback" not in err, err
+    # Chosen, the other engine follows at its start-speed ratio.
+    drive = studies.operating_drive(dis, input_port="left_input")
+    assert drive.followers == {"right_input": 1.0}
+    assert drive.values(3000.0)["right_input.speed"] == pytest.approx(3000 * math.pi / 30)
+    # A name the FMU lacks lists the ports it has.
+    code, _, err = run_command(["campbell", "--fmu", user_pair, "--input-port", "input", "--out", str(tmp_path)], capsys)
+    assert code == 2 and "no speed-driven port of that name" in err and "speed-driven ports: motor" in err, err
+    curve = tmp_path / "curve.csv"
+    curve.write_text("1000,-10\n")
+    code, _, err = run_command(["sweep", "--fmu", ev, "--load-port", "wheels", "--load-curve", str(curve), "--out", str(tmp_path)], capsys)
+    assert code == 2 and "torque-driven ports: output" in err, err
+
+
+@pytest.mark.parametrize(
+    "argv, expected",
+    [
+        (["sweep", "--speeds", "100-200"], "expected start:stop:step in rpm"),
+        (["sweep", "--speeds", "2000:1000:100"], "0 < start <= stop"),
+        (["campbell", "--speeds", "100:200:0"], "step > 0"),
+        (["campbell", "--range", "3000"], "expected start:stop in rpm"),
+        (["sweep", "--stop-time", "-1"], "expected a positive number"),
+        (["sweep", "--fmu", "no/such.fmu"], "no/such.fmu does not exist"),
+        (["compound-shafts", "--stiffnesses", "1e5,soft"], "positive numbers separated by commas"),
+        (["sweep", "--load-curve", "no/such.csv"], "cannot read no/such.csv"),
+    ],
+)
+def test_bad_options_exit_2_with_the_expected_form(argv, expected, capsys):
+    code, _, err = run_command(argv, capsys)
+    assert code == 2 and expected in err and "Traceback" not in err, err
+
+
+def test_bad_speeds_from_the_shell_give_a_message_not_a_traceback():
+    run = subprocess.run([sys.executable, str(ROOT / "examples" / "studies.py"), "sweep", "--speeds", "100-200"], capture_output=True, text=True)
+    assert run.returncode == 2, run.stderr
+    assert "argument --speeds: expected start:stop:step in rpm, such as 100:12000:100; got '100-200'" in run.stderr
+    assert "Traceback" not in run.stderr
+
+
+def test_bad_load_curve_names_the_line(tmp_path, capsys):
+    curve = tmp_path / "curve.csv"
+    curve.write_text("rpm,torque\n1000,-10\n900,-20\n")
+    code, _, err = run_command(["sweep", "--load-curve", str(curve)], capsys)
+    assert code == 2 and "line 3: rpm must be finite and ascending" in err, err
+
+
+@pytest.mark.parametrize(
+    "command, outputs",
+    [
+        ("sweep", ["sweep_orders.csv", "sweep_mean.csv", "sweep_spectrum_<signal>.csv", "_waterfall.png", "_order_tracks.png", "dB re 1 um", "--load-curve", "--input-port"]),
+        ("campbell", ["campbell_modes.csv", "campbell_crossings.csv", "_campbell.png", "10 %", "--range"]),
+        ("sensitivity", ["sensitivity.csv", "_sensitivity.png", "7.5 %", "parallel paths"]),
+        ("compound-shafts", ["compound_shafts.csv", "N m/rad", "compound gear"]),
+        ("coupling", ["coupling_degree.csv", "um", "--target"]),
+    ],
+)
+def test_help_of_every_command_says_what_it_computes_and_writes(command, outputs, capsys):
+    code, out, _ = run_command([command, "--help"], capsys)
+    assert code == 0
+    text = " ".join(out.split())
+    for word in outputs + ["--fmu PATH", "--out DIR", "--dask"]:
+        assert " ".join(word.split()) in text, (command, word)
+
+
+def mesh_mode(fmu):
+    """The frequency (Hz) of the mode with the largest mesh strain, from the FMU's
+    `mode[n].frequency` and `mode[n].mesh_strain`."""
+    p = parameters(fmu)
+    n = max(range(1, 100), key=lambda i: p.get(f"mode[{i}].mesh_strain", -1))
+    return p[f"mode[{n}].frequency"]
+
+
+def test_order_tracks_peak_where_mesh_orders_cross_the_mesh_mode(user_pair, tmp_path, capsys):
+    # UserPair's tooth-spring mode (11.3 kHz) meets mesh order 3 at 10.8 krpm and order 2 at
+    # 16.2 krpm (z = 21): in the order tracks of the dynamic TE that the sweep writes each of
+    # these orders peaks there, within one speed step, well above the rest of its track.
+    f_mesh, teeth = mesh_mode(user_pair), parameters(user_pair)["pinion.teeth"]
+    code, _, err = run_command(["sweep", "--fmu", user_pair, "--speeds", "9000:18000:500", "--stop-time", "0.15", "--discard", "0.05", "--out", str(tmp_path)], capsys)
+    assert code == 0, err
+    rows = [r for r in read_rows(tmp_path / "sweep_orders.csv") if r["signal"] == "mesh.dte"]
+    for order in (2, 3):
+        crossing = f_mesh / (order * teeth / 60)
+        track = sorted((float(r["rpm"]), float(r["amplitude_SI"])) for r in rows if int(r["order"]) == order)
+        rpm, amplitude = np.array(track).T
+        peak = rpm[np.argmax(amplitude)]
+        assert abs(peak - crossing) <= 500, (order, crossing, track)
+        assert amplitude.max() > 5 * np.median(amplitude), (order, track)
+        # The plot marks the same crossing.
+        assert any(abs(x - crossing) < 1 for x, _ in studies.order_crossings(teeth / 60, order, [f_mesh], rpm.min(), rpm.max()))
+    assert studies.read_order_tracks(tmp_path / "sweep_orders.csv")[("mesh.dte", "mesh", 2)][0].tolist() == list(np.arange(9000.0, 18001.0, 500.0))
+    assert_png(tmp_path / "UserPair_order_tracks.png", min_bytes=20_000, width=1200, height=450)
+
+
+@pytest.mark.parametrize("extra, lo, hi", [([], 9000.0, 12000.0), (["--range", "10000:11000"], 10000.0, 11000.0)])
+def test_campbell_lists_the_crossings_in_or_near_the_speed_range(user_pair, tmp_path, capsys, extra, lo, hi):
+    # Every crossing of mesh orders 1-3 with a natural frequency of the FMU inside the range of
+    # interest or within 10 % of it, none further away; each marked inside or near.
+    code, out, err = run_command(["campbell", "--fmu", user_pair, "--speeds", "9000:12000:500", "--out", str(tmp_path), *extra], capsys)
+    assert code == 0, err
+    p = parameters(user_pair)
+    per_rpm = p["pinion.teeth"] / 60
+    expected = {}
+    for n in range(1, 100):
+        if f"mode[{n}].frequency" in p:
+            for order in (1, 2, 3):
+                rpm = p[f"mode[{n}].frequency"] / (order * per_rpm)
+                if 0.9 * lo <= rpm <= 1.1 * hi:
+                    expected[(n, order)] = (rpm, "inside" if lo <= rpm <= hi else "near")
+    assert expected
+    if not extra:
+        assert "near" in {w for _, w in expected.values()}, expected
+    rows = read_rows(tmp_path / "campbell_crossings.csv")
+    assert {(int(r["mode"]), int(r["order"])) for r in rows} == set(expected), (rows, expected)
+    for r in rows:
+        rpm, where = expected[(int(r["mode"]), int(r["order"]))]
+        assert float(r["rpm"]) == pytest.approx(rpm, abs=1.0) and r["where"] == where, r
+    lines = out.splitlines()
+    table = lines[[i for i, line in enumerate(lines) if line.split()[:2] == ["rpm", "mesh"]][0] + 1 : -1]
+    assert sorted((int(line.split()[3]), int(line.split()[2]), line.split()[6]) for line in table) == sorted((n, k, w) for (n, k), (_, w) in expected.items()), out
+    assert_png(tmp_path / "UserPair_campbell.png", min_bytes=30_000, width=1200, height=700)
+
+
+def test_waterfall_is_readable(user_pair):
+    # Decibels re 1 um (TE) and 1 N (force) over 50 dB from the panel's largest line; the mesh
+    # orders and natural frequencies thin, dashed or dotted, behind the data; units on the axes.
+    results = studies.sweep(user_pair, [1000.0, 2000.0, 3000.0], progress=False, stop_time=0.1, discard=0.05)
+    orders = studies.mesh_orders(user_pair)
+    fig = studies.waterfall_figure(results, orders, ["mesh.dte", "wheel_bearing.fy"], max_frequency=4e3)
+    panels = [ax for ax in fig.axes if ax.get_title()]
+    assert [ax.get_title() for ax in panels] == ["mesh.dte", "wheel_bearing.fy"]
+    for ax, unit, scale in zip(panels, ("um", "N"), (1e6, 1.0)):
+        mesh = ax.collections[0]
+        low, high = mesh.get_clim()
+        assert high - low == pytest.approx(50.0)
+        peak = max(r["spectra"][ax.get_title()].max() for r in results) * scale
+        assert 20 * math.log10(peak) <= high < 20 * math.log10(peak) + 5
+        assert mesh.colorbar.ax.get_ylabel() == f"amplitude [dB re 1 {unit}]"
+        assert ax.get_xlabel() == "frequency [kHz]" and ax.get_ylabel() == "input speed [rpm]"
+        guides = ax.get_lines()
+        assert len(guides) == 3 * len(orders) + sum(f <= 4e3 for f in results[1]["modes"])
+        for line in guides:
+            assert line.get_zorder() < mesh.get_zorder() and line.get_linewidth() <= 0.8 and line.get_linestyle() in ("--", ":"), line
+    studies.pyplot().close(fig)
+
+
+def test_studies_say_what_an_fmu_lacks(ev, user_pair, tmp_path, capsys):
+    for argv, expected in [
+        (["sensitivity", "--fmu", user_pair], "this study needs an FMU with a stage of two or more parallel paths ([[stage]] or [[planetary]] in its gear-train file); UserPair.fmu has none"),
+        (["compound-shafts", "--fmu", user_pair], "stage of two or more parallel paths"),
+        (["compound-shafts", "--fmu", fmu_path("PlanetarySet")], "this study needs an FMU with compound gears (two gears on one body joined by a [[shaft]]); PlanetarySet.fmu has none"),
+        (["coupling", "--fmu", user_pair], "this study needs an FMU with two meshes or more (the target and an excitation source); UserPair.fmu has mesh"),
+        (["coupling", "--fmu", ev, "--target", "G47"], "EvReducer.fmu has no mesh G47; its meshes: first_contact, second_contact"),
+        (["sweep", "--fmu", user_pair, "--signals", "wheel.dte"], "UserPair.fmu records no signal wheel.dte; its signals: mesh.dte, pinion_bearing.fx"),
+    ]:
+        code, _, err = run_command([*argv, "--out", str(tmp_path)], capsys)
+        assert code == 2 and expected in " ".join(err.split()) and "Traceback" not in err, (argv, err)
+    # A train of another kind with what a study needs: PlanetarySet's planets share its load,
+    # so the sensitivity study runs on its own bearings (kept isotropic, as the FMU requires in
+    # the carrier frame) and port shafts. Its planets sit equally spaced on one carrier with no
+    # error, so whatever the stiffnesses they share the load equally: S = 0.
+    table = studies.sensitivity(fmu_path("PlanetarySet"), progress=False)
+    assert list(table) == ["sun_bearing.kx+sun_bearing.ky", "ring_bearing.kx+ring_bearing.ky", "carrier_bearing.kx+carrier_bearing.ky", "input.shaft_k", "output.shaft_k"]
+    assert all(list(row) == ["set.planets"] and row["set.planets"] < 1e-6 for row in table.values()), table
+    # With a 20 um error on one planet's sun mesh the supports of the central members decide
+    # how much of it that planet takes; the port shafts, carrying the whole set's torque, do not.
+    table = studies.sensitivity(fmu_path("PlanetarySet"), base={"set.sun_planet[1].ste_mean": 20e-6}, progress=False)
+    assert min(table[k]["set.planets"] for k in table if "_bearing." in k) > 0.5, table
+    assert max(table[k]["set.planets"] for k in ("input.shaft_k", "output.shaft_k")) < 1e-6, table
