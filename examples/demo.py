@@ -1,5 +1,5 @@
-"""The main job: simulate the GearPair FMU (seed 003's first contact) with fmpy at its default
-operating point (6000 rpm, 158 N m at the motor, seed 003 Fig. 3.9) and report what a
+"""The main job: simulate the GearPair FMU (the first contact of [Nilsson 2013]) with fmpy at its default
+operating point (6000 rpm, 158 N m at the motor, [Nilsson 2013] Fig. 3.9) and report what a
 gear-whine study looks at first. Run by `cargo xtask demo`."""
 
 import pathlib

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DoubleInputSplit" guid="{c086f7e2-02d5-b216-fe86-17c40d46647f}" description="Double-input split-torque transmission (seed 001 Table 1): two speed-driven engines, torque-driven rotor" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DoubleInputSplit" guid="{c086f7e2-02d5-b216-fe86-17c40d46647f}" description="Double-input split-torque transmission ([Double-input split n.d.] Table 1): two speed-driven engines, torque-driven rotor" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DoubleInputSplit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -462,28 +462,28 @@
     <ScalarVariable name="output.speed" valueReference="137" description="speed of gear output" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split.load_sharing" valueReference="138" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split.load_sharing" valueReference="138" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split.load_sharing_period" valueReference="139" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split.load_sharing_period" valueReference="139" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence.load_sharing" valueReference="140" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence.load_sharing" valueReference="140" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence.load_sharing_period" valueReference="141" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence.load_sharing_period" valueReference="141" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split.load_sharing" valueReference="142" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split.load_sharing" valueReference="142" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split.load_sharing_period" valueReference="143" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split.load_sharing_period" valueReference="143" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence.load_sharing" valueReference="144" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence.load_sharing" valueReference="144" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence.load_sharing_period" valueReference="145" description="N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence.load_sharing_period" valueReference="145" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="mode[1].frequency" valueReference="146" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">

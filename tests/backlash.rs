@@ -1,4 +1,4 @@
-//! Backlash (seed 002): the dead-zone mesh force, contact loss and its jump phenomenon.
+//! Backlash ([Jin et al. 2018]): the dead-zone mesh force, contact loss and its jump phenomenon.
 
 mod common;
 

@@ -205,7 +205,7 @@ fn table_is_reproduced_at_its_positions_and_interpolated_between() {
     assert!((ste(0.7) - 0.5 * (e[3] + e[4])).abs() < 1e-20);
 }
 
-/// Torque blocks whose TE ripple grows with torque (as seed 003 Fig. 4.2 and 4.4).
+/// Torque blocks whose TE ripple grows with torque (as [Nilsson 2013] Fig. 4.2 and 4.4).
 fn torque_table() -> String {
     let mut csv = String::from("torque,position,stiffness,ste\n");
     for torque in [50.0, 100.0, 150.0, 200.0] {

@@ -1,4 +1,4 @@
-//! Face-gear meshes (seed 002): the ratio and its sense from the velocities at the pitch point,
+//! Face-gear meshes ([Jin et al. 2018]): the ratio and its sense from the velocities at the pitch point,
 //! the static tooth force along the tooth normal with its bearing reactions, the torsional
 //! natural frequencies against an independent eigen-solution, and the refusals.
 

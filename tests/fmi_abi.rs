@@ -193,7 +193,7 @@ fn bad_models_are_refused_at_exit_initialization_with_the_variable_named() {
 #[test]
 fn a_parametric_instability_ends_in_an_error_naming_time_and_mesh() {
     // Undamped, with a large stiffness ripple, the mesh excitation at twice a natural frequency
-    // drives the linear model without bound (seed 000's discussion of Mathieu-type systems).
+    // drives the linear model without bound ([Rashidi & Krantz 1992]'s discussion of Mathieu-type systems).
     let fmu = unpack("GearPair");
     let log = Log::default();
     let inst = Instance::new(&fmu, &log);

@@ -1,4 +1,4 @@
-//! Load sharing between parallel paths (seed 001 eq. 10-12) on DoubleInputSplit made purely
+//! Load sharing between parallel paths ([Double-input split n.d.] eq. 10-12) on DoubleInputSplit made purely
 //! torsional (rigid supports), against a static stiffness calculation written here.
 
 mod common;
@@ -116,7 +116,7 @@ fn an_error_in_one_path_gives_the_statically_predicted_share() {
 
 #[test]
 fn softer_compound_shafts_improve_the_load_sharing() {
-    // Seed 001 sec. 4.2 (Fig. 11): with an error in one path, lowering the torsional stiffness
+    // [Double-input split n.d.] sec. 4.2 (Fig. 11): with an error in one path, lowering the torsional stiffness
     // of the compound shafts moves Omega of the split stage towards 1.
     let mut omegas = Vec::new();
     for k in [1e7, 3e6, 1e6, 3e5] {

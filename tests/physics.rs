@@ -136,7 +136,7 @@ fn gears_on_one_body_share_its_translations_and_mass() {
 
 #[test]
 fn the_balance_beam_equalises_the_static_thrusts() {
-    // Seed 000: the pivoting beam balances the axial thrusts of the two helical meshes, and so
+    // [Rashidi & Krantz 1992]: the pivoting beam balances the axial thrusts of the two helical meshes, and so
     // their tooth forces, whatever the small differences of the paths.
     let mut train = preset("SplitTorque").unwrap();
     train.meshes[1].te_amplitude = 0.0;

@@ -193,7 +193,7 @@ fn sets_that_cannot_be_built_are_refused_with_the_reason() {
 }
 
 /// The natural frequencies and mode shapes of the example set from the model of Lin and Parker
-/// (J. Vib. Acoust. 121, 1999; seed 004 ref. 10), written here independently: every translation
+/// (J. Vib. Acoust. 121, 1999; [Su et al. 2019] ref. 10), written here independently: every translation
 /// in fixed x, y (the carrier at rest), rotations counter-clockwise, and for the flanks
 /// `sigma` (+1 when the sun drives, -1 when the ring does) the lines of action at
 /// psi_n -+ sigma alpha + 90 deg: delta_sn = d_s . (x_s - x_n) + r_s theta_s + r_p theta_n,

@@ -1,5 +1,5 @@
-"""Writes mesh.csv: a synthetic loaded-tooth-contact table for the first contact of seed 003
-(shared seeds, 003 sec. 3.3 and 4.1), shaped like its Fig. 3.10 and scaled to its ranges:
+"""Writes mesh.csv: a synthetic loaded-tooth-contact table for the first contact of [Nilsson 2013]
+(its sec. 3.3 and 4.1), shaped like its Fig. 3.10 and scaled to its ranges:
 50 positions per mesh cycle, one block per motor torque of its Fig. 3.9 (60, 102.5, 158 and
 165.5 N m), mean stiffness near 4.19e8 N/m with 2.3e7 N/m peak-to-peak, and an unloaded
 error whose peak-to-peak grows with torque from 0.12 to 0.68 um (Fig. 4.2). The TE column is
@@ -14,7 +14,7 @@ COS_BETA_B = math.cos(math.radians(30.0))
 TORQUES = [60.0, 102.5, 158.0, 165.5]
 TE_PP = {60.0: 0.12e-6, 102.5: 0.35e-6, 158.0: 0.62e-6, 165.5: 0.68e-6}
 
-rows = ["# synthetic stand-in for a seed-003 LDP table: see make_table.py", "torque,position,stiffness,ste"]
+rows = ["# synthetic stand-in for an LDP table of [Nilsson 2013]: see make_table.py", "torque,position,stiffness,ste"]
 for torque in TORQUES:
     force = torque / (R_B1 * COS_BETA_B)
     for i in range(50):

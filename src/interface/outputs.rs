@@ -156,14 +156,14 @@ static BEAM: [OutputRow; 2] = [
 static STAGE: [OutputRow; 2] = [
     row!(
         "load_sharing",
-        |_, _| "load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far (seed 001 eq. 10-12)".into(),
+        |_, _| "load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)".into(),
         Unit::One,
         None,
         |s, i| s.stage(i).coefficient()
     ),
     row!(
         "load_sharing_period",
-        |_, _| "N max(P_k) / sum max(P_k) over the last complete tooth period (seed 001 eq. 10)".into(),
+        |_, _| "N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)".into(),
         Unit::One,
         None,
         |s, i| s.stage(i).last_period()

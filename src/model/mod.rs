@@ -70,7 +70,7 @@ pub enum GearForm {
     External,
     /// On the inside of the rim: a ring gear.
     Internal,
-    /// On its face (seed 002), facing up or down along global z.
+    /// On its face ([Jin et al. 2018]), facing up or down along global z.
     Face(FaceSide),
 }
 
@@ -142,7 +142,7 @@ pub struct Shaft {
     pub damping_ratio: f64,
 }
 
-/// A torsional spring between two members while closed (seed 004 eq. 12).
+/// A torsional spring between two members while closed ([Su et al. 2019] eq. 12).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Clutch {
     pub name: String,
@@ -175,7 +175,7 @@ pub enum AngleValue {
 /// How the mesh stiffness varies over the mesh cycle.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Waveform {
-    /// Harmonics about the mean, N/m (seed 000: seven terms).
+    /// Harmonics about the mean, N/m ([Rashidi & Krantz 1992]: seven terms).
     Fourier { cos: Vec<f64>, sin: Vec<f64> },
     /// n and n + 1 pairs in contact from eps_alpha; the ratio of the two stiffnesses, or
     /// (n + 1) / n when None.
@@ -208,7 +208,7 @@ pub struct Mesh {
     pub k_mean: Option<f64>,
     pub waveform: Waveform,
     pub ste: Harmonics,
-    /// Path error te_amplitude sin(2 pi phi + te_phase) (seed 001), m and rad.
+    /// Path error te_amplitude sin(2 pi phi + te_phase) ([Double-input split n.d.]), m and rad.
     pub te_amplitude: f64,
     pub te_phase: f64,
     pub k_scale: f64,
@@ -249,7 +249,7 @@ impl Port {
     }
 }
 
-/// A pivoting balance beam coupling the axial motions of two bodies (seed 000 eq. 9).
+/// A pivoting balance beam coupling the axial motions of two bodies ([Rashidi & Krantz 1992] eq. 9).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Beam {
     pub name: String,
@@ -263,7 +263,7 @@ pub struct Beam {
     pub damping_ratio: f64,
 }
 
-/// Meshes that share one load (seed 001's load sharing); a planetary set adds one over its
+/// Meshes that share one load ([Double-input split n.d.]'s load sharing); a planetary set adds one over its
 /// sun meshes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Stage {
@@ -271,7 +271,7 @@ pub struct Stage {
     pub meshes: Vec<MeshId>,
 }
 
-/// A simple planetary set (seed 004): planets equally spaced on the pins of a carrier.
+/// A simple planetary set ([Su et al. 2019]): planets equally spaced on the pins of a carrier.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlanetarySet {
     pub name: String,

@@ -68,7 +68,7 @@ pub struct MeshState {
     pub contact: f64,
 }
 
-/// The dead zone of a mesh with backlash b (seed 002): the compression of the tooth spring for
+/// The dead zone of a mesh with backlash b ([Jin et al. 2018]): the compression of the tooth spring for
 /// an approach delta along the normal, and which flanks touch. With b = 0 it is delta itself.
 /// The viscous term c delta' (oil film and tooth damping) acts throughout, as in the classic
 /// backlash model of a gear pair, so the force stays continuous when the teeth part or meet

@@ -1,12 +1,12 @@
 //! Mesh excitation over one mesh cycle: the normal-plane mesh stiffness k(phi) and the static
 //! transmission error e(phi), phi the mesh phase in cycles. The waveforms:
-//! - Fourier series (seed 000 uses seven terms for both k and e);
+//! - Fourier series ([Rashidi & Krantz 1992] uses seven terms for both k and e);
 //! - rectangular wave between n and n + 1 tooth pairs in contact, from eps_alpha (spur);
 //! - total contact-line length in the plane of action, from eps_alpha and eps_beta (helical);
-//! - tables over the mesh cycle, one per torque, interpolated in torque (seed 003 sec. 3.3).
+//! - tables over the mesh cycle, one per torque, interpolated in torque ([Nilsson 2013] sec. 3.3).
 //!
 //! On top: the scales of a parameter study and a first-harmonic manufacturing/assembly error
-//! per path, te_amplitude sin(2 pi phi + te_phase) (seed 001).
+//! per path, te_amplitude sin(2 pi phi + te_phase) ([Double-input split n.d.]).
 
 use super::geometry::MeshGeometry;
 use crate::model::{Mesh, Waveform};

@@ -1,5 +1,5 @@
 //! Involute geometry of a cylindrical gear pair: transverse and base angles, radii, working
-//! pressure angle and contact ratios (ISO 21771 / ISO 6336-1 definitions; seed 003 sec. 2.2-2.3).
+//! pressure angle and contact ratios (ISO 21771 / ISO 6336-1 definitions; [Nilsson 2013] sec. 2.2-2.3).
 
 use crate::model::{Gear, GearForm};
 use crate::train::Hand;
@@ -15,7 +15,7 @@ pub fn transverse_pressure_angle(g: &Gear) -> f64 {
     (g.normal_pressure_angle.tan() / g.helix_angle.cos()).atan()
 }
 
-/// Transverse base radius r_b = (d/2) cos(alpha_t) (seed 003 eq. 2.5).
+/// Transverse base radius r_b = (d/2) cos(alpha_t) ([Nilsson 2013] eq. 2.5).
 pub fn base_radius(g: &Gear) -> f64 {
     0.5 * reference_diameter(g) * transverse_pressure_angle(g).cos()
 }

@@ -1,13 +1,13 @@
 //! Rigid-body kinematics of the train: the speed ratio and the sense of rotation of every
 //! member (the gears, then the carriers of the planetary sets).
 //!
-//! Every angle is measured positive in the member's own running direction (seeds 000, 001),
+//! Every angle is measured positive in the member's own running direction ([Rashidi & Krantz 1992], [Double-input split n.d.]),
 //! so a rigid rotation of the train is theta_m = ratio_m * Theta, with Theta the angle of the
 //! reference port node and all ratios >= 0 (a member held by a brake has ratio 0 and counts
 //! counter-clockwise). The speeds follow from linear constraints on the physical angular
 //! velocities w (counter-clockwise positive):
 //! - a shaft or closed clutch: w_a = w_b; a closed brake: w = 0;
-//! - an external mesh: z_a w_a + z_b w_b = 0, r_b,a theta_a = r_b,b theta_b (seed 003 eq. 2.14
+//! - an external mesh: z_a w_a + z_b w_b = 0, r_b,a theta_a = r_b,b theta_b ([Nilsson 2013] eq. 2.14
 //!   with zero TE); an internal one: z_a w_a - z_b w_b = 0;
 //! - a mesh of a planetary set the same in the frame of its carrier c: w - w_c in place of w
 //!   (Willis' equation);

@@ -4,7 +4,7 @@ use crate::physics::dynamics::MeshState;
 use crate::snapshot::Reader;
 
 /// Statistics of one mesh over the last communication step, sampled at every accepted
-/// internal step (DESIGN.md sec. 4: a master stepping at 1 ms still sees kHz mesh dynamics).
+/// internal step (so that a master stepping at 1 ms still sees kHz mesh dynamics: README, Interface, `<mesh>.dte_rms`, `.dte_pp`, `.force_max`).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct StepStatistics {
     t_last: f64,
@@ -97,7 +97,7 @@ impl StepStatistics {
     }
 }
 
-/// The load sharing of one stage (seed 001 eq. 10-12): over each tooth period the largest
+/// The load sharing of one stage ([Double-input split n.d.] eq. 10-12): over each tooth period the largest
 /// force of every mesh P_k,max; b = N max_k(P_k,max) / sum_k P_k,max; Omega = max over periods.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LoadSharing {

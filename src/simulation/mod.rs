@@ -31,7 +31,7 @@ const STEPS_PER_HARMONIC_PERIOD: f64 = 2.0;
 const MAX_JUMPS: usize = 200_000;
 /// A run is taken to grow without bound when a dynamic TE exceeds this many times the
 /// largest static TE (and 1 um): no gear pair survives that, and a linear model with
-/// parametric excitation can (seed 000, "Results and discussion").
+/// parametric excitation can ([Rashidi & Krantz 1992], "Results and discussion").
 const RUNAWAY_FACTOR: f64 = 1e3;
 /// A communication step that needs more internal steps than this is refused (it would run
 /// for minutes) rather than started.

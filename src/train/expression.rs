@@ -1,7 +1,7 @@
 //! Angles of a gear-train file given as a number or as an arithmetic expression of the train's
 //! design parameters (`[[parameter]]`), in degrees: `installation_angle_deg = "180 - alpha_p / 2"`
 //! (+, -, *, / and parentheses).
-//! This keeps a layout described by a few design angles (the shaft angles of seed 000 Table I)
+//! This keeps a layout described by a few design angles (the shaft angles of [Rashidi & Krantz 1992] Table I)
 //! a set of ordinary meshes, with those angles as FMU parameters.
 
 use serde::Deserialize;

@@ -42,19 +42,19 @@ pub struct Train {
     pub meshes: Vec<Mesh>,
     #[serde(rename = "port")]
     pub ports: Vec<Port>,
-    /// Balance beams coupling the axial motions of two bodies (seed 000 eq. 9).
+    /// Balance beams coupling the axial motions of two bodies ([Rashidi & Krantz 1992] eq. 9).
     #[serde(rename = "beam", default)]
     pub beams: Vec<Beam>,
-    /// Stages: meshes that share one load, for the load sharing coefficient (seed 001).
+    /// Stages: meshes that share one load, for the load sharing coefficient ([Double-input split n.d.]).
     #[serde(rename = "stage", default)]
     pub stages: Vec<Stage>,
-    /// Planetary gear sets (seed 004); each adds its planets, their meshes and its carrier.
+    /// Planetary gear sets ([Su et al. 2019]); each adds its planets, their meshes and its carrier.
     #[serde(rename = "planetary", default)]
     pub planetary_sets: Vec<PlanetarySet>,
-    /// Clutches: torsional connections that lock two members together when closed (seed 004).
+    /// Clutches: torsional connections that lock two members together when closed ([Su et al. 2019]).
     #[serde(rename = "clutch", default)]
     pub clutches: Vec<Clutch>,
-    /// Brakes: torsional connections that hold a member to the housing when closed (seed 004).
+    /// Brakes: torsional connections that hold a member to the housing when closed ([Su et al. 2019]).
     #[serde(rename = "brake", default)]
     pub brakes: Vec<Brake>,
 }
@@ -71,7 +71,7 @@ pub enum SetDriver {
     Ring,
 }
 
-/// A simple planetary set (seed 004): a sun and a ring gear of the train, `planets` equally
+/// A simple planetary set ([Su et al. 2019]): a sun and a ring gear of the train, `planets` equally
 /// spaced planets on the pins of a carrier. Reading the file adds the planets as gears
 /// `<name>.planet[n]`, their meshes as `<name>.sun_planet[n]` and `<name>.ring_planet[n]`, and a
 /// stage `<name>.planets` over the sun meshes; the carrier is a member named `carrier` that
@@ -107,7 +107,7 @@ pub struct PlanetarySet {
 }
 
 /// A clutch between two members (gears or carriers): a torsional spring k while closed,
-/// nothing while open (seed 004 eq. 12 treats a closed clutch pack torsionally only).
+/// nothing while open ([Su et al. 2019] eq. 12 treats a closed clutch pack torsionally only).
 #[derive(Debug, Clone, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Clutch {
@@ -138,7 +138,7 @@ fn yes() -> bool {
     true
 }
 
-/// A pivoting balance beam (seed 000 eq. 9): springs k_a, k_b from the axial motion of two
+/// A pivoting balance beam ([Rashidi & Krantz 1992] eq. 9): springs k_a, k_b from the axial motion of two
 /// bodies to the beam ends at +-arm, the beam held axially by k_pivot:
 /// V = k_a/2 (z_a - arm phi - z) ^2 + k_b/2 (z_b + arm phi - z)^2 + k_pivot/2 z^2.
 #[derive(Debug, Clone, Deserialize, PartialEq)]
@@ -151,7 +151,7 @@ pub struct Beam {
     pub k_a: f64,
     pub k_b: f64,
     pub k_pivot: f64,
-    /// Mass and tilt inertia of the beam (seed 000 neglects them; an explicit integrator
+    /// Mass and tilt inertia of the beam ([Rashidi & Krantz 1992] neglects them; an explicit integrator
     /// needs small positive ones).
     pub mass: f64,
     pub inertia: f64,
@@ -264,7 +264,7 @@ pub struct Gear {
     /// Polar moment of inertia, kg m^2; derived from the blank when omitted.
     #[serde(default)]
     pub inertia: Option<f64>,
-    /// A face gear (seed 002): teeth on its face, its axis global z, facing `down` (it lies
+    /// A face gear ([Jin et al. 2018]): teeth on its face, its axis global z, facing `down` (it lies
     /// above its pinion) or `up` (below).
     #[serde(default)]
     pub face: Option<FaceSide>,
@@ -324,7 +324,7 @@ pub struct Bearing {
     pub damping_ratio: f64,
 }
 
-/// A torsional spring between two gears on one shaft (the compound gears of seeds 000/001).
+/// A torsional spring between two gears on one shaft (the compound gears of [Rashidi & Krantz 1992] and [Double-input split n.d.]).
 #[derive(Debug, Clone, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Shaft {
@@ -340,7 +340,7 @@ pub struct Shaft {
 #[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum Waveform {
-    /// Fourier series `stiffness_cos`, `stiffness_sin` about the mean (seed 000: seven terms).
+    /// Fourier series `stiffness_cos`, `stiffness_sin` about the mean ([Rashidi & Krantz 1992]: seven terms).
     #[default]
     Fourier,
     /// Rectangular wave between n and n + 1 tooth pairs in contact, from eps_alpha (spur gears).
@@ -358,7 +358,7 @@ pub enum TableTe {
     /// The unloaded static TE e(phi) (geometric errors and modifications).
     #[default]
     Unloaded,
-    /// The loaded static TE of a loaded-tooth-contact program (seed 003's LDP), which holds the
+    /// The loaded static TE of a loaded-tooth-contact program ([Nilsson 2013]'s LDP), which holds the
     /// tooth deflection F/k(phi) at the table's torque besides the unloaded error.
     Loaded,
 }
@@ -407,7 +407,7 @@ pub struct Mesh {
     pub ste_cos: Vec<f64>,
     #[serde(default)]
     pub ste_sin: Vec<f64>,
-    /// Manufacturing/assembly error of this path (seed 001): te_amplitude sin(2 pi phi + te_phase), m.
+    /// Manufacturing/assembly error of this path ([Double-input split n.d.]): te_amplitude sin(2 pi phi + te_phase), m.
     #[serde(default)]
     pub te_amplitude: f64,
     #[serde(default)]
@@ -428,7 +428,7 @@ pub struct Mesh {
     pub phase_deg: Angle,
     #[serde(default)]
     pub line_of_action: LineOfAction,
-    /// Clearance between the flanks along the tooth normal, m (seed 002's b): the tooth spring
+    /// Clearance between the flanks along the tooth normal, m ([Jin et al. 2018]'s b): the tooth spring
     /// carries no force while the approach delta lies in (-backlash, 0) and the back flanks
     /// touch beyond it. 0: the teeth never part (the linear model).
     #[serde(default)]
@@ -443,7 +443,7 @@ pub enum LineOfAction {
     #[default]
     PressureAngle,
     /// Perpendicular to the centre line, the pressure angle left out: the simplification of
-    /// seed 000 eq. 5-6, under which mirror-image paths load their gears alike.
+    /// [Rashidi & Krantz 1992] eq. 5-6, under which mirror-image paths load their gears alike.
     Tangential,
 }
 

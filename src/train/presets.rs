@@ -1,4 +1,4 @@
-//! Built-in presets: gear-train files embedded in the binary, one per seed system.
+//! Built-in presets: gear-train files embedded in the binary, one per system of a source paper (docs/references.md).
 
 use super::Train;
 

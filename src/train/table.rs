@@ -1,5 +1,5 @@
 //! Tabulated mesh excitation: stiffness and static TE at positions over the mesh cycle, one
-//! block per torque, as a loaded-tooth-contact program writes them (seed 003 sec. 3.3: LDP
+//! block per torque, as a loaded-tooth-contact program writes them ([Nilsson 2013] sec. 3.3: LDP
 //! results at 50 positions per mesh cycle, one table per torque).
 //!
 //! CSV, `#` starts a comment, a header line names the columns:

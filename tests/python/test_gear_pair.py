@@ -101,7 +101,7 @@ def test_speed_ratio_at_steady_state(gear_pair, method):
 def independent_modes(p):
     """Natural frequencies of the mean-stiffness model assembled here from the FMU's
     parameters: pinion and wheel with rotation and x, y, z on their bearings, the output port
-    node, the input shaft grounded by the prescribed speed (DESIGN.md sec. 3)."""
+    node, the input shaft grounded by the prescribed speed (docs/gear-train-file.md, [[port]]: a speed-driven port takes no inertia)."""
     r_b, beta_b, alpha_t = geometry(p)
     # coordinates: 0 theta_p, 1-3 xyz_p, 4 theta_w, 5-7 xyz_w, 8 theta_out
     mass = np.array(

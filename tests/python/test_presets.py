@@ -1,5 +1,5 @@
-"""Every preset through real masters, and the trends of the seed papers: torque balance and
-kinematics, seed 000's shaft-angle and mesh-phase studies (Tables I and II), seed 003's mesh
+"""Every preset through real masters, and the trends of the source papers (docs/references.md): torque balance and
+kinematics, [Rashidi & Krantz 1992]'s shaft-angle and mesh-phase studies (Tables I and II), [Nilsson 2013]'s mesh
 frequencies in the DTE spectrum."""
 
 import math
@@ -108,7 +108,7 @@ def test_torque_balance_and_kinematics_at_steady_state(name):
 
 def split_torque_orbits(start_values, duration=0.04):
     """Maximum lateral orbit radius of every shaft and maximum dynamic TE (about its mean) of
-    every mesh over the last half of a run, as seed 000 Tables I and II report them."""
+    every mesh over the last half of a run, as [Rashidi & Krantz 1992] Tables I and II report them."""
     path = fmu_path("SplitTorque")
     bodies = ["compound_1_helix", "compound_2_helix", "pinion", "bull"]
     meshes = ["pinion_compound_1", "pinion_compound_2", "compound_1_bull", "compound_2_bull"]
@@ -130,7 +130,7 @@ TABLE_I = [(93.7, 50.0, 120.0), (68.2, 57.3, 166.2), (61.1, 57.8, 180.0)]
 TABLE_II = [0.0, 3.6, 36.0, 90.0, 180.0]
 
 
-def test_seed_000_shaft_angles_and_mesh_phase():
+def test_rashidi_krantz_shaft_angles_and_mesh_phase():
     rows = []
     pinion = []
     for a1, a2, ap in TABLE_I:
@@ -142,9 +142,9 @@ def test_seed_000_shaft_angles_and_mesh_phase():
         orbit, axial, dte = split_torque_orbits({"mesh_phase_difference": phase})
         phase_pinion.append(orbit["pinion"])
         rows.append(("II", f"mesh phase difference {phase}", orbit, axial, dte))
-    report = ROOT / "build" / "seed000_tables.txt"
+    report = ROOT / "build" / "SplitTorque_tables_I_II.txt"
     with report.open("w") as f:
-        f.write("SplitTorque against seed 000 Tables I and II (orbit radii and DTE in m; the paper's are dimensionless)\n")
+        f.write("SplitTorque against [Rashidi & Krantz 1992] Tables I and II (orbit radii and DTE in m; the paper's are dimensionless)\n")
         f.write("table | case | orbit c1 c2 pinion bull | axial p-p c1 c2 pinion | max DTE p-c1 p-c2 c1-bull c2-bull\n")
         for table, case, orbit, axial, dte in rows:
             f.write(f"{table} | {case} | " + " ".join(f"{v:.3e}" for v in orbit.values()) + " | "
@@ -157,7 +157,7 @@ def test_seed_000_shaft_angles_and_mesh_phase():
 
 
 @pytest.mark.parametrize("rpm", [3000.0, 6000.0, 9000.0])
-def test_seed_003_dte_spectrum_peaks_at_the_mesh_frequencies(rpm):
+def test_nilsson_dte_spectrum_peaks_at_the_mesh_frequencies(rpm):
     step = 5e-5
     slave = Slave(fmu_path("EvReducer"))
     slave.initialize({"input.speed": rpm * math.pi / 30, "output.torque": -1530.5})
@@ -220,8 +220,8 @@ def test_planetary_example_through_fmpy_and_libcosimpy():
 
 
 
-def test_seed_002_stiffer_compound_shafts_unbalance_the_split_and_confluence_stages():
-    # Seed 002 sec. 4.2, Fig. 5: as the compound gear shafts K_ijsjh stiffen, the split-torque
+def test_jin_stiffer_compound_shafts_unbalance_the_split_and_confluence_stages():
+    # [Jin et al. 2018] sec. 4.2, Fig. 5: as the compound gear shafts K_ijsjh stiffen, the split-torque
     # and confluence stages share their load worse. Their load sharing comes from the lateral
     # micro-displacements of the gear centres (the two sides turn alike but are mirrored in
     # layout); a stiffer shaft leaves less torsional give to even them out. A compound gear passes
@@ -229,16 +229,16 @@ def test_seed_002_stiffer_compound_shafts_unbalance_the_split_and_confluence_sta
     stiffnesses = [5e4, 2e5, 1e6, 2e6]
     fmu = fmu_path("FaceGearSplit")
     rows = studies.compound_shaft_study(fmu, stiffnesses, progress=False)
-    # The seed also finds the input stage improving; here it does not (see the note in the
-    # preset file): the same load-proportional mismatch over a stiffer loop. What the seed gives
+    # [Jin et al. 2018] also finds the input stage improving; here it does not (see the note in the
+    # preset file): the same load-proportional mismatch over a stiffer loop. What [Jin et al. 2018] gives
     # as the cause, the flexibility of the split-torque shafts K_ifp, does even it out.
     stiff_compound = {s: 2e6 for s in studies.FGS_COMPOUND_SHAFTS}
     soft, _ = studies.stage_shares(fmu, {**stiff_compound, **{s: 5e4 for s in studies.FGS_SPLIT_SHAFTS}}, stop_time=0.0)
     stiff, _ = studies.stage_shares(fmu, {**stiff_compound, **{s: 5e6 for s in studies.FGS_SPLIT_SHAFTS}}, stop_time=0.0)
-    report = ROOT / "build" / "seed002_load_sharing.txt"
+    report = ROOT / "build" / "FaceGearSplit_load_sharing.txt"
     stages = list(rows[stiffnesses[0]][0])
     with report.open("w") as f:
-        f.write("FaceGearSplit against seed 002 Fig. 5: load sharing N max F / sum F per stage (static start | mean over 0.03-0.06 s)\n")
+        f.write("FaceGearSplit against [Jin et al. 2018] Fig. 5: load sharing N max F / sum F per stage (static start | mean over 0.03-0.06 s)\n")
         f.write("compound shaft k (N m/rad)  " + "  ".join(f"{s:>22}" for s in stages) + "\n")
         for k, (static, mean) in rows.items():
             f.write(f"{k:26.3g}  " + "  ".join(f"{static[s]:10.5f} | {mean[s]:9.5f}" for s in stages) + "\n")

@@ -2,7 +2,7 @@
 mesh waveforms, assembled in numpy from the FMU's gear-train file (topology, resources/train.toml)
 and its parameters (the numbers: start values in modelDescription.xml, derived ones read from an
 instance), integrated with scipy's
-solve_ivp (DOP853). Written from the equations (DESIGN.md sec. 3; seed 000 eq. 4-8, seed 001
+solve_ivp (DOP853). Written from the equations (the README's equation of motion, What it is; [Rashidi & Krantz 1992] eq. 4-8, [Double-input split n.d.]
 eq. 5), not from the Rust code. `cargo xtask bench` times it beside the native run.
 
     python scipy_peer.py FMU DURATION RTOL

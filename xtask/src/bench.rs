@@ -7,7 +7,7 @@
 //! (its stepping loop, and `simulate_fmu` whole), the scipy DOP853 peer
 //! (xtask/scripts/scipy_peer.py) at the same accuracy, cost per simulated second and per internal
 //! step per coordinate (scaling), the ode_solvers crate's Dopri5 on the same equations, the
-//! seed 003 sweep (EvReducer at 120 speeds on both cores) and the resident-size growth of live
+//! [Nilsson 2013] sweep (EvReducer at 120 speeds on both cores) and the resident-size growth of live
 //! instances and FMU states. `--smoke` runs everything short, for CI: numbers, not targets.
 
 use crate::{package, setup};
@@ -193,7 +193,7 @@ fn scipy_at_equal_accuracy(
     Ok(None)
 }
 
-/// Motor torque of seed 003 Fig. 3.9 at a speed, N m (linear between its points).
+/// Motor torque of [Nilsson 2013] Fig. 3.9 at a speed, N m (linear between its points).
 fn motor_torque(rpm: f64) -> f64 {
     const CURVE: [(f64, f64); 4] = [(100.0, 165.5), (6000.0, 158.0), (9000.0, 102.5), (12000.0, 60.0)];
     let i = CURVE.iter().position(|&(r, _)| r >= rpm).unwrap_or(CURVE.len() - 1).max(1);
@@ -201,7 +201,7 @@ fn motor_torque(rpm: f64) -> f64 {
     t0 + (t1 - t0) * (rpm - r0) / (r1 - r0)
 }
 
-/// The seed 003 sweep: EvReducer at the motor curve, each point on its own instance, spread
+/// The [Nilsson 2013] sweep: EvReducer at the motor curve, each point on its own instance, spread
 /// over two threads. Returns the wall time.
 fn sweep(points: usize, duration: f64) -> f64 {
     let base = preset("EvReducer");
@@ -377,7 +377,7 @@ pub fn bench(args: &[String]) -> Result<(), String> {
     }
     let wall = sweep(sizes.sweep_points, sizes.sweep_duration);
     println!(
-        "\nseed 003 sweep: EvReducer at {} speeds, 100-12000 rpm on the motor curve, {} s each, 2 threads: {wall:.2} s wall (seed 003's FE approach: 4,900 s per point)",
+        "\n[Nilsson 2013] sweep: EvReducer at {} speeds, 100-12000 rpm on the motor curve, {} s each, 2 threads: {wall:.2} s wall ([Nilsson 2013]'s FE approach: 4,900 s per point)",
         sizes.sweep_points, sizes.sweep_duration
     );
     // The first second against 100 s, and 50 s against 100 s: a difference that shrinks with

@@ -299,19 +299,19 @@ the rotation of each torque-driven port's node and the tilt and translation of b
 u = q &minus; r &Theta; from the rigid-body rotation &Theta; of the train (r: the speed ratios), so the transmission error keeps its precision however far the train turns:</p>\n\
 <pre>M u'' + C u' + (K0 + &Sigma;<sub>i</sub> k<sub>i</sub>(&phi;<sub>i</sub>) v<sub>i</sub> v<sub>i</sub><sup>T</sup>) u = f &minus; M r &Theta;'' + &Sigma;<sub>i</sub> v<sub>i</sub> (k<sub>i</sub> e<sub>i</sub> + c<sub>i</sub> e<sub>i</sub>')</pre>\n\
 <ul>\n\
-<li>M diagonal: masses and inertias; K0, C0: bearings (springs from a body to the housing, seed 000 eq. 7), shafts (torsional springs, eq. 8), balance beams (eq. 9), port shafts; proportional element damping c = 2 &zeta; &radic;(k m).</li>\n\
-<li>Mesh i: deflection along the tooth normal &delta;<sub>i</sub> = v<sub>i</sub><sup>T</sup> u &minus; e<sub>i</sub>(&phi;<sub>i</sub>), tooth force F<sub>i</sub> = k<sub>i</sub>(&phi;<sub>i</sub>) &delta;<sub>i</sub> + c<sub>i</sub> &delta;<sub>i</sub>' (seed 000 eq. 4-6, seed 001 eq. 5); \
+<li>M diagonal: masses and inertias; K0, C0: bearings (springs from a body to the housing, [Rashidi & Krantz 1992] eq. 7), shafts (torsional springs, eq. 8), balance beams (eq. 9), port shafts; proportional element damping c = 2 &zeta; &radic;(k m).</li>\n\
+<li>Mesh i: deflection along the tooth normal &delta;<sub>i</sub> = v<sub>i</sub><sup>T</sup> u &minus; e<sub>i</sub>(&phi;<sub>i</sub>), tooth force F<sub>i</sub> = k<sub>i</sub>(&phi;<sub>i</sub>) &delta;<sub>i</sub> + c<sub>i</sub> &delta;<sub>i</sub>' ([Rashidi & Krantz 1992] eq. 4-6, [Double-input split n.d.] eq. 5); \
 with backlash b the spring term is k<sub>i</sub> f(&delta;<sub>i</sub>), f = &delta; (driving flanks), 0 (apart), &delta; + b (back flanks), reported by <code>contact</code>; \
 v<sub>i</sub> holds the base radii (rotations), the line of action turned by the working pressure angle (translations) and the base helix angle (axial). \
 The mesh phase &phi;<sub>i</sub> = z<sub>a</sub> &theta;<sub>a</sub> / 2&pi; follows the driving gear's angle.</li>\n\
 <li>Mesh stiffness k(&phi;): mean from the file or ISO 6336-1 method B, shaped as a Fourier series, a rectangular single/double-contact wave, the length of the contact lines, or a table per torque; \
 static transmission error e(&phi;) = mean + ripple + path error te_amplitude sin(2&pi;&phi; + te_phase).</li>\n\
 <li>Outputs: dynamic transmission error <code>dte</code> = v<sup>T</sup> u (the relative displacement along the tooth normal), static TE <code>ste</code>, tooth force, bearing forces, gear speeds and translations; \
-load sharing &Omega; = N max P<sub>k</sub> / &Sigma; max P<sub>k</sub> of each stage (seed 001 eq. 10-12).</li>\n\
+load sharing &Omega; = N max P<sub>k</sub> / &Sigma; max P<sub>k</sub> of each stage ([Double-input split n.d.] eq. 10-12).</li>\n\
 <li>Natural modes of the mean-stiffness system: K<sub>mean</sub> &phi; = &omega;<sup>2</sup> M &phi;; <code>mode[n].torsional/lateral/axial</code> split its kinetic energy by kind of motion, \
 <code>mode[n].mesh_strain/bearing_strain</code> its strain energy by kind of spring, <code>mode[n].part</code> names the part that moves most.</li>\n\
 <li>Planetary sets: the translations of a set's bodies (sun, ring, carrier, planets on their pins) are taken in the frame of its carrier, which turns at the rigid-body rate &Omega; = w<sub>c</sub> &Theta;'; there the meshes' lines of action stand still, and each body of mass m at place p feels m (2 &Omega; J x' + &Omega;' J x &minus; &Omega;<sup>2</sup> (p + x)) on the right (Coriolis, Euler, centrifugal; J the quarter turn), the carrier the stiffness &Omega;<sup>2</sup> &Sigma; m<sub>p</sub> R<sub>c</sub><sup>2</sup> of the pins turning the planets' centrifugal loads. A planet mesh's phase follows the sun or ring against the carrier, z s (&phi; &minus; &phi;<sub>c</sub>) / 2&pi;, shifted by the planet's place. Speeds follow from Willis' equation z<sub>s</sub> (w<sub>s</sub> &minus; w<sub>c</sub>) = &minus;z<sub>r</sub> (w<sub>r</sub> &minus; w<sub>c</sub>) with the closed clutches and brakes (torsional springs between members, or to the housing).</li>\n\
-<li>Face-gear meshes (seed 002): a spur pinion whose axis lies in the plane drives a face gear whose axis is z and meets the pinion's; the tooth normal lies in the pinion's transverse plane at the pressure angle &alpha; from the common tangent, n = cos &alpha; t + sin &alpha; e<sub>z</sub> (toward the face gear), so the mesh couples both rotations (base radii r cos &alpha;, r<sub>f</sub> = m z<sub>f</sub> / 2), the lateral translations along t and the axial ones; z<sub>f</sub> w<sub>f</sub> = z<sub>p</sub> w<sub>p</sub> with the senses of the pitch-point velocity.</li>\n\
+<li>Face-gear meshes ([Jin et al. 2018]): a spur pinion whose axis lies in the plane drives a face gear whose axis is z and meets the pinion's; the tooth normal lies in the pinion's transverse plane at the pressure angle &alpha; from the common tangent, n = cos &alpha; t + sin &alpha; e<sub>z</sub> (toward the face gear), so the mesh couples both rotations (base radii r cos &alpha;, r<sub>f</sub> = m z<sub>f</sub> / 2), the lateral translations along t and the axial ones; z<sub>f</sub> w<sub>f</sub> = z<sub>p</sub> w<sub>p</sub> with the senses of the pitch-point velocity.</li>\n\
 <li>Integration (<code>solver.method</code>): 1 Dormand-Prince 5(4), explicit; 2 TR-BDF2, implicit and L-stable, for very stiff bearings; both error-controlled (<code>solver.tolerance</code>); internal steps stop at every jump of a rectangular wave.</li>\n\
 </ul>\n";
 
@@ -343,7 +343,7 @@ pub fn documentation(model: &Model, equations: &Equations, variables: &[Variable
          <h2>Variables</h2>\n<p>SI units at the interface; display units for people.</p>\n\
          <table>\n<tr><th>variable</th><th>value reference</th><th>causality</th><th>unit</th><th>display unit</th><th>meaning</th></tr>\n{rows}</table>\n\
          <h2>Sources of the numbers</h2>\n<p>The gear-train file of this FMU (<code>resources/{TRAIN_FILE}</code>); the comment beside each number gives its source \
-         (a seed paper and its section or equation) or says that it was chosen, and why.</p>\n<pre>{text}</pre>\n\
+         (a source paper by its key, such as [Nilsson 2013], and its section or equation) or says that it was chosen, and why.</p>\n<pre>{text}</pre>\n\
          </body>\n</html>\n",
         name = escape(&model.name),
         description = escape(&model.description),

@@ -179,7 +179,7 @@ static TABLES: &[Table] = &[
             key("ste_mean", NUMBER, "0", "static transmission error along the tooth normal: its mean"),
             key("ste_cos", "list of numbers", "[]", "static TE harmonics (cosine)"),
             key("ste_sin", "list of numbers", "[]", "static TE harmonics (sine)"),
-            key("te_amplitude", NUMBER, "0", "path error te_amplitude sin(2 pi phi + te_phase), seed 001's manufacturing error of one path"),
+            key("te_amplitude", NUMBER, "0", "path error te_amplitude sin(2 pi phi + te_phase), the manufacturing error of one path in [Double-input split n.d.]"),
             key("te_phase_deg", NUMBER, "0", "its phase (360 = one mesh cycle)"),
             key("k_scale", NUMBER, "1", "study scale of the whole stiffness"),
             key("ripple_scale", NUMBER, "1", "study scale of the stiffness ripple about its mean"),
@@ -208,7 +208,7 @@ static TABLES: &[Table] = &[
     },
     Table {
         heading: "[[beam]]",
-        meaning: "A pivoting balance beam (seed 000 eq. 9): springs k_a, k_b from the axial motions of two bodies to the beam ends at +-arm, the beam held axially by k_pivot.",
+        meaning: "A pivoting balance beam ([Rashidi & Krantz 1992] eq. 9): springs k_a, k_b from the axial motions of two bodies to the beam ends at +-arm, the beam held axially by k_pivot.",
         probe: "[[beam]]\n",
         descriptions: || infos(&catalogue::BEAM),
         keys: &[
@@ -225,14 +225,14 @@ static TABLES: &[Table] = &[
     },
     Table {
         heading: "[[stage]]",
-        meaning: "Meshes that share one load (a split or confluence stage): <stage>.load_sharing reports seed 001's Omega.",
+        meaning: "Meshes that share one load (a split or confluence stage): <stage>.load_sharing reports the Omega of [Double-input split n.d.].",
         probe: "[[stage]]\n",
         descriptions: Vec::new,
         keys: &[key("name", TEXT, REQUIRED, "the stage's name"), key("meshes", "list of strings", REQUIRED, "two meshes or more with one tooth period")],
     },
     Table {
         heading: "[[planetary]]",
-        meaning: "A simple planetary set (seed 004): planets equally spaced on the pins of a carrier. It adds the gears <set>.planet[n], the meshes <set>.sun_planet[n] and <set>.ring_planet[n], and the stage <set>.planets.",
+        meaning: "A simple planetary set ([Su et al. 2019]): planets equally spaced on the pins of a carrier. It adds the gears <set>.planet[n], the meshes <set>.sun_planet[n] and <set>.ring_planet[n], and the stage <set>.planets.",
         probe: "[[planetary]]\n",
         descriptions: || catalogue::SET.iter().chain(&catalogue::CARRIER).map(Field::info).collect(),
         keys: &[
@@ -254,7 +254,7 @@ static TABLES: &[Table] = &[
     },
     Table {
         heading: "[[clutch]]",
-        meaning: "A torsional spring between two coaxial members while closed (seed 004 eq. 12).",
+        meaning: "A torsional spring between two coaxial members while closed ([Su et al. 2019] eq. 12).",
         probe: "[[clutch]]\n",
         descriptions: || infos(&catalogue::CLUTCH),
         keys: &[

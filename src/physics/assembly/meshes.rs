@@ -1,4 +1,4 @@
-//! Meshes as rank-one elements along the tooth normal (seed 000 eq. 4-6, seed 001 eq. 5): the
+//! Meshes as rank-one elements along the tooth normal ([Rashidi & Krantz 1992] eq. 4-6, [Double-input split n.d.] eq. 5): the
 //! mesh deflection delta = v^T u - e(phi), with the mesh phase phi following the bodies' angles;
 //! a planetary set's meshes in the frame of its carrier, where its planets stand still.
 

@@ -1,4 +1,4 @@
-//! Assembly of the equations of motion (the common form of seeds 000-004):
+//! Assembly of the equations of motion (the common form of the five source papers of docs/references.md):
 //!
 //!   M u'' + C0 u' + K0 u + sum_i v_i [k_i(phi_i) (v_i^T u - e_i) + c_i (v_i^T u' - e_i')]
 //!       = f_ports - M r Theta''

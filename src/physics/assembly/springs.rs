@@ -1,7 +1,7 @@
-//! The constant springs and dampers of K0 and C0: bearings (seed 000 eq. 7), planet pins,
-//! balance beams (seed 000 eq. 9), shafts and closed clutches and brakes (seed 000 eq. 8,
-//! seed 004 eq. 12), port shafts. Damping is proportional per element, c = 2 zeta sqrt(k m)
-//! (seed 000; its text garbles the formula).
+//! The constant springs and dampers of K0 and C0: bearings ([Rashidi & Krantz 1992] eq. 7), planet pins,
+//! balance beams ([Rashidi & Krantz 1992] eq. 9), shafts and closed clutches and brakes ([Rashidi & Krantz 1992] eq. 8,
+//! [Su et al. 2019] eq. 12), port shafts. Damping is proportional per element, c = 2 zeta sqrt(k m)
+//! ([Rashidi & Krantz 1992]; its text garbles the formula).
 
 use super::coordinates::Axis;
 use super::{add_rank_one, add_spring, element_damping, Builder};
@@ -146,7 +146,7 @@ impl Builder<'_> {
         }
     }
 
-    /// Balance beams (seed 000 eq. 9): z_a - arm phi - z, z_b + arm phi - z, and z itself.
+    /// Balance beams ([Rashidi & Krantz 1992] eq. 9): z_a - arm phi - z, z_b + arm phi - z, and z itself.
     pub(super) fn beams(&mut self) {
         for (beam, &(tilt, axial)) in self.model.beams.values().zip(&self.coordinates.beam_dofs) {
             let z_of = |g: usize| self.coordinates.member_dofs[g].translation[Axis::Z as usize].expect("a beam gives its bodies an axial coordinate");

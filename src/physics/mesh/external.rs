@@ -1,6 +1,6 @@
 //! An external cylindrical pair, spur or helical: the gears turn opposite ways, the line of
-//! action is tangent to both base circles at the working pressure angle (seed 000 eq. 4-6,
-//! seed 001 eq. 2-5).
+//! action is tangent to both base circles at the working pressure angle ([Rashidi & Krantz 1992] eq. 4-6,
+//! [Double-input split n.d.] eq. 2-5).
 
 use super::{KindPhysics, NormalFrame};
 use crate::model::{Gear, Mesh, Model};

@@ -1,4 +1,4 @@
-//! An orthogonal face-gear mesh (seed 002): a spur pinion whose axis lies in the global
+//! An orthogonal face-gear mesh ([Jin et al. 2018]): a spur pinion whose axis lies in the global
 //! xy-plane (`axis_deg`) drives a face gear whose axis is global z, above (`face = "down"`) or
 //! below (`"up"`) it. At the pitch point, at the face gear's pitch radius r_f = m z_f / 2, the
 //! face gear moves with the pinion's pitch circle (r_p = m z_p / 2): the tooth normal lies in
@@ -86,7 +86,7 @@ impl KindPhysics for Face {
         self.side.above() * (psi - self.pinion_axis).cos().signum()
     }
 
-    /// Seed 002 eq. 2 (its F_mx, F_mz on the pinion): along the pinion's surface motion at the
+    /// [Jin et al. 2018] eq. 2 (its F_mx, F_mz on the pinion): along the pinion's surface motion at the
     /// pitch point, t = s h (e_a x e_z), h = +1 when the face gear lies above the pinion, tilted by
     /// alpha_n toward h e_z, which pushes the two apart.
     fn tooth_normal(&self, frame: &NormalFrame) -> [f64; 3] {
