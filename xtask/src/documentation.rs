@@ -7,10 +7,13 @@ use geartrain::interface::{Causality, Variable};
 use geartrain::model::{GearForm, Member, MemberId, Model};
 use geartrain::physics::geometry::reference_diameter;
 use geartrain::simulation::Equations;
+use geartrain::units::shortest;
+
+use crate::side_view;
 use geartrain::train::Drive;
 use std::fmt::Write;
 
-fn escape(s: &str) -> String {
+pub fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
@@ -79,8 +82,7 @@ fn member_radius(model: &Model, equations: &Equations, member: MemberId) -> f64 
 
 /// The schematic: pitch circles at their centres, each mesh as a line between centres marked at
 /// the pitch point, bearings as hatched grounds, ports as arrows; every element named.
-fn schematic(model: &Model, equations: &Equations) -> String {
-    let centres = member_centres(model, equations);
+fn schematic(model: &Model, equations: &Equations, centres: &[[f64; 2]]) -> String {
     let radius: Vec<f64> = model.members().map(|m| member_radius(model, equations, m)).collect();
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
     for (c, r) in centres.iter().zip(&radius) {
@@ -317,6 +319,7 @@ load sharing &Omega; = N max P<sub>k</sub> / &Sigma; max P<sub>k</sub> of each s
 
 /// documentation/index.html.
 pub fn documentation(model: &Model, equations: &Equations, variables: &[Variable], train_text: &str) -> String {
+    let centres = member_centres(model, equations);
     let mut rows = String::new();
     for (vr, v) in variables.iter().enumerate() {
         let causality = match v.causality {
@@ -325,10 +328,14 @@ pub fn documentation(model: &Model, equations: &Equations, variables: &[Variable
             Causality::Input => "input",
             Causality::Output => "output",
         };
+        let number = |x: f64| if x.is_finite() { shortest(x) } else { String::new() };
         let _ = writeln!(
             rows,
-            "<tr><td><code>{}</code></td><td>{vr}</td><td>{causality}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            "<tr><td><code>{}</code></td><td>{vr}</td><td>{causality}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
             escape(&v.name),
+            v.start.map_or(String::new(), number),
+            number(v.bound.0),
+            number(v.bound.1),
             v.unit.name().unwrap_or("1"),
             v.display_unit.unwrap_or(""),
             escape(&v.description)
@@ -338,17 +345,70 @@ pub fn documentation(model: &Model, equations: &Equations, variables: &[Variable
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>{name}</title>\n\
          <style>body{{font-family:sans-serif;max-width:70em;margin:auto}} td,th{{border-bottom:1px solid #ddd;padding:2px 6px;text-align:left}} pre{{background:#f6f6f6;padding:8px;overflow-x:auto}}</style></head>\n\
          <body>\n<h1>{name}</h1>\n<p>{description}</p>\n\
-         <h2>Schematic</h2>\n{svg}{connections}\
+         <h2>Schematic</h2>\n{svg}{connections}{side}\
          {EQUATIONS}\
-         <h2>Variables</h2>\n<p>SI units at the interface; display units for people.</p>\n\
-         <table>\n<tr><th>variable</th><th>value reference</th><th>causality</th><th>unit</th><th>display unit</th><th>meaning</th></tr>\n{rows}</table>\n\
+         <h2>Variables</h2>\n<p>SI units at the interface (start, min and max in them); display units for people. A calculated parameter is derived from the others: the FMU reports it after fmi2EnterInitializationMode.</p>\n\
+         <table>\n<tr><th>variable</th><th>value reference</th><th>causality</th><th>start</th><th>min</th><th>max</th><th>unit</th><th>display unit</th><th>meaning</th></tr>\n{rows}</table>\n\
          <h2>Sources of the numbers</h2>\n<p>The gear-train file of this FMU (<code>resources/{TRAIN_FILE}</code>); the comment beside each number gives its source \
          (a source paper by its key, such as [Nilsson 2013], and its section or equation) or says that it was chosen, and why.</p>\n<pre>{text}</pre>\n\
          </body>\n</html>\n",
         name = escape(&model.name),
         description = escape(&model.description),
-        svg = schematic(model, equations),
+        svg = schematic(model, equations, &centres),
+        side = if side_view::wanted(model, &centres) {
+            format!("<h2>Side view</h2>\n<p>The axes from the side: members on one axis in a row, meshing gears in one column.</p>\n{}", side_view::side_view(model, equations, &centres))
+        } else {
+            String::new()
+        },
         connections = connections(model),
         text = escape(train_text),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use geartrain::component::Component;
+
+    fn page(model: Model) -> (Model, String) {
+        let mut component = Component::new(model).unwrap();
+        let equations = component.equations().unwrap().clone();
+        let html = documentation(component.model(), &equations, component.variables(), "");
+        (component.model().clone(), html)
+    }
+
+    #[test]
+    fn every_variable_row_shows_its_start_and_bounds() {
+        let (_, html) = page(Model::preset("GearPair").unwrap());
+        let component = Component::new(Model::preset("GearPair").unwrap()).unwrap();
+        for v in component.variables() {
+            let row = html.lines().find(|l| l.starts_with(&format!("<tr><td><code>{}</code>", escape(&v.name)))).unwrap_or_else(|| panic!("{} has a row", v.name));
+            let start = v.start.map_or(String::new(), shortest);
+            assert!(row.contains(&format!("<td>{start}</td><td>{}</td><td>{}</td>", shortest(v.bound.0), shortest(v.bound.1))), "{row}");
+        }
+    }
+
+    #[test]
+    fn coaxial_trains_get_a_side_view_naming_each_member_once() {
+        for name in geartrain::train::PRESET_NAMES {
+            let (model, html) = page(Model::preset(name).unwrap());
+            // Members of different bodies share an axis in a planetary set, or where a shaft or a
+            // clutch joins them (both join coaxial members only).
+            let joined = model.shafts.values().map(|s| s.members).chain(model.clutches.values().map(|c| c.members));
+            let shared = !model.sets.is_empty() || joined.into_iter().any(|[a, b]| model.body_of(a) != model.body_of(b));
+            let face = model.gears.values().any(|g| matches!(g.form, GearForm::Face(_)));
+            let side = html.split("<h2>Side view</h2>").nth(1);
+            assert_eq!(side.is_some(), shared && !face, "{name}");
+            let Some(side) = side else { continue };
+            let svg = &side[..side.find("</svg>").unwrap()];
+            for m in model.members() {
+                let drawn = match model.member(m) {
+                    Member::Gear(g) => model.gears[g].planet_of.is_none_or(|p| p.planet == 0),
+                    Member::Carrier(_) => true,
+                };
+                let label = format!(">{}</text>", escape(model.member_name(m)));
+                assert_eq!(svg.matches(&label).count(), usize::from(drawn), "{name}: {}", model.member_name(m));
+            }
+        }
+    }
 }

@@ -3,7 +3,7 @@
 
 use geartrain::component::Component;
 use geartrain::interface::{Causality, ValueType, Variable};
-use geartrain::units::shortest;
+use geartrain::units::readable;
 use std::io::Read;
 use std::path::Path;
 
@@ -11,7 +11,8 @@ pub const USAGE: &str = "cargo xtask info FMU [--all]
 
 Lists the parameters of an FMU packaged by `cargo xtask fmu` (its gear-train file, read from
 resources/): name, causality (parameter: given in the file; calculated: derived by the FMU),
-start value, min, max, unit and meaning. --all lists the inputs and outputs too.";
+start value (for a calculated parameter, its value at the file's parameters, after '='), min,
+max, unit and meaning. --all lists the inputs and outputs too.";
 
 /// The FMU's resources unpacked into a temporary folder; the component of its train file.
 fn component(fmu: &Path) -> Result<Component, String> {
@@ -39,8 +40,8 @@ fn component(fmu: &Path) -> Result<Component, String> {
     component
 }
 
-fn row(v: &Variable) -> String {
-    let number = |x: f64| if v.value_type == ValueType::Integer { format!("{}", x as i64) } else { shortest(x) };
+fn row(v: &Variable, calculated: Option<f64>) -> String {
+    let number = |x: f64| if v.value_type == ValueType::Integer { format!("{}", x as i64) } else { readable(x) };
     let causality = match v.causality {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculated",
@@ -51,7 +52,7 @@ fn row(v: &Variable) -> String {
         "{:<44} {:<11} {:>14} {:>10} {:>10} {:<8} {}",
         v.name,
         causality,
-        v.start.map_or("-".to_string(), number),
+        v.start.map(number).or(calculated.map(|x| format!("={}", number(x)))).unwrap_or_else(|| "-".to_string()),
         number(v.bound.0),
         number(v.bound.1),
         v.unit.name().unwrap_or("1"),
@@ -66,14 +67,14 @@ pub fn info(args: &[String]) -> Result<(), String> {
         return Err(format!("info needs an FMU\n\n{USAGE}"));
     }
     for fmu in files {
-        let component = component(Path::new(fmu))?;
-        let model = component.model();
-        println!("{}: {} ({} variables)", fmu, model.name, component.variables().len());
+        let mut component = component(Path::new(fmu))?;
+        println!("{}: {} ({} variables)", fmu, component.model().name, component.variables().len());
         println!("{:<44} {:<11} {:>14} {:>10} {:>10} {:<8} meaning", "variable", "causality", "start", "min", "max", "unit");
-        for v in component.variables() {
+        for (vr, v) in component.variables().to_vec().iter().enumerate() {
             let parameter = matches!(v.causality, Causality::Parameter | Causality::CalculatedParameter) && !v.name.starts_with("mode[");
             if all || parameter {
-                println!("{}", row(v));
+                let calculated = (v.causality == Causality::CalculatedParameter).then(|| component.get(vr as u32).ok()).flatten();
+                println!("{}", row(v, calculated));
             }
         }
     }

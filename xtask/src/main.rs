@@ -7,6 +7,7 @@ mod info;
 mod package;
 mod reference;
 mod setup;
+mod side_view;
 
 use std::path::{Path, PathBuf};
 use std::process::{exit, Command};
