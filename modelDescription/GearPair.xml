@@ -51,13 +51,13 @@
     <ScalarVariable name="input.speed" valueReference="0" description="prescribed speed at port input" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5" start="628.3185307179587"/>
     </ScalarVariable>
-    <ScalarVariable name="input.torque" valueReference="1" description="torque the port shaft applies to the train at input, positive in the running direction" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input.torque" valueReference="1" description="torque the port shaft applies to the train at input, positive in the forward sense of its member, the way it turns when the reference speed is positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
     <ScalarVariable name="input.angle" valueReference="2" description="angle of port node input" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="output.torque" valueReference="3" description="torque applied at port output, positive in the running direction (a load is negative)" causality="input" variability="continuous">
+    <ScalarVariable name="output.torque" valueReference="3" description="torque applied at port output, positive in the forward sense of its member, the way it turns when the reference speed is positive (a load is negative)" causality="input" variability="continuous">
       <Real unit="N.m" min="-1e10" max="1e10" start="-424.1"/>
     </ScalarVariable>
     <ScalarVariable name="output.speed" valueReference="4" description="speed of port node output" causality="output" variability="continuous" initial="calculated">
@@ -429,7 +429,7 @@
     <ScalarVariable name="mesh.installation_angle" valueReference="126" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.center_distance" valueReference="127" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mesh.center_distance" valueReference="127" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="mesh.k_mean" valueReference="128" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">

@@ -51,13 +51,13 @@
     <ScalarVariable name="input.speed" valueReference="0" description="prescribed speed at port input" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5" start="919.2300104403735"/>
     </ScalarVariable>
-    <ScalarVariable name="input.torque" valueReference="1" description="torque the port shaft applies to the train at input, positive in the running direction" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input.torque" valueReference="1" description="torque the port shaft applies to the train at input, positive in the forward sense of its member, the way it turns when the reference speed is positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
     <ScalarVariable name="input.angle" valueReference="2" description="angle of port node input" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="output.torque" valueReference="3" description="torque applied at port output, positive in the running direction (a load is negative)" causality="input" variability="continuous">
+    <ScalarVariable name="output.torque" valueReference="3" description="torque applied at port output, positive in the forward sense of its member, the way it turns when the reference speed is positive (a load is negative)" causality="input" variability="continuous">
       <Real unit="N.m" min="-1e10" max="1e10" start="-8177.1"/>
     </ScalarVariable>
     <ScalarVariable name="output.speed" valueReference="4" description="speed of port node output" causality="output" variability="continuous" initial="calculated">
@@ -1020,7 +1020,7 @@
     <ScalarVariable name="pinion_compound_1.installation_angle" valueReference="323" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.center_distance" valueReference="324" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.center_distance" valueReference="324" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="pinion_compound_1.k_mean" valueReference="325" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
@@ -1140,7 +1140,7 @@
     <ScalarVariable name="pinion_compound_2.installation_angle" valueReference="363" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.center_distance" valueReference="364" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.center_distance" valueReference="364" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="pinion_compound_2.k_mean" valueReference="365" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
@@ -1260,7 +1260,7 @@
     <ScalarVariable name="compound_1_bull.installation_angle" valueReference="403" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.center_distance" valueReference="404" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.center_distance" valueReference="404" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="compound_1_bull.k_mean" valueReference="405" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
@@ -1380,7 +1380,7 @@
     <ScalarVariable name="compound_2_bull.installation_angle" valueReference="443" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.center_distance" valueReference="444" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.center_distance" valueReference="444" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="compound_2_bull.k_mean" valueReference="445" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">

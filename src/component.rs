@@ -141,13 +141,15 @@ impl Component {
         self.simulation.as_ref().map_or(self.start_time, Simulation::time)
     }
 
-    /// One communication step of h; a step refused before it runs (`Error::refuses_step`)
-    /// leaves everything as it was.
-    pub fn step(&mut self, h: f64) -> Result<()> {
-        self.prepare()?.step(h)?;
+    /// One communication step of h, and what it showed that real gears would not do (warnings);
+    /// a step refused before it runs (`Error::refuses_step`) leaves everything as it was.
+    pub fn step(&mut self, h: f64) -> Result<Vec<String>> {
+        let sim = self.prepare()?;
+        sim.step(h)?;
+        let warnings = sim.take_warnings();
         self.stepped = true;
         self.input_rates.iter_mut().for_each(|r| *r = 0.0);
-        Ok(())
+        Ok(warnings)
     }
 
     /// The value a variable admits: finite, within its bound, whole for an Integer.

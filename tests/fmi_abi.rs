@@ -212,13 +212,16 @@ fn a_parametric_instability_ends_in_an_error_naming_time_and_mesh() {
     let speed = 2.0 * f_n / train.gears[0].teeth as f64 * 2.0 * std::f64::consts::PI;
     set("input.speed", speed);
     assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Ok, "{}", inst.last_error());
-    let mut status = Fmi2Status::Ok;
+    let (mut status, mut warned) = (Fmi2Status::Ok, false);
     let mut t = 0.0;
-    while status == Fmi2Status::Ok && t < 2.0 {
+    while matches!(status, Fmi2Status::Ok | Fmi2Status::Warning) && t < 2.0 {
         status = inst.step(t, 1e-3);
+        warned |= status == Fmi2Status::Warning;
         t += 1e-3;
     }
     assert_eq!(status, Fmi2Status::Error, "the run must end in an error");
+    // On the way, the growing swing made the tooth force negative: warned before the end.
+    assert!(warned, "the teeth parted without a warning");
     let e = inst.last_error();
     assert!(e.contains("mesh mesh") && e.contains("grows without bound") && e.contains("t = "), "{e}");
     // Outputs stay finite, and the instance refuses further steps.
@@ -417,6 +420,12 @@ fn every_parameter_set_to_its_own_start_value_initialises() {
             assert_eq!(status, Fmi2Status::Ok, "{name}: {} = {start}: {}", v.name, inst.last_error());
         }
         assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Ok, "{name}: {}", inst.last_error());
+        // And the same run, bit for bit, as an instance whose start values nobody wrote.
+        let untouched = Instance::new(&fmu, &log);
+        untouched.init();
+        run(&inst, 0.0, 0.003, 1e-3);
+        run(&untouched, 0.0, 0.003, 1e-3);
+        assert!(outputs(&fmu, &inst) == outputs(&fmu, &untouched), "{name}: writing the start values changed the run");
     }
 }
 
@@ -610,4 +619,30 @@ fn the_masters_tolerance_governs_the_integrator() {
     let (_, _, tight) = run_with(true, 1e-8);
     assert!(status == Fmi2Status::Ok && taken == 1e-3);
     assert!((loose - reference).abs() > 10.0 * (tight - reference).abs(), "errors {} (1e-3) and {} (1e-8)", loose - reference, tight - reference);
+}
+
+#[test]
+fn teeth_that_would_part_are_reported_once_with_a_warning() {
+    // GearPair at a tenth of a newton metre: the excitation's dynamic force swings far beyond
+    // the static load, the linear tooth spring pulls, and real teeth would part. The step that
+    // first shows it returns fmi2Warning with the mesh, the time and the force; the run goes on,
+    // and later steps do not repeat it.
+    let fmu = unpack("GearPair");
+    let log = Log::default();
+    let inst = Instance::new(&fmu, &log);
+    assert_eq!(unsafe { fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(inst.c) }, Fmi2Status::Ok);
+    assert_eq!(inst.set(&[fmu.vr["output.torque"]], &[-0.1]), Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Ok, "{}", inst.last_error());
+    let statuses: Vec<Fmi2Status> = (0..20).map(|i| inst.step(i as f64 * 1e-3, 1e-3)).collect();
+    let warned: Vec<usize> = (0..statuses.len()).filter(|&i| statuses[i] == Fmi2Status::Warning).collect();
+    assert_eq!(warned.len(), 1, "{statuses:?}");
+    assert!(statuses.iter().all(|s| matches!(s, Fmi2Status::Ok | Fmi2Status::Warning)), "{statuses:?}");
+    let messages = log.messages.lock().unwrap();
+    let warning = messages.iter().find(|(s, _)| *s == Fmi2Status::Warning).map(|(_, m)| m.clone()).expect("logged");
+    assert!(warning.contains("mesh mesh") && warning.contains("turned negative") && warning.contains("docs/co-simulation.md"), "{warning}");
+    // At the nominal load the teeth stay in contact: no warning.
+    let nominal = Instance::new(&fmu, &log);
+    nominal.init();
+    assert!((0..20).all(|i| nominal.step(i as f64 * 1e-3, 1e-3) == Fmi2Status::Ok));
 }

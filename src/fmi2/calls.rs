@@ -3,7 +3,10 @@
 //! with fmi2Error and the states it needs named.
 
 /// The states of an instance. A step refused before it ran (fmi2Discard) leaves it in
-/// `StepComplete`: nothing was computed, and the master may take a shorter step.
+/// `StepComplete`: nothing was computed, and the master may take a shorter step. FMI 2.0 puts
+/// an instance after fmi2Discard into stepFailed, where only Get*, fmi2GetStatus, Terminate,
+/// Reset and FMU states are allowed; this FMU is more lenient (a step refused before it runs
+/// leaves nothing to fail), and every call a stepFailed instance allows is allowed here too.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum State {
     Instantiated,

@@ -139,11 +139,13 @@ impl<'a> Host<'a> {
         unsafe { fmi2DoStep(self.c, t, h, 1) }
     }
 
-    /// Steps from `from` to `to` at h; every step must succeed.
+    /// Steps from `from` to `to` at h; every step must succeed (fmi2Warning counts: a warning,
+    /// such as teeth that would part in a start transient, leaves the run going).
     pub fn run(&self, from: f64, to: f64, h: f64) {
         let n = ((to - from) / h).round() as usize;
         for i in 0..n {
-            assert_eq!(self.step(from + i as f64 * h, h), Fmi2Status::Ok, "{}", self.last_error());
+            let status = self.step(from + i as f64 * h, h);
+            assert!(matches!(status, Fmi2Status::Ok | Fmi2Status::Warning), "{status:?}: {}", self.last_error());
         }
     }
 

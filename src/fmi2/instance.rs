@@ -290,9 +290,16 @@ impl Instance {
             }
         }
         match self.component.step(end - time) {
-            Ok(()) => {
+            Ok(warnings) => {
                 self.refused = None;
-                Fmi2Status::Ok
+                for w in &warnings {
+                    self.logger.log(Fmi2Status::Warning, Category::StatusWarning, &format!("fmi2DoStep from t = {time} s: {w}"));
+                }
+                if warnings.is_empty() {
+                    Fmi2Status::Ok
+                } else {
+                    Fmi2Status::Warning
+                }
             }
             Err(e) if e.refuses_step() && self.refused == Some((current, h)) => self.error(&format!(
                 "fmi2DoStep from t = {time} s: {e}; this step was refused before (fmi2Discard) and is repeated unchanged: nothing was computed, the instance is still at t = {time} s"

@@ -7,7 +7,6 @@ use crate::units::{shortest as real, UNITS};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 
-
 fn causality(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
@@ -42,7 +41,8 @@ impl Xml {
 }
 
 impl Xml {
-    fn units(&mut self) {
+    /// UnitDefinitions and LogCategories: what the variables and the log refer to.
+    fn definitions(&mut self) {
         self.open("UnitDefinitions", &[]);
         for u in UNITS {
             self.open("Unit", &[("name", u.name.into())]);
@@ -153,7 +153,7 @@ pub fn model_description(model: &Model, variables: &[Variable]) -> String {
         ("providesDirectionalDerivative", "false"),
     ];
     x.empty("CoSimulation", &capabilities.map(|(k, v)| (k, v.to_string())));
-    x.units();
+    x.definitions();
     let e = &model.experiment;
     x.empty(
         "DefaultExperiment",

@@ -32,7 +32,7 @@ macro_rules! row {
 
 static PORT_TORQUE: OutputRow = row!(
     "torque",
-    |m, p| format!("torque the port shaft applies to the train at {}, positive in the running direction", m.ports[PortId(p)].name),
+    |m, p| format!("torque the port shaft applies to the train at {}, positive in the forward sense of its member, the way it turns when the reference speed is positive", m.ports[PortId(p)].name),
     Unit::NewtonMetre,
     None,
     |s, p| s.port_torque(p),

@@ -420,7 +420,7 @@ pub static MESH: [Field<Mesh>; 17] = [
         Info {
             derived: Some((
                 Derivation::CenterDistance,
-                "working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear's pitch radius)"
+                "working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear's pitch radius; a planet's, its set's carrier radius)"
             )),
             ..info("center_distance", "working centre distance (given in the gear-train file)", Unit::Metre, MM, Range::Positive)
         },

@@ -58,6 +58,10 @@ struct Workspace {
     drive: PortDrive,
     /// Integration segments of the last step (a diagnostic: 2 per stiffness jump, and one).
     segments: usize,
+    /// Per mesh, whether its teeth were found pulling (a negative force without backlash) in
+    /// this run; the warnings of the steps not yet taken by `take_warnings`.
+    pulled: Vec<bool>,
+    warnings: Vec<String>,
 }
 
 impl Workspace {
@@ -74,6 +78,8 @@ impl Workspace {
             due: vec![f64::INFINITY; meshes.len()],
             drive: PortDrive::default(),
             segments: 0,
+            pulled: vec![false; meshes.len()],
+            warnings: Vec::new(),
         }
     }
 }
@@ -365,7 +371,7 @@ impl Simulation {
     /// step; a dynamic TE beyond the runaway limit ends it with the mesh named.
     fn integrate(&mut self, t_end: f64, segment_limit: usize) -> Result<usize> {
         let equations = &*self.equations;
-        let Workspace { integrator, waveforms, mesh_states, levels, intervals, due, drive, .. } = &mut self.work;
+        let Workspace { integrator, waveforms, mesh_states, levels, intervals, due, drive, pulled, warnings, .. } = &mut self.work;
         let asm = &equations.assembly;
         let n = asm.dimension();
         MeshJumps::start(&asm.meshes, drive, &self.run.state, intervals, levels);
@@ -376,6 +382,9 @@ impl Simulation {
         let runaway = RUNAWAY_FACTOR * self.run.static_dte.iter().map(|d| d.abs()).fold(1e-6, f64::max);
         let limits: Vec<f64> = equations.mesh_modules.iter().map(|&module| module.min(runaway)).collect();
         let mut stopped = None;
+        // A mesh without backlash whose force turns negative pulls its teeth together, which
+        // real teeth do not: the first time in a run, say when and how much.
+        let mut pulling: Vec<Option<(f64, f64)>> = vec![None; asm.meshes.len()];
         let mut observe = |t: f64, y: &[f64]| {
             let (u, du) = y.split_at(n);
             mesh_states.clear();
@@ -385,6 +394,11 @@ impl Simulation {
             }
             for stage in stages.iter_mut() {
                 stage.add(mesh_states);
+            }
+            for ((p, s), m) in pulling.iter_mut().zip(mesh_states.iter()).zip(&asm.meshes) {
+                if p.is_none() && m.backlash == 0.0 && s.force < 0.0 {
+                    *p = Some((t, s.force));
+                }
             }
             // NaN counts as a runaway too.
             match mesh_states.iter().zip(&limits).position(|(s, &limit)| s.dte.is_nan() || s.dte.abs() > limit) {
@@ -397,6 +411,16 @@ impl Simulation {
         };
         let mut events = MeshJumps { meshes: &asm.meshes, drive, intervals, levels };
         let result = driver::advance(integrator, &dynamics, &mut events, due, self.run.time, &mut self.run.state, t_end, &mut observe, segment_limit);
+        for (m, first) in pulling.into_iter().enumerate() {
+            if let (Some((time, force)), false) = (first, pulled[m]) {
+                pulled[m] = true;
+                warnings.push(format!(
+                    "mesh {}: at t = {time} s its tooth force turned negative ({force:.3e} N): real teeth would part there, but a mesh without backlash pulls them together, so the run is no longer that of real gears. Too little load for the dynamic force does this (give the mesh its backlash to let the teeth part), and so does a master that couples this FMU to another through a port at communication steps too long for the coupling ({})",
+                    equations.mesh_names[m],
+                    coupling_advice()
+                ));
+            }
+        }
         if let Some((time, m, dte)) = stopped {
             return Err(Error::Diverged { time, mesh: Some(equations.mesh_names[m].clone()), reason: self.runaway_reason(time, m, dte) });
         }
@@ -416,11 +440,16 @@ impl Simulation {
         } else {
             format!("over {RUNAWAY_FACTOR} times the static TE")
         };
-        let lowest = e.modes.first().map_or(1.0, |m| m.frequency);
         format!(
-            "{seen}, {limit}: the response grows without bound. A stiffness ripple near twice a natural frequency with little damping does this (a parametric instability), and so does a master that couples this FMU to another through a port at communication steps too long for the coupled modes (the lowest natural frequency here is {lowest:.1} Hz: try steps below {:.1e} s), or an input far beyond the loads of the static start (check its unit); more damping or less ripple help the first",
-            0.05 / lowest
+            "{seen}, {limit}: the response grows without bound. A stiffness ripple near twice a natural frequency with little damping does this (a parametric instability; more damping or less ripple help), so does an input far beyond the loads of the static start (check its unit), and so does a master that couples this FMU to another through a port at communication steps too long for the coupling ({})",
+            coupling_advice()
         )
+    }
+
+    /// The warnings of the steps since the last call: what the run showed that real gears would
+    /// not do, once per mesh and run.
+    pub fn take_warnings(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.work.warnings)
     }
 
     /// The run after a step of h: time, reference angle and speed, the ramped inputs at their
@@ -506,6 +535,11 @@ impl Simulation {
         self.run.theta += angle;
         self.run.omega += rate;
     }
+}
+
+/// What a master that couples FMUs through the ports may do about it.
+fn coupling_advice() -> &'static str {
+    "the step such a coupling allows follows from the damping of the port shaft at the cut and the inertias at both of its ends, and is far shorter for a master that exchanges the port values in parallel than for one that steps the FMUs in turn: docs/co-simulation.md, section 4"
 }
 
 /// The prescribed motions and loads from the run's time on, with its inputs held and ramped at
@@ -645,7 +679,7 @@ impl Simulation {
         tp.ratio * self.run.omega + du[tp.node]
     }
 
-    /// Torque the port shaft applies to the train, positive in the running direction: the
+    /// Torque the port shaft applies to the train, positive in its member's forward sense: the
     /// reaction of a speed-driven port, the input of a torque-driven one.
     pub fn port_torque(&self, port: usize) -> f64 {
         let asm = self.assembly();

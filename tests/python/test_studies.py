@@ -161,7 +161,9 @@ def test_documentation_lists_every_variable_and_draws_the_train(name):
     parser.feed(page)
     parser.close()
     assert parser.stack == [], f"unclosed tags {parser.stack}"
-    assert parser.svg == 1
+    # The transverse schematic, and a side view for a train with coaxial members.
+    assert parser.svg == (2 if "<h2>Side view</h2>" in page else 1)
+    assert ("<h2>Side view</h2>" in page) == (name == "AutomaticD4")
     names = {v.name for v in read_model_description(path).modelVariables}
     assert names <= set(parser.code), sorted(names - set(parser.code))[:5]
     # The schematic names every gear, bearing and port of the train file, and every carrier.
