@@ -146,11 +146,13 @@ fn fmpy_wall(python: &std::path::Path, fmu: &std::path::Path, duration: f64) -> 
     if !out.status.success() {
         return Err(String::from_utf8_lossy(&out.stderr).into_owned());
     }
+    // The last line: fmpy prints the FMU's log messages (a warning) before it.
     let text = String::from_utf8_lossy(&out.stdout);
-    let times: Vec<f64> = text.split_whitespace().map(|w| w.parse().map_err(|e| format!("fmpy timing '{text}': {e}"))).collect::<Result<_, _>>()?;
+    let last = text.lines().rev().find(|l| !l.trim().is_empty()).unwrap_or_default();
+    let times: Vec<f64> = last.split_whitespace().map(|w| w.parse().map_err(|e| format!("fmpy timing '{last}': {e}"))).collect::<Result<_, _>>()?;
     match times[..] {
         [looped, whole] => Ok((looped, whole)),
-        _ => Err(format!("fmpy timing: '{text}'")),
+        _ => Err(format!("fmpy timing: '{last}'")),
     }
 }
 
