@@ -30,7 +30,9 @@ pub struct Component {
     /// What the static start of the simulation found unusual.
     start_warnings: Vec<String>,
     start_time: f64,
-    stepped: bool,
+    /// Whether the static start is frozen (fmi2ExitInitializationMode): inputs then act from
+    /// the next step on instead of starting the run again.
+    started: bool,
 }
 
 /// A saved component: shared parameters and equations, and the inputs and run state.
@@ -41,7 +43,7 @@ pub struct ComponentState {
     inputs: Vec<f64>,
     input_rates: Vec<f64>,
     start_time: f64,
-    stepped: bool,
+    started: bool,
     run: Option<RunState>,
 }
 
@@ -62,7 +64,7 @@ impl Component {
     fn with(original: Arc<Model>, model: Arc<Model>, variables: Arc<[Variable]>, equations: Option<Arc<Equations>>) -> Component {
         let inputs: Vec<f64> = model.ports.values().map(|p| p.start_input()).collect();
         let input_rates = vec![0.0; inputs.len()];
-        Component { original, model, variables, equations, inputs, input_rates, simulation: None, start_warnings: Vec::new(), start_time: 0.0, stepped: false }
+        Component { original, model, variables, equations, inputs, input_rates, simulation: None, start_warnings: Vec::new(), start_time: 0.0, started: false }
     }
 
     /// The component as it was made: parameters, inputs and time of its file.
@@ -92,7 +94,8 @@ impl Component {
     /// bound of the `solver.tolerance` parameter: the tolerance taken, and whether the bound
     /// changed it.
     pub fn use_tolerance(&mut self, tolerance: f64) -> (f64, bool) {
-        let p = self.model.all_parameters().into_iter().find(|&p| p.owner == Owner::Solver && info_of(p).key == "tolerance").expect("the solver has a tolerance");
+        let p =
+            self.model.all_parameters().into_iter().find(|&p| p.owner == Owner::Solver && info_of(p).key == "tolerance").expect("the solver has a tolerance");
         let bound = info_of(p).bound();
         let taken = if tolerance.is_finite() { tolerance.clamp(bound.0, bound.1) } else { self.model.solver.tolerance };
         if taken != self.model.solver.tolerance {
@@ -114,6 +117,14 @@ impl Component {
             self.equations = Some(Arc::new(Equations::new(&self.model)?));
         }
         Ok(self.equations.as_ref().expect("just built"))
+    }
+
+    /// The static start at the parameters and inputs set so far, frozen: inputs set from here
+    /// on act from the next step on (as after a step), and the outputs now follow no input.
+    pub fn start(&mut self) -> Result<()> {
+        self.prepare()?;
+        self.started = true;
+        Ok(())
     }
 
     /// Builds and initialises the simulation if parameters or inputs changed since.
@@ -147,7 +158,7 @@ impl Component {
         let sim = self.prepare()?;
         sim.step(h)?;
         let warnings = sim.take_warnings();
-        self.stepped = true;
+        self.started = true;
         self.input_rates.iter_mut().for_each(|r| *r = 0.0);
         Ok(warnings)
     }
@@ -175,7 +186,7 @@ impl Component {
                 Self::check(v, value)?;
                 self.inputs[port.0] = value;
                 match &mut self.simulation {
-                    Some(sim) if self.stepped => sim.set_port_input(port.0, value),
+                    Some(sim) if self.started => sim.set_port_input(port.0, value),
                     _ => self.simulation = None,
                 }
             }
@@ -240,7 +251,10 @@ impl Component {
             return Err(Error::NoDerivative { variable: name, reason: "is no output".into() });
         };
         let Some(rate) = row.value.rate else {
-            return Err(Error::NoDerivative { variable: name, reason: "has none here: the first derivatives are those of the ports' angle, speed and torque outputs".into() });
+            return Err(Error::NoDerivative {
+                variable: name,
+                reason: "has none here: the first derivatives are those of the ports' angle, speed and torque outputs".into(),
+            });
         };
         let sim = self.prepare().map_err(|cause| Error::CannotCompute { variable: name, cause: Box::new(cause) })?;
         Ok(rate(sim, i))
@@ -256,7 +270,7 @@ impl Component {
             inputs: self.inputs.clone(),
             input_rates: self.input_rates.clone(),
             start_time: self.start_time,
-            stepped: self.stepped,
+            started: self.started,
             run: self.simulation.as_ref().map(|s| s.run_state().clone()),
         }
     }
@@ -267,7 +281,7 @@ impl Component {
         self.inputs.clone_from(&state.inputs);
         self.input_rates.clone_from(&state.input_rates);
         self.start_time = state.start_time;
-        self.stepped = state.stepped;
+        self.started = state.started;
         self.simulation = match (&state.run, &state.equations) {
             (Some(run), Some(equations)) => match self.simulation.take() {
                 Some(mut sim) if Arc::ptr_eq(sim.equations(), equations) => {
@@ -283,10 +297,11 @@ impl Component {
     /// A saved state as numbers: the given parameters, the inputs and their rates, the start
     /// time, and the run state. `from_numbers` on a component of the same file restores it.
     pub fn to_numbers(state: &ComponentState) -> Vec<f64> {
-        let mut out: Vec<f64> = state.model.all_parameters().into_iter().filter_map(|p| if let Presence::Given(v) = state.model.parameter(p) { Some(v) } else { None }).collect();
+        let mut out: Vec<f64> =
+            state.model.all_parameters().into_iter().filter_map(|p| if let Presence::Given(v) = state.model.parameter(p) { Some(v) } else { None }).collect();
         out.extend(&state.inputs);
         out.extend(&state.input_rates);
-        out.extend([state.start_time, f64::from(u8::from(state.stepped)), f64::from(u8::from(state.run.is_some()))]);
+        out.extend([state.start_time, f64::from(u8::from(state.started)), f64::from(u8::from(state.run.is_some()))]);
         if let Some(run) = &state.run {
             run.save(&mut out);
         }
@@ -302,7 +317,9 @@ impl Component {
                 let info = info_of(p);
                 if let Some(rule) = ValueRule::broken_by(value, info.bound(), info.integer) {
                     let variable = model.parameter_name(p);
-                    return Err(Error::SavedState { reason: format!("the state holds a value this model refuses: {}", Error::Value { variable, value, rule }) });
+                    return Err(Error::SavedState {
+                        reason: format!("the state holds a value this model refuses: {}", Error::Value { variable, value, rule }),
+                    });
                 }
                 model.set_parameter(p, value);
             }
@@ -312,14 +329,16 @@ impl Component {
         r.fill(&mut inputs)?;
         r.fill(&mut input_rates)?;
         let start_time = r.number()?;
-        let stepped = r.number()? != 0.0;
+        let started = r.number()? != 0.0;
         let has_run = r.number()? != 0.0;
         let model = if model == *self.model { self.model.clone() } else { Arc::new(model) };
         let mut equations = if Arc::ptr_eq(&model, &self.model) { self.equations.clone() } else { None };
         let run = if has_run {
             let built = match &equations {
                 Some(e) => e.clone(),
-                None => Arc::new(Equations::new(&model).map_err(|e| Error::SavedState { reason: format!("the state's parameters do not form a valid gear train: {e}") })?),
+                None => Arc::new(
+                    Equations::new(&model).map_err(|e| Error::SavedState { reason: format!("the state's parameters do not form a valid gear train: {e}") })?,
+                ),
             };
             let mut sim = Simulation::of(built.clone());
             sim.load(&mut r)?;
@@ -331,7 +350,7 @@ impl Component {
         if !r.finished() {
             return Err(Error::SavedState { reason: "the state holds more numbers than this model has".into() });
         }
-        Ok(ComponentState { model, equations, inputs, input_rates, start_time, stepped, run })
+        Ok(ComponentState { model, equations, inputs, input_rates, start_time, started, run })
     }
 }
 
@@ -345,7 +364,13 @@ mod tests {
         // fmi2SetReal (a method number between 1 and 2 that is not whole used to panic).
         let component = Component::new(Model::preset("GearPair").unwrap()).unwrap();
         let numbers = Component::to_numbers(&component.save());
-        let given: Vec<String> = component.model().all_parameters().into_iter().filter(|&p| matches!(component.model().parameter(p), Presence::Given(_))).map(|p| component.model().parameter_name(p)).collect();
+        let given: Vec<String> = component
+            .model()
+            .all_parameters()
+            .into_iter()
+            .filter(|&p| matches!(component.model().parameter(p), Presence::Given(_)))
+            .map(|p| component.model().parameter_name(p))
+            .collect();
         let method = given.iter().position(|n| n == "solver.method").expect("the method is a parameter");
         for (value, rule) in [(1.5, "integer"), (3.0, "must be"), (f64::NAN, "finite")] {
             let mut bad = numbers.clone();

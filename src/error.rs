@@ -112,7 +112,7 @@ impl fmt::Display for Error {
                 f,
                 "at t = {time} s the stiffness jumps of this step needed over {segments} integration segments, more than their count at the rigid rotation allows: the vibration moves the mesh phases far beyond the rotation (check the damping and the loads) or use shorter communication steps"
             ),
-            Error::Diverged { time, mesh: Some(mesh), reason } => write!(f, "the run left the model's range at t = {time} s: mesh {mesh}: {reason}"),
+            Error::Diverged { time, mesh: Some(mesh), reason } => write!(f, "the run left the model's range at t = {time} s: mesh '{mesh}': {reason}"),
             Error::Diverged { time, mesh: None, reason } => write!(f, "integration failed at t = {time} s: {reason}"),
             Error::SavedState { reason } => write!(f, "{reason}"),
         }

@@ -28,7 +28,9 @@ fn answer(text: &str) -> Answer {
         Ok::<_, geartrain::error::Error>(component.warnings())
     }));
     match outcome {
-        Err(payload) => Answer::Panicked(payload.downcast_ref::<String>().cloned().or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string())).unwrap_or_default()),
+        Err(payload) => {
+            Answer::Panicked(payload.downcast_ref::<String>().cloned().or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string())).unwrap_or_default())
+        }
         Ok(Err(e)) => Answer::Refused(e.to_string()),
         Ok(Ok(w)) if w.is_empty() => Answer::Accepted,
         Ok(Ok(w)) => Answer::Warned(w),
@@ -73,11 +75,22 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
         ("bearing of an unknown gear", pair("gear = \"wheel\"\nkx", "gear = \"wheal\"\nkx"), &["wheel_bearing", "wheal"]),
         ("port of an unknown gear", pair("gear = \"wheel\"\ndrive", "gear = \"wheal\"\ndrive"), &["port 'output'", "wheal"]),
         ("no port", edit(&pair("[[port]]\nname = \"input\"", "[[porter]]\nname = \"input\""), "", ""), &["porter"]),
-        ("a gear meshing with nothing", pair("[[bearing]]\nname = \"pinion_bearing\"", "[[gear]]\nname = \"idle\"\nteeth = 30\nnormal_module = 2.0e-3\nface_width = 0.02\n\n[[bearing]]\nname = \"pinion_bearing\""), &["idle", "nothing"]),
+        (
+            "a gear meshing with nothing",
+            pair(
+                "[[bearing]]\nname = \"pinion_bearing\"",
+                "[[gear]]\nname = \"idle\"\nteeth = 30\nnormal_module = 2.0e-3\nface_width = 0.02\n\n[[bearing]]\nname = \"pinion_bearing\"",
+            ),
+            &["idle", "nothing"],
+        ),
         ("a train without a mesh", pair(mesh, ""), &["wheel", "nothing"]),
         // Gear geometry and plausibility.
         ("module in mm", pair("normal_module = 2.0e-3      # m, not mm", "normal_module = 2.0"), &["normal_module", "2e-3 m?"]),
-        ("module in mm on both", edit(&pair("normal_module = 2.0e-3      # m, not mm", "normal_module = 3.0"), "normal_module = 2.0e-3\n", "normal_module = 3.0\n"), &["normal_module", "3e-3 m?"]),
+        (
+            "module in mm on both",
+            edit(&pair("normal_module = 2.0e-3      # m, not mm", "normal_module = 3.0"), "normal_module = 2.0e-3\n", "normal_module = 3.0\n"),
+            &["normal_module", "3e-3 m?"],
+        ),
         ("zero module", pair("normal_module = 2.0e-3      # m, not mm", "normal_module = 0.0"), &["normal_module", "pinion"]),
         ("negative module", pair("normal_module = 2.0e-3      # m, not mm", "normal_module = -2.0e-3"), &["normal_module", "pinion"]),
         ("face width in mm", pair("face_width = 0.025\n\n[[gear]]", "face_width = 25.0\n\n[[gear]]"), &["face_width", "0.025 m?"]),
@@ -91,7 +104,11 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
         ("helical without hand", pair("hand = \"right\"\n", ""), &["pinion", "hand"]),
         ("external helical pair of one hand", pair("hand = \"left\" ", "hand = \"right\" "), &["mesh 'mesh'", "hand"]),
         ("modules differ", pair("normal_module = 2.0e-3\nhelix", "normal_module = 2.5e-3\nhelix"), &["mesh 'mesh'", "module"]),
-        ("pressure angle of 60 degrees", pair("hand = \"right\"", "hand = \"right\"\nnormal_pressure_angle_deg = 60.0"), &["normal_pressure_angle_deg", "pinion"]),
+        (
+            "pressure angle of 60 degrees",
+            pair("hand = \"right\"", "hand = \"right\"\nnormal_pressure_angle_deg = 60.0"),
+            &["normal_pressure_angle_deg", "pinion"],
+        ),
         ("bore larger than the gear", pair("hand = \"right\"", "hand = \"right\"\nbore_diameter = 0.5"), &["bore_diameter", "pinion"]),
         ("negative mass", pair("hand = \"right\"", "hand = \"right\"\nmass = -1.0"), &["mass", "pinion"]),
         ("mass in grams", pair("hand = \"right\"", "hand = \"right\"\nmass = 800.0"), &["pinion", "mass = 800 kg", "0.8 kg?"]),
@@ -112,18 +129,46 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
         ("NaN load", pair("torque = -300.0", "torque = nan"), &["output", "torque"]),
         ("infinite speed", pair("speed_rpm = 3000.0", "speed_rpm = inf"), &["input", "speed"]),
         ("shaft of 1e13 N m/rad", two_stage("k = 1.0e6 ", "k = 1.0e13 "), &["intermediate_shaft"]),
-        ("a shaft from a gear to itself", two_stage("gears = [\"wheel\", \"pinion2\"]", "gears = [\"wheel\", \"wheel\"]"), &["intermediate_shaft", "'wheel' with itself"]),
+        (
+            "a shaft from a gear to itself",
+            two_stage("gears = [\"wheel\", \"pinion2\"]", "gears = [\"wheel\", \"wheel\"]"),
+            &["intermediate_shaft", "'wheel' with itself"],
+        ),
         // Meshes.
         ("k_mean in N/mm", pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = 4.0e5"), &["mesh 'mesh'", "k_mean"]),
         ("k_mean 1e6 times ISO", pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = 4.0e14"), &["mesh 'mesh'", "k_mean"]),
         ("k_mean 20 times ISO", pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = 8.0e9"), &["warning:mesh 'mesh'", "k_mean"]),
         ("negative k_mean", pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = -4.0e8"), &["k_mean", "mesh 'mesh'"]),
-        ("TE amplitude of 10 mm", pair("waveform = \"contact_lines\"", "waveform = \"contact_lines\"\nte_amplitude = 0.01"), &["mesh 'mesh'", "from te_amplitude", "1e-5 m?"]),
-        ("static TE mean in um as m", pair("waveform = \"contact_lines\"", "waveform = \"contact_lines\"\nste_mean = 5.0"), &["mesh 'mesh'", "from ste_mean", "5e-6 m?"]),
-        ("fourier terms with contact lines", pair("waveform = \"contact_lines\"", "waveform = \"contact_lines\"\nstiffness_cos = [1.0e7]"), &["mesh 'mesh'", "stiffness_cos"]),
-        ("ripple beyond the mean", pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = 4.0e8\nstiffness_cos = [6.0e8]"), &["mesh 'mesh'", "stiffness"]),
-        ("centre distance too small", pair("gears = [\"pinion\", \"wheel\"]", "gears = [\"pinion\", \"wheel\"]\ncenter_distance = 0.05"), &["mesh 'mesh'", "center_distance"]),
-        ("centre distance in mm", pair("gears = [\"pinion\", \"wheel\"]", "gears = [\"pinion\", \"wheel\"]\ncenter_distance = 89.4"), &["mesh 'mesh'", "center_distance = 89.4 m", "0.0894 m?"]),
+        (
+            "TE amplitude of 10 mm",
+            pair("waveform = \"contact_lines\"", "waveform = \"contact_lines\"\nte_amplitude = 0.01"),
+            &["mesh 'mesh'", "from te_amplitude", "1e-5 m?"],
+        ),
+        (
+            "static TE mean in um as m",
+            pair("waveform = \"contact_lines\"", "waveform = \"contact_lines\"\nste_mean = 5.0"),
+            &["mesh 'mesh'", "from ste_mean", "5e-6 m?"],
+        ),
+        (
+            "fourier terms with contact lines",
+            pair("waveform = \"contact_lines\"", "waveform = \"contact_lines\"\nstiffness_cos = [1.0e7]"),
+            &["mesh 'mesh'", "stiffness_cos"],
+        ),
+        (
+            "ripple beyond the mean",
+            pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = 4.0e8\nstiffness_cos = [6.0e8]"),
+            &["mesh 'mesh'", "stiffness"],
+        ),
+        (
+            "centre distance too small",
+            pair("gears = [\"pinion\", \"wheel\"]", "gears = [\"pinion\", \"wheel\"]\ncenter_distance = 0.05"),
+            &["mesh 'mesh'", "center_distance"],
+        ),
+        (
+            "centre distance in mm",
+            pair("gears = [\"pinion\", \"wheel\"]", "gears = [\"pinion\", \"wheel\"]\ncenter_distance = 89.4"),
+            &["mesh 'mesh'", "center_distance = 89.4 m", "0.0894 m?"],
+        ),
         ("negative backlash", pair("gears = [\"pinion\", \"wheel\"]", "gears = [\"pinion\", \"wheel\"]\nbacklash = -1.0e-4"), &["backlash", "mesh 'mesh'"]),
         ("a table file that does not exist", pair("waveform = \"contact_lines\"", "waveform = \"table\"\ntable = \"missing.csv\""), &["missing.csv"]),
         // Planetary sets.
@@ -131,7 +176,11 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
         ("ring too small for the planets", planetary("teeth = 72 ", "teeth = 70 "), &["planetary set 'set'"]),
         ("ring not internal", planetary("internal = true\n", ""), &["ring"]),
         ("set names an unknown sun", planetary("sun = \"sun\"", "sun = \"sunn\""), &["sunn"]),
-        ("planet mesh given a centre distance", planetary("sun_mesh = { k_mean = 5.0e8 }", "sun_mesh = { k_mean = 5.0e8, center_distance = 0.05 }"), &["planetary set 'set'", "center_distance"]),
+        (
+            "planet mesh given a centre distance",
+            planetary("sun_mesh = { k_mean = 5.0e8 }", "sun_mesh = { k_mean = 5.0e8, center_distance = 0.05 }"),
+            &["planetary set 'set'", "center_distance"],
+        ),
         ("anisotropic bearing in a turning frame", planetary("ky = 1.0e8\n", "ky = 2.0e8\n"), &["sun_bearing", "isotropic"]),
         ("no pin stiffness", planetary("pin_k = 1.0e8\n", ""), &["[[planetary]]", "missing key `pin_k`"]),
         ("bearing of a carrier-frame body without ky", planetary("ky = 1.0e8\n", ""), &["kx", "ky"]),

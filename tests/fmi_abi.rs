@@ -223,7 +223,7 @@ fn a_parametric_instability_ends_in_an_error_naming_time_and_mesh() {
     // On the way, the growing swing made the tooth force negative: warned before the end.
     assert!(warned, "the teeth parted without a warning");
     let e = inst.last_error();
-    assert!(e.contains("mesh mesh") && e.contains("grows without bound") && e.contains("t = "), "{e}");
+    assert!(e.contains("mesh 'mesh'") && e.contains("grows without bound") && e.contains("t = ") && e.contains("docs/co-simulation.md"), "{e}");
     // Outputs stay finite, and the instance refuses further steps.
     let dte = inst.get(&[fmu.vr["mesh.dte"], fmu.vr["mesh.force"]]);
     assert!(dte.iter().all(|v| v.is_finite()));
@@ -538,11 +538,19 @@ fn port_output_derivatives_are_the_rates_of_the_outputs() {
                 v.causality == Causality::Output && matches!(v.binding, Binding::Output(row, _) if row.value.rate.is_some())
             })
             .collect();
-        assert!(ports.len() >= 2 * fmu.variables.iter().filter(|v| matches!(v.binding, Binding::PortInput(_))).count(), "{name}: every port has a reaction and an angle with rates");
+        assert!(
+            ports.len() >= 2 * fmu.variables.iter().filter(|v| matches!(v.binding, Binding::PortInput(_))).count(),
+            "{name}: every port has a reaction and an angle with rates"
+        );
         let rates = |inst: &Instance| {
             let mut rate = vec![f64::NAN; ports.len()];
             let orders = vec![1; ports.len()];
-            assert_eq!(unsafe { fmi2GetRealOutputDerivatives(inst.c, ports.as_ptr(), ports.len(), orders.as_ptr(), rate.as_mut_ptr()) }, Fmi2Status::Ok, "{}", inst.last_error());
+            assert_eq!(
+                unsafe { fmi2GetRealOutputDerivatives(inst.c, ports.as_ptr(), ports.len(), orders.as_ptr(), rate.as_mut_ptr()) },
+                Fmi2Status::Ok,
+                "{}",
+                inst.last_error()
+            );
             rate
         };
         let h = 1e-6;
@@ -552,7 +560,13 @@ fn port_output_derivatives_are_the_rates_of_the_outputs() {
         for i in 0..ports.len() {
             let (change, mean) = ((y1[i] - y0[i]) / h, 0.5 * (d0[i] + d1[i]));
             let scale = d0[i].abs().max(d1[i].abs()).max(1e-9);
-            assert!((change - mean).abs() <= 1e-3 * scale, "{name} {}: changed at {change}/s, rates {} and {}", fmu.variables[ports[i] as usize].name, d0[i], d1[i]);
+            assert!(
+                (change - mean).abs() <= 1e-3 * scale,
+                "{name} {}: changed at {change}/s, rates {} and {}",
+                fmu.variables[ports[i] as usize].name,
+                d0[i],
+                d1[i]
+            );
         }
         // Other outputs and other orders are refused with the reason.
         let dte = [fmu.vr[&format!("{}.dte", geartrain::model::Model::preset(name).unwrap().meshes.values().next().unwrap().name)]];
@@ -574,19 +588,29 @@ fn the_outputs_that_follow_an_input_at_once_are_the_declared_ones() {
         let log = Log::default();
         let inst = Instance::new(&fmu, &log);
         inst.init();
-        run(&inst, 0.0, 0.005, 1e-3);
         let outputs: Vec<u32> = fmu.reals().into_iter().filter(|&vr| fmu.variables[vr as usize].causality == Causality::Output).collect();
-        for (vr, v) in fmu.variables.iter().enumerate() {
-            let Binding::PortInput(port) = v.binding else { continue };
-            let before = inst.get(&outputs);
-            let value = inst.get(&[vr as u32])[0];
-            assert_eq!(inst.set(&[vr as u32], &[value * 1.001 + 1.0]), Fmi2Status::Ok);
-            let after = inst.get(&outputs);
-            assert_eq!(inst.set(&[vr as u32], &[value]), Fmi2Status::Ok);
-            for (i, &o) in outputs.iter().enumerate() {
-                let declared = fmu.variables[o as usize].direct_input == Some(port);
-                let moved = before[i].to_bits() != after[i].to_bits();
-                assert_eq!(moved, declared, "{name}: {} after {} changed: {moved}, declared: {declared}", fmu.variables[o as usize].name, v.name);
+        // Right after initialisation (the static start is frozen at fmi2ExitInitializationMode)
+        // and after some steps.
+        for at in [0.0, 0.005] {
+            if at > 0.0 {
+                run(&inst, 0.0, at, 1e-3);
+            }
+            for (vr, v) in fmu.variables.iter().enumerate() {
+                let Binding::PortInput(port) = v.binding else { continue };
+                let before = inst.get(&outputs);
+                let value = inst.get(&[vr as u32])[0];
+                assert_eq!(inst.set(&[vr as u32], &[value * 1.001 + 1.0]), Fmi2Status::Ok);
+                let after = inst.get(&outputs);
+                assert_eq!(inst.set(&[vr as u32], &[value]), Fmi2Status::Ok);
+                for (i, &o) in outputs.iter().enumerate() {
+                    let declared = fmu.variables[o as usize].direct_input == Some(port);
+                    let moved = before[i].to_bits() != after[i].to_bits();
+                    assert_eq!(
+                        moved, declared,
+                        "{name} at t = {at} s: {} after {} changed: {moved}, declared: {declared}",
+                        fmu.variables[o as usize].name, v.name
+                    );
+                }
             }
         }
     }
@@ -622,27 +646,30 @@ fn the_masters_tolerance_governs_the_integrator() {
 }
 
 #[test]
-fn teeth_that_would_part_are_reported_once_with_a_warning() {
+fn a_load_that_passes_to_the_other_flanks_is_reported_once_with_a_warning() {
     // GearPair at a tenth of a newton metre: the excitation's dynamic force swings far beyond
-    // the static load, the linear tooth spring pulls, and real teeth would part. The step that
-    // first shows it returns fmi2Warning with the mesh, the time and the force; the run goes on,
-    // and later steps do not repeat it.
+    // the static load, and the tooth force changes sign, where real teeth cross their backlash.
+    // The step that first shows it returns fmi2Warning with the mesh, the time and the force;
+    // the run goes on, and later steps do not repeat it.
     let fmu = unpack("GearPair");
     let log = Log::default();
-    let inst = Instance::new(&fmu, &log);
-    assert_eq!(unsafe { fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
-    assert_eq!(unsafe { fmi2EnterInitializationMode(inst.c) }, Fmi2Status::Ok);
-    assert_eq!(inst.set(&[fmu.vr["output.torque"]], &[-0.1]), Fmi2Status::Ok);
-    assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Ok, "{}", inst.last_error());
-    let statuses: Vec<Fmi2Status> = (0..20).map(|i| inst.step(i as f64 * 1e-3, 1e-3)).collect();
-    let warned: Vec<usize> = (0..statuses.len()).filter(|&i| statuses[i] == Fmi2Status::Warning).collect();
-    assert_eq!(warned.len(), 1, "{statuses:?}");
+    let run_at = |torque: f64| {
+        let inst = Instance::new(&fmu, &log);
+        assert_eq!(unsafe { fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(inst.c) }, Fmi2Status::Ok);
+        assert_eq!(inst.set(&[fmu.vr["output.torque"]], &[torque]), Fmi2Status::Ok);
+        assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Ok, "{}", inst.last_error());
+        (0..20).map(|i| inst.step(i as f64 * 1e-3, 1e-3)).collect::<Vec<_>>()
+    };
+    let statuses = run_at(-0.1);
+    assert_eq!(statuses.iter().filter(|&&s| s == Fmi2Status::Warning).count(), 1, "{statuses:?}");
     assert!(statuses.iter().all(|s| matches!(s, Fmi2Status::Ok | Fmi2Status::Warning)), "{statuses:?}");
-    let messages = log.messages.lock().unwrap();
-    let warning = messages.iter().find(|(s, _)| *s == Fmi2Status::Warning).map(|(_, m)| m.clone()).expect("logged");
-    assert!(warning.contains("mesh mesh") && warning.contains("turned negative") && warning.contains("docs/co-simulation.md"), "{warning}");
-    // At the nominal load the teeth stay in contact: no warning.
-    let nominal = Instance::new(&fmu, &log);
-    nominal.init();
-    assert!((0..20).all(|i| nominal.step(i as f64 * 1e-3, 1e-3) == Fmi2Status::Ok));
+    let warning = log.messages.lock().unwrap().iter().find(|(s, _)| *s == Fmi2Status::Warning).map(|(_, m)| m.clone()).expect("logged");
+    assert!(warning.contains("mesh 'mesh'") && warning.contains("changed sign") && warning.contains("docs/co-simulation.md"), "{warning}");
+    // At the nominal load, and at a steady reversed one (the wheel driving: the back flanks
+    // carry it throughout), the force keeps its sign: no warning.
+    for torque in [-424.1, 424.1] {
+        let statuses = run_at(torque);
+        assert!(statuses.iter().all(|&s| s == Fmi2Status::Ok), "{torque} N m: {statuses:?}");
+    }
 }

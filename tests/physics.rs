@@ -169,7 +169,8 @@ fn housing_imbalance(sim: &geartrain::simulation::Simulation, model: &geartrain:
     [Axis::X, Axis::Y, Axis::Z].map(|axis| {
         // Bearing springs, and the supports of every body held rigidly in this direction (by a
         // bearing without stiffness there, or by no bearing at all).
-        let mut forces: Vec<f64> = (0..model.bearings.len()).filter(|&b| asm.bearings[b].springs[axis as usize].is_some()).map(|b| sim.bearing_force(b, axis)).collect();
+        let mut forces: Vec<f64> =
+            (0..model.bearings.len()).filter(|&b| asm.bearings[b].springs[axis as usize].is_some()).map(|b| sim.bearing_force(b, axis)).collect();
         for (body, b) in model.bodies.iter() {
             if asm.member_dofs[b.members[0].0].translation[axis as usize].is_none() {
                 forces.push(sim.support_force(body, axis));
@@ -184,11 +185,14 @@ fn housing_imbalance(sim: &geartrain::simulation::Simulation, model: &geartrain:
             let (rate, (s, c)) = (frame.rate_per_theta * omega, (frame.rate_per_theta * theta).sin_cos());
             for b in &frame.bodies {
                 let (x, y) = (b.place[0] + u[b.x], b.place[1] + u[b.y]);
-                centripetal += b.mass * rate * rate * match axis {
-                    Axis::X => c * x - s * y,
-                    Axis::Y => s * x + c * y,
-                    Axis::Z => 0.0,
-                };
+                centripetal += b.mass
+                    * rate
+                    * rate
+                    * match axis {
+                        Axis::X => c * x - s * y,
+                        Axis::Y => s * x + c * y,
+                        Axis::Z => 0.0,
+                    };
             }
         }
         let scale = forces.iter().fold(0.0_f64, |m, f| m.max(f.abs()));
@@ -222,7 +226,10 @@ fn the_housing_takes_no_net_force_at_equilibrium() {
     let mut held_carrier = planetary.clone();
     let carrier_bearing = held_carrier.bearings.iter_mut().find(|b| b.name == "carrier_bearing").unwrap();
     (carrier_bearing.kx, carrier_bearing.ky, carrier_bearing.kz) = (None, None, Some(1.0e8));
-    let trains = geartrain::train::PRESET_NAMES.iter().map(|n| (n.to_string(), preset(n).unwrap())).chain([("PlanetarySet".into(), planetary), ("PlanetarySet, carrier held radially".into(), held_carrier)]);
+    let trains = geartrain::train::PRESET_NAMES
+        .iter()
+        .map(|n| (n.to_string(), preset(n).unwrap()))
+        .chain([("PlanetarySet".into(), planetary), ("PlanetarySet, carrier held radially".into(), held_carrier)]);
     for (name, train) in trains {
         let mut model = without_ripple(&train);
         // A planet set 20 um deeper into the sun than the others carries more than its share:
@@ -245,7 +252,10 @@ fn the_housing_takes_no_net_force_at_equilibrium() {
             }
             for (axis, (imbalance, scale)) in ["x", "y", "z"].iter().zip(housing_imbalance(&sim, &model)) {
                 let tolerance = if time == 0.0 { 1e-9 } else { 1e-5 };
-                assert!(imbalance.abs() <= tolerance * scale.max(1.0), "{name} at t = {time} s, {axis}: the housing takes {imbalance} N more than the turning bodies need, of forces up to {scale} N");
+                assert!(
+                    imbalance.abs() <= tolerance * scale.max(1.0),
+                    "{name} at t = {time} s, {axis}: the housing takes {imbalance} N more than the turning bodies need, of forces up to {scale} N"
+                );
             }
         }
         // The sun's load is fixed in the carrier frame: in the housing's it turns with the
@@ -254,7 +264,10 @@ fn the_housing_takes_no_net_force_at_equilibrium() {
             let carrier = model.member_named("carrier").unwrap();
             let turned = sim.assembly().kinematics.rate(carrier) * (sim.run_state().theta - start_theta);
             let advance = (fy.atan2(fx) - fy0.atan2(fx0) - turned + PI).rem_euclid(2.0 * PI) - PI;
-            assert!(fx0.hypot(fy0) > 1.0 && (fx.hypot(fy) / fx0.hypot(fy0) - 1.0).abs() < 1e-3, "{name}: sun bearing load {fx0}, {fy0} N at the start, {fx}, {fy} N later");
+            assert!(
+                fx0.hypot(fy0) > 1.0 && (fx.hypot(fy) / fx0.hypot(fy0) - 1.0).abs() < 1e-3,
+                "{name}: sun bearing load {fx0}, {fy0} N at the start, {fx}, {fy} N later"
+            );
             assert!(turned.abs() > 0.5 && advance.abs() < 1e-3, "{name}: the carrier turned {turned} rad, the sun's load {advance} rad more");
         }
     }

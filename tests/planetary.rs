@@ -57,12 +57,7 @@ fn the_rigid_rotation_loads_no_element() {
         let r = &sim.assembly().rigid;
         for ((_, m), mesh) in model.meshes.iter().zip(&sim.assembly().meshes) {
             let scale: f64 = mesh.v.iter().map(|&(i, c)| (c * r[i]).abs()).sum();
-            assert!(
-                mesh.project(r.as_slice()).abs() < 1e-12 * scale.max(1e-30),
-                "{name}: mesh {} v.r = {:e}",
-                m.name,
-                mesh.project(r.as_slice())
-            );
+            assert!(mesh.project(r.as_slice()).abs() < 1e-12 * scale.max(1e-30), "{name}: mesh {} v.r = {:e}", m.name, mesh.project(r.as_slice()));
         }
         let k0r = &sim.assembly().k0 * r;
         for (i, value) in k0r.iter().enumerate() {

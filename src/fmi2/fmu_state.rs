@@ -75,7 +75,8 @@ struct Bytes<'a> {
 
 impl<'a> Bytes<'a> {
     fn take(&mut self, n: usize) -> Result<&'a [u8]> {
-        let end = self.at.checked_add(n).filter(|&e| e <= self.data.len()).ok_or_else(|| refused(format!("the buffer of {} bytes is too short", self.data.len())))?;
+        let end =
+            self.at.checked_add(n).filter(|&e| e <= self.data.len()).ok_or_else(|| refused(format!("the buffer of {} bytes is too short", self.data.len())))?;
         let s = &self.data[self.at..end];
         self.at = end;
         Ok(s)

@@ -25,6 +25,10 @@ pub struct Instance {
     refused: Option<(f64, f64)>,
 }
 
+/// What a co-simulation master can do when the gears show a run that real gears would not
+/// make: appended to those warnings and errors of a step.
+const COUPLING_ADVICE: &str = "If a master couples this FMU to another through a port: the communication step such a coupling allows follows from the damping of the port shaft at the cut and the inertias at both of its ends, and is far shorter when the master exchanges the values in parallel than when it steps the FMUs in turn (docs/co-simulation.md, section 4)";
+
 /// Relative tolerance on the master's communication point against the instance's time.
 const TIME_TOLERANCE: f64 = 1e-9;
 
@@ -90,7 +94,9 @@ impl Instance {
                 self.logger.log(
                     Fmi2Status::Warning,
                     Category::StatusWarning,
-                    &format!("fmi2SetupExperiment: tolerance = {asked} lies outside the integrator's range of solver.tolerance: the relative tolerance is {taken}"),
+                    &format!(
+                        "fmi2SetupExperiment: tolerance = {asked} lies outside the integrator's range of solver.tolerance: the relative tolerance is {taken}"
+                    ),
                 );
                 Fmi2Status::Warning
             }
@@ -99,7 +105,10 @@ impl Instance {
                 Fmi2Status::Ok
             }
             None => {
-                self.event(&format!("fmi2SetupExperiment: no tolerance given: the integrator's relative tolerance is solver.tolerance = {}", self.component.model().solver.tolerance));
+                self.event(&format!(
+                    "fmi2SetupExperiment: no tolerance given: the integrator's relative tolerance is solver.tolerance = {}",
+                    self.component.model().solver.tolerance
+                ));
                 Fmi2Status::Ok
             }
         }
@@ -117,10 +126,10 @@ impl Instance {
         if let Err(s) = self.require(Call::ExitInitializationMode, "fmi2ExitInitializationMode") {
             return s;
         }
-        match self.component.prepare() {
-            Ok(_) => {
+        match self.component.start() {
+            Ok(()) => {
                 self.state = State::StepComplete;
-                self.event("initialization done");
+                self.event(&format!("initialization done; the integrator's relative tolerance is {}", self.component.model().solver.tolerance));
                 let warnings = self.component.warnings();
                 for w in &warnings {
                     self.logger.log(Fmi2Status::Warning, Category::StatusWarning, &format!("fmi2ExitInitializationMode: {w}"));
@@ -254,7 +263,9 @@ impl Instance {
         }
         for (i, (&vr, &order)) in vrs.iter().zip(orders).enumerate() {
             if order != 1 {
-                return self.error(&format!("{CALL}: derivative order {order} refused for value reference {vr}: this FMU gives first derivatives (maxOutputDerivativeOrder = 1)"));
+                return self.error(&format!(
+                    "{CALL}: derivative order {order} refused for value reference {vr}: this FMU gives first derivatives (maxOutputDerivativeOrder = 1)"
+                ));
             }
             if let Err(s) = self.check_type(CALL, vr, ValueType::Real) {
                 return s;
@@ -293,7 +304,7 @@ impl Instance {
             Ok(warnings) => {
                 self.refused = None;
                 for w in &warnings {
-                    self.logger.log(Fmi2Status::Warning, Category::StatusWarning, &format!("fmi2DoStep from t = {time} s: {w}"));
+                    self.logger.log(Fmi2Status::Warning, Category::StatusWarning, &format!("fmi2DoStep from t = {time} s: {w}. {COUPLING_ADVICE}"));
                 }
                 if warnings.is_empty() {
                     Fmi2Status::Ok
@@ -306,11 +317,13 @@ impl Instance {
             )),
             Err(e) if e.refuses_step() => {
                 self.refused = Some((current, h));
-                self.logger.discard(&format!("fmi2DoStep from t = {time} s: {e} (refused before it ran: fmi2LastSuccessfulTime is {time} s and a shorter step may follow)"))
+                let next = if matches!(e, Error::PortSpeeds { .. }) { "port speeds the ratios allow" } else { "a shorter step" };
+                self.logger.discard(&format!("fmi2DoStep from t = {time} s: {e} (refused before it ran: fmi2LastSuccessfulTime is {time} s and {next} may follow)"))
             }
             Err(e) => {
                 self.state = State::Error;
-                self.error(&format!("fmi2DoStep from t = {time} s: {e}"))
+                let advice = if matches!(e, Error::Diverged { mesh: Some(_), .. }) { format!(". {COUPLING_ADVICE}") } else { String::new() };
+                self.error(&format!("fmi2DoStep from t = {time} s: {e}{advice}"))
             }
         }
     }

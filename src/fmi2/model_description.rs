@@ -111,7 +111,10 @@ impl Xml {
         for i in index_of(&|v| v.causality == Causality::Output) {
             let inputs = variables[i - 1].direct_input.map_or_else(Vec::new, |port| index_of(&|v| matches!(v.binding, Binding::PortInput(q) if q == port)));
             let list = |f: &dyn Fn(&usize) -> String| inputs.iter().map(f).collect::<Vec<_>>().join(" ");
-            self.empty("Unknown", &[("index", i.to_string()), ("dependencies", list(&|j| j.to_string())), ("dependenciesKind", list(&|_| "dependent".to_string()))]);
+            self.empty(
+                "Unknown",
+                &[("index", i.to_string()), ("dependencies", list(&|j| j.to_string())), ("dependenciesKind", list(&|_| "dependent".to_string()))],
+            );
         }
         self.close("Outputs");
         self.open("InitialUnknowns", &[]);

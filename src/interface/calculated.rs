@@ -37,27 +37,15 @@ static MODE: [CalculatedRow; 7] = [
         |e, _, i| e.modes[i].frequency
     ),
     row!("torsional", |_, i| format!("fraction of the kinetic energy of mode {} in rotations", i + 1), Unit::One, None, |e, _, i| e.mode_energies[i].torsional),
-    row!(
-        "lateral",
-        |_, i| format!("fraction of the kinetic energy of mode {} in lateral (x, y) translations", i + 1),
-        Unit::One,
-        None,
-        |e, _, i| e.mode_energies[i].lateral
-    ),
-    row!(
-        "axial",
-        |_, i| format!("fraction of the kinetic energy of mode {} in axial translations and balance beams", i + 1),
-        Unit::One,
-        None,
-        |e, _, i| e.mode_energies[i].axial
-    ),
-    row!(
-        "mesh_strain",
-        |_, i| format!("fraction of the strain energy of mode {} in the tooth springs (mean stiffness)", i + 1),
-        Unit::One,
-        None,
-        |e, _, i| e.mode_energies[i].mesh_strain
-    ),
+    row!("lateral", |_, i| format!("fraction of the kinetic energy of mode {} in lateral (x, y) translations", i + 1), Unit::One, None, |e, _, i| e
+        .mode_energies[i]
+        .lateral),
+    row!("axial", |_, i| format!("fraction of the kinetic energy of mode {} in axial translations and balance beams", i + 1), Unit::One, None, |e, _, i| e
+        .mode_energies[i]
+        .axial),
+    row!("mesh_strain", |_, i| format!("fraction of the strain energy of mode {} in the tooth springs (mean stiffness)", i + 1), Unit::One, None, |e, _, i| e
+        .mode_energies[i]
+        .mesh_strain),
     row!(
         "bearing_strain",
         |_, i| format!("fraction of the strain energy of mode {} in the bearings (the rest is in shafts and beams)", i + 1),
@@ -79,35 +67,19 @@ static GEAR: [CalculatedRow; 1] =
     [row!("base_radius", |_, _| "transverse base radius".into(), Unit::Metre, Some("mm"), |_, m, g| geometry::base_radius(&m.gears[GearId(g)]))];
 
 static MESH: [CalculatedRow; 5] = [
-    row!(
-        "base_helix_angle",
-        |_, _| "helix angle at the base cylinder".into(),
-        Unit::Radian,
-        Some("deg"),
-        |e, _, m| e.assembly.meshes[m].geometry.base_helix_angle
-    ),
+    row!("base_helix_angle", |_, _| "helix angle at the base cylinder".into(), Unit::Radian, Some("deg"), |e, _, m| e.assembly.meshes[m]
+        .geometry
+        .base_helix_angle),
     row!("contact_ratio", |_, _| "total contact ratio eps_alpha + eps_beta".into(), Unit::One, None, |e, _, m| e.assembly.meshes[m].geometry.contact_ratio()),
-    row!(
-        "transverse_contact_ratio",
-        |_, _| "transverse contact ratio eps_alpha".into(),
-        Unit::One,
-        None,
-        |e, _, m| e.assembly.meshes[m].geometry.transverse_contact_ratio
-    ),
-    row!(
-        "overlap_ratio",
-        |_, _| "overlap ratio eps_beta = b sin(beta) / (pi m_n)".into(),
-        Unit::One,
-        None,
-        |e, _, m| e.assembly.meshes[m].geometry.overlap_ratio
-    ),
-    row!(
-        "working_pressure_angle",
-        |_, _| "transverse working pressure angle".into(),
-        Unit::Radian,
-        Some("deg"),
-        |e, _, m| e.assembly.meshes[m].geometry.working_pressure_angle
-    ),
+    row!("transverse_contact_ratio", |_, _| "transverse contact ratio eps_alpha".into(), Unit::One, None, |e, _, m| e.assembly.meshes[m]
+        .geometry
+        .transverse_contact_ratio),
+    row!("overlap_ratio", |_, _| "overlap ratio eps_beta = b sin(beta) / (pi m_n)".into(), Unit::One, None, |e, _, m| e.assembly.meshes[m]
+        .geometry
+        .overlap_ratio),
+    row!("working_pressure_angle", |_, _| "transverse working pressure angle".into(), Unit::Radian, Some("deg"), |e, _, m| e.assembly.meshes[m]
+        .geometry
+        .working_pressure_angle),
 ];
 
 fn variable(model: &Model, name: String, row: &'static CalculatedRow, index: usize) -> Variable {

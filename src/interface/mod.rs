@@ -105,7 +105,15 @@ pub struct Variable {
 }
 
 impl Variable {
-    fn new(name: String, description: String, binding: Binding, causality: Causality, unit: Unit, display_unit: Option<&'static str>, integer: bool) -> Variable {
+    fn new(
+        name: String,
+        description: String,
+        binding: Binding,
+        causality: Causality,
+        unit: Unit,
+        display_unit: Option<&'static str>,
+        integer: bool,
+    ) -> Variable {
         let (variability, initial) = match causality {
             Causality::Parameter => (Variability::Fixed, Some(Initial::Exact)),
             Causality::CalculatedParameter => (Variability::Fixed, Some(Initial::Calculated)),

@@ -74,9 +74,12 @@ static MESH: [OutputRow; 8] = [
 ];
 
 static BEARING: [OutputRow; 3] = [
-    row!("fx", |m, b| format!("force bearing {} transmits to the housing along x", m.bearings[BearingId(b)].name), Unit::Newton, KN, |s, b| s.bearing_force(b, Axis::X)),
-    row!("fy", |m, b| format!("force bearing {} transmits to the housing along y", m.bearings[BearingId(b)].name), Unit::Newton, KN, |s, b| s.bearing_force(b, Axis::Y)),
-    row!("fz", |m, b| format!("force bearing {} transmits to the housing along z", m.bearings[BearingId(b)].name), Unit::Newton, KN, |s, b| s.bearing_force(b, Axis::Z)),
+    row!("fx", |m, b| format!("force bearing {} transmits to the housing along x", m.bearings[BearingId(b)].name), Unit::Newton, KN, |s, b| s
+        .bearing_force(b, Axis::X)),
+    row!("fy", |m, b| format!("force bearing {} transmits to the housing along y", m.bearings[BearingId(b)].name), Unit::Newton, KN, |s, b| s
+        .bearing_force(b, Axis::Y)),
+    row!("fz", |m, b| format!("force bearing {} transmits to the housing along z", m.bearings[BearingId(b)].name), Unit::Newton, KN, |s, b| s
+        .bearing_force(b, Axis::Z)),
 ];
 
 /// "gear g" or "carrier c", and whether the member's body translates in a carrier frame.
@@ -156,7 +159,8 @@ static BEAM: [OutputRow; 2] = [
 static STAGE: [OutputRow; 2] = [
     row!(
         "load_sharing",
-        |_, _| "load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)".into(),
+        |_, _| "load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)"
+            .into(),
         Unit::One,
         None,
         |s, i| s.stage(i).coefficient()

@@ -27,7 +27,8 @@ fn variable(model: &Model, p: ParameterId) -> Option<Variable> {
         }
         Presence::Derived => {
             let (_, derived) = info.derived.expect("a derived parameter says what it is derived from");
-            let mut v = Variable::new(name, derived.to_string(), Binding::Derived(p), Causality::CalculatedParameter, info.unit, info.display_unit, info.integer);
+            let mut v =
+                Variable::new(name, derived.to_string(), Binding::Derived(p), Causality::CalculatedParameter, info.unit, info.display_unit, info.integer);
             v.bound = info.bound();
             Some(v)
         }

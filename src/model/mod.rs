@@ -169,7 +169,10 @@ pub enum AngleValue {
     /// Set by the train's structure, not by a number of the file: a planet mesh's direction,
     /// which its planetary set places.
     Placed(f64),
-    Expression { text: String, expression: Expression },
+    Expression {
+        text: String,
+        expression: Expression,
+    },
 }
 
 /// How the mesh stiffness varies over the mesh cycle.

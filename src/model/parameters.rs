@@ -267,16 +267,12 @@ pub static GEAR: [Field<Gear>; 10] = [
         |g, v| g.helix_angle = v
     ),
     scalar!(info("face_width", "face width", Unit::Metre, MM, Range::Positive), |g: Gear| given(g.face_width), |g, v| g.face_width = v),
-    scalar!(
-        info("profile_shift", "profile shift coefficient", Unit::One, None, Range::Within(-1.5, 1.5)),
-        |g: Gear| given(g.profile_shift),
-        |g, v| g.profile_shift = v
-    ),
-    scalar!(
-        info("addendum_coefficient", "addendum coefficient", Unit::One, None, Range::Within(0.0, 2.0)),
-        |g: Gear| given(g.addendum_coefficient),
-        |g, v| g.addendum_coefficient = v
-    ),
+    scalar!(info("profile_shift", "profile shift coefficient", Unit::One, None, Range::Within(-1.5, 1.5)), |g: Gear| given(g.profile_shift), |g, v| g
+        .profile_shift =
+        v),
+    scalar!(info("addendum_coefficient", "addendum coefficient", Unit::One, None, Range::Within(0.0, 2.0)), |g: Gear| given(g.addendum_coefficient), |g, v| {
+        g.addendum_coefficient = v
+    }),
     scalar!(
         info("dedendum_coefficient", "basic-rack dedendum h_fP / m_n", Unit::One, None, Range::Within(0.5, 2.0)),
         |g: Gear| given(g.dedendum_coefficient),
@@ -301,26 +297,18 @@ pub static GEAR: [Field<Gear>; 10] = [
 ];
 
 pub static BEARING: [Field<Bearing>; 4] = [
-    scalar!(
-        info("kx", "bearing stiffness along x", Unit::NewtonPerMetre, None, Range::Positive),
-        |b: Bearing| given_or_absent(b.stiffness[0]),
-        |b, v| b.stiffness[0] = Some(v)
-    ),
-    scalar!(
-        info("ky", "bearing stiffness along y", Unit::NewtonPerMetre, None, Range::Positive),
-        |b: Bearing| given_or_absent(b.stiffness[1]),
-        |b, v| b.stiffness[1] = Some(v)
-    ),
-    scalar!(
-        info("kz", "bearing stiffness along z", Unit::NewtonPerMetre, None, Range::Positive),
-        |b: Bearing| given_or_absent(b.stiffness[2]),
-        |b, v| b.stiffness[2] = Some(v)
-    ),
-    scalar!(
-        info("damping_ratio", "damping ratio of the bearing springs", Unit::One, None, Range::Ratio),
-        |b: Bearing| given(b.damping_ratio),
-        |b, v| b.damping_ratio = v
-    ),
+    scalar!(info("kx", "bearing stiffness along x", Unit::NewtonPerMetre, None, Range::Positive), |b: Bearing| given_or_absent(b.stiffness[0]), |b, v| b
+        .stiffness[0] =
+        Some(v)),
+    scalar!(info("ky", "bearing stiffness along y", Unit::NewtonPerMetre, None, Range::Positive), |b: Bearing| given_or_absent(b.stiffness[1]), |b, v| b
+        .stiffness[1] =
+        Some(v)),
+    scalar!(info("kz", "bearing stiffness along z", Unit::NewtonPerMetre, None, Range::Positive), |b: Bearing| given_or_absent(b.stiffness[2]), |b, v| b
+        .stiffness[2] =
+        Some(v)),
+    scalar!(info("damping_ratio", "damping ratio of the bearing springs", Unit::One, None, Range::Ratio), |b: Bearing| given(b.damping_ratio), |b, v| b
+        .damping_ratio =
+        v),
 ];
 
 pub static SHAFT: [Field<Shaft>; 2] = [
@@ -329,20 +317,12 @@ pub static SHAFT: [Field<Shaft>; 2] = [
 ];
 
 pub static CLUTCH: [Field<Clutch>; 2] = [
-    scalar!(
-        info("k", "torsional stiffness of the closed clutch", Unit::NewtonMetrePerRadian, None, Range::Positive),
-        |c: Clutch| given(c.k),
-        |c, v| c.k = v
-    ),
+    scalar!(info("k", "torsional stiffness of the closed clutch", Unit::NewtonMetrePerRadian, None, Range::Positive), |c: Clutch| given(c.k), |c, v| c.k = v),
     scalar!(info("damping_ratio", "damping ratio", Unit::One, None, Range::Ratio), |c: Clutch| given(c.damping_ratio), |c, v| c.damping_ratio = v),
 ];
 
 pub static BRAKE: [Field<Brake>; 2] = [
-    scalar!(
-        info("k", "torsional stiffness of the closed brake", Unit::NewtonMetrePerRadian, None, Range::Positive),
-        |b: Brake| given(b.k),
-        |b, v| b.k = v
-    ),
+    scalar!(info("k", "torsional stiffness of the closed brake", Unit::NewtonMetrePerRadian, None, Range::Positive), |b: Brake| given(b.k), |b, v| b.k = v),
     scalar!(info("damping_ratio", "damping ratio", Unit::One, None, Range::Ratio), |b: Brake| given(b.damping_ratio), |b, v| b.damping_ratio = v),
 ];
 
@@ -511,31 +491,34 @@ pub static MESH: [Field<Mesh>; 17] = [
 ];
 
 pub static PORT: [Field<Port>; 3] = [
-    scalar!(
-        info("inertia", "inertia of the port node", Unit::KilogramSquareMetre, None, Range::Positive),
-        |p: Port| given_or_absent(p.inertia),
-        |p, v| p.inertia = Some(v)
-    ),
-    scalar!(
-        info("shaft_k", "torsional stiffness of the port shaft", Unit::NewtonMetrePerRadian, None, Range::Positive),
-        |p: Port| given(p.shaft_k),
-        |p, v| p.shaft_k = v
-    ),
-    scalar!(
-        info("shaft_damping_ratio", "damping ratio of the port shaft", Unit::One, None, Range::Ratio),
-        |p: Port| given(p.shaft_damping_ratio),
-        |p, v| p.shaft_damping_ratio = v
-    ),
+    scalar!(info("inertia", "inertia of the port node", Unit::KilogramSquareMetre, None, Range::Positive), |p: Port| given_or_absent(p.inertia), |p, v| p
+        .inertia =
+        Some(v)),
+    scalar!(info("shaft_k", "torsional stiffness of the port shaft", Unit::NewtonMetrePerRadian, None, Range::Positive), |p: Port| given(p.shaft_k), |p, v| {
+        p.shaft_k = v
+    }),
+    scalar!(info("shaft_damping_ratio", "damping ratio of the port shaft", Unit::One, None, Range::Ratio), |p: Port| given(p.shaft_damping_ratio), |p, v| p
+        .shaft_damping_ratio =
+        v),
 ];
 
 pub static BEAM: [Field<Beam>; 7] = [
     scalar!(info("arm", "distance from the pivot to each beam end", Unit::Metre, MM, Range::Positive), |b: Beam| given(b.arm), |b, v| b.arm = v),
-    scalar!(info("k_a", "axial spring from the first gear's body to the beam", Unit::NewtonPerMetre, None, Range::Positive), |b: Beam| given(b.k_a), |b, v| b.k_a = v),
-    scalar!(info("k_b", "axial spring from the second gear's body to the beam", Unit::NewtonPerMetre, None, Range::Positive), |b: Beam| given(b.k_b), |b, v| b.k_b = v),
-    scalar!(info("k_pivot", "axial stiffness of the beam pivot", Unit::NewtonPerMetre, None, Range::Positive), |b: Beam| given(b.k_pivot), |b, v| b.k_pivot = v),
+    scalar!(info("k_a", "axial spring from the first gear's body to the beam", Unit::NewtonPerMetre, None, Range::Positive), |b: Beam| given(b.k_a), |b, v| {
+        b.k_a = v
+    }),
+    scalar!(
+        info("k_b", "axial spring from the second gear's body to the beam", Unit::NewtonPerMetre, None, Range::Positive),
+        |b: Beam| given(b.k_b),
+        |b, v| b.k_b = v
+    ),
+    scalar!(info("k_pivot", "axial stiffness of the beam pivot", Unit::NewtonPerMetre, None, Range::Positive), |b: Beam| given(b.k_pivot), |b, v| b.k_pivot =
+        v),
     scalar!(info("mass", "beam mass", Unit::Kilogram, None, Range::Positive), |b: Beam| given(b.mass), |b, v| b.mass = v),
     scalar!(info("inertia", "beam tilt inertia", Unit::KilogramSquareMetre, None, Range::Positive), |b: Beam| given(b.inertia), |b, v| b.inertia = v),
-    scalar!(info("damping_ratio", "damping ratio of the beam springs", Unit::One, None, Range::Ratio), |b: Beam| given(b.damping_ratio), |b, v| b.damping_ratio = v),
+    scalar!(info("damping_ratio", "damping ratio of the beam springs", Unit::One, None, Range::Ratio), |b: Beam| given(b.damping_ratio), |b, v| b
+        .damping_ratio =
+        v),
 ];
 
 /// The inputs of a port: its speed (the input of a speed-driven port, the start speed of a

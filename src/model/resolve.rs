@@ -195,7 +195,9 @@ impl Resolver<'_> {
         let axis_text = |axis_deg: Option<f64>| axis_deg.map_or("global z".to_string(), |a| format!("axis_deg = {a}"));
         for (i, g) in self.train.gears.iter().enumerate() {
             let body = self.model.gears[GearId(i)].body;
-            if let Some((_, other)) = self.train.gears[..i].iter().enumerate().find(|&(j, o)| self.model.gears[GearId(j)].body == body && o.axis_deg != g.axis_deg) {
+            if let Some((_, other)) =
+                self.train.gears[..i].iter().enumerate().find(|&(j, o)| self.model.gears[GearId(j)].body == body && o.axis_deg != g.axis_deg)
+            {
                 return Err(Error::invalid(
                     format!("gear '{}'", g.name),
                     format!(
@@ -304,13 +306,19 @@ impl Resolver<'_> {
         }
         for s in &self.train.shafts {
             self.names.claim("shaft", &s.name)?;
-            let members = self.coaxial_pair(&format!("shaft '{}'", s.name), &s.gears, "a shaft connects two different gears", "gears", "a shaft joins coaxial gears")?;
+            let members =
+                self.coaxial_pair(&format!("shaft '{}'", s.name), &s.gears, "a shaft connects two different gears", "gears", "a shaft joins coaxial gears")?;
             self.model.shafts.push(Shaft { name: s.name.clone(), members, k: s.k, damping_ratio: s.damping_ratio });
         }
         for c in &self.train.clutches {
             self.names.claim("clutch", &c.name)?;
-            let members =
-                self.coaxial_pair(&format!("clutch '{}'", c.name), &c.members, "a clutch connects two different members", "members", "a clutch joins coaxial members")?;
+            let members = self.coaxial_pair(
+                &format!("clutch '{}'", c.name),
+                &c.members,
+                "a clutch connects two different members",
+                "members",
+                "a clutch joins coaxial members",
+            )?;
             self.model.clutches.push(Clutch { name: c.name.clone(), members, closed: c.closed, k: c.k, damping_ratio: c.damping_ratio });
         }
         for b in &self.train.brakes {
@@ -368,9 +376,8 @@ impl Resolver<'_> {
                         "ste_mean, ste_cos and ste_sin do not apply to waveform = \"table\": the table gives the static TE (te_amplitude adds an error)",
                     ));
                 }
-                let folder = self
-                    .folder
-                    .ok_or_else(|| Error::invalid(entry, format!("table = \"{file}\" needs a gear-train file on disk to be found beside")))?;
+                let folder =
+                    self.folder.ok_or_else(|| Error::invalid(entry, format!("table = \"{file}\" needs a gear-train file on disk to be found beside")))?;
                 train::table::check_relative(file).map_err(|message| Error::invalid(entry, message))?;
                 let table = train::table::MeshTable::read(&folder.join(file), file)?;
                 if m.table_te == train::TableTe::Loaded && table.torques.is_none() {
@@ -478,7 +485,10 @@ impl Resolver<'_> {
                 (Drive::Speed, _) if p.torque != 0.0 => {
                     return Err(Error::invalid(
                         &entry,
-                        format!("a speed-driven port takes no torque: the train gives it ({}.torque, an output); give its speed_rpm, or drive = \"torque\"", p.name),
+                        format!(
+                            "a speed-driven port takes no torque: the train gives it ({}.torque, an output); give its speed_rpm, or drive = \"torque\"",
+                            p.name
+                        ),
                     ))
                 }
                 _ => {}
@@ -589,7 +599,10 @@ fn check_bounds(model: &Model) -> Result<()> {
             if ValueRule::broken_by(value, info.bound(), info.integer).is_some() {
                 let (entry, prefix) = file_entry(model, p.owner);
                 let element = p.element.map_or(String::new(), |i| format!("[{}]", i + 1));
-                return Err(Error::invalid(entry, format!("{prefix}{}", bound_message(info, value).replacen(info.file_key, &format!("{}{element}", info.file_key), 1))));
+                return Err(Error::invalid(
+                    entry,
+                    format!("{prefix}{}", bound_message(info, value).replacen(info.file_key, &format!("{}{element}", info.file_key), 1)),
+                ));
             }
         }
     }

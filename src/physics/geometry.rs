@@ -151,7 +151,8 @@ impl MeshGeometry {
         if apart {
             let reference = 0.5 * (reference_diameter(g) + sign * reference_diameter(p)).abs();
             let plausible = |a: f64| (0.5..2.0).contains(&(a / reference));
-            let hint = [1e-3, 1e-6].into_iter().map(|f| aw * f).find(|&a| plausible(a)).map_or(String::new(), |a| format!(" ({} m?)", crate::units::readable(a)));
+            let hint =
+                [1e-3, 1e-6].into_iter().map(|f| aw * f).find(|&a| plausible(a)).map_or(String::new(), |a| format!(" ({} m?)", crate::units::readable(a)));
             return Err(format!(
                 "center_distance = {} m leaves the teeth apart (the reference centre distance is {} m){hint}",
                 crate::units::readable(aw),

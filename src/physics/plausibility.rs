@@ -29,11 +29,7 @@ const BLANK_WARNED: f64 = 10.0;
 
 /// "0.003 m?": the value a slip of a thousand would have made, when that one is plausible.
 fn slip(value: f64, plausible: impl Fn(f64) -> bool, unit: &str) -> String {
-    [1e-3, 1e3, 1e-6, 1e6]
-        .into_iter()
-        .map(|f| value * f)
-        .find(|&v| plausible(v))
-        .map_or(String::new(), |v| format!(" ({} {unit}?)", readable(v)))
+    [1e-3, 1e3, 1e-6, 1e6].into_iter().map(|f| value * f).find(|&v| plausible(v)).map_or(String::new(), |v| format!(" ({} {unit}?)", readable(v)))
 }
 
 /// Normal tooth thickness at the tip of an external gear, m (ISO 21771: s_at = d_a (s_t / d +
@@ -95,7 +91,12 @@ pub fn check_gear(g: &Gear) -> Result<Vec<String>> {
     for (key, given, of_blank, unit) in [("mass", g.mass, blank, "kg"), ("inertia", g.inertia, disc_inertia(g, blank), "kg m^2")] {
         let Some(value) = given else { continue };
         let ratio = value / of_blank;
-        let what = format!("{key} = {} {unit} is {} times a solid steel disc of its reference diameter and face width ({} {unit})", readable(value), readable(ratio), readable(of_blank));
+        let what = format!(
+            "{key} = {} {unit} is {} times a solid steel disc of its reference diameter and face width ({} {unit})",
+            readable(value),
+            readable(ratio),
+            readable(of_blank)
+        );
         if ratio > BLANK_REFUSED {
             let plausible = |x: f64| x / of_blank <= BLANK_WARNED;
             return Err(Error::invalid(&entry, format!("{what}: a gear's {key} is in {unit}{}", slip(value, plausible, unit))));
@@ -152,7 +153,12 @@ pub fn check_mesh(model: &Model, mesh: &Mesh, k_mean: f64, iso: Option<f64>) -> 
             ));
         }
         if !(1.0 / STIFFNESS_WARNED..=STIFFNESS_WARNED).contains(&ratio) {
-            warnings.push(format!("{entry}: {what} = {} N/m is {} times ISO 6336-1's {} N/m for these gears", readable(k_mean), readable(ratio), readable(iso)));
+            warnings.push(format!(
+                "{entry}: {what} = {} N/m is {} times ISO 6336-1's {} N/m for these gears",
+                readable(k_mean),
+                readable(ratio),
+                readable(iso)
+            ));
         }
     }
     let parts = static_te_parts(mesh);

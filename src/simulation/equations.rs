@@ -62,9 +62,10 @@ impl Equations {
         let modes = natural_modes(&assembly);
         if let Some(highest) = modes.last().filter(|m| m.frequency > MAX_NATURAL_FREQUENCY) {
             let part = modal::part_name(model, mode_energy(&assembly, highest, model).dominant_part());
-            let spring = modal::strain_shares(&assembly, highest, model).into_iter().next().map_or_else(String::new, |(name, share)| {
-                format!(" and strains {name} most ({:.0} % of its strain energy)", 100.0 * share)
-            });
+            let spring = modal::strain_shares(&assembly, highest, model)
+                .into_iter()
+                .next()
+                .map_or_else(String::new, |(name, share)| format!(" and strains {name} most ({:.0} % of its strain energy)", 100.0 * share));
             return Err(Error::invalid(
                 "train",
                 format!(
@@ -97,7 +98,12 @@ impl Equations {
             stages: model.stages.values().map(|s| s.meshes.clone()).collect(),
             mesh_names: model.meshes.values().map(|m| m.name.clone()).collect(),
             mesh_modules: model.meshes.values().map(|m| model.gears[m.gears[0]].normal_module).collect(),
-            contact_stress_per_root_force: model.meshes.values().zip(&assembly.meshes).map(|(m, e)| plausibility::contact_stress_per_root_force(model, m, e)).collect(),
+            contact_stress_per_root_force: model
+                .meshes
+                .values()
+                .zip(&assembly.meshes)
+                .map(|(m, e)| plausibility::contact_stress_per_root_force(model, m, e))
+                .collect(),
             port_names: model.ports.values().map(|p| p.name.clone()).collect(),
             start_speeds: model.ports.values().map(|p| p.speed).collect(),
             start_inputs: model.ports.values().map(|p| p.start_input()).collect(),

@@ -58,9 +58,7 @@ struct Workspace {
     drive: PortDrive,
     /// Integration segments of the last step (a diagnostic: 2 per stiffness jump, and one).
     segments: usize,
-    /// Per mesh, whether its teeth were found pulling (a negative force without backlash) in
-    /// this run; the warnings of the steps not yet taken by `take_warnings`.
-    pulled: Vec<bool>,
+    /// The warnings of the steps not yet taken by `take_warnings`.
     warnings: Vec<String>,
 }
 
@@ -78,7 +76,6 @@ impl Workspace {
             due: vec![f64::INFINITY; meshes.len()],
             drive: PortDrive::default(),
             segments: 0,
-            pulled: vec![false; meshes.len()],
             warnings: Vec::new(),
         }
     }
@@ -114,6 +111,8 @@ impl Simulation {
             table_torque: vec![0.0; asm.meshes.len()],
             start_time: 0.0,
             static_dte: vec![0.0; asm.meshes.len()],
+            static_force: vec![0.0; asm.meshes.len()],
+            flank_change_seen: vec![false; asm.meshes.len()],
         };
         let work = Workspace::new(&equations, &run);
         Simulation { equations, run, work }
@@ -237,6 +236,8 @@ impl Simulation {
         }
         self.run.start_time = t0;
         self.run.static_dte = states.iter().map(|s| s.dte).collect();
+        self.run.static_force = states.iter().map(|s| s.force).collect();
+        self.run.flank_change_seen.iter_mut().for_each(|seen| *seen = false);
         self.check_port_speeds()?;
         self.check_static_load(&states)
     }
@@ -371,7 +372,7 @@ impl Simulation {
     /// step; a dynamic TE beyond the runaway limit ends it with the mesh named.
     fn integrate(&mut self, t_end: f64, segment_limit: usize) -> Result<usize> {
         let equations = &*self.equations;
-        let Workspace { integrator, waveforms, mesh_states, levels, intervals, due, drive, pulled, warnings, .. } = &mut self.work;
+        let Workspace { integrator, waveforms, mesh_states, levels, intervals, due, drive, warnings, .. } = &mut self.work;
         let asm = &equations.assembly;
         let n = asm.dimension();
         MeshJumps::start(&asm.meshes, drive, &self.run.state, intervals, levels);
@@ -382,9 +383,11 @@ impl Simulation {
         let runaway = RUNAWAY_FACTOR * self.run.static_dte.iter().map(|d| d.abs()).fold(1e-6, f64::max);
         let limits: Vec<f64> = equations.mesh_modules.iter().map(|&module| module.min(runaway)).collect();
         let mut stopped = None;
-        // A mesh without backlash whose force turns negative pulls its teeth together, which
-        // real teeth do not: the first time in a run, say when and how much.
-        let mut pulling: Vec<Option<(f64, f64)>> = vec![None; asm.meshes.len()];
+        // A mesh without backlash whose tooth force changes sign passes to its other flanks at
+        // once, where real teeth cross their backlash with impacts: the first time in a run, say
+        // when and how much.
+        let (static_force, flank_change_seen) = (&self.run.static_force, &mut self.run.flank_change_seen);
+        let mut crossing: Vec<Option<(f64, f64)>> = vec![None; asm.meshes.len()];
         let mut observe = |t: f64, y: &[f64]| {
             let (u, du) = y.split_at(n);
             mesh_states.clear();
@@ -395,9 +398,9 @@ impl Simulation {
             for stage in stages.iter_mut() {
                 stage.add(mesh_states);
             }
-            for ((p, s), m) in pulling.iter_mut().zip(mesh_states.iter()).zip(&asm.meshes) {
-                if p.is_none() && m.backlash == 0.0 && s.force < 0.0 {
-                    *p = Some((t, s.force));
+            for (((c, s), m), &start) in crossing.iter_mut().zip(mesh_states.iter()).zip(&asm.meshes).zip(static_force) {
+                if c.is_none() && m.backlash == 0.0 && s.force * start < 0.0 {
+                    *c = Some((t, s.force));
                 }
             }
             // NaN counts as a runaway too.
@@ -411,13 +414,12 @@ impl Simulation {
         };
         let mut events = MeshJumps { meshes: &asm.meshes, drive, intervals, levels };
         let result = driver::advance(integrator, &dynamics, &mut events, due, self.run.time, &mut self.run.state, t_end, &mut observe, segment_limit);
-        for (m, first) in pulling.into_iter().enumerate() {
-            if let (Some((time, force)), false) = (first, pulled[m]) {
-                pulled[m] = true;
+        for (m, first) in crossing.into_iter().enumerate() {
+            if let (Some((time, force)), false) = (first, flank_change_seen[m]) {
+                flank_change_seen[m] = true;
                 warnings.push(format!(
-                    "mesh {}: at t = {time} s its tooth force turned negative ({force:.3e} N): real teeth would part there, but a mesh without backlash pulls them together, so the run is no longer that of real gears. Too little load for the dynamic force does this (give the mesh its backlash to let the teeth part), and so does a master that couples this FMU to another through a port at communication steps too long for the coupling ({})",
-                    equations.mesh_names[m],
-                    coupling_advice()
+                    "mesh '{}': at t = {time} s its tooth force changed sign, from {:.3e} N at the static start to {force:.3e} N: the load passed to the other flanks, which real teeth reach across their backlash with an impact, and this mesh (backlash 0) at once; give it its backlash to follow that. A dynamic force beyond the static load does this (little load, a resonance), and so does an input that changes too abruptly, such as one exchanged with a coupled model at too long intervals",
+                    equations.mesh_names[m], static_force[m]
                 ));
             }
         }
@@ -441,8 +443,7 @@ impl Simulation {
             format!("over {RUNAWAY_FACTOR} times the static TE")
         };
         format!(
-            "{seen}, {limit}: the response grows without bound. A stiffness ripple near twice a natural frequency with little damping does this (a parametric instability; more damping or less ripple help), so does an input far beyond the loads of the static start (check its unit), and so does a master that couples this FMU to another through a port at communication steps too long for the coupling ({})",
-            coupling_advice()
+            "{seen}, {limit}: the response grows without bound. A stiffness ripple near twice a natural frequency with little damping does this (a parametric instability; more damping or less ripple help), so does an input far beyond the loads of the static start (check its unit), and so does an input exchanged with a coupled model at intervals too long for the coupling"
         )
     }
 
@@ -513,8 +514,13 @@ impl Simulation {
         self.fill_drive();
         let max_step = self.max_step(self.run.omega);
         let levels = vec![Cell::new(None); self.assembly().meshes.len()];
-        let dynamics =
-            Dynamics { assembly: &self.equations.assembly, waveforms: &self.work.waveforms, drive: &self.work.drive, error_scale: &self.equations.error_scale, level_phases: &levels };
+        let dynamics = Dynamics {
+            assembly: &self.equations.assembly,
+            waveforms: &self.work.waveforms,
+            drive: &self.work.drive,
+            error_scale: &self.equations.error_scale,
+            level_phases: &levels,
+        };
         Some(run(&dynamics, &self.run.state, max_step))
     }
 
@@ -535,11 +541,6 @@ impl Simulation {
         self.run.theta += angle;
         self.run.omega += rate;
     }
-}
-
-/// What a master that couples FMUs through the ports may do about it.
-fn coupling_advice() -> &'static str {
-    "the step such a coupling allows follows from the damping of the port shaft at the cut and the inertias at both of its ends, and is far shorter for a master that exchanges the port values in parallel than for one that steps the FMUs in turn: docs/co-simulation.md, section 4"
 }
 
 /// The prescribed motions and loads from the run's time on, with its inputs held and ramped at
@@ -700,7 +701,13 @@ impl Simulation {
         let mut drive = PortDrive::default();
         drive_from(self.assembly(), &self.run, self.reference_speed_rate(), &mut drive);
         let equations = &*self.equations;
-        let dynamics = Dynamics { assembly: &equations.assembly, waveforms: &self.work.waveforms, drive: &drive, error_scale: &equations.error_scale, level_phases: &self.work.levels };
+        let dynamics = Dynamics {
+            assembly: &equations.assembly,
+            waveforms: &self.work.waveforms,
+            drive: &drive,
+            error_scale: &equations.error_scale,
+            level_phases: &self.work.levels,
+        };
         let mut rate = vec![0.0; self.run.state.len()];
         dynamics.derivative(self.run.time, &self.run.state, &mut rate);
         rate

@@ -31,6 +31,10 @@ pub struct RunState {
     /// grows without bound is measured against.
     pub start_time: f64,
     pub static_dte: Vec<f64>,
+    /// Per mesh, the tooth force at the static start, N, and whether the run has since seen it
+    /// change sign (reported once per run).
+    pub static_force: Vec<f64>,
+    pub flank_change_seen: Vec<bool>,
 }
 
 impl RunState {
@@ -50,6 +54,8 @@ impl RunState {
         }
         out.extend(&self.table_torque);
         out.extend(&self.static_dte);
+        out.extend(&self.static_force);
+        out.extend(self.flank_change_seen.iter().map(|&seen| f64::from(u8::from(seen))));
     }
 
     /// Reads the numbers `save` wrote into a state of the same equations (its sizes).
@@ -74,6 +80,10 @@ impl RunState {
         }
         r.fill(&mut self.table_torque)?;
         r.fill(&mut self.static_dte)?;
+        r.fill(&mut self.static_force)?;
+        for seen in &mut self.flank_change_seen {
+            *seen = r.number()? != 0.0;
+        }
         if !(self.time.is_finite() && self.state.iter().all(|x| x.is_finite())) {
             return Err(Error::SavedState { reason: "the state holds a time or coordinates that are not finite".into() });
         }

@@ -119,7 +119,17 @@ mod tests {
             assert_eq!(clock.passed, events, "{events} events");
             assert_eq!(segments, 2 * events + 1, "{events} events");
             assert!((y[0] - 1.0).abs() < 1e-9);
-            let refused = advance(&mut Solver::new(Method::DormandPrince, 1e-8), &clock_system, &mut Clock { passed: 0, ..clock_system }, &mut due, 0.0, &mut [0.0], 1.0, &mut |_, _| true, 2 * events);
+            let refused = advance(
+                &mut Solver::new(Method::DormandPrince, 1e-8),
+                &clock_system,
+                &mut Clock { passed: 0, ..clock_system },
+                &mut due,
+                0.0,
+                &mut [0.0],
+                1.0,
+                &mut |_, _| true,
+                2 * events,
+            );
             assert!(matches!(refused, Err(SolverError::TooManySegments { .. })), "{events}: {refused:?}");
         }
     }

@@ -1,8 +1,8 @@
 //! Time integration: one trait for first-order systems y' = f(t, y), the integrators, and the
 //! driver that integrates across the discontinuities of a system (`driver`).
 
-pub mod driver;
 mod dormand_prince;
+pub mod driver;
 mod tr_bdf2;
 
 pub use dormand_prince::DormandPrince;

@@ -442,7 +442,11 @@ fn memory(count: usize) {
         let mut size = 0;
         // SAFETY: a state of this instance.
         unsafe { geartrain::fmi2::exports::fmi2SerializedFMUstateSize(host.c, states[0], &mut size) };
-        println!("memory: {} FMU states of a running {name} instance add {each:.1} KiB resident each; serialized, one takes {:.1} KiB", states.len(), size as f64 / 1024.0);
+        println!(
+            "memory: {} FMU states of a running {name} instance add {each:.1} KiB resident each; serialized, one takes {:.1} KiB",
+            states.len(),
+            size as f64 / 1024.0
+        );
         alive.push((instances, host, states));
     }
     for (_, host, states) in &mut alive {

@@ -382,7 +382,8 @@ mod tests {
         let (_, html) = page(Model::preset("GearPair").unwrap());
         let component = Component::new(Model::preset("GearPair").unwrap()).unwrap();
         for v in component.variables() {
-            let row = html.lines().find(|l| l.starts_with(&format!("<tr><td><code>{}</code>", escape(&v.name)))).unwrap_or_else(|| panic!("{} has a row", v.name));
+            let row =
+                html.lines().find(|l| l.starts_with(&format!("<tr><td><code>{}</code>", escape(&v.name)))).unwrap_or_else(|| panic!("{} has a row", v.name));
             let start = v.start.map_or(String::new(), shortest);
             assert!(row.contains(&format!("<td>{start}</td><td>{}</td><td>{}</td>", shortest(v.bound.0), shortest(v.bound.1))), "{row}");
         }

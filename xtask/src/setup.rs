@@ -44,9 +44,10 @@ fn libclang_present() -> bool {
     if std::env::var_os("LIBCLANG_PATH").is_some() {
         return true;
     }
-    let in_cache = Command::new("ldconfig").arg("-p").output().is_ok_and(|o| {
-        String::from_utf8_lossy(&o.stdout).lines().filter_map(|line| line.split_whitespace().next()).any(is_loadable_libclang)
-    });
+    let in_cache = Command::new("ldconfig")
+        .arg("-p")
+        .output()
+        .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).lines().filter_map(|line| line.split_whitespace().next()).any(is_loadable_libclang));
     let in_llvm_libdir = || {
         let Ok(output) = Command::new("llvm-config").arg("--libdir").output() else { return false };
         let libdir = String::from_utf8_lossy(&output.stdout).trim().to_string();

@@ -54,7 +54,8 @@ pub fn side_view(model: &Model, equations: &Equations, centres: &[[f64; 2]]) -> 
     // Heights: the first axis at 0, each other at the centre distance from one it meshes with.
     let mut height: Vec<Option<f64>> = vec![None; axes.len()];
     height[axis_of[0]] = Some(0.0);
-    let meshes: Vec<usize> = (0..model.meshes.len()).filter(|&i| model.meshes.values().nth(i).is_some_and(|m| m.gears.iter().all(|&g| drawn(model, g.into())))).collect();
+    let meshes: Vec<usize> =
+        (0..model.meshes.len()).filter(|&i| model.meshes.values().nth(i).is_some_and(|m| m.gears.iter().all(|&g| drawn(model, g.into())))).collect();
     for _ in 0..axes.len() {
         for &i in &meshes {
             let m = model.meshes.values().nth(i).expect("listed");
@@ -165,7 +166,12 @@ pub fn side_view(model: &Model, equations: &Equations, centres: &[[f64; 2]]) -> 
         let _ = writeln!(svg, "<line x1=\"{x0:.1}\" y1=\"{y:.1}\" x2=\"{x1:.1}\" y2=\"{y:.1}\" stroke=\"#1f4e79\" stroke-width=\"4\"/>");
         let middle = 0.5 * (x0 + x1);
         if kind == "clutch" {
-            let _ = writeln!(svg, "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"8\" height=\"16\" fill=\"white\" stroke=\"#b8860b\" stroke-width=\"2\"/>", middle - 4.0, y - 8.0);
+            let _ = writeln!(
+                svg,
+                "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"8\" height=\"16\" fill=\"white\" stroke=\"#b8860b\" stroke-width=\"2\"/>",
+                middle - 4.0,
+                y - 8.0
+            );
         }
         if !name.is_empty() {
             // Neighbouring labels of one axis alternate between two rows.
@@ -188,7 +194,12 @@ pub fn side_view(model: &Model, equations: &Equations, centres: &[[f64; 2]]) -> 
                 // A ring: its teeth at the pitch circle, pointing inward, and its web outside.
                 for (tooth, out) in [(top, top - 10.0), (bottom, bottom + 10.0)] {
                     let _ = writeln!(svg, "<line x1=\"{x:.1}\" y1=\"{tooth:.1}\" x2=\"{x:.1}\" y2=\"{out:.1}\" stroke=\"#1f4e79\" stroke-width=\"4\"/>");
-                    let _ = writeln!(svg, "<line x1=\"{:.1}\" y1=\"{tooth:.1}\" x2=\"{:.1}\" y2=\"{tooth:.1}\" stroke=\"#1f4e79\" stroke-width=\"2\"/>", x - 7.0, x + 7.0);
+                    let _ = writeln!(
+                        svg,
+                        "<line x1=\"{:.1}\" y1=\"{tooth:.1}\" x2=\"{:.1}\" y2=\"{tooth:.1}\" stroke=\"#1f4e79\" stroke-width=\"2\"/>",
+                        x - 7.0,
+                        x + 7.0
+                    );
                 }
             }
             Member::Gear(_) => {
@@ -221,7 +232,12 @@ pub fn side_view(model: &Model, equations: &Equations, centres: &[[f64; 2]]) -> 
         let (x, y) = (x_of(m.0) + 12.0 * grounds[m.0] as f64, y_of(height[axis_of[m.0]]) + 4.0);
         grounds[m.0] += 1;
         let _ = writeln!(svg, "<path d=\"M{x:.1} {y:.1} l-5 9 h10 z\" fill=\"{colour}\"/>");
-        let _ = writeln!(svg, "<text x=\"{x:.1}\" y=\"{:.1}\" text-anchor=\"middle\" fill=\"{colour}\" font-size=\"8\">{}</text>", y + 18.0 + 9.0 * (grounds[m.0] - 1) as f64, escape(&text));
+        let _ = writeln!(
+            svg,
+            "<text x=\"{x:.1}\" y=\"{:.1}\" text-anchor=\"middle\" fill=\"{colour}\" font-size=\"8\">{}</text>",
+            y + 18.0 + 9.0 * (grounds[m.0] - 1) as f64,
+            escape(&text)
+        );
     };
     for b in model.brakes.values().filter(|b| column[b.member.0].is_some()) {
         ground(&mut svg, &mut grounds, b.member, format!("brake {}", b.name), "#a00000");

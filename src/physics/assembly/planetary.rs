@@ -6,8 +6,8 @@ use crate::error::{Error, Result};
 use crate::model::{BodyId, Member, Model, PlanetOf, SetId};
 use crate::physics::geometry::MeshGeometry;
 use crate::physics::kinematics::Kinematics;
-use nalgebra::DVector;
 use crate::units::readable;
+use nalgebra::DVector;
 use std::f64::consts::PI;
 
 /// A body that translates in the frame of a turning carrier: in that frame (angle w_c Theta,
@@ -154,7 +154,13 @@ fn frame_of_bodies(model: &Model, member_dofs: &[MemberDofs], layout: &Planetary
 /// The bodies that translate in the frame of a turning carrier. Their bearings must be
 /// isotropic (the frame turns against the housing) and they may not also mesh in the housing
 /// frame or in another set.
-pub fn rotating_frames(model: &Model, kinematics: &Kinematics, member_dofs: &[MemberDofs], mass: &DVector<f64>, layout: &PlanetaryLayout) -> Result<Vec<RotatingFrame>> {
+pub fn rotating_frames(
+    model: &Model,
+    kinematics: &Kinematics,
+    member_dofs: &[MemberDofs],
+    mass: &DVector<f64>,
+    layout: &PlanetaryLayout,
+) -> Result<Vec<RotatingFrame>> {
     let (frame_of_body, place) = frame_of_bodies(model, member_dofs, layout)?;
     let mut frames = Vec::new();
     for (s, set) in model.sets.iter() {

@@ -119,7 +119,8 @@ impl Builder<'_> {
             let planet = self.coordinates.member_dofs[g.0].clone();
             let (e_r, e_t) = self.layout.directions(p);
             let c = element_damping(set.pin_damping_ratio, set.pin_k, self.member_mass[g.0]);
-            let mut pin = PinElement { carrier_body: self.model.body_of(carrier_member), frame_rate: self.kinematics.rate(carrier_member), springs: Vec::new() };
+            let mut pin =
+                PinElement { carrier_body: self.model.body_of(carrier_member), frame_rate: self.kinematics.rate(carrier_member), springs: Vec::new() };
             for (direction, rotation) in [(e_r, 0.0), (e_t, -self.layout.radius[p.set.0] * self.kinematics.sense[carrier_member.0])] {
                 let mut v = Vec::new();
                 for axis in 0..2 {
@@ -177,7 +178,8 @@ impl Builder<'_> {
             .brakes
             .values()
             .map(|b| {
-                let spring = TorsionalSpring { a: rotation(self, b.member), b: None, k: b.k, c: element_damping(b.damping_ratio, b.k, self.member_inertia[b.member.0]) };
+                let spring =
+                    TorsionalSpring { a: rotation(self, b.member), b: None, k: b.k, c: element_damping(b.damping_ratio, b.k, self.member_inertia[b.member.0]) };
                 b.closed.then_some(spring)
             })
             .collect();
