@@ -328,6 +328,17 @@ impl Component {
         let mut input_rates = self.input_rates.clone();
         r.fill(&mut inputs)?;
         r.fill(&mut input_rates)?;
+        // The inputs as fmi2SetReal and fmi2SetRealInputDerivatives take them.
+        for v in self.variables.iter() {
+            if let Binding::PortInput(port) = v.binding {
+                let rate = input_rates[port.0];
+                let rate_rule =
+                    (!rate.is_finite()).then(|| Error::Value { variable: format!("the derivative of {}", v.name), value: rate, rule: ValueRule::Finite });
+                if let Some(e) = Self::check(v, inputs[port.0]).err().or(rate_rule) {
+                    return Err(Error::SavedState { reason: format!("the state holds a value this model refuses: {e}") });
+                }
+            }
+        }
         let start_time = r.number()?;
         let started = r.number()? != 0.0;
         let has_run = r.number()? != 0.0;
@@ -378,6 +389,12 @@ mod tests {
             let refusal = component.from_numbers(&bad).err().expect("refused").to_string();
             assert!(refusal.contains("solver.method") && refusal.contains(rule), "{value}: {refusal}");
         }
+        // Its inputs too: the input speed beyond its range.
+        let speed = given.len();
+        let mut bad = numbers.clone();
+        bad[speed] = 1e9;
+        let refusal = component.from_numbers(&bad).err().expect("refused").to_string();
+        assert!(refusal.contains("input.speed") && refusal.contains("must be"), "{refusal}");
         assert!(component.from_numbers(&numbers).is_ok());
     }
 }

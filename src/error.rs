@@ -32,8 +32,8 @@ pub enum Error {
     /// A communication step that meets more stiffness jumps than `limit`: refused before it runs.
     TooManyJumps { step: f64, jumps: f64, limit: usize },
     /// A step whose stiffness jumps took more integration segments than their count before the
-    /// step allowed (the vibration moved the mesh phases far beyond the rotation's): the run has
-    /// advanced to `time` and stops there.
+    /// step allowed (a free train that sped up, or the vibration moving the mesh phases far
+    /// beyond the rotation's): refused, the run back where the step began.
     JumpsBeyondEstimate { time: f64, segments: usize },
     /// The run grew without bound (in `mesh` where a mesh showed it) or the integration failed.
     Diverged { time: f64, mesh: Option<String>, reason: String },
@@ -82,7 +82,7 @@ impl Error {
     /// A communication step refused before it ran: nothing changed, and a shorter step or other
     /// inputs may be taken (fmi2Discard).
     pub fn refuses_step(&self) -> bool {
-        matches!(self, Error::PortSpeeds { .. } | Error::StepTooLong { .. } | Error::TooManyJumps { .. })
+        matches!(self, Error::PortSpeeds { .. } | Error::StepTooLong { .. } | Error::TooManyJumps { .. } | Error::JumpsBeyondEstimate { .. })
     }
 }
 
@@ -110,7 +110,7 @@ impl fmt::Display for Error {
             }
             Error::JumpsBeyondEstimate { time, segments } => write!(
                 f,
-                "at t = {time} s the stiffness jumps of this step needed over {segments} integration segments, more than their count at the rigid rotation allows: the vibration moves the mesh phases far beyond the rotation (check the damping and the loads) or use shorter communication steps"
+                "by t = {time} s the stiffness jumps of this step needed over {segments} integration segments, more than their count before the step allowed (the train sped up, or its vibration moved the mesh phases far beyond the rotation): nothing was kept; use shorter communication steps"
             ),
             Error::Diverged { time, mesh: Some(mesh), reason } => write!(f, "the run left the model's range at t = {time} s: mesh '{mesh}': {reason}"),
             Error::Diverged { time, mesh: None, reason } => write!(f, "integration failed at t = {time} s: {reason}"),

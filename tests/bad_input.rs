@@ -43,16 +43,14 @@ fn edit(base: &str, from: &str, to: &str) -> String {
     base.replacen(from, to, 1)
 }
 
-/// Each case: what it is, the file, and what the answer must contain: a refusal that names the
-/// file, unless the first word starts with "warning:" (accepted with a warning) or is
-/// "accepted".
+/// Each case: what it is, the file, and what the answer must contain (a word after "!": must
+/// not contain): a refusal that names the file, unless the first word starts with "warning:"
+/// (accepted with a warning) or is "accepted".
 fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
     let pair = |from: &str, to: &str| edit(PAIR, from, to);
     let planetary = |from: &str, to: &str| edit(PLANETARY, from, to);
     let two_stage = |from: &str, to: &str| edit(TWO_STAGE, from, to);
-    let pinion = "name = \"pinion\"\nteeth = 21\nnormal_module = 2.0e-3      # m, not mm\nhelix_angle_deg = 20.0\nhand = \"right\"\nface_width = 0.025";
     let mesh = "[[mesh]]\nname = \"mesh\"\ngears = [\"pinion\", \"wheel\"]  # the first drives\nwaveform = \"contact_lines\"   # stiffness from the contact-line length, its mean from ISO 6336-1";
-    let wheel_bearing = "[[bearing]]\nname = \"wheel_bearing\"\ngear = \"wheel\"\nkx = 5.0e8\nky = 5.0e8\nkz = 3.0e8";
     vec![
         // The file itself.
         ("not TOML", "name = \"x\"\n[[gear]\nname = 1".into(), &["bad.toml", "line"]),
@@ -70,11 +68,11 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
         ("no name", pair("name = \"MinimalPair\"\n", ""), &["name"]),
         ("two gears of one name", pair("name = \"wheel\"", "name = \"pinion\""), &["pinion", "twice"]),
         ("mesh names an unknown gear", pair("gears = [\"pinion\", \"wheel\"]", "gears = [\"pinion\", \"whee\"]"), &["mesh 'mesh'", "whee", "wheel"]),
-        ("mesh without gears", pair("gears = [\"pinion\", \"wheel\"]  # the first drives\n", ""), &["mesh 'mesh'", "gears"]),
+        ("mesh without gears", pair("gears = [\"pinion\", \"wheel\"]  # the first drives\n", ""), &["mesh 'mesh'", "gears = [", "!unknown gear ''"]),
         ("mesh of one gear", pair("gears = [\"pinion\", \"wheel\"]", "gears = [\"pinion\", \"pinion\"]"), &["mesh 'mesh'", "'pinion' with itself"]),
         ("bearing of an unknown gear", pair("gear = \"wheel\"\nkx", "gear = \"wheal\"\nkx"), &["wheel_bearing", "wheal"]),
         ("port of an unknown gear", pair("gear = \"wheel\"\ndrive", "gear = \"wheal\"\ndrive"), &["port 'output'", "wheal"]),
-        ("no port", edit(&pair("[[port]]\nname = \"input\"", "[[porter]]\nname = \"input\""), "", ""), &["porter"]),
+        ("no port", pair("[[port]]\nname = \"input\"", "[[porter]]\nname = \"input\""), &["porter", "`port`"]),
         (
             "a gear meshing with nothing",
             pair(
@@ -91,12 +89,12 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
             edit(&pair("normal_module = 2.0e-3      # m, not mm", "normal_module = 3.0"), "normal_module = 2.0e-3\n", "normal_module = 3.0\n"),
             &["normal_module", "3e-3 m?"],
         ),
-        ("zero module", pair("normal_module = 2.0e-3      # m, not mm", "normal_module = 0.0"), &["normal_module", "pinion"]),
-        ("negative module", pair("normal_module = 2.0e-3      # m, not mm", "normal_module = -2.0e-3"), &["normal_module", "pinion"]),
+        ("zero module", pair("normal_module = 2.0e-3      # m, not mm", "normal_module = 0.0"), &["normal_module", "pinion", "> 0"]),
+        ("negative module", pair("normal_module = 2.0e-3      # m, not mm", "normal_module = -2.0e-3"), &["normal_module", "pinion", "> 0"]),
         ("face width in mm", pair("face_width = 0.025\n\n[[gear]]", "face_width = 25.0\n\n[[gear]]"), &["face_width", "0.025 m?"]),
-        ("face width of 30 m", pair("face_width = 0.025\n\n[[gear]]", "face_width = 30.0\n\n[[gear]]"), &["face_width", "pinion"]),
-        ("face width of a micrometre", pair("face_width = 0.025\n\n[[gear]]", "face_width = 1.0e-6\n\n[[gear]]"), &["face_width", "pinion"]),
-        ("a million teeth", pair("teeth = 63", "teeth = 1000000"), &["wheel"]),
+        ("face width of 30 m", pair("face_width = 0.025\n\n[[gear]]", "face_width = 30.0\n\n[[gear]]"), &["face_width", "pinion", "three diameters"]),
+        ("face width of a micrometre", pair("face_width = 0.025\n\n[[gear]]", "face_width = 1.0e-6\n\n[[gear]]"), &["face_width", "pinion", "half a module"]),
+        ("a million teeth", pair("teeth = 63", "teeth = 1000000"), &["wheel", "beyond the 20 m"]),
         ("two teeth", pair("teeth = 21", "teeth = 2"), &["teeth", "pinion"]),
         ("profile shift 1.5 on z 21: pointed teeth", pair("hand = \"right\"", "hand = \"right\"\nprofile_shift = 1.5"), &["pinion", "pointed"]),
         ("profile shift 1.3: thin tips", pair("hand = \"right\"", "hand = \"right\"\nprofile_shift = 1.3"), &["warning:pinion", "tip"]),
@@ -113,11 +111,13 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
         ("negative mass", pair("hand = \"right\"", "hand = \"right\"\nmass = -1.0"), &["mass", "pinion"]),
         ("mass in grams", pair("hand = \"right\"", "hand = \"right\"\nmass = 800.0"), &["pinion", "mass = 800 kg", "0.8 kg?"]),
         ("mass of a gear with its shaft", pair("hand = \"right\"", "hand = \"right\"\nmass = 8.0"), &["warning:pinion", "mass = 8 kg"]),
+        ("mass of a light pinion in grams", pair("hand = \"right\"", "hand = \"right\"\nmass = 250.0"), &["pinion", "mass = 250 kg", "0.25 kg?"]),
+        ("mass of a pinion with a motor's rotor", pair("hand = \"right\"", "hand = \"right\"\nmass = 60.0"), &["warning:pinion", "mass = 60 kg"]),
         // Bearings, shafts, ports.
         ("negative bearing stiffness", pair("kx = 3.0e8                   # N/m", "kx = -3.0e8"), &["pinion_bearing", "kx"]),
         ("NaN bearing stiffness", pair("kx = 3.0e8                   # N/m", "kx = nan"), &["pinion_bearing", "kx"]),
         ("bearing without stiffness", pair("kx = 5.0e8\nky = 5.0e8\nkz = 3.0e8", ""), &["wheel_bearing", "stiffness"]),
-        ("bearing of 1e14 N/m", pair("kx = 3.0e8                   # N/m\nky = 3.0e8", "kx = 1.0e14\nky = 1.0e14"), &["pinion_bearing"]),
+        ("bearing of 1e14 N/m", pair("kx = 3.0e8                   # N/m\nky = 3.0e8", "kx = 1.0e14\nky = 1.0e14"), &["pinion_bearing", "above 1e6 Hz"]),
         ("damping ratio of 5", pair("kz = 3.0e8", "kz = 3.0e8\ndamping_ratio = 5.0"), &["damping_ratio", "wheel_bearing"]),
         ("port speed of 1e9 rpm", pair("speed_rpm = 3000.0", "speed_rpm = 1.0e9"), &["speed", "input"]),
         ("port shaft of zero stiffness", pair("shaft_k = 5.0e3              # N m/rad", "shaft_k = 0.0"), &["shaft_k", "input"]),
@@ -128,7 +128,7 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
         ("a load of 5e3 N m", pair("torque = -300.0", "torque = -5.0e3"), &["warning:mesh 'mesh'", "contact stress"]),
         ("NaN load", pair("torque = -300.0", "torque = nan"), &["output", "torque"]),
         ("infinite speed", pair("speed_rpm = 3000.0", "speed_rpm = inf"), &["input", "speed"]),
-        ("shaft of 1e13 N m/rad", two_stage("k = 1.0e6 ", "k = 1.0e13 "), &["intermediate_shaft"]),
+        ("shaft of 1e13 N m/rad", two_stage("k = 1.0e6 ", "k = 1.0e13 "), &["intermediate_shaft", "above 1e6 Hz"]),
         (
             "a shaft from a gear to itself",
             two_stage("gears = [\"wheel\", \"pinion2\"]", "gears = [\"wheel\", \"wheel\"]"),
@@ -137,6 +137,13 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
         // Meshes.
         ("k_mean in N/mm", pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = 4.0e5"), &["mesh 'mesh'", "k_mean"]),
         ("k_mean 1e6 times ISO", pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = 4.0e14"), &["mesh 'mesh'", "k_mean"]),
+        (
+            "k_mean of a soft mesh in N/mm",
+            pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = 1.7e5"),
+            &["mesh 'mesh'", "k_mean", "1.7e8 N/m?"],
+        ),
+        ("k_mean 50 times ISO", pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = 2.5e10"), &["warning:mesh 'mesh'", "k_mean"]),
+        ("k_mean 200 times ISO", pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = 1.0e11"), &["mesh 'mesh'", "k_mean"]),
         ("k_mean 20 times ISO", pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = 8.0e9"), &["warning:mesh 'mesh'", "k_mean"]),
         ("negative k_mean", pair("waveform = \"contact_lines\"", "waveform = \"fourier\"\nk_mean = -4.0e8"), &["k_mean", "mesh 'mesh'"]),
         (
@@ -184,9 +191,10 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
         ("anisotropic bearing in a turning frame", planetary("ky = 1.0e8\n", "ky = 2.0e8\n"), &["sun_bearing", "isotropic"]),
         ("no pin stiffness", planetary("pin_k = 1.0e8\n", ""), &["[[planetary]]", "missing key `pin_k`"]),
         ("bearing of a carrier-frame body without ky", planetary("ky = 1.0e8\n", ""), &["kx", "ky"]),
-        // Kept for a check that the base files are good.
-        ("the pinion as given", pair(pinion, pinion), &["accepted"]),
-        ("the wheel bearing as given", pair(wheel_bearing, wheel_bearing), &["accepted"]),
+        // The base files themselves are good.
+        ("the pair as given", PAIR.to_string(), &["accepted"]),
+        ("the planetary set as given", PLANETARY.to_string(), &["accepted"]),
+        ("the two-stage reducer as given", TWO_STAGE.to_string(), &["accepted"]),
     ]
 }
 
@@ -207,7 +215,9 @@ fn every_bad_file_gets_a_clear_answer_and_none_panics() {
             _ => kind == "refused" && message.starts_with("bad.toml: "),
         };
         let words: Vec<&str> = expected.iter().filter(|e| **e != "accepted").map(|e| e.trim_start_matches("warning:")).collect();
-        if !kind_ok || words.iter().any(|w| !message.contains(w)) {
+        // A word after "!" must not appear.
+        let answered = |w: &&str| w.strip_prefix('!').map_or_else(|| message.contains(w), |absent| !message.contains(absent));
+        if !kind_ok || !words.iter().all(answered) {
             failures.push(format!("{what}: {kind}: {message} (expected {expected:?})"));
         }
     }

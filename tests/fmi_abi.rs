@@ -553,9 +553,26 @@ fn port_output_derivatives_are_the_rates_of_the_outputs() {
             );
             rate
         };
+        // The inputs ramp over the step, their derivatives set again after it: every torque at
+        // 2000 N m/s, the speed at 200 rad/s^2 where one port prescribes it (two must keep their
+        // ratio). The rates then hold the ramps too.
+        let inputs: Vec<(u32, bool)> = (0..fmu.variables.len())
+            .filter(|&vr| matches!(fmu.variables[vr].binding, Binding::PortInput(_)))
+            .map(|vr| (vr as u32, fmu.variables[vr].unit == geartrain::units::Unit::NewtonMetre))
+            .collect();
+        let speeds = inputs.iter().filter(|(_, torque)| !torque).count();
+        let ramps: Vec<(u32, f64)> =
+            inputs.iter().filter(|&&(_, torque)| torque || speeds == 1).map(|&(vr, torque)| (vr, if torque { 2000.0 } else { 200.0 })).collect();
+        let ramp = |inst: &Instance| {
+            for &(vr, rate) in &ramps {
+                assert_eq!(unsafe { fmi2SetRealInputDerivatives(inst.c, [vr].as_ptr(), 1, [1].as_ptr(), [rate].as_ptr()) }, Fmi2Status::Ok);
+            }
+        };
         let h = 1e-6;
+        ramp(&inst);
         let (y0, d0) = (inst.get(&ports), rates(&inst));
         assert_eq!(inst.step(0.01, h), Fmi2Status::Ok);
+        ramp(&inst);
         let (y1, d1) = (inst.get(&ports), rates(&inst));
         for i in 0..ports.len() {
             let (change, mean) = ((y1[i] - y0[i]) / h, 0.5 * (d0[i] + d1[i]));

@@ -271,20 +271,29 @@ fn a_step_too_long_for_its_new_speed_is_refused_before_it_runs() {
 }
 
 #[test]
-fn the_jumps_a_step_meets_stay_within_the_bound_its_admission_counts() {
-    // The segment limit of a step rests on this: every stiffness jump costs an approach and an
-    // arrival segment, and the jumps met never exceed the upper bound counted before the step.
-    for name in geartrain::train::PRESET_NAMES {
-        let train = geartrain::train::preset(name).unwrap();
-        let mut sim = simulation(&train).unwrap();
-        sim.initialize(0.0).unwrap();
-        let h = 2e-3;
+fn the_jumps_a_step_meets_are_those_of_the_mesh_cycles_and_within_their_bound() {
+    // A speed-driven pair whose stiffness is a rectangular wave jumps twice per mesh cycle
+    // (single to double contact and back): in a step of h at speed w, 2 z_1 w h / 2 pi jumps, up to
+    // one more or less by where the step starts in the cycle, each an approach and an arrival
+    // segment, and one segment more. The admission's bound holds them.
+    let text = geartrain::train::preset_text("GearPair").unwrap().replacen("stiffness_cos = [1.15e7]", "waveform = \"rectangular\"", 1);
+    let train = common::parse(&text, "rectangular GearPair").unwrap();
+    let mut sim = simulation(&train).unwrap();
+    sim.initialize(0.0).unwrap();
+    let (z, w) = (f64::from(train.gears[0].teeth), sim.port_speed(0));
+    for h in [1e-4, 1e-3, 4e-3] {
         let bound = sim.jump_estimate(h);
         sim.step(h).unwrap();
-        let segments = sim.segments() as f64;
-        assert!(segments <= 2.0 * bound + 1.0, "{name}: {segments} segments for at most {bound} jumps");
-        if bound >= 8.0 {
-            assert!(segments >= 3.0, "{name}: {segments} segments, yet {bound} jumps are possible");
-        }
+        let (segments, jumps) = (sim.segments() as f64, 2.0 * z * w * h / (2.0 * std::f64::consts::PI));
+        assert!((segments - (2.0 * jumps + 1.0)).abs() <= 2.0 + 1e-9, "h = {h}: {segments} segments for {jumps} jumps");
+        assert!(segments <= 2.0 * bound + 1.0, "h = {h}: {segments} segments, bound {bound}");
+    }
+    // The presets' trains with jumps stay within their bound too.
+    for name in geartrain::train::PRESET_NAMES {
+        let mut sim = simulation(&geartrain::train::preset(name).unwrap()).unwrap();
+        sim.initialize(0.0).unwrap();
+        let bound = sim.jump_estimate(2e-3);
+        sim.step(2e-3).unwrap();
+        assert!(sim.segments() as f64 <= 2.0 * bound + 1.0, "{name}: {} segments, bound {bound}", sim.segments());
     }
 }

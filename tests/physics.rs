@@ -272,3 +272,36 @@ fn the_housing_takes_no_net_force_at_equilibrium() {
         }
     }
 }
+
+#[test]
+fn a_body_held_radially_passes_the_tooth_force_to_its_first_bearing() {
+    // GearPair with both bodies held radially (their bearings axial only) and the pinion's body
+    // on a second, axial bearing: at the static start (mean stiffness and TE) the first bearing
+    // of each body carries the transverse tooth force T / r_b, that of the wheel opposite to the
+    // pinion's, and the second bearing none of it. r_b from the gear data (ISO 21771):
+    // r_b = m_n z cos(alpha_t) / (2 cos beta), tan(alpha_t) = tan(alpha_n) / cos(beta).
+    let text = geartrain::train::preset_text("GearPair")
+        .unwrap()
+        .replace("kx = 2.0e8", "")
+        .replace("ky = 2.0e8", "")
+        .replace("ky = 2.0e8          # chosen: as kx", "");
+    let text = format!("{text}\n[[bearing]]\nname = \"pinion_second_bearing\"\ngear = \"pinion\"\nkz = 1.0e8\n");
+    let train = common::parse(&text, "GearPair held radially").unwrap();
+    let model = without_ripple(&train);
+    let mut sim = geartrain::simulation::Simulation::new(&model).unwrap();
+    sim.initialize(0.0).unwrap();
+    let wheel = &train.gears[1];
+    let (beta, alpha_n) = (wheel.helix_angle_deg.to_radians(), wheel.normal_pressure_angle_deg.to_radians());
+    let alpha_t = (alpha_n.tan() / beta.cos()).atan();
+    let r_b = wheel.normal_module * f64::from(wheel.teeth) * alpha_t.cos() / (2.0 * beta.cos());
+    let torque = train.ports.iter().find(|p| p.name == "output").unwrap().torque.abs();
+    let index = |name: &str| model.bearings.iter().find(|(_, b)| b.name == name).map(|(b, _)| b.0).unwrap();
+    let radial = |b: usize| [Axis::X, Axis::Y].map(|axis| sim.bearing_force(b, axis));
+    let (pinion, wheel_load, second) = (radial(index("pinion_bearing")), radial(index("wheel_bearing")), radial(index("pinion_second_bearing")));
+    let transverse = torque / r_b;
+    let asm = sim.assembly();
+    assert!(["pinion_bearing", "wheel_bearing"].iter().all(|b| asm.bearings[index(b)].springs[..2].iter().all(Option::is_none)), "held radially");
+    assert!((pinion[0].hypot(pinion[1]) / transverse - 1.0).abs() < 1e-6, "{pinion:?}: |F| against T / r_b = {transverse} N");
+    assert!((pinion[0] + wheel_load[0]).abs() < 1e-6 * transverse && (pinion[1] + wheel_load[1]).abs() < 1e-6 * transverse, "{pinion:?} {wheel_load:?}");
+    assert_eq!(second, [0.0, 0.0]);
+}

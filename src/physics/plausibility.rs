@@ -16,15 +16,16 @@ const LARGEST_DIAMETER: f64 = 20.0;
 const MODULES: (f64, f64) = (1e-5, 0.1);
 /// A mesh stiffness this many times off ISO 6336-1's estimate is refused (a unit slip), beyond
 /// the second warned about.
-const STIFFNESS_REFUSED: f64 = 1e3;
+const STIFFNESS_REFUSED: f64 = 100.0;
 const STIFFNESS_WARNED: f64 = 10.0;
 /// Normal tooth thickness at the tip below this share of the module: warned (ISO practice
 /// keeps s_an >= 0.2-0.4 m_n against a brittle, pointed tip).
 const THIN_TIP: f64 = 0.2;
 /// A given mass or inertia this many times the steel blank's of the gear's size is refused (a
-/// unit slip: g for kg), beyond the second (a gear with its shaft and hub lumped in, or a
-/// light rim) warned about.
-const BLANK_REFUSED: f64 = 1e3;
+/// unit slip: g for kg, which makes a real gear, lighter than its solid blank, some 300 to 1000
+/// times it), beyond the second (a gear with its shaft, hub or a motor's rotor lumped in) warned
+/// about.
+const BLANK_REFUSED: f64 = 300.0;
 const BLANK_WARNED: f64 = 10.0;
 
 /// "0.003 m?": the value a slip of a thousand would have made, when that one is plausible.
@@ -69,7 +70,12 @@ pub fn check_gear(g: &Gear) -> Result<Vec<String>> {
     if d > LARGEST_DIAMETER {
         return Err(Error::invalid(
             &entry,
-            format!("it would measure {} m across (z {} at m_n {} mm): the teeth or the module are off", readable(d), g.teeth, readable(1e3 * m)),
+            format!(
+                "it would measure {} m across (z {} at m_n {} mm), beyond the {LARGEST_DIAMETER} m this model is meant for: the teeth or the module are off",
+                readable(d),
+                g.teeth,
+                readable(1e3 * m)
+            ),
         ));
     }
     let b = g.face_width;
@@ -220,6 +226,7 @@ pub fn contact_stress_per_root_force(model: &Model, mesh: &Mesh, element: &crate
     let z_h = (2.0 * beta_b.cos() * alpha_wt.cos() / (alpha_t.cos().powi(2) * alpha_wt.sin())).sqrt();
     let (eps_a, eps_b) = (g.transverse_contact_ratio, g.overlap_ratio);
     let z_eps = if eps_b < 1.0 { ((4.0 - eps_a) / 3.0 * (1.0 - eps_b) + eps_b / eps_a).sqrt() } else { (1.0 / eps_a).sqrt() };
+    // [ISO 6336-2] of 2006: Z_beta = sqrt(cos beta).
     let z_beta = pinion.helix_angle.cos().sqrt();
     let ratio = if internal { (u - 1.0) / u } else { (u + 1.0) / u };
     let width = a.face_width.min(b.face_width);

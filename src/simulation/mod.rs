@@ -56,8 +56,10 @@ struct Workspace {
     intervals: Vec<Option<JumpInterval>>,
     due: Vec<f64>,
     drive: PortDrive,
-    /// Integration segments of the last step (a diagnostic: 2 per stiffness jump, and one).
+    /// Integration segments of the last step (a diagnostic: 2 per stiffness jump, and one),
+    /// and whether any mesh's stiffness jumps at all.
     segments: usize,
+    jump_times: bool,
     /// The warnings of the steps not yet taken by `take_warnings`.
     warnings: Vec<String>,
 }
@@ -76,6 +78,7 @@ impl Workspace {
             due: vec![f64::INFINITY; meshes.len()],
             drive: PortDrive::default(),
             segments: 0,
+            jump_times: meshes.iter().any(|m| !m.excitation.jumps().is_empty()),
             warnings: Vec::new(),
         }
     }
@@ -332,9 +335,7 @@ impl Simulation {
     /// integration segments the jumps allow.
     fn admit_step(&self, h: f64) -> Result<(f64, usize)> {
         self.check_port_speeds()?;
-        // At the fastest the reference turns during the step: a new prescribed speed, ramped.
-        let speed = self.reference_speed_input().unwrap_or(self.run.omega);
-        let fastest = speed.abs().max((speed + self.reference_speed_rate() * h).abs());
+        let fastest = self.fastest_reference_speed(h);
         let max_step = self.max_step(fastest);
         if h / max_step > MAX_INTERNAL_STEPS {
             return Err(Error::StepTooLong { step: h, internal_step: max_step, limit: MAX_INTERNAL_STEPS });
@@ -346,10 +347,21 @@ impl Simulation {
         Ok((max_step, MeshJumps::segment_limit(jumps)))
     }
 
+    /// The fastest the reference turns during a step of h: a new prescribed speed, ramped (a
+    /// train without a speed port at its present speed: its own dynamics change it).
+    fn fastest_reference_speed(&self, h: f64) -> f64 {
+        let speed = self.reference_speed_input().unwrap_or(self.run.omega);
+        speed.abs().max((speed + self.reference_speed_rate() * h).abs())
+    }
+
     /// Advances by h with the inputs held; the statistics then cover this step. A step refused
-    /// before it runs (`Error::refuses_step`) leaves the run as it was.
+    /// (`Error::refuses_step`: before it runs, or when its stiffness jumps outrun their count)
+    /// leaves the run as it was.
     pub fn step(&mut self, h: f64) -> Result<()> {
         let (max_step, segment_limit) = self.admit_step(h)?;
+        // A train whose stiffness jumps may meet more of them than counted (a free train that
+        // speeds up): the run before the step, to go back to.
+        let before = self.work.jump_times.then(|| self.run.clone());
         self.take_reference_speed();
         // Each communication step starts the integrator afresh (what it derived from the last
         // step, such as an implicit method's Jacobian, is taken again): a restored FMU state
@@ -363,6 +375,9 @@ impl Simulation {
         let outcome = self.integrate(t_end, segment_limit);
         self.run.integrator = self.work.integrator.history();
         self.work.segments = *outcome.as_ref().unwrap_or(&0);
+        if let (Err(Error::JumpsBeyondEstimate { .. }), Some(before)) = (&outcome, before) {
+            self.run = before;
+        }
         outcome?;
         self.finish_step(h);
         Ok(())
@@ -757,10 +772,9 @@ impl Simulation {
         self.work.segments
     }
 
-    /// Upper bound of the stiffness jumps a step of h at the present speed meets (the count its
-    /// admission checks).
+    /// Upper bound of the stiffness jumps a step of h meets: the count its admission checks.
     pub fn jump_estimate(&self, h: f64) -> f64 {
-        MeshJumps::estimate(&self.assembly().meshes, self.run.omega, h)
+        MeshJumps::estimate(&self.assembly().meshes, self.fastest_reference_speed(h), h)
     }
 
     /// Accepted internal integration steps so far.
