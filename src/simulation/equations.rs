@@ -45,6 +45,11 @@ pub struct Equations {
     pub start_inputs: Vec<f64>,
 }
 
+/// The highest natural frequency of ascending modes, Hz (1 Hz for a train without elastic modes).
+fn highest_frequency(modes: &[Mode]) -> f64 {
+    modes.last().map_or(1.0, |m| m.frequency.max(1.0))
+}
+
 /// The radius that turns a member's rotation into a length: a gear's reference radius, a
 /// carrier's radius.
 fn member_radius(model: &Model, assembly: &Assembly, member: crate::model::MemberId) -> f64 {
@@ -76,7 +81,7 @@ impl Equations {
         }
         let mode_energies = modes.iter().map(|m| mode_energy(&assembly, m, model)).collect();
         let n = assembly.dimension();
-        let omega_max = 2.0 * std::f64::consts::PI * modes.last().map_or(1.0, |m| m.frequency.max(1.0));
+        let omega_max = 2.0 * std::f64::consts::PI * highest_frequency(&modes);
         let mut error_scale = vec![0.0; 2 * n];
         for (i, dof) in assembly.dofs.iter().enumerate() {
             let length_per_unit = match *dof {
@@ -113,6 +118,6 @@ impl Equations {
 
     /// The highest natural frequency, Hz (1 Hz for a train without elastic modes).
     pub fn highest_frequency(&self) -> f64 {
-        self.modes.last().map_or(1.0, |m| m.frequency.max(1.0))
+        highest_frequency(&self.modes)
     }
 }

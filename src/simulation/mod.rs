@@ -97,13 +97,12 @@ impl Simulation {
         let n = asm.dimension();
         let ports = equations.start_speeds.len();
         let port_input: Vec<f64> = equations.start_inputs.clone();
-        let reference = asm.kinematics.reference_port;
-        let speed_input = asm.speed_ports.iter().find(|sp| sp.port.0 == reference).map(|sp| port_input[sp.port.0]);
         let run = RunState {
             time: 0.0,
             theta: 0.0,
             theta_compensation: 0.0,
-            omega: speed_input.unwrap_or(equations.start_speeds[reference]),
+            // A speed-driven reference port's start speed is its start input.
+            omega: equations.start_speeds[asm.kinematics.reference_port],
             port_input,
             port_input_rate: vec![0.0; ports],
             speed_offset: vec![0.0; asm.speed_ports.len()],
