@@ -140,7 +140,7 @@ impl<'a> Host<'a> {
     }
 
     /// Steps from `from` to `to` at h; every step must succeed (fmi2Warning counts: a warning,
-    /// such as teeth that would part in a start transient, leaves the run going).
+    /// such as a tooth force changing sign in a start transient, leaves the run going).
     pub fn run(&self, from: f64, to: f64, h: f64) {
         let n = ((to - from) / h).round() as usize;
         for i in 0..n {

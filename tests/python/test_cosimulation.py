@@ -4,7 +4,7 @@ whose torque goes back to the flange with its sign reversed. At a stable communi
 pair transmits the torque and the speed in the ratio of the teeth and agrees with the same train
 as one FMU. In libcosim's fixed-step (Jacobi) algorithm the largest step that holds lies between
 0.07 and 0.1 ms (the guide's tables); at 1 ms the FMU ends the run with an error, and at 5 ms it
-runs on, wrong, its only report a warning of teeth that would part, as the guide says."""
+runs on, wrong, its only report a warning that a tooth force changed sign, as the guide says."""
 
 import pathlib
 import subprocess
@@ -121,12 +121,13 @@ def test_a_step_fifty_times_too_long_runs_on_detectably_wrong(fmus):
     assert abs(-LOAD / motor_torque / RATIO - 1) > 0.02
 
 
-def test_teeth_that_would_part_are_warned_about_at_too_long_steps_only(fmus):
+def test_a_tooth_force_changing_sign_is_warned_about_at_too_long_steps_only(fmus):
     # The same parallel exchange on fmpy, which hands over the FMUs' warnings: at 5 ms and at
-    # 1 ms a mesh's tooth force turns negative (the linear spring pulls the teeth together) and
-    # the step says so, the mesh named; at the stable step nothing is reported.
+    # 1 ms a mesh's tooth force changes sign (the load passes to the other flanks, which this
+    # mesh without backlash does at once) and the step says so, the mesh named; at the stable
+    # step nothing is reported.
     for step in (5e-3, 1e-3):
         result = two_fmus.couple_fmpy(fmus["FirstStage"], fmus["SecondStage"], step, STOP, sequential=False)
-        assert any("turned negative" in w and ("first_contact" in w or "second_contact" in w) for w in result.warnings), (step, result.warnings)
+        assert any("changed sign" in w and ("first_contact" in w or "second_contact" in w) for w in result.warnings), (step, result.warnings)
     result = two_fmus.couple_fmpy(fmus["FirstStage"], fmus["SecondStage"], STABLE_STEP, 0.05, sequential=False)
     assert result.error is None and result.warnings == [], result.warnings

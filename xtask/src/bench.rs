@@ -62,7 +62,7 @@ fn c_abi_wall(name: &str, duration: f64) -> f64 {
     instance.init();
     let start = Instant::now();
     for i in 0..(duration / 1e-3).round() as usize {
-        // A warning (teeth that part in the start transient of a rectangular wave) runs on.
+        // A warning (a tooth force changing sign in the start transient of a rectangular wave) runs on.
         let status = instance.step(i as f64 * 1e-3, 1e-3);
         assert!(matches!(status, Fmi2Status::Ok | Fmi2Status::Warning), "the bench's C ABI run: {status:?}");
         instance.get(&dte);
