@@ -46,6 +46,18 @@ impl Instance {
         self.logger.error(message)
     }
 
+    /// Logs each warning: fmi2Warning if there is one, else fmi2OK.
+    fn warn(&self, warnings: &[String]) -> Fmi2Status {
+        for w in warnings {
+            self.logger.log(Fmi2Status::Warning, Category::StatusWarning, w);
+        }
+        if warnings.is_empty() {
+            Fmi2Status::Ok
+        } else {
+            Fmi2Status::Warning
+        }
+    }
+
     pub fn event(&self, message: &str) {
         self.logger.log(Fmi2Status::Ok, Category::Events, message);
     }
@@ -90,16 +102,9 @@ impl Instance {
         // The master's tolerance governs the integrator (a later fmi2SetReal of
         // solver.tolerance overrides it); without one, the train file's.
         match tolerance.map(|t| (t, self.component.use_tolerance(t))) {
-            Some((asked, (taken, true))) => {
-                self.logger.log(
-                    Fmi2Status::Warning,
-                    Category::StatusWarning,
-                    &format!(
-                        "fmi2SetupExperiment: tolerance = {asked} lies outside the integrator's range of solver.tolerance: the relative tolerance is {taken}"
-                    ),
-                );
-                Fmi2Status::Warning
-            }
+            Some((asked, (taken, true))) => self.warn(&[format!(
+                "fmi2SetupExperiment: tolerance = {asked} lies outside the integrator's range of solver.tolerance: the relative tolerance is {taken}"
+            )]),
             Some((_, (taken, false))) => {
                 self.event(&format!("fmi2SetupExperiment: the integrator's relative tolerance is the master's, {taken}"));
                 Fmi2Status::Ok
@@ -130,15 +135,8 @@ impl Instance {
             Ok(()) => {
                 self.state = State::StepComplete;
                 self.event(&format!("initialization done; the integrator's relative tolerance is {}", self.component.model().solver.tolerance));
-                let warnings = self.component.warnings();
-                for w in &warnings {
-                    self.logger.log(Fmi2Status::Warning, Category::StatusWarning, &format!("fmi2ExitInitializationMode: {w}"));
-                }
-                if warnings.is_empty() {
-                    Fmi2Status::Ok
-                } else {
-                    Fmi2Status::Warning
-                }
+                let warnings: Vec<String> = self.component.warnings().iter().map(|w| format!("fmi2ExitInitializationMode: {w}")).collect();
+                self.warn(&warnings)
             }
             Err(e) => self.error(&format!("fmi2ExitInitializationMode: the parameters and inputs do not form a valid gear train: {e}")),
         }
@@ -303,14 +301,8 @@ impl Instance {
         match self.component.step(end - time) {
             Ok(warnings) => {
                 self.refused = None;
-                for w in &warnings {
-                    self.logger.log(Fmi2Status::Warning, Category::StatusWarning, &format!("fmi2DoStep from t = {time} s: {w}. {COUPLING_ADVICE}"));
-                }
-                if warnings.is_empty() {
-                    Fmi2Status::Ok
-                } else {
-                    Fmi2Status::Warning
-                }
+                let warnings: Vec<String> = warnings.iter().map(|w| format!("fmi2DoStep from t = {time} s: {w}. {COUPLING_ADVICE}")).collect();
+                self.warn(&warnings)
             }
             Err(e) if e.refuses_step() && self.refused == Some((current, h)) => self.error(&format!(
                 "fmi2DoStep from t = {time} s: {e}; this step was refused before (fmi2Discard) and is repeated unchanged: nothing was computed, the instance is still at t = {time} s"
