@@ -145,30 +145,8 @@ impl MeshGeometry {
                 base_sum.abs() / inverse_involute(inv_wt).cos()
             }
         };
-        // The teeth must reach each other: an external pair's tip circles overlap (a < r_a1 +
-        // r_a2), an internal pinion's tip circle passes the ring's (a + r_a1 > r_a2).
-        let apart = if internal { aw + tip_radius(p) <= tip_radius(g) } else { aw >= tip_radius(p) + tip_radius(g) };
-        if apart {
-            let reference = 0.5 * (reference_diameter(g) + sign * reference_diameter(p)).abs();
-            let plausible = |a: f64| (0.5..2.0).contains(&(a / reference));
-            let hint =
-                [1e-3, 1e-6].into_iter().map(|f| aw * f).find(|&a| plausible(a)).map_or(String::new(), |a| format!(" ({} m?)", crate::units::readable(a)));
-            return Err(format!(
-                "center_distance = {} m leaves the teeth apart (the reference centre distance is {} m){hint}",
-                crate::units::readable(aw),
-                crate::units::readable(reference)
-            ));
-        }
-        let cos_awt = base_sum.abs() / aw;
-        if aw.is_nan() || aw <= 0.0 || cos_awt >= 1.0 {
-            return Err(format!(
-                "center_distance = {} m must exceed {} m, the base radii {}",
-                crate::units::readable(aw),
-                crate::units::readable(base_sum.abs()),
-                if internal { "difference" } else { "sum" }
-            ));
-        }
-        let alpha_wt = cos_awt.acos();
+        check_center_distance(p, g, aw, internal, base_sum.abs())?;
+        let alpha_wt = (base_sum.abs() / aw).acos();
         let line_of_action = aw * alpha_wt.sin();
         let beta = a.helix_angle;
         let transverse_base_pitch = 2.0 * PI * rb[0] / f64::from(a.teeth);
@@ -221,4 +199,32 @@ impl MeshGeometry {
     pub fn contact_ratio(&self) -> f64 {
         self.transverse_contact_ratio + self.overlap_ratio
     }
+}
+
+/// A centre distance a pair can run at: beyond the sum (difference, for an internal pair) of
+/// the base radii, and with teeth that reach each other: an external pair's tip circles overlap
+/// (a < r_a1 + r_a2), an internal pinion's tip circle passes the ring's (a + r_a1 > r_a2); `p`
+/// the pinion, `g` the other gear (the ring of an internal pair).
+fn check_center_distance(p: &Gear, g: &Gear, aw: f64, internal: bool, base_radii: f64) -> Result<(), String> {
+    if aw.is_nan() || aw <= base_radii {
+        let between = if internal { "difference" } else { "sum" };
+        return Err(format!(
+            "center_distance = {} m must exceed {} m, the base radii {between}",
+            crate::units::readable(aw),
+            crate::units::readable(base_radii)
+        ));
+    }
+    let apart = if internal { aw + tip_radius(p) <= tip_radius(g) } else { aw >= tip_radius(p) + tip_radius(g) };
+    if !apart {
+        return Ok(());
+    }
+    let sign = if internal { -1.0 } else { 1.0 };
+    let reference = 0.5 * (reference_diameter(g) + sign * reference_diameter(p)).abs();
+    let plausible = |a: f64| (0.5..2.0).contains(&(a / reference));
+    let hint = [1e-3, 1e-6].into_iter().map(|f| aw * f).find(|&a| plausible(a)).map_or(String::new(), |a| format!(" ({} m?)", crate::units::readable(a)));
+    Err(format!(
+        "center_distance = {} m leaves the teeth apart (the reference centre distance is {} m){hint}",
+        crate::units::readable(aw),
+        crate::units::readable(reference)
+    ))
 }

@@ -107,7 +107,7 @@ pub fn check_gear(g: &Gear) -> Result<Vec<String>> {
             let plausible = |x: f64| x / of_blank <= BLANK_WARNED;
             return Err(Error::invalid(&entry, format!("{what}: a gear's {key} is in {unit}{}", slip(value, plausible, unit))));
         }
-        if ratio > BLANK_WARNED || ratio < 1.0 / BLANK_REFUSED {
+        if !(1.0 / BLANK_REFUSED..=BLANK_WARNED).contains(&ratio) {
             warnings.push(format!("{entry}: {what}"));
         }
     }

@@ -653,9 +653,9 @@ impl Simulation {
             }
         }
         for pin in asm.pins.iter().filter(|p| p.carrier_body == body) {
-            for (direction, v, k, c) in &pin.springs {
-                let extension: f64 = v.iter().map(|&(i, w)| k * w * u[i] + c * w * du[i]).sum();
-                let force = self.to_housing(direction.map(|d| extension * d), pin.frame_rate);
+            for spring in &pin.springs {
+                let tension: f64 = spring.extension.iter().map(|&(i, w)| spring.k * w * u[i] + spring.c * w * du[i]).sum();
+                let force = self.to_housing(spring.direction.map(|d| tension * d), pin.frame_rate);
                 for (l, f) in load.iter_mut().zip(force) {
                     *l += f;
                 }

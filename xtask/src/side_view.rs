@@ -38,26 +38,42 @@ fn drawn(model: &Model, m: MemberId) -> bool {
     }
 }
 
-pub fn side_view(model: &Model, equations: &Equations, centres: &[[f64; 2]]) -> String {
-    let n = model.member_count();
-    // Axes: one per distinct centre.
-    let mut axes: Vec<[f64; 2]> = Vec::new();
-    let axis_of: Vec<usize> = centres
-        .iter()
-        .map(|&c| {
-            axes.iter().position(|&a| same(a, c)).unwrap_or_else(|| {
-                axes.push(c);
-                axes.len() - 1
+/// Where each drawn member goes: its axis, the axes' heights (m from the first), its column.
+struct Layout {
+    axis_of: Vec<usize>,
+    height: Vec<f64>,
+    column: Vec<Option<usize>>,
+    columns: usize,
+}
+
+impl Layout {
+    fn new(model: &Model, equations: &Equations, centres: &[[f64; 2]]) -> Layout {
+        // Axes: one per distinct centre.
+        let mut axes: Vec<[f64; 2]> = Vec::new();
+        let axis_of: Vec<usize> = centres
+            .iter()
+            .map(|&c| {
+                axes.iter().position(|&a| same(a, c)).unwrap_or_else(|| {
+                    axes.push(c);
+                    axes.len() - 1
+                })
             })
-        })
-        .collect();
-    // Heights: the first axis at 0, each other at the centre distance from one it meshes with.
-    let mut height: Vec<Option<f64>> = vec![None; axes.len()];
+            .collect();
+        let meshes: Vec<usize> =
+            (0..model.meshes.len()).filter(|&i| model.meshes.values().nth(i).is_some_and(|m| m.gears.iter().all(|&g| drawn(model, g.into())))).collect();
+        let height = heights(model, equations, &axis_of, axes.len(), &meshes);
+        let (column, columns) = columns(model, &axis_of, &meshes);
+        Layout { axis_of, height, column, columns }
+    }
+}
+
+/// Heights of the axes: the first at 0, each other at the centre distance from one it meshes
+/// with (so that the bars of meshing gears touch at the pitch point).
+fn heights(model: &Model, equations: &Equations, axis_of: &[usize], axes: usize, meshes: &[usize]) -> Vec<f64> {
+    let mut height: Vec<Option<f64>> = vec![None; axes];
     height[axis_of[0]] = Some(0.0);
-    let meshes: Vec<usize> =
-        (0..model.meshes.len()).filter(|&i| model.meshes.values().nth(i).is_some_and(|m| m.gears.iter().all(|&g| drawn(model, g.into())))).collect();
-    for _ in 0..axes.len() {
-        for &i in &meshes {
+    for _ in 0..axes {
+        for &i in meshes {
             let m = model.meshes.values().nth(i).expect("listed");
             let (a, b) = (axis_of[m.gears[0].0], axis_of[m.gears[1].0]);
             let distance = equations.assembly.meshes[i].geometry.center_distance;
@@ -77,8 +93,13 @@ pub fn side_view(model: &Model, equations: &Equations, centres: &[[f64; 2]]) -> 
             }
         }
     }
-    let height: Vec<f64> = height.into_iter().map(|h| h.unwrap_or(0.0)).collect();
-    // Columns: the gears of a mesh share one; a member without a mesh gets its own.
+    height.into_iter().map(|h| h.unwrap_or(0.0)).collect()
+}
+
+/// Columns: a planetary set in one, its carrier beside it; the gears of a mesh in one where
+/// their axes allow; a member without a mesh in its own. Returns them and their count.
+fn columns(model: &Model, axis_of: &[usize], meshes: &[usize]) -> (Vec<Option<usize>>, usize) {
+    let n = model.member_count();
     let mut column: Vec<Option<usize>> = vec![None; n];
     let mut next = 0;
     let mut taken: Vec<(usize, usize)> = Vec::new(); // (axis, column)
@@ -94,7 +115,7 @@ pub fn side_view(model: &Model, equations: &Equations, centres: &[[f64; 2]]) -> 
         place(&mut column, model.carrier_member(s).0, next + 1, &mut taken);
         next += 2;
     }
-    for &i in &meshes {
+    for &i in meshes {
         let m = model.meshes.values().nth(i).expect("listed");
         let (a, b) = (m.gears[0].0, m.gears[1].0);
         match (column[a], column[b]) {
@@ -122,6 +143,13 @@ pub fn side_view(model: &Model, equations: &Equations, centres: &[[f64; 2]]) -> 
             next += 1;
         }
     }
+    (column, next)
+}
+
+pub fn side_view(model: &Model, equations: &Equations, centres: &[[f64; 2]]) -> String {
+    let layout = Layout::new(model, equations, centres);
+    let Layout { axis_of, height, column, columns: next } = &layout;
+    let n = model.member_count();
     let radius = |m: usize| match model.member(MemberId(m)) {
         Member::Gear(g) => 0.5 * reference_diameter(&model.gears[g]),
         Member::Carrier(s) => equations.assembly.carrier_radius[s.0],
@@ -132,7 +160,7 @@ pub fn side_view(model: &Model, equations: &Equations, centres: &[[f64; 2]]) -> 
         hi = hi.max(height[axis_of[m]] + radius(m));
     }
     let scale = HEIGHT / (hi - lo).max(1e-3);
-    let width = 2.0 * MARGIN + COLUMN * next.max(1) as f64 + 80.0;
+    let width = 2.0 * MARGIN + COLUMN * (*next).max(1) as f64 + 80.0;
     let total = HEIGHT + 2.0 * MARGIN;
     let y_of = |h: f64| MARGIN + (hi - h) * scale;
     let x_of = |m: usize| MARGIN + 40.0 + COLUMN * column[m].unwrap_or(0) as f64;
@@ -150,13 +178,42 @@ pub fn side_view(model: &Model, equations: &Equations, centres: &[[f64; 2]]) -> 
         let (x0, x1) = (xs.iter().fold(f64::INFINITY, |a, &b| a.min(b)) - 25.0, xs.iter().fold(0.0, |a: f64, &b| a.max(b)) + 25.0);
         let _ = writeln!(svg, "<line x1=\"{x0:.1}\" y1=\"{y:.1}\" x2=\"{x1:.1}\" y2=\"{y:.1}\" stroke=\"#888\" stroke-dasharray=\"12 3 2 3\"/>", y = y_of(h));
     }
-    // Shafts and bodies along their axis; clutches with a gap.
+    draw_links(&mut svg, model, &layout, &x_of, &y_of);
+    draw_members(&mut svg, model, &layout, &radius, &x_of, &y_of);
+    // Brakes: grounds under their member on its axis; ports: arrows into it.
+    let mut grounds = vec![0usize; n];
+    let ground = |svg: &mut String, grounds: &mut Vec<usize>, m: MemberId, text: String, colour: &str| {
+        let (x, y) = (x_of(m.0) + 12.0 * grounds[m.0] as f64, y_of(height[axis_of[m.0]]) + 4.0);
+        grounds[m.0] += 1;
+        let _ = writeln!(svg, "<path d=\"M{x:.1} {y:.1} l-5 9 h10 z\" fill=\"{colour}\"/>");
+        let _ = writeln!(
+            svg,
+            "<text x=\"{x:.1}\" y=\"{:.1}\" text-anchor=\"middle\" fill=\"{colour}\" font-size=\"8\">{}</text>",
+            y + 18.0 + 9.0 * (grounds[m.0] - 1) as f64,
+            escape(&text)
+        );
+    };
+    for b in model.brakes.values().filter(|b| column[b.member.0].is_some()) {
+        ground(&mut svg, &mut grounds, b.member, format!("brake {}", b.name), "#a00000");
+    }
+    for p in model.ports.values().filter(|p| column[p.member.0].is_some()) {
+        let (x, y) = (x_of(p.member.0), y_of(height[axis_of[p.member.0]]));
+        let _ = writeln!(svg, "<path d=\"M{:.1} {y:.1} h-22 m6 -4 l-6 4 l6 4\" fill=\"none\" stroke=\"#2e7d32\" stroke-width=\"2\"/>", x - 6.0);
+        let _ = writeln!(svg, "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"end\" fill=\"#2e7d32\">{}</text>", x - 30.0, y + 4.0, escape(&p.name));
+    }
+    svg += "</svg>\n";
+    svg
+}
+
+/// Shafts and bodies along their axis; clutches with a gap.
+fn draw_links(svg: &mut String, model: &Model, layout: &Layout, x_of: &dyn Fn(usize) -> f64, y_of: &dyn Fn(f64) -> f64) {
+    let Layout { axis_of, height, column, .. } = layout;
     let mut links: Vec<(MemberId, MemberId, &str, String)> = model.shafts.values().map(|s| (s.members[0], s.members[1], "shaft", s.name.clone())).collect();
     links.extend(model.clutches.values().map(|c| (c.members[0], c.members[1], "clutch", c.name.clone())));
     for body in model.bodies.values() {
         links.extend(body.members.windows(2).map(|w| (w[0], w[1], "body", String::new())));
     }
-    let mut labels_on_axis = vec![0usize; axes.len()];
+    let mut labels_on_axis = vec![0usize; height.len()];
     for (a, b, kind, name) in links {
         if column[a.0].is_none() || column[b.0].is_none() {
             continue;
@@ -185,7 +242,13 @@ pub fn side_view(model: &Model, equations: &Equations, centres: &[[f64; 2]]) -> 
             );
         }
     }
-    // Members.
+}
+
+/// The members: gears as bars (a ring as its teeth's stubs), carriers as the arm to their
+/// first planet's pin, each named.
+fn draw_members(svg: &mut String, model: &Model, layout: &Layout, radius: &dyn Fn(usize) -> f64, x_of: &dyn Fn(usize) -> f64, y_of: &dyn Fn(f64) -> f64) {
+    let Layout { axis_of, height, column, .. } = layout;
+    let n = model.member_count();
     for m in (0..n).filter(|&m| column[m].is_some()) {
         let (x, h, r) = (x_of(m), height[axis_of[m]], radius(m));
         let (top, bottom, axis_y) = (y_of(h + r), y_of(h - r), y_of(h));
@@ -226,27 +289,4 @@ pub fn side_view(model: &Model, equations: &Equations, centres: &[[f64; 2]]) -> 
         };
         let _ = writeln!(svg, "<text x=\"{lx:.1}\" y=\"{ly:.1}\" text-anchor=\"{anchor}\" fill=\"#1f4e79\">{}</text>", escape(model.member_name(MemberId(m))));
     }
-    // Brakes: grounds under their member on its axis; ports: arrows into it.
-    let mut grounds = vec![0usize; n];
-    let ground = |svg: &mut String, grounds: &mut Vec<usize>, m: MemberId, text: String, colour: &str| {
-        let (x, y) = (x_of(m.0) + 12.0 * grounds[m.0] as f64, y_of(height[axis_of[m.0]]) + 4.0);
-        grounds[m.0] += 1;
-        let _ = writeln!(svg, "<path d=\"M{x:.1} {y:.1} l-5 9 h10 z\" fill=\"{colour}\"/>");
-        let _ = writeln!(
-            svg,
-            "<text x=\"{x:.1}\" y=\"{:.1}\" text-anchor=\"middle\" fill=\"{colour}\" font-size=\"8\">{}</text>",
-            y + 18.0 + 9.0 * (grounds[m.0] - 1) as f64,
-            escape(&text)
-        );
-    };
-    for b in model.brakes.values().filter(|b| column[b.member.0].is_some()) {
-        ground(&mut svg, &mut grounds, b.member, format!("brake {}", b.name), "#a00000");
-    }
-    for p in model.ports.values().filter(|p| column[p.member.0].is_some()) {
-        let (x, y) = (x_of(p.member.0), y_of(height[axis_of[p.member.0]]));
-        let _ = writeln!(svg, "<path d=\"M{:.1} {y:.1} h-22 m6 -4 l-6 4 l6 4\" fill=\"none\" stroke=\"#2e7d32\" stroke-width=\"2\"/>", x - 6.0);
-        let _ = writeln!(svg, "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"end\" fill=\"#2e7d32\">{}</text>", x - 30.0, y + 4.0, escape(&p.name));
-    }
-    svg += "</svg>\n";
-    svg
 }

@@ -29,9 +29,18 @@ pub struct PinElement {
     pub carrier_body: BodyId,
     /// The carrier's turning rate per unit reference speed (its frame's angle: rate Theta).
     pub frame_rate: f64,
-    /// Per spring: its direction in the carrier frame, v (coordinate, coefficient) of its
-    /// extension, k and c. The carrier takes (k v.u + c v.u') along the direction.
-    pub springs: Vec<([f64; 3], Vec<(usize, f64)>, f64, f64)>,
+    pub springs: Vec<PinSpring>,
+}
+
+/// One spring of a pin: the carrier takes (k v.u + c v.u') along its direction.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PinSpring {
+    /// In the carrier frame.
+    pub direction: [f64; 3],
+    /// v (coordinate, coefficient) of its extension.
+    pub extension: Vec<(usize, f64)>,
+    pub k: f64,
+    pub c: f64,
 }
 
 /// A torsional spring and damper between two rotations, or from one to the housing.
@@ -134,14 +143,14 @@ impl Builder<'_> {
                 }
                 add_rank_one(&mut self.k0, &v, set.pin_k);
                 add_rank_one(&mut self.c0, &v, c);
-                pin.springs.push(([direction[0], direction[1], 0.0], v, set.pin_k, c));
+                pin.springs.push(PinSpring { direction: [direction[0], direction[1], 0.0], extension: v, k: set.pin_k, c });
             }
             if let (Some(kz), Some(i)) = (set.pin_kz, planet.translation[2]) {
                 let v: Vec<(usize, f64)> = std::iter::once((i, 1.0)).chain(carrier.translation[2].map(|j| (j, -1.0))).collect();
                 let c = element_damping(set.pin_damping_ratio, kz, self.member_mass[g.0]);
                 add_rank_one(&mut self.k0, &v, kz);
                 add_rank_one(&mut self.c0, &v, c);
-                pin.springs.push(([0.0, 0.0, 1.0], v, kz, c));
+                pin.springs.push(PinSpring { direction: [0.0, 0.0, 1.0], extension: v, k: kz, c });
             }
             self.pins.push(pin);
         }
