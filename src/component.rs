@@ -9,7 +9,7 @@ use crate::error::{Error, Result, ValueRule};
 use crate::interface::{self, Binding, Causality, ValueType, Variable};
 use crate::model::parameters::{info_of, Owner, Presence};
 use crate::model::Model;
-use crate::simulation::{Equations, RunState, Simulation};
+use crate::simulation::{Equations, RunState, Simulation, StepWarning};
 use crate::snapshot::Reader;
 use std::sync::Arc;
 
@@ -154,7 +154,7 @@ impl Component {
 
     /// One communication step of h, and what it showed that real gears would not do (warnings);
     /// a step refused before it runs (`Error::refuses_step`) leaves everything as it was.
-    pub fn step(&mut self, h: f64) -> Result<Vec<String>> {
+    pub fn step(&mut self, h: f64) -> Result<Vec<StepWarning>> {
         let sim = self.prepare()?;
         sim.step(h)?;
         let warnings = sim.take_warnings();

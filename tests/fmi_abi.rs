@@ -664,29 +664,47 @@ fn the_masters_tolerance_governs_the_integrator() {
 
 #[test]
 fn a_load_that_passes_to_the_other_flanks_is_reported_once_with_a_warning() {
-    // GearPair at a tenth of a newton metre: the excitation's dynamic force swings far beyond
-    // the static load, and the tooth force changes sign, where real teeth cross their backlash.
-    // The step that first shows it returns fmi2Warning with the mesh, the time and the force;
-    // the run goes on, and later steps do not repeat it.
+    // GearPair with a tooth force that changes sign: the step that first shows it returns
+    // fmi2Warning with the mesh, the time and the force, and later steps do not repeat it.
     let fmu = unpack("GearPair");
-    let log = Log::default();
-    let run_at = |torque: f64| {
+    let torque = fmu.vr["output.torque"];
+    let warnings = |log: &Log| log.messages.lock().unwrap().iter().filter(|(s, _)| *s == Fmi2Status::Warning).map(|(_, m)| m.clone()).collect::<Vec<_>>();
+    let run_at = |start: f64, then: f64| {
+        let log = Log::default();
         let inst = Instance::new(&fmu, &log);
         assert_eq!(unsafe { fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
         assert_eq!(unsafe { fmi2EnterInitializationMode(inst.c) }, Fmi2Status::Ok);
-        assert_eq!(inst.set(&[fmu.vr["output.torque"]], &[torque]), Fmi2Status::Ok);
+        assert_eq!(inst.set(&[torque], &[start]), Fmi2Status::Ok);
         assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Ok, "{}", inst.last_error());
-        (0..20).map(|i| inst.step(i as f64 * 1e-3, 1e-3)).collect::<Vec<_>>()
+        let statuses: Vec<Fmi2Status> = (0..30)
+            .map(|i| {
+                if i == 10 {
+                    assert_eq!(inst.set(&[torque], &[then]), Fmi2Status::Ok);
+                }
+                inst.step(i as f64 * 1e-3, 1e-3)
+            })
+            .collect();
+        assert!(statuses.iter().all(|s| matches!(s, Fmi2Status::Ok | Fmi2Status::Warning)), "{statuses:?}");
+        (statuses.iter().filter(|&&s| s == Fmi2Status::Warning).count(), warnings(&log))
     };
-    let statuses = run_at(-0.1);
-    assert_eq!(statuses.iter().filter(|&&s| s == Fmi2Status::Warning).count(), 1, "{statuses:?}");
-    assert!(statuses.iter().all(|s| matches!(s, Fmi2Status::Ok | Fmi2Status::Warning)), "{statuses:?}");
-    let warning = log.messages.lock().unwrap().iter().find(|(s, _)| *s == Fmi2Status::Warning).map(|(_, m)| m.clone()).expect("logged");
-    assert!(warning.contains("mesh 'mesh'") && warning.contains("changed sign") && warning.contains("docs/co-simulation.md"), "{warning}");
+    // A tenth of a newton metre: the start's transient already swings the force through zero;
+    // the warning says so, without co-simulation advice.
+    let (count, messages) = run_at(-0.1, -0.1);
+    assert_eq!(count, 1, "{messages:?}");
+    assert!(messages[0].contains("mesh 'mesh'") && messages[0].contains("changed sign") && messages[0].contains("start's transient"), "{}", messages[0]);
+    assert!(!messages[0].contains("docs/co-simulation.md"), "{}", messages[0]);
+    // The load reversed at once at 10 ms: the force changes sign then, and the warning says what
+    // may cause it, a coupled model's input exchanged at too long steps among them.
+    let (count, messages) = run_at(-424.1, 424.1);
+    assert_eq!(count, 1, "{messages:?}");
+    assert!(
+        messages[0].contains("changed sign") && messages[0].contains("docs/co-simulation.md") && !messages[0].contains("start's transient"),
+        "{}",
+        messages[0]
+    );
     // At the nominal load, and at a steady reversed one (the wheel driving: the back flanks
     // carry it throughout), the force keeps its sign: no warning.
-    for torque in [-424.1, 424.1] {
-        let statuses = run_at(torque);
-        assert!(statuses.iter().all(|&s| s == Fmi2Status::Ok), "{torque} N m: {statuses:?}");
+    for load in [-424.1, 424.1] {
+        assert_eq!(run_at(load, load).0, 0, "{load} N m");
     }
 }

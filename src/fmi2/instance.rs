@@ -301,7 +301,8 @@ impl Instance {
         match self.component.step(end - time) {
             Ok(warnings) => {
                 self.refused = None;
-                let warnings: Vec<String> = warnings.iter().map(|w| format!("fmi2DoStep from t = {time} s: {w}. {COUPLING_ADVICE}")).collect();
+                let advice = |w: &crate::simulation::StepWarning| if w.from_inputs { format!(". {COUPLING_ADVICE}") } else { String::new() };
+                let warnings: Vec<String> = warnings.iter().map(|w| format!("fmi2DoStep from t = {time} s: {}{}", w.message, advice(w))).collect();
                 self.warn(&warnings)
             }
             Err(e) if e.refuses_step() && self.refused == Some((current, h)) => self.error(&format!(

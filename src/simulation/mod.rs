@@ -61,7 +61,7 @@ struct Workspace {
     segments: usize,
     jump_times: bool,
     /// The warnings of the steps not yet taken by `take_warnings`.
-    warnings: Vec<String>,
+    warnings: Vec<StepWarning>,
 }
 
 impl Workspace {
@@ -431,10 +431,22 @@ impl Simulation {
         for (m, first) in crossing.into_iter().enumerate() {
             if let (Some((time, force)), false) = (first, flank_change_seen[m]) {
                 flank_change_seen[m] = true;
-                warnings.push(format!(
-                    "mesh '{}': at t = {time} s its tooth force changed sign, from {:.3e} N at the static start to {force:.3e} N: the load passed to the other flanks, which real teeth reach across their backlash with an impact, and this mesh (backlash 0) at once; give it its backlash to follow that. A dynamic force beyond the static load does this (little load, a resonance), and so does an input that changes too abruptly, such as one exchanged with a coupled model at too long intervals",
-                    equations.mesh_names[m], static_force[m]
-                ));
+                // Within the first two mesh periods it is the start's transient: the static start
+                // is the equilibrium at the mean stiffness and TE, which a wave leaves at once.
+                let period = 1.0 / (asm.meshes[m].cycles_per_theta * self.run.omega).abs().max(f64::MIN_POSITIVE);
+                let in_start = time - self.run.start_time < 2.0 * period;
+                let cause = if in_start {
+                    format!("It happened in the start's transient, {:.2} mesh periods in: the static start is the equilibrium at the mean stiffness and TE, which the stiffness wave leaves at once; discard the first periods, or give more damping", (time - self.run.start_time) / period)
+                } else {
+                    "A dynamic force beyond the static load does this (little load, a resonance), and so does an input that changes too abruptly, such as one exchanged with a coupled model at too long intervals".to_string()
+                };
+                warnings.push(StepWarning {
+                    message: format!(
+                        "mesh '{}': at t = {time} s its tooth force changed sign, from {:.3e} N at the static start to {force:.3e} N: the load passed to the other flanks, which real teeth reach across their backlash with an impact, and this mesh (backlash 0) at once; give it its backlash to follow that. {cause}",
+                        equations.mesh_names[m], static_force[m]
+                    ),
+                    from_inputs: !in_start,
+                });
             }
         }
         if let Some((time, m, dte)) = stopped {
@@ -463,7 +475,7 @@ impl Simulation {
 
     /// The warnings of the steps since the last call: what the run showed that real gears would
     /// not do, once per mesh and run.
-    pub fn take_warnings(&mut self) -> Vec<String> {
+    pub fn take_warnings(&mut self) -> Vec<StepWarning> {
         std::mem::take(&mut self.work.warnings)
     }
 
@@ -555,6 +567,14 @@ impl Simulation {
         self.run.theta += angle;
         self.run.omega += rate;
     }
+}
+
+/// What a step showed that real gears would not do, and whether the inputs may have caused it
+/// (for a co-simulation: a coupling at too long steps).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepWarning {
+    pub message: String,
+    pub from_inputs: bool,
 }
 
 /// The prescribed motions and loads from the run's time on, with its inputs held and ramped at
