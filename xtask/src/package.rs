@@ -69,6 +69,9 @@ fn sources(args: &[String]) -> Result<(Vec<Source>, PathBuf), String> {
     let mut from_files = Vec::new();
     let mut it = args.iter();
     while let Some(flag) = it.next() {
+        if !["--config", "--preset", "--out"].contains(&flag.as_str()) {
+            return Err(format!("unknown option '{flag}' (cargo xtask fmu --help)"));
+        }
         let value = it.next().ok_or_else(|| format!("{flag} needs a value (cargo xtask fmu --help)"))?;
         match flag.as_str() {
             "--config" => {
