@@ -206,12 +206,8 @@ const Z_E: f64 = 189.8e3;
 /// the tangential force at the reference circle, Pa / N^0.5; None where the standard does not
 /// cover the kind of mesh (a face gear).
 pub fn contact_stress_per_root_force(model: &Model, mesh: &Mesh, element: &crate::physics::assembly::MeshElement) -> Option<f64> {
-    use crate::physics::mesh::MeshKind;
-    let internal = match element.kind {
-        MeshKind::External(_) => false,
-        MeshKind::Internal(_) => true,
-        MeshKind::Face(_) => return None,
-    };
+    let sign = element.kind.physics().iso_contact_sign()?;
+    let internal = sign < 0.0;
     let g = &element.geometry;
     let [a, b] = mesh.gears.map(|id| &model.gears[id]);
     // The pinion: the external gear of an internal pair, the smaller of an external one.
@@ -228,7 +224,7 @@ pub fn contact_stress_per_root_force(model: &Model, mesh: &Mesh, element: &crate
     let z_eps = if eps_b < 1.0 { ((4.0 - eps_a) / 3.0 * (1.0 - eps_b) + eps_b / eps_a).sqrt() } else { (1.0 / eps_a).sqrt() };
     // [ISO 6336-2] of 2006: Z_beta = sqrt(cos beta).
     let z_beta = pinion.helix_angle.cos().sqrt();
-    let ratio = if internal { (u - 1.0) / u } else { (u + 1.0) / u };
+    let ratio = (u + sign) / u;
     let width = a.face_width.min(b.face_width);
     Some(z_h * Z_E * z_eps * z_beta * (beta_b.cos() * alpha_t.cos() * ratio / (reference_diameter(pinion) * width)).sqrt())
 }

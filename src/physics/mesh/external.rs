@@ -31,6 +31,10 @@ impl KindPhysics for External {
         Some(mean_mesh_stiffness(a, b, geometry))
     }
 
+    fn iso_contact_sign(&self) -> Option<f64> {
+        Some(1.0)
+    }
+
     fn relative_sense(&self, _: &Model, _: &Mesh) -> f64 {
         -1.0
     }

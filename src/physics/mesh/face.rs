@@ -79,6 +79,10 @@ impl KindPhysics for Face {
         None
     }
 
+    fn iso_contact_sign(&self) -> Option<f64> {
+        None
+    }
+
     /// z_f w_f = s z_p w_p with s = +1 when the face gear lies above the pinion's axis and on the
     /// side the axis points to (each sense about the gear's own axis).
     fn relative_sense(&self, model: &Model, mesh: &Mesh) -> f64 {

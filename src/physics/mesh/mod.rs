@@ -48,6 +48,10 @@ pub trait KindPhysics {
     /// The ISO 6336-1 mean stiffness where the standard covers this kind, N/m.
     fn iso_stiffness(&self, a: &Gear, b: &Gear, geometry: &MeshGeometry) -> Option<f64>;
 
+    /// The sign of u +- 1 in ISO 6336-2's contact stress (+1 an external pair, -1 an internal
+    /// one), None where the standard does not cover this kind.
+    fn iso_contact_sign(&self) -> Option<f64>;
+
     /// s in z_b w_b = s z_a w_a (physical angular velocities, in the frame of the mesh): -1 for
     /// an external pair, which turns the other way; the kinematic constraint and the sign of the
     /// driven gear's base-radius term in the deflection (-s) follow from it.
