@@ -227,7 +227,76 @@ fn a_parametric_instability_ends_in_an_error_naming_time_and_mesh() {
     // Outputs stay finite, and the instance refuses further steps.
     let dte = inst.get(&[fmu.vr["mesh.dte"], fmu.vr["mesh.force"]]);
     assert!(dte.iter().all(|v| v.is_finite()));
+    // fmi2LastSuccessfulTime is where the failed step began, and the slave wants to end.
+    let (mut last, mut terminated) = (f64::NAN, FMI2_FALSE);
+    assert_eq!(unsafe { fmi2GetRealStatus(inst.c, FMI2_LAST_SUCCESSFUL_TIME, &mut last) }, Fmi2Status::Ok);
+    assert!((last - (t - 1e-3)).abs() < 1e-9, "fmi2LastSuccessfulTime {last} s, the failed step began at {} s", t - 1e-3);
+    assert_eq!(unsafe { fmi2GetBooleanStatus(inst.c, FMI2_TERMINATED, &mut terminated) }, Fmi2Status::Ok);
+    assert_eq!(terminated, FMI2_TRUE, "after a failed step the slave wants the simulation to end");
     assert_eq!(inst.step(t, 1e-3), Fmi2Status::Error);
+}
+
+#[test]
+fn status_queries_log_formats_and_categories_are_as_the_standard_asks() {
+    let fmu = unpack("GearPair");
+    let log = Log::default();
+    let inst = Instance::new(&fmu, &log);
+    inst.init();
+    assert_eq!(inst.step(0.0, 1e-3), Fmi2Status::Ok);
+    // A status the slave cannot give is fmi2Discard (FMI 2.0.4 sec. 4.2.3), and the instance
+    // steps on.
+    let mut status = Fmi2Status::Ok;
+    let (mut real, mut integer, mut boolean, mut string) = (0.0, 0, FMI2_FALSE, std::ptr::null());
+    assert_eq!(unsafe { fmi2GetStatus(inst.c, FMI2_DO_STEP_STATUS, &mut status) }, Fmi2Status::Discard);
+    assert!(log.last_refusal().contains("never returns fmi2Pending"), "{}", log.last_refusal());
+    assert_eq!(unsafe { fmi2GetRealStatus(inst.c, FMI2_DO_STEP_STATUS, &mut real) }, Fmi2Status::Discard);
+    assert_eq!(unsafe { fmi2GetIntegerStatus(inst.c, FMI2_PENDING_STATUS, &mut integer) }, Fmi2Status::Discard);
+    assert_eq!(unsafe { fmi2GetBooleanStatus(inst.c, FMI2_LAST_SUCCESSFUL_TIME, &mut boolean) }, Fmi2Status::Discard);
+    assert_eq!(unsafe { fmi2GetStringStatus(inst.c, FMI2_PENDING_STATUS, &mut string) }, Fmi2Status::Discard);
+    assert_eq!(unsafe { fmi2GetRealStatus(inst.c, FMI2_LAST_SUCCESSFUL_TIME, &mut real) }, Fmi2Status::Ok);
+    assert!((real - 1e-3).abs() < 1e-12, "fmi2LastSuccessfulTime {real}");
+    assert_eq!(unsafe { fmi2GetBooleanStatus(inst.c, FMI2_TERMINATED, &mut boolean) }, Fmi2Status::Ok);
+    assert_eq!(boolean, FMI2_FALSE);
+    assert_eq!(inst.step(1e-3, 1e-3), Fmi2Status::Ok, "{}", inst.last_error());
+
+    // logAll: the lifecycle and the statuses, never a message per Set/Get call.
+    let all = CString::new("logAll").unwrap();
+    assert_eq!(unsafe { fmi2SetDebugLogging(inst.c, 1, 1, [all.as_ptr()].as_ptr()) }, Fmi2Status::Ok);
+    let before = log.count.load(Ordering::SeqCst);
+    let (speed, reals) = (fmu.vr["input.speed"], fmu.reals());
+    let held = inst.get(&[speed])[0];
+    let mut t = 2e-3;
+    for _ in 0..200 {
+        assert_eq!(inst.set(&[speed], &[held]), Fmi2Status::Ok);
+        assert_eq!(inst.get(&reals).len(), reals.len());
+        assert_eq!(inst.step(t, 1e-4), Fmi2Status::Ok);
+        t += 1e-4;
+    }
+    assert_eq!(log.count.load(Ordering::SeqCst), before, "logAll logged Set, Get or DoStep calls");
+
+    // A status category switched off by name is silent, switched on by name heard again.
+    let errors = CString::new("logStatusError").unwrap();
+    assert_eq!(unsafe { fmi2SetDebugLogging(inst.c, 0, 1, [errors.as_ptr()].as_ptr()) }, Fmi2Status::Ok);
+    let before = log.count.load(Ordering::SeqCst);
+    assert_eq!(inst.step(99.0, 1e-3), Fmi2Status::Error);
+    assert_eq!(log.count.load(Ordering::SeqCst), before, "logStatusError was switched off");
+    assert_eq!(unsafe { fmi2SetDebugLogging(inst.c, 1, 1, [errors.as_ptr()].as_ptr()) }, Fmi2Status::Ok);
+    assert_eq!(inst.step(99.0, 1e-3), Fmi2Status::Error);
+    assert!(log.last_refusal().contains("does not match"), "{}", log.last_refusal());
+
+    // A message with '%' reaches the master whole: its format doubles each '%' and holds no
+    // conversion, so a master that formats it and one that prints it both show the text.
+    let log = Log::default();
+    let stiff = Instance::new(&fmu, &log);
+    assert_eq!(stiff.set(&[fmu.vr["pinion_bearing.kx"]], &[1e14]), Fmi2Status::Ok, "{}", stiff.last_error());
+    assert_eq!(unsafe { fmi2SetupExperiment(stiff.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(stiff.c) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(stiff.c) }, Fmi2Status::Error);
+    let refusal = log.last_refusal();
+    assert!(refusal.contains(" % of its strain energy"), "{refusal}");
+    let formats = log.formats.lock().unwrap();
+    let format = formats.iter().find(|f| f.contains("strain energy")).expect("the refusal's format");
+    assert!(format.contains("%% of its strain energy") && format.replace("%%", "").find('%').is_none(), "{format}");
 }
 
 /// xorshift64*: deterministic pseudo-random numbers for the hostile-caller test.

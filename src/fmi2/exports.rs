@@ -522,11 +522,22 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
     with_instance(c, |inst| inst.error("fmi2CancelStep: fmi2DoStep never returns fmi2Pending here, so there is no step to cancel"))
 }
 
+/// A status this slave cannot give: fmi2Discard, as FMI 2.0.4 sec. 4.2.3 asks ("If a status is
+/// required which cannot be retrieved by the slave it returns fmi2Discard"), with the reason
+/// logged; the instance's state is unchanged.
+fn no_such_status(inst: &Instance, call: &str, kind: c_int, what: &str) -> Fmi2Status {
+    if let Err(status) = inst.require(Call::GetStatus, call) {
+        return status;
+    }
+    let pending = if kind == FMI2_PENDING_STATUS || kind == FMI2_DO_STEP_STATUS { " (fmi2DoStep never returns fmi2Pending here)" } else { "" };
+    inst.logger.discard(&format!("{call}: status kind {kind} has no {what} value{pending}"))
+}
+
 /// # Safety
 /// The module's contract for `c` (unused: `_value`).
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, _kind: c_int, _value: *mut Fmi2Status) -> Fmi2Status {
-    with_instance(c, |inst| inst.error("fmi2GetStatus: fmi2DoStep never returns fmi2Pending here, so there is no status to query"))
+pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: c_int, _value: *mut Fmi2Status) -> Fmi2Status {
+    with_instance(c, |inst| no_such_status(inst, "fmi2GetStatus", kind, "fmi2Status"))
 }
 
 /// # Safety
@@ -534,18 +545,17 @@ pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, _kind: c_int, _value: *
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Real) -> Fmi2Status {
     with_instance(c, |inst| {
+        if kind != FMI2_LAST_SUCCESSFUL_TIME {
+            return no_such_status(inst, "fmi2GetRealStatus", kind, "real (fmi2LastSuccessfulTime is 2)");
+        }
         if let Err(status) = inst.require(Call::GetStatus, "fmi2GetRealStatus") {
             return status;
         }
         if value.is_null() {
             return inst.error("fmi2GetRealStatus: value is NULL");
         }
-        if kind == FMI2_LAST_SUCCESSFUL_TIME {
-            *value = inst.last_successful_time();
-            Fmi2Status::Ok
-        } else {
-            inst.error(&format!("fmi2GetRealStatus: status kind {kind} has no real value (fmi2LastSuccessfulTime = {FMI2_LAST_SUCCESSFUL_TIME})"))
-        }
+        *value = inst.last_successful_time();
+        Fmi2Status::Ok
     })
 }
 
@@ -553,7 +563,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: c_int, value:
 /// The module's contract for `c` (unused: `_value`).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, kind: c_int, _value: *mut Fmi2Integer) -> Fmi2Status {
-    with_instance(c, |inst| inst.error(&format!("fmi2GetIntegerStatus: status kind {kind} has no integer value")))
+    with_instance(c, |inst| no_such_status(inst, "fmi2GetIntegerStatus", kind, "integer"))
 }
 
 /// # Safety
@@ -561,19 +571,17 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, kind: c_int, _va
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Boolean) -> Fmi2Status {
     with_instance(c, |inst| {
+        if kind != FMI2_TERMINATED {
+            return no_such_status(inst, "fmi2GetBooleanStatus", kind, "boolean (fmi2Terminated is 3)");
+        }
         if let Err(status) = inst.require(Call::GetStatus, "fmi2GetBooleanStatus") {
             return status;
         }
         if value.is_null() {
             return inst.error("fmi2GetBooleanStatus: value is NULL");
         }
-        if kind == FMI2_TERMINATED {
-            // The FMU never asks to end the simulation early.
-            *value = FMI2_FALSE;
-            Fmi2Status::Ok
-        } else {
-            inst.error(&format!("fmi2GetBooleanStatus: status kind {kind} has no boolean value (fmi2Terminated = {FMI2_TERMINATED})"))
-        }
+        *value = if inst.wants_to_terminate() { FMI2_TRUE } else { FMI2_FALSE };
+        Fmi2Status::Ok
     })
 }
 
@@ -581,8 +589,5 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, val
 /// The module's contract for `c` (unused: `_value`).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, kind: c_int, _value: *mut Fmi2String) -> Fmi2Status {
-    with_instance(c, |inst| {
-        let pending = if kind == FMI2_PENDING_STATUS { " (fmi2DoStep never returns fmi2Pending here)" } else { "" };
-        inst.error(&format!("fmi2GetStringStatus: status kind {kind} has no string value{pending}"))
-    })
+    with_instance(c, |inst| no_such_status(inst, "fmi2GetStringStatus", kind, "string"))
 }

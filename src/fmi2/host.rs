@@ -16,7 +16,10 @@ use std::sync::Mutex;
 /// The log messages of one instance, reached through the componentEnvironment pointer.
 #[derive(Default)]
 pub struct Log {
+    /// Each message as a formatting master shows it, with its status.
     pub messages: Mutex<Vec<(Fmi2Status, String)>>,
+    /// Each message's format as the FMU passed it.
+    pub formats: Mutex<Vec<String>>,
     pub count: AtomicUsize,
 }
 
@@ -28,22 +31,25 @@ impl Log {
     }
 }
 
-/// The FMU's logger is variadic with one "%s" argument; on x86-64 System V a variadic call
-/// passes it exactly as a sixth fixed argument (stable Rust cannot define variadic functions),
-/// so this stand-in is x86-64 only; elsewhere the host gives no logger.
+/// The FMU's logger is variadic; this FMU calls it with the message as the format ('%'
+/// doubled) and no variadic argument, which on x86-64 System V is passed exactly as to a
+/// function of five fixed arguments (stable Rust cannot define variadic functions), so this
+/// stand-in is x86-64 only; elsewhere the host gives no logger. It records the message as a
+/// master that formats it would print it, and the raw format in `Log::formats`.
 #[cfg(target_arch = "x86_64")]
-unsafe extern "C" fn record(env: *mut c_void, _name: Fmi2String, status: Fmi2Status, _category: Fmi2String, _format: Fmi2String, message: *const c_char) {
-    // SAFETY: the environment is the `Log` this host passed, the message a C string.
+unsafe extern "C" fn record(env: *mut c_void, _name: Fmi2String, status: Fmi2Status, _category: Fmi2String, format: *const c_char) {
+    // SAFETY: the environment is the `Log` this host passed, the format a C string.
     let log = unsafe { &*(env as *const Log) };
-    let text = unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned();
-    log.messages.lock().expect("not poisoned").push((status, text));
+    let format = unsafe { CStr::from_ptr(format) }.to_string_lossy().into_owned();
+    log.messages.lock().expect("not poisoned").push((status, format.replace("%%", "%")));
+    log.formats.lock().expect("not poisoned").push(format);
     log.count.fetch_add(1, Ordering::SeqCst);
 }
 
 #[cfg(target_arch = "x86_64")]
 /// The host's logger, which records into the `Log` given as componentEnvironment.
 pub fn logger() -> Fmi2CallbackLogger {
-    type Fixed = unsafe extern "C" fn(*mut c_void, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, *const c_char);
+    type Fixed = unsafe extern "C" fn(*mut c_void, Fmi2String, Fmi2Status, Fmi2String, *const c_char);
     // SAFETY: see `record`.
     Some(unsafe { std::mem::transmute::<Fixed, unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, ...)>(record) })
 }

@@ -23,6 +23,9 @@ pub struct Instance {
     /// stays at its time and takes a shorter step or new inputs, though the standard lets the
     /// master end the run after fmi2Error.
     refused: Option<(f64, f64)>,
+    /// Where the step that failed (fmi2Error from DoStep) began: fmi2LastSuccessfulTime after
+    /// it, wherever inside the step the integration stopped.
+    failed_step_from: Option<f64>,
 }
 
 /// What a co-simulation master can do when the gears show a run that real gears would not
@@ -34,7 +37,7 @@ const TIME_TOLERANCE: f64 = 1e-9;
 
 impl Instance {
     pub fn new(logger: Logger, component: Component) -> Instance {
-        Instance { guid: component.guid(), logger, state: State::Instantiated, component, stop_time: None, refused: None }
+        Instance { guid: component.guid(), logger, state: State::Instantiated, component, stop_time: None, refused: None, failed_step_from: None }
     }
 
     pub fn component(&self) -> &Component {
@@ -157,6 +160,7 @@ impl Instance {
         self.component.reset();
         self.stop_time = None;
         self.refused = None;
+        self.failed_step_from = None;
         self.state = State::Instantiated;
         Fmi2Status::Ok
     }
@@ -223,6 +227,7 @@ impl Instance {
     pub fn restore(&mut self, saved: &SavedState) {
         self.component.restore(&saved.component);
         self.state = saved.state;
+        self.failed_step_from = None;
         self.stop_time = saved.stop_time;
         self.refused = None;
     }
@@ -277,8 +282,17 @@ impl Instance {
     }
 
     /// The time up to which the last step computed: the instance's time.
+    /// fmi2LastSuccessfulTime: the end of the last communication step that completed (FMI 2.0.4
+    /// sec. 4.2.3); after a refused step the instance's time, which the refusal left unchanged.
     pub fn last_successful_time(&self) -> f64 {
-        self.component.time()
+        self.failed_step_from.unwrap_or_else(|| self.component.time())
+    }
+
+    /// fmi2Terminated: whether the slave wants the simulation to end. It does once a step has
+    /// failed (the instance can go on only after fmi2Reset or a saved FMU state) or after
+    /// fmi2Terminate; never after a refused step, which a shorter one may follow.
+    pub fn wants_to_terminate(&self) -> bool {
+        matches!(self.state, State::Error | State::Terminated)
     }
 
     pub fn do_step(&mut self, current: f64, h: f64) -> Fmi2Status {
@@ -315,6 +329,7 @@ impl Instance {
             }
             Err(e) => {
                 self.state = State::Error;
+                self.failed_step_from = Some(time);
                 let advice = if matches!(e, Error::Diverged { mesh: Some(_), .. }) { format!(". {COUPLING_ADVICE}") } else { String::new() };
                 self.error(&format!("fmi2DoStep from t = {time} s: {e}{advice}"))
             }

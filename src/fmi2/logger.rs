@@ -1,5 +1,12 @@
 //! The master's logger: the log categories of modelDescription.xml, which of them are on, and
 //! the call through the master's variadic C function.
+//!
+//! Categories: lifecycle events are debug messages, logged when fmi2Instantiate's loggingOn or
+//! fmi2SetDebugLogging switches them on (by name, or all with no names or logAll). Messages that
+//! explain a status other than fmi2OK (warning, discard, error, fatal) are logged whatever
+//! loggingOn says, because the master needs their reason, unless the master switches their
+//! category off by name. No category logs the single Set/Get calls: logAll gives the
+//! lifecycle and the statuses, never a message per call.
 
 use super::types::*;
 use std::ffi::CString;
@@ -29,8 +36,10 @@ pub struct Logger {
     name: CString,
     callback: Fmi2CallbackLogger,
     environment: Fmi2ComponentEnvironment,
-    /// Categories on, per CATEGORIES; warnings and refusals are logged whatever the setting.
+    /// Debug categories on, per CATEGORIES.
     on: [bool; CATEGORIES.len()],
+    /// Status categories the master switched off by name, per CATEGORIES.
+    muted: [bool; CATEGORIES.len()],
 }
 
 impl Logger {
@@ -40,35 +49,50 @@ impl Logger {
             callback: callbacks.and_then(|c| c.logger),
             environment: callbacks.map_or(std::ptr::null_mut(), |c| c.component_environment),
             on: [logging_on; CATEGORIES.len()],
+            muted: [false; CATEGORIES.len()],
         }
     }
 
-    /// Switches categories on or off; all of them when `names` is empty. An unknown name is
-    /// returned.
+    /// Switches categories on or off; every debug category when `names` is empty. A status
+    /// category named and switched off is muted, named and switched on heard again. An unknown
+    /// name is returned, and nothing is switched.
     pub fn switch(&mut self, on: bool, names: &[String]) -> Result<(), String> {
         if names.is_empty() {
             self.on = [on; CATEGORIES.len()];
             return Ok(());
         }
-        for n in names {
-            let i = CATEGORIES.iter().position(|(_, name, _)| name == n).ok_or_else(|| n.clone())?;
+        let indices = names.iter().map(|n| CATEGORIES.iter().position(|(_, name, _)| name == n).ok_or_else(|| n.clone())).collect::<Result<Vec<_>, _>>()?;
+        for i in indices {
             self.on[i] = on;
+            self.muted[i] = !on;
         }
         Ok(())
     }
 
-    /// Sends one message through the master's logger ("%s" format, the master's environment).
+    /// Whether a message of this status and category reaches the master.
+    fn heard(&self, status: Fmi2Status, index: usize) -> bool {
+        let explains_status = matches!(status, Fmi2Status::Warning | Fmi2Status::Discard | Fmi2Status::Error | Fmi2Status::Fatal);
+        if explains_status {
+            !self.muted[index]
+        } else {
+            self.on[index] || self.on[CATEGORIES.len() - 1]
+        }
+    }
+
+    /// Sends one message through the master's logger, in the master's environment. The message
+    /// is the format itself with each '%' doubled, and no argument follows: a master that
+    /// formats it (printf-style, as FMI 2.0 specifies) and one that prints it as it comes both
+    /// show the whole text.
     pub fn log(&self, status: Fmi2Status, category: Category, message: &str) {
         let Some(callback) = self.callback else { return };
         let index = CATEGORIES.iter().position(|(c, ..)| *c == category).expect("listed");
-        let always = matches!(status, Fmi2Status::Warning | Fmi2Status::Discard | Fmi2Status::Error | Fmi2Status::Fatal);
-        if !(always || self.on[index] || self.on[CATEGORIES.len() - 1]) {
+        if !self.heard(status, index) {
             return;
         }
         let category = CString::new(CATEGORIES[index].1).expect("static category names");
-        let message = CString::new(message.replace('\0', " ")).expect("nul bytes removed");
-        // SAFETY: the master's logger, called with a "%s" format and one C string argument.
-        unsafe { callback(self.environment, self.name.as_ptr(), status, category.as_ptr(), c"%s".as_ptr(), message.as_ptr()) };
+        let format = CString::new(message.replace('\0', " ").replace('%', "%%")).expect("nul bytes removed");
+        // SAFETY: the master's logger, with a format that holds no conversion ("%%" only).
+        unsafe { callback(self.environment, self.name.as_ptr(), status, category.as_ptr(), format.as_ptr()) };
     }
 
     pub fn error(&self, message: &str) -> Fmi2Status {

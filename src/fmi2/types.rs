@@ -14,6 +14,7 @@ pub type Fmi2String = *const c_char;
 pub type Fmi2Byte = c_char;
 
 pub const FMI2_FALSE: Fmi2Boolean = 0;
+pub const FMI2_TRUE: Fmi2Boolean = 1;
 
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -30,11 +31,13 @@ pub enum Fmi2Status {
 pub const FMI2_CO_SIMULATION: c_int = 1;
 
 /// fmi2StatusKind.
+pub const FMI2_DO_STEP_STATUS: c_int = 0;
 pub const FMI2_PENDING_STATUS: c_int = 1;
 pub const FMI2_LAST_SUCCESSFUL_TIME: c_int = 2;
 pub const FMI2_TERMINATED: c_int = 3;
 
-/// The logger is variadic (printf-style); we always call it with the format "%s".
+/// The logger is variadic (printf-style): the message is its format. This FMU passes each message
+/// as the format with every '%' doubled and no further argument (`Logger::log`).
 pub type Fmi2CallbackLogger = Option<unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, ...)>;
 pub type Fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>;
 pub type Fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(*mut c_void)>;

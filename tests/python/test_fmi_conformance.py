@@ -66,3 +66,17 @@ def test_simulate_fmu_ends_on_a_step_too_long_instead_of_retrying_it(gear_pair):
     steps = [c for c in calls if c.startswith("fmi2DoStep")]
     assert [c.rsplit("-> ", 1)[1] for c in steps] == ["DISCARD", "ERROR"], steps
     assert any("internal steps" in m and "shorter" in m for m in messages), messages
+
+
+def test_a_message_with_a_percent_sign_reaches_fmpy_as_written(gear_pair):
+    # The refusal of a bearing far too stiff gives the share of the mode's strain energy in %:
+    # fmpy formats the FMU's message printf-style, so it must arrive with its '%' as written,
+    # neither doubled nor taken for a conversion.
+    slave = Slave(gear_pair)
+    slave.fmu.setupExperiment(startTime=0.0)
+    slave.set({"pinion_bearing.kx": 1e14})
+    slave.fmu.enterInitializationMode()
+    with pytest.raises(Exception):
+        slave.fmu.exitInitializationMode()
+    refusal = next(m for m in slave.errors() if "strain energy" in m)
+    assert " % of its strain energy" in refusal and "%%" not in refusal, refusal
