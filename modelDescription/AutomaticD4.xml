@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AutomaticD4" guid="{e3851d65-6a70-dc3c-dea6-210f2e59b267}" description="Eight-speed automatic transmission in D4 ([Su et al. 2019]): sets P1-P3, helical pairs G58, G47, G61, G2-11, clutches C2, C3, C4 closed" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AutomaticD4" guid="{c3134055-b429-ccc0-4151-276a66c567df}" description="Eight-speed automatic transmission in D4 ([Su et al. 2019]): sets P1-P3, helical pairs G58, G47, G61, G2-11, clutches C2, C3, C4 closed" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AutomaticD4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -4722,6 +4722,9 @@
     <ScalarVariable name="solver.method" valueReference="1557" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="engine.reaction_torque" valueReference="1558" description="torque the train applies through port engine to what drives it, -engine.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of engine)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -5053,6 +5056,7 @@
       <Unknown index="328" dependencies="" dependenciesKind=""/>
       <Unknown index="329" dependencies="" dependenciesKind=""/>
       <Unknown index="330" dependencies="" dependenciesKind=""/>
+      <Unknown index="1559" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -6141,6 +6145,7 @@
       <Unknown index="1540"/>
       <Unknown index="1541"/>
       <Unknown index="1542"/>
+      <Unknown index="1559"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DoubleInputSplit" guid="{c086f7e2-02d5-b216-fe86-17c40d46647f}" description="Double-input split-torque transmission ([Double-input split n.d.] Table 1): two speed-driven engines, torque-driven rotor" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DoubleInputSplit" guid="{2a84364a-1210-2fd1-6ff2-d5e63c008abe}" description="Double-input split-torque transmission ([Double-input split n.d.] Table 1): two speed-driven engines, torque-driven rotor" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DoubleInputSplit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1917,6 +1917,12 @@
     <ScalarVariable name="solver.method" valueReference="622" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="right_input.reaction_torque" valueReference="623" description="torque the train applies through port right_input to what drives it, -right_input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of right_input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.reaction_torque" valueReference="624" description="torque the train applies through port left_input to what drives it, -left_input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of left_input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -2063,6 +2069,8 @@
       <Unknown index="144" dependencies="" dependenciesKind=""/>
       <Unknown index="145" dependencies="" dependenciesKind=""/>
       <Unknown index="146" dependencies="" dependenciesKind=""/>
+      <Unknown index="624" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="625" dependencies="4" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -2479,6 +2487,8 @@
       <Unknown index="593"/>
       <Unknown index="604"/>
       <Unknown index="605"/>
+      <Unknown index="624"/>
+      <Unknown index="625"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

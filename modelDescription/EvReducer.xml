@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EvReducer" guid="{ac0fa3dc-99ff-5665-5ab9-084097a638e2}" description="Two-stage helical EV reducer z 19/51 and 23/83 ([Nilsson 2013]): speed-driven motor input, torque-driven differential output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="EvReducer" guid="{4054d91d-bae1-0015-d20c-4eaacd8f66d0}" description="Two-stage helical EV reducer z 19/51 and 23/83 ([Nilsson 2013]): speed-driven motor input, torque-driven differential output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="EvReducer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -792,6 +792,9 @@
     <ScalarVariable name="solver.method" valueReference="247" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="input.reaction_torque" valueReference="248" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -840,6 +843,7 @@
       <Unknown index="45" dependencies="" dependenciesKind=""/>
       <Unknown index="46" dependencies="" dependenciesKind=""/>
       <Unknown index="47" dependencies="" dependenciesKind=""/>
+      <Unknown index="249" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -1005,6 +1009,7 @@
       <Unknown index="199"/>
       <Unknown index="215"/>
       <Unknown index="229"/>
+      <Unknown index="249"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FaceGearSplit" guid="{3ccadb2b-bc26-7445-6aee-a47412641f84}" description="Face-gear / spur double split drive ([Jin et al. 2018]): input pinion, two face gears, four compound gears, output gear; stages input_stage, &lt;side&gt;_split, &lt;side&gt;_confluence" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FaceGearSplit" guid="{df43d41f-1deb-95b5-68cc-18849798def6}" description="Face-gear / spur double split drive ([Jin et al. 2018]): input pinion, two face gears, four compound gears, output gear; stages input_stage, &lt;side&gt;_split, &lt;side&gt;_confluence" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FaceGearSplit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -2376,6 +2376,9 @@
     <ScalarVariable name="solver.method" valueReference="775" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="input.reaction_torque" valueReference="776" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -2553,6 +2556,7 @@
       <Unknown index="174" dependencies="" dependenciesKind=""/>
       <Unknown index="175" dependencies="" dependenciesKind=""/>
       <Unknown index="176" dependencies="" dependenciesKind=""/>
+      <Unknown index="777" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -3056,6 +3060,7 @@
       <Unknown index="748"/>
       <Unknown index="759"/>
       <Unknown index="760"/>
+      <Unknown index="777"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GearPair" guid="{3786763b-3df8-6478-6e47-4862076b661b}" description="Helical gear pair z 19/51 ([Nilsson 2013], first contact): speed-driven input, torque-driven output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GearPair" guid="{6a8f46e6-8b6d-b00a-7568-18eff502892f}" description="Helical gear pair z 19/51 ([Nilsson 2013], first contact): speed-driven input, torque-driven output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="GearPair" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -489,6 +489,9 @@
     <ScalarVariable name="solver.method" valueReference="146" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="input.reaction_torque" valueReference="147" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -518,6 +521,7 @@
       <Unknown index="26" dependencies="" dependenciesKind=""/>
       <Unknown index="27" dependencies="" dependenciesKind=""/>
       <Unknown index="28" dependencies="" dependenciesKind=""/>
+      <Unknown index="148" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -619,6 +623,7 @@
       <Unknown index="108"/>
       <Unknown index="118"/>
       <Unknown index="128"/>
+      <Unknown index="148"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SplitTorque" guid="{990c7b08-641d-a2e2-1ace-f5518926fcb9}" description="Split-torque helicopter transmission with balance beam ([Rashidi &amp; Krantz 1992]): speed-driven pinion, torque-driven bull gear" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SplitTorque" guid="{b8772074-82fe-c4d0-103a-a279b6adf4e9}" description="Split-torque helicopter transmission with balance beam ([Rashidi &amp; Krantz 1992]): speed-driven pinion, torque-driven bull gear" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SplitTorque" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1551,6 +1551,9 @@
     <ScalarVariable name="solver.method" valueReference="500" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="input.reaction_torque" valueReference="501" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1632,6 +1635,7 @@
       <Unknown index="78" dependencies="" dependenciesKind=""/>
       <Unknown index="79" dependencies="" dependenciesKind=""/>
       <Unknown index="80" dependencies="" dependenciesKind=""/>
+      <Unknown index="502" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -1899,6 +1903,7 @@
       <Unknown index="405"/>
       <Unknown index="444"/>
       <Unknown index="445"/>
+      <Unknown index="502"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -22,7 +22,10 @@ outputs go to the inputs: a Jacobi scheme) with the connections of an OSP system
     SecondStage.input.torque  ->  x (-1)  ->  FirstStage.output.torque
 
 the second through a LinearTransformation of factor -1: the torque the quill shaft applies to
-the second stage's pinion is the reaction on the first stage's flange. `--algorithm
+the second stage's pinion is the reaction on the first stage's flange. `--algorithm ports`
+makes the same coupling in one line, a VariableGroupConnection of the two ports' OSP groups
+(the <modelName>_OspModelDescription.xml that `cargo xtask fmu` writes beside each FMU), in
+which SecondStage offers input.reaction_torque, the torque with its sign for FirstStage. `--algorithm
 gauss-seidel` steps the two in sequence instead (first stage, then the second stage with the
 first stage's new speed) on fmpy, for the comparison in the guide: libcosim's fixed-step
 algorithm has no sequential mode. `--algorithm jacobi-ramped` steps them in parallel on fmpy
@@ -96,15 +99,20 @@ class Result:
         self.t, self.first, self.second, self.error, self.warnings = t, first, second, error, list(warnings)
 
 
+# An OSP system structure of the two FMUs around its functions and connections.
 OSP = """<?xml version="1.0" encoding="utf-8"?>
 <OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">
-  <BaseStepSize>{step!r}</BaseStepSize>
+  <BaseStepSize>{{step!r}}</BaseStepSize>
   <Algorithm>fixedStep</Algorithm>
   <Simulators>
-    <Simulator name="first" source="{first}"/>
-    <Simulator name="second" source="{second}"/>
+    <Simulator name="first" source="{{first}}"/>
+    <Simulator name="second" source="{{second}}"/>
   </Simulators>
-  <Functions>
+{}</OspSystemStructure>
+"""
+
+# Variable by variable: the speed across, the torque through a factor -1.
+BY_VARIABLES = OSP.format("""  <Functions>
     <LinearTransformation name="reaction" factor="-1" offset="0"/>
   </Functions>
   <Connections>
@@ -121,13 +129,23 @@ OSP = """<?xml version="1.0" encoding="utf-8"?>
       <Signal function="reaction" name="out"/>
     </SignalConnection>
   </Connections>
-</OspSystemStructure>
-"""
+""")
+
+# The same coupling as one connection of the two ports' OSP variable groups: libcosim pairs
+# FirstStage's output.torque (in) with SecondStage's input.reaction_torque (out) and the speeds.
+BY_PORTS = OSP.format("""  <Connections>
+    <VariableGroupConnection>
+      <VariableGroup simulator="first" name="{fc}"/>
+      <VariableGroup simulator="second" name="{sc}"/>
+    </VariableGroupConnection>
+  </Connections>
+""")
 
 
-def couple_libcosim(first_fmu, second_fmu, step, stop, first_params=None, second_params=None):
+def couple_libcosim(first_fmu, second_fmu, step, stop, first_params=None, second_params=None, by_ports=False):
     """Runs the pair in libcosim's fixed-step (Jacobi) algorithm at communication step `step`
-    (s) to `stop` (s); parameters are set as initial values before initialisation."""
+    (s) to `stop` (s); parameters are set as initial values before initialisation. by_ports:
+    connected by the ports' OSP variable groups instead of variable by variable."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
@@ -136,7 +154,7 @@ def couple_libcosim(first_fmu, second_fmu, step, stop, first_params=None, second
     log_output_level(CosimLogLevel.FATAL)  # the FMU's own messages come back as the step's error
     folder = tempfile.mkdtemp(prefix="two_fmus_")
     try:
-        text = OSP.format(step=step, first=pathlib.Path(first_fmu).resolve().as_uri(), second=pathlib.Path(second_fmu).resolve().as_uri(), fc=FIRST_COUPLING, sc=SECOND_COUPLING)
+        text = (BY_PORTS if by_ports else BY_VARIABLES).format(step=step, first=pathlib.Path(first_fmu).resolve().as_uri(), second=pathlib.Path(second_fmu).resolve().as_uri(), fc=FIRST_COUPLING, sc=SECOND_COUPLING)
         (pathlib.Path(folder) / "OspSystemStructure.xml").write_text(text)
         execution = CosimExecution.from_osp_config_file(osp_path=folder)
         first = execution.slave_index_from_instance_name("first")
@@ -369,6 +387,7 @@ def growth_rate(result, t_ref, ref, t_from):
 
 ALGORITHMS = {
     "jacobi": couple_libcosim,
+    "ports": lambda *a, **k: couple_libcosim(*a, **k, by_ports=True),
     "jacobi-fmpy": lambda *a, **k: couple_fmpy(*a, **k, sequential=False),
     "gauss-seidel": lambda *a, **k: couple_fmpy(*a, **k, sequential=True),
     "jacobi-ramped": lambda *a, **k: couple_fmpy(*a, **k, sequential=False, ramped=True),
@@ -408,7 +427,7 @@ def main(argv=None):
     p.add_argument("--step", type=float, default=0.05, help="communication step, ms (default 0.05: below the largest step that holds with libcosim, 0.07 to 0.1 ms)")
     p.add_argument("--stop", type=float, default=0.2, help="end time, s (default 0.2)")
     p.add_argument("--from", dest="t_from", type=float, default=0.02, help="start of the steady part and of the comparison, s (default 0.02)")
-    p.add_argument("--algorithm", choices=list(ALGORITHMS), default="jacobi", help="jacobi: libcosim's fixed-step algorithm (default); jacobi-fmpy: the same exchange on fmpy, with the FMUs' warnings; gauss-seidel: in sequence, on fmpy; jacobi-ramped: in parallel on fmpy, each input ramped with the other FMU's output derivative")
+    p.add_argument("--algorithm", choices=list(ALGORITHMS), default="jacobi", help="jacobi: libcosim's fixed-step algorithm (default); ports: the same, connected by the ports' OSP variable groups; jacobi-fmpy: the same exchange on fmpy, with the FMUs' warnings; gauss-seidel: in sequence, on fmpy; jacobi-ramped: in parallel on fmpy, each input ramped with the other FMU's output derivative")
     p.add_argument("--reference", nargs="?", const=str(BUILD / "TwoStageReference.fmu"), help="compare with this single-FMU reference (default build/TwoStageReference.fmu)")
     p.add_argument("--steps", help="comma-separated communication steps, ms: a table of the error against the reference at each")
     p.add_argument("--coupling-k", type=float, help="quill shaft stiffness, N m/rad (SecondStage input.shaft_k; default the file's 2e4)")

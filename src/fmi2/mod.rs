@@ -1,5 +1,5 @@
 //! The FMI 2.0 Co-Simulation layer: the C ABI, the instance state machine, the logger, FMU
-//! states and the modelDescription.xml writer. No physics in here: it drives a `Component`.
+//! states, the modelDescription.xml writer and the OSP model description of the ports. No physics in here: it drives a `Component`.
 
 pub mod calls;
 pub mod exports;
@@ -8,4 +8,5 @@ pub mod host;
 pub mod instance;
 pub mod logger;
 pub mod model_description;
+pub mod osp_model_description;
 pub mod types;

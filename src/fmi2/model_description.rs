@@ -3,7 +3,7 @@
 use super::logger::CATEGORIES;
 use crate::interface::{guid, Binding, Causality, Initial, ValueType, Variability, Variable};
 use crate::model::Model;
-use crate::units::{shortest as real, UNITS};
+use crate::units::{shortest as real, UnitDefinition, UNITS};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 
@@ -24,18 +24,36 @@ fn start(tag: &str, attributes: &[(&str, String)]) -> BytesStart<'static> {
     e
 }
 
-struct Xml {
+/// The attributes of a unit's BaseUnit element: its nonzero SI exponents.
+pub(super) fn base_unit(u: &UnitDefinition) -> Vec<(&'static str, String)> {
+    [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)].into_iter().filter(|&(_, e)| e != 0).map(|(name, e)| (name, e.to_string())).collect()
+}
+
+/// An indented XML document in memory.
+pub(super) struct Xml {
     writer: Writer<Vec<u8>>,
 }
 
 impl Xml {
-    fn open(&mut self, tag: &str, attributes: &[(&str, String)]) {
+    /// A document with its XML declaration.
+    pub(super) fn new() -> Xml {
+        let mut x = Xml { writer: Writer::new_with_indent(Vec::new(), b' ', 2) };
+        x.writer.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).expect("writing to memory");
+        x
+    }
+    /// The document's text, ending in a newline.
+    pub(super) fn finish(self) -> String {
+        let mut text = String::from_utf8(self.writer.into_inner()).expect("the writer wrote UTF-8");
+        text.push('\n');
+        text
+    }
+    pub(super) fn open(&mut self, tag: &str, attributes: &[(&str, String)]) {
         self.writer.write_event(Event::Start(start(tag, attributes))).expect("writing to memory");
     }
-    fn empty(&mut self, tag: &str, attributes: &[(&str, String)]) {
+    pub(super) fn empty(&mut self, tag: &str, attributes: &[(&str, String)]) {
         self.writer.write_event(Event::Empty(start(tag, attributes))).expect("writing to memory");
     }
-    fn close(&mut self, tag: &str) {
+    pub(super) fn close(&mut self, tag: &str) {
         self.writer.write_event(Event::End(BytesEnd::new(tag.to_string()))).expect("writing to memory");
     }
 }
@@ -46,9 +64,7 @@ impl Xml {
         self.open("UnitDefinitions", &[]);
         for u in UNITS {
             self.open("Unit", &[("name", u.name.into())]);
-            let base: Vec<(&str, String)> =
-                [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)].into_iter().filter(|&(_, e)| e != 0).map(|(name, e)| (name, e.to_string())).collect();
-            self.empty("BaseUnit", &base);
+            self.empty("BaseUnit", &base_unit(u));
             for (name, factor) in u.display_units {
                 self.empty("DisplayUnit", &[("name", (*name).into()), ("factor", real(*factor))]);
             }
@@ -128,8 +144,7 @@ impl Xml {
 
 /// The whole modelDescription.xml of a train's FMU.
 pub fn model_description(model: &Model, variables: &[Variable]) -> String {
-    let mut x = Xml { writer: Writer::new_with_indent(Vec::new(), b' ', 2) };
-    x.writer.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).expect("writing to memory");
+    let mut x = Xml::new();
     x.open(
         "fmiModelDescription",
         &[
@@ -169,7 +184,5 @@ pub fn model_description(model: &Model, variables: &[Variable]) -> String {
     x.close("ModelVariables");
     x.model_structure(variables);
     x.close("fmiModelDescription");
-    let mut text = String::from_utf8(x.writer.into_inner()).expect("the writer wrote UTF-8");
-    text.push('\n');
-    text
+    x.finish()
 }

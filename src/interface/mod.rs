@@ -140,7 +140,9 @@ impl Variable {
 }
 
 /// The variable table of a model whose equations are assembled: inputs and outputs of the
-/// ports, the outputs of the rest, the calculated parameters, then the parameters.
+/// ports, the outputs of the rest, the calculated parameters, the parameters, then the reaction
+/// torques of the speed-driven ports (last, so that the value references before them stay
+/// those of the FMUs packaged before they were added).
 pub fn variables(model: &Model, equations: &Equations) -> Vec<Variable> {
     let mut table = Vec::new();
     for p in model.ports.ids() {
@@ -150,6 +152,7 @@ pub fn variables(model: &Model, equations: &Equations) -> Vec<Variable> {
     table.extend(outputs::outputs(model));
     table.extend(calculated::calculated(model, equations));
     table.extend(parameters::parameters(model));
+    table.extend(outputs::port_reactions(model));
     table
 }
 

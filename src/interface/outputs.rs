@@ -38,6 +38,17 @@ static PORT_TORQUE: OutputRow = row!(
     |s, p| s.port_torque(p),
     rate: |s, p| s.port_rates(p)[2]
 );
+static PORT_REACTION_TORQUE: OutputRow = row!(
+    "reaction_torque",
+    |m, p| {
+        let name = &m.ports[PortId(p)].name;
+        format!("torque the train applies through port {name} to what drives it, -{name}.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of {name})")
+    },
+    Unit::NewtonMetre,
+    None,
+    |s, p| -s.port_torque(p),
+    rate: |s, p| -s.port_rates(p)[2]
+);
 static PORT_SPEED: OutputRow = row!(
     "speed",
     |m, p| format!("speed of port node {}", m.ports[PortId(p)].name),
@@ -190,6 +201,13 @@ pub fn port_outputs(model: &Model, p: PortId) -> Vec<Variable> {
     // T = k (angle offset - u) + c (w_in - ratio Omega - u'): the input speed acts at once.
     reaction.direct_input = (port.drive == Drive::Speed).then_some(p);
     vec![reaction, variable(model, &port.name, &PORT_ANGLE, p.0)]
+}
+
+/// The reaction torque of each speed-driven port, which a master connects to the torque input
+/// of another FMU's torque-driven port without a change of sign.
+pub fn port_reactions(model: &Model) -> Vec<Variable> {
+    let speed_driven = model.ports.ids().filter(|&p| model.ports[p].drive == Drive::Speed);
+    speed_driven.map(|p| Variable { direct_input: Some(p), ..variable(model, &model.ports[p].name, &PORT_REACTION_TORQUE, p.0) }).collect()
 }
 
 /// The outputs of meshes, bearings, members, clutches, brakes, beams and stages.

@@ -131,3 +131,16 @@ def test_a_tooth_force_changing_sign_is_warned_about_at_too_long_steps_only(fmus
         assert any("changed sign" in w and ("first_contact" in w or "second_contact" in w) for w in result.warnings), (step, result.warnings)
     result = two_fmus.couple_fmpy(fmus["FirstStage"], fmus["SecondStage"], STABLE_STEP, 0.05, sequential=False)
     assert result.error is None and result.warnings == [], result.warnings
+
+
+def test_the_ports_connect_in_one_line_by_their_osp_groups(fmus, stable):
+    # One VariableGroupConnection of FirstStage's `output` and SecondStage's `input` groups runs
+    # exactly as the two connections variable by variable with the torque's sign changed: the
+    # group offers input.reaction_torque, which is -input.torque to the last bit.
+    by_ports = two_fmus.couple_libcosim(fmus["FirstStage"], fmus["SecondStage"], STABLE_STEP, STOP, by_ports=True)
+    assert by_ports.error is None, by_ports.error
+    assert len(by_ports.t) == len(stable.t)
+    for name in two_fmus.FIRST_OUTPUTS:
+        np.testing.assert_array_equal(by_ports.first[name], stable.first[name], err_msg=name)
+    for name in two_fmus.SECOND_OUTPUTS:
+        np.testing.assert_array_equal(by_ports.second[name], stable.second[name], err_msg=name)

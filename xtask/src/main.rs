@@ -8,6 +8,7 @@ mod package;
 mod reference;
 mod setup;
 mod side_view;
+mod source_fmu;
 
 use std::path::{Path, PathBuf};
 use std::process::{exit, Command};

@@ -1,11 +1,18 @@
 //! Packaging: release cdylib + modelDescription.xml + resources + documentation -> .fmu.
 
-pub const USAGE: &str = "cargo xtask fmu [--config FILE]... [--preset NAME]... [--out DIR]
+pub const USAGE: &str = "cargo xtask fmu [--config FILE]... [--preset NAME]... [--out DIR] [--sources]
 
 Packages one FMU per gear train: each file given with --config (the tables it names go into the
 FMU's resources), each preset named with --preset, every preset when neither is given. Writes
-DIR/<name>.fmu, <name> the train's `name`; DIR is build/ of the checkout unless --out names
+DIR/<name>.fmu and, beside it, DIR/<name>_OspModelDescription.xml (the ports as OSP variable
+groups, where libcosim looks for them); DIR is build/ of the checkout unless --out names
 another folder.
+
+The Linux binary is linked with zig (cargo-zigbuild, installed into .venv on first use) against
+glibc 2.17, so that it loads on every Linux since RHEL 7; where zig cannot be installed, the
+plain build is used and a warning says so. --sources adds the Rust sources under sources/ (the
+model crate, a vendored copy of every dependency, the train file and a README with the one
+command that builds the binary for Windows, macOS or Linux, offline).
 
 A gear-train file is resolved, assembled and started (its static equilibrium) first: a bad file
 is refused with the file, the entry and the bound named, and nothing is written; what is
@@ -14,10 +21,11 @@ the name of a preset is refused when its FMU would go where the preset's goes (r
 give --out), and two trains of one name in one call are refused.";
 
 use crate::documentation::documentation;
-use crate::{root, run};
+use crate::{root, run, setup, source_fmu};
 use geartrain::component::Component;
 use geartrain::fmi2::exports::TRAIN_FILE;
 use geartrain::fmi2::model_description::model_description;
+use geartrain::fmi2::osp_model_description::osp_model_description;
 use geartrain::model::Model;
 use geartrain::train::{preset_text, Train, PRESET_NAMES};
 use std::io::Write;
@@ -26,17 +34,17 @@ use std::process::Command;
 
 /// A train to package: its component (resolved and assembled), the text of its file and its
 /// table files (path relative to the file, contents).
-struct Source {
+struct TrainSource {
     component: Component,
     text: String,
     tables: Vec<(String, Vec<u8>)>,
 }
 
-fn preset_source(name: &str) -> Result<Source, String> {
+fn preset_source(name: &str) -> Result<TrainSource, String> {
     let text = preset_text(name).ok_or_else(|| format!("unknown preset '{name}' (presets: {})", PRESET_NAMES.join(", ")))?;
     let origin = format!("preset {name}");
     let component = Model::from_toml(text, &origin).and_then(Component::new).and_then(started).map_err(|e| e.in_file(&origin).to_string())?;
-    Ok(Source { component, text: text.to_string(), tables: Vec::new() })
+    Ok(TrainSource { component, text: text.to_string(), tables: Vec::new() })
 }
 
 /// The component after its static start at the file's values, which refuses what only the
@@ -50,7 +58,7 @@ fn started(mut component: Component) -> geartrain::error::Result<Component> {
     Ok(component)
 }
 
-fn file_source(path: &Path) -> Result<Source, String> {
+fn file_source(path: &Path) -> Result<TrainSource, String> {
     let component = Component::from_file(path).and_then(started).map_err(|e| e.in_file(&path.display().to_string()).to_string())?;
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let folder = path.parent().unwrap_or(Path::new("."));
@@ -60,14 +68,21 @@ fn file_source(path: &Path) -> Result<Source, String> {
         .into_iter()
         .map(|f| std::fs::read(folder.join(f)).map(|bytes| (f.to_string(), bytes)).map_err(|e| format!("{f}: {e}")))
         .collect::<Result<_, _>>()?;
-    Ok(Source { component, text, tables })
+    Ok(TrainSource { component, text, tables })
 }
 
-/// What `fmu` packages and where: the sources and the output folder.
-fn sources(args: &[String]) -> Result<(Vec<Source>, PathBuf), String> {
+/// What `fmu` packages and where.
+struct Plan {
+    trains: Vec<TrainSource>,
+    folder: PathBuf,
+    with_sources: bool,
+}
+
+fn plan(args: &[String]) -> Result<Plan, String> {
     let (mut out, mut folder) = (Vec::new(), None);
     let mut from_files = Vec::new();
-    let mut it = args.iter();
+    let with_sources = args.iter().any(|a| a == "--sources");
+    let mut it = args.iter().filter(|a| *a != "--sources");
     while let Some(flag) = it.next() {
         if !["--config", "--preset", "--out"].contains(&flag.as_str()) {
             return Err(format!("unknown option '{flag}' (cargo xtask fmu --help)"));
@@ -102,27 +117,67 @@ fn sources(args: &[String]) -> Result<(Vec<Source>, PathBuf), String> {
     if let Some(twice) = names.iter().enumerate().find(|(i, n)| names[..*i].contains(n)).map(|(_, n)| n) {
         return Err(format!("two trains are named '{twice}': their FMUs would be one file {twice}.fmu"));
     }
-    Ok((out, folder))
+    Ok(Plan { trains: out, folder, with_sources })
+}
+
+/// The target of the portable build: the host's architecture, glibc 2.17 (RHEL 7's, the oldest
+/// that Rust's standard library supports).
+fn portable_target() -> String {
+    format!("{}-unknown-linux-gnu.2.17", std::env::consts::ARCH)
+}
+
+/// The FMU's Linux binary: linked with zig against glibc 2.17 where cargo-zigbuild and zig can
+/// be installed, else the plain build for this machine's glibc, with a warning.
+fn linux_binary() -> Result<Vec<u8>, String> {
+    let path = match setup::zig_build_tools() {
+        Ok(tools) => {
+            let path = std::env::join_paths(std::iter::once(tools.clone()).chain(std::env::split_paths(&std::env::var_os("PATH").unwrap_or_default())))
+                .map_err(|e| e.to_string())?;
+            let target = portable_target();
+            run(Command::new(tools.join("cargo-zigbuild"))
+                .args(["zigbuild", "--release", "--lib", "-p", "geartrain", "--target", &target])
+                .env("PATH", path)
+                .current_dir(root()))?;
+            let triple = target.rsplit_once(".2.17").map_or(target.as_str(), |(t, _)| t).to_string();
+            root().join("target").join(triple).join("release/libgeartrain.so")
+        }
+        Err(why) => {
+            eprintln!("warning: the zig linker is not available ({why}): the FMU's binary is built for this machine's glibc and may not load on older Linux (RHEL 8, Ubuntu 20.04)");
+            run(Command::new(env!("CARGO")).args(["build", "--release", "--lib", "-p", "geartrain"]).current_dir(root()))?;
+            root().join("target/release/libgeartrain.so")
+        }
+    };
+    std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// `cargo xtask fmu`: returns the paths of the packaged FMUs.
 pub fn fmu_command(args: &[String]) -> Result<Vec<PathBuf>, String> {
-    let (sources, build) = sources(args)?;
-    run(Command::new(env!("CARGO")).args(["build", "--release", "--lib", "-p", "geartrain"]).current_dir(root()))?;
-    let binary = root().join("target/release/libgeartrain.so");
-    let binary = std::fs::read(&binary).map_err(|e| format!("{}: {e}", binary.display()))?;
-    std::fs::create_dir_all(&build).map_err(|e| format!("{}: {e}", build.display()))?;
+    let Plan { trains, folder, with_sources } = plan(args)?;
+    let binary = linux_binary()?;
+    let crate_sources = if with_sources { source_fmu::crate_sources()? } else { Vec::new() };
+    std::fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
     let mut paths = Vec::new();
-    for source in sources {
-        let path = build.join(format!("{}.fmu", source.component.model().name));
-        write_fmu(&path, source, &binary).map_err(|e| format!("{}: {e}", path.display()))?;
+    for train in trains {
+        let name = train.component.model().name.clone();
+        let path = folder.join(format!("{name}.fmu"));
+        let osp = osp_model_description(train.component.model());
+        let mut extra: Vec<(String, Vec<u8>)> = vec![("OspModelDescription.xml".into(), osp.clone().into_bytes())];
+        if with_sources {
+            extra.extend(crate_sources.iter().cloned());
+            extra.push((format!("sources/{name}.toml"), train.text.clone().into_bytes()));
+        }
+        write_fmu(&path, train, &binary, &extra).map_err(|e| format!("{}: {e}", path.display()))?;
+        let beside = folder.join(format!("{name}_OspModelDescription.xml"));
+        std::fs::write(&beside, osp).map_err(|e| format!("{}: {e}", beside.display()))?;
         println!("packaged {}", path.display());
         paths.push(path);
     }
     Ok(paths)
 }
 
-fn write_fmu(path: &PathBuf, mut source: Source, binary: &[u8]) -> Result<(), String> {
+/// Writes the FMU archive: modelDescription.xml, the binary, the train file and its tables as
+/// resources, the documentation, and `extra` entries (path in the archive, contents).
+fn write_fmu(path: &PathBuf, mut source: TrainSource, binary: &[u8], extra: &[(String, Vec<u8>)]) -> Result<(), String> {
     let equations = source.component.equations().map_err(|e| e.to_string())?.clone();
     let component = &source.component;
     let name = &component.model().name;
@@ -140,6 +195,7 @@ fn write_fmu(path: &PathBuf, mut source: Source, binary: &[u8]) -> Result<(), St
     for (file, bytes) in &source.tables {
         entries.push((format!("resources/{}", file.replace('\\', "/")), bytes));
     }
+    entries.extend(extra.iter().map(|(entry, bytes)| (entry.clone(), bytes.as_slice())));
     for (entry, bytes) in entries {
         let exec = entry.ends_with(".so");
         let opts = if exec { options.unix_permissions(0o755) } else { options };

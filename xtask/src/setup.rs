@@ -1,28 +1,43 @@
 //! What the tests and the demo need beyond the Rust toolchain, installed on first use: the
-//! Python environment (fmpy, pytest, numpy, matplotlib, libcosimpy) and libclang (for the
-//! bindgen build of the `fmi` crate's importer).
+//! Python environment (fmpy, pytest, numpy, matplotlib, libcosimpy), the zig linker of the
+//! portable FMU binary (cargo-zigbuild and ziglang, as Python wheels in the same environment)
+//! and libclang (for the bindgen build of the `fmi` crate's importer).
 
 use crate::{root, run};
 use std::path::PathBuf;
 use std::process::Command;
 
 const REQUIREMENTS: &str = "tests/python/requirements.txt";
+const PORTABLE_REQUIREMENTS: &str = "xtask/portable-requirements.txt";
 
 /// The project's virtual environment `.venv`, created and brought up to
 /// tests/python/requirements.txt when that file changed; returns its python.
 pub fn python_environment() -> Result<PathBuf, String> {
+    install_requirements(REQUIREMENTS, "installed-requirements.txt")
+}
+
+/// cargo-zigbuild and zig in `.venv`, brought up to xtask/portable-requirements.txt; returns
+/// the folder of their programs.
+pub fn zig_build_tools() -> Result<PathBuf, String> {
+    let python = install_requirements(PORTABLE_REQUIREMENTS, "installed-portable-requirements.txt")?;
+    Ok(python.parent().expect("python lies in .venv/bin").to_path_buf())
+}
+
+/// `.venv` (created on first use) with the packages of `requirements` installed, once per
+/// change of that file (recorded in `stamp` in .venv); returns its python.
+fn install_requirements(requirements: &str, stamp: &str) -> Result<PathBuf, String> {
     let venv = root().join(".venv");
     let python = venv.join("bin/python");
     if !python.exists() {
         println!("creating the Python environment .venv");
         run(Command::new("python3").args(["-m", "venv"]).arg(&venv))?;
     }
-    let requirements = std::fs::read_to_string(root().join(REQUIREMENTS)).map_err(|e| format!("{REQUIREMENTS}: {e}"))?;
-    let stamp = venv.join("installed-requirements.txt");
-    if std::fs::read_to_string(&stamp).ok().as_deref() != Some(requirements.as_str()) {
-        println!("installing {REQUIREMENTS} into .venv");
-        run(Command::new(&python).args(["-m", "pip", "install", "--quiet", "-r"]).arg(root().join(REQUIREMENTS)))?;
-        std::fs::write(&stamp, requirements).map_err(|e| format!("{}: {e}", stamp.display()))?;
+    let wanted = std::fs::read_to_string(root().join(requirements)).map_err(|e| format!("{requirements}: {e}"))?;
+    let stamp = venv.join(stamp);
+    if std::fs::read_to_string(&stamp).ok().as_deref() != Some(wanted.as_str()) {
+        println!("installing {requirements} into .venv");
+        run(Command::new(&python).args(["-m", "pip", "install", "--quiet", "-r"]).arg(root().join(requirements)))?;
+        std::fs::write(&stamp, wanted).map_err(|e| format!("{}: {e}", stamp.display()))?;
     }
     Ok(python)
 }

@@ -1,0 +1,105 @@
+//! The Rust sources a source FMU carries under sources/ (`cargo xtask fmu --sources`): the model
+//! crate, the builder of its binary (xtask/source-fmu/fmu-binary), a vendored copy of every
+//! crate they depend on, and a README with the one command that builds the binary offline.
+
+use crate::{root, run};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The sections of the workspace's Cargo.toml whose header starts with one of `headers`, in
+/// their order.
+fn sections(manifest: &str, headers: &[&str]) -> String {
+    let mut out = String::new();
+    let mut keep = false;
+    for line in manifest.lines() {
+        if line.starts_with('[') {
+            keep = headers.iter().any(|h| line.starts_with(h));
+        }
+        if keep {
+            out += line;
+            out.push('\n');
+        }
+    }
+    out
+}
+
+/// Copies the folder `from` into `to`, every file.
+fn copy_folder(from: &Path, to: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(to).map_err(|e| format!("{}: {e}", to.display()))?;
+    for entry in std::fs::read_dir(from).map_err(|e| format!("{}: {e}", from.display()))? {
+        let path = entry.map_err(|e| e.to_string())?.path();
+        let target = to.join(path.file_name().expect("a directory entry has a name"));
+        if path.is_dir() {
+            copy_folder(&path, &target)?;
+        } else {
+            std::fs::copy(&path, &target).map_err(|e| format!("{}: {e}", path.display()))?;
+        }
+    }
+    Ok(())
+}
+
+/// Every file below `folder` as (path relative to it with '/', contents), in a stable order,
+/// without the build's output.
+fn entries(folder: &Path, below: &Path, out: &mut Vec<(String, Vec<u8>)>) -> Result<(), String> {
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(below).map_err(|e| format!("{}: {e}", below.display()))?.flatten().map(|e| e.path()).collect();
+    paths.sort();
+    for path in paths {
+        if path == folder.join("target") {
+            continue;
+        }
+        if path.is_dir() {
+            entries(folder, &path, out)?;
+        } else {
+            let relative = path.strip_prefix(folder).expect("below the folder");
+            let name = relative.components().map(|c| c.as_os_str().to_string_lossy()).collect::<Vec<_>>().join("/");
+            out.push((format!("sources/{name}"), std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?));
+        }
+    }
+    Ok(())
+}
+
+/// The sources/ entries of a source FMU (the same for every train; the train file is added
+/// per FMU): staged in target/source-fmu, vendored there with `cargo vendor`.
+pub fn crate_sources() -> Result<Vec<(String, Vec<u8>)>, String> {
+    let stage = root().join("target/source-fmu");
+    if stage.exists() {
+        std::fs::remove_dir_all(&stage).map_err(|e| format!("{}: {e}", stage.display()))?;
+    }
+    let manifest = std::fs::read_to_string(root().join("Cargo.toml")).map_err(|e| format!("Cargo.toml: {e}"))?;
+    copy_folder(&root().join("src"), &stage.join("geartrain/src"))?;
+    std::fs::write(stage.join("geartrain/Cargo.toml"), sections(&manifest, &["[package]", "[lib]", "[dependencies]"])).map_err(|e| e.to_string())?;
+    copy_folder(&root().join("xtask/source-fmu/fmu-binary"), &stage.join("fmu-binary"))?;
+    let workspace = format!("[workspace]\nmembers = [\"geartrain\", \"fmu-binary\"]\nresolver = \"2\"\n\n{}", sections(&manifest, &["[profile.release]"]));
+    std::fs::write(stage.join("Cargo.toml"), workspace).map_err(|e| e.to_string())?;
+    // The workspace's lock: the same versions as the packaged binary (cargo drops the rest).
+    std::fs::copy(root().join("Cargo.lock"), stage.join("Cargo.lock")).map_err(|e| format!("Cargo.lock: {e}"))?;
+    let output = Command::new(env!("CARGO"))
+        .args(["vendor", "--quiet", "--manifest-path"])
+        .arg(stage.join("Cargo.toml"))
+        .arg(stage.join("vendor"))
+        .output()
+        .map_err(|e| format!("cannot start cargo vendor: {e}"))?;
+    if !output.status.success() {
+        return Err(format!("cargo vendor failed: {}", String::from_utf8_lossy(&output.stderr)));
+    }
+    // What cargo vendor prints is the source replacement, with the vendor folder's full path:
+    // the FMU's is relative to sources/.
+    let config = "[source.crates-io]\nreplace-with = \"vendored-sources\"\n\n[source.vendored-sources]\ndirectory = \"vendor\"\n";
+    std::fs::create_dir_all(stage.join(".cargo")).map_err(|e| e.to_string())?;
+    std::fs::write(stage.join(".cargo/config.toml"), config).map_err(|e| e.to_string())?;
+    let rustc = Command::new("rustc")
+        .arg("--version")
+        .output()
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+        .unwrap_or_else(|_| "a stable Rust".into());
+    let readme = std::fs::read_to_string(root().join("xtask/source-fmu/README.md")).map_err(|e| format!("xtask/source-fmu/README.md: {e}"))?;
+    std::fs::write(stage.join("README.md"), readme.replace("{rustc}", &rustc)).map_err(|e| e.to_string())?;
+    // The lock as cargo trimmed it to this workspace.
+    run(Command::new(env!("CARGO"))
+        .args(["metadata", "--offline", "--format-version", "1", "--quiet", "--manifest-path"])
+        .arg(stage.join("Cargo.toml"))
+        .stdout(std::process::Stdio::null()))?;
+    let mut out = Vec::new();
+    entries(&stage, &stage, &mut out)?;
+    Ok(out)
+}
