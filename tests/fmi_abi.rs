@@ -273,6 +273,13 @@ fn status_queries_log_formats_and_categories_are_as_the_standard_asks() {
         t += 1e-4;
     }
     assert_eq!(log.count.load(Ordering::SeqCst), before, "logAll logged Set, Get or DoStep calls");
+    // ... and it does give the lifecycle.
+    assert_eq!(unsafe { fmi2Reset(inst.c) }, Fmi2Status::Ok);
+    inst.init();
+    assert!(
+        log.messages.lock().unwrap()[before..].iter().any(|(s, m)| *s == Fmi2Status::Ok && m.contains("initialization done")),
+        "logAll gave no lifecycle event"
+    );
 
     // A status category switched off by name is silent, switched on by name heard again.
     let errors = CString::new("logStatusError").unwrap();
@@ -283,6 +290,12 @@ fn status_queries_log_formats_and_categories_are_as_the_standard_asks() {
     assert_eq!(unsafe { fmi2SetDebugLogging(inst.c, 1, 1, [errors.as_ptr()].as_ptr()) }, Fmi2Status::Ok);
     assert_eq!(inst.step(99.0, 1e-3), Fmi2Status::Error);
     assert!(log.last_refusal().contains("does not match"), "{}", log.last_refusal());
+    // Muted again by name, then every category on (no names): heard.
+    assert_eq!(unsafe { fmi2SetDebugLogging(inst.c, 0, 1, [errors.as_ptr()].as_ptr()) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2SetDebugLogging(inst.c, 1, 0, std::ptr::null()) }, Fmi2Status::Ok);
+    let before = log.count.load(Ordering::SeqCst);
+    assert_eq!(inst.step(98.0, 1e-3), Fmi2Status::Error);
+    assert_eq!(log.count.load(Ordering::SeqCst), before + 1, "every category on must unmute logStatusError");
 
     // A message with '%' reaches the master whole: its format doubles each '%' and holds no
     // conversion, so a master that formats it and one that prints it both show the text.
@@ -467,6 +480,15 @@ fn resource_locations_in_every_file_uri_form_are_accepted() {
         assert_eq!(resource_folder(uri).unwrap(), std::path::PathBuf::from(path), "{uri}");
     }
     assert!(resource_folder("http://example/resources").is_err());
+    // What Windows masters pass: a drive letter after the third slash, or a server (UNC).
+    for (uri, path) in [
+        ("file:///C:/Users/a%20b/GearPair/resources", "C:/Users/a b/GearPair/resources"),
+        ("file:/D:/x/resources", "D:/x/resources"),
+        ("file://server/share/x/resources", "//server/share/x/resources"),
+    ] {
+        assert_eq!(uri_path(uri, true).unwrap(), path, "{uri}");
+    }
+    assert_eq!(uri_path("file:///C:/x", false).unwrap(), "/C:/x", "a Unix path keeps its slash");
 }
 
 #[test]

@@ -103,15 +103,23 @@ fn percent_decode(s: &str) -> String {
     String::from_utf8_lossy(&out).into_owned()
 }
 
-/// The folder of a resource URI: `file:///p`, `file:/p`, `file://localhost/p`, percent-encoded.
+/// The folder of a resource URI: `file:///p`, `file:/p`, `file://localhost/p`, percent-encoded;
+/// on Windows `file:///C:/p` is `C:/p` and `file://server/share/p` the UNC path `//server/share/p`.
 pub fn resource_folder(uri: &str) -> Result<PathBuf, String> {
+    uri_path(uri, cfg!(windows)).map(PathBuf::from)
+}
+
+/// The path of a file URI, for Windows (`windows`) or for Unix (RFC 8089).
+pub fn uri_path(uri: &str, windows: bool) -> Result<String, String> {
     let rest = uri
         .strip_prefix("file://localhost/")
         .map(|r| format!("/{r}"))
         .or_else(|| uri.strip_prefix("file:///").map(|r| format!("/{r}")))
         .or_else(|| uri.strip_prefix("file:/").map(|r| format!("/{r}")))
         .ok_or_else(|| format!("fmuResourceLocation '{uri}' is not a file URI (file:///...)"))?;
-    Ok(PathBuf::from(percent_decode(&rest)))
+    let path = percent_decode(&rest);
+    let drive = |p: &str| p.len() >= 3 && p.as_bytes()[0] == b'/' && p.as_bytes()[1].is_ascii_alphabetic() && p.as_bytes()[2] == b':';
+    Ok(if windows && drive(&path) { path[1..].to_string() } else { path })
 }
 
 /// The component of the gear-train file in the FMU's resources.

@@ -35,13 +35,14 @@ impl Log {
 /// doubled) and no variadic argument, which on x86-64 System V is passed exactly as to a
 /// function of five fixed arguments (stable Rust cannot define variadic functions), so this
 /// stand-in is x86-64 only; elsewhere the host gives no logger. It records the message as a
-/// master that formats it would print it, and the raw format in `Log::formats`.
+/// master that formats it would print it ('%%' and '##' undone), and the raw format in
+/// `Log::formats`.
 #[cfg(target_arch = "x86_64")]
 unsafe extern "C" fn record(env: *mut c_void, _name: Fmi2String, status: Fmi2Status, _category: Fmi2String, format: *const c_char) {
     // SAFETY: the environment is the `Log` this host passed, the format a C string.
     let log = unsafe { &*(env as *const Log) };
     let format = unsafe { CStr::from_ptr(format) }.to_string_lossy().into_owned();
-    log.messages.lock().expect("not poisoned").push((status, format.replace("%%", "%")));
+    log.messages.lock().expect("not poisoned").push((status, format.replace("%%", "%").replace("##", "#")));
     log.formats.lock().expect("not poisoned").push(format);
     log.count.fetch_add(1, Ordering::SeqCst);
 }

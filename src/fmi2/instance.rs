@@ -23,9 +23,10 @@ pub struct Instance {
     /// stays at its time and takes a shorter step or new inputs, though the standard lets the
     /// master end the run after fmi2Error.
     refused: Option<(f64, f64)>,
-    /// Where the step that failed (fmi2Error from DoStep) began: fmi2LastSuccessfulTime after
-    /// it, wherever inside the step the integration stopped.
-    failed_step_from: Option<f64>,
+    /// Where the step now running, or the step that failed (fmi2Error from DoStep, or a panic
+    /// inside it), began: fmi2LastSuccessfulTime then, wherever inside the step the integration
+    /// stopped.
+    unfinished_step_from: Option<f64>,
 }
 
 /// What a co-simulation master can do when the gears show a run that real gears would not
@@ -37,7 +38,7 @@ const TIME_TOLERANCE: f64 = 1e-9;
 
 impl Instance {
     pub fn new(logger: Logger, component: Component) -> Instance {
-        Instance { guid: component.guid(), logger, state: State::Instantiated, component, stop_time: None, refused: None, failed_step_from: None }
+        Instance { guid: component.guid(), logger, state: State::Instantiated, component, stop_time: None, refused: None, unfinished_step_from: None }
     }
 
     pub fn component(&self) -> &Component {
@@ -160,7 +161,7 @@ impl Instance {
         self.component.reset();
         self.stop_time = None;
         self.refused = None;
-        self.failed_step_from = None;
+        self.unfinished_step_from = None;
         self.state = State::Instantiated;
         Fmi2Status::Ok
     }
@@ -227,7 +228,7 @@ impl Instance {
     pub fn restore(&mut self, saved: &SavedState) {
         self.component.restore(&saved.component);
         self.state = saved.state;
-        self.failed_step_from = None;
+        self.unfinished_step_from = None;
         self.stop_time = saved.stop_time;
         self.refused = None;
     }
@@ -283,9 +284,10 @@ impl Instance {
 
     /// The time up to which the last step computed: the instance's time.
     /// fmi2LastSuccessfulTime: the end of the last communication step that completed (FMI 2.0.4
-    /// sec. 4.2.3); after a refused step the instance's time, which the refusal left unchanged.
+    /// sec. 4.2.3): the instance's time, which a refused step leaves unchanged, or where the step
+    /// that failed (or is running) began.
     pub fn last_successful_time(&self) -> f64 {
-        self.failed_step_from.unwrap_or_else(|| self.component.time())
+        self.unfinished_step_from.unwrap_or_else(|| self.component.time())
     }
 
     /// fmi2Terminated: whether the slave wants the simulation to end. It does once a step has
@@ -312,7 +314,12 @@ impl Instance {
                 return self.error(&format!("fmi2DoStep: the step to {end} s goes beyond stopTime = {stop} s"));
             }
         }
-        match self.component.step(end - time) {
+        self.unfinished_step_from = Some(time);
+        let result = self.component.step(end - time);
+        if !matches!(&result, Err(e) if !e.refuses_step()) {
+            self.unfinished_step_from = None;
+        }
+        match result {
             Ok(warnings) => {
                 self.refused = None;
                 let advice = |w: &crate::simulation::StepWarning| if w.from_inputs { format!(". {COUPLING_ADVICE}") } else { String::new() };
@@ -329,7 +336,6 @@ impl Instance {
             }
             Err(e) => {
                 self.state = State::Error;
-                self.failed_step_from = Some(time);
                 let advice = if matches!(e, Error::Diverged { mesh: Some(_), .. }) { format!(". {COUPLING_ADVICE}") } else { String::new() };
                 self.error(&format!("fmi2DoStep from t = {time} s: {e}{advice}"))
             }

@@ -53,15 +53,23 @@ impl Logger {
         }
     }
 
-    /// Switches categories on or off; every debug category when `names` is empty. A status
-    /// category named and switched off is muted, named and switched on heard again. An unknown
-    /// name is returned, and nothing is switched.
+    /// Switches categories on or off: every category when `names` is empty or names logAll
+    /// (FMI 2.0.4 sec. 2.1.5: with no categories loggingOn applies to all). A status category
+    /// switched off by name (or with all of them by logAll) is muted; switched on, heard again;
+    /// debug logging off for all with no names leaves the status messages on. An unknown name is
+    /// returned, and nothing is switched.
     pub fn switch(&mut self, on: bool, names: &[String]) -> Result<(), String> {
-        if names.is_empty() {
-            self.on = [on; CATEGORIES.len()];
-            return Ok(());
-        }
         let indices = names.iter().map(|n| CATEGORIES.iter().position(|(_, name, _)| name == n).ok_or_else(|| n.clone())).collect::<Result<Vec<_>, _>>()?;
+        let all = CATEGORIES.len() - 1;
+        if indices.is_empty() {
+            self.on = [on; CATEGORIES.len()];
+            if on {
+                self.muted = [false; CATEGORIES.len()];
+            }
+        } else if indices.contains(&all) {
+            self.on = [on; CATEGORIES.len()];
+            self.muted = [!on; CATEGORIES.len()];
+        }
         for i in indices {
             self.on[i] = on;
             self.muted[i] = !on;
@@ -80,9 +88,9 @@ impl Logger {
     }
 
     /// Sends one message through the master's logger, in the master's environment. The message
-    /// is the format itself with each '%' doubled, and no argument follows: a master that
-    /// formats it (printf-style, as FMI 2.0 specifies) and one that prints it as it comes both
-    /// show the whole text.
+    /// is the format itself with each '%' doubled (printf) and each '#' doubled (FMI 2.0.4 sec.
+    /// 2.1.5: `#r12#` would name a variable), and no argument follows: a master that formats it
+    /// shows the text as written, one that prints it as it comes shows it whole with '%%' and '##'.
     pub fn log(&self, status: Fmi2Status, category: Category, message: &str) {
         let Some(callback) = self.callback else { return };
         let index = CATEGORIES.iter().position(|(c, ..)| *c == category).expect("listed");
@@ -90,7 +98,7 @@ impl Logger {
             return;
         }
         let category = CString::new(CATEGORIES[index].1).expect("static category names");
-        let format = CString::new(message.replace('\0', " ").replace('%', "%%")).expect("nul bytes removed");
+        let format = CString::new(message.replace('\0', " ").replace('%', "%%").replace('#', "##")).expect("nul bytes removed");
         // SAFETY: the master's logger, with a format that holds no conversion ("%%" only).
         unsafe { callback(self.environment, self.name.as_ptr(), status, category.as_ptr(), format.as_ptr()) };
     }

@@ -33,7 +33,9 @@ def glibc_versions(binary):
 
 
 @pytest.mark.parametrize("fmu", packaged_fmus(), ids=lambda p: p.stem)
-def test_the_linux_binary_loads_on_glibc_2_17(fmu, tmp_path):
+def test_the_linux_binary_needs_at_most_glibc_2_17(fmu, tmp_path):
+    # The dynamic loader refuses a library that names a GLIBC symbol version newer than the
+    # system's: the versions it names are what decides where it loads.
     with zipfile.ZipFile(fmu) as z:
         name = next(n for n in z.namelist() if n.startswith("binaries/linux64/"))
         binary = tmp_path / "binary.so"

@@ -6,21 +6,25 @@ use crate::{root, run};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// The sections of the workspace's Cargo.toml whose header starts with one of `headers`, in
-/// their order.
-fn sections(manifest: &str, headers: &[&str]) -> String {
+/// The sections of the workspace's Cargo.toml whose header starts with one of `keep`, in their
+/// order; a section that is neither kept nor known to stay behind (`skip`) is refused, so that
+/// a new kind of section (features, build dependencies) cannot silently miss the source FMU.
+fn sections(manifest: &str, keep: &[&str], skip: &[&str]) -> Result<String, String> {
     let mut out = String::new();
-    let mut keep = false;
+    let mut kept = false;
     for line in manifest.lines() {
         if line.starts_with('[') {
-            keep = headers.iter().any(|h| line.starts_with(h));
+            kept = keep.iter().any(|h| line.starts_with(h));
+            if !kept && !skip.iter().any(|h| line.starts_with(h)) {
+                return Err(format!("Cargo.toml: the source FMU does not know where section {line} belongs (xtask/src/source_fmu.rs)"));
+            }
         }
-        if keep {
+        if kept {
             out += line;
             out.push('\n');
         }
     }
-    out
+    Ok(out)
 }
 
 /// Copies the folder `from` into `to`, every file.
@@ -41,7 +45,8 @@ fn copy_folder(from: &Path, to: &Path) -> Result<(), String> {
 /// Every file below `folder` as (path relative to it with '/', contents), in a stable order,
 /// without the build's output.
 fn entries(folder: &Path, below: &Path, out: &mut Vec<(String, Vec<u8>)>) -> Result<(), String> {
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(below).map_err(|e| format!("{}: {e}", below.display()))?.flatten().map(|e| e.path()).collect();
+    let listing = std::fs::read_dir(below).map_err(|e| format!("{}: {e}", below.display()))?;
+    let mut paths: Vec<PathBuf> = listing.map(|e| e.map(|e| e.path())).collect::<Result<_, _>>().map_err(|e| format!("{}: {e}", below.display()))?;
     paths.sort();
     for path in paths {
         if path == folder.join("target") {
@@ -67,9 +72,14 @@ pub fn crate_sources() -> Result<Vec<(String, Vec<u8>)>, String> {
     }
     let manifest = std::fs::read_to_string(root().join("Cargo.toml")).map_err(|e| format!("Cargo.toml: {e}"))?;
     copy_folder(&root().join("src"), &stage.join("geartrain/src"))?;
-    std::fs::write(stage.join("geartrain/Cargo.toml"), sections(&manifest, &["[package]", "[lib]", "[dependencies]"])).map_err(|e| e.to_string())?;
+    const CRATE: [&str; 3] = ["[package]", "[lib]", "[dependencies]"];
+    const WORKSPACE: [&str; 2] = ["[workspace]", "[profile."];
+    std::fs::write(stage.join("geartrain/Cargo.toml"), sections(&manifest, &CRATE, &WORKSPACE)?).map_err(|e| e.to_string())?;
     copy_folder(&root().join("xtask/source-fmu/fmu-binary"), &stage.join("fmu-binary"))?;
-    let workspace = format!("[workspace]\nmembers = [\"geartrain\", \"fmu-binary\"]\nresolver = \"2\"\n\n{}", sections(&manifest, &["[profile.release]"]));
+    let workspace = format!(
+        "[workspace]\nmembers = [\"geartrain\", \"fmu-binary\"]\nresolver = \"2\"\n\n{}",
+        sections(&manifest, &["[profile.release]"], &[&CRATE[..], &WORKSPACE[..]].concat())?
+    );
     std::fs::write(stage.join("Cargo.toml"), workspace).map_err(|e| e.to_string())?;
     // The workspace's lock: the same versions as the packaged binary (cargo drops the rest).
     std::fs::copy(root().join("Cargo.lock"), stage.join("Cargo.lock")).map_err(|e| format!("Cargo.lock: {e}"))?;

@@ -11,7 +11,8 @@ use std::path::{Path, PathBuf};
 use std::process::{exit, Command};
 
 /// The FMI 2.0 platform folder of this machine (FMI 2.0.4 sec. 2.4: win32, win64, linux32,
-/// linux64, darwin32, darwin64).
+/// linux64, darwin32, darwin64). FMI 2.0 names no processor: on ARM the folder is the one of the
+/// operating system and word size, where masters on that machine (fmpy among them) look.
 fn platform() -> Result<String, String> {
     let os = match std::env::consts::OS {
         "windows" => "win",
@@ -19,6 +20,13 @@ fn platform() -> Result<String, String> {
         "macos" => "darwin",
         other => return Err(format!("FMI 2.0 names no binaries folder for the operating system '{other}' (only windows, linux and macos)")),
     };
+    if !matches!(std::env::consts::ARCH, "x86_64" | "x86") {
+        println!(
+            "note: this is a {} machine; FMI 2.0's folder {os}{} does not say so, and a master on x86 hardware cannot load this binary",
+            std::env::consts::ARCH,
+            usize::BITS
+        );
+    }
     Ok(format!("{os}{}", usize::BITS))
 }
 
@@ -60,6 +68,7 @@ fn pack(fmu: &Path, archive: &Path) -> Result<(), String> {
     for relative in list {
         let name = relative.components().map(|c| c.as_os_str().to_string_lossy()).collect::<Vec<_>>().join("/");
         let bytes = std::fs::read(fmu.join(&relative)).map_err(|e| format!("{}: {e}", relative.display()))?;
+        // The binaries executable, as the packager writes them (it marks its one binary).
         let executable = name.starts_with("binaries/");
         zip.start_file(name, if executable { options.unix_permissions(0o755) } else { options }).map_err(|e| e.to_string())?;
         zip.write_all(&bytes).map_err(|e| e.to_string())?;
@@ -79,8 +88,13 @@ fn build() -> Result<(), String> {
     let fmu = sources.parent().expect("sources/ lies in the FMU folder");
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     // In sources/: cargo's configuration (the vendored crates) is found from the working folder.
+    // The output folder is named, and a target set in the environment dropped, so that the
+    // library is where it is copied from.
+    let target = sources.join("target");
     let status = Command::new(cargo)
-        .args(["build", "--release", "--offline", "--lib", "-p", "geartrain"])
+        .args(["build", "--release", "--offline", "--lib", "-p", "geartrain", "--target-dir"])
+        .arg(&target)
+        .env_remove("CARGO_BUILD_TARGET")
         .current_dir(sources)
         .status()
         .map_err(|e| format!("cannot start cargo: {e}"))?;
@@ -88,7 +102,7 @@ fn build() -> Result<(), String> {
         return Err(format!("the build of the model crate failed ({status})"));
     }
     let (prefix, suffix) = (std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX);
-    let library = sources.join("target").join("release").join(format!("{prefix}geartrain{suffix}"));
+    let library = target.join("release").join(format!("{prefix}geartrain{suffix}"));
     let folder = fmu.join("binaries").join(platform()?);
     std::fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
     let binary = folder.join(format!("{}{suffix}", model_identifier(fmu)?));
