@@ -115,6 +115,14 @@ impl LoadSharing {
         LoadSharing { meshes, period: f64::NAN, period_max: vec![f64::NEG_INFINITY; n], last_period: 1.0, omega: 1.0 }
     }
 
+    /// Becomes a copy of `other` in the memory it already holds.
+    pub fn copy_from(&mut self, other: &LoadSharing) {
+        let LoadSharing { meshes, period, period_max, last_period, omega } = other;
+        self.meshes.clone_from(meshes);
+        self.period_max.clone_from(period_max);
+        (self.period, self.last_period, self.omega) = (*period, *last_period, *omega);
+    }
+
     fn share(maxima: &[f64]) -> f64 {
         let total: f64 = maxima.iter().sum();
         let largest = maxima.iter().copied().fold(f64::NEG_INFINITY, f64::max);

@@ -62,6 +62,13 @@ struct Workspace {
     jump_times: bool,
     /// The warnings of the steps not yet taken by `take_warnings`.
     warnings: Vec<StepWarning>,
+    /// Per mesh, the |DTE| beyond which a run has grown without bound (buffer of `integrate`).
+    runaway_limits: Vec<f64>,
+    /// Per mesh, the first (time, force) of the step at which its tooth force changed sign
+    /// against the static start (buffer of `integrate`).
+    crossings: Vec<Option<(f64, f64)>>,
+    /// The run before the step, for a train whose stiffness jumps may outrun their count.
+    before: Option<RunState>,
 }
 
 impl Workspace {
@@ -76,6 +83,9 @@ impl Workspace {
             levels: vec![Cell::new(None); meshes.len()],
             intervals: vec![None; meshes.len()],
             due: vec![f64::INFINITY; meshes.len()],
+            runaway_limits: vec![f64::INFINITY; meshes.len()],
+            crossings: vec![None; meshes.len()],
+            before: None,
             drive: PortDrive::default(),
             segments: 0,
             jump_times: meshes.iter().any(|m| !m.excitation.jumps().is_empty()),
@@ -360,7 +370,12 @@ impl Simulation {
         let (max_step, segment_limit) = self.admit_step(h)?;
         // A train whose stiffness jumps may meet more of them than counted (a free train that
         // speeds up): the run before the step, to go back to.
-        let before = self.work.jump_times.then(|| self.run.clone());
+        if self.work.jump_times {
+            match &mut self.work.before {
+                Some(before) => before.copy_from(&self.run),
+                empty => *empty = Some(self.run.clone()),
+            }
+        }
         self.take_reference_speed();
         // Each communication step starts the integrator afresh (what it derived from the last
         // step, such as an implicit method's Jacobian, is taken again): a restored FMU state
@@ -374,8 +389,8 @@ impl Simulation {
         let outcome = self.integrate(t_end, segment_limit);
         self.run.integrator = self.work.integrator.history();
         self.work.segments = *outcome.as_ref().unwrap_or(&0);
-        if let (Err(Error::JumpsBeyondEstimate { .. }), Some(before)) = (&outcome, before) {
-            self.run = before;
+        if let (Err(Error::JumpsBeyondEstimate { .. }), Some(before)) = (&outcome, &self.work.before) {
+            self.run.copy_from(before);
         }
         outcome?;
         self.finish_step(h);
@@ -386,7 +401,7 @@ impl Simulation {
     /// step; a dynamic TE beyond the runaway limit ends it with the mesh named.
     fn integrate(&mut self, t_end: f64, segment_limit: usize) -> Result<usize> {
         let equations = &*self.equations;
-        let Workspace { integrator, waveforms, mesh_states, levels, intervals, due, drive, warnings, .. } = &mut self.work;
+        let Workspace { integrator, waveforms, mesh_states, levels, intervals, due, drive, warnings, runaway_limits, crossings, .. } = &mut self.work;
         let asm = &equations.assembly;
         let n = asm.dimension();
         MeshJumps::start(&asm.meshes, drive, &self.run.state, intervals, levels);
@@ -395,13 +410,17 @@ impl Simulation {
         // A run grows without bound when a DTE passes 1000 times the largest static one, or the
         // teeth: its mesh's module.
         let runaway = RUNAWAY_FACTOR * self.run.static_dte.iter().map(|d| d.abs()).fold(1e-6, f64::max);
-        let limits: Vec<f64> = equations.mesh_modules.iter().map(|&module| module.min(runaway)).collect();
+        for (limit, &module) in runaway_limits.iter_mut().zip(&equations.mesh_modules) {
+            *limit = module.min(runaway);
+        }
+        let limits = &*runaway_limits;
         let mut stopped = None;
         // A mesh without backlash whose tooth force changes sign passes to its other flanks at
         // once, where real teeth cross their backlash with impacts: the first time in a run, say
         // when and how much.
         let (static_force, flank_change_seen) = (&self.run.static_force, &mut self.run.flank_change_seen);
-        let mut crossing: Vec<Option<(f64, f64)>> = vec![None; asm.meshes.len()];
+        crossings.iter_mut().for_each(|c| *c = None);
+        let crossing = &mut *crossings;
         let mut observe = |t: f64, y: &[f64]| {
             let (u, du) = y.split_at(n);
             mesh_states.clear();
@@ -418,7 +437,7 @@ impl Simulation {
                 }
             }
             // NaN counts as a runaway too.
-            match mesh_states.iter().zip(&limits).position(|(s, &limit)| s.dte.is_nan() || s.dte.abs() > limit) {
+            match mesh_states.iter().zip(limits).position(|(s, &limit)| s.dte.is_nan() || s.dte.abs() > limit) {
                 Some(m) => {
                     stopped = Some((t, m, mesh_states[m].dte));
                     false
@@ -428,7 +447,7 @@ impl Simulation {
         };
         let mut events = MeshJumps { meshes: &asm.meshes, drive, intervals, levels };
         let result = driver::advance(integrator, &dynamics, &mut events, due, self.run.time, &mut self.run.state, t_end, &mut observe, segment_limit);
-        for (m, first) in crossing.into_iter().enumerate() {
+        for (m, &first) in crossings.iter().enumerate() {
             if let (Some((time, force)), false) = (first, flank_change_seen[m]) {
                 flank_change_seen[m] = true;
                 // Within the first two mesh periods it is the start's transient: the static start

@@ -38,6 +38,46 @@ pub struct RunState {
 }
 
 impl RunState {
+    /// Becomes a copy of `other`, a run of the same equations, in the memory it already holds
+    /// (the run kept before each step that may have to be put back). The destructuring names
+    /// every field, so that a new one cannot be left out.
+    pub fn copy_from(&mut self, other: &RunState) {
+        let RunState {
+            time,
+            theta,
+            theta_compensation,
+            omega,
+            port_input,
+            port_input_rate,
+            speed_offset,
+            state,
+            integrator,
+            statistics,
+            stages,
+            table_torque,
+            start_time,
+            static_dte,
+            static_force,
+            flank_change_seen,
+        } = other;
+        (self.time, self.theta, self.theta_compensation, self.omega, self.integrator, self.start_time) =
+            (*time, *theta, *theta_compensation, *omega, *integrator, *start_time);
+        self.port_input.clone_from(port_input);
+        self.port_input_rate.clone_from(port_input_rate);
+        self.speed_offset.clone_from(speed_offset);
+        self.state.clone_from(state);
+        self.statistics.clone_from(statistics);
+        self.table_torque.clone_from(table_torque);
+        self.static_dte.clone_from(static_dte);
+        self.static_force.clone_from(static_force);
+        self.flank_change_seen.clone_from(flank_change_seen);
+        if self.stages.len() == stages.len() {
+            self.stages.iter_mut().zip(stages).for_each(|(mine, theirs)| mine.copy_from(theirs));
+        } else {
+            self.stages.clone_from(stages);
+        }
+    }
+
     /// The numbers of the state, in the order `load` reads them.
     pub fn save(&self, out: &mut Vec<f64>) {
         out.extend([self.time, self.theta, self.theta_compensation, self.omega, self.start_time]);
