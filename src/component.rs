@@ -69,7 +69,9 @@ impl Component {
 
     /// The component as it was made: parameters, inputs and time of its file.
     pub fn reset(&mut self) {
-        let equations = (*self.original == *self.model).then(|| self.equations.clone()).flatten();
+        // The equations stay those of the file when only the integrator's settings changed.
+        let same_train = *self.original == Model { solver: self.original.solver, ..(*self.model).clone() };
+        let equations = same_train.then(|| self.equations.clone()).flatten();
         *self = Component::with(self.original.clone(), self.original.clone(), self.variables.clone(), equations);
     }
 
@@ -100,7 +102,6 @@ impl Component {
         let taken = if tolerance.is_finite() { tolerance.clamp(bound.0, bound.1) } else { self.model.solver.tolerance };
         if taken != self.model.solver.tolerance {
             Arc::make_mut(&mut self.model).set_parameter(p, taken);
-            self.equations = None;
             self.simulation = None;
         }
         (taken, taken != tolerance)
@@ -130,7 +131,7 @@ impl Component {
     /// Builds and initialises the simulation if parameters or inputs changed since.
     pub fn prepare(&mut self) -> Result<&mut Simulation> {
         if self.simulation.is_none() {
-            let mut sim = Simulation::of(self.equations()?.clone());
+            let mut sim = Simulation::of(self.equations()?.clone(), self.model.solver);
             for (p, (&value, &rate)) in self.inputs.iter().zip(&self.input_rates).enumerate() {
                 sim.set_port_input(p, value);
                 sim.set_port_input_rate(p, rate);
@@ -179,7 +180,10 @@ impl Component {
             Binding::Parameter(p) => {
                 Self::check(v, value)?;
                 Arc::make_mut(&mut self.model).set_parameter(p, value);
-                self.equations = None;
+                // The integrator's settings take a new simulation; the rest new equations.
+                if p.owner != Owner::Solver {
+                    self.equations = None;
+                }
                 self.simulation = None;
             }
             Binding::PortInput(port) => {
@@ -285,10 +289,10 @@ impl Component {
         self.simulation = match (&state.run, &state.equations) {
             (Some(run), Some(equations)) => match self.simulation.take() {
                 Some(mut sim) if Arc::ptr_eq(sim.equations(), equations) => {
-                    sim.restore(run);
+                    sim.restore(run, self.model.solver);
                     Some(sim)
                 }
-                _ => Some(Simulation::restored(equations.clone(), run.clone())),
+                _ => Some(Simulation::restored(equations.clone(), run.clone(), self.model.solver)),
             },
             _ => None,
         };
@@ -351,7 +355,7 @@ impl Component {
                     Equations::new(&model).map_err(|e| Error::SavedState { reason: format!("the state's parameters do not form a valid gear train: {e}") })?,
                 ),
             };
-            let mut sim = Simulation::of(built.clone());
+            let mut sim = Simulation::of(built.clone(), model.solver);
             sim.load(&mut r)?;
             equations = Some(built);
             Some(sim.run_state().clone())
@@ -368,6 +372,27 @@ impl Component {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_integrators_settings_change_the_simulation_not_the_equations() {
+        // A master's tolerance or a new solver.method takes a new integrator; the assembly, the
+        // modes and the checks of the train stay (and a reset keeps them), while any other
+        // parameter builds them again.
+        let mut component = Component::new(Model::preset("GearPair").unwrap()).unwrap();
+        let built = component.equations().unwrap().clone();
+        let (taken, _) = component.use_tolerance(component.model().solver.tolerance * 0.5);
+        assert_eq!(component.model().solver.tolerance, taken);
+        component.prepare().unwrap();
+        assert!(Arc::ptr_eq(component.equations().unwrap(), &built), "a tolerance rebuilt the equations");
+        let method = component.variables().iter().position(|v| v.name == "solver.method").unwrap() as u32;
+        component.set(method, 2.0).unwrap();
+        assert!(Arc::ptr_eq(component.equations().unwrap(), &built), "solver.method rebuilt the equations");
+        component.reset();
+        assert!(Arc::ptr_eq(component.equations().unwrap(), &built), "a reset rebuilt the equations");
+        let k_mean = component.variables().iter().position(|v| v.name == "mesh.k_mean").unwrap() as u32;
+        component.set(k_mean, 4e8).unwrap();
+        assert!(!Arc::ptr_eq(component.equations().unwrap(), &built), "a stiffness must rebuild the equations");
+    }
 
     #[test]
     fn a_saved_state_is_checked_like_a_value_set() {

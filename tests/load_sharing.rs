@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::simulation;
+use common::{mesh_index, simulation};
 use geartrain::model::Model;
 use geartrain::physics::geometry::{base_helix_angle, base_radius, MeshGeometry};
 use geartrain::physics::stiffness::mean_mesh_stiffness;
@@ -90,10 +90,6 @@ fn static_mesh_forces(train: &Train) -> Vec<f64> {
     }
     let u = k.lu().solve(&f).unwrap();
     meshes.iter().map(|(v, km, e)| km * (v.dot(&u) - e)).collect()
-}
-
-fn mesh_index(train: &Train, name: &str) -> usize {
-    train.meshes.iter().position(|m| m.name == name).unwrap()
 }
 
 #[test]

@@ -192,15 +192,9 @@ impl Instance {
                 return s;
             }
             let v = self.component.variable(vr).expect("checked");
-            match (v.causality, self.state) {
-                (Causality::Input, _) | (Causality::Parameter, State::Instantiated | State::InitializationMode) => {}
-                (Causality::Parameter, _) => {
-                    return self.error(&format!("{call}: {} is a fixed parameter and cannot be set after initialization", v.name));
-                }
-                (causality, _) => {
-                    let kind = if causality == Causality::Output { "an output" } else { "a calculated parameter (the model derives it)" };
-                    return self.error(&format!("{call}: {} is {kind} and cannot be set", v.name));
-                }
+            // The state machine's rule; what a variable admits at all is the component's.
+            if v.causality == Causality::Parameter && !matches!(self.state, State::Instantiated | State::InitializationMode) {
+                return self.error(&format!("{call}: {} is a fixed parameter and cannot be set after initialization", v.name));
             }
             if let Err(e) = self.component.set(vr, values(i)) {
                 return self.error(&format!("{call}: {e}"));

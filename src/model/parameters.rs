@@ -72,6 +72,15 @@ impl FileUnit {
             FileUnit::Rpm => value * RPM,
         }
     }
+
+    /// A value in SI from the file's unit (rpm as pi/30 rad/s, rounded once).
+    pub fn to_si(self, value: f64) -> f64 {
+        match self {
+            FileUnit::Si => value,
+            FileUnit::Degrees => value.to_radians(),
+            FileUnit::Rpm => value * std::f64::consts::PI / 30.0,
+        }
+    }
 }
 
 /// The description of a parameter, independent of the entity it belongs to.
@@ -523,13 +532,10 @@ pub static BEAM: [Field<Beam>; 7] = [
 
 /// The inputs of a port: its speed (the input of a speed-driven port, the start speed of a
 /// torque-driven one) and its torque (the input of a torque-driven port).
-pub static PORT_INPUT: [Field<Port>; 2] = [
-    scalar!(
-        Info { file_key: "speed_rpm", file_unit: FileUnit::Rpm, ..info("speed", "speed", Unit::RadianPerSecond, Some("rpm"), Range::Any) },
-        |p: Port| given(p.speed),
-        |p, v| p.speed = v
-    ),
-    scalar!(info("torque", "torque", Unit::NewtonMetre, None, Range::Any), |p: Port| given(p.torque), |p, v| p.torque = v),
+/// They are set as inputs, not as parameters: descriptions only.
+pub static PORT_INPUT: [Info; 2] = [
+    Info { file_key: "speed_rpm", file_unit: FileUnit::Rpm, ..info("speed", "speed", Unit::RadianPerSecond, Some("rpm"), Range::Any) },
+    info("torque", "torque", Unit::NewtonMetre, None, Range::Any),
 ];
 
 /// Dispatches `$body` with `$fields` the owner's field list and `$entity` its entity.

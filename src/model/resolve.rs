@@ -3,11 +3,10 @@
 //! checked against its parameter's bound. What depends on geometry or kinematics is the
 //! physics' to check when it assembles the model.
 
-use super::parameters::{bound_message, info_of, Owner, Presence, PORT_INPUT};
+use super::parameters::{bound_message, info_of, FileUnit, Owner, Presence, PORT_INPUT};
 use super::*;
 use crate::error::ValueRule;
 use crate::train::{self, Angle, Drive};
-use std::f64::consts::PI;
 
 /// Names that would collide with the FMU's own structured names.
 const RESERVED_NAMES: [&str; 2] = ["mode", "solver"];
@@ -497,7 +496,7 @@ impl Resolver<'_> {
                 name: p.name.clone(),
                 member,
                 drive: p.drive,
-                speed: p.speed_rpm * PI / 30.0,
+                speed: FileUnit::Rpm.to_si(p.speed_rpm),
                 torque: p.torque,
                 inertia: p.inertia,
                 shaft_k: p.shaft_k,
@@ -607,9 +606,8 @@ fn check_bounds(model: &Model) -> Result<()> {
         }
     }
     for port in model.ports.values() {
-        for (field, value) in PORT_INPUT.iter().zip([port.speed, port.torque]) {
-            let info = field.info();
-            if !(value.is_finite() && info.bound().admits(value)) {
+        for (info, value) in PORT_INPUT.iter().zip([port.speed, port.torque]) {
+            if ValueRule::broken_by(value, info.bound(), false).is_some() {
                 return Err(Error::invalid(format!("port '{}'", port.name), bound_message(info, value)));
             }
         }

@@ -332,12 +332,7 @@ impl MeshExcitation {
                 (Shape::ContactLines { mean: k_mean, eps_alpha, eps_beta: geometry.overlap_ratio }.as_table(), fourier_ste)
             }
             // Spur gears: the contact lines are whole tooth pairs, the rectangular wave of equal pairs.
-            Waveform::ContactLines => {
-                let pairs = eps_alpha.floor();
-                let duty = eps_alpha - pairs;
-                let low = k_mean / (1.0 + duty / pairs);
-                (Shape::Rectangular { low, high: low * (pairs + 1.0) / pairs, duty }, fourier_ste)
-            }
+            Waveform::ContactLines => (rectangular(k_mean, eps_alpha, None), fourier_ste),
             Waveform::Table { table, te } => {
                 let source = TorqueTables::new((**table).clone(), *te, 1.0 / (geometry.base_radius[0] * geometry.base_helix_angle.cos()));
                 let shapes = source.shapes(0.0);

@@ -7,7 +7,6 @@ use crate::physics::assembly::{Assembly, Dof};
 use crate::physics::geometry;
 use crate::physics::modal::{self, mode_energy, natural_modes, Mode, ModeEnergy};
 use crate::physics::plausibility;
-use crate::solver::Method;
 
 /// Displacement scale of the error control, m: errors are controlled relative to
 /// max(|u|, this) along the line of action (1 um, the scale of a transmission-error ripple).
@@ -28,8 +27,6 @@ pub struct Equations {
     pub error_scale: Vec<f64>,
     /// The most harmonics of any mesh's excitation, which the step must resolve.
     pub harmonics: usize,
-    pub method: Method,
-    pub tolerance: f64,
     /// Per stage, its meshes.
     pub stages: Vec<Vec<MeshId>>,
     pub mesh_names: Vec<String>,
@@ -98,8 +95,6 @@ impl Equations {
             modes,
             mode_energies,
             error_scale,
-            method: model.solver.method,
-            tolerance: model.solver.tolerance,
             stages: model.stages.values().map(|s| s.meshes.clone()).collect(),
             mesh_names: model.meshes.values().map(|m| m.name.clone()).collect(),
             mesh_modules: model.meshes.values().map(|m| model.gears[m.gears[0]].normal_module).collect(),

@@ -11,7 +11,7 @@ pub use equations::Equations;
 pub use run_state::RunState;
 
 use crate::error::{Error, Result};
-use crate::model::{BodyId, Model, PortId};
+use crate::model::{BodyId, Model, PortId, SolverSettings};
 use crate::physics::assembly::{Assembly, Axis, Dof};
 use crate::physics::dynamics::{mesh_state, Dynamics, MeshState, PortDrive};
 use crate::physics::excitation::Waveforms;
@@ -40,6 +40,9 @@ const MAX_INTERNAL_STEPS: f64 = 2e6;
 #[derive(Debug, Clone)]
 pub struct Simulation {
     equations: Arc<Equations>,
+    /// The integrator's method and tolerance: the run's, not the equations' (a new tolerance
+    /// takes a new integrator, not a new assembly).
+    solver: SolverSettings,
     run: RunState,
     work: Workspace,
 }
@@ -72,9 +75,9 @@ struct Workspace {
 }
 
 impl Workspace {
-    fn new(equations: &Equations, run: &RunState) -> Workspace {
+    fn new(equations: &Equations, run: &RunState, solver: SolverSettings) -> Workspace {
         let meshes = &equations.assembly.meshes;
-        let mut integrator = Solver::new(equations.method, equations.tolerance);
+        let mut integrator = Solver::new(solver.method, solver.tolerance);
         integrator.set_history(run.integrator);
         Workspace {
             integrator,
@@ -97,12 +100,12 @@ impl Workspace {
 impl Simulation {
     /// Assembles a resolved model, with the ports' start values as inputs.
     pub fn new(model: &Model) -> Result<Simulation> {
-        Ok(Simulation::of(Arc::new(Equations::new(model)?)))
+        Ok(Simulation::of(Arc::new(Equations::new(model)?), model.solver))
     }
 
     /// A simulation of assembled equations, with the ports' start values as inputs, not yet
     /// initialised.
-    pub fn of(equations: Arc<Equations>) -> Simulation {
+    pub fn of(equations: Arc<Equations>, solver: SolverSettings) -> Simulation {
         let asm = &equations.assembly;
         let n = asm.dimension();
         let ports = equations.start_speeds.len();
@@ -126,14 +129,14 @@ impl Simulation {
             static_force: vec![0.0; asm.meshes.len()],
             flank_change_seen: vec![false; asm.meshes.len()],
         };
-        let work = Workspace::new(&equations, &run);
-        Simulation { equations, run, work }
+        let work = Workspace::new(&equations, &run, solver);
+        Simulation { equations, solver, run, work }
     }
 
     /// A simulation of these equations in a saved run state.
-    pub fn restored(equations: Arc<Equations>, run: RunState) -> Simulation {
-        let work = Workspace::new(&equations, &run);
-        Simulation { equations, run, work }
+    pub fn restored(equations: Arc<Equations>, run: RunState, solver: SolverSettings) -> Simulation {
+        let work = Workspace::new(&equations, &run, solver);
+        Simulation { equations, solver, run, work }
     }
 
     pub fn equations(&self) -> &Arc<Equations> {
@@ -156,17 +159,18 @@ impl Simulation {
         &self.run
     }
 
-    /// Takes a saved run state of the same equations.
-    pub fn restore(&mut self, run: &RunState) {
+    /// Takes a saved run state of the same equations, integrated with `solver`.
+    pub fn restore(&mut self, run: &RunState, solver: SolverSettings) {
         self.run.clone_from(run);
-        self.work = Workspace::new(&self.equations, &self.run);
+        self.solver = solver;
+        self.work = Workspace::new(&self.equations, &self.run, solver);
     }
 
     /// Reads a run state's numbers (`RunState::save`) into this simulation.
     pub fn load(&mut self, r: &mut Reader) -> Result<()> {
         let mut run = self.run.clone();
         run.load(r)?;
-        self.restore(&run);
+        self.restore(&run, self.solver);
         Ok(())
     }
 
@@ -386,9 +390,14 @@ impl Simulation {
         self.reset_statistics();
         self.fill_drive();
         let t_end = self.run.time + h;
+        let warned = self.work.warnings.len();
         let outcome = self.integrate(t_end, segment_limit);
         self.run.integrator = self.work.integrator.history();
         self.work.segments = *outcome.as_ref().unwrap_or(&0);
+        if outcome.is_err() {
+            // A step that fails or is put back has nothing to warn of: its run did not happen.
+            self.work.warnings.truncate(warned);
+        }
         if let (Err(Error::JumpsBeyondEstimate { .. }), Some(before)) = (&outcome, &self.work.before) {
             self.run.copy_from(before);
         }
@@ -552,7 +561,7 @@ impl Simulation {
     /// crate's). None for a train whose stiffness jumps: its segments between jumps are this
     /// simulation's own.
     pub fn with_equations<R>(&mut self, run: impl FnOnce(&Dynamics, &[f64], f64) -> R) -> Option<R> {
-        if self.assembly().meshes.iter().any(|m| !m.excitation.jumps().is_empty()) {
+        if self.work.jump_times {
             return None;
         }
         self.take_reference_speed();

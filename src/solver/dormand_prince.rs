@@ -166,12 +166,4 @@ impl Integrator for DormandPrince {
         self.h = Some(h);
         Ok(())
     }
-
-    fn steps(&self) -> u64 {
-        self.steps
-    }
-
-    fn rejected_steps(&self) -> u64 {
-        self.rejected
-    }
 }

@@ -106,20 +106,6 @@ impl Integrator for Solver {
             Solver::TrBdf2(s) => s.advance(system, t, y, t_end, observe),
         }
     }
-
-    fn steps(&self) -> u64 {
-        match self {
-            Solver::DormandPrince(s) => s.steps(),
-            Solver::TrBdf2(s) => s.steps(),
-        }
-    }
-
-    fn rejected_steps(&self) -> u64 {
-        match self {
-            Solver::DormandPrince(s) => s.rejected_steps(),
-            Solver::TrBdf2(s) => s.rejected_steps(),
-        }
-    }
 }
 
 /// A first-order system y' = f(t, y).
@@ -203,9 +189,4 @@ impl std::error::Error for SolverError {}
 /// false to stop the run, which then ends in `SolverError::Stopped` at that time.
 pub trait Integrator {
     fn advance(&mut self, system: &dyn OdeSystem, t: f64, y: &mut [f64], t_end: f64, observe: &mut dyn FnMut(f64, &[f64]) -> bool) -> Result<(), SolverError>;
-
-    /// Accepted internal steps since construction.
-    fn steps(&self) -> u64;
-    /// Rejected (repeated with a shorter step) internal steps since construction.
-    fn rejected_steps(&self) -> u64;
 }

@@ -216,14 +216,6 @@ impl Integrator for TrBdf2 {
         self.h = Some(h);
         Ok(())
     }
-
-    fn steps(&self) -> u64 {
-        self.steps
-    }
-
-    fn rejected_steps(&self) -> u64 {
-        self.rejected
-    }
 }
 
 #[cfg(test)]

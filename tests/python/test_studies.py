@@ -398,8 +398,13 @@ def test_order_tracks_peak_where_mesh_orders_cross_the_mesh_mode(user_pair, tmp_
         peak = rpm[np.argmax(amplitude)]
         assert abs(peak - crossing) <= 500, (order, crossing, track)
         assert amplitude.max() > 5 * np.median(amplitude), (order, track)
-        # The plot marks the same crossing.
-        assert any(abs(x - crossing) < 1 for x, _ in studies.order_crossings(teeth / 60, order, [f_mesh], rpm.min(), rpm.max()))
+        # The plot marks the same crossing, from the frequencies the CSV holds for the order
+        # (as plot_order_tracks reads them): each row's frequency is the order times the mesh
+        # frequency at its speed.
+        rpms, frequency, _ = studies.read_order_tracks(tmp_path / "sweep_orders.csv")[("mesh.dte", "mesh", order)]
+        np.testing.assert_allclose(frequency, order * teeth / 60 * rpms, rtol=1e-9)
+        per_rpm = frequency[-1] / rpms[-1] / order
+        assert any(abs(x - crossing) < 1 for x, _ in studies.order_crossings(per_rpm, order, [f_mesh], rpm.min(), rpm.max()))
     assert studies.read_order_tracks(tmp_path / "sweep_orders.csv")[("mesh.dte", "mesh", 2)][0].tolist() == list(np.arange(9000.0, 18001.0, 500.0))
     assert_png(tmp_path / "UserPair_order_tracks.png", min_bytes=20_000, width=1200, height=450)
 

@@ -13,6 +13,7 @@
 use crate::{package, setup};
 use geartrain::fmi2::host::{Host, Unpacked};
 use geartrain::fmi2::types::{Fmi2FmuState, Fmi2Status};
+use geartrain::model::parameters::FileUnit;
 use geartrain::model::{Model, PortId};
 use geartrain::physics::dynamics::Dynamics;
 use geartrain::simulation::Simulation;
@@ -218,7 +219,7 @@ fn sweep(points: usize, duration: f64) -> f64 {
             s.spawn(move || {
                 for &rpm in half {
                     let mut model = base.clone();
-                    model.ports[PortId(0)].speed = rpm * std::f64::consts::PI / 30.0;
+                    model.ports[PortId(0)].speed = FileUnit::Rpm.to_si(rpm);
                     model.ports[PortId(1)].torque = -motor_torque(rpm) * ratio;
                     run(&model, duration);
                 }

@@ -194,7 +194,7 @@ static TABLES: &[Table] = &[
         heading: "[[port]]",
         meaning: "A shaft spring from a member to a port node the master drives: with its speed (the port torque is an output) or its torque (speed and angle are outputs).",
         probe: "[[port]]\n",
-        descriptions: || catalogue::PORT.iter().chain(&catalogue::PORT_INPUT).map(Field::info).collect(),
+        descriptions: || catalogue::PORT.iter().map(Field::info).chain(&catalogue::PORT_INPUT).collect(),
         keys: &[
             key("name", TEXT, REQUIRED, "the port's name"),
             key("gear", TEXT, REQUIRED, "the member it drives: a gear or a carrier"),
