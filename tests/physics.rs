@@ -305,3 +305,61 @@ fn a_body_held_radially_passes_the_tooth_force_to_its_first_bearing() {
     assert!((pinion[0] + wheel_load[0]).abs() < 1e-6 * transverse && (pinion[1] + wheel_load[1]).abs() < 1e-6 * transverse, "{pinion:?} {wheel_load:?}");
     assert_eq!(second, [0.0, 0.0]);
 }
+
+/// The damping ratio of the mesh mode from a free decay: GearPair (helical, beta_b = 30 deg) and
+/// a spur variant on rigid supports, constant stiffness, no load and soft port shafts that leave
+/// the mesh mode alone; started from the static state displaced along the mesh mode, the
+/// logarithmic decrement of the DTE over ten periods.
+#[test]
+fn a_mesh_damping_ratio_is_the_damping_ratio_of_its_mesh_mode() {
+    for helix_angle_deg in [32.1467, 0.0] {
+        let mut t = preset("GearPair").unwrap();
+        t.bearings.clear();
+        for g in &mut t.gears {
+            g.helix_angle_deg = helix_angle_deg;
+            if helix_angle_deg == 0.0 {
+                g.hand = None;
+            }
+        }
+        let zeta = 0.05;
+        for m in &mut t.meshes {
+            m.stiffness_cos.clear();
+            m.ste_cos.clear();
+            m.damping_ratio = zeta;
+        }
+        for p in &mut t.ports {
+            p.shaft_k = 10.0;
+            p.shaft_damping_ratio = 0.0;
+            p.torque = 0.0;
+        }
+        t.solver.tolerance = 1e-9;
+        let mut sim = simulation(&t).unwrap();
+        sim.initialize(0.0).unwrap();
+        let n = sim.assembly().dimension();
+        let mesh_mode = sim.modes().last().unwrap().clone();
+        let mut run = sim.run_state().clone();
+        let scale = 1e-6 / mesh_mode.shape.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+        for i in 0..n {
+            run.state[i] += scale * mesh_mode.shape[i];
+        }
+        sim.restore(&run, geartrain::model::SolverSettings { tolerance: 1e-9, method: Method::DormandPrince });
+        let period = 1.0 / mesh_mode.frequency;
+        let samples_per_period = 200;
+        let mut d = Vec::new();
+        for _ in 0..10 * samples_per_period {
+            sim.step(period / samples_per_period as f64).unwrap();
+            d.push(sim.mesh(0).dte);
+        }
+        let peaks: Vec<f64> = (1..d.len() - 1).filter(|&i| d[i].abs() > d[i - 1].abs() && d[i].abs() >= d[i + 1].abs()).map(|i| d[i].abs()).collect();
+        assert!(peaks.len() >= 16, "beta {helix_angle_deg}: {} peaks", peaks.len());
+        // Half periods: ln(a_n / a_n+k) / k = pi zeta / sqrt(1 - zeta^2).
+        let k = (peaks.len() - 1) as f64;
+        let decrement = 2.0 * (peaks[0] / peaks[peaks.len() - 1]).ln() / k;
+        let measured = decrement / (4.0 * PI * PI + decrement * decrement).sqrt();
+        assert!(
+            (measured / zeta - 1.0).abs() < 0.02,
+            "beta {helix_angle_deg}: mesh mode at {:.0} Hz decays with zeta {measured:.5}, damping_ratio {zeta}",
+            mesh_mode.frequency
+        );
+    }
+}

@@ -184,7 +184,7 @@ static TABLES: &[Table] = &[
             key("k_scale", NUMBER, "1", "study scale of the whole stiffness"),
             key("ripple_scale", NUMBER, "1", "study scale of the stiffness ripple about its mean"),
             key("te_scale", NUMBER, "1", "study scale of the static-TE variation about its mean"),
-            key("damping_ratio", NUMBER, "0.01", "mesh damping ratio: c = 2 zeta sqrt(k_mean m_eq)"),
+            key("damping_ratio", NUMBER, "0.01", "damping ratio of the mesh mode on rigid supports: c = 2 zeta sqrt(k_mean m), m the mass of the mesh deflection (I_a I_b / (I_a r_b,b^2 + I_b r_b,a^2) / cos^2 beta_b for a cylindrical pair)"),
             key("phase_deg", "number or expression", "0", "mesh phase offset (360 = one mesh cycle)"),
             key("line_of_action", TEXT, "\"pressure_angle\"", "\"pressure_angle\" (tangent to both base circles) or \"tangential\" (perpendicular to the centre line)"),
             key("backlash", NUMBER, "0", "clearance along the tooth normal: no force while the teeth are apart, back flanks beyond"),

@@ -25,7 +25,7 @@ pub struct MeshElement {
     /// The turning rate of the mesh's frame per unit reference speed: a planet mesh's carrier's
     /// (its frame's angle is frame_rate Theta), 0 for a mesh in the housing frame.
     pub frame_rate: f64,
-    /// Viscous mesh damping c = 2 zeta sqrt(k_mean m_eq), N s/m.
+    /// Viscous mesh damping c = 2 zeta sqrt(k_mean m_eq), m_eq the mass of the mesh coordinate, N s/m.
     pub damping: f64,
     /// Mesh phase phi = cycles_per_theta Theta + sum_j w_j u_j + phase (cycles): z_a theta_a /
     /// (2 pi) of the driving gear, or z s (phi_g - phi_c) / (2 pi) of a planetary set's sun or
@@ -123,10 +123,10 @@ impl Builder<'_> {
             let normal = physics.tooth_normal(&frame);
             let v = self.mesh_vector(m.gears, geom, sense_a, -physics.relative_sense(self.model, m), normal);
             let (phase_terms, cycles_per_theta, spacing) = self.mesh_phase(id);
-            // m_eq = I_a I_b / (I_a r_b^2 + I_b r_a^2).
-            let (ia, ib) = (self.member_inertia[a.0], self.member_inertia[b.0]);
-            let (ra, rb) = (geom.base_radius[0], geom.base_radius[1]);
-            let m_eq = ia * ib / (ia * rb * rb + ib * ra * ra);
+            // The mass of the mesh coordinate delta on rigid supports, 1 / m = v_a^2 / I_a + v_b^2 / I_b
+            // with v the rotation entries of the mesh vector: I_a I_b / (I_a r_b^2 + I_b r_a^2) over
+            // cos^2(beta_b) for a cylindrical pair, so that damping_ratio is its mode's damping ratio.
+            let m_eq = 1.0 / (v[0].1.powi(2) / self.member_inertia[a.0] + v[1].1.powi(2) / self.member_inertia[b.0]);
             let excitation = MeshExcitation::new(m, geom, basis.k_mean);
             let file_stiffness = excitation.mean_stiffness(excitation.waveforms()) / m.k_scale;
             let [ga, gb] = m.gears.map(|g| &self.model.gears[g]);
