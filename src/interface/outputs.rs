@@ -2,7 +2,7 @@
 //! simulation; one variable per row and entity (port, mesh, bearing, member, ...).
 
 use super::{Binding, Causality, Row, Variable};
-use crate::model::{BeamId, BearingId, BrakeId, ClutchId, Member, MemberId, Model, PortId};
+use crate::model::{BeamId, BearingId, BrakeId, ClutchId, Member, MemberId, Model, PortId, Waveform};
 use crate::physics::assembly::{Axis, Dof};
 use crate::simulation::Simulation;
 use crate::train::Drive;
@@ -82,6 +82,25 @@ static MESH: [OutputRow; 8] = [
         value: Evaluation { now: |s, m| s.mesh(m).contact, rate: None },
     },
     row!("force_max", |_, _| "largest tooth force over the last communication step".into(), Unit::Newton, KN, |s, m| s.mesh_statistics(m).force_max()),
+];
+
+/// The contact indicators of a mesh with the flanks waveform.
+static FLANK_MESH: [OutputRow; 2] = [
+    row!(
+        "face_load_factor",
+        |_, _| "face load factor K_Hbeta now: the largest load per unit face width over the mean F / b (ISO 6336-1), from the loaded contact of the flanks"
+            .into(),
+        Unit::One,
+        None,
+        |s, m| s.flank_indicators(m).map_or(f64::NAN, |i| i.0)
+    ),
+    row!(
+        "pairs_in_contact",
+        |_, _| "loaded contact ratio now: the loaded contact-line width over the face width (the tooth pairs in contact of a spur pair)".into(),
+        Unit::One,
+        None,
+        |s, m| s.flank_indicators(m).map_or(f64::NAN, |i| i.1)
+    ),
 ];
 
 static BEARING: [OutputRow; 3] = [
@@ -210,7 +229,8 @@ pub fn port_reactions(model: &Model) -> Vec<Variable> {
     speed_driven.map(|p| Variable { direct_input: Some(p), ..variable(model, &model.ports[p].name, &PORT_REACTION_TORQUE, p.0) }).collect()
 }
 
-/// The outputs of meshes, bearings, members, clutches, brakes, beams and stages.
+/// The outputs of meshes, bearings, members, clutches, brakes, beams and stages, then those of
+/// the flanks meshes.
 pub fn outputs(model: &Model) -> Vec<Variable> {
     let mut out = Vec::new();
     let mut add = |names: Vec<String>, rows: &'static [OutputRow]| {
@@ -225,5 +245,8 @@ pub fn outputs(model: &Model) -> Vec<Variable> {
     add(model.brakes.values().map(|b| b.name.clone()).collect(), std::slice::from_ref(&BRAKE));
     add(model.beams.values().map(|b| b.name.clone()).collect(), &BEAM);
     add(model.stages.values().map(|s| s.name.clone()).collect(), &STAGE);
+    for (id, m) in model.meshes.iter().filter(|(_, m)| matches!(m.waveform, Waveform::Flanks { .. })) {
+        out.extend(FLANK_MESH.iter().map(|row| variable(model, &m.name, row, id.0)));
+    }
     out
 }

@@ -113,6 +113,48 @@ pub struct Gear {
     pub mass: Option<f64>,
     pub inertia: Option<f64>,
     pub planet_of: Option<PlanetOf>,
+    /// The micro-geometry of its flanks where it takes part in a mesh with the flanks waveform;
+    /// None otherwise.
+    pub flanks: Option<FlankModifications>,
+    /// Its tooth errors where it takes part in a flanks mesh; None otherwise.
+    pub tooth_errors: Option<ToothErrors>,
+}
+
+/// The errors of a gear's teeth (ISO 1328-1), m and rad; teeth numbered as they come into mesh,
+/// tooth 0 in mesh at the mesh's phase 0.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ToothErrors {
+    /// Eccentricity of the pitch circle and the angle of its largest excursion along the line of
+    /// action, from tooth 0.
+    pub runout: f64,
+    pub runout_phase: f64,
+    /// Single pitch deviation f_pt of each tooth (empty: none).
+    pub pitch_errors: Vec<f64>,
+    /// Amplitude of a sinusoidal cumulative pitch deviation and the angle of its largest excursion.
+    pub cumulative_pitch: f64,
+    pub cumulative_pitch_phase: f64,
+}
+
+impl ToothErrors {
+    pub fn is_none(&self) -> bool {
+        *self == ToothErrors::default()
+    }
+}
+
+/// The micro-geometry of a gear's flanks, m: the material removed from the involute helicoid
+/// along the transverse line of action (the keys of `train::Gear`).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FlankModifications {
+    pub tip_relief: f64,
+    pub tip_relief_length: f64,
+    pub root_relief: f64,
+    pub root_relief_length: f64,
+    pub profile_crowning: f64,
+    pub profile_slope: f64,
+    pub lead_crowning: f64,
+    pub helix_slope: f64,
+    pub end_relief: f64,
+    pub end_relief_length: f64,
 }
 
 /// A rigid body: its members share its translations; the first one names them.
@@ -187,6 +229,9 @@ pub enum Waveform {
     ContactLines,
     /// Stiffness and static TE tabulated over the mesh cycle (one block per torque).
     Table { table: Arc<MeshTable>, te: TableTe },
+    /// The loaded contact of the flanks on `slices` slices of the face width, with the
+    /// equivalent misalignment F_betax in the plane of action, m.
+    Flanks { slices: u32, misalignment: f64 },
 }
 
 /// Static transmission error along the tooth normal, m: mean and harmonics.

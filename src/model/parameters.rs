@@ -250,7 +250,32 @@ pub static DESIGN_ANGLE: [Field<DesignAngle>; 1] = [scalar!(
     |a, v| a.value = v
 )];
 
-pub static GEAR: [Field<Gear>; 10] = [
+/// A flank modification of a gear in a flanks mesh (absent for the others), m. The bound is
+/// wide: the physics refuses a number beyond the teeth and names the unit it was meant in.
+macro_rules! flank {
+    ($key:literal, $description:literal, $field:ident, $low:expr) => {
+        scalar!(
+            info($key, $description, Unit::Metre, UM, Range::Within($low, 1e3)),
+            |g: Gear| g.flanks.map_or(Presence::Absent, |f| Presence::Given(f.$field)),
+            |g, v| if let Some(f) = g.flanks.as_mut() {
+                f.$field = v
+            }
+        )
+    };
+}
+
+/// A tooth error of a gear in a flanks mesh (absent for the others).
+macro_rules! tooth_error {
+    ($info:expr, $field:ident) => {
+        scalar!($info, |g: Gear| g.tooth_errors.as_ref().map_or(Presence::Absent, |t| Presence::Given(t.$field)), |g, v| if let Some(t) =
+            g.tooth_errors.as_mut()
+        {
+            t.$field = v
+        })
+    };
+}
+
+pub static GEAR: [Field<Gear>; 25] = [
     scalar!(
         Info { integer: true, ..info("teeth", "number of teeth", Unit::One, None, Range::Within(3.0, 1e6)) },
         |g: Gear| given(f64::from(g.teeth)),
@@ -302,6 +327,42 @@ pub static GEAR: [Field<Gear>; 10] = [
         },
         |g: Gear| given_or_derived(g.inertia),
         |g, v| g.inertia = Some(v)
+    ),
+    flank!("tip_relief", "linear tip relief C_a (material removed at the tip)", tip_relief, 0.0),
+    flank!("tip_relief_length", "length of the tip relief along the path of contact from the tip", tip_relief_length, 0.0),
+    flank!("root_relief", "linear root relief C_f (material removed at the start of the active profile)", root_relief, 0.0),
+    flank!("root_relief_length", "length of the root relief along the path of contact", root_relief_length, 0.0),
+    flank!("profile_crowning", "profile crowning C_alpha (parabolic, at both ends of the active profile)", profile_crowning, 0.0),
+    flank!("profile_slope", "profile slope deviation f_Halpha (+ removes material toward the tip)", profile_slope, -1e3),
+    flank!("lead_crowning", "lead crowning C_beta (parabolic, at both ends of the face width)", lead_crowning, 0.0),
+    flank!("helix_slope", "helix slope deviation f_Hbeta (+ removes material toward the +z end)", helix_slope, -1e3),
+    flank!("end_relief", "linear end relief C_I at both ends of the face width", end_relief, 0.0),
+    flank!("end_relief_length", "length of the end relief from each end of the face width", end_relief_length, 0.0),
+    tooth_error!(info("runout", "eccentricity of the pitch circle", Unit::Metre, UM, Range::Within(0.0, 1e3)), runout),
+    tooth_error!(
+        Info {
+            file_key: "runout_phase_deg",
+            file_unit: FileUnit::Degrees,
+            ..info("runout_phase", "angle of the run-out's largest excursion from tooth 0", Unit::Radian, DEG_UNIT, Range::Any)
+        },
+        runout_phase
+    ),
+    Field::List(List {
+        info: info("pitch_errors", "single pitch deviation f_pt of tooth", Unit::Metre, UM, Range::Within(-1e3, 1e3)),
+        list: |g| g.tooth_errors.as_ref().map_or(&[], |t| &t.pitch_errors),
+        list_mut: |g| g.tooth_errors.as_mut().map_or(&mut [], |t| &mut t.pitch_errors),
+    }),
+    tooth_error!(
+        info("cumulative_pitch", "amplitude of the sinusoidal cumulative pitch deviation", Unit::Metre, UM, Range::Within(0.0, 1e3)),
+        cumulative_pitch
+    ),
+    tooth_error!(
+        Info {
+            file_key: "cumulative_pitch_phase_deg",
+            file_unit: FileUnit::Degrees,
+            ..info("cumulative_pitch_phase", "angle of the cumulative pitch deviation's largest excursion from tooth 0", Unit::Radian, DEG_UNIT, Range::Any)
+        },
+        cumulative_pitch_phase
     ),
 ];
 
@@ -394,7 +455,7 @@ fn fourier_sin_mut(m: &mut Mesh) -> &mut [f64] {
     }
 }
 
-pub static MESH: [Field<Mesh>; 17] = [
+pub static MESH: [Field<Mesh>; 19] = [
     scalar!(
         Info {
             file_key: "installation_angle_deg",
@@ -434,6 +495,26 @@ pub static MESH: [Field<Mesh>; 17] = [
             _ => Presence::Absent,
         },
         |m, v| m.waveform = Waveform::Rectangular { double_pair_ratio: Some(v) }
+    ),
+    scalar!(
+        Info { integer: true, ..info("slices", "slices of the face width the flank contact is solved on", Unit::One, None, Range::Within(1.0, 1000.0)) },
+        |m: Mesh| match m.waveform {
+            Waveform::Flanks { slices, .. } => given(f64::from(slices)),
+            _ => Presence::Absent,
+        },
+        |m, v| if let Waveform::Flanks { slices, .. } = &mut m.waveform {
+            *slices = v as u32
+        }
+    ),
+    scalar!(
+        info("misalignment", "equivalent misalignment F_betax in the plane of action across the face width", Unit::Metre, UM, Range::Within(-1e3, 1e3)),
+        |m: Mesh| match m.waveform {
+            Waveform::Flanks { misalignment, .. } => given(misalignment),
+            _ => Presence::Absent,
+        },
+        |m, v| if let Waveform::Flanks { misalignment, .. } = &mut m.waveform {
+            *misalignment = v
+        }
     ),
     scalar!(info("k_scale", "scale of the whole mesh stiffness", Unit::One, None, Range::Positive), |m: Mesh| given(m.k_scale), |m, v| m.k_scale = v),
     scalar!(

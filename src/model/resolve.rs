@@ -55,6 +55,11 @@ fn positive(entry: &str, quantity: &str, value: f64) -> Result<()> {
     }
 }
 
+/// Slices of the face width of a flanks mesh: the slice stiffness sums the contact-line length
+/// within each slice exactly, so that 30 keep the unmodified mesh stiffness exact and the load
+/// distribution under misalignment within about 1 % (the tests of `physics::flank_contact`).
+const DEFAULT_SLICES: u32 = 30;
+
 struct Resolver<'a> {
     train: &'a Train,
     folder: Option<&'a std::path::Path>,
@@ -103,6 +108,7 @@ pub fn resolve(train: &Train, folder: Option<&std::path::Path>) -> Result<Model>
     r.planetary_sets()?;
     r.connections()?;
     r.meshes()?;
+    r.flank_gears()?;
     r.ports()?;
     r.beams()?;
     r.stages()?;
@@ -181,7 +187,59 @@ impl Resolver<'_> {
             mass: g.mass,
             inertia: g.inertia,
             planet_of,
+            // Kept by `flank_gears` for the gears of a flanks mesh.
+            flanks: Some(FlankModifications {
+                tip_relief: g.tip_relief,
+                tip_relief_length: g.tip_relief_length,
+                root_relief: g.root_relief,
+                root_relief_length: g.root_relief_length,
+                profile_crowning: g.profile_crowning,
+                profile_slope: g.profile_slope,
+                lead_crowning: g.lead_crowning,
+                helix_slope: g.helix_slope,
+                end_relief: g.end_relief,
+                end_relief_length: g.end_relief_length,
+            }),
+            tooth_errors: Some(ToothErrors {
+                runout: g.runout,
+                runout_phase: g.runout_phase_deg.to_radians(),
+                pitch_errors: g.pitch_errors.clone(),
+                cumulative_pitch: g.cumulative_pitch,
+                cumulative_pitch_phase: g.cumulative_pitch_phase_deg.to_radians(),
+            }),
         })
+    }
+
+    /// The flank modifications stay with the gears of a mesh whose waveform is the flanks' and
+    /// are refused elsewhere, where nothing would read them.
+    fn flank_gears(&mut self) -> Result<()> {
+        let in_flank_mesh: Vec<bool> =
+            self.model.gears.ids().map(|g| self.model.meshes.values().any(|m| m.gears.contains(&g) && matches!(m.waveform, Waveform::Flanks { .. }))).collect();
+        for (g, keep) in self.model.gears.ids().zip(in_flank_mesh).collect::<Vec<_>>() {
+            let gear = &mut self.model.gears[g];
+            let entry = match gear.planet_of {
+                Some(p) => format!("planetary set '{}'", self.model.sets[p.set].name),
+                None => format!("gear '{}'", gear.name),
+            };
+            let errors = gear.tooth_errors.as_ref().expect("set by `gear`");
+            if !errors.pitch_errors.is_empty() && errors.pitch_errors.len() != gear.teeth as usize {
+                return Err(Error::invalid(
+                    entry,
+                    format!("pitch_errors holds {} values: one per tooth, {} for this gear", errors.pitch_errors.len(), gear.teeth),
+                ));
+            }
+            if !keep {
+                if gear.flanks.is_some_and(|f| f != FlankModifications::default()) || !errors.is_none() {
+                    return Err(Error::invalid(
+                        entry,
+                        "flank modifications and tooth errors (tip_relief, lead_crowning, runout, pitch_errors, ...) apply to the gears of a mesh with waveform = \"flanks\" only",
+                    ));
+                }
+                gear.flanks = None;
+                gear.tooth_errors = None;
+            }
+        }
+        Ok(())
     }
 
     fn gears(&mut self) -> Result<()> {
@@ -364,17 +422,25 @@ impl Resolver<'_> {
         if m.double_pair_ratio.is_some() && m.waveform != File::Rectangular {
             return Err(Error::invalid(entry, "double_pair_ratio applies to waveform = \"rectangular\" only"));
         }
+        if (m.slices.is_some() || m.misalignment != 0.0) && m.waveform != File::Flanks {
+            return Err(Error::invalid(entry, "slices and misalignment apply to waveform = \"flanks\" only"));
+        }
+        let no_ste = |waveform: &str, what: &str| {
+            if m.ste_mean == 0.0 && m.ste_cos.is_empty() && m.ste_sin.is_empty() {
+                Ok(())
+            } else {
+                Err(Error::invalid(
+                    entry,
+                    format!("ste_mean, ste_cos and ste_sin do not apply to waveform = \"{waveform}\": {what} gives the static TE (te_amplitude adds an error)"),
+                ))
+            }
+        };
         match (&m.table, m.waveform) {
             (Some(file), File::Table) => {
                 if m.k_mean.is_some() {
                     return Err(Error::invalid(entry, "k_mean does not apply to waveform = \"table\": the table gives the stiffness"));
                 }
-                if !(m.ste_mean == 0.0 && m.ste_cos.is_empty() && m.ste_sin.is_empty()) {
-                    return Err(Error::invalid(
-                        entry,
-                        "ste_mean, ste_cos and ste_sin do not apply to waveform = \"table\": the table gives the static TE (te_amplitude adds an error)",
-                    ));
-                }
+                no_ste("table", "the table")?;
                 let folder =
                     self.folder.ok_or_else(|| Error::invalid(entry, format!("table = \"{file}\" needs a gear-train file on disk to be found beside")))?;
                 train::table::check_relative(file).map_err(|message| Error::invalid(entry, message))?;
@@ -389,6 +455,10 @@ impl Resolver<'_> {
             (None, File::Fourier) => Ok(Waveform::Fourier { cos: m.stiffness_cos.clone(), sin: m.stiffness_sin.clone() }),
             (None, File::Rectangular) => Ok(Waveform::Rectangular { double_pair_ratio: m.double_pair_ratio }),
             (None, File::ContactLines) => Ok(Waveform::ContactLines),
+            (None, File::Flanks) => {
+                no_ste("flanks", "the loaded contact of the flanks")?;
+                Ok(Waveform::Flanks { slices: m.slices.unwrap_or(DEFAULT_SLICES), misalignment: m.misalignment })
+            }
         }
     }
 

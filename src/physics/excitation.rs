@@ -3,12 +3,15 @@
 //! - Fourier series ([Rashidi & Krantz 1992] uses seven terms for both k and e);
 //! - rectangular wave between n and n + 1 tooth pairs in contact, from eps_alpha (spur);
 //! - total contact-line length in the plane of action, from eps_alpha and eps_beta (helical);
-//! - tables over the mesh cycle, one per torque, interpolated in torque ([Nilsson 2013] sec. 3.3).
+//! - tables over the mesh cycle, one per torque, interpolated in torque ([Nilsson 2013] sec. 3.3);
+//! - the loaded contact of the flanks (`flank_contact`), solved onto such tables.
 //!
 //! On top: the scales of a parameter study and a first-harmonic manufacturing/assembly error
 //! per path, te_amplitude sin(2 pi phi + te_phase) ([Double-input split n.d.]).
 
+use super::flank_contact::FlankTables;
 use super::geometry::MeshGeometry;
+use super::tooth_errors::MeshToothErrors;
 use crate::model::{Mesh, Waveform};
 use crate::train::table::MeshTable;
 use crate::train::TableTe;
@@ -138,7 +141,7 @@ impl Polyline {
 
     /// Value and slope at x in [0, 1).
     #[inline(always)]
-    fn eval(&self, x: f64) -> (f64, f64) {
+    pub fn eval(&self, x: f64) -> (f64, f64) {
         let mut piece = self.cells[((x * Self::CELLS as f64) as usize).min(Self::CELLS - 1)] as usize;
         while piece + 1 < self.starts.len() && x >= self.starts[piece + 1] {
             piece += 1;
@@ -273,6 +276,8 @@ impl TorqueTables {
 pub struct Waveforms {
     stiffness: Shape,
     ste: Shape,
+    /// A flanks mesh with pitch errors: each pair slot's share of the stiffness over the cycle.
+    pair_shares: Vec<Polyline>,
     stiffness_mean: f64,
     ste_mean: f64,
     /// Whether k(phi) or e(phi) has a harmonic (a Fourier series with terms, the sinusoidal TE):
@@ -281,9 +286,10 @@ pub struct Waveforms {
 }
 
 impl Waveforms {
-    fn new(stiffness: Shape, ste: Shape, te_amplitude: f64) -> Waveforms {
+    fn new(stiffness: Shape, ste: Shape, te_amplitude: f64, pair_shares: Vec<Polyline>) -> Waveforms {
         let harmonic = |s: &Shape| matches!(s, Shape::Fourier(f) if f.harmonics() > 0);
         Waveforms {
+            pair_shares,
             stiffness_mean: stiffness.mean(),
             ste_mean: ste.mean(),
             harmonic: te_amplitude != 0.0 || harmonic(&stiffness) || harmonic(&ste),
@@ -305,6 +311,12 @@ pub struct MeshExcitation {
     /// sin and cos of 2 pi te_phase.
     te_phase: (f64, f64),
     tables: Option<TorqueTables>,
+    /// A flanks mesh's K_Hbeta and loaded contact ratio per block of `tables`, per phase.
+    indicators: Option<[Vec<Vec<f64>>; 2]>,
+    /// A flanks mesh's tooth errors, and where they need them the pairs' shares of the stiffness
+    /// per slot, block and phase (slot s the pair first_pair + s).
+    tooth_errors: Option<MeshToothErrors>,
+    pair_shares: Option<(i64, Vec<Vec<Vec<f64>>>)>,
     /// Phases of the stiffness jumps (rectangular waves).
     jump_phases: Vec<f64>,
 }
@@ -320,11 +332,16 @@ fn rectangular(k_mean: f64, eps_alpha: f64, ratio: Option<f64>) -> Shape {
 }
 
 impl MeshExcitation {
-    /// The excitation of a mesh with mean stiffness `k_mean` (given or from ISO 6336).
-    pub fn new(m: &Mesh, geometry: &MeshGeometry, k_mean: f64) -> MeshExcitation {
+    /// The excitation of a mesh with mean stiffness `k_mean` (given or from ISO 6336); a flanks
+    /// mesh's with its contact solved onto tables.
+    pub fn new(m: &Mesh, geometry: &MeshGeometry, k_mean: f64, flanks: Option<FlankTables>) -> MeshExcitation {
         let fourier_ste = Shape::Fourier(FourierSeries { mean: m.ste.mean, cos: m.ste.cos.clone(), sin: m.ste.sin.clone() });
         let eps_alpha = geometry.transverse_contact_ratio;
         let mut tables = None;
+        let mut indicators = None;
+        let mut tooth_errors = None;
+        let mut pair_shares = None;
+        let force_per_torque = 1.0 / (geometry.base_radius[0] * geometry.base_helix_angle.cos());
         let (stiffness, ste) = match &m.waveform {
             Waveform::Fourier { cos, sin } => (Shape::Fourier(FourierSeries { mean: k_mean, cos: cos.clone(), sin: sin.clone() }), fourier_ste),
             Waveform::Rectangular { double_pair_ratio } => (rectangular(k_mean, eps_alpha, *double_pair_ratio), fourier_ste),
@@ -334,9 +351,24 @@ impl MeshExcitation {
             // Spur gears: the contact lines are whole tooth pairs, the rectangular wave of equal pairs.
             Waveform::ContactLines => (rectangular(k_mean, eps_alpha, None), fourier_ste),
             Waveform::Table { table, te } => {
-                let source = TorqueTables::new((**table).clone(), *te, 1.0 / (geometry.base_radius[0] * geometry.base_helix_angle.cos()));
+                let source = TorqueTables::new((**table).clone(), *te, force_per_torque);
                 let shapes = source.shapes(0.0);
                 tables = Some(source);
+                shapes
+            }
+            // Before a load selects its block (and for the modes), the middle block: a nominal
+            // contact stress half the warned one, a design load.
+            Waveform::Flanks { .. } => {
+                let flanks = flanks.expect("the assembly solves a flanks mesh's contact");
+                let source = TorqueTables::new(flanks.table, TableTe::Unloaded, force_per_torque);
+                let torques = source.table.torques.as_ref().expect("flank tables have torques");
+                let shapes = source.shapes(torques[torques.len() / 2 - 1]);
+                tables = Some(source);
+                indicators = Some([flanks.face_load_factor, flanks.pairs_in_contact]);
+                if flanks.tooth_errors.as_ref().is_some_and(MeshToothErrors::has_pitch_errors) {
+                    pair_shares = Some((flanks.first_pair, flanks.pair_shares));
+                }
+                tooth_errors = flanks.tooth_errors;
                 shapes
             }
         };
@@ -344,8 +376,8 @@ impl MeshExcitation {
             Shape::Rectangular { duty, .. } if duty > 0.0 => vec![0.0, duty],
             _ => Vec::new(),
         };
-        MeshExcitation {
-            waveforms: Waveforms::new(stiffness, ste, m.te_amplitude),
+        let mut excitation = MeshExcitation {
+            waveforms: Waveforms::new(stiffness, ste, m.te_amplitude, Vec::new()),
             jump_phases,
             k_scale: m.k_scale,
             ripple_scale: m.ripple_scale,
@@ -353,7 +385,44 @@ impl MeshExcitation {
             te_amplitude: m.te_amplitude,
             te_phase: m.te_phase.sin_cos(),
             tables,
+            indicators,
+            tooth_errors,
+            pair_shares,
+        };
+        if let Some(torque) =
+            excitation.tables.as_ref().and_then(|t| t.table.torques.as_ref()).filter(|_| excitation.indicators.is_some()).map(|t| t[t.len() / 2 - 1])
+        {
+            excitation.waveforms.pair_shares = excitation.shares_at(torque);
         }
+        excitation
+    }
+
+    /// The pairs' shares of the stiffness at a driving-gear torque (none without pitch errors).
+    fn shares_at(&self, torque: f64) -> Vec<Polyline> {
+        let (Some((_, shares)), Some(tables)) = (&self.pair_shares, &self.tables) else { return Vec::new() };
+        let torques = tables.table.torques.as_deref().expect("flank tables have torques");
+        let positions = &tables.table.positions;
+        shares.iter().map(|blocks| Polyline::new(positions.clone(), crate::train::table::blend(torques, blocks, torque))).collect()
+    }
+
+    /// A flanks mesh's face load factor K_Hbeta and loaded contact ratio at a driving-gear
+    /// torque (held at the first and last block outside the grid) and phase phi, bilinear
+    /// between the grid's points; None for another waveform.
+    pub fn flank_indicators(&self, torque: f64, phi: f64) -> Option<(f64, f64)> {
+        let [factor, pairs] = self.indicators.as_ref()?;
+        let torques = self.tables.as_ref()?.table.torques.as_ref()?;
+        let upper = torques.partition_point(|&t| t < torque).clamp(1, torques.len() - 1);
+        let w = ((torque - torques[upper - 1]) / (torques[upper] - torques[upper - 1])).clamp(0.0, 1.0);
+        let phases = factor[0].len();
+        let x = fraction(phi) * phases as f64;
+        let i0 = (x as usize).min(phases - 1);
+        let (i1, t) = ((i0 + 1) % phases, x - i0 as f64);
+        let at = |grid: &[Vec<f64>]| {
+            let block = |b: &[f64]| b[i0] + t * (b[i1] - b[i0]);
+            let (low, high) = (block(&grid[upper - 1]), block(&grid[upper]));
+            low + w * (high - low)
+        };
+        Some((at(factor), at(pairs)))
     }
 
     /// The waveforms at no load.
@@ -372,7 +441,7 @@ impl MeshExcitation {
         match &self.tables {
             Some(tables) if self.follows_torque() => {
                 let (k, e) = tables.shapes(torque);
-                Waveforms::new(k, e, self.te_amplitude)
+                Waveforms::new(k, e, self.te_amplitude, self.shares_at(torque))
             }
             _ => self.waveforms.clone(),
         }
@@ -390,6 +459,26 @@ impl MeshExcitation {
     /// internal step meets the jump whatever the small vibratory part of the phase does.
     #[inline(always)]
     pub fn at_level(&self, w: &Waveforms, phi: f64, level_phi: f64) -> (f64, f64, f64) {
+        match &self.tooth_errors {
+            None => self.waveforms_at_level(w, phi, level_phi),
+            Some(errors) => self.with_tooth_errors(errors, w, phi),
+        }
+    }
+
+    /// A flanks mesh with tooth errors: its waveforms at the phase the run-outs shift the contact
+    /// to, plus the run-outs' and pitch deviations' TE (`tooth_errors`).
+    #[inline(never)]
+    fn with_tooth_errors(&self, errors: &MeshToothErrors, w: &Waveforms, phi: f64) -> (f64, f64, f64) {
+        let (q, dq, runout_te, runout_slope) = errors.shifted_phase(phi);
+        let (k, e, slope) = self.waveforms_at_level(w, q, q);
+        let first_pair = self.pair_shares.as_ref().map_or(0, |(first, _)| *first);
+        let (pitch_te, pitch_slope) = errors.pitch_te(q, first_pair, w.pair_shares.len(), |slot, x| w.pair_shares[slot].eval(x));
+        let scale = self.te_scale;
+        (k, e + scale * (runout_te + pitch_te), (slope + scale * pitch_slope) * dq + scale * runout_slope)
+    }
+
+    #[inline(always)]
+    fn waveforms_at_level(&self, w: &Waveforms, phi: f64, level_phi: f64) -> (f64, f64, f64) {
         // The phase grows without bound; its fraction gives the same sine, faster and exactly.
         // Waveforms without harmonics (rectangular, tabulated, a constant TE) need none.
         let (s1, c1) = if w.harmonic { (2.0 * PI * fraction(phi)).sin_cos() } else { (0.0, 1.0) };

@@ -3,9 +3,11 @@
 pub mod assembly;
 pub mod dynamics;
 pub mod excitation;
+pub mod flank_contact;
 pub mod geometry;
 pub mod kinematics;
 pub mod mesh;
 pub mod modal;
 pub mod plausibility;
 pub mod stiffness;
+pub mod tooth_errors;

@@ -4,7 +4,7 @@
 //! where a slip of a thousand is likely, the value the author may have meant; warnings say what
 //! is merely unusual.
 
-use super::geometry::{blank_mass, disc_inertia, involute, reference_diameter, tip_radius, transverse_pressure_angle};
+use super::geometry::{blank_mass, disc_inertia, involute, reference_diameter, tip_radius, transverse_pressure_angle, MeshGeometry};
 use crate::error::{Error, Result};
 use crate::model::{Gear, GearForm, Mesh, Model, Waveform};
 use crate::units::readable;
@@ -205,11 +205,9 @@ const Z_E: f64 = 189.8e3;
 /// sigma_H0 = Z_H Z_E Z_eps Z_beta sqrt(F_t (u +- 1) / (d_1 b u)), F_t = F_n cos(beta_b) cos(alpha_t)
 /// the tangential force at the reference circle, Pa / N^0.5; None where the standard does not
 /// cover the kind of mesh (a face gear).
-pub fn contact_stress_per_root_force(model: &Model, mesh: &Mesh, element: &crate::physics::assembly::MeshElement) -> Option<f64> {
-    let sign = element.kind.physics().iso_contact_sign()?;
+pub fn contact_stress_per_root_force([a, b]: [&Gear; 2], kind: &crate::physics::mesh::MeshKind, g: &MeshGeometry) -> Option<f64> {
+    let sign = kind.physics().iso_contact_sign()?;
     let internal = sign < 0.0;
-    let g = &element.geometry;
-    let [a, b] = mesh.gears.map(|id| &model.gears[id]);
     // The pinion: the external gear of an internal pair, the smaller of an external one.
     let (pinion, wheel) = match (internal, a.form == GearForm::Internal) {
         (true, true) => (b, a),

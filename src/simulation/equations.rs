@@ -102,7 +102,7 @@ impl Equations {
                 .meshes
                 .values()
                 .zip(&assembly.meshes)
-                .map(|(m, e)| plausibility::contact_stress_per_root_force(model, m, e))
+                .map(|(m, e)| plausibility::contact_stress_per_root_force(m.gears.map(|g| &model.gears[g]), &e.kind, &e.geometry))
                 .collect(),
             port_names: model.ports.values().map(|p| p.name.clone()).collect(),
             start_speeds: model.ports.values().map(|p| p.speed).collect(),

@@ -634,6 +634,15 @@ impl Simulation {
         mesh_state(&self.assembly().meshes[i], &self.work.waveforms[i], self.run.theta, self.run.omega, u, du)
     }
 
+    /// A flanks mesh's face load factor K_Hbeta and loaded contact ratio at the force and
+    /// phase it has now (1 and 0 while it carries nothing); None for another waveform.
+    pub fn flank_indicators(&self, i: usize) -> Option<(f64, f64)> {
+        let m = &self.assembly().meshes[i];
+        let state = self.mesh(i);
+        let (factor, pairs) = m.excitation.flank_indicators(state.force * m.driving_torque_per_force(), state.phase)?;
+        Some(if state.contact > 0.0 && state.force > 0.0 { (factor, pairs) } else { (1.0, 0.0) })
+    }
+
     /// A mesh's waveforms at the load it carries now.
     pub fn mesh_waveforms(&self, i: usize) -> &Waveforms {
         &self.work.waveforms[i]

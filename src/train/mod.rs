@@ -272,6 +272,54 @@ pub struct Gear {
     /// and meets the face gear's axis; omitted: the axis is global z.
     #[serde(default)]
     pub axis_deg: Option<f64>,
+    /// The micro-geometry of the flanks (ISO 21771 names) for meshes with `waveform = "flanks"`,
+    /// m: material removed from the involute helicoid, measured along the transverse line of
+    /// action; lengths along the path of contact (profile) or the face width (lead).
+    /// Linear tip relief C_a over `tip_relief_length` of the path of contact from the tip.
+    #[serde(default)]
+    pub tip_relief: f64,
+    #[serde(default)]
+    pub tip_relief_length: f64,
+    /// Linear root relief C_f over `root_relief_length` from the start of the active profile.
+    #[serde(default)]
+    pub root_relief: f64,
+    #[serde(default)]
+    pub root_relief_length: f64,
+    /// Profile crowning C_alpha: parabolic over the active profile, C_alpha at both ends.
+    #[serde(default)]
+    pub profile_crowning: f64,
+    /// Profile slope deviation f_Halpha: linear over the active profile, + removes material toward
+    /// the tip (f_Halpha / 2 there, -f_Halpha / 2 at the start of the active profile).
+    #[serde(default)]
+    pub profile_slope: f64,
+    /// Lead crowning C_beta: parabolic over the face width, C_beta at both ends.
+    #[serde(default)]
+    pub lead_crowning: f64,
+    /// Helix slope deviation f_Hbeta: linear over the face width, + removes material toward the
+    /// +z end (f_Hbeta / 2 there).
+    #[serde(default)]
+    pub helix_slope: f64,
+    /// Linear end relief C_I over `end_relief_length` from both ends of the face width.
+    #[serde(default)]
+    pub end_relief: f64,
+    #[serde(default)]
+    pub end_relief_length: f64,
+    /// Tooth errors for meshes with `waveform = "flanks"`, m: the eccentricity of the pitch
+    /// circle and the angle of its largest excursion from tooth 0 (the tooth in mesh at phase 0).
+    #[serde(default)]
+    pub runout: f64,
+    #[serde(default)]
+    pub runout_phase_deg: f64,
+    /// The single pitch deviation f_pt of each tooth (z values, teeth numbered as they come into
+    /// mesh from tooth 0), m; their mean is taken out, as a whole gear's pitches close.
+    #[serde(default)]
+    pub pitch_errors: Vec<f64>,
+    /// A sinusoidal cumulative pitch deviation: its amplitude (ISO 1328-1's F_p, the total, is
+    /// twice it), m, and the tooth angle of its largest excursion.
+    #[serde(default)]
+    pub cumulative_pitch: f64,
+    #[serde(default)]
+    pub cumulative_pitch_phase_deg: f64,
 }
 
 /// Which way a face gear's teeth face along global z.
@@ -349,6 +397,9 @@ pub enum Waveform {
     ContactLines,
     /// Tabulated stiffness and static TE over the mesh cycle from the CSV file `table`.
     Table,
+    /// The loaded tooth contact of the flanks: slices across the face width with the ISO 6336-1
+    /// stiffness, the gears' flank modifications and the mesh's misalignment.
+    Flanks,
 }
 
 /// What the TE column of a table holds.
@@ -394,6 +445,13 @@ pub struct Mesh {
     /// (n + 1) / n (equal pair stiffness) when omitted.
     #[serde(default)]
     pub double_pair_ratio: Option<f64>,
+    /// Flanks waveform: slices of the face width the loaded contact is solved on.
+    #[serde(default)]
+    pub slices: Option<u32>,
+    /// Flanks waveform: the equivalent misalignment F_betax in the plane of action across the
+    /// face width (ISO 6336-1), m: the gap grows by it from the -z to the +z end.
+    #[serde(default)]
+    pub misalignment: f64,
     /// Table waveform: CSV file beside the gear-train file (columns position, stiffness, ste,
     /// with a leading torque column for one table per torque).
     #[serde(default)]

@@ -136,19 +136,24 @@ impl MeshTable {
     /// Stiffness and static TE at every position for a torque, interpolated linearly between
     /// the two neighbouring blocks (held at the first and last block outside their range).
     pub fn at_torque(&self, torque: f64) -> (Vec<f64>, Vec<f64>) {
-        let Some(torques) = &self.torques else {
-            return (self.stiffness[0].clone(), self.ste[0].clone());
-        };
-        let upper = torques.partition_point(|&t| t < torque);
-        if upper == 0 {
-            return (self.stiffness[0].clone(), self.ste[0].clone());
+        match &self.torques {
+            Some(torques) => (blend(torques, &self.stiffness, torque), blend(torques, &self.ste, torque)),
+            None => (self.stiffness[0].clone(), self.ste[0].clone()),
         }
-        if upper == torques.len() {
-            return (self.stiffness[upper - 1].clone(), self.ste[upper - 1].clone());
-        }
-        let (t0, t1) = (torques[upper - 1], torques[upper]);
-        let w = (torque - t0) / (t1 - t0);
-        let mix = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x + w * (y - x)).collect();
-        (mix(&self.stiffness[upper - 1], &self.stiffness[upper]), mix(&self.ste[upper - 1], &self.ste[upper]))
     }
+}
+
+/// Blocks of values at ascending torques, interpolated linearly at a torque between its two
+/// neighbours (held at the first and last block outside their range).
+pub fn blend(torques: &[f64], blocks: &[Vec<f64>], torque: f64) -> Vec<f64> {
+    let upper = torques.partition_point(|&t| t < torque);
+    if upper == 0 {
+        return blocks[0].clone();
+    }
+    if upper == torques.len() {
+        return blocks[upper - 1].clone();
+    }
+    let (t0, t1) = (torques[upper - 1], torques[upper]);
+    let w = (torque - t0) / (t1 - t0);
+    blocks[upper - 1].iter().zip(&blocks[upper]).map(|(x, y)| x + w * (y - x)).collect()
 }

@@ -131,6 +131,21 @@ static TABLES: &[Table] = &[
             key("inertia", NUMBER, "derived", "polar moment of inertia; derived from the blank when omitted"),
             key("face", TEXT, "none", "a face gear (axis global z): \"down\" (it lies above its pinion) or \"up\" (below)"),
             with_unit("axis_deg", NUMBER, "none (axis global z)", "deg", "a face-gear pinion: the direction of its axis in the xy-plane"),
+            key("tip_relief", NUMBER, "0", "flanks meshes: linear tip relief C_a, the material removed at the tip along the transverse line of action"),
+            key("tip_relief_length", NUMBER, "0", "the length of the path of contact from the tip the tip relief runs over"),
+            key("root_relief", NUMBER, "0", "flanks meshes: linear root relief C_f at the start of the active profile"),
+            key("root_relief_length", NUMBER, "0", "the length of the path of contact the root relief runs over"),
+            key("profile_crowning", NUMBER, "0", "flanks meshes: profile crowning C_alpha, parabolic over the active profile (C_alpha at both ends)"),
+            key("profile_slope", NUMBER, "0", "flanks meshes: profile slope deviation f_Halpha, linear over the active profile, + removes material toward the tip"),
+            key("lead_crowning", NUMBER, "0", "flanks meshes: lead crowning C_beta, parabolic over the face width (C_beta at both ends)"),
+            key("helix_slope", NUMBER, "0", "flanks meshes: helix slope deviation f_Hbeta, linear over the face width, + removes material toward the +z end"),
+            key("end_relief", NUMBER, "0", "flanks meshes: linear end relief C_I at both ends of the face width"),
+            key("end_relief_length", NUMBER, "0", "the length from each end of the face width the end relief runs over"),
+            key("runout", NUMBER, "0", "flanks meshes: eccentricity of the pitch circle (teeth numbered as they come into mesh, tooth 0 at the mesh's phase 0)"),
+            key("runout_phase_deg", NUMBER, "0", "the angle of the run-out's largest excursion along the line of action from tooth 0"),
+            key("pitch_errors", "list of numbers", "[]", "flanks meshes: the single pitch deviation f_pt of each tooth (z values; their mean is taken out); + puts the flank behind its place"),
+            key("cumulative_pitch", NUMBER, "0", "flanks meshes: amplitude of a sinusoidal cumulative pitch deviation (ISO 1328-1's F_p is twice it)"),
+            key("cumulative_pitch_phase_deg", NUMBER, "0", "the tooth angle of its largest excursion from tooth 0"),
         ],
     },
     Table {
@@ -170,10 +185,12 @@ static TABLES: &[Table] = &[
             key("installation_angle_deg", "number or expression", "0", "direction of the centre line from the first gear to the second, in the global frame"),
             key("center_distance", NUMBER, "derived", "working centre distance; from the profile shifts without backlash when omitted; a face-gear mesh takes none"),
             key("k_mean", NUMBER, "ISO 6336-1", "mean normal-plane mesh stiffness; ISO 6336-1 c_gamma_alpha b / cos^2(beta_b) when omitted (a face-gear mesh needs it); not with a table"),
-            key("waveform", TEXT, "\"fourier\"", "\"fourier\" (stiffness_cos, stiffness_sin), \"rectangular\" (n / n+1 pairs from eps_alpha), \"contact_lines\" (the contact-line length), \"table\""),
+            key("waveform", TEXT, "\"fourier\"", "\"fourier\" (stiffness_cos, stiffness_sin), \"rectangular\" (n / n+1 pairs from eps_alpha), \"contact_lines\" (the contact-line length), \"table\", \"flanks\" (the loaded contact of the flanks, see Flank contact)"),
             key("stiffness_cos", "list of numbers", "[]", "fourier: stiffness harmonics a_n in k = k_mean + sum a_n cos(2 pi n phi) + b_n sin(2 pi n phi)"),
             key("stiffness_sin", "list of numbers", "[]", "fourier: the b_n"),
             key("double_pair_ratio", NUMBER, "(n + 1) / n", "rectangular: stiffness with one pair more in contact over the stiffness without"),
+            key("slices", "integer", "30", "flanks: slices of the face width the contact is solved on"),
+            key("misalignment", NUMBER, "0", "flanks: equivalent misalignment F_betax in the plane of action across the face width (ISO 6336-1): the gap grows by it from the -z to the +z end"),
             key("table", TEXT, "none", "table: a CSV file beside the gear-train file (see Tables)"),
             key("table_te", TEXT, "\"unloaded\"", "table: \"unloaded\" (e(phi)) or \"loaded\" (a loaded TE of a contact program, which holds the deflection F/k)"),
             key("ste_mean", NUMBER, "0", "static transmission error along the tooth normal: its mean"),
@@ -281,8 +298,9 @@ static TABLES: &[Table] = &[
 ];
 
 /// The minimal complete examples, one per kind of train.
-pub const EXAMPLES: [(&str, &str); 4] = [
+pub const EXAMPLES: [(&str, &str); 5] = [
     ("a gear pair", "examples/minimal/pair.toml"),
+    ("a gear pair with modified flanks", "examples/minimal/flank_pair.toml"),
     ("a two-stage reducer", "examples/minimal/two_stage.toml"),
     ("a planetary set", "examples/minimal/planetary.toml"),
     ("a face-gear drive", "examples/minimal/face_gear.toml"),
@@ -343,6 +361,38 @@ resources). `#` starts a comment; a header names the columns:
 
 Every block holds the same positions, strictly increasing; the FMU interpolates linearly in
 position (periodically) and in the torque the mesh carries.
+
+## Flank contact
+
+`waveform = \"flanks\"` (spur, helical and internal meshes) computes the mesh stiffness and the
+transmission error from the tooth flanks. The contact lines of the tooth pairs in the plane of
+action are cut into `slices` across the face width; each piece is a spring with the single-pair
+stiffness per unit face width of ISO 6336-1, highest mid-path: c(x) = c_max (1 - a (2x - 1)^2)
+with c_max = c' and a = 0.75 (eps_alpha - 1) / eps_alpha, so that the mesh mean is ISO's
+c_gamma_alpha = c' (0.75 eps_alpha + 0.25) (a given `k_mean` scales it). The initial separation
+of each piece is the sum of both gears' flank modifications there (tip and root relief, profile
+crowning and slope, lead crowning, helix slope, end relief: the gear keys above, amounts along
+the transverse line of action) plus the mesh's `misalignment`. At each normal force the loaded
+contact is solved (a piece that does not touch carries nothing): the loaded transmission error
+and the stiffness dF/d(delta).
+
+Tooth errors (run-out, pitch deviations) make the excitation follow which teeth are in contact,
+periodic in both gears' rotations (the hunting-tooth period). Teeth are numbered as they come
+into mesh, tooth 0 in mesh at the mesh's phase 0; a gear in two meshes (a planet, an idler)
+counts them from each mesh's phase 0. A run-out e moves the involute along the line of action by
+e sin(angle of the gear + runout_phase): it adds to the transmission error and shifts the
+contact by as many base pitches, which modulates the mesh (sidebands f_mesh +- f_gear). A tooth
+pair whose flanks lie eps behind their places adds eps to all its separations; the TE gains the
+pairs' eps weighed by their shares of the mesh stiffness (exact while the touching points stay).
+`te_scale` scales the tooth errors' TE with the rest of the static TE.
+
+The FMU solves the contact when it is instantiated, and again when it leaves initialization mode
+after a parameter changed, on 64 phases of the mesh cycle and 16 normal forces up to the one at which ISO 6336-2's
+nominal contact stress reaches 2500 MPa (uniform steps in contact stress), and runs on these
+tables as on a table with a torque column: the stiffness and the static TE of the load the mesh
+carries, linearised about it. A reversed load takes the lightest block. `<mesh>.face_load_factor`
+(K_Hbeta) and `<mesh>.pairs_in_contact` (the loaded contact ratio) report the contact now. The
+natural frequencies take the stiffness of the middle block (a nominal contact stress of 1250 MPa).
 
 ";
 

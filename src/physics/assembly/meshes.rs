@@ -5,9 +5,12 @@
 use super::Builder;
 use crate::error::{Error, Result};
 use crate::model::{GearId, MeshId};
+use crate::model::{Mesh, Waveform};
 use crate::physics::excitation::MeshExcitation;
+use crate::physics::flank_contact::{FlankContact, FlankTables};
 use crate::physics::geometry::MeshGeometry;
 use crate::physics::mesh::{MeshKind, NormalFrame};
+use crate::physics::plausibility;
 use crate::train::{Hand, LineOfAction};
 use std::f64::consts::PI;
 
@@ -127,10 +130,18 @@ impl Builder<'_> {
             // with v the rotation entries of the mesh vector: I_a I_b / (I_a r_b^2 + I_b r_a^2) over
             // cos^2(beta_b) for a cylindrical pair, so that damping_ratio is its mode's damping ratio.
             let m_eq = 1.0 / (v[0].1.powi(2) / self.member_inertia[a.0] + v[1].1.powi(2) / self.member_inertia[b.0]);
-            let excitation = MeshExcitation::new(m, geom, basis.k_mean);
-            let file_stiffness = excitation.mean_stiffness(excitation.waveforms()) / m.k_scale;
+            let flanks = match m.waveform {
+                Waveform::Flanks { slices, misalignment } => Some(self.flank_tables(m, &basis, slices, misalignment)?),
+                _ => None,
+            };
+            let excitation = MeshExcitation::new(m, geom, basis.k_mean, flanks);
+            // A flanks mesh's stiffness follows its load; what the file sets is k_mean.
+            let file_stiffness = match m.waveform {
+                Waveform::Flanks { .. } => basis.k_mean,
+                _ => excitation.mean_stiffness(excitation.waveforms()) / m.k_scale,
+            };
             let [ga, gb] = m.gears.map(|g| &self.model.gears[g]);
-            warnings.extend(crate::physics::plausibility::check_mesh(self.model, m, file_stiffness, physics.iso_stiffness(ga, gb, geom))?);
+            warnings.extend(plausibility::check_mesh(self.model, m, file_stiffness, physics.iso_stiffness(ga, gb, geom))?);
             let phase = self.model.angle_of(&format!("mesh '{}'", m.name), "phase_deg", &m.phase)?;
             self.meshes.push(MeshElement {
                 gears: m.gears,
@@ -148,6 +159,18 @@ impl Builder<'_> {
             });
         }
         Ok(warnings)
+    }
+
+    /// A flanks mesh's loaded contact on its grid, up to the normal force at which ISO 6336-2's
+    /// nominal contact stress reaches the warned one (the static start warns beyond).
+    fn flank_tables(&self, m: &Mesh, basis: &MeshBasis, slices: u32, misalignment: f64) -> Result<FlankTables> {
+        let [a, b] = m.gears.map(|g| &self.model.gears[g]);
+        let entry = || format!("mesh '{}'", m.name);
+        let contact = FlankContact::new(a, b, &basis.geometry, basis.k_mean, slices, misalignment).map_err(|e| Error::invalid(entry(), e))?;
+        let per_root_force = plausibility::contact_stress_per_root_force([a, b], &basis.kind, &basis.geometry)
+            .ok_or_else(|| Error::invalid(entry(), "waveform = \"flanks\" needs a cylindrical mesh"))?;
+        let max_force = (plausibility::CONTACT_STRESS_WARNED / per_root_force).powi(2);
+        Ok(contact.tables(max_force, basis.geometry.base_radius[0] * basis.geometry.base_helix_angle.cos()))
     }
 
     /// v of delta = cos(beta_b) s_a (r_b,a phi_a + f r_b,b phi_b) + n . (x_a - x_b) in physical

@@ -28,7 +28,7 @@ impl KindPhysics for Face {
                 a.name, b.name
             ));
         }
-        if mesh.k_mean.is_none() || mesh.waveform == Waveform::ContactLines {
+        if mesh.k_mean.is_none() || matches!(mesh.waveform, Waveform::ContactLines | Waveform::Flanks { .. }) {
             return Err("a face-gear mesh needs k_mean (ISO 6336-1 does not cover face gears) and a fourier, rectangular or table waveform".into());
         }
         let psi = model.angle(&mesh.installation_angle).ok_or("installation_angle_deg is not finite at the design angles' values")?;

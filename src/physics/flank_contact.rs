@@ -1,0 +1,360 @@
+//! The loaded tooth contact of a cylindrical mesh from its flanks (`waveform = "flanks"`).
+//!
+//! The plane of action holds the contact lines of the tooth pairs: in base pitches, pair k lies
+//! at xi = phi + k + eps_beta u over the face width u in [0, 1] (the lines of the contact-line
+//! waveform), and touches where 0 <= xi <= eps_alpha. The face width is cut into slices; where a
+//! line crosses a slice it is one spring (a point of contact) whose stiffness is the single-pair
+//! stiffness per unit face width integrated exactly over the part of the slice it crosses, and
+//! whose initial separation is the sum of both flanks' modifications and the misalignment at the
+//! middle of that part. At a normal force F the approach delta of the gears solves
+//! sum_i k_i max(0, delta - g_i) = F (a point that does not touch carries nothing): delta is the
+//! loaded transmission error and sum of the touching k_i the mesh stiffness dF/d(delta).
+//!
+//! The single-pair stiffness along the path, c(x) = c_max (1 - a (2x - 1)^2) with x the fraction
+//! of the path of contact, is highest mid-path and lower toward tip and root, as the single-pair
+//! curves of the tooth-stiffness literature; its two numbers keep both of ISO 6336-1's: the
+//! maximum is the single stiffness c' and the mesh mean sum c over the cycle is
+//! c_gamma_alpha = c' (0.75 eps_alpha + 0.25) (ISO 6336-1 eq. 73, sec. 9), which holds for
+//! a = 0.75 (eps_alpha - 1) / eps_alpha. A given `k_mean` scales c to it. Stiffnesses are taken
+//! in the normal plane (c / cos^2 beta_b per unit face width, as `stiffness::mean_mesh_stiffness`),
+//! separations along the tooth normal (cos beta_b times the transverse modification).
+
+use super::geometry::MeshGeometry;
+use super::tooth_errors::MeshToothErrors;
+use crate::model::{FlankModifications, Gear};
+use crate::train::table::MeshTable;
+use crate::units::readable;
+
+/// The grid the contact is solved onto: normal forces uniform in contact stress up to the
+/// largest, and phases over the mesh cycle.
+pub const GRID_FORCES: usize = 16;
+pub const GRID_PHASES: usize = 64;
+
+/// The contact solved onto the grid, as the torque tables of a tabulated mesh take it, with the
+/// contact's indicators beside.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlankTables {
+    /// Driving-gear torques, the stiffness dF/d(delta) and the static TE that gives the loaded TE
+    /// at each block's own force (e = delta - F / k, the tangent at that force).
+    pub table: MeshTable,
+    /// Per block, per phase: K_Hbeta and the loaded contact ratio.
+    pub face_load_factor: Vec<Vec<f64>>,
+    pub pairs_in_contact: Vec<Vec<f64>>,
+    /// Per pair slot s (pair k = first_pair + s), per block, per phase: the pair's share of the
+    /// mesh stiffness (what its tooth errors weigh by).
+    pub first_pair: i64,
+    pub pair_shares: Vec<Vec<Vec<f64>>>,
+    pub tooth_errors: Option<MeshToothErrors>,
+}
+
+/// A tooth pair's contact line within one slice.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactPoint {
+    /// Normal-plane stiffness, N/m.
+    pub stiffness: f64,
+    /// Initial separation along the tooth normal, m.
+    pub gap: f64,
+    pub slice: usize,
+    /// The part of the face width the line crosses in this slice within the path of contact, m.
+    pub width: f64,
+    /// The tooth pair: pair k entered the path k cycles before pair 0.
+    pub pair: i64,
+    /// Where along the path of contact, from its start (0) to its end (1).
+    pub path: f64,
+}
+
+/// The loaded contact at one mesh phase and one normal force.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoadedContact {
+    /// Approach of the flanks along the tooth normal: the loaded transmission error, m.
+    pub approach: f64,
+    /// dF / d(approach) of the touching points, N/m.
+    pub stiffness: f64,
+    /// K_Hbeta: the largest load per unit face width over the mean, F / b.
+    pub face_load_factor: f64,
+    /// The loaded contact ratio: the touching contact-line width over the face width (the
+    /// number of tooth pairs in contact of a spur pair).
+    pub pairs_in_contact: f64,
+    /// How many of the points sorted by gap touch (the first ones).
+    pub touching: usize,
+}
+
+/// The flanks of one mesh, ready to be solved at any phase and force.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlankContact {
+    /// Common face width b, m, and the number of slices across it.
+    width: f64,
+    slices: usize,
+    eps_alpha: f64,
+    eps_beta: f64,
+    /// Length of the path of contact in the transverse plane, m.
+    path_length: f64,
+    cos_beta_b: f64,
+    /// c(x) = peak (1 - arch (2x - 1)^2), normal plane, N/m per m of face width.
+    peak: f64,
+    arch: f64,
+    /// The driving gear's flanks, then the driven gear's, and their face widths.
+    flanks: [FlankModifications; 2],
+    face_widths: [f64; 2],
+    misalignment: f64,
+    tooth_errors: Option<MeshToothErrors>,
+}
+
+/// x - a (2x - 1)^3 / 6: the integral of 1 - a (2x - 1)^2.
+fn arch_integral(x: f64, arch: f64) -> f64 {
+    x - arch * (2.0 * x - 1.0).powi(3) / 6.0
+}
+
+/// The separation a profile modification makes at x_g along the gear's active profile (0 at the
+/// start of its active profile, 1 at its tip), transverse, m.
+fn profile_separation(f: &FlankModifications, x_g: f64, path_length: f64) -> f64 {
+    let linear = |amount: f64, length: f64, distance: f64| if amount == 0.0 { 0.0 } else { amount * (1.0 - distance / length).max(0.0) };
+    linear(f.tip_relief, f.tip_relief_length, (1.0 - x_g) * path_length)
+        + linear(f.root_relief, f.root_relief_length, x_g * path_length)
+        + f.profile_crowning * (2.0 * x_g - 1.0).powi(2)
+        + f.profile_slope * (x_g - 0.5)
+}
+
+/// The separation a lead modification makes at z from the middle of the gear's face width b_g, m.
+fn lead_separation(f: &FlankModifications, z: f64, face_width: f64) -> f64 {
+    let end = if f.end_relief == 0.0 { 0.0 } else { f.end_relief * (1.0 - (0.5 * face_width - z.abs()) / f.end_relief_length).max(0.0) };
+    f.lead_crowning * (2.0 * z / face_width).powi(2) + f.helix_slope * z / face_width + end
+}
+
+/// The amounts and lengths of a gear's modifications against its teeth: a number beyond the
+/// module or the path is refused, with the unit it was perhaps meant in.
+fn check_flanks(gear: &Gear, path_length: f64) -> Result<(), String> {
+    let Some(f) = gear.flanks else { return Ok(()) };
+    let module = gear.normal_module;
+    let amounts = [
+        ("tip_relief", f.tip_relief),
+        ("root_relief", f.root_relief),
+        ("profile_crowning", f.profile_crowning),
+        ("profile_slope", f.profile_slope),
+        ("lead_crowning", f.lead_crowning),
+        ("helix_slope", f.helix_slope),
+        ("end_relief", f.end_relief),
+    ];
+    for (key, amount) in amounts {
+        if amount.abs() > 0.2 * module {
+            return Err(format!(
+                "gear '{}': {key} = {} m is more than a fifth of the normal module {} m: flank modifications are micrometres{}",
+                gear.name,
+                readable(amount),
+                readable(module),
+                unit_hint(amount, 0.2 * module)
+            ));
+        }
+    }
+    let lengths = [
+        ("tip_relief", f.tip_relief, "tip_relief_length", f.tip_relief_length, path_length, "the path of contact"),
+        ("root_relief", f.root_relief, "root_relief_length", f.root_relief_length, path_length, "the path of contact"),
+        ("end_relief", f.end_relief, "end_relief_length", f.end_relief_length, 0.5 * gear.face_width, "half the face width"),
+    ];
+    for (amount_key, amount, key, length, limit, what) in lengths {
+        if amount != 0.0 && length <= 0.0 {
+            return Err(format!("gear '{}': {amount_key} = {} m needs {key} > 0, the length it runs over", gear.name, readable(amount)));
+        }
+        if length > limit {
+            return Err(format!("gear '{}': {key} = {} m exceeds {what}, {} m{}", gear.name, readable(length), readable(limit), unit_hint(length, limit)));
+        }
+    }
+    Ok(())
+}
+
+/// " (um given as m? ...)" or " (mm given as m? ...)" where that factor brings a value within
+/// its limit; empty otherwise.
+fn unit_hint(value: f64, limit: f64) -> String {
+    [(1e-3, "mm"), (1e-6, "um")]
+        .into_iter()
+        .find(|&(factor, _)| (value * factor).abs() <= limit)
+        .map_or(String::new(), |(factor, unit)| format!(" ({unit} given as m? {} m)", readable(value * factor)))
+}
+
+impl FlankContact {
+    /// The contact of the driving gear `a` with the driven gear `b` whose mean mesh stiffness is
+    /// `k_mean` (N/m, given or ISO 6336-1), on `slices` slices, with misalignment F_betax (m).
+    pub fn new(a: &Gear, b: &Gear, geometry: &MeshGeometry, k_mean: f64, slices: u32, misalignment: f64) -> Result<FlankContact, String> {
+        let eps_alpha = geometry.transverse_contact_ratio;
+        let transverse_base_pitch = 2.0 * std::f64::consts::PI * geometry.base_radius[0] / f64::from(a.teeth);
+        let path_length = eps_alpha * transverse_base_pitch;
+        check_flanks(a, path_length)?;
+        check_flanks(b, path_length)?;
+        let module = a.normal_module;
+        if misalignment.abs() > 0.2 * module {
+            return Err(format!(
+                "misalignment = {} m is more than a fifth of the normal module {} m: a misalignment across the face width is micrometres{}",
+                readable(misalignment),
+                readable(module),
+                unit_hint(misalignment, 0.2 * module)
+            ));
+        }
+        let width = a.face_width.min(b.face_width);
+        // ISO 6336-1 gives c' and c_gamma_alpha; the arch keeps both (an eps_alpha below 1, which
+        // ISO's fit does not cover, keeps a uniform c).
+        let arch = (0.75 * (eps_alpha - 1.0) / eps_alpha).clamp(0.0, 0.75);
+        let peak = k_mean / (width * eps_alpha * (1.0 - arch / 3.0));
+        Ok(FlankContact {
+            width,
+            slices: slices as usize,
+            eps_alpha,
+            eps_beta: geometry.overlap_ratio,
+            path_length,
+            cos_beta_b: geometry.base_helix_angle.cos(),
+            peak,
+            arch,
+            flanks: [a.flanks.unwrap_or_default(), b.flanks.unwrap_or_default()],
+            face_widths: [a.face_width, b.face_width],
+            misalignment,
+            tooth_errors: MeshToothErrors::new(a, b, transverse_base_pitch, geometry.base_helix_angle.cos()),
+        })
+    }
+
+    /// The single-pair stiffness per unit face width at x along the path of contact, N/m^2.
+    pub fn pair_stiffness(&self, x: f64) -> f64 {
+        self.peak * (1.0 - self.arch * (2.0 * x - 1.0).powi(2))
+    }
+
+    /// The initial separation along the tooth normal at x along the path of contact (0 its start,
+    /// where the driven gear's tip meets the driving gear's flank; 1 its end, the driving gear's
+    /// tip) and z from the middle of the face width, m.
+    pub fn separation(&self, x: f64, z: f64) -> f64 {
+        let [a, b] = &self.flanks;
+        let profile = profile_separation(a, x, self.path_length) + profile_separation(b, 1.0 - x, self.path_length);
+        let lead = lead_separation(a, z, self.face_widths[0]) + lead_separation(b, z, self.face_widths[1]);
+        self.cos_beta_b * (profile + lead + self.misalignment * z / self.width)
+    }
+
+    /// The points of contact at mesh phase phi (cycles), into `points` (cleared first).
+    pub fn points(&self, phi: f64, points: &mut Vec<ContactPoint>) {
+        points.clear();
+        let phi = phi - phi.floor();
+        let (n, b, ea, eb) = (self.slices, self.width, self.eps_alpha, self.eps_beta);
+        let slice_width = b / n as f64;
+        let first = (-phi - eb).ceil() as i64;
+        let last = (ea - phi).floor() as i64;
+        for pair in first..=last {
+            let start = phi + pair as f64;
+            for slice in 0..n {
+                let (u0, u1) = (slice as f64 / n as f64, (slice + 1) as f64 / n as f64);
+                let point = if eb == 0.0 {
+                    // Spur: the line lies across the whole slice at one place on the path.
+                    (0.0..=ea).contains(&start).then(|| {
+                        let x = start / ea;
+                        (self.pair_stiffness(x) * slice_width, slice_width, x, 0.5 * (u0 + u1))
+                    })
+                } else {
+                    // xi = start + eps_beta u over the slice, clipped to the path [0, eps_alpha].
+                    let (lo, hi) = ((start + eb * u0).max(0.0), (start + eb * u1).min(ea));
+                    (hi > lo).then(|| {
+                        let integral = self.peak * ea * (arch_integral(hi / ea, self.arch) - arch_integral(lo / ea, self.arch));
+                        let middle = 0.5 * (lo + hi);
+                        (integral * b / eb, (hi - lo) * b / eb, middle / ea, (middle - start) / eb)
+                    })
+                };
+                if let Some((stiffness, width, x, u)) = point {
+                    let gap = self.separation(x, (u - 0.5) * b);
+                    points.push(ContactPoint { stiffness: stiffness / self.cos_beta_b.powi(2), gap, slice, width, pair, path: x });
+                }
+            }
+        }
+    }
+
+    /// The loaded contact of `points` sorted by ascending gap under the normal force `force` >= 0.
+    pub fn solve(&self, sorted: &[ContactPoint], force: f64, slice_loads: &mut Vec<f64>) -> LoadedContact {
+        let (mut stiffness, mut weighted_gaps, mut approach) = (0.0, 0.0, sorted[0].gap);
+        let mut touching = 0;
+        for (i, p) in sorted.iter().enumerate() {
+            stiffness += p.stiffness;
+            weighted_gaps += p.stiffness * p.gap;
+            approach = (force + weighted_gaps) / stiffness;
+            touching = i + 1;
+            if sorted.get(i + 1).is_none_or(|next| approach <= next.gap) {
+                break;
+            }
+        }
+        slice_loads.clear();
+        slice_loads.resize(self.slices, 0.0);
+        let mut width = 0.0;
+        for p in &sorted[..touching] {
+            slice_loads[p.slice] += p.stiffness * (approach - p.gap);
+            width += p.width;
+        }
+        let slice_width = self.width / self.slices as f64;
+        let largest = slice_loads.iter().fold(0.0_f64, |a, &f| a.max(f)) / slice_width;
+        let face_load_factor = if force > 0.0 { largest / (force / self.width) } else { 1.0 };
+        LoadedContact { approach, stiffness, face_load_factor, pairs_in_contact: width / self.width, touching }
+    }
+
+    /// The loaded contact at phase phi and normal force F >= 0.
+    pub fn at(&self, phi: f64, force: f64) -> LoadedContact {
+        let mut points = Vec::new();
+        self.points(phi, &mut points);
+        points.sort_by(|p, q| p.gap.total_cmp(&q.gap));
+        self.solve(&points, force, &mut Vec::new())
+    }
+
+    /// The pairs k of the contact at any phase in [0, 1): from first_pair, how many.
+    fn pair_slots(&self) -> (i64, usize) {
+        let first = (-1.0 - self.eps_beta).ceil() as i64;
+        let last = self.eps_alpha.floor() as i64;
+        (first, (last - first + 1) as usize)
+    }
+
+    /// The loaded contact on a grid: per normal force of `forces`, per phase i / `phases`, with
+    /// each pair slot's share of the stiffness.
+    pub fn grid(&self, forces: &[f64], phases: usize) -> Vec<Vec<(LoadedContact, Vec<f64>)>> {
+        let (first, slots) = self.pair_slots();
+        let mut per_phase = Vec::with_capacity(phases);
+        let (mut points, mut slice_loads) = (Vec::new(), Vec::new());
+        for i in 0..phases {
+            self.points(i as f64 / phases as f64, &mut points);
+            points.sort_by(|p, q| p.gap.total_cmp(&q.gap));
+            let row: Vec<_> = forces
+                .iter()
+                .map(|&f| {
+                    let contact = self.solve(&points, f, &mut slice_loads);
+                    let mut shares = vec![0.0; slots];
+                    for p in &points[..contact.touching] {
+                        shares[(p.pair - first) as usize] += p.stiffness / contact.stiffness;
+                    }
+                    (contact, shares)
+                })
+                .collect();
+            per_phase.push(row);
+        }
+        (0..forces.len()).map(|f| per_phase.iter().map(|row| row[f].clone()).collect()).collect()
+    }
+
+    pub fn width(&self) -> f64 {
+        self.width
+    }
+
+    /// The contact on the grid: GRID_FORCES normal forces F_i = F_max ((i + 1) / n)^2 (uniform
+    /// steps in contact stress, which grows with sqrt(F)), GRID_PHASES phases; `torque_per_force`
+    /// turns a normal force into the driving gear's torque.
+    pub fn tables(&self, max_force: f64, torque_per_force: f64) -> FlankTables {
+        let n = GRID_FORCES;
+        let forces: Vec<f64> = (1..=n).map(|i| max_force * (i as f64 / n as f64).powi(2)).collect();
+        let grid = self.grid(&forces, GRID_PHASES);
+        let column = |f: fn(&LoadedContact, f64) -> f64| -> Vec<Vec<f64>> {
+            grid.iter().zip(&forces).map(|(row, &force)| row.iter().map(|(c, _)| f(c, force)).collect()).collect()
+        };
+        let (first_pair, slots) = self.pair_slots();
+        let pair_shares = (0..slots).map(|s| grid.iter().map(|row| row.iter().map(|(_, shares)| shares[s]).collect()).collect()).collect();
+        FlankTables {
+            table: MeshTable {
+                file: String::new(),
+                positions: (0..GRID_PHASES).map(|i| i as f64 / GRID_PHASES as f64).collect(),
+                torques: Some(forces.iter().map(|f| f * torque_per_force).collect()),
+                stiffness: column(|c, _| c.stiffness),
+                ste: column(|c, force| c.approach - force / c.stiffness),
+            },
+            face_load_factor: column(|c, _| c.face_load_factor),
+            pairs_in_contact: column(|c, _| c.pairs_in_contact),
+            first_pair,
+            pair_shares,
+            tooth_errors: self.tooth_errors.clone(),
+        }
+    }
+}

@@ -1,0 +1,347 @@
+//! The loaded contact of the flanks (`waveform = "flanks"`) against the analytical results of
+//! ISO 6336-1 and the classic trends of tooth-contact analysis.
+
+mod common;
+
+use geartrain::model::{GearId, MeshId, Model};
+use geartrain::physics::assembly::Assembly;
+use geartrain::physics::flank_contact::FlankContact;
+use geartrain::physics::stiffness::mean_mesh_stiffness;
+use geartrain::simulation::Simulation;
+
+/// A spur or helical pair z 25/41, m_n 3 mm, b 30 mm (a helical one with the face width that
+/// makes eps_beta `overlap`), flanks waveform.
+fn pair(helix_angle_deg: f64, overlap: f64, extra_gear_keys: &str, extra_mesh_keys: &str) -> String {
+    let (hand, width) = if helix_angle_deg == 0.0 {
+        (String::new(), 0.030)
+    } else {
+        ("hand = \"right\"".to_string(), overlap * std::f64::consts::PI * 3e-3 / helix_angle_deg.to_radians().sin())
+    };
+    let other_hand = hand.replace("right", "left");
+    format!(
+        r#"
+name = "FlankPair"
+[[gear]]
+name = "pinion"
+teeth = 25
+normal_module = 3.0e-3
+helix_angle_deg = {helix_angle_deg}
+{hand}
+face_width = {width}
+{extra_gear_keys}
+[[gear]]
+name = "wheel"
+teeth = 41
+normal_module = 3.0e-3
+helix_angle_deg = {helix_angle_deg}
+{other_hand}
+face_width = {width}
+{extra_gear_keys}
+[[mesh]]
+name = "mesh"
+gears = ["pinion", "wheel"]
+waveform = "flanks"
+{extra_mesh_keys}
+[[port]]
+name = "input"
+gear = "pinion"
+drive = "speed"
+speed_rpm = 100.0
+shaft_k = 1.0e5
+[[port]]
+name = "output"
+gear = "wheel"
+drive = "torque"
+torque = -400.0
+inertia = 0.1
+shaft_k = 1.0e5
+"#
+    )
+}
+
+fn model(text: &str) -> Model {
+    Model::from_toml(text, "test").unwrap()
+}
+
+fn contact_of(model: &Model) -> FlankContact {
+    let asm = Assembly::new(model).unwrap();
+    let mesh = &model.meshes[MeshId(0)];
+    let geometry = &asm.meshes[0].geometry;
+    let geartrain::model::Waveform::Flanks { slices, misalignment } = mesh.waveform else { panic!("a flanks mesh") };
+    let [a, b] = mesh.gears.map(|g| &model.gears[g]);
+    FlankContact::new(a, b, geometry, mean_mesh_stiffness(a, b, geometry), slices, misalignment).unwrap()
+}
+
+fn eps_alpha(model: &Model) -> f64 {
+    Assembly::new(model).unwrap().meshes[0].geometry.transverse_contact_ratio
+}
+
+/// Peak-to-peak of the loaded TE over one mesh cycle at a normal force.
+fn te_peak_to_peak(contact: &FlankContact, force: f64) -> f64 {
+    let te: Vec<f64> = (0..400).map(|i| contact.at(i as f64 / 400.0, force).approach).collect();
+    te.iter().cloned().fold(f64::MIN, f64::max) - te.iter().cloned().fold(f64::MAX, f64::min)
+}
+
+#[test]
+fn an_unmodified_spur_pair_steps_by_the_slice_stiffnesses_and_keeps_the_iso_mean() {
+    let model = model(&pair(0.0, 0.0, "", ""));
+    let contact = contact_of(&model);
+    let eps = eps_alpha(&model);
+    let force = 5000.0;
+    let b = contact.width();
+    // Double contact for phi in [0, eps - 1]: pairs at xi = phi and phi + 1; single beyond.
+    let phi = eps - 1.0;
+    let (before, after) = (contact.at(phi - 1e-9, force), contact.at(phi + 1e-9, force));
+    let x = phi / eps;
+    let (single, double) = (contact.pair_stiffness(x), contact.pair_stiffness(x) + contact.pair_stiffness(1.0));
+    let expected = force / b * (1.0 / single - 1.0 / double);
+    let step = after.approach - before.approach;
+    assert!((step / expected - 1.0).abs() < 1e-6, "TE step {step:e} m, F/b (1/c_single - 1/c_double) = {expected:e} m");
+    assert!((before.pairs_in_contact - 2.0).abs() < 1e-12 && (after.pairs_in_contact - 1.0).abs() < 1e-12);
+    // The mean stiffness over the cycle against ISO 6336-1 c_gamma_alpha b (k_mean omitted).
+    let [a, w] = [GearId(0), GearId(1)].map(|g| &model.gears[g]);
+    let iso = mean_mesh_stiffness(a, w, &Assembly::new(&model).unwrap().meshes[0].geometry);
+    let n = 4000;
+    let mean = (0..n).map(|i| contact.at((i as f64 + 0.5) / n as f64, force).stiffness).sum::<f64>() / n as f64;
+    assert!((mean / iso - 1.0).abs() < 0.02, "mean stiffness {mean:e} N/m, ISO {iso:e} N/m");
+    // And as the simulation sees it: the tables' mean at the load of a running mesh.
+    let sim = Simulation::new(&model).unwrap();
+    let tabulated = sim.assembly().meshes[0].excitation.mean_stiffness(sim.mesh_waveforms(0));
+    assert!((tabulated / iso - 1.0).abs() < 0.02, "tabulated mean stiffness {tabulated:e} N/m, ISO {iso:e} N/m");
+}
+
+/// K_Hbeta against ISO 6336-1 eq. 41-42 with c_gamma_beta the model's own stiffness per unit
+/// face width at the phase (a spur pair in single contact: the same at every slice).
+#[test]
+fn the_face_load_factor_follows_iso_6336_under_misalignment() {
+    for slices in [30, 100] {
+        for misalignment_um in [5.0, 10.0, 20.0, 40.0, 80.0] {
+            let model = model(&pair(0.0, 0.0, "", &format!("misalignment = {}\nslices = {slices}", misalignment_um * 1e-6)));
+            let contact = contact_of(&model);
+            let eps = eps_alpha(&model);
+            let phi = 0.5 * (eps - 1.0 + 1.0);
+            let force = 10000.0;
+            let c = contact.at(phi, 1e9).stiffness / contact.width();
+            let w = force / contact.width();
+            let f_beta_x = misalignment_um * 1e-6;
+            let ratio = f_beta_x * c / w;
+            let iso = if ratio <= 2.0 { 1.0 + ratio / 2.0 } else { (2.0 * ratio).sqrt() };
+            let model_factor = contact.at(phi, force).face_load_factor;
+            // Slices of the face width resolve the load's peak at the end to about half a slice.
+            let tolerance = if slices == 30 { 0.03 } else { 0.01 };
+            assert!(
+                (model_factor / iso - 1.0).abs() < tolerance,
+                "{slices} slices, F_betax {misalignment_um} um: K_Hbeta {model_factor:.4}, ISO 6336-1 {iso:.4}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_long_tip_relief_makes_the_loaded_te_flattest_at_its_design_load() {
+    let unmodified = model(&pair(0.0, 0.0, "", ""));
+    let plain = contact_of(&unmodified);
+    let eps = eps_alpha(&unmodified);
+    let asm = Assembly::new(&unmodified).unwrap();
+    let g = &asm.meshes[0].geometry;
+    let path = eps * 2.0 * std::f64::consts::PI * g.base_radius[0] / 25.0;
+    // Long relief: from the tip to the point of single contact, (eps - 1) base pitches.
+    let length = (eps - 1.0) / eps * path;
+    // The amount: the mesh deflection at the design load where single contact begins (Harris).
+    let design_force = 8000.0;
+    let amount = plain.at(eps - 1.0 + 1e-9, design_force).approach;
+    let relieved = model(&pair(0.0, 0.0, &format!("tip_relief = {amount}\ntip_relief_length = {length}"), ""));
+    let contact = contact_of(&relieved);
+    let forces: Vec<f64> = (1..=24).map(|i| design_force * i as f64 / 12.0).collect();
+    let te: Vec<f64> = forces.iter().map(|&f| te_peak_to_peak(&contact, f)).collect();
+    let best = (0..forces.len()).min_by(|&i, &j| te[i].total_cmp(&te[j])).unwrap();
+    assert!((forces[best] - design_force).abs() <= design_force / 12.0 + 1e-9, "flattest at {} N, designed for {design_force} N: {te:?}", forces[best]);
+    let plain_te = te_peak_to_peak(&plain, design_force);
+    assert!(te[best] < plain_te / 3.0, "at the design load TE p-p {:e} m against {plain_te:e} m unmodified", te[best]);
+}
+
+#[test]
+fn a_helical_pair_with_a_whole_overlap_ratio_has_no_ripple_and_the_contact_line_stiffness() {
+    for overlap in [1.0, 2.0] {
+        let model = model(&pair(20.0, overlap, "", ""));
+        let contact = contact_of(&model);
+        let force = 20000.0;
+        let states: Vec<_> = (0..256).map(|i| contact.at(i as f64 / 256.0, force)).collect();
+        let (lo, hi) = states.iter().fold((f64::MAX, f64::MIN), |(lo, hi), s| (lo.min(s.approach), hi.max(s.approach)));
+        assert!((hi - lo) < 1e-9 * hi, "eps_beta {overlap}: loaded TE p-p {:e} of {hi:e} m", hi - lo);
+        // The contact-line waveform at the same mean: a constant stiffness for a whole eps_beta.
+        let mut lines = model.clone();
+        lines.meshes[MeshId(0)].waveform = geartrain::model::Waveform::ContactLines;
+        let mean = states[0].stiffness;
+        lines.meshes[MeshId(0)].k_mean = Some(mean);
+        let sim = Simulation::new(&lines).unwrap();
+        let e = &sim.assembly().meshes[0].excitation;
+        for (i, s) in states.iter().enumerate() {
+            let k_lines = e.at(sim.mesh_waveforms(0), i as f64 / 256.0).0;
+            assert!((s.stiffness / k_lines - 1.0).abs() < 1e-9, "eps_beta {overlap}, phase {i}/256: {:e} against {k_lines:e} N/m", s.stiffness);
+        }
+    }
+}
+
+#[test]
+/// Under 20 um of misalignment the contact is partial below about 10 kN: a crowning up to a fifth
+/// of the misalignment moves the load toward the middle of the face, and narrows the light-load
+/// contact, whose stiffness then varies more between single and double contact.
+fn lead_crowning_eases_the_face_load_under_misalignment_and_raises_the_light_load_te() {
+    let misalignment = 20e-6;
+    let mut factors = Vec::new();
+    let mut light_te = Vec::new();
+    for crowning_um in [0.0, 1.0, 2.0, 3.0, 4.0] {
+        let model = model(&pair(0.0, 0.0, &format!("lead_crowning = {}", crowning_um * 1e-6), &format!("misalignment = {misalignment}")));
+        let contact = contact_of(&model);
+        let eps = eps_alpha(&model);
+        factors.push(contact.at(0.5 * eps, 10000.0).face_load_factor);
+        light_te.push(te_peak_to_peak(&contact, 5000.0));
+    }
+    assert!(factors.windows(2).all(|w| w[1] < w[0]), "K_Hbeta with C_beta 0, 1, .. 4 um: {factors:?}");
+    assert!(light_te.windows(2).all(|w| w[1] > w[0]), "TE p-p at 5000 N (partial contact) with C_beta 0, 1, .. 4 um: {light_te:?}");
+}
+
+#[test]
+fn modifications_beyond_the_teeth_are_refused_with_the_unit() {
+    for (keys, expected) in [
+        ("tip_relief = 20.0\ntip_relief_length = 2e-3", "um given as m? 2e-5 m"),
+        ("tip_relief = 0.02\ntip_relief_length = 2e-3", "mm given as m? 2e-5 m"),
+        ("tip_relief = 20e-6", "needs tip_relief_length > 0"),
+        ("tip_relief = 20e-6\ntip_relief_length = 4.0", "mm given as m? 4e-3 m"),
+        ("end_relief = 5e-6\nend_relief_length = 0.02", "exceeds half the face width"),
+    ] {
+        let error = Simulation::new(&model(&pair(0.0, 0.0, keys, ""))).unwrap_err().to_string();
+        assert!(error.contains(expected) && error.contains("gear 'pinion'"), "{keys}: {error}");
+    }
+    let error = Model::from_toml(&pair(0.0, 0.0, "", "misalignment = 1e-5").replace("waveform = \"flanks\"", ""), "test").unwrap_err().to_string();
+    assert!(error.contains("apply to waveform = \"flanks\" only"), "{error}");
+}
+
+/// A running flanks mesh at low speed is quasi-static: its DTE follows the loaded TE that the
+/// contact gives at the force it carries, and its face load factor the contact's, away from the
+/// jumps between single and double contact (which the tables' 64 phases smear over a cell).
+#[test]
+fn a_slow_flanks_mesh_runs_on_its_loaded_contact() {
+    let model = model(&pair(0.0, 0.0, "lead_crowning = 3e-6", "misalignment = 10e-6"));
+    let contact = contact_of(&model);
+    let eps = eps_alpha(&model);
+    let mut sim = Simulation::new(&model).unwrap();
+    sim.initialize(0.0).unwrap();
+    let mesh_period = 60.0 / (100.0 * 25.0);
+    sim.step(20.0 * mesh_period).unwrap();
+    let (mut checked, mut worst_te, mut worst_factor) = (0, 0.0_f64, 0.0_f64);
+    for _ in 0..200 {
+        sim.step(mesh_period / 37.0).unwrap();
+        let state = sim.mesh(0);
+        let phase = state.phase - state.phase.floor();
+        let near_jump = [0.0, eps - 1.0, 1.0].iter().any(|&j| (phase - j).abs() < 2.0 / 64.0);
+        if near_jump {
+            continue;
+        }
+        let expected = contact.at(phase, state.force);
+        worst_te = worst_te.max((state.dte / expected.approach - 1.0).abs());
+        let (factor, pairs) = sim.flank_indicators(0).unwrap();
+        worst_factor = worst_factor.max((factor / expected.face_load_factor - 1.0).abs());
+        assert!((pairs - expected.pairs_in_contact).abs() < 0.15, "phase {phase}: {pairs} pairs, the contact {}", expected.pairs_in_contact);
+        checked += 1;
+    }
+    assert!(checked > 100);
+    assert!(worst_te < 0.01, "DTE off the loaded TE by {:.3} %", 100.0 * worst_te);
+    assert!(worst_factor < 0.02, "K_Hbeta off the contact's by {:.3} %", 100.0 * worst_factor);
+}
+
+/// The amplitude of x (sampled at t) at frequency f, from one DFT term.
+fn amplitude(x: &[f64], t: &[f64], f: f64) -> f64 {
+    let (mut re, mut im) = (0.0, 0.0);
+    for (xi, ti) in x.iter().zip(t) {
+        let (s, c) = (2.0 * std::f64::consts::PI * f * ti).sin_cos();
+        re += xi * c;
+        im += xi * s;
+    }
+    2.0 * (re * re + im * im).sqrt() / x.len() as f64
+}
+
+/// Run-out e of the pinion at constant speed: the contact moves by e sin(theta_p) along the line
+/// of action, a phase modulation of the mesh's TE by 2 pi e / p_bt radians per mesh order, whose
+/// first sidebands f_mesh +- f_pinion have J1(beta) / J0(beta) = beta / 2 (1 - beta^2 / 8 ...) of
+/// the carrier: pi e / p_bt for small beta. The wheel is true: nothing at f_mesh +- f_wheel.
+#[test]
+fn pinion_run_out_gives_the_mesh_order_sidebands_of_its_eccentricity() {
+    let runout = 20e-6;
+    let text = pair(20.0, 1.3, "", "").replacen("face_width", &format!("runout = {runout}\nface_width"), 1);
+    let model = model(&text);
+    let asm = Assembly::new(&model).unwrap();
+    let g = &asm.meshes[0].geometry;
+    let p_bt = 2.0 * std::f64::consts::PI * g.base_radius[0] / 25.0;
+    let beta = 2.0 * std::f64::consts::PI * runout / p_bt;
+    let mut sim = Simulation::new(&model).unwrap();
+    sim.initialize(0.0).unwrap();
+    // The hunting period: 41 pinion turns, 25 wheel turns, 1025 mesh cycles.
+    let f_pinion = 100.0 / 60.0;
+    let (f_mesh, f_wheel) = (25.0 * f_pinion, 25.0 * f_pinion / 41.0);
+    let period = 41.0 / f_pinion;
+    let samples = 1025 * 8;
+    sim.step(2.0 / f_pinion).unwrap();
+    let (mut t, mut dte) = (Vec::new(), Vec::new());
+    for i in 0..samples {
+        sim.step(period / samples as f64).unwrap();
+        t.push(i as f64 * period / samples as f64);
+        dte.push(sim.mesh(0).dte);
+    }
+    let carrier = amplitude(&dte, &t, f_mesh);
+    let sidebands = [amplitude(&dte, &t, f_mesh - f_pinion), amplitude(&dte, &t, f_mesh + f_pinion)];
+    let wheel_sidebands = [amplitude(&dte, &t, f_mesh - f_wheel), amplitude(&dte, &t, f_mesh + f_wheel)];
+    let expected = (beta / 2.0) * (1.0 - beta * beta / 8.0) / (1.0 - beta * beta / 4.0);
+    for s in sidebands {
+        assert!((s / carrier / expected - 1.0).abs() < 0.05, "sideband {s:e} over carrier {carrier:e}: {:.5}, expected {expected:.5}", s / carrier);
+    }
+    for s in wheel_sidebands {
+        assert!(s < 1e-3 * carrier, "f_mesh +- f_wheel: {s:e} of carrier {carrier:e}");
+    }
+}
+
+/// Pitch deviations: in single contact the TE gains the place of the pair's teeth, F_i of the
+/// pinion's tooth plus F_j of the wheel's; in double contact the two pairs' places weighed by
+/// their shares of the stiffness, c(x) / (c(x) + c(x + 1 / eps_alpha)).
+#[test]
+fn pitch_deviations_follow_the_teeth_in_contact() {
+    let pinion_errors: Vec<f64> = (0..25).map(|i| if i == 3 { 6e-6 } else { 0.0 }).collect();
+    let text = pair(0.0, 0.0, "", "").replacen("face_width", &format!("pitch_errors = {pinion_errors:?}\nface_width"), 1);
+    let text = text.replacen("face_width = 0.03\n\n[[mesh]]", "cumulative_pitch = 4e-6\ncumulative_pitch_phase_deg = 30.0\nface_width = 0.03\n\n[[mesh]]", 1);
+    let with_errors = model(&text);
+    let without = model(&pair(0.0, 0.0, "", ""));
+    let contact = contact_of(&without);
+    let eps = eps_alpha(&without);
+    // The places: the pinion's single deviation at tooth 3 less the mean, summed; the wheel's sine.
+    let mean = 6e-6 / 25.0;
+    let pinion_place = |i: i64| {
+        let i = i.rem_euclid(25);
+        (0..=i).map(|j| if j == 3 { 6e-6 - mean } else { -mean }).sum::<f64>()
+    };
+    let wheel_place = |j: i64| 4e-6 * (2.0 * std::f64::consts::PI * j.rem_euclid(41) as f64 / 41.0 + 30f64.to_radians()).sin();
+    let place = |n: i64| pinion_place(n) + wheel_place(n);
+    let [sim, plain] = [&with_errors, &without].map(|m| {
+        let mut s = Simulation::new(m).unwrap();
+        s.initialize(0.0).unwrap();
+        s
+    });
+    let (e_with, e_plain) = (&sim.assembly().meshes[0].excitation, &plain.assembly().meshes[0].excitation);
+    for cycle in [0_i64, 2, 3, 4, 17, 30, 77] {
+        for x in [0.05, 0.2, 0.35, 0.5, 0.7, 0.9] {
+            let phi = cycle as f64 + x;
+            let te = e_with.at(sim.mesh_waveforms(0), phi).1 - e_plain.at(plain.mesh_waveforms(0), phi).1;
+            // Pair k at xi = x + k entered k cycles ago: k = 0 (the teeth of this cycle) always,
+            // k = 1 (the previous teeth) while x + 1 <= eps_alpha.
+            let expected = if x <= eps - 1.0 {
+                let (c0, c1) = (contact.pair_stiffness(x / eps), contact.pair_stiffness((x + 1.0) / eps));
+                (c0 * place(cycle) + c1 * place(cycle - 1)) / (c0 + c1)
+            } else {
+                place(cycle)
+            };
+            // The shares are tabulated on 64 phases: exact in single contact, to a cell in double.
+            let tolerance = if x <= eps - 1.0 { 2e-2 * 6e-6 } else { 1e-12 };
+            assert!((te - expected).abs() < tolerance, "cycle {cycle}, x {x}: pitch TE {te:e} m, expected {expected:e} m");
+        }
+    }
+}
