@@ -169,6 +169,8 @@ fn a_helical_pair_with_a_whole_overlap_ratio_has_no_ripple_and_the_contact_line_
         let states: Vec<_> = (0..256).map(|i| contact.at(i as f64 / 256.0, force)).collect();
         let (lo, hi) = states.iter().fold((f64::MAX, f64::MIN), |(lo, hi), s| (lo.min(s.approach), hi.max(s.approach)));
         assert!((hi - lo) < 1e-9 * hi, "eps_beta {overlap}: loaded TE p-p {:e} of {hi:e} m", hi - lo);
+        // Aligned and unmodified: every slice carries its share, K_Hbeta = 1.
+        assert!(states.iter().all(|s| (s.face_load_factor - 1.0).abs() < 1e-9), "eps_beta {overlap}: K_Hbeta off 1");
         // The contact-line waveform at the same mean: a constant stiffness for a whole eps_beta.
         let mut lines = model.clone();
         lines.meshes[MeshId(0)].waveform = geartrain::model::Waveform::ContactLines;
@@ -343,5 +345,42 @@ fn pitch_deviations_follow_the_teeth_in_contact() {
             let tolerance = if x <= eps - 1.0 { 2e-2 * 6e-6 } else { 1e-12 };
             assert!((te - expected).abs() < tolerance, "cycle {cycle}, x {x}: pitch TE {te:e} m, expected {expected:e} m");
         }
+    }
+}
+
+/// [Nilsson 2013] sec. 4.1: without its micro-geometry the second contact's TE p-p is larger
+/// across the motor's torque curve. EvReducer's second contact with the flanks waveform, bare and
+/// with a 5 um tip relief over 3 mm of the path on both gears, at motor torques along the curve
+/// of its Fig. 3.9 (165.5 N m at low speed, 158 N m at 6000 rpm, 102.5 N m at 9000 rpm, less
+/// beyond), times the first ratio 51/19.
+#[test]
+fn evreducer_second_contact_has_the_larger_te_without_modifications() {
+    // TE p-p, um.
+    let peak_to_peak = |tip_relief: f64| -> Vec<f64> {
+        let mut t = geartrain::train::preset("EvReducer").unwrap();
+        let m = t.meshes.iter_mut().find(|m| m.name == "second_contact").unwrap();
+        m.waveform = geartrain::train::Waveform::Flanks;
+        m.k_mean = None;
+        m.stiffness_cos.clear();
+        m.ste_cos.clear();
+        for g in t.gears.iter_mut().filter(|g| g.name == "pinion2" || g.name == "ring") {
+            g.tip_relief = tip_relief;
+            g.tip_relief_length = if tip_relief > 0.0 { 3e-3 } else { 0.0 };
+        }
+        let model = common::model(&t).unwrap();
+        let asm = Assembly::new(&model).unwrap();
+        let index = model.meshes.values().position(|m| m.name == "second_contact").unwrap();
+        let mesh = &model.meshes[MeshId(index)];
+        let g = &asm.meshes[index].geometry;
+        let [a, b] = mesh.gears.map(|x| &model.gears[x]);
+        let contact = FlankContact::new(a, b, g, mean_mesh_stiffness(a, b, g), 30, 0.0).unwrap();
+        [165.5, 158.0, 130.0, 102.5, 80.0, 60.0]
+            .iter()
+            .map(|motor_torque| 1e6 * te_peak_to_peak(&contact, motor_torque * 51.0 / 19.0 / (g.base_radius[0] * g.base_helix_angle.cos())))
+            .collect()
+    };
+    let (bare, modified) = (peak_to_peak(0.0), peak_to_peak(5e-6));
+    for (b, m) in bare.iter().zip(&modified) {
+        assert!(b > m, "TE p-p bare {bare:.3?} um, modified {modified:.3?} um");
     }
 }

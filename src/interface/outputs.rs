@@ -88,8 +88,9 @@ static MESH: [OutputRow; 8] = [
 static FLANK_MESH: [OutputRow; 2] = [
     row!(
         "face_load_factor",
-        |_, _| "face load factor K_Hbeta now: the largest load per unit face width over the mean F / b (ISO 6336-1), from the loaded contact of the flanks"
-            .into(),
+        |_, _| {
+            "face load factor K_Hbeta now, from the loaded contact of the flanks: the largest load of a slice of the face width over its share of the mesh force by stiffness (ISO 6336-1's largest over mean load per unit face width where the stiffness is uniform across the face)".into()
+        },
         Unit::One,
         None,
         |s, m| s.flank_indicators(m).map_or(f64::NAN, |i| i.0)

@@ -20,6 +20,8 @@
 //! separations along the tooth normal (cos beta_b times the transverse modification).
 
 use super::geometry::MeshGeometry;
+use super::mesh::MeshKind;
+use super::plausibility::{contact_stress_per_root_force, CONTACT_STRESS_WARNED};
 use super::tooth_errors::MeshToothErrors;
 use crate::model::{FlankModifications, Gear};
 use crate::train::table::MeshTable;
@@ -70,7 +72,8 @@ pub struct LoadedContact {
     pub approach: f64,
     /// dF / d(approach) of the touching points, N/m.
     pub stiffness: f64,
-    /// K_Hbeta: the largest load per unit face width over the mean, F / b.
+    /// K_Hbeta: the largest load of a slice over its share of the force by its stiffness (the
+    /// largest load per unit face width over the mean F / b where the stiffness is uniform).
     pub face_load_factor: f64,
     /// The loaded contact ratio: the touching contact-line width over the face width (the
     /// number of tooth pairs in contact of a spur pair).
@@ -261,7 +264,8 @@ impl FlankContact {
     }
 
     /// The loaded contact of `points` sorted by ascending gap under the normal force `force` >= 0.
-    pub fn solve(&self, sorted: &[ContactPoint], force: f64, slice_loads: &mut Vec<f64>) -> LoadedContact {
+    /// `slices` holds per slice its load and its stiffness (a buffer).
+    pub fn solve(&self, sorted: &[ContactPoint], force: f64, slices: &mut Vec<(f64, f64)>) -> LoadedContact {
         let (mut stiffness, mut weighted_gaps, mut approach) = (0.0, 0.0, sorted[0].gap);
         let mut touching = 0;
         for (i, p) in sorted.iter().enumerate() {
@@ -273,16 +277,23 @@ impl FlankContact {
                 break;
             }
         }
-        slice_loads.clear();
-        slice_loads.resize(self.slices, 0.0);
-        let mut width = 0.0;
-        for p in &sorted[..touching] {
-            slice_loads[p.slice] += p.stiffness * (approach - p.gap);
-            width += p.width;
+        slices.clear();
+        slices.resize(self.slices, (0.0, 0.0));
+        let (mut width, mut total_stiffness) = (0.0, 0.0);
+        for (i, p) in sorted.iter().enumerate() {
+            if i < touching {
+                slices[p.slice].0 += p.stiffness * (approach - p.gap);
+                width += p.width;
+            }
+            slices[p.slice].1 += p.stiffness;
+            total_stiffness += p.stiffness;
         }
-        let slice_width = self.width / self.slices as f64;
-        let largest = slice_loads.iter().fold(0.0_f64, |a, &f| a.max(f)) / slice_width;
-        let face_load_factor = if force > 0.0 { largest / (force / self.width) } else { 1.0 };
+        // K_Hbeta: a slice's load over its share of the force by its stiffness, F k_j / sum k. With
+        // the stiffness uniform across the face (a spur pair) that is the load per unit face width
+        // over the mean, ISO 6336-1's definition; a helical pair's instantaneous contact lines,
+        // whose stiffness differs between slices, then count 1.
+        let face_load_factor =
+            if force > 0.0 { slices.iter().filter(|s| s.1 > 0.0).map(|&(load, k)| load / (force * k / total_stiffness)).fold(0.0, f64::max) } else { 1.0 };
         LoadedContact { approach, stiffness, face_load_factor, pairs_in_contact: width / self.width, touching }
     }
 
@@ -357,4 +368,14 @@ impl FlankContact {
             tooth_errors: self.tooth_errors.clone(),
         }
     }
+}
+
+/// The contact of a mesh's driving gear `a` and driven gear `b` solved onto its grid, up to the
+/// normal force at which ISO 6336-2's nominal contact stress reaches the warned one (the static
+/// start warns beyond): what a running flanks mesh interpolates.
+pub fn mesh_tables([a, b]: [&Gear; 2], kind: &MeshKind, geometry: &MeshGeometry, k_mean: f64, slices: u32, misalignment: f64) -> Result<FlankTables, String> {
+    let contact = FlankContact::new(a, b, geometry, k_mean, slices, misalignment)?;
+    let per_root_force = contact_stress_per_root_force([a, b], kind, geometry).ok_or("waveform = \"flanks\" needs a cylindrical mesh")?;
+    let max_force = (CONTACT_STRESS_WARNED / per_root_force).powi(2);
+    Ok(contact.tables(max_force, geometry.base_radius[0] * geometry.base_helix_angle.cos()))
 }

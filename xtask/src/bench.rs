@@ -25,6 +25,9 @@ use std::time::Instant;
 /// The DTE of every mesh after each 1 ms, m.
 type DteSeries = Vec<Vec<f64>>;
 
+/// What `run` measures: the DTE, the wall time, the accepted and the rejected steps.
+type Run = (DteSeries, f64, u64, u64);
+
 struct Sizes {
     duration: f64,
     /// Turns of native, C ABI and fmpy runs per preset.
@@ -40,7 +43,7 @@ fn preset(name: &str) -> Model {
 
 /// Runs a train for `duration` at 1 ms communication steps; the DTE of every mesh after each
 /// step, the wall time and the accepted and rejected internal steps.
-fn run(model: &Model, duration: f64) -> (DteSeries, f64, u64, u64) {
+fn run(model: &Model, duration: f64) -> Run {
     let mut sim = Simulation::new(model).expect("presets are valid");
     sim.initialize(0.0).expect("presets initialise");
     let steps = (duration / 1e-3).round() as usize;
@@ -297,7 +300,7 @@ pub fn bench(args: &[String]) -> Result<(), String> {
         let train = preset(name);
         // The native run, the C ABI run and fmpy take turns, and each keeps its fastest round:
         // the machine is shared, and noise only ever adds time, to whichever ran then.
-        let mut native: Option<(DteSeries, f64, u64, u64)> = None;
+        let mut native: Option<Run> = None;
         let (mut c_abi, mut fmpy, mut fmpy_whole) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
         for _ in 0..sizes.rounds {
             // Three native runs back to back: the first after a Python process often starts cold.
@@ -380,6 +383,7 @@ pub fn bench(args: &[String]) -> Result<(), String> {
             dte_error(&dte, &reference)
         );
     }
+    flank_meshes(sizes.rounds, sizes.duration);
     let wall = sweep(sizes.sweep_points, sizes.sweep_duration);
     println!(
         "\n[Nilsson 2013] sweep: EvReducer at {} speeds, 100-12000 rpm on the motor curve, {} s each, 2 threads: {wall:.2} s wall ([Nilsson 2013]'s FE approach: 4,900 s per point)",
@@ -400,6 +404,85 @@ pub fn bench(args: &[String]) -> Result<(), String> {
     }
     memory(sizes.instances);
     Ok(())
+}
+
+/// GearPair's mesh with the flanks waveform: 5 um tip relief over 2 mm and 3 um lead crowning
+/// on both gears, 8 um misalignment.
+fn flank_gear_pair() -> Model {
+    let mut train = geartrain::train::preset("GearPair").expect("a preset");
+    for g in &mut train.gears {
+        (g.tip_relief, g.tip_relief_length, g.lead_crowning) = (5e-6, 2e-3, 3e-6);
+    }
+    let m = &mut train.meshes[0];
+    (m.waveform, m.k_mean, m.misalignment) = (geartrain::train::Waveform::Flanks, None, 8e-6);
+    m.stiffness_cos.clear();
+    m.ste_cos.clear();
+    Model::from_train(&train, "GearPair with flanks", None).expect("a valid train")
+}
+
+/// The flanks waveform: the time to solve a mesh's contact onto its grid (30 slices, 64 phases,
+/// 16 forces; best of 20), and the step cost of a running flanks mesh against a table mesh that
+/// holds the same tables, side by side (best of `rounds`); AutomaticD4 with all its meshes on
+/// their flanks beside its contact-line meshes.
+fn flank_meshes(rounds: usize, duration: f64) {
+    use geartrain::model::{MeshId, Waveform};
+    use geartrain::physics::flank_contact::mesh_tables;
+    // The mesh damping takes its stiffness from a flanks mesh's middle block but from a table's
+    // first: without it the two run the same equations.
+    let mut flanks = flank_gear_pair();
+    flanks.meshes[MeshId(0)].damping_ratio = 0.0;
+    let asm = geartrain::physics::assembly::Assembly::new(&flanks).expect("valid");
+    let (mesh, element) = (&flanks.meshes[MeshId(0)], &asm.meshes[0]);
+    let Waveform::Flanks { slices, misalignment } = mesh.waveform else { unreachable!("a flanks mesh") };
+    let gears = mesh.gears.map(|g| &flanks.gears[g]);
+    let k_mean = geartrain::physics::stiffness::mean_mesh_stiffness(gears[0], gears[1], &element.geometry);
+    let solve = || mesh_tables(gears, &element.kind, &element.geometry, k_mean, slices, misalignment).expect("valid");
+    let solve_wall = (0..20)
+        .map(|_| {
+            let start = Instant::now();
+            std::hint::black_box(solve());
+            start.elapsed().as_secs_f64()
+        })
+        .fold(f64::INFINITY, f64::min);
+    let mut table = flanks.clone();
+    table.meshes[MeshId(0)].waveform = Waveform::Table { table: std::sync::Arc::new(solve().table), te: geartrain::train::TableTe::Unloaded };
+    let (mut flank_run, mut table_run): (Option<Run>, Option<Run>) = (None, None);
+    for _ in 0..rounds {
+        for (model, best) in [(&flanks, &mut flank_run), (&table, &mut table_run)] {
+            let r = run(model, duration);
+            if best.as_ref().is_none_or(|b| r.1 < b.1) {
+                *best = Some(r);
+            }
+        }
+    }
+    let ((fd, fw, fs, _), (td, tw, ts, _)) = (flank_run.expect("a round"), table_run.expect("a round"));
+    println!(
+        "\nflanks waveform: GearPair's mesh on its flanks ({slices} slices, 64 phases, 16 forces) solves in {:.2} ms; running (mesh damping off), {:.2}x real time ({fs} steps) against {:.2}x ({ts} steps) for a table mesh of the same tables (their static starts differ a little): flanks/table wall {:.3}, per step {:.3}, DTE difference {:.1e} of the p-p",
+        1e3 * solve_wall,
+        duration / fw,
+        duration / tw,
+        fw / tw,
+        (fw / fs as f64) / (tw / ts as f64),
+        dte_error(&fd, &td) / 100.0
+    );
+    let text = geartrain::train::preset_text("AutomaticD4").expect("a preset");
+    let on_flanks = Model::from_toml(&text.replace("waveform = \"contact_lines\"", "waveform = \"flanks\""), "AutomaticD4 on its flanks").expect("valid");
+    let start = Instant::now();
+    Simulation::new(&on_flanks).expect("valid");
+    let build = start.elapsed().as_secs_f64();
+    let lines = preset("AutomaticD4");
+    let (mut flank_wall, mut line_wall) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..rounds {
+        flank_wall = flank_wall.min(run(&on_flanks, duration).1);
+        line_wall = line_wall.min(run(&lines, duration).1);
+    }
+    println!(
+        "  AutomaticD4 with its {} meshes on their flanks: assembled in {:.1} ms, {:.2}x real time against {:.2}x on contact lines",
+        on_flanks.meshes.len(),
+        1e3 * build,
+        duration / flank_wall,
+        duration / line_wall
+    );
 }
 
 /// Resident-size growth per live object of `count` made by `make`, KiB.

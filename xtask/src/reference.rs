@@ -391,7 +391,10 @@ after a parameter changed, on 64 phases of the mesh cycle and 16 normal forces u
 nominal contact stress reaches 2500 MPa (uniform steps in contact stress), and runs on these
 tables as on a table with a torque column: the stiffness and the static TE of the load the mesh
 carries, linearised about it. A reversed load takes the lightest block. `<mesh>.face_load_factor`
-(K_Hbeta) and `<mesh>.pairs_in_contact` (the loaded contact ratio) report the contact now. The
+(K_Hbeta: the largest load of a slice over its share of the mesh force by stiffness, which is
+ISO 6336-1's largest over mean load per unit face width where the stiffness is uniform across
+the face, and 1 for aligned unmodified flanks of any helix) and `<mesh>.pairs_in_contact` (the
+loaded contact-line width over the face width) report the contact now. The
 natural frequencies take the stiffness of the middle block (a nominal contact stress of 1250 MPa).
 
 ";

@@ -4,10 +4,9 @@
 
 use super::Builder;
 use crate::error::{Error, Result};
-use crate::model::{GearId, MeshId};
-use crate::model::{Mesh, Waveform};
+use crate::model::{GearId, MeshId, Waveform};
 use crate::physics::excitation::MeshExcitation;
-use crate::physics::flank_contact::{FlankContact, FlankTables};
+use crate::physics::flank_contact;
 use crate::physics::geometry::MeshGeometry;
 use crate::physics::mesh::{MeshKind, NormalFrame};
 use crate::physics::plausibility;
@@ -131,7 +130,10 @@ impl Builder<'_> {
             // cos^2(beta_b) for a cylindrical pair, so that damping_ratio is its mode's damping ratio.
             let m_eq = 1.0 / (v[0].1.powi(2) / self.member_inertia[a.0] + v[1].1.powi(2) / self.member_inertia[b.0]);
             let flanks = match m.waveform {
-                Waveform::Flanks { slices, misalignment } => Some(self.flank_tables(m, &basis, slices, misalignment)?),
+                Waveform::Flanks { slices, misalignment } => Some(
+                    flank_contact::mesh_tables(m.gears.map(|g| &self.model.gears[g]), &basis.kind, geom, basis.k_mean, slices, misalignment)
+                        .map_err(|e| Error::invalid(format!("mesh '{}'", m.name), e))?,
+                ),
                 _ => None,
             };
             let excitation = MeshExcitation::new(m, geom, basis.k_mean, flanks);
@@ -159,18 +161,6 @@ impl Builder<'_> {
             });
         }
         Ok(warnings)
-    }
-
-    /// A flanks mesh's loaded contact on its grid, up to the normal force at which ISO 6336-2's
-    /// nominal contact stress reaches the warned one (the static start warns beyond).
-    fn flank_tables(&self, m: &Mesh, basis: &MeshBasis, slices: u32, misalignment: f64) -> Result<FlankTables> {
-        let [a, b] = m.gears.map(|g| &self.model.gears[g]);
-        let entry = || format!("mesh '{}'", m.name);
-        let contact = FlankContact::new(a, b, &basis.geometry, basis.k_mean, slices, misalignment).map_err(|e| Error::invalid(entry(), e))?;
-        let per_root_force = plausibility::contact_stress_per_root_force([a, b], &basis.kind, &basis.geometry)
-            .ok_or_else(|| Error::invalid(entry(), "waveform = \"flanks\" needs a cylindrical mesh"))?;
-        let max_force = (plausibility::CONTACT_STRESS_WARNED / per_root_force).powi(2);
-        Ok(contact.tables(max_force, basis.geometry.base_radius[0] * basis.geometry.base_helix_angle.cos()))
     }
 
     /// v of delta = cos(beta_b) s_a (r_b,a phi_a + f r_b,b phi_b) + n . (x_a - x_b) in physical
