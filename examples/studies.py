@@ -948,9 +948,23 @@ def _dynamic_te_task(fmu, point):
     return dynamic_te(fmu, values, mesh)
 
 
-def excitation_sources(fmu_file, target):
+# How the coupling study changes an excitation source ([Su et al. 2019] Table 2 changes a helix
+# slope deviation f_Hbeta by 1 um): the parameter it sets, and on what.
+SOURCE_CHANGES = {
+    "helix_slope": "the helix slope deviation f_Hbeta of the source's driving gears (every planet of a set): flank meshes",
+    "path_error": "a path error te_amplitude at mesh frequency on every mesh of the source",
+}
+
+
+def has_flank_meshes(fmu_file):
+    return any(n.endswith(".helix_slope") for n in variables(fmu_file))
+
+
+def excitation_sources(fmu_file, target, change="path_error"):
     """The excitation sources other than `target` in the sense of [Su et al. 2019]: each parallel
-    mesh, and each planetary set with all its sun and ring meshes, as {source: [mesh, ...]}.
+    mesh, and each planetary set with all its sun and ring meshes. For change "path_error",
+    {source: [mesh, ...]}; for "helix_slope", {source: [gear, ...]}: the driving gear of a
+    mesh, the planets of a set, the gears whose f_Hbeta the change sets (flank meshes only).
     Raises StudyError when `target` is no mesh of the FMU or there is no other source."""
     fmu = pathlib.Path(fmu_file).name
     names = [n[: -len(".te_amplitude")] for n in variables(fmu_file) if n.endswith(".te_amplitude")]
@@ -962,18 +976,52 @@ def excitation_sources(fmu_file, target):
     for m in names:
         if m != target:
             sources.setdefault(m.split(".")[0], []).append(m)
-    return sources
+    if change == "path_error":
+        return sources
+    if not has_flank_meshes(fmu_file):
+        raise StudyError(f"changing the helix slope needs meshes with waveform = \"flanks\"; {fmu} has none (--flanks studies its flank variant, --change path_error adds a path error instead)")
+    driving = {m["name"]: m["gears"][0] for m in train_description(fmu_file).get("mesh", [])}
+
+    def gears_of(mesh):
+        # A planet mesh "<set>.sun_planet[n]" or "<set>.ring_planet[n]": the planet "<set>.planet[n]".
+        head, _, tail = mesh.partition(".")
+        return driving[mesh] if not tail else f"{head}.planet[{tail.split('[')[1]}"
+
+    gears = {s: list(dict.fromkeys(gears_of(m) for m in ms)) for s, ms in sources.items()}
+    return {s: [g for g in gs if f"{g}.helix_slope" in variables(fmu_file)] for s, gs in gears.items()}
 
 
-def coupling_degrees(fmu_file, target, sources, change=1e-6, base=None, client=None, progress=True):
+def flank_variant(fmu_file, folder):
+    """The FMU's train with its contact-line and rectangular meshes on their flanks instead,
+    packaged by `cargo xtask fmu` into `folder` as <name>Flanks.fmu (tables and all beside it)."""
+    import re
+    import subprocess
+
+    resources = pathlib.Path(extract(fmu_file)) / "resources"
+    text, count = re.subn(r'waveform\s*=\s*"(contact_lines|rectangular)"', 'waveform = "flanks"', (resources / "train.toml").read_text())
+    if count == 0:
+        raise StudyError(f"{pathlib.Path(fmu_file).name} has no mesh with waveform = \"contact_lines\" or \"rectangular\" to put on its flanks")
+    text = re.sub(r"(?m)^double_pair_ratio\s*=.*$", "", text)
+    name = train_name(fmu_file) + "Flanks"
+    text = re.sub(r'(?m)^name\s*=\s*"[^"]*"', f'name = "{name}"', text, count=1)
+    config = resources / f"{name}.toml"
+    config.write_text(text)
+    folder = pathlib.Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    subprocess.run(["cargo", "xtask", "fmu", "--config", str(config), "--out", str(folder)], cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+    return str(folder / f"{name}.fmu")
+
+
+def coupling_degrees(fmu_file, target, sources, change=1e-6, base=None, client=None, progress=True, parameter="te_amplitude"):
     """[Su et al. 2019] eq. 18: delta = (TE_dyn2 - TE_dyn1) / TE_dyn2 x 100 %, TE_dyn1 the dynamic TE
-    (peak-to-peak) of `target` as it is and TE_dyn2 with one excitation source changed: here a
-    path error of `change` (m) at mesh frequency added to every mesh of that source (they
-    change a helix slope deviation by 1 um). `sources` maps a source to its meshes. Returns
-    TE_dyn1 and {source: (TE_dyn2, delta in %)}."""
+    (peak-to-peak) of `target` as it is and TE_dyn2 with one excitation source changed: the
+    `parameter` of everything the source lists set to `change` (m): "te_amplitude", a path error
+    at mesh frequency on its meshes, or "helix_slope", the f_Hbeta of its gears (flank meshes;
+    the paper changes it by 1 um). `sources` maps a source to its meshes or gears
+    (`excitation_sources`). Returns TE_dyn1 and {source: (TE_dyn2, delta in %)}."""
     base = dict(base or {})
     names = list(sources)
-    runs = [(base, target)] + [({**base, **{f"{m}.te_amplitude": change for m in sources[s]}}, target) for s in names]
+    runs = [(base, target)] + [({**base, **{f"{m}.{parameter}": change for m in sources[s]}}, target) for s in names]
     te = run_points(fmu_file, _dynamic_te_task, runs, client, progress, "coupling")
     return te[0], {s: (t, (t - te[0]) / t * 100) for s, t in zip(names, te[1:])}
 
@@ -1152,15 +1200,20 @@ Writes, in --out:
     p.add_argument("--stiffnesses", type=positive_list, metavar="K1,K2,...", help="torsional stiffnesses, N m/rad (default: the preset's, or 0.1-10 times the shafts' start values)")
 
     p = command("coupling", "AutomaticD4", "coupling degree of each excitation source with one mesh", """\
-The peak-to-peak dynamic TE of the target mesh over 0.02-0.04 s as it is (TE_dyn1) and with a
-1 um path error at mesh frequency added to one excitation source at a time (TE_dyn2): each
-other mesh of a gear pair, each planetary set with all its meshes. The coupling degree
-(TE_dyn2 - TE_dyn1) / TE_dyn2 x 100 % ([Su et al. 2019] eq. 18, Tables 3 and 4) is printed
-with TE_dyn in um and the sources in order of |coupling degree|. Needs two meshes or more.
+The peak-to-peak dynamic TE of the target mesh over 0.02-0.04 s as it is (TE_dyn1) and with one
+excitation source changed by 1 um at a time (TE_dyn2): each other mesh of a gear pair, each
+planetary set with all its meshes. On flank meshes (waveform = "flanks") the change is the
+paper's, the helix slope deviation f_Hbeta of the source's driving gear (every planet of a set);
+otherwise, or with --change path_error, a path error at mesh frequency on its meshes. --flanks
+puts the FMU's contact-line meshes on their flanks first (packaged beside the results). The
+coupling degree (TE_dyn2 - TE_dyn1) / TE_dyn2 x 100 % ([Su et al. 2019] eq. 18, Tables 2-4) is
+printed with TE_dyn in um and the sources in order of |coupling degree|. Needs two meshes or more.
 
 Writes, in --out:
   coupling_degree.csv    per changed source TE_dyn (um), its difference (um), coupling degree (%)""")
     p.add_argument("--target", metavar="MESH", help="the mesh whose dynamic TE is watched (default: G47 for AutomaticD4, else the first mesh)")
+    p.add_argument("--change", choices=sorted(SOURCE_CHANGES), help="what changes a source by 1 um (default: helix_slope on flank meshes, else path_error)")
+    p.add_argument("--flanks", action="store_true", help="study the FMU's variant with its contact-line and rectangular meshes on their flanks")
     return parser
 
 
@@ -1222,8 +1275,13 @@ def run(args):
             print(f"wrote {out / 'campbell_modes.csv'}, {out / 'campbell_crossings.csv'}, {out / f'{name}_campbell.png'}")
         elif args.study == "coupling":
             target = args.target or preset(fmu).get("target") or next(iter(meshes(fmu)), None)
-            sources = excitation_sources(fmu, target)
-            te1, rows = coupling_degrees(fmu, target, sources, client=client)
+            if args.flanks:
+                fmu = flank_variant(fmu, out)
+                name = train_name(fmu)
+            change = args.change or ("helix_slope" if has_flank_meshes(fmu) else "path_error")
+            sources = excitation_sources(fmu, target, change)
+            parameter = "te_amplitude" if change == "path_error" else "helix_slope"
+            te1, rows = coupling_degrees(fmu, target, sources, client=client, parameter=parameter)
             out.mkdir(parents=True, exist_ok=True)
             with open(out / "coupling_degree.csv", "w", newline="") as fh:
                 w = csv.writer(fh)
@@ -1231,7 +1289,7 @@ def run(args):
                 w.writerow(["none", f"{te1 * 1e6:.4f}", "0", "0"])
                 for s, (te2, degree) in rows.items():
                     w.writerow([s, f"{te2 * 1e6:.4f}", f"{(te2 - te1) * 1e6:.4f}", f"{degree:.3f}"])
-            print(f"dynamic TE (p-p) of {target}, {name}, a 1 um path error added to one excitation source at a time ([Su et al. 2019] Tables 3, 4)")
+            print(f"dynamic TE (p-p) of {target}, {name}, 1 um of {SOURCE_CHANGES[change]}, one excitation source at a time ([Su et al. 2019] Tables 2-4)")
             print("condition".ljust(22) + "TE_dyn [um]".rjust(13) + "difference".rjust(12) + "coupling degree [%]".rjust(21))
             print("1 (as it is)".ljust(22) + f"{te1 * 1e6:13.4f}" + f"{0:12.4f}" + f"{0:21.3f}")
             for i, (s, (te2, degree)) in enumerate(rows.items()):

@@ -10,6 +10,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 const PAIR: &str = include_str!("../examples/minimal/pair.toml");
 const PLANETARY: &str = include_str!("../examples/minimal/planetary.toml");
 const TWO_STAGE: &str = include_str!("../examples/minimal/two_stage.toml");
+const FLANK_PAIR: &str = include_str!("../examples/minimal/flank_pair.toml");
 
 /// What the project answers to a file: the refusal, the warnings of an accepted file, or that
 /// it panicked.
@@ -50,6 +51,7 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
     let pair = |from: &str, to: &str| edit(PAIR, from, to);
     let planetary = |from: &str, to: &str| edit(PLANETARY, from, to);
     let two_stage = |from: &str, to: &str| edit(TWO_STAGE, from, to);
+    let flanks = |from: &str, to: &str| edit(FLANK_PAIR, from, to);
     let mesh = "[[mesh]]\nname = \"mesh\"\ngears = [\"pinion\", \"wheel\"]  # the first drives\nwaveform = \"contact_lines\"   # stiffness from the contact-line length, its mean from ISO 6336-1";
     vec![
         // The file itself.
@@ -178,6 +180,57 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
         ),
         ("negative backlash", pair("gears = [\"pinion\", \"wheel\"]", "gears = [\"pinion\", \"wheel\"]\nbacklash = -1.0e-4"), &["backlash", "mesh 'mesh'"]),
         ("a table file that does not exist", pair("waveform = \"contact_lines\"", "waveform = \"table\"\ntable = \"missing.csv\""), &["missing.csv"]),
+        // Flank meshes.
+        (
+            "tip relief in um as m",
+            flanks("tip_relief = 8.0e-6          # m: 8 um removed at the tip", "tip_relief = 8.0"),
+            &["mesh 'mesh'", "pinion", "tip_relief", "8e-6 m?"],
+        ),
+        (
+            "tip relief without its length",
+            flanks("tip_relief_length = 2.0e-3   # m along the path of contact from the tip", ""),
+            &["pinion", "needs tip_relief_length"],
+        ),
+        (
+            "relief length in mm",
+            flanks("tip_relief_length = 2.0e-3   # m along the path of contact from the tip", "tip_relief_length = 2.0"),
+            &["pinion", "tip_relief_length", "2e-3 m?"],
+        ),
+        (
+            "negative lead crowning",
+            flanks("lead_crowning = 4.0e-6       # m at both ends of the face width", "lead_crowning = -4e-6"),
+            &["pinion", "lead_crowning"],
+        ),
+        (
+            "misalignment in um as m",
+            flanks("misalignment = 8.0e-6        # m: F_betax across the face width in the plane of action", "misalignment = 8.0"),
+            &["mesh 'mesh'", "misalignment", "8e-6 m?"],
+        ),
+        (
+            "no slices",
+            flanks("misalignment = 8.0e-6        # m: F_betax across the face width in the plane of action", "slices = 0"),
+            &["mesh 'mesh'", "slices"],
+        ),
+        (
+            "a pitch error per tooth short",
+            flanks("lead_crowning = 4.0e-6       # m at both ends of the face width", "pitch_errors = [1e-6, -1e-6]"),
+            &["pinion", "pitch_errors", "21"],
+        ),
+        (
+            "flank keys on a contact-line mesh",
+            pair("face_width = 0.025\n\n[[gear]]", "face_width = 0.025\ntip_relief = 10e-6\ntip_relief_length = 2e-3\n\n[[gear]]"),
+            &["pinion", "waveform = \"flanks\" only"],
+        ),
+        (
+            "misalignment on a contact-line mesh",
+            pair("waveform = \"contact_lines\"", "waveform = \"contact_lines\"\nmisalignment = 8e-6"),
+            &["mesh 'mesh'", "waveform = \"flanks\" only"],
+        ),
+        (
+            "a static TE on a flanks mesh",
+            flanks("misalignment = 8.0e-6        # m: F_betax across the face width in the plane of action", "ste_cos = [1e-7]"),
+            &["mesh 'mesh'", "ste_cos", "flanks"],
+        ),
         // Planetary sets.
         ("planets that cannot be spaced", planetary("planets = 3 ", "planets = 5 "), &["planetary set 'set'", "equally spaced"]),
         ("ring too small for the planets", planetary("teeth = 72 ", "teeth = 70 "), &["planetary set 'set'"]),
@@ -195,6 +248,7 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
         ("the pair as given", PAIR.to_string(), &["accepted"]),
         ("the planetary set as given", PLANETARY.to_string(), &["accepted"]),
         ("the two-stage reducer as given", TWO_STAGE.to_string(), &["accepted"]),
+        ("the flank pair as given", FLANK_PAIR.to_string(), &["accepted"]),
     ]
 }
 

@@ -207,10 +207,10 @@ fn lead_crowning_eases_the_face_load_under_misalignment_and_raises_the_light_loa
 #[test]
 fn modifications_beyond_the_teeth_are_refused_with_the_unit() {
     for (keys, expected) in [
-        ("tip_relief = 20.0\ntip_relief_length = 2e-3", "um given as m? 2e-5 m"),
-        ("tip_relief = 0.02\ntip_relief_length = 2e-3", "mm given as m? 2e-5 m"),
+        ("tip_relief = 20.0\ntip_relief_length = 2e-3", "(2e-5 m?)"),
+        ("tip_relief = 0.02\ntip_relief_length = 2e-3", "(2e-5 m?)"),
         ("tip_relief = 20e-6", "needs tip_relief_length > 0"),
-        ("tip_relief = 20e-6\ntip_relief_length = 4.0", "mm given as m? 4e-3 m"),
+        ("tip_relief = 20e-6\ntip_relief_length = 4.0", "(4e-3 m?)"),
         ("end_relief = 5e-6\nend_relief_length = 0.02", "exceeds half the face width"),
     ] {
         let error = Simulation::new(&model(&pair(0.0, 0.0, keys, ""))).unwrap_err().to_string();

@@ -21,7 +21,7 @@
 
 use super::geometry::MeshGeometry;
 use super::mesh::MeshKind;
-use super::plausibility::{contact_stress_per_root_force, CONTACT_STRESS_WARNED};
+use super::plausibility::{contact_stress_per_root_force, slip, CONTACT_STRESS_WARNED};
 use super::tooth_errors::MeshToothErrors;
 use crate::model::{FlankModifications, Gear};
 use crate::train::table::MeshTable;
@@ -145,7 +145,7 @@ fn check_flanks(gear: &Gear, path_length: f64) -> Result<(), String> {
                 gear.name,
                 readable(amount),
                 readable(module),
-                unit_hint(amount, 0.2 * module)
+                slip(amount, |v| v.abs() <= 0.2 * module, "m")
             ));
         }
     }
@@ -159,19 +159,16 @@ fn check_flanks(gear: &Gear, path_length: f64) -> Result<(), String> {
             return Err(format!("gear '{}': {amount_key} = {} m needs {key} > 0, the length it runs over", gear.name, readable(amount)));
         }
         if length > limit {
-            return Err(format!("gear '{}': {key} = {} m exceeds {what}, {} m{}", gear.name, readable(length), readable(limit), unit_hint(length, limit)));
+            return Err(format!(
+                "gear '{}': {key} = {} m exceeds {what}, {} m{}",
+                gear.name,
+                readable(length),
+                readable(limit),
+                slip(length, |v| v <= limit, "m")
+            ));
         }
     }
     Ok(())
-}
-
-/// " (um given as m? ...)" or " (mm given as m? ...)" where that factor brings a value within
-/// its limit; empty otherwise.
-fn unit_hint(value: f64, limit: f64) -> String {
-    [(1e-3, "mm"), (1e-6, "um")]
-        .into_iter()
-        .find(|&(factor, _)| (value * factor).abs() <= limit)
-        .map_or(String::new(), |(factor, unit)| format!(" ({unit} given as m? {} m)", readable(value * factor)))
 }
 
 impl FlankContact {
@@ -189,7 +186,7 @@ impl FlankContact {
                 "misalignment = {} m is more than a fifth of the normal module {} m: a misalignment across the face width is micrometres{}",
                 readable(misalignment),
                 readable(module),
-                unit_hint(misalignment, 0.2 * module)
+                slip(misalignment, |v| v.abs() <= 0.2 * module, "m")
             ));
         }
         let width = a.face_width.min(b.face_width);

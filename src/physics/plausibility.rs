@@ -28,8 +28,8 @@ const THIN_TIP: f64 = 0.2;
 const BLANK_REFUSED: f64 = 300.0;
 const BLANK_WARNED: f64 = 10.0;
 
-/// "0.003 m?": the value a slip of a thousand would have made, when that one is plausible.
-fn slip(value: f64, plausible: impl Fn(f64) -> bool, unit: &str) -> String {
+/// " (0.003 m?)": the value a slip of a thousand or a million would have made, when that one is plausible.
+pub(crate) fn slip(value: f64, plausible: impl Fn(f64) -> bool, unit: &str) -> String {
     [1e-3, 1e3, 1e-6, 1e6].into_iter().map(|f| value * f).find(|&v| plausible(v)).map_or(String::new(), |v| format!(" ({} {unit}?)", readable(v)))
 }
 

@@ -144,3 +144,14 @@ def user_pair(tmp_path_factory):
     config.write_text(text)
     subprocess.run(["cargo", "xtask", "fmu", "--config", str(config), "--out", str(folder)], cwd=ROOT, check=True)
     return str(folder / "UserPair.fmu")
+
+
+@pytest.fixture(scope="session")
+def flank_pair(tmp_path_factory):
+    """examples/minimal/flank_pair.toml packaged by `cargo xtask fmu`: a helical pair on its flanks
+    (tip relief and lead crowning on both gears, 8 um misalignment)."""
+    import subprocess
+
+    folder = tmp_path_factory.mktemp("flank_pair")
+    subprocess.run(["cargo", "xtask", "fmu", "--config", str(ROOT / "examples" / "minimal" / "flank_pair.toml"), "--out", str(folder)], cwd=ROOT, check=True)
+    return str(folder / "FlankPair.fmu")

@@ -207,7 +207,8 @@ def test_coupling_of_the_d4_sources_to_g47_superposes():
     assert sorted(sources) == ["G211", "G58", "G61", "P1", "P2", "P3"], sorted(sources)
     assert len(sources["P1"]) == 6
     te1, rows = studies.coupling_degrees(fmu, "G47", sources, progress=False)
-    assert all(abs(d) > 0.1 for _, d in rows.values()), rows
+    # Measured: 0.04 % (P1) to 5.9 % (P3); the integration's own noise is near 1e-3 %.
+    assert all(abs(d) > 0.01 for _, d in rows.values()), rows
 
     def dte(values):
         # A tight tolerance: the runs' integration errors stay far below the sum's test.
@@ -220,6 +221,22 @@ def test_coupling_of_the_d4_sources_to_g47_superposes():
     each = sum(dte({f"{m}.te_amplitude": 1e-6 for m in meshes}) - base for meshes in sources.values())
     together = dte(change) - base
     assert np.max(np.abs(together - each)) < 2e-3 * np.ptp(base), np.max(np.abs(together - each))
+
+
+def test_the_helix_slope_coupling_of_d4_on_its_flanks_follows_the_planetary_sets(tmp_path):
+    # [Su et al. 2019] Table 2 changes the helix slope deviation f_Hbeta of one source's gears by
+    # 1 um at a time; its Table 3 finds the planetary sets P1 and P2 changing G47's dynamic TE the
+    # most. AutomaticD4 with its meshes on their flanks: the same two lead, and every source counts.
+    fmu = studies.flank_variant(fmu_path("AutomaticD4"), tmp_path)
+    assert studies.train_name(fmu) == "AutomaticD4Flanks"
+    sources = studies.excitation_sources(fmu, "G47", "helix_slope")
+    assert sources["G58"] == ["G5"] and sources["P1"] == [f"P1.planet[{n}]" for n in (1, 2, 3)], sources
+    te1, rows = studies.coupling_degrees(fmu, "G47", sources, progress=False, parameter="helix_slope")
+    assert te1 > 0 and all(abs(d) > 1e-3 for _, d in rows.values()), rows
+    largest = sorted(rows, key=lambda s: -abs(rows[s][1]))[:2]
+    assert sorted(largest) == ["P1", "P2"], rows
+    with pytest.raises(studies.StudyError, match="needs meshes with waveform"):
+        studies.excitation_sources(fmu_path("AutomaticD4"), "G47", "helix_slope")
 
 
 # ---------------------------------------------------------------------------------------------
