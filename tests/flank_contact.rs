@@ -5,7 +5,7 @@ mod common;
 
 use geartrain::model::{GearId, MeshId, Model};
 use geartrain::physics::assembly::Assembly;
-use geartrain::physics::flank_contact::FlankContact;
+use geartrain::physics::flank_contact::{FlankContact, MeshSettings};
 use geartrain::physics::stiffness::mean_mesh_stiffness;
 use geartrain::simulation::Simulation;
 
@@ -69,7 +69,8 @@ fn contact_of(model: &Model) -> FlankContact {
     let geometry = &asm.meshes[0].geometry;
     let geartrain::model::Waveform::Flanks { slices, misalignment } = mesh.waveform else { panic!("a flanks mesh") };
     let [a, b] = mesh.gears.map(|g| &model.gears[g]);
-    FlankContact::new(a, b, geometry, mean_mesh_stiffness(a, b, geometry), slices, misalignment).unwrap()
+    // The pinions of these pairs are right-handed and turn counter-clockwise.
+    FlankContact::new(a, b, geometry, mean_mesh_stiffness(a, b, geometry), MeshSettings { slices, misalignment, lead: 1.0 }).unwrap()
 }
 
 fn eps_alpha(model: &Model) -> f64 {
@@ -110,7 +111,8 @@ fn an_unmodified_spur_pair_steps_by_the_slice_stiffnesses_and_keeps_the_iso_mean
     assert!((tabulated / iso - 1.0).abs() < 0.02, "tabulated mean stiffness {tabulated:e} N/m, ISO {iso:e} N/m");
 }
 
-/// K_Hbeta against ISO 6336-1 eq. 41-42 with c_gamma_beta the model's own stiffness per unit
+/// K_Hbeta against [ISO 6336-1] clause 7 (a linear gap across the face width: the load wholly on
+/// the face, or on the part that touches) with c_gamma_beta the model's own stiffness per unit
 /// face width at the phase (a spur pair in single contact: the same at every slice).
 #[test]
 fn the_face_load_factor_follows_iso_6336_under_misalignment() {
@@ -137,6 +139,9 @@ fn the_face_load_factor_follows_iso_6336_under_misalignment() {
     }
 }
 
+/// [Harris 1958]'s map: a long linear tip relief on both gears whose amount equals the mesh
+/// deflection at a design load makes the loaded TE flattest at that load, several times flatter
+/// than the unmodified pair's.
 #[test]
 fn a_long_tip_relief_makes_the_loaded_te_flattest_at_its_design_load() {
     let unmodified = model(&pair(0.0, 0.0, "", ""));
@@ -147,7 +152,7 @@ fn a_long_tip_relief_makes_the_loaded_te_flattest_at_its_design_load() {
     let path = eps * 2.0 * std::f64::consts::PI * g.base_radius[0] / 25.0;
     // Long relief: from the tip to the point of single contact, (eps - 1) base pitches.
     let length = (eps - 1.0) / eps * path;
-    // The amount: the mesh deflection at the design load where single contact begins (Harris).
+    // The amount: the mesh deflection at the design load where single contact begins ([Harris 1958]).
     let design_force = 8000.0;
     let amount = plain.at(eps - 1.0 + 1e-9, design_force).approach;
     let relieved = model(&pair(0.0, 0.0, &format!("tip_relief = {amount}\ntip_relief_length = {length}"), ""));
@@ -283,7 +288,9 @@ fn pinion_run_out_gives_the_mesh_order_sidebands_of_its_eccentricity() {
     let f_pinion = 100.0 / 60.0;
     let (f_mesh, f_wheel) = (25.0 * f_pinion, 25.0 * f_pinion / 41.0);
     let period = 41.0 / f_pinion;
-    let samples = 1025 * 8;
+    // 64 samples per mesh cycle: the loaded TE has harmonics far above the mesh frequency, whose
+    // sidebands (n times as strong) would alias onto f_mesh +- f_pinion at fewer.
+    let samples = 1025 * 64;
     sim.step(2.0 / f_pinion).unwrap();
     let (mut t, mut dte) = (Vec::new(), Vec::new());
     for i in 0..samples {
@@ -330,16 +337,23 @@ fn pitch_deviations_follow_the_teeth_in_contact() {
     });
     let (e_with, e_plain) = (&sim.assembly().meshes[0].excitation, &plain.assembly().meshes[0].excitation);
     for cycle in [0_i64, 2, 3, 4, 17, 30, 77] {
-        for x in [0.05, 0.2, 0.35, 0.5, 0.7, 0.9] {
+        for x in [0.0, 0.05, 0.2, 0.35, 0.5, 0.7, 0.9, 0.98, 0.995] {
             let phi = cycle as f64 + x;
             let te = e_with.at(sim.mesh_waveforms(0), phi).1 - e_plain.at(plain.mesh_waveforms(0), phi).1;
             // Pair k at xi = x + k entered k cycles ago: k = 0 (the teeth of this cycle) always,
             // k = 1 (the previous teeth) while x + 1 <= eps_alpha.
+            let (c0, c1) = (contact.pair_stiffness(x / eps), contact.pair_stiffness((x + 1.0) / eps));
             let expected = if x <= eps - 1.0 {
-                let (c0, c1) = (contact.pair_stiffness(x / eps), contact.pair_stiffness((x + 1.0) / eps));
                 (c0 * place(cycle) + c1 * place(cycle - 1)) / (c0 + c1)
-            } else {
+            } else if x < 63.0 / 64.0 {
                 place(cycle)
+            } else {
+                // The last cell of the 64 phases runs on to the next cycle's first point, where
+                // the next teeth enter: this pair's share falls to c(1 / eps) / (c(0) + c(1 / eps)).
+                let t = 64.0 * x - 63.0;
+                let (entering, leaving) = (contact.pair_stiffness(0.0), contact.pair_stiffness(1.0 / eps));
+                let share = leaving / (entering + leaving);
+                (1.0 + t * (share - 1.0)) * place(cycle) + t * (1.0 - share) * place(cycle + 1)
             };
             // The shares are tabulated on 64 phases: exact in single contact, to a cell in double.
             let tolerance = if x <= eps - 1.0 { 2e-2 * 6e-6 } else { 1e-12 };
@@ -373,7 +387,7 @@ fn evreducer_second_contact_has_the_larger_te_without_modifications() {
         let mesh = &model.meshes[MeshId(index)];
         let g = &asm.meshes[index].geometry;
         let [a, b] = mesh.gears.map(|x| &model.gears[x]);
-        let contact = FlankContact::new(a, b, g, mean_mesh_stiffness(a, b, g), 30, 0.0).unwrap();
+        let contact = FlankContact::new(a, b, g, mean_mesh_stiffness(a, b, g), MeshSettings { slices: 30, misalignment: 0.0, lead: 1.0 }).unwrap();
         [165.5, 158.0, 130.0, 102.5, 80.0, 60.0]
             .iter()
             .map(|motor_torque| 1e6 * te_peak_to_peak(&contact, motor_torque * 51.0 / 19.0 / (g.base_radius[0] * g.base_helix_angle.cos())))
@@ -382,5 +396,44 @@ fn evreducer_second_contact_has_the_larger_te_without_modifications() {
     let (bare, modified) = (peak_to_peak(0.0), peak_to_peak(5e-6));
     for (b, m) in bare.iter().zip(&modified) {
         assert!(b > m, "TE p-p bare {bare:.3?} um, modified {modified:.3?} um");
+    }
+}
+
+/// The mirror image of a helical pair in its face width is the pair of the other hands with the
+/// misalignment and helix slopes reversed: both give one loaded TE. The same hands with the
+/// misalignment reversed do not (the lines' lean meets the stiffness along the path).
+#[test]
+fn the_hand_of_the_helix_sets_which_end_leads() {
+    let at = |text: String| {
+        let model = model(&text);
+        let sim = Simulation::new(&model).unwrap();
+        let e = &sim.assembly().meshes[0].excitation;
+        let w = sim.assembly().meshes[0].excitation.waveforms_at(500.0);
+        (0..64).map(|i| e.at(&w, (i as f64 + 0.3) / 64.0).1).collect::<Vec<f64>>()
+    };
+    let keys = |m: f64| format!("misalignment = {m}");
+    let right = at(pair(20.0, 1.3, "helix_slope = 3e-6", &keys(10e-6)));
+    let swapped =
+        |t: String| t.replace("hand = \"right\"", "hand = \"x\"").replace("hand = \"left\"", "hand = \"right\"").replace("hand = \"x\"", "hand = \"left\"");
+    let left_mirrored = at(swapped(pair(20.0, 1.3, "helix_slope = -3e-6", &keys(-10e-6))));
+    let right_reversed = at(pair(20.0, 1.3, "helix_slope = -3e-6", &keys(-10e-6)));
+    let largest = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    let p_p = right.iter().cloned().fold(f64::MIN, f64::max) - right.iter().cloned().fold(f64::MAX, f64::min);
+    assert!(largest(&right, &left_mirrored) < 1e-6 * p_p, "mirror: {:e} of p-p {p_p:e}", largest(&right, &left_mirrored));
+    assert!(largest(&right, &right_reversed) > 0.05 * p_p, "reversed misalignment: {:e} of p-p {p_p:e}", largest(&right, &right_reversed));
+}
+
+/// The mean stiffness of a helical flanks mesh over the cycle is ISO 6336-1's c_gamma_alpha b /
+/// cos^2(beta_b) in the normal plane, as the other waveforms' mean.
+#[test]
+fn a_helical_flanks_mesh_keeps_the_iso_mean_stiffness() {
+    for (helix, overlap) in [(15.0, 0.7), (20.0, 1.3), (30.0, 2.6)] {
+        let model = model(&pair(helix, overlap, "", ""));
+        let contact = contact_of(&model);
+        let [a, w] = [GearId(0), GearId(1)].map(|g| &model.gears[g]);
+        let iso = mean_mesh_stiffness(a, w, &Assembly::new(&model).unwrap().meshes[0].geometry);
+        let n = 2000;
+        let mean = (0..n).map(|i| contact.at((i as f64 + 0.5) / n as f64, 1e7).stiffness).sum::<f64>() / n as f64;
+        assert!((mean / iso - 1.0).abs() < 1e-3, "beta {helix}: mean stiffness {mean:e} N/m, ISO {iso:e} N/m");
     }
 }

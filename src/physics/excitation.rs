@@ -141,7 +141,7 @@ impl Polyline {
 
     /// Value and slope at x in [0, 1).
     #[inline(always)]
-    pub fn eval(&self, x: f64) -> (f64, f64) {
+    fn eval(&self, x: f64) -> (f64, f64) {
         let mut piece = self.cells[((x * Self::CELLS as f64) as usize).min(Self::CELLS - 1)] as usize;
         while piece + 1 < self.starts.len() && x >= self.starts[piece + 1] {
             piece += 1;
@@ -149,6 +149,16 @@ impl Polyline {
         let (p, v, slope) = self.lines[piece];
         (v + slope * (x - p), slope)
     }
+}
+
+/// Value and slope at x in [0, 1) of values v_0 .. v_n at x = i / n, linear between them.
+#[inline(always)]
+fn on_grid(values: &[f64], x: f64) -> (f64, f64) {
+    let n = values.len() - 1;
+    let cell = x * n as f64;
+    let i = (cell as usize).min(n - 1);
+    let slope = values[i + 1] - values[i];
+    (values[i] + (cell - i as f64) * slope, slope * n as f64)
 }
 
 /// Length (in units of the face width over eps_beta) of the contact line at offset c in the
@@ -262,6 +272,13 @@ impl TorqueTables {
         TorqueTables { table }
     }
 
+    /// The torque of the middle block: the load a flanks mesh's waveforms stand for before a load
+    /// selects its block (a nominal contact stress half the warned one).
+    fn middle_torque(&self) -> f64 {
+        let torques = self.table.torques.as_ref().expect("flank tables have torques");
+        torques[torques.len() / 2 - 1]
+    }
+
     /// Stiffness and unloaded static TE shapes at a driving-gear torque.
     fn shapes(&self, torque: f64) -> (Shape, Shape) {
         let (k, e) = self.table.at_torque(torque);
@@ -276,8 +293,9 @@ impl TorqueTables {
 pub struct Waveforms {
     stiffness: Shape,
     ste: Shape,
-    /// A flanks mesh with pitch errors: each pair slot's share of the stiffness over the cycle.
-    pair_shares: Vec<Polyline>,
+    /// A flanks mesh with pitch errors: each pair slot's share of the stiffness on the uniform
+    /// grid of the cycle and at its end (`on_grid`).
+    pair_shares: Vec<Vec<f64>>,
     stiffness_mean: f64,
     ste_mean: f64,
     /// Whether k(phi) or e(phi) has a harmonic (a Fourier series with terms, the sinusoidal TE):
@@ -286,7 +304,7 @@ pub struct Waveforms {
 }
 
 impl Waveforms {
-    fn new(stiffness: Shape, ste: Shape, te_amplitude: f64, pair_shares: Vec<Polyline>) -> Waveforms {
+    fn new(stiffness: Shape, ste: Shape, te_amplitude: f64, pair_shares: Vec<Vec<f64>>) -> Waveforms {
         let harmonic = |s: &Shape| matches!(s, Shape::Fourier(f) if f.harmonics() > 0);
         Waveforms {
             pair_shares,
@@ -360,9 +378,8 @@ impl MeshExcitation {
             // contact stress half the warned one, a design load.
             Waveform::Flanks { .. } => {
                 let flanks = flanks.expect("the assembly solves a flanks mesh's contact");
-                let source = TorqueTables::new(flanks.table, TableTe::Unloaded, force_per_torque);
-                let torques = source.table.torques.as_ref().expect("flank tables have torques");
-                let shapes = source.shapes(torques[torques.len() / 2 - 1]);
+                let source = TorqueTables::new(flanks.table, TableTe::Loaded, force_per_torque);
+                let shapes = source.shapes(source.middle_torque());
                 tables = Some(source);
                 indicators = Some([flanks.face_load_factor, flanks.pairs_in_contact]);
                 if flanks.tooth_errors.as_ref().is_some_and(MeshToothErrors::has_pitch_errors) {
@@ -389,20 +406,22 @@ impl MeshExcitation {
             tooth_errors,
             pair_shares,
         };
-        if let Some(torque) =
-            excitation.tables.as_ref().and_then(|t| t.table.torques.as_ref()).filter(|_| excitation.indicators.is_some()).map(|t| t[t.len() / 2 - 1])
-        {
-            excitation.waveforms.pair_shares = excitation.shares_at(torque);
+        if let Some(tables) = excitation.tables.as_ref().filter(|_| excitation.indicators.is_some()) {
+            excitation.waveforms.pair_shares = excitation.shares_at(tables.middle_torque());
         }
         excitation
     }
 
     /// The pairs' shares of the stiffness at a driving-gear torque (none without pitch errors).
-    fn shares_at(&self, torque: f64) -> Vec<Polyline> {
+    fn shares_at(&self, torque: f64) -> Vec<Vec<f64>> {
         let (Some((_, shares)), Some(tables)) = (&self.pair_shares, &self.tables) else { return Vec::new() };
         let torques = tables.table.torques.as_deref().expect("flank tables have torques");
-        let positions = &tables.table.positions;
-        shares.iter().map(|blocks| Polyline::new(positions.clone(), crate::train::table::blend(torques, blocks, torque))).collect()
+        shares.iter().map(|blocks| crate::train::table::blend(torques, blocks, torque)).collect()
+    }
+
+    /// The phase the contact is at: the mesh phase shifted by the run-outs, if any.
+    pub fn contact_phase(&self, phi: f64) -> f64 {
+        self.tooth_errors.as_ref().map_or(phi, |e| e.shifted_phase(phi).0)
     }
 
     /// A flanks mesh's face load factor K_Hbeta and loaded contact ratio at a driving-gear
@@ -411,16 +430,10 @@ impl MeshExcitation {
     pub fn flank_indicators(&self, torque: f64, phi: f64) -> Option<(f64, f64)> {
         let [factor, pairs] = self.indicators.as_ref()?;
         let torques = self.tables.as_ref()?.table.torques.as_ref()?;
-        let upper = torques.partition_point(|&t| t < torque).clamp(1, torques.len() - 1);
-        let w = ((torque - torques[upper - 1]) / (torques[upper] - torques[upper - 1])).clamp(0.0, 1.0);
-        let phases = factor[0].len();
-        let x = fraction(phi) * phases as f64;
-        let i0 = (x as usize).min(phases - 1);
-        let (i1, t) = ((i0 + 1) % phases, x - i0 as f64);
         let at = |grid: &[Vec<f64>]| {
-            let block = |b: &[f64]| b[i0] + t * (b[i1] - b[i0]);
-            let (low, high) = (block(&grid[upper - 1]), block(&grid[upper]));
-            low + w * (high - low)
+            let mut values = crate::train::table::blend(torques, grid, torque);
+            values.push(values[0]);
+            on_grid(&values, fraction(phi)).0
         };
         Some((at(factor), at(pairs)))
     }
@@ -472,7 +485,7 @@ impl MeshExcitation {
         let (q, dq, runout_te, runout_slope) = errors.shifted_phase(phi);
         let (k, e, slope) = self.waveforms_at_level(w, q, q);
         let first_pair = self.pair_shares.as_ref().map_or(0, |(first, _)| *first);
-        let (pitch_te, pitch_slope) = errors.pitch_te(q, first_pair, w.pair_shares.len(), |slot, x| w.pair_shares[slot].eval(x));
+        let (pitch_te, pitch_slope) = errors.pitch_te(q, first_pair, w.pair_shares.len(), |slot, x| on_grid(&w.pair_shares[slot], x));
         let scale = self.te_scale;
         (k, e + scale * (runout_te + pitch_te), (slope + scale * pitch_slope) * dq + scale * runout_slope)
     }

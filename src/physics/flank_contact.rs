@@ -14,7 +14,7 @@
 //! of the path of contact, is highest mid-path and lower toward tip and root, as the single-pair
 //! curves of the tooth-stiffness literature; its two numbers keep both of ISO 6336-1's: the
 //! maximum is the single stiffness c' and the mesh mean sum c over the cycle is
-//! c_gamma_alpha = c' (0.75 eps_alpha + 0.25) (ISO 6336-1 eq. 73, sec. 9), which holds for
+//! c_gamma_alpha = c' (0.75 eps_alpha + 0.25) ([ISO 6336-1] clause 9), which holds for
 //! a = 0.75 (eps_alpha - 1) / eps_alpha. A given `k_mean` scales c to it. Stiffnesses are taken
 //! in the normal plane (c / cos^2 beta_b per unit face width, as `stiffness::mean_mesh_stiffness`),
 //! separations along the tooth normal (cos beta_b times the transverse modification).
@@ -36,15 +36,16 @@ pub const GRID_PHASES: usize = 64;
 /// contact's indicators beside.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FlankTables {
-    /// Driving-gear torques, the stiffness dF/d(delta) and the static TE that gives the loaded TE
-    /// at each block's own force (e = delta - F / k, the tangent at that force).
+    /// Driving-gear torques, the stiffness dF/d(delta) and the loaded TE delta at each block's own
+    /// force: a loaded table (`TableTe::Loaded`: the simulation runs on the tangent at that force).
     pub table: MeshTable,
     /// Per block, per phase: K_Hbeta and the loaded contact ratio.
     pub face_load_factor: Vec<Vec<f64>>,
     pub pairs_in_contact: Vec<Vec<f64>>,
-    /// Per pair slot s (pair k = first_pair + s), per block, per phase: the pair's share of the
-    /// mesh stiffness (what its tooth errors weigh by).
+    /// The pair of slot 0 (pair k = first_pair + s in slot s).
     pub first_pair: i64,
+    /// Per pair slot, per block: the pair's share of the mesh stiffness at the phases and at 1
+    /// (what its tooth errors weigh by).
     pub pair_shares: Vec<Vec<Vec<f64>>>,
     pub tooth_errors: Option<MeshToothErrors>,
 }
@@ -100,12 +101,39 @@ pub struct FlankContact {
     flanks: [FlankModifications; 2],
     face_widths: [f64; 2],
     misalignment: f64,
+    lead: f64,
     tooth_errors: Option<MeshToothErrors>,
 }
 
-/// x - a (2x - 1)^3 / 6: the integral of 1 - a (2x - 1)^2.
-fn arch_integral(x: f64, arch: f64) -> f64 {
-    x - arch * (2.0 * x - 1.0).powi(3) / 6.0
+/// The integral of 1 - a (2x - 1)^2 from x0 to x1, Delta (1 - a ((2 x_m - 1)^2 + Delta^2 / 3))
+/// with Delta = x1 - x0 and x_m their middle: no difference of two nearly equal numbers.
+fn arch_integral(x0: f64, x1: f64, arch: f64) -> f64 {
+    let (delta, middle) = (x1 - x0, 0.5 * (x0 + x1));
+    delta * (1.0 - arch * ((2.0 * middle - 1.0).powi(2) + delta * delta / 3.0))
+}
+
+/// What a mesh sets of its contact.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeshSettings {
+    pub slices: u32,
+    /// The equivalent misalignment F_betax, m.
+    pub misalignment: f64,
+    /// +1 where a contact line runs further along the path of contact toward +z (a right-hand
+    /// driving gear turning counter-clockwise about +z in the mesh's frame), -1 the other way:
+    /// `lead(hand, sense)`.
+    pub lead: f64,
+}
+
+/// A right-hand (hand +1) helix climbs +z as it turns counter-clockwise, and the path of contact
+/// runs the way the driving gear's flank moves: for a right-hand driving gear turning
+/// counter-clockwise (sense +1) the part of a contact line nearer +z lies further along the path.
+/// A spur gear (hand 0) leans neither way.
+pub fn lead(hand: f64, sense: f64) -> f64 {
+    if hand * sense < 0.0 {
+        -1.0
+    } else {
+        1.0
+    }
 }
 
 /// The separation a profile modification makes at x_g along the gear's active profile (0 at the
@@ -172,9 +200,10 @@ fn check_flanks(gear: &Gear, path_length: f64) -> Result<(), String> {
 }
 
 impl FlankContact {
-    /// The contact of the driving gear `a` with the driven gear `b` whose mean mesh stiffness is
-    /// `k_mean` (N/m, given or ISO 6336-1), on `slices` slices, with misalignment F_betax (m).
-    pub fn new(a: &Gear, b: &Gear, geometry: &MeshGeometry, k_mean: f64, slices: u32, misalignment: f64) -> Result<FlankContact, String> {
+    /// The contact of the driving gear `a` with the driven gear `b` whose mean normal-plane mesh
+    /// stiffness is `k_mean` (N/m, given or ISO 6336-1).
+    pub fn new(a: &Gear, b: &Gear, geometry: &MeshGeometry, k_mean: f64, settings: MeshSettings) -> Result<FlankContact, String> {
+        let MeshSettings { slices, misalignment, lead } = settings;
         let eps_alpha = geometry.transverse_contact_ratio;
         let transverse_base_pitch = 2.0 * std::f64::consts::PI * geometry.base_radius[0] / f64::from(a.teeth);
         let path_length = eps_alpha * transverse_base_pitch;
@@ -190,15 +219,18 @@ impl FlankContact {
             ));
         }
         let width = a.face_width.min(b.face_width);
-        // ISO 6336-1 gives c' and c_gamma_alpha; the arch keeps both (an eps_alpha below 1, which
-        // ISO's fit does not cover, keeps a uniform c).
+        // ISO 6336-1 gives c' and c_gamma_alpha (for eps_alpha >= 1.2); the arch keeps both, and
+        // an eps_alpha below 1, which ISO's form does not cover, keeps a uniform c. k_mean and
+        // so the peak are normal-plane values already (c' / cos^2 beta_b per unit face width).
         let arch = (0.75 * (eps_alpha - 1.0) / eps_alpha).clamp(0.0, 0.75);
         let peak = k_mean / (width * eps_alpha * (1.0 - arch / 3.0));
+        // A helix so small that its lines cross a slice by less than rounding is a spur gear.
+        let eps_beta = if geometry.overlap_ratio < 1e-9 { 0.0 } else { geometry.overlap_ratio };
         Ok(FlankContact {
             width,
             slices: slices as usize,
             eps_alpha,
-            eps_beta: geometry.overlap_ratio,
+            eps_beta,
             path_length,
             cos_beta_b: geometry.base_helix_angle.cos(),
             peak,
@@ -206,11 +238,13 @@ impl FlankContact {
             flanks: [a.flanks.unwrap_or_default(), b.flanks.unwrap_or_default()],
             face_widths: [a.face_width, b.face_width],
             misalignment,
+            lead,
             tooth_errors: MeshToothErrors::new(a, b, transverse_base_pitch, geometry.base_helix_angle.cos()),
         })
     }
 
-    /// The single-pair stiffness per unit face width at x along the path of contact, N/m^2.
+    /// The single-pair stiffness per unit face width at x along the path of contact, normal
+    /// plane, N/m^2.
     pub fn pair_stiffness(&self, x: f64) -> f64 {
         self.peak * (1.0 - self.arch * (2.0 * x - 1.0).powi(2))
     }
@@ -247,14 +281,15 @@ impl FlankContact {
                     // xi = start + eps_beta u over the slice, clipped to the path [0, eps_alpha].
                     let (lo, hi) = ((start + eb * u0).max(0.0), (start + eb * u1).min(ea));
                     (hi > lo).then(|| {
-                        let integral = self.peak * ea * (arch_integral(hi / ea, self.arch) - arch_integral(lo / ea, self.arch));
+                        let integral = self.peak * ea * arch_integral(lo / ea, hi / ea, self.arch);
                         let middle = 0.5 * (lo + hi);
                         (integral * b / eb, (hi - lo) * b / eb, middle / ea, (middle - start) / eb)
                     })
                 };
                 if let Some((stiffness, width, x, u)) = point {
-                    let gap = self.separation(x, (u - 0.5) * b);
-                    points.push(ContactPoint { stiffness: stiffness / self.cos_beta_b.powi(2), gap, slice, width, pair, path: x });
+                    // u runs along the line toward larger xi: toward +z when the lines lean so.
+                    let gap = self.separation(x, self.lead * (u - 0.5) * b);
+                    points.push(ContactPoint { stiffness, gap, slice, width, pair, path: x });
                 }
             }
         }
@@ -262,8 +297,10 @@ impl FlankContact {
 
     /// The loaded contact of `points` sorted by ascending gap under the normal force `force` >= 0.
     /// `slices` holds per slice its load and its stiffness (a buffer).
+    /// No points (no line on the face, which a total contact ratio of 1 or more rules out) give
+    /// no stiffness.
     pub fn solve(&self, sorted: &[ContactPoint], force: f64, slices: &mut Vec<(f64, f64)>) -> LoadedContact {
-        let (mut stiffness, mut weighted_gaps, mut approach) = (0.0, 0.0, sorted[0].gap);
+        let (mut stiffness, mut weighted_gaps, mut approach) = (0.0, 0.0, sorted.first().map_or(0.0, |p| p.gap));
         let mut touching = 0;
         for (i, p) in sorted.iter().enumerate() {
             stiffness += p.stiffness;
@@ -313,25 +350,21 @@ impl FlankContact {
     /// each pair slot's share of the stiffness.
     pub fn grid(&self, forces: &[f64], phases: usize) -> Vec<Vec<(LoadedContact, Vec<f64>)>> {
         let (first, slots) = self.pair_slots();
-        let mut per_phase = Vec::with_capacity(phases);
+        let mut grid: Vec<Vec<(LoadedContact, Vec<f64>)>> = forces.iter().map(|_| Vec::with_capacity(phases)).collect();
         let (mut points, mut slice_loads) = (Vec::new(), Vec::new());
         for i in 0..phases {
             self.points(i as f64 / phases as f64, &mut points);
             points.sort_by(|p, q| p.gap.total_cmp(&q.gap));
-            let row: Vec<_> = forces
-                .iter()
-                .map(|&f| {
-                    let contact = self.solve(&points, f, &mut slice_loads);
-                    let mut shares = vec![0.0; slots];
-                    for p in &points[..contact.touching] {
-                        shares[(p.pair - first) as usize] += p.stiffness / contact.stiffness;
-                    }
-                    (contact, shares)
-                })
-                .collect();
-            per_phase.push(row);
+            for (row, &force) in grid.iter_mut().zip(forces) {
+                let contact = self.solve(&points, force, &mut slice_loads);
+                let mut shares = vec![0.0; slots];
+                for p in &points[..contact.touching] {
+                    shares[(p.pair - first) as usize] += p.stiffness / contact.stiffness;
+                }
+                row.push((contact, shares));
+            }
         }
-        (0..forces.len()).map(|f| per_phase.iter().map(|row| row[f].clone()).collect()).collect()
+        grid
     }
 
     pub fn width(&self) -> f64 {
@@ -348,15 +381,20 @@ impl FlankContact {
         let column = |f: fn(&LoadedContact, f64) -> f64| -> Vec<Vec<f64>> {
             grid.iter().zip(&forces).map(|(row, &force)| row.iter().map(|(c, _)| f(c, force)).collect()).collect()
         };
+        // A pair's share over the cycle and on to x = 1, where slot s meets slot s + 1 at x = 0
+        // (the same teeth one cycle on).
         let (first_pair, slots) = self.pair_slots();
-        let pair_shares = (0..slots).map(|s| grid.iter().map(|row| row.iter().map(|(_, shares)| shares[s]).collect()).collect()).collect();
+        let share = |row: &[(LoadedContact, Vec<f64>)], s: usize| -> Vec<f64> {
+            row.iter().map(|(_, shares)| shares[s]).chain(std::iter::once(row[0].1.get(s + 1).copied().unwrap_or(0.0))).collect()
+        };
+        let pair_shares = (0..slots).map(|s| grid.iter().map(|row| share(row, s)).collect()).collect();
         FlankTables {
             table: MeshTable {
                 file: String::new(),
                 positions: (0..GRID_PHASES).map(|i| i as f64 / GRID_PHASES as f64).collect(),
                 torques: Some(forces.iter().map(|f| f * torque_per_force).collect()),
                 stiffness: column(|c, _| c.stiffness),
-                ste: column(|c, force| c.approach - force / c.stiffness),
+                ste: column(|c, _| c.approach),
             },
             face_load_factor: column(|c, _| c.face_load_factor),
             pairs_in_contact: column(|c, _| c.pairs_in_contact),
@@ -370,9 +408,13 @@ impl FlankContact {
 /// The contact of a mesh's driving gear `a` and driven gear `b` solved onto its grid, up to the
 /// normal force at which ISO 6336-2's nominal contact stress reaches the warned one (the static
 /// start warns beyond): what a running flanks mesh interpolates.
-pub fn mesh_tables([a, b]: [&Gear; 2], kind: &MeshKind, geometry: &MeshGeometry, k_mean: f64, slices: u32, misalignment: f64) -> Result<FlankTables, String> {
-    let contact = FlankContact::new(a, b, geometry, k_mean, slices, misalignment)?;
+pub fn mesh_tables([a, b]: [&Gear; 2], kind: &MeshKind, geometry: &MeshGeometry, k_mean: f64, settings: MeshSettings) -> Result<FlankTables, String> {
+    let contact = FlankContact::new(a, b, geometry, k_mean, settings)?;
     let per_root_force = contact_stress_per_root_force([a, b], kind, geometry).ok_or("waveform = \"flanks\" needs a cylindrical mesh")?;
     let max_force = (CONTACT_STRESS_WARNED / per_root_force).powi(2);
-    Ok(contact.tables(max_force, geometry.base_radius[0] * geometry.base_helix_angle.cos()))
+    let tables = contact.tables(max_force, geometry.base_radius[0] * geometry.base_helix_angle.cos());
+    if tables.table.stiffness.iter().flatten().any(|&k| k.is_nan() || k <= 0.0) {
+        return Err("at some phase no contact line lies on the face width: the contact ratio is too small for the flank contact".into());
+    }
+    Ok(tables)
 }

@@ -1,4 +1,4 @@
-//! The errors of the teeth of a flanks mesh (ISO 1328-1): run-out and pitch deviations. They make
+//! The errors of the teeth of a flanks mesh ([ISO 1328-1]): run-out and pitch deviations. They make
 //! the excitation follow which teeth are in contact, periodic in both gears' rotations (the
 //! hunting-tooth period), not in the mesh phase alone: the shaft orders and the sidebands about
 //! the mesh orders of a gear-whine spectrum.

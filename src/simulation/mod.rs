@@ -639,7 +639,7 @@ impl Simulation {
     pub fn flank_indicators(&self, i: usize) -> Option<(f64, f64)> {
         let m = &self.assembly().meshes[i];
         let state = self.mesh(i);
-        let (factor, pairs) = m.excitation.flank_indicators(state.force * m.driving_torque_per_force(), state.phase)?;
+        let (factor, pairs) = m.excitation.flank_indicators(state.force * m.driving_torque_per_force(), m.excitation.contact_phase(state.phase))?;
         Some(if state.contact > 0.0 && state.force > 0.0 { (factor, pairs) } else { (1.0, 0.0) })
     }
 

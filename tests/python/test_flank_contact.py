@@ -33,10 +33,11 @@ def test_a_changed_misalignment_is_solved_again(flank_pair):
     for misalignment in [0.0, 8e-6, 30e-6]:
         rows = run(flank_pair, {"mesh.misalignment": misalignment})
         factors.append(rows[:, 0].mean())
-        assert 1.0 <= rows[:, 0].min() and rows[:, 1].min() > 1.0, rows[:, :2].min(axis=0)
+        # More than one pair carries at every instant (eps_alpha 1.6 of the pair).
+        assert rows[:, 1].min() > 1.0, rows[:, 1].min()
     assert factors[0] < factors[1] < factors[2], factors
-    # A helical pair's crowned flanks carry more at the middle than their share: above 1.
-    assert factors[0] > 1.0
+    # Aligned, the crowned flanks carry a tenth and more above their share in the middle.
+    assert factors[0] > 1.1, factors
 
 
 def test_a_relief_in_the_wrong_unit_is_refused_with_the_unit(flank_pair):

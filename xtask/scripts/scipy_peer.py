@@ -141,7 +141,9 @@ def assemble(fmu):
                 if key in index:
                     v[index[key]] += s * normal[axis]
         ia, ib = mass[index[("rot", a)]], mass[index[("rot", b)]]
-        m_eq = ia * ib / (ia * r_b[1] ** 2 + ib * r_b[0] ** 2)
+        # The mass of the mesh deflection along the tooth normal on rigid supports: the
+        # transverse equivalent mass over cos^2(beta_b), so that damping_ratio is its mode's.
+        m_eq = ia * ib / (ia * r_b[1] ** 2 + ib * r_b[0] ** 2) / math.cos(beta_b) ** 2
         k_mean = p[f"{name}.k_mean"]
         harmonics = lambda key: np.array([p[f"{name}.{key}[{i}]"] for i in range(1, 100) if f"{name}.{key}[{i}]" in p])
         meshes.append({

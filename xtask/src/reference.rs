@@ -369,7 +369,10 @@ transmission error from the tooth flanks. The contact lines of the tooth pairs i
 action are cut into `slices` across the face width; each piece is a spring with the single-pair
 stiffness per unit face width of ISO 6336-1, highest mid-path: c(x) = c_max (1 - a (2x - 1)^2)
 with c_max = c' and a = 0.75 (eps_alpha - 1) / eps_alpha, so that the mesh mean is ISO's
-c_gamma_alpha = c' (0.75 eps_alpha + 0.25) (a given `k_mean` scales it). The initial separation
+c_gamma_alpha = c' (0.75 eps_alpha + 0.25) (ISO states it for eps_alpha >= 1.2; below 1 the
+stiffness is uniform along the path; a given `k_mean` scales it). Which end of a helical
+contact line runs ahead follows from the driving gear's hand and its sense of rotation, so that
+`misalignment` and `helix_slope` (both measured toward +z) meet the right end of the lines. The initial separation
 of each piece is the sum of both gears' flank modifications there (tip and root relief, profile
 crowning and slope, lead crowning, helix slope, end relief: the gear keys above, amounts along
 the transverse line of action) plus the mesh's `misalignment`. At each normal force the loaded

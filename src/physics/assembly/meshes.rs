@@ -130,10 +130,14 @@ impl Builder<'_> {
             // cos^2(beta_b) for a cylindrical pair, so that damping_ratio is its mode's damping ratio.
             let m_eq = 1.0 / (v[0].1.powi(2) / self.member_inertia[a.0] + v[1].1.powi(2) / self.member_inertia[b.0]);
             let flanks = match m.waveform {
-                Waveform::Flanks { slices, misalignment } => Some(
-                    flank_contact::mesh_tables(m.gears.map(|g| &self.model.gears[g]), &basis.kind, geom, basis.k_mean, slices, misalignment)
-                        .map_err(|e| Error::invalid(format!("mesh '{}'", m.name), e))?,
-                ),
+                Waveform::Flanks { slices, misalignment } => {
+                    let settings = flank_contact::MeshSettings { slices, misalignment, lead: flank_contact::lead(frame.hand, sense_a) };
+                    let gears = m.gears.map(|g| &self.model.gears[g]);
+                    Some(
+                        flank_contact::mesh_tables(gears, &basis.kind, geom, basis.k_mean, settings)
+                            .map_err(|e| Error::invalid(format!("mesh '{}'", m.name), e))?,
+                    )
+                }
                 _ => None,
             };
             let excitation = MeshExcitation::new(m, geom, basis.k_mean, flanks);
