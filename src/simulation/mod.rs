@@ -231,16 +231,23 @@ impl Simulation {
         let n = asm.dimension();
         let mut u = equilibrium::static_equilibrium(asm, &self.work.waveforms, &self.work.drive)?;
         // Tables that follow the torque: the equilibrium load selects the table, which changes
-        // the equilibrium a little; a few fixed-point passes settle both.
+        // the equilibrium a little; fixed-point passes settle both, to rounding (so that the
+        // static start does not depend on the block the waveforms stood at before).
         if asm.meshes.iter().any(|m| m.excitation.follows_torque()) {
-            for _ in 0..4 {
+            for _ in 0..50 {
+                let mut change: f64 = 0.0;
                 for (i, m) in asm.meshes.iter().enumerate() {
                     let w = &self.work.waveforms[i];
                     let force = m.excitation.mean_stiffness(w) * (m.project(u.as_slice()) - m.excitation.mean_ste(w));
-                    self.run.table_torque[i] = force * m.driving_torque_per_force();
+                    let torque = force * m.driving_torque_per_force();
+                    change = change.max((torque - self.run.table_torque[i]).abs() / torque.abs().max(1e-9));
+                    self.run.table_torque[i] = torque;
                 }
                 self.refresh_waveforms();
                 u = equilibrium::static_equilibrium(asm, &self.work.waveforms, &self.work.drive)?;
+                if change < 1e-12 {
+                    break;
+                }
             }
         }
         self.run.state.iter_mut().for_each(|s| *s = 0.0);

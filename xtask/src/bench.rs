@@ -447,7 +447,7 @@ fn flank_meshes(rounds: usize, duration: f64) {
         })
         .fold(f64::INFINITY, f64::min);
     let mut table = flanks.clone();
-    table.meshes[MeshId(0)].waveform = Waveform::Table { table: std::sync::Arc::new(solve().table), te: geartrain::train::TableTe::Unloaded };
+    table.meshes[MeshId(0)].waveform = Waveform::Table { table: std::sync::Arc::new(solve().table), te: geartrain::train::TableTe::Loaded };
     let (mut flank_run, mut table_run): (Option<Run>, Option<Run>) = (None, None);
     for _ in 0..rounds {
         for (model, best) in [(&flanks, &mut flank_run), (&table, &mut table_run)] {
@@ -457,15 +457,13 @@ fn flank_meshes(rounds: usize, duration: f64) {
             }
         }
     }
-    let ((fd, fw, fs, _), (td, tw, ts, _)) = (flank_run.expect("a round"), table_run.expect("a round"));
+    let ((_, fw, fs, _), (_, tw, ts, _)) = (flank_run.expect("a round"), table_run.expect("a round"));
     println!(
-        "\nflanks waveform: GearPair's mesh on its flanks ({slices} slices, 64 phases, 16 forces) solves in {:.2} ms; running (mesh damping off), {:.2}x real time ({fs} steps) against {:.2}x ({ts} steps) for a table mesh of the same tables (their static starts differ a little): flanks/table wall {:.3}, per step {:.3}, DTE difference {:.1e} of the p-p",
+        "\nflanks waveform: GearPair's mesh on its flanks ({slices} slices, 64 phases, 16 forces) solves in {:.2} ms; running (mesh damping off), {:.2}x real time ({fs} steps) against {:.2}x ({ts} steps) for a table mesh of the same tables: flanks/table wall per step {:.3} (the step counts differ: the step limit and error scales come from the modes, which a flanks mesh takes at its middle block and a table at its first)",
         1e3 * solve_wall,
         duration / fw,
         duration / tw,
-        fw / tw,
         (fw / fs as f64) / (tw / ts as f64),
-        dte_error(&fd, &td) / 100.0
     );
     let text = geartrain::train::preset_text("AutomaticD4").expect("a preset");
     let on_flanks = Model::from_toml(&text.replace("waveform = \"contact_lines\"", "waveform = \"flanks\""), "AutomaticD4 on its flanks").expect("valid");
