@@ -70,7 +70,7 @@ fn contact_of(model: &Model) -> FlankContact {
     let geartrain::model::Waveform::Flanks { slices, misalignment } = mesh.waveform else { panic!("a flanks mesh") };
     let [a, b] = mesh.gears.map(|g| &model.gears[g]);
     // The pinions of these pairs are right-handed and turn counter-clockwise.
-    FlankContact::new(a, b, geometry, mean_mesh_stiffness(a, b, geometry), MeshSettings { slices, misalignment, lead: 1.0 }).unwrap()
+    FlankContact::new(a, b, geometry, mean_mesh_stiffness(a, b, geometry), MeshSettings { slices, misalignment, lean: 1.0 }).unwrap()
 }
 
 fn eps_alpha(model: &Model) -> f64 {
@@ -387,7 +387,7 @@ fn evreducer_second_contact_has_the_larger_te_without_modifications() {
         let mesh = &model.meshes[MeshId(index)];
         let g = &asm.meshes[index].geometry;
         let [a, b] = mesh.gears.map(|x| &model.gears[x]);
-        let contact = FlankContact::new(a, b, g, mean_mesh_stiffness(a, b, g), MeshSettings { slices: 30, misalignment: 0.0, lead: 1.0 }).unwrap();
+        let contact = FlankContact::new(a, b, g, mean_mesh_stiffness(a, b, g), MeshSettings { slices: 30, misalignment: 0.0, lean: 1.0 }).unwrap();
         [165.5, 158.0, 130.0, 102.5, 80.0, 60.0]
             .iter()
             .map(|motor_torque| 1e6 * te_peak_to_peak(&contact, motor_torque * 51.0 / 19.0 / (g.base_radius[0] * g.base_helix_angle.cos())))
@@ -400,27 +400,31 @@ fn evreducer_second_contact_has_the_larger_te_without_modifications() {
 }
 
 /// The mirror image of a helical pair in its face width is the pair of the other hands with the
-/// misalignment and helix slopes reversed: both give one loaded TE. The same hands with the
-/// misalignment reversed do not (the lines' lean meets the stiffness along the path).
+/// misalignment and helix slopes reversed: both give one loaded TE. With a tip relief on the
+/// pinion alone (the path's two ends no longer alike), the same hands with the misalignment
+/// reversed give another TE p-p: the misalignment's loaded end then meets the relieved or the
+/// plain end of the lines first.
 #[test]
 fn the_hand_of_the_helix_sets_which_end_leads() {
     let at = |text: String| {
         let model = model(&text);
         let sim = Simulation::new(&model).unwrap();
         let e = &sim.assembly().meshes[0].excitation;
-        let w = sim.assembly().meshes[0].excitation.waveforms_at(500.0);
-        (0..64).map(|i| e.at(&w, (i as f64 + 0.3) / 64.0).1).collect::<Vec<f64>>()
+        let w = e.waveforms_at(500.0);
+        (0..256).map(|i| e.at(&w, (i as f64 + 0.3) / 256.0).1).collect::<Vec<f64>>()
     };
-    let keys = |m: f64| format!("misalignment = {m}");
-    let right = at(pair(20.0, 1.3, "helix_slope = 3e-6", &keys(10e-6)));
+    let relief = |slope: f64| format!("helix_slope = {slope}");
+    let with_pinion_relief = |t: String| t.replacen("face_width", "tip_relief = 15e-6\ntip_relief_length = 3e-3\nface_width", 1);
     let swapped =
         |t: String| t.replace("hand = \"right\"", "hand = \"x\"").replace("hand = \"left\"", "hand = \"right\"").replace("hand = \"x\"", "hand = \"left\"");
-    let left_mirrored = at(swapped(pair(20.0, 1.3, "helix_slope = -3e-6", &keys(-10e-6))));
-    let right_reversed = at(pair(20.0, 1.3, "helix_slope = -3e-6", &keys(-10e-6)));
+    let right = at(with_pinion_relief(pair(20.0, 1.3, &relief(3e-6), "misalignment = 30e-6")));
+    let left_mirrored = at(with_pinion_relief(swapped(pair(20.0, 1.3, &relief(-3e-6), "misalignment = -30e-6"))));
+    let right_reversed = at(with_pinion_relief(pair(20.0, 1.3, &relief(-3e-6), "misalignment = -30e-6")));
     let largest = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
-    let p_p = right.iter().cloned().fold(f64::MIN, f64::max) - right.iter().cloned().fold(f64::MAX, f64::min);
-    assert!(largest(&right, &left_mirrored) < 1e-6 * p_p, "mirror: {:e} of p-p {p_p:e}", largest(&right, &left_mirrored));
-    assert!(largest(&right, &right_reversed) > 0.05 * p_p, "reversed misalignment: {:e} of p-p {p_p:e}", largest(&right, &right_reversed));
+    let p_p = |a: &[f64]| a.iter().cloned().fold(f64::MIN, f64::max) - a.iter().cloned().fold(f64::MAX, f64::min);
+    assert!(largest(&right, &left_mirrored) < 1e-6 * p_p(&right), "mirror: {:e} of p-p {:e}", largest(&right, &left_mirrored), p_p(&right));
+    let (a, b) = (p_p(&right), p_p(&right_reversed));
+    assert!((a / b - 1.0).abs() > 0.02, "reversed misalignment, same hands: TE p-p {a:e} against {b:e}");
 }
 
 /// The mean stiffness of a helical flanks mesh over the cycle is ISO 6336-1's c_gamma_alpha b /

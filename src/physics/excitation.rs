@@ -279,7 +279,8 @@ impl TorqueTables {
         torques[torques.len() / 2 - 1]
     }
 
-    /// Stiffness and unloaded static TE shapes at a driving-gear torque.
+    /// Stiffness and static TE shapes at a driving-gear torque (for a loaded table the TE of the
+    /// tangent at the block's force, e = TE - F / k).
     fn shapes(&self, torque: f64) -> (Shape, Shape) {
         let (k, e) = self.table.at_torque(torque);
         let positions = self.table.positions.clone();
@@ -317,8 +318,9 @@ impl Waveforms {
     }
 }
 
-/// The excitation of one mesh: its waveforms (at no load for tables that follow the torque)
-/// and the study scales applied to them.
+/// The excitation of one mesh: its waveforms (those of the reference load for tables that follow
+/// the torque: the first block of a table, the middle block of a flanks mesh) and the study
+/// scales applied to them.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MeshExcitation {
     waveforms: Waveforms,
@@ -438,7 +440,7 @@ impl MeshExcitation {
         Some((at(factor), at(pairs)))
     }
 
-    /// The waveforms at no load.
+    /// The waveforms at the reference load (see `MeshExcitation`).
     pub fn waveforms(&self) -> &Waveforms {
         &self.waveforms
     }
@@ -521,7 +523,8 @@ impl MeshExcitation {
         w.ste_mean
     }
 
-    /// Smallest stiffness over the cycle at no load (sampled finely, and at every table point).
+    /// Smallest stiffness over the cycle at the reference load (sampled finely, and at every
+    /// table point).
     pub fn minimum_stiffness(&self) -> f64 {
         const SAMPLES: usize = 4096;
         let w = &self.waveforms;

@@ -101,7 +101,7 @@ pub struct FlankContact {
     flanks: [FlankModifications; 2],
     face_widths: [f64; 2],
     misalignment: f64,
-    lead: f64,
+    lean: f64,
     tooth_errors: Option<MeshToothErrors>,
 }
 
@@ -120,15 +120,17 @@ pub struct MeshSettings {
     pub misalignment: f64,
     /// +1 where a contact line runs further along the path of contact toward +z (a right-hand
     /// driving gear turning counter-clockwise about +z in the mesh's frame), -1 the other way:
-    /// `lead(hand, sense)`.
-    pub lead: f64,
+    /// `lean(hand, sense)`.
+    pub lean: f64,
 }
 
 /// A right-hand (hand +1) helix climbs +z as it turns counter-clockwise, and the path of contact
-/// runs the way the driving gear's flank moves: for a right-hand driving gear turning
-/// counter-clockwise (sense +1) the part of a contact line nearer +z lies further along the path.
-/// A spur gear (hand 0) leans neither way.
-pub fn lead(hand: f64, sense: f64) -> f64 {
+/// runs the way the driving gear's flank moves (for internal teeth as for external): for a
+/// right-hand driving gear turning counter-clockwise (sense +1) the part of a contact line nearer
+/// +z lies further along the path. The sense is that of the train's kinematics (a positive
+/// reference speed), as for the tooth normal. A spur gear (hand 0) has no lean to give; +1 then,
+/// which its eps_beta = 0 makes irrelevant.
+pub fn lean(hand: f64, sense: f64) -> f64 {
     if hand * sense < 0.0 {
         -1.0
     } else {
@@ -203,7 +205,7 @@ impl FlankContact {
     /// The contact of the driving gear `a` with the driven gear `b` whose mean normal-plane mesh
     /// stiffness is `k_mean` (N/m, given or ISO 6336-1).
     pub fn new(a: &Gear, b: &Gear, geometry: &MeshGeometry, k_mean: f64, settings: MeshSettings) -> Result<FlankContact, String> {
-        let MeshSettings { slices, misalignment, lead } = settings;
+        let MeshSettings { slices, misalignment, lean } = settings;
         let eps_alpha = geometry.transverse_contact_ratio;
         let transverse_base_pitch = 2.0 * std::f64::consts::PI * geometry.base_radius[0] / f64::from(a.teeth);
         let path_length = eps_alpha * transverse_base_pitch;
@@ -238,7 +240,7 @@ impl FlankContact {
             flanks: [a.flanks.unwrap_or_default(), b.flanks.unwrap_or_default()],
             face_widths: [a.face_width, b.face_width],
             misalignment,
-            lead,
+            lean,
             tooth_errors: MeshToothErrors::new(a, b, transverse_base_pitch, geometry.base_helix_angle.cos()),
         })
     }
@@ -288,7 +290,7 @@ impl FlankContact {
                 };
                 if let Some((stiffness, width, x, u)) = point {
                     // u runs along the line toward larger xi: toward +z when the lines lean so.
-                    let gap = self.separation(x, self.lead * (u - 0.5) * b);
+                    let gap = self.separation(x, self.lean * (u - 0.5) * b);
                     points.push(ContactPoint { stiffness, gap, slice, width, pair, path: x });
                 }
             }

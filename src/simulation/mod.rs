@@ -233,19 +233,23 @@ impl Simulation {
         // Tables that follow the torque: the equilibrium load selects the table, which changes
         // the equilibrium a little; fixed-point passes settle both, to rounding (so that the
         // static start does not depend on the block the waveforms stood at before).
+        let mut unsettled = None;
         if asm.meshes.iter().any(|m| m.excitation.follows_torque()) {
             for _ in 0..50 {
-                let mut change: f64 = 0.0;
-                for (i, m) in asm.meshes.iter().enumerate() {
+                // The largest change of a table torque, relative to the largest table torque.
+                let (mut change, mut largest): (f64, f64) = (0.0, 0.0);
+                for (i, m) in asm.meshes.iter().enumerate().filter(|(_, m)| m.excitation.follows_torque()) {
                     let w = &self.work.waveforms[i];
                     let force = m.excitation.mean_stiffness(w) * (m.project(u.as_slice()) - m.excitation.mean_ste(w));
                     let torque = force * m.driving_torque_per_force();
-                    change = change.max((torque - self.run.table_torque[i]).abs() / torque.abs().max(1e-9));
+                    change = change.max((torque - self.run.table_torque[i]).abs());
+                    largest = largest.max(torque.abs());
                     self.run.table_torque[i] = torque;
                 }
                 self.refresh_waveforms();
                 u = equilibrium::static_equilibrium(asm, &self.work.waveforms, &self.work.drive)?;
-                if change < 1e-12 {
+                unsettled = (change > 1e-12 * largest).then_some(change / largest);
+                if unsettled.is_none() {
                     break;
                 }
             }
@@ -262,7 +266,13 @@ impl Simulation {
         self.run.static_force = states.iter().map(|s| s.force).collect();
         self.run.flank_change_seen.iter_mut().for_each(|seen| *seen = false);
         self.check_port_speeds()?;
-        self.check_static_load(&states)
+        let mut warnings = self.check_static_load(&states)?;
+        if let Some(change) = unsettled.filter(|&c| c > 1e-9) {
+            warnings.push(format!(
+                "the static start of the meshes whose tables follow the torque did not settle: their torques still changed by {change:.1e} of the largest in the last of 50 passes (a stiffness that changes steeply with the load)"
+            ));
+        }
+        Ok(warnings)
     }
 
     /// The static start's tooth deflections against the teeth, and its contact stresses against

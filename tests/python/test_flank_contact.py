@@ -33,8 +33,9 @@ def test_a_changed_misalignment_is_solved_again(flank_pair):
     for misalignment in [0.0, 8e-6, 30e-6]:
         rows = run(flank_pair, {"mesh.misalignment": misalignment})
         factors.append(rows[:, 0].mean())
-        # More than one pair carries at every instant (eps_alpha 1.6 of the pair).
-        assert rows[:, 1].min() > 1.0, rows[:, 1].min()
+        # More than one pair carries at every instant (eps_alpha 1.6 of the pair); no slice carries
+        # less than its share everywhere.
+        assert rows[:, 1].min() > 1.0 and rows[:, 0].min() >= 1 - 1e-9, rows[:, :2].min(axis=0)
     assert factors[0] < factors[1] < factors[2], factors
     # Aligned, the crowned flanks carry a tenth and more above their share in the middle.
     assert factors[0] > 1.1, factors

@@ -437,7 +437,7 @@ fn flank_meshes(rounds: usize, duration: f64) {
     let gears = mesh.gears.map(|g| &flanks.gears[g]);
     let k_mean = geartrain::physics::stiffness::mean_mesh_stiffness(gears[0], gears[1], &element.geometry);
     // GearPair's pinion is right-handed and turns counter-clockwise.
-    let settings = geartrain::physics::flank_contact::MeshSettings { slices, misalignment, lead: 1.0 };
+    let settings = geartrain::physics::flank_contact::MeshSettings { slices, misalignment, lean: 1.0 };
     let solve = || mesh_tables(gears, &element.kind, &element.geometry, k_mean, settings).expect("valid");
     let solve_wall = (0..20)
         .map(|_| {

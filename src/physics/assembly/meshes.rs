@@ -131,7 +131,7 @@ impl Builder<'_> {
             let m_eq = 1.0 / (v[0].1.powi(2) / self.member_inertia[a.0] + v[1].1.powi(2) / self.member_inertia[b.0]);
             let flanks = match m.waveform {
                 Waveform::Flanks { slices, misalignment } => {
-                    let settings = flank_contact::MeshSettings { slices, misalignment, lead: flank_contact::lead(frame.hand, sense_a) };
+                    let settings = flank_contact::MeshSettings { slices, misalignment, lean: flank_contact::lean(frame.hand, sense_a) };
                     let gears = m.gears.map(|g| &self.model.gears[g]);
                     Some(
                         flank_contact::mesh_tables(gears, &basis.kind, geom, basis.k_mean, settings)
