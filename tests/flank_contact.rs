@@ -441,3 +441,39 @@ fn a_helical_flanks_mesh_keeps_the_iso_mean_stiffness() {
         assert!((mean / iso - 1.0).abs() < 1e-3, "beta {helix}: mean stiffness {mean:e} N/m, ISO {iso:e} N/m");
     }
 }
+
+/// The pitch deviations' TE is the pairs' stiffness shares times their deviations, which is the
+/// contact re-solved with the deviation added to the pair's gaps while the touching points stay:
+/// exact in full contact, and off by a few per cent of the deviation where it moves the edge of
+/// a partial contact (measured: 2.8 % at 20 um misalignment and 2 kN, 6.0 % for 8 um of crowning
+/// at 1 kN).
+#[test]
+fn the_pitch_share_weighting_matches_a_re_solved_contact() {
+    for (gear_keys, mesh_keys, force, tolerance) in
+        [("", "", 5000.0, 1e-12), ("lead_crowning = 4e-6", "misalignment = 20e-6", 2000.0, 0.1), ("lead_crowning = 8e-6", "", 1000.0, 0.1)]
+    {
+        let contact = contact_of(&model(&pair(0.0, 0.0, gear_keys, mesh_keys)));
+        let eps = 3e-6;
+        let (mut points, mut buffer) = (Vec::new(), Vec::new());
+        for i in 0..200 {
+            let phi = (i as f64 + 0.5) / 200.0;
+            contact.points(phi, &mut points);
+            let mut sorted = points.clone();
+            sorted.sort_by(|p, q| p.gap.total_cmp(&q.gap));
+            let base = contact.solve(&sorted, force, &mut buffer);
+            let share = sorted[..base.touching].iter().filter(|p| p.pair == 0).map(|p| p.stiffness).sum::<f64>() / base.stiffness;
+            for p in &mut sorted {
+                if p.pair == 0 {
+                    p.gap += eps;
+                }
+            }
+            sorted.sort_by(|p, q| p.gap.total_cmp(&q.gap));
+            let exact = contact.solve(&sorted, force, &mut buffer).approach - base.approach;
+            assert!(
+                (exact - share * eps).abs() <= tolerance * eps,
+                "{gear_keys} {mesh_keys} at {force} N, phase {phi}: re-solved {exact:e}, share {:e}",
+                share * eps
+            );
+        }
+    }
+}
