@@ -995,9 +995,11 @@ def flank_variant(fmu_file, folder):
     """The FMU's train with its contact-line and rectangular meshes on their flanks instead,
     packaged by `cargo xtask fmu` into `folder` as <name>Flanks.fmu (tables and all beside it)."""
     import re
+    import shutil
     import subprocess
 
-    resources = pathlib.Path(extract(fmu_file)) / "resources"
+    unpacked = pathlib.Path(extract(fmu_file))
+    resources = unpacked / "resources"
     text, count = re.subn(r'waveform\s*=\s*"(contact_lines|rectangular)"', 'waveform = "flanks"', (resources / "train.toml").read_text())
     if count == 0:
         raise StudyError(f"{pathlib.Path(fmu_file).name} has no mesh with waveform = \"contact_lines\" or \"rectangular\" to put on its flanks")
@@ -1008,7 +1010,10 @@ def flank_variant(fmu_file, folder):
     config.write_text(text)
     folder = pathlib.Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    subprocess.run(["cargo", "xtask", "fmu", "--config", str(config), "--out", str(folder)], cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+    try:
+        subprocess.run(["cargo", "xtask", "fmu", "--config", str(config), "--out", str(folder)], cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+    finally:
+        shutil.rmtree(unpacked, ignore_errors=True)
     return str(folder / f"{name}.fmu")
 
 

@@ -361,6 +361,7 @@ impl MeshExcitation {
         let mut indicators = None;
         let mut tooth_errors = None;
         let mut pair_shares = None;
+        let mut reference_torque = 0.0;
         let force_per_torque = 1.0 / (geometry.base_radius[0] * geometry.base_helix_angle.cos());
         let (stiffness, ste) = match &m.waveform {
             Waveform::Fourier { cos, sin } => (Shape::Fourier(FourierSeries { mean: k_mean, cos: cos.clone(), sin: sin.clone() }), fourier_ste),
@@ -381,7 +382,8 @@ impl MeshExcitation {
             Waveform::Flanks { .. } => {
                 let flanks = flanks.expect("the assembly solves a flanks mesh's contact");
                 let source = TorqueTables::new(flanks.table, TableTe::Loaded, force_per_torque);
-                let shapes = source.shapes(source.middle_torque());
+                reference_torque = source.middle_torque();
+                let shapes = source.shapes(reference_torque);
                 tables = Some(source);
                 indicators = Some([flanks.face_load_factor, flanks.pairs_in_contact]);
                 if flanks.tooth_errors.as_ref().is_some_and(MeshToothErrors::has_pitch_errors) {
@@ -408,9 +410,7 @@ impl MeshExcitation {
             tooth_errors,
             pair_shares,
         };
-        if let Some(tables) = excitation.tables.as_ref().filter(|_| excitation.indicators.is_some()) {
-            excitation.waveforms.pair_shares = excitation.shares_at(tables.middle_torque());
-        }
+        excitation.waveforms.pair_shares = excitation.shares_at(reference_torque);
         excitation
     }
 

@@ -29,8 +29,8 @@ use crate::units::readable;
 
 /// The grid the contact is solved onto: normal forces uniform in contact stress up to the
 /// largest, and phases over the mesh cycle.
-pub const GRID_FORCES: usize = 16;
-pub const GRID_PHASES: usize = 64;
+const GRID_FORCES: usize = 16;
+const GRID_PHASES: usize = 64;
 
 /// The contact solved onto the grid, as the torque tables of a tabulated mesh take it, with the
 /// contact's indicators beside.
@@ -47,6 +47,7 @@ pub struct FlankTables {
     /// Per pair slot, per block: the pair's share of the mesh stiffness at the phases and at 1
     /// (what its tooth errors weigh by).
     pub pair_shares: Vec<Vec<Vec<f64>>>,
+    /// The gears' tooth errors, which the running mesh adds (`mesh_tables` gives them).
     pub tooth_errors: Option<MeshToothErrors>,
 }
 
@@ -62,8 +63,6 @@ pub struct ContactPoint {
     pub width: f64,
     /// The tooth pair: pair k entered the path k cycles before pair 0.
     pub pair: i64,
-    /// Where along the path of contact, from its start (0) to its end (1).
-    pub path: f64,
 }
 
 /// The loaded contact at one mesh phase and one normal force.
@@ -102,7 +101,6 @@ pub struct FlankContact {
     face_widths: [f64; 2],
     misalignment: f64,
     lean: f64,
-    tooth_errors: Option<MeshToothErrors>,
 }
 
 /// The integral of 1 - a (2x - 1)^2 from x0 to x1, Delta (1 - a ((2 x_m - 1)^2 + Delta^2 / 3))
@@ -207,8 +205,7 @@ impl FlankContact {
     pub fn new(a: &Gear, b: &Gear, geometry: &MeshGeometry, k_mean: f64, settings: MeshSettings) -> Result<FlankContact, String> {
         let MeshSettings { slices, misalignment, lean } = settings;
         let eps_alpha = geometry.transverse_contact_ratio;
-        let transverse_base_pitch = 2.0 * std::f64::consts::PI * geometry.base_radius[0] / f64::from(a.teeth);
-        let path_length = eps_alpha * transverse_base_pitch;
+        let path_length = eps_alpha * geometry.transverse_base_pitch;
         check_flanks(a, path_length)?;
         check_flanks(b, path_length)?;
         let module = a.normal_module;
@@ -241,7 +238,6 @@ impl FlankContact {
             face_widths: [a.face_width, b.face_width],
             misalignment,
             lean,
-            tooth_errors: MeshToothErrors::new(a, b, transverse_base_pitch, geometry.base_helix_angle.cos()),
         })
     }
 
@@ -291,7 +287,7 @@ impl FlankContact {
                 if let Some((stiffness, width, x, u)) = point {
                     // u runs along the line toward larger xi: toward +z when the lines lean so.
                     let gap = self.separation(x, self.lean * (u - 0.5) * b);
-                    points.push(ContactPoint { stiffness, gap, slice, width, pair, path: x });
+                    points.push(ContactPoint { stiffness, gap, slice, width, pair });
                 }
             }
         }
@@ -376,7 +372,7 @@ impl FlankContact {
     /// The contact on the grid: GRID_FORCES normal forces F_i = F_max ((i + 1) / n)^2 (uniform
     /// steps in contact stress, which grows with sqrt(F)), GRID_PHASES phases; `torque_per_force`
     /// turns a normal force into the driving gear's torque.
-    pub fn tables(&self, max_force: f64, torque_per_force: f64) -> FlankTables {
+    fn tables(&self, max_force: f64, torque_per_force: f64, tooth_errors: Option<MeshToothErrors>) -> FlankTables {
         let n = GRID_FORCES;
         let forces: Vec<f64> = (1..=n).map(|i| max_force * (i as f64 / n as f64).powi(2)).collect();
         let grid = self.grid(&forces, GRID_PHASES);
@@ -402,7 +398,7 @@ impl FlankContact {
             pairs_in_contact: column(|c, _| c.pairs_in_contact),
             first_pair,
             pair_shares,
-            tooth_errors: self.tooth_errors.clone(),
+            tooth_errors,
         }
     }
 }
@@ -414,7 +410,8 @@ pub fn mesh_tables([a, b]: [&Gear; 2], kind: &MeshKind, geometry: &MeshGeometry,
     let contact = FlankContact::new(a, b, geometry, k_mean, settings)?;
     let per_root_force = contact_stress_per_root_force([a, b], kind, geometry).ok_or("waveform = \"flanks\" needs a cylindrical mesh")?;
     let max_force = (CONTACT_STRESS_WARNED / per_root_force).powi(2);
-    let tables = contact.tables(max_force, geometry.base_radius[0] * geometry.base_helix_angle.cos());
+    let tooth_errors = MeshToothErrors::new(a, b, geometry.transverse_base_pitch, geometry.base_helix_angle.cos());
+    let tables = contact.tables(max_force, geometry.base_radius[0] * geometry.base_helix_angle.cos(), tooth_errors);
     if tables.table.stiffness.iter().flatten().any(|&k| k.is_nan() || k <= 0.0) {
         return Err("at some phase no contact line lies on the face width: the contact ratio is too small for the flank contact".into());
     }

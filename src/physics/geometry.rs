@@ -86,8 +86,9 @@ pub struct MeshGeometry {
     /// Transverse working pressure angle alpha_wt, rad.
     pub working_pressure_angle: f64,
     pub center_distance: f64,
-    /// Transverse contact ratio eps_alpha.
+    /// Transverse contact ratio eps_alpha, and the transverse base pitch p_bt it counts in, m.
     pub transverse_contact_ratio: f64,
+    pub transverse_base_pitch: f64,
     /// Overlap ratio eps_beta = b sin(beta) / (pi m_n).
     pub overlap_ratio: f64,
 }
@@ -191,6 +192,7 @@ impl MeshGeometry {
             working_pressure_angle: alpha_wt,
             center_distance: aw,
             transverse_contact_ratio: eps_alpha,
+            transverse_base_pitch,
             overlap_ratio: eps_beta,
         })
     }

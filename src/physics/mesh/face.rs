@@ -60,7 +60,8 @@ impl KindPhysics for Face {
         let alpha = p.normal_pressure_angle;
         let (r_p, r_f) = (0.5 * m * f64::from(p.teeth), 0.5 * m * f64::from(f.teeth));
         let (r_a, r_b) = (tip_radius(p), r_p * alpha.cos());
-        let eps_alpha = ((r_a * r_a - r_b * r_b).sqrt() - r_p * alpha.sin() + f.addendum_coefficient * m / alpha.sin()) / (PI * m * alpha.cos());
+        let base_pitch = PI * m * alpha.cos();
+        let eps_alpha = ((r_a * r_a - r_b * r_b).sqrt() - r_p * alpha.sin() + f.addendum_coefficient * m / alpha.sin()) / base_pitch;
         if eps_alpha < 1.0 {
             return Err(format!("{pair}: the contact ratio eps_alpha = {eps_alpha:.4} of the face-gear mesh is below 1"));
         }
@@ -71,6 +72,7 @@ impl KindPhysics for Face {
             working_pressure_angle: alpha,
             center_distance: r_f,
             transverse_contact_ratio: eps_alpha,
+            transverse_base_pitch: base_pitch,
             overlap_ratio: 0.0,
         })
     }
