@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SplitTorque" guid="{b8772074-82fe-c4d0-103a-a279b6adf4e9}" description="Split-torque helicopter transmission with balance beam ([Rashidi &amp; Krantz 1992]): speed-driven pinion, torque-driven bull gear" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SplitTorque" guid="{351e9e94-23d6-2816-915b-e7dffbf03491}" description="Split-torque helicopter transmission with balance beam ([Rashidi &amp; Krantz 1992]): speed-driven pinion, torque-driven bull gear" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SplitTorque" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -300,1258 +300,1318 @@
     <ScalarVariable name="mode[1].axial" valueReference="83" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].mesh_strain" valueReference="84" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].tilt" valueReference="84" description="fraction of the kinetic energy of mode 1 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].bearing_strain" valueReference="85" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].mesh_strain" valueReference="85" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].part" valueReference="86" description="part with the largest share of the kinetic energy of mode 1: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].bearing_strain" valueReference="86" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].part" valueReference="87" description="part with the largest share of the kinetic energy of mode 1: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].frequency" valueReference="87" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].frequency" valueReference="88" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].torsional" valueReference="88" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].torsional" valueReference="89" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].lateral" valueReference="89" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].lateral" valueReference="90" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].axial" valueReference="90" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].axial" valueReference="91" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].mesh_strain" valueReference="91" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].tilt" valueReference="92" description="fraction of the kinetic energy of mode 2 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].bearing_strain" valueReference="92" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].mesh_strain" valueReference="93" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].part" valueReference="93" description="part with the largest share of the kinetic energy of mode 2: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].bearing_strain" valueReference="94" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].part" valueReference="95" description="part with the largest share of the kinetic energy of mode 2: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].frequency" valueReference="94" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].frequency" valueReference="96" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].torsional" valueReference="95" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].torsional" valueReference="97" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].lateral" valueReference="96" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].lateral" valueReference="98" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].axial" valueReference="97" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].axial" valueReference="99" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].mesh_strain" valueReference="98" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].tilt" valueReference="100" description="fraction of the kinetic energy of mode 3 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].bearing_strain" valueReference="99" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].mesh_strain" valueReference="101" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].part" valueReference="100" description="part with the largest share of the kinetic energy of mode 3: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].bearing_strain" valueReference="102" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].part" valueReference="103" description="part with the largest share of the kinetic energy of mode 3: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].frequency" valueReference="101" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].frequency" valueReference="104" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].torsional" valueReference="102" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].torsional" valueReference="105" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].lateral" valueReference="103" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].lateral" valueReference="106" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].axial" valueReference="104" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].axial" valueReference="107" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].mesh_strain" valueReference="105" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].tilt" valueReference="108" description="fraction of the kinetic energy of mode 4 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].bearing_strain" valueReference="106" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].mesh_strain" valueReference="109" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].part" valueReference="107" description="part with the largest share of the kinetic energy of mode 4: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].bearing_strain" valueReference="110" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].part" valueReference="111" description="part with the largest share of the kinetic energy of mode 4: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].frequency" valueReference="108" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].frequency" valueReference="112" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].torsional" valueReference="109" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].torsional" valueReference="113" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].lateral" valueReference="110" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].lateral" valueReference="114" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].axial" valueReference="111" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].axial" valueReference="115" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].mesh_strain" valueReference="112" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].tilt" valueReference="116" description="fraction of the kinetic energy of mode 5 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].bearing_strain" valueReference="113" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].mesh_strain" valueReference="117" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].part" valueReference="114" description="part with the largest share of the kinetic energy of mode 5: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].bearing_strain" valueReference="118" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].part" valueReference="119" description="part with the largest share of the kinetic energy of mode 5: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].frequency" valueReference="115" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].frequency" valueReference="120" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].torsional" valueReference="116" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].torsional" valueReference="121" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].lateral" valueReference="117" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].lateral" valueReference="122" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].axial" valueReference="118" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].axial" valueReference="123" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].mesh_strain" valueReference="119" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].tilt" valueReference="124" description="fraction of the kinetic energy of mode 6 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].bearing_strain" valueReference="120" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].mesh_strain" valueReference="125" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].part" valueReference="121" description="part with the largest share of the kinetic energy of mode 6: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].bearing_strain" valueReference="126" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].part" valueReference="127" description="part with the largest share of the kinetic energy of mode 6: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].frequency" valueReference="122" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].frequency" valueReference="128" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].torsional" valueReference="123" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].torsional" valueReference="129" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].lateral" valueReference="124" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].lateral" valueReference="130" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].axial" valueReference="125" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].axial" valueReference="131" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].mesh_strain" valueReference="126" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].tilt" valueReference="132" description="fraction of the kinetic energy of mode 7 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].bearing_strain" valueReference="127" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].mesh_strain" valueReference="133" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].part" valueReference="128" description="part with the largest share of the kinetic energy of mode 7: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].bearing_strain" valueReference="134" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].part" valueReference="135" description="part with the largest share of the kinetic energy of mode 7: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].frequency" valueReference="129" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].frequency" valueReference="136" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].torsional" valueReference="130" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].torsional" valueReference="137" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].lateral" valueReference="131" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].lateral" valueReference="138" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].axial" valueReference="132" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].axial" valueReference="139" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].mesh_strain" valueReference="133" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].tilt" valueReference="140" description="fraction of the kinetic energy of mode 8 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].bearing_strain" valueReference="134" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].mesh_strain" valueReference="141" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].part" valueReference="135" description="part with the largest share of the kinetic energy of mode 8: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].bearing_strain" valueReference="142" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].part" valueReference="143" description="part with the largest share of the kinetic energy of mode 8: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].frequency" valueReference="136" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].frequency" valueReference="144" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].torsional" valueReference="137" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].torsional" valueReference="145" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].lateral" valueReference="138" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].lateral" valueReference="146" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].axial" valueReference="139" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].axial" valueReference="147" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].mesh_strain" valueReference="140" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].tilt" valueReference="148" description="fraction of the kinetic energy of mode 9 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].bearing_strain" valueReference="141" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].mesh_strain" valueReference="149" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].part" valueReference="142" description="part with the largest share of the kinetic energy of mode 9: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].bearing_strain" valueReference="150" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].part" valueReference="151" description="part with the largest share of the kinetic energy of mode 9: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].frequency" valueReference="143" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].frequency" valueReference="152" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].torsional" valueReference="144" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].torsional" valueReference="153" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].lateral" valueReference="145" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].lateral" valueReference="154" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].axial" valueReference="146" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].axial" valueReference="155" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].mesh_strain" valueReference="147" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].tilt" valueReference="156" description="fraction of the kinetic energy of mode 10 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].bearing_strain" valueReference="148" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].mesh_strain" valueReference="157" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].part" valueReference="149" description="part with the largest share of the kinetic energy of mode 10: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].bearing_strain" valueReference="158" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].part" valueReference="159" description="part with the largest share of the kinetic energy of mode 10: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].frequency" valueReference="150" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].frequency" valueReference="160" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].torsional" valueReference="151" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].torsional" valueReference="161" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].lateral" valueReference="152" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].lateral" valueReference="162" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].axial" valueReference="153" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].axial" valueReference="163" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].mesh_strain" valueReference="154" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].tilt" valueReference="164" description="fraction of the kinetic energy of mode 11 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].bearing_strain" valueReference="155" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].mesh_strain" valueReference="165" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].part" valueReference="156" description="part with the largest share of the kinetic energy of mode 11: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].bearing_strain" valueReference="166" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].part" valueReference="167" description="part with the largest share of the kinetic energy of mode 11: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].frequency" valueReference="157" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].frequency" valueReference="168" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].torsional" valueReference="158" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].torsional" valueReference="169" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].lateral" valueReference="159" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].lateral" valueReference="170" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].axial" valueReference="160" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].axial" valueReference="171" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].mesh_strain" valueReference="161" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].tilt" valueReference="172" description="fraction of the kinetic energy of mode 12 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].bearing_strain" valueReference="162" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].mesh_strain" valueReference="173" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].part" valueReference="163" description="part with the largest share of the kinetic energy of mode 12: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].bearing_strain" valueReference="174" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].part" valueReference="175" description="part with the largest share of the kinetic energy of mode 12: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].frequency" valueReference="164" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].frequency" valueReference="176" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].torsional" valueReference="165" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].torsional" valueReference="177" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].lateral" valueReference="166" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].lateral" valueReference="178" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].axial" valueReference="167" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].axial" valueReference="179" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].mesh_strain" valueReference="168" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].tilt" valueReference="180" description="fraction of the kinetic energy of mode 13 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].bearing_strain" valueReference="169" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].mesh_strain" valueReference="181" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].part" valueReference="170" description="part with the largest share of the kinetic energy of mode 13: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].bearing_strain" valueReference="182" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].part" valueReference="183" description="part with the largest share of the kinetic energy of mode 13: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].frequency" valueReference="171" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].frequency" valueReference="184" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].torsional" valueReference="172" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].torsional" valueReference="185" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].lateral" valueReference="173" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].lateral" valueReference="186" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].axial" valueReference="174" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].axial" valueReference="187" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].mesh_strain" valueReference="175" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].tilt" valueReference="188" description="fraction of the kinetic energy of mode 14 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].bearing_strain" valueReference="176" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].mesh_strain" valueReference="189" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].part" valueReference="177" description="part with the largest share of the kinetic energy of mode 14: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].bearing_strain" valueReference="190" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].part" valueReference="191" description="part with the largest share of the kinetic energy of mode 14: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].frequency" valueReference="178" description="natural frequency 15 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].frequency" valueReference="192" description="natural frequency 15 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].torsional" valueReference="179" description="fraction of the kinetic energy of mode 15 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].torsional" valueReference="193" description="fraction of the kinetic energy of mode 15 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].lateral" valueReference="180" description="fraction of the kinetic energy of mode 15 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].lateral" valueReference="194" description="fraction of the kinetic energy of mode 15 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].axial" valueReference="181" description="fraction of the kinetic energy of mode 15 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].axial" valueReference="195" description="fraction of the kinetic energy of mode 15 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].mesh_strain" valueReference="182" description="fraction of the strain energy of mode 15 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].tilt" valueReference="196" description="fraction of the kinetic energy of mode 15 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].bearing_strain" valueReference="183" description="fraction of the strain energy of mode 15 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].mesh_strain" valueReference="197" description="fraction of the strain energy of mode 15 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].part" valueReference="184" description="part with the largest share of the kinetic energy of mode 15: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].bearing_strain" valueReference="198" description="fraction of the strain energy of mode 15 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].part" valueReference="199" description="part with the largest share of the kinetic energy of mode 15: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].frequency" valueReference="185" description="natural frequency 16 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].frequency" valueReference="200" description="natural frequency 16 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].torsional" valueReference="186" description="fraction of the kinetic energy of mode 16 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].torsional" valueReference="201" description="fraction of the kinetic energy of mode 16 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].lateral" valueReference="187" description="fraction of the kinetic energy of mode 16 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].lateral" valueReference="202" description="fraction of the kinetic energy of mode 16 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].axial" valueReference="188" description="fraction of the kinetic energy of mode 16 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].axial" valueReference="203" description="fraction of the kinetic energy of mode 16 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].mesh_strain" valueReference="189" description="fraction of the strain energy of mode 16 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].tilt" valueReference="204" description="fraction of the kinetic energy of mode 16 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].bearing_strain" valueReference="190" description="fraction of the strain energy of mode 16 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].mesh_strain" valueReference="205" description="fraction of the strain energy of mode 16 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].part" valueReference="191" description="part with the largest share of the kinetic energy of mode 16: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].bearing_strain" valueReference="206" description="fraction of the strain energy of mode 16 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].part" valueReference="207" description="part with the largest share of the kinetic energy of mode 16: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].frequency" valueReference="192" description="natural frequency 17 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].frequency" valueReference="208" description="natural frequency 17 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].torsional" valueReference="193" description="fraction of the kinetic energy of mode 17 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].torsional" valueReference="209" description="fraction of the kinetic energy of mode 17 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].lateral" valueReference="194" description="fraction of the kinetic energy of mode 17 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].lateral" valueReference="210" description="fraction of the kinetic energy of mode 17 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].axial" valueReference="195" description="fraction of the kinetic energy of mode 17 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].axial" valueReference="211" description="fraction of the kinetic energy of mode 17 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].mesh_strain" valueReference="196" description="fraction of the strain energy of mode 17 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].tilt" valueReference="212" description="fraction of the kinetic energy of mode 17 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].bearing_strain" valueReference="197" description="fraction of the strain energy of mode 17 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].mesh_strain" valueReference="213" description="fraction of the strain energy of mode 17 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].part" valueReference="198" description="part with the largest share of the kinetic energy of mode 17: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].bearing_strain" valueReference="214" description="fraction of the strain energy of mode 17 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].part" valueReference="215" description="part with the largest share of the kinetic energy of mode 17: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].frequency" valueReference="199" description="natural frequency 18 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].frequency" valueReference="216" description="natural frequency 18 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].torsional" valueReference="200" description="fraction of the kinetic energy of mode 18 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].torsional" valueReference="217" description="fraction of the kinetic energy of mode 18 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].lateral" valueReference="201" description="fraction of the kinetic energy of mode 18 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].lateral" valueReference="218" description="fraction of the kinetic energy of mode 18 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].axial" valueReference="202" description="fraction of the kinetic energy of mode 18 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].axial" valueReference="219" description="fraction of the kinetic energy of mode 18 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].mesh_strain" valueReference="203" description="fraction of the strain energy of mode 18 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].tilt" valueReference="220" description="fraction of the kinetic energy of mode 18 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].bearing_strain" valueReference="204" description="fraction of the strain energy of mode 18 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].mesh_strain" valueReference="221" description="fraction of the strain energy of mode 18 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].part" valueReference="205" description="part with the largest share of the kinetic energy of mode 18: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].bearing_strain" valueReference="222" description="fraction of the strain energy of mode 18 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].part" valueReference="223" description="part with the largest share of the kinetic energy of mode 18: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].frequency" valueReference="206" description="natural frequency 19 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].frequency" valueReference="224" description="natural frequency 19 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].torsional" valueReference="207" description="fraction of the kinetic energy of mode 19 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].torsional" valueReference="225" description="fraction of the kinetic energy of mode 19 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].lateral" valueReference="208" description="fraction of the kinetic energy of mode 19 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].lateral" valueReference="226" description="fraction of the kinetic energy of mode 19 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].axial" valueReference="209" description="fraction of the kinetic energy of mode 19 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].axial" valueReference="227" description="fraction of the kinetic energy of mode 19 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].mesh_strain" valueReference="210" description="fraction of the strain energy of mode 19 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].tilt" valueReference="228" description="fraction of the kinetic energy of mode 19 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].bearing_strain" valueReference="211" description="fraction of the strain energy of mode 19 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].mesh_strain" valueReference="229" description="fraction of the strain energy of mode 19 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].part" valueReference="212" description="part with the largest share of the kinetic energy of mode 19: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].bearing_strain" valueReference="230" description="fraction of the strain energy of mode 19 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].part" valueReference="231" description="part with the largest share of the kinetic energy of mode 19: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].frequency" valueReference="213" description="natural frequency 20 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].frequency" valueReference="232" description="natural frequency 20 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].torsional" valueReference="214" description="fraction of the kinetic energy of mode 20 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].torsional" valueReference="233" description="fraction of the kinetic energy of mode 20 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].lateral" valueReference="215" description="fraction of the kinetic energy of mode 20 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].lateral" valueReference="234" description="fraction of the kinetic energy of mode 20 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].axial" valueReference="216" description="fraction of the kinetic energy of mode 20 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].axial" valueReference="235" description="fraction of the kinetic energy of mode 20 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].mesh_strain" valueReference="217" description="fraction of the strain energy of mode 20 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].tilt" valueReference="236" description="fraction of the kinetic energy of mode 20 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].bearing_strain" valueReference="218" description="fraction of the strain energy of mode 20 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].mesh_strain" valueReference="237" description="fraction of the strain energy of mode 20 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].part" valueReference="219" description="part with the largest share of the kinetic energy of mode 20: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].bearing_strain" valueReference="238" description="fraction of the strain energy of mode 20 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].part" valueReference="239" description="part with the largest share of the kinetic energy of mode 20: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.base_radius" valueReference="220" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion.base_radius" valueReference="240" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.base_radius" valueReference="221" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_helix.base_radius" valueReference="241" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.base_radius" valueReference="222" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_spur.base_radius" valueReference="242" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.base_radius" valueReference="223" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_helix.base_radius" valueReference="243" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.base_radius" valueReference="224" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_spur.base_radius" valueReference="244" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.base_radius" valueReference="225" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="bull.base_radius" valueReference="245" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.base_helix_angle" valueReference="226" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.base_helix_angle" valueReference="246" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.contact_ratio" valueReference="227" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.contact_ratio" valueReference="247" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.transverse_contact_ratio" valueReference="228" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.transverse_contact_ratio" valueReference="248" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.overlap_ratio" valueReference="229" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.overlap_ratio" valueReference="249" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.working_pressure_angle" valueReference="230" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.working_pressure_angle" valueReference="250" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.base_helix_angle" valueReference="231" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.base_helix_angle" valueReference="251" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.contact_ratio" valueReference="232" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.contact_ratio" valueReference="252" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.transverse_contact_ratio" valueReference="233" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.transverse_contact_ratio" valueReference="253" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.overlap_ratio" valueReference="234" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.overlap_ratio" valueReference="254" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.working_pressure_angle" valueReference="235" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.working_pressure_angle" valueReference="255" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.base_helix_angle" valueReference="236" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.base_helix_angle" valueReference="256" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.contact_ratio" valueReference="237" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.contact_ratio" valueReference="257" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.transverse_contact_ratio" valueReference="238" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.transverse_contact_ratio" valueReference="258" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.overlap_ratio" valueReference="239" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.overlap_ratio" valueReference="259" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.working_pressure_angle" valueReference="240" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.working_pressure_angle" valueReference="260" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.base_helix_angle" valueReference="241" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.base_helix_angle" valueReference="261" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.contact_ratio" valueReference="242" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.contact_ratio" valueReference="262" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.transverse_contact_ratio" valueReference="243" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.transverse_contact_ratio" valueReference="263" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.overlap_ratio" valueReference="244" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.overlap_ratio" valueReference="264" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.working_pressure_angle" valueReference="245" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.working_pressure_angle" valueReference="265" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.teeth" valueReference="246" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.teeth" valueReference="266" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="28"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.normal_module" valueReference="247" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.normal_module" valueReference="267" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.normal_pressure_angle" valueReference="248" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.normal_pressure_angle" valueReference="268" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.helix_angle" valueReference="249" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.helix_angle" valueReference="269" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.2617993877991494"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.face_width" valueReference="250" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.face_width" valueReference="270" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.038"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.profile_shift" valueReference="251" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.profile_shift" valueReference="271" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.addendum_coefficient" valueReference="252" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.addendum_coefficient" valueReference="272" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.dedendum_coefficient" valueReference="253" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.dedendum_coefficient" valueReference="273" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.mass" valueReference="254" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion.mass" valueReference="274" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.inertia" valueReference="255" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion.inertia" valueReference="275" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.teeth" valueReference="256" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.teeth" valueReference="276" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="106"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.normal_module" valueReference="257" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.normal_module" valueReference="277" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.normal_pressure_angle" valueReference="258" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.normal_pressure_angle" valueReference="278" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.helix_angle" valueReference="259" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.helix_angle" valueReference="279" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.2617993877991494"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.face_width" valueReference="260" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.face_width" valueReference="280" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.038"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.profile_shift" valueReference="261" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.profile_shift" valueReference="281" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.addendum_coefficient" valueReference="262" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.addendum_coefficient" valueReference="282" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.dedendum_coefficient" valueReference="263" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.dedendum_coefficient" valueReference="283" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.mass" valueReference="264" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_helix.mass" valueReference="284" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.inertia" valueReference="265" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_helix.inertia" valueReference="285" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.teeth" valueReference="266" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.teeth" valueReference="286" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="30"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.normal_module" valueReference="267" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.normal_module" valueReference="287" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.normal_pressure_angle" valueReference="268" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.normal_pressure_angle" valueReference="288" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.helix_angle" valueReference="269" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.helix_angle" valueReference="289" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.face_width" valueReference="270" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.face_width" valueReference="290" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.profile_shift" valueReference="271" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.profile_shift" valueReference="291" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.addendum_coefficient" valueReference="272" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.addendum_coefficient" valueReference="292" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.dedendum_coefficient" valueReference="273" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.dedendum_coefficient" valueReference="293" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.mass" valueReference="274" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_spur.mass" valueReference="294" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.inertia" valueReference="275" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_spur.inertia" valueReference="295" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.teeth" valueReference="276" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.teeth" valueReference="296" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="106"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.normal_module" valueReference="277" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.normal_module" valueReference="297" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.normal_pressure_angle" valueReference="278" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.normal_pressure_angle" valueReference="298" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.helix_angle" valueReference="279" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.helix_angle" valueReference="299" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.2617993877991494"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.face_width" valueReference="280" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.face_width" valueReference="300" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.038"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.profile_shift" valueReference="281" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.profile_shift" valueReference="301" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.addendum_coefficient" valueReference="282" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.addendum_coefficient" valueReference="302" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.dedendum_coefficient" valueReference="283" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.dedendum_coefficient" valueReference="303" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.mass" valueReference="284" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_helix.mass" valueReference="304" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.inertia" valueReference="285" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_helix.inertia" valueReference="305" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.teeth" valueReference="286" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.teeth" valueReference="306" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="30"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.normal_module" valueReference="287" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.normal_module" valueReference="307" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.normal_pressure_angle" valueReference="288" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.normal_pressure_angle" valueReference="308" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.helix_angle" valueReference="289" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.helix_angle" valueReference="309" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.face_width" valueReference="290" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.face_width" valueReference="310" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.profile_shift" valueReference="291" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.profile_shift" valueReference="311" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.addendum_coefficient" valueReference="292" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.addendum_coefficient" valueReference="312" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.dedendum_coefficient" valueReference="293" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.dedendum_coefficient" valueReference="313" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.mass" valueReference="294" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_spur.mass" valueReference="314" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.inertia" valueReference="295" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_spur.inertia" valueReference="315" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.teeth" valueReference="296" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.teeth" valueReference="316" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="160"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.normal_module" valueReference="297" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.normal_module" valueReference="317" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.normal_pressure_angle" valueReference="298" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.normal_pressure_angle" valueReference="318" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.helix_angle" valueReference="299" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.helix_angle" valueReference="319" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.face_width" valueReference="300" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.face_width" valueReference="320" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.profile_shift" valueReference="301" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.profile_shift" valueReference="321" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.addendum_coefficient" valueReference="302" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.addendum_coefficient" valueReference="322" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.dedendum_coefficient" valueReference="303" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.dedendum_coefficient" valueReference="323" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.mass" valueReference="304" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="bull.mass" valueReference="324" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.inertia" valueReference="305" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="bull.inertia" valueReference="325" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.kx" valueReference="306" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.kx" valueReference="326" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.ky" valueReference="307" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.ky" valueReference="327" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.kz" valueReference="308" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.kz" valueReference="328" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.damping_ratio" valueReference="309" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.damping_ratio" valueReference="329" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.kx" valueReference="310" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bearing.kx" valueReference="330" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.ky" valueReference="311" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bearing.ky" valueReference="331" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.damping_ratio" valueReference="312" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bearing.damping_ratio" valueReference="332" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.kx" valueReference="313" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bearing.kx" valueReference="333" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.ky" valueReference="314" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bearing.ky" valueReference="334" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.damping_ratio" valueReference="315" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bearing.damping_ratio" valueReference="335" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.kx" valueReference="316" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull_bearing.kx" valueReference="336" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.ky" valueReference="317" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull_bearing.ky" valueReference="337" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.damping_ratio" valueReference="318" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull_bearing.damping_ratio" valueReference="338" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_shaft.k" valueReference="319" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_shaft.k" valueReference="339" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e5"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_shaft.damping_ratio" valueReference="320" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_shaft.damping_ratio" valueReference="340" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_shaft.k" valueReference="321" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_shaft.k" valueReference="341" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e5"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_shaft.damping_ratio" valueReference="322" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_shaft.damping_ratio" valueReference="342" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.installation_angle" valueReference="323" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.installation_angle" valueReference="343" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.center_distance" valueReference="324" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.center_distance" valueReference="344" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.k_mean" valueReference="325" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.k_mean" valueReference="345" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.k_scale" valueReference="326" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.k_scale" valueReference="346" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ripple_scale" valueReference="327" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ripple_scale" valueReference="347" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.te_scale" valueReference="328" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.te_scale" valueReference="348" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.te_amplitude" valueReference="329" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.te_amplitude" valueReference="349" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.te_phase" valueReference="330" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.te_phase" valueReference="350" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[1]" valueReference="331" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[1]" valueReference="351" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-2.414e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[2]" valueReference="332" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[2]" valueReference="352" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.953e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[3]" valueReference="333" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[3]" valueReference="353" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-1.302e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[4]" valueReference="334" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[4]" valueReference="354" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="6035000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[5]" valueReference="335" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[5]" valueReference="355" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[6]" valueReference="336" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[6]" valueReference="356" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-4024000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[7]" valueReference="337" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[7]" valueReference="357" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="5.58e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[1]" valueReference="338" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[1]" valueReference="358" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="7.43e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[2]" valueReference="339" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[2]" valueReference="359" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.419e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[3]" valueReference="340" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[3]" valueReference="360" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="9.46e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[4]" valueReference="341" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[4]" valueReference="361" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.858e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[5]" valueReference="342" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[5]" valueReference="362" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[6]" valueReference="343" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[6]" valueReference="363" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.238e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[7]" valueReference="344" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[7]" valueReference="364" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="4054000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_mean" valueReference="345" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_mean" valueReference="365" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[1]" valueReference="346" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[1]" valueReference="366" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[2]" valueReference="347" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[2]" valueReference="367" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[3]" valueReference="348" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[3]" valueReference="368" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[4]" valueReference="349" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[4]" valueReference="369" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[5]" valueReference="350" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[5]" valueReference="370" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[6]" valueReference="351" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[6]" valueReference="371" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[7]" valueReference="352" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[7]" valueReference="372" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[1]" valueReference="353" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[1]" valueReference="373" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[2]" valueReference="354" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[2]" valueReference="374" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[3]" valueReference="355" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[3]" valueReference="375" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[4]" valueReference="356" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[4]" valueReference="376" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[5]" valueReference="357" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[5]" valueReference="377" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[6]" valueReference="358" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[6]" valueReference="378" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[7]" valueReference="359" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[7]" valueReference="379" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.damping_ratio" valueReference="360" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.damping_ratio" valueReference="380" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.backlash" valueReference="361" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.backlash" valueReference="381" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.phase" valueReference="362" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.phase" valueReference="382" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.installation_angle" valueReference="363" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.installation_angle" valueReference="383" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.center_distance" valueReference="364" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.center_distance" valueReference="384" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.k_mean" valueReference="365" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.k_mean" valueReference="385" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.k_scale" valueReference="366" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.k_scale" valueReference="386" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ripple_scale" valueReference="367" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ripple_scale" valueReference="387" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.te_scale" valueReference="368" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.te_scale" valueReference="388" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.te_amplitude" valueReference="369" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.te_amplitude" valueReference="389" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.te_phase" valueReference="370" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.te_phase" valueReference="390" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[1]" valueReference="371" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[1]" valueReference="391" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-2.414e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[2]" valueReference="372" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[2]" valueReference="392" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.953e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[3]" valueReference="373" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[3]" valueReference="393" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-1.302e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[4]" valueReference="374" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[4]" valueReference="394" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="6035000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[5]" valueReference="375" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[5]" valueReference="395" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[6]" valueReference="376" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[6]" valueReference="396" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-4024000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[7]" valueReference="377" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[7]" valueReference="397" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="5.58e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[1]" valueReference="378" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[1]" valueReference="398" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="7.43e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[2]" valueReference="379" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[2]" valueReference="399" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.419e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[3]" valueReference="380" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[3]" valueReference="400" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="9.46e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[4]" valueReference="381" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[4]" valueReference="401" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.858e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[5]" valueReference="382" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[5]" valueReference="402" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[6]" valueReference="383" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[6]" valueReference="403" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.238e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[7]" valueReference="384" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[7]" valueReference="404" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="4054000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_mean" valueReference="385" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_mean" valueReference="405" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[1]" valueReference="386" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[1]" valueReference="406" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[2]" valueReference="387" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[2]" valueReference="407" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[3]" valueReference="388" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[3]" valueReference="408" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[4]" valueReference="389" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[4]" valueReference="409" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[5]" valueReference="390" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[5]" valueReference="410" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[6]" valueReference="391" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[6]" valueReference="411" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[7]" valueReference="392" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[7]" valueReference="412" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[1]" valueReference="393" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[1]" valueReference="413" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[2]" valueReference="394" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[2]" valueReference="414" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[3]" valueReference="395" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[3]" valueReference="415" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[4]" valueReference="396" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[4]" valueReference="416" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[5]" valueReference="397" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[5]" valueReference="417" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[6]" valueReference="398" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[6]" valueReference="418" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[7]" valueReference="399" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[7]" valueReference="419" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.damping_ratio" valueReference="400" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.damping_ratio" valueReference="420" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.backlash" valueReference="401" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.backlash" valueReference="421" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.phase" valueReference="402" description="mesh phase offset (2 pi = one mesh cycle), from the design angles" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.phase" valueReference="422" description="mesh phase offset (2 pi = one mesh cycle), from the design angles" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.installation_angle" valueReference="403" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.installation_angle" valueReference="423" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.center_distance" valueReference="404" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.center_distance" valueReference="424" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.k_mean" valueReference="405" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.k_mean" valueReference="425" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.k_scale" valueReference="406" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.k_scale" valueReference="426" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ripple_scale" valueReference="407" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ripple_scale" valueReference="427" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.te_scale" valueReference="408" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.te_scale" valueReference="428" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.te_amplitude" valueReference="409" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.te_amplitude" valueReference="429" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.te_phase" valueReference="410" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.te_phase" valueReference="430" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[1]" valueReference="411" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[1]" valueReference="431" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-3.018e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[2]" valueReference="412" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[2]" valueReference="432" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="2.441e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[3]" valueReference="413" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[3]" valueReference="433" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-1.628e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[4]" valueReference="414" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[4]" valueReference="434" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="7544000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[5]" valueReference="415" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[5]" valueReference="435" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[6]" valueReference="416" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[6]" valueReference="436" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-5.03e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[7]" valueReference="417" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[7]" valueReference="437" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="6975000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[1]" valueReference="418" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[1]" valueReference="438" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="9.288e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[2]" valueReference="419" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[2]" valueReference="439" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.774e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[3]" valueReference="420" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[3]" valueReference="440" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.183e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[4]" valueReference="421" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[4]" valueReference="441" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="2.322e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[5]" valueReference="422" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[5]" valueReference="442" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[6]" valueReference="423" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[6]" valueReference="443" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.548e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[7]" valueReference="424" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[7]" valueReference="444" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="5068000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_mean" valueReference="425" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_mean" valueReference="445" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[1]" valueReference="426" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[1]" valueReference="446" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[2]" valueReference="427" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[2]" valueReference="447" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[3]" valueReference="428" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[3]" valueReference="448" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[4]" valueReference="429" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[4]" valueReference="449" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[5]" valueReference="430" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[5]" valueReference="450" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[6]" valueReference="431" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[6]" valueReference="451" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[7]" valueReference="432" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[7]" valueReference="452" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[1]" valueReference="433" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[1]" valueReference="453" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[2]" valueReference="434" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[2]" valueReference="454" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[3]" valueReference="435" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[3]" valueReference="455" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[4]" valueReference="436" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[4]" valueReference="456" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[5]" valueReference="437" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[5]" valueReference="457" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[6]" valueReference="438" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[6]" valueReference="458" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[7]" valueReference="439" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[7]" valueReference="459" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.damping_ratio" valueReference="440" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.damping_ratio" valueReference="460" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.backlash" valueReference="441" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.backlash" valueReference="461" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.phase" valueReference="442" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.phase" valueReference="462" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.installation_angle" valueReference="443" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.installation_angle" valueReference="463" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.center_distance" valueReference="444" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.center_distance" valueReference="464" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.k_mean" valueReference="445" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.k_mean" valueReference="465" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.k_scale" valueReference="446" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.k_scale" valueReference="466" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ripple_scale" valueReference="447" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ripple_scale" valueReference="467" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.te_scale" valueReference="448" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.te_scale" valueReference="468" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.te_amplitude" valueReference="449" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.te_amplitude" valueReference="469" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.te_phase" valueReference="450" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.te_phase" valueReference="470" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[1]" valueReference="451" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[1]" valueReference="471" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-3.018e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[2]" valueReference="452" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[2]" valueReference="472" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="2.441e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[3]" valueReference="453" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[3]" valueReference="473" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-1.628e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[4]" valueReference="454" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[4]" valueReference="474" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="7544000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[5]" valueReference="455" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[5]" valueReference="475" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[6]" valueReference="456" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[6]" valueReference="476" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-5.03e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[7]" valueReference="457" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[7]" valueReference="477" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="6975000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[1]" valueReference="458" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[1]" valueReference="478" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="9.288e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[2]" valueReference="459" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[2]" valueReference="479" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.774e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[3]" valueReference="460" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[3]" valueReference="480" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.183e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[4]" valueReference="461" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[4]" valueReference="481" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="2.322e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[5]" valueReference="462" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[5]" valueReference="482" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[6]" valueReference="463" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[6]" valueReference="483" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.548e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[7]" valueReference="464" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[7]" valueReference="484" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="5068000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_mean" valueReference="465" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_mean" valueReference="485" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[1]" valueReference="466" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[1]" valueReference="486" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[2]" valueReference="467" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[2]" valueReference="487" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[3]" valueReference="468" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[3]" valueReference="488" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[4]" valueReference="469" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[4]" valueReference="489" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[5]" valueReference="470" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[5]" valueReference="490" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[6]" valueReference="471" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[6]" valueReference="491" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[7]" valueReference="472" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[7]" valueReference="492" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[1]" valueReference="473" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[1]" valueReference="493" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[2]" valueReference="474" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[2]" valueReference="494" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[3]" valueReference="475" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[3]" valueReference="495" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[4]" valueReference="476" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[4]" valueReference="496" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[5]" valueReference="477" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[5]" valueReference="497" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[6]" valueReference="478" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[6]" valueReference="498" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[7]" valueReference="479" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[7]" valueReference="499" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.damping_ratio" valueReference="480" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.damping_ratio" valueReference="500" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.backlash" valueReference="481" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.backlash" valueReference="501" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.phase" valueReference="482" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.phase" valueReference="502" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.shaft_k" valueReference="483" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.shaft_k" valueReference="503" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e4"/>
     </ScalarVariable>
-    <ScalarVariable name="input.shaft_damping_ratio" valueReference="484" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.shaft_damping_ratio" valueReference="504" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="output.inertia" valueReference="485" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.inertia" valueReference="505" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="output.shaft_k" valueReference="486" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.shaft_k" valueReference="506" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e6"/>
     </ScalarVariable>
-    <ScalarVariable name="output.shaft_damping_ratio" valueReference="487" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.shaft_damping_ratio" valueReference="507" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_1" valueReference="488" description="angle at each compound gear between its centre lines to the pinion and to the bull gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_1" valueReference="508" description="angle at each compound gear between its centre lines to the pinion and to the bull gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="1.1903145498601329"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_2" valueReference="489" description="angle at the bull gear between its centre lines to the two compound gears" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_2" valueReference="509" description="angle at the bull gear between its centre lines to the two compound gears" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="1.0000736613927508"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_p" valueReference="490" description="angle at the pinion between its centre lines to the two compound gears" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_p" valueReference="510" description="angle at the pinion between its centre lines to the two compound gears" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.9007372168145755"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh_phase_difference" valueReference="491" description="phase of the second helical mesh&apos;s stiffness relative to the first (360 deg = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh_phase_difference" valueReference="511" description="phase of the second helical mesh&apos;s stiffness relative to the first (360 deg = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.arm" valueReference="492" description="distance from the pivot to each beam end" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.arm" valueReference="512" description="distance from the pivot to each beam end" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.k_a" valueReference="493" description="axial spring from the first gear&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.k_a" valueReference="513" description="axial spring from the first gear&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.k_b" valueReference="494" description="axial spring from the second gear&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.k_b" valueReference="514" description="axial spring from the second gear&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.k_pivot" valueReference="495" description="axial stiffness of the beam pivot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.k_pivot" valueReference="515" description="axial stiffness of the beam pivot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.mass" valueReference="496" description="beam mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.mass" valueReference="516" description="beam mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.inertia" valueReference="497" description="beam tilt inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.inertia" valueReference="517" description="beam tilt inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="5e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.damping_ratio" valueReference="498" description="damping ratio of the beam springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.damping_ratio" valueReference="518" description="damping ratio of the beam springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.tolerance" valueReference="499" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.tolerance" valueReference="519" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-14" max="0.01" start="1e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method" valueReference="500" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="520" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="input.reaction_torque" valueReference="501" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input.reaction_torque" valueReference="521" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1635,7 +1695,7 @@
       <Unknown index="78" dependencies="" dependenciesKind=""/>
       <Unknown index="79" dependencies="" dependenciesKind=""/>
       <Unknown index="80" dependencies="" dependenciesKind=""/>
-      <Unknown index="502" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="522" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -1882,8 +1942,24 @@
       <Unknown index="244"/>
       <Unknown index="245"/>
       <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
       <Unknown index="255"/>
       <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
       <Unknown index="265"/>
       <Unknown index="266"/>
       <Unknown index="275"/>
@@ -1894,16 +1970,20 @@
       <Unknown index="296"/>
       <Unknown index="305"/>
       <Unknown index="306"/>
-      <Unknown index="324"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
       <Unknown index="325"/>
-      <Unknown index="364"/>
-      <Unknown index="365"/>
-      <Unknown index="403"/>
-      <Unknown index="404"/>
-      <Unknown index="405"/>
-      <Unknown index="444"/>
-      <Unknown index="445"/>
-      <Unknown index="502"/>
+      <Unknown index="326"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="522"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

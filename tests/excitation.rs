@@ -29,6 +29,7 @@ fn iso_example() -> (Gear, Gear) {
         axis: None,
         webbed: None,
         body: BodyId(0),
+        axial_position: None,
         bore_diameter: 0.0,
         mass: None,
         inertia: None,

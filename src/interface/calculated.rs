@@ -28,7 +28,7 @@ fn parts(model: &Model) -> String {
     names.enumerate().map(|(i, name)| format!("{} = {name}", i + 1)).collect::<Vec<_>>().join(", ")
 }
 
-static MODE: [CalculatedRow; 7] = [
+static MODE: [CalculatedRow; 8] = [
     row!(
         "frequency",
         |_, i| format!("natural frequency {} of the mean-stiffness system (ascending, rigid-body modes left out)", i + 1),
@@ -43,6 +43,7 @@ static MODE: [CalculatedRow; 7] = [
     row!("axial", |_, i| format!("fraction of the kinetic energy of mode {} in axial translations and balance beams", i + 1), Unit::One, None, |e, _, i| e
         .mode_energies[i]
         .axial),
+    row!("tilt", |_, i| format!("fraction of the kinetic energy of mode {} in the tilts of bodies", i + 1), Unit::One, None, |e, _, i| e.mode_energies[i].tilt),
     row!("mesh_strain", |_, i| format!("fraction of the strain energy of mode {} in the tooth springs (mean stiffness)", i + 1), Unit::One, None, |e, _, i| e
         .mode_energies[i]
         .mesh_strain),

@@ -113,6 +113,23 @@ static BEARING: [OutputRow; 3] = [
         .bearing_force(b, Axis::Z)),
 ];
 
+static BEARING_MOMENT: [OutputRow; 2] = [
+    row!(
+        "mx",
+        |m, b| format!("moment bearing {} transmits to the housing about x (its k_tilt)", m.bearings[BearingId(b)].name),
+        Unit::NewtonMetre,
+        None,
+        |s, b| s.bearing_moment(b, Axis::X)
+    ),
+    row!(
+        "my",
+        |m, b| format!("moment bearing {} transmits to the housing about y (its k_tilt)", m.bearings[BearingId(b)].name),
+        Unit::NewtonMetre,
+        None,
+        |s, b| s.bearing_moment(b, Axis::Y)
+    ),
+];
+
 /// "gear g" or "carrier c", and whether the member's body translates in a carrier frame.
 fn member_words(model: &Model, m: usize) -> (String, &'static str) {
     let member = MemberId(m);
@@ -157,6 +174,29 @@ static MEMBER: [OutputRow; 4] = [
         |s, i| s.gear_translation(i, Axis::Z)
     ),
     row!("speed", |m, i| format!("speed of {}", member_words(m, i).0), Unit::RadianPerSecond, Some("rpm"), |s, i| s.gear_speed(i)),
+];
+
+static GEAR_TILT: [OutputRow; 2] = [
+    row!(
+        "rx",
+        |m, i| {
+            let (who, frame) = member_words(m, i);
+            format!("tilt of the body of {who} about x{frame} (right-handed)")
+        },
+        Unit::Radian,
+        Some("deg"),
+        |s, i| s.gear_tilt(i, Axis::X)
+    ),
+    row!(
+        "ry",
+        |m, i| {
+            let (who, frame) = member_words(m, i);
+            format!("tilt of the body of {who} about y{frame} (right-handed)")
+        },
+        Unit::Radian,
+        Some("deg"),
+        |s, i| s.gear_tilt(i, Axis::Y)
+    ),
 ];
 
 static CLUTCH: OutputRow = row!(
@@ -231,7 +271,8 @@ pub fn port_reactions(model: &Model) -> Vec<Variable> {
 }
 
 /// The outputs of meshes, bearings, members, clutches, brakes, beams and stages, then those of
-/// the flanks meshes.
+/// the flanks meshes, the tilts of the gears whose bodies tilt and the moments of the bearings
+/// with k_tilt.
 pub fn outputs(model: &Model) -> Vec<Variable> {
     let mut out = Vec::new();
     let mut add = |names: Vec<String>, rows: &'static [OutputRow]| {
@@ -248,6 +289,12 @@ pub fn outputs(model: &Model) -> Vec<Variable> {
     add(model.stages.values().map(|s| s.name.clone()).collect(), &STAGE);
     for (id, m) in model.meshes.iter().filter(|(_, m)| matches!(m.waveform, Waveform::Flanks { .. })) {
         out.extend(FLANK_MESH.iter().map(|row| variable(model, &m.name, row, id.0)));
+    }
+    for (g, gear) in model.gears.iter().filter(|(_, g)| model.bodies[g.body].tilts) {
+        out.extend(GEAR_TILT.iter().map(|row| variable(model, &gear.name, row, g.0)));
+    }
+    for (b, bearing) in model.bearings.iter().filter(|(_, b)| b.k_tilt.is_some()) {
+        out.extend(BEARING_MOMENT.iter().map(|row| variable(model, &bearing.name, row, b.0)));
     }
     out
 }

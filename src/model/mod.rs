@@ -108,6 +108,9 @@ pub struct Gear {
     /// A webbed blank; None: solid.
     pub webbed: Option<WebbedBlank>,
     pub body: BodyId,
+    /// The centre of its face width along its body's axis, m, where its body tilts (None: the
+    /// body is rigid in tilt and the position does not enter).
+    pub axial_position: Option<f64>,
     pub bore_diameter: f64,
     /// Given in the file; None: derived from a steel blank.
     pub mass: Option<f64>,
@@ -162,6 +165,10 @@ pub struct FlankModifications {
 pub struct Body {
     pub name: String,
     pub members: Vec<MemberId>,
+    /// Whether it tilts about its two transverse axes: its supports restrain tilt (radial
+    /// bearings at two axial positions, a bearing's k_tilt, a planet's pin_k_tilt), decided from
+    /// the gear-train file so that the coordinates do not change with a parameter's value.
+    pub tilts: bool,
 }
 
 /// Springs from a body to the housing; a direction without stiffness is rigid.
@@ -171,6 +178,10 @@ pub struct Bearing {
     pub member: MemberId,
     /// kx, ky, kz, N/m.
     pub stiffness: [Option<f64>; 3],
+    /// Its place along its body's axis, m, where the body tilts (None: it does not).
+    pub axial_position: Option<f64>,
+    /// Moment stiffness about both transverse axes, N m/rad, where the body tilts.
+    pub k_tilt: Option<f64>,
     pub damping_ratio: f64,
 }
 
@@ -338,6 +349,8 @@ pub struct PlanetarySet {
     /// Radial and tangential stiffness of each pin, N/m, and the axial one.
     pub pin_k: f64,
     pub pin_kz: Option<f64>,
+    /// Moment stiffness of each pin about the planet's transverse axes, N m/rad: the planets tilt.
+    pub pin_k_tilt: Option<f64>,
     pub pin_damping_ratio: f64,
 }
 

@@ -275,7 +275,7 @@ macro_rules! tooth_error {
     };
 }
 
-pub static GEAR: [Field<Gear>; 25] = [
+pub static GEAR: [Field<Gear>; 26] = [
     scalar!(
         Info { integer: true, ..info("teeth", "number of teeth", Unit::One, None, Range::Within(3.0, 1e6)) },
         |g: Gear| given(f64::from(g.teeth)),
@@ -328,6 +328,17 @@ pub static GEAR: [Field<Gear>; 25] = [
         |g: Gear| given_or_derived(g.inertia),
         |g, v| g.inertia = Some(v)
     ),
+    scalar!(
+        info(
+            "axial_position",
+            "centre of the face width along the body's axis (the mesh point of a tilting body)",
+            Unit::Metre,
+            MM,
+            Range::Within(-AXIAL_REACH, AXIAL_REACH)
+        ),
+        |g: Gear| given_or_absent(g.axial_position),
+        |g, v| g.axial_position = Some(v)
+    ),
     flank!("tip_relief", "linear tip relief C_a (material removed at the tip)", tip_relief, 0.0),
     flank!("tip_relief_length", "length of the tip relief along the path of contact from the tip", tip_relief_length, 0.0),
     flank!("root_relief", "linear root relief C_f (material removed at the start of the active profile)", root_relief, 0.0),
@@ -366,7 +377,10 @@ pub static GEAR: [Field<Gear>; 25] = [
     ),
 ];
 
-pub static BEARING: [Field<Bearing>; 4] = [
+/// Axial positions lie within this of the origin, m: a gearbox shaft is shorter than 10 m.
+const AXIAL_REACH: f64 = 5.0;
+
+pub static BEARING: [Field<Bearing>; 6] = [
     scalar!(info("kx", "bearing stiffness along x", Unit::NewtonPerMetre, None, Range::Positive), |b: Bearing| given_or_absent(b.stiffness[0]), |b, v| b
         .stiffness[0] =
         Some(v)),
@@ -376,6 +390,16 @@ pub static BEARING: [Field<Bearing>; 4] = [
     scalar!(info("kz", "bearing stiffness along z", Unit::NewtonPerMetre, None, Range::Positive), |b: Bearing| given_or_absent(b.stiffness[2]), |b, v| b
         .stiffness[2] =
         Some(v)),
+    scalar!(
+        info("axial_position", "place of the bearing along its body's axis", Unit::Metre, MM, Range::Within(-AXIAL_REACH, AXIAL_REACH)),
+        |b: Bearing| given_or_absent(b.axial_position),
+        |b, v| b.axial_position = Some(v)
+    ),
+    scalar!(
+        info("k_tilt", "moment stiffness about both transverse axes", Unit::NewtonMetrePerRadian, None, Range::Positive),
+        |b: Bearing| given_or_absent(b.k_tilt),
+        |b, v| b.k_tilt = Some(v)
+    ),
     scalar!(info("damping_ratio", "damping ratio of the bearing springs", Unit::One, None, Range::Ratio), |b: Bearing| given(b.damping_ratio), |b, v| b
         .damping_ratio =
         v),
@@ -396,7 +420,7 @@ pub static BRAKE: [Field<Brake>; 2] = [
     scalar!(info("damping_ratio", "damping ratio", Unit::One, None, Range::Ratio), |b: Brake| given(b.damping_ratio), |b, v| b.damping_ratio = v),
 ];
 
-pub static SET: [Field<PlanetarySet>; 3] = [
+pub static SET: [Field<PlanetarySet>; 4] = [
     scalar!(
         info("pin_k", "radial and tangential stiffness of each planet pin", Unit::NewtonPerMetre, None, Range::Positive),
         |s: PlanetarySet| given(s.pin_k),
@@ -406,6 +430,11 @@ pub static SET: [Field<PlanetarySet>; 3] = [
         info("pin_kz", "axial stiffness of each planet pin", Unit::NewtonPerMetre, None, Range::Positive),
         |s: PlanetarySet| given_or_absent(s.pin_kz),
         |s, v| s.pin_kz = Some(v)
+    ),
+    scalar!(
+        info("pin_k_tilt", "moment stiffness of each planet pin about the planet's transverse axes", Unit::NewtonMetrePerRadian, None, Range::Positive),
+        |s: PlanetarySet| given_or_absent(s.pin_k_tilt),
+        |s, v| s.pin_k_tilt = Some(v)
     ),
     scalar!(
         info("pin_damping_ratio", "damping ratio of the pin springs", Unit::One, None, Range::Ratio),

@@ -109,6 +109,7 @@ pub fn resolve(train: &Train, folder: Option<&std::path::Path>) -> Result<Model>
     r.connections()?;
     r.meshes()?;
     r.flank_gears()?;
+    r.tilting_bodies()?;
     r.ports()?;
     r.beams()?;
     r.stages()?;
@@ -135,7 +136,7 @@ impl Resolver<'_> {
                 self.model.bodies[b].members.push(member);
                 b
             }
-            None => self.model.bodies.push(Body { name: name.to_string(), members: vec![member] }),
+            None => self.model.bodies.push(Body { name: name.to_string(), members: vec![member], tilts: false }),
         }
     }
 
@@ -183,6 +184,8 @@ impl Resolver<'_> {
             axis: g.axis_deg.map(f64::to_radians),
             webbed,
             body,
+            // Kept by `tilting_bodies` for the gears of a body that tilts.
+            axial_position: Some(g.axial_position),
             bore_diameter: g.bore_diameter,
             mass: g.mass,
             inertia: g.inertia,
@@ -237,6 +240,87 @@ impl Resolver<'_> {
                 }
                 gear.flanks = None;
                 gear.tooth_errors = None;
+            }
+        }
+        Ok(())
+    }
+
+    /// Which bodies tilt: a planet whose set gives pin_k_tilt; another body with a bearing's
+    /// k_tilt, or with radial bearings at two axial positions along both x and y. The axial
+    /// positions stay with the gears and bearings of the bodies that tilt, the only ones they
+    /// act on. Refused: tilt restrained about one axis only, and the tilt of a sun, a ring, a
+    /// carrier or a face-gear mesh's gear, which the meshes of their frames do not yet take.
+    fn tilting_bodies(&mut self) -> Result<()> {
+        let model = &self.model;
+        let mut tilts = vec![false; model.bodies.len()];
+        for (b, body) in model.bodies.iter() {
+            let entry = format!("body '{}'", body.name);
+            let bearings: Vec<&Bearing> = model.bearings.values().filter(|x| model.body_of(x.member) == b).collect();
+            let held_at = |axis: usize| {
+                let mut places: Vec<f64> =
+                    bearings.iter().filter(|x| x.stiffness[axis].is_some()).map(|x| x.axial_position.expect("set by `connections`")).collect();
+                places.sort_by(f64::total_cmp);
+                places.dedup();
+                places.len() >= 2
+            };
+            let planet = body.members.iter().find_map(|&m| match model.member(m) {
+                Member::Gear(g) => model.gears[g].planet_of,
+                Member::Carrier(_) => None,
+            });
+            tilts[b.0] = match planet {
+                Some(p) => model.sets[p.set].pin_k_tilt.is_some(),
+                None => {
+                    let by_moment = bearings.iter().any(|x| x.k_tilt.is_some());
+                    let (about_y, about_x) = (held_at(0), held_at(1));
+                    if !by_moment && about_x != about_y {
+                        let (held, free) = if about_x { ("y", "x") } else { ("x", "y") };
+                        return Err(Error::invalid(
+                            entry,
+                            format!("its bearings along {held} stand at two axial positions, those along {free} at one: its tilt would be held about one axis only. Give the bearings along {free} stiffness at both places, or a bearing k_tilt (N m/rad)"),
+                        ));
+                    }
+                    by_moment || about_x
+                }
+            };
+            if !tilts[b.0] {
+                continue;
+            }
+            for &m in &body.members {
+                let central = model.sets.iter().find(|(s, set)| [set.sun.into(), set.ring.into(), model.carrier_member(*s)].contains(&m));
+                if let Some((_, set)) = central {
+                    return Err(Error::invalid(
+                        entry,
+                        format!("its supports restrain tilt, but it holds the sun, ring or carrier of planetary set '{}', whose tilt is not modelled: hold it at one axial position without k_tilt", set.name),
+                    ));
+                }
+                if let Member::Gear(g) = model.member(m) {
+                    if model.meshes.values().any(|mesh| mesh.gears.contains(&g) && model.gears[mesh.gears[0]].axis.is_some()) {
+                        return Err(Error::invalid(
+                            entry,
+                            format!("its supports restrain tilt, but gear '{}' takes part in a face-gear mesh, whose tilt is not modelled: hold it at one axial position without k_tilt", model.gears[g].name),
+                        ));
+                    }
+                }
+            }
+        }
+        for (b, tilts) in tilts.into_iter().enumerate() {
+            self.model.bodies[BodyId(b)].tilts = tilts;
+        }
+        let body_tilts = |model: &Model, m: MemberId| model.bodies[model.body_of(m)].tilts;
+        for g in self.model.gears.ids().collect::<Vec<_>>() {
+            let tilts = body_tilts(&self.model, g.into());
+            let gear = &mut self.model.gears[g];
+            finite(&format!("gear '{}'", gear.name), "axial_position", gear.axial_position.expect("set by `gear`"))?;
+            if !tilts {
+                gear.axial_position = None;
+            }
+        }
+        for b in self.model.bearings.ids().collect::<Vec<_>>() {
+            let tilts = body_tilts(&self.model, self.model.bearings[b].member);
+            let bearing = &mut self.model.bearings[b];
+            finite(&format!("bearing '{}'", bearing.name), "axial_position", bearing.axial_position.expect("set by `connections`"))?;
+            if !tilts {
+                bearing.axial_position = None;
             }
         }
         Ok(())
@@ -339,6 +423,7 @@ impl Resolver<'_> {
                 carrier_inertia: set.carrier_inertia,
                 pin_k: set.pin_k,
                 pin_kz: set.pin_kz,
+                pin_k_tilt: set.pin_k_tilt,
                 pin_damping_ratio: set.pin_damping_ratio,
             });
         }
@@ -351,15 +436,22 @@ impl Resolver<'_> {
             self.names.claim("bearing", &b.name)?;
             let entry = format!("bearing '{}'", b.name);
             let member = self.member_named(&entry, &b.gear)?;
-            if [b.kx, b.ky, b.kz].iter().all(Option::is_none) {
-                return Err(Error::invalid(&entry, "the bearing has no stiffness: give kx, ky or kz in N/m (a direction without one is rigid; a body held rigidly in every direction needs no bearing)"));
+            if [b.kx, b.ky, b.kz, b.k_tilt].iter().all(Option::is_none) {
+                return Err(Error::invalid(&entry, "the bearing has no stiffness: give kx, ky or kz in N/m or k_tilt in N m/rad (a direction without one is rigid; a body held rigidly in every direction needs no bearing)"));
             }
             if let Member::Gear(g) = self.model.member(member) {
                 if self.model.gears[g].planet_of.is_some() {
                     return Err(Error::invalid(&entry, format!("gear '{}' is a planet: its planetary set's pin_k holds it", b.gear)));
                 }
             }
-            self.model.bearings.push(Bearing { name: b.name.clone(), member, stiffness: [b.kx, b.ky, b.kz], damping_ratio: b.damping_ratio });
+            self.model.bearings.push(Bearing {
+                name: b.name.clone(),
+                member,
+                stiffness: [b.kx, b.ky, b.kz],
+                axial_position: Some(b.axial_position),
+                k_tilt: b.k_tilt,
+                damping_ratio: b.damping_ratio,
+            });
         }
         for s in &self.train.shafts {
             self.names.claim("shaft", &s.name)?;

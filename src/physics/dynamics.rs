@@ -145,6 +145,9 @@ impl OdeSystem for Dynamics<'_> {
         for frame in &asm.frames {
             frame.add_inertial_forces(omega, self.drive.acceleration, u, du, acc);
         }
+        for body in &asm.tilting {
+            body.add_inertial_moments(omega, self.drive.acceleration, u, du, acc);
+        }
         // -M r Theta'': the inertia of the prescribed rigid-body acceleration.
         if self.drive.acceleration != 0.0 {
             for i in 0..n {

@@ -1,20 +1,45 @@
 //! Modal analysis of the mean-stiffness system: K_mean phi = omega^2 M phi, solved as the
-//! symmetric problem M^-1/2 K_mean M^-1/2 (M diagonal).
+//! symmetric problem M^-1/2 K_mean M^-1/2 (M diagonal). Where spinning bodies tilt, their
+//! gyroscopic moments (`TiltingBody`) make it M x'' + G x' + K x = 0 with G skew: its modes are
+//! complex (whirl), found from the skew-symmetric first-order form (`gyroscopic_modes`).
 
 use super::assembly::{Assembly, Axis, Dof};
 use crate::model::Model;
-use nalgebra::{DMatrix, DVector, SymmetricEigen};
+use nalgebra::{Cholesky, Complex, DMatrix, DVector, SymmetricEigen};
 use std::f64::consts::PI;
 
 /// A natural mode: frequency and mass-normalised shape over the coordinates of `Assembly::dofs`.
+/// A whirling mode of a gyroscopic system is complex, shape + i quadrature (phi^H M phi = 1);
+/// `quadrature` is empty for a real mode.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mode {
     pub frequency: f64,
     pub shape: Vec<f64>,
+    pub quadrature: Vec<f64>,
 }
 
-/// The elastic modes, ascending; the rigid-body mode of a free train is left out.
-pub fn natural_modes(asm: &Assembly) -> Vec<Mode> {
+impl Mode {
+    /// The real and the imaginary part of the shape: a quadratic form of the mode is the sum of
+    /// its values on both (phi^H A phi for a real symmetric A).
+    pub fn parts(&self) -> impl Iterator<Item = &[f64]> {
+        std::iter::once(self.shape.as_slice()).chain((!self.quadrature.is_empty()).then_some(self.quadrature.as_slice()))
+    }
+
+    /// sum over the parts of f(part)^2: |f(phi)|^2 for a linear f.
+    fn squared(&self, f: impl Fn(&[f64]) -> f64) -> f64 {
+        self.parts().map(|p| f(p).powi(2)).sum()
+    }
+}
+
+/// The elastic modes at reference speed `omega` (rad/s: it sets the spin of the tilting bodies),
+/// ascending; the rigid-body mode of a free train is left out.
+pub fn natural_modes(asm: &Assembly, omega: f64) -> Vec<Mode> {
+    let spinning = asm.tilting.iter().any(|t| t.coefficients(omega, 0.0) != (0.0, 0.0, 0.0));
+    if spinning {
+        if let Some(modes) = gyroscopic_modes(asm, omega) {
+            return modes;
+        }
+    }
     let n = asm.dimension();
     let k = asm.mean_stiffness();
     let inv_sqrt_m: Vec<f64> = asm.mass.iter().map(|m| 1.0 / m.sqrt()).collect();
@@ -29,8 +54,81 @@ pub fn natural_modes(asm: &Assembly) -> Vec<Mode> {
         .map(|i| Mode {
             frequency: eigen.eigenvalues[i].max(0.0).sqrt() / (2.0 * PI),
             shape: (0..n).map(|r| eigen.eigenvectors[(r, i)] * inv_sqrt_m[r]).collect(),
+            quadrature: Vec::new(),
         })
         .collect()
+}
+
+/// The modes of M x'' + G x' + K x = 0 (K with the tilting bodies' S, G theirs): with
+/// z = (x, x'), A = diag(K, M) and the skew B = [[0, K], [-K, -G]], A z' = B z; with A = L L^T
+/// the matrix C = L^-1 B L^-T is real and skew, so -i C is Hermitian: its positive eigenvalues
+/// are the natural frequencies omega_j and its eigenvectors give x_j = (L^-T w_j)[..n]
+/// (Meirovitch, the gyroscopic eigenvalue problem). A free train's rigid-body mode r (K r = 0,
+/// G r = 0) is lifted to a frequency of its own by K + mu M r r^T M, which leaves the other
+/// modes as they are, and left out. None when K is not positive definite (a tilt the spin
+/// has destabilised): the caller falls back to the modes without spin.
+fn gyroscopic_modes(asm: &Assembly, omega: f64) -> Option<Vec<Mode>> {
+    let n = asm.dimension();
+    let mut k = asm.mean_stiffness();
+    let mut g = DMatrix::<f64>::zeros(n, n);
+    for t in &asm.tilting {
+        let (gyroscopic, stiffness, _) = t.coefficients(omega, 0.0);
+        let [x, y] = t.tilt;
+        g[(x, y)] += gyroscopic;
+        g[(y, x)] -= gyroscopic;
+        k[(x, x)] += stiffness;
+        k[(y, y)] += stiffness;
+    }
+    let rigid = asm.is_free().then(|| {
+        let mr = asm.mass.component_mul(&asm.rigid);
+        let scale = (0..n).map(|i| k[(i, i)] / asm.mass[i]).fold(0.0, f64::max);
+        let norm = asm.rigid.dot(&mr);
+        k += &mr * mr.transpose() * (scale / norm);
+        mr / norm.sqrt()
+    });
+    let mut a = DMatrix::<f64>::zeros(2 * n, 2 * n);
+    let mut b = DMatrix::<f64>::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        a[(n + i, n + i)] = asm.mass[i];
+        for j in 0..n {
+            a[(i, j)] = k[(i, j)];
+            b[(i, n + j)] = k[(i, j)];
+            b[(n + i, j)] = -k[(i, j)];
+            b[(n + i, n + j)] = -g[(i, j)];
+        }
+    }
+    let l = Cholesky::new(a)?.l();
+    let l_inv = l.clone().try_inverse()?;
+    let c = &l_inv * b * l_inv.transpose();
+    let hermitian = DMatrix::from_fn(2 * n, 2 * n, |i, j| Complex::new(0.0, -0.5 * (c[(i, j)] - c[(j, i)])));
+    let eigen = SymmetricEigen::new(hermitian);
+    let back = l_inv.transpose().map(|x| Complex::new(x, 0.0));
+    let mut modes: Vec<(f64, DVector<Complex<f64>>)> = (0..2 * n)
+        .filter(|&i| eigen.eigenvalues[i] > 0.0)
+        .map(|i| {
+            let z = &back * eigen.eigenvectors.column(i);
+            (eigen.eigenvalues[i], z.rows(0, n).into_owned())
+        })
+        .collect();
+    modes.sort_by(|p, q| p.0.total_cmp(&q.0));
+    if let Some(r) = rigid {
+        let overlap = |x: &DVector<Complex<f64>>| x.iter().zip(r.iter()).map(|(a, b)| a * *b).sum::<Complex<f64>>().norm() / x.norm();
+        let rigid_mode = (0..modes.len()).max_by(|&i, &j| overlap(&modes[i].1).total_cmp(&overlap(&modes[j].1)))?;
+        modes.remove(rigid_mode);
+    }
+    Some(
+        modes
+            .into_iter()
+            .map(|(w, x)| {
+                // Mass-normalised, turned so that its largest entry is real.
+                let generalized_mass: f64 = x.iter().zip(asm.mass.iter()).map(|(x, m)| m * x.norm_sqr()).sum();
+                let largest = x.iter().copied().max_by(|p, q| p.norm().total_cmp(&q.norm())).unwrap_or(Complex::new(1.0, 0.0));
+                let turn = largest.conj() / largest.norm() / generalized_mass.sqrt();
+                let x = x.map(|x| x * turn);
+                Mode { frequency: w / (2.0 * PI), shape: x.iter().map(|x| x.re).collect(), quadrature: x.iter().map(|x| x.im).collect() }
+            })
+            .collect(),
+    )
 }
 
 /// Where the energy of a mode sits, as fractions. Kinetic energy (phi^T M phi = 1 for a
@@ -41,6 +139,8 @@ pub fn natural_modes(asm: &Assembly) -> Vec<Mode> {
 pub struct ModeEnergy {
     pub torsional: f64,
     pub lateral: f64,
+    /// Tilts of bodies (balance beams aside).
+    pub tilt: f64,
     /// Axial translations, and the tilt and translation of balance beams.
     pub axial: f64,
     pub mesh_strain: f64,
@@ -62,10 +162,9 @@ pub fn mode_energy(asm: &Assembly, mode: &Mode, model: &Model) -> ModeEnergy {
     let (gears, ports, beams) = (model.gears.len(), model.ports.len(), model.beams.len());
     // A member's part: a gear's own, a carrier's after the beams.
     let member_part = |m: crate::model::MemberId| if m.0 < gears { m.0 } else { gears + ports + beams + (m.0 - gears) };
-    let phi = &mode.shape;
-    let kinetic: Vec<f64> = phi.iter().zip(asm.mass.iter()).map(|(p, m)| m * p * p).collect();
+    let kinetic: Vec<f64> = (0..asm.dimension()).map(|i| asm.mass[i] * mode.squared(|p| p[i])).collect();
     let total_kinetic: f64 = kinetic.iter().sum::<f64>().max(f64::MIN_POSITIVE);
-    let (mut torsional, mut lateral, mut axial) = (0.0, 0.0, 0.0);
+    let (mut torsional, mut lateral, mut axial, mut tilt) = (0.0, 0.0, 0.0, 0.0);
     let mut parts = vec![0.0; gears + ports + beams + model.sets.len()];
     for (dof, e) in asm.dofs.iter().zip(&kinetic) {
         let e = e / total_kinetic;
@@ -86,6 +185,10 @@ pub fn mode_energy(asm: &Assembly, mode: &Mode, model: &Model) -> ModeEnergy {
                 lateral += e;
                 member_part(g)
             }
+            Dof::Tilt(g, _) => {
+                tilt += e;
+                member_part(g)
+            }
             Dof::BeamTilt(b) | Dof::BeamTranslation(b) => {
                 axial += e;
                 gears + ports + b.0
@@ -93,48 +196,50 @@ pub fn mode_energy(asm: &Assembly, mode: &Mode, model: &Model) -> ModeEnergy {
         };
         parts[part] += e;
     }
+    let total_strain = strain(asm, mode);
+    let mesh_strain: f64 = asm.meshes.iter().map(|m| m.excitation.mean_stiffness(m.excitation.waveforms()) * mode.squared(|p| m.project(p))).sum();
+    let bearing_strain: f64 = asm.bearings.iter().map(|b| bearing_strain(b, mode)).sum();
+    ModeEnergy { torsional, lateral, axial, tilt, mesh_strain: mesh_strain / total_strain, bearing_strain: bearing_strain / total_strain, parts }
+}
+
+/// phi^H K_mean phi, the strain energy of a mode (twice it).
+fn strain(asm: &Assembly, mode: &Mode) -> f64 {
     let k = asm.mean_stiffness();
-    let total_strain = (DVector::from_column_slice(phi).dot(&(&k * DVector::from_column_slice(phi)))).max(f64::MIN_POSITIVE);
-    let mesh_strain: f64 = asm.meshes.iter().map(|m| m.excitation.mean_stiffness(m.excitation.waveforms()) * m.project(phi).powi(2)).sum();
-    let bearing_strain: f64 = asm
-        .bearings
-        .iter()
-        .flat_map(|b| (0..3).filter_map(move |axis| Some((b.translation[axis]?, b.springs[axis]?.0))))
-        .map(|(i, k)| k * phi[i] * phi[i])
-        .sum();
-    ModeEnergy { torsional, lateral, axial, mesh_strain: mesh_strain / total_strain, bearing_strain: bearing_strain / total_strain, parts }
+    mode.parts().map(|p| DVector::from_column_slice(p).dot(&(&k * DVector::from_column_slice(p)))).sum::<f64>().max(f64::MIN_POSITIVE)
+}
+
+/// The strain energy of a bearing's springs, its moment springs with them (twice it).
+fn bearing_strain(b: &crate::physics::assembly::BearingElement, mode: &Mode) -> f64 {
+    b.springs.iter().chain(&b.moments).flatten().map(|s| s.k * mode.squared(|p| s.extension_of(p))).sum()
 }
 
 /// The springs a mode strains, by name, each with its share of the mode's strain energy
 /// phi^T K phi, largest first; what no named element holds (planet pins, balance beams, the
 /// turning pins' stiffness) is the last entry.
 pub fn strain_shares(asm: &Assembly, mode: &Mode, model: &Model) -> Vec<(String, f64)> {
-    let phi = &mode.shape;
-    let twist = |a: usize, b: Option<usize>| phi[a] - b.map_or(0.0, |b| phi[b]);
+    let twist = |a: usize, b: Option<usize>| mode.squared(|p| p[a] - b.map_or(0.0, |b| p[b]));
     let mut shares: Vec<(String, f64)> = Vec::new();
     for (m, element) in model.meshes.values().zip(&asm.meshes) {
-        shares.push((format!("mesh '{}'", m.name), element.excitation.mean_stiffness(element.excitation.waveforms()) * element.project(phi).powi(2)));
+        shares.push((format!("mesh '{}'", m.name), element.excitation.mean_stiffness(element.excitation.waveforms()) * mode.squared(|p| element.project(p))));
     }
     for (b, element) in model.bearings.values().zip(&asm.bearings) {
-        let energy: f64 = (0..3).filter_map(|axis| Some(element.springs[axis]?.0 * phi[element.translation[axis]?].powi(2))).sum();
-        shares.push((format!("bearing '{}'", b.name), energy));
+        shares.push((format!("bearing '{}'", b.name), bearing_strain(element, mode)));
     }
     let torsional = model.shafts.values().map(|s| format!("shaft '{}'", s.name)).zip(asm.shafts.iter().map(Some));
     let clutches = model.clutches.values().map(|c| format!("clutch '{}'", c.name)).zip(asm.clutches.iter().map(Option::as_ref));
     let brakes = model.brakes.values().map(|b| format!("brake '{}'", b.name)).zip(asm.brakes.iter().map(Option::as_ref));
     for (name, spring) in torsional.chain(clutches).chain(brakes) {
         if let Some(s) = spring {
-            shares.push((name, s.k * twist(s.a, s.b).powi(2)));
+            shares.push((name, s.k * twist(s.a, s.b)));
         }
     }
     for sp in &asm.speed_ports {
-        shares.push((format!("the shaft of port '{}'", model.ports[sp.port].name), sp.k * phi[sp.gear_rotation].powi(2)));
+        shares.push((format!("the shaft of port '{}'", model.ports[sp.port].name), sp.k * twist(sp.gear_rotation, None)));
     }
     for tp in &asm.torque_ports {
-        shares.push((format!("the shaft of port '{}'", model.ports[tp.port].name), tp.k * twist(tp.gear_rotation, Some(tp.node)).powi(2)));
+        shares.push((format!("the shaft of port '{}'", model.ports[tp.port].name), tp.k * twist(tp.gear_rotation, Some(tp.node))));
     }
-    let k = asm.mean_stiffness();
-    let total = (DVector::from_column_slice(phi).dot(&(&k * DVector::from_column_slice(phi)))).max(f64::MIN_POSITIVE);
+    let total = strain(asm, mode);
     let named: f64 = shares.iter().map(|(_, e)| e).sum();
     shares.push(("planet pins and balance beams".to_string(), (total - named).max(0.0)));
     for share in &mut shares {
@@ -162,9 +267,9 @@ mod tests {
         for name in crate::train::PRESET_NAMES {
             let model = Model::preset(name).unwrap();
             let asm = Assembly::new(&model).unwrap();
-            for mode in natural_modes(&asm) {
+            for mode in natural_modes(&asm, 0.0) {
                 let e = mode_energy(&asm, &mode, &model);
-                assert!((e.torsional + e.lateral + e.axial - 1.0).abs() < 1e-9, "{name}");
+                assert!((e.torsional + e.lateral + e.axial + e.tilt - 1.0).abs() < 1e-9, "{name}");
                 assert!((e.parts.iter().sum::<f64>() - 1.0).abs() < 1e-9, "{name}");
                 assert!(e.mesh_strain >= 0.0 && e.bearing_strain >= 0.0 && e.mesh_strain + e.bearing_strain <= 1.0 + 1e-9, "{name}");
                 // The named springs never hold more than the whole strain energy, their mesh and

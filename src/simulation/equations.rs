@@ -61,7 +61,8 @@ impl Equations {
     /// frequencies do not form a gear train.
     pub fn new(model: &Model) -> Result<Equations> {
         let assembly = Assembly::new(model)?;
-        let modes = natural_modes(&assembly);
+        // The modes at the start speed of the reference port: the spin of the bodies that tilt.
+        let modes = natural_modes(&assembly, model.ports.values().nth(assembly.kinematics.reference_port).map_or(0.0, |p| p.speed));
         if let Some(highest) = modes.last().filter(|m| m.frequency > MAX_NATURAL_FREQUENCY) {
             let part = modal::part_name(model, mode_energy(&assembly, highest, model).dominant_part());
             let spring = modal::strain_shares(&assembly, highest, model)
@@ -82,7 +83,8 @@ impl Equations {
         let mut error_scale = vec![0.0; 2 * n];
         for (i, dof) in assembly.dofs.iter().enumerate() {
             let length_per_unit = match *dof {
-                Dof::Rotation(m) => member_radius(model, &assembly, m),
+                // A tilt theta moves the teeth at radius r by r theta.
+                Dof::Rotation(m) | Dof::Tilt(m, _) => member_radius(model, &assembly, m),
                 Dof::PortRotation(p) => member_radius(model, &assembly, model.ports[p].member),
                 Dof::Translation(..) | Dof::BeamTranslation(_) => 1.0,
                 Dof::BeamTilt(b) => model.beams[b].arm,

@@ -69,6 +69,13 @@ fn with_contact(assembly: &Assembly, waveforms: &[Waveforms], drive: &PortDrive,
             k[(i, i)] += value;
         }
     }
+    // A planet's tilt in its carrier's frame: the stiffness S of its spinning in that frame.
+    for body in &assembly.tilting {
+        let (_, stiffness, _) = body.coefficients(drive.omega0, 0.0);
+        for i in body.tilt {
+            k[(i, i)] += stiffness;
+        }
+    }
     if assembly.is_free() {
         // K u = f - M r a with a = r^T f / r^T M r; the term gamma M r r^T M fixes r^T M u = 0.
         let mr = assembly.mass.component_mul(&assembly.rigid);

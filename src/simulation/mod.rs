@@ -694,6 +694,18 @@ impl Simulation {
         self.assembly().member_dofs[member].translation[axis as usize].map_or(0.0, |i| u[i])
     }
 
+    /// Tilt of a member's body about x or y, rad (0 for a body rigid in tilt).
+    pub fn gear_tilt(&self, member: usize, axis: Axis) -> f64 {
+        let (u, _) = self.split_state();
+        self.assembly().member_dofs[member].tilt.map_or(0.0, |t| u[t[axis as usize]])
+    }
+
+    /// Moment a bearing's k_tilt transmits to the housing about x or y, N m.
+    pub fn bearing_moment(&self, b: usize, axis: Axis) -> f64 {
+        let (u, du) = self.split_state();
+        self.assembly().bearings[b].moments[axis as usize].as_ref().map_or(0.0, |s| s.force(u, du))
+    }
+
     /// Force a bearing transmits to the housing along a housing axis, N: spring and damper in a
     /// flexible direction; in a rigid direction the body's support force (`support_force`),
     /// carried by the body's first bearing.
@@ -705,7 +717,7 @@ impl Simulation {
             return if bearing.carries_rigid[a] { self.support_force(bearing.body, axis) } else { 0.0 };
         }
         // The springs act in the frame the body translates in: turn x, y into the housing's.
-        let spring = |axis: usize| bearing.springs[axis].zip(bearing.translation[axis]).map_or(0.0, |((k, c), i)| k * u[i] + c * du[i]);
+        let spring = |axis: usize| bearing.springs[axis].as_ref().map_or(0.0, |s| s.force(u, du));
         let in_frame = [spring(0), spring(1), spring(2)];
         self.to_housing(in_frame, bearing.frame_rate)[a]
     }

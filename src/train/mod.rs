@@ -102,6 +102,10 @@ pub struct PlanetarySet {
     pub pin_k: f64,
     #[serde(default)]
     pub pin_kz: Option<f64>,
+    /// Moment stiffness of each pin about the planet's two transverse axes, N m/rad: the planets
+    /// tilt on their pins when it is given, and are rigid in tilt otherwise.
+    #[serde(default)]
+    pub pin_k_tilt: Option<f64>,
     #[serde(default = "default_damping_ratio")]
     pub pin_damping_ratio: f64,
 }
@@ -258,6 +262,10 @@ pub struct Gear {
     /// Bore diameter of the steel blank used when mass or inertia are omitted, m.
     #[serde(default)]
     pub bore_diameter: f64,
+    /// Where the centre of the face width sits along the body's axis, m (global z for a body
+    /// whose axis is z): the point the mesh force acts at, for a body that tilts.
+    #[serde(default)]
+    pub axial_position: f64,
     /// Mass of the body, kg; derived from a steel blank when omitted.
     #[serde(default)]
     pub mass: Option<f64>,
@@ -368,6 +376,12 @@ pub struct Bearing {
     pub kx: Option<f64>,
     pub ky: Option<f64>,
     pub kz: Option<f64>,
+    /// Where the bearing sits along its body's axis, m (the axis of the gears' axial_position).
+    #[serde(default)]
+    pub axial_position: f64,
+    /// Moment stiffness about both transverse axes, N m/rad (a bearing that resists tilt: a
+    /// pair of angular-contact bearings, a long journal); none: it holds no moment.
+    pub k_tilt: Option<f64>,
     #[serde(default = "default_damping_ratio")]
     pub damping_ratio: f64,
 }

@@ -1,6 +1,8 @@
 //! The generalized coordinates of a model: per member its rotation, per body the translations
-//! its bearings (and balance beams, and a planet's pin) allow, per balance beam its tilt and
-//! axial translation, per torque-driven port the rotation of its node.
+//! its bearings (and balance beams, and a planet's pin) allow and the tilts its supports
+//! restrain (`Body::tilts`), per balance beam its tilt and axial translation, per torque-driven
+//! port the rotation of its node. A body's translations and tilts are those of its centre of
+//! mass (`Assembly::body_frames`), which keeps the mass matrix diagonal.
 
 use crate::model::{BeamId, Member, MemberId, Model, PortId};
 use crate::train::Drive;
@@ -13,6 +15,9 @@ pub enum Dof {
     /// Translation of a body along x, y or z (axial), m, named by the body's first member: the
     /// global axes, or those of the carrier frame for the bodies of a planetary set.
     Translation(MemberId, Axis),
+    /// Tilt of a body about the x or y axis (of the same frame as its translations), rad, named
+    /// by the body's first member: small rotations, right-handed about the axis.
+    Tilt(MemberId, Axis),
     /// Rotation of the node of a torque-driven port, rad.
     PortRotation(PortId),
     /// Tilt (rad) and axial translation (m) of a balance beam.
@@ -29,11 +34,13 @@ pub enum Axis {
 
 pub const AXES: [Axis; 3] = [Axis::X, Axis::Y, Axis::Z];
 
-/// The coordinates of one member: its rotation and its body's translations.
+/// The coordinates of one member: its rotation and its body's translations and tilts.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MemberDofs {
     pub rotation: usize,
     pub translation: [Option<usize>; 3],
+    /// About x and y; both or neither.
+    pub tilt: Option<[usize; 2]>,
 }
 
 /// The coordinates of a model, in the order of `dofs`.
@@ -70,17 +77,21 @@ pub fn layout(model: &Model) -> Coordinates {
         dofs.push(Dof::Rotation(m));
         // The first member of each body owns the body's translations.
         let owner = model.bodies[model.body_of(m)].members[0];
-        let translation = if owner != m {
-            member_dofs[owner.0].translation
+        let (translation, tilt) = if owner != m {
+            (member_dofs[owner.0].translation, member_dofs[owner.0].tilt)
         } else {
             let mut translation = [None; 3];
             for axis in AXES.into_iter().filter(|&axis| translates(model, m, axis)) {
                 translation[axis as usize] = Some(dofs.len());
                 dofs.push(Dof::Translation(m, axis));
             }
-            translation
+            let tilt = model.bodies[model.body_of(m)].tilts.then(|| {
+                dofs.extend([Dof::Tilt(m, Axis::X), Dof::Tilt(m, Axis::Y)]);
+                [dofs.len() - 2, dofs.len() - 1]
+            });
+            (translation, tilt)
         };
-        member_dofs.push(MemberDofs { rotation, translation });
+        member_dofs.push(MemberDofs { rotation, translation, tilt });
     }
     let mut beam_dofs = Vec::new();
     for b in model.beams.ids() {

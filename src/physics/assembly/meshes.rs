@@ -24,6 +24,9 @@ pub struct MeshElement {
     pub v: Vec<(usize, f64)>,
     /// Unit normal (x, y, z of the mesh's frame) of the force the first gear exerts on the second.
     pub normal: [f64; 3],
+    /// The pitch point from each gear's centre (x, y of the mesh's frame), m; None for a face-gear
+    /// mesh.
+    pub pitch_point: Option<[[f64; 2]; 2]>,
     /// The turning rate of the mesh's frame per unit reference speed: a planet mesh's carrier's
     /// (its frame's angle is frame_rate Theta), 0 for a mesh in the housing frame.
     pub frame_rate: f64,
@@ -123,7 +126,9 @@ impl Builder<'_> {
                 },
             };
             let normal = physics.tooth_normal(&frame);
-            let v = self.mesh_vector(m.gears, geom, sense_a, -physics.relative_sense(self.model, m), normal);
+            let mut v = self.mesh_vector(m.gears, geom, sense_a, -physics.relative_sense(self.model, m), normal);
+            let pitch_point = physics.pitch_point(&frame, geom);
+            v.extend(self.tilt_terms(m.gears, pitch_point, normal));
             let (phase_terms, cycles_per_theta, spacing) = self.mesh_phase(id);
             // The mass of the mesh coordinate delta on rigid supports, 1 / m = v_a^2 / I_a + v_b^2 / I_b
             // with v the rotation entries of the mesh vector: I_a I_b / (I_a r_b^2 + I_b r_a^2) over
@@ -156,6 +161,7 @@ impl Builder<'_> {
                 excitation,
                 v,
                 normal,
+                pitch_point,
                 frame_rate: m.planet_of.map_or(0.0, |p| self.kinematics.rate(self.model.carrier_member(p.set))),
                 phase_terms,
                 cycles_per_theta,
@@ -188,6 +194,23 @@ impl Builder<'_> {
             }
         }
         v
+    }
+
+    /// The tilt entries of v: the approach at the pitch point P of a gear whose body tilts gains
+    /// n . (theta x r) = theta . (r x n), r = P - C from the body's centre of mass C (the pitch
+    /// point in the transverse plane, the gear's axial position less the body's along z); + for
+    /// the first gear, - for the second, as their translations.
+    fn tilt_terms(&self, gears: [GearId; 2], pitch_point: Option<[[f64; 2]; 2]>, n: [f64; 3]) -> Vec<(usize, f64)> {
+        let mut terms = Vec::new();
+        for (side, (g, sign)) in gears.into_iter().zip([1.0, -1.0]).enumerate() {
+            let Some([tilt_x, tilt_y]) = self.coordinates.member_dofs[g.0].tilt else { continue };
+            let [rx, ry] = pitch_point.expect("a face-gear mesh's gears do not tilt (`resolve`)")[side];
+            let gear = &self.model.gears[g];
+            let rz = gear.axial_position.expect("a tilting body's gear has its axial position") - self.body_reference[gear.body.0];
+            terms.push((tilt_x, sign * (ry * n[2] - rz * n[1])));
+            terms.push((tilt_y, sign * (rz * n[0] - rx * n[2])));
+        }
+        terms
     }
 
     /// The phase follows the driving gear, or in a planetary set the sun or ring turning against

@@ -15,11 +15,13 @@ mod coordinates;
 mod meshes;
 mod planetary;
 mod springs;
+mod tilt;
 
 pub use coordinates::{Axis, Coordinates, Dof, MemberDofs, AXES};
 pub use meshes::MeshElement;
 pub use planetary::{FrameBody, RotatingFrame};
-pub use springs::{BearingElement, PinElement, SpeedPort, TorquePort, TorsionalSpring};
+pub use springs::{BearingElement, LinearSpring, PinElement, SpeedPort, TorquePort, TorsionalSpring};
+pub use tilt::TiltingBody;
 
 use super::excitation::Waveforms;
 use super::geometry;
@@ -41,6 +43,11 @@ pub struct Assembly {
     pub body_of_member: Vec<BodyId>,
     /// Per beam: (tilt, axial translation).
     pub beam_dofs: Vec<(usize, usize)>,
+    /// Per body, the axial position its translations and tilts refer to (its centre of mass
+    /// where it tilts), m.
+    pub body_reference: Vec<f64>,
+    /// The bodies that tilt, with their gyroscopic terms.
+    pub tilting: Vec<TiltingBody>,
     /// Mass and polar inertia of every member (given, or of its steel blank), kg and kg m^2.
     pub member_mass: Vec<f64>,
     pub member_inertia: Vec<f64>,
@@ -101,6 +108,8 @@ struct Builder<'a> {
     kinematics: Kinematics,
     coordinates: Coordinates,
     layout: PlanetaryLayout,
+    body_reference: Vec<f64>,
+    tilting: Vec<TiltingBody>,
     member_mass: Vec<f64>,
     member_inertia: Vec<f64>,
     mass: DVector<f64>,
@@ -193,6 +202,28 @@ impl<'a> Builder<'a> {
             mass[tilt] = beam.inertia;
             mass[axial] = beam.mass;
         }
+        let body_reference = tilt::reference_positions(model);
+        let mut tilting = Vec::new();
+        for (b, body) in model.bodies.iter() {
+            let owner = body.members[0];
+            let Some(tilt) = coordinates.member_dofs[owner.0].tilt else { continue };
+            let diametral_inertia = tilt::diametral_inertia(model, b, body_reference[b.0]);
+            for i in tilt {
+                mass[i] = diametral_inertia;
+            }
+            let frame_per_theta = match model.member(owner) {
+                Member::Gear(g) => model.gears[g].planet_of.map_or(0.0, |p| kinematics.rate(model.carrier_member(p.set))),
+                Member::Carrier(_) => 0.0,
+            };
+            tilting.push(TiltingBody {
+                body: b,
+                tilt,
+                polar_inertia: body.members.iter().map(|m| member_inertia[m.0]).sum(),
+                diametral_inertia,
+                spin_per_theta: kinematics.rate(owner),
+                frame_per_theta,
+            });
+        }
         for (port, node) in model.ports.values().zip(&coordinates.port_nodes) {
             if let Some(node) = *node {
                 mass[node] = port.inertia.expect("a torque-driven port has an inertia");
@@ -204,6 +235,8 @@ impl<'a> Builder<'a> {
             kinematics,
             coordinates,
             layout,
+            body_reference,
+            tilting,
             member_mass,
             member_inertia,
             mass,
@@ -239,6 +272,8 @@ impl<'a> Builder<'a> {
             member_dofs: self.coordinates.member_dofs,
             body_of_member: self.model.members().map(|m| self.model.body_of(m)).collect(),
             beam_dofs: self.coordinates.beam_dofs,
+            body_reference: self.body_reference,
+            tilting: self.tilting,
             member_mass: self.member_mass,
             member_inertia: self.member_inertia,
             inverse_mass: self.mass.iter().map(|m| 1.0 / m).collect(),

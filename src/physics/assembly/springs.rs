@@ -8,14 +8,39 @@ use super::{add_rank_one, add_spring, element_damping, Builder};
 use crate::model::{BodyId, MemberId, PortId};
 use crate::train::Drive;
 
+/// A spring and damper on a combination of coordinates: its extension e = sum_j w_j q_j.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearSpring {
+    /// (coordinate, w_j).
+    pub extension: Vec<(usize, f64)>,
+    pub k: f64,
+    pub c: f64,
+}
+
+impl LinearSpring {
+    /// k e + c e'.
+    pub fn force(&self, u: &[f64], du: &[f64]) -> f64 {
+        self.extension.iter().map(|&(i, w)| w * (self.k * u[i] + self.c * du[i])).sum()
+    }
+
+    /// The extension for the coordinates x.
+    pub fn extension_of(&self, x: &[f64]) -> f64 {
+        self.extension.iter().map(|&(i, w)| w * x[i]).sum()
+    }
+}
+
 /// A bearing with the coordinates and constants of each direction.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BearingElement {
     /// The body the bearing holds, and its translation coordinates.
     pub body: BodyId,
     pub translation: [Option<usize>; 3],
-    /// Per direction: stiffness and damping if the bearing has stiffness there.
-    pub springs: [Option<(f64, f64)>; 3],
+    /// Per direction x, y, z, the spring where the bearing has stiffness there: on the body's
+    /// translation at the bearing, x + theta_y d and y - theta_x d at axial offset d from the
+    /// body's centre of mass where the body tilts.
+    pub springs: [Option<LinearSpring>; 3],
+    /// Per transverse axis x, y, its moment spring k_tilt on the body's tilt, where it has one.
+    pub moments: [Option<LinearSpring>; 2],
     /// Per direction: whether this bearing carries the load of a rigid direction of its body.
     pub carries_rigid: [bool; 3],
     /// The turning rate per unit reference speed of the frame its body translates in (a turning
@@ -94,15 +119,22 @@ impl Builder<'_> {
         for b in self.model.bearings.values() {
             let body = self.model.body_of(b.member);
             let owner = self.model.bodies[body].members[0];
-            let mut springs = [None; 3];
+            let dofs = self.coordinates.member_dofs[owner.0].clone();
+            let lever = b.axial_position.map_or(0.0, |z| z - self.body_reference[body.0]);
+            let mut springs = [None, None, None];
             let mut carries_rigid = [false; 3];
             for axis in 0..3 {
-                match (self.coordinates.member_dofs[owner.0].translation[axis], b.stiffness[axis]) {
+                match (dofs.translation[axis], b.stiffness[axis]) {
                     (Some(i), Some(k)) => {
                         let c = element_damping(b.damping_ratio, k, self.mass[i]);
-                        add_spring(&mut self.k0, i, None, k);
-                        add_spring(&mut self.c0, i, None, c);
-                        springs[axis] = Some((k, c));
+                        let mut extension = vec![(i, 1.0)];
+                        // x + theta_y d, y - theta_x d.
+                        if let (Some([tilt_x, tilt_y]), true) = (dofs.tilt, axis < 2 && lever != 0.0) {
+                            extension.push(if axis == 0 { (tilt_y, lever) } else { (tilt_x, -lever) });
+                        }
+                        add_rank_one(&mut self.k0, &extension, k);
+                        add_rank_one(&mut self.c0, &extension, c);
+                        springs[axis] = Some(LinearSpring { extension, k, c });
                     }
                     (None, _) if !rigid_claimed[body.0][axis] => {
                         rigid_claimed[body.0][axis] = true;
@@ -111,9 +143,17 @@ impl Builder<'_> {
                     _ => {}
                 }
             }
-            let translation = self.coordinates.member_dofs[owner.0].translation;
+            let mut moments = [None, None];
+            if let (Some(tilt), Some(k)) = (dofs.tilt, b.k_tilt) {
+                for (moment, i) in moments.iter_mut().zip(tilt) {
+                    let c = element_damping(b.damping_ratio, k, self.mass[i]);
+                    add_spring(&mut self.k0, i, None, k);
+                    add_spring(&mut self.c0, i, None, c);
+                    *moment = Some(LinearSpring { extension: vec![(i, 1.0)], k, c });
+                }
+            }
             // The frame's rate follows with the frames (`Builder::finish`).
-            self.bearings.push(BearingElement { body, translation, springs, carries_rigid, frame_rate: 0.0 });
+            self.bearings.push(BearingElement { body, translation: dofs.translation, springs, moments, carries_rigid, frame_rate: 0.0 });
         }
     }
 
@@ -144,6 +184,13 @@ impl Builder<'_> {
                 add_rank_one(&mut self.k0, &v, set.pin_k);
                 add_rank_one(&mut self.c0, &v, c);
                 pin.springs.push(PinSpring { direction: [direction[0], direction[1], 0.0], extension: v, k: set.pin_k, c });
+            }
+            // The pin's moment stiffness on the planet's tilt against the carrier's (rigid in tilt).
+            if let (Some(k), Some(tilt)) = (set.pin_k_tilt, planet.tilt) {
+                for i in tilt {
+                    add_spring(&mut self.k0, i, None, k);
+                    add_spring(&mut self.c0, i, None, element_damping(set.pin_damping_ratio, k, self.mass[i]));
+                }
             }
             if let (Some(kz), Some(i)) = (set.pin_kz, planet.translation[2]) {
                 let v: Vec<(usize, f64)> = std::iter::once((i, 1.0)).chain(carrier.translation[2].map(|j| (j, -1.0))).collect();

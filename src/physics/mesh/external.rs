@@ -45,4 +45,10 @@ impl KindPhysics for External {
     fn tooth_normal(&self, frame: &NormalFrame) -> [f64; 3] {
         helical_normal(frame.installation_angle + frame.sense * (0.5 * PI - frame.pressure_angle), frame)
     }
+
+    /// On the centre line, r_w,a from the first gear toward the second.
+    fn pitch_point(&self, frame: &NormalFrame, geometry: &MeshGeometry) -> Option<[[f64; 2]; 2]> {
+        let ([ra, rb], e) = super::centre_line(frame, geometry);
+        Some([e.map(|c| ra * c), e.map(|c| -rb * c)])
+    }
 }

@@ -95,6 +95,10 @@ impl KindPhysics for Face {
     /// [Jin et al. 2018] eq. 2 (its F_mx, F_mz on the pinion): along the pinion's surface motion at the
     /// pitch point, t = s h (e_a x e_z), h = +1 when the face gear lies above the pinion, tilted by
     /// alpha_n toward h e_z, which pushes the two apart.
+    fn pitch_point(&self, _: &NormalFrame, _: &MeshGeometry) -> Option<[[f64; 2]; 2]> {
+        None
+    }
+
     fn tooth_normal(&self, frame: &NormalFrame) -> [f64; 3] {
         let (above, axis) = (self.side.above(), self.pinion_axis);
         let (c, s) = (frame.pressure_angle.cos(), frame.pressure_angle.sin());

@@ -43,4 +43,13 @@ impl KindPhysics for Internal {
         let lambda = if self.ring_drives { frame.installation_angle + PI - tilt } else { frame.installation_angle + tilt + PI };
         helical_normal(lambda, frame)
     }
+
+    /// On the centre line beyond the pinion: psi runs from the pinion to the ring's centre when
+    /// the ring is driven, so the pitch point lies at -r_w psi from both centres; from the ring's
+    /// centre to the pinion when the ring drives, +r_w psi.
+    fn pitch_point(&self, frame: &NormalFrame, geometry: &MeshGeometry) -> Option<[[f64; 2]; 2]> {
+        let (radius, e) = super::centre_line(frame, geometry);
+        let side = if self.ring_drives { 1.0 } else { -1.0 };
+        Some(radius.map(|r| e.map(|c| side * r * c)))
+    }
 }

@@ -59,6 +59,18 @@ pub trait KindPhysics {
 
     /// The unit normal (global x, y, z) of the force the first gear exerts on the second.
     fn tooth_normal(&self, frame: &NormalFrame) -> [f64; 3];
+
+    /// The pitch point from each gear's centre in the transverse plane (x, y of the mesh's
+    /// frame), m: where the mesh force acts on a body that tilts. None where the kind's tilt is
+    /// not modelled (face gears).
+    fn pitch_point(&self, frame: &NormalFrame, geometry: &MeshGeometry) -> Option<[[f64; 2]; 2]>;
+}
+
+/// The working pitch radii r_w = r_b / cos(alpha_wt) of a cylindrical pair, and the unit vector
+/// of its centre line psi.
+pub(crate) fn centre_line(frame: &NormalFrame, geometry: &MeshGeometry) -> ([f64; 2], [f64; 2]) {
+    let radius = geometry.base_radius.map(|r| r / geometry.working_pressure_angle.cos());
+    (radius, [frame.installation_angle.cos(), frame.installation_angle.sin()])
 }
 
 impl MeshKind {

@@ -1,0 +1,278 @@
+//! Bodies that tilt: bearings at their axial positions, the mesh force at its pitch point, the
+//! gyroscopic moments of the spin (issue anchors 1-4; anchor 5, that trains without tilt
+//! supports keep their results, is every other test of the suite).
+
+mod common;
+
+use common::{model, simulation};
+use geartrain::physics::assembly::{Assembly, Axis};
+use geartrain::physics::dynamics::{Dynamics, PortDrive};
+use geartrain::physics::modal::natural_modes;
+use geartrain::solver::OdeSystem;
+use geartrain::train::{Train, PRESET_NAMES};
+use nalgebra::{Matrix2, SymmetricEigen};
+use std::cell::Cell;
+use std::f64::consts::PI;
+
+/// A pinion on two bearings at z = -a (kx, ky, kz) and z = +b (kx, ky) driving a wheel on one
+/// bearing, with a constant mesh stiffness (no ripple, no transmission error) so that the
+/// static start is the equilibrium the lever rule describes.
+fn shaft(helix_deg: f64, a: f64, b: f64, [k1, k2]: [f64; 2]) -> Train {
+    let hands = if helix_deg > 0.0 { ("hand = \"right\"", "hand = \"left\"") } else { ("", "") };
+    let text = format!(
+        r#"
+name = "Shaft"
+[[gear]]
+name = "pinion"
+teeth = 21
+normal_module = 3.0e-3
+helix_angle_deg = {helix_deg}
+{}
+face_width = 0.03
+mass = 1.2
+inertia = 1.5e-3
+[[gear]]
+name = "wheel"
+teeth = 47
+normal_module = 3.0e-3
+helix_angle_deg = {helix_deg}
+{}
+face_width = 0.03
+mass = 4.0
+inertia = 2.0e-2
+[[bearing]]
+name = "left"
+gear = "pinion"
+axial_position = {}
+kx = {k1}
+ky = {k1}
+kz = 2.0e8
+[[bearing]]
+name = "right"
+gear = "pinion"
+axial_position = {b}
+kx = {k2}
+ky = {k2}
+[[bearing]]
+name = "wheel_bearing"
+gear = "wheel"
+kx = 5.0e8
+ky = 5.0e8
+kz = 2.0e8
+[[mesh]]
+name = "mesh"
+gears = ["pinion", "wheel"]
+installation_angle_deg = 30.0
+k_mean = 4.0e8
+damping_ratio = 0.05
+[[port]]
+name = "input"
+gear = "pinion"
+drive = "speed"
+speed_rpm = 3000.0
+shaft_k = 2.0e4
+[[port]]
+name = "output"
+gear = "wheel"
+drive = "torque"
+torque = -500.0
+inertia = 0.05
+shaft_k = 3.0e4
+"#,
+        hands.0, hands.1, -a
+    );
+    Train::parse(&text, "shaft").unwrap()
+}
+
+/// Anchor 1: the radial reactions of a helical pinion's two bearings are the lever rule of the
+/// transverse mesh force plus the couple F_a r_w / (a + b) of its axial force.
+#[test]
+fn helical_pinion_bearings_carry_the_lever_rule_and_the_axial_couple() {
+    let (a, b) = (0.04, 0.07);
+    let train = shaft(20.0, a, b, [3.0e8, 5.0e8]);
+    let mut sim = simulation(&train).unwrap();
+    sim.initialize(0.0).unwrap();
+    let asm = sim.assembly();
+    let mesh = &asm.meshes[0];
+    let force = sim.mesh(0).force;
+    assert!(force > 1e3, "the mesh carries {force} N");
+    // The force on the pinion, -F n, at its pitch point P = r_w (cos psi, sin psi) at z = 0.
+    let f = mesh.normal.map(|n| -force * n);
+    let r_w = mesh.geometry.base_radius[0] / mesh.geometry.working_pressure_angle.cos();
+    let psi = 30.0_f64.to_radians();
+    let (px, py) = (r_w * psi.cos(), r_w * psi.sin());
+    // Equilibrium of the pinion, the bearings taking R_1 (at z = -a) and R_2 (at z = +b) from it:
+    // R_1 + R_2 = f, and about its centre P x f + (-a e_z) x (-R_1) + (b e_z) x (-R_2) = 0, whose
+    // transverse parts (p_y f_z - a R_1y + b R_2y, -p_x f_z + a R_1x - b R_2x) give
+    // R_1 = (b f + p f_z) / (a + b): the lever rule and the couple of the axial force.
+    let span = a + b;
+    let expected_left = [(b * f[0] + px * f[2]) / span, (b * f[1] + py * f[2]) / span];
+    let expected_right = [(a * f[0] - px * f[2]) / span, (a * f[1] - py * f[2]) / span];
+    assert!(f[2].abs() > 0.2 * force, "a helical mesh has an axial force: {f:?}");
+    for (bearing, expected) in [(0, expected_left), (1, expected_right)] {
+        for (axis, e) in [Axis::X, Axis::Y].into_iter().zip(expected) {
+            let got = sim.bearing_force(bearing, axis);
+            assert!((got - e).abs() < 1e-6 * force, "bearing {bearing} {axis:?}: {got} N against the lever rule's {e} N (F = {force} N)");
+        }
+    }
+    // The couple is there: without it the reactions would differ by far more than the tolerance.
+    assert!((px * f[2] / span).abs() > 1e-2 * force);
+}
+
+/// The tilt terms of the mesh vector put the mesh force at the pitch point: the torque part of
+/// r x n is the rotation entry of v, for every cylindrical mesh of the presets on the pressure
+/// angle line of action.
+#[test]
+fn the_pitch_point_lever_is_the_base_radius_of_the_torque() {
+    for name in PRESET_NAMES {
+        let model = geartrain::model::Model::preset(name).unwrap();
+        let asm = Assembly::new(&model).unwrap();
+        for (m, mesh) in asm.meshes.iter().zip(model.meshes.values()) {
+            let (Some(points), geartrain::train::LineOfAction::PressureAngle) = (m.pitch_point, mesh.line_of_action) else { continue };
+            let n = m.normal;
+            for (side, sign) in [(0, 1.0), (1, -1.0)] {
+                let [rx, ry] = points[side];
+                let torque_lever = sign * (rx * n[1] - ry * n[0]);
+                let g = m.gears[side];
+                let rotation = asm.member_dofs[g.0].rotation;
+                let entry = m.v.iter().find(|(i, _)| *i == rotation).unwrap().1 * asm.kinematics.sense[g.0];
+                assert!((torque_lever - entry).abs() < 1e-12, "{name} mesh '{}' gear {side}: r x n gives {torque_lever}, v {entry}", mesh.name);
+            }
+        }
+    }
+}
+
+/// The two frequencies of a shaft's translation x and tilt theta_y on two bearings
+/// (k_1 at -a, k_2 at +b): K = sum k_i [1, d_i; d_i, d_i^2], M = diag(m, I_d).
+fn two_bearing_frequencies(m: f64, i_d: f64, [k1, k2]: [f64; 2], a: f64, b: f64) -> [f64; 2] {
+    let k = Matrix2::new(k1 + k2, -k1 * a + k2 * b, -k1 * a + k2 * b, k1 * a * a + k2 * b * b);
+    let scale = Matrix2::new(1.0 / m.sqrt(), 0.0, 0.0, 1.0 / i_d.sqrt());
+    let eigen = SymmetricEigen::new(scale * k * scale);
+    let mut f = [eigen.eigenvalues[0], eigen.eigenvalues[1]].map(|w2| w2.sqrt() / (2.0 * PI));
+    f.sort_by(f64::total_cmp);
+    f
+}
+
+/// A disc on a shaft between two bearings, alone with its port.
+fn disc(text_bearings: &str, speed_rpm: f64) -> Train {
+    let text = format!(
+        r#"
+name = "Disc"
+[[gear]]
+name = "disc"
+teeth = 40
+normal_module = 3.0e-3
+face_width = 0.04
+mass = 3.0
+inertia = 8.0e-3
+{text_bearings}
+[[port]]
+name = "input"
+gear = "disc"
+drive = "speed"
+speed_rpm = {speed_rpm}
+shaft_k = 1.0e4
+"#
+    );
+    Train::parse(&text, "disc").unwrap()
+}
+
+/// The disc's diametral inertia about its centre: I_p / 2 + m b^2 / 12.
+const DISC_DIAMETRAL: f64 = 0.5 * 8.0e-3 + 3.0 * 0.04 * 0.04 / 12.0;
+
+/// Anchor 2: at rest, the coupled translation and tilt frequencies of a disc between two unequal
+/// bearings at unequal distances equal the two-degree-of-freedom eigen-solution.
+#[test]
+fn disc_between_two_bearings_tilts_at_the_two_dof_frequencies() {
+    let (a, b, k) = (0.05, 0.11, [2.0e8, 7.0e8]);
+    let bearings = format!(
+        "[[bearing]]\nname = \"b1\"\ngear = \"disc\"\naxial_position = {}\nkx = {}\nky = {}\n[[bearing]]\nname = \"b2\"\ngear = \"disc\"\naxial_position = {b}\nkx = {}\nky = {}\n",
+        -a, k[0], k[0], k[1], k[1]
+    );
+    let train = disc(&bearings, 0.0);
+    let asm = Assembly::new(&model(&train).unwrap()).unwrap();
+    assert_eq!(asm.tilting.len(), 1, "the disc tilts");
+    assert!((asm.tilting[0].diametral_inertia - DISC_DIAMETRAL).abs() < 1e-15);
+    let modes: Vec<f64> = natural_modes(&asm, 0.0).iter().map(|m| m.frequency).collect();
+    let expected = two_bearing_frequencies(3.0, DISC_DIAMETRAL, k, a, b);
+    for f in expected {
+        // Once in the x-z plane, once in the y-z plane.
+        let matches = modes.iter().filter(|&&g| (g - f).abs() < 1e-9 * f).count();
+        assert_eq!(matches, 2, "{f} Hz among {modes:?}");
+    }
+    // Coupled: neither is the uncoupled tilt sqrt((k1 a^2 + k2 b^2) / I_d).
+    let uncoupled = ((k[0] * a * a + k[1] * b * b) / DISC_DIAMETRAL).sqrt() / (2.0 * PI);
+    assert!(expected.iter().all(|f| (f - uncoupled).abs() > 1e-3 * uncoupled));
+}
+
+/// Anchor 3: a disc spinning on a tilt stiffness whirls forward and backward at the roots of
+/// I_d w^2 -+ I_p Omega w - k_tilt = 0, at three speeds; the equations of motion move its whirl
+/// modes as the modes say (the gyroscopic moments of `Dynamics` have the modal analysis's sign).
+#[test]
+fn spinning_disc_whirls_forward_and_backward_at_the_analytic_frequencies() {
+    let k_tilt = 4.0e5;
+    // Undamped, as the modes are.
+    let bearing = format!("[[bearing]]\nname = \"b\"\ngear = \"disc\"\nk_tilt = {k_tilt}\ndamping_ratio = 0.0\n");
+    for rpm in [0.0, 6000.0, 30000.0] {
+        let train = disc(&bearing, rpm);
+        let asm = Assembly::new(&model(&train).unwrap()).unwrap();
+        let omega = rpm * PI / 30.0;
+        let modes = natural_modes(&asm, omega);
+        let (i_p, i_d) = (8.0e-3, DISC_DIAMETRAL);
+        let root = |sign: f64| (sign * i_p * omega + ((i_p * omega).powi(2) + 4.0 * i_d * k_tilt).sqrt()) / (2.0 * i_d) / (2.0 * PI);
+        for (whirl, f) in [("forward", root(1.0)), ("backward", root(-1.0))] {
+            let mode = modes
+                .iter()
+                .find(|m| (m.frequency - f).abs() < 1e-9 * f)
+                .unwrap_or_else(|| panic!("{rpm} rpm: no {whirl} whirl at {f} Hz in {:?}", modes.iter().map(|m| m.frequency).collect::<Vec<_>>()));
+            // x(t) = Re(phi e^{i w t}): u = Re phi, u' = -w Im phi, and u'' must be -w^2 Re phi.
+            let w = 2.0 * PI * mode.frequency;
+            let n = asm.dimension();
+            let quadrature = if mode.quadrature.is_empty() { vec![0.0; n] } else { mode.quadrature.clone() };
+            let mut y: Vec<f64> = mode.shape.clone();
+            y.extend(quadrature.iter().map(|q| -w * q));
+            let drive =
+                PortDrive { omega0: omega, speed_offset0: vec![0.0], speed_offset_rate: vec![0.0], speed_offset_acceleration: vec![0.0], ..Default::default() };
+            let levels: Vec<Cell<Option<f64>>> = Vec::new();
+            let scale = vec![1.0; 2 * n];
+            let dynamics = Dynamics { assembly: &asm, waveforms: &[], drive: &drive, error_scale: &scale, level_phases: &levels };
+            let mut dy = vec![0.0; 2 * n];
+            dynamics.derivative(0.0, &y, &mut dy);
+            let largest = mode.shape.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+            for i in 0..n {
+                let expected = -w * w * mode.shape[i];
+                assert!((dy[n + i] - expected).abs() < 1e-7 * w * w * largest, "{rpm} rpm {whirl}: u''[{i}] = {} against {expected}", dy[n + i]);
+            }
+        }
+        if rpm > 0.0 {
+            assert!(root(1.0) > 1.01 * root(-1.0), "the whirls split with speed");
+        }
+    }
+}
+
+/// Anchor 4: a spur pinion whose mesh point sits midway between symmetric bearings does not
+/// tilt, under load and while it runs; moving one bearing tilts it, more the further.
+#[test]
+fn a_spur_pinion_between_symmetric_bearings_stays_level() {
+    let tilt_with = |a: f64, b: f64| {
+        let mut sim = simulation(&shaft(0.0, a, b, [4.0e8, 4.0e8])).unwrap();
+        sim.initialize(0.0).unwrap();
+        let start = [Axis::X, Axis::Y].map(|axis| sim.gear_tilt(0, axis));
+        let mut largest = start.iter().fold(0.0_f64, |m, t| m.max(t.abs()));
+        for _ in 0..20 {
+            sim.step(1e-4).unwrap();
+            largest = largest.max(sim.gear_tilt(0, Axis::X).abs()).max(sim.gear_tilt(0, Axis::Y).abs());
+        }
+        (start, largest, sim.mesh(0).force)
+    };
+    let (start, largest, force) = tilt_with(0.05, 0.05);
+    // The mesh deflection of 1 um over a 50 mm lever is 2e-5 rad: level means far below.
+    assert!(largest < 1e-12, "symmetric bearings: the pinion tilts {largest} rad (start {start:?}) at {force} N");
+    let tilt = |b: f64| {
+        let (start, _, _) = tilt_with(0.05, b);
+        start[0].hypot(start[1])
+    };
+    let (t1, t2) = (tilt(0.06), tilt(0.08));
+    assert!(t1 > 1e-7, "asymmetric bearings tilt the pinion: {t1} rad");
+    assert!(t2 > 1.5 * t1, "further apart, more tilt: {t1} then {t2} rad");
+}
