@@ -410,7 +410,7 @@ fn the_hand_of_the_helix_sets_which_end_leads() {
         let model = model(&text);
         let sim = Simulation::new(&model).unwrap();
         let e = &sim.assembly().meshes[0].excitation;
-        let w = e.waveforms_at(500.0);
+        let w = e.waveforms_at(500.0, 0.0);
         (0..256).map(|i| e.at(&w, (i as f64 + 0.3) / 256.0).1).collect::<Vec<f64>>()
     };
     let relief = |slope: f64| format!("helix_slope = {slope}");

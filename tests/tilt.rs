@@ -276,3 +276,93 @@ fn a_spur_pinion_between_symmetric_bearings_stays_level() {
     assert!(t1 > 1e-7, "asymmetric bearings tilt the pinion: {t1} rad");
     assert!(t2 > 1.5 * t1, "further apart, more tilt: {t1} then {t2} rad");
 }
+
+/// An overhung spur pinion (both bearings on one side of its face) in a flanks mesh: the load
+/// tilts it in the plane of action, which misaligns the flanks by -b (theta_a - theta_b) .
+/// (e_z x e_t) and raises K_Hbeta; a helix slope deviation of the opposite amount on the pinion
+/// (the lead correction a designer grinds against a shaft's deflection) brings K_Hbeta back to
+/// the aligned pinion's.
+fn overhung(bearings: [f64; 2], helix_slope: f64) -> Train {
+    let text = format!(
+        r#"
+name = "Overhung"
+[[gear]]
+name = "pinion"
+teeth = 25
+normal_module = 3.0e-3
+face_width = 0.03
+helix_slope = {helix_slope}
+[[gear]]
+name = "wheel"
+teeth = 41
+normal_module = 3.0e-3
+face_width = 0.03
+[[bearing]]
+name = "near"
+gear = "pinion"
+axial_position = {}
+kx = 3.0e8
+ky = 3.0e8
+kz = 2.0e8
+[[bearing]]
+name = "far"
+gear = "pinion"
+axial_position = {}
+kx = 3.0e8
+ky = 3.0e8
+[[bearing]]
+name = "wheel_bearing"
+gear = "wheel"
+kx = 5.0e8
+ky = 5.0e8
+[[mesh]]
+name = "mesh"
+gears = ["pinion", "wheel"]
+waveform = "flanks"
+[[port]]
+name = "input"
+gear = "pinion"
+drive = "speed"
+speed_rpm = 100.0
+shaft_k = 1.0e5
+[[port]]
+name = "output"
+gear = "wheel"
+drive = "torque"
+torque = -400.0
+inertia = 0.1
+shaft_k = 1.0e5
+"#,
+        bearings[0], bearings[1]
+    );
+    Train::parse(&text, "overhung").unwrap()
+}
+
+#[test]
+fn an_overhung_pinion_misaligns_its_flanks_and_a_lead_correction_restores_them() {
+    let start = |train: &Train| {
+        let mut sim = simulation(train).unwrap();
+        sim.initialize(0.0).unwrap();
+        sim
+    };
+    let aligned = start(&overhung([-0.05, -0.05], 0.0));
+    assert!(aligned.assembly().tilting.is_empty());
+    let tilted = start(&overhung([-0.05, -0.12], 0.0));
+    // The misalignment from the tilts and the tooth normal, as the mesh's definition says.
+    let mesh = &tilted.assembly().meshes[0];
+    let transverse = mesh.normal[0].hypot(mesh.normal[1]);
+    let e_t = [mesh.normal[0] / transverse, mesh.normal[1] / transverse];
+    let theta = [Axis::X, Axis::Y].map(|axis| tilted.gear_tilt(0, axis) - tilted.gear_tilt(1, axis));
+    let misalignment = -0.03 * (-theta[0] * e_t[1] + theta[1] * e_t[0]);
+    assert!((misalignment - tilted.run_state().table_misalignment[0]).abs() < 1e-12, "{misalignment} against {}", tilted.run_state().table_misalignment[0]);
+    assert!(misalignment.abs() > 5e-6 && misalignment.abs() < 50e-6, "the tilt misaligns the flanks by {misalignment} m");
+    let factor = |sim: &geartrain::simulation::Simulation| sim.flank_indicators(0).unwrap().0;
+    let (k_aligned, k_tilted) = (factor(&aligned), factor(&tilted));
+    assert!(k_tilted > k_aligned + 0.2, "K_Hbeta {k_tilted} tilted, {k_aligned} aligned");
+    let corrected = start(&overhung([-0.05, -0.12], -misalignment));
+    let k_corrected = factor(&corrected);
+    assert!((k_corrected - k_aligned).abs() < 0.1 * (k_tilted - k_aligned), "K_Hbeta {k_corrected} corrected, {k_aligned} aligned, {k_tilted} tilted");
+    // The correction on the other side doubles the misalignment instead.
+    let doubled = factor(&start(&overhung([-0.05, -0.12], misalignment)));
+    assert!(doubled > k_tilted + 0.1, "K_Hbeta {doubled} with the correction reversed, {k_tilted} without");
+}

@@ -283,9 +283,46 @@ impl TorqueTables {
     /// tangent at the block's force, e = TE - F / k).
     fn shapes(&self, torque: f64) -> (Shape, Shape) {
         let (k, e) = self.table.at_torque(torque);
+        self.shapes_of(k, e)
+    }
+
+    fn shapes_of(&self, k: Vec<f64>, e: Vec<f64>) -> (Shape, Shape) {
         let positions = self.table.positions.clone();
         (Shape::Table(Polyline::new(positions.clone(), k)), Shape::Table(Polyline::new(positions, e)))
     }
+}
+
+/// A flanks mesh's contact solved at one misalignment of a grid about the file's, for a mesh
+/// whose gears tilt: the relative tilt in the plane of action adds `offset` to F_betax.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MisalignedContact {
+    offset: f64,
+    tables: TorqueTables,
+    indicators: [Vec<Vec<f64>>; 2],
+    pair_shares: Vec<Vec<Vec<f64>>>,
+}
+
+impl MisalignedContact {
+    pub fn new(offset: f64, flanks: FlankTables, force_per_torque: f64) -> MisalignedContact {
+        MisalignedContact {
+            offset,
+            tables: TorqueTables::new(flanks.table, TableTe::Loaded, force_per_torque),
+            indicators: [flanks.face_load_factor, flanks.pairs_in_contact],
+            pair_shares: flanks.pair_shares,
+        }
+    }
+}
+
+/// Values of the grid's entries at a misalignment offset, linear between its two neighbours
+/// (held at the ends outside the grid); `value` evaluates one entry.
+fn across(grid: &[MisalignedContact], offset: f64, value: impl Fn(&MisalignedContact) -> Vec<f64>) -> Vec<f64> {
+    let upper = grid.partition_point(|m| m.offset < offset);
+    if upper == 0 || upper == grid.len() {
+        return value(&grid[upper.saturating_sub(1)]);
+    }
+    let (low, high) = (&grid[upper - 1], &grid[upper]);
+    let w = (offset - low.offset) / (high.offset - low.offset);
+    value(low).iter().zip(value(high)).map(|(x, y)| x + w * (y - x)).collect()
 }
 
 /// The stiffness and static-TE waveforms of a mesh at one transmitted torque (tables follow the
@@ -339,6 +376,9 @@ pub struct MeshExcitation {
     pair_shares: Option<(i64, Vec<Vec<Vec<f64>>>)>,
     /// Phases of the stiffness jumps (rectangular waves).
     jump_phases: Vec<f64>,
+    /// A flanks mesh whose gears tilt: its contact at misalignment offsets about the file's,
+    /// ascending, 0 among them (empty otherwise).
+    misaligned: Vec<MisalignedContact>,
 }
 
 /// A rectangular wave between n and n + 1 pairs in contact with mean k_mean, the second level
@@ -354,7 +394,7 @@ fn rectangular(k_mean: f64, eps_alpha: f64, ratio: Option<f64>) -> Shape {
 impl MeshExcitation {
     /// The excitation of a mesh with mean stiffness `k_mean` (given or from ISO 6336); a flanks
     /// mesh's with its contact solved onto tables.
-    pub fn new(m: &Mesh, geometry: &MeshGeometry, k_mean: f64, flanks: Option<FlankTables>) -> MeshExcitation {
+    pub fn new(m: &Mesh, geometry: &MeshGeometry, k_mean: f64, flanks: Option<FlankTables>, misaligned: Vec<MisalignedContact>) -> MeshExcitation {
         let fourier_ste = Shape::Fourier(FourierSeries { mean: m.ste.mean, cos: m.ste.cos.clone(), sin: m.ste.sin.clone() });
         let eps_alpha = geometry.transverse_contact_ratio;
         let mut tables = None;
@@ -409,16 +449,27 @@ impl MeshExcitation {
             indicators,
             tooth_errors,
             pair_shares,
+            misaligned,
         };
-        excitation.waveforms.pair_shares = excitation.shares_at(reference_torque);
+        excitation.waveforms.pair_shares = excitation.shares_at(reference_torque, 0.0);
         excitation
     }
 
-    /// The pairs' shares of the stiffness at a driving-gear torque (none without pitch errors).
-    fn shares_at(&self, torque: f64) -> Vec<Vec<f64>> {
+    /// The pairs' shares of the stiffness at a driving-gear torque and misalignment offset (none
+    /// without pitch errors).
+    fn shares_at(&self, torque: f64, misalignment: f64) -> Vec<Vec<f64>> {
         let (Some((_, shares)), Some(tables)) = (&self.pair_shares, &self.tables) else { return Vec::new() };
         let torques = tables.table.torques.as_deref().expect("flank tables have torques");
-        shares.iter().map(|blocks| crate::train::table::blend(torques, blocks, torque)).collect()
+        if self.misaligned.is_empty() {
+            return shares.iter().map(|blocks| crate::train::table::blend(torques, blocks, torque)).collect();
+        }
+        (0..shares.len()).map(|slot| across(&self.misaligned, misalignment, |m| crate::train::table::blend(torques, &m.pair_shares[slot], torque))).collect()
+    }
+
+    /// Whether the waveforms follow the misalignment the gears' tilts add (a flanks mesh whose
+    /// gears tilt).
+    pub fn follows_misalignment(&self) -> bool {
+        !self.misaligned.is_empty()
     }
 
     /// The phase the contact is at: the mesh phase shifted by the run-outs, if any.
@@ -427,17 +478,20 @@ impl MeshExcitation {
     }
 
     /// A flanks mesh's face load factor K_Hbeta and loaded contact ratio at a driving-gear
-    /// torque (held at the first and last block outside the grid) and phase phi, bilinear
-    /// between the grid's points; None for another waveform.
-    pub fn flank_indicators(&self, torque: f64, phi: f64) -> Option<(f64, f64)> {
+    /// torque (held at the first and last block outside the grid), misalignment offset and phase
+    /// phi, linear between the grid's points; None for another waveform.
+    pub fn flank_indicators(&self, torque: f64, misalignment: f64, phi: f64) -> Option<(f64, f64)> {
         let [factor, pairs] = self.indicators.as_ref()?;
         let torques = self.tables.as_ref()?.table.torques.as_ref()?;
-        let at = |grid: &[Vec<f64>]| {
-            let mut values = crate::train::table::blend(torques, grid, torque);
+        let at = |which: usize, grid: &[Vec<f64>]| {
+            let mut values = match self.misaligned.is_empty() {
+                true => crate::train::table::blend(torques, grid, torque),
+                false => across(&self.misaligned, misalignment, |m| crate::train::table::blend(torques, &m.indicators[which], torque)),
+            };
             values.push(values[0]);
             on_grid(&values, fraction(phi)).0
         };
-        Some((at(factor), at(pairs)))
+        Some((at(0, factor), at(1, pairs)))
     }
 
     /// The waveforms at the reference load (see `MeshExcitation`).
@@ -450,13 +504,20 @@ impl MeshExcitation {
         self.tables.as_ref().is_some_and(|t| t.table.torques.is_some())
     }
 
-    /// The waveforms at a driving-gear torque, N m: tables interpolated between their blocks,
-    /// every other waveform as it is.
-    pub fn waveforms_at(&self, torque: f64) -> Waveforms {
+    /// The waveforms at a driving-gear torque, N m, and misalignment offset, m: tables
+    /// interpolated between their blocks (and between the misalignments of a flanks mesh whose
+    /// gears tilt), every other waveform as it is.
+    pub fn waveforms_at(&self, torque: f64, misalignment: f64) -> Waveforms {
         match &self.tables {
             Some(tables) if self.follows_torque() => {
-                let (k, e) = tables.shapes(torque);
-                Waveforms::new(k, e, self.te_amplitude, self.shares_at(torque))
+                let (k, e) = match self.misaligned.is_empty() {
+                    true => tables.shapes(torque),
+                    false => tables.shapes_of(
+                        across(&self.misaligned, misalignment, |m| m.tables.table.at_torque(torque).0),
+                        across(&self.misaligned, misalignment, |m| m.tables.table.at_torque(torque).1),
+                    ),
+                };
+                Waveforms::new(k, e, self.te_amplitude, self.shares_at(torque, misalignment))
             }
             _ => self.waveforms.clone(),
         }

@@ -49,6 +49,8 @@ pub struct FlankTables {
     pub pair_shares: Vec<Vec<Vec<f64>>>,
     /// The gears' tooth errors, which the running mesh adds (`mesh_tables` gives them).
     pub tooth_errors: Option<MeshToothErrors>,
+    /// The common face width the contact lines run across, m.
+    pub width: f64,
 }
 
 /// A tooth pair's contact line within one slice.
@@ -399,6 +401,7 @@ impl FlankContact {
             first_pair,
             pair_shares,
             tooth_errors,
+            width: self.width,
         }
     }
 }

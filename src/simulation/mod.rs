@@ -81,7 +81,7 @@ impl Workspace {
         integrator.set_history(run.integrator);
         Workspace {
             integrator,
-            waveforms: meshes.iter().zip(&run.table_torque).map(|(m, &torque)| m.excitation.waveforms_at(torque)).collect(),
+            waveforms: meshes.iter().enumerate().map(|(i, m)| m.excitation.waveforms_at(run.table_torque[i], run.table_misalignment[i])).collect(),
             mesh_states: Vec::with_capacity(meshes.len()),
             levels: vec![Cell::new(None); meshes.len()],
             intervals: vec![None; meshes.len()],
@@ -124,6 +124,7 @@ impl Simulation {
             statistics: vec![StepStatistics::default(); asm.meshes.len()],
             stages: equations.stages.iter().map(|meshes| LoadSharing::new(meshes.iter().map(|m| m.0).collect())).collect(),
             table_torque: vec![0.0; asm.meshes.len()],
+            table_misalignment: vec![0.0; asm.meshes.len()],
             start_time: 0.0,
             static_dte: vec![0.0; asm.meshes.len()],
             static_force: vec![0.0; asm.meshes.len()],
@@ -236,8 +237,9 @@ impl Simulation {
         let mut unsettled = None;
         if asm.meshes.iter().any(|m| m.excitation.follows_torque()) {
             for _ in 0..50 {
-                // The largest change of a table torque, relative to the largest table torque.
-                let (mut change, mut largest): (f64, f64) = (0.0, 0.0);
+                // The largest change of a table torque, relative to the largest table torque, and
+                // of a tilt misalignment (micrometres: settled at a femtometre).
+                let (mut change, mut largest, mut moved): (f64, f64, f64) = (0.0, 0.0, 0.0);
                 for (i, m) in asm.meshes.iter().enumerate().filter(|(_, m)| m.excitation.follows_torque()) {
                     let w = &self.work.waveforms[i];
                     let force = m.excitation.mean_stiffness(w) * (m.project(u.as_slice()) - m.excitation.mean_ste(w));
@@ -245,10 +247,13 @@ impl Simulation {
                     change = change.max((torque - self.run.table_torque[i]).abs());
                     largest = largest.max(torque.abs());
                     self.run.table_torque[i] = torque;
+                    let misalignment = m.tilt_misalignment(u.as_slice());
+                    moved = moved.max((misalignment - self.run.table_misalignment[i]).abs());
+                    self.run.table_misalignment[i] = misalignment;
                 }
                 self.refresh_waveforms();
                 u = equilibrium::static_equilibrium(asm, &self.work.waveforms, &self.work.drive)?;
-                unsettled = (change > 1e-12 * largest).then_some(change / largest);
+                unsettled = (change > 1e-12 * largest || moved > 1e-15).then_some(change / largest);
                 if unsettled.is_none() {
                     break;
                 }
@@ -305,11 +310,12 @@ impl Simulation {
         Ok(warnings)
     }
 
-    /// The waveforms of the meshes whose tables follow the torque, at their run's torques.
+    /// The waveforms of the meshes whose tables follow the torque, at their run's torques and
+    /// misalignments.
     fn refresh_waveforms(&mut self) {
-        for ((m, w), &torque) in self.equations.assembly.meshes.iter().zip(&mut self.work.waveforms).zip(&self.run.table_torque) {
+        for (i, (m, w)) in self.equations.assembly.meshes.iter().zip(&mut self.work.waveforms).enumerate() {
             if m.excitation.follows_torque() {
-                *w = m.excitation.waveforms_at(torque);
+                *w = m.excitation.waveforms_at(self.run.table_torque[i], self.run.table_misalignment[i]);
             }
         }
     }
@@ -548,10 +554,13 @@ impl Simulation {
         if self.equations.assembly.is_free() {
             self.rebase_rigid_motion();
         }
-        // Tables that follow the torque take the mean load of the step just done.
-        for ((m, stats), torque) in self.equations.assembly.meshes.iter().zip(&self.run.statistics).zip(&mut self.run.table_torque) {
+        // Tables that follow the torque take the mean load of the step just done; a flanks mesh
+        // whose gears tilt the misalignment they add at its end.
+        let n = self.equations.assembly.dimension();
+        for (i, (m, stats)) in self.equations.assembly.meshes.iter().zip(&self.run.statistics).enumerate() {
             if m.excitation.follows_torque() {
-                *torque = stats.force_mean() * m.driving_torque_per_force();
+                self.run.table_torque[i] = stats.force_mean() * m.driving_torque_per_force();
+                self.run.table_misalignment[i] = m.tilt_misalignment(&self.run.state[..n]);
             }
         }
         self.refresh_waveforms();
@@ -656,7 +665,9 @@ impl Simulation {
     pub fn flank_indicators(&self, i: usize) -> Option<(f64, f64)> {
         let m = &self.assembly().meshes[i];
         let state = self.mesh(i);
-        let (factor, pairs) = m.excitation.flank_indicators(state.force * m.driving_torque_per_force(), m.excitation.contact_phase(state.phase))?;
+        let (u, _) = self.split_state();
+        let torque = state.force * m.driving_torque_per_force();
+        let (factor, pairs) = m.excitation.flank_indicators(torque, m.tilt_misalignment(u), m.excitation.contact_phase(state.phase))?;
         Some(if state.contact > 0.0 && state.force > 0.0 { (factor, pairs) } else { (1.0, 0.0) })
     }
 

@@ -25,8 +25,10 @@ pub struct RunState {
     pub integrator: History,
     pub statistics: Vec<StepStatistics>,
     pub stages: Vec<LoadSharing>,
-    /// Per mesh, the driving-gear torque its tables were last interpolated at, N m.
+    /// Per mesh, the driving-gear torque its tables were last interpolated at, N m, and the
+    /// misalignment its gears' tilts added then, m (a flanks mesh whose gears tilt).
     pub table_torque: Vec<f64>,
+    pub table_misalignment: Vec<f64>,
     /// When the run started, and per mesh its DTE then (the static start), m: what a run that
     /// grows without bound is measured against.
     pub start_time: f64,
@@ -55,6 +57,7 @@ impl RunState {
             statistics,
             stages,
             table_torque,
+            table_misalignment,
             start_time,
             static_dte,
             static_force,
@@ -68,6 +71,7 @@ impl RunState {
         self.state.clone_from(state);
         self.statistics.clone_from(statistics);
         self.table_torque.clone_from(table_torque);
+        self.table_misalignment.clone_from(table_misalignment);
         self.static_dte.clone_from(static_dte);
         self.static_force.clone_from(static_force);
         self.flank_change_seen.clone_from(flank_change_seen);
@@ -93,6 +97,7 @@ impl RunState {
             s.save(out);
         }
         out.extend(&self.table_torque);
+        out.extend(&self.table_misalignment);
         out.extend(&self.static_dte);
         out.extend(&self.static_force);
         out.extend(self.flank_change_seen.iter().map(|&seen| f64::from(u8::from(seen))));
@@ -119,6 +124,7 @@ impl RunState {
             s.load(r)?;
         }
         r.fill(&mut self.table_torque)?;
+        r.fill(&mut self.table_misalignment)?;
         r.fill(&mut self.static_dte)?;
         r.fill(&mut self.static_force)?;
         for seen in &mut self.flank_change_seen {

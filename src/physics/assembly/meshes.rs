@@ -5,13 +5,21 @@
 use super::Builder;
 use crate::error::{Error, Result};
 use crate::model::{GearId, MeshId, Waveform};
-use crate::physics::excitation::MeshExcitation;
+use crate::physics::excitation::{MeshExcitation, MisalignedContact};
 use crate::physics::flank_contact;
 use crate::physics::geometry::MeshGeometry;
 use crate::physics::mesh::{MeshKind, NormalFrame};
 use crate::physics::plausibility;
 use crate::train::{Hand, LineOfAction};
 use std::f64::consts::PI;
+
+/// The misalignments a flanks mesh whose gears tilt is solved at, beyond the file's: 2 n + 1
+/// evenly spaced over +- the reach, the smaller of 50 um and a tenth of the normal module (held
+/// at the ends beyond). Even spacing: where the net misalignment of the flanks passes through
+/// zero (a lead correction that cancels the tilt) the load distribution turns about a corner,
+/// which only a fine grid everywhere follows (3 um at 50 um reach).
+const MISALIGNMENT_STEPS: i32 = 16;
+const MISALIGNMENT_REACH: f64 = 50e-6;
 
 /// A mesh as a rank-one element: delta = v^T u - e(phi) along the tooth normal.
 #[derive(Debug, Clone, PartialEq)]
@@ -41,6 +49,9 @@ pub struct MeshElement {
     pub phase: f64,
     /// Clearance along the tooth normal, m (0: always in contact).
     pub backlash: f64,
+    /// A flanks mesh whose gears tilt: the misalignment their relative tilt adds to F_betax,
+    /// sum_j w_j u_j (m), which moves the load across the face width (`MisalignedContact`).
+    pub misalignment_terms: Vec<(usize, f64)>,
 }
 
 impl MeshElement {
@@ -57,6 +68,11 @@ impl MeshElement {
     /// v^T x.
     pub fn project(&self, x: &[f64]) -> f64 {
         self.v.iter().map(|&(i, c)| c * x[i]).sum()
+    }
+
+    /// The misalignment the gears' tilts add to F_betax now, m (0 without tilt).
+    pub fn tilt_misalignment(&self, u: &[f64]) -> f64 {
+        self.misalignment_terms.iter().map(|&(i, w)| w * u[i]).sum()
     }
 
     /// Torque on the driving gear per unit normal tooth force: r_b,a cos(beta_b).
@@ -134,18 +150,31 @@ impl Builder<'_> {
             // with v the rotation entries of the mesh vector: I_a I_b / (I_a r_b^2 + I_b r_a^2) over
             // cos^2(beta_b) for a cylindrical pair, so that damping_ratio is its mode's damping ratio.
             let m_eq = 1.0 / (v[0].1.powi(2) / self.member_inertia[a.0] + v[1].1.powi(2) / self.member_inertia[b.0]);
+            let mut misalignment_terms = Vec::new();
+            let mut misaligned = Vec::new();
             let flanks = match m.waveform {
                 Waveform::Flanks { slices, misalignment } => {
-                    let settings = flank_contact::MeshSettings { slices, misalignment, lean: flank_contact::lean(frame.hand, sense_a) };
+                    let settings = |misalignment| flank_contact::MeshSettings { slices, misalignment, lean: flank_contact::lean(frame.hand, sense_a) };
                     let gears = m.gears.map(|g| &self.model.gears[g]);
-                    Some(
-                        flank_contact::mesh_tables(gears, &basis.kind, geom, basis.k_mean, settings)
-                            .map_err(|e| Error::invalid(format!("mesh '{}'", m.name), e))?,
-                    )
+                    let solve = |misalignment| {
+                        flank_contact::mesh_tables(gears, &basis.kind, geom, basis.k_mean, settings(misalignment))
+                            .map_err(|e| Error::invalid(format!("mesh '{}'", m.name), e))
+                    };
+                    let tables = solve(misalignment)?;
+                    misalignment_terms = self.misalignment_terms(m.gears, normal, tables.width);
+                    if !misalignment_terms.is_empty() {
+                        let reach = MISALIGNMENT_REACH.min(0.1 * gears[0].normal_module);
+                        let force_per_torque = 1.0 / (geom.base_radius[0] * geom.base_helix_angle.cos());
+                        for step in -MISALIGNMENT_STEPS..=MISALIGNMENT_STEPS {
+                            let offset = reach * f64::from(step) / f64::from(MISALIGNMENT_STEPS);
+                            misaligned.push(MisalignedContact::new(offset, solve(misalignment + offset)?, force_per_torque));
+                        }
+                    }
+                    Some(tables)
                 }
                 _ => None,
             };
-            let excitation = MeshExcitation::new(m, geom, basis.k_mean, flanks);
+            let excitation = MeshExcitation::new(m, geom, basis.k_mean, flanks, misaligned);
             // A flanks mesh's stiffness follows its load; what the file sets is k_mean.
             let file_stiffness = match m.waveform {
                 Waveform::Flanks { .. } => basis.k_mean,
@@ -168,6 +197,7 @@ impl Builder<'_> {
                 phase: phase / (2.0 * PI) + spacing,
                 geometry: basis.geometry,
                 backlash: m.backlash,
+                misalignment_terms,
             });
         }
         Ok(warnings)
@@ -209,6 +239,25 @@ impl Builder<'_> {
             let rz = gear.axial_position.expect("a tilting body's gear has its axial position") - self.body_reference[gear.body.0];
             terms.push((tilt_x, sign * (ry * n[2] - rz * n[1])));
             terms.push((tilt_y, sign * (rz * n[0] - rx * n[2])));
+        }
+        terms
+    }
+
+    /// The misalignment a flanks mesh's tilts add: at z along the face width the tilts theta_a,
+    /// theta_b add the approach z (theta_a - theta_b) . (e_z x n); along the transverse line of
+    /// action e_t (n's transverse part over cos beta_b, the measure of F_betax, whose gap grows
+    /// by it from -b/2 to +b/2) that is a misalignment -b (theta_a - theta_b) . (e_z x e_t).
+    /// Empty when neither gear tilts.
+    fn misalignment_terms(&self, gears: [GearId; 2], n: [f64; 3], width: f64) -> Vec<(usize, f64)> {
+        let transverse = n[0].hypot(n[1]);
+        let e_t = [n[0] / transverse, n[1] / transverse];
+        let mut terms = Vec::new();
+        for (g, sign) in gears.into_iter().zip([1.0, -1.0]) {
+            if let Some([tilt_x, tilt_y]) = self.coordinates.member_dofs[g.0].tilt {
+                // e_z x e_t = (-e_t,y, e_t,x, 0).
+                terms.push((tilt_x, sign * width * e_t[1]));
+                terms.push((tilt_y, -sign * width * e_t[0]));
+            }
         }
         terms
     }
