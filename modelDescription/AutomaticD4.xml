@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AutomaticD4" guid="{3b5027eb-3c53-9867-8f8d-38f64c5c9c5e}" description="Eight-speed automatic transmission in D4 ([Su et al. 2019]): sets P1-P3, helical pairs G58, G47, G61, G2-11, clutches C2, C3, C4 closed" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AutomaticD4" guid="{8c65671f-3e06-de0f-b968-53552ef6128e}" description="Eight-speed automatic transmission in D4 ([Su et al. 2019]): sets P1-P3, helical pairs G58, G47, G61, G2-11, clutches C2, C3, C4 closed" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AutomaticD4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1038,3916 +1038,4783 @@
     <ScalarVariable name="P3.planets.load_sharing_period" valueReference="329" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].frequency" valueReference="330" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G5.rx" valueReference="330" description="tilt of the body of gear G5 about x (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5.ry" valueReference="331" description="tilt of the body of gear G5 about y (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.rx" valueReference="332" description="tilt of the body of gear G6 about x (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6.ry" valueReference="333" description="tilt of the body of gear G6 about y (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.rx" valueReference="334" description="tilt of the body of gear G1 about x (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.ry" valueReference="335" description="tilt of the body of gear G1 about y (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.rx" valueReference="336" description="tilt of the body of gear G2 about x (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.ry" valueReference="337" description="tilt of the body of gear G2 about y (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.rx" valueReference="338" description="tilt of the body of gear G11 about x (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.ry" valueReference="339" description="tilt of the body of gear G11 about y (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].rx" valueReference="340" description="tilt of the body of gear P1.planet[1] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[1].ry" valueReference="341" description="tilt of the body of gear P1.planet[1] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].rx" valueReference="342" description="tilt of the body of gear P1.planet[2] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].ry" valueReference="343" description="tilt of the body of gear P1.planet[2] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].rx" valueReference="344" description="tilt of the body of gear P1.planet[3] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].ry" valueReference="345" description="tilt of the body of gear P1.planet[3] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].rx" valueReference="346" description="tilt of the body of gear P2.planet[1] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].ry" valueReference="347" description="tilt of the body of gear P2.planet[1] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].rx" valueReference="348" description="tilt of the body of gear P2.planet[2] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].ry" valueReference="349" description="tilt of the body of gear P2.planet[2] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].rx" valueReference="350" description="tilt of the body of gear P2.planet[3] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].ry" valueReference="351" description="tilt of the body of gear P2.planet[3] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].rx" valueReference="352" description="tilt of the body of gear P3.planet[1] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].ry" valueReference="353" description="tilt of the body of gear P3.planet[1] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].rx" valueReference="354" description="tilt of the body of gear P3.planet[2] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].ry" valueReference="355" description="tilt of the body of gear P3.planet[2] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].rx" valueReference="356" description="tilt of the body of gear P3.planet[3] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].ry" valueReference="357" description="tilt of the body of gear P3.planet[3] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5_bearing.mx" valueReference="358" description="moment bearing G5_bearing transmits to the housing about x (its k_tilt)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5_bearing.my" valueReference="359" description="moment bearing G5_bearing transmits to the housing about y (its k_tilt)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6_bearing.mx" valueReference="360" description="moment bearing G6_bearing transmits to the housing about x (its k_tilt)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6_bearing.my" valueReference="361" description="moment bearing G6_bearing transmits to the housing about y (its k_tilt)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1_bearing.mx" valueReference="362" description="moment bearing G1_bearing transmits to the housing about x (its k_tilt)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1_bearing.my" valueReference="363" description="moment bearing G1_bearing transmits to the housing about y (its k_tilt)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2_bearing.mx" valueReference="364" description="moment bearing G2_bearing transmits to the housing about x (its k_tilt)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2_bearing.my" valueReference="365" description="moment bearing G2_bearing transmits to the housing about y (its k_tilt)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11_bearing.mx" valueReference="366" description="moment bearing G11_bearing transmits to the housing about x (its k_tilt)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11_bearing.my" valueReference="367" description="moment bearing G11_bearing transmits to the housing about y (its k_tilt)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].frequency" valueReference="368" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].torsional" valueReference="369" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].lateral" valueReference="370" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].axial" valueReference="371" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].tilt" valueReference="372" description="fraction of the kinetic energy of mode 1 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].mesh_strain" valueReference="373" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].bearing_strain" valueReference="374" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].part" valueReference="375" description="part with the largest share of the kinetic energy of mode 1: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].frequency" valueReference="376" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].torsional" valueReference="377" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].lateral" valueReference="378" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].axial" valueReference="379" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].tilt" valueReference="380" description="fraction of the kinetic energy of mode 2 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].mesh_strain" valueReference="381" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].bearing_strain" valueReference="382" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].part" valueReference="383" description="part with the largest share of the kinetic energy of mode 2: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].frequency" valueReference="384" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].torsional" valueReference="385" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].lateral" valueReference="386" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].axial" valueReference="387" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].tilt" valueReference="388" description="fraction of the kinetic energy of mode 3 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].mesh_strain" valueReference="389" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].bearing_strain" valueReference="390" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].part" valueReference="391" description="part with the largest share of the kinetic energy of mode 3: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].frequency" valueReference="392" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].torsional" valueReference="393" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].lateral" valueReference="394" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].axial" valueReference="395" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].tilt" valueReference="396" description="fraction of the kinetic energy of mode 4 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].mesh_strain" valueReference="397" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].bearing_strain" valueReference="398" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].part" valueReference="399" description="part with the largest share of the kinetic energy of mode 4: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].frequency" valueReference="400" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].torsional" valueReference="401" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].lateral" valueReference="402" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].axial" valueReference="403" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].tilt" valueReference="404" description="fraction of the kinetic energy of mode 5 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].mesh_strain" valueReference="405" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].bearing_strain" valueReference="406" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].part" valueReference="407" description="part with the largest share of the kinetic energy of mode 5: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].frequency" valueReference="408" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].torsional" valueReference="409" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].lateral" valueReference="410" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].axial" valueReference="411" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].tilt" valueReference="412" description="fraction of the kinetic energy of mode 6 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].mesh_strain" valueReference="413" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].bearing_strain" valueReference="414" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].part" valueReference="415" description="part with the largest share of the kinetic energy of mode 6: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].frequency" valueReference="416" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].torsional" valueReference="417" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].lateral" valueReference="418" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].axial" valueReference="419" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].tilt" valueReference="420" description="fraction of the kinetic energy of mode 7 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].mesh_strain" valueReference="421" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].bearing_strain" valueReference="422" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[7].part" valueReference="423" description="part with the largest share of the kinetic energy of mode 7: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].frequency" valueReference="424" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].torsional" valueReference="425" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].lateral" valueReference="426" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].axial" valueReference="427" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].tilt" valueReference="428" description="fraction of the kinetic energy of mode 8 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].mesh_strain" valueReference="429" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].bearing_strain" valueReference="430" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[8].part" valueReference="431" description="part with the largest share of the kinetic energy of mode 8: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].frequency" valueReference="432" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].torsional" valueReference="433" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].lateral" valueReference="434" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].axial" valueReference="435" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].tilt" valueReference="436" description="fraction of the kinetic energy of mode 9 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].mesh_strain" valueReference="437" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].bearing_strain" valueReference="438" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[9].part" valueReference="439" description="part with the largest share of the kinetic energy of mode 9: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].frequency" valueReference="440" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].torsional" valueReference="441" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].lateral" valueReference="442" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].axial" valueReference="443" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].tilt" valueReference="444" description="fraction of the kinetic energy of mode 10 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].mesh_strain" valueReference="445" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].bearing_strain" valueReference="446" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[10].part" valueReference="447" description="part with the largest share of the kinetic energy of mode 10: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].frequency" valueReference="448" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].torsional" valueReference="449" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].lateral" valueReference="450" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].axial" valueReference="451" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].tilt" valueReference="452" description="fraction of the kinetic energy of mode 11 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].mesh_strain" valueReference="453" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].bearing_strain" valueReference="454" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[11].part" valueReference="455" description="part with the largest share of the kinetic energy of mode 11: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].frequency" valueReference="456" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].torsional" valueReference="457" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].lateral" valueReference="458" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].axial" valueReference="459" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].tilt" valueReference="460" description="fraction of the kinetic energy of mode 12 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].mesh_strain" valueReference="461" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].bearing_strain" valueReference="462" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[12].part" valueReference="463" description="part with the largest share of the kinetic energy of mode 12: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].frequency" valueReference="464" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].torsional" valueReference="465" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].lateral" valueReference="466" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].axial" valueReference="467" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].tilt" valueReference="468" description="fraction of the kinetic energy of mode 13 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].mesh_strain" valueReference="469" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].bearing_strain" valueReference="470" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[13].part" valueReference="471" description="part with the largest share of the kinetic energy of mode 13: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].frequency" valueReference="472" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].torsional" valueReference="473" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].lateral" valueReference="474" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].axial" valueReference="475" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].tilt" valueReference="476" description="fraction of the kinetic energy of mode 14 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].mesh_strain" valueReference="477" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].bearing_strain" valueReference="478" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[14].part" valueReference="479" description="part with the largest share of the kinetic energy of mode 14: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].frequency" valueReference="480" description="natural frequency 15 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].torsional" valueReference="481" description="fraction of the kinetic energy of mode 15 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].lateral" valueReference="482" description="fraction of the kinetic energy of mode 15 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].axial" valueReference="483" description="fraction of the kinetic energy of mode 15 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].tilt" valueReference="484" description="fraction of the kinetic energy of mode 15 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].mesh_strain" valueReference="485" description="fraction of the strain energy of mode 15 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].bearing_strain" valueReference="486" description="fraction of the strain energy of mode 15 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[15].part" valueReference="487" description="part with the largest share of the kinetic energy of mode 15: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].frequency" valueReference="488" description="natural frequency 16 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].torsional" valueReference="489" description="fraction of the kinetic energy of mode 16 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].lateral" valueReference="490" description="fraction of the kinetic energy of mode 16 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].axial" valueReference="491" description="fraction of the kinetic energy of mode 16 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].tilt" valueReference="492" description="fraction of the kinetic energy of mode 16 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].mesh_strain" valueReference="493" description="fraction of the strain energy of mode 16 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].bearing_strain" valueReference="494" description="fraction of the strain energy of mode 16 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[16].part" valueReference="495" description="part with the largest share of the kinetic energy of mode 16: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].frequency" valueReference="496" description="natural frequency 17 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].torsional" valueReference="497" description="fraction of the kinetic energy of mode 17 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].lateral" valueReference="498" description="fraction of the kinetic energy of mode 17 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].axial" valueReference="499" description="fraction of the kinetic energy of mode 17 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].tilt" valueReference="500" description="fraction of the kinetic energy of mode 17 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].mesh_strain" valueReference="501" description="fraction of the strain energy of mode 17 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].bearing_strain" valueReference="502" description="fraction of the strain energy of mode 17 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[17].part" valueReference="503" description="part with the largest share of the kinetic energy of mode 17: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].frequency" valueReference="504" description="natural frequency 18 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].torsional" valueReference="505" description="fraction of the kinetic energy of mode 18 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].lateral" valueReference="506" description="fraction of the kinetic energy of mode 18 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].axial" valueReference="507" description="fraction of the kinetic energy of mode 18 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].tilt" valueReference="508" description="fraction of the kinetic energy of mode 18 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].mesh_strain" valueReference="509" description="fraction of the strain energy of mode 18 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].bearing_strain" valueReference="510" description="fraction of the strain energy of mode 18 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[18].part" valueReference="511" description="part with the largest share of the kinetic energy of mode 18: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].frequency" valueReference="512" description="natural frequency 19 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].torsional" valueReference="513" description="fraction of the kinetic energy of mode 19 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].lateral" valueReference="514" description="fraction of the kinetic energy of mode 19 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].axial" valueReference="515" description="fraction of the kinetic energy of mode 19 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].tilt" valueReference="516" description="fraction of the kinetic energy of mode 19 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].mesh_strain" valueReference="517" description="fraction of the strain energy of mode 19 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].bearing_strain" valueReference="518" description="fraction of the strain energy of mode 19 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[19].part" valueReference="519" description="part with the largest share of the kinetic energy of mode 19: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].frequency" valueReference="520" description="natural frequency 20 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].torsional" valueReference="521" description="fraction of the kinetic energy of mode 20 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].lateral" valueReference="522" description="fraction of the kinetic energy of mode 20 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].axial" valueReference="523" description="fraction of the kinetic energy of mode 20 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].tilt" valueReference="524" description="fraction of the kinetic energy of mode 20 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].mesh_strain" valueReference="525" description="fraction of the strain energy of mode 20 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].bearing_strain" valueReference="526" description="fraction of the strain energy of mode 20 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[20].part" valueReference="527" description="part with the largest share of the kinetic energy of mode 20: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].frequency" valueReference="528" description="natural frequency 21 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].torsional" valueReference="529" description="fraction of the kinetic energy of mode 21 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].lateral" valueReference="530" description="fraction of the kinetic energy of mode 21 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].axial" valueReference="531" description="fraction of the kinetic energy of mode 21 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].tilt" valueReference="532" description="fraction of the kinetic energy of mode 21 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].mesh_strain" valueReference="533" description="fraction of the strain energy of mode 21 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].bearing_strain" valueReference="534" description="fraction of the strain energy of mode 21 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[21].part" valueReference="535" description="part with the largest share of the kinetic energy of mode 21: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].frequency" valueReference="536" description="natural frequency 22 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].torsional" valueReference="537" description="fraction of the kinetic energy of mode 22 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].lateral" valueReference="538" description="fraction of the kinetic energy of mode 22 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].axial" valueReference="539" description="fraction of the kinetic energy of mode 22 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].tilt" valueReference="540" description="fraction of the kinetic energy of mode 22 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].mesh_strain" valueReference="541" description="fraction of the strain energy of mode 22 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].bearing_strain" valueReference="542" description="fraction of the strain energy of mode 22 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[22].part" valueReference="543" description="part with the largest share of the kinetic energy of mode 22: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].frequency" valueReference="544" description="natural frequency 23 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].torsional" valueReference="545" description="fraction of the kinetic energy of mode 23 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].lateral" valueReference="546" description="fraction of the kinetic energy of mode 23 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].axial" valueReference="547" description="fraction of the kinetic energy of mode 23 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].tilt" valueReference="548" description="fraction of the kinetic energy of mode 23 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].mesh_strain" valueReference="549" description="fraction of the strain energy of mode 23 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].bearing_strain" valueReference="550" description="fraction of the strain energy of mode 23 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[23].part" valueReference="551" description="part with the largest share of the kinetic energy of mode 23: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].frequency" valueReference="552" description="natural frequency 24 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].torsional" valueReference="553" description="fraction of the kinetic energy of mode 24 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].lateral" valueReference="554" description="fraction of the kinetic energy of mode 24 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].axial" valueReference="555" description="fraction of the kinetic energy of mode 24 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].tilt" valueReference="556" description="fraction of the kinetic energy of mode 24 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].mesh_strain" valueReference="557" description="fraction of the strain energy of mode 24 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].bearing_strain" valueReference="558" description="fraction of the strain energy of mode 24 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[24].part" valueReference="559" description="part with the largest share of the kinetic energy of mode 24: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].frequency" valueReference="560" description="natural frequency 25 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].torsional" valueReference="561" description="fraction of the kinetic energy of mode 25 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].lateral" valueReference="562" description="fraction of the kinetic energy of mode 25 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].axial" valueReference="563" description="fraction of the kinetic energy of mode 25 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].tilt" valueReference="564" description="fraction of the kinetic energy of mode 25 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].mesh_strain" valueReference="565" description="fraction of the strain energy of mode 25 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].bearing_strain" valueReference="566" description="fraction of the strain energy of mode 25 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[25].part" valueReference="567" description="part with the largest share of the kinetic energy of mode 25: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].frequency" valueReference="568" description="natural frequency 26 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].torsional" valueReference="569" description="fraction of the kinetic energy of mode 26 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].lateral" valueReference="570" description="fraction of the kinetic energy of mode 26 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].axial" valueReference="571" description="fraction of the kinetic energy of mode 26 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].tilt" valueReference="572" description="fraction of the kinetic energy of mode 26 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].mesh_strain" valueReference="573" description="fraction of the strain energy of mode 26 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].bearing_strain" valueReference="574" description="fraction of the strain energy of mode 26 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[26].part" valueReference="575" description="part with the largest share of the kinetic energy of mode 26: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].frequency" valueReference="576" description="natural frequency 27 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].torsional" valueReference="577" description="fraction of the kinetic energy of mode 27 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].lateral" valueReference="578" description="fraction of the kinetic energy of mode 27 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].axial" valueReference="579" description="fraction of the kinetic energy of mode 27 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].tilt" valueReference="580" description="fraction of the kinetic energy of mode 27 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].mesh_strain" valueReference="581" description="fraction of the strain energy of mode 27 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].bearing_strain" valueReference="582" description="fraction of the strain energy of mode 27 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[27].part" valueReference="583" description="part with the largest share of the kinetic energy of mode 27: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].frequency" valueReference="584" description="natural frequency 28 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].torsional" valueReference="585" description="fraction of the kinetic energy of mode 28 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].lateral" valueReference="586" description="fraction of the kinetic energy of mode 28 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].axial" valueReference="587" description="fraction of the kinetic energy of mode 28 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].tilt" valueReference="588" description="fraction of the kinetic energy of mode 28 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].mesh_strain" valueReference="589" description="fraction of the strain energy of mode 28 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].bearing_strain" valueReference="590" description="fraction of the strain energy of mode 28 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[28].part" valueReference="591" description="part with the largest share of the kinetic energy of mode 28: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[29].frequency" valueReference="592" description="natural frequency 29 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].torsional" valueReference="331" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[29].torsional" valueReference="593" description="fraction of the kinetic energy of mode 29 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].lateral" valueReference="332" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[29].lateral" valueReference="594" description="fraction of the kinetic energy of mode 29 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].axial" valueReference="333" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[29].axial" valueReference="595" description="fraction of the kinetic energy of mode 29 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].tilt" valueReference="334" description="fraction of the kinetic energy of mode 1 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[29].tilt" valueReference="596" description="fraction of the kinetic energy of mode 29 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].mesh_strain" valueReference="335" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[29].mesh_strain" valueReference="597" description="fraction of the strain energy of mode 29 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].bearing_strain" valueReference="336" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[29].bearing_strain" valueReference="598" description="fraction of the strain energy of mode 29 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].part" valueReference="337" description="part with the largest share of the kinetic energy of mode 1: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[29].part" valueReference="599" description="part with the largest share of the kinetic energy of mode 29: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].frequency" valueReference="338" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[30].frequency" valueReference="600" description="natural frequency 30 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].torsional" valueReference="339" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[30].torsional" valueReference="601" description="fraction of the kinetic energy of mode 30 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].lateral" valueReference="340" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[30].lateral" valueReference="602" description="fraction of the kinetic energy of mode 30 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].axial" valueReference="341" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[30].axial" valueReference="603" description="fraction of the kinetic energy of mode 30 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].tilt" valueReference="342" description="fraction of the kinetic energy of mode 2 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[30].tilt" valueReference="604" description="fraction of the kinetic energy of mode 30 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].mesh_strain" valueReference="343" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[30].mesh_strain" valueReference="605" description="fraction of the strain energy of mode 30 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].bearing_strain" valueReference="344" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[30].bearing_strain" valueReference="606" description="fraction of the strain energy of mode 30 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].part" valueReference="345" description="part with the largest share of the kinetic energy of mode 2: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[30].part" valueReference="607" description="part with the largest share of the kinetic energy of mode 30: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].frequency" valueReference="346" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[31].frequency" valueReference="608" description="natural frequency 31 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].torsional" valueReference="347" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[31].torsional" valueReference="609" description="fraction of the kinetic energy of mode 31 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].lateral" valueReference="348" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[31].lateral" valueReference="610" description="fraction of the kinetic energy of mode 31 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].axial" valueReference="349" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[31].axial" valueReference="611" description="fraction of the kinetic energy of mode 31 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].tilt" valueReference="350" description="fraction of the kinetic energy of mode 3 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[31].tilt" valueReference="612" description="fraction of the kinetic energy of mode 31 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].mesh_strain" valueReference="351" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[31].mesh_strain" valueReference="613" description="fraction of the strain energy of mode 31 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].bearing_strain" valueReference="352" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[31].bearing_strain" valueReference="614" description="fraction of the strain energy of mode 31 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].part" valueReference="353" description="part with the largest share of the kinetic energy of mode 3: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[31].part" valueReference="615" description="part with the largest share of the kinetic energy of mode 31: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].frequency" valueReference="354" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[32].frequency" valueReference="616" description="natural frequency 32 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].torsional" valueReference="355" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[32].torsional" valueReference="617" description="fraction of the kinetic energy of mode 32 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].lateral" valueReference="356" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[32].lateral" valueReference="618" description="fraction of the kinetic energy of mode 32 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].axial" valueReference="357" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[32].axial" valueReference="619" description="fraction of the kinetic energy of mode 32 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].tilt" valueReference="358" description="fraction of the kinetic energy of mode 4 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[32].tilt" valueReference="620" description="fraction of the kinetic energy of mode 32 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].mesh_strain" valueReference="359" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[32].mesh_strain" valueReference="621" description="fraction of the strain energy of mode 32 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].bearing_strain" valueReference="360" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[32].bearing_strain" valueReference="622" description="fraction of the strain energy of mode 32 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].part" valueReference="361" description="part with the largest share of the kinetic energy of mode 4: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[32].part" valueReference="623" description="part with the largest share of the kinetic energy of mode 32: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].frequency" valueReference="362" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[33].frequency" valueReference="624" description="natural frequency 33 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].torsional" valueReference="363" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[33].torsional" valueReference="625" description="fraction of the kinetic energy of mode 33 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].lateral" valueReference="364" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[33].lateral" valueReference="626" description="fraction of the kinetic energy of mode 33 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].axial" valueReference="365" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[33].axial" valueReference="627" description="fraction of the kinetic energy of mode 33 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].tilt" valueReference="366" description="fraction of the kinetic energy of mode 5 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[33].tilt" valueReference="628" description="fraction of the kinetic energy of mode 33 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].mesh_strain" valueReference="367" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[33].mesh_strain" valueReference="629" description="fraction of the strain energy of mode 33 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].bearing_strain" valueReference="368" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[33].bearing_strain" valueReference="630" description="fraction of the strain energy of mode 33 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].part" valueReference="369" description="part with the largest share of the kinetic energy of mode 5: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[33].part" valueReference="631" description="part with the largest share of the kinetic energy of mode 33: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].frequency" valueReference="370" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[34].frequency" valueReference="632" description="natural frequency 34 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].torsional" valueReference="371" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[34].torsional" valueReference="633" description="fraction of the kinetic energy of mode 34 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].lateral" valueReference="372" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[34].lateral" valueReference="634" description="fraction of the kinetic energy of mode 34 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].axial" valueReference="373" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[34].axial" valueReference="635" description="fraction of the kinetic energy of mode 34 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].tilt" valueReference="374" description="fraction of the kinetic energy of mode 6 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[34].tilt" valueReference="636" description="fraction of the kinetic energy of mode 34 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].mesh_strain" valueReference="375" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[34].mesh_strain" valueReference="637" description="fraction of the strain energy of mode 34 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].bearing_strain" valueReference="376" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[34].bearing_strain" valueReference="638" description="fraction of the strain energy of mode 34 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].part" valueReference="377" description="part with the largest share of the kinetic energy of mode 6: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[34].part" valueReference="639" description="part with the largest share of the kinetic energy of mode 34: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].frequency" valueReference="378" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[35].frequency" valueReference="640" description="natural frequency 35 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].torsional" valueReference="379" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[35].torsional" valueReference="641" description="fraction of the kinetic energy of mode 35 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].lateral" valueReference="380" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[35].lateral" valueReference="642" description="fraction of the kinetic energy of mode 35 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].axial" valueReference="381" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[35].axial" valueReference="643" description="fraction of the kinetic energy of mode 35 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].tilt" valueReference="382" description="fraction of the kinetic energy of mode 7 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[35].tilt" valueReference="644" description="fraction of the kinetic energy of mode 35 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].mesh_strain" valueReference="383" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[35].mesh_strain" valueReference="645" description="fraction of the strain energy of mode 35 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].bearing_strain" valueReference="384" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[35].bearing_strain" valueReference="646" description="fraction of the strain energy of mode 35 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].part" valueReference="385" description="part with the largest share of the kinetic energy of mode 7: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[35].part" valueReference="647" description="part with the largest share of the kinetic energy of mode 35: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].frequency" valueReference="386" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[36].frequency" valueReference="648" description="natural frequency 36 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].torsional" valueReference="387" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[36].torsional" valueReference="649" description="fraction of the kinetic energy of mode 36 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].lateral" valueReference="388" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[36].lateral" valueReference="650" description="fraction of the kinetic energy of mode 36 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].axial" valueReference="389" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[36].axial" valueReference="651" description="fraction of the kinetic energy of mode 36 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].tilt" valueReference="390" description="fraction of the kinetic energy of mode 8 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[36].tilt" valueReference="652" description="fraction of the kinetic energy of mode 36 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].mesh_strain" valueReference="391" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[36].mesh_strain" valueReference="653" description="fraction of the strain energy of mode 36 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].bearing_strain" valueReference="392" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[36].bearing_strain" valueReference="654" description="fraction of the strain energy of mode 36 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].part" valueReference="393" description="part with the largest share of the kinetic energy of mode 8: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[36].part" valueReference="655" description="part with the largest share of the kinetic energy of mode 36: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].frequency" valueReference="394" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[37].frequency" valueReference="656" description="natural frequency 37 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].torsional" valueReference="395" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[37].torsional" valueReference="657" description="fraction of the kinetic energy of mode 37 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].lateral" valueReference="396" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[37].lateral" valueReference="658" description="fraction of the kinetic energy of mode 37 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].axial" valueReference="397" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[37].axial" valueReference="659" description="fraction of the kinetic energy of mode 37 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].tilt" valueReference="398" description="fraction of the kinetic energy of mode 9 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[37].tilt" valueReference="660" description="fraction of the kinetic energy of mode 37 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].mesh_strain" valueReference="399" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[37].mesh_strain" valueReference="661" description="fraction of the strain energy of mode 37 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].bearing_strain" valueReference="400" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[37].bearing_strain" valueReference="662" description="fraction of the strain energy of mode 37 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].part" valueReference="401" description="part with the largest share of the kinetic energy of mode 9: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[37].part" valueReference="663" description="part with the largest share of the kinetic energy of mode 37: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].frequency" valueReference="402" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[38].frequency" valueReference="664" description="natural frequency 38 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].torsional" valueReference="403" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[38].torsional" valueReference="665" description="fraction of the kinetic energy of mode 38 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].lateral" valueReference="404" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[38].lateral" valueReference="666" description="fraction of the kinetic energy of mode 38 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].axial" valueReference="405" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[38].axial" valueReference="667" description="fraction of the kinetic energy of mode 38 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].tilt" valueReference="406" description="fraction of the kinetic energy of mode 10 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[38].tilt" valueReference="668" description="fraction of the kinetic energy of mode 38 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].mesh_strain" valueReference="407" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[38].mesh_strain" valueReference="669" description="fraction of the strain energy of mode 38 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].bearing_strain" valueReference="408" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[38].bearing_strain" valueReference="670" description="fraction of the strain energy of mode 38 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].part" valueReference="409" description="part with the largest share of the kinetic energy of mode 10: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[38].part" valueReference="671" description="part with the largest share of the kinetic energy of mode 38: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].frequency" valueReference="410" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[39].frequency" valueReference="672" description="natural frequency 39 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].torsional" valueReference="411" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[39].torsional" valueReference="673" description="fraction of the kinetic energy of mode 39 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].lateral" valueReference="412" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[39].lateral" valueReference="674" description="fraction of the kinetic energy of mode 39 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].axial" valueReference="413" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[39].axial" valueReference="675" description="fraction of the kinetic energy of mode 39 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].tilt" valueReference="414" description="fraction of the kinetic energy of mode 11 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[39].tilt" valueReference="676" description="fraction of the kinetic energy of mode 39 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].mesh_strain" valueReference="415" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[39].mesh_strain" valueReference="677" description="fraction of the strain energy of mode 39 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].bearing_strain" valueReference="416" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[39].bearing_strain" valueReference="678" description="fraction of the strain energy of mode 39 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].part" valueReference="417" description="part with the largest share of the kinetic energy of mode 11: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[39].part" valueReference="679" description="part with the largest share of the kinetic energy of mode 39: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].frequency" valueReference="418" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[40].frequency" valueReference="680" description="natural frequency 40 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].torsional" valueReference="419" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[40].torsional" valueReference="681" description="fraction of the kinetic energy of mode 40 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].lateral" valueReference="420" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[40].lateral" valueReference="682" description="fraction of the kinetic energy of mode 40 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].axial" valueReference="421" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[40].axial" valueReference="683" description="fraction of the kinetic energy of mode 40 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].tilt" valueReference="422" description="fraction of the kinetic energy of mode 12 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[40].tilt" valueReference="684" description="fraction of the kinetic energy of mode 40 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].mesh_strain" valueReference="423" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[40].mesh_strain" valueReference="685" description="fraction of the strain energy of mode 40 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].bearing_strain" valueReference="424" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[40].bearing_strain" valueReference="686" description="fraction of the strain energy of mode 40 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].part" valueReference="425" description="part with the largest share of the kinetic energy of mode 12: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[40].part" valueReference="687" description="part with the largest share of the kinetic energy of mode 40: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].frequency" valueReference="426" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[41].frequency" valueReference="688" description="natural frequency 41 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].torsional" valueReference="427" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[41].torsional" valueReference="689" description="fraction of the kinetic energy of mode 41 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].lateral" valueReference="428" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[41].lateral" valueReference="690" description="fraction of the kinetic energy of mode 41 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].axial" valueReference="429" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[41].axial" valueReference="691" description="fraction of the kinetic energy of mode 41 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].tilt" valueReference="430" description="fraction of the kinetic energy of mode 13 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[41].tilt" valueReference="692" description="fraction of the kinetic energy of mode 41 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].mesh_strain" valueReference="431" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[41].mesh_strain" valueReference="693" description="fraction of the strain energy of mode 41 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].bearing_strain" valueReference="432" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[41].bearing_strain" valueReference="694" description="fraction of the strain energy of mode 41 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].part" valueReference="433" description="part with the largest share of the kinetic energy of mode 13: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[41].part" valueReference="695" description="part with the largest share of the kinetic energy of mode 41: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].frequency" valueReference="434" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[42].frequency" valueReference="696" description="natural frequency 42 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].torsional" valueReference="435" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[42].torsional" valueReference="697" description="fraction of the kinetic energy of mode 42 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].lateral" valueReference="436" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[42].lateral" valueReference="698" description="fraction of the kinetic energy of mode 42 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].axial" valueReference="437" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[42].axial" valueReference="699" description="fraction of the kinetic energy of mode 42 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].tilt" valueReference="438" description="fraction of the kinetic energy of mode 14 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[42].tilt" valueReference="700" description="fraction of the kinetic energy of mode 42 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].mesh_strain" valueReference="439" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[42].mesh_strain" valueReference="701" description="fraction of the strain energy of mode 42 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].bearing_strain" valueReference="440" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[42].bearing_strain" valueReference="702" description="fraction of the strain energy of mode 42 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].part" valueReference="441" description="part with the largest share of the kinetic energy of mode 14: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[42].part" valueReference="703" description="part with the largest share of the kinetic energy of mode 42: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].frequency" valueReference="442" description="natural frequency 15 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[43].frequency" valueReference="704" description="natural frequency 43 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].torsional" valueReference="443" description="fraction of the kinetic energy of mode 15 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[43].torsional" valueReference="705" description="fraction of the kinetic energy of mode 43 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].lateral" valueReference="444" description="fraction of the kinetic energy of mode 15 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[43].lateral" valueReference="706" description="fraction of the kinetic energy of mode 43 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].axial" valueReference="445" description="fraction of the kinetic energy of mode 15 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[43].axial" valueReference="707" description="fraction of the kinetic energy of mode 43 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].tilt" valueReference="446" description="fraction of the kinetic energy of mode 15 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[43].tilt" valueReference="708" description="fraction of the kinetic energy of mode 43 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].mesh_strain" valueReference="447" description="fraction of the strain energy of mode 15 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[43].mesh_strain" valueReference="709" description="fraction of the strain energy of mode 43 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].bearing_strain" valueReference="448" description="fraction of the strain energy of mode 15 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[43].bearing_strain" valueReference="710" description="fraction of the strain energy of mode 43 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].part" valueReference="449" description="part with the largest share of the kinetic energy of mode 15: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[43].part" valueReference="711" description="part with the largest share of the kinetic energy of mode 43: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].frequency" valueReference="450" description="natural frequency 16 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[44].frequency" valueReference="712" description="natural frequency 44 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].torsional" valueReference="451" description="fraction of the kinetic energy of mode 16 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[44].torsional" valueReference="713" description="fraction of the kinetic energy of mode 44 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].lateral" valueReference="452" description="fraction of the kinetic energy of mode 16 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[44].lateral" valueReference="714" description="fraction of the kinetic energy of mode 44 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].axial" valueReference="453" description="fraction of the kinetic energy of mode 16 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[44].axial" valueReference="715" description="fraction of the kinetic energy of mode 44 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].tilt" valueReference="454" description="fraction of the kinetic energy of mode 16 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[44].tilt" valueReference="716" description="fraction of the kinetic energy of mode 44 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].mesh_strain" valueReference="455" description="fraction of the strain energy of mode 16 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[44].mesh_strain" valueReference="717" description="fraction of the strain energy of mode 44 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].bearing_strain" valueReference="456" description="fraction of the strain energy of mode 16 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[44].bearing_strain" valueReference="718" description="fraction of the strain energy of mode 44 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].part" valueReference="457" description="part with the largest share of the kinetic energy of mode 16: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[44].part" valueReference="719" description="part with the largest share of the kinetic energy of mode 44: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].frequency" valueReference="458" description="natural frequency 17 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[45].frequency" valueReference="720" description="natural frequency 45 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].torsional" valueReference="459" description="fraction of the kinetic energy of mode 17 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[45].torsional" valueReference="721" description="fraction of the kinetic energy of mode 45 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].lateral" valueReference="460" description="fraction of the kinetic energy of mode 17 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[45].lateral" valueReference="722" description="fraction of the kinetic energy of mode 45 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].axial" valueReference="461" description="fraction of the kinetic energy of mode 17 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[45].axial" valueReference="723" description="fraction of the kinetic energy of mode 45 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].tilt" valueReference="462" description="fraction of the kinetic energy of mode 17 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[45].tilt" valueReference="724" description="fraction of the kinetic energy of mode 45 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].mesh_strain" valueReference="463" description="fraction of the strain energy of mode 17 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[45].mesh_strain" valueReference="725" description="fraction of the strain energy of mode 45 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].bearing_strain" valueReference="464" description="fraction of the strain energy of mode 17 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[45].bearing_strain" valueReference="726" description="fraction of the strain energy of mode 45 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].part" valueReference="465" description="part with the largest share of the kinetic energy of mode 17: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[45].part" valueReference="727" description="part with the largest share of the kinetic energy of mode 45: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].frequency" valueReference="466" description="natural frequency 18 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[46].frequency" valueReference="728" description="natural frequency 46 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].torsional" valueReference="467" description="fraction of the kinetic energy of mode 18 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[46].torsional" valueReference="729" description="fraction of the kinetic energy of mode 46 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].lateral" valueReference="468" description="fraction of the kinetic energy of mode 18 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[46].lateral" valueReference="730" description="fraction of the kinetic energy of mode 46 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].axial" valueReference="469" description="fraction of the kinetic energy of mode 18 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[46].axial" valueReference="731" description="fraction of the kinetic energy of mode 46 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].tilt" valueReference="470" description="fraction of the kinetic energy of mode 18 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[46].tilt" valueReference="732" description="fraction of the kinetic energy of mode 46 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].mesh_strain" valueReference="471" description="fraction of the strain energy of mode 18 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[46].mesh_strain" valueReference="733" description="fraction of the strain energy of mode 46 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].bearing_strain" valueReference="472" description="fraction of the strain energy of mode 18 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[46].bearing_strain" valueReference="734" description="fraction of the strain energy of mode 46 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].part" valueReference="473" description="part with the largest share of the kinetic energy of mode 18: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[46].part" valueReference="735" description="part with the largest share of the kinetic energy of mode 46: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].frequency" valueReference="474" description="natural frequency 19 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[47].frequency" valueReference="736" description="natural frequency 47 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].torsional" valueReference="475" description="fraction of the kinetic energy of mode 19 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[47].torsional" valueReference="737" description="fraction of the kinetic energy of mode 47 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].lateral" valueReference="476" description="fraction of the kinetic energy of mode 19 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[47].lateral" valueReference="738" description="fraction of the kinetic energy of mode 47 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].axial" valueReference="477" description="fraction of the kinetic energy of mode 19 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[47].axial" valueReference="739" description="fraction of the kinetic energy of mode 47 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].tilt" valueReference="478" description="fraction of the kinetic energy of mode 19 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[47].tilt" valueReference="740" description="fraction of the kinetic energy of mode 47 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].mesh_strain" valueReference="479" description="fraction of the strain energy of mode 19 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[47].mesh_strain" valueReference="741" description="fraction of the strain energy of mode 47 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].bearing_strain" valueReference="480" description="fraction of the strain energy of mode 19 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[47].bearing_strain" valueReference="742" description="fraction of the strain energy of mode 47 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].part" valueReference="481" description="part with the largest share of the kinetic energy of mode 19: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[47].part" valueReference="743" description="part with the largest share of the kinetic energy of mode 47: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].frequency" valueReference="482" description="natural frequency 20 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[48].frequency" valueReference="744" description="natural frequency 48 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].torsional" valueReference="483" description="fraction of the kinetic energy of mode 20 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[48].torsional" valueReference="745" description="fraction of the kinetic energy of mode 48 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].lateral" valueReference="484" description="fraction of the kinetic energy of mode 20 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[48].lateral" valueReference="746" description="fraction of the kinetic energy of mode 48 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].axial" valueReference="485" description="fraction of the kinetic energy of mode 20 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[48].axial" valueReference="747" description="fraction of the kinetic energy of mode 48 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].tilt" valueReference="486" description="fraction of the kinetic energy of mode 20 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[48].tilt" valueReference="748" description="fraction of the kinetic energy of mode 48 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].mesh_strain" valueReference="487" description="fraction of the strain energy of mode 20 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[48].mesh_strain" valueReference="749" description="fraction of the strain energy of mode 48 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].bearing_strain" valueReference="488" description="fraction of the strain energy of mode 20 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[48].bearing_strain" valueReference="750" description="fraction of the strain energy of mode 48 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].part" valueReference="489" description="part with the largest share of the kinetic energy of mode 20: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[48].part" valueReference="751" description="part with the largest share of the kinetic energy of mode 48: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].frequency" valueReference="490" description="natural frequency 21 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[49].frequency" valueReference="752" description="natural frequency 49 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].torsional" valueReference="491" description="fraction of the kinetic energy of mode 21 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[49].torsional" valueReference="753" description="fraction of the kinetic energy of mode 49 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].lateral" valueReference="492" description="fraction of the kinetic energy of mode 21 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[49].lateral" valueReference="754" description="fraction of the kinetic energy of mode 49 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].axial" valueReference="493" description="fraction of the kinetic energy of mode 21 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[49].axial" valueReference="755" description="fraction of the kinetic energy of mode 49 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].tilt" valueReference="494" description="fraction of the kinetic energy of mode 21 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[49].tilt" valueReference="756" description="fraction of the kinetic energy of mode 49 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].mesh_strain" valueReference="495" description="fraction of the strain energy of mode 21 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[49].mesh_strain" valueReference="757" description="fraction of the strain energy of mode 49 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].bearing_strain" valueReference="496" description="fraction of the strain energy of mode 21 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[49].bearing_strain" valueReference="758" description="fraction of the strain energy of mode 49 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].part" valueReference="497" description="part with the largest share of the kinetic energy of mode 21: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[49].part" valueReference="759" description="part with the largest share of the kinetic energy of mode 49: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].frequency" valueReference="498" description="natural frequency 22 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[50].frequency" valueReference="760" description="natural frequency 50 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].torsional" valueReference="499" description="fraction of the kinetic energy of mode 22 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[50].torsional" valueReference="761" description="fraction of the kinetic energy of mode 50 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].lateral" valueReference="500" description="fraction of the kinetic energy of mode 22 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[50].lateral" valueReference="762" description="fraction of the kinetic energy of mode 50 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].axial" valueReference="501" description="fraction of the kinetic energy of mode 22 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[50].axial" valueReference="763" description="fraction of the kinetic energy of mode 50 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].tilt" valueReference="502" description="fraction of the kinetic energy of mode 22 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[50].tilt" valueReference="764" description="fraction of the kinetic energy of mode 50 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].mesh_strain" valueReference="503" description="fraction of the strain energy of mode 22 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[50].mesh_strain" valueReference="765" description="fraction of the strain energy of mode 50 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].bearing_strain" valueReference="504" description="fraction of the strain energy of mode 22 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[50].bearing_strain" valueReference="766" description="fraction of the strain energy of mode 50 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].part" valueReference="505" description="part with the largest share of the kinetic energy of mode 22: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[50].part" valueReference="767" description="part with the largest share of the kinetic energy of mode 50: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].frequency" valueReference="506" description="natural frequency 23 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[51].frequency" valueReference="768" description="natural frequency 51 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].torsional" valueReference="507" description="fraction of the kinetic energy of mode 23 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[51].torsional" valueReference="769" description="fraction of the kinetic energy of mode 51 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].lateral" valueReference="508" description="fraction of the kinetic energy of mode 23 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[51].lateral" valueReference="770" description="fraction of the kinetic energy of mode 51 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].axial" valueReference="509" description="fraction of the kinetic energy of mode 23 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[51].axial" valueReference="771" description="fraction of the kinetic energy of mode 51 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].tilt" valueReference="510" description="fraction of the kinetic energy of mode 23 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[51].tilt" valueReference="772" description="fraction of the kinetic energy of mode 51 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].mesh_strain" valueReference="511" description="fraction of the strain energy of mode 23 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[51].mesh_strain" valueReference="773" description="fraction of the strain energy of mode 51 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].bearing_strain" valueReference="512" description="fraction of the strain energy of mode 23 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[51].bearing_strain" valueReference="774" description="fraction of the strain energy of mode 51 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].part" valueReference="513" description="part with the largest share of the kinetic energy of mode 23: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[51].part" valueReference="775" description="part with the largest share of the kinetic energy of mode 51: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].frequency" valueReference="514" description="natural frequency 24 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[52].frequency" valueReference="776" description="natural frequency 52 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].torsional" valueReference="515" description="fraction of the kinetic energy of mode 24 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[52].torsional" valueReference="777" description="fraction of the kinetic energy of mode 52 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].lateral" valueReference="516" description="fraction of the kinetic energy of mode 24 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[52].lateral" valueReference="778" description="fraction of the kinetic energy of mode 52 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].axial" valueReference="517" description="fraction of the kinetic energy of mode 24 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[52].axial" valueReference="779" description="fraction of the kinetic energy of mode 52 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].tilt" valueReference="518" description="fraction of the kinetic energy of mode 24 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[52].tilt" valueReference="780" description="fraction of the kinetic energy of mode 52 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].mesh_strain" valueReference="519" description="fraction of the strain energy of mode 24 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[52].mesh_strain" valueReference="781" description="fraction of the strain energy of mode 52 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].bearing_strain" valueReference="520" description="fraction of the strain energy of mode 24 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[52].bearing_strain" valueReference="782" description="fraction of the strain energy of mode 52 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].part" valueReference="521" description="part with the largest share of the kinetic energy of mode 24: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[52].part" valueReference="783" description="part with the largest share of the kinetic energy of mode 52: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].frequency" valueReference="522" description="natural frequency 25 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[53].frequency" valueReference="784" description="natural frequency 53 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].torsional" valueReference="523" description="fraction of the kinetic energy of mode 25 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[53].torsional" valueReference="785" description="fraction of the kinetic energy of mode 53 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].lateral" valueReference="524" description="fraction of the kinetic energy of mode 25 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[53].lateral" valueReference="786" description="fraction of the kinetic energy of mode 53 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].axial" valueReference="525" description="fraction of the kinetic energy of mode 25 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[53].axial" valueReference="787" description="fraction of the kinetic energy of mode 53 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].tilt" valueReference="526" description="fraction of the kinetic energy of mode 25 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[53].tilt" valueReference="788" description="fraction of the kinetic energy of mode 53 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].mesh_strain" valueReference="527" description="fraction of the strain energy of mode 25 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[53].mesh_strain" valueReference="789" description="fraction of the strain energy of mode 53 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].bearing_strain" valueReference="528" description="fraction of the strain energy of mode 25 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[53].bearing_strain" valueReference="790" description="fraction of the strain energy of mode 53 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].part" valueReference="529" description="part with the largest share of the kinetic energy of mode 25: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[53].part" valueReference="791" description="part with the largest share of the kinetic energy of mode 53: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].frequency" valueReference="530" description="natural frequency 26 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[54].frequency" valueReference="792" description="natural frequency 54 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].torsional" valueReference="531" description="fraction of the kinetic energy of mode 26 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[54].torsional" valueReference="793" description="fraction of the kinetic energy of mode 54 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].lateral" valueReference="532" description="fraction of the kinetic energy of mode 26 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[54].lateral" valueReference="794" description="fraction of the kinetic energy of mode 54 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].axial" valueReference="533" description="fraction of the kinetic energy of mode 26 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[54].axial" valueReference="795" description="fraction of the kinetic energy of mode 54 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].tilt" valueReference="534" description="fraction of the kinetic energy of mode 26 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[54].tilt" valueReference="796" description="fraction of the kinetic energy of mode 54 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].mesh_strain" valueReference="535" description="fraction of the strain energy of mode 26 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[54].mesh_strain" valueReference="797" description="fraction of the strain energy of mode 54 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].bearing_strain" valueReference="536" description="fraction of the strain energy of mode 26 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[54].bearing_strain" valueReference="798" description="fraction of the strain energy of mode 54 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].part" valueReference="537" description="part with the largest share of the kinetic energy of mode 26: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[54].part" valueReference="799" description="part with the largest share of the kinetic energy of mode 54: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[27].frequency" valueReference="538" description="natural frequency 27 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[55].frequency" valueReference="800" description="natural frequency 55 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[27].torsional" valueReference="539" description="fraction of the kinetic energy of mode 27 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[55].torsional" valueReference="801" description="fraction of the kinetic energy of mode 55 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[27].lateral" valueReference="540" description="fraction of the kinetic energy of mode 27 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[55].lateral" valueReference="802" description="fraction of the kinetic energy of mode 55 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[27].axial" valueReference="541" description="fraction of the kinetic energy of mode 27 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[55].axial" valueReference="803" description="fraction of the kinetic energy of mode 55 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[27].tilt" valueReference="542" description="fraction of the kinetic energy of mode 27 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[55].tilt" valueReference="804" description="fraction of the kinetic energy of mode 55 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[27].mesh_strain" valueReference="543" description="fraction of the strain energy of mode 27 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[55].mesh_strain" valueReference="805" description="fraction of the strain energy of mode 55 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[27].bearing_strain" valueReference="544" description="fraction of the strain energy of mode 27 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[55].bearing_strain" valueReference="806" description="fraction of the strain energy of mode 55 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[27].part" valueReference="545" description="part with the largest share of the kinetic energy of mode 27: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[55].part" valueReference="807" description="part with the largest share of the kinetic energy of mode 55: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[28].frequency" valueReference="546" description="natural frequency 28 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[56].frequency" valueReference="808" description="natural frequency 56 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[28].torsional" valueReference="547" description="fraction of the kinetic energy of mode 28 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[56].torsional" valueReference="809" description="fraction of the kinetic energy of mode 56 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[28].lateral" valueReference="548" description="fraction of the kinetic energy of mode 28 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[56].lateral" valueReference="810" description="fraction of the kinetic energy of mode 56 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[28].axial" valueReference="549" description="fraction of the kinetic energy of mode 28 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[56].axial" valueReference="811" description="fraction of the kinetic energy of mode 56 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[28].tilt" valueReference="550" description="fraction of the kinetic energy of mode 28 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[56].tilt" valueReference="812" description="fraction of the kinetic energy of mode 56 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[28].mesh_strain" valueReference="551" description="fraction of the strain energy of mode 28 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[56].mesh_strain" valueReference="813" description="fraction of the strain energy of mode 56 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[28].bearing_strain" valueReference="552" description="fraction of the strain energy of mode 28 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[56].bearing_strain" valueReference="814" description="fraction of the strain energy of mode 56 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[28].part" valueReference="553" description="part with the largest share of the kinetic energy of mode 28: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[56].part" valueReference="815" description="part with the largest share of the kinetic energy of mode 56: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[29].frequency" valueReference="554" description="natural frequency 29 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[57].frequency" valueReference="816" description="natural frequency 57 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[29].torsional" valueReference="555" description="fraction of the kinetic energy of mode 29 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[57].torsional" valueReference="817" description="fraction of the kinetic energy of mode 57 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[29].lateral" valueReference="556" description="fraction of the kinetic energy of mode 29 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[57].lateral" valueReference="818" description="fraction of the kinetic energy of mode 57 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[29].axial" valueReference="557" description="fraction of the kinetic energy of mode 29 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[57].axial" valueReference="819" description="fraction of the kinetic energy of mode 57 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[29].tilt" valueReference="558" description="fraction of the kinetic energy of mode 29 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[57].tilt" valueReference="820" description="fraction of the kinetic energy of mode 57 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[29].mesh_strain" valueReference="559" description="fraction of the strain energy of mode 29 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[57].mesh_strain" valueReference="821" description="fraction of the strain energy of mode 57 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[29].bearing_strain" valueReference="560" description="fraction of the strain energy of mode 29 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[57].bearing_strain" valueReference="822" description="fraction of the strain energy of mode 57 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[29].part" valueReference="561" description="part with the largest share of the kinetic energy of mode 29: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[57].part" valueReference="823" description="part with the largest share of the kinetic energy of mode 57: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[30].frequency" valueReference="562" description="natural frequency 30 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[58].frequency" valueReference="824" description="natural frequency 58 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[30].torsional" valueReference="563" description="fraction of the kinetic energy of mode 30 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[58].torsional" valueReference="825" description="fraction of the kinetic energy of mode 58 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[30].lateral" valueReference="564" description="fraction of the kinetic energy of mode 30 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[58].lateral" valueReference="826" description="fraction of the kinetic energy of mode 58 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[30].axial" valueReference="565" description="fraction of the kinetic energy of mode 30 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[58].axial" valueReference="827" description="fraction of the kinetic energy of mode 58 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[30].tilt" valueReference="566" description="fraction of the kinetic energy of mode 30 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[58].tilt" valueReference="828" description="fraction of the kinetic energy of mode 58 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[30].mesh_strain" valueReference="567" description="fraction of the strain energy of mode 30 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[58].mesh_strain" valueReference="829" description="fraction of the strain energy of mode 58 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[30].bearing_strain" valueReference="568" description="fraction of the strain energy of mode 30 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[58].bearing_strain" valueReference="830" description="fraction of the strain energy of mode 58 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[30].part" valueReference="569" description="part with the largest share of the kinetic energy of mode 30: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[58].part" valueReference="831" description="part with the largest share of the kinetic energy of mode 58: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[31].frequency" valueReference="570" description="natural frequency 31 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[59].frequency" valueReference="832" description="natural frequency 59 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[31].torsional" valueReference="571" description="fraction of the kinetic energy of mode 31 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[59].torsional" valueReference="833" description="fraction of the kinetic energy of mode 59 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[31].lateral" valueReference="572" description="fraction of the kinetic energy of mode 31 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[59].lateral" valueReference="834" description="fraction of the kinetic energy of mode 59 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[31].axial" valueReference="573" description="fraction of the kinetic energy of mode 31 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[59].axial" valueReference="835" description="fraction of the kinetic energy of mode 59 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[31].tilt" valueReference="574" description="fraction of the kinetic energy of mode 31 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[59].tilt" valueReference="836" description="fraction of the kinetic energy of mode 59 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[31].mesh_strain" valueReference="575" description="fraction of the strain energy of mode 31 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[59].mesh_strain" valueReference="837" description="fraction of the strain energy of mode 59 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[31].bearing_strain" valueReference="576" description="fraction of the strain energy of mode 31 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[59].bearing_strain" valueReference="838" description="fraction of the strain energy of mode 59 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[31].part" valueReference="577" description="part with the largest share of the kinetic energy of mode 31: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[59].part" valueReference="839" description="part with the largest share of the kinetic energy of mode 59: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[32].frequency" valueReference="578" description="natural frequency 32 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[60].frequency" valueReference="840" description="natural frequency 60 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[32].torsional" valueReference="579" description="fraction of the kinetic energy of mode 32 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[60].torsional" valueReference="841" description="fraction of the kinetic energy of mode 60 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[32].lateral" valueReference="580" description="fraction of the kinetic energy of mode 32 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[60].lateral" valueReference="842" description="fraction of the kinetic energy of mode 60 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[32].axial" valueReference="581" description="fraction of the kinetic energy of mode 32 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[60].axial" valueReference="843" description="fraction of the kinetic energy of mode 60 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[32].tilt" valueReference="582" description="fraction of the kinetic energy of mode 32 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[60].tilt" valueReference="844" description="fraction of the kinetic energy of mode 60 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[32].mesh_strain" valueReference="583" description="fraction of the strain energy of mode 32 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[60].mesh_strain" valueReference="845" description="fraction of the strain energy of mode 60 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[32].bearing_strain" valueReference="584" description="fraction of the strain energy of mode 32 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[60].bearing_strain" valueReference="846" description="fraction of the strain energy of mode 60 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[32].part" valueReference="585" description="part with the largest share of the kinetic energy of mode 32: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[60].part" valueReference="847" description="part with the largest share of the kinetic energy of mode 60: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[33].frequency" valueReference="586" description="natural frequency 33 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[61].frequency" valueReference="848" description="natural frequency 61 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[33].torsional" valueReference="587" description="fraction of the kinetic energy of mode 33 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[61].torsional" valueReference="849" description="fraction of the kinetic energy of mode 61 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[33].lateral" valueReference="588" description="fraction of the kinetic energy of mode 33 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[61].lateral" valueReference="850" description="fraction of the kinetic energy of mode 61 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[33].axial" valueReference="589" description="fraction of the kinetic energy of mode 33 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[61].axial" valueReference="851" description="fraction of the kinetic energy of mode 61 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[33].tilt" valueReference="590" description="fraction of the kinetic energy of mode 33 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[61].tilt" valueReference="852" description="fraction of the kinetic energy of mode 61 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[33].mesh_strain" valueReference="591" description="fraction of the strain energy of mode 33 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[61].mesh_strain" valueReference="853" description="fraction of the strain energy of mode 61 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[33].bearing_strain" valueReference="592" description="fraction of the strain energy of mode 33 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[61].bearing_strain" valueReference="854" description="fraction of the strain energy of mode 61 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[33].part" valueReference="593" description="part with the largest share of the kinetic energy of mode 33: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[61].part" valueReference="855" description="part with the largest share of the kinetic energy of mode 61: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[34].frequency" valueReference="594" description="natural frequency 34 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[62].frequency" valueReference="856" description="natural frequency 62 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[34].torsional" valueReference="595" description="fraction of the kinetic energy of mode 34 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[62].torsional" valueReference="857" description="fraction of the kinetic energy of mode 62 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[34].lateral" valueReference="596" description="fraction of the kinetic energy of mode 34 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[62].lateral" valueReference="858" description="fraction of the kinetic energy of mode 62 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[34].axial" valueReference="597" description="fraction of the kinetic energy of mode 34 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[62].axial" valueReference="859" description="fraction of the kinetic energy of mode 62 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[34].tilt" valueReference="598" description="fraction of the kinetic energy of mode 34 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[62].tilt" valueReference="860" description="fraction of the kinetic energy of mode 62 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[34].mesh_strain" valueReference="599" description="fraction of the strain energy of mode 34 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[62].mesh_strain" valueReference="861" description="fraction of the strain energy of mode 62 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[34].bearing_strain" valueReference="600" description="fraction of the strain energy of mode 34 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[62].bearing_strain" valueReference="862" description="fraction of the strain energy of mode 62 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[34].part" valueReference="601" description="part with the largest share of the kinetic energy of mode 34: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[62].part" valueReference="863" description="part with the largest share of the kinetic energy of mode 62: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[35].frequency" valueReference="602" description="natural frequency 35 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[63].frequency" valueReference="864" description="natural frequency 63 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[35].torsional" valueReference="603" description="fraction of the kinetic energy of mode 35 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[63].torsional" valueReference="865" description="fraction of the kinetic energy of mode 63 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[35].lateral" valueReference="604" description="fraction of the kinetic energy of mode 35 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[63].lateral" valueReference="866" description="fraction of the kinetic energy of mode 63 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[35].axial" valueReference="605" description="fraction of the kinetic energy of mode 35 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[63].axial" valueReference="867" description="fraction of the kinetic energy of mode 63 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[35].tilt" valueReference="606" description="fraction of the kinetic energy of mode 35 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[63].tilt" valueReference="868" description="fraction of the kinetic energy of mode 63 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[35].mesh_strain" valueReference="607" description="fraction of the strain energy of mode 35 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[63].mesh_strain" valueReference="869" description="fraction of the strain energy of mode 63 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[35].bearing_strain" valueReference="608" description="fraction of the strain energy of mode 35 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[63].bearing_strain" valueReference="870" description="fraction of the strain energy of mode 63 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[35].part" valueReference="609" description="part with the largest share of the kinetic energy of mode 35: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[63].part" valueReference="871" description="part with the largest share of the kinetic energy of mode 63: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[36].frequency" valueReference="610" description="natural frequency 36 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[64].frequency" valueReference="872" description="natural frequency 64 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[36].torsional" valueReference="611" description="fraction of the kinetic energy of mode 36 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[64].torsional" valueReference="873" description="fraction of the kinetic energy of mode 64 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[36].lateral" valueReference="612" description="fraction of the kinetic energy of mode 36 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[64].lateral" valueReference="874" description="fraction of the kinetic energy of mode 64 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[36].axial" valueReference="613" description="fraction of the kinetic energy of mode 36 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[64].axial" valueReference="875" description="fraction of the kinetic energy of mode 64 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[36].tilt" valueReference="614" description="fraction of the kinetic energy of mode 36 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[64].tilt" valueReference="876" description="fraction of the kinetic energy of mode 64 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[36].mesh_strain" valueReference="615" description="fraction of the strain energy of mode 36 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[64].mesh_strain" valueReference="877" description="fraction of the strain energy of mode 64 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[36].bearing_strain" valueReference="616" description="fraction of the strain energy of mode 36 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[64].bearing_strain" valueReference="878" description="fraction of the strain energy of mode 64 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[36].part" valueReference="617" description="part with the largest share of the kinetic energy of mode 36: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[64].part" valueReference="879" description="part with the largest share of the kinetic energy of mode 64: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[37].frequency" valueReference="618" description="natural frequency 37 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[65].frequency" valueReference="880" description="natural frequency 65 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[37].torsional" valueReference="619" description="fraction of the kinetic energy of mode 37 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[65].torsional" valueReference="881" description="fraction of the kinetic energy of mode 65 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[37].lateral" valueReference="620" description="fraction of the kinetic energy of mode 37 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[65].lateral" valueReference="882" description="fraction of the kinetic energy of mode 65 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[37].axial" valueReference="621" description="fraction of the kinetic energy of mode 37 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[65].axial" valueReference="883" description="fraction of the kinetic energy of mode 65 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[37].tilt" valueReference="622" description="fraction of the kinetic energy of mode 37 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[65].tilt" valueReference="884" description="fraction of the kinetic energy of mode 65 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[37].mesh_strain" valueReference="623" description="fraction of the strain energy of mode 37 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[65].mesh_strain" valueReference="885" description="fraction of the strain energy of mode 65 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[37].bearing_strain" valueReference="624" description="fraction of the strain energy of mode 37 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[65].bearing_strain" valueReference="886" description="fraction of the strain energy of mode 65 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[37].part" valueReference="625" description="part with the largest share of the kinetic energy of mode 37: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[65].part" valueReference="887" description="part with the largest share of the kinetic energy of mode 65: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[38].frequency" valueReference="626" description="natural frequency 38 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[66].frequency" valueReference="888" description="natural frequency 66 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[38].torsional" valueReference="627" description="fraction of the kinetic energy of mode 38 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[66].torsional" valueReference="889" description="fraction of the kinetic energy of mode 66 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[38].lateral" valueReference="628" description="fraction of the kinetic energy of mode 38 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[66].lateral" valueReference="890" description="fraction of the kinetic energy of mode 66 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[38].axial" valueReference="629" description="fraction of the kinetic energy of mode 38 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[66].axial" valueReference="891" description="fraction of the kinetic energy of mode 66 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[38].tilt" valueReference="630" description="fraction of the kinetic energy of mode 38 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[66].tilt" valueReference="892" description="fraction of the kinetic energy of mode 66 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[38].mesh_strain" valueReference="631" description="fraction of the strain energy of mode 38 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[66].mesh_strain" valueReference="893" description="fraction of the strain energy of mode 66 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[38].bearing_strain" valueReference="632" description="fraction of the strain energy of mode 38 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[66].bearing_strain" valueReference="894" description="fraction of the strain energy of mode 66 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[38].part" valueReference="633" description="part with the largest share of the kinetic energy of mode 38: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[66].part" valueReference="895" description="part with the largest share of the kinetic energy of mode 66: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[39].frequency" valueReference="634" description="natural frequency 39 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[67].frequency" valueReference="896" description="natural frequency 67 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[39].torsional" valueReference="635" description="fraction of the kinetic energy of mode 39 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[67].torsional" valueReference="897" description="fraction of the kinetic energy of mode 67 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[39].lateral" valueReference="636" description="fraction of the kinetic energy of mode 39 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[67].lateral" valueReference="898" description="fraction of the kinetic energy of mode 67 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[39].axial" valueReference="637" description="fraction of the kinetic energy of mode 39 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[67].axial" valueReference="899" description="fraction of the kinetic energy of mode 67 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[39].tilt" valueReference="638" description="fraction of the kinetic energy of mode 39 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[67].tilt" valueReference="900" description="fraction of the kinetic energy of mode 67 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[39].mesh_strain" valueReference="639" description="fraction of the strain energy of mode 39 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[67].mesh_strain" valueReference="901" description="fraction of the strain energy of mode 67 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[39].bearing_strain" valueReference="640" description="fraction of the strain energy of mode 39 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[67].bearing_strain" valueReference="902" description="fraction of the strain energy of mode 67 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[39].part" valueReference="641" description="part with the largest share of the kinetic energy of mode 39: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[67].part" valueReference="903" description="part with the largest share of the kinetic energy of mode 67: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[40].frequency" valueReference="642" description="natural frequency 40 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[68].frequency" valueReference="904" description="natural frequency 68 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[40].torsional" valueReference="643" description="fraction of the kinetic energy of mode 40 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[68].torsional" valueReference="905" description="fraction of the kinetic energy of mode 68 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[40].lateral" valueReference="644" description="fraction of the kinetic energy of mode 40 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[68].lateral" valueReference="906" description="fraction of the kinetic energy of mode 68 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[40].axial" valueReference="645" description="fraction of the kinetic energy of mode 40 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[68].axial" valueReference="907" description="fraction of the kinetic energy of mode 68 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[40].tilt" valueReference="646" description="fraction of the kinetic energy of mode 40 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[68].tilt" valueReference="908" description="fraction of the kinetic energy of mode 68 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[40].mesh_strain" valueReference="647" description="fraction of the strain energy of mode 40 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[68].mesh_strain" valueReference="909" description="fraction of the strain energy of mode 68 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[40].bearing_strain" valueReference="648" description="fraction of the strain energy of mode 40 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[68].bearing_strain" valueReference="910" description="fraction of the strain energy of mode 68 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[40].part" valueReference="649" description="part with the largest share of the kinetic energy of mode 40: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[68].part" valueReference="911" description="part with the largest share of the kinetic energy of mode 68: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[41].frequency" valueReference="650" description="natural frequency 41 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[69].frequency" valueReference="912" description="natural frequency 69 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[41].torsional" valueReference="651" description="fraction of the kinetic energy of mode 41 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[69].torsional" valueReference="913" description="fraction of the kinetic energy of mode 69 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[41].lateral" valueReference="652" description="fraction of the kinetic energy of mode 41 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[69].lateral" valueReference="914" description="fraction of the kinetic energy of mode 69 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[41].axial" valueReference="653" description="fraction of the kinetic energy of mode 41 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[69].axial" valueReference="915" description="fraction of the kinetic energy of mode 69 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[41].tilt" valueReference="654" description="fraction of the kinetic energy of mode 41 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[69].tilt" valueReference="916" description="fraction of the kinetic energy of mode 69 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[41].mesh_strain" valueReference="655" description="fraction of the strain energy of mode 41 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[69].mesh_strain" valueReference="917" description="fraction of the strain energy of mode 69 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[41].bearing_strain" valueReference="656" description="fraction of the strain energy of mode 41 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[69].bearing_strain" valueReference="918" description="fraction of the strain energy of mode 69 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[41].part" valueReference="657" description="part with the largest share of the kinetic energy of mode 41: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[69].part" valueReference="919" description="part with the largest share of the kinetic energy of mode 69: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[42].frequency" valueReference="658" description="natural frequency 42 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[70].frequency" valueReference="920" description="natural frequency 70 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[42].torsional" valueReference="659" description="fraction of the kinetic energy of mode 42 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[70].torsional" valueReference="921" description="fraction of the kinetic energy of mode 70 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[42].lateral" valueReference="660" description="fraction of the kinetic energy of mode 42 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[70].lateral" valueReference="922" description="fraction of the kinetic energy of mode 70 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[42].axial" valueReference="661" description="fraction of the kinetic energy of mode 42 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[70].axial" valueReference="923" description="fraction of the kinetic energy of mode 70 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[42].tilt" valueReference="662" description="fraction of the kinetic energy of mode 42 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[70].tilt" valueReference="924" description="fraction of the kinetic energy of mode 70 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[42].mesh_strain" valueReference="663" description="fraction of the strain energy of mode 42 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[70].mesh_strain" valueReference="925" description="fraction of the strain energy of mode 70 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[42].bearing_strain" valueReference="664" description="fraction of the strain energy of mode 42 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[70].bearing_strain" valueReference="926" description="fraction of the strain energy of mode 70 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[42].part" valueReference="665" description="part with the largest share of the kinetic energy of mode 42: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[70].part" valueReference="927" description="part with the largest share of the kinetic energy of mode 70: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[43].frequency" valueReference="666" description="natural frequency 43 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[71].frequency" valueReference="928" description="natural frequency 71 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[43].torsional" valueReference="667" description="fraction of the kinetic energy of mode 43 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[71].torsional" valueReference="929" description="fraction of the kinetic energy of mode 71 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[43].lateral" valueReference="668" description="fraction of the kinetic energy of mode 43 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[71].lateral" valueReference="930" description="fraction of the kinetic energy of mode 71 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[43].axial" valueReference="669" description="fraction of the kinetic energy of mode 43 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[71].axial" valueReference="931" description="fraction of the kinetic energy of mode 71 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[43].tilt" valueReference="670" description="fraction of the kinetic energy of mode 43 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[71].tilt" valueReference="932" description="fraction of the kinetic energy of mode 71 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[43].mesh_strain" valueReference="671" description="fraction of the strain energy of mode 43 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[71].mesh_strain" valueReference="933" description="fraction of the strain energy of mode 71 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[43].bearing_strain" valueReference="672" description="fraction of the strain energy of mode 43 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[71].bearing_strain" valueReference="934" description="fraction of the strain energy of mode 71 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[43].part" valueReference="673" description="part with the largest share of the kinetic energy of mode 43: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[71].part" valueReference="935" description="part with the largest share of the kinetic energy of mode 71: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[44].frequency" valueReference="674" description="natural frequency 44 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[72].frequency" valueReference="936" description="natural frequency 72 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[44].torsional" valueReference="675" description="fraction of the kinetic energy of mode 44 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[72].torsional" valueReference="937" description="fraction of the kinetic energy of mode 72 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[44].lateral" valueReference="676" description="fraction of the kinetic energy of mode 44 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[72].lateral" valueReference="938" description="fraction of the kinetic energy of mode 72 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[44].axial" valueReference="677" description="fraction of the kinetic energy of mode 44 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[72].axial" valueReference="939" description="fraction of the kinetic energy of mode 72 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[44].tilt" valueReference="678" description="fraction of the kinetic energy of mode 44 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[72].tilt" valueReference="940" description="fraction of the kinetic energy of mode 72 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[44].mesh_strain" valueReference="679" description="fraction of the strain energy of mode 44 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[72].mesh_strain" valueReference="941" description="fraction of the strain energy of mode 72 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[44].bearing_strain" valueReference="680" description="fraction of the strain energy of mode 44 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[72].bearing_strain" valueReference="942" description="fraction of the strain energy of mode 72 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[44].part" valueReference="681" description="part with the largest share of the kinetic energy of mode 44: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[72].part" valueReference="943" description="part with the largest share of the kinetic energy of mode 72: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[45].frequency" valueReference="682" description="natural frequency 45 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[73].frequency" valueReference="944" description="natural frequency 73 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[45].torsional" valueReference="683" description="fraction of the kinetic energy of mode 45 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[73].torsional" valueReference="945" description="fraction of the kinetic energy of mode 73 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[45].lateral" valueReference="684" description="fraction of the kinetic energy of mode 45 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[73].lateral" valueReference="946" description="fraction of the kinetic energy of mode 73 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[45].axial" valueReference="685" description="fraction of the kinetic energy of mode 45 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[73].axial" valueReference="947" description="fraction of the kinetic energy of mode 73 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[45].tilt" valueReference="686" description="fraction of the kinetic energy of mode 45 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[73].tilt" valueReference="948" description="fraction of the kinetic energy of mode 73 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[45].mesh_strain" valueReference="687" description="fraction of the strain energy of mode 45 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[73].mesh_strain" valueReference="949" description="fraction of the strain energy of mode 73 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[45].bearing_strain" valueReference="688" description="fraction of the strain energy of mode 45 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[73].bearing_strain" valueReference="950" description="fraction of the strain energy of mode 73 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[45].part" valueReference="689" description="part with the largest share of the kinetic energy of mode 45: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[73].part" valueReference="951" description="part with the largest share of the kinetic energy of mode 73: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[46].frequency" valueReference="690" description="natural frequency 46 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[74].frequency" valueReference="952" description="natural frequency 74 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[46].torsional" valueReference="691" description="fraction of the kinetic energy of mode 46 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[74].torsional" valueReference="953" description="fraction of the kinetic energy of mode 74 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[46].lateral" valueReference="692" description="fraction of the kinetic energy of mode 46 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[74].lateral" valueReference="954" description="fraction of the kinetic energy of mode 74 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[46].axial" valueReference="693" description="fraction of the kinetic energy of mode 46 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[74].axial" valueReference="955" description="fraction of the kinetic energy of mode 74 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[46].tilt" valueReference="694" description="fraction of the kinetic energy of mode 46 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[74].tilt" valueReference="956" description="fraction of the kinetic energy of mode 74 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[46].mesh_strain" valueReference="695" description="fraction of the strain energy of mode 46 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[74].mesh_strain" valueReference="957" description="fraction of the strain energy of mode 74 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[46].bearing_strain" valueReference="696" description="fraction of the strain energy of mode 46 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[74].bearing_strain" valueReference="958" description="fraction of the strain energy of mode 74 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[46].part" valueReference="697" description="part with the largest share of the kinetic energy of mode 46: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[74].part" valueReference="959" description="part with the largest share of the kinetic energy of mode 74: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[47].frequency" valueReference="698" description="natural frequency 47 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[75].frequency" valueReference="960" description="natural frequency 75 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[47].torsional" valueReference="699" description="fraction of the kinetic energy of mode 47 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[75].torsional" valueReference="961" description="fraction of the kinetic energy of mode 75 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[47].lateral" valueReference="700" description="fraction of the kinetic energy of mode 47 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[75].lateral" valueReference="962" description="fraction of the kinetic energy of mode 75 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[47].axial" valueReference="701" description="fraction of the kinetic energy of mode 47 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[75].axial" valueReference="963" description="fraction of the kinetic energy of mode 75 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[47].tilt" valueReference="702" description="fraction of the kinetic energy of mode 47 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[75].tilt" valueReference="964" description="fraction of the kinetic energy of mode 75 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[47].mesh_strain" valueReference="703" description="fraction of the strain energy of mode 47 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[75].mesh_strain" valueReference="965" description="fraction of the strain energy of mode 75 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[47].bearing_strain" valueReference="704" description="fraction of the strain energy of mode 47 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[75].bearing_strain" valueReference="966" description="fraction of the strain energy of mode 75 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[47].part" valueReference="705" description="part with the largest share of the kinetic energy of mode 47: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[75].part" valueReference="967" description="part with the largest share of the kinetic energy of mode 75: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[48].frequency" valueReference="706" description="natural frequency 48 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[76].frequency" valueReference="968" description="natural frequency 76 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[48].torsional" valueReference="707" description="fraction of the kinetic energy of mode 48 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[76].torsional" valueReference="969" description="fraction of the kinetic energy of mode 76 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[48].lateral" valueReference="708" description="fraction of the kinetic energy of mode 48 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[76].lateral" valueReference="970" description="fraction of the kinetic energy of mode 76 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[48].axial" valueReference="709" description="fraction of the kinetic energy of mode 48 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[76].axial" valueReference="971" description="fraction of the kinetic energy of mode 76 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[48].tilt" valueReference="710" description="fraction of the kinetic energy of mode 48 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[76].tilt" valueReference="972" description="fraction of the kinetic energy of mode 76 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[48].mesh_strain" valueReference="711" description="fraction of the strain energy of mode 48 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[76].mesh_strain" valueReference="973" description="fraction of the strain energy of mode 76 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[48].bearing_strain" valueReference="712" description="fraction of the strain energy of mode 48 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[76].bearing_strain" valueReference="974" description="fraction of the strain energy of mode 76 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[48].part" valueReference="713" description="part with the largest share of the kinetic energy of mode 48: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[76].part" valueReference="975" description="part with the largest share of the kinetic energy of mode 76: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[49].frequency" valueReference="714" description="natural frequency 49 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[77].frequency" valueReference="976" description="natural frequency 77 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[49].torsional" valueReference="715" description="fraction of the kinetic energy of mode 49 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[77].torsional" valueReference="977" description="fraction of the kinetic energy of mode 77 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[49].lateral" valueReference="716" description="fraction of the kinetic energy of mode 49 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[77].lateral" valueReference="978" description="fraction of the kinetic energy of mode 77 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[49].axial" valueReference="717" description="fraction of the kinetic energy of mode 49 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[77].axial" valueReference="979" description="fraction of the kinetic energy of mode 77 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[49].tilt" valueReference="718" description="fraction of the kinetic energy of mode 49 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[77].tilt" valueReference="980" description="fraction of the kinetic energy of mode 77 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[49].mesh_strain" valueReference="719" description="fraction of the strain energy of mode 49 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[77].mesh_strain" valueReference="981" description="fraction of the strain energy of mode 77 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[49].bearing_strain" valueReference="720" description="fraction of the strain energy of mode 49 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[77].bearing_strain" valueReference="982" description="fraction of the strain energy of mode 77 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[49].part" valueReference="721" description="part with the largest share of the kinetic energy of mode 49: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[77].part" valueReference="983" description="part with the largest share of the kinetic energy of mode 77: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[50].frequency" valueReference="722" description="natural frequency 50 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[78].frequency" valueReference="984" description="natural frequency 78 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[50].torsional" valueReference="723" description="fraction of the kinetic energy of mode 50 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[78].torsional" valueReference="985" description="fraction of the kinetic energy of mode 78 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[50].lateral" valueReference="724" description="fraction of the kinetic energy of mode 50 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[78].lateral" valueReference="986" description="fraction of the kinetic energy of mode 78 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[50].axial" valueReference="725" description="fraction of the kinetic energy of mode 50 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[78].axial" valueReference="987" description="fraction of the kinetic energy of mode 78 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[50].tilt" valueReference="726" description="fraction of the kinetic energy of mode 50 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[78].tilt" valueReference="988" description="fraction of the kinetic energy of mode 78 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[50].mesh_strain" valueReference="727" description="fraction of the strain energy of mode 50 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[78].mesh_strain" valueReference="989" description="fraction of the strain energy of mode 78 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[50].bearing_strain" valueReference="728" description="fraction of the strain energy of mode 50 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[78].bearing_strain" valueReference="990" description="fraction of the strain energy of mode 78 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[50].part" valueReference="729" description="part with the largest share of the kinetic energy of mode 50: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[78].part" valueReference="991" description="part with the largest share of the kinetic energy of mode 78: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[51].frequency" valueReference="730" description="natural frequency 51 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[79].frequency" valueReference="992" description="natural frequency 79 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[51].torsional" valueReference="731" description="fraction of the kinetic energy of mode 51 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[79].torsional" valueReference="993" description="fraction of the kinetic energy of mode 79 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[51].lateral" valueReference="732" description="fraction of the kinetic energy of mode 51 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[79].lateral" valueReference="994" description="fraction of the kinetic energy of mode 79 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[51].axial" valueReference="733" description="fraction of the kinetic energy of mode 51 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[79].axial" valueReference="995" description="fraction of the kinetic energy of mode 79 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[51].tilt" valueReference="734" description="fraction of the kinetic energy of mode 51 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[79].tilt" valueReference="996" description="fraction of the kinetic energy of mode 79 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[51].mesh_strain" valueReference="735" description="fraction of the strain energy of mode 51 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[79].mesh_strain" valueReference="997" description="fraction of the strain energy of mode 79 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[51].bearing_strain" valueReference="736" description="fraction of the strain energy of mode 51 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[79].bearing_strain" valueReference="998" description="fraction of the strain energy of mode 79 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[51].part" valueReference="737" description="part with the largest share of the kinetic energy of mode 51: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[79].part" valueReference="999" description="part with the largest share of the kinetic energy of mode 79: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[52].frequency" valueReference="738" description="natural frequency 52 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[80].frequency" valueReference="1000" description="natural frequency 80 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[52].torsional" valueReference="739" description="fraction of the kinetic energy of mode 52 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[80].torsional" valueReference="1001" description="fraction of the kinetic energy of mode 80 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[52].lateral" valueReference="740" description="fraction of the kinetic energy of mode 52 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[80].lateral" valueReference="1002" description="fraction of the kinetic energy of mode 80 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[52].axial" valueReference="741" description="fraction of the kinetic energy of mode 52 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[80].axial" valueReference="1003" description="fraction of the kinetic energy of mode 80 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[52].tilt" valueReference="742" description="fraction of the kinetic energy of mode 52 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[80].tilt" valueReference="1004" description="fraction of the kinetic energy of mode 80 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[52].mesh_strain" valueReference="743" description="fraction of the strain energy of mode 52 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[80].mesh_strain" valueReference="1005" description="fraction of the strain energy of mode 80 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[52].bearing_strain" valueReference="744" description="fraction of the strain energy of mode 52 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[80].bearing_strain" valueReference="1006" description="fraction of the strain energy of mode 80 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[52].part" valueReference="745" description="part with the largest share of the kinetic energy of mode 52: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[80].part" valueReference="1007" description="part with the largest share of the kinetic energy of mode 80: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[53].frequency" valueReference="746" description="natural frequency 53 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[81].frequency" valueReference="1008" description="natural frequency 81 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[53].torsional" valueReference="747" description="fraction of the kinetic energy of mode 53 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[81].torsional" valueReference="1009" description="fraction of the kinetic energy of mode 81 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[53].lateral" valueReference="748" description="fraction of the kinetic energy of mode 53 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[81].lateral" valueReference="1010" description="fraction of the kinetic energy of mode 81 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[53].axial" valueReference="749" description="fraction of the kinetic energy of mode 53 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[81].axial" valueReference="1011" description="fraction of the kinetic energy of mode 81 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[53].tilt" valueReference="750" description="fraction of the kinetic energy of mode 53 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[81].tilt" valueReference="1012" description="fraction of the kinetic energy of mode 81 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[53].mesh_strain" valueReference="751" description="fraction of the strain energy of mode 53 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[81].mesh_strain" valueReference="1013" description="fraction of the strain energy of mode 81 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[53].bearing_strain" valueReference="752" description="fraction of the strain energy of mode 53 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[81].bearing_strain" valueReference="1014" description="fraction of the strain energy of mode 81 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[53].part" valueReference="753" description="part with the largest share of the kinetic energy of mode 53: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[81].part" valueReference="1015" description="part with the largest share of the kinetic energy of mode 81: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[54].frequency" valueReference="754" description="natural frequency 54 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[82].frequency" valueReference="1016" description="natural frequency 82 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[54].torsional" valueReference="755" description="fraction of the kinetic energy of mode 54 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[82].torsional" valueReference="1017" description="fraction of the kinetic energy of mode 82 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[54].lateral" valueReference="756" description="fraction of the kinetic energy of mode 54 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[82].lateral" valueReference="1018" description="fraction of the kinetic energy of mode 82 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[54].axial" valueReference="757" description="fraction of the kinetic energy of mode 54 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[82].axial" valueReference="1019" description="fraction of the kinetic energy of mode 82 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[54].tilt" valueReference="758" description="fraction of the kinetic energy of mode 54 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[82].tilt" valueReference="1020" description="fraction of the kinetic energy of mode 82 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[54].mesh_strain" valueReference="759" description="fraction of the strain energy of mode 54 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[82].mesh_strain" valueReference="1021" description="fraction of the strain energy of mode 82 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[54].bearing_strain" valueReference="760" description="fraction of the strain energy of mode 54 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[82].bearing_strain" valueReference="1022" description="fraction of the strain energy of mode 82 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[54].part" valueReference="761" description="part with the largest share of the kinetic energy of mode 54: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[82].part" valueReference="1023" description="part with the largest share of the kinetic energy of mode 82: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[55].frequency" valueReference="762" description="natural frequency 55 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[83].frequency" valueReference="1024" description="natural frequency 83 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[55].torsional" valueReference="763" description="fraction of the kinetic energy of mode 55 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[83].torsional" valueReference="1025" description="fraction of the kinetic energy of mode 83 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[55].lateral" valueReference="764" description="fraction of the kinetic energy of mode 55 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[83].lateral" valueReference="1026" description="fraction of the kinetic energy of mode 83 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[55].axial" valueReference="765" description="fraction of the kinetic energy of mode 55 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[83].axial" valueReference="1027" description="fraction of the kinetic energy of mode 83 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[55].tilt" valueReference="766" description="fraction of the kinetic energy of mode 55 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[83].tilt" valueReference="1028" description="fraction of the kinetic energy of mode 83 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[55].mesh_strain" valueReference="767" description="fraction of the strain energy of mode 55 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[83].mesh_strain" valueReference="1029" description="fraction of the strain energy of mode 83 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[55].bearing_strain" valueReference="768" description="fraction of the strain energy of mode 55 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[83].bearing_strain" valueReference="1030" description="fraction of the strain energy of mode 83 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[55].part" valueReference="769" description="part with the largest share of the kinetic energy of mode 55: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[83].part" valueReference="1031" description="part with the largest share of the kinetic energy of mode 83: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[56].frequency" valueReference="770" description="natural frequency 56 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[84].frequency" valueReference="1032" description="natural frequency 84 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[56].torsional" valueReference="771" description="fraction of the kinetic energy of mode 56 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[84].torsional" valueReference="1033" description="fraction of the kinetic energy of mode 84 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[56].lateral" valueReference="772" description="fraction of the kinetic energy of mode 56 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[84].lateral" valueReference="1034" description="fraction of the kinetic energy of mode 84 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[56].axial" valueReference="773" description="fraction of the kinetic energy of mode 56 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[84].axial" valueReference="1035" description="fraction of the kinetic energy of mode 84 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[56].tilt" valueReference="774" description="fraction of the kinetic energy of mode 56 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[84].tilt" valueReference="1036" description="fraction of the kinetic energy of mode 84 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[56].mesh_strain" valueReference="775" description="fraction of the strain energy of mode 56 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[84].mesh_strain" valueReference="1037" description="fraction of the strain energy of mode 84 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[56].bearing_strain" valueReference="776" description="fraction of the strain energy of mode 56 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[84].bearing_strain" valueReference="1038" description="fraction of the strain energy of mode 84 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[56].part" valueReference="777" description="part with the largest share of the kinetic energy of mode 56: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[84].part" valueReference="1039" description="part with the largest share of the kinetic energy of mode 84: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[57].frequency" valueReference="778" description="natural frequency 57 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[85].frequency" valueReference="1040" description="natural frequency 85 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[57].torsional" valueReference="779" description="fraction of the kinetic energy of mode 57 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[85].torsional" valueReference="1041" description="fraction of the kinetic energy of mode 85 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[57].lateral" valueReference="780" description="fraction of the kinetic energy of mode 57 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[85].lateral" valueReference="1042" description="fraction of the kinetic energy of mode 85 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[57].axial" valueReference="781" description="fraction of the kinetic energy of mode 57 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[85].axial" valueReference="1043" description="fraction of the kinetic energy of mode 85 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[57].tilt" valueReference="782" description="fraction of the kinetic energy of mode 57 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[85].tilt" valueReference="1044" description="fraction of the kinetic energy of mode 85 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[57].mesh_strain" valueReference="783" description="fraction of the strain energy of mode 57 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[85].mesh_strain" valueReference="1045" description="fraction of the strain energy of mode 85 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[57].bearing_strain" valueReference="784" description="fraction of the strain energy of mode 57 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[85].bearing_strain" valueReference="1046" description="fraction of the strain energy of mode 85 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[57].part" valueReference="785" description="part with the largest share of the kinetic energy of mode 57: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[85].part" valueReference="1047" description="part with the largest share of the kinetic energy of mode 85: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[58].frequency" valueReference="786" description="natural frequency 58 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[86].frequency" valueReference="1048" description="natural frequency 86 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[58].torsional" valueReference="787" description="fraction of the kinetic energy of mode 58 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[86].torsional" valueReference="1049" description="fraction of the kinetic energy of mode 86 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[58].lateral" valueReference="788" description="fraction of the kinetic energy of mode 58 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[86].lateral" valueReference="1050" description="fraction of the kinetic energy of mode 86 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[58].axial" valueReference="789" description="fraction of the kinetic energy of mode 58 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[86].axial" valueReference="1051" description="fraction of the kinetic energy of mode 86 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[58].tilt" valueReference="790" description="fraction of the kinetic energy of mode 58 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[86].tilt" valueReference="1052" description="fraction of the kinetic energy of mode 86 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[58].mesh_strain" valueReference="791" description="fraction of the strain energy of mode 58 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[86].mesh_strain" valueReference="1053" description="fraction of the strain energy of mode 86 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[58].bearing_strain" valueReference="792" description="fraction of the strain energy of mode 58 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[86].bearing_strain" valueReference="1054" description="fraction of the strain energy of mode 86 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[58].part" valueReference="793" description="part with the largest share of the kinetic energy of mode 58: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[86].part" valueReference="1055" description="part with the largest share of the kinetic energy of mode 86: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[59].frequency" valueReference="794" description="natural frequency 59 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[87].frequency" valueReference="1056" description="natural frequency 87 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[59].torsional" valueReference="795" description="fraction of the kinetic energy of mode 59 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[87].torsional" valueReference="1057" description="fraction of the kinetic energy of mode 87 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[59].lateral" valueReference="796" description="fraction of the kinetic energy of mode 59 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[87].lateral" valueReference="1058" description="fraction of the kinetic energy of mode 87 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[59].axial" valueReference="797" description="fraction of the kinetic energy of mode 59 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[87].axial" valueReference="1059" description="fraction of the kinetic energy of mode 87 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[59].tilt" valueReference="798" description="fraction of the kinetic energy of mode 59 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[87].tilt" valueReference="1060" description="fraction of the kinetic energy of mode 87 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[59].mesh_strain" valueReference="799" description="fraction of the strain energy of mode 59 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[87].mesh_strain" valueReference="1061" description="fraction of the strain energy of mode 87 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[59].bearing_strain" valueReference="800" description="fraction of the strain energy of mode 59 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[87].bearing_strain" valueReference="1062" description="fraction of the strain energy of mode 87 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[59].part" valueReference="801" description="part with the largest share of the kinetic energy of mode 59: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[87].part" valueReference="1063" description="part with the largest share of the kinetic energy of mode 87: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[60].frequency" valueReference="802" description="natural frequency 60 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[88].frequency" valueReference="1064" description="natural frequency 88 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[60].torsional" valueReference="803" description="fraction of the kinetic energy of mode 60 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[88].torsional" valueReference="1065" description="fraction of the kinetic energy of mode 88 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[60].lateral" valueReference="804" description="fraction of the kinetic energy of mode 60 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[88].lateral" valueReference="1066" description="fraction of the kinetic energy of mode 88 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[60].axial" valueReference="805" description="fraction of the kinetic energy of mode 60 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[88].axial" valueReference="1067" description="fraction of the kinetic energy of mode 88 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[60].tilt" valueReference="806" description="fraction of the kinetic energy of mode 60 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[88].tilt" valueReference="1068" description="fraction of the kinetic energy of mode 88 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[60].mesh_strain" valueReference="807" description="fraction of the strain energy of mode 60 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[88].mesh_strain" valueReference="1069" description="fraction of the strain energy of mode 88 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[60].bearing_strain" valueReference="808" description="fraction of the strain energy of mode 60 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[88].bearing_strain" valueReference="1070" description="fraction of the strain energy of mode 88 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[60].part" valueReference="809" description="part with the largest share of the kinetic energy of mode 60: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[88].part" valueReference="1071" description="part with the largest share of the kinetic energy of mode 88: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[61].frequency" valueReference="810" description="natural frequency 61 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[89].frequency" valueReference="1072" description="natural frequency 89 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[61].torsional" valueReference="811" description="fraction of the kinetic energy of mode 61 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[89].torsional" valueReference="1073" description="fraction of the kinetic energy of mode 89 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[61].lateral" valueReference="812" description="fraction of the kinetic energy of mode 61 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[89].lateral" valueReference="1074" description="fraction of the kinetic energy of mode 89 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[61].axial" valueReference="813" description="fraction of the kinetic energy of mode 61 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[89].axial" valueReference="1075" description="fraction of the kinetic energy of mode 89 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[61].tilt" valueReference="814" description="fraction of the kinetic energy of mode 61 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[89].tilt" valueReference="1076" description="fraction of the kinetic energy of mode 89 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[61].mesh_strain" valueReference="815" description="fraction of the strain energy of mode 61 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[89].mesh_strain" valueReference="1077" description="fraction of the strain energy of mode 89 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[61].bearing_strain" valueReference="816" description="fraction of the strain energy of mode 61 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[89].bearing_strain" valueReference="1078" description="fraction of the strain energy of mode 89 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[61].part" valueReference="817" description="part with the largest share of the kinetic energy of mode 61: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[89].part" valueReference="1079" description="part with the largest share of the kinetic energy of mode 89: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[62].frequency" valueReference="818" description="natural frequency 62 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[90].frequency" valueReference="1080" description="natural frequency 90 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[62].torsional" valueReference="819" description="fraction of the kinetic energy of mode 62 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[90].torsional" valueReference="1081" description="fraction of the kinetic energy of mode 90 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[62].lateral" valueReference="820" description="fraction of the kinetic energy of mode 62 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[90].lateral" valueReference="1082" description="fraction of the kinetic energy of mode 90 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[62].axial" valueReference="821" description="fraction of the kinetic energy of mode 62 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[90].axial" valueReference="1083" description="fraction of the kinetic energy of mode 90 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[62].tilt" valueReference="822" description="fraction of the kinetic energy of mode 62 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[90].tilt" valueReference="1084" description="fraction of the kinetic energy of mode 90 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[62].mesh_strain" valueReference="823" description="fraction of the strain energy of mode 62 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[90].mesh_strain" valueReference="1085" description="fraction of the strain energy of mode 90 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[62].bearing_strain" valueReference="824" description="fraction of the strain energy of mode 62 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[90].bearing_strain" valueReference="1086" description="fraction of the strain energy of mode 90 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[62].part" valueReference="825" description="part with the largest share of the kinetic energy of mode 62: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[90].part" valueReference="1087" description="part with the largest share of the kinetic energy of mode 90: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[63].frequency" valueReference="826" description="natural frequency 63 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[91].frequency" valueReference="1088" description="natural frequency 91 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[63].torsional" valueReference="827" description="fraction of the kinetic energy of mode 63 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[91].torsional" valueReference="1089" description="fraction of the kinetic energy of mode 91 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[63].lateral" valueReference="828" description="fraction of the kinetic energy of mode 63 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[91].lateral" valueReference="1090" description="fraction of the kinetic energy of mode 91 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[63].axial" valueReference="829" description="fraction of the kinetic energy of mode 63 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[91].axial" valueReference="1091" description="fraction of the kinetic energy of mode 91 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[63].tilt" valueReference="830" description="fraction of the kinetic energy of mode 63 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[91].tilt" valueReference="1092" description="fraction of the kinetic energy of mode 91 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[63].mesh_strain" valueReference="831" description="fraction of the strain energy of mode 63 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[91].mesh_strain" valueReference="1093" description="fraction of the strain energy of mode 91 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[63].bearing_strain" valueReference="832" description="fraction of the strain energy of mode 63 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[91].bearing_strain" valueReference="1094" description="fraction of the strain energy of mode 91 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[63].part" valueReference="833" description="part with the largest share of the kinetic energy of mode 63: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[91].part" valueReference="1095" description="part with the largest share of the kinetic energy of mode 91: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[64].frequency" valueReference="834" description="natural frequency 64 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[92].frequency" valueReference="1096" description="natural frequency 92 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[64].torsional" valueReference="835" description="fraction of the kinetic energy of mode 64 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[92].torsional" valueReference="1097" description="fraction of the kinetic energy of mode 92 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[64].lateral" valueReference="836" description="fraction of the kinetic energy of mode 64 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[92].lateral" valueReference="1098" description="fraction of the kinetic energy of mode 92 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[64].axial" valueReference="837" description="fraction of the kinetic energy of mode 64 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[92].axial" valueReference="1099" description="fraction of the kinetic energy of mode 92 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[64].tilt" valueReference="838" description="fraction of the kinetic energy of mode 64 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[92].tilt" valueReference="1100" description="fraction of the kinetic energy of mode 92 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[64].mesh_strain" valueReference="839" description="fraction of the strain energy of mode 64 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[92].mesh_strain" valueReference="1101" description="fraction of the strain energy of mode 92 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[64].bearing_strain" valueReference="840" description="fraction of the strain energy of mode 64 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[92].bearing_strain" valueReference="1102" description="fraction of the strain energy of mode 92 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[64].part" valueReference="841" description="part with the largest share of the kinetic energy of mode 64: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[92].part" valueReference="1103" description="part with the largest share of the kinetic energy of mode 92: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[65].frequency" valueReference="842" description="natural frequency 65 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[93].frequency" valueReference="1104" description="natural frequency 93 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[65].torsional" valueReference="843" description="fraction of the kinetic energy of mode 65 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[93].torsional" valueReference="1105" description="fraction of the kinetic energy of mode 93 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[65].lateral" valueReference="844" description="fraction of the kinetic energy of mode 65 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[93].lateral" valueReference="1106" description="fraction of the kinetic energy of mode 93 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[65].axial" valueReference="845" description="fraction of the kinetic energy of mode 65 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[93].axial" valueReference="1107" description="fraction of the kinetic energy of mode 93 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[65].tilt" valueReference="846" description="fraction of the kinetic energy of mode 65 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[93].tilt" valueReference="1108" description="fraction of the kinetic energy of mode 93 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[65].mesh_strain" valueReference="847" description="fraction of the strain energy of mode 65 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[93].mesh_strain" valueReference="1109" description="fraction of the strain energy of mode 93 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[65].bearing_strain" valueReference="848" description="fraction of the strain energy of mode 65 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[93].bearing_strain" valueReference="1110" description="fraction of the strain energy of mode 93 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[65].part" valueReference="849" description="part with the largest share of the kinetic energy of mode 65: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[93].part" valueReference="1111" description="part with the largest share of the kinetic energy of mode 93: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[66].frequency" valueReference="850" description="natural frequency 66 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[94].frequency" valueReference="1112" description="natural frequency 94 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[66].torsional" valueReference="851" description="fraction of the kinetic energy of mode 66 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[94].torsional" valueReference="1113" description="fraction of the kinetic energy of mode 94 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[66].lateral" valueReference="852" description="fraction of the kinetic energy of mode 66 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[94].lateral" valueReference="1114" description="fraction of the kinetic energy of mode 94 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[66].axial" valueReference="853" description="fraction of the kinetic energy of mode 66 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[94].axial" valueReference="1115" description="fraction of the kinetic energy of mode 94 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[66].tilt" valueReference="854" description="fraction of the kinetic energy of mode 66 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[94].tilt" valueReference="1116" description="fraction of the kinetic energy of mode 94 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[66].mesh_strain" valueReference="855" description="fraction of the strain energy of mode 66 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[94].mesh_strain" valueReference="1117" description="fraction of the strain energy of mode 94 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[66].bearing_strain" valueReference="856" description="fraction of the strain energy of mode 66 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[94].bearing_strain" valueReference="1118" description="fraction of the strain energy of mode 94 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[66].part" valueReference="857" description="part with the largest share of the kinetic energy of mode 66: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[94].part" valueReference="1119" description="part with the largest share of the kinetic energy of mode 94: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[67].frequency" valueReference="858" description="natural frequency 67 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[95].frequency" valueReference="1120" description="natural frequency 95 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[67].torsional" valueReference="859" description="fraction of the kinetic energy of mode 67 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[95].torsional" valueReference="1121" description="fraction of the kinetic energy of mode 95 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[67].lateral" valueReference="860" description="fraction of the kinetic energy of mode 67 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[95].lateral" valueReference="1122" description="fraction of the kinetic energy of mode 95 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[67].axial" valueReference="861" description="fraction of the kinetic energy of mode 67 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[95].axial" valueReference="1123" description="fraction of the kinetic energy of mode 95 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[67].tilt" valueReference="862" description="fraction of the kinetic energy of mode 67 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[95].tilt" valueReference="1124" description="fraction of the kinetic energy of mode 95 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[67].mesh_strain" valueReference="863" description="fraction of the strain energy of mode 67 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[95].mesh_strain" valueReference="1125" description="fraction of the strain energy of mode 95 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[67].bearing_strain" valueReference="864" description="fraction of the strain energy of mode 67 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[95].bearing_strain" valueReference="1126" description="fraction of the strain energy of mode 95 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[67].part" valueReference="865" description="part with the largest share of the kinetic energy of mode 67: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[95].part" valueReference="1127" description="part with the largest share of the kinetic energy of mode 95: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[68].frequency" valueReference="866" description="natural frequency 68 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[96].frequency" valueReference="1128" description="natural frequency 96 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[68].torsional" valueReference="867" description="fraction of the kinetic energy of mode 68 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[96].torsional" valueReference="1129" description="fraction of the kinetic energy of mode 96 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[68].lateral" valueReference="868" description="fraction of the kinetic energy of mode 68 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[96].lateral" valueReference="1130" description="fraction of the kinetic energy of mode 96 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[68].axial" valueReference="869" description="fraction of the kinetic energy of mode 68 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[96].axial" valueReference="1131" description="fraction of the kinetic energy of mode 96 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[68].tilt" valueReference="870" description="fraction of the kinetic energy of mode 68 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[96].tilt" valueReference="1132" description="fraction of the kinetic energy of mode 96 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[68].mesh_strain" valueReference="871" description="fraction of the strain energy of mode 68 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[96].mesh_strain" valueReference="1133" description="fraction of the strain energy of mode 96 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[68].bearing_strain" valueReference="872" description="fraction of the strain energy of mode 68 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[96].bearing_strain" valueReference="1134" description="fraction of the strain energy of mode 96 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[68].part" valueReference="873" description="part with the largest share of the kinetic energy of mode 68: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[96].part" valueReference="1135" description="part with the largest share of the kinetic energy of mode 96: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[69].frequency" valueReference="874" description="natural frequency 69 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[97].frequency" valueReference="1136" description="natural frequency 97 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[69].torsional" valueReference="875" description="fraction of the kinetic energy of mode 69 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[97].torsional" valueReference="1137" description="fraction of the kinetic energy of mode 97 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[69].lateral" valueReference="876" description="fraction of the kinetic energy of mode 69 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[97].lateral" valueReference="1138" description="fraction of the kinetic energy of mode 97 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[69].axial" valueReference="877" description="fraction of the kinetic energy of mode 69 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[97].axial" valueReference="1139" description="fraction of the kinetic energy of mode 97 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[69].tilt" valueReference="878" description="fraction of the kinetic energy of mode 69 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[97].tilt" valueReference="1140" description="fraction of the kinetic energy of mode 97 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[69].mesh_strain" valueReference="879" description="fraction of the strain energy of mode 69 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[97].mesh_strain" valueReference="1141" description="fraction of the strain energy of mode 97 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[69].bearing_strain" valueReference="880" description="fraction of the strain energy of mode 69 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[97].bearing_strain" valueReference="1142" description="fraction of the strain energy of mode 97 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[69].part" valueReference="881" description="part with the largest share of the kinetic energy of mode 69: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[97].part" valueReference="1143" description="part with the largest share of the kinetic energy of mode 97: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[70].frequency" valueReference="882" description="natural frequency 70 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[98].frequency" valueReference="1144" description="natural frequency 98 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[70].torsional" valueReference="883" description="fraction of the kinetic energy of mode 70 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[98].torsional" valueReference="1145" description="fraction of the kinetic energy of mode 98 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[70].lateral" valueReference="884" description="fraction of the kinetic energy of mode 70 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[98].lateral" valueReference="1146" description="fraction of the kinetic energy of mode 98 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[70].axial" valueReference="885" description="fraction of the kinetic energy of mode 70 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[98].axial" valueReference="1147" description="fraction of the kinetic energy of mode 98 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[70].tilt" valueReference="886" description="fraction of the kinetic energy of mode 70 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[98].tilt" valueReference="1148" description="fraction of the kinetic energy of mode 98 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[70].mesh_strain" valueReference="887" description="fraction of the strain energy of mode 70 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[98].mesh_strain" valueReference="1149" description="fraction of the strain energy of mode 98 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[70].bearing_strain" valueReference="888" description="fraction of the strain energy of mode 70 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[98].bearing_strain" valueReference="1150" description="fraction of the strain energy of mode 98 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[70].part" valueReference="889" description="part with the largest share of the kinetic energy of mode 70: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[98].part" valueReference="1151" description="part with the largest share of the kinetic energy of mode 98: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[71].frequency" valueReference="890" description="natural frequency 71 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[99].frequency" valueReference="1152" description="natural frequency 99 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[71].torsional" valueReference="891" description="fraction of the kinetic energy of mode 71 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[99].torsional" valueReference="1153" description="fraction of the kinetic energy of mode 99 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[71].lateral" valueReference="892" description="fraction of the kinetic energy of mode 71 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[99].lateral" valueReference="1154" description="fraction of the kinetic energy of mode 99 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[71].axial" valueReference="893" description="fraction of the kinetic energy of mode 71 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[99].axial" valueReference="1155" description="fraction of the kinetic energy of mode 99 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[71].tilt" valueReference="894" description="fraction of the kinetic energy of mode 71 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[99].tilt" valueReference="1156" description="fraction of the kinetic energy of mode 99 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[71].mesh_strain" valueReference="895" description="fraction of the strain energy of mode 71 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[99].mesh_strain" valueReference="1157" description="fraction of the strain energy of mode 99 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[71].bearing_strain" valueReference="896" description="fraction of the strain energy of mode 71 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[99].bearing_strain" valueReference="1158" description="fraction of the strain energy of mode 99 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[71].part" valueReference="897" description="part with the largest share of the kinetic energy of mode 71: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[99].part" valueReference="1159" description="part with the largest share of the kinetic energy of mode 99: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[72].frequency" valueReference="898" description="natural frequency 72 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[100].frequency" valueReference="1160" description="natural frequency 100 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[72].torsional" valueReference="899" description="fraction of the kinetic energy of mode 72 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[100].torsional" valueReference="1161" description="fraction of the kinetic energy of mode 100 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[72].lateral" valueReference="900" description="fraction of the kinetic energy of mode 72 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[100].lateral" valueReference="1162" description="fraction of the kinetic energy of mode 100 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[72].axial" valueReference="901" description="fraction of the kinetic energy of mode 72 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[100].axial" valueReference="1163" description="fraction of the kinetic energy of mode 100 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[72].tilt" valueReference="902" description="fraction of the kinetic energy of mode 72 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[100].tilt" valueReference="1164" description="fraction of the kinetic energy of mode 100 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[72].mesh_strain" valueReference="903" description="fraction of the strain energy of mode 72 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[100].mesh_strain" valueReference="1165" description="fraction of the strain energy of mode 100 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[72].bearing_strain" valueReference="904" description="fraction of the strain energy of mode 72 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[100].bearing_strain" valueReference="1166" description="fraction of the strain energy of mode 100 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[72].part" valueReference="905" description="part with the largest share of the kinetic energy of mode 72: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[100].part" valueReference="1167" description="part with the largest share of the kinetic energy of mode 100: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[73].frequency" valueReference="906" description="natural frequency 73 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[101].frequency" valueReference="1168" description="natural frequency 101 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[73].torsional" valueReference="907" description="fraction of the kinetic energy of mode 73 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[101].torsional" valueReference="1169" description="fraction of the kinetic energy of mode 101 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[73].lateral" valueReference="908" description="fraction of the kinetic energy of mode 73 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[101].lateral" valueReference="1170" description="fraction of the kinetic energy of mode 101 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[73].axial" valueReference="909" description="fraction of the kinetic energy of mode 73 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[101].axial" valueReference="1171" description="fraction of the kinetic energy of mode 101 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[73].tilt" valueReference="910" description="fraction of the kinetic energy of mode 73 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[101].tilt" valueReference="1172" description="fraction of the kinetic energy of mode 101 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[73].mesh_strain" valueReference="911" description="fraction of the strain energy of mode 73 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[101].mesh_strain" valueReference="1173" description="fraction of the strain energy of mode 101 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[73].bearing_strain" valueReference="912" description="fraction of the strain energy of mode 73 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[101].bearing_strain" valueReference="1174" description="fraction of the strain energy of mode 101 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[73].part" valueReference="913" description="part with the largest share of the kinetic energy of mode 73: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[101].part" valueReference="1175" description="part with the largest share of the kinetic energy of mode 101: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[74].frequency" valueReference="914" description="natural frequency 74 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[102].frequency" valueReference="1176" description="natural frequency 102 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[74].torsional" valueReference="915" description="fraction of the kinetic energy of mode 74 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[102].torsional" valueReference="1177" description="fraction of the kinetic energy of mode 102 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[74].lateral" valueReference="916" description="fraction of the kinetic energy of mode 74 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[102].lateral" valueReference="1178" description="fraction of the kinetic energy of mode 102 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[74].axial" valueReference="917" description="fraction of the kinetic energy of mode 74 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[102].axial" valueReference="1179" description="fraction of the kinetic energy of mode 102 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[74].tilt" valueReference="918" description="fraction of the kinetic energy of mode 74 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[102].tilt" valueReference="1180" description="fraction of the kinetic energy of mode 102 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[74].mesh_strain" valueReference="919" description="fraction of the strain energy of mode 74 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[102].mesh_strain" valueReference="1181" description="fraction of the strain energy of mode 102 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[74].bearing_strain" valueReference="920" description="fraction of the strain energy of mode 74 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[102].bearing_strain" valueReference="1182" description="fraction of the strain energy of mode 102 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[74].part" valueReference="921" description="part with the largest share of the kinetic energy of mode 74: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[102].part" valueReference="1183" description="part with the largest share of the kinetic energy of mode 102: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[75].frequency" valueReference="922" description="natural frequency 75 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[103].frequency" valueReference="1184" description="natural frequency 103 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[75].torsional" valueReference="923" description="fraction of the kinetic energy of mode 75 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[103].torsional" valueReference="1185" description="fraction of the kinetic energy of mode 103 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[75].lateral" valueReference="924" description="fraction of the kinetic energy of mode 75 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[103].lateral" valueReference="1186" description="fraction of the kinetic energy of mode 103 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[75].axial" valueReference="925" description="fraction of the kinetic energy of mode 75 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[103].axial" valueReference="1187" description="fraction of the kinetic energy of mode 103 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[75].tilt" valueReference="926" description="fraction of the kinetic energy of mode 75 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[103].tilt" valueReference="1188" description="fraction of the kinetic energy of mode 103 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[75].mesh_strain" valueReference="927" description="fraction of the strain energy of mode 75 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[103].mesh_strain" valueReference="1189" description="fraction of the strain energy of mode 103 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[75].bearing_strain" valueReference="928" description="fraction of the strain energy of mode 75 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[103].bearing_strain" valueReference="1190" description="fraction of the strain energy of mode 103 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[75].part" valueReference="929" description="part with the largest share of the kinetic energy of mode 75: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[103].part" valueReference="1191" description="part with the largest share of the kinetic energy of mode 103: 1 = G4, 2 = G7, 3 = G5, 4 = G8, 5 = G6, 6 = G1, 7 = G2, 8 = G11, 9 = S1, 10 = R1, 11 = S2, 12 = R2, 13 = S3, 14 = R3, 15 = P1.planet[1], 16 = P1.planet[2], 17 = P1.planet[3], 18 = P2.planet[1], 19 = P2.planet[2], 20 = P2.planet[3], 21 = P3.planet[1], 22 = P3.planet[2], 23 = P3.planet[3], 24 = engine, 25 = wheels, 26 = H1, 27 = H2, 28 = H3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.base_radius" valueReference="930" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G4.base_radius" valueReference="1192" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.base_radius" valueReference="931" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G7.base_radius" valueReference="1193" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.base_radius" valueReference="932" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G5.base_radius" valueReference="1194" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.base_radius" valueReference="933" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G8.base_radius" valueReference="1195" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.base_radius" valueReference="934" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G6.base_radius" valueReference="1196" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.base_radius" valueReference="935" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G1.base_radius" valueReference="1197" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.base_radius" valueReference="936" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G2.base_radius" valueReference="1198" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.base_radius" valueReference="937" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G11.base_radius" valueReference="1199" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.base_radius" valueReference="938" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="S1.base_radius" valueReference="1200" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.base_radius" valueReference="939" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="R1.base_radius" valueReference="1201" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.base_radius" valueReference="940" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="S2.base_radius" valueReference="1202" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.base_radius" valueReference="941" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="R2.base_radius" valueReference="1203" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.base_radius" valueReference="942" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="S3.base_radius" valueReference="1204" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.base_radius" valueReference="943" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="R3.base_radius" valueReference="1205" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].base_radius" valueReference="944" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.planet[1].base_radius" valueReference="1206" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].base_radius" valueReference="945" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.planet[2].base_radius" valueReference="1207" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].base_radius" valueReference="946" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.planet[3].base_radius" valueReference="1208" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].base_radius" valueReference="947" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.planet[1].base_radius" valueReference="1209" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].base_radius" valueReference="948" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.planet[2].base_radius" valueReference="1210" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].base_radius" valueReference="949" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.planet[3].base_radius" valueReference="1211" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].base_radius" valueReference="950" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.planet[1].base_radius" valueReference="1212" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].base_radius" valueReference="951" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.planet[2].base_radius" valueReference="1213" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].base_radius" valueReference="952" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.planet[3].base_radius" valueReference="1214" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.base_helix_angle" valueReference="953" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G47.base_helix_angle" valueReference="1215" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.contact_ratio" valueReference="954" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G47.contact_ratio" valueReference="1216" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.transverse_contact_ratio" valueReference="955" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G47.transverse_contact_ratio" valueReference="1217" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.overlap_ratio" valueReference="956" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G47.overlap_ratio" valueReference="1218" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.working_pressure_angle" valueReference="957" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G47.working_pressure_angle" valueReference="1219" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.base_helix_angle" valueReference="958" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G58.base_helix_angle" valueReference="1220" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.contact_ratio" valueReference="959" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G58.contact_ratio" valueReference="1221" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.transverse_contact_ratio" valueReference="960" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G58.transverse_contact_ratio" valueReference="1222" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.overlap_ratio" valueReference="961" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G58.overlap_ratio" valueReference="1223" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.working_pressure_angle" valueReference="962" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G58.working_pressure_angle" valueReference="1224" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.base_helix_angle" valueReference="963" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G61.base_helix_angle" valueReference="1225" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.contact_ratio" valueReference="964" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G61.contact_ratio" valueReference="1226" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.transverse_contact_ratio" valueReference="965" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G61.transverse_contact_ratio" valueReference="1227" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.overlap_ratio" valueReference="966" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G61.overlap_ratio" valueReference="1228" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.working_pressure_angle" valueReference="967" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G61.working_pressure_angle" valueReference="1229" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.base_helix_angle" valueReference="968" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G211.base_helix_angle" valueReference="1230" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.contact_ratio" valueReference="969" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G211.contact_ratio" valueReference="1231" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.transverse_contact_ratio" valueReference="970" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G211.transverse_contact_ratio" valueReference="1232" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.overlap_ratio" valueReference="971" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G211.overlap_ratio" valueReference="1233" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.working_pressure_angle" valueReference="972" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G211.working_pressure_angle" valueReference="1234" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].base_helix_angle" valueReference="973" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].base_helix_angle" valueReference="1235" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].contact_ratio" valueReference="974" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].contact_ratio" valueReference="1236" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].transverse_contact_ratio" valueReference="975" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].transverse_contact_ratio" valueReference="1237" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].overlap_ratio" valueReference="976" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].overlap_ratio" valueReference="1238" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].working_pressure_angle" valueReference="977" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].working_pressure_angle" valueReference="1239" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].base_helix_angle" valueReference="978" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].base_helix_angle" valueReference="1240" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].contact_ratio" valueReference="979" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].contact_ratio" valueReference="1241" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].transverse_contact_ratio" valueReference="980" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].transverse_contact_ratio" valueReference="1242" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].overlap_ratio" valueReference="981" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].overlap_ratio" valueReference="1243" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].working_pressure_angle" valueReference="982" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].working_pressure_angle" valueReference="1244" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].base_helix_angle" valueReference="983" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].base_helix_angle" valueReference="1245" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].contact_ratio" valueReference="984" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].contact_ratio" valueReference="1246" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].transverse_contact_ratio" valueReference="985" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].transverse_contact_ratio" valueReference="1247" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].overlap_ratio" valueReference="986" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].overlap_ratio" valueReference="1248" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].working_pressure_angle" valueReference="987" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].working_pressure_angle" valueReference="1249" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].base_helix_angle" valueReference="988" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].base_helix_angle" valueReference="1250" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].contact_ratio" valueReference="989" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].contact_ratio" valueReference="1251" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].transverse_contact_ratio" valueReference="990" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].transverse_contact_ratio" valueReference="1252" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].overlap_ratio" valueReference="991" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].overlap_ratio" valueReference="1253" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].working_pressure_angle" valueReference="992" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].working_pressure_angle" valueReference="1254" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].base_helix_angle" valueReference="993" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].base_helix_angle" valueReference="1255" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].contact_ratio" valueReference="994" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].contact_ratio" valueReference="1256" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].transverse_contact_ratio" valueReference="995" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].transverse_contact_ratio" valueReference="1257" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].overlap_ratio" valueReference="996" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].overlap_ratio" valueReference="1258" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].working_pressure_angle" valueReference="997" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].working_pressure_angle" valueReference="1259" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].base_helix_angle" valueReference="998" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].base_helix_angle" valueReference="1260" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].contact_ratio" valueReference="999" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].contact_ratio" valueReference="1261" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].transverse_contact_ratio" valueReference="1000" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].transverse_contact_ratio" valueReference="1262" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].overlap_ratio" valueReference="1001" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].overlap_ratio" valueReference="1263" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].working_pressure_angle" valueReference="1002" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].working_pressure_angle" valueReference="1264" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].base_helix_angle" valueReference="1003" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].base_helix_angle" valueReference="1265" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].contact_ratio" valueReference="1004" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].contact_ratio" valueReference="1266" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].transverse_contact_ratio" valueReference="1005" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].transverse_contact_ratio" valueReference="1267" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].overlap_ratio" valueReference="1006" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].overlap_ratio" valueReference="1268" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].working_pressure_angle" valueReference="1007" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].working_pressure_angle" valueReference="1269" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].base_helix_angle" valueReference="1008" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].base_helix_angle" valueReference="1270" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].contact_ratio" valueReference="1009" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].contact_ratio" valueReference="1271" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].transverse_contact_ratio" valueReference="1010" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].transverse_contact_ratio" valueReference="1272" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].overlap_ratio" valueReference="1011" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].overlap_ratio" valueReference="1273" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].working_pressure_angle" valueReference="1012" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].working_pressure_angle" valueReference="1274" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].base_helix_angle" valueReference="1013" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].base_helix_angle" valueReference="1275" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].contact_ratio" valueReference="1014" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].contact_ratio" valueReference="1276" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].transverse_contact_ratio" valueReference="1015" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].transverse_contact_ratio" valueReference="1277" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].overlap_ratio" valueReference="1016" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].overlap_ratio" valueReference="1278" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].working_pressure_angle" valueReference="1017" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].working_pressure_angle" valueReference="1279" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].base_helix_angle" valueReference="1018" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].base_helix_angle" valueReference="1280" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].contact_ratio" valueReference="1019" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].contact_ratio" valueReference="1281" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].transverse_contact_ratio" valueReference="1020" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].transverse_contact_ratio" valueReference="1282" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].overlap_ratio" valueReference="1021" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].overlap_ratio" valueReference="1283" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].working_pressure_angle" valueReference="1022" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].working_pressure_angle" valueReference="1284" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].base_helix_angle" valueReference="1023" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].base_helix_angle" valueReference="1285" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].contact_ratio" valueReference="1024" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].contact_ratio" valueReference="1286" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].transverse_contact_ratio" valueReference="1025" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].transverse_contact_ratio" valueReference="1287" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].overlap_ratio" valueReference="1026" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].overlap_ratio" valueReference="1288" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].working_pressure_angle" valueReference="1027" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].working_pressure_angle" valueReference="1289" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].base_helix_angle" valueReference="1028" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].base_helix_angle" valueReference="1290" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].contact_ratio" valueReference="1029" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].contact_ratio" valueReference="1291" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].transverse_contact_ratio" valueReference="1030" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].transverse_contact_ratio" valueReference="1292" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].overlap_ratio" valueReference="1031" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].overlap_ratio" valueReference="1293" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].working_pressure_angle" valueReference="1032" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].working_pressure_angle" valueReference="1294" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].base_helix_angle" valueReference="1033" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].base_helix_angle" valueReference="1295" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].contact_ratio" valueReference="1034" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].contact_ratio" valueReference="1296" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].transverse_contact_ratio" valueReference="1035" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].transverse_contact_ratio" valueReference="1297" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].overlap_ratio" valueReference="1036" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].overlap_ratio" valueReference="1298" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].working_pressure_angle" valueReference="1037" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].working_pressure_angle" valueReference="1299" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].base_helix_angle" valueReference="1038" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].base_helix_angle" valueReference="1300" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].contact_ratio" valueReference="1039" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].contact_ratio" valueReference="1301" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].transverse_contact_ratio" valueReference="1040" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].transverse_contact_ratio" valueReference="1302" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].overlap_ratio" valueReference="1041" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].overlap_ratio" valueReference="1303" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].working_pressure_angle" valueReference="1042" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].working_pressure_angle" valueReference="1304" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].base_helix_angle" valueReference="1043" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].base_helix_angle" valueReference="1305" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].contact_ratio" valueReference="1044" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].contact_ratio" valueReference="1306" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].transverse_contact_ratio" valueReference="1045" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].transverse_contact_ratio" valueReference="1307" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].overlap_ratio" valueReference="1046" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].overlap_ratio" valueReference="1308" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].working_pressure_angle" valueReference="1047" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].working_pressure_angle" valueReference="1309" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].base_helix_angle" valueReference="1048" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].base_helix_angle" valueReference="1310" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].contact_ratio" valueReference="1049" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].contact_ratio" valueReference="1311" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].transverse_contact_ratio" valueReference="1050" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].transverse_contact_ratio" valueReference="1312" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].overlap_ratio" valueReference="1051" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].overlap_ratio" valueReference="1313" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].working_pressure_angle" valueReference="1052" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].working_pressure_angle" valueReference="1314" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].base_helix_angle" valueReference="1053" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].base_helix_angle" valueReference="1315" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].contact_ratio" valueReference="1054" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].contact_ratio" valueReference="1316" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].transverse_contact_ratio" valueReference="1055" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].transverse_contact_ratio" valueReference="1317" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].overlap_ratio" valueReference="1056" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].overlap_ratio" valueReference="1318" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].working_pressure_angle" valueReference="1057" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].working_pressure_angle" valueReference="1319" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].base_helix_angle" valueReference="1058" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].base_helix_angle" valueReference="1320" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].contact_ratio" valueReference="1059" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].contact_ratio" valueReference="1321" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].transverse_contact_ratio" valueReference="1060" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].transverse_contact_ratio" valueReference="1322" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].overlap_ratio" valueReference="1061" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].overlap_ratio" valueReference="1323" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].working_pressure_angle" valueReference="1062" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].working_pressure_angle" valueReference="1324" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.teeth" valueReference="1063" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G4.teeth" valueReference="1325" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="60"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.normal_module" valueReference="1064" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G4.normal_module" valueReference="1326" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.normal_pressure_angle" valueReference="1065" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G4.normal_pressure_angle" valueReference="1327" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.helix_angle" valueReference="1066" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G4.helix_angle" valueReference="1328" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.face_width" valueReference="1067" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G4.face_width" valueReference="1329" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.profile_shift" valueReference="1068" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G4.profile_shift" valueReference="1330" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.addendum_coefficient" valueReference="1069" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G4.addendum_coefficient" valueReference="1331" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.dedendum_coefficient" valueReference="1070" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G4.dedendum_coefficient" valueReference="1332" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.mass" valueReference="1071" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G4.mass" valueReference="1333" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G4.inertia" valueReference="1072" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G4.inertia" valueReference="1334" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.teeth" valueReference="1073" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G7.teeth" valueReference="1335" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.normal_module" valueReference="1074" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G7.normal_module" valueReference="1336" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.normal_pressure_angle" valueReference="1075" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G7.normal_pressure_angle" valueReference="1337" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.helix_angle" valueReference="1076" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G7.helix_angle" valueReference="1338" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.face_width" valueReference="1077" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G7.face_width" valueReference="1339" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.profile_shift" valueReference="1078" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G7.profile_shift" valueReference="1340" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.addendum_coefficient" valueReference="1079" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G7.addendum_coefficient" valueReference="1341" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.dedendum_coefficient" valueReference="1080" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G7.dedendum_coefficient" valueReference="1342" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.mass" valueReference="1081" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G7.mass" valueReference="1343" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G7.inertia" valueReference="1082" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G7.inertia" valueReference="1344" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.teeth" valueReference="1083" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.teeth" valueReference="1345" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.normal_module" valueReference="1084" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.normal_module" valueReference="1346" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.normal_pressure_angle" valueReference="1085" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.normal_pressure_angle" valueReference="1347" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.helix_angle" valueReference="1086" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.helix_angle" valueReference="1348" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.face_width" valueReference="1087" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.face_width" valueReference="1349" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.profile_shift" valueReference="1088" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.profile_shift" valueReference="1350" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.addendum_coefficient" valueReference="1089" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.addendum_coefficient" valueReference="1351" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.dedendum_coefficient" valueReference="1090" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.dedendum_coefficient" valueReference="1352" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.mass" valueReference="1091" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G5.mass" valueReference="1353" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.inertia" valueReference="1092" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G5.inertia" valueReference="1354" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.teeth" valueReference="1093" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5.axial_position" valueReference="1355" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G8.teeth" valueReference="1356" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="60"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.normal_module" valueReference="1094" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G8.normal_module" valueReference="1357" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.normal_pressure_angle" valueReference="1095" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G8.normal_pressure_angle" valueReference="1358" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.helix_angle" valueReference="1096" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G8.helix_angle" valueReference="1359" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.face_width" valueReference="1097" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G8.face_width" valueReference="1360" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.profile_shift" valueReference="1098" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G8.profile_shift" valueReference="1361" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.addendum_coefficient" valueReference="1099" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G8.addendum_coefficient" valueReference="1362" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.dedendum_coefficient" valueReference="1100" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G8.dedendum_coefficient" valueReference="1363" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.mass" valueReference="1101" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G8.mass" valueReference="1364" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G8.inertia" valueReference="1102" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G8.inertia" valueReference="1365" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.teeth" valueReference="1103" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.teeth" valueReference="1366" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="45"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.normal_module" valueReference="1104" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.normal_module" valueReference="1367" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.normal_pressure_angle" valueReference="1105" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.normal_pressure_angle" valueReference="1368" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.helix_angle" valueReference="1106" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.helix_angle" valueReference="1369" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.face_width" valueReference="1107" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.face_width" valueReference="1370" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.profile_shift" valueReference="1108" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.profile_shift" valueReference="1371" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.addendum_coefficient" valueReference="1109" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.addendum_coefficient" valueReference="1372" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.dedendum_coefficient" valueReference="1110" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.dedendum_coefficient" valueReference="1373" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.mass" valueReference="1111" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G6.mass" valueReference="1374" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.inertia" valueReference="1112" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G6.inertia" valueReference="1375" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.teeth" valueReference="1113" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6.axial_position" valueReference="1376" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1.teeth" valueReference="1377" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="55"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.normal_module" valueReference="1114" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1.normal_module" valueReference="1378" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.normal_pressure_angle" valueReference="1115" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1.normal_pressure_angle" valueReference="1379" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.helix_angle" valueReference="1116" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1.helix_angle" valueReference="1380" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.face_width" valueReference="1117" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1.face_width" valueReference="1381" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.profile_shift" valueReference="1118" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1.profile_shift" valueReference="1382" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.addendum_coefficient" valueReference="1119" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1.addendum_coefficient" valueReference="1383" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.dedendum_coefficient" valueReference="1120" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1.dedendum_coefficient" valueReference="1384" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.mass" valueReference="1121" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G1.mass" valueReference="1385" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.inertia" valueReference="1122" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G1.inertia" valueReference="1386" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.teeth" valueReference="1123" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1.axial_position" valueReference="1387" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2.teeth" valueReference="1388" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.normal_module" valueReference="1124" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2.normal_module" valueReference="1389" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.normal_pressure_angle" valueReference="1125" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2.normal_pressure_angle" valueReference="1390" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.helix_angle" valueReference="1126" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2.helix_angle" valueReference="1391" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.face_width" valueReference="1127" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2.face_width" valueReference="1392" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.profile_shift" valueReference="1128" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2.profile_shift" valueReference="1393" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.addendum_coefficient" valueReference="1129" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2.addendum_coefficient" valueReference="1394" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.dedendum_coefficient" valueReference="1130" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2.dedendum_coefficient" valueReference="1395" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.mass" valueReference="1131" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G2.mass" valueReference="1396" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.inertia" valueReference="1132" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G2.inertia" valueReference="1397" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.teeth" valueReference="1133" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2.axial_position" valueReference="1398" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11.teeth" valueReference="1399" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="83"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.normal_module" valueReference="1134" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.normal_module" valueReference="1400" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.normal_pressure_angle" valueReference="1135" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.normal_pressure_angle" valueReference="1401" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.helix_angle" valueReference="1136" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.helix_angle" valueReference="1402" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.face_width" valueReference="1137" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.face_width" valueReference="1403" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.profile_shift" valueReference="1138" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.profile_shift" valueReference="1404" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.addendum_coefficient" valueReference="1139" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.addendum_coefficient" valueReference="1405" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.dedendum_coefficient" valueReference="1140" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.dedendum_coefficient" valueReference="1406" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.mass" valueReference="1141" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.mass" valueReference="1407" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="6"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.inertia" valueReference="1142" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.inertia" valueReference="1408" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.teeth" valueReference="1143" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11.axial_position" valueReference="1409" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1.teeth" valueReference="1410" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="30"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.normal_module" valueReference="1144" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1.normal_module" valueReference="1411" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.normal_pressure_angle" valueReference="1145" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1.normal_pressure_angle" valueReference="1412" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.helix_angle" valueReference="1146" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1.helix_angle" valueReference="1413" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.face_width" valueReference="1147" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1.face_width" valueReference="1414" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.profile_shift" valueReference="1148" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1.profile_shift" valueReference="1415" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.addendum_coefficient" valueReference="1149" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1.addendum_coefficient" valueReference="1416" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.dedendum_coefficient" valueReference="1150" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1.dedendum_coefficient" valueReference="1417" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.mass" valueReference="1151" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="S1.mass" valueReference="1418" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="S1.inertia" valueReference="1152" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="S1.inertia" valueReference="1419" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.teeth" valueReference="1153" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.teeth" valueReference="1420" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="66"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.normal_module" valueReference="1154" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.normal_module" valueReference="1421" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.normal_pressure_angle" valueReference="1155" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.normal_pressure_angle" valueReference="1422" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.helix_angle" valueReference="1156" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.helix_angle" valueReference="1423" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.face_width" valueReference="1157" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.face_width" valueReference="1424" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.profile_shift" valueReference="1158" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.profile_shift" valueReference="1425" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.addendum_coefficient" valueReference="1159" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.addendum_coefficient" valueReference="1426" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.dedendum_coefficient" valueReference="1160" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.dedendum_coefficient" valueReference="1427" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.mass" valueReference="1161" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.mass" valueReference="1428" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="R1.inertia" valueReference="1162" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1.inertia" valueReference="1429" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.0013"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.teeth" valueReference="1163" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2.teeth" valueReference="1430" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="30"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.normal_module" valueReference="1164" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2.normal_module" valueReference="1431" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.normal_pressure_angle" valueReference="1165" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2.normal_pressure_angle" valueReference="1432" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.helix_angle" valueReference="1166" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2.helix_angle" valueReference="1433" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.face_width" valueReference="1167" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2.face_width" valueReference="1434" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.profile_shift" valueReference="1168" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2.profile_shift" valueReference="1435" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.addendum_coefficient" valueReference="1169" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2.addendum_coefficient" valueReference="1436" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.dedendum_coefficient" valueReference="1170" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2.dedendum_coefficient" valueReference="1437" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.mass" valueReference="1171" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="S2.mass" valueReference="1438" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="S2.inertia" valueReference="1172" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="S2.inertia" valueReference="1439" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.teeth" valueReference="1173" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.teeth" valueReference="1440" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="66"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.normal_module" valueReference="1174" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.normal_module" valueReference="1441" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.normal_pressure_angle" valueReference="1175" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.normal_pressure_angle" valueReference="1442" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.helix_angle" valueReference="1176" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.helix_angle" valueReference="1443" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.face_width" valueReference="1177" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.face_width" valueReference="1444" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.profile_shift" valueReference="1178" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.profile_shift" valueReference="1445" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.addendum_coefficient" valueReference="1179" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.addendum_coefficient" valueReference="1446" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.dedendum_coefficient" valueReference="1180" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.dedendum_coefficient" valueReference="1447" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.mass" valueReference="1181" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.mass" valueReference="1448" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="R2.inertia" valueReference="1182" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2.inertia" valueReference="1449" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.0013"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.teeth" valueReference="1183" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3.teeth" valueReference="1450" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="36"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.normal_module" valueReference="1184" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3.normal_module" valueReference="1451" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.normal_pressure_angle" valueReference="1185" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3.normal_pressure_angle" valueReference="1452" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.helix_angle" valueReference="1186" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3.helix_angle" valueReference="1453" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.face_width" valueReference="1187" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3.face_width" valueReference="1454" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.profile_shift" valueReference="1188" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3.profile_shift" valueReference="1455" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.addendum_coefficient" valueReference="1189" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3.addendum_coefficient" valueReference="1456" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.dedendum_coefficient" valueReference="1190" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3.dedendum_coefficient" valueReference="1457" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.mass" valueReference="1191" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="S3.mass" valueReference="1458" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="S3.inertia" valueReference="1192" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="S3.inertia" valueReference="1459" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.teeth" valueReference="1193" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.teeth" valueReference="1460" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="72"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.normal_module" valueReference="1194" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.normal_module" valueReference="1461" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.normal_pressure_angle" valueReference="1195" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.normal_pressure_angle" valueReference="1462" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.helix_angle" valueReference="1196" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.helix_angle" valueReference="1463" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.face_width" valueReference="1197" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.face_width" valueReference="1464" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.profile_shift" valueReference="1198" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.profile_shift" valueReference="1465" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.addendum_coefficient" valueReference="1199" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.addendum_coefficient" valueReference="1466" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.dedendum_coefficient" valueReference="1200" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.dedendum_coefficient" valueReference="1467" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.mass" valueReference="1201" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.mass" valueReference="1468" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="0.44"/>
     </ScalarVariable>
-    <ScalarVariable name="R3.inertia" valueReference="1202" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3.inertia" valueReference="1469" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.00166"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].teeth" valueReference="1203" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].teeth" valueReference="1470" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].normal_module" valueReference="1204" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].normal_module" valueReference="1471" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].normal_pressure_angle" valueReference="1205" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].normal_pressure_angle" valueReference="1472" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].helix_angle" valueReference="1206" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].helix_angle" valueReference="1473" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].face_width" valueReference="1207" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].face_width" valueReference="1474" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].profile_shift" valueReference="1208" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].profile_shift" valueReference="1475" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].addendum_coefficient" valueReference="1209" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].addendum_coefficient" valueReference="1476" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].dedendum_coefficient" valueReference="1210" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].dedendum_coefficient" valueReference="1477" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].mass" valueReference="1211" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.planet[1].mass" valueReference="1478" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].inertia" valueReference="1212" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.planet[1].inertia" valueReference="1479" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].teeth" valueReference="1213" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[1].axial_position" valueReference="1480" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[2].teeth" valueReference="1481" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].normal_module" valueReference="1214" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[2].normal_module" valueReference="1482" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].normal_pressure_angle" valueReference="1215" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[2].normal_pressure_angle" valueReference="1483" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].helix_angle" valueReference="1216" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[2].helix_angle" valueReference="1484" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].face_width" valueReference="1217" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[2].face_width" valueReference="1485" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].profile_shift" valueReference="1218" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[2].profile_shift" valueReference="1486" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].addendum_coefficient" valueReference="1219" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[2].addendum_coefficient" valueReference="1487" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].dedendum_coefficient" valueReference="1220" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[2].dedendum_coefficient" valueReference="1488" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].mass" valueReference="1221" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.planet[2].mass" valueReference="1489" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].inertia" valueReference="1222" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.planet[2].inertia" valueReference="1490" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].teeth" valueReference="1223" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[2].axial_position" valueReference="1491" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.planet[3].teeth" valueReference="1492" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].normal_module" valueReference="1224" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[3].normal_module" valueReference="1493" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].normal_pressure_angle" valueReference="1225" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[3].normal_pressure_angle" valueReference="1494" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].helix_angle" valueReference="1226" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[3].helix_angle" valueReference="1495" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].face_width" valueReference="1227" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[3].face_width" valueReference="1496" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].profile_shift" valueReference="1228" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[3].profile_shift" valueReference="1497" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].addendum_coefficient" valueReference="1229" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[3].addendum_coefficient" valueReference="1498" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].dedendum_coefficient" valueReference="1230" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[3].dedendum_coefficient" valueReference="1499" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].mass" valueReference="1231" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.planet[3].mass" valueReference="1500" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].inertia" valueReference="1232" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.planet[3].inertia" valueReference="1501" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].teeth" valueReference="1233" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.planet[3].axial_position" valueReference="1502" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[1].teeth" valueReference="1503" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].normal_module" valueReference="1234" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[1].normal_module" valueReference="1504" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].normal_pressure_angle" valueReference="1235" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[1].normal_pressure_angle" valueReference="1505" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].helix_angle" valueReference="1236" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[1].helix_angle" valueReference="1506" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].face_width" valueReference="1237" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[1].face_width" valueReference="1507" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].profile_shift" valueReference="1238" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[1].profile_shift" valueReference="1508" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].addendum_coefficient" valueReference="1239" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[1].addendum_coefficient" valueReference="1509" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].dedendum_coefficient" valueReference="1240" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[1].dedendum_coefficient" valueReference="1510" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].mass" valueReference="1241" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.planet[1].mass" valueReference="1511" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].inertia" valueReference="1242" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.planet[1].inertia" valueReference="1512" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].teeth" valueReference="1243" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[1].axial_position" valueReference="1513" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[2].teeth" valueReference="1514" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].normal_module" valueReference="1244" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[2].normal_module" valueReference="1515" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].normal_pressure_angle" valueReference="1245" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[2].normal_pressure_angle" valueReference="1516" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].helix_angle" valueReference="1246" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[2].helix_angle" valueReference="1517" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].face_width" valueReference="1247" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[2].face_width" valueReference="1518" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].profile_shift" valueReference="1248" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[2].profile_shift" valueReference="1519" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].addendum_coefficient" valueReference="1249" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[2].addendum_coefficient" valueReference="1520" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].dedendum_coefficient" valueReference="1250" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[2].dedendum_coefficient" valueReference="1521" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].mass" valueReference="1251" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.planet[2].mass" valueReference="1522" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].inertia" valueReference="1252" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.planet[2].inertia" valueReference="1523" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].teeth" valueReference="1253" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[2].axial_position" valueReference="1524" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.planet[3].teeth" valueReference="1525" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].normal_module" valueReference="1254" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[3].normal_module" valueReference="1526" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].normal_pressure_angle" valueReference="1255" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[3].normal_pressure_angle" valueReference="1527" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].helix_angle" valueReference="1256" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[3].helix_angle" valueReference="1528" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].face_width" valueReference="1257" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[3].face_width" valueReference="1529" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].profile_shift" valueReference="1258" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[3].profile_shift" valueReference="1530" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].addendum_coefficient" valueReference="1259" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[3].addendum_coefficient" valueReference="1531" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].dedendum_coefficient" valueReference="1260" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[3].dedendum_coefficient" valueReference="1532" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].mass" valueReference="1261" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.planet[3].mass" valueReference="1533" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].inertia" valueReference="1262" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.planet[3].inertia" valueReference="1534" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].teeth" valueReference="1263" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.planet[3].axial_position" valueReference="1535" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[1].teeth" valueReference="1536" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].normal_module" valueReference="1264" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[1].normal_module" valueReference="1537" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].normal_pressure_angle" valueReference="1265" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[1].normal_pressure_angle" valueReference="1538" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].helix_angle" valueReference="1266" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[1].helix_angle" valueReference="1539" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].face_width" valueReference="1267" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[1].face_width" valueReference="1540" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].profile_shift" valueReference="1268" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[1].profile_shift" valueReference="1541" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].addendum_coefficient" valueReference="1269" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[1].addendum_coefficient" valueReference="1542" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].dedendum_coefficient" valueReference="1270" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[1].dedendum_coefficient" valueReference="1543" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].mass" valueReference="1271" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.planet[1].mass" valueReference="1544" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].inertia" valueReference="1272" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.planet[1].inertia" valueReference="1545" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].teeth" valueReference="1273" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[1].axial_position" valueReference="1546" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[2].teeth" valueReference="1547" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].normal_module" valueReference="1274" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[2].normal_module" valueReference="1548" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].normal_pressure_angle" valueReference="1275" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[2].normal_pressure_angle" valueReference="1549" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].helix_angle" valueReference="1276" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[2].helix_angle" valueReference="1550" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].face_width" valueReference="1277" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[2].face_width" valueReference="1551" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].profile_shift" valueReference="1278" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[2].profile_shift" valueReference="1552" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].addendum_coefficient" valueReference="1279" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[2].addendum_coefficient" valueReference="1553" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].dedendum_coefficient" valueReference="1280" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[2].dedendum_coefficient" valueReference="1554" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].mass" valueReference="1281" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.planet[2].mass" valueReference="1555" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].inertia" valueReference="1282" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.planet[2].inertia" valueReference="1556" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].teeth" valueReference="1283" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[2].axial_position" valueReference="1557" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.planet[3].teeth" valueReference="1558" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].normal_module" valueReference="1284" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[3].normal_module" valueReference="1559" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].normal_pressure_angle" valueReference="1285" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[3].normal_pressure_angle" valueReference="1560" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].helix_angle" valueReference="1286" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[3].helix_angle" valueReference="1561" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].face_width" valueReference="1287" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[3].face_width" valueReference="1562" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.018"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].profile_shift" valueReference="1288" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[3].profile_shift" valueReference="1563" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].addendum_coefficient" valueReference="1289" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[3].addendum_coefficient" valueReference="1564" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].dedendum_coefficient" valueReference="1290" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[3].dedendum_coefficient" valueReference="1565" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].mass" valueReference="1291" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.planet[3].mass" valueReference="1566" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].inertia" valueReference="1292" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.planet[3].inertia" valueReference="1567" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="G5_bearing.kx" valueReference="1293" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.planet[3].axial_position" valueReference="1568" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5_bearing.kx" valueReference="1569" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G5_bearing.ky" valueReference="1294" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5_bearing.ky" valueReference="1570" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G5_bearing.kz" valueReference="1295" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5_bearing.kz" valueReference="1571" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G5_bearing.damping_ratio" valueReference="1296" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5_bearing.axial_position" valueReference="1572" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5_bearing.k_tilt" valueReference="1573" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="4.5e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="G5_bearing.damping_ratio" valueReference="1574" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.kx" valueReference="1297" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6_bearing.kx" valueReference="1575" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.ky" valueReference="1298" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6_bearing.ky" valueReference="1576" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.kz" valueReference="1299" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6_bearing.kz" valueReference="1577" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.damping_ratio" valueReference="1300" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6_bearing.axial_position" valueReference="1578" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6_bearing.k_tilt" valueReference="1579" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="4.5e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6_bearing.damping_ratio" valueReference="1580" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.kx" valueReference="1301" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_bearing.kx" valueReference="1581" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.ky" valueReference="1302" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_bearing.ky" valueReference="1582" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.kz" valueReference="1303" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_bearing.kz" valueReference="1583" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.damping_ratio" valueReference="1304" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_bearing.axial_position" valueReference="1584" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1_bearing.k_tilt" valueReference="1585" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="4.5e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1_bearing.damping_ratio" valueReference="1586" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.kx" valueReference="1305" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2_bearing.kx" valueReference="1587" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.ky" valueReference="1306" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2_bearing.ky" valueReference="1588" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.kz" valueReference="1307" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2_bearing.kz" valueReference="1589" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.damping_ratio" valueReference="1308" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2_bearing.axial_position" valueReference="1590" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2_bearing.k_tilt" valueReference="1591" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="4.5e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2_bearing.damping_ratio" valueReference="1592" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.kx" valueReference="1309" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11_bearing.kx" valueReference="1593" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.ky" valueReference="1310" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11_bearing.ky" valueReference="1594" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.kz" valueReference="1311" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11_bearing.kz" valueReference="1595" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.damping_ratio" valueReference="1312" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11_bearing.axial_position" valueReference="1596" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11_bearing.k_tilt" valueReference="1597" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="2.5e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11_bearing.damping_ratio" valueReference="1598" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="R1_G4_bearing.kz" valueReference="1313" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1_G4_bearing.kz" valueReference="1599" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="R1_G4_bearing.damping_ratio" valueReference="1314" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1_G4_bearing.damping_ratio" valueReference="1600" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="S2_G7_bearing.kz" valueReference="1315" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2_G7_bearing.kz" valueReference="1601" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="S2_G7_bearing.damping_ratio" valueReference="1316" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2_G7_bearing.damping_ratio" valueReference="1602" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="R2_G8_bearing.kz" valueReference="1317" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2_G8_bearing.kz" valueReference="1603" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="R2_G8_bearing.damping_ratio" valueReference="1318" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2_G8_bearing.damping_ratio" valueReference="1604" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="S1_bearing.kz" valueReference="1319" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1_bearing.kz" valueReference="1605" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="S1_bearing.damping_ratio" valueReference="1320" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1_bearing.damping_ratio" valueReference="1606" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="S3_bearing.kz" valueReference="1321" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3_bearing.kz" valueReference="1607" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="S3_bearing.damping_ratio" valueReference="1322" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3_bearing.damping_ratio" valueReference="1608" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="R3_bearing.kz" valueReference="1323" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3_bearing.kz" valueReference="1609" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="R3_bearing.damping_ratio" valueReference="1324" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3_bearing.damping_ratio" valueReference="1610" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="R1_G4_web.k" valueReference="1325" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1_G4_web.k" valueReference="1611" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e6"/>
     </ScalarVariable>
-    <ScalarVariable name="R1_G4_web.damping_ratio" valueReference="1326" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1_G4_web.damping_ratio" valueReference="1612" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="S2_G7_web.k" valueReference="1327" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2_G7_web.k" valueReference="1613" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e6"/>
     </ScalarVariable>
-    <ScalarVariable name="S2_G7_web.damping_ratio" valueReference="1328" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2_G7_web.damping_ratio" valueReference="1614" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="R2_G8_web.k" valueReference="1329" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2_G8_web.k" valueReference="1615" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e6"/>
     </ScalarVariable>
-    <ScalarVariable name="R2_G8_web.damping_ratio" valueReference="1330" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2_G8_web.damping_ratio" valueReference="1616" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_S3_spline.k" valueReference="1331" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_S3_spline.k" valueReference="1617" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_S3_spline.damping_ratio" valueReference="1332" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_S3_spline.damping_ratio" valueReference="1618" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="H2_R3.k" valueReference="1333" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H2_R3.k" valueReference="1619" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e6"/>
     </ScalarVariable>
-    <ScalarVariable name="H2_R3.damping_ratio" valueReference="1334" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H2_R3.damping_ratio" valueReference="1620" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="H3_G2.k" valueReference="1335" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H3_G2.k" valueReference="1621" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="H3_G2.damping_ratio" valueReference="1336" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H3_G2.damping_ratio" valueReference="1622" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="C2.k" valueReference="1337" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C2.k" valueReference="1623" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="3e5"/>
     </ScalarVariable>
-    <ScalarVariable name="C2.damping_ratio" valueReference="1338" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C2.damping_ratio" valueReference="1624" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="C3.k" valueReference="1339" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C3.k" valueReference="1625" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="3e5"/>
     </ScalarVariable>
-    <ScalarVariable name="C3.damping_ratio" valueReference="1340" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C3.damping_ratio" valueReference="1626" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="C4.k" valueReference="1341" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C4.k" valueReference="1627" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="3e5"/>
     </ScalarVariable>
-    <ScalarVariable name="C4.damping_ratio" valueReference="1342" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C4.damping_ratio" valueReference="1628" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="C1.k" valueReference="1343" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C1.k" valueReference="1629" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="3e5"/>
     </ScalarVariable>
-    <ScalarVariable name="C1.damping_ratio" valueReference="1344" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C1.damping_ratio" valueReference="1630" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="B1.k" valueReference="1345" description="torsional stiffness of the closed brake" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="B1.k" valueReference="1631" description="torsional stiffness of the closed brake" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="B1.damping_ratio" valueReference="1346" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="B1.damping_ratio" valueReference="1632" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.pin_k" valueReference="1347" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.pin_k" valueReference="1633" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.pin_kz" valueReference="1348" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.pin_kz" valueReference="1634" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.pin_damping_ratio" valueReference="1349" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.pin_k_tilt" valueReference="1635" description="moment stiffness of each planet pin about the planet&apos;s transverse axes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="5400"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.pin_damping_ratio" valueReference="1636" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="H1.mass" valueReference="1350" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H1.mass" valueReference="1637" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="H1.inertia" valueReference="1351" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H1.inertia" valueReference="1638" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.pin_k" valueReference="1352" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.pin_k" valueReference="1639" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.pin_kz" valueReference="1353" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.pin_kz" valueReference="1640" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.pin_damping_ratio" valueReference="1354" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.pin_k_tilt" valueReference="1641" description="moment stiffness of each planet pin about the planet&apos;s transverse axes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="5400"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.pin_damping_ratio" valueReference="1642" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="H2.mass" valueReference="1355" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H2.mass" valueReference="1643" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="H2.inertia" valueReference="1356" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H2.inertia" valueReference="1644" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.pin_k" valueReference="1357" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.pin_k" valueReference="1645" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.pin_kz" valueReference="1358" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.pin_kz" valueReference="1646" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.pin_damping_ratio" valueReference="1359" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.pin_k_tilt" valueReference="1647" description="moment stiffness of each planet pin about the planet&apos;s transverse axes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="5400"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.pin_damping_ratio" valueReference="1648" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="H3.mass" valueReference="1360" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H3.mass" valueReference="1649" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1.1"/>
     </ScalarVariable>
-    <ScalarVariable name="H3.inertia" valueReference="1361" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H3.inertia" valueReference="1650" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.installation_angle" valueReference="1362" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.installation_angle" valueReference="1651" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.center_distance" valueReference="1363" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G47.center_distance" valueReference="1652" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.k_mean" valueReference="1364" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G47.k_mean" valueReference="1653" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.k_scale" valueReference="1365" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.k_scale" valueReference="1654" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.ripple_scale" valueReference="1366" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.ripple_scale" valueReference="1655" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.te_scale" valueReference="1367" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.te_scale" valueReference="1656" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.te_amplitude" valueReference="1368" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.te_amplitude" valueReference="1657" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.te_phase" valueReference="1369" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.te_phase" valueReference="1658" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.ste_mean" valueReference="1370" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.ste_mean" valueReference="1659" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.damping_ratio" valueReference="1371" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.damping_ratio" valueReference="1660" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.backlash" valueReference="1372" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.backlash" valueReference="1661" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.phase" valueReference="1373" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.phase" valueReference="1662" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.installation_angle" valueReference="1374" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.installation_angle" valueReference="1663" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.center_distance" valueReference="1375" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G58.center_distance" valueReference="1664" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.k_mean" valueReference="1376" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G58.k_mean" valueReference="1665" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.k_scale" valueReference="1377" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.k_scale" valueReference="1666" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.ripple_scale" valueReference="1378" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.ripple_scale" valueReference="1667" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.te_scale" valueReference="1379" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.te_scale" valueReference="1668" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.te_amplitude" valueReference="1380" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.te_amplitude" valueReference="1669" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.te_phase" valueReference="1381" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.te_phase" valueReference="1670" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.ste_mean" valueReference="1382" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.ste_mean" valueReference="1671" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.damping_ratio" valueReference="1383" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.damping_ratio" valueReference="1672" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.backlash" valueReference="1384" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.backlash" valueReference="1673" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.phase" valueReference="1385" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.phase" valueReference="1674" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.installation_angle" valueReference="1386" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.installation_angle" valueReference="1675" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.center_distance" valueReference="1387" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G61.center_distance" valueReference="1676" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.k_mean" valueReference="1388" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G61.k_mean" valueReference="1677" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.k_scale" valueReference="1389" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.k_scale" valueReference="1678" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.ripple_scale" valueReference="1390" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.ripple_scale" valueReference="1679" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.te_scale" valueReference="1391" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.te_scale" valueReference="1680" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.te_amplitude" valueReference="1392" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.te_amplitude" valueReference="1681" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.te_phase" valueReference="1393" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.te_phase" valueReference="1682" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.ste_mean" valueReference="1394" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.ste_mean" valueReference="1683" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.damping_ratio" valueReference="1395" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.damping_ratio" valueReference="1684" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.backlash" valueReference="1396" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.backlash" valueReference="1685" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.phase" valueReference="1397" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.phase" valueReference="1686" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.installation_angle" valueReference="1398" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.installation_angle" valueReference="1687" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.235987755982989"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.center_distance" valueReference="1399" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G211.center_distance" valueReference="1688" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.k_mean" valueReference="1400" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G211.k_mean" valueReference="1689" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.k_scale" valueReference="1401" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.k_scale" valueReference="1690" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.ripple_scale" valueReference="1402" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.ripple_scale" valueReference="1691" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.te_scale" valueReference="1403" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.te_scale" valueReference="1692" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.te_amplitude" valueReference="1404" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.te_amplitude" valueReference="1693" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.te_phase" valueReference="1405" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.te_phase" valueReference="1694" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.ste_mean" valueReference="1406" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.ste_mean" valueReference="1695" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.damping_ratio" valueReference="1407" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.damping_ratio" valueReference="1696" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.backlash" valueReference="1408" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.backlash" valueReference="1697" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.phase" valueReference="1409" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.phase" valueReference="1698" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].installation_angle" valueReference="1410" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].installation_angle" valueReference="1699" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].center_distance" valueReference="1411" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].center_distance" valueReference="1700" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].k_mean" valueReference="1412" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].k_mean" valueReference="1701" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].k_scale" valueReference="1413" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].k_scale" valueReference="1702" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].ripple_scale" valueReference="1414" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].ripple_scale" valueReference="1703" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].te_scale" valueReference="1415" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].te_scale" valueReference="1704" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].te_amplitude" valueReference="1416" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].te_amplitude" valueReference="1705" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].te_phase" valueReference="1417" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].te_phase" valueReference="1706" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].ste_mean" valueReference="1418" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].ste_mean" valueReference="1707" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].damping_ratio" valueReference="1419" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].damping_ratio" valueReference="1708" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].backlash" valueReference="1420" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].backlash" valueReference="1709" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].phase" valueReference="1421" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].phase" valueReference="1710" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].installation_angle" valueReference="1422" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].installation_angle" valueReference="1711" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].center_distance" valueReference="1423" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].center_distance" valueReference="1712" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].k_mean" valueReference="1424" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].k_mean" valueReference="1713" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].k_scale" valueReference="1425" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].k_scale" valueReference="1714" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].ripple_scale" valueReference="1426" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].ripple_scale" valueReference="1715" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].te_scale" valueReference="1427" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].te_scale" valueReference="1716" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].te_amplitude" valueReference="1428" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].te_amplitude" valueReference="1717" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].te_phase" valueReference="1429" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].te_phase" valueReference="1718" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].ste_mean" valueReference="1430" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].ste_mean" valueReference="1719" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].damping_ratio" valueReference="1431" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].damping_ratio" valueReference="1720" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].backlash" valueReference="1432" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].backlash" valueReference="1721" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].phase" valueReference="1433" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].phase" valueReference="1722" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].installation_angle" valueReference="1434" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].installation_angle" valueReference="1723" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].center_distance" valueReference="1435" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].center_distance" valueReference="1724" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].k_mean" valueReference="1436" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].k_mean" valueReference="1725" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].k_scale" valueReference="1437" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].k_scale" valueReference="1726" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].ripple_scale" valueReference="1438" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].ripple_scale" valueReference="1727" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].te_scale" valueReference="1439" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].te_scale" valueReference="1728" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].te_amplitude" valueReference="1440" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].te_amplitude" valueReference="1729" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].te_phase" valueReference="1441" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].te_phase" valueReference="1730" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].ste_mean" valueReference="1442" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].ste_mean" valueReference="1731" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].damping_ratio" valueReference="1443" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].damping_ratio" valueReference="1732" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].backlash" valueReference="1444" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].backlash" valueReference="1733" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].phase" valueReference="1445" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].phase" valueReference="1734" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].installation_angle" valueReference="1446" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].installation_angle" valueReference="1735" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].center_distance" valueReference="1447" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].center_distance" valueReference="1736" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].k_mean" valueReference="1448" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].k_mean" valueReference="1737" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].k_scale" valueReference="1449" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].k_scale" valueReference="1738" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].ripple_scale" valueReference="1450" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].ripple_scale" valueReference="1739" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].te_scale" valueReference="1451" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].te_scale" valueReference="1740" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].te_amplitude" valueReference="1452" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].te_amplitude" valueReference="1741" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].te_phase" valueReference="1453" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].te_phase" valueReference="1742" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].ste_mean" valueReference="1454" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].ste_mean" valueReference="1743" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].damping_ratio" valueReference="1455" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].damping_ratio" valueReference="1744" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].backlash" valueReference="1456" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].backlash" valueReference="1745" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].phase" valueReference="1457" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].phase" valueReference="1746" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].installation_angle" valueReference="1458" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].installation_angle" valueReference="1747" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].center_distance" valueReference="1459" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].center_distance" valueReference="1748" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].k_mean" valueReference="1460" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].k_mean" valueReference="1749" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].k_scale" valueReference="1461" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].k_scale" valueReference="1750" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].ripple_scale" valueReference="1462" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].ripple_scale" valueReference="1751" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].te_scale" valueReference="1463" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].te_scale" valueReference="1752" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].te_amplitude" valueReference="1464" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].te_amplitude" valueReference="1753" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].te_phase" valueReference="1465" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].te_phase" valueReference="1754" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].ste_mean" valueReference="1466" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].ste_mean" valueReference="1755" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].damping_ratio" valueReference="1467" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].damping_ratio" valueReference="1756" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].backlash" valueReference="1468" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].backlash" valueReference="1757" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].phase" valueReference="1469" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].phase" valueReference="1758" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].installation_angle" valueReference="1470" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].installation_angle" valueReference="1759" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].center_distance" valueReference="1471" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].center_distance" valueReference="1760" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].k_mean" valueReference="1472" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].k_mean" valueReference="1761" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].k_scale" valueReference="1473" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].k_scale" valueReference="1762" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].ripple_scale" valueReference="1474" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].ripple_scale" valueReference="1763" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].te_scale" valueReference="1475" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].te_scale" valueReference="1764" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].te_amplitude" valueReference="1476" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].te_amplitude" valueReference="1765" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].te_phase" valueReference="1477" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].te_phase" valueReference="1766" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].ste_mean" valueReference="1478" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].ste_mean" valueReference="1767" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].damping_ratio" valueReference="1479" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].damping_ratio" valueReference="1768" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].backlash" valueReference="1480" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].backlash" valueReference="1769" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].phase" valueReference="1481" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].phase" valueReference="1770" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].installation_angle" valueReference="1482" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].installation_angle" valueReference="1771" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].center_distance" valueReference="1483" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].center_distance" valueReference="1772" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].k_mean" valueReference="1484" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].k_mean" valueReference="1773" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].k_scale" valueReference="1485" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].k_scale" valueReference="1774" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].ripple_scale" valueReference="1486" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].ripple_scale" valueReference="1775" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].te_scale" valueReference="1487" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].te_scale" valueReference="1776" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].te_amplitude" valueReference="1488" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].te_amplitude" valueReference="1777" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].te_phase" valueReference="1489" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].te_phase" valueReference="1778" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].ste_mean" valueReference="1490" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].ste_mean" valueReference="1779" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].damping_ratio" valueReference="1491" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].damping_ratio" valueReference="1780" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].backlash" valueReference="1492" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].backlash" valueReference="1781" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].phase" valueReference="1493" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].phase" valueReference="1782" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].installation_angle" valueReference="1494" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].installation_angle" valueReference="1783" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].center_distance" valueReference="1495" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].center_distance" valueReference="1784" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].k_mean" valueReference="1496" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].k_mean" valueReference="1785" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].k_scale" valueReference="1497" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].k_scale" valueReference="1786" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].ripple_scale" valueReference="1498" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].ripple_scale" valueReference="1787" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].te_scale" valueReference="1499" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].te_scale" valueReference="1788" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].te_amplitude" valueReference="1500" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].te_amplitude" valueReference="1789" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].te_phase" valueReference="1501" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].te_phase" valueReference="1790" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].ste_mean" valueReference="1502" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].ste_mean" valueReference="1791" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].damping_ratio" valueReference="1503" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].damping_ratio" valueReference="1792" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].backlash" valueReference="1504" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].backlash" valueReference="1793" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].phase" valueReference="1505" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].phase" valueReference="1794" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].installation_angle" valueReference="1506" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].installation_angle" valueReference="1795" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].center_distance" valueReference="1507" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].center_distance" valueReference="1796" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].k_mean" valueReference="1508" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].k_mean" valueReference="1797" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].k_scale" valueReference="1509" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].k_scale" valueReference="1798" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].ripple_scale" valueReference="1510" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].ripple_scale" valueReference="1799" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].te_scale" valueReference="1511" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].te_scale" valueReference="1800" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].te_amplitude" valueReference="1512" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].te_amplitude" valueReference="1801" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].te_phase" valueReference="1513" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].te_phase" valueReference="1802" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].ste_mean" valueReference="1514" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].ste_mean" valueReference="1803" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].damping_ratio" valueReference="1515" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].damping_ratio" valueReference="1804" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].backlash" valueReference="1516" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].backlash" valueReference="1805" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].phase" valueReference="1517" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].phase" valueReference="1806" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].installation_angle" valueReference="1518" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].installation_angle" valueReference="1807" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].center_distance" valueReference="1519" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].center_distance" valueReference="1808" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].k_mean" valueReference="1520" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].k_mean" valueReference="1809" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].k_scale" valueReference="1521" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].k_scale" valueReference="1810" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].ripple_scale" valueReference="1522" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].ripple_scale" valueReference="1811" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].te_scale" valueReference="1523" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].te_scale" valueReference="1812" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].te_amplitude" valueReference="1524" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].te_amplitude" valueReference="1813" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].te_phase" valueReference="1525" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].te_phase" valueReference="1814" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].ste_mean" valueReference="1526" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].ste_mean" valueReference="1815" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].damping_ratio" valueReference="1527" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].damping_ratio" valueReference="1816" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].backlash" valueReference="1528" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].backlash" valueReference="1817" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].phase" valueReference="1529" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].phase" valueReference="1818" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].installation_angle" valueReference="1530" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].installation_angle" valueReference="1819" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].center_distance" valueReference="1531" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].center_distance" valueReference="1820" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].k_mean" valueReference="1532" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].k_mean" valueReference="1821" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].k_scale" valueReference="1533" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].k_scale" valueReference="1822" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].ripple_scale" valueReference="1534" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].ripple_scale" valueReference="1823" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].te_scale" valueReference="1535" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].te_scale" valueReference="1824" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].te_amplitude" valueReference="1536" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].te_amplitude" valueReference="1825" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].te_phase" valueReference="1537" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].te_phase" valueReference="1826" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].ste_mean" valueReference="1538" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].ste_mean" valueReference="1827" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].damping_ratio" valueReference="1539" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].damping_ratio" valueReference="1828" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].backlash" valueReference="1540" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].backlash" valueReference="1829" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].phase" valueReference="1541" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].phase" valueReference="1830" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].installation_angle" valueReference="1542" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].installation_angle" valueReference="1831" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].center_distance" valueReference="1543" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].center_distance" valueReference="1832" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].k_mean" valueReference="1544" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].k_mean" valueReference="1833" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].k_scale" valueReference="1545" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].k_scale" valueReference="1834" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].ripple_scale" valueReference="1546" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].ripple_scale" valueReference="1835" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].te_scale" valueReference="1547" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].te_scale" valueReference="1836" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].te_amplitude" valueReference="1548" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].te_amplitude" valueReference="1837" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].te_phase" valueReference="1549" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].te_phase" valueReference="1838" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].ste_mean" valueReference="1550" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].ste_mean" valueReference="1839" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].damping_ratio" valueReference="1551" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].damping_ratio" valueReference="1840" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].backlash" valueReference="1552" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].backlash" valueReference="1841" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].phase" valueReference="1553" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].phase" valueReference="1842" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].installation_angle" valueReference="1554" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].installation_angle" valueReference="1843" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].center_distance" valueReference="1555" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].center_distance" valueReference="1844" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].k_mean" valueReference="1556" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].k_mean" valueReference="1845" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].k_scale" valueReference="1557" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].k_scale" valueReference="1846" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].ripple_scale" valueReference="1558" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].ripple_scale" valueReference="1847" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].te_scale" valueReference="1559" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].te_scale" valueReference="1848" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].te_amplitude" valueReference="1560" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].te_amplitude" valueReference="1849" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].te_phase" valueReference="1561" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].te_phase" valueReference="1850" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].ste_mean" valueReference="1562" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].ste_mean" valueReference="1851" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].damping_ratio" valueReference="1563" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].damping_ratio" valueReference="1852" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].backlash" valueReference="1564" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].backlash" valueReference="1853" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].phase" valueReference="1565" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].phase" valueReference="1854" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].installation_angle" valueReference="1566" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].installation_angle" valueReference="1855" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].center_distance" valueReference="1567" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].center_distance" valueReference="1856" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].k_mean" valueReference="1568" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].k_mean" valueReference="1857" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].k_scale" valueReference="1569" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].k_scale" valueReference="1858" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].ripple_scale" valueReference="1570" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].ripple_scale" valueReference="1859" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].te_scale" valueReference="1571" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].te_scale" valueReference="1860" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].te_amplitude" valueReference="1572" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].te_amplitude" valueReference="1861" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].te_phase" valueReference="1573" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].te_phase" valueReference="1862" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].ste_mean" valueReference="1574" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].ste_mean" valueReference="1863" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].damping_ratio" valueReference="1575" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].damping_ratio" valueReference="1864" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].backlash" valueReference="1576" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].backlash" valueReference="1865" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].phase" valueReference="1577" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].phase" valueReference="1866" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].installation_angle" valueReference="1578" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].installation_angle" valueReference="1867" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].center_distance" valueReference="1579" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].center_distance" valueReference="1868" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].k_mean" valueReference="1580" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].k_mean" valueReference="1869" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].k_scale" valueReference="1581" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].k_scale" valueReference="1870" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].ripple_scale" valueReference="1582" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].ripple_scale" valueReference="1871" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].te_scale" valueReference="1583" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].te_scale" valueReference="1872" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].te_amplitude" valueReference="1584" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].te_amplitude" valueReference="1873" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].te_phase" valueReference="1585" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].te_phase" valueReference="1874" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].ste_mean" valueReference="1586" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].ste_mean" valueReference="1875" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].damping_ratio" valueReference="1587" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].damping_ratio" valueReference="1876" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].backlash" valueReference="1588" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].backlash" valueReference="1877" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].phase" valueReference="1589" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].phase" valueReference="1878" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].installation_angle" valueReference="1590" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].installation_angle" valueReference="1879" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].center_distance" valueReference="1591" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].center_distance" valueReference="1880" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].k_mean" valueReference="1592" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].k_mean" valueReference="1881" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].k_scale" valueReference="1593" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].k_scale" valueReference="1882" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].ripple_scale" valueReference="1594" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].ripple_scale" valueReference="1883" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].te_scale" valueReference="1595" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].te_scale" valueReference="1884" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].te_amplitude" valueReference="1596" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].te_amplitude" valueReference="1885" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].te_phase" valueReference="1597" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].te_phase" valueReference="1886" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].ste_mean" valueReference="1598" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].ste_mean" valueReference="1887" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].damping_ratio" valueReference="1599" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].damping_ratio" valueReference="1888" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].backlash" valueReference="1600" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].backlash" valueReference="1889" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].phase" valueReference="1601" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].phase" valueReference="1890" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].installation_angle" valueReference="1602" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].installation_angle" valueReference="1891" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].center_distance" valueReference="1603" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].center_distance" valueReference="1892" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].k_mean" valueReference="1604" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].k_mean" valueReference="1893" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].k_scale" valueReference="1605" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].k_scale" valueReference="1894" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].ripple_scale" valueReference="1606" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].ripple_scale" valueReference="1895" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].te_scale" valueReference="1607" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].te_scale" valueReference="1896" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].te_amplitude" valueReference="1608" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].te_amplitude" valueReference="1897" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].te_phase" valueReference="1609" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].te_phase" valueReference="1898" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].ste_mean" valueReference="1610" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].ste_mean" valueReference="1899" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].damping_ratio" valueReference="1611" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].damping_ratio" valueReference="1900" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].backlash" valueReference="1612" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].backlash" valueReference="1901" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].phase" valueReference="1613" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].phase" valueReference="1902" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].installation_angle" valueReference="1614" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].installation_angle" valueReference="1903" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].center_distance" valueReference="1615" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].center_distance" valueReference="1904" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].k_mean" valueReference="1616" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].k_mean" valueReference="1905" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].k_scale" valueReference="1617" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].k_scale" valueReference="1906" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].ripple_scale" valueReference="1618" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].ripple_scale" valueReference="1907" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].te_scale" valueReference="1619" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].te_scale" valueReference="1908" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].te_amplitude" valueReference="1620" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].te_amplitude" valueReference="1909" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].te_phase" valueReference="1621" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].te_phase" valueReference="1910" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].ste_mean" valueReference="1622" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].ste_mean" valueReference="1911" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].damping_ratio" valueReference="1623" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].damping_ratio" valueReference="1912" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].backlash" valueReference="1624" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].backlash" valueReference="1913" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].phase" valueReference="1625" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].phase" valueReference="1914" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.shaft_k" valueReference="1626" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.shaft_k" valueReference="1915" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.shaft_damping_ratio" valueReference="1627" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.shaft_damping_ratio" valueReference="1916" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="wheels.inertia" valueReference="1628" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheels.inertia" valueReference="1917" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="wheels.shaft_k" valueReference="1629" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheels.shaft_k" valueReference="1918" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e4"/>
     </ScalarVariable>
-    <ScalarVariable name="wheels.shaft_damping_ratio" valueReference="1630" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheels.shaft_damping_ratio" valueReference="1919" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.tolerance" valueReference="1631" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.tolerance" valueReference="1920" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-14" max="0.01" start="2e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method" valueReference="1632" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="1921" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.reaction_torque" valueReference="1633" description="torque the train applies through port engine to what drives it, -engine.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of engine)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="engine.reaction_torque" valueReference="1922" description="torque the train applies through port engine to what drives it, -engine.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of engine)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
   </ModelVariables>
@@ -5281,7 +6148,45 @@
       <Unknown index="328" dependencies="" dependenciesKind=""/>
       <Unknown index="329" dependencies="" dependenciesKind=""/>
       <Unknown index="330" dependencies="" dependenciesKind=""/>
-      <Unknown index="1634" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="331" dependencies="" dependenciesKind=""/>
+      <Unknown index="332" dependencies="" dependenciesKind=""/>
+      <Unknown index="333" dependencies="" dependenciesKind=""/>
+      <Unknown index="334" dependencies="" dependenciesKind=""/>
+      <Unknown index="335" dependencies="" dependenciesKind=""/>
+      <Unknown index="336" dependencies="" dependenciesKind=""/>
+      <Unknown index="337" dependencies="" dependenciesKind=""/>
+      <Unknown index="338" dependencies="" dependenciesKind=""/>
+      <Unknown index="339" dependencies="" dependenciesKind=""/>
+      <Unknown index="340" dependencies="" dependenciesKind=""/>
+      <Unknown index="341" dependencies="" dependenciesKind=""/>
+      <Unknown index="342" dependencies="" dependenciesKind=""/>
+      <Unknown index="343" dependencies="" dependenciesKind=""/>
+      <Unknown index="344" dependencies="" dependenciesKind=""/>
+      <Unknown index="345" dependencies="" dependenciesKind=""/>
+      <Unknown index="346" dependencies="" dependenciesKind=""/>
+      <Unknown index="347" dependencies="" dependenciesKind=""/>
+      <Unknown index="348" dependencies="" dependenciesKind=""/>
+      <Unknown index="349" dependencies="" dependenciesKind=""/>
+      <Unknown index="350" dependencies="" dependenciesKind=""/>
+      <Unknown index="351" dependencies="" dependenciesKind=""/>
+      <Unknown index="352" dependencies="" dependenciesKind=""/>
+      <Unknown index="353" dependencies="" dependenciesKind=""/>
+      <Unknown index="354" dependencies="" dependenciesKind=""/>
+      <Unknown index="355" dependencies="" dependenciesKind=""/>
+      <Unknown index="356" dependencies="" dependenciesKind=""/>
+      <Unknown index="357" dependencies="" dependenciesKind=""/>
+      <Unknown index="358" dependencies="" dependenciesKind=""/>
+      <Unknown index="359" dependencies="" dependenciesKind=""/>
+      <Unknown index="360" dependencies="" dependenciesKind=""/>
+      <Unknown index="361" dependencies="" dependenciesKind=""/>
+      <Unknown index="362" dependencies="" dependenciesKind=""/>
+      <Unknown index="363" dependencies="" dependenciesKind=""/>
+      <Unknown index="364" dependencies="" dependenciesKind=""/>
+      <Unknown index="365" dependencies="" dependenciesKind=""/>
+      <Unknown index="366" dependencies="" dependenciesKind=""/>
+      <Unknown index="367" dependencies="" dependenciesKind=""/>
+      <Unknown index="368" dependencies="" dependenciesKind=""/>
+      <Unknown index="1923" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -6345,107 +7250,369 @@
       <Unknown index="1061"/>
       <Unknown index="1062"/>
       <Unknown index="1063"/>
+      <Unknown index="1064"/>
+      <Unknown index="1065"/>
+      <Unknown index="1066"/>
+      <Unknown index="1067"/>
+      <Unknown index="1068"/>
+      <Unknown index="1069"/>
+      <Unknown index="1070"/>
+      <Unknown index="1071"/>
       <Unknown index="1072"/>
       <Unknown index="1073"/>
+      <Unknown index="1074"/>
+      <Unknown index="1075"/>
+      <Unknown index="1076"/>
+      <Unknown index="1077"/>
+      <Unknown index="1078"/>
+      <Unknown index="1079"/>
+      <Unknown index="1080"/>
+      <Unknown index="1081"/>
       <Unknown index="1082"/>
       <Unknown index="1083"/>
+      <Unknown index="1084"/>
+      <Unknown index="1085"/>
+      <Unknown index="1086"/>
+      <Unknown index="1087"/>
+      <Unknown index="1088"/>
+      <Unknown index="1089"/>
+      <Unknown index="1090"/>
+      <Unknown index="1091"/>
       <Unknown index="1092"/>
       <Unknown index="1093"/>
+      <Unknown index="1094"/>
+      <Unknown index="1095"/>
+      <Unknown index="1096"/>
+      <Unknown index="1097"/>
+      <Unknown index="1098"/>
+      <Unknown index="1099"/>
+      <Unknown index="1100"/>
+      <Unknown index="1101"/>
       <Unknown index="1102"/>
       <Unknown index="1103"/>
+      <Unknown index="1104"/>
+      <Unknown index="1105"/>
+      <Unknown index="1106"/>
+      <Unknown index="1107"/>
+      <Unknown index="1108"/>
+      <Unknown index="1109"/>
+      <Unknown index="1110"/>
+      <Unknown index="1111"/>
       <Unknown index="1112"/>
       <Unknown index="1113"/>
+      <Unknown index="1114"/>
+      <Unknown index="1115"/>
+      <Unknown index="1116"/>
+      <Unknown index="1117"/>
+      <Unknown index="1118"/>
+      <Unknown index="1119"/>
+      <Unknown index="1120"/>
+      <Unknown index="1121"/>
       <Unknown index="1122"/>
       <Unknown index="1123"/>
+      <Unknown index="1124"/>
+      <Unknown index="1125"/>
+      <Unknown index="1126"/>
+      <Unknown index="1127"/>
+      <Unknown index="1128"/>
+      <Unknown index="1129"/>
+      <Unknown index="1130"/>
+      <Unknown index="1131"/>
       <Unknown index="1132"/>
       <Unknown index="1133"/>
+      <Unknown index="1134"/>
+      <Unknown index="1135"/>
+      <Unknown index="1136"/>
+      <Unknown index="1137"/>
+      <Unknown index="1138"/>
+      <Unknown index="1139"/>
+      <Unknown index="1140"/>
+      <Unknown index="1141"/>
+      <Unknown index="1142"/>
+      <Unknown index="1143"/>
+      <Unknown index="1144"/>
+      <Unknown index="1145"/>
+      <Unknown index="1146"/>
+      <Unknown index="1147"/>
+      <Unknown index="1148"/>
+      <Unknown index="1149"/>
+      <Unknown index="1150"/>
+      <Unknown index="1151"/>
       <Unknown index="1152"/>
       <Unknown index="1153"/>
+      <Unknown index="1154"/>
+      <Unknown index="1155"/>
+      <Unknown index="1156"/>
+      <Unknown index="1157"/>
+      <Unknown index="1158"/>
+      <Unknown index="1159"/>
+      <Unknown index="1160"/>
+      <Unknown index="1161"/>
+      <Unknown index="1162"/>
+      <Unknown index="1163"/>
+      <Unknown index="1164"/>
+      <Unknown index="1165"/>
+      <Unknown index="1166"/>
+      <Unknown index="1167"/>
+      <Unknown index="1168"/>
+      <Unknown index="1169"/>
+      <Unknown index="1170"/>
+      <Unknown index="1171"/>
       <Unknown index="1172"/>
       <Unknown index="1173"/>
+      <Unknown index="1174"/>
+      <Unknown index="1175"/>
+      <Unknown index="1176"/>
+      <Unknown index="1177"/>
+      <Unknown index="1178"/>
+      <Unknown index="1179"/>
+      <Unknown index="1180"/>
+      <Unknown index="1181"/>
+      <Unknown index="1182"/>
+      <Unknown index="1183"/>
+      <Unknown index="1184"/>
+      <Unknown index="1185"/>
+      <Unknown index="1186"/>
+      <Unknown index="1187"/>
+      <Unknown index="1188"/>
+      <Unknown index="1189"/>
+      <Unknown index="1190"/>
+      <Unknown index="1191"/>
       <Unknown index="1192"/>
       <Unknown index="1193"/>
+      <Unknown index="1194"/>
+      <Unknown index="1195"/>
+      <Unknown index="1196"/>
+      <Unknown index="1197"/>
+      <Unknown index="1198"/>
+      <Unknown index="1199"/>
+      <Unknown index="1200"/>
+      <Unknown index="1201"/>
+      <Unknown index="1202"/>
+      <Unknown index="1203"/>
+      <Unknown index="1204"/>
+      <Unknown index="1205"/>
+      <Unknown index="1206"/>
+      <Unknown index="1207"/>
+      <Unknown index="1208"/>
+      <Unknown index="1209"/>
+      <Unknown index="1210"/>
+      <Unknown index="1211"/>
       <Unknown index="1212"/>
       <Unknown index="1213"/>
+      <Unknown index="1214"/>
+      <Unknown index="1215"/>
+      <Unknown index="1216"/>
+      <Unknown index="1217"/>
+      <Unknown index="1218"/>
+      <Unknown index="1219"/>
+      <Unknown index="1220"/>
+      <Unknown index="1221"/>
       <Unknown index="1222"/>
       <Unknown index="1223"/>
+      <Unknown index="1224"/>
+      <Unknown index="1225"/>
+      <Unknown index="1226"/>
+      <Unknown index="1227"/>
+      <Unknown index="1228"/>
+      <Unknown index="1229"/>
+      <Unknown index="1230"/>
+      <Unknown index="1231"/>
       <Unknown index="1232"/>
       <Unknown index="1233"/>
+      <Unknown index="1234"/>
+      <Unknown index="1235"/>
+      <Unknown index="1236"/>
+      <Unknown index="1237"/>
+      <Unknown index="1238"/>
+      <Unknown index="1239"/>
+      <Unknown index="1240"/>
+      <Unknown index="1241"/>
       <Unknown index="1242"/>
       <Unknown index="1243"/>
+      <Unknown index="1244"/>
+      <Unknown index="1245"/>
+      <Unknown index="1246"/>
+      <Unknown index="1247"/>
+      <Unknown index="1248"/>
+      <Unknown index="1249"/>
+      <Unknown index="1250"/>
+      <Unknown index="1251"/>
       <Unknown index="1252"/>
       <Unknown index="1253"/>
+      <Unknown index="1254"/>
+      <Unknown index="1255"/>
+      <Unknown index="1256"/>
+      <Unknown index="1257"/>
+      <Unknown index="1258"/>
+      <Unknown index="1259"/>
+      <Unknown index="1260"/>
+      <Unknown index="1261"/>
       <Unknown index="1262"/>
       <Unknown index="1263"/>
+      <Unknown index="1264"/>
+      <Unknown index="1265"/>
+      <Unknown index="1266"/>
+      <Unknown index="1267"/>
+      <Unknown index="1268"/>
+      <Unknown index="1269"/>
+      <Unknown index="1270"/>
+      <Unknown index="1271"/>
       <Unknown index="1272"/>
       <Unknown index="1273"/>
+      <Unknown index="1274"/>
+      <Unknown index="1275"/>
+      <Unknown index="1276"/>
+      <Unknown index="1277"/>
+      <Unknown index="1278"/>
+      <Unknown index="1279"/>
+      <Unknown index="1280"/>
+      <Unknown index="1281"/>
       <Unknown index="1282"/>
       <Unknown index="1283"/>
+      <Unknown index="1284"/>
+      <Unknown index="1285"/>
+      <Unknown index="1286"/>
+      <Unknown index="1287"/>
+      <Unknown index="1288"/>
+      <Unknown index="1289"/>
+      <Unknown index="1290"/>
+      <Unknown index="1291"/>
       <Unknown index="1292"/>
       <Unknown index="1293"/>
-      <Unknown index="1364"/>
+      <Unknown index="1294"/>
+      <Unknown index="1295"/>
+      <Unknown index="1296"/>
+      <Unknown index="1297"/>
+      <Unknown index="1298"/>
+      <Unknown index="1299"/>
+      <Unknown index="1300"/>
+      <Unknown index="1301"/>
+      <Unknown index="1302"/>
+      <Unknown index="1303"/>
+      <Unknown index="1304"/>
+      <Unknown index="1305"/>
+      <Unknown index="1306"/>
+      <Unknown index="1307"/>
+      <Unknown index="1308"/>
+      <Unknown index="1309"/>
+      <Unknown index="1310"/>
+      <Unknown index="1311"/>
+      <Unknown index="1312"/>
+      <Unknown index="1313"/>
+      <Unknown index="1314"/>
+      <Unknown index="1315"/>
+      <Unknown index="1316"/>
+      <Unknown index="1317"/>
+      <Unknown index="1318"/>
+      <Unknown index="1319"/>
+      <Unknown index="1320"/>
+      <Unknown index="1321"/>
+      <Unknown index="1322"/>
+      <Unknown index="1323"/>
+      <Unknown index="1324"/>
+      <Unknown index="1325"/>
+      <Unknown index="1334"/>
+      <Unknown index="1335"/>
+      <Unknown index="1344"/>
+      <Unknown index="1345"/>
+      <Unknown index="1354"/>
+      <Unknown index="1355"/>
       <Unknown index="1365"/>
+      <Unknown index="1366"/>
+      <Unknown index="1375"/>
       <Unknown index="1376"/>
-      <Unknown index="1377"/>
-      <Unknown index="1388"/>
-      <Unknown index="1389"/>
-      <Unknown index="1400"/>
-      <Unknown index="1401"/>
-      <Unknown index="1411"/>
-      <Unknown index="1412"/>
-      <Unknown index="1413"/>
-      <Unknown index="1423"/>
-      <Unknown index="1424"/>
-      <Unknown index="1425"/>
-      <Unknown index="1435"/>
-      <Unknown index="1436"/>
-      <Unknown index="1437"/>
-      <Unknown index="1447"/>
-      <Unknown index="1448"/>
-      <Unknown index="1449"/>
+      <Unknown index="1386"/>
+      <Unknown index="1387"/>
+      <Unknown index="1397"/>
+      <Unknown index="1398"/>
+      <Unknown index="1419"/>
+      <Unknown index="1420"/>
+      <Unknown index="1439"/>
+      <Unknown index="1440"/>
       <Unknown index="1459"/>
       <Unknown index="1460"/>
-      <Unknown index="1461"/>
-      <Unknown index="1471"/>
-      <Unknown index="1472"/>
-      <Unknown index="1473"/>
-      <Unknown index="1483"/>
-      <Unknown index="1484"/>
-      <Unknown index="1485"/>
-      <Unknown index="1495"/>
-      <Unknown index="1496"/>
-      <Unknown index="1497"/>
-      <Unknown index="1507"/>
-      <Unknown index="1508"/>
-      <Unknown index="1509"/>
-      <Unknown index="1519"/>
-      <Unknown index="1520"/>
-      <Unknown index="1521"/>
-      <Unknown index="1531"/>
-      <Unknown index="1532"/>
-      <Unknown index="1533"/>
-      <Unknown index="1543"/>
-      <Unknown index="1544"/>
+      <Unknown index="1479"/>
+      <Unknown index="1480"/>
+      <Unknown index="1490"/>
+      <Unknown index="1491"/>
+      <Unknown index="1501"/>
+      <Unknown index="1502"/>
+      <Unknown index="1512"/>
+      <Unknown index="1513"/>
+      <Unknown index="1523"/>
+      <Unknown index="1524"/>
+      <Unknown index="1534"/>
+      <Unknown index="1535"/>
       <Unknown index="1545"/>
-      <Unknown index="1555"/>
+      <Unknown index="1546"/>
       <Unknown index="1556"/>
       <Unknown index="1557"/>
       <Unknown index="1567"/>
       <Unknown index="1568"/>
-      <Unknown index="1569"/>
-      <Unknown index="1579"/>
-      <Unknown index="1580"/>
-      <Unknown index="1581"/>
-      <Unknown index="1591"/>
-      <Unknown index="1592"/>
-      <Unknown index="1593"/>
-      <Unknown index="1603"/>
-      <Unknown index="1604"/>
-      <Unknown index="1605"/>
-      <Unknown index="1615"/>
-      <Unknown index="1616"/>
-      <Unknown index="1617"/>
-      <Unknown index="1634"/>
+      <Unknown index="1653"/>
+      <Unknown index="1654"/>
+      <Unknown index="1665"/>
+      <Unknown index="1666"/>
+      <Unknown index="1677"/>
+      <Unknown index="1678"/>
+      <Unknown index="1689"/>
+      <Unknown index="1690"/>
+      <Unknown index="1700"/>
+      <Unknown index="1701"/>
+      <Unknown index="1702"/>
+      <Unknown index="1712"/>
+      <Unknown index="1713"/>
+      <Unknown index="1714"/>
+      <Unknown index="1724"/>
+      <Unknown index="1725"/>
+      <Unknown index="1726"/>
+      <Unknown index="1736"/>
+      <Unknown index="1737"/>
+      <Unknown index="1738"/>
+      <Unknown index="1748"/>
+      <Unknown index="1749"/>
+      <Unknown index="1750"/>
+      <Unknown index="1760"/>
+      <Unknown index="1761"/>
+      <Unknown index="1762"/>
+      <Unknown index="1772"/>
+      <Unknown index="1773"/>
+      <Unknown index="1774"/>
+      <Unknown index="1784"/>
+      <Unknown index="1785"/>
+      <Unknown index="1786"/>
+      <Unknown index="1796"/>
+      <Unknown index="1797"/>
+      <Unknown index="1798"/>
+      <Unknown index="1808"/>
+      <Unknown index="1809"/>
+      <Unknown index="1810"/>
+      <Unknown index="1820"/>
+      <Unknown index="1821"/>
+      <Unknown index="1822"/>
+      <Unknown index="1832"/>
+      <Unknown index="1833"/>
+      <Unknown index="1834"/>
+      <Unknown index="1844"/>
+      <Unknown index="1845"/>
+      <Unknown index="1846"/>
+      <Unknown index="1856"/>
+      <Unknown index="1857"/>
+      <Unknown index="1858"/>
+      <Unknown index="1868"/>
+      <Unknown index="1869"/>
+      <Unknown index="1870"/>
+      <Unknown index="1880"/>
+      <Unknown index="1881"/>
+      <Unknown index="1882"/>
+      <Unknown index="1892"/>
+      <Unknown index="1893"/>
+      <Unknown index="1894"/>
+      <Unknown index="1904"/>
+      <Unknown index="1905"/>
+      <Unknown index="1906"/>
+      <Unknown index="1923"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
