@@ -622,7 +622,7 @@ def plot_order_tracks(csv_path, path, signals_to_plot, modes=(), title=None):
 # Campbell diagram
 
 
-MODE_KEYS = ["frequency", "torsional", "lateral", "axial", "mesh_strain", "bearing_strain", "part"]
+MODE_KEYS = ["frequency", "torsional", "lateral", "axial", "tilt", "mesh_strain", "bearing_strain", "part"]
 
 
 def modes_at(fmu, values):
@@ -646,7 +646,7 @@ def part_names(fmu_file):
 
 def mode_label(mode, parts):
     """Where a mode's energy sits, in words: kind of motion, kind of spring, main part."""
-    motion = max(("torsional", "lateral", "axial"), key=lambda k: mode[k])
+    motion = max(("torsional", "lateral", "axial", "tilt"), key=lambda k: mode[k])
     shaft = 1 - mode["mesh_strain"] - mode["bearing_strain"]
     spring = max((("mesh", mode["mesh_strain"]), ("bearing", mode["bearing_strain"]), ("shaft", shaft)), key=lambda s: s[1])[0]
     return f"{motion} {spring} mode, mostly {parts[int(mode['part']) - 1]}"
@@ -697,10 +697,10 @@ def write_campbell(rpms, modes, orders, crossings, fmu_file, out=OUT):
     parts = part_names(fmu_file)
     with open(out / "campbell_modes.csv", "w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(["rpm", "mode", "frequency_Hz", "torsional", "lateral", "axial", "mesh_strain", "bearing_strain", "part", "label"])
+        w.writerow(["rpm", "mode", "frequency_Hz", "torsional", "lateral", "axial", "tilt", "mesh_strain", "bearing_strain", "part", "label"])
         for rpm, ms in zip(rpms, modes):
             for n, m in enumerate(ms):
-                w.writerow([rpm, n + 1, f"{m['frequency']:.3f}"] + [f"{m[k]:.4f}" for k in ("torsional", "lateral", "axial", "mesh_strain", "bearing_strain")] + [parts[int(m["part"]) - 1], mode_label(m, parts)])
+                w.writerow([rpm, n + 1, f"{m['frequency']:.3f}"] + [f"{m[k]:.4f}" for k in ("torsional", "lateral", "axial", "tilt", "mesh_strain", "bearing_strain")] + [parts[int(m["part"]) - 1], mode_label(m, parts)])
     with open(out / "campbell_crossings.csv", "w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["rpm", "mesh", "order", "mode", "frequency_Hz", "label", "where"])

@@ -46,7 +46,7 @@
     <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
     <Category name="logAll" description="everything"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="0.05" tolerance="2e-6" stepSize="1e-4"/>
+  <DefaultExperiment startTime="0" stopTime="0.05" tolerance="1e-6" stepSize="1e-4"/>
   <ModelVariables>
     <ScalarVariable name="engine.speed" valueReference="0" description="prescribed speed at port engine" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5" start="209.43951023931953"/>
@@ -4114,7 +4114,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="G5.axial_position" valueReference="1355" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G8.teeth" valueReference="1356" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="60"/>
@@ -4177,7 +4177,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="G6.axial_position" valueReference="1376" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G1.teeth" valueReference="1377" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="55"/>
@@ -4210,7 +4210,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="G1.axial_position" valueReference="1387" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G2.teeth" valueReference="1388" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
@@ -4243,7 +4243,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="G2.axial_position" valueReference="1398" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G11.teeth" valueReference="1399" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="83"/>
@@ -4276,7 +4276,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="G11.axial_position" valueReference="1409" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="S1.teeth" valueReference="1410" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="30"/>
@@ -4489,7 +4489,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[1].axial_position" valueReference="1480" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[2].teeth" valueReference="1481" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
@@ -4522,7 +4522,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[2].axial_position" valueReference="1491" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[3].teeth" valueReference="1492" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
@@ -4555,7 +4555,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[3].axial_position" valueReference="1502" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[1].teeth" valueReference="1503" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
@@ -4588,7 +4588,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[1].axial_position" valueReference="1513" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[2].teeth" valueReference="1514" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
@@ -4621,7 +4621,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[2].axial_position" valueReference="1524" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[3].teeth" valueReference="1525" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
@@ -4654,7 +4654,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[3].axial_position" valueReference="1535" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[1].teeth" valueReference="1536" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
@@ -4687,7 +4687,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[1].axial_position" valueReference="1546" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[2].teeth" valueReference="1547" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
@@ -4720,7 +4720,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[2].axial_position" valueReference="1557" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[3].teeth" valueReference="1558" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
@@ -4753,7 +4753,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[3].axial_position" valueReference="1568" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G5_bearing.kx" valueReference="1569" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
@@ -4765,7 +4765,7 @@
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
     <ScalarVariable name="G5_bearing.axial_position" valueReference="1572" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G5_bearing.k_tilt" valueReference="1573" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="4.5e5"/>
@@ -4783,7 +4783,7 @@
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
     <ScalarVariable name="G6_bearing.axial_position" valueReference="1578" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G6_bearing.k_tilt" valueReference="1579" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="4.5e5"/>
@@ -4801,7 +4801,7 @@
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
     <ScalarVariable name="G1_bearing.axial_position" valueReference="1584" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G1_bearing.k_tilt" valueReference="1585" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="4.5e5"/>
@@ -4819,7 +4819,7 @@
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
     <ScalarVariable name="G2_bearing.axial_position" valueReference="1590" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G2_bearing.k_tilt" valueReference="1591" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="4.5e5"/>
@@ -4837,7 +4837,7 @@
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
     <ScalarVariable name="G11_bearing.axial_position" valueReference="1596" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-5" max="5" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G11_bearing.k_tilt" valueReference="1597" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2.5e6"/>
@@ -4954,7 +4954,7 @@
       <Real unit="N/m" min="1" max="1e14" start="1e8"/>
     </ScalarVariable>
     <ScalarVariable name="P1.pin_k_tilt" valueReference="1635" description="moment stiffness of each planet pin about the planet&apos;s transverse axes" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" min="1e-3" max="1e13" start="5400"/>
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="4e4"/>
     </ScalarVariable>
     <ScalarVariable name="P1.pin_damping_ratio" valueReference="1636" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
@@ -4972,7 +4972,7 @@
       <Real unit="N/m" min="1" max="1e14" start="1e8"/>
     </ScalarVariable>
     <ScalarVariable name="P2.pin_k_tilt" valueReference="1641" description="moment stiffness of each planet pin about the planet&apos;s transverse axes" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" min="1e-3" max="1e13" start="5400"/>
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="4e4"/>
     </ScalarVariable>
     <ScalarVariable name="P2.pin_damping_ratio" valueReference="1642" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
@@ -4990,7 +4990,7 @@
       <Real unit="N/m" min="1" max="1e14" start="1e8"/>
     </ScalarVariable>
     <ScalarVariable name="P3.pin_k_tilt" valueReference="1647" description="moment stiffness of each planet pin about the planet&apos;s transverse axes" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" min="1e-3" max="1e13" start="5400"/>
+      <Real unit="N.m/rad" min="1e-3" max="1e13" start="4e4"/>
     </ScalarVariable>
     <ScalarVariable name="P3.pin_damping_ratio" valueReference="1648" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
@@ -5809,7 +5809,7 @@
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="solver.tolerance" valueReference="1920" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1e-14" max="0.01" start="2e-6"/>
+      <Real min="1e-14" max="0.01" start="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="1921" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>

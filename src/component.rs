@@ -131,12 +131,24 @@ impl Component {
     /// Builds and initialises the simulation if parameters or inputs changed since.
     pub fn prepare(&mut self) -> Result<&mut Simulation> {
         if self.simulation.is_none() {
+            // The modes of spinning bodies that tilt at the speed the run starts from.
+            let equations = self.equations()?.clone();
+            let reference = equations.assembly.kinematics.reference_port;
+            let speed = match self.model.ports.values().nth(reference).map(|p| p.drive) {
+                Some(crate::train::Drive::Speed) => self.inputs[reference],
+                _ => equations.mode_speed,
+            };
+            if equations.modes_follow_speed() && speed != equations.mode_speed {
+                self.equations = Some(Arc::new(equations.at_speed(&self.model, speed)));
+            }
             let mut sim = Simulation::of(self.equations()?.clone(), self.model.solver);
             for (p, (&value, &rate)) in self.inputs.iter().zip(&self.input_rates).enumerate() {
                 sim.set_port_input(p, value);
                 sim.set_port_input_rate(p, rate);
             }
             self.start_warnings = sim.initialize(self.start_time)?;
+            // The start may have solved a tilting flanks mesh's grid again about its load.
+            self.equations = Some(sim.equations().clone());
             self.simulation = Some(sim);
         }
         Ok(self.simulation.as_mut().expect("just built"))

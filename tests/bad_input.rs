@@ -244,6 +244,32 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
         ("anisotropic bearing in a turning frame", planetary("ky = 1.0e8\n", "ky = 2.0e8\n"), &["sun_bearing", "isotropic"]),
         ("no pin stiffness", planetary("pin_k = 1.0e8\n", ""), &["[[planetary]]", "missing key `pin_k`"]),
         ("bearing of a carrier-frame body without ky", planetary("ky = 1.0e8\n", ""), &["kx", "ky"]),
+        // Tilt.
+        (
+            "tilt held about one axis only",
+            pair(
+                "kz = 2.0e8\n",
+                "kz = 2.0e8\naxial_position = -0.03\n\n[[bearing]]\nname = \"pinion_far\"\ngear = \"pinion\"\naxial_position = 0.03\nkx = 3.0e8\n",
+            ),
+            &["body 'pinion'", "along x stand at two axial positions", "k_tilt"],
+        ),
+        (
+            "negative k_tilt",
+            pair("kz = 2.0e8\n", "kz = 2.0e8\nk_tilt = -1.0e5\n"),
+            &["bearing 'pinion_bearing'", "k_tilt = -100000 N.m/rad must be finite and > 0"],
+        ),
+        (
+            "bearing place in mm",
+            pair(
+                "kz = 2.0e8\n",
+                "kz = 2.0e8\naxial_position = -30.0\n\n[[bearing]]\nname = \"pinion_far\"\ngear = \"pinion\"\naxial_position = 30.0\nkx = 3.0e8\nky = 3.0e8\n",
+            ),
+            &["bearing 'pinion_bearing'", "axial_position = -30 m", "diameters", "(-0.03 m?)"],
+        ),
+        ("gear place not a number", pair("face_width = 0.025\n", "face_width = 0.025\naxial_position = nan\n"), &["gear 'pinion'", "axial_position", "finite"]),
+        ("tilt of a sun", planetary("ky = 1.0e8\n", "ky = 1.0e8\nk_tilt = 1.0e5\n"), &["body 'sun'", "sun, ring or carrier", "not modelled"]),
+        ("negative pin_k_tilt", planetary("pin_k = 1.0e8\n", "pin_k = 1.0e8\npin_k_tilt = -5.0e3\n"), &["planetary set 'set'", "pin_k_tilt", "> 0"]),
+        ("a bearing of tilt alone", pair("kz = 2.0e8\n", "kz = 2.0e8\nk_tilt = 2.0e5\n"), &["accepted"]),
         // The base files themselves are good.
         ("the pair as given", PAIR.to_string(), &["accepted"]),
         ("the planetary set as given", PLANETARY.to_string(), &["accepted"]),

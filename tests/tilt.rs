@@ -281,7 +281,8 @@ fn a_spur_pinion_between_symmetric_bearings_stays_level() {
 /// tilts it in the plane of action, which misaligns the flanks by -b (theta_a - theta_b) .
 /// (e_z x e_t) and raises K_Hbeta; a helix slope deviation of the opposite amount on the pinion
 /// (the lead correction a designer grinds against a shaft's deflection) brings K_Hbeta back to
-/// the aligned pinion's.
+/// the aligned pinion's, to rounding (the mesh force acts at the face centre, so the tilt is the
+/// same).
 fn overhung(bearings: [f64; 2], helix_slope: f64) -> Train {
     let text = format!(
         r#"
@@ -361,7 +362,8 @@ fn an_overhung_pinion_misaligns_its_flanks_and_a_lead_correction_restores_them()
     assert!(k_tilted > k_aligned + 0.2, "K_Hbeta {k_tilted} tilted, {k_aligned} aligned");
     let corrected = start(&overhung([-0.05, -0.12], -misalignment));
     let k_corrected = factor(&corrected);
-    assert!((k_corrected - k_aligned).abs() < 0.1 * (k_tilted - k_aligned), "K_Hbeta {k_corrected} corrected, {k_aligned} aligned, {k_tilted} tilted");
+    // Exact: the static start solves the contact again at the misalignment its tilts settle at.
+    assert!((k_corrected - k_aligned).abs() < 1e-3 * (k_tilted - k_aligned), "K_Hbeta {k_corrected} corrected, {k_aligned} aligned, {k_tilted} tilted");
     // The correction on the other side doubles the misalignment instead.
     let doubled = factor(&start(&overhung([-0.05, -0.12], misalignment)));
     assert!(doubled > k_tilted + 0.1, "K_Hbeta {doubled} with the correction reversed, {k_tilted} without");

@@ -329,13 +329,7 @@ pub static GEAR: [Field<Gear>; 26] = [
         |g, v| g.inertia = Some(v)
     ),
     scalar!(
-        info(
-            "axial_position",
-            "centre of the face width along the body's axis (the mesh point of a tilting body)",
-            Unit::Metre,
-            MM,
-            Range::Within(-AXIAL_REACH, AXIAL_REACH)
-        ),
+        info("axial_position", "centre of the face width along the body's axis (the mesh point of a tilting body)", Unit::Metre, MM, Range::Any),
         |g: Gear| given_or_absent(g.axial_position),
         |g, v| g.axial_position = Some(v)
     ),
@@ -377,9 +371,6 @@ pub static GEAR: [Field<Gear>; 26] = [
     ),
 ];
 
-/// Axial positions lie within this of the origin, m: a gearbox shaft is shorter than 10 m.
-const AXIAL_REACH: f64 = 5.0;
-
 pub static BEARING: [Field<Bearing>; 6] = [
     scalar!(info("kx", "bearing stiffness along x", Unit::NewtonPerMetre, None, Range::Positive), |b: Bearing| given_or_absent(b.stiffness[0]), |b, v| b
         .stiffness[0] =
@@ -391,7 +382,7 @@ pub static BEARING: [Field<Bearing>; 6] = [
         .stiffness[2] =
         Some(v)),
     scalar!(
-        info("axial_position", "place of the bearing along its body's axis", Unit::Metre, MM, Range::Within(-AXIAL_REACH, AXIAL_REACH)),
+        info("axial_position", "place of the bearing along its body's axis", Unit::Metre, MM, Range::Any),
         |b: Bearing| given_or_absent(b.axial_position),
         |b, v| b.axial_position = Some(v)
     ),

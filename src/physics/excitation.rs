@@ -9,7 +9,7 @@
 //! On top: the scales of a parameter study and a first-harmonic manufacturing/assembly error
 //! per path, te_amplitude sin(2 pi phi + te_phase) ([Double-input split n.d.]).
 
-use super::flank_contact::FlankTables;
+use super::flank_contact::{ContactSolver, FlankTables};
 use super::geometry::MeshGeometry;
 use super::tooth_errors::MeshToothErrors;
 use crate::model::{Mesh, Waveform};
@@ -303,13 +303,53 @@ pub struct MisalignedContact {
 }
 
 impl MisalignedContact {
-    pub fn new(offset: f64, flanks: FlankTables, force_per_torque: f64) -> MisalignedContact {
+    fn new(offset: f64, flanks: FlankTables, force_per_torque: f64) -> MisalignedContact {
         MisalignedContact {
             offset,
             tables: TorqueTables::new(flanks.table, TableTe::Loaded, force_per_torque),
             indicators: [flanks.face_load_factor, flanks.pairs_in_contact],
             pair_shares: flanks.pair_shares,
         }
+    }
+}
+
+/// The misalignment offsets a tilting flanks mesh is solved at about a centre (the offset its
+/// tilts add at the static start; 0 before it is known): every FINE_STEP within FINE_STEPS steps
+/// of it, where a running train stays and the load distribution may turn about a corner (a
+/// lead correction that cancels the tilt, an end of the face that parts), and COARSE beyond it
+/// for transients (held at the last beyond those).
+const FINE_STEP: f64 = 0.25e-6;
+const FINE_STEPS: i32 = 8;
+const COARSE: [f64; 6] = [3e-6, 5e-6, 8e-6, 13e-6, 25e-6, 50e-6];
+
+/// The contact of a flanks mesh whose gears tilt at the misalignment offsets about a centre,
+/// and the solver that solves it again about another.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MisalignmentGrid {
+    solver: ContactSolver,
+    centre: f64,
+    contacts: Vec<MisalignedContact>,
+    force_per_torque: f64,
+}
+
+impl MisalignmentGrid {
+    /// `force_per_torque`: normal tooth force per N m on the driving gear.
+    pub fn new(solver: ContactSolver, centre: f64, force_per_torque: f64) -> MisalignmentGrid {
+        let fine = (-FINE_STEPS..=FINE_STEPS).map(|j| f64::from(j) * FINE_STEP);
+        let mut offsets: Vec<f64> = fine.chain(COARSE.iter().flat_map(|&c| [-c, c])).map(|d| centre + d).collect();
+        offsets.sort_by(f64::total_cmp);
+        let contacts = offsets.into_iter().map(|offset| MisalignedContact::new(offset, solver.tables_at(offset), force_per_torque)).collect();
+        MisalignmentGrid { solver, centre, contacts, force_per_torque }
+    }
+
+    /// Whether an offset lies within the fine part of the grid.
+    pub fn covers(&self, offset: f64) -> bool {
+        (offset - self.centre).abs() <= 0.5 * f64::from(FINE_STEPS) * FINE_STEP
+    }
+
+    /// The grid solved again about another centre.
+    pub fn recentred(&self, centre: f64) -> MisalignmentGrid {
+        MisalignmentGrid::new(self.solver.clone(), centre, self.force_per_torque)
     }
 }
 
@@ -376,9 +416,8 @@ pub struct MeshExcitation {
     pair_shares: Option<(i64, Vec<Vec<Vec<f64>>>)>,
     /// Phases of the stiffness jumps (rectangular waves).
     jump_phases: Vec<f64>,
-    /// A flanks mesh whose gears tilt: its contact at misalignment offsets about the file's,
-    /// ascending, 0 among them (empty otherwise).
-    misaligned: Vec<MisalignedContact>,
+    /// A flanks mesh whose gears tilt: its contact at misalignment offsets about a centre.
+    misalignment: Option<MisalignmentGrid>,
 }
 
 /// A rectangular wave between n and n + 1 pairs in contact with mean k_mean, the second level
@@ -394,7 +433,7 @@ fn rectangular(k_mean: f64, eps_alpha: f64, ratio: Option<f64>) -> Shape {
 impl MeshExcitation {
     /// The excitation of a mesh with mean stiffness `k_mean` (given or from ISO 6336); a flanks
     /// mesh's with its contact solved onto tables.
-    pub fn new(m: &Mesh, geometry: &MeshGeometry, k_mean: f64, flanks: Option<FlankTables>, misaligned: Vec<MisalignedContact>) -> MeshExcitation {
+    pub fn new(m: &Mesh, geometry: &MeshGeometry, k_mean: f64, flanks: Option<FlankTables>, misalignment: Option<MisalignmentGrid>) -> MeshExcitation {
         let fourier_ste = Shape::Fourier(FourierSeries { mean: m.ste.mean, cos: m.ste.cos.clone(), sin: m.ste.sin.clone() });
         let eps_alpha = geometry.transverse_contact_ratio;
         let mut tables = None;
@@ -449,7 +488,7 @@ impl MeshExcitation {
             indicators,
             tooth_errors,
             pair_shares,
-            misaligned,
+            misalignment,
         };
         excitation.waveforms.pair_shares = excitation.shares_at(reference_torque, 0.0);
         excitation
@@ -460,16 +499,27 @@ impl MeshExcitation {
     fn shares_at(&self, torque: f64, misalignment: f64) -> Vec<Vec<f64>> {
         let (Some((_, shares)), Some(tables)) = (&self.pair_shares, &self.tables) else { return Vec::new() };
         let torques = tables.table.torques.as_deref().expect("flank tables have torques");
-        if self.misaligned.is_empty() {
-            return shares.iter().map(|blocks| crate::train::table::blend(torques, blocks, torque)).collect();
+        match self.grid() {
+            None => shares.iter().map(|blocks| crate::train::table::blend(torques, blocks, torque)).collect(),
+            Some(grid) => {
+                (0..shares.len()).map(|slot| across(grid, misalignment, |m| crate::train::table::blend(torques, &m.pair_shares[slot], torque))).collect()
+            }
         }
-        (0..shares.len()).map(|slot| across(&self.misaligned, misalignment, |m| crate::train::table::blend(torques, &m.pair_shares[slot], torque))).collect()
     }
 
-    /// Whether the waveforms follow the misalignment the gears' tilts add (a flanks mesh whose
-    /// gears tilt).
-    pub fn follows_misalignment(&self) -> bool {
-        !self.misaligned.is_empty()
+    /// A tilting flanks mesh's contacts at its misalignment offsets.
+    fn grid(&self) -> Option<&[MisalignedContact]> {
+        self.misalignment.as_ref().map(|g| &g.contacts[..])
+    }
+
+    /// A tilting flanks mesh's misalignment grid.
+    pub fn misalignment_grid(&self) -> Option<&MisalignmentGrid> {
+        self.misalignment.as_ref()
+    }
+
+    /// The same excitation with its misalignment grid solved again about `centre`.
+    pub fn recentred(&self, centre: f64) -> MeshExcitation {
+        MeshExcitation { misalignment: self.misalignment.as_ref().map(|g| g.recentred(centre)), ..self.clone() }
     }
 
     /// The phase the contact is at: the mesh phase shifted by the run-outs, if any.
@@ -484,9 +534,9 @@ impl MeshExcitation {
         let [factor, pairs] = self.indicators.as_ref()?;
         let torques = self.tables.as_ref()?.table.torques.as_ref()?;
         let at = |which: usize, grid: &[Vec<f64>]| {
-            let mut values = match self.misaligned.is_empty() {
-                true => crate::train::table::blend(torques, grid, torque),
-                false => across(&self.misaligned, misalignment, |m| crate::train::table::blend(torques, &m.indicators[which], torque)),
+            let mut values = match self.grid() {
+                None => crate::train::table::blend(torques, grid, torque),
+                Some(offsets) => across(offsets, misalignment, |m| crate::train::table::blend(torques, &m.indicators[which], torque)),
             };
             values.push(values[0]);
             on_grid(&values, fraction(phi)).0
@@ -510,12 +560,18 @@ impl MeshExcitation {
     pub fn waveforms_at(&self, torque: f64, misalignment: f64) -> Waveforms {
         match &self.tables {
             Some(tables) if self.follows_torque() => {
-                let (k, e) = match self.misaligned.is_empty() {
-                    true => tables.shapes(torque),
-                    false => tables.shapes_of(
-                        across(&self.misaligned, misalignment, |m| m.tables.table.at_torque(torque).0),
-                        across(&self.misaligned, misalignment, |m| m.tables.table.at_torque(torque).1),
-                    ),
+                let (k, e) = match self.grid() {
+                    None => tables.shapes(torque),
+                    Some(grid) => {
+                        // Stiffness and TE blended in one pass: k then e in one list.
+                        let mut both = across(grid, misalignment, |m| {
+                            let (mut k, e) = m.tables.table.at_torque(torque);
+                            k.extend(e);
+                            k
+                        });
+                        let e = both.split_off(both.len() / 2);
+                        tables.shapes_of(both, e)
+                    }
                 };
                 Waveforms::new(k, e, self.te_amplitude, self.shares_at(torque, misalignment))
             }

@@ -406,17 +406,51 @@ impl FlankContact {
     }
 }
 
-/// The contact of a mesh's driving gear `a` and driven gear `b` solved onto its grid, up to the
-/// normal force at which ISO 6336-2's nominal contact stress reaches the warned one (the static
-/// start warns beyond): what a running flanks mesh interpolates.
-pub fn mesh_tables([a, b]: [&Gear; 2], kind: &MeshKind, geometry: &MeshGeometry, k_mean: f64, settings: MeshSettings) -> Result<FlankTables, String> {
-    let contact = FlankContact::new(a, b, geometry, k_mean, settings)?;
-    let per_root_force = contact_stress_per_root_force([a, b], kind, geometry).ok_or("waveform = \"flanks\" needs a cylindrical mesh")?;
-    let max_force = (CONTACT_STRESS_WARNED / per_root_force).powi(2);
-    let tooth_errors = MeshToothErrors::new(a, b, geometry.transverse_base_pitch, geometry.base_helix_angle.cos());
-    let tables = contact.tables(max_force, geometry.base_radius[0] * geometry.base_helix_angle.cos(), tooth_errors);
-    if tables.table.stiffness.iter().flatten().any(|&k| k.is_nan() || k <= 0.0) {
-        return Err("at some phase no contact line lies on the face width: the contact ratio is too small for the flank contact".into());
+/// A mesh's contact with what its grid needs: solved onto tables at the file's misalignment, or
+/// at an offset from it (a flanks mesh whose gears tilt).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContactSolver {
+    contact: FlankContact,
+    max_force: f64,
+    torque_per_force: f64,
+    tooth_errors: Option<MeshToothErrors>,
+}
+
+impl ContactSolver {
+    /// The contact of a mesh's driving gear `a` and driven gear `b`, its grid up to the normal
+    /// force at which ISO 6336-2's nominal contact stress reaches the warned one (the static
+    /// start warns beyond); with its tables at the file's misalignment.
+    pub fn new(
+        [a, b]: [&Gear; 2],
+        kind: &MeshKind,
+        geometry: &MeshGeometry,
+        k_mean: f64,
+        settings: MeshSettings,
+    ) -> Result<(ContactSolver, FlankTables), String> {
+        let contact = FlankContact::new(a, b, geometry, k_mean, settings)?;
+        let per_root_force = contact_stress_per_root_force([a, b], kind, geometry).ok_or("waveform = \"flanks\" needs a cylindrical mesh")?;
+        let solver = ContactSolver {
+            contact,
+            max_force: (CONTACT_STRESS_WARNED / per_root_force).powi(2),
+            torque_per_force: geometry.base_radius[0] * geometry.base_helix_angle.cos(),
+            tooth_errors: MeshToothErrors::new(a, b, geometry.transverse_base_pitch, geometry.base_helix_angle.cos()),
+        };
+        let tables = solver.tables_at(0.0);
+        if tables.table.stiffness.iter().flatten().any(|&k| k.is_nan() || k <= 0.0) {
+            return Err("at some phase no contact line lies on the face width: the contact ratio is too small for the flank contact".into());
+        }
+        Ok((solver, tables))
     }
-    Ok(tables)
+
+    /// The tables with `offset` added to the file's misalignment F_betax, m.
+    pub fn tables_at(&self, offset: f64) -> FlankTables {
+        let contact = FlankContact { misalignment: self.contact.misalignment + offset, ..self.contact.clone() };
+        contact.tables(self.max_force, self.torque_per_force, self.tooth_errors.clone())
+    }
+}
+
+/// The contact of a mesh solved onto its grid at the file's misalignment: what a running flanks
+/// mesh interpolates.
+pub fn mesh_tables(gears: [&Gear; 2], kind: &MeshKind, geometry: &MeshGeometry, k_mean: f64, settings: MeshSettings) -> Result<FlankTables, String> {
+    Ok(ContactSolver::new(gears, kind, geometry, k_mean, settings)?.1)
 }

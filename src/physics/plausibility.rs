@@ -6,7 +6,7 @@
 
 use super::geometry::{blank_mass, disc_inertia, involute, reference_diameter, tip_radius, transverse_pressure_angle, MeshGeometry};
 use crate::error::{Error, Result};
-use crate::model::{Gear, GearForm, Mesh, Model, Waveform};
+use crate::model::{Gear, GearForm, Member, Mesh, Model, Waveform};
 use crate::units::readable;
 use std::f64::consts::PI;
 
@@ -31,6 +31,42 @@ const BLANK_WARNED: f64 = 10.0;
 /// " (0.003 m?)": the value a slip of a thousand or a million would have made, when that one is plausible.
 pub(crate) fn slip(value: f64, plausible: impl Fn(f64) -> bool, unit: &str) -> String {
     [1e-3, 1e3, 1e-6, 1e6].into_iter().map(|f| value * f).find(|&v| plausible(v)).map_or(String::new(), |v| format!(" ({} {unit}?)", readable(v)))
+}
+
+/// A tilting body's gears and bearings lie along its axis within this many diameters of its
+/// largest gear from the body's centre of mass: a shaft is a few diameters long, and a length in
+/// mm given as m lands a thousand times further.
+const AXIAL_REACH_IN_DIAMETERS: f64 = 20.0;
+
+/// The axial positions of the gears and bearings of each tilting body, against the size of its
+/// gears (`AXIAL_REACH_IN_DIAMETERS`); `references` the bodies' centres of mass.
+pub fn check_axial_positions(model: &Model, references: &[f64]) -> Result<()> {
+    for (b, body) in model.bodies.iter().filter(|(_, body)| body.tilts) {
+        let gears: Vec<&Gear> = body.members.iter().filter_map(|&m| if let Member::Gear(g) = model.member(m) { Some(&model.gears[g]) } else { None }).collect();
+        let reach = AXIAL_REACH_IN_DIAMETERS * gears.iter().map(|g| reference_diameter(g)).fold(0.0, f64::max);
+        let centre = references[b.0];
+        let places = gears
+            .iter()
+            .map(|g| (format!("gear '{}'", g.name), g.axial_position))
+            .chain(model.bearings.values().filter(|x| model.body_of(x.member) == b).map(|x| (format!("bearing '{}'", x.name), x.axial_position)));
+        for (entry, place) in places {
+            let z = place.expect("the gears and bearings of a tilting body have axial positions");
+            let plausible = |z: f64| (z - centre).abs() <= reach;
+            if !plausible(z) {
+                return Err(Error::invalid(
+                    entry,
+                    format!(
+                        "axial_position = {} m lies {} m from the centre of body '{}', more than {AXIAL_REACH_IN_DIAMETERS} diameters of its largest gear ({reach:.3} m): a shaft is a few diameters long{}",
+                        readable(z),
+                        readable((z - centre).abs()),
+                        body.name,
+                        slip(z, plausible, "m")
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Normal tooth thickness at the tip of an external gear, m (ISO 21771: s_at = d_a (s_t / d +

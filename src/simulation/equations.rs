@@ -19,8 +19,10 @@ const MAX_NATURAL_FREQUENCY: f64 = 1e6;
 #[derive(Debug, Clone)]
 pub struct Equations {
     pub assembly: Assembly,
-    /// The elastic modes of the mean-stiffness system, ascending.
+    /// The elastic modes of the mean-stiffness system at reference speed `mode_speed` (rad/s:
+    /// the spin of the bodies that tilt), ascending.
     pub modes: Vec<Mode>,
+    pub mode_speed: f64,
     /// Where each mode's energy sits (same order as `modes`).
     pub mode_energies: Vec<ModeEnergy>,
     /// Error weight per component of [u, u'].
@@ -62,7 +64,8 @@ impl Equations {
     pub fn new(model: &Model) -> Result<Equations> {
         let assembly = Assembly::new(model)?;
         // The modes at the start speed of the reference port: the spin of the bodies that tilt.
-        let modes = natural_modes(&assembly, model.ports.values().nth(assembly.kinematics.reference_port).map_or(0.0, |p| p.speed));
+        let mode_speed = model.ports.values().nth(assembly.kinematics.reference_port).map_or(0.0, |p| p.speed);
+        let modes = natural_modes(&assembly, mode_speed);
         if let Some(highest) = modes.last().filter(|m| m.frequency > MAX_NATURAL_FREQUENCY) {
             let part = modal::part_name(model, mode_energy(&assembly, highest, model).dominant_part());
             let spring = modal::strain_shares(&assembly, highest, model)
@@ -95,6 +98,7 @@ impl Equations {
         Ok(Equations {
             harmonics: assembly.meshes.iter().map(|m| m.excitation.harmonics()).max().unwrap_or(1),
             modes,
+            mode_speed,
             mode_energies,
             error_scale,
             stages: model.stages.values().map(|s| s.meshes.clone()).collect(),
@@ -111,6 +115,31 @@ impl Equations {
             start_inputs: model.ports.values().map(|p| p.start_input()).collect(),
             assembly,
         })
+    }
+
+    /// Whether the modes change with the speed: some body that tilts spins or turns with a carrier.
+    pub fn modes_follow_speed(&self) -> bool {
+        self.assembly.tilting.iter().any(|t| t.spin_per_theta != 0.0 || t.frame_per_theta != 0.0)
+    }
+
+    /// The same equations with their modes at reference speed `omega`, rad/s (the integrator's
+    /// error weights stay those of the modes without spin).
+    pub fn at_speed(&self, model: &Model, omega: f64) -> Equations {
+        let modes = natural_modes(&self.assembly, omega);
+        let mode_energies = modes.iter().map(|m| mode_energy(&self.assembly, m, model)).collect();
+        Equations { modes, mode_energies, mode_speed: omega, ..self.clone() }
+    }
+
+    /// The same equations with the misalignment grids of the tilting flanks meshes solved again
+    /// about `centres` (per mesh; None: as it is).
+    pub fn recentred(&self, centres: &[Option<f64>]) -> Equations {
+        let mut equations = self.clone();
+        for (m, centre) in equations.assembly.meshes.iter_mut().zip(centres) {
+            if let Some(centre) = centre {
+                m.excitation = m.excitation.recentred(*centre);
+            }
+        }
+        equations
     }
 
     /// The highest natural frequency, Hz (1 Hz for a train without elastic modes).

@@ -217,8 +217,23 @@ impl Simulation {
     /// Starts at time t0 in the static equilibrium of the mean-stiffness system under the
     /// current inputs, at rest relative to the rigid-body rotation. Refuses a static load that
     /// pushes a mesh's teeth further than a module; returns what is unusual about it (a contact
-    /// stress beyond what steel carries).
+    /// stress beyond what steel carries). A tilting flanks mesh whose static misalignment lies
+    /// outside the fine part of its grid has its grid solved again about it, and the start
+    /// taken again: the equations are then this simulation's own (`equations`).
     pub fn initialize(&mut self, t0: f64) -> Result<Vec<String>> {
+        let warnings = self.static_start(t0)?;
+        let centres: Vec<Option<f64>> = (self.equations.assembly.meshes.iter().zip(&self.run.table_misalignment))
+            .map(|(m, &offset)| m.excitation.misalignment_grid().filter(|g| !g.covers(offset)).map(|_| offset))
+            .collect();
+        if centres.iter().all(Option::is_none) {
+            return Ok(warnings);
+        }
+        self.equations = Arc::new(self.equations.recentred(&centres));
+        self.work = Workspace::new(&self.equations, &self.run, self.solver);
+        self.static_start(t0)
+    }
+
+    fn static_start(&mut self, t0: f64) -> Result<Vec<String>> {
         self.run.time = t0;
         self.run.theta = 0.0;
         self.run.theta_compensation = 0.0;

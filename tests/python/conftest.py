@@ -155,3 +155,14 @@ def flank_pair(tmp_path_factory):
     folder = tmp_path_factory.mktemp("flank_pair")
     subprocess.run(["cargo", "xtask", "fmu", "--config", str(ROOT / "examples" / "minimal" / "flank_pair.toml"), "--out", str(folder)], cwd=ROOT, check=True)
     return str(folder / "FlankPair.fmu")
+
+
+@pytest.fixture(scope="session")
+def tilting_pair(tmp_path_factory):
+    """examples/minimal/tilting_pair.toml packaged by `cargo xtask fmu`: a helical pair whose
+    pinion tilts between two bearings and whose wheel tilts on a bearing's k_tilt."""
+    import subprocess
+
+    folder = tmp_path_factory.mktemp("tilting_pair")
+    subprocess.run(["cargo", "xtask", "fmu", "--config", str(ROOT / "examples" / "minimal" / "tilting_pair.toml"), "--out", str(folder)], cwd=ROOT, check=True)
+    return str(folder / "TiltingPair.fmu")

@@ -228,7 +228,11 @@ def test_the_helix_slope_coupling_of_d4_on_its_flanks_acts_through_the_flanks(tm
     # 1 um at a time; its Table 3 finds planetary sets changing G47's dynamic TE the most. On
     # AutomaticD4 with its meshes on their flanks a planetary set leads too, and its effect is the
     # flank contact's: in full contact the separation enters the loaded TE linearly, so twice the
-    # deviation makes twice the difference, and the opposite deviation the opposite one.
+    # deviation changes G47's DTE signal twice as much, and the opposite deviation the opposite
+    # way. The planets' tilt on the preset's pins misaligns their flanks by some 1.5 um, which
+    # parts the ends of their contact lines at some phases (the response is then no longer
+    # linear: 24 % off at 2 um); supports stiff in tilt keep the contact whole. (The p-p the
+    # coupling degree takes is no linear measure: its peaks trade places.)
     fmu = studies.flank_variant(fmu_path("AutomaticD4"), tmp_path)
     assert studies.train_name(fmu) == "AutomaticD4Flanks"
     sources = studies.excitation_sources(fmu, "G47", "helix_slope")
@@ -237,11 +241,20 @@ def test_the_helix_slope_coupling_of_d4_on_its_flanks_acts_through_the_flanks(tm
     assert te1 > 0 and all(math.isfinite(d) for _, d in rows.values()), rows
     leader = max(rows, key=lambda s: abs(rows[s][1]))
     assert leader.startswith("P"), rows
-    difference = {}
-    for change in (1e-6, 2e-6, -1e-6):
-        _, row = studies.coupling_degrees(fmu, "G47", {leader: sources[leader]}, change=change, progress=False, parameter="helix_slope")
-        difference[change] = row[leader][0] - te1
-    assert abs(difference[2e-6] / difference[1e-6] - 2) < 0.1 and abs(difference[-1e-6] / difference[1e-6] + 1) < 0.1, difference
+    # 1e6 N m/rad on the pins, 1e7 on the bearings: tilt modes below 100 kHz, steps as before.
+    names = [v.name for v in read_model_description(fmu).modelVariables]
+    stiff = {name: 1e6 if name.endswith(".pin_k_tilt") else 1e7 for name in names if name.endswith("k_tilt")}
+
+    def dte(change):
+        inst = studies.instance(fmu)
+        inst.start({**stiff, **{f"{gear}.helix_slope": change for gear in sources[leader]}})
+        rows = inst.record(0.05, 1e-4, ["G47.dte"])
+        return rows[len(rows) // 2 :, 0]
+
+    base = dte(0.0)
+    up, twice, down = dte(1e-6) - base, dte(2e-6) - base, base - dte(-1e-6)
+    assert np.abs(up).max() > 1e-9, np.abs(up).max()
+    assert np.abs(twice - 2 * up).max() < 0.05 * np.abs(twice).max() and np.abs(down - up).max() < 0.05 * np.abs(up).max()
     with pytest.raises(studies.StudyError, match="needs meshes with waveform"):
         studies.excitation_sources(fmu_path("AutomaticD4"), "G47", "helix_slope")
 

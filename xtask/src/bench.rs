@@ -384,6 +384,7 @@ pub fn bench(args: &[String]) -> Result<(), String> {
         );
     }
     flank_meshes(sizes.rounds, sizes.duration);
+    tilts(sizes.rounds, sizes.duration);
     let wall = sweep(sizes.sweep_points, sizes.sweep_duration);
     println!(
         "\n[Nilsson 2013] sweep: EvReducer at {} speeds, 100-12000 rpm on the motor curve, {} s each, 2 threads: {wall:.2} s wall ([Nilsson 2013]'s FE approach: 4,900 s per point)",
@@ -409,6 +410,10 @@ pub fn bench(args: &[String]) -> Result<(), String> {
 /// GearPair's mesh with the flanks waveform: 5 um tip relief over 2 mm and 3 um lead crowning
 /// on both gears, 8 um misalignment.
 fn flank_gear_pair() -> Model {
+    Model::from_train(&flank_gear_pair_train(), "GearPair with flanks", None).expect("a valid train")
+}
+
+fn flank_gear_pair_train() -> geartrain::train::Train {
     let mut train = geartrain::train::preset("GearPair").expect("a preset");
     for g in &mut train.gears {
         (g.tip_relief, g.tip_relief_length, g.lead_crowning) = (5e-6, 2e-3, 3e-6);
@@ -417,7 +422,7 @@ fn flank_gear_pair() -> Model {
     (m.waveform, m.k_mean, m.misalignment) = (geartrain::train::Waveform::Flanks, None, 8e-6);
     m.stiffness_cos.clear();
     m.ste_cos.clear();
-    Model::from_train(&train, "GearPair with flanks", None).expect("a valid train")
+    train
 }
 
 /// The flanks waveform: the time to solve a mesh's contact onto its grid (30 slices, 64 phases,
@@ -482,6 +487,56 @@ fn flank_meshes(rounds: usize, duration: f64) {
         1e3 * build,
         duration / flank_wall,
         duration / line_wall
+    );
+}
+
+/// Bodies that tilt: AutomaticD4 with the motions of its source (tilts of the parallel gears and
+/// the planets) beside its four-motion variant (the k_tilt and pin_k_tilt lines left out), and
+/// GearPair's flanks mesh with its pinion on two bearings 80 mm apart (its flanks follow the
+/// tilt: 33 contact solves) beside the same pinion on one, side by side (best of `rounds`).
+fn tilts(rounds: usize, duration: f64) {
+    let text = geartrain::train::preset_text("AutomaticD4").expect("a preset");
+    let four: String = text.lines().filter(|l| !l.starts_with("k_tilt") && !l.starts_with("pin_k_tilt")).collect::<Vec<_>>().join("\n");
+    let four = Model::from_toml(&four, "AutomaticD4 in four motions").expect("valid");
+    let six = preset("AutomaticD4");
+    let flank_model = flank_gear_pair();
+    let tilted_flanks = {
+        let mut train = flank_gear_pair_train();
+        let pinion = train.bearings.iter().position(|b| b.gear == "pinion").expect("GearPair's pinion bearing");
+        let mut far = train.bearings[pinion].clone();
+        far.name = "pinion_far_bearing".into();
+        (far.kz, far.axial_position) = (None, 0.04);
+        train.bearings[pinion].axial_position = -0.04;
+        train.bearings.push(far);
+        Model::from_train(&train, "GearPair with flanks and a tilting pinion", None).expect("a valid train")
+    };
+    let start = Instant::now();
+    Simulation::new(&tilted_flanks).expect("valid");
+    let build_tilted = start.elapsed().as_secs_f64();
+    let start = Instant::now();
+    Simulation::new(&flank_model).expect("valid");
+    let build_level = start.elapsed().as_secs_f64();
+    let mut walls = [f64::INFINITY; 4];
+    for _ in 0..rounds {
+        for (wall, model) in walls.iter_mut().zip([&six, &four, &tilted_flanks, &flank_model]) {
+            *wall = wall.min(run(model, duration).1);
+        }
+    }
+    let dofs = |m: &Model| Simulation::new(m).expect("valid").assembly().dimension();
+    println!(
+        "\ntilts: AutomaticD4 with its source's motions ({} coordinates) {:.2}x real time, in four motions ({}) {:.2}x: {:.2} of the wall",
+        dofs(&six),
+        duration / walls[0],
+        dofs(&four),
+        duration / walls[1],
+        walls[0] / walls[1]
+    );
+    println!(
+        "  GearPair on its flanks, the pinion tilting between bearings 80 mm apart: assembled in {:.1} ms (against {:.1} ms level), {:.2}x real time against {:.2}x level",
+        1e3 * build_tilted,
+        1e3 * build_level,
+        duration / walls[2],
+        duration / walls[3]
     );
 }
 

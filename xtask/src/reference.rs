@@ -302,9 +302,10 @@ static TABLES: &[Table] = &[
 ];
 
 /// The minimal complete examples, one per kind of train.
-pub const EXAMPLES: [(&str, &str); 5] = [
+pub const EXAMPLES: [(&str, &str); 6] = [
     ("a gear pair", "examples/minimal/pair.toml"),
     ("a gear pair with modified flanks", "examples/minimal/flank_pair.toml"),
+    ("a gear pair whose shafts tilt", "examples/minimal/tilting_pair.toml"),
     ("a two-stage reducer", "examples/minimal/two_stage.toml"),
     ("a planetary set", "examples/minimal/planetary.toml"),
     ("a face-gear drive", "examples/minimal/face_gear.toml"),

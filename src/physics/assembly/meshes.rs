@@ -5,21 +5,13 @@
 use super::Builder;
 use crate::error::{Error, Result};
 use crate::model::{GearId, MeshId, Waveform};
-use crate::physics::excitation::{MeshExcitation, MisalignedContact};
+use crate::physics::excitation::{MeshExcitation, MisalignmentGrid};
 use crate::physics::flank_contact;
 use crate::physics::geometry::MeshGeometry;
 use crate::physics::mesh::{MeshKind, NormalFrame};
 use crate::physics::plausibility;
 use crate::train::{Hand, LineOfAction};
 use std::f64::consts::PI;
-
-/// The misalignments a flanks mesh whose gears tilt is solved at, beyond the file's: 2 n + 1
-/// evenly spaced over +- the reach, the smaller of 50 um and a tenth of the normal module (held
-/// at the ends beyond). Even spacing: where the net misalignment of the flanks passes through
-/// zero (a lead correction that cancels the tilt) the load distribution turns about a corner,
-/// which only a fine grid everywhere follows (3 um at 50 um reach).
-const MISALIGNMENT_STEPS: i32 = 16;
-const MISALIGNMENT_REACH: f64 = 50e-6;
 
 /// A mesh as a rank-one element: delta = v^T u - e(phi) along the tooth normal.
 #[derive(Debug, Clone, PartialEq)]
@@ -151,30 +143,23 @@ impl Builder<'_> {
             // cos^2(beta_b) for a cylindrical pair, so that damping_ratio is its mode's damping ratio.
             let m_eq = 1.0 / (v[0].1.powi(2) / self.member_inertia[a.0] + v[1].1.powi(2) / self.member_inertia[b.0]);
             let mut misalignment_terms = Vec::new();
-            let mut misaligned = Vec::new();
+            let mut misalignment_grid = None;
             let flanks = match m.waveform {
                 Waveform::Flanks { slices, misalignment } => {
-                    let settings = |misalignment| flank_contact::MeshSettings { slices, misalignment, lean: flank_contact::lean(frame.hand, sense_a) };
+                    let settings = flank_contact::MeshSettings { slices, misalignment, lean: flank_contact::lean(frame.hand, sense_a) };
                     let gears = m.gears.map(|g| &self.model.gears[g]);
-                    let solve = |misalignment| {
-                        flank_contact::mesh_tables(gears, &basis.kind, geom, basis.k_mean, settings(misalignment))
-                            .map_err(|e| Error::invalid(format!("mesh '{}'", m.name), e))
-                    };
-                    let tables = solve(misalignment)?;
+                    let (solver, tables) = flank_contact::ContactSolver::new(gears, &basis.kind, geom, basis.k_mean, settings)
+                        .map_err(|e| Error::invalid(format!("mesh '{}'", m.name), e))?;
                     misalignment_terms = self.misalignment_terms(m.gears, normal, tables.width);
                     if !misalignment_terms.is_empty() {
-                        let reach = MISALIGNMENT_REACH.min(0.1 * gears[0].normal_module);
                         let force_per_torque = 1.0 / (geom.base_radius[0] * geom.base_helix_angle.cos());
-                        for step in -MISALIGNMENT_STEPS..=MISALIGNMENT_STEPS {
-                            let offset = reach * f64::from(step) / f64::from(MISALIGNMENT_STEPS);
-                            misaligned.push(MisalignedContact::new(offset, solve(misalignment + offset)?, force_per_torque));
-                        }
+                        misalignment_grid = Some(MisalignmentGrid::new(solver, 0.0, force_per_torque));
                     }
                     Some(tables)
                 }
                 _ => None,
             };
-            let excitation = MeshExcitation::new(m, geom, basis.k_mean, flanks, misaligned);
+            let excitation = MeshExcitation::new(m, geom, basis.k_mean, flanks, misalignment_grid);
             // A flanks mesh's stiffness follows its load; what the file sets is k_mean.
             let file_stiffness = match m.waveform {
                 Waveform::Flanks { .. } => basis.k_mean,
