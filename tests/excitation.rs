@@ -298,7 +298,7 @@ fn malformed_tables_are_refused_with_file_and_line() {
 fn scales_and_path_error_shape_the_waveforms() {
     let mut train = parse(preset_text("GearPair").unwrap(), "GearPair").unwrap();
     let model = common::model(&train).unwrap();
-    let base = MeshExcitation::new(&model.meshes[MeshId(0)], &Simulation::new(&model).unwrap().assembly().meshes[0].geometry, 4.19e8, None, Vec::new());
+    let base = MeshExcitation::new(&model.meshes[MeshId(0)], &Simulation::new(&model).unwrap().assembly().meshes[0].geometry, 4.19e8, None, None);
     let m = &mut train.meshes[0];
     m.k_scale = 1.1;
     m.ripple_scale = 0.0;
