@@ -60,10 +60,10 @@ pub fn natural_modes(asm: &Assembly, omega: f64) -> Vec<Mode> {
 }
 
 /// The modes of M x'' + G x' + K x = 0 (K with the tilting bodies' S, G theirs): with
-/// z = (x, x'), A = diag(K, M) and the skew B = [[0, K], [-K, -G]], A z' = B z; with A = L L^T
-/// the matrix C = L^-1 B L^-T is real and skew, so -i C is Hermitian: its positive eigenvalues
-/// are the natural frequencies omega_j and its eigenvectors give x_j = (L^-T w_j)[..n]
-/// (Meirovitch, the gyroscopic eigenvalue problem). A free train's rigid-body mode r (K r = 0,
+/// z = (x, x'), A = diag(K, M) and the skew B = [[0, K], [-K, -G]], A z' = B z; with A = F F^T
+/// the matrix C = F^-1 B F^-T is real and skew, so -i C is Hermitian: its positive eigenvalues
+/// are the natural frequencies omega_j and its eigenvectors give x_j = (F^-T w_j)[..n]
+/// ([Meirovitch 1974], docs/references.md). A free train's rigid-body mode r (K r = 0,
 /// G r = 0) is lifted to a frequency of its own by K + mu M r r^T M, which leaves the other
 /// modes as they are, and left out. None when K is not positive definite (a tilt the spin
 /// has destabilised): the caller falls back to the modes without spin.
@@ -86,28 +86,27 @@ fn gyroscopic_modes(asm: &Assembly, omega: f64) -> Option<Vec<Mode>> {
         k += &mr * mr.transpose() * (scale / norm);
         mr / norm.sqrt()
     });
-    let mut a = DMatrix::<f64>::zeros(2 * n, 2 * n);
-    let mut b = DMatrix::<f64>::zeros(2 * n, 2 * n);
-    for i in 0..n {
-        a[(n + i, n + i)] = asm.mass[i];
-        for j in 0..n {
-            a[(i, j)] = k[(i, j)];
-            b[(i, n + j)] = k[(i, j)];
-            b[(n + i, j)] = -k[(i, j)];
-            b[(n + i, n + j)] = -g[(i, j)];
-        }
-    }
-    let l = Cholesky::new(a)?.l();
-    let l_inv = l.clone().try_inverse()?;
-    let c = &l_inv * b * l_inv.transpose();
-    let hermitian = DMatrix::from_fn(2 * n, 2 * n, |i, j| Complex::new(0.0, -0.5 * (c[(i, j)] - c[(j, i)])));
+    // With K = L L^T and A = diag(L, M^1/2) diag(L, M^1/2)^T, C = [[0, L^T M^-1/2],
+    // [-M^-1/2 L, -M^-1/2 G M^-1/2]]: no inverse, and z = (L^-T w_x, M^-1/2 w_v).
+    let l = Cholesky::new(k)?.l();
+    let inv_sqrt_m: Vec<f64> = asm.mass.iter().map(|m| 1.0 / m.sqrt()).collect();
+    let hermitian = DMatrix::from_fn(2 * n, 2 * n, |i, j| {
+        let c = match (i < n, j < n) {
+            (true, true) => 0.0,
+            (true, false) => l[(j - n, i)] * inv_sqrt_m[j - n],
+            (false, true) => -inv_sqrt_m[i - n] * l[(i - n, j)],
+            (false, false) => -inv_sqrt_m[i - n] * g[(i - n, j - n)] * inv_sqrt_m[j - n],
+        };
+        Complex::new(0.0, -c)
+    });
     let eigen = SymmetricEigen::new(hermitian);
-    let back = l_inv.transpose().map(|x| Complex::new(x, 0.0));
+    let l_t = l.transpose().map(|x| Complex::new(x, 0.0));
     let mut modes: Vec<(f64, DVector<Complex<f64>>)> = (0..2 * n)
         .filter(|&i| eigen.eigenvalues[i] > 0.0)
         .map(|i| {
-            let z = &back * eigen.eigenvectors.column(i);
-            (eigen.eigenvalues[i], z.rows(0, n).into_owned())
+            let w_x = eigen.eigenvectors.column(i).rows(0, n).into_owned();
+            let x = l_t.solve_upper_triangular(&w_x).expect("K is positive definite");
+            (eigen.eigenvalues[i], x)
         })
         .collect();
     modes.sort_by(|p, q| p.0.total_cmp(&q.0));

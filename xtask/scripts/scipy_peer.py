@@ -53,6 +53,11 @@ def assemble(fmu):
             raise SystemExit(f"the peer covers Fourier waveforms on the pressure-angle line of action only (mesh {m['name']})")
     if train.get("beam") or any(gear[g].get("internal") for g in gears):
         raise SystemExit("the peer covers external parallel-axis pairs without balance beams only")
+    places = {}
+    for b in train.get("bearing", []):
+        places.setdefault(body[b["gear"]], set()).add(b.get("axial_position", 0.0))
+    if any("k_tilt" in b for b in train.get("bearing", [])) or any(len(p) > 1 for p in places.values()):
+        raise SystemExit("the peer covers bodies rigid in tilt only (no k_tilt, each body's bearings at one axial position)")
     # Coordinates: gear rotations, body translations that some bearing holds, torque-port nodes.
     index, mass = {}, []
 
