@@ -4114,7 +4114,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="G5.axial_position" valueReference="1355" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G8.teeth" valueReference="1356" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="60"/>
@@ -4177,7 +4177,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="G6.axial_position" valueReference="1376" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G1.teeth" valueReference="1377" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="55"/>
@@ -4210,7 +4210,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="G1.axial_position" valueReference="1387" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G2.teeth" valueReference="1388" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
@@ -4243,7 +4243,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="G2.axial_position" valueReference="1398" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G11.teeth" valueReference="1399" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="83"/>
@@ -4276,7 +4276,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="G11.axial_position" valueReference="1409" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="S1.teeth" valueReference="1410" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="30"/>
@@ -4489,7 +4489,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[1].axial_position" valueReference="1480" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[2].teeth" valueReference="1481" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
@@ -4522,7 +4522,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[2].axial_position" valueReference="1491" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[3].teeth" valueReference="1492" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
@@ -4555,7 +4555,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[3].axial_position" valueReference="1502" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[1].teeth" valueReference="1503" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
@@ -4588,7 +4588,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[1].axial_position" valueReference="1513" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[2].teeth" valueReference="1514" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
@@ -4621,7 +4621,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[2].axial_position" valueReference="1524" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[3].teeth" valueReference="1525" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
@@ -4654,7 +4654,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[3].axial_position" valueReference="1535" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[1].teeth" valueReference="1536" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
@@ -4687,7 +4687,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[1].axial_position" valueReference="1546" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[2].teeth" valueReference="1547" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
@@ -4720,7 +4720,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[2].axial_position" valueReference="1557" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[3].teeth" valueReference="1558" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="18"/>
@@ -4753,7 +4753,7 @@
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[3].axial_position" valueReference="1568" description="centre of the face width along the body&apos;s axis (the mesh point of a tilting body)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G5_bearing.kx" valueReference="1569" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
@@ -4765,7 +4765,7 @@
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
     <ScalarVariable name="G5_bearing.axial_position" valueReference="1572" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G5_bearing.k_tilt" valueReference="1573" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="4.5e5"/>
@@ -4783,7 +4783,7 @@
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
     <ScalarVariable name="G6_bearing.axial_position" valueReference="1578" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G6_bearing.k_tilt" valueReference="1579" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="4.5e5"/>
@@ -4801,7 +4801,7 @@
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
     <ScalarVariable name="G1_bearing.axial_position" valueReference="1584" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G1_bearing.k_tilt" valueReference="1585" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="4.5e5"/>
@@ -4819,7 +4819,7 @@
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
     <ScalarVariable name="G2_bearing.axial_position" valueReference="1590" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G2_bearing.k_tilt" valueReference="1591" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="4.5e5"/>
@@ -4837,7 +4837,7 @@
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
     <ScalarVariable name="G11_bearing.axial_position" valueReference="1596" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="G11_bearing.k_tilt" valueReference="1597" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2.5e6"/>

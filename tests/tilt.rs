@@ -368,3 +368,15 @@ fn an_overhung_pinion_misaligns_its_flanks_and_a_lead_correction_restores_them()
     let doubled = factor(&start(&overhung([-0.05, -0.12], misalignment)));
     assert!(doubled > k_tilted + 0.1, "K_Hbeta {doubled} with the correction reversed, {k_tilted} without");
 }
+
+/// Which bodies tilt is the gear-train file's (the coordinates do not change with a parameter);
+/// a parameter that later puts a tilting shaft's bearings at one place is refused, the body named.
+#[test]
+fn a_parameter_that_frees_a_tilt_is_refused() {
+    let mut model = model(&shaft(20.0, 0.04, 0.07, [3.0e8, 5.0e8])).unwrap();
+    Assembly::new(&model).unwrap();
+    let right = model.bearings.ids().find(|&b| model.bearings[b].name == "right").unwrap();
+    model.bearings[right].axial_position = Some(-0.04);
+    let message = Assembly::new(&model).unwrap_err().to_string();
+    assert!(message.contains("body 'pinion'") && message.contains("nothing would hold its tilt"), "{message}");
+}

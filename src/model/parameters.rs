@@ -329,7 +329,7 @@ pub static GEAR: [Field<Gear>; 26] = [
         |g, v| g.inertia = Some(v)
     ),
     scalar!(
-        info("axial_position", "centre of the face width along the body's axis (the mesh point of a tilting body)", Unit::Metre, MM, Range::Any),
+        info("axial_position", "centre of the face width along the body's axis (the mesh point of a tilting body)", Unit::Metre, MM, AXIAL_RANGE),
         |g: Gear| given_or_absent(g.axial_position),
         |g, v| g.axial_position = Some(v)
     ),
@@ -371,6 +371,10 @@ pub static GEAR: [Field<Gear>; 26] = [
     ),
 ];
 
+/// Axial positions, m: wide enough that a length in mm given as m reaches the plausibility
+/// check, which names the slip (`physics::plausibility::check_tilt_supports`).
+const AXIAL_RANGE: Range = Range::Within(-1e4, 1e4);
+
 pub static BEARING: [Field<Bearing>; 6] = [
     scalar!(info("kx", "bearing stiffness along x", Unit::NewtonPerMetre, None, Range::Positive), |b: Bearing| given_or_absent(b.stiffness[0]), |b, v| b
         .stiffness[0] =
@@ -382,7 +386,7 @@ pub static BEARING: [Field<Bearing>; 6] = [
         .stiffness[2] =
         Some(v)),
     scalar!(
-        info("axial_position", "place of the bearing along its body's axis", Unit::Metre, MM, Range::Any),
+        info("axial_position", "place of the bearing along its body's axis", Unit::Metre, MM, AXIAL_RANGE),
         |b: Bearing| given_or_absent(b.axial_position),
         |b, v| b.axial_position = Some(v)
     ),

@@ -38,10 +38,26 @@ pub(crate) fn slip(value: f64, plausible: impl Fn(f64) -> bool, unit: &str) -> S
 /// mm given as m lands a thousand times further.
 const AXIAL_REACH_IN_DIAMETERS: f64 = 20.0;
 
-/// The axial positions of the gears and bearings of each tilting body, against the size of its
-/// gears (`AXIAL_REACH_IN_DIAMETERS`); `references` the bodies' centres of mass.
-pub fn check_axial_positions(model: &Model, references: &[f64]) -> Result<()> {
+/// The supports of each tilting body: its gears and bearings along its axis within
+/// `AXIAL_REACH_IN_DIAMETERS` of its gears of its centre of mass (`references`), and its tilt
+/// still held with the current parameters (a body tilts as its gear-train file decides; a
+/// parameter may since have put its bearings at one place).
+pub fn check_tilt_supports(model: &Model, references: &[f64]) -> Result<()> {
     for (b, body) in model.bodies.iter().filter(|(_, body)| body.tilts) {
+        let bearings: Vec<_> = model.bearings.values().filter(|x| model.body_of(x.member) == b).collect();
+        let planet = body.members.iter().any(|&m| matches!(model.member(m), Member::Gear(g) if model.gears[g].planet_of.is_some()));
+        let places = |axis: usize| {
+            let mut z: Vec<f64> = bearings.iter().filter(|x| x.stiffness[axis].is_some()).filter_map(|x| x.axial_position).collect();
+            z.sort_by(f64::total_cmp);
+            z.dedup();
+            z.len()
+        };
+        if !planet && bearings.iter().all(|x| x.k_tilt.is_none()) && (places(0) < 2 || places(1) < 2) {
+            return Err(Error::invalid(
+                format!("body '{}'", body.name),
+                "it tilts (its gear-train file puts its radial bearings at two axial positions), but their axial_position parameters now put them at one along x or y: nothing would hold its tilt. Keep two places, or give a bearing k_tilt in the file",
+            ));
+        }
         let gears: Vec<&Gear> = body.members.iter().filter_map(|&m| if let Member::Gear(g) = model.member(m) { Some(&model.gears[g]) } else { None }).collect();
         let reach = AXIAL_REACH_IN_DIAMETERS * gears.iter().map(|g| reference_diameter(g)).fold(0.0, f64::max);
         let centre = references[b.0];
@@ -56,7 +72,7 @@ pub fn check_axial_positions(model: &Model, references: &[f64]) -> Result<()> {
                 return Err(Error::invalid(
                     entry,
                     format!(
-                        "axial_position = {} m lies {} m from the centre of body '{}', more than {AXIAL_REACH_IN_DIAMETERS} diameters of its largest gear ({reach:.3} m): a shaft is a few diameters long{}",
+                        "axial_position = {} m lies {} m from the centre of body '{}', more than {reach:.3} m ({AXIAL_REACH_IN_DIAMETERS} diameters of its largest gear): a shaft is a few diameters long{}",
                         readable(z),
                         readable((z - centre).abs()),
                         body.name,

@@ -147,7 +147,7 @@ impl Assembly {
     pub fn new(model: &Model) -> Result<Assembly> {
         model.check_values()?;
         let mut warnings = check_gears(model)?;
-        super::plausibility::check_axial_positions(model, &tilt::reference_positions(model))?;
+        super::plausibility::check_tilt_supports(model, &tilt::reference_positions(model))?;
         let bases = Builder::mesh_bases(model)?;
         let kinds: Vec<MeshKind> = bases.iter().map(|b| b.kind).collect();
         let kinematics = Kinematics::new(model, &kinds)?;
