@@ -717,13 +717,13 @@
     <ScalarVariable name="G7.speed" valueReference="222" description="speed of gear G7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.x" valueReference="223" description="translation of the body of gear G5 along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G5.x" valueReference="223" description="translation of the centre of mass of the body of gear G5 along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.y" valueReference="224" description="translation of the body of gear G5 along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G5.y" valueReference="224" description="translation of the centre of mass of the body of gear G5 along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G5.z" valueReference="225" description="translation of the body of gear G5 along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G5.z" valueReference="225" description="translation of the centre of mass of the body of gear G5 along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="G5.speed" valueReference="226" description="speed of gear G5" causality="output" variability="continuous" initial="calculated">
@@ -741,49 +741,49 @@
     <ScalarVariable name="G8.speed" valueReference="230" description="speed of gear G8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.x" valueReference="231" description="translation of the body of gear G6 along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G6.x" valueReference="231" description="translation of the centre of mass of the body of gear G6 along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.y" valueReference="232" description="translation of the body of gear G6 along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G6.y" valueReference="232" description="translation of the centre of mass of the body of gear G6 along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G6.z" valueReference="233" description="translation of the body of gear G6 along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G6.z" valueReference="233" description="translation of the centre of mass of the body of gear G6 along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="G6.speed" valueReference="234" description="speed of gear G6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.x" valueReference="235" description="translation of the body of gear G1 along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G1.x" valueReference="235" description="translation of the centre of mass of the body of gear G1 along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.y" valueReference="236" description="translation of the body of gear G1 along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G1.y" valueReference="236" description="translation of the centre of mass of the body of gear G1 along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G1.z" valueReference="237" description="translation of the body of gear G1 along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G1.z" valueReference="237" description="translation of the centre of mass of the body of gear G1 along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="G1.speed" valueReference="238" description="speed of gear G1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.x" valueReference="239" description="translation of the body of gear G2 along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G2.x" valueReference="239" description="translation of the centre of mass of the body of gear G2 along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.y" valueReference="240" description="translation of the body of gear G2 along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G2.y" valueReference="240" description="translation of the centre of mass of the body of gear G2 along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G2.z" valueReference="241" description="translation of the body of gear G2 along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G2.z" valueReference="241" description="translation of the centre of mass of the body of gear G2 along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="G2.speed" valueReference="242" description="speed of gear G2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.x" valueReference="243" description="translation of the body of gear G11 along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G11.x" valueReference="243" description="translation of the centre of mass of the body of gear G11 along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.y" valueReference="244" description="translation of the body of gear G11 along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G11.y" valueReference="244" description="translation of the centre of mass of the body of gear G11 along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G11.z" valueReference="245" description="translation of the body of gear G11 along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G11.z" valueReference="245" description="translation of the centre of mass of the body of gear G11 along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="G11.speed" valueReference="246" description="speed of gear G11" causality="output" variability="continuous" initial="calculated">
@@ -861,109 +861,109 @@
     <ScalarVariable name="R3.speed" valueReference="270" description="speed of gear R3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].x" valueReference="271" description="translation of the body of gear P1.planet[1] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.planet[1].x" valueReference="271" description="translation of the centre of mass of the body of gear P1.planet[1] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].y" valueReference="272" description="translation of the body of gear P1.planet[1] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.planet[1].y" valueReference="272" description="translation of the centre of mass of the body of gear P1.planet[1] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].z" valueReference="273" description="translation of the body of gear P1.planet[1] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.planet[1].z" valueReference="273" description="translation of the centre of mass of the body of gear P1.planet[1] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[1].speed" valueReference="274" description="speed of gear P1.planet[1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].x" valueReference="275" description="translation of the body of gear P1.planet[2] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.planet[2].x" valueReference="275" description="translation of the centre of mass of the body of gear P1.planet[2] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].y" valueReference="276" description="translation of the body of gear P1.planet[2] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.planet[2].y" valueReference="276" description="translation of the centre of mass of the body of gear P1.planet[2] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].z" valueReference="277" description="translation of the body of gear P1.planet[2] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.planet[2].z" valueReference="277" description="translation of the centre of mass of the body of gear P1.planet[2] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[2].speed" valueReference="278" description="speed of gear P1.planet[2]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].x" valueReference="279" description="translation of the body of gear P1.planet[3] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.planet[3].x" valueReference="279" description="translation of the centre of mass of the body of gear P1.planet[3] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].y" valueReference="280" description="translation of the body of gear P1.planet[3] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.planet[3].y" valueReference="280" description="translation of the centre of mass of the body of gear P1.planet[3] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].z" valueReference="281" description="translation of the body of gear P1.planet[3] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.planet[3].z" valueReference="281" description="translation of the centre of mass of the body of gear P1.planet[3] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[3].speed" valueReference="282" description="speed of gear P1.planet[3]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].x" valueReference="283" description="translation of the body of gear P2.planet[1] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.planet[1].x" valueReference="283" description="translation of the centre of mass of the body of gear P2.planet[1] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].y" valueReference="284" description="translation of the body of gear P2.planet[1] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.planet[1].y" valueReference="284" description="translation of the centre of mass of the body of gear P2.planet[1] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].z" valueReference="285" description="translation of the body of gear P2.planet[1] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.planet[1].z" valueReference="285" description="translation of the centre of mass of the body of gear P2.planet[1] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[1].speed" valueReference="286" description="speed of gear P2.planet[1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].x" valueReference="287" description="translation of the body of gear P2.planet[2] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.planet[2].x" valueReference="287" description="translation of the centre of mass of the body of gear P2.planet[2] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].y" valueReference="288" description="translation of the body of gear P2.planet[2] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.planet[2].y" valueReference="288" description="translation of the centre of mass of the body of gear P2.planet[2] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].z" valueReference="289" description="translation of the body of gear P2.planet[2] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.planet[2].z" valueReference="289" description="translation of the centre of mass of the body of gear P2.planet[2] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[2].speed" valueReference="290" description="speed of gear P2.planet[2]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].x" valueReference="291" description="translation of the body of gear P2.planet[3] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.planet[3].x" valueReference="291" description="translation of the centre of mass of the body of gear P2.planet[3] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].y" valueReference="292" description="translation of the body of gear P2.planet[3] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.planet[3].y" valueReference="292" description="translation of the centre of mass of the body of gear P2.planet[3] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].z" valueReference="293" description="translation of the body of gear P2.planet[3] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.planet[3].z" valueReference="293" description="translation of the centre of mass of the body of gear P2.planet[3] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[3].speed" valueReference="294" description="speed of gear P2.planet[3]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].x" valueReference="295" description="translation of the body of gear P3.planet[1] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.planet[1].x" valueReference="295" description="translation of the centre of mass of the body of gear P3.planet[1] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].y" valueReference="296" description="translation of the body of gear P3.planet[1] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.planet[1].y" valueReference="296" description="translation of the centre of mass of the body of gear P3.planet[1] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].z" valueReference="297" description="translation of the body of gear P3.planet[1] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.planet[1].z" valueReference="297" description="translation of the centre of mass of the body of gear P3.planet[1] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[1].speed" valueReference="298" description="speed of gear P3.planet[1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].x" valueReference="299" description="translation of the body of gear P3.planet[2] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.planet[2].x" valueReference="299" description="translation of the centre of mass of the body of gear P3.planet[2] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].y" valueReference="300" description="translation of the body of gear P3.planet[2] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.planet[2].y" valueReference="300" description="translation of the centre of mass of the body of gear P3.planet[2] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].z" valueReference="301" description="translation of the body of gear P3.planet[2] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.planet[2].z" valueReference="301" description="translation of the centre of mass of the body of gear P3.planet[2] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[2].speed" valueReference="302" description="speed of gear P3.planet[2]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].x" valueReference="303" description="translation of the body of gear P3.planet[3] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.planet[3].x" valueReference="303" description="translation of the centre of mass of the body of gear P3.planet[3] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].y" valueReference="304" description="translation of the body of gear P3.planet[3] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.planet[3].y" valueReference="304" description="translation of the centre of mass of the body of gear P3.planet[3] along y in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].z" valueReference="305" description="translation of the body of gear P3.planet[3] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.planet[3].z" valueReference="305" description="translation of the centre of mass of the body of gear P3.planet[3] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[3].speed" valueReference="306" description="speed of gear P3.planet[3]" causality="output" variability="continuous" initial="calculated">

@@ -69,9 +69,10 @@ impl Component {
 
     /// The component as it was made: parameters, inputs and time of its file.
     pub fn reset(&mut self) {
-        // The equations stay those of the file when only the integrator's settings changed.
+        // The equations stay those of the file when only the integrator's settings changed, and
+        // no run adapted them (modes at another speed, grids about a load).
         let same_train = *self.original == Model { solver: self.original.solver, ..(*self.model).clone() };
-        let equations = same_train.then(|| self.equations.clone()).flatten();
+        let equations = same_train.then(|| self.equations.clone()).flatten().filter(|e| !e.is_adapted(&self.original));
         *self = Component::with(self.original.clone(), self.original.clone(), self.variables.clone(), equations);
     }
 
@@ -138,7 +139,7 @@ impl Component {
                 Some(crate::train::Drive::Speed) => self.inputs[reference],
                 _ => equations.mode_speed,
             };
-            if equations.modes_follow_speed() && speed != equations.mode_speed {
+            if equations.assembly.spins() && speed != equations.mode_speed {
                 self.equations = Some(Arc::new(equations.at_speed(&self.model, speed)));
             }
             let mut sim = Simulation::of(self.equations()?.clone(), self.model.solver);
@@ -320,6 +321,11 @@ impl Component {
         out.extend([state.start_time, f64::from(u8::from(state.started)), f64::from(u8::from(state.run.is_some()))]);
         if let Some(run) = &state.run {
             run.save(&mut out);
+            // What the run adapted its equations to: the modes' speed, the tilting flanks meshes'
+            // misalignment grids.
+            let equations = state.equations.as_ref().expect("a run has its equations");
+            out.push(equations.mode_speed);
+            out.extend(equations.grid_centres());
         }
         out
     }
@@ -369,7 +375,11 @@ impl Component {
             };
             let mut sim = Simulation::of(built.clone(), model.solver);
             sim.load(&mut r)?;
-            equations = Some(built);
+            let mode_speed = r.number()?;
+            let mut centres = built.grid_centres();
+            r.fill(&mut centres)?;
+            let adapted = built.adapted(&model, mode_speed, &centres);
+            equations = Some(if adapted.mode_speed == built.mode_speed && adapted.grid_centres() == built.grid_centres() { built } else { Arc::new(adapted) });
             Some(sim.run_state().clone())
         } else {
             None

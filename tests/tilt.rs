@@ -281,8 +281,7 @@ fn a_spur_pinion_between_symmetric_bearings_stays_level() {
 /// tilts it in the plane of action, which misaligns the flanks by -b (theta_a - theta_b) .
 /// (e_z x e_t) and raises K_Hbeta; a helix slope deviation of the opposite amount on the pinion
 /// (the lead correction a designer grinds against a shaft's deflection) brings K_Hbeta back to
-/// the aligned pinion's, to rounding (the mesh force acts at the face centre, so the tilt is the
-/// same).
+/// the aligned pinion's.
 fn overhung(bearings: [f64; 2], helix_slope: f64) -> Train {
     let text = format!(
         r#"
@@ -360,8 +359,9 @@ fn an_overhung_pinion_misaligns_its_flanks_and_a_lead_correction_restores_them()
     let factor = |sim: &geartrain::simulation::Simulation| sim.flank_indicators(0).unwrap().0;
     let (k_aligned, k_tilted) = (factor(&aligned), factor(&tilted));
     assert!(k_tilted > k_aligned + 0.2, "K_Hbeta {k_tilted} tilted, {k_aligned} aligned");
-    let corrected = start(&overhung([-0.05, -0.12], -misalignment));
-    let k_corrected = factor(&corrected);
+    // The free +z end of the face opens: the pinion bends away from the wheel beyond its bearings.
+    assert!(misalignment > 0.0, "{misalignment}");
+    let k_corrected = factor(&start(&overhung([-0.05, -0.12], -misalignment)));
     // Exact: the static start solves the contact again at the misalignment its tilts settle at.
     assert!((k_corrected - k_aligned).abs() < 1e-3 * (k_tilted - k_aligned), "K_Hbeta {k_corrected} corrected, {k_aligned} aligned, {k_tilted} tilted");
     // The correction on the other side doubles the misalignment instead.
@@ -379,4 +379,202 @@ fn a_parameter_that_frees_a_tilt_is_refused() {
     model.bearings[right].axial_position = Some(-0.04);
     let message = Assembly::new(&model).unwrap_err().to_string();
     assert!(message.contains("body 'pinion'") && message.contains("nothing would hold its tilt"), "{message}");
+}
+
+/// A serialized FMU state of a tilting flanks mesh, restored into a new instance, runs on as
+/// the saved one does: the state carries the misalignment grid the static start solved about.
+#[test]
+fn a_serialized_state_of_a_tilting_flanks_mesh_runs_on_in_a_new_instance() {
+    use geartrain::component::Component;
+    let model = model(&overhung([-0.05, -0.12], 0.0)).unwrap();
+    let mut first = Component::new(model.clone()).unwrap();
+    first.start().unwrap();
+    first.step(1e-3).unwrap();
+    let numbers = Component::to_numbers(&first.save());
+    let mut second = Component::new(model).unwrap();
+    let state = second.from_numbers(&numbers).unwrap();
+    second.restore(&state);
+    let dte = second.variables().iter().position(|v| v.name == "mesh.dte").unwrap() as u32;
+    for _ in 0..5 {
+        first.step(1e-4).unwrap();
+        second.step(1e-4).unwrap();
+        let (a, b) = (first.get(dte).unwrap(), second.get(dte).unwrap());
+        assert_eq!(a, b, "the restored run's DTE {b} against the saved run's {a}");
+    }
+}
+
+/// A two-stage reducer whose intermediate shaft tilts on bearings at -30 and +110 mm, its wheel
+/// at z = 0 and its pinion at z = 60 mm (so that the body's centre of mass lies off both): the
+/// bearing reactions balance both mesh forces, each at its gear's pitch point and axial position,
+/// force and moment about the origin solved here from the forces alone.
+#[test]
+fn a_countershaft_with_two_gears_balances_both_mesh_forces_at_their_places() {
+    let text = include_str!("../examples/minimal/two_stage.toml")
+        .replace("waveform = \"contact_lines\"", "waveform = \"fourier\"")
+        .replace("body = \"intermediate\"        # the shaft body both intermediate gears sit on", "body = \"intermediate\"\naxial_position = 0.0")
+        .replacen("face_width = 0.03\nbody = \"intermediate\"", "face_width = 0.03\nbody = \"intermediate\"\naxial_position = 0.06", 1)
+        .replace(
+            "gear = \"wheel\"               # any gear of the body names it\n",
+            "gear = \"wheel\"\naxial_position = -0.03\n",
+        )
+        .replace("[[bearing]]\nname = \"output_bearing\"", "[[bearing]]\nname = \"intermediate_far\"\ngear = \"pinion2\"\naxial_position = 0.11\nkx = 4.0e8\nky = 4.0e8\n\n[[bearing]]\nname = \"output_bearing\"");
+    let train = Train::parse(&text, "countershaft").unwrap();
+    let model = model(&train).unwrap();
+    let mut sim = geartrain::simulation::Simulation::new(&model).unwrap();
+    sim.initialize(0.0).unwrap();
+    let asm = sim.assembly();
+    assert_eq!(asm.tilting.len(), 1, "the intermediate shaft tilts");
+    let reference = asm.body_reference[asm.tilting[0].body.0];
+    assert!(reference > 0.001 && reference < 0.059, "the centre of mass {reference} m lies between the gears");
+    // The force each mesh puts on the intermediate body and where: the first mesh's wheel is its
+    // second gear (+F n, at -r_w psi from its centre), the second's pinion its first (-F n, at +r_w psi).
+    let mut force = [0.0; 3];
+    let mut moment = [0.0; 3];
+    for (mesh, sign, z, psi) in [(0, 1.0, 0.0, 0.0_f64), (1, -1.0, 0.06, -60.0_f64.to_radians())] {
+        let m = &asm.meshes[mesh];
+        let side = if sign > 0.0 { 1 } else { 0 };
+        let r_w = m.geometry.base_radius[side] / m.geometry.working_pressure_angle.cos();
+        let p = [-sign * r_w * psi.cos(), -sign * r_w * psi.sin(), z];
+        let f = m.normal.map(|n| sign * sim.mesh(mesh).force * n);
+        for i in 0..3 {
+            force[i] += f[i];
+        }
+        let torque = [p[1] * f[2] - p[2] * f[1], p[2] * f[0] - p[0] * f[2], p[0] * f[1] - p[1] * f[0]];
+        for i in 0..3 {
+            moment[i] += torque[i];
+        }
+    }
+    // Bearings at z_1, z_2 take R_1, R_2 from the body: R_1 + R_2 = f, and M_x + z_1 R_1y + z_2 R_2y
+    // = 0, M_y - z_1 R_1x - z_2 R_2x = 0.
+    let (z1, z2) = (-0.03, 0.11);
+    let r1y = (-moment[0] - z2 * force[1]) / (z1 - z2);
+    let r1x = (moment[1] - z2 * force[0]) / (z1 - z2);
+    let expected = [(1, [r1x, r1y]), (2, [force[0] - r1x, force[1] - r1y])];
+    let scale = force[0].hypot(force[1]);
+    for (bearing, [ex, ey]) in expected {
+        let (gx, gy) = (sim.bearing_force(bearing, Axis::X), sim.bearing_force(bearing, Axis::Y));
+        assert!((gx - ex).abs() < 1e-6 * scale && (gy - ey).abs() < 1e-6 * scale, "bearing {bearing}: ({gx}, {gy}) N against ({ex}, {ey}) N");
+    }
+}
+
+/// Two discs on one shaft, off its centre of mass: the coupled translation and tilt frequencies
+/// of the two-degree-of-freedom solution with I_d = sum (I_p / 2 + m b^2 / 12 + m (z - z_c)^2)
+/// about the mass-weighted centre z_c, the bearings' levers from z_c.
+#[test]
+fn two_discs_off_centre_tilt_about_their_centre_of_mass() {
+    let text = r#"
+name = "TwoDiscs"
+[[gear]]
+name = "a"
+teeth = 40
+normal_module = 3.0e-3
+face_width = 0.04
+mass = 3.0
+inertia = 8.0e-3
+body = "shaft"
+axial_position = -0.03
+[[gear]]
+name = "b"
+teeth = 30
+normal_module = 3.0e-3
+face_width = 0.02
+mass = 1.0
+inertia = 1.5e-3
+body = "shaft"
+axial_position = 0.05
+[[shaft]]
+name = "s"
+gears = ["a", "b"]
+k = 1.0e6
+[[bearing]]
+name = "b1"
+gear = "a"
+axial_position = -0.08
+kx = 2.0e8
+ky = 2.0e8
+[[bearing]]
+name = "b2"
+gear = "b"
+axial_position = 0.1
+kx = 6.0e8
+ky = 6.0e8
+[[port]]
+name = "input"
+gear = "a"
+drive = "speed"
+speed_rpm = 0.0
+shaft_k = 1.0e4
+"#;
+    let asm = Assembly::new(&model(&Train::parse(text, "two discs").unwrap()).unwrap()).unwrap();
+    let z_c: f64 = (3.0 * -0.03 + 1.0 * 0.05) / 4.0;
+    let i_d = 0.5 * 8.0e-3 + 3.0 * (0.04_f64.powi(2) / 12.0 + (-0.03 - z_c).powi(2)) + 0.5 * 1.5e-3 + 1.0 * (0.02_f64.powi(2) / 12.0 + (0.05 - z_c).powi(2));
+    assert!((asm.tilting[0].diametral_inertia - i_d).abs() < 1e-15 * i_d);
+    let modes: Vec<f64> = natural_modes(&asm, 0.0).iter().map(|m| m.frequency).collect();
+    for f in two_bearing_frequencies(4.0, i_d, [2.0e8, 6.0e8], z_c + 0.08, 0.1 - z_c) {
+        assert_eq!(modes.iter().filter(|&&g| (g - f).abs() < 1e-9 * f).count(), 2, "{f} Hz among {modes:?}");
+    }
+}
+
+/// A planet tilting on its pin in the turning carrier frame: in the housing it whirls forward
+/// at the root of I_d w^2 - I_p Omega_p w - k = 0 (Omega_p its absolute spin), so in the carrier
+/// frame at w - Omega_c; the equations of motion (G, S of `TiltingBody`) move that whirl so.
+#[test]
+fn a_planet_whirls_in_its_carrier_frame_as_in_the_housing_less_the_carrier_rate() {
+    let k_tilt = 2.0e4;
+    let text = include_str!("../examples/minimal/planetary.toml").replace("pin_k = 1.0e8\n", &format!("pin_k = 1.0e8\npin_k_tilt = {k_tilt}\n"));
+    let model = model(&Train::parse(&text, "tilting planets").unwrap()).unwrap();
+    let asm = Assembly::new(&model).unwrap();
+    let planet = asm.tilting.iter().find(|t| t.frame_per_theta != 0.0).expect("the planets tilt in the carrier frame");
+    // The spur meshes act at the planet's centre: nothing but the pin holds its tilt.
+    assert!(asm.meshes.iter().all(|m| m.v.iter().all(|(i, _)| !planet.tilt.contains(i))));
+    let omega = 3000.0 * PI / 30.0;
+    let (spin, carrier) = (planet.spin_per_theta * omega, planet.frame_per_theta * omega);
+    let (i_p, i_d) = (planet.polar_inertia, planet.diametral_inertia);
+    let housing = (i_p * spin + ((i_p * spin).powi(2) + 4.0 * i_d * k_tilt).sqrt()) / (2.0 * i_d);
+    let w = housing - carrier;
+    // In the carrier frame theta_x + i theta_y = e^{i w t}: at t = 0 theta = (1, 0), theta' = (0, w),
+    // and theta'' must be (-w^2, 0).
+    let n = asm.dimension();
+    let mut y = vec![0.0; 2 * n];
+    let [x_tilt, y_tilt] = planet.tilt;
+    y[x_tilt] = 1.0;
+    y[n + y_tilt] = w;
+    let speeds = asm.speed_ports.len();
+    let drive = PortDrive {
+        omega0: omega,
+        speed_offset0: vec![0.0; speeds],
+        speed_offset_rate: vec![0.0; speeds],
+        speed_offset_acceleration: vec![0.0; speeds],
+        port_torque: vec![0.0; asm.torque_ports.len()],
+        port_torque_rate: vec![0.0; asm.torque_ports.len()],
+        ..Default::default()
+    };
+    let waveforms = asm.waveforms();
+    let levels: Vec<Cell<Option<f64>>> = vec![Cell::new(None); asm.meshes.len()];
+    let scale = vec![1.0; 2 * n];
+    let dynamics = Dynamics { assembly: &asm, waveforms: &waveforms, drive: &drive, error_scale: &scale, level_phases: &levels };
+    let mut dy = vec![0.0; 2 * n];
+    dynamics.derivative(0.0, &y, &mut dy);
+    // The pin's damping acts on theta_y' = w: take it out (the modes of this test are undamped).
+    let damping = asm.c0[(y_tilt, y_tilt)];
+    assert!((dy[n + x_tilt] + w * w).abs() < 1e-9 * w * w, "theta_x'' = {} against {}", dy[n + x_tilt], -w * w);
+    assert!((dy[n + y_tilt] + damping * w / i_d).abs() < 1e-9 * w * w, "theta_y'' = {} against {}", dy[n + y_tilt], -damping * w / i_d);
+    assert!(carrier.abs() > 1.0 && (spin - carrier).abs() > 1.0, "the carrier turns ({carrier} rad/s) and the planet in it ({spin} rad/s)");
+}
+
+/// The forward whirl, the higher of a spinning disc's pair, turns with the spin.
+#[test]
+fn the_forward_whirl_turns_with_the_spin() {
+    let bearing = "[[bearing]]\nname = \"b\"\ngear = \"disc\"\nk_tilt = 4.0e5\ndamping_ratio = 0.0\n";
+    let asm = Assembly::new(&model(&disc(bearing, 30000.0)).unwrap()).unwrap();
+    let spin = asm.tilting[0].spin_per_theta * 30000.0 * PI / 30.0;
+    let modes = natural_modes(&asm, 30000.0 * PI / 30.0);
+    let [x, y] = asm.tilting[0].tilt;
+    let whirls: Vec<&geartrain::physics::modal::Mode> =
+        modes.iter().filter(|m| m.shape[x].abs() + m.shape[y].abs() > 0.0 && !m.quadrature.is_empty()).collect();
+    let forward = whirls.iter().max_by(|a, b| a.frequency.total_cmp(&b.frequency)).unwrap();
+    let backward = whirls.iter().min_by(|a, b| a.frequency.total_cmp(&b.frequency)).unwrap();
+    // x(t) = Re(phi e^{i w t}): the orbit's rate theta_x theta_y' - theta_y theta_x' at t = 0.
+    let sense = |m: &geartrain::physics::modal::Mode| m.shape[y] * m.quadrature[x] - m.shape[x] * m.quadrature[y];
+    assert!(sense(forward) * spin > 0.0 && sense(backward) * spin < 0.0, "forward {} backward {} spin {spin}", sense(forward), sense(backward));
 }

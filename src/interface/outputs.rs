@@ -142,12 +142,21 @@ fn member_words(model: &Model, m: usize) -> (String, &'static str) {
     (format!("{kind} {name}"), if in_set || planet { " in the carrier frame" } else { "" })
 }
 
+/// What a member's translations are of: its body, the body's centre of mass where it tilts.
+fn body_point(model: &Model, m: usize) -> &'static str {
+    if model.bodies[model.body_of(MemberId(m))].tilts {
+        "the centre of mass of the body"
+    } else {
+        "the body"
+    }
+}
+
 static MEMBER: [OutputRow; 4] = [
     row!(
         "x",
         |m, i| {
             let (who, frame) = member_words(m, i);
-            format!("translation of the body of {who} along x{frame}")
+            format!("translation of {} of {who} along x{frame}", body_point(m, i))
         },
         Unit::Metre,
         UM,
@@ -157,7 +166,7 @@ static MEMBER: [OutputRow; 4] = [
         "y",
         |m, i| {
             let (who, frame) = member_words(m, i);
-            format!("translation of the body of {who} along y{frame}")
+            format!("translation of {} of {who} along y{frame}", body_point(m, i))
         },
         Unit::Metre,
         UM,
@@ -167,7 +176,7 @@ static MEMBER: [OutputRow; 4] = [
         "z",
         |m, i| {
             let (who, frame) = member_words(m, i);
-            format!("translation of the body of {who} along z{frame}")
+            format!("translation of {} of {who} along z{frame}", body_point(m, i))
         },
         Unit::Metre,
         UM,

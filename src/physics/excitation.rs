@@ -329,17 +329,19 @@ pub struct MisalignmentGrid {
     solver: ContactSolver,
     centre: f64,
     contacts: Vec<MisalignedContact>,
-    force_per_torque: f64,
 }
 
 impl MisalignmentGrid {
-    /// `force_per_torque`: normal tooth force per N m on the driving gear.
-    pub fn new(solver: ContactSolver, centre: f64, force_per_torque: f64) -> MisalignmentGrid {
+    pub fn new(solver: ContactSolver, centre: f64) -> MisalignmentGrid {
         let fine = (-FINE_STEPS..=FINE_STEPS).map(|j| f64::from(j) * FINE_STEP);
         let mut offsets: Vec<f64> = fine.chain(COARSE.iter().flat_map(|&c| [-c, c])).map(|d| centre + d).collect();
         offsets.sort_by(f64::total_cmp);
-        let contacts = offsets.into_iter().map(|offset| MisalignedContact::new(offset, solver.tables_at(offset), force_per_torque)).collect();
-        MisalignmentGrid { solver, centre, contacts, force_per_torque }
+        let contacts = offsets.into_iter().map(|offset| MisalignedContact::new(offset, solver.tables_at(offset), solver.force_per_torque())).collect();
+        MisalignmentGrid { solver, centre, contacts }
+    }
+
+    pub fn centre(&self) -> f64 {
+        self.centre
     }
 
     /// Whether an offset lies within the fine part of the grid.
@@ -349,7 +351,7 @@ impl MisalignmentGrid {
 
     /// The grid solved again about another centre.
     pub fn recentred(&self, centre: f64) -> MisalignmentGrid {
-        MisalignmentGrid::new(self.solver.clone(), centre, self.force_per_torque)
+        MisalignmentGrid::new(self.solver.clone(), centre)
     }
 }
 

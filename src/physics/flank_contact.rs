@@ -47,7 +47,7 @@ pub struct FlankTables {
     /// Per pair slot, per block: the pair's share of the mesh stiffness at the phases and at 1
     /// (what its tooth errors weigh by).
     pub pair_shares: Vec<Vec<Vec<f64>>>,
-    /// The gears' tooth errors, which the running mesh adds (`mesh_tables` gives them).
+    /// The gears' tooth errors, which the running mesh adds (`ContactSolver` gives them).
     pub tooth_errors: Option<MeshToothErrors>,
     /// The common face width the contact lines run across, m.
     pub width: f64,
@@ -442,15 +442,14 @@ impl ContactSolver {
         Ok((solver, tables))
     }
 
+    /// The normal tooth force per N m on the driving gear, 1 / (r_b,a cos beta_b).
+    pub fn force_per_torque(&self) -> f64 {
+        1.0 / self.torque_per_force
+    }
+
     /// The tables with `offset` added to the file's misalignment F_betax, m.
     pub fn tables_at(&self, offset: f64) -> FlankTables {
         let contact = FlankContact { misalignment: self.contact.misalignment + offset, ..self.contact.clone() };
         contact.tables(self.max_force, self.torque_per_force, self.tooth_errors.clone())
     }
-}
-
-/// The contact of a mesh solved onto its grid at the file's misalignment: what a running flanks
-/// mesh interpolates.
-pub fn mesh_tables(gears: [&Gear; 2], kind: &MeshKind, geometry: &MeshGeometry, k_mean: f64, settings: MeshSettings) -> Result<FlankTables, String> {
-    Ok(ContactSolver::new(gears, kind, geometry, k_mean, settings)?.1)
 }

@@ -34,8 +34,7 @@ impl Mode {
 /// The elastic modes at reference speed `omega` (rad/s: it sets the spin of the tilting bodies),
 /// ascending; the rigid-body mode of a free train is left out.
 pub fn natural_modes(asm: &Assembly, omega: f64) -> Vec<Mode> {
-    let spinning = asm.tilting.iter().any(|t| t.coefficients(omega, 0.0) != (0.0, 0.0, 0.0));
-    if spinning {
+    if asm.spins() && omega != 0.0 {
         if let Some(modes) = gyroscopic_modes(asm, omega) {
             return modes;
         }
@@ -59,25 +58,24 @@ pub fn natural_modes(asm: &Assembly, omega: f64) -> Vec<Mode> {
         .collect()
 }
 
-/// The modes of M x'' + G x' + K x = 0 (K with the tilting bodies' S, G theirs): with
+/// The modes of M x'' + G x' + K x = 0 (G the spin's I_p Omega_p on each tilting body's tilts,
+/// `TiltingBody::spin_gyroscopic`): with
 /// z = (x, x'), A = diag(K, M) and the skew B = [[0, K], [-K, -G]], A z' = B z; with A = F F^T
 /// the matrix C = F^-1 B F^-T is real and skew, so -i C is Hermitian: its positive eigenvalues
 /// are the natural frequencies omega_j and its eigenvectors give x_j = (F^-T w_j)[..n]
 /// ([Meirovitch 1974], docs/references.md). A free train's rigid-body mode r (K r = 0,
 /// G r = 0) is lifted to a frequency of its own by K + mu M r r^T M, which leaves the other
-/// modes as they are, and left out. None when K is not positive definite (a tilt the spin
-/// has destabilised): the caller falls back to the modes without spin.
+/// modes as they are, and left out. None when K is not positive definite (a coordinate no
+/// spring holds, which the static start refuses): the caller falls back to the symmetric modes.
 fn gyroscopic_modes(asm: &Assembly, omega: f64) -> Option<Vec<Mode>> {
     let n = asm.dimension();
     let mut k = asm.mean_stiffness();
     let mut g = DMatrix::<f64>::zeros(n, n);
     for t in &asm.tilting {
-        let (gyroscopic, stiffness, _) = t.coefficients(omega, 0.0);
+        let gyroscopic = t.spin_gyroscopic(omega);
         let [x, y] = t.tilt;
         g[(x, y)] += gyroscopic;
         g[(y, x)] -= gyroscopic;
-        k[(x, x)] += stiffness;
-        k[(y, y)] += stiffness;
     }
     let rigid = asm.is_free().then(|| {
         let mr = asm.mass.component_mul(&asm.rigid);

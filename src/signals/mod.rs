@@ -17,6 +17,9 @@ pub struct StepStatistics {
     force_last: f64,
     force_integral: f64,
     force_max: f64,
+    /// The misalignment a tilting flanks mesh's gears add, m, and its integral over the step.
+    misalignment_last: f64,
+    misalignment_integral: f64,
 }
 
 impl StepStatistics {
@@ -31,14 +34,29 @@ impl StepStatistics {
             self.force_last,
             self.force_integral,
             self.force_max,
+            self.misalignment_last,
+            self.misalignment_integral,
         ]);
     }
 
     pub fn load(&mut self, r: &mut Reader) -> crate::error::Result<()> {
-        let mut v = [0.0; 9];
+        let mut v = [0.0; 11];
         r.fill(&mut v)?;
-        let [t_last, dte_last, t_start, dte_min, dte_max, dte_square_integral, force_last, force_integral, force_max] = v;
-        *self = StepStatistics { t_last, dte_last, t_start, dte_min, dte_max, dte_square_integral, force_last, force_integral, force_max };
+        let [t_last, dte_last, t_start, dte_min, dte_max, dte_square_integral, force_last, force_integral, force_max, misalignment_last, misalignment_integral] =
+            v;
+        *self = StepStatistics {
+            t_last,
+            dte_last,
+            t_start,
+            dte_min,
+            dte_max,
+            dte_square_integral,
+            force_last,
+            force_integral,
+            force_max,
+            misalignment_last,
+            misalignment_integral,
+        };
         Ok(())
     }
 
@@ -53,6 +71,8 @@ impl StepStatistics {
             force_last: s.force,
             force_integral: 0.0,
             force_max: s.force,
+            misalignment_last: s.misalignment,
+            misalignment_integral: 0.0,
         };
     }
 
@@ -61,6 +81,8 @@ impl StepStatistics {
         self.dte_square_integral += 0.5 * dt * (self.dte_last * self.dte_last + s.dte * s.dte);
         self.force_integral += 0.5 * dt * (self.force_last + s.force);
         self.force_last = s.force;
+        self.misalignment_integral += 0.5 * dt * (self.misalignment_last + s.misalignment);
+        self.misalignment_last = s.misalignment;
         self.t_last = t;
         self.dte_last = s.dte;
         self.dte_min = self.dte_min.min(s.dte);
@@ -88,11 +110,20 @@ impl StepStatistics {
 
     /// Mean tooth force over the step (the current force before any step).
     pub fn force_mean(&self) -> f64 {
+        self.mean(self.force_integral, self.force_last)
+    }
+
+    /// The mean misalignment a tilting flanks mesh's gears added over the step, m.
+    pub fn misalignment_mean(&self) -> f64 {
+        self.mean(self.misalignment_integral, self.misalignment_last)
+    }
+
+    fn mean(&self, integral: f64, last: f64) -> f64 {
         let span = self.t_last - self.t_start;
         if span > 0.0 {
-            self.force_integral / span
+            integral / span
         } else {
-            self.force_last
+            last
         }
     }
 }

@@ -64,7 +64,7 @@ impl Equations {
     pub fn new(model: &Model) -> Result<Equations> {
         let assembly = Assembly::new(model)?;
         // The modes at the start speed of the reference port: the spin of the bodies that tilt.
-        let mode_speed = model.ports.values().nth(assembly.kinematics.reference_port).map_or(0.0, |p| p.speed);
+        let mode_speed = Self::file_mode_speed(model, &assembly);
         let modes = natural_modes(&assembly, mode_speed);
         if let Some(highest) = modes.last().filter(|m| m.frequency > MAX_NATURAL_FREQUENCY) {
             let part = modal::part_name(model, mode_energy(&assembly, highest, model).dominant_part());
@@ -117,13 +117,8 @@ impl Equations {
         })
     }
 
-    /// Whether the modes change with the speed: some body that tilts spins or turns with a carrier.
-    pub fn modes_follow_speed(&self) -> bool {
-        self.assembly.tilting.iter().any(|t| t.spin_per_theta != 0.0 || t.frame_per_theta != 0.0)
-    }
-
     /// The same equations with their modes at reference speed `omega`, rad/s (the integrator's
-    /// error weights stay those of the modes without spin).
+    /// error weights stay those of the modes at the file's start speed).
     pub fn at_speed(&self, model: &Model, omega: f64) -> Equations {
         let modes = natural_modes(&self.assembly, omega);
         let mode_energies = modes.iter().map(|m| mode_energy(&self.assembly, m, model)).collect();
@@ -138,6 +133,35 @@ impl Equations {
             if let Some(centre) = centre {
                 m.excitation = m.excitation.recentred(*centre);
             }
+        }
+        equations
+    }
+
+    /// Whether a run adapted these equations away from those `Equations::new` builds of `model`.
+    pub fn is_adapted(&self, model: &Model) -> bool {
+        self.mode_speed != Self::file_mode_speed(model, &self.assembly) || self.grid_centres().iter().any(|&c| c != 0.0)
+    }
+
+    /// The start speed of the reference port: the speed of the modes of a new model.
+    fn file_mode_speed(model: &Model, assembly: &Assembly) -> f64 {
+        model.ports.values().nth(assembly.kinematics.reference_port).map_or(0.0, |p| p.speed)
+    }
+
+    /// The centres of the tilting flanks meshes' misalignment grids, m, in mesh order.
+    pub fn grid_centres(&self) -> Vec<f64> {
+        self.assembly.meshes.iter().filter_map(|m| m.excitation.misalignment_grid().map(|g| g.centre())).collect()
+    }
+
+    /// These equations adapted as a run adapts them (`Equations::at_speed`, `Simulation::initialize`):
+    /// modes at `mode_speed`, the grids about `centres` (`grid_centres`' order).
+    pub fn adapted(&self, model: &Model, mode_speed: f64, centres: &[f64]) -> Equations {
+        let mut equations = if mode_speed != self.mode_speed && self.assembly.spins() { self.at_speed(model, mode_speed) } else { self.clone() };
+        let mut given = centres.iter();
+        let per_mesh: Vec<Option<f64>> = (equations.assembly.meshes.iter())
+            .map(|m| m.excitation.misalignment_grid().and_then(|g| given.next().copied().filter(|&c| c != g.centre())))
+            .collect();
+        if per_mesh.iter().any(Option::is_some) {
+            equations = equations.recentred(&per_mesh);
         }
         equations
     }

@@ -268,7 +268,7 @@ impl Simulation {
                 }
                 self.refresh_waveforms();
                 u = equilibrium::static_equilibrium(asm, &self.work.waveforms, &self.work.drive)?;
-                unsettled = (change > 1e-12 * largest || moved > 1e-15).then_some(change / largest);
+                unsettled = (change > 1e-12 * largest || moved > 1e-15).then_some((change / largest, moved));
                 if unsettled.is_none() {
                     break;
                 }
@@ -287,9 +287,9 @@ impl Simulation {
         self.run.flank_change_seen.iter_mut().for_each(|seen| *seen = false);
         self.check_port_speeds()?;
         let mut warnings = self.check_static_load(&states)?;
-        if let Some(change) = unsettled.filter(|&c| c > 1e-9) {
+        if let Some((change, moved)) = unsettled.filter(|&(c, moved)| c > 1e-9 || moved > 1e-12) {
             warnings.push(format!(
-                "the static start of the meshes whose tables follow the torque did not settle: their torques still changed by {change:.1e} of the largest in the last of 50 passes (a stiffness that changes steeply with the load)"
+                "the static start of the meshes whose tables follow the torque did not settle: in the last of 50 passes their torques still changed by {change:.1e} of the largest, the misalignments their gears' tilts add by {moved:.1e} m (a stiffness that changes steeply with the load)"
             ));
         }
         Ok(warnings)
@@ -569,13 +569,12 @@ impl Simulation {
         if self.equations.assembly.is_free() {
             self.rebase_rigid_motion();
         }
-        // Tables that follow the torque take the mean load of the step just done; a flanks mesh
-        // whose gears tilt the misalignment they add at its end.
-        let n = self.equations.assembly.dimension();
+        // Tables that follow the torque take the mean load of the step just done, and a flanks
+        // mesh whose gears tilt the mean misalignment they added.
         for (i, (m, stats)) in self.equations.assembly.meshes.iter().zip(&self.run.statistics).enumerate() {
             if m.excitation.follows_torque() {
                 self.run.table_torque[i] = stats.force_mean() * m.driving_torque_per_force();
-                self.run.table_misalignment[i] = m.tilt_misalignment(&self.run.state[..n]);
+                self.run.table_misalignment[i] = stats.misalignment_mean();
             }
         }
         self.refresh_waveforms();

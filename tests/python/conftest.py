@@ -133,36 +133,33 @@ def user_pair(tmp_path_factory):
     """A user's FMU: examples/minimal/pair.toml as the train UserPair with its ports renamed
     `motor` (speed-driven) and `load` (torque-driven, -300 N m), packaged by `cargo xtask fmu`:
     no preset's name, ports or load."""
-    import subprocess
-
-    folder = tmp_path_factory.mktemp("user_pair")
     text = (ROOT / "examples" / "minimal" / "pair.toml").read_text()
     for old, new in (('name = "MinimalPair"', 'name = "UserPair"'), ('name = "input"', 'name = "motor"'), ('name = "output"', 'name = "load"')):
         assert text.count(old) == 1, old
         text = text.replace(old, new)
-    config = folder / "user_pair.toml"
+    config = tmp_path_factory.mktemp("user_pair_file") / "user_pair.toml"
     config.write_text(text)
+    return packaged(tmp_path_factory, config, "UserPair")
+
+
+def packaged(tmp_path_factory, config, name):
+    """The FMU `cargo xtask fmu` packages from the gear-train file `config`, named `name`."""
+    import subprocess
+
+    folder = tmp_path_factory.mktemp(name)
     subprocess.run(["cargo", "xtask", "fmu", "--config", str(config), "--out", str(folder)], cwd=ROOT, check=True)
-    return str(folder / "UserPair.fmu")
+    return str(folder / f"{name}.fmu")
 
 
 @pytest.fixture(scope="session")
 def flank_pair(tmp_path_factory):
     """examples/minimal/flank_pair.toml packaged by `cargo xtask fmu`: a helical pair on its flanks
     (tip relief and lead crowning on both gears, 8 um misalignment)."""
-    import subprocess
-
-    folder = tmp_path_factory.mktemp("flank_pair")
-    subprocess.run(["cargo", "xtask", "fmu", "--config", str(ROOT / "examples" / "minimal" / "flank_pair.toml"), "--out", str(folder)], cwd=ROOT, check=True)
-    return str(folder / "FlankPair.fmu")
+    return packaged(tmp_path_factory, ROOT / "examples" / "minimal" / "flank_pair.toml", "FlankPair")
 
 
 @pytest.fixture(scope="session")
 def tilting_pair(tmp_path_factory):
     """examples/minimal/tilting_pair.toml packaged by `cargo xtask fmu`: a helical pair whose
     pinion tilts between two bearings and whose wheel tilts on a bearing's k_tilt."""
-    import subprocess
-
-    folder = tmp_path_factory.mktemp("tilting_pair")
-    subprocess.run(["cargo", "xtask", "fmu", "--config", str(ROOT / "examples" / "minimal" / "tilting_pair.toml"), "--out", str(folder)], cwd=ROOT, check=True)
-    return str(folder / "TiltingPair.fmu")
+    return packaged(tmp_path_factory, ROOT / "examples" / "minimal" / "tilting_pair.toml", "TiltingPair")

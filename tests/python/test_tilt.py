@@ -22,23 +22,26 @@ def test_the_tilts_and_moments_are_outputs(tilting_pair):
 
 
 def test_the_pinion_bearings_share_the_load_by_the_lever_rule(tilting_pair):
-    # Static start: the pinion's two bearings carry the whole transverse mesh force between them,
-    # in the ratio of the lever rule once the axial force's couple is taken out.
+    # Static start: the pinion's bearings at z = -a and +b take R_1 + R_2 = f from it, the mesh
+    # force at the pitch point P = (r_w, 0, 0) (the wheel along +x), and about its centre
+    # R_1 = (b f + f_z P) / (a + b): the lever rule of the transverse force and the couple of the
+    # axial one, which the pinion's one axial bearing carries (f_z = its fz).
     slave = Slave(tilting_pair)
     slave.initialize()
-    names = ["pinion_left.fx", "pinion_left.fy", "pinion_right.fx", "pinion_right.fy", "pinion_left.fz", "mesh.force", "pinion.rx", "pinion.ry"]
+    names = ["pinion_left.fx", "pinion_left.fy", "pinion_right.fx", "pinion_right.fy", "pinion_left.fz", "mesh.force", "wheel_bearing.fx", "wheel_bearing.fy"]
     v = dict(zip(names, slave.get(names)))
     slave.close()
     left, right = np.array([v["pinion_left.fx"], v["pinion_left.fy"]]), np.array([v["pinion_right.fx"], v["pinion_right.fy"]])
     transverse = left + right
+    # The bearings take the whole transverse force: the wheel's bearing the opposite one.
+    np.testing.assert_allclose(transverse, -np.array([v["wheel_bearing.fx"], v["wheel_bearing.fy"]]), atol=1e-6 * v["mesh.force"])
     a, b = 0.04, 0.06
-    # The couple of the axial force F_a r_w / (a + b) is the difference of the shares from a and b.
-    couple = left - transverse * b / (a + b)
-    np.testing.assert_allclose(right - transverse * a / (a + b), -couple, atol=1e-6 * v["mesh.force"])
     r_w = 21 * 2.0e-3 / math.cos(math.radians(20.0)) / 2  # no profile shift: the reference radius
-    axial = v["pinion_left.fz"]  # the pinion's one axial bearing takes the axial force
-    assert abs(np.hypot(*couple) - abs(axial) * r_w / (a + b)) < 1e-3 * v["mesh.force"], (couple, axial)
-    assert abs(v["pinion.rx"]) + abs(v["pinion.ry"]) > 0
+    f_z = v["pinion_left.fz"]
+    assert abs(f_z) > 0.2 * v["mesh.force"], f_z
+    expected = (b * transverse + f_z * np.array([r_w, 0.0])) / (a + b)
+    np.testing.assert_allclose(left, expected, atol=1e-6 * v["mesh.force"])
+    np.testing.assert_allclose(right, transverse - expected, atol=1e-6 * v["mesh.force"])
 
 
 def test_whirl_splits_with_speed(tilting_pair):

@@ -431,7 +431,7 @@ fn flank_gear_pair_train() -> geartrain::train::Train {
 /// their flanks beside its contact-line meshes.
 fn flank_meshes(rounds: usize, duration: f64) {
     use geartrain::model::{MeshId, Waveform};
-    use geartrain::physics::flank_contact::mesh_tables;
+    use geartrain::physics::flank_contact::ContactSolver;
     // The mesh damping takes its stiffness from a flanks mesh's middle block but from a table's
     // first: without it the two run the same equations.
     let mut flanks = flank_gear_pair();
@@ -443,7 +443,7 @@ fn flank_meshes(rounds: usize, duration: f64) {
     let k_mean = geartrain::physics::stiffness::mean_mesh_stiffness(gears[0], gears[1], &element.geometry);
     // GearPair's pinion is right-handed and turns counter-clockwise.
     let settings = geartrain::physics::flank_contact::MeshSettings { slices, misalignment, lean: 1.0 };
-    let solve = || mesh_tables(gears, &element.kind, &element.geometry, k_mean, settings).expect("valid");
+    let solve = || ContactSolver::new(gears, &element.kind, &element.geometry, k_mean, settings).expect("valid").1;
     let solve_wall = (0..20)
         .map(|_| {
             let start = Instant::now();
@@ -493,7 +493,7 @@ fn flank_meshes(rounds: usize, duration: f64) {
 /// Bodies that tilt: AutomaticD4 with the motions of its source (tilts of the parallel gears and
 /// the planets) beside its four-motion variant (the k_tilt and pin_k_tilt lines left out), and
 /// GearPair's flanks mesh with its pinion on two bearings 80 mm apart (its flanks follow the
-/// tilt: 33 contact solves) beside the same pinion on one, side by side (best of `rounds`).
+/// tilt: 29 contact solves, and again about the static start's misalignment) beside the same pinion on one, side by side (best of `rounds`).
 fn tilts(rounds: usize, duration: f64) {
     let text = geartrain::train::preset_text("AutomaticD4").expect("a preset");
     let four: String = text.lines().filter(|l| !l.starts_with("k_tilt") && !l.starts_with("pin_k_tilt")).collect::<Vec<_>>().join("\n");

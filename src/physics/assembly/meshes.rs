@@ -42,7 +42,7 @@ pub struct MeshElement {
     /// Clearance along the tooth normal, m (0: always in contact).
     pub backlash: f64,
     /// A flanks mesh whose gears tilt: the misalignment their relative tilt adds to F_betax,
-    /// sum_j w_j u_j (m), which moves the load across the face width (`MisalignedContact`).
+    /// sum_j w_j u_j (m), which moves the load across the face width (`MisalignmentGrid`).
     pub misalignment_terms: Vec<(usize, f64)>,
 }
 
@@ -152,8 +152,7 @@ impl Builder<'_> {
                         .map_err(|e| Error::invalid(format!("mesh '{}'", m.name), e))?;
                     misalignment_terms = self.misalignment_terms(m.gears, normal, tables.width);
                     if !misalignment_terms.is_empty() {
-                        let force_per_torque = 1.0 / (geom.base_radius[0] * geom.base_helix_angle.cos());
-                        misalignment_grid = Some(MisalignmentGrid::new(solver, 0.0, force_per_torque));
+                        misalignment_grid = Some(MisalignmentGrid::new(solver, 0.0));
                     }
                     Some(tables)
                 }
@@ -225,6 +224,8 @@ impl Builder<'_> {
             terms.push((tilt_x, sign * (ry * n[2] - rz * n[1])));
             terms.push((tilt_y, sign * (rz * n[0] - rx * n[2])));
         }
+        // A spur mesh at a gear's centre of mass has no lever on its tilt.
+        terms.retain(|&(_, c)| c != 0.0);
         terms
     }
 

@@ -147,11 +147,12 @@ impl Assembly {
     pub fn new(model: &Model) -> Result<Assembly> {
         model.check_values()?;
         let mut warnings = check_gears(model)?;
-        super::plausibility::check_tilt_supports(model, &tilt::reference_positions(model))?;
+        let body_reference = tilt::reference_positions(model);
+        super::plausibility::check_tilt_supports(model, &body_reference)?;
         let bases = Builder::mesh_bases(model)?;
         let kinds: Vec<MeshKind> = bases.iter().map(|b| b.kind).collect();
         let kinematics = Kinematics::new(model, &kinds)?;
-        let mut b = Builder::start(model, kinematics)?;
+        let mut b = Builder::start(model, kinematics, body_reference)?;
         let frames = planetary::rotating_frames(model, &b.kinematics, &b.coordinates.member_dofs, &b.mass, &b.layout)?;
         b.bearings();
         b.planet_pins();
@@ -168,7 +169,7 @@ impl Assembly {
 
 impl<'a> Builder<'a> {
     /// The coordinates, the masses and the rigid-body direction.
-    fn start(model: &'a Model, kinematics: Kinematics) -> Result<Builder<'a>> {
+    fn start(model: &'a Model, kinematics: Kinematics, body_reference: Vec<f64>) -> Result<Builder<'a>> {
         let coordinates = coordinates::layout(model);
         let layout = PlanetaryLayout::new(model)?;
         let n = coordinates.dofs.len();
@@ -203,7 +204,6 @@ impl<'a> Builder<'a> {
             mass[tilt] = beam.inertia;
             mass[axial] = beam.mass;
         }
-        let body_reference = tilt::reference_positions(model);
         let mut tilting = Vec::new();
         for (b, body) in model.bodies.iter() {
             let owner = body.members[0];
@@ -216,14 +216,11 @@ impl<'a> Builder<'a> {
                 Member::Gear(g) => model.gears[g].planet_of.map_or(0.0, |p| kinematics.rate(model.carrier_member(p.set))),
                 Member::Carrier(_) => 0.0,
             };
-            tilting.push(TiltingBody {
-                body: b,
-                tilt,
-                polar_inertia: body.members.iter().map(|m| member_inertia[m.0]).sum(),
-                diametral_inertia,
-                spin_per_theta: kinematics.rate(owner),
-                frame_per_theta,
-            });
+            // The spin's angular momentum sum_m I_m Omega_m: its members' polar inertias at the
+            // inertia-weighted rate.
+            let polar_inertia: f64 = body.members.iter().map(|m| member_inertia[m.0]).sum();
+            let momentum: f64 = body.members.iter().map(|&m| member_inertia[m.0] * kinematics.rate(m)).sum();
+            tilting.push(TiltingBody { body: b, tilt, polar_inertia, diametral_inertia, spin_per_theta: momentum / polar_inertia, frame_per_theta });
         }
         for (port, node) in model.ports.values().zip(&coordinates.port_nodes) {
             if let Some(node) = *node {
@@ -342,6 +339,11 @@ impl Assembly {
 
     pub fn dimension(&self) -> usize {
         self.dofs.len()
+    }
+
+    /// Whether some body that tilts spins: its modes then whirl and change with the speed.
+    pub fn spins(&self) -> bool {
+        self.tilting.iter().any(|t| t.spin_per_theta != 0.0)
     }
 
     /// Whether the train can turn freely (no port prescribes a speed): one rigid-body mode.

@@ -84,6 +84,12 @@ impl TiltingBody {
         (gyroscopic, stiffness, euler)
     }
 
+    /// The gyroscopic coefficient of the spin alone, I_p Omega_p: what the modes take (they
+    /// leave out the carrier frame's inertial terms, for translations and tilts alike).
+    pub fn spin_gyroscopic(&self, omega: f64) -> f64 {
+        self.polar_inertia * self.spin_per_theta * omega
+    }
+
     /// Adds the inertial moments -G theta' x-terms, -S theta, -E theta to `force`.
     pub fn add_inertial_moments(&self, omega: f64, alpha: f64, u: &[f64], du: &[f64], force: &mut [f64]) {
         let (g, s, e) = self.coefficients(omega, alpha);
