@@ -419,6 +419,16 @@ impl Model {
     }
 
     /// The body that carries a member.
+    /// How many distinct axial positions a body's bearings with stiffness along `axis` (0 x,
+    /// 1 y) stand at: two or more hold its tilt about the other transverse axis.
+    pub fn radial_places(&self, body: BodyId, axis: usize) -> usize {
+        let mut places: Vec<f64> =
+            (self.bearings.values()).filter(|b| self.body_of(b.member) == body && b.stiffness[axis].is_some()).filter_map(|b| b.axial_position).collect();
+        places.sort_by(f64::total_cmp);
+        places.dedup();
+        places.len()
+    }
+
     pub fn body_of(&self, m: MemberId) -> BodyId {
         match self.member(m) {
             Member::Gear(g) => self.gears[g].body,

@@ -256,13 +256,6 @@ impl Resolver<'_> {
         for (b, body) in model.bodies.iter() {
             let entry = format!("body '{}'", body.name);
             let bearings: Vec<&Bearing> = model.bearings.values().filter(|x| model.body_of(x.member) == b).collect();
-            let held_at = |axis: usize| {
-                let mut places: Vec<f64> =
-                    bearings.iter().filter(|x| x.stiffness[axis].is_some()).map(|x| x.axial_position.expect("set by `connections`")).collect();
-                places.sort_by(f64::total_cmp);
-                places.dedup();
-                places.len() >= 2
-            };
             let planet = body.members.iter().find_map(|&m| match model.member(m) {
                 Member::Gear(g) => model.gears[g].planet_of,
                 Member::Carrier(_) => None,
@@ -271,7 +264,7 @@ impl Resolver<'_> {
                 Some(p) => model.sets[p.set].pin_k_tilt.is_some(),
                 None => {
                     let by_moment = bearings.iter().any(|x| x.k_tilt.is_some());
-                    let (about_y, about_x) = (held_at(0), held_at(1));
+                    let (about_y, about_x) = (model.radial_places(b, 0) >= 2, model.radial_places(b, 1) >= 2);
                     if !by_moment && about_x != about_y {
                         let (held, free) = if about_x { ("y", "x") } else { ("x", "y") };
                         return Err(Error::invalid(

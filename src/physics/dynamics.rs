@@ -66,8 +66,6 @@ pub struct MeshState {
     pub force: f64,
     /// Which flanks touch: 1 the driving flanks, 0 none (inside the backlash), -1 the back flanks.
     pub contact: f64,
-    /// The misalignment the gears' tilts add to a flanks mesh's F_betax, m (0 without tilt).
-    pub misalignment: f64,
 }
 
 /// The dead zone of a mesh with backlash b ([Jin et al. 2018]): the compression of the tooth spring for
@@ -100,7 +98,7 @@ pub fn mesh_state_at_level(m: &MeshElement, w: &Waveforms, theta: f64, omega: f6
     let deformation_rate = m.project(du) - ste_slope * phase_rate;
     let (compression, contact) = dead_zone(dte - ste, m.backlash);
     let force = stiffness * compression + m.damping * deformation_rate;
-    MeshState { phase, stiffness, ste, dte, force, contact, misalignment: m.tilt_misalignment(u) }
+    MeshState { phase, stiffness, ste, dte, force, contact }
 }
 
 /// The right-hand side M^-1 (f - C0 u' - K0 u - sum_i F_i v_i) of the assembled equations.

@@ -46,13 +46,7 @@ pub fn check_tilt_supports(model: &Model, references: &[f64]) -> Result<()> {
     for (b, body) in model.bodies.iter().filter(|(_, body)| body.tilts) {
         let bearings: Vec<_> = model.bearings.values().filter(|x| model.body_of(x.member) == b).collect();
         let planet = body.members.iter().any(|&m| matches!(model.member(m), Member::Gear(g) if model.gears[g].planet_of.is_some()));
-        let places = |axis: usize| {
-            let mut z: Vec<f64> = bearings.iter().filter(|x| x.stiffness[axis].is_some()).filter_map(|x| x.axial_position).collect();
-            z.sort_by(f64::total_cmp);
-            z.dedup();
-            z.len()
-        };
-        if !planet && bearings.iter().all(|x| x.k_tilt.is_none()) && (places(0) < 2 || places(1) < 2) {
+        if !planet && bearings.iter().all(|x| x.k_tilt.is_none()) && (model.radial_places(b, 0) < 2 || model.radial_places(b, 1) < 2) {
             return Err(Error::invalid(
                 format!("body '{}'", body.name),
                 "it tilts (its gear-train file puts its radial bearings at two axial positions), but their axial_position parameters now put them at one along x or y: nothing would hold its tilt. Keep two places, or give a bearing k_tilt in the file",
@@ -64,7 +58,7 @@ pub fn check_tilt_supports(model: &Model, references: &[f64]) -> Result<()> {
         let places = gears
             .iter()
             .map(|g| (format!("gear '{}'", g.name), g.axial_position))
-            .chain(model.bearings.values().filter(|x| model.body_of(x.member) == b).map(|x| (format!("bearing '{}'", x.name), x.axial_position)));
+            .chain(bearings.iter().map(|x| (format!("bearing '{}'", x.name), x.axial_position)));
         for (entry, place) in places {
             let z = place.expect("the gears and bearings of a tilting body have axial positions");
             let plausible = |z: f64| (z - centre).abs() <= reach;

@@ -60,7 +60,8 @@ impl StepStatistics {
         Ok(())
     }
 
-    pub fn start(&mut self, t: f64, s: &MeshState) {
+    /// Starts a step at the mesh's state and the misalignment its gears' tilts add, m.
+    pub fn start(&mut self, t: f64, s: &MeshState, misalignment: f64) {
         *self = StepStatistics {
             t_last: t,
             dte_last: s.dte,
@@ -71,18 +72,18 @@ impl StepStatistics {
             force_last: s.force,
             force_integral: 0.0,
             force_max: s.force,
-            misalignment_last: s.misalignment,
+            misalignment_last: misalignment,
             misalignment_integral: 0.0,
         };
     }
 
-    pub fn add(&mut self, t: f64, s: &MeshState) {
+    pub fn add(&mut self, t: f64, s: &MeshState, misalignment: f64) {
         let dt = t - self.t_last;
         self.dte_square_integral += 0.5 * dt * (self.dte_last * self.dte_last + s.dte * s.dte);
         self.force_integral += 0.5 * dt * (self.force_last + s.force);
         self.force_last = s.force;
-        self.misalignment_integral += 0.5 * dt * (self.misalignment_last + s.misalignment);
-        self.misalignment_last = s.misalignment;
+        self.misalignment_integral += 0.5 * dt * (self.misalignment_last + misalignment);
+        self.misalignment_last = misalignment;
         self.t_last = t;
         self.dte_last = s.dte;
         self.dte_min = self.dte_min.min(s.dte);

@@ -363,7 +363,7 @@ impl Simulation {
         let n = self.assembly().dimension();
         let (u, du) = self.run.state.split_at(n);
         for ((m, w), stats) in self.equations.assembly.meshes.iter().zip(&self.work.waveforms).zip(self.run.statistics.iter_mut()) {
-            stats.start(t, &mesh_state(m, w, theta, omega, u, du));
+            stats.start(t, &mesh_state(m, w, theta, omega, u, du), m.tilt_misalignment(u));
         }
     }
 
@@ -472,8 +472,9 @@ impl Simulation {
             let (u, du) = y.split_at(n);
             mesh_states.clear();
             mesh_states.extend((0..asm.meshes.len()).map(|m| dynamics.mesh_state(m, t, u, du)));
-            for (s, stats) in mesh_states.iter().zip(statistics.iter_mut()) {
-                stats.add(t, s);
+            // The tilts' misalignment here, not in the right-hand side, which does not need it.
+            for ((s, stats), m) in mesh_states.iter().zip(statistics.iter_mut()).zip(&asm.meshes) {
+                stats.add(t, s, m.tilt_misalignment(u));
             }
             for stage in stages.iter_mut() {
                 stage.add(mesh_states);
