@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DoubleInputSplit" guid="{cc55c8bb-b404-123c-a7d5-54fc39a35fad}" description="Double-input split-torque transmission ([Double-input split n.d.] Table 1): two speed-driven engines, torque-driven rotor" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DoubleInputSplit" guid="{85c02509-a1e8-c7ad-3614-1594b48ba2ae}" description="Double-input split-torque transmission ([Double-input split n.d.] Table 1): two speed-driven engines, torque-driven rotor" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DoubleInputSplit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -37,6 +37,18 @@
     <Unit name="Hz">
       <BaseUnit s="-1"/>
     </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="1e-3"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="1e-3"/>
+    </Unit>
+    <Unit name="Pa.s">
+      <BaseUnit kg="1" m="-1" s="-1"/>
+      <DisplayUnit name="mPa.s" factor="1e3"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="lifecycle and step events"/>
@@ -57,1948 +69,2149 @@
     <ScalarVariable name="right_input.angle" valueReference="2" description="angle of port node right_input" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.speed" valueReference="3" description="prescribed speed at port left_input" causality="input" variability="continuous">
+    <ScalarVariable name="right_input.power" valueReference="3" description="mean power the port right_input put into the train over the last communication step (negative: taken out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.speed" valueReference="4" description="prescribed speed at port left_input" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5" start="1047.1975511965977"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.torque" valueReference="4" description="torque the port shaft applies to the train at left_input, positive in the forward sense of its member, the way it turns when the reference speed is positive" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_input.torque" valueReference="5" description="torque the port shaft applies to the train at left_input, positive in the forward sense of its member, the way it turns when the reference speed is positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.angle" valueReference="5" description="angle of port node left_input" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_input.angle" valueReference="6" description="angle of port node left_input" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.torque" valueReference="6" description="torque applied at port rotor, positive in the forward sense of its member, the way it turns when the reference speed is positive (a load is negative)" causality="input" variability="continuous">
+    <ScalarVariable name="left_input.power" valueReference="7" description="mean power the port left_input put into the train over the last communication step (negative: taken out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.torque" valueReference="8" description="torque applied at port rotor, positive in the forward sense of its member, the way it turns when the reference speed is positive (a load is negative)" causality="input" variability="continuous">
       <Real unit="N.m" min="-1e10" max="1e10" start="-28224.6"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.speed" valueReference="7" description="speed of port node rotor" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.speed" valueReference="9" description="speed of port node rotor" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.angle" valueReference="8" description="angle of port node rotor" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.angle" valueReference="10" description="angle of port node rotor" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.dte" valueReference="9" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.power" valueReference="11" description="mean power the port rotor put into the train over the last communication step (negative: taken out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.dte" valueReference="12" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.force" valueReference="10" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.force" valueReference="13" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.stiffness" valueReference="11" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.stiffness" valueReference="14" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.ste" valueReference="12" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.ste" valueReference="15" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.dte_rms" valueReference="13" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.dte_rms" valueReference="16" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.dte_pp" valueReference="14" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.dte_pp" valueReference="17" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.contact" valueReference="15" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="right_split_1.contact" valueReference="18" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.force_max" valueReference="16" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.force_max" valueReference="19" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.dte" valueReference="17" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.power_loss" valueReference="20" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.friction_force" valueReference="21" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.friction_coefficient_now" valueReference="22" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.dte" valueReference="23" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.force" valueReference="18" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.force" valueReference="24" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.stiffness" valueReference="19" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.stiffness" valueReference="25" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.ste" valueReference="20" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.ste" valueReference="26" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.dte_rms" valueReference="21" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.dte_rms" valueReference="27" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.dte_pp" valueReference="22" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.dte_pp" valueReference="28" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.contact" valueReference="23" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="right_split_2.contact" valueReference="29" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.force_max" valueReference="24" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.force_max" valueReference="30" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.dte" valueReference="25" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.power_loss" valueReference="31" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.friction_force" valueReference="32" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.friction_coefficient_now" valueReference="33" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.dte" valueReference="34" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.force" valueReference="26" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.force" valueReference="35" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.stiffness" valueReference="27" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.stiffness" valueReference="36" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.ste" valueReference="28" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.ste" valueReference="37" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.dte_rms" valueReference="29" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.dte_rms" valueReference="38" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.dte_pp" valueReference="30" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.dte_pp" valueReference="39" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.contact" valueReference="31" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="left_split_1.contact" valueReference="40" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.force_max" valueReference="32" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.force_max" valueReference="41" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.dte" valueReference="33" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.power_loss" valueReference="42" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.friction_force" valueReference="43" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.friction_coefficient_now" valueReference="44" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.dte" valueReference="45" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.force" valueReference="34" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.force" valueReference="46" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.stiffness" valueReference="35" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.stiffness" valueReference="47" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.ste" valueReference="36" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.ste" valueReference="48" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.dte_rms" valueReference="37" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.dte_rms" valueReference="49" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.dte_pp" valueReference="38" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.dte_pp" valueReference="50" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.contact" valueReference="39" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="left_split_2.contact" valueReference="51" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.force_max" valueReference="40" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.force_max" valueReference="52" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.dte" valueReference="41" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.power_loss" valueReference="53" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.friction_force" valueReference="54" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.friction_coefficient_now" valueReference="55" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.dte" valueReference="56" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.force" valueReference="42" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.force" valueReference="57" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.stiffness" valueReference="43" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.stiffness" valueReference="58" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.ste" valueReference="44" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.ste" valueReference="59" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.dte_rms" valueReference="45" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.dte_rms" valueReference="60" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.dte_pp" valueReference="46" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.dte_pp" valueReference="61" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.contact" valueReference="47" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="right_confluence_1.contact" valueReference="62" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.force_max" valueReference="48" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.force_max" valueReference="63" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.dte" valueReference="49" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.power_loss" valueReference="64" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.friction_force" valueReference="65" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.friction_coefficient_now" valueReference="66" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.dte" valueReference="67" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.force" valueReference="50" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.force" valueReference="68" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.stiffness" valueReference="51" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.stiffness" valueReference="69" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.ste" valueReference="52" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.ste" valueReference="70" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.dte_rms" valueReference="53" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.dte_rms" valueReference="71" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.dte_pp" valueReference="54" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.dte_pp" valueReference="72" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.contact" valueReference="55" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="right_confluence_2.contact" valueReference="73" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.force_max" valueReference="56" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.force_max" valueReference="74" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.dte" valueReference="57" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.power_loss" valueReference="75" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.friction_force" valueReference="76" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.friction_coefficient_now" valueReference="77" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.dte" valueReference="78" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.force" valueReference="58" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.force" valueReference="79" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.stiffness" valueReference="59" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.stiffness" valueReference="80" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.ste" valueReference="60" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.ste" valueReference="81" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.dte_rms" valueReference="61" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.dte_rms" valueReference="82" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.dte_pp" valueReference="62" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.dte_pp" valueReference="83" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.contact" valueReference="63" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="left_confluence_1.contact" valueReference="84" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.force_max" valueReference="64" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.force_max" valueReference="85" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.dte" valueReference="65" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.power_loss" valueReference="86" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.friction_force" valueReference="87" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.friction_coefficient_now" valueReference="88" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.dte" valueReference="89" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.force" valueReference="66" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.force" valueReference="90" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.stiffness" valueReference="67" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.stiffness" valueReference="91" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.ste" valueReference="68" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.ste" valueReference="92" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.dte_rms" valueReference="69" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.dte_rms" valueReference="93" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.dte_pp" valueReference="70" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.dte_pp" valueReference="94" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.contact" valueReference="71" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="left_confluence_2.contact" valueReference="95" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.force_max" valueReference="72" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.force_max" valueReference="96" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion_support.fx" valueReference="73" description="force bearing right_pinion_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.power_loss" valueReference="97" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.friction_force" valueReference="98" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion_support.fy" valueReference="74" description="force bearing right_pinion_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.friction_coefficient_now" valueReference="99" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_pinion_support.fx" valueReference="100" description="force bearing right_pinion_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion_support.fz" valueReference="75" description="force bearing right_pinion_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_pinion_support.fy" valueReference="101" description="force bearing right_pinion_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_support.fx" valueReference="76" description="force bearing right_1_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_pinion_support.fz" valueReference="102" description="force bearing right_pinion_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_support.fy" valueReference="77" description="force bearing right_1_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_pinion_support.power_loss" valueReference="103" description="mean power lost in bearing right_pinion_support over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_support.fx" valueReference="104" description="force bearing right_1_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_support.fz" valueReference="78" description="force bearing right_1_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_support.fy" valueReference="105" description="force bearing right_1_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_support.fx" valueReference="79" description="force bearing right_2_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_support.fz" valueReference="106" description="force bearing right_1_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_support.fy" valueReference="80" description="force bearing right_2_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_support.power_loss" valueReference="107" description="mean power lost in bearing right_1_support over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_support.fx" valueReference="108" description="force bearing right_2_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_support.fz" valueReference="81" description="force bearing right_2_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_support.fy" valueReference="109" description="force bearing right_2_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion_support.fx" valueReference="82" description="force bearing left_pinion_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_support.fz" valueReference="110" description="force bearing right_2_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion_support.fy" valueReference="83" description="force bearing left_pinion_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_support.power_loss" valueReference="111" description="mean power lost in bearing right_2_support over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_pinion_support.fx" valueReference="112" description="force bearing left_pinion_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion_support.fz" valueReference="84" description="force bearing left_pinion_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_pinion_support.fy" valueReference="113" description="force bearing left_pinion_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_support.fx" valueReference="85" description="force bearing left_1_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_pinion_support.fz" valueReference="114" description="force bearing left_pinion_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_support.fy" valueReference="86" description="force bearing left_1_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_pinion_support.power_loss" valueReference="115" description="mean power lost in bearing left_pinion_support over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_support.fx" valueReference="116" description="force bearing left_1_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_support.fz" valueReference="87" description="force bearing left_1_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_support.fy" valueReference="117" description="force bearing left_1_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_support.fx" valueReference="88" description="force bearing left_2_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_support.fz" valueReference="118" description="force bearing left_1_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_support.fy" valueReference="89" description="force bearing left_2_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_support.power_loss" valueReference="119" description="mean power lost in bearing left_1_support over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_support.fx" valueReference="120" description="force bearing left_2_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_support.fz" valueReference="90" description="force bearing left_2_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_support.fy" valueReference="121" description="force bearing left_2_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="output_support.fx" valueReference="91" description="force bearing output_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_support.fz" valueReference="122" description="force bearing left_2_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="output_support.fy" valueReference="92" description="force bearing output_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_support.power_loss" valueReference="123" description="mean power lost in bearing left_2_support over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_support.fx" valueReference="124" description="force bearing output_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="output_support.fz" valueReference="93" description="force bearing output_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_support.fy" valueReference="125" description="force bearing output_support transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.x" valueReference="94" description="translation of the body of gear right_pinion along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_support.fz" valueReference="126" description="force bearing output_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_support.power_loss" valueReference="127" description="mean power lost in bearing output_support over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_pinion.x" valueReference="128" description="translation of the body of gear right_pinion along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.y" valueReference="95" description="translation of the body of gear right_pinion along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_pinion.y" valueReference="129" description="translation of the body of gear right_pinion along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.z" valueReference="96" description="translation of the body of gear right_pinion along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_pinion.z" valueReference="130" description="translation of the body of gear right_pinion along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.speed" valueReference="97" description="speed of gear right_pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_pinion.speed" valueReference="131" description="speed of gear right_pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.x" valueReference="98" description="translation of the body of gear right_1_spur along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_spur.x" valueReference="132" description="translation of the body of gear right_1_spur along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.y" valueReference="99" description="translation of the body of gear right_1_spur along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_spur.y" valueReference="133" description="translation of the body of gear right_1_spur along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.z" valueReference="100" description="translation of the body of gear right_1_spur along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_spur.z" valueReference="134" description="translation of the body of gear right_1_spur along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.speed" valueReference="101" description="speed of gear right_1_spur" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_spur.speed" valueReference="135" description="speed of gear right_1_spur" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.x" valueReference="102" description="translation of the body of gear right_1_helix along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_helix.x" valueReference="136" description="translation of the body of gear right_1_helix along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.y" valueReference="103" description="translation of the body of gear right_1_helix along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_helix.y" valueReference="137" description="translation of the body of gear right_1_helix along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.z" valueReference="104" description="translation of the body of gear right_1_helix along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_helix.z" valueReference="138" description="translation of the body of gear right_1_helix along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.speed" valueReference="105" description="speed of gear right_1_helix" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_helix.speed" valueReference="139" description="speed of gear right_1_helix" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.x" valueReference="106" description="translation of the body of gear right_2_spur along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_spur.x" valueReference="140" description="translation of the body of gear right_2_spur along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.y" valueReference="107" description="translation of the body of gear right_2_spur along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_spur.y" valueReference="141" description="translation of the body of gear right_2_spur along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.z" valueReference="108" description="translation of the body of gear right_2_spur along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_spur.z" valueReference="142" description="translation of the body of gear right_2_spur along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.speed" valueReference="109" description="speed of gear right_2_spur" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_spur.speed" valueReference="143" description="speed of gear right_2_spur" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.x" valueReference="110" description="translation of the body of gear right_2_helix along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_helix.x" valueReference="144" description="translation of the body of gear right_2_helix along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.y" valueReference="111" description="translation of the body of gear right_2_helix along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_helix.y" valueReference="145" description="translation of the body of gear right_2_helix along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.z" valueReference="112" description="translation of the body of gear right_2_helix along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_helix.z" valueReference="146" description="translation of the body of gear right_2_helix along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.speed" valueReference="113" description="speed of gear right_2_helix" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_helix.speed" valueReference="147" description="speed of gear right_2_helix" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.x" valueReference="114" description="translation of the body of gear left_pinion along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_pinion.x" valueReference="148" description="translation of the body of gear left_pinion along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.y" valueReference="115" description="translation of the body of gear left_pinion along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_pinion.y" valueReference="149" description="translation of the body of gear left_pinion along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.z" valueReference="116" description="translation of the body of gear left_pinion along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_pinion.z" valueReference="150" description="translation of the body of gear left_pinion along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.speed" valueReference="117" description="speed of gear left_pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_pinion.speed" valueReference="151" description="speed of gear left_pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.x" valueReference="118" description="translation of the body of gear left_1_spur along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_spur.x" valueReference="152" description="translation of the body of gear left_1_spur along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.y" valueReference="119" description="translation of the body of gear left_1_spur along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_spur.y" valueReference="153" description="translation of the body of gear left_1_spur along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.z" valueReference="120" description="translation of the body of gear left_1_spur along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_spur.z" valueReference="154" description="translation of the body of gear left_1_spur along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.speed" valueReference="121" description="speed of gear left_1_spur" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_spur.speed" valueReference="155" description="speed of gear left_1_spur" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.x" valueReference="122" description="translation of the body of gear left_1_helix along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_helix.x" valueReference="156" description="translation of the body of gear left_1_helix along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.y" valueReference="123" description="translation of the body of gear left_1_helix along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_helix.y" valueReference="157" description="translation of the body of gear left_1_helix along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.z" valueReference="124" description="translation of the body of gear left_1_helix along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_helix.z" valueReference="158" description="translation of the body of gear left_1_helix along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.speed" valueReference="125" description="speed of gear left_1_helix" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_helix.speed" valueReference="159" description="speed of gear left_1_helix" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.x" valueReference="126" description="translation of the body of gear left_2_spur along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_spur.x" valueReference="160" description="translation of the body of gear left_2_spur along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.y" valueReference="127" description="translation of the body of gear left_2_spur along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_spur.y" valueReference="161" description="translation of the body of gear left_2_spur along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.z" valueReference="128" description="translation of the body of gear left_2_spur along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_spur.z" valueReference="162" description="translation of the body of gear left_2_spur along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.speed" valueReference="129" description="speed of gear left_2_spur" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_spur.speed" valueReference="163" description="speed of gear left_2_spur" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.x" valueReference="130" description="translation of the body of gear left_2_helix along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_helix.x" valueReference="164" description="translation of the body of gear left_2_helix along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.y" valueReference="131" description="translation of the body of gear left_2_helix along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_helix.y" valueReference="165" description="translation of the body of gear left_2_helix along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.z" valueReference="132" description="translation of the body of gear left_2_helix along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_helix.z" valueReference="166" description="translation of the body of gear left_2_helix along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.speed" valueReference="133" description="speed of gear left_2_helix" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_helix.speed" valueReference="167" description="speed of gear left_2_helix" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="output.x" valueReference="134" description="translation of the body of gear output along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.x" valueReference="168" description="translation of the body of gear output along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="output.y" valueReference="135" description="translation of the body of gear output along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.y" valueReference="169" description="translation of the body of gear output along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="output.z" valueReference="136" description="translation of the body of gear output along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.z" valueReference="170" description="translation of the body of gear output along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="output.speed" valueReference="137" description="speed of gear output" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.speed" valueReference="171" description="speed of gear output" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split.load_sharing" valueReference="138" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split.load_sharing" valueReference="172" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split.load_sharing_period" valueReference="139" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split.load_sharing_period" valueReference="173" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence.load_sharing" valueReference="140" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence.load_sharing" valueReference="174" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence.load_sharing_period" valueReference="141" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence.load_sharing_period" valueReference="175" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split.load_sharing" valueReference="142" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split.load_sharing" valueReference="176" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split.load_sharing_period" valueReference="143" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split.load_sharing_period" valueReference="177" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence.load_sharing" valueReference="144" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence.load_sharing" valueReference="178" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence.load_sharing_period" valueReference="145" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence.load_sharing_period" valueReference="179" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].frequency" valueReference="146" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="train.power_loss" valueReference="180" description="mean power the whole train lost over the last communication step: teeth friction, bearing losses and every damper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="train.efficiency" valueReference="181" description="power out over power in at the ports, means over the last communication step (0 while no power flows in)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="train.heat" valueReference="182" description="heat the train&apos;s losses made since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].frequency" valueReference="183" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].torsional" valueReference="147" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].torsional" valueReference="184" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].lateral" valueReference="148" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].lateral" valueReference="185" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].axial" valueReference="149" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].axial" valueReference="186" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].tilt" valueReference="150" description="fraction of the kinetic energy of mode 1 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].tilt" valueReference="187" description="fraction of the kinetic energy of mode 1 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].mesh_strain" valueReference="151" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].mesh_strain" valueReference="188" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].bearing_strain" valueReference="152" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].bearing_strain" valueReference="189" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].part" valueReference="153" description="part with the largest share of the kinetic energy of mode 1: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].part" valueReference="190" description="part with the largest share of the kinetic energy of mode 1: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].frequency" valueReference="154" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].frequency" valueReference="191" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].torsional" valueReference="155" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].torsional" valueReference="192" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].lateral" valueReference="156" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].lateral" valueReference="193" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].axial" valueReference="157" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].axial" valueReference="194" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].tilt" valueReference="158" description="fraction of the kinetic energy of mode 2 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].tilt" valueReference="195" description="fraction of the kinetic energy of mode 2 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].mesh_strain" valueReference="159" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].mesh_strain" valueReference="196" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].bearing_strain" valueReference="160" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].bearing_strain" valueReference="197" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].part" valueReference="161" description="part with the largest share of the kinetic energy of mode 2: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].part" valueReference="198" description="part with the largest share of the kinetic energy of mode 2: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].frequency" valueReference="162" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].frequency" valueReference="199" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].torsional" valueReference="163" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].torsional" valueReference="200" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].lateral" valueReference="164" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].lateral" valueReference="201" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].axial" valueReference="165" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].axial" valueReference="202" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].tilt" valueReference="166" description="fraction of the kinetic energy of mode 3 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].tilt" valueReference="203" description="fraction of the kinetic energy of mode 3 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].mesh_strain" valueReference="167" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].mesh_strain" valueReference="204" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].bearing_strain" valueReference="168" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].bearing_strain" valueReference="205" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].part" valueReference="169" description="part with the largest share of the kinetic energy of mode 3: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].part" valueReference="206" description="part with the largest share of the kinetic energy of mode 3: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].frequency" valueReference="170" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].frequency" valueReference="207" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].torsional" valueReference="171" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].torsional" valueReference="208" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].lateral" valueReference="172" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].lateral" valueReference="209" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].axial" valueReference="173" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].axial" valueReference="210" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].tilt" valueReference="174" description="fraction of the kinetic energy of mode 4 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].tilt" valueReference="211" description="fraction of the kinetic energy of mode 4 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].mesh_strain" valueReference="175" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].mesh_strain" valueReference="212" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].bearing_strain" valueReference="176" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].bearing_strain" valueReference="213" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].part" valueReference="177" description="part with the largest share of the kinetic energy of mode 4: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].part" valueReference="214" description="part with the largest share of the kinetic energy of mode 4: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].frequency" valueReference="178" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].frequency" valueReference="215" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].torsional" valueReference="179" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].torsional" valueReference="216" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].lateral" valueReference="180" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].lateral" valueReference="217" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].axial" valueReference="181" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].axial" valueReference="218" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].tilt" valueReference="182" description="fraction of the kinetic energy of mode 5 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].tilt" valueReference="219" description="fraction of the kinetic energy of mode 5 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].mesh_strain" valueReference="183" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].mesh_strain" valueReference="220" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].bearing_strain" valueReference="184" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].bearing_strain" valueReference="221" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].part" valueReference="185" description="part with the largest share of the kinetic energy of mode 5: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].part" valueReference="222" description="part with the largest share of the kinetic energy of mode 5: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].frequency" valueReference="186" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].frequency" valueReference="223" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].torsional" valueReference="187" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].torsional" valueReference="224" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].lateral" valueReference="188" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].lateral" valueReference="225" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].axial" valueReference="189" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].axial" valueReference="226" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].tilt" valueReference="190" description="fraction of the kinetic energy of mode 6 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].tilt" valueReference="227" description="fraction of the kinetic energy of mode 6 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].mesh_strain" valueReference="191" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].mesh_strain" valueReference="228" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].bearing_strain" valueReference="192" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].bearing_strain" valueReference="229" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].part" valueReference="193" description="part with the largest share of the kinetic energy of mode 6: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].part" valueReference="230" description="part with the largest share of the kinetic energy of mode 6: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].frequency" valueReference="194" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].frequency" valueReference="231" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].torsional" valueReference="195" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].torsional" valueReference="232" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].lateral" valueReference="196" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].lateral" valueReference="233" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].axial" valueReference="197" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].axial" valueReference="234" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].tilt" valueReference="198" description="fraction of the kinetic energy of mode 7 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].tilt" valueReference="235" description="fraction of the kinetic energy of mode 7 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].mesh_strain" valueReference="199" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].mesh_strain" valueReference="236" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].bearing_strain" valueReference="200" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].bearing_strain" valueReference="237" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].part" valueReference="201" description="part with the largest share of the kinetic energy of mode 7: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].part" valueReference="238" description="part with the largest share of the kinetic energy of mode 7: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].frequency" valueReference="202" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].frequency" valueReference="239" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].torsional" valueReference="203" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].torsional" valueReference="240" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].lateral" valueReference="204" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].lateral" valueReference="241" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].axial" valueReference="205" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].axial" valueReference="242" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].tilt" valueReference="206" description="fraction of the kinetic energy of mode 8 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].tilt" valueReference="243" description="fraction of the kinetic energy of mode 8 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].mesh_strain" valueReference="207" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].mesh_strain" valueReference="244" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].bearing_strain" valueReference="208" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].bearing_strain" valueReference="245" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].part" valueReference="209" description="part with the largest share of the kinetic energy of mode 8: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].part" valueReference="246" description="part with the largest share of the kinetic energy of mode 8: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].frequency" valueReference="210" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].frequency" valueReference="247" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].torsional" valueReference="211" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].torsional" valueReference="248" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].lateral" valueReference="212" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].lateral" valueReference="249" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].axial" valueReference="213" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].axial" valueReference="250" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].tilt" valueReference="214" description="fraction of the kinetic energy of mode 9 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].tilt" valueReference="251" description="fraction of the kinetic energy of mode 9 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].mesh_strain" valueReference="215" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].mesh_strain" valueReference="252" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].bearing_strain" valueReference="216" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].bearing_strain" valueReference="253" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].part" valueReference="217" description="part with the largest share of the kinetic energy of mode 9: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].part" valueReference="254" description="part with the largest share of the kinetic energy of mode 9: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].frequency" valueReference="218" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].frequency" valueReference="255" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].torsional" valueReference="219" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].torsional" valueReference="256" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].lateral" valueReference="220" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].lateral" valueReference="257" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].axial" valueReference="221" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].axial" valueReference="258" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].tilt" valueReference="222" description="fraction of the kinetic energy of mode 10 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].tilt" valueReference="259" description="fraction of the kinetic energy of mode 10 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].mesh_strain" valueReference="223" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].mesh_strain" valueReference="260" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].bearing_strain" valueReference="224" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].bearing_strain" valueReference="261" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].part" valueReference="225" description="part with the largest share of the kinetic energy of mode 10: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].part" valueReference="262" description="part with the largest share of the kinetic energy of mode 10: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].frequency" valueReference="226" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].frequency" valueReference="263" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].torsional" valueReference="227" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].torsional" valueReference="264" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].lateral" valueReference="228" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].lateral" valueReference="265" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].axial" valueReference="229" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].axial" valueReference="266" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].tilt" valueReference="230" description="fraction of the kinetic energy of mode 11 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].tilt" valueReference="267" description="fraction of the kinetic energy of mode 11 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].mesh_strain" valueReference="231" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].mesh_strain" valueReference="268" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].bearing_strain" valueReference="232" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].bearing_strain" valueReference="269" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].part" valueReference="233" description="part with the largest share of the kinetic energy of mode 11: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].part" valueReference="270" description="part with the largest share of the kinetic energy of mode 11: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].frequency" valueReference="234" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].frequency" valueReference="271" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].torsional" valueReference="235" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].torsional" valueReference="272" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].lateral" valueReference="236" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].lateral" valueReference="273" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].axial" valueReference="237" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].axial" valueReference="274" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].tilt" valueReference="238" description="fraction of the kinetic energy of mode 12 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].tilt" valueReference="275" description="fraction of the kinetic energy of mode 12 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].mesh_strain" valueReference="239" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].mesh_strain" valueReference="276" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].bearing_strain" valueReference="240" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].bearing_strain" valueReference="277" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].part" valueReference="241" description="part with the largest share of the kinetic energy of mode 12: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].part" valueReference="278" description="part with the largest share of the kinetic energy of mode 12: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].frequency" valueReference="242" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].frequency" valueReference="279" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].torsional" valueReference="243" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].torsional" valueReference="280" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].lateral" valueReference="244" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].lateral" valueReference="281" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].axial" valueReference="245" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].axial" valueReference="282" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].tilt" valueReference="246" description="fraction of the kinetic energy of mode 13 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].tilt" valueReference="283" description="fraction of the kinetic energy of mode 13 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].mesh_strain" valueReference="247" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].mesh_strain" valueReference="284" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].bearing_strain" valueReference="248" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].bearing_strain" valueReference="285" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].part" valueReference="249" description="part with the largest share of the kinetic energy of mode 13: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].part" valueReference="286" description="part with the largest share of the kinetic energy of mode 13: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].frequency" valueReference="250" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].frequency" valueReference="287" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].torsional" valueReference="251" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].torsional" valueReference="288" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].lateral" valueReference="252" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].lateral" valueReference="289" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].axial" valueReference="253" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].axial" valueReference="290" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].tilt" valueReference="254" description="fraction of the kinetic energy of mode 14 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].tilt" valueReference="291" description="fraction of the kinetic energy of mode 14 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].mesh_strain" valueReference="255" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].mesh_strain" valueReference="292" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].bearing_strain" valueReference="256" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].bearing_strain" valueReference="293" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].part" valueReference="257" description="part with the largest share of the kinetic energy of mode 14: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].part" valueReference="294" description="part with the largest share of the kinetic energy of mode 14: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].frequency" valueReference="258" description="natural frequency 15 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].frequency" valueReference="295" description="natural frequency 15 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].torsional" valueReference="259" description="fraction of the kinetic energy of mode 15 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].torsional" valueReference="296" description="fraction of the kinetic energy of mode 15 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].lateral" valueReference="260" description="fraction of the kinetic energy of mode 15 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].lateral" valueReference="297" description="fraction of the kinetic energy of mode 15 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].axial" valueReference="261" description="fraction of the kinetic energy of mode 15 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].axial" valueReference="298" description="fraction of the kinetic energy of mode 15 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].tilt" valueReference="262" description="fraction of the kinetic energy of mode 15 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].tilt" valueReference="299" description="fraction of the kinetic energy of mode 15 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].mesh_strain" valueReference="263" description="fraction of the strain energy of mode 15 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].mesh_strain" valueReference="300" description="fraction of the strain energy of mode 15 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].bearing_strain" valueReference="264" description="fraction of the strain energy of mode 15 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].bearing_strain" valueReference="301" description="fraction of the strain energy of mode 15 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].part" valueReference="265" description="part with the largest share of the kinetic energy of mode 15: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].part" valueReference="302" description="part with the largest share of the kinetic energy of mode 15: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].frequency" valueReference="266" description="natural frequency 16 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].frequency" valueReference="303" description="natural frequency 16 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].torsional" valueReference="267" description="fraction of the kinetic energy of mode 16 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].torsional" valueReference="304" description="fraction of the kinetic energy of mode 16 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].lateral" valueReference="268" description="fraction of the kinetic energy of mode 16 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].lateral" valueReference="305" description="fraction of the kinetic energy of mode 16 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].axial" valueReference="269" description="fraction of the kinetic energy of mode 16 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].axial" valueReference="306" description="fraction of the kinetic energy of mode 16 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].tilt" valueReference="270" description="fraction of the kinetic energy of mode 16 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].tilt" valueReference="307" description="fraction of the kinetic energy of mode 16 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].mesh_strain" valueReference="271" description="fraction of the strain energy of mode 16 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].mesh_strain" valueReference="308" description="fraction of the strain energy of mode 16 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].bearing_strain" valueReference="272" description="fraction of the strain energy of mode 16 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].bearing_strain" valueReference="309" description="fraction of the strain energy of mode 16 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].part" valueReference="273" description="part with the largest share of the kinetic energy of mode 16: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].part" valueReference="310" description="part with the largest share of the kinetic energy of mode 16: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].frequency" valueReference="274" description="natural frequency 17 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].frequency" valueReference="311" description="natural frequency 17 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].torsional" valueReference="275" description="fraction of the kinetic energy of mode 17 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].torsional" valueReference="312" description="fraction of the kinetic energy of mode 17 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].lateral" valueReference="276" description="fraction of the kinetic energy of mode 17 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].lateral" valueReference="313" description="fraction of the kinetic energy of mode 17 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].axial" valueReference="277" description="fraction of the kinetic energy of mode 17 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].axial" valueReference="314" description="fraction of the kinetic energy of mode 17 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].tilt" valueReference="278" description="fraction of the kinetic energy of mode 17 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].tilt" valueReference="315" description="fraction of the kinetic energy of mode 17 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].mesh_strain" valueReference="279" description="fraction of the strain energy of mode 17 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].mesh_strain" valueReference="316" description="fraction of the strain energy of mode 17 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].bearing_strain" valueReference="280" description="fraction of the strain energy of mode 17 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].bearing_strain" valueReference="317" description="fraction of the strain energy of mode 17 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].part" valueReference="281" description="part with the largest share of the kinetic energy of mode 17: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].part" valueReference="318" description="part with the largest share of the kinetic energy of mode 17: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].frequency" valueReference="282" description="natural frequency 18 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].frequency" valueReference="319" description="natural frequency 18 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].torsional" valueReference="283" description="fraction of the kinetic energy of mode 18 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].torsional" valueReference="320" description="fraction of the kinetic energy of mode 18 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].lateral" valueReference="284" description="fraction of the kinetic energy of mode 18 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].lateral" valueReference="321" description="fraction of the kinetic energy of mode 18 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].axial" valueReference="285" description="fraction of the kinetic energy of mode 18 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].axial" valueReference="322" description="fraction of the kinetic energy of mode 18 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].tilt" valueReference="286" description="fraction of the kinetic energy of mode 18 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].tilt" valueReference="323" description="fraction of the kinetic energy of mode 18 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].mesh_strain" valueReference="287" description="fraction of the strain energy of mode 18 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].mesh_strain" valueReference="324" description="fraction of the strain energy of mode 18 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].bearing_strain" valueReference="288" description="fraction of the strain energy of mode 18 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].bearing_strain" valueReference="325" description="fraction of the strain energy of mode 18 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].part" valueReference="289" description="part with the largest share of the kinetic energy of mode 18: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].part" valueReference="326" description="part with the largest share of the kinetic energy of mode 18: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].frequency" valueReference="290" description="natural frequency 19 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].frequency" valueReference="327" description="natural frequency 19 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].torsional" valueReference="291" description="fraction of the kinetic energy of mode 19 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].torsional" valueReference="328" description="fraction of the kinetic energy of mode 19 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].lateral" valueReference="292" description="fraction of the kinetic energy of mode 19 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].lateral" valueReference="329" description="fraction of the kinetic energy of mode 19 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].axial" valueReference="293" description="fraction of the kinetic energy of mode 19 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].axial" valueReference="330" description="fraction of the kinetic energy of mode 19 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].tilt" valueReference="294" description="fraction of the kinetic energy of mode 19 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].tilt" valueReference="331" description="fraction of the kinetic energy of mode 19 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].mesh_strain" valueReference="295" description="fraction of the strain energy of mode 19 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].mesh_strain" valueReference="332" description="fraction of the strain energy of mode 19 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].bearing_strain" valueReference="296" description="fraction of the strain energy of mode 19 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].bearing_strain" valueReference="333" description="fraction of the strain energy of mode 19 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].part" valueReference="297" description="part with the largest share of the kinetic energy of mode 19: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].part" valueReference="334" description="part with the largest share of the kinetic energy of mode 19: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].frequency" valueReference="298" description="natural frequency 20 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].frequency" valueReference="335" description="natural frequency 20 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].torsional" valueReference="299" description="fraction of the kinetic energy of mode 20 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].torsional" valueReference="336" description="fraction of the kinetic energy of mode 20 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].lateral" valueReference="300" description="fraction of the kinetic energy of mode 20 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].lateral" valueReference="337" description="fraction of the kinetic energy of mode 20 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].axial" valueReference="301" description="fraction of the kinetic energy of mode 20 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].axial" valueReference="338" description="fraction of the kinetic energy of mode 20 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].tilt" valueReference="302" description="fraction of the kinetic energy of mode 20 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].tilt" valueReference="339" description="fraction of the kinetic energy of mode 20 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].mesh_strain" valueReference="303" description="fraction of the strain energy of mode 20 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].mesh_strain" valueReference="340" description="fraction of the strain energy of mode 20 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].bearing_strain" valueReference="304" description="fraction of the strain energy of mode 20 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].bearing_strain" valueReference="341" description="fraction of the strain energy of mode 20 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].part" valueReference="305" description="part with the largest share of the kinetic energy of mode 20: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].part" valueReference="342" description="part with the largest share of the kinetic energy of mode 20: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].frequency" valueReference="306" description="natural frequency 21 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].frequency" valueReference="343" description="natural frequency 21 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].torsional" valueReference="307" description="fraction of the kinetic energy of mode 21 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].torsional" valueReference="344" description="fraction of the kinetic energy of mode 21 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].lateral" valueReference="308" description="fraction of the kinetic energy of mode 21 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].lateral" valueReference="345" description="fraction of the kinetic energy of mode 21 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].axial" valueReference="309" description="fraction of the kinetic energy of mode 21 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].axial" valueReference="346" description="fraction of the kinetic energy of mode 21 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].tilt" valueReference="310" description="fraction of the kinetic energy of mode 21 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].tilt" valueReference="347" description="fraction of the kinetic energy of mode 21 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].mesh_strain" valueReference="311" description="fraction of the strain energy of mode 21 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].mesh_strain" valueReference="348" description="fraction of the strain energy of mode 21 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].bearing_strain" valueReference="312" description="fraction of the strain energy of mode 21 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].bearing_strain" valueReference="349" description="fraction of the strain energy of mode 21 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].part" valueReference="313" description="part with the largest share of the kinetic energy of mode 21: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].part" valueReference="350" description="part with the largest share of the kinetic energy of mode 21: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].frequency" valueReference="314" description="natural frequency 22 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].frequency" valueReference="351" description="natural frequency 22 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].torsional" valueReference="315" description="fraction of the kinetic energy of mode 22 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].torsional" valueReference="352" description="fraction of the kinetic energy of mode 22 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].lateral" valueReference="316" description="fraction of the kinetic energy of mode 22 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].lateral" valueReference="353" description="fraction of the kinetic energy of mode 22 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].axial" valueReference="317" description="fraction of the kinetic energy of mode 22 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].axial" valueReference="354" description="fraction of the kinetic energy of mode 22 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].tilt" valueReference="318" description="fraction of the kinetic energy of mode 22 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].tilt" valueReference="355" description="fraction of the kinetic energy of mode 22 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].mesh_strain" valueReference="319" description="fraction of the strain energy of mode 22 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].mesh_strain" valueReference="356" description="fraction of the strain energy of mode 22 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].bearing_strain" valueReference="320" description="fraction of the strain energy of mode 22 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].bearing_strain" valueReference="357" description="fraction of the strain energy of mode 22 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].part" valueReference="321" description="part with the largest share of the kinetic energy of mode 22: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].part" valueReference="358" description="part with the largest share of the kinetic energy of mode 22: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].frequency" valueReference="322" description="natural frequency 23 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].frequency" valueReference="359" description="natural frequency 23 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].torsional" valueReference="323" description="fraction of the kinetic energy of mode 23 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].torsional" valueReference="360" description="fraction of the kinetic energy of mode 23 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].lateral" valueReference="324" description="fraction of the kinetic energy of mode 23 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].lateral" valueReference="361" description="fraction of the kinetic energy of mode 23 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].axial" valueReference="325" description="fraction of the kinetic energy of mode 23 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].axial" valueReference="362" description="fraction of the kinetic energy of mode 23 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].tilt" valueReference="326" description="fraction of the kinetic energy of mode 23 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].tilt" valueReference="363" description="fraction of the kinetic energy of mode 23 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].mesh_strain" valueReference="327" description="fraction of the strain energy of mode 23 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].mesh_strain" valueReference="364" description="fraction of the strain energy of mode 23 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].bearing_strain" valueReference="328" description="fraction of the strain energy of mode 23 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].bearing_strain" valueReference="365" description="fraction of the strain energy of mode 23 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].part" valueReference="329" description="part with the largest share of the kinetic energy of mode 23: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].part" valueReference="366" description="part with the largest share of the kinetic energy of mode 23: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].frequency" valueReference="330" description="natural frequency 24 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].frequency" valueReference="367" description="natural frequency 24 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].torsional" valueReference="331" description="fraction of the kinetic energy of mode 24 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].torsional" valueReference="368" description="fraction of the kinetic energy of mode 24 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].lateral" valueReference="332" description="fraction of the kinetic energy of mode 24 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].lateral" valueReference="369" description="fraction of the kinetic energy of mode 24 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].axial" valueReference="333" description="fraction of the kinetic energy of mode 24 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].axial" valueReference="370" description="fraction of the kinetic energy of mode 24 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].tilt" valueReference="334" description="fraction of the kinetic energy of mode 24 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].tilt" valueReference="371" description="fraction of the kinetic energy of mode 24 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].mesh_strain" valueReference="335" description="fraction of the strain energy of mode 24 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].mesh_strain" valueReference="372" description="fraction of the strain energy of mode 24 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].bearing_strain" valueReference="336" description="fraction of the strain energy of mode 24 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].bearing_strain" valueReference="373" description="fraction of the strain energy of mode 24 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].part" valueReference="337" description="part with the largest share of the kinetic energy of mode 24: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].part" valueReference="374" description="part with the largest share of the kinetic energy of mode 24: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].frequency" valueReference="338" description="natural frequency 25 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].frequency" valueReference="375" description="natural frequency 25 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].torsional" valueReference="339" description="fraction of the kinetic energy of mode 25 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].torsional" valueReference="376" description="fraction of the kinetic energy of mode 25 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].lateral" valueReference="340" description="fraction of the kinetic energy of mode 25 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].lateral" valueReference="377" description="fraction of the kinetic energy of mode 25 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].axial" valueReference="341" description="fraction of the kinetic energy of mode 25 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].axial" valueReference="378" description="fraction of the kinetic energy of mode 25 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].tilt" valueReference="342" description="fraction of the kinetic energy of mode 25 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].tilt" valueReference="379" description="fraction of the kinetic energy of mode 25 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].mesh_strain" valueReference="343" description="fraction of the strain energy of mode 25 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].mesh_strain" valueReference="380" description="fraction of the strain energy of mode 25 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].bearing_strain" valueReference="344" description="fraction of the strain energy of mode 25 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].bearing_strain" valueReference="381" description="fraction of the strain energy of mode 25 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].part" valueReference="345" description="part with the largest share of the kinetic energy of mode 25: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].part" valueReference="382" description="part with the largest share of the kinetic energy of mode 25: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].frequency" valueReference="346" description="natural frequency 26 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].frequency" valueReference="383" description="natural frequency 26 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].torsional" valueReference="347" description="fraction of the kinetic energy of mode 26 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].torsional" valueReference="384" description="fraction of the kinetic energy of mode 26 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].lateral" valueReference="348" description="fraction of the kinetic energy of mode 26 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].lateral" valueReference="385" description="fraction of the kinetic energy of mode 26 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].axial" valueReference="349" description="fraction of the kinetic energy of mode 26 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].axial" valueReference="386" description="fraction of the kinetic energy of mode 26 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].tilt" valueReference="350" description="fraction of the kinetic energy of mode 26 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].tilt" valueReference="387" description="fraction of the kinetic energy of mode 26 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].mesh_strain" valueReference="351" description="fraction of the strain energy of mode 26 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].mesh_strain" valueReference="388" description="fraction of the strain energy of mode 26 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].bearing_strain" valueReference="352" description="fraction of the strain energy of mode 26 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].bearing_strain" valueReference="389" description="fraction of the strain energy of mode 26 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].part" valueReference="353" description="part with the largest share of the kinetic energy of mode 26: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].part" valueReference="390" description="part with the largest share of the kinetic energy of mode 26: 1 = right_pinion, 2 = right_1_spur, 3 = right_1_helix, 4 = right_2_spur, 5 = right_2_helix, 6 = left_pinion, 7 = left_1_spur, 8 = left_1_helix, 9 = left_2_spur, 10 = left_2_helix, 11 = output, 12 = right_input, 13 = left_input, 14 = rotor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.base_radius" valueReference="354" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_pinion.base_radius" valueReference="391" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.base_radius" valueReference="355" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_1_spur.base_radius" valueReference="392" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.base_radius" valueReference="356" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_1_helix.base_radius" valueReference="393" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.base_radius" valueReference="357" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_2_spur.base_radius" valueReference="394" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.base_radius" valueReference="358" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_2_helix.base_radius" valueReference="395" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.base_radius" valueReference="359" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_pinion.base_radius" valueReference="396" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.base_radius" valueReference="360" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_1_spur.base_radius" valueReference="397" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.base_radius" valueReference="361" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_1_helix.base_radius" valueReference="398" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.base_radius" valueReference="362" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_2_spur.base_radius" valueReference="399" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.base_radius" valueReference="363" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_2_helix.base_radius" valueReference="400" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="output.base_radius" valueReference="364" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="output.base_radius" valueReference="401" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.base_helix_angle" valueReference="365" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.base_helix_angle" valueReference="402" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.contact_ratio" valueReference="366" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.contact_ratio" valueReference="403" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.transverse_contact_ratio" valueReference="367" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.transverse_contact_ratio" valueReference="404" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.overlap_ratio" valueReference="368" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.overlap_ratio" valueReference="405" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.working_pressure_angle" valueReference="369" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.working_pressure_angle" valueReference="406" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.base_helix_angle" valueReference="370" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.base_helix_angle" valueReference="407" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.contact_ratio" valueReference="371" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.contact_ratio" valueReference="408" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.transverse_contact_ratio" valueReference="372" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.transverse_contact_ratio" valueReference="409" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.overlap_ratio" valueReference="373" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.overlap_ratio" valueReference="410" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.working_pressure_angle" valueReference="374" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.working_pressure_angle" valueReference="411" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.base_helix_angle" valueReference="375" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.base_helix_angle" valueReference="412" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.contact_ratio" valueReference="376" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.contact_ratio" valueReference="413" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.transverse_contact_ratio" valueReference="377" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.transverse_contact_ratio" valueReference="414" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.overlap_ratio" valueReference="378" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.overlap_ratio" valueReference="415" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.working_pressure_angle" valueReference="379" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.working_pressure_angle" valueReference="416" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.base_helix_angle" valueReference="380" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.base_helix_angle" valueReference="417" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.contact_ratio" valueReference="381" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.contact_ratio" valueReference="418" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.transverse_contact_ratio" valueReference="382" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.transverse_contact_ratio" valueReference="419" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.overlap_ratio" valueReference="383" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.overlap_ratio" valueReference="420" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.working_pressure_angle" valueReference="384" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.working_pressure_angle" valueReference="421" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.base_helix_angle" valueReference="385" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.base_helix_angle" valueReference="422" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.contact_ratio" valueReference="386" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.contact_ratio" valueReference="423" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.transverse_contact_ratio" valueReference="387" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.transverse_contact_ratio" valueReference="424" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.overlap_ratio" valueReference="388" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.overlap_ratio" valueReference="425" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.working_pressure_angle" valueReference="389" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.working_pressure_angle" valueReference="426" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.base_helix_angle" valueReference="390" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.base_helix_angle" valueReference="427" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.contact_ratio" valueReference="391" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.contact_ratio" valueReference="428" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.transverse_contact_ratio" valueReference="392" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.transverse_contact_ratio" valueReference="429" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.overlap_ratio" valueReference="393" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.overlap_ratio" valueReference="430" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.working_pressure_angle" valueReference="394" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.working_pressure_angle" valueReference="431" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.base_helix_angle" valueReference="395" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.base_helix_angle" valueReference="432" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.contact_ratio" valueReference="396" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.contact_ratio" valueReference="433" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.transverse_contact_ratio" valueReference="397" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.transverse_contact_ratio" valueReference="434" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.overlap_ratio" valueReference="398" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.overlap_ratio" valueReference="435" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.working_pressure_angle" valueReference="399" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.working_pressure_angle" valueReference="436" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.base_helix_angle" valueReference="400" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.base_helix_angle" valueReference="437" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.contact_ratio" valueReference="401" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.contact_ratio" valueReference="438" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.transverse_contact_ratio" valueReference="402" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.transverse_contact_ratio" valueReference="439" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.overlap_ratio" valueReference="403" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.overlap_ratio" valueReference="440" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.working_pressure_angle" valueReference="404" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.working_pressure_angle" valueReference="441" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.teeth" valueReference="405" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.teeth" valueReference="442" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="31"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.normal_module" valueReference="406" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.normal_module" valueReference="443" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.normal_pressure_angle" valueReference="407" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.normal_pressure_angle" valueReference="444" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.helix_angle" valueReference="408" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.helix_angle" valueReference="445" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.face_width" valueReference="409" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.face_width" valueReference="446" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.profile_shift" valueReference="410" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.profile_shift" valueReference="447" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.addendum_coefficient" valueReference="411" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.addendum_coefficient" valueReference="448" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.dedendum_coefficient" valueReference="412" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion.dedendum_coefficient" valueReference="449" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.mass" valueReference="413" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_pinion.mass" valueReference="450" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion.inertia" valueReference="414" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_pinion.inertia" valueReference="451" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.teeth" valueReference="415" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.teeth" valueReference="452" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="98"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.normal_module" valueReference="416" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.normal_module" valueReference="453" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.normal_pressure_angle" valueReference="417" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.normal_pressure_angle" valueReference="454" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.helix_angle" valueReference="418" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.helix_angle" valueReference="455" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.face_width" valueReference="419" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.face_width" valueReference="456" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.profile_shift" valueReference="420" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.profile_shift" valueReference="457" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.addendum_coefficient" valueReference="421" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.addendum_coefficient" valueReference="458" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.dedendum_coefficient" valueReference="422" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.dedendum_coefficient" valueReference="459" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.mass" valueReference="423" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_1_spur.mass" valueReference="460" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.inertia" valueReference="424" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_1_spur.inertia" valueReference="461" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.teeth" valueReference="425" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.teeth" valueReference="462" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.normal_module" valueReference="426" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.normal_module" valueReference="463" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.00394"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.normal_pressure_angle" valueReference="427" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.normal_pressure_angle" valueReference="464" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.helix_angle" valueReference="428" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.helix_angle" valueReference="465" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.face_width" valueReference="429" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.face_width" valueReference="466" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.profile_shift" valueReference="430" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.profile_shift" valueReference="467" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.addendum_coefficient" valueReference="431" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.addendum_coefficient" valueReference="468" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.dedendum_coefficient" valueReference="432" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_helix.dedendum_coefficient" valueReference="469" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.mass" valueReference="433" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_1_helix.mass" valueReference="470" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_helix.inertia" valueReference="434" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_1_helix.inertia" valueReference="471" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.teeth" valueReference="435" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.teeth" valueReference="472" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="98"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.normal_module" valueReference="436" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.normal_module" valueReference="473" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.normal_pressure_angle" valueReference="437" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.normal_pressure_angle" valueReference="474" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.helix_angle" valueReference="438" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.helix_angle" valueReference="475" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.face_width" valueReference="439" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.face_width" valueReference="476" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.profile_shift" valueReference="440" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.profile_shift" valueReference="477" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.addendum_coefficient" valueReference="441" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.addendum_coefficient" valueReference="478" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.dedendum_coefficient" valueReference="442" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.dedendum_coefficient" valueReference="479" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.mass" valueReference="443" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_2_spur.mass" valueReference="480" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.inertia" valueReference="444" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_2_spur.inertia" valueReference="481" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.teeth" valueReference="445" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.teeth" valueReference="482" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.normal_module" valueReference="446" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.normal_module" valueReference="483" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.00394"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.normal_pressure_angle" valueReference="447" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.normal_pressure_angle" valueReference="484" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.helix_angle" valueReference="448" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.helix_angle" valueReference="485" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.face_width" valueReference="449" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.face_width" valueReference="486" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.profile_shift" valueReference="450" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.profile_shift" valueReference="487" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.addendum_coefficient" valueReference="451" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.addendum_coefficient" valueReference="488" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.dedendum_coefficient" valueReference="452" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_helix.dedendum_coefficient" valueReference="489" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.mass" valueReference="453" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_2_helix.mass" valueReference="490" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_helix.inertia" valueReference="454" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_2_helix.inertia" valueReference="491" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.teeth" valueReference="455" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.teeth" valueReference="492" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="31"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.normal_module" valueReference="456" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.normal_module" valueReference="493" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.normal_pressure_angle" valueReference="457" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.normal_pressure_angle" valueReference="494" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.helix_angle" valueReference="458" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.helix_angle" valueReference="495" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.face_width" valueReference="459" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.face_width" valueReference="496" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.profile_shift" valueReference="460" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.profile_shift" valueReference="497" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.addendum_coefficient" valueReference="461" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.addendum_coefficient" valueReference="498" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.dedendum_coefficient" valueReference="462" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion.dedendum_coefficient" valueReference="499" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.mass" valueReference="463" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_pinion.mass" valueReference="500" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion.inertia" valueReference="464" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_pinion.inertia" valueReference="501" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.teeth" valueReference="465" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.teeth" valueReference="502" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="98"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.normal_module" valueReference="466" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.normal_module" valueReference="503" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.normal_pressure_angle" valueReference="467" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.normal_pressure_angle" valueReference="504" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.helix_angle" valueReference="468" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.helix_angle" valueReference="505" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.face_width" valueReference="469" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.face_width" valueReference="506" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.profile_shift" valueReference="470" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.profile_shift" valueReference="507" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.addendum_coefficient" valueReference="471" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.addendum_coefficient" valueReference="508" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.dedendum_coefficient" valueReference="472" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.dedendum_coefficient" valueReference="509" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.mass" valueReference="473" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_1_spur.mass" valueReference="510" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.inertia" valueReference="474" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_1_spur.inertia" valueReference="511" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.teeth" valueReference="475" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.teeth" valueReference="512" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.normal_module" valueReference="476" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.normal_module" valueReference="513" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.00394"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.normal_pressure_angle" valueReference="477" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.normal_pressure_angle" valueReference="514" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.helix_angle" valueReference="478" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.helix_angle" valueReference="515" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.face_width" valueReference="479" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.face_width" valueReference="516" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.profile_shift" valueReference="480" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.profile_shift" valueReference="517" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.addendum_coefficient" valueReference="481" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.addendum_coefficient" valueReference="518" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.dedendum_coefficient" valueReference="482" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_helix.dedendum_coefficient" valueReference="519" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.mass" valueReference="483" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_1_helix.mass" valueReference="520" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_helix.inertia" valueReference="484" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_1_helix.inertia" valueReference="521" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.teeth" valueReference="485" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.teeth" valueReference="522" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="98"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.normal_module" valueReference="486" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.normal_module" valueReference="523" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.normal_pressure_angle" valueReference="487" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.normal_pressure_angle" valueReference="524" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.39269908169872414"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.helix_angle" valueReference="488" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.helix_angle" valueReference="525" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.face_width" valueReference="489" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.face_width" valueReference="526" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.profile_shift" valueReference="490" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.profile_shift" valueReference="527" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.addendum_coefficient" valueReference="491" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.addendum_coefficient" valueReference="528" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.dedendum_coefficient" valueReference="492" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.dedendum_coefficient" valueReference="529" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.mass" valueReference="493" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_2_spur.mass" valueReference="530" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.inertia" valueReference="494" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_2_spur.inertia" valueReference="531" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.teeth" valueReference="495" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.teeth" valueReference="532" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="23"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.normal_module" valueReference="496" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.normal_module" valueReference="533" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.00394"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.normal_pressure_angle" valueReference="497" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.normal_pressure_angle" valueReference="534" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.helix_angle" valueReference="498" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.helix_angle" valueReference="535" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.face_width" valueReference="499" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.face_width" valueReference="536" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.profile_shift" valueReference="500" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.profile_shift" valueReference="537" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.addendum_coefficient" valueReference="501" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.addendum_coefficient" valueReference="538" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.dedendum_coefficient" valueReference="502" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_helix.dedendum_coefficient" valueReference="539" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.mass" valueReference="503" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_2_helix.mass" valueReference="540" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_helix.inertia" valueReference="504" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_2_helix.inertia" valueReference="541" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="output.teeth" valueReference="505" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.teeth" valueReference="542" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="215"/>
     </ScalarVariable>
-    <ScalarVariable name="output.normal_module" valueReference="506" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.normal_module" valueReference="543" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.00394"/>
     </ScalarVariable>
-    <ScalarVariable name="output.normal_pressure_angle" valueReference="507" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.normal_pressure_angle" valueReference="544" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="output.helix_angle" valueReference="508" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.helix_angle" valueReference="545" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="output.face_width" valueReference="509" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.face_width" valueReference="546" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="output.profile_shift" valueReference="510" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.profile_shift" valueReference="547" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="output.addendum_coefficient" valueReference="511" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.addendum_coefficient" valueReference="548" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="output.dedendum_coefficient" valueReference="512" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.dedendum_coefficient" valueReference="549" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="output.mass" valueReference="513" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="output.mass" valueReference="550" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="output.inertia" valueReference="514" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="output.inertia" valueReference="551" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion_support.kx" valueReference="515" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion_support.kx" valueReference="552" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion_support.ky" valueReference="516" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion_support.ky" valueReference="553" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion_support.damping_ratio" valueReference="517" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion_support.damping_ratio" valueReference="554" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_support.kx" valueReference="518" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_pinion_support.drag_torque" valueReference="555" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_pinion_support.friction_coefficient" valueReference="556" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_support.kx" valueReference="557" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_support.ky" valueReference="519" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_support.ky" valueReference="558" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_support.damping_ratio" valueReference="520" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_support.damping_ratio" valueReference="559" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_support.kx" valueReference="521" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_support.drag_torque" valueReference="560" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_support.friction_coefficient" valueReference="561" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_support.kx" valueReference="562" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_support.ky" valueReference="522" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_support.ky" valueReference="563" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_support.damping_ratio" valueReference="523" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_support.damping_ratio" valueReference="564" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion_support.kx" valueReference="524" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_support.drag_torque" valueReference="565" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_support.friction_coefficient" valueReference="566" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_pinion_support.kx" valueReference="567" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion_support.ky" valueReference="525" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion_support.ky" valueReference="568" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion_support.damping_ratio" valueReference="526" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion_support.damping_ratio" valueReference="569" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_support.kx" valueReference="527" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_pinion_support.drag_torque" valueReference="570" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_pinion_support.friction_coefficient" valueReference="571" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_support.kx" valueReference="572" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_support.ky" valueReference="528" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_support.ky" valueReference="573" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_support.damping_ratio" valueReference="529" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_support.damping_ratio" valueReference="574" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_support.kx" valueReference="530" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_support.drag_torque" valueReference="575" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_support.friction_coefficient" valueReference="576" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_support.kx" valueReference="577" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_support.ky" valueReference="531" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_support.ky" valueReference="578" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_support.damping_ratio" valueReference="532" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_support.damping_ratio" valueReference="579" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="output_support.kx" valueReference="533" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_support.drag_torque" valueReference="580" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_support.friction_coefficient" valueReference="581" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_support.kx" valueReference="582" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="output_support.ky" valueReference="534" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_support.ky" valueReference="583" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="output_support.damping_ratio" valueReference="535" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_support.damping_ratio" valueReference="584" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_shaft.k" valueReference="536" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_support.drag_torque" valueReference="585" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_support.friction_coefficient" valueReference="586" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_shaft.k" valueReference="587" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_shaft.damping_ratio" valueReference="537" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_shaft.damping_ratio" valueReference="588" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_shaft.k" valueReference="538" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_shaft.k" valueReference="589" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_shaft.damping_ratio" valueReference="539" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_shaft.damping_ratio" valueReference="590" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_shaft.k" valueReference="540" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_shaft.k" valueReference="591" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_shaft.damping_ratio" valueReference="541" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_shaft.damping_ratio" valueReference="592" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_shaft.k" valueReference="542" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_shaft.k" valueReference="593" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_shaft.damping_ratio" valueReference="543" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_shaft.damping_ratio" valueReference="594" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.installation_angle" valueReference="544" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.installation_angle" valueReference="595" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.229666846069016"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.center_distance" valueReference="545" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.center_distance" valueReference="596" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.k_mean" valueReference="546" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.k_mean" valueReference="597" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.k_scale" valueReference="547" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.k_scale" valueReference="598" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.ripple_scale" valueReference="548" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.ripple_scale" valueReference="599" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.te_scale" valueReference="549" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.te_scale" valueReference="600" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.te_amplitude" valueReference="550" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.te_amplitude" valueReference="601" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.te_phase" valueReference="551" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.te_phase" valueReference="602" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.ste_mean" valueReference="552" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.ste_mean" valueReference="603" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.damping_ratio" valueReference="553" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.damping_ratio" valueReference="604" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.backlash" valueReference="554" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.backlash" valueReference="605" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.phase" valueReference="555" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.friction_coefficient" valueReference="606" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.lubricant_factor" valueReference="607" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.phase" valueReference="608" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.installation_angle" valueReference="556" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.installation_angle" valueReference="609" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="4.053518461110571"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.center_distance" valueReference="557" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.center_distance" valueReference="610" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.k_mean" valueReference="558" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.k_mean" valueReference="611" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.k_scale" valueReference="559" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.k_scale" valueReference="612" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.ripple_scale" valueReference="560" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.ripple_scale" valueReference="613" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.te_scale" valueReference="561" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.te_scale" valueReference="614" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.te_amplitude" valueReference="562" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.te_amplitude" valueReference="615" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.te_phase" valueReference="563" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.te_phase" valueReference="616" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.ste_mean" valueReference="564" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.ste_mean" valueReference="617" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.damping_ratio" valueReference="565" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.damping_ratio" valueReference="618" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.backlash" valueReference="566" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.backlash" valueReference="619" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.phase" valueReference="567" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.friction_coefficient" valueReference="620" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.lubricant_factor" valueReference="621" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.phase" valueReference="622" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.installation_angle" valueReference="568" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.installation_angle" valueReference="623" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.9119258075207771"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.center_distance" valueReference="569" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.center_distance" valueReference="624" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.k_mean" valueReference="570" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.k_mean" valueReference="625" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.k_scale" valueReference="571" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.k_scale" valueReference="626" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.ripple_scale" valueReference="572" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.ripple_scale" valueReference="627" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.te_scale" valueReference="573" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.te_scale" valueReference="628" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.te_amplitude" valueReference="574" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.te_amplitude" valueReference="629" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.te_phase" valueReference="575" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.te_phase" valueReference="630" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.ste_mean" valueReference="576" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.ste_mean" valueReference="631" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.damping_ratio" valueReference="577" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.damping_ratio" valueReference="632" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.backlash" valueReference="578" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.backlash" valueReference="633" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.phase" valueReference="579" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.friction_coefficient" valueReference="634" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.lubricant_factor" valueReference="635" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.phase" valueReference="636" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.installation_angle" valueReference="580" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.installation_angle" valueReference="637" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.371259499658809"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.center_distance" valueReference="581" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.center_distance" valueReference="638" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.k_mean" valueReference="582" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.k_mean" valueReference="639" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.k_scale" valueReference="583" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.k_scale" valueReference="640" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.ripple_scale" valueReference="584" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.ripple_scale" valueReference="641" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.te_scale" valueReference="585" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.te_scale" valueReference="642" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.te_amplitude" valueReference="586" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.te_amplitude" valueReference="643" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.te_phase" valueReference="587" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.te_phase" valueReference="644" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.ste_mean" valueReference="588" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.ste_mean" valueReference="645" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.damping_ratio" valueReference="589" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.damping_ratio" valueReference="646" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.backlash" valueReference="590" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.backlash" valueReference="647" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.phase" valueReference="591" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.friction_coefficient" valueReference="648" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.lubricant_factor" valueReference="649" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.phase" valueReference="650" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.installation_angle" valueReference="592" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.installation_angle" valueReference="651" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="3.4775772612449614"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.center_distance" valueReference="593" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.center_distance" valueReference="652" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.k_mean" valueReference="594" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.k_mean" valueReference="653" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.k_scale" valueReference="595" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.k_scale" valueReference="654" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.ripple_scale" valueReference="596" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.ripple_scale" valueReference="655" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.te_scale" valueReference="597" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.te_scale" valueReference="656" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.te_amplitude" valueReference="598" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.te_amplitude" valueReference="657" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.te_phase" valueReference="599" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.te_phase" valueReference="658" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.ste_mean" valueReference="600" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.ste_mean" valueReference="659" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.damping_ratio" valueReference="601" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.damping_ratio" valueReference="660" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.backlash" valueReference="602" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.backlash" valueReference="661" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.phase" valueReference="603" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.friction_coefficient" valueReference="662" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.lubricant_factor" valueReference="663" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.phase" valueReference="664" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.installation_angle" valueReference="604" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.installation_angle" valueReference="665" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.805608045934625"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.center_distance" valueReference="605" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.center_distance" valueReference="666" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.k_mean" valueReference="606" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.k_mean" valueReference="667" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.k_scale" valueReference="607" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.k_scale" valueReference="668" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.ripple_scale" valueReference="608" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.ripple_scale" valueReference="669" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.te_scale" valueReference="609" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.te_scale" valueReference="670" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.te_amplitude" valueReference="610" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.te_amplitude" valueReference="671" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.te_phase" valueReference="611" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.te_phase" valueReference="672" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.ste_mean" valueReference="612" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.ste_mean" valueReference="673" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.damping_ratio" valueReference="613" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.damping_ratio" valueReference="674" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.backlash" valueReference="614" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.backlash" valueReference="675" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.phase" valueReference="615" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.friction_coefficient" valueReference="676" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.lubricant_factor" valueReference="677" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.phase" valueReference="678" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.installation_angle" valueReference="616" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.installation_angle" valueReference="679" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.947200699524418"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.center_distance" valueReference="617" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.center_distance" valueReference="680" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.k_mean" valueReference="618" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.k_mean" valueReference="681" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.k_scale" valueReference="619" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.k_scale" valueReference="682" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.ripple_scale" valueReference="620" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.ripple_scale" valueReference="683" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.te_scale" valueReference="621" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.te_scale" valueReference="684" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.te_amplitude" valueReference="622" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.te_amplitude" valueReference="685" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.te_phase" valueReference="623" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.te_phase" valueReference="686" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.ste_mean" valueReference="624" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.ste_mean" valueReference="687" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.damping_ratio" valueReference="625" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.damping_ratio" valueReference="688" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.backlash" valueReference="626" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.backlash" valueReference="689" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.phase" valueReference="627" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.friction_coefficient" valueReference="690" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.lubricant_factor" valueReference="691" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.phase" valueReference="692" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.installation_angle" valueReference="628" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.installation_angle" valueReference="693" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.3359846076551684"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.center_distance" valueReference="629" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.center_distance" valueReference="694" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.k_mean" valueReference="630" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.k_mean" valueReference="695" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.k_scale" valueReference="631" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.k_scale" valueReference="696" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.ripple_scale" valueReference="632" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.ripple_scale" valueReference="697" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.te_scale" valueReference="633" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.te_scale" valueReference="698" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.te_amplitude" valueReference="634" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.te_amplitude" valueReference="699" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.te_phase" valueReference="635" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.te_phase" valueReference="700" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.ste_mean" valueReference="636" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.ste_mean" valueReference="701" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.damping_ratio" valueReference="637" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.damping_ratio" valueReference="702" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.backlash" valueReference="638" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.backlash" valueReference="703" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.phase" valueReference="639" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.friction_coefficient" valueReference="704" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.lubricant_factor" valueReference="705" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.phase" valueReference="706" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.shaft_k" valueReference="640" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.shaft_k" valueReference="707" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.shaft_damping_ratio" valueReference="641" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.shaft_damping_ratio" valueReference="708" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.shaft_k" valueReference="642" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.shaft_k" valueReference="709" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.shaft_damping_ratio" valueReference="643" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.shaft_damping_ratio" valueReference="710" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.inertia" valueReference="644" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor.inertia" valueReference="711" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="200"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.shaft_k" valueReference="645" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor.shaft_k" valueReference="712" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.shaft_damping_ratio" valueReference="646" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor.shaft_damping_ratio" valueReference="713" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.tolerance" valueReference="647" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.tolerance" valueReference="714" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-14" max="0.01" start="1e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method" valueReference="648" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="715" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.reaction_torque" valueReference="649" description="torque the train applies through port right_input to what drives it, -right_input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of right_input)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_input.reaction_torque" valueReference="716" description="torque the train applies through port right_input to what drives it, -right_input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of right_input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.reaction_torque" valueReference="650" description="torque the train applies through port left_input to what drives it, -left_input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of left_input)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_input.reaction_torque" valueReference="717" description="torque the train applies through port left_input to what drives it, -left_input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of left_input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
   </ModelVariables>
@@ -2006,10 +2219,10 @@
     <Outputs>
       <Unknown index="2" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="3" dependencies="" dependenciesKind=""/>
-      <Unknown index="5" dependencies="4" dependenciesKind="dependent"/>
-      <Unknown index="6" dependencies="" dependenciesKind=""/>
+      <Unknown index="4" dependencies="" dependenciesKind=""/>
+      <Unknown index="6" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="7" dependencies="" dependenciesKind=""/>
       <Unknown index="8" dependencies="" dependenciesKind=""/>
-      <Unknown index="9" dependencies="" dependenciesKind=""/>
       <Unknown index="10" dependencies="" dependenciesKind=""/>
       <Unknown index="11" dependencies="" dependenciesKind=""/>
       <Unknown index="12" dependencies="" dependenciesKind=""/>
@@ -2147,16 +2360,53 @@
       <Unknown index="144" dependencies="" dependenciesKind=""/>
       <Unknown index="145" dependencies="" dependenciesKind=""/>
       <Unknown index="146" dependencies="" dependenciesKind=""/>
-      <Unknown index="650" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="651" dependencies="4" dependenciesKind="dependent"/>
+      <Unknown index="147" dependencies="" dependenciesKind=""/>
+      <Unknown index="148" dependencies="" dependenciesKind=""/>
+      <Unknown index="149" dependencies="" dependenciesKind=""/>
+      <Unknown index="150" dependencies="" dependenciesKind=""/>
+      <Unknown index="151" dependencies="" dependenciesKind=""/>
+      <Unknown index="152" dependencies="" dependenciesKind=""/>
+      <Unknown index="153" dependencies="" dependenciesKind=""/>
+      <Unknown index="154" dependencies="" dependenciesKind=""/>
+      <Unknown index="155" dependencies="" dependenciesKind=""/>
+      <Unknown index="156" dependencies="" dependenciesKind=""/>
+      <Unknown index="157" dependencies="" dependenciesKind=""/>
+      <Unknown index="158" dependencies="" dependenciesKind=""/>
+      <Unknown index="159" dependencies="" dependenciesKind=""/>
+      <Unknown index="160" dependencies="" dependenciesKind=""/>
+      <Unknown index="161" dependencies="" dependenciesKind=""/>
+      <Unknown index="162" dependencies="" dependenciesKind=""/>
+      <Unknown index="163" dependencies="" dependenciesKind=""/>
+      <Unknown index="164" dependencies="" dependenciesKind=""/>
+      <Unknown index="165" dependencies="" dependenciesKind=""/>
+      <Unknown index="166" dependencies="" dependenciesKind=""/>
+      <Unknown index="167" dependencies="" dependenciesKind=""/>
+      <Unknown index="168" dependencies="" dependenciesKind=""/>
+      <Unknown index="169" dependencies="" dependenciesKind=""/>
+      <Unknown index="170" dependencies="" dependenciesKind=""/>
+      <Unknown index="171" dependencies="" dependenciesKind=""/>
+      <Unknown index="172" dependencies="" dependenciesKind=""/>
+      <Unknown index="173" dependencies="" dependenciesKind=""/>
+      <Unknown index="174" dependencies="" dependenciesKind=""/>
+      <Unknown index="175" dependencies="" dependenciesKind=""/>
+      <Unknown index="176" dependencies="" dependenciesKind=""/>
+      <Unknown index="177" dependencies="" dependenciesKind=""/>
+      <Unknown index="178" dependencies="" dependenciesKind=""/>
+      <Unknown index="179" dependencies="" dependenciesKind=""/>
+      <Unknown index="180" dependencies="" dependenciesKind=""/>
+      <Unknown index="181" dependencies="" dependenciesKind=""/>
+      <Unknown index="182" dependencies="" dependenciesKind=""/>
+      <Unknown index="183" dependencies="" dependenciesKind=""/>
+      <Unknown index="717" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="718" dependencies="5" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
       <Unknown index="3"/>
-      <Unknown index="5"/>
+      <Unknown index="4"/>
       <Unknown index="6"/>
+      <Unknown index="7"/>
       <Unknown index="8"/>
-      <Unknown index="9"/>
       <Unknown index="10"/>
       <Unknown index="11"/>
       <Unknown index="12"/>
@@ -2553,46 +2803,83 @@
       <Unknown index="403"/>
       <Unknown index="404"/>
       <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
       <Unknown index="414"/>
       <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
       <Unknown index="424"/>
       <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
       <Unknown index="434"/>
       <Unknown index="435"/>
-      <Unknown index="444"/>
-      <Unknown index="445"/>
-      <Unknown index="454"/>
-      <Unknown index="455"/>
-      <Unknown index="464"/>
-      <Unknown index="465"/>
-      <Unknown index="474"/>
-      <Unknown index="475"/>
-      <Unknown index="484"/>
-      <Unknown index="485"/>
-      <Unknown index="494"/>
-      <Unknown index="495"/>
-      <Unknown index="504"/>
-      <Unknown index="505"/>
-      <Unknown index="514"/>
-      <Unknown index="515"/>
-      <Unknown index="546"/>
-      <Unknown index="547"/>
-      <Unknown index="558"/>
-      <Unknown index="559"/>
-      <Unknown index="570"/>
-      <Unknown index="571"/>
-      <Unknown index="582"/>
-      <Unknown index="583"/>
-      <Unknown index="594"/>
-      <Unknown index="595"/>
-      <Unknown index="606"/>
-      <Unknown index="607"/>
-      <Unknown index="618"/>
-      <Unknown index="619"/>
-      <Unknown index="630"/>
-      <Unknown index="631"/>
-      <Unknown index="650"/>
-      <Unknown index="651"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="491"/>
+      <Unknown index="492"/>
+      <Unknown index="501"/>
+      <Unknown index="502"/>
+      <Unknown index="511"/>
+      <Unknown index="512"/>
+      <Unknown index="521"/>
+      <Unknown index="522"/>
+      <Unknown index="531"/>
+      <Unknown index="532"/>
+      <Unknown index="541"/>
+      <Unknown index="542"/>
+      <Unknown index="551"/>
+      <Unknown index="552"/>
+      <Unknown index="597"/>
+      <Unknown index="598"/>
+      <Unknown index="611"/>
+      <Unknown index="612"/>
+      <Unknown index="625"/>
+      <Unknown index="626"/>
+      <Unknown index="639"/>
+      <Unknown index="640"/>
+      <Unknown index="653"/>
+      <Unknown index="654"/>
+      <Unknown index="667"/>
+      <Unknown index="668"/>
+      <Unknown index="681"/>
+      <Unknown index="682"/>
+      <Unknown index="695"/>
+      <Unknown index="696"/>
+      <Unknown index="717"/>
+      <Unknown index="718"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

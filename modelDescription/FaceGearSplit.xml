@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FaceGearSplit" guid="{123c3e39-a127-164b-eae7-e29c765204e2}" description="Face-gear / spur double split drive ([Jin et al. 2018]): input pinion, two face gears, four compound gears, output gear; stages input_stage, &lt;side&gt;_split, &lt;side&gt;_confluence" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FaceGearSplit" guid="{aec63088-7f65-0301-44e6-35a6633b6bfa}" description="Face-gear / spur double split drive ([Jin et al. 2018]): input pinion, two face gears, four compound gears, output gear; stages input_stage, &lt;side&gt;_split, &lt;side&gt;_confluence" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FaceGearSplit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -37,6 +37,18 @@
     <Unit name="Hz">
       <BaseUnit s="-1"/>
     </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="1e-3"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="1e-3"/>
+    </Unit>
+    <Unit name="Pa.s">
+      <BaseUnit kg="1" m="-1" s="-1"/>
+      <DisplayUnit name="mPa.s" factor="1e3"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="lifecycle and step events"/>
@@ -57,2425 +69,2662 @@
     <ScalarVariable name="input.angle" valueReference="2" description="angle of port node input" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="output_shaft.torque" valueReference="3" description="torque applied at port output_shaft, positive in the forward sense of its member, the way it turns when the reference speed is positive (a load is negative)" causality="input" variability="continuous">
+    <ScalarVariable name="input.power" valueReference="3" description="mean power the port input put into the train over the last communication step (negative: taken out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_shaft.torque" valueReference="4" description="torque applied at port output_shaft, positive in the forward sense of its member, the way it turns when the reference speed is positive (a load is negative)" causality="input" variability="continuous">
       <Real unit="N.m" min="-1e10" max="1e10" start="-28294"/>
     </ScalarVariable>
-    <ScalarVariable name="output_shaft.speed" valueReference="4" description="speed of port node output_shaft" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_shaft.speed" valueReference="5" description="speed of port node output_shaft" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="output_shaft.angle" valueReference="5" description="angle of port node output_shaft" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_shaft.angle" valueReference="6" description="angle of port node output_shaft" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.dte" valueReference="6" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_shaft.power" valueReference="7" description="mean power the port output_shaft put into the train over the last communication step (negative: taken out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.dte" valueReference="8" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.force" valueReference="7" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_input.force" valueReference="9" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.stiffness" valueReference="8" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_input.stiffness" valueReference="10" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.ste" valueReference="9" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_input.ste" valueReference="11" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.dte_rms" valueReference="10" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_input.dte_rms" valueReference="12" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.dte_pp" valueReference="11" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_input.dte_pp" valueReference="13" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.contact" valueReference="12" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="right_input.contact" valueReference="14" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.force_max" valueReference="13" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_input.force_max" valueReference="15" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.dte" valueReference="14" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_input.power_loss" valueReference="16" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.friction_force" valueReference="17" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.friction_coefficient_now" valueReference="18" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.dte" valueReference="19" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.force" valueReference="15" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_input.force" valueReference="20" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.stiffness" valueReference="16" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_input.stiffness" valueReference="21" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.ste" valueReference="17" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_input.ste" valueReference="22" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.dte_rms" valueReference="18" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_input.dte_rms" valueReference="23" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.dte_pp" valueReference="19" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_input.dte_pp" valueReference="24" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.contact" valueReference="20" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="left_input.contact" valueReference="25" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.force_max" valueReference="21" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_input.force_max" valueReference="26" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.dte" valueReference="22" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_input.power_loss" valueReference="27" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.friction_force" valueReference="28" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.friction_coefficient_now" valueReference="29" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.dte" valueReference="30" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.force" valueReference="23" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.force" valueReference="31" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.stiffness" valueReference="24" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.stiffness" valueReference="32" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.ste" valueReference="25" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.ste" valueReference="33" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.dte_rms" valueReference="26" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.dte_rms" valueReference="34" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.dte_pp" valueReference="27" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.dte_pp" valueReference="35" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.contact" valueReference="28" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="right_split_1.contact" valueReference="36" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.force_max" valueReference="29" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.force_max" valueReference="37" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.dte" valueReference="30" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.power_loss" valueReference="38" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.friction_force" valueReference="39" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.friction_coefficient_now" valueReference="40" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.dte" valueReference="41" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.force" valueReference="31" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.force" valueReference="42" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.stiffness" valueReference="32" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.stiffness" valueReference="43" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.ste" valueReference="33" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.ste" valueReference="44" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.dte_rms" valueReference="34" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.dte_rms" valueReference="45" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.dte_pp" valueReference="35" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.dte_pp" valueReference="46" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.contact" valueReference="36" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="right_split_2.contact" valueReference="47" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.force_max" valueReference="37" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.force_max" valueReference="48" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.dte" valueReference="38" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.power_loss" valueReference="49" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.friction_force" valueReference="50" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.friction_coefficient_now" valueReference="51" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.dte" valueReference="52" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.force" valueReference="39" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.force" valueReference="53" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.stiffness" valueReference="40" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.stiffness" valueReference="54" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.ste" valueReference="41" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.ste" valueReference="55" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.dte_rms" valueReference="42" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.dte_rms" valueReference="56" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.dte_pp" valueReference="43" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.dte_pp" valueReference="57" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.contact" valueReference="44" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="left_split_1.contact" valueReference="58" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.force_max" valueReference="45" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.force_max" valueReference="59" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.dte" valueReference="46" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.power_loss" valueReference="60" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.friction_force" valueReference="61" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.friction_coefficient_now" valueReference="62" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.dte" valueReference="63" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.force" valueReference="47" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.force" valueReference="64" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.stiffness" valueReference="48" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.stiffness" valueReference="65" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.ste" valueReference="49" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.ste" valueReference="66" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.dte_rms" valueReference="50" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.dte_rms" valueReference="67" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.dte_pp" valueReference="51" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.dte_pp" valueReference="68" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.contact" valueReference="52" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="left_split_2.contact" valueReference="69" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.force_max" valueReference="53" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.force_max" valueReference="70" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.dte" valueReference="54" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.power_loss" valueReference="71" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.friction_force" valueReference="72" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.friction_coefficient_now" valueReference="73" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.dte" valueReference="74" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.force" valueReference="55" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.force" valueReference="75" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.stiffness" valueReference="56" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.stiffness" valueReference="76" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.ste" valueReference="57" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.ste" valueReference="77" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.dte_rms" valueReference="58" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.dte_rms" valueReference="78" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.dte_pp" valueReference="59" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.dte_pp" valueReference="79" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.contact" valueReference="60" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="right_confluence_1.contact" valueReference="80" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.force_max" valueReference="61" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.force_max" valueReference="81" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.dte" valueReference="62" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.power_loss" valueReference="82" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.friction_force" valueReference="83" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.friction_coefficient_now" valueReference="84" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.dte" valueReference="85" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.force" valueReference="63" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.force" valueReference="86" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.stiffness" valueReference="64" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.stiffness" valueReference="87" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.ste" valueReference="65" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.ste" valueReference="88" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.dte_rms" valueReference="66" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.dte_rms" valueReference="89" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.dte_pp" valueReference="67" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.dte_pp" valueReference="90" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.contact" valueReference="68" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="right_confluence_2.contact" valueReference="91" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.force_max" valueReference="69" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.force_max" valueReference="92" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.dte" valueReference="70" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.power_loss" valueReference="93" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.friction_force" valueReference="94" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.friction_coefficient_now" valueReference="95" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.dte" valueReference="96" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.force" valueReference="71" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.force" valueReference="97" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.stiffness" valueReference="72" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.stiffness" valueReference="98" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.ste" valueReference="73" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.ste" valueReference="99" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.dte_rms" valueReference="74" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.dte_rms" valueReference="100" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.dte_pp" valueReference="75" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.dte_pp" valueReference="101" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.contact" valueReference="76" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="left_confluence_1.contact" valueReference="102" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.force_max" valueReference="77" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.force_max" valueReference="103" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.dte" valueReference="78" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.power_loss" valueReference="104" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.friction_force" valueReference="105" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.friction_coefficient_now" valueReference="106" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.dte" valueReference="107" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.force" valueReference="79" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.force" valueReference="108" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.stiffness" valueReference="80" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.stiffness" valueReference="109" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.ste" valueReference="81" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.ste" valueReference="110" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.dte_rms" valueReference="82" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.dte_rms" valueReference="111" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.dte_pp" valueReference="83" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.dte_pp" valueReference="112" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.contact" valueReference="84" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="left_confluence_2.contact" valueReference="113" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.force_max" valueReference="85" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.force_max" valueReference="114" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.fx" valueReference="86" description="force bearing input_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.power_loss" valueReference="115" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.friction_force" valueReference="116" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.fy" valueReference="87" description="force bearing input_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.friction_coefficient_now" valueReference="117" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_bearing.fx" valueReference="118" description="force bearing input_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.fz" valueReference="88" description="force bearing input_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_bearing.fy" valueReference="119" description="force bearing input_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_bearing.fx" valueReference="89" description="force bearing right_split_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_bearing.fz" valueReference="120" description="force bearing input_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_bearing.fy" valueReference="90" description="force bearing right_split_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_bearing.power_loss" valueReference="121" description="mean power lost in bearing input_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_bearing.fx" valueReference="122" description="force bearing right_split_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_bearing.fz" valueReference="91" description="force bearing right_split_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_bearing.fy" valueReference="123" description="force bearing right_split_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_bearing.fx" valueReference="92" description="force bearing left_split_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_bearing.fz" valueReference="124" description="force bearing right_split_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_bearing.fy" valueReference="93" description="force bearing left_split_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_bearing.power_loss" valueReference="125" description="mean power lost in bearing right_split_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_bearing.fx" valueReference="126" description="force bearing left_split_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_bearing.fz" valueReference="94" description="force bearing left_split_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_bearing.fy" valueReference="127" description="force bearing left_split_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_bearing.fx" valueReference="95" description="force bearing right_1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_bearing.fz" valueReference="128" description="force bearing left_split_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_bearing.fy" valueReference="96" description="force bearing right_1_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_bearing.power_loss" valueReference="129" description="mean power lost in bearing left_split_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_bearing.fx" valueReference="130" description="force bearing right_1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_bearing.fz" valueReference="97" description="force bearing right_1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_bearing.fy" valueReference="131" description="force bearing right_1_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_bearing.fx" valueReference="98" description="force bearing right_2_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_bearing.fz" valueReference="132" description="force bearing right_1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_bearing.fy" valueReference="99" description="force bearing right_2_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_bearing.power_loss" valueReference="133" description="mean power lost in bearing right_1_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_bearing.fx" valueReference="134" description="force bearing right_2_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_bearing.fz" valueReference="100" description="force bearing right_2_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_bearing.fy" valueReference="135" description="force bearing right_2_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_bearing.fx" valueReference="101" description="force bearing left_1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_bearing.fz" valueReference="136" description="force bearing right_2_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_bearing.fy" valueReference="102" description="force bearing left_1_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_bearing.power_loss" valueReference="137" description="mean power lost in bearing right_2_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_bearing.fx" valueReference="138" description="force bearing left_1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_bearing.fz" valueReference="103" description="force bearing left_1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_bearing.fy" valueReference="139" description="force bearing left_1_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_bearing.fx" valueReference="104" description="force bearing left_2_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_bearing.fz" valueReference="140" description="force bearing left_1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_bearing.fy" valueReference="105" description="force bearing left_2_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_bearing.power_loss" valueReference="141" description="mean power lost in bearing left_1_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_bearing.fx" valueReference="142" description="force bearing left_2_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_bearing.fz" valueReference="106" description="force bearing left_2_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_bearing.fy" valueReference="143" description="force bearing left_2_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="output_bearing.fx" valueReference="107" description="force bearing output_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_bearing.fz" valueReference="144" description="force bearing left_2_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="output_bearing.fy" valueReference="108" description="force bearing output_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_bearing.power_loss" valueReference="145" description="mean power lost in bearing left_2_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_bearing.fx" valueReference="146" description="force bearing output_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="output_bearing.fz" valueReference="109" description="force bearing output_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_bearing.fy" valueReference="147" description="force bearing output_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.x" valueReference="110" description="translation of the body of gear input_pinion along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_bearing.fz" valueReference="148" description="force bearing output_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_bearing.power_loss" valueReference="149" description="mean power lost in bearing output_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_pinion.x" valueReference="150" description="translation of the body of gear input_pinion along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.y" valueReference="111" description="translation of the body of gear input_pinion along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_pinion.y" valueReference="151" description="translation of the body of gear input_pinion along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.z" valueReference="112" description="translation of the body of gear input_pinion along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_pinion.z" valueReference="152" description="translation of the body of gear input_pinion along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.speed" valueReference="113" description="speed of gear input_pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_pinion.speed" valueReference="153" description="speed of gear input_pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.x" valueReference="114" description="translation of the body of gear right_face along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_face.x" valueReference="154" description="translation of the body of gear right_face along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.y" valueReference="115" description="translation of the body of gear right_face along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_face.y" valueReference="155" description="translation of the body of gear right_face along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.z" valueReference="116" description="translation of the body of gear right_face along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_face.z" valueReference="156" description="translation of the body of gear right_face along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.speed" valueReference="117" description="speed of gear right_face" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_face.speed" valueReference="157" description="speed of gear right_face" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.x" valueReference="118" description="translation of the body of gear left_face along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_face.x" valueReference="158" description="translation of the body of gear left_face along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.y" valueReference="119" description="translation of the body of gear left_face along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_face.y" valueReference="159" description="translation of the body of gear left_face along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.z" valueReference="120" description="translation of the body of gear left_face along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_face.z" valueReference="160" description="translation of the body of gear left_face along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.speed" valueReference="121" description="speed of gear left_face" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_face.speed" valueReference="161" description="speed of gear left_face" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.x" valueReference="122" description="translation of the body of gear right_split_pinion along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_pinion.x" valueReference="162" description="translation of the body of gear right_split_pinion along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.y" valueReference="123" description="translation of the body of gear right_split_pinion along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_pinion.y" valueReference="163" description="translation of the body of gear right_split_pinion along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.z" valueReference="124" description="translation of the body of gear right_split_pinion along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_pinion.z" valueReference="164" description="translation of the body of gear right_split_pinion along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.speed" valueReference="125" description="speed of gear right_split_pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_pinion.speed" valueReference="165" description="speed of gear right_split_pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.x" valueReference="126" description="translation of the body of gear left_split_pinion along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_pinion.x" valueReference="166" description="translation of the body of gear left_split_pinion along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.y" valueReference="127" description="translation of the body of gear left_split_pinion along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_pinion.y" valueReference="167" description="translation of the body of gear left_split_pinion along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.z" valueReference="128" description="translation of the body of gear left_split_pinion along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_pinion.z" valueReference="168" description="translation of the body of gear left_split_pinion along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.speed" valueReference="129" description="speed of gear left_split_pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_pinion.speed" valueReference="169" description="speed of gear left_split_pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.x" valueReference="130" description="translation of the body of gear right_1_spur along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_spur.x" valueReference="170" description="translation of the body of gear right_1_spur along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.y" valueReference="131" description="translation of the body of gear right_1_spur along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_spur.y" valueReference="171" description="translation of the body of gear right_1_spur along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.z" valueReference="132" description="translation of the body of gear right_1_spur along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_spur.z" valueReference="172" description="translation of the body of gear right_1_spur along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.speed" valueReference="133" description="speed of gear right_1_spur" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_spur.speed" valueReference="173" description="speed of gear right_1_spur" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.x" valueReference="134" description="translation of the body of gear right_2_spur along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_spur.x" valueReference="174" description="translation of the body of gear right_2_spur along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.y" valueReference="135" description="translation of the body of gear right_2_spur along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_spur.y" valueReference="175" description="translation of the body of gear right_2_spur along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.z" valueReference="136" description="translation of the body of gear right_2_spur along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_spur.z" valueReference="176" description="translation of the body of gear right_2_spur along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.speed" valueReference="137" description="speed of gear right_2_spur" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_spur.speed" valueReference="177" description="speed of gear right_2_spur" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.x" valueReference="138" description="translation of the body of gear left_1_spur along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_spur.x" valueReference="178" description="translation of the body of gear left_1_spur along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.y" valueReference="139" description="translation of the body of gear left_1_spur along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_spur.y" valueReference="179" description="translation of the body of gear left_1_spur along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.z" valueReference="140" description="translation of the body of gear left_1_spur along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_spur.z" valueReference="180" description="translation of the body of gear left_1_spur along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.speed" valueReference="141" description="speed of gear left_1_spur" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_spur.speed" valueReference="181" description="speed of gear left_1_spur" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.x" valueReference="142" description="translation of the body of gear left_2_spur along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_spur.x" valueReference="182" description="translation of the body of gear left_2_spur along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.y" valueReference="143" description="translation of the body of gear left_2_spur along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_spur.y" valueReference="183" description="translation of the body of gear left_2_spur along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.z" valueReference="144" description="translation of the body of gear left_2_spur along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_spur.z" valueReference="184" description="translation of the body of gear left_2_spur along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.speed" valueReference="145" description="speed of gear left_2_spur" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_spur.speed" valueReference="185" description="speed of gear left_2_spur" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.x" valueReference="146" description="translation of the body of gear right_1_pinion along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_pinion.x" valueReference="186" description="translation of the body of gear right_1_pinion along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.y" valueReference="147" description="translation of the body of gear right_1_pinion along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_pinion.y" valueReference="187" description="translation of the body of gear right_1_pinion along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.z" valueReference="148" description="translation of the body of gear right_1_pinion along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_pinion.z" valueReference="188" description="translation of the body of gear right_1_pinion along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.speed" valueReference="149" description="speed of gear right_1_pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_pinion.speed" valueReference="189" description="speed of gear right_1_pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.x" valueReference="150" description="translation of the body of gear right_2_pinion along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_pinion.x" valueReference="190" description="translation of the body of gear right_2_pinion along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.y" valueReference="151" description="translation of the body of gear right_2_pinion along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_pinion.y" valueReference="191" description="translation of the body of gear right_2_pinion along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.z" valueReference="152" description="translation of the body of gear right_2_pinion along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_pinion.z" valueReference="192" description="translation of the body of gear right_2_pinion along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.speed" valueReference="153" description="speed of gear right_2_pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_pinion.speed" valueReference="193" description="speed of gear right_2_pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.x" valueReference="154" description="translation of the body of gear left_1_pinion along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_pinion.x" valueReference="194" description="translation of the body of gear left_1_pinion along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.y" valueReference="155" description="translation of the body of gear left_1_pinion along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_pinion.y" valueReference="195" description="translation of the body of gear left_1_pinion along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.z" valueReference="156" description="translation of the body of gear left_1_pinion along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_pinion.z" valueReference="196" description="translation of the body of gear left_1_pinion along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.speed" valueReference="157" description="speed of gear left_1_pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_pinion.speed" valueReference="197" description="speed of gear left_1_pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.x" valueReference="158" description="translation of the body of gear left_2_pinion along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_pinion.x" valueReference="198" description="translation of the body of gear left_2_pinion along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.y" valueReference="159" description="translation of the body of gear left_2_pinion along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_pinion.y" valueReference="199" description="translation of the body of gear left_2_pinion along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.z" valueReference="160" description="translation of the body of gear left_2_pinion along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_pinion.z" valueReference="200" description="translation of the body of gear left_2_pinion along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.speed" valueReference="161" description="speed of gear left_2_pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_pinion.speed" valueReference="201" description="speed of gear left_2_pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="output.x" valueReference="162" description="translation of the body of gear output along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.x" valueReference="202" description="translation of the body of gear output along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="output.y" valueReference="163" description="translation of the body of gear output along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.y" valueReference="203" description="translation of the body of gear output along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="output.z" valueReference="164" description="translation of the body of gear output along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.z" valueReference="204" description="translation of the body of gear output along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="output.speed" valueReference="165" description="speed of gear output" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.speed" valueReference="205" description="speed of gear output" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="input_stage.load_sharing" valueReference="166" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_stage.load_sharing" valueReference="206" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="input_stage.load_sharing_period" valueReference="167" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_stage.load_sharing_period" valueReference="207" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split.load_sharing" valueReference="168" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split.load_sharing" valueReference="208" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split.load_sharing_period" valueReference="169" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split.load_sharing_period" valueReference="209" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split.load_sharing" valueReference="170" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split.load_sharing" valueReference="210" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split.load_sharing_period" valueReference="171" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split.load_sharing_period" valueReference="211" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence.load_sharing" valueReference="172" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence.load_sharing" valueReference="212" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence.load_sharing_period" valueReference="173" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence.load_sharing_period" valueReference="213" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence.load_sharing" valueReference="174" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence.load_sharing" valueReference="214" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence.load_sharing_period" valueReference="175" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence.load_sharing_period" valueReference="215" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].frequency" valueReference="176" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="train.power_loss" valueReference="216" description="mean power the whole train lost over the last communication step: teeth friction, bearing losses and every damper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="train.efficiency" valueReference="217" description="power out over power in at the ports, means over the last communication step (0 while no power flows in)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="train.heat" valueReference="218" description="heat the train&apos;s losses made since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].frequency" valueReference="219" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].torsional" valueReference="177" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].torsional" valueReference="220" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].lateral" valueReference="178" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].lateral" valueReference="221" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].axial" valueReference="179" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].axial" valueReference="222" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].tilt" valueReference="180" description="fraction of the kinetic energy of mode 1 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].tilt" valueReference="223" description="fraction of the kinetic energy of mode 1 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].mesh_strain" valueReference="181" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].mesh_strain" valueReference="224" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].bearing_strain" valueReference="182" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].bearing_strain" valueReference="225" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].part" valueReference="183" description="part with the largest share of the kinetic energy of mode 1: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].part" valueReference="226" description="part with the largest share of the kinetic energy of mode 1: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].frequency" valueReference="184" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].frequency" valueReference="227" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].torsional" valueReference="185" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].torsional" valueReference="228" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].lateral" valueReference="186" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].lateral" valueReference="229" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].axial" valueReference="187" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].axial" valueReference="230" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].tilt" valueReference="188" description="fraction of the kinetic energy of mode 2 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].tilt" valueReference="231" description="fraction of the kinetic energy of mode 2 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].mesh_strain" valueReference="189" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].mesh_strain" valueReference="232" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].bearing_strain" valueReference="190" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].bearing_strain" valueReference="233" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].part" valueReference="191" description="part with the largest share of the kinetic energy of mode 2: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].part" valueReference="234" description="part with the largest share of the kinetic energy of mode 2: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].frequency" valueReference="192" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].frequency" valueReference="235" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].torsional" valueReference="193" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].torsional" valueReference="236" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].lateral" valueReference="194" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].lateral" valueReference="237" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].axial" valueReference="195" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].axial" valueReference="238" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].tilt" valueReference="196" description="fraction of the kinetic energy of mode 3 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].tilt" valueReference="239" description="fraction of the kinetic energy of mode 3 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].mesh_strain" valueReference="197" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].mesh_strain" valueReference="240" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].bearing_strain" valueReference="198" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].bearing_strain" valueReference="241" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].part" valueReference="199" description="part with the largest share of the kinetic energy of mode 3: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].part" valueReference="242" description="part with the largest share of the kinetic energy of mode 3: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].frequency" valueReference="200" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].frequency" valueReference="243" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].torsional" valueReference="201" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].torsional" valueReference="244" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].lateral" valueReference="202" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].lateral" valueReference="245" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].axial" valueReference="203" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].axial" valueReference="246" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].tilt" valueReference="204" description="fraction of the kinetic energy of mode 4 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].tilt" valueReference="247" description="fraction of the kinetic energy of mode 4 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].mesh_strain" valueReference="205" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].mesh_strain" valueReference="248" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].bearing_strain" valueReference="206" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].bearing_strain" valueReference="249" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].part" valueReference="207" description="part with the largest share of the kinetic energy of mode 4: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].part" valueReference="250" description="part with the largest share of the kinetic energy of mode 4: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].frequency" valueReference="208" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].frequency" valueReference="251" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].torsional" valueReference="209" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].torsional" valueReference="252" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].lateral" valueReference="210" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].lateral" valueReference="253" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].axial" valueReference="211" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].axial" valueReference="254" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].tilt" valueReference="212" description="fraction of the kinetic energy of mode 5 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].tilt" valueReference="255" description="fraction of the kinetic energy of mode 5 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].mesh_strain" valueReference="213" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].mesh_strain" valueReference="256" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].bearing_strain" valueReference="214" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].bearing_strain" valueReference="257" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].part" valueReference="215" description="part with the largest share of the kinetic energy of mode 5: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].part" valueReference="258" description="part with the largest share of the kinetic energy of mode 5: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].frequency" valueReference="216" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].frequency" valueReference="259" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].torsional" valueReference="217" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].torsional" valueReference="260" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].lateral" valueReference="218" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].lateral" valueReference="261" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].axial" valueReference="219" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].axial" valueReference="262" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].tilt" valueReference="220" description="fraction of the kinetic energy of mode 6 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].tilt" valueReference="263" description="fraction of the kinetic energy of mode 6 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].mesh_strain" valueReference="221" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].mesh_strain" valueReference="264" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].bearing_strain" valueReference="222" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].bearing_strain" valueReference="265" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].part" valueReference="223" description="part with the largest share of the kinetic energy of mode 6: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].part" valueReference="266" description="part with the largest share of the kinetic energy of mode 6: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].frequency" valueReference="224" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].frequency" valueReference="267" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].torsional" valueReference="225" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].torsional" valueReference="268" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].lateral" valueReference="226" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].lateral" valueReference="269" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].axial" valueReference="227" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].axial" valueReference="270" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].tilt" valueReference="228" description="fraction of the kinetic energy of mode 7 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].tilt" valueReference="271" description="fraction of the kinetic energy of mode 7 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].mesh_strain" valueReference="229" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].mesh_strain" valueReference="272" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].bearing_strain" valueReference="230" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].bearing_strain" valueReference="273" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].part" valueReference="231" description="part with the largest share of the kinetic energy of mode 7: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].part" valueReference="274" description="part with the largest share of the kinetic energy of mode 7: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].frequency" valueReference="232" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].frequency" valueReference="275" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].torsional" valueReference="233" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].torsional" valueReference="276" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].lateral" valueReference="234" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].lateral" valueReference="277" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].axial" valueReference="235" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].axial" valueReference="278" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].tilt" valueReference="236" description="fraction of the kinetic energy of mode 8 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].tilt" valueReference="279" description="fraction of the kinetic energy of mode 8 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].mesh_strain" valueReference="237" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].mesh_strain" valueReference="280" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].bearing_strain" valueReference="238" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].bearing_strain" valueReference="281" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].part" valueReference="239" description="part with the largest share of the kinetic energy of mode 8: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].part" valueReference="282" description="part with the largest share of the kinetic energy of mode 8: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].frequency" valueReference="240" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].frequency" valueReference="283" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].torsional" valueReference="241" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].torsional" valueReference="284" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].lateral" valueReference="242" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].lateral" valueReference="285" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].axial" valueReference="243" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].axial" valueReference="286" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].tilt" valueReference="244" description="fraction of the kinetic energy of mode 9 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].tilt" valueReference="287" description="fraction of the kinetic energy of mode 9 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].mesh_strain" valueReference="245" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].mesh_strain" valueReference="288" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].bearing_strain" valueReference="246" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].bearing_strain" valueReference="289" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].part" valueReference="247" description="part with the largest share of the kinetic energy of mode 9: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].part" valueReference="290" description="part with the largest share of the kinetic energy of mode 9: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].frequency" valueReference="248" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].frequency" valueReference="291" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].torsional" valueReference="249" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].torsional" valueReference="292" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].lateral" valueReference="250" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].lateral" valueReference="293" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].axial" valueReference="251" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].axial" valueReference="294" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].tilt" valueReference="252" description="fraction of the kinetic energy of mode 10 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].tilt" valueReference="295" description="fraction of the kinetic energy of mode 10 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].mesh_strain" valueReference="253" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].mesh_strain" valueReference="296" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].bearing_strain" valueReference="254" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].bearing_strain" valueReference="297" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].part" valueReference="255" description="part with the largest share of the kinetic energy of mode 10: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].part" valueReference="298" description="part with the largest share of the kinetic energy of mode 10: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].frequency" valueReference="256" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].frequency" valueReference="299" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].torsional" valueReference="257" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].torsional" valueReference="300" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].lateral" valueReference="258" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].lateral" valueReference="301" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].axial" valueReference="259" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].axial" valueReference="302" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].tilt" valueReference="260" description="fraction of the kinetic energy of mode 11 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].tilt" valueReference="303" description="fraction of the kinetic energy of mode 11 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].mesh_strain" valueReference="261" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].mesh_strain" valueReference="304" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].bearing_strain" valueReference="262" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].bearing_strain" valueReference="305" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].part" valueReference="263" description="part with the largest share of the kinetic energy of mode 11: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].part" valueReference="306" description="part with the largest share of the kinetic energy of mode 11: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].frequency" valueReference="264" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].frequency" valueReference="307" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].torsional" valueReference="265" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].torsional" valueReference="308" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].lateral" valueReference="266" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].lateral" valueReference="309" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].axial" valueReference="267" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].axial" valueReference="310" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].tilt" valueReference="268" description="fraction of the kinetic energy of mode 12 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].tilt" valueReference="311" description="fraction of the kinetic energy of mode 12 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].mesh_strain" valueReference="269" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].mesh_strain" valueReference="312" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].bearing_strain" valueReference="270" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].bearing_strain" valueReference="313" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].part" valueReference="271" description="part with the largest share of the kinetic energy of mode 12: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].part" valueReference="314" description="part with the largest share of the kinetic energy of mode 12: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].frequency" valueReference="272" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].frequency" valueReference="315" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].torsional" valueReference="273" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].torsional" valueReference="316" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].lateral" valueReference="274" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].lateral" valueReference="317" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].axial" valueReference="275" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].axial" valueReference="318" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].tilt" valueReference="276" description="fraction of the kinetic energy of mode 13 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].tilt" valueReference="319" description="fraction of the kinetic energy of mode 13 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].mesh_strain" valueReference="277" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].mesh_strain" valueReference="320" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].bearing_strain" valueReference="278" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].bearing_strain" valueReference="321" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].part" valueReference="279" description="part with the largest share of the kinetic energy of mode 13: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].part" valueReference="322" description="part with the largest share of the kinetic energy of mode 13: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].frequency" valueReference="280" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].frequency" valueReference="323" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].torsional" valueReference="281" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].torsional" valueReference="324" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].lateral" valueReference="282" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].lateral" valueReference="325" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].axial" valueReference="283" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].axial" valueReference="326" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].tilt" valueReference="284" description="fraction of the kinetic energy of mode 14 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].tilt" valueReference="327" description="fraction of the kinetic energy of mode 14 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].mesh_strain" valueReference="285" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].mesh_strain" valueReference="328" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].bearing_strain" valueReference="286" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].bearing_strain" valueReference="329" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].part" valueReference="287" description="part with the largest share of the kinetic energy of mode 14: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].part" valueReference="330" description="part with the largest share of the kinetic energy of mode 14: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].frequency" valueReference="288" description="natural frequency 15 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].frequency" valueReference="331" description="natural frequency 15 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].torsional" valueReference="289" description="fraction of the kinetic energy of mode 15 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].torsional" valueReference="332" description="fraction of the kinetic energy of mode 15 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].lateral" valueReference="290" description="fraction of the kinetic energy of mode 15 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].lateral" valueReference="333" description="fraction of the kinetic energy of mode 15 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].axial" valueReference="291" description="fraction of the kinetic energy of mode 15 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].axial" valueReference="334" description="fraction of the kinetic energy of mode 15 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].tilt" valueReference="292" description="fraction of the kinetic energy of mode 15 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].tilt" valueReference="335" description="fraction of the kinetic energy of mode 15 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].mesh_strain" valueReference="293" description="fraction of the strain energy of mode 15 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].mesh_strain" valueReference="336" description="fraction of the strain energy of mode 15 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].bearing_strain" valueReference="294" description="fraction of the strain energy of mode 15 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].bearing_strain" valueReference="337" description="fraction of the strain energy of mode 15 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].part" valueReference="295" description="part with the largest share of the kinetic energy of mode 15: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].part" valueReference="338" description="part with the largest share of the kinetic energy of mode 15: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].frequency" valueReference="296" description="natural frequency 16 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].frequency" valueReference="339" description="natural frequency 16 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].torsional" valueReference="297" description="fraction of the kinetic energy of mode 16 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].torsional" valueReference="340" description="fraction of the kinetic energy of mode 16 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].lateral" valueReference="298" description="fraction of the kinetic energy of mode 16 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].lateral" valueReference="341" description="fraction of the kinetic energy of mode 16 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].axial" valueReference="299" description="fraction of the kinetic energy of mode 16 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].axial" valueReference="342" description="fraction of the kinetic energy of mode 16 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].tilt" valueReference="300" description="fraction of the kinetic energy of mode 16 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].tilt" valueReference="343" description="fraction of the kinetic energy of mode 16 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].mesh_strain" valueReference="301" description="fraction of the strain energy of mode 16 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].mesh_strain" valueReference="344" description="fraction of the strain energy of mode 16 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].bearing_strain" valueReference="302" description="fraction of the strain energy of mode 16 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].bearing_strain" valueReference="345" description="fraction of the strain energy of mode 16 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].part" valueReference="303" description="part with the largest share of the kinetic energy of mode 16: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].part" valueReference="346" description="part with the largest share of the kinetic energy of mode 16: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].frequency" valueReference="304" description="natural frequency 17 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].frequency" valueReference="347" description="natural frequency 17 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].torsional" valueReference="305" description="fraction of the kinetic energy of mode 17 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].torsional" valueReference="348" description="fraction of the kinetic energy of mode 17 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].lateral" valueReference="306" description="fraction of the kinetic energy of mode 17 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].lateral" valueReference="349" description="fraction of the kinetic energy of mode 17 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].axial" valueReference="307" description="fraction of the kinetic energy of mode 17 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].axial" valueReference="350" description="fraction of the kinetic energy of mode 17 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].tilt" valueReference="308" description="fraction of the kinetic energy of mode 17 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].tilt" valueReference="351" description="fraction of the kinetic energy of mode 17 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].mesh_strain" valueReference="309" description="fraction of the strain energy of mode 17 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].mesh_strain" valueReference="352" description="fraction of the strain energy of mode 17 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].bearing_strain" valueReference="310" description="fraction of the strain energy of mode 17 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].bearing_strain" valueReference="353" description="fraction of the strain energy of mode 17 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].part" valueReference="311" description="part with the largest share of the kinetic energy of mode 17: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].part" valueReference="354" description="part with the largest share of the kinetic energy of mode 17: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].frequency" valueReference="312" description="natural frequency 18 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].frequency" valueReference="355" description="natural frequency 18 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].torsional" valueReference="313" description="fraction of the kinetic energy of mode 18 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].torsional" valueReference="356" description="fraction of the kinetic energy of mode 18 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].lateral" valueReference="314" description="fraction of the kinetic energy of mode 18 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].lateral" valueReference="357" description="fraction of the kinetic energy of mode 18 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].axial" valueReference="315" description="fraction of the kinetic energy of mode 18 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].axial" valueReference="358" description="fraction of the kinetic energy of mode 18 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].tilt" valueReference="316" description="fraction of the kinetic energy of mode 18 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].tilt" valueReference="359" description="fraction of the kinetic energy of mode 18 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].mesh_strain" valueReference="317" description="fraction of the strain energy of mode 18 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].mesh_strain" valueReference="360" description="fraction of the strain energy of mode 18 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].bearing_strain" valueReference="318" description="fraction of the strain energy of mode 18 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].bearing_strain" valueReference="361" description="fraction of the strain energy of mode 18 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].part" valueReference="319" description="part with the largest share of the kinetic energy of mode 18: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].part" valueReference="362" description="part with the largest share of the kinetic energy of mode 18: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].frequency" valueReference="320" description="natural frequency 19 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].frequency" valueReference="363" description="natural frequency 19 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].torsional" valueReference="321" description="fraction of the kinetic energy of mode 19 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].torsional" valueReference="364" description="fraction of the kinetic energy of mode 19 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].lateral" valueReference="322" description="fraction of the kinetic energy of mode 19 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].lateral" valueReference="365" description="fraction of the kinetic energy of mode 19 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].axial" valueReference="323" description="fraction of the kinetic energy of mode 19 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].axial" valueReference="366" description="fraction of the kinetic energy of mode 19 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].tilt" valueReference="324" description="fraction of the kinetic energy of mode 19 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].tilt" valueReference="367" description="fraction of the kinetic energy of mode 19 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].mesh_strain" valueReference="325" description="fraction of the strain energy of mode 19 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].mesh_strain" valueReference="368" description="fraction of the strain energy of mode 19 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].bearing_strain" valueReference="326" description="fraction of the strain energy of mode 19 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].bearing_strain" valueReference="369" description="fraction of the strain energy of mode 19 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].part" valueReference="327" description="part with the largest share of the kinetic energy of mode 19: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].part" valueReference="370" description="part with the largest share of the kinetic energy of mode 19: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].frequency" valueReference="328" description="natural frequency 20 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].frequency" valueReference="371" description="natural frequency 20 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].torsional" valueReference="329" description="fraction of the kinetic energy of mode 20 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].torsional" valueReference="372" description="fraction of the kinetic energy of mode 20 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].lateral" valueReference="330" description="fraction of the kinetic energy of mode 20 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].lateral" valueReference="373" description="fraction of the kinetic energy of mode 20 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].axial" valueReference="331" description="fraction of the kinetic energy of mode 20 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].axial" valueReference="374" description="fraction of the kinetic energy of mode 20 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].tilt" valueReference="332" description="fraction of the kinetic energy of mode 20 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].tilt" valueReference="375" description="fraction of the kinetic energy of mode 20 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].mesh_strain" valueReference="333" description="fraction of the strain energy of mode 20 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].mesh_strain" valueReference="376" description="fraction of the strain energy of mode 20 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].bearing_strain" valueReference="334" description="fraction of the strain energy of mode 20 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].bearing_strain" valueReference="377" description="fraction of the strain energy of mode 20 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].part" valueReference="335" description="part with the largest share of the kinetic energy of mode 20: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].part" valueReference="378" description="part with the largest share of the kinetic energy of mode 20: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].frequency" valueReference="336" description="natural frequency 21 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].frequency" valueReference="379" description="natural frequency 21 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].torsional" valueReference="337" description="fraction of the kinetic energy of mode 21 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].torsional" valueReference="380" description="fraction of the kinetic energy of mode 21 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].lateral" valueReference="338" description="fraction of the kinetic energy of mode 21 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].lateral" valueReference="381" description="fraction of the kinetic energy of mode 21 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].axial" valueReference="339" description="fraction of the kinetic energy of mode 21 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].axial" valueReference="382" description="fraction of the kinetic energy of mode 21 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].tilt" valueReference="340" description="fraction of the kinetic energy of mode 21 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].tilt" valueReference="383" description="fraction of the kinetic energy of mode 21 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].mesh_strain" valueReference="341" description="fraction of the strain energy of mode 21 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].mesh_strain" valueReference="384" description="fraction of the strain energy of mode 21 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].bearing_strain" valueReference="342" description="fraction of the strain energy of mode 21 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].bearing_strain" valueReference="385" description="fraction of the strain energy of mode 21 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[21].part" valueReference="343" description="part with the largest share of the kinetic energy of mode 21: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[21].part" valueReference="386" description="part with the largest share of the kinetic energy of mode 21: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].frequency" valueReference="344" description="natural frequency 22 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].frequency" valueReference="387" description="natural frequency 22 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].torsional" valueReference="345" description="fraction of the kinetic energy of mode 22 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].torsional" valueReference="388" description="fraction of the kinetic energy of mode 22 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].lateral" valueReference="346" description="fraction of the kinetic energy of mode 22 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].lateral" valueReference="389" description="fraction of the kinetic energy of mode 22 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].axial" valueReference="347" description="fraction of the kinetic energy of mode 22 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].axial" valueReference="390" description="fraction of the kinetic energy of mode 22 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].tilt" valueReference="348" description="fraction of the kinetic energy of mode 22 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].tilt" valueReference="391" description="fraction of the kinetic energy of mode 22 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].mesh_strain" valueReference="349" description="fraction of the strain energy of mode 22 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].mesh_strain" valueReference="392" description="fraction of the strain energy of mode 22 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].bearing_strain" valueReference="350" description="fraction of the strain energy of mode 22 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].bearing_strain" valueReference="393" description="fraction of the strain energy of mode 22 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[22].part" valueReference="351" description="part with the largest share of the kinetic energy of mode 22: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[22].part" valueReference="394" description="part with the largest share of the kinetic energy of mode 22: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].frequency" valueReference="352" description="natural frequency 23 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].frequency" valueReference="395" description="natural frequency 23 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].torsional" valueReference="353" description="fraction of the kinetic energy of mode 23 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].torsional" valueReference="396" description="fraction of the kinetic energy of mode 23 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].lateral" valueReference="354" description="fraction of the kinetic energy of mode 23 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].lateral" valueReference="397" description="fraction of the kinetic energy of mode 23 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].axial" valueReference="355" description="fraction of the kinetic energy of mode 23 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].axial" valueReference="398" description="fraction of the kinetic energy of mode 23 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].tilt" valueReference="356" description="fraction of the kinetic energy of mode 23 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].tilt" valueReference="399" description="fraction of the kinetic energy of mode 23 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].mesh_strain" valueReference="357" description="fraction of the strain energy of mode 23 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].mesh_strain" valueReference="400" description="fraction of the strain energy of mode 23 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].bearing_strain" valueReference="358" description="fraction of the strain energy of mode 23 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].bearing_strain" valueReference="401" description="fraction of the strain energy of mode 23 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[23].part" valueReference="359" description="part with the largest share of the kinetic energy of mode 23: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[23].part" valueReference="402" description="part with the largest share of the kinetic energy of mode 23: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].frequency" valueReference="360" description="natural frequency 24 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].frequency" valueReference="403" description="natural frequency 24 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].torsional" valueReference="361" description="fraction of the kinetic energy of mode 24 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].torsional" valueReference="404" description="fraction of the kinetic energy of mode 24 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].lateral" valueReference="362" description="fraction of the kinetic energy of mode 24 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].lateral" valueReference="405" description="fraction of the kinetic energy of mode 24 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].axial" valueReference="363" description="fraction of the kinetic energy of mode 24 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].axial" valueReference="406" description="fraction of the kinetic energy of mode 24 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].tilt" valueReference="364" description="fraction of the kinetic energy of mode 24 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].tilt" valueReference="407" description="fraction of the kinetic energy of mode 24 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].mesh_strain" valueReference="365" description="fraction of the strain energy of mode 24 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].mesh_strain" valueReference="408" description="fraction of the strain energy of mode 24 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].bearing_strain" valueReference="366" description="fraction of the strain energy of mode 24 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].bearing_strain" valueReference="409" description="fraction of the strain energy of mode 24 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[24].part" valueReference="367" description="part with the largest share of the kinetic energy of mode 24: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[24].part" valueReference="410" description="part with the largest share of the kinetic energy of mode 24: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].frequency" valueReference="368" description="natural frequency 25 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].frequency" valueReference="411" description="natural frequency 25 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].torsional" valueReference="369" description="fraction of the kinetic energy of mode 25 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].torsional" valueReference="412" description="fraction of the kinetic energy of mode 25 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].lateral" valueReference="370" description="fraction of the kinetic energy of mode 25 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].lateral" valueReference="413" description="fraction of the kinetic energy of mode 25 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].axial" valueReference="371" description="fraction of the kinetic energy of mode 25 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].axial" valueReference="414" description="fraction of the kinetic energy of mode 25 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].tilt" valueReference="372" description="fraction of the kinetic energy of mode 25 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].tilt" valueReference="415" description="fraction of the kinetic energy of mode 25 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].mesh_strain" valueReference="373" description="fraction of the strain energy of mode 25 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].mesh_strain" valueReference="416" description="fraction of the strain energy of mode 25 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].bearing_strain" valueReference="374" description="fraction of the strain energy of mode 25 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].bearing_strain" valueReference="417" description="fraction of the strain energy of mode 25 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[25].part" valueReference="375" description="part with the largest share of the kinetic energy of mode 25: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[25].part" valueReference="418" description="part with the largest share of the kinetic energy of mode 25: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].frequency" valueReference="376" description="natural frequency 26 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].frequency" valueReference="419" description="natural frequency 26 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].torsional" valueReference="377" description="fraction of the kinetic energy of mode 26 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].torsional" valueReference="420" description="fraction of the kinetic energy of mode 26 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].lateral" valueReference="378" description="fraction of the kinetic energy of mode 26 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].lateral" valueReference="421" description="fraction of the kinetic energy of mode 26 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].axial" valueReference="379" description="fraction of the kinetic energy of mode 26 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].axial" valueReference="422" description="fraction of the kinetic energy of mode 26 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].tilt" valueReference="380" description="fraction of the kinetic energy of mode 26 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].tilt" valueReference="423" description="fraction of the kinetic energy of mode 26 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].mesh_strain" valueReference="381" description="fraction of the strain energy of mode 26 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].mesh_strain" valueReference="424" description="fraction of the strain energy of mode 26 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].bearing_strain" valueReference="382" description="fraction of the strain energy of mode 26 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].bearing_strain" valueReference="425" description="fraction of the strain energy of mode 26 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[26].part" valueReference="383" description="part with the largest share of the kinetic energy of mode 26: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[26].part" valueReference="426" description="part with the largest share of the kinetic energy of mode 26: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[27].frequency" valueReference="384" description="natural frequency 27 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[27].frequency" valueReference="427" description="natural frequency 27 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[27].torsional" valueReference="385" description="fraction of the kinetic energy of mode 27 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[27].torsional" valueReference="428" description="fraction of the kinetic energy of mode 27 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[27].lateral" valueReference="386" description="fraction of the kinetic energy of mode 27 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[27].lateral" valueReference="429" description="fraction of the kinetic energy of mode 27 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[27].axial" valueReference="387" description="fraction of the kinetic energy of mode 27 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[27].axial" valueReference="430" description="fraction of the kinetic energy of mode 27 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[27].tilt" valueReference="388" description="fraction of the kinetic energy of mode 27 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[27].tilt" valueReference="431" description="fraction of the kinetic energy of mode 27 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[27].mesh_strain" valueReference="389" description="fraction of the strain energy of mode 27 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[27].mesh_strain" valueReference="432" description="fraction of the strain energy of mode 27 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[27].bearing_strain" valueReference="390" description="fraction of the strain energy of mode 27 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[27].bearing_strain" valueReference="433" description="fraction of the strain energy of mode 27 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[27].part" valueReference="391" description="part with the largest share of the kinetic energy of mode 27: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[27].part" valueReference="434" description="part with the largest share of the kinetic energy of mode 27: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[28].frequency" valueReference="392" description="natural frequency 28 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[28].frequency" valueReference="435" description="natural frequency 28 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[28].torsional" valueReference="393" description="fraction of the kinetic energy of mode 28 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[28].torsional" valueReference="436" description="fraction of the kinetic energy of mode 28 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[28].lateral" valueReference="394" description="fraction of the kinetic energy of mode 28 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[28].lateral" valueReference="437" description="fraction of the kinetic energy of mode 28 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[28].axial" valueReference="395" description="fraction of the kinetic energy of mode 28 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[28].axial" valueReference="438" description="fraction of the kinetic energy of mode 28 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[28].tilt" valueReference="396" description="fraction of the kinetic energy of mode 28 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[28].tilt" valueReference="439" description="fraction of the kinetic energy of mode 28 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[28].mesh_strain" valueReference="397" description="fraction of the strain energy of mode 28 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[28].mesh_strain" valueReference="440" description="fraction of the strain energy of mode 28 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[28].bearing_strain" valueReference="398" description="fraction of the strain energy of mode 28 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[28].bearing_strain" valueReference="441" description="fraction of the strain energy of mode 28 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[28].part" valueReference="399" description="part with the largest share of the kinetic energy of mode 28: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[28].part" valueReference="442" description="part with the largest share of the kinetic energy of mode 28: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[29].frequency" valueReference="400" description="natural frequency 29 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[29].frequency" valueReference="443" description="natural frequency 29 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[29].torsional" valueReference="401" description="fraction of the kinetic energy of mode 29 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[29].torsional" valueReference="444" description="fraction of the kinetic energy of mode 29 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[29].lateral" valueReference="402" description="fraction of the kinetic energy of mode 29 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[29].lateral" valueReference="445" description="fraction of the kinetic energy of mode 29 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[29].axial" valueReference="403" description="fraction of the kinetic energy of mode 29 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[29].axial" valueReference="446" description="fraction of the kinetic energy of mode 29 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[29].tilt" valueReference="404" description="fraction of the kinetic energy of mode 29 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[29].tilt" valueReference="447" description="fraction of the kinetic energy of mode 29 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[29].mesh_strain" valueReference="405" description="fraction of the strain energy of mode 29 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[29].mesh_strain" valueReference="448" description="fraction of the strain energy of mode 29 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[29].bearing_strain" valueReference="406" description="fraction of the strain energy of mode 29 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[29].bearing_strain" valueReference="449" description="fraction of the strain energy of mode 29 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[29].part" valueReference="407" description="part with the largest share of the kinetic energy of mode 29: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[29].part" valueReference="450" description="part with the largest share of the kinetic energy of mode 29: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[30].frequency" valueReference="408" description="natural frequency 30 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[30].frequency" valueReference="451" description="natural frequency 30 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[30].torsional" valueReference="409" description="fraction of the kinetic energy of mode 30 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[30].torsional" valueReference="452" description="fraction of the kinetic energy of mode 30 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[30].lateral" valueReference="410" description="fraction of the kinetic energy of mode 30 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[30].lateral" valueReference="453" description="fraction of the kinetic energy of mode 30 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[30].axial" valueReference="411" description="fraction of the kinetic energy of mode 30 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[30].axial" valueReference="454" description="fraction of the kinetic energy of mode 30 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[30].tilt" valueReference="412" description="fraction of the kinetic energy of mode 30 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[30].tilt" valueReference="455" description="fraction of the kinetic energy of mode 30 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[30].mesh_strain" valueReference="413" description="fraction of the strain energy of mode 30 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[30].mesh_strain" valueReference="456" description="fraction of the strain energy of mode 30 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[30].bearing_strain" valueReference="414" description="fraction of the strain energy of mode 30 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[30].bearing_strain" valueReference="457" description="fraction of the strain energy of mode 30 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[30].part" valueReference="415" description="part with the largest share of the kinetic energy of mode 30: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[30].part" valueReference="458" description="part with the largest share of the kinetic energy of mode 30: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[31].frequency" valueReference="416" description="natural frequency 31 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[31].frequency" valueReference="459" description="natural frequency 31 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[31].torsional" valueReference="417" description="fraction of the kinetic energy of mode 31 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[31].torsional" valueReference="460" description="fraction of the kinetic energy of mode 31 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[31].lateral" valueReference="418" description="fraction of the kinetic energy of mode 31 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[31].lateral" valueReference="461" description="fraction of the kinetic energy of mode 31 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[31].axial" valueReference="419" description="fraction of the kinetic energy of mode 31 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[31].axial" valueReference="462" description="fraction of the kinetic energy of mode 31 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[31].tilt" valueReference="420" description="fraction of the kinetic energy of mode 31 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[31].tilt" valueReference="463" description="fraction of the kinetic energy of mode 31 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[31].mesh_strain" valueReference="421" description="fraction of the strain energy of mode 31 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[31].mesh_strain" valueReference="464" description="fraction of the strain energy of mode 31 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[31].bearing_strain" valueReference="422" description="fraction of the strain energy of mode 31 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[31].bearing_strain" valueReference="465" description="fraction of the strain energy of mode 31 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[31].part" valueReference="423" description="part with the largest share of the kinetic energy of mode 31: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[31].part" valueReference="466" description="part with the largest share of the kinetic energy of mode 31: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[32].frequency" valueReference="424" description="natural frequency 32 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[32].frequency" valueReference="467" description="natural frequency 32 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[32].torsional" valueReference="425" description="fraction of the kinetic energy of mode 32 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[32].torsional" valueReference="468" description="fraction of the kinetic energy of mode 32 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[32].lateral" valueReference="426" description="fraction of the kinetic energy of mode 32 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[32].lateral" valueReference="469" description="fraction of the kinetic energy of mode 32 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[32].axial" valueReference="427" description="fraction of the kinetic energy of mode 32 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[32].axial" valueReference="470" description="fraction of the kinetic energy of mode 32 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[32].tilt" valueReference="428" description="fraction of the kinetic energy of mode 32 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[32].tilt" valueReference="471" description="fraction of the kinetic energy of mode 32 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[32].mesh_strain" valueReference="429" description="fraction of the strain energy of mode 32 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[32].mesh_strain" valueReference="472" description="fraction of the strain energy of mode 32 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[32].bearing_strain" valueReference="430" description="fraction of the strain energy of mode 32 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[32].bearing_strain" valueReference="473" description="fraction of the strain energy of mode 32 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[32].part" valueReference="431" description="part with the largest share of the kinetic energy of mode 32: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[32].part" valueReference="474" description="part with the largest share of the kinetic energy of mode 32: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[33].frequency" valueReference="432" description="natural frequency 33 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[33].frequency" valueReference="475" description="natural frequency 33 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[33].torsional" valueReference="433" description="fraction of the kinetic energy of mode 33 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[33].torsional" valueReference="476" description="fraction of the kinetic energy of mode 33 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[33].lateral" valueReference="434" description="fraction of the kinetic energy of mode 33 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[33].lateral" valueReference="477" description="fraction of the kinetic energy of mode 33 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[33].axial" valueReference="435" description="fraction of the kinetic energy of mode 33 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[33].axial" valueReference="478" description="fraction of the kinetic energy of mode 33 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[33].tilt" valueReference="436" description="fraction of the kinetic energy of mode 33 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[33].tilt" valueReference="479" description="fraction of the kinetic energy of mode 33 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[33].mesh_strain" valueReference="437" description="fraction of the strain energy of mode 33 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[33].mesh_strain" valueReference="480" description="fraction of the strain energy of mode 33 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[33].bearing_strain" valueReference="438" description="fraction of the strain energy of mode 33 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[33].bearing_strain" valueReference="481" description="fraction of the strain energy of mode 33 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[33].part" valueReference="439" description="part with the largest share of the kinetic energy of mode 33: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[33].part" valueReference="482" description="part with the largest share of the kinetic energy of mode 33: 1 = input_pinion, 2 = right_face, 3 = left_face, 4 = right_split_pinion, 5 = left_split_pinion, 6 = right_1_spur, 7 = right_2_spur, 8 = left_1_spur, 9 = left_2_spur, 10 = right_1_pinion, 11 = right_2_pinion, 12 = left_1_pinion, 13 = left_2_pinion, 14 = output, 15 = input, 16 = output_shaft" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.base_radius" valueReference="440" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="input_pinion.base_radius" valueReference="483" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.base_radius" valueReference="441" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_face.base_radius" valueReference="484" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.base_radius" valueReference="442" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_face.base_radius" valueReference="485" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.base_radius" valueReference="443" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_pinion.base_radius" valueReference="486" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.base_radius" valueReference="444" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_pinion.base_radius" valueReference="487" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.base_radius" valueReference="445" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_1_spur.base_radius" valueReference="488" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.base_radius" valueReference="446" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_2_spur.base_radius" valueReference="489" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.base_radius" valueReference="447" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_1_spur.base_radius" valueReference="490" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.base_radius" valueReference="448" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_2_spur.base_radius" valueReference="491" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.base_radius" valueReference="449" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_1_pinion.base_radius" valueReference="492" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.base_radius" valueReference="450" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_2_pinion.base_radius" valueReference="493" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.base_radius" valueReference="451" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_1_pinion.base_radius" valueReference="494" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.base_radius" valueReference="452" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_2_pinion.base_radius" valueReference="495" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="output.base_radius" valueReference="453" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="output.base_radius" valueReference="496" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.base_helix_angle" valueReference="454" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_input.base_helix_angle" valueReference="497" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.contact_ratio" valueReference="455" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_input.contact_ratio" valueReference="498" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.transverse_contact_ratio" valueReference="456" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_input.transverse_contact_ratio" valueReference="499" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.overlap_ratio" valueReference="457" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_input.overlap_ratio" valueReference="500" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.working_pressure_angle" valueReference="458" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_input.working_pressure_angle" valueReference="501" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.base_helix_angle" valueReference="459" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_input.base_helix_angle" valueReference="502" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.contact_ratio" valueReference="460" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_input.contact_ratio" valueReference="503" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.transverse_contact_ratio" valueReference="461" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_input.transverse_contact_ratio" valueReference="504" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.overlap_ratio" valueReference="462" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_input.overlap_ratio" valueReference="505" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.working_pressure_angle" valueReference="463" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_input.working_pressure_angle" valueReference="506" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.base_helix_angle" valueReference="464" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.base_helix_angle" valueReference="507" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.contact_ratio" valueReference="465" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.contact_ratio" valueReference="508" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.transverse_contact_ratio" valueReference="466" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.transverse_contact_ratio" valueReference="509" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.overlap_ratio" valueReference="467" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.overlap_ratio" valueReference="510" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.working_pressure_angle" valueReference="468" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.working_pressure_angle" valueReference="511" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.base_helix_angle" valueReference="469" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.base_helix_angle" valueReference="512" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.contact_ratio" valueReference="470" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.contact_ratio" valueReference="513" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.transverse_contact_ratio" valueReference="471" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.transverse_contact_ratio" valueReference="514" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.overlap_ratio" valueReference="472" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.overlap_ratio" valueReference="515" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.working_pressure_angle" valueReference="473" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.working_pressure_angle" valueReference="516" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.base_helix_angle" valueReference="474" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.base_helix_angle" valueReference="517" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.contact_ratio" valueReference="475" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.contact_ratio" valueReference="518" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.transverse_contact_ratio" valueReference="476" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.transverse_contact_ratio" valueReference="519" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.overlap_ratio" valueReference="477" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.overlap_ratio" valueReference="520" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.working_pressure_angle" valueReference="478" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.working_pressure_angle" valueReference="521" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.base_helix_angle" valueReference="479" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.base_helix_angle" valueReference="522" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.contact_ratio" valueReference="480" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.contact_ratio" valueReference="523" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.transverse_contact_ratio" valueReference="481" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.transverse_contact_ratio" valueReference="524" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.overlap_ratio" valueReference="482" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.overlap_ratio" valueReference="525" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.working_pressure_angle" valueReference="483" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.working_pressure_angle" valueReference="526" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.base_helix_angle" valueReference="484" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.base_helix_angle" valueReference="527" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.contact_ratio" valueReference="485" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.contact_ratio" valueReference="528" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.transverse_contact_ratio" valueReference="486" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.transverse_contact_ratio" valueReference="529" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.overlap_ratio" valueReference="487" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.overlap_ratio" valueReference="530" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.working_pressure_angle" valueReference="488" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.working_pressure_angle" valueReference="531" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.base_helix_angle" valueReference="489" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.base_helix_angle" valueReference="532" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.contact_ratio" valueReference="490" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.contact_ratio" valueReference="533" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.transverse_contact_ratio" valueReference="491" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.transverse_contact_ratio" valueReference="534" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.overlap_ratio" valueReference="492" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.overlap_ratio" valueReference="535" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.working_pressure_angle" valueReference="493" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.working_pressure_angle" valueReference="536" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.base_helix_angle" valueReference="494" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.base_helix_angle" valueReference="537" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.contact_ratio" valueReference="495" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.contact_ratio" valueReference="538" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.transverse_contact_ratio" valueReference="496" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.transverse_contact_ratio" valueReference="539" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.overlap_ratio" valueReference="497" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.overlap_ratio" valueReference="540" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.working_pressure_angle" valueReference="498" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.working_pressure_angle" valueReference="541" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.base_helix_angle" valueReference="499" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.base_helix_angle" valueReference="542" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.contact_ratio" valueReference="500" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.contact_ratio" valueReference="543" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.transverse_contact_ratio" valueReference="501" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.transverse_contact_ratio" valueReference="544" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.overlap_ratio" valueReference="502" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.overlap_ratio" valueReference="545" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.working_pressure_angle" valueReference="503" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.working_pressure_angle" valueReference="546" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.teeth" valueReference="504" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_pinion.teeth" valueReference="547" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="25"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.normal_module" valueReference="505" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_pinion.normal_module" valueReference="548" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="3e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.normal_pressure_angle" valueReference="506" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_pinion.normal_pressure_angle" valueReference="549" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.helix_angle" valueReference="507" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_pinion.helix_angle" valueReference="550" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.face_width" valueReference="508" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_pinion.face_width" valueReference="551" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.04"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.profile_shift" valueReference="509" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_pinion.profile_shift" valueReference="552" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.addendum_coefficient" valueReference="510" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_pinion.addendum_coefficient" valueReference="553" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.dedendum_coefficient" valueReference="511" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_pinion.dedendum_coefficient" valueReference="554" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.mass" valueReference="512" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="input_pinion.mass" valueReference="555" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="input_pinion.inertia" valueReference="513" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="input_pinion.inertia" valueReference="556" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.teeth" valueReference="514" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.teeth" valueReference="557" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.normal_module" valueReference="515" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.normal_module" valueReference="558" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="3e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.normal_pressure_angle" valueReference="516" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.normal_pressure_angle" valueReference="559" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.helix_angle" valueReference="517" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.helix_angle" valueReference="560" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.face_width" valueReference="518" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.face_width" valueReference="561" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.04"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.profile_shift" valueReference="519" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.profile_shift" valueReference="562" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.addendum_coefficient" valueReference="520" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.addendum_coefficient" valueReference="563" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.dedendum_coefficient" valueReference="521" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.dedendum_coefficient" valueReference="564" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.mass" valueReference="522" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.mass" valueReference="565" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_face.inertia" valueReference="523" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_face.inertia" valueReference="566" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.09"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.teeth" valueReference="524" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.teeth" valueReference="567" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.normal_module" valueReference="525" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.normal_module" valueReference="568" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="3e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.normal_pressure_angle" valueReference="526" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.normal_pressure_angle" valueReference="569" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.helix_angle" valueReference="527" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.helix_angle" valueReference="570" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.face_width" valueReference="528" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.face_width" valueReference="571" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.04"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.profile_shift" valueReference="529" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.profile_shift" valueReference="572" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.addendum_coefficient" valueReference="530" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.addendum_coefficient" valueReference="573" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.dedendum_coefficient" valueReference="531" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.dedendum_coefficient" valueReference="574" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.mass" valueReference="532" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.mass" valueReference="575" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_face.inertia" valueReference="533" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_face.inertia" valueReference="576" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.09"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.teeth" valueReference="534" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_pinion.teeth" valueReference="577" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="27"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.normal_module" valueReference="535" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_pinion.normal_module" valueReference="578" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.normal_pressure_angle" valueReference="536" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_pinion.normal_pressure_angle" valueReference="579" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.helix_angle" valueReference="537" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_pinion.helix_angle" valueReference="580" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.face_width" valueReference="538" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_pinion.face_width" valueReference="581" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.profile_shift" valueReference="539" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_pinion.profile_shift" valueReference="582" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.addendum_coefficient" valueReference="540" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_pinion.addendum_coefficient" valueReference="583" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.dedendum_coefficient" valueReference="541" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_pinion.dedendum_coefficient" valueReference="584" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.mass" valueReference="542" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_pinion.mass" valueReference="585" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_pinion.inertia" valueReference="543" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_pinion.inertia" valueReference="586" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.teeth" valueReference="544" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_pinion.teeth" valueReference="587" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="27"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.normal_module" valueReference="545" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_pinion.normal_module" valueReference="588" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.normal_pressure_angle" valueReference="546" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_pinion.normal_pressure_angle" valueReference="589" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.helix_angle" valueReference="547" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_pinion.helix_angle" valueReference="590" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.face_width" valueReference="548" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_pinion.face_width" valueReference="591" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.profile_shift" valueReference="549" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_pinion.profile_shift" valueReference="592" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.addendum_coefficient" valueReference="550" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_pinion.addendum_coefficient" valueReference="593" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.dedendum_coefficient" valueReference="551" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_pinion.dedendum_coefficient" valueReference="594" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.mass" valueReference="552" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_pinion.mass" valueReference="595" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_pinion.inertia" valueReference="553" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_pinion.inertia" valueReference="596" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.teeth" valueReference="554" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.teeth" valueReference="597" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="60"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.normal_module" valueReference="555" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.normal_module" valueReference="598" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.normal_pressure_angle" valueReference="556" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.normal_pressure_angle" valueReference="599" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.helix_angle" valueReference="557" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.helix_angle" valueReference="600" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.face_width" valueReference="558" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.face_width" valueReference="601" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.profile_shift" valueReference="559" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.profile_shift" valueReference="602" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.addendum_coefficient" valueReference="560" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.addendum_coefficient" valueReference="603" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.dedendum_coefficient" valueReference="561" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.dedendum_coefficient" valueReference="604" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.mass" valueReference="562" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.mass" valueReference="605" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_spur.inertia" valueReference="563" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_spur.inertia" valueReference="606" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.teeth" valueReference="564" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.teeth" valueReference="607" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="60"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.normal_module" valueReference="565" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.normal_module" valueReference="608" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.normal_pressure_angle" valueReference="566" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.normal_pressure_angle" valueReference="609" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.helix_angle" valueReference="567" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.helix_angle" valueReference="610" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.face_width" valueReference="568" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.face_width" valueReference="611" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.profile_shift" valueReference="569" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.profile_shift" valueReference="612" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.addendum_coefficient" valueReference="570" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.addendum_coefficient" valueReference="613" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.dedendum_coefficient" valueReference="571" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.dedendum_coefficient" valueReference="614" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.mass" valueReference="572" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.mass" valueReference="615" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_spur.inertia" valueReference="573" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_spur.inertia" valueReference="616" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.teeth" valueReference="574" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.teeth" valueReference="617" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="60"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.normal_module" valueReference="575" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.normal_module" valueReference="618" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.normal_pressure_angle" valueReference="576" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.normal_pressure_angle" valueReference="619" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.helix_angle" valueReference="577" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.helix_angle" valueReference="620" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.face_width" valueReference="578" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.face_width" valueReference="621" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.profile_shift" valueReference="579" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.profile_shift" valueReference="622" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.addendum_coefficient" valueReference="580" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.addendum_coefficient" valueReference="623" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.dedendum_coefficient" valueReference="581" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.dedendum_coefficient" valueReference="624" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.mass" valueReference="582" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.mass" valueReference="625" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_spur.inertia" valueReference="583" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_spur.inertia" valueReference="626" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.teeth" valueReference="584" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.teeth" valueReference="627" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="60"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.normal_module" valueReference="585" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.normal_module" valueReference="628" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.normal_pressure_angle" valueReference="586" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.normal_pressure_angle" valueReference="629" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.helix_angle" valueReference="587" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.helix_angle" valueReference="630" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.face_width" valueReference="588" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.face_width" valueReference="631" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.profile_shift" valueReference="589" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.profile_shift" valueReference="632" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.addendum_coefficient" valueReference="590" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.addendum_coefficient" valueReference="633" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.dedendum_coefficient" valueReference="591" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.dedendum_coefficient" valueReference="634" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.mass" valueReference="592" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.mass" valueReference="635" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_spur.inertia" valueReference="593" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_spur.inertia" valueReference="636" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.teeth" valueReference="594" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_pinion.teeth" valueReference="637" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.normal_module" valueReference="595" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_pinion.normal_module" valueReference="638" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="4e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.normal_pressure_angle" valueReference="596" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_pinion.normal_pressure_angle" valueReference="639" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.helix_angle" valueReference="597" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_pinion.helix_angle" valueReference="640" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.face_width" valueReference="598" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_pinion.face_width" valueReference="641" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.profile_shift" valueReference="599" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_pinion.profile_shift" valueReference="642" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.addendum_coefficient" valueReference="600" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_pinion.addendum_coefficient" valueReference="643" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.dedendum_coefficient" valueReference="601" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_pinion.dedendum_coefficient" valueReference="644" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.mass" valueReference="602" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_1_pinion.mass" valueReference="645" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_pinion.inertia" valueReference="603" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_1_pinion.inertia" valueReference="646" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.teeth" valueReference="604" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_pinion.teeth" valueReference="647" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.normal_module" valueReference="605" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_pinion.normal_module" valueReference="648" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="4e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.normal_pressure_angle" valueReference="606" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_pinion.normal_pressure_angle" valueReference="649" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.helix_angle" valueReference="607" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_pinion.helix_angle" valueReference="650" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.face_width" valueReference="608" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_pinion.face_width" valueReference="651" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.profile_shift" valueReference="609" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_pinion.profile_shift" valueReference="652" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.addendum_coefficient" valueReference="610" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_pinion.addendum_coefficient" valueReference="653" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.dedendum_coefficient" valueReference="611" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_pinion.dedendum_coefficient" valueReference="654" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.mass" valueReference="612" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_2_pinion.mass" valueReference="655" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_pinion.inertia" valueReference="613" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_2_pinion.inertia" valueReference="656" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.teeth" valueReference="614" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_pinion.teeth" valueReference="657" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.normal_module" valueReference="615" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_pinion.normal_module" valueReference="658" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="4e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.normal_pressure_angle" valueReference="616" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_pinion.normal_pressure_angle" valueReference="659" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.helix_angle" valueReference="617" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_pinion.helix_angle" valueReference="660" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.face_width" valueReference="618" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_pinion.face_width" valueReference="661" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.profile_shift" valueReference="619" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_pinion.profile_shift" valueReference="662" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.addendum_coefficient" valueReference="620" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_pinion.addendum_coefficient" valueReference="663" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.dedendum_coefficient" valueReference="621" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_pinion.dedendum_coefficient" valueReference="664" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.mass" valueReference="622" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_1_pinion.mass" valueReference="665" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_pinion.inertia" valueReference="623" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_1_pinion.inertia" valueReference="666" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.teeth" valueReference="624" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_pinion.teeth" valueReference="667" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.normal_module" valueReference="625" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_pinion.normal_module" valueReference="668" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="4e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.normal_pressure_angle" valueReference="626" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_pinion.normal_pressure_angle" valueReference="669" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.helix_angle" valueReference="627" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_pinion.helix_angle" valueReference="670" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.face_width" valueReference="628" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_pinion.face_width" valueReference="671" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.profile_shift" valueReference="629" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_pinion.profile_shift" valueReference="672" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.addendum_coefficient" valueReference="630" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_pinion.addendum_coefficient" valueReference="673" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.dedendum_coefficient" valueReference="631" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_pinion.dedendum_coefficient" valueReference="674" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.mass" valueReference="632" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_2_pinion.mass" valueReference="675" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_pinion.inertia" valueReference="633" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_2_pinion.inertia" valueReference="676" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="output.teeth" valueReference="634" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.teeth" valueReference="677" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="output.normal_module" valueReference="635" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.normal_module" valueReference="678" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="4e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="output.normal_pressure_angle" valueReference="636" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.normal_pressure_angle" valueReference="679" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="output.helix_angle" valueReference="637" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.helix_angle" valueReference="680" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="output.face_width" valueReference="638" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.face_width" valueReference="681" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="output.profile_shift" valueReference="639" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.profile_shift" valueReference="682" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="output.addendum_coefficient" valueReference="640" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.addendum_coefficient" valueReference="683" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="output.dedendum_coefficient" valueReference="641" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.dedendum_coefficient" valueReference="684" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="output.mass" valueReference="642" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.mass" valueReference="685" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="15"/>
     </ScalarVariable>
-    <ScalarVariable name="output.inertia" valueReference="643" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.inertia" valueReference="686" description="polar moment of inertia (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.35"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.kx" valueReference="644" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_bearing.kx" valueReference="687" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.kz" valueReference="645" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_bearing.kz" valueReference="688" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.damping_ratio" valueReference="646" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_bearing.damping_ratio" valueReference="689" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_bearing.kx" valueReference="647" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_bearing.drag_torque" valueReference="690" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_bearing.friction_coefficient" valueReference="691" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_bearing.kx" valueReference="692" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_bearing.ky" valueReference="648" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_bearing.ky" valueReference="693" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_bearing.kz" valueReference="649" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_bearing.kz" valueReference="694" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="3e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_bearing.damping_ratio" valueReference="650" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_bearing.damping_ratio" valueReference="695" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_bearing.kx" valueReference="651" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_bearing.drag_torque" valueReference="696" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_bearing.friction_coefficient" valueReference="697" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_bearing.kx" valueReference="698" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_bearing.ky" valueReference="652" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_bearing.ky" valueReference="699" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_bearing.kz" valueReference="653" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_bearing.kz" valueReference="700" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="3e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_bearing.damping_ratio" valueReference="654" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_bearing.damping_ratio" valueReference="701" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_bearing.kx" valueReference="655" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_bearing.drag_torque" valueReference="702" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_bearing.friction_coefficient" valueReference="703" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_bearing.kx" valueReference="704" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_bearing.ky" valueReference="656" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_bearing.ky" valueReference="705" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_bearing.damping_ratio" valueReference="657" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_bearing.damping_ratio" valueReference="706" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_bearing.kx" valueReference="658" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_bearing.drag_torque" valueReference="707" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_1_bearing.friction_coefficient" valueReference="708" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_bearing.kx" valueReference="709" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_bearing.ky" valueReference="659" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_bearing.ky" valueReference="710" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_bearing.damping_ratio" valueReference="660" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_bearing.damping_ratio" valueReference="711" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_bearing.kx" valueReference="661" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_bearing.drag_torque" valueReference="712" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_2_bearing.friction_coefficient" valueReference="713" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_bearing.kx" valueReference="714" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_bearing.ky" valueReference="662" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_bearing.ky" valueReference="715" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_bearing.damping_ratio" valueReference="663" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_bearing.damping_ratio" valueReference="716" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_bearing.kx" valueReference="664" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_bearing.drag_torque" valueReference="717" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_1_bearing.friction_coefficient" valueReference="718" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_bearing.kx" valueReference="719" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_bearing.ky" valueReference="665" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_bearing.ky" valueReference="720" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_bearing.damping_ratio" valueReference="666" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_bearing.damping_ratio" valueReference="721" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="output_bearing.kx" valueReference="667" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_bearing.drag_torque" valueReference="722" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_2_bearing.friction_coefficient" valueReference="723" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_bearing.kx" valueReference="724" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="output_bearing.ky" valueReference="668" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_bearing.ky" valueReference="725" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="output_bearing.damping_ratio" valueReference="669" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_bearing.damping_ratio" valueReference="726" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_torsion.k" valueReference="670" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_bearing.drag_torque" valueReference="727" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_bearing.friction_coefficient" valueReference="728" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_torsion.k" valueReference="729" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_torsion.damping_ratio" valueReference="671" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_torsion.damping_ratio" valueReference="730" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_torsion.k" valueReference="672" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_torsion.k" valueReference="731" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_torsion.damping_ratio" valueReference="673" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_torsion.damping_ratio" valueReference="732" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_shaft.k" valueReference="674" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_shaft.k" valueReference="733" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_shaft.damping_ratio" valueReference="675" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_1_shaft.damping_ratio" valueReference="734" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_shaft.k" valueReference="676" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_shaft.k" valueReference="735" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e5"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_shaft.damping_ratio" valueReference="677" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_2_shaft.damping_ratio" valueReference="736" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_shaft.k" valueReference="678" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_shaft.k" valueReference="737" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_shaft.damping_ratio" valueReference="679" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_1_shaft.damping_ratio" valueReference="738" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_shaft.k" valueReference="680" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_shaft.k" valueReference="739" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e5"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_shaft.damping_ratio" valueReference="681" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_2_shaft.damping_ratio" valueReference="740" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.installation_angle" valueReference="682" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.installation_angle" valueReference="741" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="1.5707963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.center_distance" valueReference="683" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_input.center_distance" valueReference="742" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.k_mean" valueReference="684" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.k_mean" valueReference="743" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5.6e8"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.k_scale" valueReference="685" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.k_scale" valueReference="744" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.ripple_scale" valueReference="686" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.ripple_scale" valueReference="745" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.te_scale" valueReference="687" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.te_scale" valueReference="746" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.te_amplitude" valueReference="688" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.te_amplitude" valueReference="747" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.te_phase" valueReference="689" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.te_phase" valueReference="748" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.ste_mean" valueReference="690" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.ste_mean" valueReference="749" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.damping_ratio" valueReference="691" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.damping_ratio" valueReference="750" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.backlash" valueReference="692" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.backlash" valueReference="751" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.phase" valueReference="693" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_input.friction_coefficient" valueReference="752" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.lubricant_factor" valueReference="753" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_input.phase" valueReference="754" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.installation_angle" valueReference="694" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.installation_angle" valueReference="755" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="4.71238898038469"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.center_distance" valueReference="695" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_input.center_distance" valueReference="756" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.k_mean" valueReference="696" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.k_mean" valueReference="757" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5.6e8"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.k_scale" valueReference="697" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.k_scale" valueReference="758" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.ripple_scale" valueReference="698" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.ripple_scale" valueReference="759" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.te_scale" valueReference="699" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.te_scale" valueReference="760" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.te_amplitude" valueReference="700" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.te_amplitude" valueReference="761" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.te_phase" valueReference="701" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.te_phase" valueReference="762" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.ste_mean" valueReference="702" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.ste_mean" valueReference="763" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.damping_ratio" valueReference="703" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.damping_ratio" valueReference="764" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.backlash" valueReference="704" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.backlash" valueReference="765" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.phase" valueReference="705" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_input.friction_coefficient" valueReference="766" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.lubricant_factor" valueReference="767" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_input.phase" valueReference="768" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.installation_angle" valueReference="706" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.installation_angle" valueReference="769" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.02621135470645084"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.center_distance" valueReference="707" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.center_distance" valueReference="770" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.k_mean" valueReference="708" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_1.k_mean" valueReference="771" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.k_scale" valueReference="709" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.k_scale" valueReference="772" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.ripple_scale" valueReference="710" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.ripple_scale" valueReference="773" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.te_scale" valueReference="711" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.te_scale" valueReference="774" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.te_amplitude" valueReference="712" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.te_amplitude" valueReference="775" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.te_phase" valueReference="713" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.te_phase" valueReference="776" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.ste_mean" valueReference="714" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.ste_mean" valueReference="777" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.damping_ratio" valueReference="715" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.damping_ratio" valueReference="778" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.backlash" valueReference="716" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.backlash" valueReference="779" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.phase" valueReference="717" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_1.friction_coefficient" valueReference="780" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.lubricant_factor" valueReference="781" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_1.phase" valueReference="782" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.installation_angle" valueReference="718" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.installation_angle" valueReference="783" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-0.8377754942497981"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.center_distance" valueReference="719" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.center_distance" valueReference="784" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.k_mean" valueReference="720" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_split_2.k_mean" valueReference="785" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.k_scale" valueReference="721" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.k_scale" valueReference="786" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.ripple_scale" valueReference="722" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.ripple_scale" valueReference="787" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.te_scale" valueReference="723" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.te_scale" valueReference="788" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.te_amplitude" valueReference="724" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.te_amplitude" valueReference="789" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.te_phase" valueReference="725" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.te_phase" valueReference="790" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.ste_mean" valueReference="726" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.ste_mean" valueReference="791" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.damping_ratio" valueReference="727" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.damping_ratio" valueReference="792" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.backlash" valueReference="728" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.backlash" valueReference="793" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.phase" valueReference="729" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_split_2.friction_coefficient" valueReference="794" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.lubricant_factor" valueReference="795" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_split_2.phase" valueReference="796" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.installation_angle" valueReference="730" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.installation_angle" valueReference="797" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-0.02621135470645084"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.center_distance" valueReference="731" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.center_distance" valueReference="798" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.k_mean" valueReference="732" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_1.k_mean" valueReference="799" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.k_scale" valueReference="733" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.k_scale" valueReference="800" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.ripple_scale" valueReference="734" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.ripple_scale" valueReference="801" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.te_scale" valueReference="735" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.te_scale" valueReference="802" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.te_amplitude" valueReference="736" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.te_amplitude" valueReference="803" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.te_phase" valueReference="737" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.te_phase" valueReference="804" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.ste_mean" valueReference="738" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.ste_mean" valueReference="805" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.damping_ratio" valueReference="739" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.damping_ratio" valueReference="806" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.backlash" valueReference="740" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.backlash" valueReference="807" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.phase" valueReference="741" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_1.friction_coefficient" valueReference="808" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.lubricant_factor" valueReference="809" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_1.phase" valueReference="810" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.installation_angle" valueReference="742" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.installation_angle" valueReference="811" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.8377754942497981"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.center_distance" valueReference="743" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.center_distance" valueReference="812" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.k_mean" valueReference="744" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_split_2.k_mean" valueReference="813" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.k_scale" valueReference="745" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.k_scale" valueReference="814" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.ripple_scale" valueReference="746" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.ripple_scale" valueReference="815" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.te_scale" valueReference="747" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.te_scale" valueReference="816" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.te_amplitude" valueReference="748" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.te_amplitude" valueReference="817" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.te_phase" valueReference="749" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.te_phase" valueReference="818" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.ste_mean" valueReference="750" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.ste_mean" valueReference="819" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.damping_ratio" valueReference="751" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.damping_ratio" valueReference="820" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.backlash" valueReference="752" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.backlash" valueReference="821" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.phase" valueReference="753" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_split_2.friction_coefficient" valueReference="822" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.lubricant_factor" valueReference="823" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_split_2.phase" valueReference="824" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.installation_angle" valueReference="754" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.installation_angle" valueReference="825" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-0.66360559753478"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.center_distance" valueReference="755" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.center_distance" valueReference="826" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.k_mean" valueReference="756" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_1.k_mean" valueReference="827" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.k_scale" valueReference="757" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.k_scale" valueReference="828" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.ripple_scale" valueReference="758" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.ripple_scale" valueReference="829" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.te_scale" valueReference="759" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.te_scale" valueReference="830" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.te_amplitude" valueReference="760" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.te_amplitude" valueReference="831" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.te_phase" valueReference="761" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.te_phase" valueReference="832" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.ste_mean" valueReference="762" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.ste_mean" valueReference="833" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.damping_ratio" valueReference="763" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.damping_ratio" valueReference="834" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.backlash" valueReference="764" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.backlash" valueReference="835" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.phase" valueReference="765" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_1.friction_coefficient" valueReference="836" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.lubricant_factor" valueReference="837" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_1.phase" valueReference="838" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.installation_angle" valueReference="766" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.installation_angle" valueReference="839" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-0.1479567966793153"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.center_distance" valueReference="767" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.center_distance" valueReference="840" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.k_mean" valueReference="768" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="right_confluence_2.k_mean" valueReference="841" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.k_scale" valueReference="769" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.k_scale" valueReference="842" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.ripple_scale" valueReference="770" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.ripple_scale" valueReference="843" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.te_scale" valueReference="771" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.te_scale" valueReference="844" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.te_amplitude" valueReference="772" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.te_amplitude" valueReference="845" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.te_phase" valueReference="773" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.te_phase" valueReference="846" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.ste_mean" valueReference="774" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.ste_mean" valueReference="847" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.damping_ratio" valueReference="775" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.damping_ratio" valueReference="848" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.backlash" valueReference="776" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.backlash" valueReference="849" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.phase" valueReference="777" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="right_confluence_2.friction_coefficient" valueReference="850" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.lubricant_factor" valueReference="851" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_confluence_2.phase" valueReference="852" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.installation_angle" valueReference="778" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.installation_angle" valueReference="853" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.66360559753478"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.center_distance" valueReference="779" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.center_distance" valueReference="854" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.k_mean" valueReference="780" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_1.k_mean" valueReference="855" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.k_scale" valueReference="781" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.k_scale" valueReference="856" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.ripple_scale" valueReference="782" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.ripple_scale" valueReference="857" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.te_scale" valueReference="783" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.te_scale" valueReference="858" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.te_amplitude" valueReference="784" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.te_amplitude" valueReference="859" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.te_phase" valueReference="785" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.te_phase" valueReference="860" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.ste_mean" valueReference="786" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.ste_mean" valueReference="861" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.damping_ratio" valueReference="787" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.damping_ratio" valueReference="862" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.backlash" valueReference="788" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.backlash" valueReference="863" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.phase" valueReference="789" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_1.friction_coefficient" valueReference="864" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.lubricant_factor" valueReference="865" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_1.phase" valueReference="866" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.installation_angle" valueReference="790" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.installation_angle" valueReference="867" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0.1479567966793153"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.center_distance" valueReference="791" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.center_distance" valueReference="868" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.k_mean" valueReference="792" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="left_confluence_2.k_mean" valueReference="869" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.k_scale" valueReference="793" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.k_scale" valueReference="870" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.ripple_scale" valueReference="794" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.ripple_scale" valueReference="871" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.te_scale" valueReference="795" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.te_scale" valueReference="872" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.te_amplitude" valueReference="796" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.te_amplitude" valueReference="873" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.te_phase" valueReference="797" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.te_phase" valueReference="874" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.ste_mean" valueReference="798" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.ste_mean" valueReference="875" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.damping_ratio" valueReference="799" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.damping_ratio" valueReference="876" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.backlash" valueReference="800" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.backlash" valueReference="877" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.phase" valueReference="801" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left_confluence_2.friction_coefficient" valueReference="878" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.lubricant_factor" valueReference="879" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_confluence_2.phase" valueReference="880" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.shaft_k" valueReference="802" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.shaft_k" valueReference="881" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e4"/>
     </ScalarVariable>
-    <ScalarVariable name="input.shaft_damping_ratio" valueReference="803" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.shaft_damping_ratio" valueReference="882" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="output_shaft.inertia" valueReference="804" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_shaft.inertia" valueReference="883" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="output_shaft.shaft_k" valueReference="805" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_shaft.shaft_k" valueReference="884" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e6"/>
     </ScalarVariable>
-    <ScalarVariable name="output_shaft.shaft_damping_ratio" valueReference="806" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output_shaft.shaft_damping_ratio" valueReference="885" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.tolerance" valueReference="807" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.tolerance" valueReference="886" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-14" max="0.01" start="1e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method" valueReference="808" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="887" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="input.reaction_torque" valueReference="809" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input.reaction_torque" valueReference="888" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
   </ModelVariables>
@@ -2483,7 +2732,7 @@
     <Outputs>
       <Unknown index="2" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="3" dependencies="" dependenciesKind=""/>
-      <Unknown index="5" dependencies="" dependenciesKind=""/>
+      <Unknown index="4" dependencies="" dependenciesKind=""/>
       <Unknown index="6" dependencies="" dependenciesKind=""/>
       <Unknown index="7" dependencies="" dependenciesKind=""/>
       <Unknown index="8" dependencies="" dependenciesKind=""/>
@@ -2655,12 +2904,55 @@
       <Unknown index="174" dependencies="" dependenciesKind=""/>
       <Unknown index="175" dependencies="" dependenciesKind=""/>
       <Unknown index="176" dependencies="" dependenciesKind=""/>
-      <Unknown index="810" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="177" dependencies="" dependenciesKind=""/>
+      <Unknown index="178" dependencies="" dependenciesKind=""/>
+      <Unknown index="179" dependencies="" dependenciesKind=""/>
+      <Unknown index="180" dependencies="" dependenciesKind=""/>
+      <Unknown index="181" dependencies="" dependenciesKind=""/>
+      <Unknown index="182" dependencies="" dependenciesKind=""/>
+      <Unknown index="183" dependencies="" dependenciesKind=""/>
+      <Unknown index="184" dependencies="" dependenciesKind=""/>
+      <Unknown index="185" dependencies="" dependenciesKind=""/>
+      <Unknown index="186" dependencies="" dependenciesKind=""/>
+      <Unknown index="187" dependencies="" dependenciesKind=""/>
+      <Unknown index="188" dependencies="" dependenciesKind=""/>
+      <Unknown index="189" dependencies="" dependenciesKind=""/>
+      <Unknown index="190" dependencies="" dependenciesKind=""/>
+      <Unknown index="191" dependencies="" dependenciesKind=""/>
+      <Unknown index="192" dependencies="" dependenciesKind=""/>
+      <Unknown index="193" dependencies="" dependenciesKind=""/>
+      <Unknown index="194" dependencies="" dependenciesKind=""/>
+      <Unknown index="195" dependencies="" dependenciesKind=""/>
+      <Unknown index="196" dependencies="" dependenciesKind=""/>
+      <Unknown index="197" dependencies="" dependenciesKind=""/>
+      <Unknown index="198" dependencies="" dependenciesKind=""/>
+      <Unknown index="199" dependencies="" dependenciesKind=""/>
+      <Unknown index="200" dependencies="" dependenciesKind=""/>
+      <Unknown index="201" dependencies="" dependenciesKind=""/>
+      <Unknown index="202" dependencies="" dependenciesKind=""/>
+      <Unknown index="203" dependencies="" dependenciesKind=""/>
+      <Unknown index="204" dependencies="" dependenciesKind=""/>
+      <Unknown index="205" dependencies="" dependenciesKind=""/>
+      <Unknown index="206" dependencies="" dependenciesKind=""/>
+      <Unknown index="207" dependencies="" dependenciesKind=""/>
+      <Unknown index="208" dependencies="" dependenciesKind=""/>
+      <Unknown index="209" dependencies="" dependenciesKind=""/>
+      <Unknown index="210" dependencies="" dependenciesKind=""/>
+      <Unknown index="211" dependencies="" dependenciesKind=""/>
+      <Unknown index="212" dependencies="" dependenciesKind=""/>
+      <Unknown index="213" dependencies="" dependenciesKind=""/>
+      <Unknown index="214" dependencies="" dependenciesKind=""/>
+      <Unknown index="215" dependencies="" dependenciesKind=""/>
+      <Unknown index="216" dependencies="" dependenciesKind=""/>
+      <Unknown index="217" dependencies="" dependenciesKind=""/>
+      <Unknown index="218" dependencies="" dependenciesKind=""/>
+      <Unknown index="219" dependencies="" dependenciesKind=""/>
+      <Unknown index="889" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
       <Unknown index="3"/>
-      <Unknown index="5"/>
+      <Unknown index="4"/>
       <Unknown index="6"/>
       <Unknown index="7"/>
       <Unknown index="8"/>
@@ -3160,39 +3452,82 @@
       <Unknown index="502"/>
       <Unknown index="503"/>
       <Unknown index="504"/>
+      <Unknown index="505"/>
+      <Unknown index="506"/>
+      <Unknown index="507"/>
+      <Unknown index="508"/>
+      <Unknown index="509"/>
+      <Unknown index="510"/>
+      <Unknown index="511"/>
+      <Unknown index="512"/>
       <Unknown index="513"/>
       <Unknown index="514"/>
+      <Unknown index="515"/>
+      <Unknown index="516"/>
+      <Unknown index="517"/>
+      <Unknown index="518"/>
+      <Unknown index="519"/>
+      <Unknown index="520"/>
+      <Unknown index="521"/>
+      <Unknown index="522"/>
+      <Unknown index="523"/>
+      <Unknown index="524"/>
+      <Unknown index="525"/>
+      <Unknown index="526"/>
+      <Unknown index="527"/>
+      <Unknown index="528"/>
+      <Unknown index="529"/>
+      <Unknown index="530"/>
+      <Unknown index="531"/>
+      <Unknown index="532"/>
+      <Unknown index="533"/>
+      <Unknown index="534"/>
+      <Unknown index="535"/>
+      <Unknown index="536"/>
+      <Unknown index="537"/>
+      <Unknown index="538"/>
+      <Unknown index="539"/>
+      <Unknown index="540"/>
+      <Unknown index="541"/>
+      <Unknown index="542"/>
       <Unknown index="543"/>
       <Unknown index="544"/>
-      <Unknown index="553"/>
-      <Unknown index="554"/>
-      <Unknown index="603"/>
-      <Unknown index="604"/>
-      <Unknown index="613"/>
-      <Unknown index="614"/>
-      <Unknown index="623"/>
-      <Unknown index="624"/>
-      <Unknown index="633"/>
-      <Unknown index="634"/>
-      <Unknown index="684"/>
-      <Unknown index="696"/>
-      <Unknown index="708"/>
-      <Unknown index="709"/>
-      <Unknown index="720"/>
-      <Unknown index="721"/>
-      <Unknown index="732"/>
-      <Unknown index="733"/>
-      <Unknown index="744"/>
-      <Unknown index="745"/>
-      <Unknown index="756"/>
+      <Unknown index="545"/>
+      <Unknown index="546"/>
+      <Unknown index="547"/>
+      <Unknown index="556"/>
+      <Unknown index="557"/>
+      <Unknown index="586"/>
+      <Unknown index="587"/>
+      <Unknown index="596"/>
+      <Unknown index="597"/>
+      <Unknown index="646"/>
+      <Unknown index="647"/>
+      <Unknown index="656"/>
+      <Unknown index="657"/>
+      <Unknown index="666"/>
+      <Unknown index="667"/>
+      <Unknown index="676"/>
+      <Unknown index="677"/>
+      <Unknown index="743"/>
       <Unknown index="757"/>
-      <Unknown index="768"/>
-      <Unknown index="769"/>
-      <Unknown index="780"/>
-      <Unknown index="781"/>
-      <Unknown index="792"/>
-      <Unknown index="793"/>
-      <Unknown index="810"/>
+      <Unknown index="771"/>
+      <Unknown index="772"/>
+      <Unknown index="785"/>
+      <Unknown index="786"/>
+      <Unknown index="799"/>
+      <Unknown index="800"/>
+      <Unknown index="813"/>
+      <Unknown index="814"/>
+      <Unknown index="827"/>
+      <Unknown index="828"/>
+      <Unknown index="841"/>
+      <Unknown index="842"/>
+      <Unknown index="855"/>
+      <Unknown index="856"/>
+      <Unknown index="869"/>
+      <Unknown index="870"/>
+      <Unknown index="889"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GearPair" guid="{aee35620-95a7-5644-c66b-2844dcec3c2b}" description="Helical gear pair z 19/51 ([Nilsson 2013], first contact): speed-driven input, torque-driven output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GearPair" guid="{01f15e11-4292-392a-c88f-d3873c18b12b}" description="Helical gear pair z 19/51 ([Nilsson 2013], first contact): speed-driven input, torque-driven output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="GearPair" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -37,6 +37,18 @@
     <Unit name="Hz">
       <BaseUnit s="-1"/>
     </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="1e-3"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="1e-3"/>
+    </Unit>
+    <Unit name="Pa.s">
+      <BaseUnit kg="1" m="-1" s="-1"/>
+      <DisplayUnit name="mPa.s" factor="1e3"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="lifecycle and step events"/>
@@ -57,466 +69,514 @@
     <ScalarVariable name="input.angle" valueReference="2" description="angle of port node input" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="output.torque" valueReference="3" description="torque applied at port output, positive in the forward sense of its member, the way it turns when the reference speed is positive (a load is negative)" causality="input" variability="continuous">
+    <ScalarVariable name="input.power" valueReference="3" description="mean power the port input put into the train over the last communication step (negative: taken out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.torque" valueReference="4" description="torque applied at port output, positive in the forward sense of its member, the way it turns when the reference speed is positive (a load is negative)" causality="input" variability="continuous">
       <Real unit="N.m" min="-1e10" max="1e10" start="-424.1"/>
     </ScalarVariable>
-    <ScalarVariable name="output.speed" valueReference="4" description="speed of port node output" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.speed" valueReference="5" description="speed of port node output" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="output.angle" valueReference="5" description="angle of port node output" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.angle" valueReference="6" description="angle of port node output" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.dte" valueReference="6" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.power" valueReference="7" description="mean power the port output put into the train over the last communication step (negative: taken out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh.dte" valueReference="8" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.force" valueReference="7" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.force" valueReference="9" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.stiffness" valueReference="8" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.stiffness" valueReference="10" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.ste" valueReference="9" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.ste" valueReference="11" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.dte_rms" valueReference="10" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.dte_rms" valueReference="12" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.dte_pp" valueReference="11" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.dte_pp" valueReference="13" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.contact" valueReference="12" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mesh.contact" valueReference="14" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.force_max" valueReference="13" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.force_max" valueReference="15" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.fx" valueReference="14" description="force bearing pinion_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.power_loss" valueReference="16" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh.friction_force" valueReference="17" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.fy" valueReference="15" description="force bearing pinion_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.friction_coefficient_now" valueReference="18" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_bearing.fx" valueReference="19" description="force bearing pinion_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.fz" valueReference="16" description="force bearing pinion_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_bearing.fy" valueReference="20" description="force bearing pinion_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_bearing.fx" valueReference="17" description="force bearing wheel_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_bearing.fz" valueReference="21" description="force bearing pinion_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_bearing.fy" valueReference="18" description="force bearing wheel_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_bearing.power_loss" valueReference="22" description="mean power lost in bearing pinion_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_bearing.fx" valueReference="23" description="force bearing wheel_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_bearing.fz" valueReference="19" description="force bearing wheel_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_bearing.fy" valueReference="24" description="force bearing wheel_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.x" valueReference="20" description="translation of the body of gear pinion along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_bearing.fz" valueReference="25" description="force bearing wheel_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_bearing.power_loss" valueReference="26" description="mean power lost in bearing wheel_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion.x" valueReference="27" description="translation of the body of gear pinion along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.y" valueReference="21" description="translation of the body of gear pinion along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion.y" valueReference="28" description="translation of the body of gear pinion along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.z" valueReference="22" description="translation of the body of gear pinion along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion.z" valueReference="29" description="translation of the body of gear pinion along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.speed" valueReference="23" description="speed of gear pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion.speed" valueReference="30" description="speed of gear pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.x" valueReference="24" description="translation of the body of gear wheel along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.x" valueReference="31" description="translation of the body of gear wheel along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.y" valueReference="25" description="translation of the body of gear wheel along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.y" valueReference="32" description="translation of the body of gear wheel along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.z" valueReference="26" description="translation of the body of gear wheel along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.z" valueReference="33" description="translation of the body of gear wheel along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.speed" valueReference="27" description="speed of gear wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.speed" valueReference="34" description="speed of gear wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].frequency" valueReference="28" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="train.power_loss" valueReference="35" description="mean power the whole train lost over the last communication step: teeth friction, bearing losses and every damper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="train.efficiency" valueReference="36" description="power out over power in at the ports, means over the last communication step (0 while no power flows in)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="train.heat" valueReference="37" description="heat the train&apos;s losses made since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].frequency" valueReference="38" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].torsional" valueReference="29" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].torsional" valueReference="39" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].lateral" valueReference="30" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].lateral" valueReference="40" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].axial" valueReference="31" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].axial" valueReference="41" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].tilt" valueReference="32" description="fraction of the kinetic energy of mode 1 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].tilt" valueReference="42" description="fraction of the kinetic energy of mode 1 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].mesh_strain" valueReference="33" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].mesh_strain" valueReference="43" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].bearing_strain" valueReference="34" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].bearing_strain" valueReference="44" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].part" valueReference="35" description="part with the largest share of the kinetic energy of mode 1: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].part" valueReference="45" description="part with the largest share of the kinetic energy of mode 1: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].frequency" valueReference="36" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].frequency" valueReference="46" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].torsional" valueReference="37" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].torsional" valueReference="47" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].lateral" valueReference="38" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].lateral" valueReference="48" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].axial" valueReference="39" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].axial" valueReference="49" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].tilt" valueReference="40" description="fraction of the kinetic energy of mode 2 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].tilt" valueReference="50" description="fraction of the kinetic energy of mode 2 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].mesh_strain" valueReference="41" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].mesh_strain" valueReference="51" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].bearing_strain" valueReference="42" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].bearing_strain" valueReference="52" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].part" valueReference="43" description="part with the largest share of the kinetic energy of mode 2: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].part" valueReference="53" description="part with the largest share of the kinetic energy of mode 2: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].frequency" valueReference="44" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].frequency" valueReference="54" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].torsional" valueReference="45" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].torsional" valueReference="55" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].lateral" valueReference="46" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].lateral" valueReference="56" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].axial" valueReference="47" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].axial" valueReference="57" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].tilt" valueReference="48" description="fraction of the kinetic energy of mode 3 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].tilt" valueReference="58" description="fraction of the kinetic energy of mode 3 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].mesh_strain" valueReference="49" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].mesh_strain" valueReference="59" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].bearing_strain" valueReference="50" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].bearing_strain" valueReference="60" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].part" valueReference="51" description="part with the largest share of the kinetic energy of mode 3: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].part" valueReference="61" description="part with the largest share of the kinetic energy of mode 3: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].frequency" valueReference="52" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].frequency" valueReference="62" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].torsional" valueReference="53" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].torsional" valueReference="63" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].lateral" valueReference="54" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].lateral" valueReference="64" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].axial" valueReference="55" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].axial" valueReference="65" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].tilt" valueReference="56" description="fraction of the kinetic energy of mode 4 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].tilt" valueReference="66" description="fraction of the kinetic energy of mode 4 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].mesh_strain" valueReference="57" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].mesh_strain" valueReference="67" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].bearing_strain" valueReference="58" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].bearing_strain" valueReference="68" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].part" valueReference="59" description="part with the largest share of the kinetic energy of mode 4: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].part" valueReference="69" description="part with the largest share of the kinetic energy of mode 4: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].frequency" valueReference="60" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].frequency" valueReference="70" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].torsional" valueReference="61" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].torsional" valueReference="71" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].lateral" valueReference="62" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].lateral" valueReference="72" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].axial" valueReference="63" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].axial" valueReference="73" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].tilt" valueReference="64" description="fraction of the kinetic energy of mode 5 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].tilt" valueReference="74" description="fraction of the kinetic energy of mode 5 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].mesh_strain" valueReference="65" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].mesh_strain" valueReference="75" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].bearing_strain" valueReference="66" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].bearing_strain" valueReference="76" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].part" valueReference="67" description="part with the largest share of the kinetic energy of mode 5: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].part" valueReference="77" description="part with the largest share of the kinetic energy of mode 5: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].frequency" valueReference="68" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].frequency" valueReference="78" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].torsional" valueReference="69" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].torsional" valueReference="79" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].lateral" valueReference="70" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].lateral" valueReference="80" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].axial" valueReference="71" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].axial" valueReference="81" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].tilt" valueReference="72" description="fraction of the kinetic energy of mode 6 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].tilt" valueReference="82" description="fraction of the kinetic energy of mode 6 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].mesh_strain" valueReference="73" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].mesh_strain" valueReference="83" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].bearing_strain" valueReference="74" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].bearing_strain" valueReference="84" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].part" valueReference="75" description="part with the largest share of the kinetic energy of mode 6: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].part" valueReference="85" description="part with the largest share of the kinetic energy of mode 6: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].frequency" valueReference="76" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].frequency" valueReference="86" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].torsional" valueReference="77" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].torsional" valueReference="87" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].lateral" valueReference="78" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].lateral" valueReference="88" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].axial" valueReference="79" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].axial" valueReference="89" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].tilt" valueReference="80" description="fraction of the kinetic energy of mode 7 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].tilt" valueReference="90" description="fraction of the kinetic energy of mode 7 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].mesh_strain" valueReference="81" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].mesh_strain" valueReference="91" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].bearing_strain" valueReference="82" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].bearing_strain" valueReference="92" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].part" valueReference="83" description="part with the largest share of the kinetic energy of mode 7: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].part" valueReference="93" description="part with the largest share of the kinetic energy of mode 7: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].frequency" valueReference="84" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].frequency" valueReference="94" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].torsional" valueReference="85" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].torsional" valueReference="95" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].lateral" valueReference="86" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].lateral" valueReference="96" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].axial" valueReference="87" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].axial" valueReference="97" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].tilt" valueReference="88" description="fraction of the kinetic energy of mode 8 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].tilt" valueReference="98" description="fraction of the kinetic energy of mode 8 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].mesh_strain" valueReference="89" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].mesh_strain" valueReference="99" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].bearing_strain" valueReference="90" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].bearing_strain" valueReference="100" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].part" valueReference="91" description="part with the largest share of the kinetic energy of mode 8: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].part" valueReference="101" description="part with the largest share of the kinetic energy of mode 8: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].frequency" valueReference="92" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].frequency" valueReference="102" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].torsional" valueReference="93" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].torsional" valueReference="103" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].lateral" valueReference="94" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].lateral" valueReference="104" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].axial" valueReference="95" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].axial" valueReference="105" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].tilt" valueReference="96" description="fraction of the kinetic energy of mode 9 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].tilt" valueReference="106" description="fraction of the kinetic energy of mode 9 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].mesh_strain" valueReference="97" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].mesh_strain" valueReference="107" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].bearing_strain" valueReference="98" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].bearing_strain" valueReference="108" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].part" valueReference="99" description="part with the largest share of the kinetic energy of mode 9: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].part" valueReference="109" description="part with the largest share of the kinetic energy of mode 9: 1 = pinion, 2 = wheel, 3 = input, 4 = output" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.base_radius" valueReference="100" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion.base_radius" valueReference="110" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.base_radius" valueReference="101" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="wheel.base_radius" valueReference="111" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.base_helix_angle" valueReference="102" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mesh.base_helix_angle" valueReference="112" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.contact_ratio" valueReference="103" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mesh.contact_ratio" valueReference="113" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.transverse_contact_ratio" valueReference="104" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mesh.transverse_contact_ratio" valueReference="114" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.overlap_ratio" valueReference="105" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mesh.overlap_ratio" valueReference="115" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.working_pressure_angle" valueReference="106" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mesh.working_pressure_angle" valueReference="116" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.teeth" valueReference="107" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.teeth" valueReference="117" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="19"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.normal_module" valueReference="108" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.normal_module" valueReference="118" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.normal_pressure_angle" valueReference="109" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.normal_pressure_angle" valueReference="119" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.helix_angle" valueReference="110" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.helix_angle" valueReference="120" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5610657586508612"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.face_width" valueReference="111" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.face_width" valueReference="121" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0312"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.profile_shift" valueReference="112" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.profile_shift" valueReference="122" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.addendum_coefficient" valueReference="113" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.addendum_coefficient" valueReference="123" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.dedendum_coefficient" valueReference="114" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.dedendum_coefficient" valueReference="124" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.mass" valueReference="115" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.mass" valueReference="125" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="0.96"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.inertia" valueReference="116" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion.inertia" valueReference="126" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.teeth" valueReference="117" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.teeth" valueReference="127" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="51"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.normal_module" valueReference="118" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.normal_module" valueReference="128" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.normal_pressure_angle" valueReference="119" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.normal_pressure_angle" valueReference="129" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.helix_angle" valueReference="120" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.helix_angle" valueReference="130" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.5610657586508612"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.face_width" valueReference="121" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.face_width" valueReference="131" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0312"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.profile_shift" valueReference="122" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.profile_shift" valueReference="132" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.addendum_coefficient" valueReference="123" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.addendum_coefficient" valueReference="133" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.dedendum_coefficient" valueReference="124" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.dedendum_coefficient" valueReference="134" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.mass" valueReference="125" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.mass" valueReference="135" description="mass of the gear&apos;s body (given in the gear-train file)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="2.67"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.inertia" valueReference="126" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="wheel.inertia" valueReference="136" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.kx" valueReference="127" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.kx" valueReference="137" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.ky" valueReference="128" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.ky" valueReference="138" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.kz" valueReference="129" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.kz" valueReference="139" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.damping_ratio" valueReference="130" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.damping_ratio" valueReference="140" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_bearing.kx" valueReference="131" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.drag_torque" valueReference="141" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_bearing.friction_coefficient" valueReference="142" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_bearing.kx" valueReference="143" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_bearing.ky" valueReference="132" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_bearing.ky" valueReference="144" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_bearing.kz" valueReference="133" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_bearing.kz" valueReference="145" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e8"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_bearing.damping_ratio" valueReference="134" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_bearing.damping_ratio" valueReference="146" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.installation_angle" valueReference="135" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_bearing.drag_torque" valueReference="147" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_bearing.friction_coefficient" valueReference="148" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh.installation_angle" valueReference="149" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.center_distance" valueReference="136" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mesh.center_distance" valueReference="150" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.k_mean" valueReference="137" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh.k_mean" valueReference="151" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4.19e8"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.k_scale" valueReference="138" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh.k_scale" valueReference="152" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.ripple_scale" valueReference="139" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh.ripple_scale" valueReference="153" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.te_scale" valueReference="140" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh.te_scale" valueReference="154" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.te_amplitude" valueReference="141" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh.te_amplitude" valueReference="155" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.te_phase" valueReference="142" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh.te_phase" valueReference="156" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.stiffness_cos[1]" valueReference="143" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh.stiffness_cos[1]" valueReference="157" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.15e7"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.ste_mean" valueReference="144" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh.ste_mean" valueReference="158" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.ste_cos[1]" valueReference="145" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh.ste_cos[1]" valueReference="159" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.damping_ratio" valueReference="146" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh.damping_ratio" valueReference="160" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.backlash" valueReference="147" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh.backlash" valueReference="161" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.phase" valueReference="148" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh.friction_coefficient" valueReference="162" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh.lubricant_factor" valueReference="163" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh.phase" valueReference="164" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.shaft_k" valueReference="149" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.shaft_k" valueReference="165" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e4"/>
     </ScalarVariable>
-    <ScalarVariable name="input.shaft_damping_ratio" valueReference="150" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.shaft_damping_ratio" valueReference="166" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="output.inertia" valueReference="151" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.inertia" valueReference="167" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="output.shaft_k" valueReference="152" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.shaft_k" valueReference="168" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e4"/>
     </ScalarVariable>
-    <ScalarVariable name="output.shaft_damping_ratio" valueReference="153" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.shaft_damping_ratio" valueReference="169" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.tolerance" valueReference="154" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.tolerance" valueReference="170" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-14" max="0.01" start="3e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method" valueReference="155" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="171" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="input.reaction_torque" valueReference="156" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input.reaction_torque" valueReference="172" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
   </ModelVariables>
@@ -524,7 +584,7 @@
     <Outputs>
       <Unknown index="2" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="3" dependencies="" dependenciesKind=""/>
-      <Unknown index="5" dependencies="" dependenciesKind=""/>
+      <Unknown index="4" dependencies="" dependenciesKind=""/>
       <Unknown index="6" dependencies="" dependenciesKind=""/>
       <Unknown index="7" dependencies="" dependenciesKind=""/>
       <Unknown index="8" dependencies="" dependenciesKind=""/>
@@ -548,12 +608,22 @@
       <Unknown index="26" dependencies="" dependenciesKind=""/>
       <Unknown index="27" dependencies="" dependenciesKind=""/>
       <Unknown index="28" dependencies="" dependenciesKind=""/>
-      <Unknown index="157" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="29" dependencies="" dependenciesKind=""/>
+      <Unknown index="30" dependencies="" dependenciesKind=""/>
+      <Unknown index="31" dependencies="" dependenciesKind=""/>
+      <Unknown index="32" dependencies="" dependenciesKind=""/>
+      <Unknown index="33" dependencies="" dependenciesKind=""/>
+      <Unknown index="34" dependencies="" dependenciesKind=""/>
+      <Unknown index="35" dependencies="" dependenciesKind=""/>
+      <Unknown index="36" dependencies="" dependenciesKind=""/>
+      <Unknown index="37" dependencies="" dependenciesKind=""/>
+      <Unknown index="38" dependencies="" dependenciesKind=""/>
+      <Unknown index="173" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
       <Unknown index="3"/>
-      <Unknown index="5"/>
+      <Unknown index="4"/>
       <Unknown index="6"/>
       <Unknown index="7"/>
       <Unknown index="8"/>
@@ -656,10 +726,20 @@
       <Unknown index="105"/>
       <Unknown index="106"/>
       <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
       <Unknown index="117"/>
       <Unknown index="127"/>
       <Unknown index="137"/>
-      <Unknown index="157"/>
+      <Unknown index="151"/>
+      <Unknown index="173"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SplitTorque" guid="{351e9e94-23d6-2816-915b-e7dffbf03491}" description="Split-torque helicopter transmission with balance beam ([Rashidi &amp; Krantz 1992]): speed-driven pinion, torque-driven bull gear" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SplitTorque" guid="{9d87806e-c4ee-63f1-bb1c-4ae56a5ae5f6}" description="Split-torque helicopter transmission with balance beam ([Rashidi &amp; Krantz 1992]): speed-driven pinion, torque-driven bull gear" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SplitTorque" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -37,6 +37,18 @@
     <Unit name="Hz">
       <BaseUnit s="-1"/>
     </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="1e-3"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="1e-3"/>
+    </Unit>
+    <Unit name="Pa.s">
+      <BaseUnit kg="1" m="-1" s="-1"/>
+      <DisplayUnit name="mPa.s" factor="1e3"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="lifecycle and step events"/>
@@ -57,1561 +69,1672 @@
     <ScalarVariable name="input.angle" valueReference="2" description="angle of port node input" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="output.torque" valueReference="3" description="torque applied at port output, positive in the forward sense of its member, the way it turns when the reference speed is positive (a load is negative)" causality="input" variability="continuous">
+    <ScalarVariable name="input.power" valueReference="3" description="mean power the port input put into the train over the last communication step (negative: taken out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.torque" valueReference="4" description="torque applied at port output, positive in the forward sense of its member, the way it turns when the reference speed is positive (a load is negative)" causality="input" variability="continuous">
       <Real unit="N.m" min="-1e10" max="1e10" start="-8177.1"/>
     </ScalarVariable>
-    <ScalarVariable name="output.speed" valueReference="4" description="speed of port node output" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.speed" valueReference="5" description="speed of port node output" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="output.angle" valueReference="5" description="angle of port node output" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.angle" valueReference="6" description="angle of port node output" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.dte" valueReference="6" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output.power" valueReference="7" description="mean power the port output put into the train over the last communication step (negative: taken out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_1.dte" valueReference="8" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.force" valueReference="7" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.force" valueReference="9" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness" valueReference="8" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.stiffness" valueReference="10" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste" valueReference="9" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.ste" valueReference="11" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.dte_rms" valueReference="10" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.dte_rms" valueReference="12" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.dte_pp" valueReference="11" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.dte_pp" valueReference="13" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.contact" valueReference="12" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.contact" valueReference="14" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.force_max" valueReference="13" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.force_max" valueReference="15" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.dte" valueReference="14" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.power_loss" valueReference="16" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_1.friction_force" valueReference="17" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_1.friction_coefficient_now" valueReference="18" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_2.dte" valueReference="19" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.force" valueReference="15" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.force" valueReference="20" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness" valueReference="16" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.stiffness" valueReference="21" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste" valueReference="17" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.ste" valueReference="22" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.dte_rms" valueReference="18" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.dte_rms" valueReference="23" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.dte_pp" valueReference="19" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.dte_pp" valueReference="24" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.contact" valueReference="20" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.contact" valueReference="25" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.force_max" valueReference="21" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.force_max" valueReference="26" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.dte" valueReference="22" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.power_loss" valueReference="27" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_2.friction_force" valueReference="28" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_2.friction_coefficient_now" valueReference="29" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_1_bull.dte" valueReference="30" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.force" valueReference="23" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bull.force" valueReference="31" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness" valueReference="24" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bull.stiffness" valueReference="32" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste" valueReference="25" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bull.ste" valueReference="33" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.dte_rms" valueReference="26" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bull.dte_rms" valueReference="34" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.dte_pp" valueReference="27" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bull.dte_pp" valueReference="35" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.contact" valueReference="28" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="compound_1_bull.contact" valueReference="36" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.force_max" valueReference="29" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bull.force_max" valueReference="37" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.dte" valueReference="30" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bull.power_loss" valueReference="38" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_1_bull.friction_force" valueReference="39" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_1_bull.friction_coefficient_now" valueReference="40" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.dte" valueReference="41" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.force" valueReference="31" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bull.force" valueReference="42" description="dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness" valueReference="32" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bull.stiffness" valueReference="43" description="mesh stiffness k(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" min="-1e14" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste" valueReference="33" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bull.ste" valueReference="44" description="static transmission error e(phi) now" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.dte_rms" valueReference="34" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bull.dte_rms" valueReference="45" description="RMS of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.dte_pp" valueReference="35" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bull.dte_pp" valueReference="46" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.contact" valueReference="36" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="compound_2_bull.contact" valueReference="47" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.force_max" valueReference="37" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bull.force_max" valueReference="48" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.fx" valueReference="38" description="force bearing pinion_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bull.power_loss" valueReference="49" description="mean power lost in the mesh over the last communication step: the teeth&apos;s sliding friction and the mesh damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.friction_force" valueReference="50" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.fy" valueReference="39" description="force bearing pinion_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bull.friction_coefficient_now" valueReference="51" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_bearing.fx" valueReference="52" description="force bearing pinion_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.fz" valueReference="40" description="force bearing pinion_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_bearing.fy" valueReference="53" description="force bearing pinion_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.fx" valueReference="41" description="force bearing compound_1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_bearing.fz" valueReference="54" description="force bearing pinion_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.fy" valueReference="42" description="force bearing compound_1_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_bearing.power_loss" valueReference="55" description="mean power lost in bearing pinion_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_1_bearing.fx" valueReference="56" description="force bearing compound_1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.fz" valueReference="43" description="force bearing compound_1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bearing.fy" valueReference="57" description="force bearing compound_1_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.fx" valueReference="44" description="force bearing compound_2_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bearing.fz" valueReference="58" description="force bearing compound_1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.fy" valueReference="45" description="force bearing compound_2_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bearing.power_loss" valueReference="59" description="mean power lost in bearing compound_1_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bearing.fx" valueReference="60" description="force bearing compound_2_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.fz" valueReference="46" description="force bearing compound_2_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bearing.fy" valueReference="61" description="force bearing compound_2_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.fx" valueReference="47" description="force bearing bull_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bearing.fz" valueReference="62" description="force bearing compound_2_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.fy" valueReference="48" description="force bearing bull_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bearing.power_loss" valueReference="63" description="mean power lost in bearing compound_2_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="bull_bearing.fx" valueReference="64" description="force bearing bull_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.fz" valueReference="49" description="force bearing bull_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bull_bearing.fy" valueReference="65" description="force bearing bull_bearing transmits to the housing along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.x" valueReference="50" description="translation of the body of gear pinion along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bull_bearing.fz" valueReference="66" description="force bearing bull_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="bull_bearing.power_loss" valueReference="67" description="mean power lost in bearing bull_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion.x" valueReference="68" description="translation of the body of gear pinion along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.y" valueReference="51" description="translation of the body of gear pinion along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion.y" valueReference="69" description="translation of the body of gear pinion along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.z" valueReference="52" description="translation of the body of gear pinion along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion.z" valueReference="70" description="translation of the body of gear pinion along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.speed" valueReference="53" description="speed of gear pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion.speed" valueReference="71" description="speed of gear pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.x" valueReference="54" description="translation of the body of gear compound_1_helix along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_helix.x" valueReference="72" description="translation of the body of gear compound_1_helix along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.y" valueReference="55" description="translation of the body of gear compound_1_helix along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_helix.y" valueReference="73" description="translation of the body of gear compound_1_helix along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.z" valueReference="56" description="translation of the body of gear compound_1_helix along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_helix.z" valueReference="74" description="translation of the body of gear compound_1_helix along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.speed" valueReference="57" description="speed of gear compound_1_helix" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_helix.speed" valueReference="75" description="speed of gear compound_1_helix" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.x" valueReference="58" description="translation of the body of gear compound_1_spur along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_spur.x" valueReference="76" description="translation of the body of gear compound_1_spur along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.y" valueReference="59" description="translation of the body of gear compound_1_spur along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_spur.y" valueReference="77" description="translation of the body of gear compound_1_spur along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.z" valueReference="60" description="translation of the body of gear compound_1_spur along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_spur.z" valueReference="78" description="translation of the body of gear compound_1_spur along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.speed" valueReference="61" description="speed of gear compound_1_spur" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_spur.speed" valueReference="79" description="speed of gear compound_1_spur" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.x" valueReference="62" description="translation of the body of gear compound_2_helix along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_helix.x" valueReference="80" description="translation of the body of gear compound_2_helix along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.y" valueReference="63" description="translation of the body of gear compound_2_helix along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_helix.y" valueReference="81" description="translation of the body of gear compound_2_helix along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.z" valueReference="64" description="translation of the body of gear compound_2_helix along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_helix.z" valueReference="82" description="translation of the body of gear compound_2_helix along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.speed" valueReference="65" description="speed of gear compound_2_helix" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_helix.speed" valueReference="83" description="speed of gear compound_2_helix" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.x" valueReference="66" description="translation of the body of gear compound_2_spur along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_spur.x" valueReference="84" description="translation of the body of gear compound_2_spur along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.y" valueReference="67" description="translation of the body of gear compound_2_spur along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_spur.y" valueReference="85" description="translation of the body of gear compound_2_spur along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.z" valueReference="68" description="translation of the body of gear compound_2_spur along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_spur.z" valueReference="86" description="translation of the body of gear compound_2_spur along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.speed" valueReference="69" description="speed of gear compound_2_spur" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_spur.speed" valueReference="87" description="speed of gear compound_2_spur" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.x" valueReference="70" description="translation of the body of gear bull along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bull.x" valueReference="88" description="translation of the body of gear bull along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.y" valueReference="71" description="translation of the body of gear bull along y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bull.y" valueReference="89" description="translation of the body of gear bull along y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.z" valueReference="72" description="translation of the body of gear bull along z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bull.z" valueReference="90" description="translation of the body of gear bull along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.speed" valueReference="73" description="speed of gear bull" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bull.speed" valueReference="91" description="speed of gear bull" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.angle" valueReference="74" description="tilt of the balance beam" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="beam.angle" valueReference="92" description="tilt of the balance beam" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.z" valueReference="75" description="axial translation of the balance beam" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="beam.z" valueReference="93" description="axial translation of the balance beam" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="split.load_sharing" valueReference="76" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="split.load_sharing" valueReference="94" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="split.load_sharing_period" valueReference="77" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="split.load_sharing_period" valueReference="95" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="confluence.load_sharing" valueReference="78" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="confluence.load_sharing" valueReference="96" description="load sharing coefficient Omega: the largest N max(P_k) / sum max(P_k) over the tooth periods so far ([Double-input split n.d.] eq. 10-12)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="confluence.load_sharing_period" valueReference="79" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="confluence.load_sharing_period" valueReference="97" description="N max(P_k) / sum max(P_k) over the last complete tooth period ([Double-input split n.d.] eq. 10)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].frequency" valueReference="80" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="train.power_loss" valueReference="98" description="mean power the whole train lost over the last communication step: teeth friction, bearing losses and every damper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="train.efficiency" valueReference="99" description="power out over power in at the ports, means over the last communication step (0 while no power flows in)" causality="output" variability="continuous" initial="calculated">
+      <Real min="-1e6" max="1e6"/>
+    </ScalarVariable>
+    <ScalarVariable name="train.heat" valueReference="100" description="heat the train&apos;s losses made since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ" min="-1e12" max="1e12"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].frequency" valueReference="101" description="natural frequency 1 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].torsional" valueReference="81" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].torsional" valueReference="102" description="fraction of the kinetic energy of mode 1 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].lateral" valueReference="82" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].lateral" valueReference="103" description="fraction of the kinetic energy of mode 1 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].axial" valueReference="83" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].axial" valueReference="104" description="fraction of the kinetic energy of mode 1 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].tilt" valueReference="84" description="fraction of the kinetic energy of mode 1 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].tilt" valueReference="105" description="fraction of the kinetic energy of mode 1 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].mesh_strain" valueReference="85" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].mesh_strain" valueReference="106" description="fraction of the strain energy of mode 1 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].bearing_strain" valueReference="86" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].bearing_strain" valueReference="107" description="fraction of the strain energy of mode 1 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].part" valueReference="87" description="part with the largest share of the kinetic energy of mode 1: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].part" valueReference="108" description="part with the largest share of the kinetic energy of mode 1: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].frequency" valueReference="88" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].frequency" valueReference="109" description="natural frequency 2 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].torsional" valueReference="89" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].torsional" valueReference="110" description="fraction of the kinetic energy of mode 2 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].lateral" valueReference="90" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].lateral" valueReference="111" description="fraction of the kinetic energy of mode 2 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].axial" valueReference="91" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].axial" valueReference="112" description="fraction of the kinetic energy of mode 2 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].tilt" valueReference="92" description="fraction of the kinetic energy of mode 2 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].tilt" valueReference="113" description="fraction of the kinetic energy of mode 2 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].mesh_strain" valueReference="93" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].mesh_strain" valueReference="114" description="fraction of the strain energy of mode 2 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].bearing_strain" valueReference="94" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].bearing_strain" valueReference="115" description="fraction of the strain energy of mode 2 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].part" valueReference="95" description="part with the largest share of the kinetic energy of mode 2: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].part" valueReference="116" description="part with the largest share of the kinetic energy of mode 2: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].frequency" valueReference="96" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].frequency" valueReference="117" description="natural frequency 3 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].torsional" valueReference="97" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].torsional" valueReference="118" description="fraction of the kinetic energy of mode 3 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].lateral" valueReference="98" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].lateral" valueReference="119" description="fraction of the kinetic energy of mode 3 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].axial" valueReference="99" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].axial" valueReference="120" description="fraction of the kinetic energy of mode 3 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].tilt" valueReference="100" description="fraction of the kinetic energy of mode 3 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].tilt" valueReference="121" description="fraction of the kinetic energy of mode 3 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].mesh_strain" valueReference="101" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].mesh_strain" valueReference="122" description="fraction of the strain energy of mode 3 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].bearing_strain" valueReference="102" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].bearing_strain" valueReference="123" description="fraction of the strain energy of mode 3 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].part" valueReference="103" description="part with the largest share of the kinetic energy of mode 3: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].part" valueReference="124" description="part with the largest share of the kinetic energy of mode 3: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].frequency" valueReference="104" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].frequency" valueReference="125" description="natural frequency 4 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].torsional" valueReference="105" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].torsional" valueReference="126" description="fraction of the kinetic energy of mode 4 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].lateral" valueReference="106" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].lateral" valueReference="127" description="fraction of the kinetic energy of mode 4 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].axial" valueReference="107" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].axial" valueReference="128" description="fraction of the kinetic energy of mode 4 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].tilt" valueReference="108" description="fraction of the kinetic energy of mode 4 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].tilt" valueReference="129" description="fraction of the kinetic energy of mode 4 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].mesh_strain" valueReference="109" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].mesh_strain" valueReference="130" description="fraction of the strain energy of mode 4 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].bearing_strain" valueReference="110" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].bearing_strain" valueReference="131" description="fraction of the strain energy of mode 4 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].part" valueReference="111" description="part with the largest share of the kinetic energy of mode 4: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].part" valueReference="132" description="part with the largest share of the kinetic energy of mode 4: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].frequency" valueReference="112" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].frequency" valueReference="133" description="natural frequency 5 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].torsional" valueReference="113" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].torsional" valueReference="134" description="fraction of the kinetic energy of mode 5 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].lateral" valueReference="114" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].lateral" valueReference="135" description="fraction of the kinetic energy of mode 5 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].axial" valueReference="115" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].axial" valueReference="136" description="fraction of the kinetic energy of mode 5 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].tilt" valueReference="116" description="fraction of the kinetic energy of mode 5 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].tilt" valueReference="137" description="fraction of the kinetic energy of mode 5 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].mesh_strain" valueReference="117" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].mesh_strain" valueReference="138" description="fraction of the strain energy of mode 5 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].bearing_strain" valueReference="118" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].bearing_strain" valueReference="139" description="fraction of the strain energy of mode 5 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].part" valueReference="119" description="part with the largest share of the kinetic energy of mode 5: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].part" valueReference="140" description="part with the largest share of the kinetic energy of mode 5: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].frequency" valueReference="120" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].frequency" valueReference="141" description="natural frequency 6 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].torsional" valueReference="121" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].torsional" valueReference="142" description="fraction of the kinetic energy of mode 6 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].lateral" valueReference="122" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].lateral" valueReference="143" description="fraction of the kinetic energy of mode 6 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].axial" valueReference="123" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].axial" valueReference="144" description="fraction of the kinetic energy of mode 6 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].tilt" valueReference="124" description="fraction of the kinetic energy of mode 6 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].tilt" valueReference="145" description="fraction of the kinetic energy of mode 6 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].mesh_strain" valueReference="125" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].mesh_strain" valueReference="146" description="fraction of the strain energy of mode 6 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].bearing_strain" valueReference="126" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].bearing_strain" valueReference="147" description="fraction of the strain energy of mode 6 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].part" valueReference="127" description="part with the largest share of the kinetic energy of mode 6: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].part" valueReference="148" description="part with the largest share of the kinetic energy of mode 6: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].frequency" valueReference="128" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].frequency" valueReference="149" description="natural frequency 7 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].torsional" valueReference="129" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].torsional" valueReference="150" description="fraction of the kinetic energy of mode 7 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].lateral" valueReference="130" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].lateral" valueReference="151" description="fraction of the kinetic energy of mode 7 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].axial" valueReference="131" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].axial" valueReference="152" description="fraction of the kinetic energy of mode 7 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].tilt" valueReference="132" description="fraction of the kinetic energy of mode 7 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].tilt" valueReference="153" description="fraction of the kinetic energy of mode 7 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].mesh_strain" valueReference="133" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].mesh_strain" valueReference="154" description="fraction of the strain energy of mode 7 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].bearing_strain" valueReference="134" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].bearing_strain" valueReference="155" description="fraction of the strain energy of mode 7 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[7].part" valueReference="135" description="part with the largest share of the kinetic energy of mode 7: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[7].part" valueReference="156" description="part with the largest share of the kinetic energy of mode 7: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].frequency" valueReference="136" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].frequency" valueReference="157" description="natural frequency 8 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].torsional" valueReference="137" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].torsional" valueReference="158" description="fraction of the kinetic energy of mode 8 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].lateral" valueReference="138" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].lateral" valueReference="159" description="fraction of the kinetic energy of mode 8 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].axial" valueReference="139" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].axial" valueReference="160" description="fraction of the kinetic energy of mode 8 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].tilt" valueReference="140" description="fraction of the kinetic energy of mode 8 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].tilt" valueReference="161" description="fraction of the kinetic energy of mode 8 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].mesh_strain" valueReference="141" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].mesh_strain" valueReference="162" description="fraction of the strain energy of mode 8 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].bearing_strain" valueReference="142" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].bearing_strain" valueReference="163" description="fraction of the strain energy of mode 8 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[8].part" valueReference="143" description="part with the largest share of the kinetic energy of mode 8: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[8].part" valueReference="164" description="part with the largest share of the kinetic energy of mode 8: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].frequency" valueReference="144" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].frequency" valueReference="165" description="natural frequency 9 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].torsional" valueReference="145" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].torsional" valueReference="166" description="fraction of the kinetic energy of mode 9 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].lateral" valueReference="146" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].lateral" valueReference="167" description="fraction of the kinetic energy of mode 9 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].axial" valueReference="147" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].axial" valueReference="168" description="fraction of the kinetic energy of mode 9 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].tilt" valueReference="148" description="fraction of the kinetic energy of mode 9 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].tilt" valueReference="169" description="fraction of the kinetic energy of mode 9 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].mesh_strain" valueReference="149" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].mesh_strain" valueReference="170" description="fraction of the strain energy of mode 9 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].bearing_strain" valueReference="150" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].bearing_strain" valueReference="171" description="fraction of the strain energy of mode 9 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[9].part" valueReference="151" description="part with the largest share of the kinetic energy of mode 9: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[9].part" valueReference="172" description="part with the largest share of the kinetic energy of mode 9: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].frequency" valueReference="152" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].frequency" valueReference="173" description="natural frequency 10 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].torsional" valueReference="153" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].torsional" valueReference="174" description="fraction of the kinetic energy of mode 10 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].lateral" valueReference="154" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].lateral" valueReference="175" description="fraction of the kinetic energy of mode 10 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].axial" valueReference="155" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].axial" valueReference="176" description="fraction of the kinetic energy of mode 10 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].tilt" valueReference="156" description="fraction of the kinetic energy of mode 10 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].tilt" valueReference="177" description="fraction of the kinetic energy of mode 10 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].mesh_strain" valueReference="157" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].mesh_strain" valueReference="178" description="fraction of the strain energy of mode 10 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].bearing_strain" valueReference="158" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].bearing_strain" valueReference="179" description="fraction of the strain energy of mode 10 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[10].part" valueReference="159" description="part with the largest share of the kinetic energy of mode 10: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[10].part" valueReference="180" description="part with the largest share of the kinetic energy of mode 10: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].frequency" valueReference="160" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].frequency" valueReference="181" description="natural frequency 11 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].torsional" valueReference="161" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].torsional" valueReference="182" description="fraction of the kinetic energy of mode 11 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].lateral" valueReference="162" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].lateral" valueReference="183" description="fraction of the kinetic energy of mode 11 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].axial" valueReference="163" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].axial" valueReference="184" description="fraction of the kinetic energy of mode 11 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].tilt" valueReference="164" description="fraction of the kinetic energy of mode 11 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].tilt" valueReference="185" description="fraction of the kinetic energy of mode 11 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].mesh_strain" valueReference="165" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].mesh_strain" valueReference="186" description="fraction of the strain energy of mode 11 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].bearing_strain" valueReference="166" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].bearing_strain" valueReference="187" description="fraction of the strain energy of mode 11 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[11].part" valueReference="167" description="part with the largest share of the kinetic energy of mode 11: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[11].part" valueReference="188" description="part with the largest share of the kinetic energy of mode 11: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].frequency" valueReference="168" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].frequency" valueReference="189" description="natural frequency 12 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].torsional" valueReference="169" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].torsional" valueReference="190" description="fraction of the kinetic energy of mode 12 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].lateral" valueReference="170" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].lateral" valueReference="191" description="fraction of the kinetic energy of mode 12 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].axial" valueReference="171" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].axial" valueReference="192" description="fraction of the kinetic energy of mode 12 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].tilt" valueReference="172" description="fraction of the kinetic energy of mode 12 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].tilt" valueReference="193" description="fraction of the kinetic energy of mode 12 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].mesh_strain" valueReference="173" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].mesh_strain" valueReference="194" description="fraction of the strain energy of mode 12 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].bearing_strain" valueReference="174" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].bearing_strain" valueReference="195" description="fraction of the strain energy of mode 12 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[12].part" valueReference="175" description="part with the largest share of the kinetic energy of mode 12: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[12].part" valueReference="196" description="part with the largest share of the kinetic energy of mode 12: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].frequency" valueReference="176" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].frequency" valueReference="197" description="natural frequency 13 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].torsional" valueReference="177" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].torsional" valueReference="198" description="fraction of the kinetic energy of mode 13 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].lateral" valueReference="178" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].lateral" valueReference="199" description="fraction of the kinetic energy of mode 13 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].axial" valueReference="179" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].axial" valueReference="200" description="fraction of the kinetic energy of mode 13 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].tilt" valueReference="180" description="fraction of the kinetic energy of mode 13 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].tilt" valueReference="201" description="fraction of the kinetic energy of mode 13 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].mesh_strain" valueReference="181" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].mesh_strain" valueReference="202" description="fraction of the strain energy of mode 13 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].bearing_strain" valueReference="182" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].bearing_strain" valueReference="203" description="fraction of the strain energy of mode 13 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[13].part" valueReference="183" description="part with the largest share of the kinetic energy of mode 13: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[13].part" valueReference="204" description="part with the largest share of the kinetic energy of mode 13: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].frequency" valueReference="184" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].frequency" valueReference="205" description="natural frequency 14 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].torsional" valueReference="185" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].torsional" valueReference="206" description="fraction of the kinetic energy of mode 14 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].lateral" valueReference="186" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].lateral" valueReference="207" description="fraction of the kinetic energy of mode 14 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].axial" valueReference="187" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].axial" valueReference="208" description="fraction of the kinetic energy of mode 14 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].tilt" valueReference="188" description="fraction of the kinetic energy of mode 14 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].tilt" valueReference="209" description="fraction of the kinetic energy of mode 14 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].mesh_strain" valueReference="189" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].mesh_strain" valueReference="210" description="fraction of the strain energy of mode 14 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].bearing_strain" valueReference="190" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].bearing_strain" valueReference="211" description="fraction of the strain energy of mode 14 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[14].part" valueReference="191" description="part with the largest share of the kinetic energy of mode 14: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[14].part" valueReference="212" description="part with the largest share of the kinetic energy of mode 14: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].frequency" valueReference="192" description="natural frequency 15 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].frequency" valueReference="213" description="natural frequency 15 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].torsional" valueReference="193" description="fraction of the kinetic energy of mode 15 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].torsional" valueReference="214" description="fraction of the kinetic energy of mode 15 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].lateral" valueReference="194" description="fraction of the kinetic energy of mode 15 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].lateral" valueReference="215" description="fraction of the kinetic energy of mode 15 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].axial" valueReference="195" description="fraction of the kinetic energy of mode 15 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].axial" valueReference="216" description="fraction of the kinetic energy of mode 15 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].tilt" valueReference="196" description="fraction of the kinetic energy of mode 15 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].tilt" valueReference="217" description="fraction of the kinetic energy of mode 15 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].mesh_strain" valueReference="197" description="fraction of the strain energy of mode 15 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].mesh_strain" valueReference="218" description="fraction of the strain energy of mode 15 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].bearing_strain" valueReference="198" description="fraction of the strain energy of mode 15 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].bearing_strain" valueReference="219" description="fraction of the strain energy of mode 15 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[15].part" valueReference="199" description="part with the largest share of the kinetic energy of mode 15: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[15].part" valueReference="220" description="part with the largest share of the kinetic energy of mode 15: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].frequency" valueReference="200" description="natural frequency 16 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].frequency" valueReference="221" description="natural frequency 16 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].torsional" valueReference="201" description="fraction of the kinetic energy of mode 16 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].torsional" valueReference="222" description="fraction of the kinetic energy of mode 16 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].lateral" valueReference="202" description="fraction of the kinetic energy of mode 16 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].lateral" valueReference="223" description="fraction of the kinetic energy of mode 16 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].axial" valueReference="203" description="fraction of the kinetic energy of mode 16 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].axial" valueReference="224" description="fraction of the kinetic energy of mode 16 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].tilt" valueReference="204" description="fraction of the kinetic energy of mode 16 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].tilt" valueReference="225" description="fraction of the kinetic energy of mode 16 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].mesh_strain" valueReference="205" description="fraction of the strain energy of mode 16 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].mesh_strain" valueReference="226" description="fraction of the strain energy of mode 16 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].bearing_strain" valueReference="206" description="fraction of the strain energy of mode 16 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].bearing_strain" valueReference="227" description="fraction of the strain energy of mode 16 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[16].part" valueReference="207" description="part with the largest share of the kinetic energy of mode 16: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[16].part" valueReference="228" description="part with the largest share of the kinetic energy of mode 16: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].frequency" valueReference="208" description="natural frequency 17 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].frequency" valueReference="229" description="natural frequency 17 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].torsional" valueReference="209" description="fraction of the kinetic energy of mode 17 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].torsional" valueReference="230" description="fraction of the kinetic energy of mode 17 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].lateral" valueReference="210" description="fraction of the kinetic energy of mode 17 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].lateral" valueReference="231" description="fraction of the kinetic energy of mode 17 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].axial" valueReference="211" description="fraction of the kinetic energy of mode 17 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].axial" valueReference="232" description="fraction of the kinetic energy of mode 17 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].tilt" valueReference="212" description="fraction of the kinetic energy of mode 17 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].tilt" valueReference="233" description="fraction of the kinetic energy of mode 17 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].mesh_strain" valueReference="213" description="fraction of the strain energy of mode 17 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].mesh_strain" valueReference="234" description="fraction of the strain energy of mode 17 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].bearing_strain" valueReference="214" description="fraction of the strain energy of mode 17 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].bearing_strain" valueReference="235" description="fraction of the strain energy of mode 17 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[17].part" valueReference="215" description="part with the largest share of the kinetic energy of mode 17: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[17].part" valueReference="236" description="part with the largest share of the kinetic energy of mode 17: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].frequency" valueReference="216" description="natural frequency 18 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].frequency" valueReference="237" description="natural frequency 18 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].torsional" valueReference="217" description="fraction of the kinetic energy of mode 18 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].torsional" valueReference="238" description="fraction of the kinetic energy of mode 18 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].lateral" valueReference="218" description="fraction of the kinetic energy of mode 18 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].lateral" valueReference="239" description="fraction of the kinetic energy of mode 18 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].axial" valueReference="219" description="fraction of the kinetic energy of mode 18 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].axial" valueReference="240" description="fraction of the kinetic energy of mode 18 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].tilt" valueReference="220" description="fraction of the kinetic energy of mode 18 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].tilt" valueReference="241" description="fraction of the kinetic energy of mode 18 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].mesh_strain" valueReference="221" description="fraction of the strain energy of mode 18 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].mesh_strain" valueReference="242" description="fraction of the strain energy of mode 18 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].bearing_strain" valueReference="222" description="fraction of the strain energy of mode 18 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].bearing_strain" valueReference="243" description="fraction of the strain energy of mode 18 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[18].part" valueReference="223" description="part with the largest share of the kinetic energy of mode 18: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[18].part" valueReference="244" description="part with the largest share of the kinetic energy of mode 18: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].frequency" valueReference="224" description="natural frequency 19 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].frequency" valueReference="245" description="natural frequency 19 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].torsional" valueReference="225" description="fraction of the kinetic energy of mode 19 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].torsional" valueReference="246" description="fraction of the kinetic energy of mode 19 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].lateral" valueReference="226" description="fraction of the kinetic energy of mode 19 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].lateral" valueReference="247" description="fraction of the kinetic energy of mode 19 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].axial" valueReference="227" description="fraction of the kinetic energy of mode 19 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].axial" valueReference="248" description="fraction of the kinetic energy of mode 19 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].tilt" valueReference="228" description="fraction of the kinetic energy of mode 19 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].tilt" valueReference="249" description="fraction of the kinetic energy of mode 19 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].mesh_strain" valueReference="229" description="fraction of the strain energy of mode 19 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].mesh_strain" valueReference="250" description="fraction of the strain energy of mode 19 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].bearing_strain" valueReference="230" description="fraction of the strain energy of mode 19 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].bearing_strain" valueReference="251" description="fraction of the strain energy of mode 19 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[19].part" valueReference="231" description="part with the largest share of the kinetic energy of mode 19: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[19].part" valueReference="252" description="part with the largest share of the kinetic energy of mode 19: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].frequency" valueReference="232" description="natural frequency 20 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].frequency" valueReference="253" description="natural frequency 20 of the mean-stiffness system (ascending, rigid-body modes left out)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].torsional" valueReference="233" description="fraction of the kinetic energy of mode 20 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].torsional" valueReference="254" description="fraction of the kinetic energy of mode 20 in rotations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].lateral" valueReference="234" description="fraction of the kinetic energy of mode 20 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].lateral" valueReference="255" description="fraction of the kinetic energy of mode 20 in lateral (x, y) translations" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].axial" valueReference="235" description="fraction of the kinetic energy of mode 20 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].axial" valueReference="256" description="fraction of the kinetic energy of mode 20 in axial translations and balance beams" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].tilt" valueReference="236" description="fraction of the kinetic energy of mode 20 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].tilt" valueReference="257" description="fraction of the kinetic energy of mode 20 in the tilts of bodies" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].mesh_strain" valueReference="237" description="fraction of the strain energy of mode 20 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].mesh_strain" valueReference="258" description="fraction of the strain energy of mode 20 in the tooth springs (mean stiffness)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].bearing_strain" valueReference="238" description="fraction of the strain energy of mode 20 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].bearing_strain" valueReference="259" description="fraction of the strain energy of mode 20 in the bearings (the rest is in shafts and beams)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[20].part" valueReference="239" description="part with the largest share of the kinetic energy of mode 20: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[20].part" valueReference="260" description="part with the largest share of the kinetic energy of mode 20: 1 = pinion, 2 = compound_1_helix, 3 = compound_1_spur, 4 = compound_2_helix, 5 = compound_2_spur, 6 = bull, 7 = input, 8 = output, 9 = beam" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.base_radius" valueReference="240" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion.base_radius" valueReference="261" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.base_radius" valueReference="241" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_helix.base_radius" valueReference="262" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.base_radius" valueReference="242" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_spur.base_radius" valueReference="263" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.base_radius" valueReference="243" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_helix.base_radius" valueReference="264" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.base_radius" valueReference="244" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_spur.base_radius" valueReference="265" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.base_radius" valueReference="245" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="bull.base_radius" valueReference="266" description="transverse base radius" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.base_helix_angle" valueReference="246" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.base_helix_angle" valueReference="267" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.contact_ratio" valueReference="247" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.contact_ratio" valueReference="268" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.transverse_contact_ratio" valueReference="248" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.transverse_contact_ratio" valueReference="269" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.overlap_ratio" valueReference="249" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.overlap_ratio" valueReference="270" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.working_pressure_angle" valueReference="250" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.working_pressure_angle" valueReference="271" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.base_helix_angle" valueReference="251" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.base_helix_angle" valueReference="272" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.contact_ratio" valueReference="252" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.contact_ratio" valueReference="273" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.transverse_contact_ratio" valueReference="253" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.transverse_contact_ratio" valueReference="274" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.overlap_ratio" valueReference="254" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.overlap_ratio" valueReference="275" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.working_pressure_angle" valueReference="255" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.working_pressure_angle" valueReference="276" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.base_helix_angle" valueReference="256" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.base_helix_angle" valueReference="277" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.contact_ratio" valueReference="257" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.contact_ratio" valueReference="278" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.transverse_contact_ratio" valueReference="258" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.transverse_contact_ratio" valueReference="279" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.overlap_ratio" valueReference="259" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.overlap_ratio" valueReference="280" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.working_pressure_angle" valueReference="260" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.working_pressure_angle" valueReference="281" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.base_helix_angle" valueReference="261" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.base_helix_angle" valueReference="282" description="helix angle at the base cylinder" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.contact_ratio" valueReference="262" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.contact_ratio" valueReference="283" description="total contact ratio eps_alpha + eps_beta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.transverse_contact_ratio" valueReference="263" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.transverse_contact_ratio" valueReference="284" description="transverse contact ratio eps_alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.overlap_ratio" valueReference="264" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.overlap_ratio" valueReference="285" description="overlap ratio eps_beta = b sin(beta) / (pi m_n)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.working_pressure_angle" valueReference="265" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.working_pressure_angle" valueReference="286" description="transverse working pressure angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.teeth" valueReference="266" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.teeth" valueReference="287" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="28"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.normal_module" valueReference="267" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.normal_module" valueReference="288" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.normal_pressure_angle" valueReference="268" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.normal_pressure_angle" valueReference="289" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.helix_angle" valueReference="269" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.helix_angle" valueReference="290" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.2617993877991494"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.face_width" valueReference="270" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.face_width" valueReference="291" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.038"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.profile_shift" valueReference="271" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.profile_shift" valueReference="292" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.addendum_coefficient" valueReference="272" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.addendum_coefficient" valueReference="293" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.dedendum_coefficient" valueReference="273" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion.dedendum_coefficient" valueReference="294" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.mass" valueReference="274" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion.mass" valueReference="295" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion.inertia" valueReference="275" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion.inertia" valueReference="296" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.teeth" valueReference="276" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.teeth" valueReference="297" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="106"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.normal_module" valueReference="277" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.normal_module" valueReference="298" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.normal_pressure_angle" valueReference="278" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.normal_pressure_angle" valueReference="299" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.helix_angle" valueReference="279" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.helix_angle" valueReference="300" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.2617993877991494"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.face_width" valueReference="280" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.face_width" valueReference="301" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.038"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.profile_shift" valueReference="281" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.profile_shift" valueReference="302" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.addendum_coefficient" valueReference="282" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.addendum_coefficient" valueReference="303" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.dedendum_coefficient" valueReference="283" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_helix.dedendum_coefficient" valueReference="304" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.mass" valueReference="284" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_helix.mass" valueReference="305" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_helix.inertia" valueReference="285" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_helix.inertia" valueReference="306" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.teeth" valueReference="286" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.teeth" valueReference="307" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="30"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.normal_module" valueReference="287" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.normal_module" valueReference="308" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.normal_pressure_angle" valueReference="288" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.normal_pressure_angle" valueReference="309" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.helix_angle" valueReference="289" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.helix_angle" valueReference="310" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.face_width" valueReference="290" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.face_width" valueReference="311" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.profile_shift" valueReference="291" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.profile_shift" valueReference="312" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.addendum_coefficient" valueReference="292" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.addendum_coefficient" valueReference="313" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.dedendum_coefficient" valueReference="293" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_spur.dedendum_coefficient" valueReference="314" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.mass" valueReference="294" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_spur.mass" valueReference="315" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_spur.inertia" valueReference="295" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_spur.inertia" valueReference="316" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.teeth" valueReference="296" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.teeth" valueReference="317" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="106"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.normal_module" valueReference="297" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.normal_module" valueReference="318" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.normal_pressure_angle" valueReference="298" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.normal_pressure_angle" valueReference="319" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.helix_angle" valueReference="299" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.helix_angle" valueReference="320" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0.2617993877991494"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.face_width" valueReference="300" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.face_width" valueReference="321" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.038"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.profile_shift" valueReference="301" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.profile_shift" valueReference="322" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.addendum_coefficient" valueReference="302" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.addendum_coefficient" valueReference="323" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.dedendum_coefficient" valueReference="303" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_helix.dedendum_coefficient" valueReference="324" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.mass" valueReference="304" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_helix.mass" valueReference="325" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_helix.inertia" valueReference="305" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_helix.inertia" valueReference="326" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.teeth" valueReference="306" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.teeth" valueReference="327" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="30"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.normal_module" valueReference="307" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.normal_module" valueReference="328" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.normal_pressure_angle" valueReference="308" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.normal_pressure_angle" valueReference="329" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.helix_angle" valueReference="309" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.helix_angle" valueReference="330" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.face_width" valueReference="310" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.face_width" valueReference="331" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.profile_shift" valueReference="311" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.profile_shift" valueReference="332" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.addendum_coefficient" valueReference="312" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.addendum_coefficient" valueReference="333" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.dedendum_coefficient" valueReference="313" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_spur.dedendum_coefficient" valueReference="334" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.mass" valueReference="314" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_spur.mass" valueReference="335" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_spur.inertia" valueReference="315" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_spur.inertia" valueReference="336" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.teeth" valueReference="316" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.teeth" valueReference="337" description="number of teeth" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="1000000" start="160"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.normal_module" valueReference="317" description="normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.normal_module" valueReference="338" description="normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.normal_pressure_angle" valueReference="318" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.normal_pressure_angle" valueReference="339" description="normal pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.helix_angle" valueReference="319" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.helix_angle" valueReference="340" description="reference helix angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965976" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.face_width" valueReference="320" description="face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.face_width" valueReference="341" description="face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.profile_shift" valueReference="321" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.profile_shift" valueReference="342" description="profile shift coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.addendum_coefficient" valueReference="322" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.addendum_coefficient" valueReference="343" description="addendum coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.dedendum_coefficient" valueReference="323" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull.dedendum_coefficient" valueReference="344" description="basic-rack dedendum h_fP / m_n" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="2" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.mass" valueReference="324" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="bull.mass" valueReference="345" description="mass of the gear&apos;s body, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" min="1e-6" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="bull.inertia" valueReference="325" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="bull.inertia" valueReference="346" description="polar moment of inertia, from a steel blank (the gear-train file gives none)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2" min="1e-9" max="1e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.kx" valueReference="326" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.kx" valueReference="347" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.ky" valueReference="327" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.ky" valueReference="348" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.kz" valueReference="328" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.kz" valueReference="349" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.damping_ratio" valueReference="329" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.damping_ratio" valueReference="350" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.kx" valueReference="330" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.drag_torque" valueReference="351" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_bearing.friction_coefficient" valueReference="352" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_1_bearing.kx" valueReference="353" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.ky" valueReference="331" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bearing.ky" valueReference="354" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.damping_ratio" valueReference="332" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bearing.damping_ratio" valueReference="355" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.kx" valueReference="333" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bearing.drag_torque" valueReference="356" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_1_bearing.friction_coefficient" valueReference="357" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bearing.kx" valueReference="358" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.ky" valueReference="334" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bearing.ky" valueReference="359" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.damping_ratio" valueReference="335" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bearing.damping_ratio" valueReference="360" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.kx" valueReference="336" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bearing.drag_torque" valueReference="361" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bearing.friction_coefficient" valueReference="362" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bull_bearing.kx" valueReference="363" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.ky" valueReference="337" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull_bearing.ky" valueReference="364" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.damping_ratio" valueReference="338" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull_bearing.damping_ratio" valueReference="365" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_shaft.k" valueReference="339" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull_bearing.drag_torque" valueReference="366" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bull_bearing.friction_coefficient" valueReference="367" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_1_shaft.k" valueReference="368" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e5"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_shaft.damping_ratio" valueReference="340" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_shaft.damping_ratio" valueReference="369" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_shaft.k" valueReference="341" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_shaft.k" valueReference="370" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e5"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_shaft.damping_ratio" valueReference="342" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_shaft.damping_ratio" valueReference="371" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.installation_angle" valueReference="343" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.installation_angle" valueReference="372" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.center_distance" valueReference="344" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.center_distance" valueReference="373" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.k_mean" valueReference="345" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.k_mean" valueReference="374" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.k_scale" valueReference="346" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.k_scale" valueReference="375" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ripple_scale" valueReference="347" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ripple_scale" valueReference="376" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.te_scale" valueReference="348" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.te_scale" valueReference="377" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.te_amplitude" valueReference="349" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.te_amplitude" valueReference="378" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.te_phase" valueReference="350" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.te_phase" valueReference="379" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[1]" valueReference="351" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[1]" valueReference="380" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-2.414e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[2]" valueReference="352" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[2]" valueReference="381" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.953e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[3]" valueReference="353" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[3]" valueReference="382" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-1.302e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[4]" valueReference="354" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[4]" valueReference="383" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="6035000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[5]" valueReference="355" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[5]" valueReference="384" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[6]" valueReference="356" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[6]" valueReference="385" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-4024000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[7]" valueReference="357" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[7]" valueReference="386" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="5.58e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[1]" valueReference="358" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[1]" valueReference="387" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="7.43e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[2]" valueReference="359" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[2]" valueReference="388" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.419e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[3]" valueReference="360" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[3]" valueReference="389" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="9.46e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[4]" valueReference="361" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[4]" valueReference="390" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.858e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[5]" valueReference="362" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[5]" valueReference="391" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[6]" valueReference="363" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[6]" valueReference="392" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.238e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[7]" valueReference="364" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[7]" valueReference="393" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="4054000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_mean" valueReference="365" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_mean" valueReference="394" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[1]" valueReference="366" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[1]" valueReference="395" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[2]" valueReference="367" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[2]" valueReference="396" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[3]" valueReference="368" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[3]" valueReference="397" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[4]" valueReference="369" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[4]" valueReference="398" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[5]" valueReference="370" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[5]" valueReference="399" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[6]" valueReference="371" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[6]" valueReference="400" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[7]" valueReference="372" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[7]" valueReference="401" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[1]" valueReference="373" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[1]" valueReference="402" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[2]" valueReference="374" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[2]" valueReference="403" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[3]" valueReference="375" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[3]" valueReference="404" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[4]" valueReference="376" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[4]" valueReference="405" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[5]" valueReference="377" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[5]" valueReference="406" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[6]" valueReference="378" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[6]" valueReference="407" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[7]" valueReference="379" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[7]" valueReference="408" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.damping_ratio" valueReference="380" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.damping_ratio" valueReference="409" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.backlash" valueReference="381" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.backlash" valueReference="410" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.phase" valueReference="382" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.friction_coefficient" valueReference="411" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_1.lubricant_factor" valueReference="412" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_1.phase" valueReference="413" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.installation_angle" valueReference="383" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.installation_angle" valueReference="414" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.center_distance" valueReference="384" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.center_distance" valueReference="415" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.k_mean" valueReference="385" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.k_mean" valueReference="416" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.k_scale" valueReference="386" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.k_scale" valueReference="417" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ripple_scale" valueReference="387" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ripple_scale" valueReference="418" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.te_scale" valueReference="388" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.te_scale" valueReference="419" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.te_amplitude" valueReference="389" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.te_amplitude" valueReference="420" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.te_phase" valueReference="390" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.te_phase" valueReference="421" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[1]" valueReference="391" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[1]" valueReference="422" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-2.414e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[2]" valueReference="392" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[2]" valueReference="423" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.953e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[3]" valueReference="393" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[3]" valueReference="424" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-1.302e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[4]" valueReference="394" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[4]" valueReference="425" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="6035000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[5]" valueReference="395" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[5]" valueReference="426" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[6]" valueReference="396" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[6]" valueReference="427" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-4024000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[7]" valueReference="397" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[7]" valueReference="428" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="5.58e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[1]" valueReference="398" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[1]" valueReference="429" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="7.43e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[2]" valueReference="399" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[2]" valueReference="430" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.419e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[3]" valueReference="400" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[3]" valueReference="431" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="9.46e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[4]" valueReference="401" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[4]" valueReference="432" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.858e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[5]" valueReference="402" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[5]" valueReference="433" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[6]" valueReference="403" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[6]" valueReference="434" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.238e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[7]" valueReference="404" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[7]" valueReference="435" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="4054000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_mean" valueReference="405" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_mean" valueReference="436" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[1]" valueReference="406" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[1]" valueReference="437" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[2]" valueReference="407" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[2]" valueReference="438" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[3]" valueReference="408" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[3]" valueReference="439" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[4]" valueReference="409" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[4]" valueReference="440" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[5]" valueReference="410" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[5]" valueReference="441" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[6]" valueReference="411" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[6]" valueReference="442" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[7]" valueReference="412" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[7]" valueReference="443" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[1]" valueReference="413" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[1]" valueReference="444" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[2]" valueReference="414" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[2]" valueReference="445" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[3]" valueReference="415" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[3]" valueReference="446" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[4]" valueReference="416" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[4]" valueReference="447" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[5]" valueReference="417" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[5]" valueReference="448" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[6]" valueReference="418" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[6]" valueReference="449" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[7]" valueReference="419" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[7]" valueReference="450" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.damping_ratio" valueReference="420" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.damping_ratio" valueReference="451" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.backlash" valueReference="421" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.backlash" valueReference="452" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.phase" valueReference="422" description="mesh phase offset (2 pi = one mesh cycle), from the design angles" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.friction_coefficient" valueReference="453" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_2.lubricant_factor" valueReference="454" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_2.phase" valueReference="455" description="mesh phase offset (2 pi = one mesh cycle), from the design angles" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.installation_angle" valueReference="423" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.installation_angle" valueReference="456" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.center_distance" valueReference="424" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.center_distance" valueReference="457" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.k_mean" valueReference="425" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.k_mean" valueReference="458" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.k_scale" valueReference="426" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.k_scale" valueReference="459" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ripple_scale" valueReference="427" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ripple_scale" valueReference="460" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.te_scale" valueReference="428" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.te_scale" valueReference="461" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.te_amplitude" valueReference="429" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.te_amplitude" valueReference="462" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.te_phase" valueReference="430" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.te_phase" valueReference="463" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[1]" valueReference="431" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[1]" valueReference="464" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-3.018e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[2]" valueReference="432" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[2]" valueReference="465" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="2.441e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[3]" valueReference="433" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[3]" valueReference="466" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-1.628e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[4]" valueReference="434" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[4]" valueReference="467" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="7544000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[5]" valueReference="435" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[5]" valueReference="468" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[6]" valueReference="436" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[6]" valueReference="469" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-5.03e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[7]" valueReference="437" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[7]" valueReference="470" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="6975000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[1]" valueReference="438" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[1]" valueReference="471" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="9.288e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[2]" valueReference="439" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[2]" valueReference="472" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.774e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[3]" valueReference="440" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[3]" valueReference="473" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.183e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[4]" valueReference="441" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[4]" valueReference="474" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="2.322e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[5]" valueReference="442" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[5]" valueReference="475" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[6]" valueReference="443" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[6]" valueReference="476" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.548e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[7]" valueReference="444" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[7]" valueReference="477" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="5068000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_mean" valueReference="445" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_mean" valueReference="478" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[1]" valueReference="446" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[1]" valueReference="479" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[2]" valueReference="447" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[2]" valueReference="480" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[3]" valueReference="448" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[3]" valueReference="481" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[4]" valueReference="449" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[4]" valueReference="482" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[5]" valueReference="450" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[5]" valueReference="483" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[6]" valueReference="451" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[6]" valueReference="484" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[7]" valueReference="452" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[7]" valueReference="485" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[1]" valueReference="453" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[1]" valueReference="486" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[2]" valueReference="454" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[2]" valueReference="487" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[3]" valueReference="455" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[3]" valueReference="488" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[4]" valueReference="456" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[4]" valueReference="489" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[5]" valueReference="457" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[5]" valueReference="490" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[6]" valueReference="458" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[6]" valueReference="491" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[7]" valueReference="459" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[7]" valueReference="492" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.damping_ratio" valueReference="460" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.damping_ratio" valueReference="493" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.backlash" valueReference="461" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.backlash" valueReference="494" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.phase" valueReference="462" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.friction_coefficient" valueReference="495" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_1_bull.lubricant_factor" valueReference="496" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_1_bull.phase" valueReference="497" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.installation_angle" valueReference="463" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.installation_angle" valueReference="498" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.center_distance" valueReference="464" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.center_distance" valueReference="499" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.k_mean" valueReference="465" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.k_mean" valueReference="500" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.k_scale" valueReference="466" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.k_scale" valueReference="501" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ripple_scale" valueReference="467" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ripple_scale" valueReference="502" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.te_scale" valueReference="468" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.te_scale" valueReference="503" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.te_amplitude" valueReference="469" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.te_amplitude" valueReference="504" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.te_phase" valueReference="470" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.te_phase" valueReference="505" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[1]" valueReference="471" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[1]" valueReference="506" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-3.018e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[2]" valueReference="472" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[2]" valueReference="507" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="2.441e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[3]" valueReference="473" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[3]" valueReference="508" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-1.628e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[4]" valueReference="474" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[4]" valueReference="509" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="7544000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[5]" valueReference="475" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[5]" valueReference="510" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[6]" valueReference="476" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[6]" valueReference="511" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-5.03e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[7]" valueReference="477" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[7]" valueReference="512" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="6975000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[1]" valueReference="478" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[1]" valueReference="513" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="9.288e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[2]" valueReference="479" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[2]" valueReference="514" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.774e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[3]" valueReference="480" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[3]" valueReference="515" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.183e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[4]" valueReference="481" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[4]" valueReference="516" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="2.322e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[5]" valueReference="482" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[5]" valueReference="517" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[6]" valueReference="483" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[6]" valueReference="518" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.548e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[7]" valueReference="484" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[7]" valueReference="519" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="5068000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_mean" valueReference="485" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_mean" valueReference="520" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[1]" valueReference="486" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[1]" valueReference="521" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[2]" valueReference="487" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[2]" valueReference="522" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[3]" valueReference="488" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[3]" valueReference="523" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[4]" valueReference="489" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[4]" valueReference="524" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[5]" valueReference="490" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[5]" valueReference="525" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[6]" valueReference="491" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[6]" valueReference="526" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[7]" valueReference="492" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[7]" valueReference="527" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[1]" valueReference="493" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[1]" valueReference="528" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[2]" valueReference="494" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[2]" valueReference="529" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[3]" valueReference="495" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[3]" valueReference="530" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[4]" valueReference="496" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[4]" valueReference="531" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[5]" valueReference="497" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[5]" valueReference="532" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[6]" valueReference="498" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[6]" valueReference="533" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[7]" valueReference="499" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[7]" valueReference="534" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.damping_ratio" valueReference="500" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.damping_ratio" valueReference="535" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.backlash" valueReference="501" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.backlash" valueReference="536" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.phase" valueReference="502" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.friction_coefficient" valueReference="537" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.lubricant_factor" valueReference="538" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.phase" valueReference="539" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.shaft_k" valueReference="503" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.shaft_k" valueReference="540" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e4"/>
     </ScalarVariable>
-    <ScalarVariable name="input.shaft_damping_ratio" valueReference="504" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.shaft_damping_ratio" valueReference="541" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="output.inertia" valueReference="505" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.inertia" valueReference="542" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="output.shaft_k" valueReference="506" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.shaft_k" valueReference="543" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e6"/>
     </ScalarVariable>
-    <ScalarVariable name="output.shaft_damping_ratio" valueReference="507" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.shaft_damping_ratio" valueReference="544" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_1" valueReference="508" description="angle at each compound gear between its centre lines to the pinion and to the bull gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_1" valueReference="545" description="angle at each compound gear between its centre lines to the pinion and to the bull gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="1.1903145498601329"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_2" valueReference="509" description="angle at the bull gear between its centre lines to the two compound gears" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_2" valueReference="546" description="angle at the bull gear between its centre lines to the two compound gears" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="1.0000736613927508"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_p" valueReference="510" description="angle at the pinion between its centre lines to the two compound gears" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_p" valueReference="547" description="angle at the pinion between its centre lines to the two compound gears" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.9007372168145755"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh_phase_difference" valueReference="511" description="phase of the second helical mesh&apos;s stiffness relative to the first (360 deg = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh_phase_difference" valueReference="548" description="phase of the second helical mesh&apos;s stiffness relative to the first (360 deg = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.arm" valueReference="512" description="distance from the pivot to each beam end" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.arm" valueReference="549" description="distance from the pivot to each beam end" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.k_a" valueReference="513" description="axial spring from the first gear&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.k_a" valueReference="550" description="axial spring from the first gear&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.k_b" valueReference="514" description="axial spring from the second gear&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.k_b" valueReference="551" description="axial spring from the second gear&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.k_pivot" valueReference="515" description="axial stiffness of the beam pivot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.k_pivot" valueReference="552" description="axial stiffness of the beam pivot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.mass" valueReference="516" description="beam mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.mass" valueReference="553" description="beam mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.inertia" valueReference="517" description="beam tilt inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.inertia" valueReference="554" description="beam tilt inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="5e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.damping_ratio" valueReference="518" description="damping ratio of the beam springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.damping_ratio" valueReference="555" description="damping ratio of the beam springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.tolerance" valueReference="519" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.tolerance" valueReference="556" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-14" max="0.01" start="1e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method" valueReference="520" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="557" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="input.reaction_torque" valueReference="521" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input.reaction_torque" valueReference="558" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1619,7 +1742,7 @@
     <Outputs>
       <Unknown index="2" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="3" dependencies="" dependenciesKind=""/>
-      <Unknown index="5" dependencies="" dependenciesKind=""/>
+      <Unknown index="4" dependencies="" dependenciesKind=""/>
       <Unknown index="6" dependencies="" dependenciesKind=""/>
       <Unknown index="7" dependencies="" dependenciesKind=""/>
       <Unknown index="8" dependencies="" dependenciesKind=""/>
@@ -1695,12 +1818,33 @@
       <Unknown index="78" dependencies="" dependenciesKind=""/>
       <Unknown index="79" dependencies="" dependenciesKind=""/>
       <Unknown index="80" dependencies="" dependenciesKind=""/>
-      <Unknown index="522" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="81" dependencies="" dependenciesKind=""/>
+      <Unknown index="82" dependencies="" dependenciesKind=""/>
+      <Unknown index="83" dependencies="" dependenciesKind=""/>
+      <Unknown index="84" dependencies="" dependenciesKind=""/>
+      <Unknown index="85" dependencies="" dependenciesKind=""/>
+      <Unknown index="86" dependencies="" dependenciesKind=""/>
+      <Unknown index="87" dependencies="" dependenciesKind=""/>
+      <Unknown index="88" dependencies="" dependenciesKind=""/>
+      <Unknown index="89" dependencies="" dependenciesKind=""/>
+      <Unknown index="90" dependencies="" dependenciesKind=""/>
+      <Unknown index="91" dependencies="" dependenciesKind=""/>
+      <Unknown index="92" dependencies="" dependenciesKind=""/>
+      <Unknown index="93" dependencies="" dependenciesKind=""/>
+      <Unknown index="94" dependencies="" dependenciesKind=""/>
+      <Unknown index="95" dependencies="" dependenciesKind=""/>
+      <Unknown index="96" dependencies="" dependenciesKind=""/>
+      <Unknown index="97" dependencies="" dependenciesKind=""/>
+      <Unknown index="98" dependencies="" dependenciesKind=""/>
+      <Unknown index="99" dependencies="" dependenciesKind=""/>
+      <Unknown index="100" dependencies="" dependenciesKind=""/>
+      <Unknown index="101" dependencies="" dependenciesKind=""/>
+      <Unknown index="559" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
       <Unknown index="3"/>
-      <Unknown index="5"/>
+      <Unknown index="4"/>
       <Unknown index="6"/>
       <Unknown index="7"/>
       <Unknown index="8"/>
@@ -1962,28 +2106,49 @@
       <Unknown index="264"/>
       <Unknown index="265"/>
       <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
       <Unknown index="275"/>
       <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
       <Unknown index="285"/>
       <Unknown index="286"/>
-      <Unknown index="295"/>
+      <Unknown index="287"/>
       <Unknown index="296"/>
-      <Unknown index="305"/>
+      <Unknown index="297"/>
       <Unknown index="306"/>
-      <Unknown index="315"/>
+      <Unknown index="307"/>
       <Unknown index="316"/>
-      <Unknown index="325"/>
+      <Unknown index="317"/>
       <Unknown index="326"/>
-      <Unknown index="344"/>
-      <Unknown index="345"/>
-      <Unknown index="384"/>
-      <Unknown index="385"/>
-      <Unknown index="423"/>
-      <Unknown index="424"/>
-      <Unknown index="425"/>
-      <Unknown index="464"/>
-      <Unknown index="465"/>
-      <Unknown index="522"/>
+      <Unknown index="327"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="499"/>
+      <Unknown index="500"/>
+      <Unknown index="559"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -24,6 +24,9 @@ pub enum Unit {
     Kilogram,
     KilogramSquareMetre,
     Hertz,
+    Watt,
+    Joule,
+    PascalSecond,
 }
 
 /// A unit's SI base-unit exponents (kg, m, s, rad) and its display units (name, factor), with
@@ -50,6 +53,9 @@ pub const UNITS: &[UnitDefinition] = &[
     UnitDefinition { unit: Unit::Kilogram, name: "kg", kg: 1, m: 0, s: 0, rad: 0, display_units: &[] },
     UnitDefinition { unit: Unit::KilogramSquareMetre, name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0, display_units: &[] },
     UnitDefinition { unit: Unit::Hertz, name: "Hz", kg: 0, m: 0, s: -1, rad: 0, display_units: &[] },
+    UnitDefinition { unit: Unit::Watt, name: "W", kg: 1, m: 2, s: -3, rad: 0, display_units: &[("kW", 1e-3)] },
+    UnitDefinition { unit: Unit::Joule, name: "J", kg: 1, m: 2, s: -2, rad: 0, display_units: &[("kJ", 1e-3)] },
+    UnitDefinition { unit: Unit::PascalSecond, name: "Pa.s", kg: 1, m: -1, s: -1, rad: 0, display_units: &[("mPa.s", 1e3)] },
 ];
 
 impl Unit {
@@ -71,6 +77,8 @@ impl Unit {
             Unit::RadianPerSecond => (1e-6, 1e5),
             Unit::NewtonMetre => (1e-6, 1e10),
             Unit::One | Unit::Newton | Unit::Hertz => (1e-9, 1e6),
+            Unit::Watt | Unit::Joule => (1e-9, 1e12),
+            Unit::PascalSecond => (1e-6, 1e3),
         };
         if positive {
             Bound(small, large)

@@ -62,6 +62,9 @@ fn tr_bdf2_converges_at_second_order() {
     assert!((slope - 2.0).abs() < 0.5, "order {slope} from errors {errors:?}");
 }
 
+/// The path error that drives the forced response, m.
+const PATH_ERROR: f64 = 1e-8;
+
 /// A spur pair turning freely (one torque-driven port at zero torque, rigid supports), with
 /// k = k0 (1 + eps cos(2 pi phi)), damping ratio zeta, and a small static-TE error at mesh
 /// frequency that keeps a bounded forced response going where the pair is stable.
@@ -72,7 +75,7 @@ fn mathieu_pair(eps: f64, zeta: f64) -> Train {
         .replace("hand = \"right\"", "")
         .replace("hand = \"left\"", "")
         .replace("stiffness_cos = [1.15e7]", &format!("stiffness_cos = [{:e}]", eps * 4.19e8))
-        .replace("ste_cos = [-2.0e-7]", "te_amplitude = 1.0e-8")
+        .replace("ste_cos = [-2.0e-7]", &format!("te_amplitude = {PATH_ERROR:e}"))
         .replace("damping_ratio = 0.05", &format!("damping_ratio = {zeta}"));
     let mut train = parse(&text, "mathieu").unwrap();
     train.bearings.clear();
@@ -85,8 +88,10 @@ fn mathieu_pair(eps: f64, zeta: f64) -> Train {
     train
 }
 
-/// Whether the response at Omega = r omega_n grows a hundredfold over 600 periods of omega_n
-/// (or runs away, which the model reports as an error).
+/// Whether the response at Omega = r omega_n grows to a hundred times the path error over 600
+/// periods of omega_n (or runs away, which the model reports as an error). The stable forced
+/// response stays near the path error; an unstable one grows until the rotation, which pays
+/// for the growth through the reaction of the mesh's phase-dependent energy, detunes it.
 fn grows(eps: f64, zeta: f64, r: f64) -> bool {
     let mut train = mathieu_pair(eps, zeta);
     let probe = simulation(&train).unwrap();
@@ -97,18 +102,14 @@ fn grows(eps: f64, zeta: f64, r: f64) -> bool {
     let mut sim = simulation(&train).unwrap();
     sim.initialize(0.0).unwrap();
     let period = 1.0 / f_n;
-    let mut amplitude = Vec::new();
-    for _block in 0..6 {
-        let mut largest: f64 = 0.0;
-        for _ in 0..100 {
-            if sim.step(period).is_err() {
-                return true;
-            }
-            largest = largest.max(sim.mesh(0).dte.abs());
+    let mut largest: f64 = 0.0;
+    for _ in 0..600 {
+        if sim.step(period).is_err() {
+            return true;
         }
-        amplitude.push(largest);
+        largest = largest.max(sim.mesh(0).dte.abs());
     }
-    amplitude[5] > 100.0 * amplitude[1]
+    largest > 100.0 * PATH_ERROR
 }
 
 /// Band edges of first-order theory: (1 - r^2/4)^2 + zeta^2 r^2 = eps^2/4.

@@ -235,8 +235,17 @@ fn spinning_disc_whirls_forward_and_backward_at_the_analytic_frequencies() {
                 PortDrive { omega0: omega, speed_offset0: vec![0.0], speed_offset_rate: vec![0.0], speed_offset_acceleration: vec![0.0], ..Default::default() };
             let levels: Vec<Cell<Option<f64>>> = Vec::new();
             let scale = vec![1.0; 2 * n];
-            let dynamics = Dynamics { assembly: &asm, waveforms: &[], drive: &drive, error_scale: &scale, level_phases: &levels };
-            let mut dy = vec![0.0; 2 * n];
+            let (friction, forces) = (vec![0.0; asm.meshes.len()], vec![Cell::new(0.0); asm.meshes.len()]);
+            let dynamics = Dynamics {
+                assembly: &asm,
+                waveforms: &[],
+                drive: &drive,
+                error_scale: &scale,
+                level_phases: &levels,
+                friction: &friction,
+                mesh_forces: &forces,
+            };
+            let mut dy = vec![0.0; dynamics.dimension()];
             dynamics.derivative(0.0, &y, &mut dy);
             let largest = mode.shape.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
             for i in 0..n {
@@ -552,8 +561,17 @@ fn a_planet_whirls_in_its_carrier_frame_as_in_the_housing_less_the_carrier_rate(
     let waveforms = asm.waveforms();
     let levels: Vec<Cell<Option<f64>>> = vec![Cell::new(None); asm.meshes.len()];
     let scale = vec![1.0; 2 * n];
-    let dynamics = Dynamics { assembly: &asm, waveforms: &waveforms, drive: &drive, error_scale: &scale, level_phases: &levels };
-    let mut dy = vec![0.0; 2 * n];
+    let (friction, forces) = (vec![0.0; asm.meshes.len()], vec![Cell::new(0.0); asm.meshes.len()]);
+    let dynamics = Dynamics {
+        assembly: &asm,
+        waveforms: &waveforms,
+        drive: &drive,
+        error_scale: &scale,
+        level_phases: &levels,
+        friction: &friction,
+        mesh_forces: &forces,
+    };
+    let mut dy = vec![0.0; dynamics.dimension()];
     dynamics.derivative(0.0, &y, &mut dy);
     // The pin's damping acts on theta_y' = w: take it out (the modes of this test are undamped).
     let damping = asm.c0[(y_tilt, y_tilt)];

@@ -66,7 +66,15 @@ static PORT_ANGLE: OutputRow = row!(
     rate: |s, p| s.port_speed(p)
 );
 
-static MESH: [OutputRow; 8] = [
+static PORT_POWER: OutputRow = row!(
+    "power",
+    |m, p| format!("mean power the port {} put into the train over the last communication step (negative: taken out)", m.ports[PortId(p)].name),
+    Unit::Watt,
+    Some("kW"),
+    |s, p| s.port_power(p)
+);
+
+static MESH: [OutputRow; 11] = [
     row!("dte", |_, _| "dynamic transmission error along the tooth normal, v^T q".into(), Unit::Metre, UM, |s, m| s.mesh(m).dte),
     row!("force", |_, _| "dynamic normal tooth force k (dte - ste) + c d(dte - ste)/dt".into(), Unit::Newton, KN, |s, m| s.mesh(m).force),
     row!("stiffness", |_, _| "mesh stiffness k(phi) now".into(), Unit::NewtonPerMetre, None, |s, m| s.mesh(m).stiffness),
@@ -82,6 +90,48 @@ static MESH: [OutputRow; 8] = [
         value: Evaluation { now: |s, m| s.mesh(m).contact, rate: None },
     },
     row!("force_max", |_, _| "largest tooth force over the last communication step".into(), Unit::Newton, KN, |s, m| s.mesh_statistics(m).force_max()),
+    row!(
+        "power_loss",
+        |_, _| "mean power lost in the mesh over the last communication step: the teeth's sliding friction and the mesh damping".into(),
+        Unit::Watt,
+        Some("kW"),
+        |s, m| s.mesh_power_loss(m)
+    ),
+    row!(
+        "friction_force",
+        |_, _| {
+            "sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)".into()
+        },
+        Unit::Newton,
+        KN,
+        |s, m| s.mesh_friction_force(m)
+    ),
+    row!(
+        "friction_coefficient_now",
+        |_, _| "friction coefficient of the teeth in this communication step (ISO/TR 14179-2's follows the last step's load and the speed)".into(),
+        Unit::One,
+        None,
+        |s, m| s.mesh_friction_coefficient(m)
+    ),
+];
+
+/// The whole train's losses.
+static TRAIN: [OutputRow; 3] = [
+    row!(
+        "power_loss",
+        |_, _| "mean power the whole train lost over the last communication step: teeth friction, bearing losses and every damper".into(),
+        Unit::Watt,
+        Some("kW"),
+        |s, _| s.train_power_loss()
+    ),
+    row!(
+        "efficiency",
+        |_, _| "power out over power in at the ports, means over the last communication step (0 while no power flows in)".into(),
+        Unit::One,
+        None,
+        |s, _| s.train_efficiency()
+    ),
+    row!("heat", |_, _| "heat the train's losses made since the start".into(), Unit::Joule, Some("kJ"), |s, _| s.train_heat()),
 ];
 
 /// The contact indicators of a mesh with the flanks waveform.
@@ -104,13 +154,23 @@ static FLANK_MESH: [OutputRow; 2] = [
     ),
 ];
 
-static BEARING: [OutputRow; 3] = [
+static BEARING: [OutputRow; 4] = [
     row!("fx", |m, b| format!("force bearing {} transmits to the housing along x", m.bearings[BearingId(b)].name), Unit::Newton, KN, |s, b| s
         .bearing_force(b, Axis::X)),
     row!("fy", |m, b| format!("force bearing {} transmits to the housing along y", m.bearings[BearingId(b)].name), Unit::Newton, KN, |s, b| s
         .bearing_force(b, Axis::Y)),
     row!("fz", |m, b| format!("force bearing {} transmits to the housing along z", m.bearings[BearingId(b)].name), Unit::Newton, KN, |s, b| s
         .bearing_force(b, Axis::Z)),
+    row!(
+        "power_loss",
+        |m, b| format!(
+            "mean power lost in bearing {} over the last communication step: its drag and load-dependent friction and its damping",
+            m.bearings[BearingId(b)].name
+        ),
+        Unit::Watt,
+        Some("kW"),
+        |s, b| s.bearing_power_loss(b)
+    ),
 ];
 
 static BEARING_MOMENT: [OutputRow; 2] = [
@@ -269,7 +329,7 @@ pub fn port_outputs(model: &Model, p: PortId) -> Vec<Variable> {
     let mut reaction = variable(model, &port.name, reaction, p.0);
     // T = k (angle offset - u) + c (w_in - ratio Omega - u'): the input speed acts at once.
     reaction.direct_input = (port.drive == Drive::Speed).then_some(p);
-    vec![reaction, variable(model, &port.name, &PORT_ANGLE, p.0)]
+    vec![reaction, variable(model, &port.name, &PORT_ANGLE, p.0), variable(model, &port.name, &PORT_POWER, p.0)]
 }
 
 /// The reaction torque of each speed-driven port, which a master connects to the torque input
@@ -280,8 +340,8 @@ pub fn port_reactions(model: &Model) -> Vec<Variable> {
 }
 
 /// The outputs of meshes, bearings, members, clutches, brakes, beams and stages, then those of
-/// the flanks meshes, the tilts of the gears whose bodies tilt and the moments of the bearings
-/// with k_tilt.
+/// the flanks meshes, the tilts of the gears whose bodies tilt, the moments of the bearings
+/// with k_tilt, and the train's losses.
 pub fn outputs(model: &Model) -> Vec<Variable> {
     let mut out = Vec::new();
     let mut add = |names: Vec<String>, rows: &'static [OutputRow]| {
@@ -305,5 +365,6 @@ pub fn outputs(model: &Model) -> Vec<Variable> {
     for (b, bearing) in model.bearings.iter().filter(|(_, b)| b.k_tilt.is_some()) {
         out.extend(BEARING_MOMENT.iter().map(|row| variable(model, &bearing.name, row, b.0)));
     }
+    out.extend(TRAIN.iter().map(|row| variable(model, "train", row, 0)));
     out
 }

@@ -183,6 +183,10 @@ pub struct Bearing {
     /// Moment stiffness about both transverse axes, N m/rad, where the body tilts.
     pub k_tilt: Option<f64>,
     pub damping_ratio: f64,
+    /// Losses: drag torque T_0 (N m), and mu_b |F| d_m / 2 with d_m the mean diameter (m).
+    pub drag_torque: f64,
+    pub friction_coefficient: f64,
+    pub mean_diameter: Option<f64>,
 }
 
 /// A torsional spring between two coaxial members (compound gears).
@@ -279,6 +283,12 @@ pub struct Mesh {
     pub line_of_action: LineOfAction,
     /// Clearance along the tooth normal, m.
     pub backlash: f64,
+    /// Sliding friction of the teeth: a constant coefficient, or ISO/TR 14179-2's from the oil's
+    /// dynamic viscosity (Pa s), the flanks' roughness Ra (m) and the lubricant factor X_L.
+    pub friction_coefficient: f64,
+    pub oil_viscosity: Option<f64>,
+    pub roughness: Option<f64>,
+    pub lubricant_factor: f64,
     pub planet_of: Option<PlanetOf>,
 }
 

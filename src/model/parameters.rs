@@ -375,7 +375,7 @@ pub static GEAR: [Field<Gear>; 26] = [
 /// check, which names the slip (`physics::plausibility::check_tilt_supports`).
 const AXIAL_RANGE: Range = Range::Within(-1e4, 1e4);
 
-pub static BEARING: [Field<Bearing>; 6] = [
+pub static BEARING: [Field<Bearing>; 9] = [
     scalar!(info("kx", "bearing stiffness along x", Unit::NewtonPerMetre, None, Range::Positive), |b: Bearing| given_or_absent(b.stiffness[0]), |b, v| b
         .stiffness[0] =
         Some(v)),
@@ -398,6 +398,21 @@ pub static BEARING: [Field<Bearing>; 6] = [
     scalar!(info("damping_ratio", "damping ratio of the bearing springs", Unit::One, None, Range::Ratio), |b: Bearing| given(b.damping_ratio), |b, v| b
         .damping_ratio =
         v),
+    scalar!(
+        info("drag_torque", "load-independent drag torque against the body's spin", Unit::NewtonMetre, None, Range::Within(0.0, 1e6)),
+        |b: Bearing| given(b.drag_torque),
+        |b, v| b.drag_torque = v
+    ),
+    scalar!(
+        info("friction_coefficient", "friction coefficient of the load-dependent loss mu_b |F| d_m / 2", Unit::One, None, Range::Within(0.0, 0.5)),
+        |b: Bearing| given(b.friction_coefficient),
+        |b, v| b.friction_coefficient = v
+    ),
+    scalar!(
+        info("mean_diameter", "mean diameter d_m of the bearing (of its rolling elements' pitch circle)", Unit::Metre, MM, Range::Positive),
+        |b: Bearing| given_or_absent(b.mean_diameter),
+        |b, v| b.mean_diameter = Some(v)
+    ),
 ];
 
 pub static SHAFT: [Field<Shaft>; 2] = [
@@ -479,7 +494,7 @@ fn fourier_sin_mut(m: &mut Mesh) -> &mut [f64] {
     }
 }
 
-pub static MESH: [Field<Mesh>; 19] = [
+pub static MESH: [Field<Mesh>; 23] = [
     scalar!(
         Info {
             file_key: "installation_angle_deg",
@@ -591,6 +606,26 @@ pub static MESH: [Field<Mesh>; 19] = [
         info("backlash", "clearance between the flanks along the tooth normal (0: always in contact)", Unit::Metre, UM, Range::Within(0.0, 1e-2)),
         |m: Mesh| given(m.backlash),
         |m, v| m.backlash = v
+    ),
+    scalar!(
+        info("friction_coefficient", "constant sliding friction coefficient of the teeth (0: none)", Unit::One, None, Range::Within(0.0, 0.5)),
+        |m: Mesh| given(m.friction_coefficient),
+        |m, v| m.friction_coefficient = v
+    ),
+    scalar!(
+        info("oil_viscosity", "dynamic viscosity of the oil at the contact (ISO/TR 14179-2 friction coefficient)", Unit::PascalSecond, None, Range::Positive),
+        |m: Mesh| given_or_absent(m.oil_viscosity),
+        |m, v| m.oil_viscosity = Some(v)
+    ),
+    scalar!(
+        info("roughness", "mean arithmetic roughness Ra of the flanks (ISO/TR 14179-2)", Unit::Metre, UM, Range::Within(1e-9, 1.0)),
+        |m: Mesh| given_or_absent(m.roughness),
+        |m, v| m.roughness = Some(v)
+    ),
+    scalar!(
+        info("lubricant_factor", "lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)", Unit::One, None, Range::Within(0.1, 2.0)),
+        |m: Mesh| given(m.lubricant_factor),
+        |m, v| m.lubricant_factor = v
     ),
     scalar!(
         Info {

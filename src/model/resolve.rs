@@ -9,7 +9,7 @@ use crate::error::ValueRule;
 use crate::train::{self, Angle, Drive};
 
 /// Names that would collide with the FMU's own structured names.
-const RESERVED_NAMES: [&str; 2] = ["mode", "solver"];
+const RESERVED_NAMES: [&str; 3] = ["mode", "solver", "train"];
 
 fn name_rule(name: &str) -> bool {
     !name.is_empty() && name.chars().next().is_some_and(|c| c.is_ascii_alphabetic()) && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
@@ -444,6 +444,9 @@ impl Resolver<'_> {
                 axial_position: Some(b.axial_position),
                 k_tilt: b.k_tilt,
                 damping_ratio: b.damping_ratio,
+                drag_torque: b.drag_torque,
+                friction_coefficient: b.friction_coefficient,
+                mean_diameter: b.mean_diameter,
             });
         }
         for s in &self.train.shafts {
@@ -569,6 +572,10 @@ impl Resolver<'_> {
             phase: self.angle(entry, "phase_deg", &m.phase_deg)?,
             line_of_action: m.line_of_action,
             backlash: m.backlash,
+            friction_coefficient: m.friction_coefficient,
+            oil_viscosity: m.oil_viscosity,
+            roughness: m.roughness,
+            lubricant_factor: m.lubricant_factor,
             planet_of,
         })
     }

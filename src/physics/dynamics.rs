@@ -3,6 +3,7 @@
 
 use super::assembly::{Assembly, MeshElement};
 use super::excitation::Waveforms;
+use super::friction::FrictionArms;
 use crate::solver::OdeSystem;
 use std::cell::Cell;
 
@@ -55,17 +56,40 @@ impl PortDrive {
 /// The state of one mesh at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeshState {
-    /// Mesh phase, cycles.
+    /// Mesh phase, cycles, and its rate, cycles/s.
     pub phase: f64,
+    pub phase_rate: f64,
     pub stiffness: f64,
-    /// Static transmission error e(phi), m.
+    /// dk/dphi, N/m per cycle.
+    pub stiffness_slope: f64,
+    /// Static transmission error e(phi), m, and de/dphi, m per cycle.
     pub ste: f64,
+    pub ste_slope: f64,
     /// Dynamic transmission error v^T q, m.
     pub dte: f64,
-    /// Normal tooth force k f(delta) + c delta', delta = dte - ste, N.
+    /// The compression of the tooth spring f(delta), delta = dte - ste (`dead_zone`), m, and the
+    /// rate delta' of the approach, m/s.
+    pub compression: f64,
+    pub deformation_rate: f64,
+    /// Normal tooth force k f(delta) + c delta', N.
     pub force: f64,
     /// Which flanks touch: 1 the driving flanks, 0 none (inside the backlash), -1 the back flanks.
     pub contact: f64,
+}
+
+impl MeshState {
+    /// The reaction of the mesh's phase-dependent energy and damping on its phase, the
+    /// generalized force per unit phase (N m per cycle): with V = k(phi) f^2 / 2 and the
+    /// damping's c delta'^2 / 2, -dV/dphi - dR/dphi' = F e'(phi) - k'(phi) f^2 / 2. It acts on
+    /// the phase's coordinates (phi = w . q): the shafts then pay for the work the waves do.
+    pub fn phase_reaction(&self) -> f64 {
+        self.force * self.ste_slope - 0.5 * self.stiffness_slope * self.compression * self.compression
+    }
+
+    /// The stored energy of the tooth spring, k f^2 / 2, J.
+    pub fn energy(&self) -> f64 {
+        0.5 * self.stiffness * self.compression * self.compression
+    }
 }
 
 /// The dead zone of a mesh with backlash b ([Jin et al. 2018]): the compression of the tooth spring for
@@ -93,15 +117,79 @@ pub fn mesh_state(m: &MeshElement, w: &Waveforms, theta: f64, omega: f64, u: &[f
 #[inline(always)]
 pub fn mesh_state_at_level(m: &MeshElement, w: &Waveforms, theta: f64, omega: f64, u: &[f64], du: &[f64], level_phase: Option<f64>) -> MeshState {
     let (phase, phase_rate) = m.phase(theta, omega, u, du);
-    let (stiffness, ste, ste_slope) = m.excitation.at_level(w, phase, level_phase.unwrap_or(phase));
+    let x = m.excitation.at_level(w, phase, level_phase.unwrap_or(phase));
     let dte = m.project(u);
-    let deformation_rate = m.project(du) - ste_slope * phase_rate;
-    let (compression, contact) = dead_zone(dte - ste, m.backlash);
-    let force = stiffness * compression + m.damping * deformation_rate;
-    MeshState { phase, stiffness, ste, dte, force, contact }
+    let deformation_rate = m.project(du) - x.ste_slope * phase_rate;
+    let (compression, contact) = dead_zone(dte - x.ste, m.backlash);
+    let force = x.stiffness * compression + m.damping * deformation_rate;
+    MeshState {
+        phase,
+        phase_rate,
+        stiffness: x.stiffness,
+        stiffness_slope: x.stiffness_slope,
+        ste: x.ste,
+        ste_slope: x.ste_slope,
+        dte,
+        compression,
+        deformation_rate,
+        force,
+        contact,
+    }
 }
 
-/// The right-hand side M^-1 (f - C0 u' - K0 u - sum_i F_i v_i) of the assembled equations.
+/// The sliding friction of a mesh in state `s` with coefficient mu at reference speed omega:
+/// mu F sigma and the arms (`friction`), where it acts: on the driving flanks while they carry
+/// a force, the gears turning.
+#[inline]
+pub fn mesh_friction(m: &MeshElement, w: &Waveforms, s: &MeshState, mu: f64, omega: f64, level_phase: Option<f64>) -> Option<(f64, FrictionArms)> {
+    let friction = m.friction.as_ref()?;
+    let sense = friction.sense(omega);
+    if mu == 0.0 || s.contact <= 0.0 || s.force <= 0.0 || sense == 0.0 {
+        return None;
+    }
+    Some((mu * s.force * sense, friction.arms(s.phase, level_phase.unwrap_or(s.phase), w.friction_arms())))
+}
+
+/// The integrals a communication step accumulates beside the state (J), at the end of y: per
+/// mesh its loss (sliding friction and damping), per bearing its loss (friction and damping),
+/// the whole train's loss, per port the work it did on the train.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ledger {
+    pub meshes: usize,
+    pub bearings: usize,
+    pub ports: usize,
+}
+
+impl Ledger {
+    pub fn of(asm: &Assembly) -> Ledger {
+        Ledger { meshes: asm.meshes.len(), bearings: asm.bearings.len(), ports: asm.speed_ports.len() + asm.torque_ports.len() }
+    }
+
+    /// How many integrals it holds.
+    pub fn count(&self) -> usize {
+        self.meshes + self.bearings + 1 + self.ports
+    }
+
+    pub fn mesh(&self, i: usize) -> usize {
+        i
+    }
+
+    pub fn bearing(&self, i: usize) -> usize {
+        self.meshes + i
+    }
+
+    pub fn total(&self) -> usize {
+        self.meshes + self.bearings
+    }
+
+    pub fn port(&self, p: usize) -> usize {
+        self.meshes + self.bearings + 1 + p
+    }
+}
+
+/// The right-hand side M^-1 (f - C0 u' - K0 u - sum_i F_i v_i) of the assembled equations, with
+/// the reactions of the meshes' phase-dependent energy, the friction of teeth and bearings, and
+/// the integrals of the `Ledger`.
 pub struct Dynamics<'a> {
     pub assembly: &'a Assembly,
     /// Per mesh, its waveforms at the load it carries.
@@ -111,6 +199,10 @@ pub struct Dynamics<'a> {
     /// Per mesh, the phase at which a jumping stiffness takes its level during the current
     /// integration segment (None: the mesh has no jumps).
     pub level_phases: &'a [Cell<Option<f64>>],
+    /// Per mesh, its friction coefficient over the step (0: none).
+    pub friction: &'a [f64],
+    /// Per mesh, its normal force in the evaluation under way (a buffer: the bearings' loads).
+    pub mesh_forces: &'a [Cell<f64>],
 }
 
 impl Dynamics<'_> {
@@ -118,30 +210,48 @@ impl Dynamics<'_> {
         let level = self.level_phases.get(mesh).and_then(Cell::get);
         mesh_state_at_level(&self.assembly.meshes[mesh], &self.waveforms[mesh], self.drive.theta(t), self.drive.omega(t), u, du, level)
     }
+
+    /// The ledger's layout.
+    pub fn ledger(&self) -> Ledger {
+        Ledger::of(self.assembly)
+    }
 }
 
 impl OdeSystem for Dynamics<'_> {
     fn dimension(&self) -> usize {
-        2 * self.assembly.dimension()
+        2 * self.assembly.dimension() + self.ledger().count()
     }
 
     fn derivative(&self, t: f64, y: &[f64], dy: &mut [f64]) {
         let asm = self.assembly;
         let n = asm.dimension();
-        let (u, du) = y.split_at(n);
-        let (dq, acc) = dy.split_at_mut(n);
+        let ledger = self.ledger();
+        let (u, du) = (&y[..n], &y[n..2 * n]);
+        let (dq, rest) = dy.split_at_mut(n);
+        let (acc, losses) = rest.split_at_mut(n);
         dq.copy_from_slice(du);
         acc.iter_mut().for_each(|a| *a = 0.0);
+        losses.iter_mut().for_each(|l| *l = 0.0);
+        // The dampers of C0 dissipate u'^T C0 u' (they do no work on the rigid motion).
+        let mut dissipation = 0.0;
         for &(i, j, k, c) in &asm.coupling {
             acc[i] -= k * u[j] + c * du[j];
-        }
-        for (p, tp) in asm.torque_ports.iter().enumerate() {
-            acc[tp.node] += self.drive.port_torque(p, t);
-        }
-        for (p, sp) in asm.speed_ports.iter().enumerate() {
-            acc[sp.gear_rotation] += sp.k * self.drive.speed_offset(p, t) + sp.c * self.drive.speed_offset_rate(p, t);
+            dissipation += c * du[i] * du[j];
         }
         let omega = self.drive.omega(t);
+        for (p, tp) in asm.torque_ports.iter().enumerate() {
+            let torque = self.drive.port_torque(p, t);
+            acc[tp.node] += torque;
+            losses[ledger.port(tp.port.0)] = torque * (tp.ratio * omega + du[tp.node]);
+        }
+        for (p, sp) in asm.speed_ports.iter().enumerate() {
+            let (offset, rate) = (self.drive.speed_offset(p, t), self.drive.speed_offset_rate(p, t));
+            acc[sp.gear_rotation] += sp.k * offset + sp.c * rate;
+            let torque = sp.k * (offset - u[sp.gear_rotation]) + sp.c * (rate - du[sp.gear_rotation]);
+            losses[ledger.port(sp.port.0)] = torque * (sp.ratio * omega + rate);
+            // Its damper, c (delta_p' - u_g')^2, of which u'^T C0 u' holds c u_g'^2.
+            dissipation += sp.c * rate * (rate - 2.0 * du[sp.gear_rotation]);
+        }
         for frame in &asm.frames {
             frame.add_inertial_forces(omega, self.drive.acceleration, u, du, acc);
         }
@@ -155,12 +265,64 @@ impl OdeSystem for Dynamics<'_> {
             }
         }
         let theta = self.drive.theta(t);
-        for ((m, w), level) in asm.meshes.iter().zip(self.waveforms).zip(self.level_phases) {
-            let force = mesh_state_at_level(m, w, theta, omega, u, du, level.get()).force;
+        for (mi, ((m, w), level)) in asm.meshes.iter().zip(self.waveforms).zip(self.level_phases).enumerate() {
+            let s = mesh_state_at_level(m, w, theta, omega, u, du, level.get());
             for &(i, c) in &m.v {
-                acc[i] -= c * force;
+                acc[i] -= c * s.force;
             }
+            let reaction = s.phase_reaction();
+            if reaction != 0.0 {
+                for &(i, w) in &m.phase_terms {
+                    acc[i] += reaction * w;
+                }
+            }
+            let mut loss = m.damping * s.deformation_rate * s.deformation_rate;
+            if let Some((f, arms)) = mesh_friction(m, w, &s, self.friction[mi], omega, level.get()) {
+                let friction = m.friction.as_ref().expect("a mesh with friction has its vectors");
+                // Q = -f (A_0 g_0 + A_1 g_s + A_2 g_z); its loss -Q . (r Omega + u').
+                let mut sliding = omega * (arms.sliding * friction.base_rate + arms.lever * friction.sliding_rate);
+                for (terms, arm) in [(&friction.base, arms.sliding), (&friction.along_path, arms.lever), (&friction.across_face, arms.across)] {
+                    for &(i, g) in terms {
+                        acc[i] -= f * arm * g;
+                        sliding += arm * g * du[i];
+                    }
+                }
+                loss += f * sliding;
+            }
+            self.mesh_forces[mi].set(s.force);
+            losses[ledger.mesh(mi)] = loss;
+            dissipation += loss;
         }
+        for (b, bearing) in asm.bearings.iter().enumerate() {
+            let mut loss = 0.0;
+            let mut load = [0.0; 3];
+            for (axis, spring) in bearing.springs.iter().enumerate() {
+                if let Some(spring) = spring {
+                    load[axis] = spring.force(u, du);
+                    let rate = spring.extension_of(du);
+                    loss += spring.c * rate * rate;
+                }
+            }
+            for spring in bearing.moments.iter().flatten() {
+                let rate = spring.extension_of(du);
+                loss += spring.c * rate * rate;
+            }
+            if let Some(friction) = &bearing.friction {
+                let sense = friction.sense(omega);
+                if sense != 0.0 {
+                    for &(mesh, axis, c) in &bearing.rigid_loads {
+                        load[axis] += c * self.mesh_forces[mesh].get();
+                    }
+                    let torque = sense * friction.torque((load[0] * load[0] + load[1] * load[1] + load[2] * load[2]).sqrt());
+                    acc[friction.rotation] -= torque;
+                    let spin = torque * (asm.rigid[friction.rotation] * omega + du[friction.rotation]);
+                    loss += spin;
+                    dissipation += spin;
+                }
+            }
+            losses[ledger.bearing(b)] = loss;
+        }
+        losses[ledger.total()] = dissipation;
         for (a, inverse) in acc.iter_mut().zip(&asm.inverse_mass) {
             *a *= inverse;
         }
@@ -168,5 +330,10 @@ impl OdeSystem for Dynamics<'_> {
 
     fn error_scale(&self) -> &[f64] {
         self.error_scale
+    }
+
+    /// The state u, u'; the ledger's integrals after it are not controlled.
+    fn controlled(&self) -> usize {
+        2 * self.assembly.dimension()
     }
 }

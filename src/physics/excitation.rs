@@ -56,22 +56,35 @@ impl FourierSeries {
     }
 }
 
-/// k(phi) of one series and e(phi), de/dphi of another from one run of the harmonic recurrence
-/// (a mesh's stiffness and static TE share the phase): the value of `k` needs no slope.
-fn fourier_pair(k: &FourierSeries, e: &FourierSeries, s1: f64, c1: f64) -> (f64, f64, f64) {
+/// k(phi), dk/dphi of one series and e(phi), de/dphi of another from one run of the harmonic
+/// recurrence (a mesh's stiffness and static TE share the phase).
+fn fourier_pair(k: &FourierSeries, e: &FourierSeries, s1: f64, c1: f64) -> ExcitationValue {
     let (mut s, mut c) = (s1, c1);
-    let (mut k_value, mut e_value, mut e_slope) = (k.mean, e.mean, 0.0);
+    let mut value = ExcitationValue { stiffness: k.mean, stiffness_slope: 0.0, ste: e.mean, ste_slope: 0.0 };
     let coefficient = |list: &[f64], n: usize| if n < list.len() { list[n] } else { 0.0 };
     for n in 0..k.harmonics().max(e.harmonics()) {
-        k_value += coefficient(&k.cos, n) * c + coefficient(&k.sin, n) * s;
+        let w = 2.0 * PI * (n + 1) as f64;
+        let (a, b) = (coefficient(&k.cos, n), coefficient(&k.sin, n));
+        value.stiffness += a * c + b * s;
+        value.stiffness_slope += w * (b * c - a * s);
         let (a, b) = (coefficient(&e.cos, n), coefficient(&e.sin, n));
-        e_value += a * c + b * s;
-        e_slope += 2.0 * PI * (n + 1) as f64 * (b * c - a * s);
+        value.ste += a * c + b * s;
+        value.ste_slope += w * (b * c - a * s);
         let next_c = c * c1 - s * s1;
         s = s * c1 + c * s1;
         c = next_c;
     }
-    (k_value, e_value, e_slope)
+    value
+}
+
+/// A mesh's stiffness k (N/m) and static TE e (m) at one phase, with their slopes d/dphi (per
+/// cycle): what the mesh force and the reaction of its phase-dependent energy need.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExcitationValue {
+    pub stiffness: f64,
+    pub stiffness_slope: f64,
+    pub ste: f64,
+    pub ste_slope: f64,
 }
 
 /// One periodic waveform over the mesh cycle.
@@ -300,6 +313,7 @@ pub struct MisalignedContact {
     tables: TorqueTables,
     indicators: [Vec<Vec<f64>>; 2],
     pair_shares: Vec<Vec<Vec<f64>>>,
+    friction_arms: [Vec<Vec<f64>>; 3],
 }
 
 impl MisalignedContact {
@@ -309,6 +323,7 @@ impl MisalignedContact {
             tables: TorqueTables::new(flanks.table, TableTe::Loaded, force_per_torque),
             indicators: [flanks.face_load_factor, flanks.pairs_in_contact],
             pair_shares: flanks.pair_shares,
+            friction_arms: flanks.friction_arms,
         }
     }
 }
@@ -376,6 +391,8 @@ pub struct Waveforms {
     /// A flanks mesh with pitch errors: each pair slot's share of the stiffness on the uniform
     /// grid of the cycle and at its end (`on_grid`).
     pair_shares: Vec<Vec<f64>>,
+    /// A flanks mesh: the friction arms of its loads on the same grid (`friction`).
+    friction_arms: Option<[Vec<f64>; 3]>,
     stiffness_mean: f64,
     ste_mean: f64,
     /// Whether k(phi) or e(phi) has a harmonic (a Fourier series with terms, the sinusoidal TE):
@@ -388,12 +405,18 @@ impl Waveforms {
         let harmonic = |s: &Shape| matches!(s, Shape::Fourier(f) if f.harmonics() > 0);
         Waveforms {
             pair_shares,
+            friction_arms: None,
             stiffness_mean: stiffness.mean(),
             ste_mean: ste.mean(),
             harmonic: te_amplitude != 0.0 || harmonic(&stiffness) || harmonic(&ste),
             stiffness,
             ste,
         }
+    }
+
+    /// A flanks mesh's friction arms (sliding, lever, across) on the grid of its cycle, closed.
+    pub fn friction_arms(&self) -> Option<&[Vec<f64>; 3]> {
+        self.friction_arms.as_ref()
     }
 }
 
@@ -416,6 +439,8 @@ pub struct MeshExcitation {
     /// per slot, block and phase (slot s the pair first_pair + s).
     tooth_errors: Option<MeshToothErrors>,
     pair_shares: Option<(i64, Vec<Vec<Vec<f64>>>)>,
+    /// A flanks mesh's friction arms per block of `tables`, per phase.
+    friction_arms: Option<[Vec<Vec<f64>>; 3]>,
     /// Phases of the stiffness jumps (rectangular waves).
     jump_phases: Vec<f64>,
     /// A flanks mesh whose gears tilt: its contact at misalignment offsets about a centre.
@@ -442,6 +467,7 @@ impl MeshExcitation {
         let mut indicators = None;
         let mut tooth_errors = None;
         let mut pair_shares = None;
+        let mut friction_arms = None;
         let mut reference_torque = 0.0;
         let force_per_torque = 1.0 / (geometry.base_radius[0] * geometry.base_helix_angle.cos());
         let (stiffness, ste) = match &m.waveform {
@@ -467,6 +493,7 @@ impl MeshExcitation {
                 let shapes = source.shapes(reference_torque);
                 tables = Some(source);
                 indicators = Some([flanks.face_load_factor, flanks.pairs_in_contact]);
+                friction_arms = Some(flanks.friction_arms);
                 if flanks.tooth_errors.as_ref().is_some_and(MeshToothErrors::has_pitch_errors) {
                     pair_shares = Some((flanks.first_pair, flanks.pair_shares));
                 }
@@ -490,10 +517,27 @@ impl MeshExcitation {
             indicators,
             tooth_errors,
             pair_shares,
+            friction_arms,
             misalignment,
         };
         excitation.waveforms.pair_shares = excitation.shares_at(reference_torque, 0.0);
+        excitation.waveforms.friction_arms = excitation.arms_at(reference_torque, 0.0);
         excitation
+    }
+
+    /// A flanks mesh's friction arms at a driving-gear torque and misalignment offset, closed
+    /// round the cycle (None for another waveform).
+    fn arms_at(&self, torque: f64, misalignment: f64) -> Option<[Vec<f64>; 3]> {
+        let arms = self.friction_arms.as_ref()?;
+        let torques = self.tables.as_ref()?.table.torques.as_deref()?;
+        Some(std::array::from_fn(|which| {
+            let mut values = match self.grid() {
+                None => crate::train::table::blend(torques, &arms[which], torque),
+                Some(grid) => across(grid, misalignment, |m| crate::train::table::blend(torques, &m.friction_arms[which], torque)),
+            };
+            values.push(values[0]);
+            values
+        }))
     }
 
     /// The pairs' shares of the stiffness at a driving-gear torque and misalignment offset (none
@@ -575,7 +619,9 @@ impl MeshExcitation {
                         tables.shapes_of(both, e)
                     }
                 };
-                Waveforms::new(k, e, self.te_amplitude, self.shares_at(torque, misalignment))
+                let mut waveforms = Waveforms::new(k, e, self.te_amplitude, self.shares_at(torque, misalignment));
+                waveforms.friction_arms = self.arms_at(torque, misalignment);
+                waveforms
             }
             _ => self.waveforms.clone(),
         }
@@ -585,14 +631,17 @@ impl MeshExcitation {
     /// e(phi) = e_mean + te_scale (w_e(phi) - e_mean) + te_amplitude sin(2 pi phi + te_phase)
     /// and d e / d phi, from one sin/cos pair (this runs in every right-hand side).
     pub fn at(&self, w: &Waveforms, phi: f64) -> (f64, f64, f64) {
-        self.at_level(w, phi, phi)
+        let v = self.at_level(w, phi, phi);
+        (v.stiffness, v.ste, v.ste_slope)
     }
 
-    /// The same with a stiffness that jumps (rectangular wave) taken at `level_phi`: the
-    /// integrator holds its level over a segment between jumps (`simulation::jumps`), so that no
-    /// internal step meets the jump whatever the small vibratory part of the phase does.
+    /// The same with the stiffness slope, and a stiffness that jumps (rectangular wave) taken at
+    /// `level_phi`: the integrator holds its level over a segment between jumps
+    /// (`simulation::jumps`), so that no internal step meets the jump whatever the small
+    /// vibratory part of the phase does. A jump has no slope: its energy is the jump's
+    /// (`simulation::jumps`).
     #[inline(always)]
-    pub fn at_level(&self, w: &Waveforms, phi: f64, level_phi: f64) -> (f64, f64, f64) {
+    pub fn at_level(&self, w: &Waveforms, phi: f64, level_phi: f64) -> ExcitationValue {
         match &self.tooth_errors {
             None => self.waveforms_at_level(w, phi, level_phi),
             Some(errors) => self.with_tooth_errors(errors, w, phi),
@@ -602,35 +651,42 @@ impl MeshExcitation {
     /// A flanks mesh with tooth errors: its waveforms at the phase the run-outs shift the contact
     /// to, plus the run-outs' and pitch deviations' TE (`tooth_errors`).
     #[inline(never)]
-    fn with_tooth_errors(&self, errors: &MeshToothErrors, w: &Waveforms, phi: f64) -> (f64, f64, f64) {
+    fn with_tooth_errors(&self, errors: &MeshToothErrors, w: &Waveforms, phi: f64) -> ExcitationValue {
         let (q, dq, runout_te, runout_slope) = errors.shifted_phase(phi);
-        let (k, e, slope) = self.waveforms_at_level(w, q, q);
+        let v = self.waveforms_at_level(w, q, q);
         let first_pair = self.pair_shares.as_ref().map_or(0, |(first, _)| *first);
         let (pitch_te, pitch_slope) = errors.pitch_te(q, first_pair, w.pair_shares.len(), |slot, x| on_grid(&w.pair_shares[slot], x));
         let scale = self.te_scale;
-        (k, e + scale * (runout_te + pitch_te), (slope + scale * pitch_slope) * dq + scale * runout_slope)
+        ExcitationValue {
+            stiffness: v.stiffness,
+            stiffness_slope: v.stiffness_slope * dq,
+            ste: v.ste + scale * (runout_te + pitch_te),
+            ste_slope: (v.ste_slope + scale * pitch_slope) * dq + scale * runout_slope,
+        }
     }
 
     #[inline(always)]
-    fn waveforms_at_level(&self, w: &Waveforms, phi: f64, level_phi: f64) -> (f64, f64, f64) {
+    fn waveforms_at_level(&self, w: &Waveforms, phi: f64, level_phi: f64) -> ExcitationValue {
         // The phase grows without bound; its fraction gives the same sine, faster and exactly.
         // Waveforms without harmonics (rectangular, tabulated, a constant TE) need none.
         let (s1, c1) = if w.harmonic { (2.0 * PI * fraction(phi)).sin_cos() } else { (0.0, 1.0) };
-        let (w_k, w_e, slope) = match (&w.stiffness, &w.ste) {
+        let raw = match (&w.stiffness, &w.ste) {
             (Shape::Fourier(k), Shape::Fourier(e)) => fourier_pair(k, e, s1, c1),
             (stiffness, ste) => {
-                let w_k = stiffness.eval_at(if matches!(stiffness, Shape::Rectangular { .. }) { level_phi } else { phi }, s1, c1).0;
+                let (w_k, k_slope) = stiffness.eval_at(if matches!(stiffness, Shape::Rectangular { .. }) { level_phi } else { phi }, s1, c1);
                 let (w_e, slope) = ste.eval_at(phi, s1, c1);
-                (w_k, w_e, slope)
+                ExcitationValue { stiffness: w_k, stiffness_slope: k_slope, ste: w_e, ste_slope: slope }
             }
         };
         let (sp, cp) = self.te_phase;
         let (s, c) = (s1 * cp + c1 * sp, c1 * cp - s1 * sp);
-        (
-            self.k_scale * (w.stiffness_mean + self.ripple_scale * (w_k - w.stiffness_mean)),
-            w.ste_mean + self.te_scale * (w_e - w.ste_mean) + self.te_amplitude * s,
-            self.te_scale * slope + 2.0 * PI * self.te_amplitude * c,
-        )
+        let k_ripple = self.k_scale * self.ripple_scale;
+        ExcitationValue {
+            stiffness: self.k_scale * w.stiffness_mean + k_ripple * (raw.stiffness - w.stiffness_mean),
+            stiffness_slope: k_ripple * raw.stiffness_slope,
+            ste: w.ste_mean + self.te_scale * (raw.ste - w.ste_mean) + self.te_amplitude * s,
+            ste_slope: self.te_scale * raw.ste_slope + 2.0 * PI * self.te_amplitude * c,
+        }
     }
 
     /// The mean stiffness k_scale k_mean of the waveforms.
@@ -724,9 +780,10 @@ mod tests {
         for i in 0..500 {
             let phi = -2.0 + 5.0 * i as f64 / 499.0;
             let (s1, c1) = (2.0 * PI * phi).sin_cos();
-            let (kv, ev, es) = fourier_pair(&k, &e, s1, c1);
-            let ((k1, _), (e1, s)) = (k.eval_at(s1, c1), e.eval_at(s1, c1));
-            assert!((kv - k1).abs() < 1e-12 * 4e8 && (ev - e1).abs() < 1e-20 && (es - s).abs() < 1e-18, "{phi}");
+            let v = fourier_pair(&k, &e, s1, c1);
+            let ((k1, ks), (e1, s)) = (k.eval_at(s1, c1), e.eval_at(s1, c1));
+            assert!((v.stiffness - k1).abs() < 1e-12 * 4e8 && (v.stiffness_slope - ks).abs() < 1e-11 * 4e8, "{phi}");
+            assert!((v.ste - e1).abs() < 1e-20 && (v.ste_slope - s).abs() < 1e-18, "{phi}");
         }
     }
 

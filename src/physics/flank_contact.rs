@@ -19,6 +19,7 @@
 //! in the normal plane (c / cos^2 beta_b per unit face width, as `stiffness::mean_mesh_stiffness`),
 //! separations along the tooth normal (cos beta_b times the transverse modification).
 
+use super::friction::FrictionArms;
 use super::geometry::MeshGeometry;
 use super::mesh::MeshKind;
 use super::plausibility::{contact_stress_per_root_force, slip, CONTACT_STRESS_WARNED};
@@ -47,6 +48,8 @@ pub struct FlankTables {
     /// Per pair slot, per block: the pair's share of the mesh stiffness at the phases and at 1
     /// (what its tooth errors weigh by).
     pub pair_shares: Vec<Vec<Vec<f64>>>,
+    /// Per block, per phase: the friction arms of the solved loads (`friction::FrictionArms`).
+    pub friction_arms: [Vec<Vec<f64>>; 3],
     /// The gears' tooth errors, which the running mesh adds (`ContactSolver` gives them).
     pub tooth_errors: Option<MeshToothErrors>,
     /// The common face width the contact lines run across, m.
@@ -65,6 +68,10 @@ pub struct ContactPoint {
     pub width: f64,
     /// The tooth pair: pair k entered the path k cycles before pair 0.
     pub pair: i64,
+    /// Where the point lies: along the path of contact from the pitch point, m (toward the
+    /// driving gear's tip), and across the face from its middle toward +z, m.
+    pub from_pitch_point: f64,
+    pub z: f64,
 }
 
 /// The loaded contact at one mesh phase and one normal force.
@@ -84,6 +91,15 @@ pub struct LoadedContact {
     pub touching: usize,
 }
 
+/// The contact solved at one phase and force of the grid: with each pair slot's share of the
+/// stiffness and the friction arms of the points' loads.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridPoint {
+    pub contact: LoadedContact,
+    pub shares: Vec<f64>,
+    pub arms: FrictionArms,
+}
+
 /// The flanks of one mesh, ready to be solved at any phase and force.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FlankContact {
@@ -92,8 +108,11 @@ pub struct FlankContact {
     slices: usize,
     eps_alpha: f64,
     eps_beta: f64,
-    /// Length of the path of contact in the transverse plane, m.
+    /// Length of the path of contact in the transverse plane, m, and the pitch point's place on
+    /// it, base pitches from its start.
     path_length: f64,
+    pitch_point: f64,
+    base_pitch: f64,
     cos_beta_b: f64,
     /// c(x) = peak (1 - arch (2x - 1)^2), normal plane, N/m per m of face width.
     peak: f64,
@@ -233,6 +252,8 @@ impl FlankContact {
             eps_alpha,
             eps_beta,
             path_length,
+            pitch_point: geometry.approach_path / geometry.transverse_base_pitch,
+            base_pitch: geometry.transverse_base_pitch,
             cos_beta_b: geometry.base_helix_angle.cos(),
             peak,
             arch,
@@ -288,8 +309,10 @@ impl FlankContact {
                 };
                 if let Some((stiffness, width, x, u)) = point {
                     // u runs along the line toward larger xi: toward +z when the lines lean so.
-                    let gap = self.separation(x, self.lean * (u - 0.5) * b);
-                    points.push(ContactPoint { stiffness, gap, slice, width, pair });
+                    let z = self.lean * (u - 0.5) * b;
+                    let gap = self.separation(x, z);
+                    let from_pitch_point = (x * ea - self.pitch_point) * self.base_pitch;
+                    points.push(ContactPoint { stiffness, gap, slice, width, pair, from_pitch_point, z });
                 }
             }
         }
@@ -347,10 +370,10 @@ impl FlankContact {
     }
 
     /// The loaded contact on a grid: per normal force of `forces`, per phase i / `phases`, with
-    /// each pair slot's share of the stiffness.
-    pub fn grid(&self, forces: &[f64], phases: usize) -> Vec<Vec<(LoadedContact, Vec<f64>)>> {
+    /// each pair slot's share of the stiffness and the friction arms of the loads.
+    pub fn grid(&self, forces: &[f64], phases: usize) -> Vec<Vec<GridPoint>> {
         let (first, slots) = self.pair_slots();
-        let mut grid: Vec<Vec<(LoadedContact, Vec<f64>)>> = forces.iter().map(|_| Vec::with_capacity(phases)).collect();
+        let mut grid: Vec<Vec<GridPoint>> = forces.iter().map(|_| Vec::with_capacity(phases)).collect();
         let (mut points, mut slice_loads) = (Vec::new(), Vec::new());
         for i in 0..phases {
             self.points(i as f64 / phases as f64, &mut points);
@@ -358,10 +381,12 @@ impl FlankContact {
             for (row, &force) in grid.iter_mut().zip(forces) {
                 let contact = self.solve(&points, force, &mut slice_loads);
                 let mut shares = vec![0.0; slots];
+                let mut arms = FrictionArms::default();
                 for p in &points[..contact.touching] {
                     shares[(p.pair - first) as usize] += p.stiffness / contact.stiffness;
+                    arms.add(p.stiffness * (contact.approach - p.gap) / force, p.from_pitch_point, p.z);
                 }
-                row.push((contact, shares));
+                row.push(GridPoint { contact, shares, arms });
             }
         }
         grid
@@ -378,14 +403,12 @@ impl FlankContact {
         let n = GRID_FORCES;
         let forces: Vec<f64> = (1..=n).map(|i| max_force * (i as f64 / n as f64).powi(2)).collect();
         let grid = self.grid(&forces, GRID_PHASES);
-        let column = |f: fn(&LoadedContact, f64) -> f64| -> Vec<Vec<f64>> {
-            grid.iter().zip(&forces).map(|(row, &force)| row.iter().map(|(c, _)| f(c, force)).collect()).collect()
-        };
+        let column = |f: &dyn Fn(&GridPoint) -> f64| -> Vec<Vec<f64>> { grid.iter().map(|row| row.iter().map(f).collect()).collect() };
         // A pair's share over the cycle and on to x = 1, where slot s meets slot s + 1 at x = 0
         // (the same teeth one cycle on).
         let (first_pair, slots) = self.pair_slots();
-        let share = |row: &[(LoadedContact, Vec<f64>)], s: usize| -> Vec<f64> {
-            row.iter().map(|(_, shares)| shares[s]).chain(std::iter::once(row[0].1.get(s + 1).copied().unwrap_or(0.0))).collect()
+        let share = |row: &[GridPoint], s: usize| -> Vec<f64> {
+            row.iter().map(|p| p.shares[s]).chain(std::iter::once(row[0].shares.get(s + 1).copied().unwrap_or(0.0))).collect()
         };
         let pair_shares = (0..slots).map(|s| grid.iter().map(|row| share(row, s)).collect()).collect();
         FlankTables {
@@ -393,11 +416,12 @@ impl FlankContact {
                 file: String::new(),
                 positions: (0..GRID_PHASES).map(|i| i as f64 / GRID_PHASES as f64).collect(),
                 torques: Some(forces.iter().map(|f| f * torque_per_force).collect()),
-                stiffness: column(|c, _| c.stiffness),
-                ste: column(|c, _| c.approach),
+                stiffness: column(&|p| p.contact.stiffness),
+                ste: column(&|p| p.contact.approach),
             },
-            face_load_factor: column(|c, _| c.face_load_factor),
-            pairs_in_contact: column(|c, _| c.pairs_in_contact),
+            face_load_factor: column(&|p| p.contact.face_load_factor),
+            pairs_in_contact: column(&|p| p.contact.pairs_in_contact),
+            friction_arms: [column(&|p| p.arms.sliding), column(&|p| p.arms.lever), column(&|p| p.arms.across)],
             first_pair,
             pair_shares,
             tooth_errors,

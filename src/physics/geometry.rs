@@ -91,6 +91,9 @@ pub struct MeshGeometry {
     pub transverse_base_pitch: f64,
     /// Overlap ratio eps_beta = b sin(beta) / (pi m_n).
     pub overlap_ratio: f64,
+    /// Where the pitch point lies on the path of contact, m from its start (where the driven
+    /// gear's tip meets the driving flank): the approach path g_f, which the sliding reverses at.
+    pub approach_path: f64,
 }
 
 impl MeshGeometry {
@@ -174,6 +177,11 @@ impl MeshGeometry {
             ));
         }
         let eps_alpha = (approach[0] + sign * approach[1] - sign * line_of_action) / transverse_base_pitch;
+        // The path starts at the driven gear's tip: g_f = sqrt(r_a^2 - r_b^2) - r_b tan(alpha_wt) of
+        // an external driven gear, the opposite of an internal one (its tip lies inside).
+        // The driven gear b is the pinion p of the roles unless it is the ring.
+        let (driven, driven_sign) = if b.form == GearForm::Internal { (1, -1.0) } else { (0, 1.0) };
+        let approach_path = driven_sign * (approach[driven] - base_radius(b) * alpha_wt.tan());
         let eps_beta = a.face_width.min(b.face_width) * beta.sin() / (PI * a.normal_module);
         if eps_alpha < 1.0 && eps_beta == 0.0 {
             return Err(format!(
@@ -194,6 +202,7 @@ impl MeshGeometry {
             transverse_contact_ratio: eps_alpha,
             transverse_base_pitch,
             overlap_ratio: eps_beta,
+            approach_path,
         })
     }
 

@@ -4,6 +4,7 @@ pub mod assembly;
 pub mod dynamics;
 pub mod excitation;
 pub mod flank_contact;
+pub mod friction;
 pub mod geometry;
 pub mod kinematics;
 pub mod mesh;

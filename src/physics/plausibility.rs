@@ -6,7 +6,7 @@
 
 use super::geometry::{blank_mass, disc_inertia, involute, reference_diameter, tip_radius, transverse_pressure_angle, MeshGeometry};
 use crate::error::{Error, Result};
-use crate::model::{Gear, GearForm, Member, Mesh, Model, Waveform};
+use crate::model::{Bearing, Gear, GearForm, Member, Mesh, Model, Waveform};
 use crate::units::readable;
 use std::f64::consts::PI;
 
@@ -276,3 +276,88 @@ pub fn contact_stress_per_root_force([a, b]: [&Gear; 2], kind: &crate::physics::
 /// A nominal contact stress this far beyond what case-hardened steel carries (sigma_H,lim about
 /// 1500 MPa, ISO 6336-5) is warned about, Pa.
 pub const CONTACT_STRESS_WARNED: f64 = 2500e6;
+
+/// What a mesh's file gives of its teeth's friction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ToothFriction {
+    Constant(f64),
+    /// ISO/TR 14179-2's coefficient: the oil's dynamic viscosity (Pa s), the flanks' Ra (m).
+    Iso {
+        viscosity: f64,
+        roughness: f64,
+    },
+}
+
+/// A gear oil's dynamic viscosity at its running temperature, Pa s (from a thin ATF hot to a
+/// heavy gear oil cold), and the arithmetic mean roughness of gear flanks, m (superfinished to
+/// hobbed).
+const OIL_VISCOSITY: (f64, f64) = (5e-4, 2.0);
+const FLANK_ROUGHNESS: (f64, f64) = (2e-8, 1e-5);
+
+/// The friction a mesh's numbers give: none, a constant coefficient, or ISO/TR 14179-2's with
+/// a plausible viscosity and roughness.
+pub fn check_tooth_friction(m: &Mesh) -> std::result::Result<Option<ToothFriction>, String> {
+    let within = |(lo, hi): (f64, f64)| move |v: f64| (lo..=hi).contains(&v);
+    match (m.friction_coefficient, m.oil_viscosity, m.roughness) {
+        (0.0, None, _) => Ok(None),
+        (mu, None, _) => Ok(Some(ToothFriction::Constant(mu))),
+        (mu, Some(_), _) if mu != 0.0 => Err(format!(
+            "friction_coefficient = {} and oil_viscosity both given: give a constant friction_coefficient, or oil_viscosity and roughness for ISO/TR 14179-2's coefficient, which follows the load and speed",
+            readable(mu)
+        )),
+        (_, Some(_), None) => Err("oil_viscosity needs roughness, the flanks' mean arithmetic roughness Ra in m (ground flanks: about 0.4 um = 4e-7 m)".into()),
+        (_, Some(eta), Some(ra)) => {
+            if !within(OIL_VISCOSITY)(eta) {
+                return Err(format!(
+                    "oil_viscosity = {} Pa s lies outside [{}, {}] Pa s, a gear oil's dynamic viscosity at its running temperature (30 mPa s is 0.03 Pa s){}",
+                    readable(eta),
+                    readable(OIL_VISCOSITY.0),
+                    readable(OIL_VISCOSITY.1),
+                    slip(eta, within(OIL_VISCOSITY), "Pa s")
+                ));
+            }
+            if !within(FLANK_ROUGHNESS)(ra) {
+                return Err(format!(
+                    "roughness = {} m lies outside [{}, {}] m, the mean roughness Ra of gear flanks (0.4 um is 4e-7 m){}",
+                    readable(ra),
+                    readable(FLANK_ROUGHNESS.0),
+                    readable(FLANK_ROUGHNESS.1),
+                    slip(ra, within(FLANK_ROUGHNESS), "m")
+                ));
+            }
+            Ok(Some(ToothFriction::Iso { viscosity: eta, roughness: ra }))
+        }
+    }
+}
+
+/// A rolling bearing's mean diameter, m (a needle bearing of a small pinion to a slewing ring).
+const BEARING_DIAMETER: (f64, f64) = (3e-3, 3.0);
+
+/// A bearing's losses, (drag torque, coefficient, mean diameter), where it has any: a
+/// load-dependent loss needs the bearing's plausible mean diameter.
+pub fn check_bearing_friction(b: &Bearing) -> Result<Option<(f64, f64, f64)>> {
+    let entry = || format!("bearing '{}'", b.name);
+    if b.drag_torque == 0.0 && b.friction_coefficient == 0.0 {
+        return Ok(None);
+    }
+    let diameter = match (b.friction_coefficient, b.mean_diameter) {
+        (mu, None) if mu > 0.0 => {
+            return Err(Error::invalid(entry(), "friction_coefficient needs mean_diameter, the bearing's mean diameter d_m in m (its loss is mu |F| d_m / 2)"));
+        }
+        (_, Some(d)) if !(BEARING_DIAMETER.0..=BEARING_DIAMETER.1).contains(&d) => {
+            let plausible = |v: f64| (BEARING_DIAMETER.0..=BEARING_DIAMETER.1).contains(&v);
+            return Err(Error::invalid(
+                entry(),
+                format!(
+                    "mean_diameter = {} m lies outside [{}, {}] m, the mean diameters of rolling bearings{}",
+                    readable(d),
+                    readable(BEARING_DIAMETER.0),
+                    readable(BEARING_DIAMETER.1),
+                    slip(d, plausible, "m")
+                ),
+            ));
+        }
+        (_, d) => d.unwrap_or(0.0),
+    };
+    Ok(Some((b.drag_torque, b.friction_coefficient, diameter)))
+}

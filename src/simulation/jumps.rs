@@ -1,4 +1,4 @@
-//! The stiffness jumps of rectangular waves as the events of the integration (`solver::driver`):
+//! The stiffness jumps of rectangular waves, and the jumps of a spur mesh's friction, as the events of the integration (`solver::driver`):
 //! per mesh, the interval between two jumps its phase is in. The wave's level is held over the
 //! interval (evaluated at its middle), so that no internal step meets the jump whatever the
 //! small vibratory part of the phase does.
@@ -54,6 +54,8 @@ impl JumpInterval {
 /// The jumps of every mesh over one communication step.
 pub struct MeshJumps<'a> {
     pub meshes: &'a [MeshElement],
+    /// The number of coordinates n of the state y = [u, u', ...].
+    pub dimension: usize,
     pub drive: &'a PortDrive,
     /// Per mesh whose stiffness jumps, its interval now.
     pub intervals: &'a mut [Option<JumpInterval>],
@@ -64,10 +66,10 @@ pub struct MeshJumps<'a> {
 impl MeshJumps<'_> {
     /// Per mesh whose stiffness jumps, the interval its phase is in at the step's start, in the
     /// direction the driving gear turns; the levels the right-hand side takes.
-    pub fn start(meshes: &[MeshElement], drive: &PortDrive, y: &[f64], intervals: &mut [Option<JumpInterval>], levels: &[Cell<Option<f64>>]) {
-        let (u, du) = y.split_at(y.len() / 2);
+    pub fn start(meshes: &[MeshElement], n: usize, drive: &PortDrive, y: &[f64], intervals: &mut [Option<JumpInterval>], levels: &[Cell<Option<f64>>]) {
+        let (u, du) = (&y[..n], &y[n..2 * n]);
         for ((m, interval), level) in meshes.iter().zip(intervals.iter_mut()).zip(levels) {
-            let jumps = m.excitation.jumps();
+            let jumps = m.jumps();
             let direction = (m.cycles_per_theta * drive.omega0).signum();
             *interval = (!jumps.is_empty() && drive.omega0 != 0.0).then(|| JumpInterval::at(jumps, m.phase(drive.theta0, drive.omega0, u, du).0, direction));
             level.set(interval.map(|i| i.level));
@@ -81,7 +83,7 @@ impl MeshJumps<'_> {
         meshes
             .iter()
             .map(|m| {
-                let per_cycle = m.excitation.jumps().len() as f64;
+                let per_cycle = m.jumps().len() as f64;
                 if per_cycle == 0.0 {
                     0.0
                 } else {
@@ -101,7 +103,7 @@ impl MeshJumps<'_> {
 
 impl Events for MeshJumps<'_> {
     fn time_to_next(&self, t: f64, y: &[f64], due: &mut [f64]) {
-        let (u, du) = y.split_at(y.len() / 2);
+        let (u, du) = (&y[..self.dimension], &y[self.dimension..2 * self.dimension]);
         let (theta, omega) = (self.drive.theta(t), self.drive.omega(t));
         for ((d, m), interval) in due.iter_mut().zip(self.meshes).zip(self.intervals.iter()) {
             *d = interval.map_or(f64::INFINITY, |i| i.time_to_next(m.phase(theta, omega, u, du)));
@@ -109,7 +111,7 @@ impl Events for MeshJumps<'_> {
     }
 
     fn pass(&mut self, m: usize) {
-        let jumps = self.meshes[m].excitation.jumps();
+        let jumps = self.meshes[m].jumps();
         self.intervals[m] = self.intervals[m].map(|i| i.following(jumps));
         self.levels[m].set(self.intervals[m].map(|i| i.level));
     }

@@ -13,7 +13,7 @@ pub use run_state::RunState;
 use crate::error::{Error, Result};
 use crate::model::{BodyId, Model, PortId, SolverSettings};
 use crate::physics::assembly::{Assembly, Axis, Dof};
-use crate::physics::dynamics::{mesh_state, Dynamics, MeshState, PortDrive};
+use crate::physics::dynamics::{mesh_friction, mesh_state, Dynamics, Ledger, MeshState, PortDrive};
 use crate::physics::excitation::Waveforms;
 use crate::physics::modal::{Mode, ModeEnergy};
 use crate::signals::{LoadSharing, StepStatistics};
@@ -72,6 +72,8 @@ struct Workspace {
     crossings: Vec<Option<(f64, f64)>>,
     /// The run before the step, for a train whose stiffness jumps may outrun their count.
     before: Option<RunState>,
+    /// Per mesh, its normal force in the evaluation under way (a buffer of the right-hand side).
+    mesh_forces: Vec<Cell<f64>>,
 }
 
 impl Workspace {
@@ -91,8 +93,9 @@ impl Workspace {
             before: None,
             drive: PortDrive::default(),
             segments: 0,
-            jump_times: meshes.iter().any(|m| !m.excitation.jumps().is_empty()),
+            jump_times: meshes.iter().any(|m| !m.jumps().is_empty()),
             warnings: Vec::new(),
+            mesh_forces: vec![Cell::new(0.0); meshes.len()],
         }
     }
 }
@@ -119,7 +122,7 @@ impl Simulation {
             port_input,
             port_input_rate: vec![0.0; ports],
             speed_offset: vec![0.0; asm.speed_ports.len()],
-            state: vec![0.0; 2 * n],
+            state: vec![0.0; 2 * n + Ledger::of(asm).count()],
             integrator: Default::default(),
             statistics: vec![StepStatistics::default(); asm.meshes.len()],
             stages: equations.stages.iter().map(|meshes| LoadSharing::new(meshes.iter().map(|m| m.0).collect())).collect(),
@@ -129,6 +132,9 @@ impl Simulation {
             static_dte: vec![0.0; asm.meshes.len()],
             static_force: vec![0.0; asm.meshes.len()],
             flank_change_seen: vec![false; asm.meshes.len()],
+            friction: vec![0.0; asm.meshes.len()],
+            ledger_means: vec![0.0; Ledger::of(asm).count()],
+            heat: 0.0,
         };
         let work = Workspace::new(&equations, &run, solver);
         Simulation { equations, solver, run, work }
@@ -276,7 +282,10 @@ impl Simulation {
         }
         self.run.state.iter_mut().for_each(|s| *s = 0.0);
         self.run.state[..n].copy_from_slice(u.as_slice());
+        self.run.ledger_means.iter_mut().for_each(|w| *w = 0.0);
+        self.run.heat = 0.0;
         self.reset_statistics();
+        self.take_friction_coefficients();
         let states: Vec<MeshState> = (0..asm.meshes.len()).map(|i| self.mesh(i)).collect();
         for stage in &mut self.run.stages {
             stage.start(&states);
@@ -361,7 +370,7 @@ impl Simulation {
     fn reset_statistics(&mut self) {
         let (t, theta, omega) = (self.run.time, self.run.theta, self.run.omega);
         let n = self.assembly().dimension();
-        let (u, du) = self.run.state.split_at(n);
+        let (u, du) = (&self.run.state[..n], &self.run.state[n..2 * n]);
         for ((m, w), stats) in self.equations.assembly.meshes.iter().zip(&self.work.waveforms).zip(self.run.statistics.iter_mut()) {
             stats.start(t, &mesh_state(m, w, theta, omega, u, du), m.tilt_misalignment(u));
         }
@@ -425,6 +434,9 @@ impl Simulation {
         self.work.integrator.set_history(self.run.integrator);
         self.work.integrator.restart();
         self.work.integrator.set_max_step(max_step);
+        self.take_friction_coefficients();
+        let n = self.assembly().dimension();
+        self.run.state[2 * n..].iter_mut().for_each(|w| *w = 0.0);
         self.reset_statistics();
         self.fill_drive();
         let t_end = self.run.time + h;
@@ -448,11 +460,13 @@ impl Simulation {
     /// step; a dynamic TE beyond the runaway limit ends it with the mesh named.
     fn integrate(&mut self, t_end: f64, segment_limit: usize) -> Result<usize> {
         let equations = &*self.equations;
-        let Workspace { integrator, waveforms, mesh_states, levels, intervals, due, drive, warnings, runaway_limits, crossings, .. } = &mut self.work;
+        let Workspace { integrator, waveforms, mesh_states, levels, intervals, due, drive, warnings, runaway_limits, crossings, mesh_forces, .. } =
+            &mut self.work;
         let asm = &equations.assembly;
         let n = asm.dimension();
-        MeshJumps::start(&asm.meshes, drive, &self.run.state, intervals, levels);
-        let dynamics = Dynamics { assembly: asm, waveforms, drive, error_scale: &equations.error_scale, level_phases: levels };
+        MeshJumps::start(&asm.meshes, n, drive, &self.run.state, intervals, levels);
+        let dynamics =
+            Dynamics { assembly: asm, waveforms, drive, error_scale: &equations.error_scale, level_phases: levels, friction: &self.run.friction, mesh_forces };
         let (statistics, stages) = (&mut self.run.statistics, &mut self.run.stages);
         // A run grows without bound when a DTE passes 1000 times the largest static one, or the
         // teeth: its mesh's module.
@@ -469,7 +483,7 @@ impl Simulation {
         crossings.iter_mut().for_each(|c| *c = None);
         let crossing = &mut *crossings;
         let mut observe = |t: f64, y: &[f64]| {
-            let (u, du) = y.split_at(n);
+            let (u, du) = (&y[..n], &y[n..2 * n]);
             mesh_states.clear();
             mesh_states.extend((0..asm.meshes.len()).map(|m| dynamics.mesh_state(m, t, u, du)));
             // The tilts' misalignment here, not in the right-hand side, which does not need it.
@@ -493,7 +507,7 @@ impl Simulation {
                 None => true,
             }
         };
-        let mut events = MeshJumps { meshes: &asm.meshes, drive, intervals, levels };
+        let mut events = MeshJumps { meshes: &asm.meshes, dimension: n, drive, intervals, levels };
         let result = driver::advance(integrator, &dynamics, &mut events, due, self.run.time, &mut self.run.state, t_end, &mut observe, segment_limit);
         for (m, &first) in crossings.iter().enumerate() {
             if let (Some((time, force)), false) = (first, flank_change_seen[m]) {
@@ -546,9 +560,24 @@ impl Simulation {
         std::mem::take(&mut self.work.warnings)
     }
 
+    /// Each mesh's friction coefficient for the next step: its law at the mean tooth force of
+    /// the step before (the static force at the start) and the reference speed.
+    fn take_friction_coefficients(&mut self) {
+        for ((mu, m), stats) in self.run.friction.iter_mut().zip(&self.equations.assembly.meshes).zip(&self.run.statistics) {
+            *mu = m.friction.as_ref().map_or(0.0, |f| f.coefficient(stats.force_mean(), self.run.omega));
+        }
+    }
+
     /// The run after a step of h: time, reference angle and speed, the ramped inputs at their
-    /// end values, the rigid motion of a free train taken out of u, tables at the mean load.
+    /// end values, the rigid motion of a free train taken out of u, tables at the mean load, the
+    /// ledger's means and the heat.
     fn finish_step(&mut self, h: f64) {
+        let n = self.equations.assembly.dimension();
+        let total = Ledger::of(&self.equations.assembly).total();
+        self.run.heat += self.run.state[2 * n + total];
+        for (mean, integral) in self.run.ledger_means.iter_mut().zip(&self.run.state[2 * n..]) {
+            *mean = integral / h;
+        }
         let run = &mut self.run;
         let drive = &self.work.drive;
         let t_end = run.time + h;
@@ -615,6 +644,8 @@ impl Simulation {
             drive: &self.work.drive,
             error_scale: &self.equations.error_scale,
             level_phases: &levels,
+            friction: &self.run.friction,
+            mesh_forces: &self.work.mesh_forces,
         };
         Some(run(&dynamics, &self.run.state, max_step))
     }
@@ -626,7 +657,8 @@ impl Simulation {
         let n = asm.dimension();
         let mr = asm.mass.component_mul(&asm.rigid);
         let generalized_mass = asm.rigid.dot(&mr);
-        let (u, du) = self.run.state.split_at_mut(n);
+        let (u, rest) = self.run.state.split_at_mut(n);
+        let du = &mut rest[..n];
         let angle: f64 = mr.iter().zip(u.iter()).map(|(a, b)| a * b).sum::<f64>() / generalized_mass;
         let rate: f64 = mr.iter().zip(du.iter()).map(|(a, b)| a * b).sum::<f64>() / generalized_mass;
         for i in 0..n {
@@ -667,7 +699,8 @@ fn drive_from(asm: &Assembly, run: &RunState, acceleration: f64, drive: &mut Por
 /// The outputs of the run now.
 impl Simulation {
     fn split_state(&self) -> (&[f64], &[f64]) {
-        self.run.state.split_at(self.assembly().dimension())
+        let n = self.assembly().dimension();
+        (&self.run.state[..n], &self.run.state[n..2 * n])
     }
 
     pub fn mesh(&self, i: usize) -> MeshState {
@@ -833,6 +866,8 @@ impl Simulation {
             drive: &drive,
             error_scale: &equations.error_scale,
             level_phases: &self.work.levels,
+            friction: &self.run.friction,
+            mesh_forces: &self.work.mesh_forces,
         };
         let mut rate = vec![0.0; self.run.state.len()];
         dynamics.derivative(self.run.time, &self.run.state, &mut rate);
@@ -867,6 +902,77 @@ impl Simulation {
         &self.run.stages[s]
     }
 
+    /// The friction force of mesh i now, N: across the line of action in the transverse plane,
+    /// the force the first gear exerts on the second along e_z x l (l the line of action).
+    pub fn mesh_friction_force(&self, i: usize) -> f64 {
+        let (u, du) = self.split_state();
+        let (m, w) = (&self.assembly().meshes[i], &self.work.waveforms[i]);
+        let s = mesh_state(m, w, self.run.theta, self.run.omega, u, du);
+        mesh_friction(m, w, &s, self.run.friction[i], self.run.omega, None).map_or(0.0, |(f, arms)| f * arms.sliding)
+    }
+
+    /// The friction coefficient mesh i runs with in this step, 1.
+    pub fn mesh_friction_coefficient(&self, i: usize) -> f64 {
+        self.run.friction[i]
+    }
+
+    /// Mean power over the last communication step, W: lost in mesh i (sliding friction and
+    /// damping), in bearing b (friction and damping), in the whole train, and done on the train
+    /// at port p.
+    pub fn mesh_power_loss(&self, i: usize) -> f64 {
+        self.run.ledger_means[self.ledger().mesh(i)]
+    }
+
+    pub fn bearing_power_loss(&self, b: usize) -> f64 {
+        self.run.ledger_means[self.ledger().bearing(b)]
+    }
+
+    pub fn train_power_loss(&self) -> f64 {
+        self.run.ledger_means[self.ledger().total()]
+    }
+
+    pub fn port_power(&self, p: usize) -> f64 {
+        self.run.ledger_means[self.ledger().port(p)]
+    }
+
+    /// The train's efficiency over the last communication step: the power its ports took out
+    /// over the power they put in (0 while no power flows in).
+    pub fn train_efficiency(&self) -> f64 {
+        let ledger = self.ledger();
+        let powers = (0..ledger.ports).map(|p| self.port_power(p));
+        let (input, output) = powers.fold((0.0, 0.0), |(i, o), p| if p > 0.0 { (i + p, o) } else { (i, o - p) });
+        if input > 0.0 {
+            output / input
+        } else {
+            0.0
+        }
+    }
+
+    /// The heat the train's losses made since the start, J.
+    pub fn train_heat(&self) -> f64 {
+        self.run.heat
+    }
+
+    fn ledger(&self) -> Ledger {
+        Ledger::of(self.assembly())
+    }
+
+    /// The vibration energy stored now, J: the kinetic energy of the bodies' absolute motion
+    /// (1/2 (r Omega + u')^T M (r Omega + u')), the springs' (1/2 u^T K0 u with the speed ports'
+    /// shafts wound against their prescribed nodes) and the tooth springs' (1/2 k f^2). Its
+    /// change over a step is the ports' work less the losses (the trains whose carriers turn
+    /// add the work of their frames' inertial forces).
+    pub fn stored_energy(&self) -> f64 {
+        let asm = self.assembly();
+        let (u, du) = self.split_state();
+        let kinetic: f64 = (0..asm.dimension()).map(|i| 0.5 * asm.mass[i] * (asm.rigid[i] * self.run.omega + du[i]).powi(2)).sum();
+        let springs: f64 = asm.coupling.iter().map(|&(i, j, k, _)| 0.5 * k * u[i] * u[j]).sum();
+        let ports: f64 =
+            asm.speed_ports.iter().enumerate().map(|(p, sp)| sp.k * self.run.speed_offset[p] * (0.5 * self.run.speed_offset[p] - u[sp.gear_rotation])).sum();
+        let teeth: f64 = (0..asm.meshes.len()).map(|i| self.mesh(i).energy()).sum();
+        kinetic + springs + ports + teeth
+    }
+
     /// Value of a coordinate of the deviation u (beam tilt and translation, for instance).
     pub fn coordinate(&self, dof: Dof) -> f64 {
         let i = self.assembly().dofs.iter().position(|d| *d == dof).expect("a coordinate of this model");
@@ -875,7 +981,7 @@ impl Simulation {
 
     /// Deviation state [u, u'] (for tests and diagnostics).
     pub fn state(&self) -> &[f64] {
-        &self.run.state
+        &self.run.state[..2 * self.assembly().dimension()]
     }
 
     /// The integration segments of the last step: one, and two per stiffness jump it met.

@@ -20,7 +20,7 @@ pub struct RunState {
     pub port_input_rate: Vec<f64>,
     /// delta_p = theta_p - ratio_p Theta per speed port.
     pub speed_offset: Vec<f64>,
-    /// [u, u'].
+    /// [u, u', the ledger's integrals over the step so far] (`physics::dynamics::Ledger`).
     pub state: Vec<f64>,
     pub integrator: History,
     pub statistics: Vec<StepStatistics>,
@@ -37,6 +37,13 @@ pub struct RunState {
     /// change sign (reported once per run).
     pub static_force: Vec<f64>,
     pub flank_change_seen: Vec<bool>,
+    /// Per mesh, its friction coefficient over the next step (taken at the last step's mean
+    /// load and the speed).
+    pub friction: Vec<f64>,
+    /// The ledger's means over the last communication step (W), and the heat since the start
+    /// (J): every loss of the train integrated.
+    pub ledger_means: Vec<f64>,
+    pub heat: f64,
 }
 
 impl RunState {
@@ -62,9 +69,14 @@ impl RunState {
             static_dte,
             static_force,
             flank_change_seen,
+            friction,
+            ledger_means,
+            heat,
         } = other;
-        (self.time, self.theta, self.theta_compensation, self.omega, self.integrator, self.start_time) =
-            (*time, *theta, *theta_compensation, *omega, *integrator, *start_time);
+        (self.time, self.theta, self.theta_compensation, self.omega, self.integrator, self.start_time, self.heat) =
+            (*time, *theta, *theta_compensation, *omega, *integrator, *start_time, *heat);
+        self.friction.clone_from(friction);
+        self.ledger_means.clone_from(ledger_means);
         self.port_input.clone_from(port_input);
         self.port_input_rate.clone_from(port_input_rate);
         self.speed_offset.clone_from(speed_offset);
@@ -84,7 +96,7 @@ impl RunState {
 
     /// The numbers of the state, in the order `load` reads them.
     pub fn save(&self, out: &mut Vec<f64>) {
-        out.extend([self.time, self.theta, self.theta_compensation, self.omega, self.start_time]);
+        out.extend([self.time, self.theta, self.theta_compensation, self.omega, self.start_time, self.heat]);
         out.extend(&self.port_input);
         out.extend(&self.port_input_rate);
         out.extend(&self.speed_offset);
@@ -101,6 +113,8 @@ impl RunState {
         out.extend(&self.static_dte);
         out.extend(&self.static_force);
         out.extend(self.flank_change_seen.iter().map(|&seen| f64::from(u8::from(seen))));
+        out.extend(&self.friction);
+        out.extend(&self.ledger_means);
     }
 
     /// Reads the numbers `save` wrote into a state of the same equations (its sizes).
@@ -110,6 +124,7 @@ impl RunState {
         self.theta_compensation = r.number()?;
         self.omega = r.number()?;
         self.start_time = r.number()?;
+        self.heat = r.number()?;
         r.fill(&mut self.port_input)?;
         r.fill(&mut self.port_input_rate)?;
         r.fill(&mut self.speed_offset)?;
@@ -130,6 +145,8 @@ impl RunState {
         for seen in &mut self.flank_change_seen {
             *seen = r.number()? != 0.0;
         }
+        r.fill(&mut self.friction)?;
+        r.fill(&mut self.ledger_means)?;
         if !(self.time.is_finite() && self.state.iter().all(|x| x.is_finite())) {
             return Err(Error::SavedState { reason: "the state holds a time or coordinates that are not finite".into() });
         }

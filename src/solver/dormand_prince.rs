@@ -63,8 +63,8 @@ impl DormandPrince {
     }
 
     fn initial_step(&self, system: &dyn OdeSystem, y: &[f64], f0: &[f64], span: f64) -> f64 {
-        let scale = system.error_scale();
-        let norm = |x: &[f64]| (x.iter().zip(y).zip(scale).map(|((v, yi), s)| (v / (s + yi.abs())).powi(2)).sum::<f64>() / x.len() as f64).sqrt();
+        let scale = &system.error_scale()[..system.controlled()];
+        let norm = |x: &[f64]| (x.iter().zip(y).zip(scale).map(|((v, yi), s)| (v / (s + yi.abs())).powi(2)).sum::<f64>() / scale.len() as f64).sqrt();
         let d0 = norm(y);
         let d1 = norm(f0);
         let h = if d1 > 1e-300 { 0.01 * d0.max(1.0) / d1 } else { span };
@@ -115,6 +115,7 @@ impl Integrator for DormandPrince {
             self.fsal_valid = true;
         }
         let scale = system.error_scale();
+        let controlled = system.controlled();
         let mut h = match self.h {
             Some(h) => h.min(self.max_step),
             None => self.initial_step(system, y, &self.k[0], t_end - t),
@@ -131,12 +132,12 @@ impl Integrator for DormandPrince {
             let y_new = &self.stage;
             let mut err = 0.0;
             let [k0, _, k2, k3, k4, k5, k6] = &self.k[..] else { unreachable!("seven stages") };
-            for i in 0..n {
+            for i in 0..controlled {
                 let e = E[0] * k0[i] + E[2] * k2[i] + E[3] * k3[i] + E[4] * k4[i] + E[5] * k5[i] + E[6] * k6[i];
                 let sc = self.rtol * (scale[i] + y[i].abs().max(y_new[i].abs()));
                 err += (h_try * e / sc).powi(2);
             }
-            let err = (err / n as f64).sqrt();
+            let err = (err / controlled as f64).sqrt();
             if !err.is_finite() || y_new.iter().any(|v| !v.is_finite()) {
                 return Err(SolverError::NonFinite { time: t });
             }

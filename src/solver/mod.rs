@@ -115,6 +115,11 @@ pub trait OdeSystem {
     /// Error weight of each component: the integrator controls |err_i| / (atol_i + rtol |y_i|)
     /// with atol_i = rtol * scale_i.
     fn error_scale(&self) -> &[f64];
+    /// The leading components the integrator controls the error of; those after are
+    /// quadratures of them (integrals that no derivative depends on), integrated alike.
+    fn controlled(&self) -> usize {
+        self.dimension()
+    }
 }
 
 /// What an integrator carries from one communication step to the next: the step size it

@@ -68,9 +68,9 @@ impl TrBdf2 {
         self.f0_valid = false;
     }
 
-    /// Error weights rtol (scale_i + |y_i|).
+    /// Error weights rtol (scale_i + |y_i|) of the controlled components.
     fn weights(system: &dyn OdeSystem, rtol: f64, y: &[f64]) -> Vec<f64> {
-        system.error_scale().iter().zip(y).map(|(s, v)| rtol * (s + v.abs())).collect()
+        system.error_scale().iter().zip(y).take(system.controlled()).map(|(s, v)| rtol * (s + v.abs())).collect()
     }
 
     fn jacobian(system: &dyn OdeSystem, t: f64, y: &[f64], f: &[f64]) -> DMatrix<f64> {
@@ -79,7 +79,8 @@ impl TrBdf2 {
         let mut j = DMatrix::zeros(n, n);
         let mut shifted = y.to_vec();
         let mut df = vec![0.0; n];
-        for c in 0..n {
+        // The quadratures feed no derivative: their columns are zero.
+        for c in 0..system.controlled() {
             let delta = 1e-7 * (y[c].abs() + scale[c]).max(1e-300);
             shifted[c] = y[c] + delta;
             system.derivative(t, &shifted, &mut df);
@@ -108,12 +109,14 @@ impl TrBdf2 {
             let mut size = 0.0;
             for i in 0..n {
                 z[i] += correction[i];
-                size += (correction[i] / weight[i]).powi(2);
+            }
+            for (c, w) in correction.iter().zip(weight) {
+                size += (c / w).powi(2);
             }
             if !z.iter().all(|v| v.is_finite()) {
                 return None;
             }
-            if (size / n as f64).sqrt() < NEWTON_TOLERANCE {
+            if (size / weight.len() as f64).sqrt() < NEWTON_TOLERANCE {
                 system.derivative(t, z, fz);
                 return Some(());
             }
@@ -187,7 +190,7 @@ impl Integrator for TrBdf2 {
             let (_, lu) = self.newton.as_ref().expect("formed above");
             let estimate = DVector::from_fn(n, |i, _| h_try * ((B[0] - B_HAT[0]) * self.f0[i] + (B[1] - B_HAT[1]) * fz[i] + (B[2] - B_HAT[2]) * f1[i]));
             let filtered = lu.solve(&estimate).unwrap_or(estimate);
-            let err = (filtered.iter().zip(&weight).map(|(e, w)| (e / w).powi(2)).sum::<f64>() / n as f64).sqrt();
+            let err = (filtered.iter().zip(&weight).map(|(e, w)| (e / w).powi(2)).sum::<f64>() / weight.len() as f64).sqrt();
             if !err.is_finite() {
                 return Err(SolverError::NonFinite { time: t });
             }

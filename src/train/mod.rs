@@ -384,6 +384,14 @@ pub struct Bearing {
     pub k_tilt: Option<f64>,
     #[serde(default = "default_damping_ratio")]
     pub damping_ratio: f64,
+    /// Its losses against the body's spin: the load-independent drag torque, N m, and
+    /// friction_coefficient times the bearing load times half the mean_diameter (m), the
+    /// simplified form of the rolling-bearing makers.
+    #[serde(default)]
+    pub drag_torque: f64,
+    #[serde(default)]
+    pub friction_coefficient: f64,
+    pub mean_diameter: Option<f64>,
 }
 
 /// A torsional spring between two gears on one shaft (the compound gears of [Rashidi & Krantz 1992] and [Double-input split n.d.]).
@@ -505,6 +513,16 @@ pub struct Mesh {
     /// touch beyond it. 0: the teeth never part (the linear model).
     #[serde(default)]
     pub backlash: f64,
+    /// Sliding friction of the teeth: a constant coefficient (0: none), or with `oil_viscosity`
+    /// (dynamic, Pa s, at the contact's temperature) and `roughness` (the flanks' mean Ra, m)
+    /// ISO/TR 14179-2's coefficient, which follows the load and speed; `lubricant_factor` its
+    /// X_L (1 mineral oil).
+    #[serde(default)]
+    pub friction_coefficient: f64,
+    pub oil_viscosity: Option<f64>,
+    pub roughness: Option<f64>,
+    #[serde(default = "one")]
+    pub lubricant_factor: f64,
 }
 
 /// The direction of the mesh force in the transverse plane.

@@ -163,6 +163,9 @@ static TABLES: &[Table] = &[
             key("axial_position", NUMBER, "0", "where it sits along its body's axis (as the gears' axial_position): radial bearings at two places let the body tilt"),
             key("k_tilt", NUMBER, "none (holds no moment)", "moment stiffness about both transverse axes (a pair of angular-contact bearings, a long journal); the body tilts"),
             key("damping_ratio", NUMBER, "0.01", DAMPING),
+            key("drag_torque", NUMBER, "0", "load-independent loss: a drag torque against the body's spin (seals, churning)"),
+            key("friction_coefficient", NUMBER, "0", "load-dependent loss mu_b |F| d_m / 2 against the body's spin, F the bearing's load (the simplified form of the rolling-bearing makers)"),
+            key("mean_diameter", NUMBER, "none", "the bearing's mean diameter d_m; needed with friction_coefficient"),
         ],
     },
     Table {
@@ -208,6 +211,10 @@ static TABLES: &[Table] = &[
             key("phase_deg", "number or expression", "0", "mesh phase offset (360 = one mesh cycle)"),
             key("line_of_action", TEXT, "\"pressure_angle\"", "\"pressure_angle\" (tangent to both base circles) or \"tangential\" (perpendicular to the centre line)"),
             key("backlash", NUMBER, "0", "clearance along the tooth normal: no force while the teeth are apart, back flanks beyond"),
+            key("friction_coefficient", NUMBER, "0", "constant sliding friction coefficient of the teeth: mu F on each pair in contact, across the line of action, reversing at the pitch point (see Friction and losses)"),
+            key("oil_viscosity", NUMBER, "none", "instead of a constant coefficient, ISO/TR 14179-2's, which follows the load and speed: the oil's dynamic viscosity at the contact (Pa s; 30 mPa s = 0.03)"),
+            key("roughness", NUMBER, "none", "with oil_viscosity: the flanks' mean arithmetic roughness Ra (ground: about 4e-7)"),
+            key("lubricant_factor", NUMBER, "1", "with oil_viscosity: ISO/TR 14179-2's lubricant factor X_L (1 mineral oil)"),
         ],
     },
     Table {

@@ -7,9 +7,11 @@ use crate::error::{Error, Result};
 use crate::model::{GearId, MeshId, Waveform};
 use crate::physics::excitation::{MeshExcitation, MisalignmentGrid};
 use crate::physics::flank_contact;
+use crate::physics::friction::{ContactPattern, FrictionLaw, MeshFriction};
 use crate::physics::geometry::MeshGeometry;
 use crate::physics::mesh::{MeshKind, NormalFrame};
 use crate::physics::plausibility;
+use crate::physics::plausibility::ToothFriction;
 use crate::train::{Hand, LineOfAction};
 use std::f64::consts::PI;
 
@@ -44,6 +46,11 @@ pub struct MeshElement {
     /// A flanks mesh whose gears tilt: the misalignment their relative tilt adds to F_betax,
     /// sum_j w_j u_j (m), which moves the load across the face width (`MisalignmentGrid`).
     pub misalignment_terms: Vec<(usize, f64)>,
+    /// The sliding friction of its teeth, where the file gives it.
+    pub friction: Option<MeshFriction>,
+    /// The phases (fractions of the cycle) where its right-hand side jumps: its stiffness's
+    /// (a rectangular wave) and its friction's (a spur pair's), sorted.
+    pub jump_phases: Vec<f64>,
 }
 
 impl MeshElement {
@@ -65,6 +72,11 @@ impl MeshElement {
     /// The misalignment the gears' tilts add to F_betax now, m (0 without tilt).
     pub fn tilt_misalignment(&self, u: &[f64]) -> f64 {
         self.misalignment_terms.iter().map(|&(i, w)| w * u[i]).sum()
+    }
+
+    /// The phases (fractions of the cycle) where its right-hand side jumps (`simulation::jumps`).
+    pub fn jumps(&self) -> &[f64] {
+        &self.jump_phases
     }
 
     /// Torque on the driving gear per unit normal tooth force: r_b,a cos(beta_b).
@@ -166,6 +178,10 @@ impl Builder<'_> {
             };
             let [ga, gb] = m.gears.map(|g| &self.model.gears[g]);
             warnings.extend(plausibility::check_mesh(self.model, m, file_stiffness, physics.iso_stiffness(ga, gb, geom))?);
+            let friction = self.mesh_friction(m, &basis, &frame, pitch_point, normal)?;
+            let mut jump_phases: Vec<f64> = excitation.jumps().iter().copied().chain(friction.iter().flat_map(MeshFriction::jumps)).collect();
+            jump_phases.sort_by(f64::total_cmp);
+            jump_phases.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
             let phase = self.model.angle_of(&format!("mesh '{}'", m.name), "phase_deg", &m.phase)?;
             self.meshes.push(MeshElement {
                 gears: m.gears,
@@ -182,9 +198,106 @@ impl Builder<'_> {
                 geometry: basis.geometry,
                 backlash: m.backlash,
                 misalignment_terms,
+                friction,
+                jump_phases,
             });
         }
         Ok(warnings)
+    }
+
+    /// The sliding friction of a mesh whose file gives it (`friction`): v_s = (g_0 + s g_s + z g_z)
+    /// . q' with t = e_z x l, l the transverse line of action (the normal's transverse part):
+    /// t on the first gear's translations and -t on the second's; on a gear's rotation its
+    /// physical sense times (C - O) . l = P . l + s (P the pitch point from its centre; - for
+    /// the second gear); on a tilting gear's tilts (theta x r) . t with r = (C, r_z + z) from its
+    /// body's centre of mass: (-r_z t_y, r_z t_x) and per unit z (-t_y, t_x).
+    fn mesh_friction(
+        &self,
+        m: &crate::model::Mesh,
+        basis: &MeshBasis,
+        frame: &NormalFrame,
+        pitch_point: Option<[[f64; 2]; 2]>,
+        normal: [f64; 3],
+    ) -> Result<Option<MeshFriction>> {
+        let entry = || format!("mesh '{}'", m.name);
+        let law = plausibility::check_tooth_friction(m).map_err(|e| Error::invalid(entry(), e))?;
+        let Some(law) = law else { return Ok(None) };
+        let Some(pitch_point) = pitch_point else {
+            return Err(Error::invalid(entry(), "the sliding of a face-gear mesh is not modelled: give it no friction_coefficient or oil_viscosity"));
+        };
+        let geom = &basis.geometry;
+        let transverse = normal[0].hypot(normal[1]);
+        let l = [normal[0] / transverse, normal[1] / transverse];
+        let t = [-l[1], l[0]];
+        let dofs = &self.coordinates.member_dofs;
+        let (mut base, mut along_path, mut across_face) = (Vec::new(), Vec::new(), Vec::new());
+        for (side, (g, sign)) in m.gears.into_iter().zip([1.0, -1.0]).enumerate() {
+            let d = &dofs[g.0];
+            let sense = sign * self.kinematics.sense[g.0];
+            base.push((d.rotation, sense * (pitch_point[side][0] * l[0] + pitch_point[side][1] * l[1])));
+            along_path.push((d.rotation, sense));
+            for axis in 0..2 {
+                if let (Some(i), true) = (d.translation[axis], t[axis] != 0.0) {
+                    base.push((i, sign * t[axis]));
+                }
+            }
+            if let Some([tilt_x, tilt_y]) = d.tilt {
+                let gear = &self.model.gears[g];
+                let rz = gear.axial_position.expect("a tilting body's gear has its axial position") - self.body_reference[gear.body.0];
+                base.extend([(tilt_x, -sign * rz * t[1]), (tilt_y, sign * rz * t[0])]);
+                across_face.extend([(tilt_x, -sign * t[1]), (tilt_y, sign * t[0])]);
+            }
+        }
+        base.retain(|&(_, c)| c != 0.0);
+        let rigid = |terms: &[(usize, f64)]| terms.iter().map(|&(i, c)| c * self.rigid[i]).sum::<f64>();
+        let (base_rate, sliding_rate) = (rigid(&base), rigid(&along_path));
+        let [a, b] = m.gears.map(|g| &self.model.gears[g]);
+        let width = a.face_width.min(b.face_width);
+        let pattern = match m.waveform {
+            Waveform::Flanks { .. } => ContactPattern::Flanks,
+            _ if geom.overlap_ratio == 0.0 => ContactPattern::Pairs { eps_alpha: geom.transverse_contact_ratio },
+            _ => ContactPattern::contact_lines(
+                geom.transverse_contact_ratio,
+                geom.overlap_ratio,
+                geom.approach_path / geom.transverse_base_pitch,
+                geom.transverse_base_pitch,
+                width,
+                flank_contact::lean(frame.hand, frame.sense),
+            ),
+        };
+        let frame_rate = m.planet_of.map_or(0.0, |p| self.kinematics.rate(self.model.carrier_member(p.set)));
+        let working_radius = geom.base_radius[0] / geom.working_pressure_angle.cos();
+        let law = match law {
+            ToothFriction::Constant(mu) => FrictionLaw::Constant(mu),
+            ToothFriction::Iso { viscosity, roughness } => {
+                // rho_red,C = rho_1 rho_2 / (rho_1 + rho_2), rho_i = r_w,i sin(alpha_wt) / cos(beta_b) in
+                // the normal section, an internal gear's negative.
+                let curvature = |g: &crate::model::Gear, r_b: f64| {
+                    let rho = r_b * geom.working_pressure_angle.tan() / geom.base_helix_angle.cos();
+                    if g.form == crate::model::GearForm::Internal {
+                        -rho
+                    } else {
+                        rho
+                    }
+                };
+                let (r1, r2) = (curvature(a, geom.base_radius[0]), curvature(b, geom.base_radius[1]));
+                FrictionLaw::iso_tr_14179(width, r1 * r2 / (r1 + r2), viscosity, roughness, m.lubricant_factor)
+            }
+        };
+        Ok(Some(MeshFriction {
+            law,
+            pitch_point: geom.approach_path / geom.transverse_base_pitch,
+            base_pitch: geom.transverse_base_pitch,
+            base,
+            along_path,
+            across_face,
+            sliding_rate,
+            base_rate,
+            pitch_line_speed: (self.kinematics.rate(m.gears[0].into()) - frame_rate).abs() * working_radius,
+            sin_working_pressure_angle: geom.working_pressure_angle.sin(),
+            cos_base_helix: geom.base_helix_angle.cos(),
+            pattern,
+        }))
     }
 
     /// v of delta = cos(beta_b) s_a (r_b,a phi_a + f r_b,b phi_b) + n . (x_a - x_b) in physical

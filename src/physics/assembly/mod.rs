@@ -154,7 +154,7 @@ impl Assembly {
         let kinematics = Kinematics::new(model, &kinds)?;
         let mut b = Builder::start(model, kinematics, body_reference)?;
         let frames = planetary::rotating_frames(model, &b.kinematics, &b.coordinates.member_dofs, &b.mass, &b.layout)?;
-        b.bearings();
+        b.bearings()?;
         b.planet_pins();
         b.beams();
         b.torsional_springs();
@@ -256,6 +256,18 @@ impl<'a> Builder<'a> {
         for bearing in &mut self.bearings {
             let in_frame = |f: &&RotatingFrame| f.bodies.iter().any(|b| Some(b.x) == bearing.translation[0]);
             bearing.frame_rate = frames.iter().find(in_frame).map_or(0.0, |f| f.rate_per_theta);
+            let Some(friction) = &mut bearing.friction else { continue };
+            // The spin against the bearing's frame, in the rotation coordinate's sense.
+            let owner = self.model.bodies[bearing.body].members[0];
+            friction.relative_rate = self.kinematics.ratio[owner.0] - self.kinematics.sense[owner.0] * bearing.frame_rate;
+            for (mi, m) in self.meshes.iter().enumerate() {
+                let on_body = |side: usize| self.model.body_of(m.gears[side].into()) == bearing.body;
+                // The first gear takes -F n, the second +F n.
+                let sign = f64::from(u8::from(on_body(1))) - f64::from(u8::from(on_body(0)));
+                for axis in (0..3).filter(|&a| bearing.carries_rigid[a] && m.normal[a] != 0.0 && sign != 0.0) {
+                    bearing.rigid_loads.push((mi, axis, sign * m.normal[axis]));
+                }
+            }
         }
         let n = self.coordinates.dofs.len();
         let (k0, c0) = (&self.k0, &self.c0);

@@ -5,7 +5,10 @@
 
 use super::coordinates::Axis;
 use super::{add_rank_one, add_spring, element_damping, Builder};
+use crate::error::Result;
 use crate::model::{BodyId, MemberId, PortId};
+use crate::physics::friction::BearingFriction;
+use crate::physics::plausibility::check_bearing_friction;
 use crate::train::Drive;
 
 /// A spring and damper on a combination of coordinates: its extension e = sum_j w_j q_j.
@@ -46,6 +49,11 @@ pub struct BearingElement {
     /// The turning rate per unit reference speed of the frame its body translates in (a turning
     /// carrier's, or 0: the housing).
     pub frame_rate: f64,
+    /// Its losses against the body's spin, where it has any.
+    pub friction: Option<BearingFriction>,
+    /// The load of its rigid directions: (mesh, axis, coefficient) of the mesh forces on its
+    /// body (the meshes' normals), for the load-dependent loss.
+    pub rigid_loads: Vec<(usize, usize, f64)>,
 }
 
 /// A planet's pin on its carrier: the springs whose reactions load the carrier.
@@ -114,7 +122,7 @@ impl Builder<'_> {
     /// Bearings: springs from a body to the housing along x, y, z; on the body of a planetary
     /// set's member, along the axes of the carrier frame. A rigid direction's load is reported
     /// by the body's first bearing.
-    pub(super) fn bearings(&mut self) {
+    pub(super) fn bearings(&mut self) -> Result<()> {
         let mut rigid_claimed = vec![[false; 3]; self.model.bodies.len()];
         for b in self.model.bearings.values() {
             let body = self.model.body_of(b.member);
@@ -152,9 +160,27 @@ impl Builder<'_> {
                     *moment = Some(LinearSpring { extension: vec![(i, 1.0)], k, c });
                 }
             }
-            // The frame's rate follows with the frames (`Builder::finish`).
-            self.bearings.push(BearingElement { body, translation: dofs.translation, springs, moments, carries_rigid, frame_rate: 0.0 });
+            // The frame's rate, the spin against it and the rigid loads follow with the frames
+            // and the meshes (`Builder::finish`).
+            let friction = check_bearing_friction(b)?.map(|(drag_torque, coefficient, mean_diameter)| BearingFriction {
+                drag_torque,
+                coefficient,
+                mean_diameter,
+                rotation: dofs.rotation,
+                relative_rate: 0.0,
+            });
+            self.bearings.push(BearingElement {
+                body,
+                translation: dofs.translation,
+                springs,
+                moments,
+                carries_rigid,
+                frame_rate: 0.0,
+                friction,
+                rigid_loads: Vec::new(),
+            });
         }
+        Ok(())
     }
 
     /// Planet pins: radial and tangential springs from each planet to its pin on the carrier,

@@ -74,6 +74,8 @@ impl KindPhysics for Face {
             transverse_contact_ratio: eps_alpha,
             transverse_base_pitch: base_pitch,
             overlap_ratio: 0.0,
+            // The face gear's sliding is not modelled (`friction` refuses it).
+            approach_path: f64::NAN,
         })
     }
 

@@ -1,0 +1,363 @@
+//! Friction and power loss: the teeth's sliding friction against Niemann's loss factor and
+//! against the geometry of the path of contact, the energy balance of every communication step,
+//! the reversal at the pitch point, the bearings' losses.
+
+mod common;
+
+use common::{parse, simulation};
+use geartrain::physics::assembly::{Assembly, Axis};
+use geartrain::simulation::Simulation;
+use geartrain::train::{preset_text, Train, PRESET_NAMES};
+use std::f64::consts::PI;
+
+/// The involute geometry of a standard pair without profile shift at its reference centre
+/// distance (ISO 21771), worked out here from the file's numbers: what the expected values rest on.
+struct Pair {
+    teeth: [f64; 2],
+    base_radius: [f64; 2],
+    tip_radius: [f64; 2],
+    /// Transverse pressure angle (the working one: no shifts), base helix angle, rad.
+    alpha: f64,
+    beta_b: f64,
+    /// Transverse base pitch, m.
+    base_pitch: f64,
+    width: f64,
+}
+
+impl Pair {
+    fn new(teeth: [f64; 2], module: f64, pressure_angle_deg: f64, helix_angle_deg: f64, width: f64) -> Pair {
+        let beta = helix_angle_deg.to_radians();
+        let alpha = (pressure_angle_deg.to_radians().tan() / beta.cos()).atan();
+        let pitch_radius = teeth.map(|z| 0.5 * z * module / beta.cos());
+        Pair {
+            teeth,
+            base_radius: pitch_radius.map(|r| r * alpha.cos()),
+            tip_radius: pitch_radius.map(|r| r + module),
+            alpha,
+            beta_b: (beta.tan() * alpha.cos()).atan(),
+            base_pitch: PI * module / beta.cos() * alpha.cos(),
+            width,
+        }
+    }
+
+    /// The addendum contact ratios eps_1, eps_2: each gear's tip beyond the pitch point along the
+    /// path, in base pitches.
+    fn addendum_ratios(&self) -> [f64; 2] {
+        [0, 1].map(|i| ((self.tip_radius[i].powi(2) - self.base_radius[i].powi(2)).sqrt() - self.base_radius[i] * self.alpha.tan()) / self.base_pitch)
+    }
+
+    fn overlap_ratio(&self, helix_angle_deg: f64, module: f64) -> f64 {
+        self.width * helix_angle_deg.to_radians().sin() / (PI * module)
+    }
+
+    /// Niemann's H_V = pi (u + 1) / (z_1 u cos beta_b) (1 - eps_alpha + eps_1^2 + eps_2^2): the
+    /// pairs of a spur mesh share the load equally in double contact.
+    fn niemann(&self) -> f64 {
+        let [e1, e2] = self.addendum_ratios();
+        self.loss_prefactor() * (1.0 - (e1 + e2) + e1 * e1 + e2 * e2)
+    }
+
+    /// The same for a load uniform along contact lines of constant total length (eps_beta a
+    /// whole number, nearly so beyond 1): the mean of |s| over the path, pi (u + 1) / (z_1 u
+    /// cos beta_b) (eps_1^2 + eps_2^2) / eps_alpha.
+    fn uniform_lines(&self) -> f64 {
+        let [e1, e2] = self.addendum_ratios();
+        self.loss_prefactor() * (e1 * e1 + e2 * e2) / (e1 + e2)
+    }
+
+    fn loss_prefactor(&self) -> f64 {
+        let u = self.teeth[1] / self.teeth[0];
+        PI * (u + 1.0) / (self.teeth[0] * u * self.beta_b.cos())
+    }
+
+    /// The mean tooth loss over mu P_in with a load uniform along the contact lines, by
+    /// quadrature of the plane of action (lines at xi = phi + k + eps_beta u, u across the face;
+    /// the path from -eps_2 to eps_1 about the pitch point): (1 + 1/u) mean(sum w |s|) / (r_b,1
+    /// cos beta_b), the sliding speed at s from the pitch point being omega_1 (1 + 1/u) s.
+    fn uniform_load_factor(&self, eps_beta: f64) -> f64 {
+        let [e1, e2] = self.addendum_ratios();
+        let (phases, points) = (1000, 1000);
+        let mut mean = 0.0;
+        for i in 0..phases {
+            let phi = (i as f64 + 0.5) / phases as f64;
+            let (mut length, mut lever) = (0.0, 0.0);
+            for k in -8..8 {
+                for j in 0..points {
+                    let u = (j as f64 + 0.5) / points as f64;
+                    // From the pitch point, base pitches.
+                    let s = phi + k as f64 + eps_beta * u - e2;
+                    if (-e2..=e1).contains(&s) {
+                        length += 1.0;
+                        lever += s.abs();
+                    }
+                }
+            }
+            mean += lever / length * self.base_pitch / phases as f64;
+        }
+        let u = self.teeth[1] / self.teeth[0];
+        (1.0 + 1.0 / u) * mean / (self.base_radius[0] * self.beta_b.cos())
+    }
+}
+
+/// GearPair's geometry with `helix` (deg), its mesh's `waveform`, friction coefficient `mu`, the
+/// input at `rpm`, no static TE.
+fn pair(helix: f64, waveform: &str, mu: f64, rpm: f64) -> Train {
+    let mut text = preset_text("GearPair")
+        .unwrap()
+        .replace("helix_angle_deg = 32.1467", &format!("helix_angle_deg = {helix}"))
+        .replace("speed_rpm = 6000.0", &format!("speed_rpm = {rpm}"))
+        .replace("ste_cos = [-2.0e-7]", "")
+        .replace("stiffness_cos = [1.15e7]", &format!("waveform = \"{waveform}\"\nfriction_coefficient = {mu}"));
+    if helix == 0.0 {
+        text = text.replace("hand = \"right\"", "").replace("hand = \"left\"", "");
+    }
+    parse(&text, "friction pair").unwrap()
+}
+
+fn gear_pair_geometry(helix: f64) -> Pair {
+    Pair::new([19.0, 51.0], 2.5e-3, 20.0, helix, 0.0312)
+}
+
+/// Mean over `steps` communication steps of h after `settle` of them: per mesh its power loss,
+/// per port its power, W.
+fn means(sim: &mut Simulation, h: f64, settle: usize, steps: usize) -> (Vec<f64>, Vec<f64>) {
+    for _ in 0..settle {
+        sim.step(h).unwrap();
+    }
+    let (meshes, ports) = (sim.assembly().meshes.len(), sim.assembly().speed_ports.len() + sim.assembly().torque_ports.len());
+    let (mut loss, mut power) = (vec![0.0; meshes], vec![0.0; ports]);
+    for _ in 0..steps {
+        sim.step(h).unwrap();
+        for (i, l) in loss.iter_mut().enumerate() {
+            *l += sim.mesh_power_loss(i) / steps as f64;
+        }
+        for (p, w) in power.iter_mut().enumerate() {
+            *w += sim.port_power(p) / steps as f64;
+        }
+    }
+    (loss, power)
+}
+
+/// The friction loss of the mesh (its loss less that without friction) over mu P_in, at a slow
+/// steady run of whole mesh cycles.
+fn measured_loss_factor(helix: f64, waveform: &str, mu: f64) -> f64 {
+    let rpm = 60.0;
+    let mesh_period = 60.0 / (rpm * 19.0);
+    let h = mesh_period / 8.0;
+    let run = |mu: f64| {
+        let mut sim = simulation(&pair(helix, waveform, mu, rpm)).unwrap();
+        sim.initialize(0.0).unwrap();
+        means(&mut sim, h, 8 * 40, 8 * 60)
+    };
+    let (with, power) = run(mu);
+    let (without, _) = run(0.0);
+    (with[0] - without[0]) / (mu * power[0])
+}
+
+#[test]
+fn a_spur_pair_loses_mu_h_v_of_its_power_in_its_teeth() {
+    // Anchor 1: Niemann's loss factor for equal sharing in double contact (a stiffness uniform
+    // per unit contact length: the rectangular wave of equal pairs).
+    let geometry = gear_pair_geometry(0.0);
+    let expected = geometry.niemann();
+    // To first order in mu (the normal force the output torque needs changes by O(mu) with the
+    // friction's moments, which moves the loss factor by about -0.5 % per 0.01 of mu).
+    let measured = measured_loss_factor(0.0, "rectangular", 0.02);
+    assert!((measured / expected - 1.0).abs() < 0.02, "H_V measured {measured:.5} against Niemann's {expected:.5}");
+    // The quadrature of the uniform load gives Niemann's value for a spur pair.
+    assert!((geometry.uniform_load_factor(0.0) / expected - 1.0).abs() < 2e-3);
+}
+
+#[test]
+fn a_helical_pair_loses_what_its_contact_lines_slide() {
+    // Anchor 1 for a helical pair: a load uniform along the contact lines.
+    let helix = 32.1467;
+    let geometry = gear_pair_geometry(helix);
+    let eps_beta = geometry.overlap_ratio(helix, 2.5e-3);
+    let expected = geometry.uniform_load_factor(eps_beta);
+    let measured = measured_loss_factor(helix, "contact_lines", 0.02);
+    assert!((measured / expected - 1.0).abs() < 0.02, "H_V measured {measured:.5} against {expected:.5} (Niemann's spur sharing: {:.5})", geometry.niemann());
+    // With eps_beta = 2.11 the total contact length hardly varies: the closed form holds, and
+    // it lies 19 % above the spur sharing of Niemann's formula.
+    assert!((geometry.uniform_lines() / expected - 1.0).abs() < 2e-3, "{} {expected}", geometry.uniform_lines());
+    assert!(geometry.uniform_lines() / geometry.niemann() > 1.15);
+}
+
+/// Every cylindrical mesh of every preset, given friction: its sliding vanishes at the pitch
+/// point (external, internal, planets in their carriers' frames) and grows along the path as
+/// the two gears' rates relative to the mesh's frame give.
+#[test]
+fn the_sliding_reverses_at_the_pitch_point_in_every_kind_of_mesh() {
+    for name in PRESET_NAMES {
+        let mut train = Train::parse(preset_text(name).unwrap(), name).unwrap();
+        let face: Vec<String> = train.gears.iter().filter(|g| g.face.is_some()).map(|g| g.name.clone()).collect();
+        for m in train.meshes.iter_mut().filter(|m| !m.gears.iter().any(|g| face.contains(g))) {
+            m.friction_coefficient = 0.05;
+        }
+        let asm = Assembly::new(&common::model(&train).unwrap()).unwrap();
+        for (m, mesh) in asm.meshes.iter().zip(&train.meshes) {
+            let Some(f) = &m.friction else { continue };
+            assert!(f.base_rate.abs() < 1e-9 * f.sliding_rate.abs() * f.base_pitch, "{name} {}: sliding {} at the pitch point", mesh.name, f.base_rate);
+            assert!(f.sliding_rate != 0.0, "{name} {}: no sliding", mesh.name);
+        }
+    }
+}
+
+#[test]
+fn the_port_powers_pay_for_every_loss_step_by_step() {
+    // Anchor 2: input - output - losses = the change of the stored energy, each communication
+    // step, with friction in the teeth and the bearings.
+    let mut text = preset_text("GearPair").unwrap().replace("stiffness_cos = [1.15e7]", "stiffness_cos = [1.15e7]\nfriction_coefficient = 0.06");
+    text = text.replace("damping_ratio = 0.02  #", "drag_torque = 0.05\nfriction_coefficient = 0.0015\nmean_diameter = 0.04\ndamping_ratio = 0.02  #");
+    let train = parse(&text, "lossy pair").unwrap();
+    let mut sim = simulation(&train).unwrap();
+    sim.initialize(0.0).unwrap();
+    let h = 1e-4;
+    let mut worst: f64 = 0.0;
+    let mut throughput = 0.0;
+    for step in 0..300 {
+        let before = sim.stored_energy();
+        sim.step(h).unwrap();
+        let work: f64 = (0..2).map(|p| sim.port_power(p) * h).sum();
+        let residual = sim.stored_energy() - before - (work - sim.train_power_loss() * h);
+        if step >= 20 {
+            worst = worst.max(residual.abs());
+        }
+        throughput = sim.port_power(0) * h;
+    }
+    let loss = sim.train_power_loss() * h;
+    assert!(worst < 1e-3 * loss, "the balance misses by {worst:e} J in a step that loses {loss:e} J and passes {throughput:e} J");
+    assert!(sim.train_efficiency() < 1.0 && sim.train_efficiency() > 0.95, "efficiency {}", sim.train_efficiency());
+    assert!(sim.train_heat() > 0.0);
+}
+
+#[test]
+fn split_torque_ports_pay_its_damping() {
+    // Anchor 2 without friction: what the ports put in less what they take out is what the
+    // dampers dissipate, on the mean.
+    let name = "SplitTorque";
+    let train = Train::parse(preset_text(name).unwrap(), name).unwrap();
+    let mut sim = simulation(&train).unwrap();
+    sim.initialize(0.0).unwrap();
+    let h = train.experiment.step_size;
+    // Past the start's transient: modes whose only damping is the meshes' ring for seconds.
+    for _ in 0..30_000 {
+        sim.step(h).unwrap();
+    }
+    let ports = sim.assembly().speed_ports.len() + sim.assembly().torque_ports.len();
+    let (mut difference, mut damping) = (0.0, 0.0);
+    let start = sim.stored_energy();
+    let steps = 50_000;
+    for _ in 0..steps {
+        sim.step(h).unwrap();
+        difference += (0..ports).map(|p| sim.port_power(p)).sum::<f64>() / steps as f64;
+        damping += sim.train_power_loss() / steps as f64;
+    }
+    let stored = (sim.stored_energy() - start) / (steps as f64 * h);
+    assert!((difference - damping).abs() < 0.02 * damping, "ports {difference} W, damping {damping} W, stored {stored} W");
+}
+
+#[test]
+fn the_friction_force_turns_where_the_contact_passes_the_pitch_point() {
+    // Anchor 3: a slow spur pair; the net friction of its pairs jumps where a pair passes the
+    // pitch point, eps_2 base pitches after it entered the path (where the rectangular wave
+    // rises), and the bearings see the jump across the line of action.
+    let mu = 0.05;
+    let rpm = 60.0;
+    // Bearings damped heavily, so that their forces follow the friction within a few samples.
+    let mut train = pair(0.0, "rectangular", mu, rpm);
+    train.bearings.iter_mut().for_each(|b| b.damping_ratio = 0.5);
+    let mut sim = simulation(&train).unwrap();
+    sim.initialize(0.0).unwrap();
+    let geometry = gear_pair_geometry(0.0);
+    let [_, e2] = geometry.addendum_ratios();
+    let eps_alpha: f64 = geometry.addendum_ratios().iter().sum();
+    let mesh_period = 60.0 / (rpm * 19.0);
+    let samples = 2000;
+    let h = mesh_period / samples as f64;
+    for _ in 0..4 * samples {
+        sim.step(h).unwrap();
+    }
+    // Phase 0 is where a pair enters: sample the next cycle.
+    let (mut friction, mut across, mut phases, mut forces) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    // The line of action of this mesh runs along (sin(alpha), cos(alpha)) (installation angle 0,
+    // pinion turning counter-clockwise): its normal across it along e_z x l.
+    for _ in 0..samples {
+        sim.step(h).unwrap();
+        phases.push(sim.mesh(0).phase);
+        friction.push(sim.mesh_friction_force(0));
+        forces.push(sim.mesh(0).force);
+        let n = sim.assembly().meshes[0].normal;
+        let t = [-n[1], n[0]];
+        let wheel = t[0] * sim.bearing_force(1, Axis::X) + t[1] * sim.bearing_force(1, Axis::Y);
+        across.push(wheel);
+    }
+    let force = forces[0];
+    // The pitch point lies eps_2 after the entry; a pair passes it in double or single contact.
+    let pitch = e2 - e2.floor();
+    // The single pair passes it: the net friction jumps from -mu F to +mu F (a pair entering or
+    // leaving changes it by mu F / 2 or mu F).
+    let crossing = (1..samples).find(|&i| (friction[i] - friction[i - 1]).abs() > 1.5 * mu * force);
+    let i = crossing.expect("the friction force jumps");
+    let at = phases[i] - phases[i].floor();
+    assert!((at - pitch).abs() < 2.0 / samples as f64, "the friction jumps at phase {at}, the pitch point lies at {pitch}");
+    // In single contact (eps_alpha - 1 < pitch < 1) the jump is 2 mu F; the wheel's bearing
+    // takes it across the line of action.
+    assert!(eps_alpha - 1.0 < pitch && pitch < 1.0, "the pitch point in single contact for this pair");
+    // From -mu F to +mu F, the normal force itself changing with the friction's moments.
+    let jump = friction[i] - friction[i - 1];
+    let expected = mu * (forces[i] + forces[i - 1]);
+    assert!((jump / expected - 1.0).abs() < 1e-3, "friction jump {jump} N against mu (F- + F+) = {expected} N");
+    // The wheel takes +jump at the contact and passes it to its bearing (1 ms to 5 ms after the
+    // jump against 5 ms to 1 ms before).
+    let mean = |range: std::ops::Range<usize>| range.clone().map(|j| across[j]).sum::<f64>() / range.len() as f64;
+    let bearing_jump = mean(i + 40..i + 190) - mean(i - 190..i - 40);
+    assert!((bearing_jump / jump - 1.0).abs() < 0.05, "the wheel bearing's force across the line of action jumps {bearing_jump} N, the friction {jump} N");
+}
+
+#[test]
+fn a_bearing_loses_its_drag_and_its_load_friction() {
+    // T = T_0 + mu_b |F| d_m / 2 against the spin: at a steady run the bearing's loss less its
+    // damping is T omega.
+    let (drag, mu_b, d_m) = (0.2, 0.002, 0.05);
+    let base = preset_text("GearPair").unwrap();
+    let lossy = base.replacen(
+        "damping_ratio = 0.02  #",
+        &format!("drag_torque = {drag}\nfriction_coefficient = {mu_b}\nmean_diameter = {d_m}\ndamping_ratio = 0.02  #"),
+        1,
+    );
+    let run = |text: &str| {
+        let mut sim = simulation(&parse(text, "bearing").unwrap()).unwrap();
+        sim.initialize(0.0).unwrap();
+        for _ in 0..400 {
+            sim.step(1e-4).unwrap();
+        }
+        let load = (sim.bearing_force(0, Axis::X).powi(2) + sim.bearing_force(0, Axis::Y).powi(2) + sim.bearing_force(0, Axis::Z).powi(2)).sqrt();
+        (sim.bearing_power_loss(0), load, sim.gear_speed(0))
+    };
+    let (with, load, speed) = run(&lossy);
+    let (without, _, _) = run(base);
+    let expected = (drag + mu_b * load * 0.5 * d_m) * speed.abs();
+    assert!(((with - without) / expected - 1.0).abs() < 0.01, "bearing loss {} W against {expected} W", with - without);
+}
+
+#[test]
+fn bad_friction_numbers_are_refused_with_the_bound() {
+    let base = preset_text("GearPair").unwrap();
+    let refused = |from: &str, to: &str, words: &[&str]| {
+        let text = base.replacen(from, to, 1);
+        let error = parse(&text, "bad").err().unwrap_or_else(|| panic!("{to} accepted")).to_string();
+        for w in words {
+            assert!(error.contains(w), "{to}: {error}");
+        }
+    };
+    let mesh = "damping_ratio = 0.05";
+    refused(mesh, "damping_ratio = 0.05\nfriction_coefficient = -0.1", &["friction_coefficient", "0.5"]);
+    refused(mesh, "damping_ratio = 0.05\noil_viscosity = 0.03", &["roughness"]);
+    refused(mesh, "damping_ratio = 0.05\noil_viscosity = 30\nroughness = 4e-7", &["oil_viscosity", "0.03 Pa s?"]);
+    refused(mesh, "damping_ratio = 0.05\noil_viscosity = 0.03\nroughness = 0.4", &["roughness", "4e-7 m?"]);
+    refused(mesh, "damping_ratio = 0.05\noil_viscosity = 0.03\nroughness = 4e-7\nfriction_coefficient = 0.05", &["both"]);
+    let bearing = "damping_ratio = 0.02  #";
+    refused(bearing, "friction_coefficient = 0.002\ndamping_ratio = 0.02  #", &["mean_diameter"]);
+    refused(bearing, "friction_coefficient = 0.002\nmean_diameter = 50\ndamping_ratio = 0.02  #", &["mean_diameter", "0.05 m?"]);
+}
