@@ -203,32 +203,43 @@ fn the_sliding_reverses_at_the_pitch_point_in_every_kind_of_mesh() {
     }
 }
 
+/// The largest miss of the energy balance over a step (stored energy change against the ports'
+/// work less the losses) after the first 20 of `steps` steps of h, and the loss of the last step.
+fn balance_miss(train: &Train, h: f64, steps: usize) -> (f64, f64, Simulation) {
+    let mut sim = simulation(train).unwrap();
+    sim.initialize(0.0).unwrap();
+    let ports = train.ports.len();
+    let mut worst: f64 = 0.0;
+    for step in 0..steps {
+        let before = sim.stored_energy();
+        sim.step(h).unwrap();
+        let work: f64 = (0..ports).map(|p| sim.port_power(p) * h).sum();
+        let residual = sim.stored_energy() - before - (work - sim.train_power_loss() * h);
+        if step >= 20 {
+            worst = worst.max(residual.abs());
+        }
+    }
+    let loss = sim.train_power_loss() * h;
+    (worst, loss, sim)
+}
+
 #[test]
 fn the_port_powers_pay_for_every_loss_step_by_step() {
     // Anchor 2: input - output - losses = the change of the stored energy, each communication
     // step, with friction in the teeth and the bearings.
     let mut text = preset_text("GearPair").unwrap().replace("stiffness_cos = [1.15e7]", "stiffness_cos = [1.15e7]\nfriction_coefficient = 0.06");
     text = text.replace("damping_ratio = 0.02  #", "drag_torque = 0.05\nfriction_coefficient = 0.0015\nmean_diameter = 0.04\ndamping_ratio = 0.02  #");
-    let train = parse(&text, "lossy pair").unwrap();
-    let mut sim = simulation(&train).unwrap();
-    sim.initialize(0.0).unwrap();
-    let h = 1e-4;
-    let mut worst: f64 = 0.0;
-    let mut throughput = 0.0;
-    for step in 0..300 {
-        let before = sim.stored_energy();
-        sim.step(h).unwrap();
-        let work: f64 = (0..2).map(|p| sim.port_power(p) * h).sum();
-        let residual = sim.stored_energy() - before - (work - sim.train_power_loss() * h);
-        if step >= 20 {
-            worst = worst.max(residual.abs());
-        }
-        throughput = sim.port_power(0) * h;
-    }
-    let loss = sim.train_power_loss() * h;
-    assert!(worst < 1e-3 * loss, "the balance misses by {worst:e} J in a step that loses {loss:e} J and passes {throughput:e} J");
+    let (worst, loss, sim) = balance_miss(&parse(&text, "lossy pair").unwrap(), 1e-4, 300);
+    assert!(worst < 1e-3 * loss, "the balance misses by {worst:e} J in a step that loses {loss:e} J");
     assert!(sim.train_efficiency() < 1.0 && sim.train_efficiency() > 0.95, "efficiency {}", sim.train_efficiency());
     assert!(sim.train_heat() > 0.0);
+}
+
+#[test]
+fn a_rectangular_wave_is_paid_for_at_its_jumps() {
+    // The tooth spring's energy jumps with the stiffness; the impulse on the phase pays for it.
+    let (worst, loss, _) = balance_miss(&pair(0.0, "rectangular", 0.05, 3000.0), 1e-4, 300);
+    assert!(worst < 1e-3 * loss, "the balance misses by {worst:e} J in a step that loses {loss:e} J");
 }
 
 #[test]

@@ -4,7 +4,8 @@
 //! small vibratory part of the phase does.
 
 use crate::physics::assembly::MeshElement;
-use crate::physics::dynamics::PortDrive;
+use crate::physics::dynamics::{mesh_state_at_level, PortDrive};
+use crate::physics::excitation::Waveforms;
 use crate::solver::driver::Events;
 use std::cell::Cell;
 
@@ -61,6 +62,9 @@ pub struct MeshJumps<'a> {
     pub intervals: &'a mut [Option<JumpInterval>],
     /// Per mesh, the phase its wave's level is taken at (shared with the right-hand side).
     pub levels: &'a [Cell<Option<f64>>],
+    /// Per mesh, its waveforms; per coordinate 1 / M_ii (the impulse of a jump).
+    pub waveforms: &'a [Waveforms],
+    pub inverse_mass: &'a [f64],
 }
 
 impl MeshJumps<'_> {
@@ -110,9 +114,29 @@ impl Events for MeshJumps<'_> {
         }
     }
 
-    fn pass(&mut self, m: usize) {
-        let jumps = self.meshes[m].jumps();
-        self.intervals[m] = self.intervals[m].map(|i| i.following(jumps));
+    fn pass(&mut self, m: usize, t: f64, y: &mut [f64]) {
+        let mesh = &self.meshes[m];
+        let before = self.levels[m].get();
+        self.intervals[m] = self.intervals[m].map(|i| i.following(mesh.jumps()));
         self.levels[m].set(self.intervals[m].map(|i| i.level));
+        let (Some(before), Some(after)) = (before, self.levels[m].get()) else { return };
+        let n = self.dimension;
+        let (u, du) = y.split_at_mut(n);
+        let w = &self.waveforms[m];
+        let s = mesh_state_at_level(mesh, w, self.drive.theta(t), self.drive.omega(t), u, &du[..n], Some(before));
+        let jump = mesh.excitation.at_level(w, s.phase, after).stiffness - s.stiffness;
+        if jump == 0.0 || s.phase_rate == 0.0 {
+            return;
+        }
+        // The impulse p w_j changes the kinetic energy by p phi' + a p^2, a = sum w_j^2 / (2 M_j):
+        // it takes exactly dV (the root near -dV / phi'; the first-order one where the motion
+        // has too little energy for that).
+        let energy = 0.5 * jump * s.compression * s.compression;
+        let a: f64 = mesh.phase_terms.iter().map(|&(i, weight)| 0.5 * weight * weight * self.inverse_mass[i]).sum();
+        let discriminant = s.phase_rate * s.phase_rate - 4.0 * a * energy;
+        let impulse = if discriminant >= 0.0 { -2.0 * energy / (s.phase_rate + s.phase_rate.signum() * discriminant.sqrt()) } else { -energy / s.phase_rate };
+        for &(i, weight) in &mesh.phase_terms {
+            du[i] += impulse * weight * self.inverse_mass[i];
+        }
     }
 }

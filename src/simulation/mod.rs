@@ -507,7 +507,7 @@ impl Simulation {
                 None => true,
             }
         };
-        let mut events = MeshJumps { meshes: &asm.meshes, dimension: n, drive, intervals, levels };
+        let mut events = MeshJumps { meshes: &asm.meshes, dimension: n, drive, intervals, levels, waveforms, inverse_mass: &asm.inverse_mass };
         let result = driver::advance(integrator, &dynamics, &mut events, due, self.run.time, &mut self.run.state, t_end, &mut observe, segment_limit);
         for (m, &first) in crossings.iter().enumerate() {
             if let (Some((time, force)), false) = (first, flank_change_seen[m]) {

@@ -13,8 +13,9 @@ pub trait Events {
     /// Per source, the time from `t` until its next event given the state y (INFINITY: none
     /// ahead); `due` holds one entry per source.
     fn time_to_next(&self, t: f64, y: &[f64], due: &mut [f64]);
-    /// Source `s` passes its event: the system's law changes from here on.
-    fn pass(&mut self, s: usize);
+    /// Source `s` passes its event at time t: the system's law changes from here on, and the
+    /// state y may change with it (an impulse).
+    fn pass(&mut self, s: usize, t: f64, y: &mut [f64]);
 }
 
 /// Events closer in time than this, s, are one instant: every source due then passes at once,
@@ -58,7 +59,7 @@ pub fn advance(
         }
         if let Some(dt) = arrival {
             for s in (0..due.len()).filter(|&s| due[s] <= dt + SIMULTANEOUS) {
-                events.pass(s);
+                events.pass(s, t, y);
             }
             // A new start after the event; the approach point before it is none (the
             // integrator keeps its last derivative there).
@@ -69,6 +70,14 @@ pub fn advance(
         if segments > max_segments {
             return Err(SolverError::TooManySegments { time: t, limit: max_segments });
         }
+    }
+    // An event predicted beyond t_end that the integration passed all the same (a prediction
+    // from a whole step away errs by the vibration's share of the phase) passes at t_end, so
+    // that the next step starts in the law its state is in.
+    events.time_to_next(t, y, due);
+    for s in (0..due.len()).filter(|&s| due[s] <= SIMULTANEOUS) {
+        events.pass(s, t, y);
+        integrator.new_segment();
     }
     Ok(segments)
 }
@@ -101,7 +110,7 @@ mod tests {
         fn time_to_next(&self, t: f64, _: &[f64], due: &mut [f64]) {
             due[0] = (self.passed as f64 + 0.5) * self.period - t;
         }
-        fn pass(&mut self, _: usize) {
+        fn pass(&mut self, _: usize, _: f64, _: &mut [f64]) {
             self.passed += 1;
         }
     }

@@ -359,7 +359,7 @@ set.
 
 Names (of gears, bearings, meshes, ports, ...) start with a letter and hold letters, digits and
 `_`; they are unique across the whole file, because they name the FMU's variables
-(`<mesh>.dte`, `<bearing>.fx`, ...). `mode` and `solver` are reserved.
+(`<mesh>.dte`, `<bearing>.fx`, ...). `mode`, `solver` and `train` are reserved.
 
 ";
 
@@ -411,6 +411,29 @@ ISO 6336-1's largest over mean load per unit face width where the stiffness is u
 the face, and 1 for aligned unmodified flanks of any helix) and `<mesh>.pairs_in_contact` (the
 loaded contact-line width over the face width) report the contact now. The
 natural frequencies take the stiffness of the middle block (a nominal contact stress of 1250 MPa).
+
+## Friction and losses
+
+A mesh's `friction_coefficient` mu puts the sliding friction mu F_i on each tooth pair in
+contact, F_i its share of the normal force: across the line of action in the transverse plane,
+against the sliding of the flanks, which reverses where the pair passes the pitch point, with
+its moment arms on both gears from the contact's place on the path (and, where the gears tilt,
+its moments about their tilts). The shares: the solved loads of a flanks mesh (per slice); for
+every other waveform a load uniform per unit contact length (equal pairs of a spur mesh, the
+contact lines of a helical one). A spur mesh's friction jumps where a pair enters, leaves or
+passes the pitch point, exactly there; a helical mesh's changes gradually; a flanks mesh's
+follows its grid of 64 phases. Instead of a constant coefficient, `oil_viscosity` with
+`roughness` (and `lubricant_factor`) gives ISO/TR 14179-2's mean coefficient, taken at each
+communication step from the last step's mean load and the speed. Friction acts on the driving
+flanks; a face-gear mesh takes none. A bearing loses `drag_torque` and `friction_coefficient`
+times its load times half its `mean_diameter` against its body's spin.
+
+The mesh stiffness and the static TE vary with the mesh phase, and so does the tooth spring's
+energy k f^2 / 2: its reaction F e'(phi) - k'(phi) f^2 / 2 acts on the gears' rotations (where a
+rectangular wave jumps, as an impulse), so that the ports pay for what the waves do, and for
+every loss. `<mesh>.power_loss`, `<bearing>.power_loss`, `train.power_loss` (friction and every
+damper), `<port>.power`, `train.efficiency` (means over the last communication step) and
+`train.heat` (since the start) report it.
 
 ";
 
