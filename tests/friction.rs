@@ -372,3 +372,116 @@ fn bad_friction_numbers_are_refused_with_the_bound() {
     refused(bearing, "friction_coefficient = 0.002\ndamping_ratio = 0.02  #", &["mean_diameter"]);
     refused(bearing, "friction_coefficient = 0.002\nmean_diameter = 50\ndamping_ratio = 0.02  #", &["mean_diameter", "0.05 m?"]);
 }
+
+/// The amplitude of the line at `frequency` (Hz) in samples x taken every dt (s), over a whole
+/// number of its periods.
+fn line(x: &[f64], dt: f64, frequency: f64) -> f64 {
+    let periods = (x.len() as f64 * dt * frequency).floor();
+    let n = (periods / (frequency * dt)).round() as usize;
+    let (mut c, mut s) = (0.0, 0.0);
+    for (i, v) in x[..n].iter().enumerate() {
+        let angle = 2.0 * PI * frequency * i as f64 * dt;
+        c += v * angle.cos();
+        s += v * angle.sin();
+    }
+    2.0 * c.hypot(s) / n as f64
+}
+
+/// EvReducer at its nominal point with friction mu in both meshes: per mesh its loss, the
+/// ports' powers, and per bearing the force across the first mesh's line of action sampled
+/// every dt.
+fn ev_reducer(mu: f64, dt: f64, samples: usize) -> (Vec<f64>, Vec<f64>, Vec<Vec<f64>>) {
+    let mut train = Train::parse(preset_text("EvReducer").unwrap(), "EvReducer").unwrap();
+    train.meshes.iter_mut().for_each(|m| m.friction_coefficient = mu);
+    let mut sim = simulation(&train).unwrap();
+    sim.initialize(0.0).unwrap();
+    let (loss, power) = means(&mut sim, 1e-4, 200, 200);
+    let mut across = vec![Vec::new(); 3];
+    for _ in 0..samples {
+        sim.step(dt).unwrap();
+        for (b, list) in across.iter_mut().enumerate() {
+            let m = if b == 0 { 0 } else { 1 };
+            let n = sim.assembly().meshes[m].normal;
+            let t = [-n[1], n[0]];
+            let norm = t[0].hypot(t[1]);
+            list.push((t[0] * sim.bearing_force(b, Axis::X) + t[1] * sim.bearing_force(b, Axis::Y)) / norm);
+        }
+    }
+    (loss, power, across)
+}
+
+#[test]
+fn ev_reducer_stages_lose_what_their_contact_lines_slide_and_its_bearings_feel_it() {
+    // Anchor 4: EvReducer at its nominal point (6000 rpm, 1530.5 N m) with mu = 0.05.
+    let mu = 0.05;
+    let dt = 1e-5;
+    let (loss0, _, across0) = ev_reducer(0.0, dt, 2000);
+    let (loss, power, across) = ev_reducer(mu, dt, 2000);
+    // Each stage loses mu H_V of the power it passes (its contact lines' uniform load).
+    let stage_input = [power[0], power[0] - loss[0]];
+    for (i, (teeth, width)) in [([19.0, 51.0], 0.0312), ([23.0, 83.0], 0.05839)].into_iter().enumerate() {
+        let h_v = Pair::new(teeth, 2.5e-3, 20.0, 32.1467, width).uniform_lines();
+        let measured = (loss[i] - loss0[i]) / (mu * stage_input[i]);
+        assert!((measured / h_v - 1.0).abs() < 0.02, "stage {i}: H_V {measured:.5} against {h_v:.5}");
+    }
+    // The input pinion's only mesh pushes its bearing along the line of action alone; friction
+    // adds a force across it, at the mesh frequency.
+    let f_mesh = 6000.0 / 60.0 * 19.0;
+    let (without, with) = (line(&across0[0], dt, f_mesh), line(&across[0], dt, f_mesh));
+    assert!(without < 1e-6 && with > 10.0, "input bearing across the line of action at {f_mesh} Hz: {without} N without friction, {with} N with");
+}
+
+#[test]
+fn iso_tr_14179_2_takes_its_coefficient_from_the_load_and_the_speed() {
+    // mu = 0.048 (F_bt / b / (v_Sigma,C rho_red,C))^0.2 eta^-0.05 Ra^0.25 X_L in N/mm, m/s, mm,
+    // mPa s, um; GearPair at 6000 rpm with a 30 mPa s oil and 0.4 um flanks.
+    let (eta, ra): (f64, f64) = (0.03, 0.4e-6);
+    let text = preset_text("GearPair").unwrap().replace("damping_ratio = 0.05", &format!("damping_ratio = 0.05\noil_viscosity = {eta}\nroughness = {ra}"));
+    let mut sim = simulation(&parse(&text, "iso").unwrap()).unwrap();
+    sim.initialize(0.0).unwrap();
+    let g = gear_pair_geometry(32.1467);
+    let force = sim.mesh(0).force;
+    let v_t = 6000.0 * PI / 30.0 * g.base_radius[0] / g.alpha.cos();
+    let v_sum = 2.0 * v_t * g.alpha.sin();
+    let rho = g.base_radius.map(|r| r * g.alpha.tan() / g.beta_b.cos());
+    let rho_red = rho[0] * rho[1] / (rho[0] + rho[1]);
+    let expected = 0.048 * (force * g.beta_b.cos() / (g.width * 1e3) / (v_sum * rho_red * 1e3)).powf(0.2) * (eta * 1e3).powf(-0.05) * (ra * 1e6).powf(0.25);
+    let mu = sim.mesh_friction_coefficient(0);
+    assert!((mu / expected - 1.0).abs() < 1e-9, "mu {mu} against {expected}");
+    assert!((0.02..0.08).contains(&mu), "a gear oil's mean coefficient: {mu}");
+    // The next step takes the mean load of the one before.
+    sim.step(1e-4).unwrap();
+    let mean = sim.mesh_statistics(0).force_mean();
+    sim.step(1e-4).unwrap();
+    assert!((sim.mesh_friction_coefficient(0) / (expected * (mean / force).powf(0.2)) - 1.0).abs() < 1e-9);
+}
+
+#[test]
+fn a_flanks_mesh_slides_under_its_solved_loads() {
+    // A spur flanks mesh without modifications: every point touches, the pairs share the force
+    // by their stiffness c(x) = c_max (1 - a (2x - 1)^2), a = 0.75 (eps_alpha - 1) / eps_alpha,
+    // x the fraction of the path; the loss factor is the mean of sum c |s| / sum c.
+    let mu = 0.02;
+    let geometry = gear_pair_geometry(0.0);
+    let [e1, e2] = geometry.addendum_ratios();
+    let eps_alpha = e1 + e2;
+    let arch = 0.75 * (eps_alpha - 1.0) / eps_alpha;
+    let phases = 20_000;
+    let mut mean = 0.0;
+    for i in 0..phases {
+        let phi = (i as f64 + 0.5) / phases as f64;
+        let (mut weights, mut lever) = (0.0, 0.0);
+        let mut xi = phi;
+        while xi <= eps_alpha {
+            let c = 1.0 - arch * (2.0 * xi / eps_alpha - 1.0).powi(2);
+            weights += c;
+            lever += c * (xi - e2).abs() * geometry.base_pitch;
+            xi += 1.0;
+        }
+        mean += lever / weights / phases as f64;
+    }
+    let u = 51.0 / 19.0;
+    let expected = (1.0 + 1.0 / u) * mean / geometry.base_radius[0];
+    let measured = measured_loss_factor(0.0, "flanks", mu);
+    assert!((measured / expected - 1.0).abs() < 0.02, "H_V measured {measured:.5} against {expected:.5}");
+}
