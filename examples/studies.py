@@ -5,6 +5,7 @@
     sensitivity      sensitivity of the load sharing to each support and torsional stiffness
     compound-shafts  load sharing against the torsional stiffness of the compound gear shafts
     coupling         coupling degree of each excitation source with one mesh's dynamic TE
+    efficiency       efficiency map: efficiency and losses over speed and load torque
 
     python examples/studies.py COMMAND [--fmu PATH] [options]     (COMMAND --help: all of them)
 
@@ -29,7 +30,8 @@ Sources (full citations in docs/references.md):
   [Double-input split n.d.]    the load sharing coefficient (eq. 10-12), its sensitivity (eq. 8,
                                Figs. 5, 6, 9, 10)
   [Jin et al. 2018]            load sharing against the compound-shaft stiffness (sec. 4.2, Fig. 5)
-  [Su et al. 2019]             the coupling degree (eq. 18, Tables 3, 4)"""
+  [Su et al. 2019]             the coupling degree (eq. 18, Tables 3, 4)
+  [ISO/TR 14179-2]             the tooth and bearing losses behind the efficiency map"""
 
 import argparse
 import csv
@@ -1045,6 +1047,128 @@ def dask_client(address):
     return Client(address)
 
 
+# ---------------------------------------------------------------------------------------------
+# Efficiency map
+
+EFFICIENCY_STOP = 0.06  # s per point: the start's transient decays in a few mesh periods
+EFFICIENCY_DISCARD = 0.03  # s left out; the means are over the rest
+EFFICIENCY_STEP = 2e-4  # communication step, s: the FMU's powers are means over each step
+LOAD_FRACTIONS = (0.1, 0.25, 0.5, 0.75, 1.0, 1.25)  # of the start torque, the default load grid
+
+
+def loss_values(fmu_file, friction=None, oil=None, settings=()):
+    """Parameter values of a loss study, on every cylindrical mesh (a face-gear mesh takes no
+    friction): `friction` as its constant friction_coefficient, or `oil` = (viscosity, Pa s;
+    roughness Ra, m) for ISO/TR 14179-2's coefficient; then `settings` (NAME=VALUE texts, any
+    parameter of the FMU). Raises StudyError naming what the FMU lacks."""
+    values = {}
+    if friction is not None or oil is not None:
+        train = train_description(fmu_file)
+        face = {g["name"] for g in train["gear"] if "face" in g}
+        face_meshes = {m["name"] for m in train.get("mesh", []) if face & set(m["gears"])}
+        cylindrical = [m for m in meshes(fmu_file) if m not in face_meshes and f"{m}.friction_coefficient" in variables(fmu_file)]
+        if not cylindrical:
+            raise StudyError(f"{pathlib.Path(fmu_file).name} has no cylindrical mesh whose friction a study can set")
+        for m in cylindrical:
+            if oil is None:
+                values.update({f"{m}.friction_coefficient": friction, f"{m}.oil_viscosity": 0.0})
+            else:
+                values.update({f"{m}.friction_coefficient": 0.0, f"{m}.oil_viscosity": oil[0], f"{m}.roughness": oil[1]})
+    known = variables(fmu_file)
+    for text in settings:
+        name, _, value = text.partition("=")
+        if name not in known or known[name].causality != "parameter":
+            raise StudyError(f"--set {text}: {pathlib.Path(fmu_file).name} has no parameter {name!r}")
+        values[name] = float(value)
+    return values
+
+
+def efficiency_point(fmu, point, drive, extra, stop_time=EFFICIENCY_STOP, discard=EFFICIENCY_DISCARD, step=EFFICIENCY_STEP):
+    """One point of the map: the FMU at (rpm of the input port, torque of the load port) with
+    the parameter values `extra`; the means over the window after `discard` of every port's
+    power, every mesh's and bearing's loss and the train's (W), and the efficiency: the power
+    the ports take out over the power they put in."""
+    rpm, torque = point
+    fmu_file = local_fmu(fmu)
+    inst = instance(fmu_file)
+    speed, torques = ports(fmu_file)
+    train = train_description(fmu_file)
+    losses = [f"{m}.power_loss" for m in meshes(fmu_file)] + [f"{b['name']}.power_loss" for b in train.get("bearing", [])]
+    names = [f"{p}.power" for p in [*speed, *torques]] + ["train.power_loss"] + losses
+    values = {**drive.values(rpm), f"{drive.load}.torque": torque, **extra}
+    inst.start(values)
+    rows = inst.record(stop_time, step, names)[int(round(discard / step)):]
+    mean = dict(zip(names, map(float, rows.mean(axis=0))))
+    powers = [mean[f"{p}.power"] for p in [*speed, *torques]]
+    power_in = sum(p for p in powers if p > 0)
+    power_out = -sum(p for p in powers if p < 0)
+    return {"rpm": rpm, "torque": torque, "power_in": power_in, "power_out": power_out, "loss": mean["train.power_loss"], "efficiency": power_out / power_in if power_in > 0 else float("nan"), "losses": {n: mean[n] for n in losses}}
+
+
+def efficiency_map(fmu_file, rpms, torques, client=None, progress=True, drive=None, extra=None):
+    """The efficiency map: efficiency_point at every speed (rpm) and load torque (N m)."""
+    drive = drive or operating_drive(fmu_file)
+    if drive.load is None:
+        _, torque = ports(fmu_file)
+        drive.load = pick_port(fmu_file, torque, None, "torque", "--load-port")
+    points = [(r, t) for t in torques for r in rpms]
+    task = functools.partial(efficiency_point, drive=drive, extra=dict(extra or {}))
+    return run_points(fmu_file, task, points, client, progress, "efficiency map")
+
+
+def write_efficiency(results, out=OUT):
+    """efficiency_map.csv: one row per point; efficiency_table.csv: the efficiency as a table,
+    load torques down, speeds across (the map a vehicle model looks up)."""
+    out.mkdir(parents=True, exist_ok=True)
+    losses = list(results[0]["losses"])
+    with open(out / "efficiency_map.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["rpm", "load_torque_Nm", "power_in_W", "power_out_W", "loss_W", "efficiency"] + [f"{n}_W" for n in losses])
+        for r in results:
+            w.writerow([f"{r['rpm']:g}", f"{r['torque']:g}", f"{r['power_in']:.6g}", f"{r['power_out']:.6g}", f"{r['loss']:.6g}", f"{r['efficiency']:.6f}"] + [f"{r['losses'][n]:.6g}" for n in losses])
+    rpms = sorted({r["rpm"] for r in results})
+    torques = sorted({r["torque"] for r in results}, key=abs)
+    table = {(r["rpm"], r["torque"]): r["efficiency"] for r in results}
+    with open(out / "efficiency_table.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["load_torque_Nm \\ rpm"] + [f"{x:g}" for x in rpms])
+        for t in torques:
+            w.writerow([f"{t:g}"] + [f"{table[(x, t)]:.6f}" for x in rpms])
+
+
+def plot_efficiency(results, path, title=None):
+    """Efficiency (%) over speed (rpm) and load torque (|N m|), filled contours and labelled lines."""
+    plt = pyplot()
+    rpms = sorted({r["rpm"] for r in results})
+    torques = sorted({r["torque"] for r in results}, key=abs)
+    table = {(r["rpm"], r["torque"]): r["efficiency"] for r in results}
+    z = np.array([[100 * table[(x, t)] for x in rpms] for t in torques])
+    fig, ax = plt.subplots(figsize=(10, 6))
+    x, y = np.array(rpms), np.abs(np.array(torques))
+    if len(rpms) > 1 and len(torques) > 1:
+        filled = ax.contourf(x, y, z, levels=20, cmap="viridis")
+        fig.colorbar(filled, ax=ax, label="efficiency, %")
+        lines = ax.contour(x, y, z, levels=10, colors="white", linewidths=0.6)
+        ax.clabel(lines, fmt="%.2f", fontsize=7)
+    else:
+        ax.plot(x if len(rpms) > 1 else y, z.ravel(), "o-")
+    ax.set_xlabel("input speed, rpm")
+    ax.set_ylabel("load torque, N m")
+    ax.set_title(title or "efficiency map")
+    save(fig, path)
+
+
+def number_list(text):
+    """argparse type of a comma-separated list of numbers."""
+    try:
+        values = [float(x) for x in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected numbers separated by commas, such as -100,-200,-400; got {text!r}") from None
+    if not all(map(math.isfinite, values)):
+        raise argparse.ArgumentTypeError(f"expected finite numbers; got {text!r}")
+    return values
+
+
 def speed_grid(text):
     """argparse type of --speeds: start:stop:step in rpm, 0 < start <= stop, step > 0."""
     try:
@@ -1219,6 +1343,32 @@ Writes, in --out:
     p.add_argument("--target", metavar="MESH", help="the mesh whose dynamic TE is watched (default: G47 for AutomaticD4, else the first mesh)")
     p.add_argument("--change", choices=sorted(SOURCE_CHANGES), help="what changes a source by 1 um (default: helix_slope on flank meshes, else path_error)")
     p.add_argument("--flanks", action="store_true", help="study the FMU's variant with its contact-line and rectangular meshes on their flanks")
+
+    p = command("efficiency", "EvReducer", "efficiency map: efficiency and losses over speed and load torque", f"""\
+At each input speed and load torque the FMU runs {EFFICIENCY_STOP} s; over the last {EFFICIENCY_STOP - EFFICIENCY_DISCARD:g} s the
+mean power of every port (`<port>.power`), the losses of every mesh and bearing
+(`<mesh>.power_loss`, `<bearing>.power_loss`) and of the train (`train.power_loss`) are taken;
+the efficiency is the power the ports take out over the power they put in. The losses are the
+FMU's: its meshes' friction (friction_coefficient, or ISO/TR 14179-2's coefficient from
+oil_viscosity and roughness), its bearings' drag and friction, and every damper. --friction
+sets one coefficient on every cylindrical mesh, --oil-viscosity with --roughness ISO/TR
+14179-2's, which follows the load and speed; --set any parameter.
+
+{DRIVE_HELP}
+
+Writes, in --out:
+  efficiency_map.csv       per point: rpm, load torque (N m), power in and out, loss (W),
+                           efficiency, and the loss of every mesh and bearing (W)
+  efficiency_table.csv     the efficiency, load torques down, speeds across
+  <train>_efficiency.png   the map: efficiency (%) over speed (rpm) and load torque (N m)""")
+    p.add_argument("--speeds", type=speed_grid, default="1000:12000:1000", metavar="START:STOP:STEP", help="speeds of the input port in rpm (default 1000:12000:1000)")
+    p.add_argument("--torques", type=number_list, metavar="T1,T2,...", help=f"load torques on the load port, N m, as its torque input (negative for a load; default {', '.join(map(str, LOAD_FRACTIONS))} times its start torque)")
+    p.add_argument("--input-port", metavar="NAME", help="the speed-driven port whose speed the study sets (needed when the FMU has several)")
+    p.add_argument("--load-port", metavar="NAME", help="the torque-driven port the torques act on (needed when the FMU has several)")
+    p.add_argument("--friction", type=float, metavar="MU", help="constant friction coefficient of every cylindrical mesh (default: the FMU's)")
+    p.add_argument("--oil-viscosity", type=positive, metavar="PA_S", help="instead, ISO/TR 14179-2's coefficient on every cylindrical mesh: the oil's dynamic viscosity, Pa s (30 mPa s = 0.03)")
+    p.add_argument("--roughness", type=positive, metavar="M", help="with --oil-viscosity: the flanks' mean roughness Ra, m (ground: 4e-7)")
+    p.add_argument("--set", nargs="+", default=(), metavar="NAME=VALUE", help="parameters to set at every point, such as input_bearing.drag_torque=0.1")
     return parser
 
 
@@ -1316,6 +1466,26 @@ def run(args):
             for k, (static, mean) in table.items():
                 print(f"{k:<12.3g}" + "".join(f"{static[st]:11.5f} |{mean[st]:9.5f}" for st in stage_names))
             print(f"wrote {out / 'compound_shafts.csv'}")
+        elif args.study == "efficiency":
+            drive = operating_drive(fmu, args.input_port, args.load_port)
+            _, torque = ports(fmu)
+            drive.load = pick_port(fmu, torque, args.load_port, "torque", "--load-port")
+            torques = args.torques or [f * torque[drive.load] for f in LOAD_FRACTIONS]
+            if (args.oil_viscosity is None) != (args.roughness is None):
+                raise StudyError("--oil-viscosity and --roughness go together (ISO/TR 14179-2's coefficient needs both)")
+            if args.oil_viscosity is not None and args.friction is not None:
+                raise StudyError("give --friction (a constant coefficient) or --oil-viscosity with --roughness (ISO/TR 14179-2's), not both")
+            oil = (args.oil_viscosity, args.roughness) if args.oil_viscosity is not None else None
+            extra = loss_values(fmu, args.friction, oil, args.set)
+            results = efficiency_map(fmu, args.speeds, torques, client, drive=drive, extra=extra)
+            write_efficiency(results, out)
+            how = f" (mu = {args.friction:g})" if args.friction is not None else (f" (ISO/TR 14179-2, {1e3 * oil[0]:g} mPa s, Ra {1e6 * oil[1]:g} um)" if oil else "")
+            plot_efficiency(results, out / f"{name}_efficiency.png", f"{name}: efficiency over speed and load{how}")
+            best = max(results, key=lambda r: r["efficiency"])
+            worst = min(results, key=lambda r: r["efficiency"])
+            print(f"{name}: speed on {drive.input}, load on {drive.load}; {len(results)} points")
+            print(f"  efficiency {100 * worst['efficiency']:.3f} % at {worst['rpm']:.0f} rpm, {worst['torque']:g} N m to {100 * best['efficiency']:.3f} % at {best['rpm']:.0f} rpm, {best['torque']:g} N m")
+            print(f"wrote {out / 'efficiency_map.csv'}, {out / 'efficiency_table.csv'}, {out / f'{name}_efficiency.png'}")
         else:
             table = sensitivity(fmu, client=client)
             write_sensitivity(table, out)

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AutomaticD4" guid="{f1eaf638-1c72-cdc3-0aae-5fbb409d8c22}" description="Eight-speed automatic transmission in D4 ([Su et al. 2019]): sets P1-P3, helical pairs G58, G47, G61, G2-11, clutches C2, C3, C4 closed" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AutomaticD4" guid="{4f46879e-dcb4-5981-f8e8-be82dd09289c}" description="Eight-speed automatic transmission in D4 ([Su et al. 2019]): sets P1-P3, helical pairs G58, G47, G61, G2-11, clutches C2, C3, C4 closed" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AutomaticD4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -5037,1240 +5037,1405 @@
     <ScalarVariable name="G5_bearing.friction_coefficient" valueReference="1658" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.kx" valueReference="1659" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G5_bearing.mean_diameter" valueReference="1659" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G6_bearing.kx" valueReference="1660" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.ky" valueReference="1660" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6_bearing.ky" valueReference="1661" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.kz" valueReference="1661" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6_bearing.kz" valueReference="1662" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.axial_position" valueReference="1662" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6_bearing.axial_position" valueReference="1663" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.k_tilt" valueReference="1663" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6_bearing.k_tilt" valueReference="1664" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="4.5e5"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.damping_ratio" valueReference="1664" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6_bearing.damping_ratio" valueReference="1665" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.drag_torque" valueReference="1665" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6_bearing.drag_torque" valueReference="1666" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="1e6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.friction_coefficient" valueReference="1666" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6_bearing.friction_coefficient" valueReference="1667" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.kx" valueReference="1667" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G6_bearing.mean_diameter" valueReference="1668" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G1_bearing.kx" valueReference="1669" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.ky" valueReference="1668" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_bearing.ky" valueReference="1670" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.kz" valueReference="1669" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_bearing.kz" valueReference="1671" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.axial_position" valueReference="1670" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_bearing.axial_position" valueReference="1672" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.k_tilt" valueReference="1671" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_bearing.k_tilt" valueReference="1673" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="4.5e5"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.damping_ratio" valueReference="1672" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_bearing.damping_ratio" valueReference="1674" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.drag_torque" valueReference="1673" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_bearing.drag_torque" valueReference="1675" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="1e6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.friction_coefficient" valueReference="1674" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_bearing.friction_coefficient" valueReference="1676" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.kx" valueReference="1675" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_bearing.mean_diameter" valueReference="1677" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G2_bearing.kx" valueReference="1678" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.ky" valueReference="1676" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2_bearing.ky" valueReference="1679" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.kz" valueReference="1677" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2_bearing.kz" valueReference="1680" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.axial_position" valueReference="1678" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2_bearing.axial_position" valueReference="1681" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.k_tilt" valueReference="1679" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2_bearing.k_tilt" valueReference="1682" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="4.5e5"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.damping_ratio" valueReference="1680" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2_bearing.damping_ratio" valueReference="1683" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.drag_torque" valueReference="1681" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2_bearing.drag_torque" valueReference="1684" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="1e6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.friction_coefficient" valueReference="1682" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2_bearing.friction_coefficient" valueReference="1685" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.kx" valueReference="1683" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G2_bearing.mean_diameter" valueReference="1686" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G11_bearing.kx" valueReference="1687" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.ky" valueReference="1684" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11_bearing.ky" valueReference="1688" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.kz" valueReference="1685" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11_bearing.kz" valueReference="1689" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.axial_position" valueReference="1686" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11_bearing.axial_position" valueReference="1690" description="place of the bearing along its body&apos;s axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.k_tilt" valueReference="1687" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11_bearing.k_tilt" valueReference="1691" description="moment stiffness about both transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2.5e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.damping_ratio" valueReference="1688" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11_bearing.damping_ratio" valueReference="1692" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.drag_torque" valueReference="1689" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11_bearing.drag_torque" valueReference="1693" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="1e6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.friction_coefficient" valueReference="1690" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11_bearing.friction_coefficient" valueReference="1694" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R1_G4_bearing.kz" valueReference="1691" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G11_bearing.mean_diameter" valueReference="1695" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1_G4_bearing.kz" valueReference="1696" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="R1_G4_bearing.damping_ratio" valueReference="1692" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1_G4_bearing.damping_ratio" valueReference="1697" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="R1_G4_bearing.drag_torque" valueReference="1693" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1_G4_bearing.drag_torque" valueReference="1698" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="1e6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R1_G4_bearing.friction_coefficient" valueReference="1694" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1_G4_bearing.friction_coefficient" valueReference="1699" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="S2_G7_bearing.kz" valueReference="1695" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1_G4_bearing.mean_diameter" valueReference="1700" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2_G7_bearing.kz" valueReference="1701" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="S2_G7_bearing.damping_ratio" valueReference="1696" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2_G7_bearing.damping_ratio" valueReference="1702" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="S2_G7_bearing.drag_torque" valueReference="1697" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2_G7_bearing.drag_torque" valueReference="1703" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="1e6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="S2_G7_bearing.friction_coefficient" valueReference="1698" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2_G7_bearing.friction_coefficient" valueReference="1704" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R2_G8_bearing.kz" valueReference="1699" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2_G7_bearing.mean_diameter" valueReference="1705" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="R2_G8_bearing.kz" valueReference="1706" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="R2_G8_bearing.damping_ratio" valueReference="1700" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2_G8_bearing.damping_ratio" valueReference="1707" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="R2_G8_bearing.drag_torque" valueReference="1701" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2_G8_bearing.drag_torque" valueReference="1708" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="1e6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R2_G8_bearing.friction_coefficient" valueReference="1702" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2_G8_bearing.friction_coefficient" valueReference="1709" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="S1_bearing.kz" valueReference="1703" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2_G8_bearing.mean_diameter" valueReference="1710" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1_bearing.kz" valueReference="1711" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="S1_bearing.damping_ratio" valueReference="1704" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1_bearing.damping_ratio" valueReference="1712" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="S1_bearing.drag_torque" valueReference="1705" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1_bearing.drag_torque" valueReference="1713" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="1e6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="S1_bearing.friction_coefficient" valueReference="1706" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1_bearing.friction_coefficient" valueReference="1714" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="S3_bearing.kz" valueReference="1707" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S1_bearing.mean_diameter" valueReference="1715" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="S3_bearing.kz" valueReference="1716" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="S3_bearing.damping_ratio" valueReference="1708" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3_bearing.damping_ratio" valueReference="1717" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="S3_bearing.drag_torque" valueReference="1709" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3_bearing.drag_torque" valueReference="1718" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="1e6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="S3_bearing.friction_coefficient" valueReference="1710" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3_bearing.friction_coefficient" valueReference="1719" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R3_bearing.kz" valueReference="1711" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S3_bearing.mean_diameter" valueReference="1720" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="R3_bearing.kz" valueReference="1721" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="R3_bearing.damping_ratio" valueReference="1712" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3_bearing.damping_ratio" valueReference="1722" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="R3_bearing.drag_torque" valueReference="1713" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3_bearing.drag_torque" valueReference="1723" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="1e6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R3_bearing.friction_coefficient" valueReference="1714" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3_bearing.friction_coefficient" valueReference="1724" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R1_G4_web.k" valueReference="1715" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R3_bearing.mean_diameter" valueReference="1725" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="R1_G4_web.k" valueReference="1726" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e6"/>
     </ScalarVariable>
-    <ScalarVariable name="R1_G4_web.damping_ratio" valueReference="1716" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R1_G4_web.damping_ratio" valueReference="1727" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="S2_G7_web.k" valueReference="1717" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2_G7_web.k" valueReference="1728" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e6"/>
     </ScalarVariable>
-    <ScalarVariable name="S2_G7_web.damping_ratio" valueReference="1718" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S2_G7_web.damping_ratio" valueReference="1729" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="R2_G8_web.k" valueReference="1719" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2_G8_web.k" valueReference="1730" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e6"/>
     </ScalarVariable>
-    <ScalarVariable name="R2_G8_web.damping_ratio" valueReference="1720" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R2_G8_web.damping_ratio" valueReference="1731" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_S3_spline.k" valueReference="1721" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_S3_spline.k" valueReference="1732" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_S3_spline.damping_ratio" valueReference="1722" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G1_S3_spline.damping_ratio" valueReference="1733" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="H2_R3.k" valueReference="1723" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H2_R3.k" valueReference="1734" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e6"/>
     </ScalarVariable>
-    <ScalarVariable name="H2_R3.damping_ratio" valueReference="1724" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H2_R3.damping_ratio" valueReference="1735" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="H3_G2.k" valueReference="1725" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H3_G2.k" valueReference="1736" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="H3_G2.damping_ratio" valueReference="1726" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H3_G2.damping_ratio" valueReference="1737" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="C2.k" valueReference="1727" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C2.k" valueReference="1738" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="3e5"/>
     </ScalarVariable>
-    <ScalarVariable name="C2.damping_ratio" valueReference="1728" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C2.damping_ratio" valueReference="1739" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="C3.k" valueReference="1729" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C3.k" valueReference="1740" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="3e5"/>
     </ScalarVariable>
-    <ScalarVariable name="C3.damping_ratio" valueReference="1730" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C3.damping_ratio" valueReference="1741" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="C4.k" valueReference="1731" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C4.k" valueReference="1742" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="3e5"/>
     </ScalarVariable>
-    <ScalarVariable name="C4.damping_ratio" valueReference="1732" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C4.damping_ratio" valueReference="1743" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="C1.k" valueReference="1733" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C1.k" valueReference="1744" description="torsional stiffness of the closed clutch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="3e5"/>
     </ScalarVariable>
-    <ScalarVariable name="C1.damping_ratio" valueReference="1734" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C1.damping_ratio" valueReference="1745" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="B1.k" valueReference="1735" description="torsional stiffness of the closed brake" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="B1.k" valueReference="1746" description="torsional stiffness of the closed brake" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="B1.damping_ratio" valueReference="1736" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="B1.damping_ratio" valueReference="1747" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.pin_k" valueReference="1737" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.pin_k" valueReference="1748" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.pin_kz" valueReference="1738" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.pin_kz" valueReference="1749" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.pin_k_tilt" valueReference="1739" description="moment stiffness of each planet pin about the planet&apos;s transverse axes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.pin_k_tilt" valueReference="1750" description="moment stiffness of each planet pin about the planet&apos;s transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="4e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.pin_damping_ratio" valueReference="1740" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.pin_damping_ratio" valueReference="1751" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="H1.mass" valueReference="1741" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H1.mass" valueReference="1752" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="H1.inertia" valueReference="1742" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H1.inertia" valueReference="1753" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.pin_k" valueReference="1743" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.pin_k" valueReference="1754" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.pin_kz" valueReference="1744" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.pin_kz" valueReference="1755" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.pin_k_tilt" valueReference="1745" description="moment stiffness of each planet pin about the planet&apos;s transverse axes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.pin_k_tilt" valueReference="1756" description="moment stiffness of each planet pin about the planet&apos;s transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="4e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.pin_damping_ratio" valueReference="1746" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.pin_damping_ratio" valueReference="1757" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="H2.mass" valueReference="1747" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H2.mass" valueReference="1758" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="H2.inertia" valueReference="1748" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H2.inertia" valueReference="1759" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="2e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.pin_k" valueReference="1749" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.pin_k" valueReference="1760" description="radial and tangential stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.pin_kz" valueReference="1750" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.pin_kz" valueReference="1761" description="axial stiffness of each planet pin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e8"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.pin_k_tilt" valueReference="1751" description="moment stiffness of each planet pin about the planet&apos;s transverse axes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.pin_k_tilt" valueReference="1762" description="moment stiffness of each planet pin about the planet&apos;s transverse axes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="4e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.pin_damping_ratio" valueReference="1752" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.pin_damping_ratio" valueReference="1763" description="damping ratio of the pin springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="H3.mass" valueReference="1753" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H3.mass" valueReference="1764" description="mass of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1.1"/>
     </ScalarVariable>
-    <ScalarVariable name="H3.inertia" valueReference="1754" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H3.inertia" valueReference="1765" description="polar moment of inertia of the carrier" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.installation_angle" valueReference="1755" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.installation_angle" valueReference="1766" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.center_distance" valueReference="1756" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G47.center_distance" valueReference="1767" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.k_mean" valueReference="1757" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G47.k_mean" valueReference="1768" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.k_scale" valueReference="1758" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.k_scale" valueReference="1769" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.ripple_scale" valueReference="1759" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.ripple_scale" valueReference="1770" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.te_scale" valueReference="1760" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.te_scale" valueReference="1771" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.te_amplitude" valueReference="1761" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.te_amplitude" valueReference="1772" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.te_phase" valueReference="1762" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.te_phase" valueReference="1773" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.ste_mean" valueReference="1763" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.ste_mean" valueReference="1774" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.damping_ratio" valueReference="1764" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.damping_ratio" valueReference="1775" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.backlash" valueReference="1765" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.backlash" valueReference="1776" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.friction_coefficient" valueReference="1766" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.friction_coefficient" valueReference="1777" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.lubricant_factor" valueReference="1767" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.oil_viscosity" valueReference="1778" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.roughness" valueReference="1779" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G47.lubricant_factor" valueReference="1780" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.phase" valueReference="1768" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G47.phase" valueReference="1781" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.installation_angle" valueReference="1769" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.installation_angle" valueReference="1782" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.center_distance" valueReference="1770" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G58.center_distance" valueReference="1783" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.k_mean" valueReference="1771" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G58.k_mean" valueReference="1784" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.k_scale" valueReference="1772" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.k_scale" valueReference="1785" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.ripple_scale" valueReference="1773" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.ripple_scale" valueReference="1786" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.te_scale" valueReference="1774" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.te_scale" valueReference="1787" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.te_amplitude" valueReference="1775" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.te_amplitude" valueReference="1788" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.te_phase" valueReference="1776" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.te_phase" valueReference="1789" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.ste_mean" valueReference="1777" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.ste_mean" valueReference="1790" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.damping_ratio" valueReference="1778" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.damping_ratio" valueReference="1791" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.backlash" valueReference="1779" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.backlash" valueReference="1792" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.friction_coefficient" valueReference="1780" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.friction_coefficient" valueReference="1793" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.lubricant_factor" valueReference="1781" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.oil_viscosity" valueReference="1794" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.roughness" valueReference="1795" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G58.lubricant_factor" valueReference="1796" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.phase" valueReference="1782" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G58.phase" valueReference="1797" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.installation_angle" valueReference="1783" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.installation_angle" valueReference="1798" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.center_distance" valueReference="1784" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G61.center_distance" valueReference="1799" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.k_mean" valueReference="1785" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G61.k_mean" valueReference="1800" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.k_scale" valueReference="1786" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.k_scale" valueReference="1801" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.ripple_scale" valueReference="1787" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.ripple_scale" valueReference="1802" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.te_scale" valueReference="1788" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.te_scale" valueReference="1803" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.te_amplitude" valueReference="1789" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.te_amplitude" valueReference="1804" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.te_phase" valueReference="1790" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.te_phase" valueReference="1805" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.ste_mean" valueReference="1791" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.ste_mean" valueReference="1806" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.damping_ratio" valueReference="1792" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.damping_ratio" valueReference="1807" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.backlash" valueReference="1793" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.backlash" valueReference="1808" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.friction_coefficient" valueReference="1794" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.friction_coefficient" valueReference="1809" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.lubricant_factor" valueReference="1795" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.oil_viscosity" valueReference="1810" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.roughness" valueReference="1811" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G61.lubricant_factor" valueReference="1812" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.phase" valueReference="1796" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G61.phase" valueReference="1813" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.installation_angle" valueReference="1797" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.installation_angle" valueReference="1814" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="5.235987755982989"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.center_distance" valueReference="1798" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G211.center_distance" valueReference="1815" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.k_mean" valueReference="1799" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="G211.k_mean" valueReference="1816" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.k_scale" valueReference="1800" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.k_scale" valueReference="1817" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.ripple_scale" valueReference="1801" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.ripple_scale" valueReference="1818" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.te_scale" valueReference="1802" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.te_scale" valueReference="1819" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.te_amplitude" valueReference="1803" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.te_amplitude" valueReference="1820" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.te_phase" valueReference="1804" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.te_phase" valueReference="1821" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.ste_mean" valueReference="1805" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.ste_mean" valueReference="1822" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.damping_ratio" valueReference="1806" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.damping_ratio" valueReference="1823" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.backlash" valueReference="1807" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.backlash" valueReference="1824" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.friction_coefficient" valueReference="1808" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.friction_coefficient" valueReference="1825" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.lubricant_factor" valueReference="1809" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.oil_viscosity" valueReference="1826" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.roughness" valueReference="1827" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="G211.lubricant_factor" valueReference="1828" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.phase" valueReference="1810" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="G211.phase" valueReference="1829" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].installation_angle" valueReference="1811" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].installation_angle" valueReference="1830" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].center_distance" valueReference="1812" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].center_distance" valueReference="1831" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].k_mean" valueReference="1813" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].k_mean" valueReference="1832" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].k_scale" valueReference="1814" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].k_scale" valueReference="1833" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].ripple_scale" valueReference="1815" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].ripple_scale" valueReference="1834" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].te_scale" valueReference="1816" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].te_scale" valueReference="1835" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].te_amplitude" valueReference="1817" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].te_amplitude" valueReference="1836" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].te_phase" valueReference="1818" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].te_phase" valueReference="1837" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].ste_mean" valueReference="1819" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].ste_mean" valueReference="1838" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].damping_ratio" valueReference="1820" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].damping_ratio" valueReference="1839" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].backlash" valueReference="1821" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].backlash" valueReference="1840" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].friction_coefficient" valueReference="1822" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].friction_coefficient" valueReference="1841" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].lubricant_factor" valueReference="1823" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].oil_viscosity" valueReference="1842" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].roughness" valueReference="1843" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[1].lubricant_factor" valueReference="1844" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].phase" valueReference="1824" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[1].phase" valueReference="1845" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].installation_angle" valueReference="1825" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].installation_angle" valueReference="1846" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].center_distance" valueReference="1826" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].center_distance" valueReference="1847" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].k_mean" valueReference="1827" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].k_mean" valueReference="1848" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].k_scale" valueReference="1828" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].k_scale" valueReference="1849" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].ripple_scale" valueReference="1829" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].ripple_scale" valueReference="1850" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].te_scale" valueReference="1830" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].te_scale" valueReference="1851" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].te_amplitude" valueReference="1831" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].te_amplitude" valueReference="1852" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].te_phase" valueReference="1832" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].te_phase" valueReference="1853" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].ste_mean" valueReference="1833" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].ste_mean" valueReference="1854" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].damping_ratio" valueReference="1834" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].damping_ratio" valueReference="1855" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].backlash" valueReference="1835" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].backlash" valueReference="1856" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].friction_coefficient" valueReference="1836" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].friction_coefficient" valueReference="1857" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].lubricant_factor" valueReference="1837" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].oil_viscosity" valueReference="1858" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].roughness" valueReference="1859" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[1].lubricant_factor" valueReference="1860" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].phase" valueReference="1838" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[1].phase" valueReference="1861" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].installation_angle" valueReference="1839" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].installation_angle" valueReference="1862" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].center_distance" valueReference="1840" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].center_distance" valueReference="1863" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].k_mean" valueReference="1841" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].k_mean" valueReference="1864" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].k_scale" valueReference="1842" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].k_scale" valueReference="1865" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].ripple_scale" valueReference="1843" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].ripple_scale" valueReference="1866" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].te_scale" valueReference="1844" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].te_scale" valueReference="1867" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].te_amplitude" valueReference="1845" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].te_amplitude" valueReference="1868" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].te_phase" valueReference="1846" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].te_phase" valueReference="1869" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].ste_mean" valueReference="1847" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].ste_mean" valueReference="1870" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].damping_ratio" valueReference="1848" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].damping_ratio" valueReference="1871" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].backlash" valueReference="1849" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].backlash" valueReference="1872" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].friction_coefficient" valueReference="1850" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].friction_coefficient" valueReference="1873" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].lubricant_factor" valueReference="1851" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].oil_viscosity" valueReference="1874" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].roughness" valueReference="1875" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[2].lubricant_factor" valueReference="1876" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].phase" valueReference="1852" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[2].phase" valueReference="1877" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].installation_angle" valueReference="1853" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].installation_angle" valueReference="1878" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].center_distance" valueReference="1854" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].center_distance" valueReference="1879" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].k_mean" valueReference="1855" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].k_mean" valueReference="1880" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].k_scale" valueReference="1856" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].k_scale" valueReference="1881" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].ripple_scale" valueReference="1857" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].ripple_scale" valueReference="1882" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].te_scale" valueReference="1858" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].te_scale" valueReference="1883" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].te_amplitude" valueReference="1859" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].te_amplitude" valueReference="1884" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].te_phase" valueReference="1860" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].te_phase" valueReference="1885" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].ste_mean" valueReference="1861" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].ste_mean" valueReference="1886" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].damping_ratio" valueReference="1862" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].damping_ratio" valueReference="1887" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].backlash" valueReference="1863" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].backlash" valueReference="1888" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].friction_coefficient" valueReference="1864" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].friction_coefficient" valueReference="1889" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].lubricant_factor" valueReference="1865" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].oil_viscosity" valueReference="1890" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].roughness" valueReference="1891" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[2].lubricant_factor" valueReference="1892" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].phase" valueReference="1866" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[2].phase" valueReference="1893" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].installation_angle" valueReference="1867" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].installation_angle" valueReference="1894" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].center_distance" valueReference="1868" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].center_distance" valueReference="1895" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].k_mean" valueReference="1869" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].k_mean" valueReference="1896" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].k_scale" valueReference="1870" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].k_scale" valueReference="1897" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].ripple_scale" valueReference="1871" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].ripple_scale" valueReference="1898" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].te_scale" valueReference="1872" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].te_scale" valueReference="1899" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].te_amplitude" valueReference="1873" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].te_amplitude" valueReference="1900" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].te_phase" valueReference="1874" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].te_phase" valueReference="1901" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].ste_mean" valueReference="1875" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].ste_mean" valueReference="1902" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].damping_ratio" valueReference="1876" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].damping_ratio" valueReference="1903" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].backlash" valueReference="1877" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].backlash" valueReference="1904" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].friction_coefficient" valueReference="1878" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].friction_coefficient" valueReference="1905" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].lubricant_factor" valueReference="1879" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].oil_viscosity" valueReference="1906" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].roughness" valueReference="1907" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.sun_planet[3].lubricant_factor" valueReference="1908" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].phase" valueReference="1880" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.sun_planet[3].phase" valueReference="1909" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].installation_angle" valueReference="1881" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].installation_angle" valueReference="1910" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].center_distance" valueReference="1882" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].center_distance" valueReference="1911" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].k_mean" valueReference="1883" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].k_mean" valueReference="1912" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].k_scale" valueReference="1884" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].k_scale" valueReference="1913" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].ripple_scale" valueReference="1885" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].ripple_scale" valueReference="1914" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].te_scale" valueReference="1886" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].te_scale" valueReference="1915" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].te_amplitude" valueReference="1887" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].te_amplitude" valueReference="1916" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].te_phase" valueReference="1888" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].te_phase" valueReference="1917" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].ste_mean" valueReference="1889" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].ste_mean" valueReference="1918" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].damping_ratio" valueReference="1890" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].damping_ratio" valueReference="1919" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].backlash" valueReference="1891" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].backlash" valueReference="1920" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].friction_coefficient" valueReference="1892" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].friction_coefficient" valueReference="1921" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].lubricant_factor" valueReference="1893" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].oil_viscosity" valueReference="1922" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].roughness" valueReference="1923" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.ring_planet[3].lubricant_factor" valueReference="1924" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].phase" valueReference="1894" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P1.ring_planet[3].phase" valueReference="1925" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].installation_angle" valueReference="1895" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].installation_angle" valueReference="1926" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].center_distance" valueReference="1896" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].center_distance" valueReference="1927" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].k_mean" valueReference="1897" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].k_mean" valueReference="1928" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].k_scale" valueReference="1898" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].k_scale" valueReference="1929" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].ripple_scale" valueReference="1899" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].ripple_scale" valueReference="1930" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].te_scale" valueReference="1900" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].te_scale" valueReference="1931" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].te_amplitude" valueReference="1901" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].te_amplitude" valueReference="1932" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].te_phase" valueReference="1902" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].te_phase" valueReference="1933" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].ste_mean" valueReference="1903" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].ste_mean" valueReference="1934" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].damping_ratio" valueReference="1904" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].damping_ratio" valueReference="1935" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].backlash" valueReference="1905" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].backlash" valueReference="1936" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].friction_coefficient" valueReference="1906" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].friction_coefficient" valueReference="1937" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].lubricant_factor" valueReference="1907" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].oil_viscosity" valueReference="1938" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].roughness" valueReference="1939" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[1].lubricant_factor" valueReference="1940" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].phase" valueReference="1908" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[1].phase" valueReference="1941" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].installation_angle" valueReference="1909" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].installation_angle" valueReference="1942" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].center_distance" valueReference="1910" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].center_distance" valueReference="1943" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].k_mean" valueReference="1911" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].k_mean" valueReference="1944" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].k_scale" valueReference="1912" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].k_scale" valueReference="1945" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].ripple_scale" valueReference="1913" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].ripple_scale" valueReference="1946" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].te_scale" valueReference="1914" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].te_scale" valueReference="1947" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].te_amplitude" valueReference="1915" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].te_amplitude" valueReference="1948" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].te_phase" valueReference="1916" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].te_phase" valueReference="1949" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].ste_mean" valueReference="1917" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].ste_mean" valueReference="1950" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].damping_ratio" valueReference="1918" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].damping_ratio" valueReference="1951" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].backlash" valueReference="1919" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].backlash" valueReference="1952" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].friction_coefficient" valueReference="1920" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].friction_coefficient" valueReference="1953" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].lubricant_factor" valueReference="1921" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].oil_viscosity" valueReference="1954" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].roughness" valueReference="1955" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[1].lubricant_factor" valueReference="1956" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].phase" valueReference="1922" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[1].phase" valueReference="1957" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].installation_angle" valueReference="1923" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].installation_angle" valueReference="1958" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].center_distance" valueReference="1924" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].center_distance" valueReference="1959" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].k_mean" valueReference="1925" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].k_mean" valueReference="1960" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].k_scale" valueReference="1926" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].k_scale" valueReference="1961" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].ripple_scale" valueReference="1927" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].ripple_scale" valueReference="1962" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].te_scale" valueReference="1928" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].te_scale" valueReference="1963" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].te_amplitude" valueReference="1929" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].te_amplitude" valueReference="1964" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].te_phase" valueReference="1930" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].te_phase" valueReference="1965" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].ste_mean" valueReference="1931" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].ste_mean" valueReference="1966" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].damping_ratio" valueReference="1932" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].damping_ratio" valueReference="1967" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].backlash" valueReference="1933" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].backlash" valueReference="1968" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].friction_coefficient" valueReference="1934" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].friction_coefficient" valueReference="1969" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].lubricant_factor" valueReference="1935" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].oil_viscosity" valueReference="1970" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].roughness" valueReference="1971" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[2].lubricant_factor" valueReference="1972" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].phase" valueReference="1936" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[2].phase" valueReference="1973" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].installation_angle" valueReference="1937" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].installation_angle" valueReference="1974" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].center_distance" valueReference="1938" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].center_distance" valueReference="1975" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].k_mean" valueReference="1939" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].k_mean" valueReference="1976" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].k_scale" valueReference="1940" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].k_scale" valueReference="1977" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].ripple_scale" valueReference="1941" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].ripple_scale" valueReference="1978" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].te_scale" valueReference="1942" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].te_scale" valueReference="1979" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].te_amplitude" valueReference="1943" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].te_amplitude" valueReference="1980" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].te_phase" valueReference="1944" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].te_phase" valueReference="1981" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].ste_mean" valueReference="1945" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].ste_mean" valueReference="1982" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].damping_ratio" valueReference="1946" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].damping_ratio" valueReference="1983" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].backlash" valueReference="1947" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].backlash" valueReference="1984" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].friction_coefficient" valueReference="1948" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].friction_coefficient" valueReference="1985" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].lubricant_factor" valueReference="1949" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].oil_viscosity" valueReference="1986" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].roughness" valueReference="1987" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[2].lubricant_factor" valueReference="1988" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].phase" valueReference="1950" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[2].phase" valueReference="1989" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].installation_angle" valueReference="1951" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].installation_angle" valueReference="1990" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].center_distance" valueReference="1952" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].center_distance" valueReference="1991" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].k_mean" valueReference="1953" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].k_mean" valueReference="1992" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].k_scale" valueReference="1954" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].k_scale" valueReference="1993" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].ripple_scale" valueReference="1955" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].ripple_scale" valueReference="1994" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].te_scale" valueReference="1956" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].te_scale" valueReference="1995" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].te_amplitude" valueReference="1957" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].te_amplitude" valueReference="1996" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].te_phase" valueReference="1958" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].te_phase" valueReference="1997" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].ste_mean" valueReference="1959" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].ste_mean" valueReference="1998" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].damping_ratio" valueReference="1960" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].damping_ratio" valueReference="1999" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].backlash" valueReference="1961" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].backlash" valueReference="2000" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].friction_coefficient" valueReference="1962" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].friction_coefficient" valueReference="2001" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].lubricant_factor" valueReference="1963" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].oil_viscosity" valueReference="2002" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].roughness" valueReference="2003" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.sun_planet[3].lubricant_factor" valueReference="2004" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].phase" valueReference="1964" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.sun_planet[3].phase" valueReference="2005" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].installation_angle" valueReference="1965" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].installation_angle" valueReference="2006" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].center_distance" valueReference="1966" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].center_distance" valueReference="2007" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].k_mean" valueReference="1967" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].k_mean" valueReference="2008" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].k_scale" valueReference="1968" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].k_scale" valueReference="2009" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].ripple_scale" valueReference="1969" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].ripple_scale" valueReference="2010" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].te_scale" valueReference="1970" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].te_scale" valueReference="2011" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].te_amplitude" valueReference="1971" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].te_amplitude" valueReference="2012" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].te_phase" valueReference="1972" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].te_phase" valueReference="2013" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].ste_mean" valueReference="1973" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].ste_mean" valueReference="2014" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].damping_ratio" valueReference="1974" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].damping_ratio" valueReference="2015" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].backlash" valueReference="1975" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].backlash" valueReference="2016" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].friction_coefficient" valueReference="1976" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].friction_coefficient" valueReference="2017" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].lubricant_factor" valueReference="1977" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].oil_viscosity" valueReference="2018" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].roughness" valueReference="2019" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.ring_planet[3].lubricant_factor" valueReference="2020" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].phase" valueReference="1978" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P2.ring_planet[3].phase" valueReference="2021" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].installation_angle" valueReference="1979" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].installation_angle" valueReference="2022" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].center_distance" valueReference="1980" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].center_distance" valueReference="2023" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].k_mean" valueReference="1981" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].k_mean" valueReference="2024" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].k_scale" valueReference="1982" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].k_scale" valueReference="2025" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].ripple_scale" valueReference="1983" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].ripple_scale" valueReference="2026" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].te_scale" valueReference="1984" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].te_scale" valueReference="2027" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].te_amplitude" valueReference="1985" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].te_amplitude" valueReference="2028" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].te_phase" valueReference="1986" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].te_phase" valueReference="2029" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].ste_mean" valueReference="1987" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].ste_mean" valueReference="2030" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].damping_ratio" valueReference="1988" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].damping_ratio" valueReference="2031" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].backlash" valueReference="1989" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].backlash" valueReference="2032" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].friction_coefficient" valueReference="1990" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].friction_coefficient" valueReference="2033" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].lubricant_factor" valueReference="1991" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].oil_viscosity" valueReference="2034" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].roughness" valueReference="2035" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[1].lubricant_factor" valueReference="2036" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].phase" valueReference="1992" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[1].phase" valueReference="2037" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].installation_angle" valueReference="1993" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].installation_angle" valueReference="2038" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].center_distance" valueReference="1994" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].center_distance" valueReference="2039" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].k_mean" valueReference="1995" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].k_mean" valueReference="2040" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].k_scale" valueReference="1996" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].k_scale" valueReference="2041" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].ripple_scale" valueReference="1997" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].ripple_scale" valueReference="2042" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].te_scale" valueReference="1998" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].te_scale" valueReference="2043" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].te_amplitude" valueReference="1999" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].te_amplitude" valueReference="2044" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].te_phase" valueReference="2000" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].te_phase" valueReference="2045" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].ste_mean" valueReference="2001" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].ste_mean" valueReference="2046" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].damping_ratio" valueReference="2002" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].damping_ratio" valueReference="2047" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].backlash" valueReference="2003" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].backlash" valueReference="2048" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].friction_coefficient" valueReference="2004" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].friction_coefficient" valueReference="2049" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].lubricant_factor" valueReference="2005" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].oil_viscosity" valueReference="2050" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].roughness" valueReference="2051" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[1].lubricant_factor" valueReference="2052" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].phase" valueReference="2006" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[1].phase" valueReference="2053" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].installation_angle" valueReference="2007" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].installation_angle" valueReference="2054" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].center_distance" valueReference="2008" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].center_distance" valueReference="2055" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].k_mean" valueReference="2009" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].k_mean" valueReference="2056" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].k_scale" valueReference="2010" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].k_scale" valueReference="2057" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].ripple_scale" valueReference="2011" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].ripple_scale" valueReference="2058" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].te_scale" valueReference="2012" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].te_scale" valueReference="2059" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].te_amplitude" valueReference="2013" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].te_amplitude" valueReference="2060" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].te_phase" valueReference="2014" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].te_phase" valueReference="2061" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].ste_mean" valueReference="2015" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].ste_mean" valueReference="2062" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].damping_ratio" valueReference="2016" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].damping_ratio" valueReference="2063" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].backlash" valueReference="2017" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].backlash" valueReference="2064" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].friction_coefficient" valueReference="2018" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].friction_coefficient" valueReference="2065" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].lubricant_factor" valueReference="2019" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].oil_viscosity" valueReference="2066" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].roughness" valueReference="2067" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[2].lubricant_factor" valueReference="2068" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].phase" valueReference="2020" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[2].phase" valueReference="2069" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].installation_angle" valueReference="2021" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].installation_angle" valueReference="2070" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].center_distance" valueReference="2022" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].center_distance" valueReference="2071" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].k_mean" valueReference="2023" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].k_mean" valueReference="2072" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].k_scale" valueReference="2024" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].k_scale" valueReference="2073" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].ripple_scale" valueReference="2025" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].ripple_scale" valueReference="2074" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].te_scale" valueReference="2026" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].te_scale" valueReference="2075" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].te_amplitude" valueReference="2027" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].te_amplitude" valueReference="2076" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].te_phase" valueReference="2028" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].te_phase" valueReference="2077" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].ste_mean" valueReference="2029" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].ste_mean" valueReference="2078" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].damping_ratio" valueReference="2030" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].damping_ratio" valueReference="2079" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].backlash" valueReference="2031" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].backlash" valueReference="2080" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].friction_coefficient" valueReference="2032" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].friction_coefficient" valueReference="2081" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].lubricant_factor" valueReference="2033" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].oil_viscosity" valueReference="2082" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].roughness" valueReference="2083" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[2].lubricant_factor" valueReference="2084" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].phase" valueReference="2034" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[2].phase" valueReference="2085" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].installation_angle" valueReference="2035" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].installation_angle" valueReference="2086" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].center_distance" valueReference="2036" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].center_distance" valueReference="2087" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].k_mean" valueReference="2037" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].k_mean" valueReference="2088" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].k_scale" valueReference="2038" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].k_scale" valueReference="2089" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].ripple_scale" valueReference="2039" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].ripple_scale" valueReference="2090" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].te_scale" valueReference="2040" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].te_scale" valueReference="2091" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].te_amplitude" valueReference="2041" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].te_amplitude" valueReference="2092" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].te_phase" valueReference="2042" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].te_phase" valueReference="2093" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].ste_mean" valueReference="2043" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].ste_mean" valueReference="2094" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].damping_ratio" valueReference="2044" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].damping_ratio" valueReference="2095" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].backlash" valueReference="2045" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].backlash" valueReference="2096" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].friction_coefficient" valueReference="2046" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].friction_coefficient" valueReference="2097" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].lubricant_factor" valueReference="2047" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].oil_viscosity" valueReference="2098" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].roughness" valueReference="2099" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.sun_planet[3].lubricant_factor" valueReference="2100" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].phase" valueReference="2048" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.sun_planet[3].phase" valueReference="2101" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].installation_angle" valueReference="2049" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].installation_angle" valueReference="2102" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].center_distance" valueReference="2050" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].center_distance" valueReference="2103" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].k_mean" valueReference="2051" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].k_mean" valueReference="2104" description="mean normal-plane mesh stiffness from ISO 6336-1 (c_gamma_alpha b / cos^2 beta_b)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" min="1" max="1e14"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].k_scale" valueReference="2052" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].k_scale" valueReference="2105" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].ripple_scale" valueReference="2053" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].ripple_scale" valueReference="2106" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].te_scale" valueReference="2054" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].te_scale" valueReference="2107" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].te_amplitude" valueReference="2055" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].te_amplitude" valueReference="2108" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].te_phase" valueReference="2056" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].te_phase" valueReference="2109" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].ste_mean" valueReference="2057" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].ste_mean" valueReference="2110" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].damping_ratio" valueReference="2058" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].damping_ratio" valueReference="2111" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].backlash" valueReference="2059" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].backlash" valueReference="2112" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].friction_coefficient" valueReference="2060" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].friction_coefficient" valueReference="2113" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].lubricant_factor" valueReference="2061" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].oil_viscosity" valueReference="2114" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].roughness" valueReference="2115" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P3.ring_planet[3].lubricant_factor" valueReference="2116" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].phase" valueReference="2062" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P3.ring_planet[3].phase" valueReference="2117" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.shaft_k" valueReference="2063" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.shaft_k" valueReference="2118" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.shaft_damping_ratio" valueReference="2064" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.shaft_damping_ratio" valueReference="2119" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="wheels.inertia" valueReference="2065" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheels.inertia" valueReference="2120" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="wheels.shaft_k" valueReference="2066" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheels.shaft_k" valueReference="2121" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e4"/>
     </ScalarVariable>
-    <ScalarVariable name="wheels.shaft_damping_ratio" valueReference="2067" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheels.shaft_damping_ratio" valueReference="2122" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.tolerance" valueReference="2068" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.tolerance" valueReference="2123" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-14" max="0.01" start="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method" valueReference="2069" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="2124" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.reaction_torque" valueReference="2070" description="torque the train applies through port engine to what drives it, -engine.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of engine)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="engine.reaction_torque" valueReference="2125" description="torque the train applies through port engine to what drives it, -engine.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of engine)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
   </ModelVariables>
@@ -6724,7 +6889,7 @@
       <Unknown index="448" dependencies="" dependenciesKind=""/>
       <Unknown index="449" dependencies="" dependenciesKind=""/>
       <Unknown index="450" dependencies="" dependenciesKind=""/>
-      <Unknown index="2071" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="2126" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -8170,69 +8335,69 @@
       <Unknown index="1639"/>
       <Unknown index="1649"/>
       <Unknown index="1650"/>
-      <Unknown index="1757"/>
-      <Unknown index="1758"/>
-      <Unknown index="1771"/>
-      <Unknown index="1772"/>
+      <Unknown index="1768"/>
+      <Unknown index="1769"/>
+      <Unknown index="1784"/>
       <Unknown index="1785"/>
-      <Unknown index="1786"/>
-      <Unknown index="1799"/>
       <Unknown index="1800"/>
-      <Unknown index="1812"/>
-      <Unknown index="1813"/>
-      <Unknown index="1814"/>
-      <Unknown index="1826"/>
-      <Unknown index="1827"/>
-      <Unknown index="1828"/>
-      <Unknown index="1840"/>
-      <Unknown index="1841"/>
-      <Unknown index="1842"/>
-      <Unknown index="1854"/>
-      <Unknown index="1855"/>
-      <Unknown index="1856"/>
-      <Unknown index="1868"/>
-      <Unknown index="1869"/>
-      <Unknown index="1870"/>
-      <Unknown index="1882"/>
-      <Unknown index="1883"/>
-      <Unknown index="1884"/>
+      <Unknown index="1801"/>
+      <Unknown index="1816"/>
+      <Unknown index="1817"/>
+      <Unknown index="1831"/>
+      <Unknown index="1832"/>
+      <Unknown index="1833"/>
+      <Unknown index="1847"/>
+      <Unknown index="1848"/>
+      <Unknown index="1849"/>
+      <Unknown index="1863"/>
+      <Unknown index="1864"/>
+      <Unknown index="1865"/>
+      <Unknown index="1879"/>
+      <Unknown index="1880"/>
+      <Unknown index="1881"/>
+      <Unknown index="1895"/>
       <Unknown index="1896"/>
       <Unknown index="1897"/>
-      <Unknown index="1898"/>
-      <Unknown index="1910"/>
       <Unknown index="1911"/>
       <Unknown index="1912"/>
-      <Unknown index="1924"/>
-      <Unknown index="1925"/>
-      <Unknown index="1926"/>
-      <Unknown index="1938"/>
-      <Unknown index="1939"/>
-      <Unknown index="1940"/>
-      <Unknown index="1952"/>
-      <Unknown index="1953"/>
-      <Unknown index="1954"/>
-      <Unknown index="1966"/>
-      <Unknown index="1967"/>
-      <Unknown index="1968"/>
-      <Unknown index="1980"/>
-      <Unknown index="1981"/>
-      <Unknown index="1982"/>
-      <Unknown index="1994"/>
-      <Unknown index="1995"/>
-      <Unknown index="1996"/>
+      <Unknown index="1913"/>
+      <Unknown index="1927"/>
+      <Unknown index="1928"/>
+      <Unknown index="1929"/>
+      <Unknown index="1943"/>
+      <Unknown index="1944"/>
+      <Unknown index="1945"/>
+      <Unknown index="1959"/>
+      <Unknown index="1960"/>
+      <Unknown index="1961"/>
+      <Unknown index="1975"/>
+      <Unknown index="1976"/>
+      <Unknown index="1977"/>
+      <Unknown index="1991"/>
+      <Unknown index="1992"/>
+      <Unknown index="1993"/>
+      <Unknown index="2007"/>
       <Unknown index="2008"/>
       <Unknown index="2009"/>
-      <Unknown index="2010"/>
-      <Unknown index="2022"/>
       <Unknown index="2023"/>
       <Unknown index="2024"/>
-      <Unknown index="2036"/>
-      <Unknown index="2037"/>
-      <Unknown index="2038"/>
-      <Unknown index="2050"/>
-      <Unknown index="2051"/>
-      <Unknown index="2052"/>
+      <Unknown index="2025"/>
+      <Unknown index="2039"/>
+      <Unknown index="2040"/>
+      <Unknown index="2041"/>
+      <Unknown index="2055"/>
+      <Unknown index="2056"/>
+      <Unknown index="2057"/>
       <Unknown index="2071"/>
+      <Unknown index="2072"/>
+      <Unknown index="2073"/>
+      <Unknown index="2087"/>
+      <Unknown index="2088"/>
+      <Unknown index="2089"/>
+      <Unknown index="2103"/>
+      <Unknown index="2104"/>
+      <Unknown index="2105"/>
+      <Unknown index="2126"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

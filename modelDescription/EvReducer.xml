@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EvReducer" guid="{09b40a02-3eef-7a38-1cd7-b2d8693ad69d}" description="Two-stage helical EV reducer z 19/51 and 23/83 ([Nilsson 2013]): speed-driven motor input, torque-driven differential output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="EvReducer" guid="{3057ac86-be10-6799-bd1e-2fac37f6838e}" description="Two-stage helical EV reducer z 19/51 and 23/83 ([Nilsson 2013]): speed-driven motor input, torque-driven differential output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="EvReducer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -759,166 +759,187 @@
     <ScalarVariable name="input_bearing.friction_coefficient" valueReference="232" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="main_bearing.kx" valueReference="233" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_bearing.mean_diameter" valueReference="233" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_bearing.kx" valueReference="234" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="3e8"/>
     </ScalarVariable>
-    <ScalarVariable name="main_bearing.ky" valueReference="234" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="main_bearing.ky" valueReference="235" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="3e8"/>
     </ScalarVariable>
-    <ScalarVariable name="main_bearing.kz" valueReference="235" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="main_bearing.kz" valueReference="236" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1.5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="main_bearing.damping_ratio" valueReference="236" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="main_bearing.damping_ratio" valueReference="237" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="main_bearing.drag_torque" valueReference="237" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="main_bearing.drag_torque" valueReference="238" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="1e6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="main_bearing.friction_coefficient" valueReference="238" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="main_bearing.friction_coefficient" valueReference="239" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="differential_bearing.kx" valueReference="239" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="main_bearing.mean_diameter" valueReference="240" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="differential_bearing.kx" valueReference="241" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4e8"/>
     </ScalarVariable>
-    <ScalarVariable name="differential_bearing.ky" valueReference="240" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="differential_bearing.ky" valueReference="242" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4e8"/>
     </ScalarVariable>
-    <ScalarVariable name="differential_bearing.kz" valueReference="241" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="differential_bearing.kz" valueReference="243" description="bearing stiffness along z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="2e8"/>
     </ScalarVariable>
-    <ScalarVariable name="differential_bearing.damping_ratio" valueReference="242" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="differential_bearing.damping_ratio" valueReference="244" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="differential_bearing.drag_torque" valueReference="243" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="differential_bearing.drag_torque" valueReference="245" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="1e6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="differential_bearing.friction_coefficient" valueReference="244" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="differential_bearing.friction_coefficient" valueReference="246" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="main_shaft_torsion.k" valueReference="245" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="differential_bearing.mean_diameter" valueReference="247" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_shaft_torsion.k" valueReference="248" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e5"/>
     </ScalarVariable>
-    <ScalarVariable name="main_shaft_torsion.damping_ratio" valueReference="246" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="main_shaft_torsion.damping_ratio" valueReference="249" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.installation_angle" valueReference="247" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.installation_angle" valueReference="250" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.center_distance" valueReference="248" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="first_contact.center_distance" valueReference="251" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.k_mean" valueReference="249" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.k_mean" valueReference="252" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4.19e8"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.k_scale" valueReference="250" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.k_scale" valueReference="253" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.ripple_scale" valueReference="251" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.ripple_scale" valueReference="254" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.te_scale" valueReference="252" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.te_scale" valueReference="255" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.te_amplitude" valueReference="253" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.te_amplitude" valueReference="256" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.te_phase" valueReference="254" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.te_phase" valueReference="257" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.stiffness_cos[1]" valueReference="255" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.stiffness_cos[1]" valueReference="258" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.15e7"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.ste_mean" valueReference="256" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.ste_mean" valueReference="259" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.ste_cos[1]" valueReference="257" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.ste_cos[1]" valueReference="260" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.damping_ratio" valueReference="258" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.damping_ratio" valueReference="261" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.backlash" valueReference="259" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.backlash" valueReference="262" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.friction_coefficient" valueReference="260" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.friction_coefficient" valueReference="263" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.lubricant_factor" valueReference="261" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.oil_viscosity" valueReference="264" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="first_contact.roughness" valueReference="265" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="first_contact.lubricant_factor" valueReference="266" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="first_contact.phase" valueReference="262" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="first_contact.phase" valueReference="267" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.installation_angle" valueReference="263" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.installation_angle" valueReference="268" description="direction of the centre line from the driving gear to the driven one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="-1.5707963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.center_distance" valueReference="264" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="second_contact.center_distance" valueReference="269" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.k_mean" valueReference="265" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.k_mean" valueReference="270" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="7.6e8"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.k_scale" valueReference="266" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.k_scale" valueReference="271" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.ripple_scale" valueReference="267" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.ripple_scale" valueReference="272" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.te_scale" valueReference="268" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.te_scale" valueReference="273" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.te_amplitude" valueReference="269" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.te_amplitude" valueReference="274" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.te_phase" valueReference="270" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.te_phase" valueReference="275" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.stiffness_cos[1]" valueReference="271" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.stiffness_cos[1]" valueReference="276" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.5e7"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.ste_mean" valueReference="272" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.ste_mean" valueReference="277" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.ste_cos[1]" valueReference="273" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.ste_cos[1]" valueReference="278" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.5e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.damping_ratio" valueReference="274" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.damping_ratio" valueReference="279" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.backlash" valueReference="275" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.backlash" valueReference="280" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.friction_coefficient" valueReference="276" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.friction_coefficient" valueReference="281" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.lubricant_factor" valueReference="277" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.oil_viscosity" valueReference="282" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="second_contact.roughness" valueReference="283" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="second_contact.lubricant_factor" valueReference="284" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="second_contact.phase" valueReference="278" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="second_contact.phase" valueReference="285" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.shaft_k" valueReference="279" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.shaft_k" valueReference="286" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e4"/>
     </ScalarVariable>
-    <ScalarVariable name="input.shaft_damping_ratio" valueReference="280" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.shaft_damping_ratio" valueReference="287" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="output.inertia" valueReference="281" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.inertia" valueReference="288" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="output.shaft_k" valueReference="282" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.shaft_k" valueReference="289" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e5"/>
     </ScalarVariable>
-    <ScalarVariable name="output.shaft_damping_ratio" valueReference="283" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.shaft_damping_ratio" valueReference="290" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.tolerance" valueReference="284" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.tolerance" valueReference="291" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-14" max="0.01" start="3e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method" valueReference="285" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="292" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="input.reaction_torque" valueReference="286" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input.reaction_torque" valueReference="293" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
   </ModelVariables>
@@ -983,7 +1004,7 @@
       <Unknown index="59" dependencies="" dependenciesKind=""/>
       <Unknown index="60" dependencies="" dependenciesKind=""/>
       <Unknown index="61" dependencies="" dependenciesKind=""/>
-      <Unknown index="287" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="294" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -1175,9 +1196,9 @@
       <Unknown index="207"/>
       <Unknown index="217"/>
       <Unknown index="227"/>
-      <Unknown index="249"/>
-      <Unknown index="265"/>
-      <Unknown index="287"/>
+      <Unknown index="252"/>
+      <Unknown index="270"/>
+      <Unknown index="294"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

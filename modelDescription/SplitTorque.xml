@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SplitTorque" guid="{9d87806e-c4ee-63f1-bb1c-4ae56a5ae5f6}" description="Split-torque helicopter transmission with balance beam ([Rashidi &amp; Krantz 1992]): speed-driven pinion, torque-driven bull gear" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SplitTorque" guid="{0a1ad869-1bf0-97a8-db30-5d1fc7db6a9b}" description="Split-torque helicopter transmission with balance beam ([Rashidi &amp; Krantz 1992]): speed-driven pinion, torque-driven bull gear" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SplitTorque" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1119,622 +1119,658 @@
     <ScalarVariable name="pinion_bearing.friction_coefficient" valueReference="352" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.kx" valueReference="353" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_bearing.mean_diameter" valueReference="353" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_1_bearing.kx" valueReference="354" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.ky" valueReference="354" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bearing.ky" valueReference="355" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.damping_ratio" valueReference="355" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bearing.damping_ratio" valueReference="356" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.drag_torque" valueReference="356" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bearing.drag_torque" valueReference="357" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="1e6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.friction_coefficient" valueReference="357" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bearing.friction_coefficient" valueReference="358" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.kx" valueReference="358" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bearing.mean_diameter" valueReference="359" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bearing.kx" valueReference="360" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.ky" valueReference="359" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bearing.ky" valueReference="361" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.damping_ratio" valueReference="360" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bearing.damping_ratio" valueReference="362" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.drag_torque" valueReference="361" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bearing.drag_torque" valueReference="363" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="1e6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.friction_coefficient" valueReference="362" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bearing.friction_coefficient" valueReference="364" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.kx" valueReference="363" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bearing.mean_diameter" valueReference="365" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bull_bearing.kx" valueReference="366" description="bearing stiffness along x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.ky" valueReference="364" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull_bearing.ky" valueReference="367" description="bearing stiffness along y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.damping_ratio" valueReference="365" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull_bearing.damping_ratio" valueReference="368" description="damping ratio of the bearing springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.drag_torque" valueReference="366" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull_bearing.drag_torque" valueReference="369" description="load-independent drag torque against the body&apos;s spin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="1e6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.friction_coefficient" valueReference="367" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull_bearing.friction_coefficient" valueReference="370" description="friction coefficient of the load-dependent loss mu_b |F| d_m / 2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_shaft.k" valueReference="368" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bull_bearing.mean_diameter" valueReference="371" description="mean diameter d_m of the bearing (of its rolling elements&apos; pitch circle; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1e4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_1_shaft.k" valueReference="372" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e5"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_shaft.damping_ratio" valueReference="369" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_shaft.damping_ratio" valueReference="373" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_shaft.k" valueReference="370" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_shaft.k" valueReference="374" description="torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e5"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_shaft.damping_ratio" valueReference="371" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_shaft.damping_ratio" valueReference="375" description="damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.installation_angle" valueReference="372" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.installation_angle" valueReference="376" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.center_distance" valueReference="373" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_1.center_distance" valueReference="377" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.k_mean" valueReference="374" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.k_mean" valueReference="378" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.k_scale" valueReference="375" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.k_scale" valueReference="379" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ripple_scale" valueReference="376" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ripple_scale" valueReference="380" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.te_scale" valueReference="377" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.te_scale" valueReference="381" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.te_amplitude" valueReference="378" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.te_amplitude" valueReference="382" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.te_phase" valueReference="379" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.te_phase" valueReference="383" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[1]" valueReference="380" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[1]" valueReference="384" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-2.414e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[2]" valueReference="381" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[2]" valueReference="385" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.953e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[3]" valueReference="382" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[3]" valueReference="386" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-1.302e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[4]" valueReference="383" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[4]" valueReference="387" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="6035000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[5]" valueReference="384" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[5]" valueReference="388" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[6]" valueReference="385" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[6]" valueReference="389" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-4024000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_cos[7]" valueReference="386" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_cos[7]" valueReference="390" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="5.58e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[1]" valueReference="387" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[1]" valueReference="391" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="7.43e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[2]" valueReference="388" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[2]" valueReference="392" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.419e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[3]" valueReference="389" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[3]" valueReference="393" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="9.46e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[4]" valueReference="390" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[4]" valueReference="394" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.858e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[5]" valueReference="391" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[5]" valueReference="395" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[6]" valueReference="392" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[6]" valueReference="396" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.238e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.stiffness_sin[7]" valueReference="393" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.stiffness_sin[7]" valueReference="397" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="4054000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_mean" valueReference="394" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_mean" valueReference="398" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[1]" valueReference="395" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[1]" valueReference="399" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[2]" valueReference="396" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[2]" valueReference="400" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[3]" valueReference="397" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[3]" valueReference="401" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[4]" valueReference="398" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[4]" valueReference="402" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[5]" valueReference="399" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[5]" valueReference="403" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[6]" valueReference="400" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[6]" valueReference="404" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_cos[7]" valueReference="401" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_cos[7]" valueReference="405" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[1]" valueReference="402" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[1]" valueReference="406" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[2]" valueReference="403" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[2]" valueReference="407" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[3]" valueReference="404" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[3]" valueReference="408" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[4]" valueReference="405" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[4]" valueReference="409" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[5]" valueReference="406" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[5]" valueReference="410" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[6]" valueReference="407" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[6]" valueReference="411" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.ste_sin[7]" valueReference="408" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.ste_sin[7]" valueReference="412" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.damping_ratio" valueReference="409" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.damping_ratio" valueReference="413" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.backlash" valueReference="410" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.backlash" valueReference="414" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.friction_coefficient" valueReference="411" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.friction_coefficient" valueReference="415" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.lubricant_factor" valueReference="412" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.oil_viscosity" valueReference="416" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_1.roughness" valueReference="417" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_1.lubricant_factor" valueReference="418" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_1.phase" valueReference="413" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_1.phase" valueReference="419" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.installation_angle" valueReference="414" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.installation_angle" valueReference="420" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.center_distance" valueReference="415" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.center_distance" valueReference="421" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.k_mean" valueReference="416" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.k_mean" valueReference="422" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="4e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.k_scale" valueReference="417" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.k_scale" valueReference="423" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ripple_scale" valueReference="418" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ripple_scale" valueReference="424" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.te_scale" valueReference="419" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.te_scale" valueReference="425" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.te_amplitude" valueReference="420" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.te_amplitude" valueReference="426" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.te_phase" valueReference="421" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.te_phase" valueReference="427" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[1]" valueReference="422" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[1]" valueReference="428" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-2.414e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[2]" valueReference="423" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[2]" valueReference="429" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.953e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[3]" valueReference="424" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[3]" valueReference="430" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-1.302e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[4]" valueReference="425" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[4]" valueReference="431" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="6035000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[5]" valueReference="426" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[5]" valueReference="432" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[6]" valueReference="427" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[6]" valueReference="433" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-4024000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_cos[7]" valueReference="428" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_cos[7]" valueReference="434" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="5.58e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[1]" valueReference="429" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[1]" valueReference="435" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="7.43e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[2]" valueReference="430" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[2]" valueReference="436" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.419e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[3]" valueReference="431" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[3]" valueReference="437" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="9.46e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[4]" valueReference="432" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[4]" valueReference="438" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.858e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[5]" valueReference="433" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[5]" valueReference="439" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[6]" valueReference="434" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[6]" valueReference="440" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.238e7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.stiffness_sin[7]" valueReference="435" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.stiffness_sin[7]" valueReference="441" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="4054000"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_mean" valueReference="436" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_mean" valueReference="442" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[1]" valueReference="437" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[1]" valueReference="443" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[2]" valueReference="438" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[2]" valueReference="444" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[3]" valueReference="439" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[3]" valueReference="445" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[4]" valueReference="440" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[4]" valueReference="446" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[5]" valueReference="441" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[5]" valueReference="447" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[6]" valueReference="442" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[6]" valueReference="448" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_cos[7]" valueReference="443" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_cos[7]" valueReference="449" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[1]" valueReference="444" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[1]" valueReference="450" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[2]" valueReference="445" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[2]" valueReference="451" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[3]" valueReference="446" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[3]" valueReference="452" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[4]" valueReference="447" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[4]" valueReference="453" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[5]" valueReference="448" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[5]" valueReference="454" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[6]" valueReference="449" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[6]" valueReference="455" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.ste_sin[7]" valueReference="450" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.ste_sin[7]" valueReference="456" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.damping_ratio" valueReference="451" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.damping_ratio" valueReference="457" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.backlash" valueReference="452" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.backlash" valueReference="458" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.friction_coefficient" valueReference="453" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.friction_coefficient" valueReference="459" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.lubricant_factor" valueReference="454" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pinion_compound_2.oil_viscosity" valueReference="460" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_2.roughness" valueReference="461" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pinion_compound_2.lubricant_factor" valueReference="462" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_compound_2.phase" valueReference="455" description="mesh phase offset (2 pi = one mesh cycle), from the design angles" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pinion_compound_2.phase" valueReference="463" description="mesh phase offset (2 pi = one mesh cycle), from the design angles" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.installation_angle" valueReference="456" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.installation_angle" valueReference="464" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.center_distance" valueReference="457" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_1_bull.center_distance" valueReference="465" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.k_mean" valueReference="458" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.k_mean" valueReference="466" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.k_scale" valueReference="459" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.k_scale" valueReference="467" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ripple_scale" valueReference="460" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ripple_scale" valueReference="468" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.te_scale" valueReference="461" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.te_scale" valueReference="469" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.te_amplitude" valueReference="462" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.te_amplitude" valueReference="470" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.te_phase" valueReference="463" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.te_phase" valueReference="471" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[1]" valueReference="464" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[1]" valueReference="472" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-3.018e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[2]" valueReference="465" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[2]" valueReference="473" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="2.441e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[3]" valueReference="466" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[3]" valueReference="474" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-1.628e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[4]" valueReference="467" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[4]" valueReference="475" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="7544000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[5]" valueReference="468" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[5]" valueReference="476" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[6]" valueReference="469" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[6]" valueReference="477" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-5.03e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_cos[7]" valueReference="470" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_cos[7]" valueReference="478" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="6975000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[1]" valueReference="471" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[1]" valueReference="479" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="9.288e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[2]" valueReference="472" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[2]" valueReference="480" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.774e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[3]" valueReference="473" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[3]" valueReference="481" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.183e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[4]" valueReference="474" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[4]" valueReference="482" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="2.322e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[5]" valueReference="475" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[5]" valueReference="483" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[6]" valueReference="476" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[6]" valueReference="484" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.548e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.stiffness_sin[7]" valueReference="477" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.stiffness_sin[7]" valueReference="485" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="5068000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_mean" valueReference="478" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_mean" valueReference="486" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[1]" valueReference="479" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[1]" valueReference="487" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[2]" valueReference="480" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[2]" valueReference="488" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[3]" valueReference="481" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[3]" valueReference="489" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[4]" valueReference="482" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[4]" valueReference="490" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[5]" valueReference="483" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[5]" valueReference="491" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[6]" valueReference="484" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[6]" valueReference="492" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_cos[7]" valueReference="485" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_cos[7]" valueReference="493" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[1]" valueReference="486" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[1]" valueReference="494" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[2]" valueReference="487" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[2]" valueReference="495" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[3]" valueReference="488" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[3]" valueReference="496" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[4]" valueReference="489" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[4]" valueReference="497" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[5]" valueReference="490" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[5]" valueReference="498" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[6]" valueReference="491" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[6]" valueReference="499" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.ste_sin[7]" valueReference="492" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.ste_sin[7]" valueReference="500" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.damping_ratio" valueReference="493" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.damping_ratio" valueReference="501" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.backlash" valueReference="494" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.backlash" valueReference="502" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.friction_coefficient" valueReference="495" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.friction_coefficient" valueReference="503" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.lubricant_factor" valueReference="496" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.oil_viscosity" valueReference="504" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_1_bull.roughness" valueReference="505" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_1_bull.lubricant_factor" valueReference="506" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bull.phase" valueReference="497" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_1_bull.phase" valueReference="507" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.installation_angle" valueReference="498" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.installation_angle" valueReference="508" description="direction of the centre line from the driving gear to the driven one (from the design angles; a planet mesh&apos;s from its place in its set)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.center_distance" valueReference="499" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="compound_2_bull.center_distance" valueReference="509" description="working centre distance (the gear-train file gives none: from the profile shifts without backlash; a face gear&apos;s pitch radius; a planet&apos;s, its set&apos;s carrier radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.k_mean" valueReference="500" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.k_mean" valueReference="510" description="mean normal-plane mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.k_scale" valueReference="501" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.k_scale" valueReference="511" description="scale of the whole mesh stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" max="1e6" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ripple_scale" valueReference="502" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ripple_scale" valueReference="512" description="scale of the stiffness ripple about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.te_scale" valueReference="503" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.te_scale" valueReference="513" description="scale of the static-TE variation about its mean" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.te_amplitude" valueReference="504" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.te_amplitude" valueReference="514" description="amplitude of the path error te_amplitude sin(2 pi phi + te_phase)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.te_phase" valueReference="505" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.te_phase" valueReference="515" description="phase of the path error (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[1]" valueReference="506" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[1]" valueReference="516" description="cosine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-3.018e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[2]" valueReference="507" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[2]" valueReference="517" description="cosine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="2.441e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[3]" valueReference="508" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[3]" valueReference="518" description="cosine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-1.628e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[4]" valueReference="509" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[4]" valueReference="519" description="cosine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="7544000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[5]" valueReference="510" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[5]" valueReference="520" description="cosine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[6]" valueReference="511" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[6]" valueReference="521" description="cosine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="-5.03e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_cos[7]" valueReference="512" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_cos[7]" valueReference="522" description="cosine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="6975000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[1]" valueReference="513" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[1]" valueReference="523" description="sine amplitude of stiffness harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="9.288e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[2]" valueReference="514" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[2]" valueReference="524" description="sine amplitude of stiffness harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.774e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[3]" valueReference="515" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[3]" valueReference="525" description="sine amplitude of stiffness harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.183e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[4]" valueReference="516" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[4]" valueReference="526" description="sine amplitude of stiffness harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="2.322e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[5]" valueReference="517" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[5]" valueReference="527" description="sine amplitude of stiffness harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[6]" valueReference="518" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[6]" valueReference="528" description="sine amplitude of stiffness harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="1.548e7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.stiffness_sin[7]" valueReference="519" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.stiffness_sin[7]" valueReference="529" description="sine amplitude of stiffness harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1e14" max="1e14" start="5068000"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_mean" valueReference="520" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_mean" valueReference="530" description="mean static transmission error" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[1]" valueReference="521" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[1]" valueReference="531" description="cosine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="9.355e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[2]" valueReference="522" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[2]" valueReference="532" description="cosine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.568e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[3]" valueReference="523" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[3]" valueReference="533" description="cosine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="5.046e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[4]" valueReference="524" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[4]" valueReference="534" description="cosine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.339e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[5]" valueReference="525" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[5]" valueReference="535" description="cosine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[6]" valueReference="526" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[6]" valueReference="536" description="cosine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="1.559e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_cos[7]" valueReference="527" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_cos[7]" valueReference="537" description="cosine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.162e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[1]" valueReference="528" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[1]" valueReference="538" description="sine amplitude of static TE harmonic 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-2.879e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[2]" valueReference="529" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[2]" valueReference="539" description="sine amplitude of static TE harmonic 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-5.499e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[3]" valueReference="530" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[3]" valueReference="540" description="sine amplitude of static TE harmonic 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-3.666e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[4]" valueReference="531" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[4]" valueReference="541" description="sine amplitude of static TE harmonic 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-7.198e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[5]" valueReference="532" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[5]" valueReference="542" description="sine amplitude of static TE harmonic 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[6]" valueReference="533" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[6]" valueReference="543" description="sine amplitude of static TE harmonic 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-4.799e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.ste_sin[7]" valueReference="534" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.ste_sin[7]" valueReference="544" description="sine amplitude of static TE harmonic 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-100" max="100" start="-1.571e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.damping_ratio" valueReference="535" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.damping_ratio" valueReference="545" description="mesh damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.backlash" valueReference="536" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.backlash" valueReference="546" description="clearance between the flanks along the tooth normal (0: always in contact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.friction_coefficient" valueReference="537" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.friction_coefficient" valueReference="547" description="constant sliding friction coefficient of the teeth (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.lubricant_factor" valueReference="538" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.oil_viscosity" valueReference="548" description="dynamic viscosity of the oil at the contact, for ISO/TR 14179-2&apos;s friction coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.roughness" valueReference="549" description="mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2&apos;s friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compound_2_bull.lubricant_factor" valueReference="550" description="lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bull.phase" valueReference="539" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compound_2_bull.phase" valueReference="551" description="mesh phase offset (2 pi = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input.shaft_k" valueReference="540" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.shaft_k" valueReference="552" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="5e4"/>
     </ScalarVariable>
-    <ScalarVariable name="input.shaft_damping_ratio" valueReference="541" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input.shaft_damping_ratio" valueReference="553" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="output.inertia" valueReference="542" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.inertia" valueReference="554" description="inertia of the port node" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="output.shaft_k" valueReference="543" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.shaft_k" valueReference="555" description="torsional stiffness of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-3" max="1e13" start="2e6"/>
     </ScalarVariable>
-    <ScalarVariable name="output.shaft_damping_ratio" valueReference="544" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="output.shaft_damping_ratio" valueReference="556" description="damping ratio of the port shaft" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_1" valueReference="545" description="angle at each compound gear between its centre lines to the pinion and to the bull gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_1" valueReference="557" description="angle at each compound gear between its centre lines to the pinion and to the bull gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="1.1903145498601329"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_2" valueReference="546" description="angle at the bull gear between its centre lines to the two compound gears" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_2" valueReference="558" description="angle at the bull gear between its centre lines to the two compound gears" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="1.0000736613927508"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_p" valueReference="547" description="angle at the pinion between its centre lines to the two compound gears" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_p" valueReference="559" description="angle at the pinion between its centre lines to the two compound gears" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="2.9007372168145755"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh_phase_difference" valueReference="548" description="phase of the second helical mesh&apos;s stiffness relative to the first (360 deg = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh_phase_difference" valueReference="560" description="phase of the second helical mesh&apos;s stiffness relative to the first (360 deg = one mesh cycle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.arm" valueReference="549" description="distance from the pivot to each beam end" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.arm" valueReference="561" description="distance from the pivot to each beam end" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-6" max="100" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.k_a" valueReference="550" description="axial spring from the first gear&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.k_a" valueReference="562" description="axial spring from the first gear&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.k_b" valueReference="551" description="axial spring from the second gear&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.k_b" valueReference="563" description="axial spring from the second gear&apos;s body to the beam" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="5e8"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.k_pivot" valueReference="552" description="axial stiffness of the beam pivot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.k_pivot" valueReference="564" description="axial stiffness of the beam pivot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1" max="1e14" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.mass" valueReference="553" description="beam mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.mass" valueReference="565" description="beam mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-6" max="1e7" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.inertia" valueReference="554" description="beam tilt inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.inertia" valueReference="566" description="beam tilt inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1e7" start="5e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="beam.damping_ratio" valueReference="555" description="damping ratio of the beam springs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beam.damping_ratio" valueReference="567" description="damping ratio of the beam springs" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.tolerance" valueReference="556" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.tolerance" valueReference="568" description="relative tolerance of the error-controlled integrator" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-14" max="0.01" start="1e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method" valueReference="557" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="569" description="integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="input.reaction_torque" valueReference="558" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input.reaction_torque" valueReference="570" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1839,7 +1875,7 @@
       <Unknown index="99" dependencies="" dependenciesKind=""/>
       <Unknown index="100" dependencies="" dependenciesKind=""/>
       <Unknown index="101" dependencies="" dependenciesKind=""/>
-      <Unknown index="559" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="571" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -2139,16 +2175,16 @@
       <Unknown index="337"/>
       <Unknown index="346"/>
       <Unknown index="347"/>
-      <Unknown index="373"/>
-      <Unknown index="374"/>
-      <Unknown index="415"/>
-      <Unknown index="416"/>
-      <Unknown index="456"/>
-      <Unknown index="457"/>
-      <Unknown index="458"/>
-      <Unknown index="499"/>
-      <Unknown index="500"/>
-      <Unknown index="559"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="509"/>
+      <Unknown index="510"/>
+      <Unknown index="571"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -186,7 +186,8 @@ pub struct Bearing {
     /// Losses: drag torque T_0 (N m), and mu_b |F| d_m / 2 with d_m the mean diameter (m).
     pub drag_torque: f64,
     pub friction_coefficient: f64,
-    pub mean_diameter: Option<f64>,
+    /// 0: none given.
+    pub mean_diameter: f64,
 }
 
 /// A torsional spring between two coaxial members (compound gears).
@@ -286,8 +287,9 @@ pub struct Mesh {
     /// Sliding friction of the teeth: a constant coefficient, or ISO/TR 14179-2's from the oil's
     /// dynamic viscosity (Pa s), the flanks' roughness Ra (m) and the lubricant factor X_L.
     pub friction_coefficient: f64,
-    pub oil_viscosity: Option<f64>,
-    pub roughness: Option<f64>,
+    /// 0: none.
+    pub oil_viscosity: f64,
+    pub roughness: f64,
     pub lubricant_factor: f64,
     pub planet_of: Option<PlanetOf>,
 }

@@ -409,9 +409,9 @@ pub static BEARING: [Field<Bearing>; 9] = [
         |b, v| b.friction_coefficient = v
     ),
     scalar!(
-        info("mean_diameter", "mean diameter d_m of the bearing (of its rolling elements' pitch circle)", Unit::Metre, MM, Range::Positive),
-        |b: Bearing| given_or_absent(b.mean_diameter),
-        |b, v| b.mean_diameter = Some(v)
+        info("mean_diameter", "mean diameter d_m of the bearing (of its rolling elements' pitch circle; 0: none)", Unit::Metre, MM, Range::Within(0.0, 1e4)),
+        |b: Bearing| given(b.mean_diameter),
+        |b, v| b.mean_diameter = v
     ),
 ];
 
@@ -613,14 +613,14 @@ pub static MESH: [Field<Mesh>; 23] = [
         |m, v| m.friction_coefficient = v
     ),
     scalar!(
-        info("oil_viscosity", "dynamic viscosity of the oil at the contact (ISO/TR 14179-2 friction coefficient)", Unit::PascalSecond, None, Range::Positive),
-        |m: Mesh| given_or_absent(m.oil_viscosity),
-        |m, v| m.oil_viscosity = Some(v)
+        info("oil_viscosity", "dynamic viscosity of the oil at the contact, for ISO/TR 14179-2's friction coefficient (0: none)", Unit::PascalSecond, None, Range::Within(0.0, 1e3)),
+        |m: Mesh| given(m.oil_viscosity),
+        |m, v| m.oil_viscosity = v
     ),
     scalar!(
-        info("roughness", "mean arithmetic roughness Ra of the flanks (ISO/TR 14179-2)", Unit::Metre, UM, Range::Within(1e-9, 1.0)),
-        |m: Mesh| given_or_absent(m.roughness),
-        |m, v| m.roughness = Some(v)
+        info("roughness", "mean arithmetic roughness Ra of the flanks, for ISO/TR 14179-2's friction coefficient", Unit::Metre, UM, Range::Within(0.0, 1.0)),
+        |m: Mesh| given(m.roughness),
+        |m, v| m.roughness = v
     ),
     scalar!(
         info("lubricant_factor", "lubricant factor X_L of ISO/TR 14179-2 (1 mineral oil)", Unit::One, None, Range::Within(0.1, 2.0)),

@@ -16,7 +16,8 @@
 //! contact length (the pairs of a spur mesh alike, the contact lines of a helical one).
 //!
 //! A bearing loses the drag torque T_0 and mu_b |F| d_m / 2 (the simplified form of the rolling
-//! bearing makers, F the bearing's load, d_m its mean diameter) against its body's spin.
+//! bearing makers, [SKF 2018], F the bearing's load, d_m its mean diameter) against its body's
+//! spin.
 
 /// The sums A = sum_i w_i sgn(s_i) (1, s_i, z_i) over the points of a contact, per unit of its
 /// normal force: what the friction force, its moments about the gears and across the face take.
@@ -119,7 +120,7 @@ impl ContactPattern {
 pub enum FrictionLaw {
     /// A constant coefficient mu.
     Constant(f64),
-    /// ISO/TR 14179-2's mean coefficient of the tooth contact ([ISO/TR 14179-2] eq. 6, after
+    /// ISO/TR 14179-2's mean coefficient of the tooth contact ([ISO/TR 14179-2], after
     /// Schlenk): mu = 0.048 (F_bt / b / (v_Sigma,C rho_red,C))^0.2 eta^-0.05 Ra^0.25 X_L in its
     /// units (N/mm, m/s, mm, mPa s, um), which `factor` holds all but the load and speed of:
     /// mu = factor (F_bt / (v_Sigma,C))^0.2, F_bt in N and v_Sigma,C in m/s.

@@ -298,7 +298,8 @@ const FLANK_ROUGHNESS: (f64, f64) = (2e-8, 1e-5);
 /// a plausible viscosity and roughness.
 pub fn check_tooth_friction(m: &Mesh) -> std::result::Result<Option<ToothFriction>, String> {
     let within = |(lo, hi): (f64, f64)| move |v: f64| (lo..=hi).contains(&v);
-    match (m.friction_coefficient, m.oil_viscosity, m.roughness) {
+    let given = |x: f64| (x != 0.0).then_some(x);
+    match (m.friction_coefficient, given(m.oil_viscosity), given(m.roughness)) {
         (0.0, None, _) => Ok(None),
         (mu, None, _) => Ok(Some(ToothFriction::Constant(mu))),
         (mu, Some(_), _) if mu != 0.0 => Err(format!(
@@ -340,7 +341,7 @@ pub fn check_bearing_friction(b: &Bearing) -> Result<Option<(f64, f64, f64)>> {
     if b.drag_torque == 0.0 && b.friction_coefficient == 0.0 {
         return Ok(None);
     }
-    let diameter = match (b.friction_coefficient, b.mean_diameter) {
+    let diameter = match (b.friction_coefficient, (b.mean_diameter != 0.0).then_some(b.mean_diameter)) {
         (mu, None) if mu > 0.0 => {
             return Err(Error::invalid(entry(), "friction_coefficient needs mean_diameter, the bearing's mean diameter d_m in m (its loss is mu |F| d_m / 2)"));
         }

@@ -391,7 +391,8 @@ pub struct Bearing {
     pub drag_torque: f64,
     #[serde(default)]
     pub friction_coefficient: f64,
-    pub mean_diameter: Option<f64>,
+    #[serde(default)]
+    pub mean_diameter: f64,
 }
 
 /// A torsional spring between two gears on one shaft (the compound gears of [Rashidi & Krantz 1992] and [Double-input split n.d.]).
@@ -514,13 +515,15 @@ pub struct Mesh {
     #[serde(default)]
     pub backlash: f64,
     /// Sliding friction of the teeth: a constant coefficient (0: none), or with `oil_viscosity`
-    /// (dynamic, Pa s, at the contact's temperature) and `roughness` (the flanks' mean Ra, m)
-    /// ISO/TR 14179-2's coefficient, which follows the load and speed; `lubricant_factor` its
-    /// X_L (1 mineral oil).
+    /// (dynamic, Pa s, at the contact's temperature; 0: none) and `roughness` (the flanks' mean
+    /// Ra, m) ISO/TR 14179-2's coefficient, which follows the load and speed; `lubricant_factor`
+    /// its X_L (1 mineral oil).
     #[serde(default)]
     pub friction_coefficient: f64,
-    pub oil_viscosity: Option<f64>,
-    pub roughness: Option<f64>,
+    #[serde(default)]
+    pub oil_viscosity: f64,
+    #[serde(default)]
+    pub roughness: f64,
     #[serde(default = "one")]
     pub lubricant_factor: f64,
 }

@@ -1,6 +1,7 @@
 """Shared helpers of the FMU tests: the packaged FMUs (built by `cargo xtask fmu`) and a small
 co-simulation loop on fmpy's FMU2Slave that captures the FMU's log messages."""
 
+import math
 import pathlib
 import shutil
 import tempfile
@@ -24,6 +25,21 @@ def fmu_path(name):
 @pytest.fixture(scope="session")
 def gear_pair():
     return fmu_path("GearPair")
+
+
+def contact_line_loss_factor(teeth, module, pressure_angle, helix_angle):
+    """pi (u + 1) / (z_1 u cos beta_b) (eps_1^2 + eps_2^2) / eps_alpha: the mean tooth loss over
+    mu P_in of a helical pair whose load is uniform along its contact lines (eps_beta > 1; the
+    spur sharing of Niemann's H_V puts 1 - eps_alpha + eps_1^2 + eps_2^2 in place of the last
+    factor), from its gear data (ISO 21771, no profile shift, angles in rad)."""
+    alpha = math.atan(math.tan(pressure_angle) / math.cos(helix_angle))
+    beta_b = math.atan(math.tan(helix_angle) * math.cos(alpha))
+    pitch = [0.5 * z * module / math.cos(helix_angle) for z in teeth]
+    base = [r * math.cos(alpha) for r in pitch]
+    base_pitch = math.pi * module / math.cos(helix_angle) * math.cos(alpha)
+    eps = [(math.sqrt((r + module) ** 2 - rb**2) - rb * math.tan(alpha)) / base_pitch for r, rb in zip(pitch, base)]
+    u = teeth[1] / teeth[0]
+    return math.pi * (u + 1) / (teeth[0] * u * math.cos(beta_b)) * (eps[0] ** 2 + eps[1] ** 2) / sum(eps)
 
 
 def start_values(path):

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from fmpy import read_model_description
 
-from conftest import ROOT, fmu_path
+from conftest import ROOT, contact_line_loss_factor, fmu_path
 
 sys.path.insert(0, str(ROOT / "examples"))
 import studies  # noqa: E402
@@ -402,6 +402,7 @@ def test_bad_load_curve_names_the_line(tmp_path, capsys):
         ("sensitivity", ["sensitivity.csv", "_sensitivity.png", "7.5 %", "parallel paths"]),
         ("compound-shafts", ["compound_shafts.csv", "N m/rad", "compound gear"]),
         ("coupling", ["coupling_degree.csv", "um", "--target"]),
+        ("efficiency", ["efficiency_map.csv", "efficiency_table.csv", "_efficiency.png", "--torques", "--friction", "--oil-viscosity", "ISO/TR 14179-2"]),
     ],
 )
 def test_help_of_every_command_says_what_it_computes_and_writes(command, outputs, capsys):
@@ -521,3 +522,38 @@ def test_studies_say_what_an_fmu_lacks(ev, user_pair, tmp_path, capsys):
     table = studies.sensitivity(fmu_path("PlanetarySet"), base={"set.sun_planet[1].ste_mean": 20e-6}, progress=False)
     assert min(table[k]["set.planets"] for k in table if "_bearing." in k) > 0.5, table
     assert max(table[k]["set.planets"] for k in ("input.shaft_k", "output.shaft_k")) < 1e-6, table
+
+
+def test_efficiency_map_of_the_ev_reducer(ev, tmp_path):
+    # With one constant mu each stage loses mu H_V of the power it passes, H_V its contact
+    # lines' loss factor: the map is flat at (1 - mu H_1)(1 - mu H_2), the dampers' few watts
+    # aside.
+    mu = 0.05
+    drive = studies.operating_drive(ev)
+    results = studies.efficiency_map(ev, [2000.0, 6000.0, 10000.0], [-400.0, -1530.5], progress=False, drive=drive, extra=studies.loss_values(ev, friction=mu))
+    h = [contact_line_loss_factor(z, 2.5e-3, math.radians(20.0), math.radians(32.1467)) for z in ((19, 51), (23, 83))]
+    expected = (1 - mu * h[0]) * (1 - mu * h[1])
+    for r in results:
+        assert r["efficiency"] == pytest.approx(expected, abs=3e-4), (r["rpm"], r["torque"])
+        assert r["power_in"] - r["power_out"] == pytest.approx(r["loss"], rel=0.01)
+    studies.write_efficiency(results, tmp_path)
+    table = list(csv.reader(open(tmp_path / "efficiency_table.csv")))
+    assert [row[0] for row in table[1:]] == ["-400", "-1530.5"] and len(table[0]) == 4
+    png = tmp_path / "map.png"
+    studies.plot_efficiency(results, png)
+    assert_png(png, min_bytes=20_000, width=1000, height=600)
+
+
+def test_iso_friction_makes_the_map_follow_speed_and_load(ev, tmp_path, capsys):
+    # ISO/TR 14179-2's coefficient falls with the sliding speed (v^-0.2) and grows with the load
+    # (F^0.2); a drag torque weighs most at light load.
+    argv = ["efficiency", "--fmu", ev, "--out", str(tmp_path), "--speeds", "1000:11000:5000", "--torques", "-200,-1500", "--oil-viscosity", "0.03", "--roughness", "4e-7", "--set", "input_bearing.drag_torque=0.1"]
+    code, out, _ = run_command(argv, capsys)
+    assert code == 0, out
+    rows = list(csv.DictReader(open(tmp_path / "efficiency_map.csv")))
+    eff = {(float(r["rpm"]), float(r["load_torque_Nm"])): float(r["efficiency"]) for r in rows}
+    assert eff[(11000.0, -1500.0)] > eff[(1000.0, -1500.0)]
+    assert eff[(1000.0, -1500.0)] > eff[(1000.0, -200.0)]
+    assert (tmp_path / "EvReducer_efficiency.png").exists()
+    code, _, err = run_command(["efficiency", "--fmu", ev, "--out", str(tmp_path), "--oil-viscosity", "0.03"], capsys)
+    assert code == 2 and "--roughness" in err, err
