@@ -819,7 +819,7 @@
     <ScalarVariable name="G5_bearing.fz" valueReference="252" description="force bearing G5_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G5_bearing.power_loss" valueReference="253" description="mean power lost in bearing G5_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G5_bearing.power_loss" valueReference="253" description="mean power lost in bearing G5_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="G6_bearing.fx" valueReference="254" description="force bearing G6_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -831,7 +831,7 @@
     <ScalarVariable name="G6_bearing.fz" valueReference="256" description="force bearing G6_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G6_bearing.power_loss" valueReference="257" description="mean power lost in bearing G6_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G6_bearing.power_loss" valueReference="257" description="mean power lost in bearing G6_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="G1_bearing.fx" valueReference="258" description="force bearing G1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -843,7 +843,7 @@
     <ScalarVariable name="G1_bearing.fz" valueReference="260" description="force bearing G1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G1_bearing.power_loss" valueReference="261" description="mean power lost in bearing G1_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G1_bearing.power_loss" valueReference="261" description="mean power lost in bearing G1_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="G2_bearing.fx" valueReference="262" description="force bearing G2_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -855,7 +855,7 @@
     <ScalarVariable name="G2_bearing.fz" valueReference="264" description="force bearing G2_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G2_bearing.power_loss" valueReference="265" description="mean power lost in bearing G2_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G2_bearing.power_loss" valueReference="265" description="mean power lost in bearing G2_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="G11_bearing.fx" valueReference="266" description="force bearing G11_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -867,7 +867,7 @@
     <ScalarVariable name="G11_bearing.fz" valueReference="268" description="force bearing G11_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G11_bearing.power_loss" valueReference="269" description="mean power lost in bearing G11_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G11_bearing.power_loss" valueReference="269" description="mean power lost in bearing G11_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="R1_G4_bearing.fx" valueReference="270" description="force bearing R1_G4_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -879,7 +879,7 @@
     <ScalarVariable name="R1_G4_bearing.fz" valueReference="272" description="force bearing R1_G4_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="R1_G4_bearing.power_loss" valueReference="273" description="mean power lost in bearing R1_G4_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="R1_G4_bearing.power_loss" valueReference="273" description="mean power lost in bearing R1_G4_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="S2_G7_bearing.fx" valueReference="274" description="force bearing S2_G7_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -891,7 +891,7 @@
     <ScalarVariable name="S2_G7_bearing.fz" valueReference="276" description="force bearing S2_G7_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="S2_G7_bearing.power_loss" valueReference="277" description="mean power lost in bearing S2_G7_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="S2_G7_bearing.power_loss" valueReference="277" description="mean power lost in bearing S2_G7_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="R2_G8_bearing.fx" valueReference="278" description="force bearing R2_G8_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -903,7 +903,7 @@
     <ScalarVariable name="R2_G8_bearing.fz" valueReference="280" description="force bearing R2_G8_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="R2_G8_bearing.power_loss" valueReference="281" description="mean power lost in bearing R2_G8_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="R2_G8_bearing.power_loss" valueReference="281" description="mean power lost in bearing R2_G8_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="S1_bearing.fx" valueReference="282" description="force bearing S1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -915,7 +915,7 @@
     <ScalarVariable name="S1_bearing.fz" valueReference="284" description="force bearing S1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="S1_bearing.power_loss" valueReference="285" description="mean power lost in bearing S1_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="S1_bearing.power_loss" valueReference="285" description="mean power lost in bearing S1_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="S3_bearing.fx" valueReference="286" description="force bearing S3_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -927,7 +927,7 @@
     <ScalarVariable name="S3_bearing.fz" valueReference="288" description="force bearing S3_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="S3_bearing.power_loss" valueReference="289" description="mean power lost in bearing S3_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="S3_bearing.power_loss" valueReference="289" description="mean power lost in bearing S3_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="R3_bearing.fx" valueReference="290" description="force bearing R3_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -939,7 +939,7 @@
     <ScalarVariable name="R3_bearing.fz" valueReference="292" description="force bearing R3_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="R3_bearing.power_loss" valueReference="293" description="mean power lost in bearing R3_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="R3_bearing.power_loss" valueReference="293" description="mean power lost in bearing R3_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="G4.x" valueReference="294" description="translation of the body of gear G4 along x" causality="output" variability="continuous" initial="calculated">

@@ -369,7 +369,7 @@
     <ScalarVariable name="right_pinion_support.fz" valueReference="102" description="force bearing right_pinion_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_pinion_support.power_loss" valueReference="103" description="mean power lost in bearing right_pinion_support over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_pinion_support.power_loss" valueReference="103" description="mean power lost in bearing right_pinion_support over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="right_1_support.fx" valueReference="104" description="force bearing right_1_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -381,7 +381,7 @@
     <ScalarVariable name="right_1_support.fz" valueReference="106" description="force bearing right_1_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_support.power_loss" valueReference="107" description="mean power lost in bearing right_1_support over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_support.power_loss" valueReference="107" description="mean power lost in bearing right_1_support over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="right_2_support.fx" valueReference="108" description="force bearing right_2_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -393,7 +393,7 @@
     <ScalarVariable name="right_2_support.fz" valueReference="110" description="force bearing right_2_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_support.power_loss" valueReference="111" description="mean power lost in bearing right_2_support over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_support.power_loss" valueReference="111" description="mean power lost in bearing right_2_support over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="left_pinion_support.fx" valueReference="112" description="force bearing left_pinion_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -405,7 +405,7 @@
     <ScalarVariable name="left_pinion_support.fz" valueReference="114" description="force bearing left_pinion_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_pinion_support.power_loss" valueReference="115" description="mean power lost in bearing left_pinion_support over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_pinion_support.power_loss" valueReference="115" description="mean power lost in bearing left_pinion_support over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="left_1_support.fx" valueReference="116" description="force bearing left_1_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -417,7 +417,7 @@
     <ScalarVariable name="left_1_support.fz" valueReference="118" description="force bearing left_1_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_support.power_loss" valueReference="119" description="mean power lost in bearing left_1_support over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_support.power_loss" valueReference="119" description="mean power lost in bearing left_1_support over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="left_2_support.fx" valueReference="120" description="force bearing left_2_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -429,7 +429,7 @@
     <ScalarVariable name="left_2_support.fz" valueReference="122" description="force bearing left_2_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_support.power_loss" valueReference="123" description="mean power lost in bearing left_2_support over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_support.power_loss" valueReference="123" description="mean power lost in bearing left_2_support over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="output_support.fx" valueReference="124" description="force bearing output_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -441,7 +441,7 @@
     <ScalarVariable name="output_support.fz" valueReference="126" description="force bearing output_support transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="output_support.power_loss" valueReference="127" description="mean power lost in bearing output_support over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_support.power_loss" valueReference="127" description="mean power lost in bearing output_support over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="right_pinion.x" valueReference="128" description="translation of the body of gear right_pinion along x" causality="output" variability="continuous" initial="calculated">

@@ -159,7 +159,7 @@
     <ScalarVariable name="input_bearing.fz" valueReference="32" description="force bearing input_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.power_loss" valueReference="33" description="mean power lost in bearing input_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_bearing.power_loss" valueReference="33" description="mean power lost in bearing input_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="main_bearing.fx" valueReference="34" description="force bearing main_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -171,7 +171,7 @@
     <ScalarVariable name="main_bearing.fz" valueReference="36" description="force bearing main_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="main_bearing.power_loss" valueReference="37" description="mean power lost in bearing main_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="main_bearing.power_loss" valueReference="37" description="mean power lost in bearing main_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="differential_bearing.fx" valueReference="38" description="force bearing differential_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -183,7 +183,7 @@
     <ScalarVariable name="differential_bearing.fz" valueReference="40" description="force bearing differential_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="differential_bearing.power_loss" valueReference="41" description="mean power lost in bearing differential_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="differential_bearing.power_loss" valueReference="41" description="mean power lost in bearing differential_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="pinion.x" valueReference="42" description="translation of the body of gear pinion along x" causality="output" variability="continuous" initial="calculated">

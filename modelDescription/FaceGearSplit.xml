@@ -423,7 +423,7 @@
     <ScalarVariable name="input_bearing.fz" valueReference="120" description="force bearing input_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="input_bearing.power_loss" valueReference="121" description="mean power lost in bearing input_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_bearing.power_loss" valueReference="121" description="mean power lost in bearing input_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="right_split_bearing.fx" valueReference="122" description="force bearing right_split_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -435,7 +435,7 @@
     <ScalarVariable name="right_split_bearing.fz" valueReference="124" description="force bearing right_split_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_bearing.power_loss" valueReference="125" description="mean power lost in bearing right_split_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_bearing.power_loss" valueReference="125" description="mean power lost in bearing right_split_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="left_split_bearing.fx" valueReference="126" description="force bearing left_split_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -447,7 +447,7 @@
     <ScalarVariable name="left_split_bearing.fz" valueReference="128" description="force bearing left_split_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_bearing.power_loss" valueReference="129" description="mean power lost in bearing left_split_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_bearing.power_loss" valueReference="129" description="mean power lost in bearing left_split_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="right_1_bearing.fx" valueReference="130" description="force bearing right_1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -459,7 +459,7 @@
     <ScalarVariable name="right_1_bearing.fz" valueReference="132" description="force bearing right_1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_1_bearing.power_loss" valueReference="133" description="mean power lost in bearing right_1_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_1_bearing.power_loss" valueReference="133" description="mean power lost in bearing right_1_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="right_2_bearing.fx" valueReference="134" description="force bearing right_2_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -471,7 +471,7 @@
     <ScalarVariable name="right_2_bearing.fz" valueReference="136" description="force bearing right_2_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_2_bearing.power_loss" valueReference="137" description="mean power lost in bearing right_2_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_2_bearing.power_loss" valueReference="137" description="mean power lost in bearing right_2_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="left_1_bearing.fx" valueReference="138" description="force bearing left_1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -483,7 +483,7 @@
     <ScalarVariable name="left_1_bearing.fz" valueReference="140" description="force bearing left_1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_1_bearing.power_loss" valueReference="141" description="mean power lost in bearing left_1_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_1_bearing.power_loss" valueReference="141" description="mean power lost in bearing left_1_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="left_2_bearing.fx" valueReference="142" description="force bearing left_2_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -495,7 +495,7 @@
     <ScalarVariable name="left_2_bearing.fz" valueReference="144" description="force bearing left_2_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_2_bearing.power_loss" valueReference="145" description="mean power lost in bearing left_2_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_2_bearing.power_loss" valueReference="145" description="mean power lost in bearing left_2_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="output_bearing.fx" valueReference="146" description="force bearing output_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -507,7 +507,7 @@
     <ScalarVariable name="output_bearing.fz" valueReference="148" description="force bearing output_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="output_bearing.power_loss" valueReference="149" description="mean power lost in bearing output_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_bearing.power_loss" valueReference="149" description="mean power lost in bearing output_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="input_pinion.x" valueReference="150" description="translation of the body of gear input_pinion along x" causality="output" variability="continuous" initial="calculated">

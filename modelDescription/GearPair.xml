@@ -126,7 +126,7 @@
     <ScalarVariable name="pinion_bearing.fz" valueReference="21" description="force bearing pinion_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.power_loss" valueReference="22" description="mean power lost in bearing pinion_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_bearing.power_loss" valueReference="22" description="mean power lost in bearing pinion_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="wheel_bearing.fx" valueReference="23" description="force bearing wheel_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -138,7 +138,7 @@
     <ScalarVariable name="wheel_bearing.fz" valueReference="25" description="force bearing wheel_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_bearing.power_loss" valueReference="26" description="mean power lost in bearing wheel_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_bearing.power_loss" valueReference="26" description="mean power lost in bearing wheel_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="pinion.x" valueReference="27" description="translation of the body of gear pinion along x" causality="output" variability="continuous" initial="calculated">

@@ -225,7 +225,7 @@
     <ScalarVariable name="pinion_bearing.fz" valueReference="54" description="force bearing pinion_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="pinion_bearing.power_loss" valueReference="55" description="mean power lost in bearing pinion_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pinion_bearing.power_loss" valueReference="55" description="mean power lost in bearing pinion_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="compound_1_bearing.fx" valueReference="56" description="force bearing compound_1_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -237,7 +237,7 @@
     <ScalarVariable name="compound_1_bearing.fz" valueReference="58" description="force bearing compound_1_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_1_bearing.power_loss" valueReference="59" description="mean power lost in bearing compound_1_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_1_bearing.power_loss" valueReference="59" description="mean power lost in bearing compound_1_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="compound_2_bearing.fx" valueReference="60" description="force bearing compound_2_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -249,7 +249,7 @@
     <ScalarVariable name="compound_2_bearing.fz" valueReference="62" description="force bearing compound_2_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="compound_2_bearing.power_loss" valueReference="63" description="mean power lost in bearing compound_2_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="compound_2_bearing.power_loss" valueReference="63" description="mean power lost in bearing compound_2_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="bull_bearing.fx" valueReference="64" description="force bearing bull_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">
@@ -261,7 +261,7 @@
     <ScalarVariable name="bull_bearing.fz" valueReference="66" description="force bearing bull_bearing transmits to the housing along z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="bull_bearing.power_loss" valueReference="67" description="mean power lost in bearing bull_bearing over the last communication step: its drag and load-dependent friction and its damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bull_bearing.power_loss" valueReference="67" description="mean power lost in bearing bull_bearing over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
     <ScalarVariable name="pinion.x" valueReference="68" description="translation of the body of gear pinion along x" causality="output" variability="continuous" initial="calculated">

@@ -164,7 +164,7 @@ static BEARING: [OutputRow; 4] = [
     row!(
         "power_loss",
         |m, b| format!(
-            "mean power lost in bearing {} over the last communication step: its drag and load-dependent friction and its damping",
+            "mean power lost in bearing {} over the last communication step: its drag and load-dependent friction (its damping counts in train.power_loss)",
             m.bearings[BearingId(b)].name
         ),
         Unit::Watt,

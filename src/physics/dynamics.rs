@@ -151,8 +151,8 @@ pub fn mesh_friction(m: &MeshElement, w: &Waveforms, s: &MeshState, mu: f64, ome
 }
 
 /// The integrals a communication step accumulates beside the state (J), at the end of y: per
-/// mesh its loss (sliding friction and damping), per bearing its loss (friction and damping),
-/// the whole train's loss, per port the work it did on the train.
+/// mesh its loss (sliding friction and damping), per bearing its friction loss, the whole
+/// train's loss (every damper besides), per port the work it did on the train.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ledger {
     pub meshes: usize,
@@ -232,12 +232,11 @@ impl OdeSystem for Dynamics<'_> {
         dq.copy_from_slice(du);
         acc.iter_mut().for_each(|a| *a = 0.0);
         losses.iter_mut().for_each(|l| *l = 0.0);
-        // The dampers of C0 dissipate u'^T C0 u' (they do no work on the rigid motion).
-        let mut dissipation = 0.0;
         for &(i, j, k, c) in &asm.coupling {
             acc[i] -= k * u[j] + c * du[j];
-            dissipation += c * du[i] * du[j];
         }
+        // The dampers of C0 dissipate u'^T C0 u' (they do no work on the rigid motion).
+        let mut dissipation: f64 = asm.dissipation.iter().map(|&(i, j, c)| c * du[i] * du[j]).sum();
         let omega = self.drive.omega(t);
         for (p, tp) in asm.torque_ports.iter().enumerate() {
             let torque = self.drive.port_torque(p, t);
@@ -294,33 +293,25 @@ impl OdeSystem for Dynamics<'_> {
             dissipation += loss;
         }
         for (b, bearing) in asm.bearings.iter().enumerate() {
-            let mut loss = 0.0;
+            let Some(friction) = &bearing.friction else { continue };
+            let sense = friction.sense(omega);
+            if sense == 0.0 {
+                continue;
+            }
             let mut load = [0.0; 3];
             for (axis, spring) in bearing.springs.iter().enumerate() {
                 if let Some(spring) = spring {
                     load[axis] = spring.force(u, du);
-                    let rate = spring.extension_of(du);
-                    loss += spring.c * rate * rate;
                 }
             }
-            for spring in bearing.moments.iter().flatten() {
-                let rate = spring.extension_of(du);
-                loss += spring.c * rate * rate;
+            for &(mesh, axis, c) in &bearing.rigid_loads {
+                load[axis] += c * self.mesh_forces[mesh].get();
             }
-            if let Some(friction) = &bearing.friction {
-                let sense = friction.sense(omega);
-                if sense != 0.0 {
-                    for &(mesh, axis, c) in &bearing.rigid_loads {
-                        load[axis] += c * self.mesh_forces[mesh].get();
-                    }
-                    let torque = sense * friction.torque((load[0] * load[0] + load[1] * load[1] + load[2] * load[2]).sqrt());
-                    acc[friction.rotation] -= torque;
-                    let spin = torque * (asm.rigid[friction.rotation] * omega + du[friction.rotation]);
-                    loss += spin;
-                    dissipation += spin;
-                }
-            }
+            let torque = sense * friction.torque((load[0] * load[0] + load[1] * load[1] + load[2] * load[2]).sqrt());
+            acc[friction.rotation] -= torque;
+            let loss = torque * (asm.rigid[friction.rotation] * omega + du[friction.rotation]);
             losses[ledger.bearing(b)] = loss;
+            dissipation += loss;
         }
         losses[ledger.total()] = dissipation;
         for (a, inverse) in acc.iter_mut().zip(&asm.inverse_mass) {

@@ -917,8 +917,7 @@ impl Simulation {
     }
 
     /// Mean power over the last communication step, W: lost in mesh i (sliding friction and
-    /// damping), in bearing b (friction and damping), in the whole train, and done on the train
-    /// at port p.
+    /// damping), in bearing b (its friction), in the whole train, and done on the train at port p.
     pub fn mesh_power_loss(&self, i: usize) -> f64 {
         self.run.ledger_means[self.ledger().mesh(i)]
     }

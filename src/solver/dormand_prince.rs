@@ -125,7 +125,10 @@ impl Integrator for DormandPrince {
             let h_try = if last { t_end - t } else { h };
             for s in 1..7 {
                 let (done, rest) = self.k.split_at_mut(s);
-                stage_state(&mut self.stage, y, done, &A[s][..s], h_try);
+                // The quadratures feed no derivative: the solution (the last stage) needs them, the
+                // stages before do not.
+                let formed = if s == 6 { n } else { controlled };
+                stage_state(&mut self.stage[..formed], &y[..formed], done, &A[s][..s], h_try);
                 system.derivative(t + C[s] * h_try, &self.stage, &mut rest[0]);
             }
             // The last stage is the fifth-order solution, and its derivative k[6] (FSAL).

@@ -2,8 +2,8 @@
 mesh waveforms, assembled in numpy from the FMU's gear-train file (topology, resources/train.toml)
 and its parameters (the numbers: start values in modelDescription.xml, derived ones read from an
 instance), integrated with scipy's
-solve_ivp (DOP853). Written from the equations (the README's equation of motion, What it is; [Rashidi & Krantz 1992] eq. 4-8, [Double-input split n.d.]
-eq. 5), not from the Rust code. `cargo xtask bench` times it beside the native run.
+solve_ivp (DOP853). Written from the equations (the README's equation of motion, What it is, with the reaction of the tooth springs' phase-dependent energy on
+the driving gears; [Rashidi & Krantz 1992] eq. 4-8, [Double-input split n.d.] eq. 5), not from the Rust code. `cargo xtask bench` times it beside the native run.
 
     python scipy_peer.py FMU DURATION RTOL
 
@@ -51,6 +51,10 @@ def assemble(fmu):
     for m in train["mesh"]:
         if m.get("waveform", "fourier") != "fourier" or m.get("line_of_action", "pressure_angle") != "pressure_angle" or m.get("table"):
             raise SystemExit(f"the peer covers Fourier waveforms on the pressure-angle line of action only (mesh {m['name']})")
+    lossy = [m["name"] for m in train["mesh"] if m.get("friction_coefficient", 0) or m.get("oil_viscosity", 0)]
+    lossy += [b["name"] for b in train.get("bearing", []) if b.get("drag_torque", 0) or b.get("friction_coefficient", 0)]
+    if lossy:
+        raise SystemExit(f"the peer covers trains without friction only ({', '.join(lossy)})")
     if train.get("beam") or any(gear[g].get("internal") for g in gears):
         raise SystemExit("the peer covers external parallel-axis pairs without balance beams only")
     places = {}
@@ -200,11 +204,14 @@ def main():
         for m in meshes:
             rate = m["z"] * (m["ratio"] * omega + du[m["driver"]]) / (2 * math.pi)
             phi = m["z"] * (m["ratio"] * omega * t + u[m["driver"]]) / (2 * math.pi) + m["phase"]
-            dk, _ = fourier(m["k_cos"], m["k_sin"], phi)
+            dk, dk_slope = fourier(m["k_cos"], m["k_sin"], phi)
             de, de_slope = fourier(m["e_cos"], m["e_sin"], phi)
             deflection = m["v"] @ u - (m["e_mean"] + de)
             f = (m["k_mean"] + dk) * deflection + m["c"] * (m["v"] @ du - de_slope * rate)
             force -= f * m["v"]
+            # The reaction of the phase-dependent energy k(phi) delta^2 / 2 and of the damping on
+            # the driving gear, whose angle the phase follows: F e' - k' delta^2 / 2 per cycle.
+            force[m["driver"]] += (f * de_slope - 0.5 * dk_slope * deflection**2) * m["z"] / (2 * math.pi)
         return np.concatenate([du, force / mass])
 
     samples = np.arange(1, int(round(duration / 1e-3)) + 1) * 1e-3

@@ -60,6 +60,8 @@ pub struct Assembly {
     /// The nonzero entries (i, j, K0_ij, C0_ij): K0 and C0 are sparse (springs couple few
     /// coordinates), and the equations of motion run over these only.
     pub coupling: Vec<(usize, usize, f64, f64)>,
+    /// The dampers' dissipation u'^T C0 u' as (i, j, c) over i <= j (2 C0_ij off the diagonal).
+    pub dissipation: Vec<(usize, usize, f64)>,
     /// Rigid-body direction r: dq/dTheta.
     pub rigid: DVector<f64>,
     pub meshes: Vec<MeshElement>,
@@ -276,6 +278,11 @@ impl<'a> Builder<'a> {
             .filter(|&(i, j)| k0[(i, j)] != 0.0 || c0[(i, j)] != 0.0)
             .map(|(i, j)| (i, j, k0[(i, j)], c0[(i, j)]))
             .collect();
+        let dissipation = (0..n)
+            .flat_map(|i| (i..n).map(move |j| (i, j)))
+            .filter(|&(i, j)| c0[(i, j)] != 0.0)
+            .map(|(i, j)| (i, j, if i == j { c0[(i, j)] } else { 2.0 * c0[(i, j)] }))
+            .collect();
         Assembly {
             kinematics: self.kinematics,
             dofs: self.coordinates.dofs,
@@ -291,6 +298,7 @@ impl<'a> Builder<'a> {
             k0: self.k0,
             c0: self.c0,
             coupling,
+            dissipation,
             rigid: self.rigid,
             meshes: self.meshes,
             bearings: self.bearings,
