@@ -1362,7 +1362,7 @@ Writes, in --out:
   efficiency_table.csv     the efficiency, load torques down, speeds across
   <train>_efficiency.png   the map: efficiency (%) over speed (rpm) and load torque (N m)""")
     p.add_argument("--speeds", type=speed_grid, default="1000:12000:1000", metavar="START:STOP:STEP", help="speeds of the input port in rpm (default 1000:12000:1000)")
-    p.add_argument("--torques", type=number_list, metavar="T1,T2,...", help=f"load torques on the load port, N m, as its torque input (negative for a load; default {', '.join(map(str, LOAD_FRACTIONS))} times its start torque)")
+    p.add_argument("--torques", type=number_list, metavar="T1,T2,...", help=f"load torques on the load port, N m, as its torque input (negative for a load, written --torques=-200,-400; default {', '.join(map(str, LOAD_FRACTIONS))} times its start torque)")
     p.add_argument("--input-port", metavar="NAME", help="the speed-driven port whose speed the study sets (needed when the FMU has several)")
     p.add_argument("--load-port", metavar="NAME", help="the torque-driven port the torques act on (needed when the FMU has several)")
     p.add_argument("--friction", type=float, metavar="MU", help="constant friction coefficient of every cylindrical mesh (default: the FMU's)")

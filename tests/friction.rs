@@ -388,8 +388,8 @@ fn line(x: &[f64], dt: f64, frequency: f64) -> f64 {
 }
 
 /// EvReducer at its nominal point with friction mu in both meshes: per mesh its loss, the
-/// ports' powers, and per bearing the force across the first mesh's line of action sampled
-/// every dt.
+/// ports' powers, and per bearing the force across its mesh's line of action (the input bearing
+/// the first mesh's, the others the second's) sampled every dt.
 fn ev_reducer(mu: f64, dt: f64, samples: usize) -> (Vec<f64>, Vec<f64>, Vec<Vec<f64>>) {
     let mut train = Train::parse(preset_text("EvReducer").unwrap(), "EvReducer").unwrap();
     train.meshes.iter_mut().for_each(|m| m.friction_coefficient = mu);
@@ -415,8 +415,8 @@ fn ev_reducer_stages_lose_what_their_contact_lines_slide_and_its_bearings_feel_i
     // Anchor 4: EvReducer at its nominal point (6000 rpm, 1530.5 N m) with mu = 0.05.
     let mu = 0.05;
     let dt = 1e-5;
-    let (loss0, _, across0) = ev_reducer(0.0, dt, 2000);
-    let (loss, power, across) = ev_reducer(mu, dt, 2000);
+    let (loss0, _, across0) = ev_reducer(0.0, dt, 5000);
+    let (loss, power, across) = ev_reducer(mu, dt, 5000);
     // Each stage loses mu H_V of the power it passes (its contact lines' uniform load).
     let stage_input = [power[0], power[0] - loss[0]];
     for (i, (teeth, width)) in [([19.0, 51.0], 0.0312), ([23.0, 83.0], 0.05839)].into_iter().enumerate() {
@@ -427,6 +427,15 @@ fn ev_reducer_stages_lose_what_their_contact_lines_slide_and_its_bearings_feel_i
     // The input pinion's only mesh pushes its bearing along the line of action alone; friction
     // adds a force across it, at the mesh frequency.
     let f_mesh = 6000.0 / 60.0 * 19.0;
+    let f_second = f_mesh * 23.0 / 51.0;
+    // The spectra (`-- --nocapture`): each bearing's force across its mesh's line of action at
+    // the first two harmonics of both meshes.
+    for (b, name) in ["input_bearing", "main_bearing", "differential_bearing"].iter().enumerate() {
+        for f in [f_mesh, 2.0 * f_mesh, f_second, 2.0 * f_second] {
+            println!("{name} at {f:.1} Hz: {:.3} N without friction, {:.3} N with mu = {mu}", line(&across0[b], dt, f), line(&across[b], dt, f));
+        }
+    }
+    println!("stage losses {:?} W of {:?} W in; efficiency {:.5}", loss, stage_input, -power[1] / power[0]);
     let (without, with) = (line(&across0[0], dt, f_mesh), line(&across[0], dt, f_mesh));
     assert!(without < 1e-6 && with > 10.0, "input bearing across the line of action at {f_mesh} Hz: {without} N without friction, {with} N with");
 }
@@ -484,4 +493,30 @@ fn a_flanks_mesh_slides_under_its_solved_loads() {
     let expected = (1.0 + 1.0 / u) * mean / geometry.base_radius[0];
     let measured = measured_loss_factor(0.0, "flanks", mu);
     assert!((measured / expected - 1.0).abs() < 0.02, "H_V measured {measured:.5} against {expected:.5}");
+}
+
+#[test]
+fn planetary_and_face_gear_trains_run_with_friction_and_lose_a_plausible_share() {
+    // AutomaticD4 (planets in their carriers' frames) and FaceGearSplit (its cylindrical meshes;
+    // a face-gear mesh takes none) with mu = 0.05: each mesh loses a few per cent of a per cent
+    // to a per cent of the power, the train as a whole 1-5 %.
+    for name in ["AutomaticD4", "FaceGearSplit"] {
+        let mut train = Train::parse(preset_text(name).unwrap(), name).unwrap();
+        let face: Vec<String> = train.gears.iter().filter(|g| g.face.is_some()).map(|g| g.name.clone()).collect();
+        for m in train.meshes.iter_mut().filter(|m| !m.gears.iter().any(|g| face.contains(g))) {
+            m.friction_coefficient = 0.05;
+        }
+        for s in train.planetary_sets.iter_mut() {
+            s.sun_mesh.friction_coefficient = 0.05;
+            s.ring_mesh.friction_coefficient = 0.05;
+        }
+        let mut sim = simulation(&train).unwrap();
+        sim.initialize(0.0).unwrap();
+        // Past the start, over the slow swing of the input shaft (0.3 s in AutomaticD4): the
+        // mean powers.
+        let (_, power) = means(&mut sim, 2e-4, 500, 1500);
+        let efficiency = -power.iter().filter(|&&p| p < 0.0).sum::<f64>() / power.iter().filter(|&&p| p > 0.0).sum::<f64>();
+        println!("{name}: efficiency {efficiency:.5} with mu = 0.05 on its cylindrical meshes");
+        assert!((0.95..0.995).contains(&efficiency), "{name}: efficiency {efficiency}");
+    }
 }

@@ -138,16 +138,17 @@ pub fn mesh_state_at_level(m: &MeshElement, w: &Waveforms, theta: f64, omega: f6
 }
 
 /// The sliding friction of a mesh in state `s` with coefficient mu at reference speed omega:
-/// mu F sigma and the arms (`friction`), where it acts: on the driving flanks while they carry
-/// a force, the gears turning.
+/// mu |F| sigma and the arms (`friction`), where it acts: while the teeth touch, the gears
+/// turning. A force against the mesh's sense (the listed driving gear driven, or the back
+/// flanks) slides on the same line of action, as the mesh's spring acts on it.
 #[inline]
 pub fn mesh_friction(m: &MeshElement, w: &Waveforms, s: &MeshState, mu: f64, omega: f64, level_phase: Option<f64>) -> Option<(f64, FrictionArms)> {
     let friction = m.friction.as_ref()?;
     let sense = friction.sense(omega);
-    if mu == 0.0 || s.contact <= 0.0 || s.force <= 0.0 || sense == 0.0 {
+    if mu == 0.0 || s.contact == 0.0 || sense == 0.0 {
         return None;
     }
-    Some((mu * s.force * sense, friction.arms(s.phase, level_phase.unwrap_or(s.phase), w.friction_arms())))
+    Some((mu * s.force.abs() * sense, friction.arms(s.phase, level_phase.unwrap_or(s.phase), w.friction_arms())))
 }
 
 /// The integrals a communication step accumulates beside the state (J), at the end of y: per

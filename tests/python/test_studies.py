@@ -547,7 +547,7 @@ def test_efficiency_map_of_the_ev_reducer(ev, tmp_path):
 def test_iso_friction_makes_the_map_follow_speed_and_load(ev, tmp_path, capsys):
     # ISO/TR 14179-2's coefficient falls with the sliding speed (v^-0.2) and grows with the load
     # (F^0.2); a drag torque weighs most at light load.
-    argv = ["efficiency", "--fmu", ev, "--out", str(tmp_path), "--speeds", "1000:11000:5000", "--torques", "-200,-1500", "--oil-viscosity", "0.03", "--roughness", "4e-7", "--set", "input_bearing.drag_torque=0.1"]
+    argv = ["efficiency", "--fmu", ev, "--out", str(tmp_path), "--speeds", "1000:11000:5000", "--torques=-200,-1500", "--oil-viscosity", "0.03", "--roughness", "4e-7", "--set", "input_bearing.drag_torque=0.1"]
     code, out, _ = run_command(argv, capsys)
     assert code == 0, out
     rows = list(csv.DictReader(open(tmp_path / "efficiency_map.csv")))
