@@ -1086,8 +1086,9 @@ def loss_values(fmu_file, friction=None, oil=None, settings=()):
 def efficiency_point(fmu, point, drive, extra, stop_time=EFFICIENCY_STOP, discard=EFFICIENCY_DISCARD, step=EFFICIENCY_STEP):
     """One point of the map: the FMU at (rpm of the input port, torque of the load port) with
     the parameter values `extra`; the means over the window after `discard` of every port's
-    power, every mesh's and bearing's loss and the train's (W), and the efficiency: the power
-    the ports take out over the power they put in."""
+    power, every mesh's and bearing's loss and the train's (W), and the efficiency 1 - loss / power
+    in (what the ports take out over what they put in at a steady run, without the swing of the
+    stored energy that a short window holds)."""
     rpm, torque = point
     fmu_file = local_fmu(fmu)
     inst = instance(fmu_file)
@@ -1102,7 +1103,8 @@ def efficiency_point(fmu, point, drive, extra, stop_time=EFFICIENCY_STOP, discar
     powers = [mean[f"{p}.power"] for p in [*speed, *torques]]
     power_in = sum(p for p in powers if p > 0)
     power_out = -sum(p for p in powers if p < 0)
-    return {"rpm": rpm, "torque": torque, "power_in": power_in, "power_out": power_out, "loss": mean["train.power_loss"], "efficiency": power_out / power_in if power_in > 0 else float("nan"), "losses": {n: mean[n] for n in losses}}
+    loss = mean["train.power_loss"]
+    return {"rpm": rpm, "torque": torque, "power_in": power_in, "power_out": power_out, "loss": loss, "efficiency": 1 - loss / power_in if power_in > 0 else float("nan"), "losses": {n: mean[n] for n in losses}}
 
 
 def efficiency_map(fmu_file, rpms, torques, client=None, progress=True, drive=None, extra=None):
@@ -1348,7 +1350,7 @@ Writes, in --out:
 At each input speed and load torque the FMU runs {EFFICIENCY_STOP} s; over the last {EFFICIENCY_STOP - EFFICIENCY_DISCARD:g} s the
 mean power of every port (`<port>.power`), the losses of every mesh and bearing
 (`<mesh>.power_loss`, `<bearing>.power_loss`) and of the train (`train.power_loss`) are taken;
-the efficiency is the power the ports take out over the power they put in. The losses are the
+the efficiency is 1 - loss / power in (the ports' power out over in at a steady run). The losses are the
 FMU's: its meshes' friction (friction_coefficient, or ISO/TR 14179-2's coefficient from
 oil_viscosity and roughness), its bearings' drag and friction, and every damper. --friction
 sets one coefficient on every cylindrical mesh, --oil-viscosity with --roughness ISO/TR

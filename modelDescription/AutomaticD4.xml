@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AutomaticD4" guid="{4f46879e-dcb4-5981-f8e8-be82dd09289c}" description="Eight-speed automatic transmission in D4 ([Su et al. 2019]): sets P1-P3, helical pairs G58, G47, G61, G2-11, clutches C2, C3, C4 closed" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AutomaticD4" guid="{eb180d16-ea58-e077-3330-ab6e33543586}" description="Eight-speed automatic transmission in D4 ([Su et al. 2019]): sets P1-P3, helical pairs G58, G47, G61, G2-11, clutches C2, C3, C4 closed" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AutomaticD4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -114,7 +114,7 @@
     <ScalarVariable name="G47.friction_force" valueReference="17" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G47.friction_coefficient_now" valueReference="18" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G47.friction_coefficient_used" valueReference="18" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="G58.dte" valueReference="19" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -147,7 +147,7 @@
     <ScalarVariable name="G58.friction_force" valueReference="28" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G58.friction_coefficient_now" valueReference="29" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G58.friction_coefficient_used" valueReference="29" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="G61.dte" valueReference="30" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -180,7 +180,7 @@
     <ScalarVariable name="G61.friction_force" valueReference="39" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G61.friction_coefficient_now" valueReference="40" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G61.friction_coefficient_used" valueReference="40" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="G211.dte" valueReference="41" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -213,7 +213,7 @@
     <ScalarVariable name="G211.friction_force" valueReference="50" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="G211.friction_coefficient_now" valueReference="51" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="G211.friction_coefficient_used" valueReference="51" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P1.sun_planet[1].dte" valueReference="52" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -246,7 +246,7 @@
     <ScalarVariable name="P1.sun_planet[1].friction_force" valueReference="61" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[1].friction_coefficient_now" valueReference="62" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[1].friction_coefficient_used" valueReference="62" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P1.ring_planet[1].dte" valueReference="63" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -279,7 +279,7 @@
     <ScalarVariable name="P1.ring_planet[1].friction_force" valueReference="72" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[1].friction_coefficient_now" valueReference="73" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[1].friction_coefficient_used" valueReference="73" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P1.sun_planet[2].dte" valueReference="74" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -312,7 +312,7 @@
     <ScalarVariable name="P1.sun_planet[2].friction_force" valueReference="83" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[2].friction_coefficient_now" valueReference="84" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[2].friction_coefficient_used" valueReference="84" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P1.ring_planet[2].dte" valueReference="85" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -345,7 +345,7 @@
     <ScalarVariable name="P1.ring_planet[2].friction_force" valueReference="94" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[2].friction_coefficient_now" valueReference="95" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[2].friction_coefficient_used" valueReference="95" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P1.sun_planet[3].dte" valueReference="96" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -378,7 +378,7 @@
     <ScalarVariable name="P1.sun_planet[3].friction_force" valueReference="105" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.sun_planet[3].friction_coefficient_now" valueReference="106" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.sun_planet[3].friction_coefficient_used" valueReference="106" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P1.ring_planet[3].dte" valueReference="107" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -411,7 +411,7 @@
     <ScalarVariable name="P1.ring_planet[3].friction_force" valueReference="116" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.ring_planet[3].friction_coefficient_now" valueReference="117" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.ring_planet[3].friction_coefficient_used" valueReference="117" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P2.sun_planet[1].dte" valueReference="118" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -444,7 +444,7 @@
     <ScalarVariable name="P2.sun_planet[1].friction_force" valueReference="127" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[1].friction_coefficient_now" valueReference="128" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[1].friction_coefficient_used" valueReference="128" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P2.ring_planet[1].dte" valueReference="129" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -477,7 +477,7 @@
     <ScalarVariable name="P2.ring_planet[1].friction_force" valueReference="138" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[1].friction_coefficient_now" valueReference="139" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[1].friction_coefficient_used" valueReference="139" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P2.sun_planet[2].dte" valueReference="140" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -510,7 +510,7 @@
     <ScalarVariable name="P2.sun_planet[2].friction_force" valueReference="149" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[2].friction_coefficient_now" valueReference="150" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[2].friction_coefficient_used" valueReference="150" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P2.ring_planet[2].dte" valueReference="151" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -543,7 +543,7 @@
     <ScalarVariable name="P2.ring_planet[2].friction_force" valueReference="160" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[2].friction_coefficient_now" valueReference="161" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[2].friction_coefficient_used" valueReference="161" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P2.sun_planet[3].dte" valueReference="162" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -576,7 +576,7 @@
     <ScalarVariable name="P2.sun_planet[3].friction_force" valueReference="171" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.sun_planet[3].friction_coefficient_now" valueReference="172" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.sun_planet[3].friction_coefficient_used" valueReference="172" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P2.ring_planet[3].dte" valueReference="173" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -609,7 +609,7 @@
     <ScalarVariable name="P2.ring_planet[3].friction_force" valueReference="182" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.ring_planet[3].friction_coefficient_now" valueReference="183" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.ring_planet[3].friction_coefficient_used" valueReference="183" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P3.sun_planet[1].dte" valueReference="184" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -642,7 +642,7 @@
     <ScalarVariable name="P3.sun_planet[1].friction_force" valueReference="193" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[1].friction_coefficient_now" valueReference="194" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[1].friction_coefficient_used" valueReference="194" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P3.ring_planet[1].dte" valueReference="195" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -675,7 +675,7 @@
     <ScalarVariable name="P3.ring_planet[1].friction_force" valueReference="204" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[1].friction_coefficient_now" valueReference="205" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[1].friction_coefficient_used" valueReference="205" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P3.sun_planet[2].dte" valueReference="206" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -708,7 +708,7 @@
     <ScalarVariable name="P3.sun_planet[2].friction_force" valueReference="215" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[2].friction_coefficient_now" valueReference="216" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[2].friction_coefficient_used" valueReference="216" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P3.ring_planet[2].dte" valueReference="217" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -741,7 +741,7 @@
     <ScalarVariable name="P3.ring_planet[2].friction_force" valueReference="226" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[2].friction_coefficient_now" valueReference="227" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[2].friction_coefficient_used" valueReference="227" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P3.sun_planet[3].dte" valueReference="228" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -774,7 +774,7 @@
     <ScalarVariable name="P3.sun_planet[3].friction_force" valueReference="237" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.sun_planet[3].friction_coefficient_now" valueReference="238" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.sun_planet[3].friction_coefficient_used" valueReference="238" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="P3.ring_planet[3].dte" valueReference="239" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -807,7 +807,7 @@
     <ScalarVariable name="P3.ring_planet[3].friction_force" valueReference="248" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.ring_planet[3].friction_coefficient_now" valueReference="249" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.ring_planet[3].friction_coefficient_used" valueReference="249" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="G5_bearing.fx" valueReference="250" description="force bearing G5_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DoubleInputSplit" guid="{d8c25945-0adb-8827-db10-8c569b7e2306}" description="Double-input split-torque transmission ([Double-input split n.d.] Table 1): two speed-driven engines, torque-driven rotor" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DoubleInputSplit" guid="{62f44838-05ed-c647-d188-524e2360d6b6}" description="Double-input split-torque transmission ([Double-input split n.d.] Table 1): two speed-driven engines, torque-driven rotor" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DoubleInputSplit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -126,7 +126,7 @@
     <ScalarVariable name="right_split_1.friction_force" valueReference="21" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.friction_coefficient_now" valueReference="22" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.friction_coefficient_used" valueReference="22" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="right_split_2.dte" valueReference="23" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -159,7 +159,7 @@
     <ScalarVariable name="right_split_2.friction_force" valueReference="32" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.friction_coefficient_now" valueReference="33" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.friction_coefficient_used" valueReference="33" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="left_split_1.dte" valueReference="34" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -192,7 +192,7 @@
     <ScalarVariable name="left_split_1.friction_force" valueReference="43" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.friction_coefficient_now" valueReference="44" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.friction_coefficient_used" valueReference="44" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="left_split_2.dte" valueReference="45" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -225,7 +225,7 @@
     <ScalarVariable name="left_split_2.friction_force" valueReference="54" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.friction_coefficient_now" valueReference="55" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.friction_coefficient_used" valueReference="55" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="right_confluence_1.dte" valueReference="56" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -258,7 +258,7 @@
     <ScalarVariable name="right_confluence_1.friction_force" valueReference="65" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.friction_coefficient_now" valueReference="66" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.friction_coefficient_used" valueReference="66" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="right_confluence_2.dte" valueReference="67" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -291,7 +291,7 @@
     <ScalarVariable name="right_confluence_2.friction_force" valueReference="76" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.friction_coefficient_now" valueReference="77" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.friction_coefficient_used" valueReference="77" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="left_confluence_1.dte" valueReference="78" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -324,7 +324,7 @@
     <ScalarVariable name="left_confluence_1.friction_force" valueReference="87" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.friction_coefficient_now" valueReference="88" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.friction_coefficient_used" valueReference="88" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="left_confluence_2.dte" valueReference="89" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -357,7 +357,7 @@
     <ScalarVariable name="left_confluence_2.friction_force" valueReference="98" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.friction_coefficient_now" valueReference="99" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.friction_coefficient_used" valueReference="99" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="right_pinion_support.fx" valueReference="100" description="force bearing right_pinion_support transmits to the housing along x" causality="output" variability="continuous" initial="calculated">

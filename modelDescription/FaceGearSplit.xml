@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FaceGearSplit" guid="{ddd38b7b-8138-40db-5bf6-985f27335084}" description="Face-gear / spur double split drive ([Jin et al. 2018]): input pinion, two face gears, four compound gears, output gear; stages input_stage, &lt;side&gt;_split, &lt;side&gt;_confluence" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FaceGearSplit" guid="{0f5882af-7b7d-4145-c68b-d3cd7ceb877e}" description="Face-gear / spur double split drive ([Jin et al. 2018]): input pinion, two face gears, four compound gears, output gear; stages input_stage, &lt;side&gt;_split, &lt;side&gt;_confluence" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FaceGearSplit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -114,7 +114,7 @@
     <ScalarVariable name="right_input.friction_force" valueReference="17" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_input.friction_coefficient_now" valueReference="18" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_input.friction_coefficient_used" valueReference="18" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="left_input.dte" valueReference="19" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -147,7 +147,7 @@
     <ScalarVariable name="left_input.friction_force" valueReference="28" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_input.friction_coefficient_now" valueReference="29" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_input.friction_coefficient_used" valueReference="29" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="right_split_1.dte" valueReference="30" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -180,7 +180,7 @@
     <ScalarVariable name="right_split_1.friction_force" valueReference="39" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.friction_coefficient_now" valueReference="40" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_1.friction_coefficient_used" valueReference="40" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="right_split_2.dte" valueReference="41" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -213,7 +213,7 @@
     <ScalarVariable name="right_split_2.friction_force" valueReference="50" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.friction_coefficient_now" valueReference="51" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_split_2.friction_coefficient_used" valueReference="51" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="left_split_1.dte" valueReference="52" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -246,7 +246,7 @@
     <ScalarVariable name="left_split_1.friction_force" valueReference="61" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.friction_coefficient_now" valueReference="62" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_1.friction_coefficient_used" valueReference="62" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="left_split_2.dte" valueReference="63" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -279,7 +279,7 @@
     <ScalarVariable name="left_split_2.friction_force" valueReference="72" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.friction_coefficient_now" valueReference="73" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_split_2.friction_coefficient_used" valueReference="73" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="right_confluence_1.dte" valueReference="74" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -312,7 +312,7 @@
     <ScalarVariable name="right_confluence_1.friction_force" valueReference="83" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.friction_coefficient_now" valueReference="84" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_1.friction_coefficient_used" valueReference="84" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="right_confluence_2.dte" valueReference="85" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -345,7 +345,7 @@
     <ScalarVariable name="right_confluence_2.friction_force" valueReference="94" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.friction_coefficient_now" valueReference="95" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="right_confluence_2.friction_coefficient_used" valueReference="95" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="left_confluence_1.dte" valueReference="96" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -378,7 +378,7 @@
     <ScalarVariable name="left_confluence_1.friction_force" valueReference="105" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.friction_coefficient_now" valueReference="106" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_1.friction_coefficient_used" valueReference="106" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="left_confluence_2.dte" valueReference="107" description="dynamic transmission error along the tooth normal, v^T q" causality="output" variability="continuous" initial="calculated">
@@ -411,7 +411,7 @@
     <ScalarVariable name="left_confluence_2.friction_force" valueReference="116" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.friction_coefficient_now" valueReference="117" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="left_confluence_2.friction_coefficient_used" valueReference="117" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="input_bearing.fx" valueReference="118" description="force bearing input_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">

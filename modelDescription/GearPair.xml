@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GearPair" guid="{7d7c9b1b-1a02-5c1d-1ba9-f21c4a5516ec}" description="Helical gear pair z 19/51 ([Nilsson 2013], first contact): speed-driven input, torque-driven output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GearPair" guid="{47545380-557d-2008-f599-6bd7ed7dcd53}" description="Helical gear pair z 19/51 ([Nilsson 2013], first contact): speed-driven input, torque-driven output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="GearPair" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -114,7 +114,7 @@
     <ScalarVariable name="mesh.friction_force" valueReference="17" description="sliding friction force of the teeth now, across the line of action in the transverse plane: the force the first gear exerts on the second along e_z x l, l the line of action (it changes sign where a pair passes the pitch point; 0 without friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.friction_coefficient_now" valueReference="18" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.friction_coefficient_used" valueReference="18" description="friction coefficient of the teeth in this communication step (ISO/TR 14179-2&apos;s follows the last step&apos;s load and the speed)" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="pinion_bearing.fx" valueReference="19" description="force bearing pinion_bearing transmits to the housing along x" causality="output" variability="continuous" initial="calculated">

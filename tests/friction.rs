@@ -163,6 +163,7 @@ fn a_spur_pair_loses_mu_h_v_of_its_power_in_its_teeth() {
     // To first order in mu (the normal force the output torque needs changes by O(mu) with the
     // friction's moments, which moves the loss factor by about -0.5 % per 0.01 of mu).
     let measured = measured_loss_factor(0.0, "rectangular", 0.02);
+    println!("spur H_V: {measured:.5} at mu = 0.02, Niemann's {expected:.5}");
     assert!((measured / expected - 1.0).abs() < 0.02, "H_V measured {measured:.5} against Niemann's {expected:.5}");
     // The quadrature of the uniform load gives Niemann's value for a spur pair.
     assert!((geometry.uniform_load_factor(0.0) / expected - 1.0).abs() < 2e-3);
@@ -176,6 +177,11 @@ fn a_helical_pair_loses_what_its_contact_lines_slide() {
     let eps_beta = geometry.overlap_ratio(helix, 2.5e-3);
     let expected = geometry.uniform_load_factor(eps_beta);
     let measured = measured_loss_factor(helix, "contact_lines", 0.02);
+    println!(
+        "helical H_V: {measured:.5} at mu = 0.02, contact lines {expected:.5}, closed form {:.5}, Niemann's spur sharing {:.5}",
+        geometry.uniform_lines(),
+        geometry.niemann()
+    );
     assert!((measured / expected - 1.0).abs() < 0.02, "H_V measured {measured:.5} against {expected:.5} (Niemann's spur sharing: {:.5})", geometry.niemann());
     // With eps_beta = 2.11 the total contact length hardly varies: the closed form holds, and
     // it lies 19 % above the spur sharing of Niemann's formula.
@@ -194,11 +200,22 @@ fn the_sliding_reverses_at_the_pitch_point_in_every_kind_of_mesh() {
         for m in train.meshes.iter_mut().filter(|m| !m.gears.iter().any(|g| face.contains(g))) {
             m.friction_coefficient = 0.05;
         }
-        let asm = Assembly::new(&common::model(&train).unwrap()).unwrap();
-        for (m, mesh) in asm.meshes.iter().zip(&train.meshes) {
+        for s in train.planetary_sets.iter_mut() {
+            s.sun_mesh.friction_coefficient = 0.05;
+            s.ring_mesh.friction_coefficient = 0.05;
+        }
+        let model = common::model(&train).unwrap();
+        let asm = Assembly::new(&model).unwrap();
+        let mut kinds = std::collections::BTreeSet::new();
+        for (m, mesh) in asm.meshes.iter().zip(model.meshes.values()) {
             let Some(f) = &m.friction else { continue };
+            kinds.insert((format!("{:?}", m.kind).chars().take(8).collect::<String>(), mesh.planet_of.is_some()));
             assert!(f.base_rate.abs() < 1e-9 * f.sliding_rate.abs() * f.base_pitch, "{name} {}: sliding {} at the pitch point", mesh.name, f.base_rate);
             assert!(f.sliding_rate != 0.0, "{name} {}: no sliding", mesh.name);
+        }
+        if name == "AutomaticD4" {
+            // External pairs, the suns and rings of planets in their carriers' frames.
+            assert!(kinds.len() >= 3, "{kinds:?}");
         }
     }
 }
@@ -230,6 +247,7 @@ fn the_port_powers_pay_for_every_loss_step_by_step() {
     let mut text = preset_text("GearPair").unwrap().replace("stiffness_cos = [1.15e7]", "stiffness_cos = [1.15e7]\nfriction_coefficient = 0.06");
     text = text.replace("damping_ratio = 0.02  #", "drag_torque = 0.05\nfriction_coefficient = 0.0015\nmean_diameter = 0.04\ndamping_ratio = 0.02  #");
     let (worst, loss, sim) = balance_miss(&parse(&text, "lossy pair").unwrap(), 1e-4, 300);
+    println!("GearPair with friction: the balance misses by at most {worst:.3e} J a step that loses {loss:.3e} J; efficiency {:.5}", sim.train_efficiency());
     assert!(worst < 1e-3 * loss, "the balance misses by {worst:e} J in a step that loses {loss:e} J");
     assert!(sim.train_efficiency() < 1.0 && sim.train_efficiency() > 0.95, "efficiency {}", sim.train_efficiency());
     assert!(sim.train_heat() > 0.0);
@@ -239,6 +257,7 @@ fn the_port_powers_pay_for_every_loss_step_by_step() {
 fn a_rectangular_wave_is_paid_for_at_its_jumps() {
     // The tooth spring's energy jumps with the stiffness; the impulse on the phase pays for it.
     let (worst, loss, _) = balance_miss(&pair(0.0, "rectangular", 0.05, 3000.0), 1e-4, 300);
+    println!("rectangular wave: the balance misses by at most {worst:.3e} J a step that loses {loss:.3e} J");
     assert!(worst < 1e-3 * loss, "the balance misses by {worst:e} J in a step that loses {loss:e} J");
 }
 
@@ -265,6 +284,7 @@ fn split_torque_ports_pay_its_damping() {
         damping += sim.train_power_loss() / steps as f64;
     }
     let stored = (sim.stored_energy() - start) / (steps as f64 * h);
+    println!("SplitTorque: ports {difference:.3} W, damping {damping:.3} W, stored {stored:.3} W");
     assert!((difference - damping).abs() < 0.02 * damping, "ports {difference} W, damping {damping} W, stored {stored} W");
 }
 
@@ -422,6 +442,7 @@ fn ev_reducer_stages_lose_what_their_contact_lines_slide_and_its_bearings_feel_i
     for (i, (teeth, width)) in [([19.0, 51.0], 0.0312), ([23.0, 83.0], 0.05839)].into_iter().enumerate() {
         let h_v = Pair::new(teeth, 2.5e-3, 20.0, 32.1467, width).uniform_lines();
         let measured = (loss[i] - loss0[i]) / (mu * stage_input[i]);
+        println!("stage {i}: H_V {measured:.5} against its contact lines' {h_v:.5}");
         assert!((measured / h_v - 1.0).abs() < 0.02, "stage {i}: H_V {measured:.5} against {h_v:.5}");
     }
     // The input pinion's only mesh pushes its bearing along the line of action alone; friction
@@ -456,6 +477,7 @@ fn iso_tr_14179_2_takes_its_coefficient_from_the_load_and_the_speed() {
     let rho_red = rho[0] * rho[1] / (rho[0] + rho[1]);
     let expected = 0.048 * (force * g.beta_b.cos() / (g.width * 1e3) / (v_sum * rho_red * 1e3)).powf(0.2) * (eta * 1e3).powf(-0.05) * (ra * 1e6).powf(0.25);
     let mu = sim.mesh_friction_coefficient(0);
+    println!("ISO/TR 14179-2 on GearPair at 6000 rpm, 30 mPa s, Ra 0.4 um: mu = {mu:.5}");
     assert!((mu / expected - 1.0).abs() < 1e-9, "mu {mu} against {expected}");
     assert!((0.02..0.08).contains(&mu), "a gear oil's mean coefficient: {mu}");
     // The next step takes the mean load of the one before.
@@ -492,6 +514,7 @@ fn a_flanks_mesh_slides_under_its_solved_loads() {
     let u = 51.0 / 19.0;
     let expected = (1.0 + 1.0 / u) * mean / geometry.base_radius[0];
     let measured = measured_loss_factor(0.0, "flanks", mu);
+    println!("spur flanks H_V: {measured:.5} at mu = {mu}, its loads' {expected:.5}");
     assert!((measured / expected - 1.0).abs() < 0.02, "H_V measured {measured:.5} against {expected:.5}");
 }
 

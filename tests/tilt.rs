@@ -235,7 +235,7 @@ fn spinning_disc_whirls_forward_and_backward_at_the_analytic_frequencies() {
                 PortDrive { omega0: omega, speed_offset0: vec![0.0], speed_offset_rate: vec![0.0], speed_offset_acceleration: vec![0.0], ..Default::default() };
             let levels: Vec<Cell<Option<f64>>> = Vec::new();
             let scale = vec![1.0; 2 * n];
-            let (friction, forces) = (vec![0.0; asm.meshes.len()], vec![Cell::new(0.0); asm.meshes.len()]);
+            let (friction, forces) = (vec![0.0; asm.meshes.len()], vec![Cell::new([0.0; 2]); asm.meshes.len()]);
             let dynamics = Dynamics {
                 assembly: &asm,
                 waveforms: &[],
@@ -561,7 +561,7 @@ fn a_planet_whirls_in_its_carrier_frame_as_in_the_housing_less_the_carrier_rate(
     let waveforms = asm.waveforms();
     let levels: Vec<Cell<Option<f64>>> = vec![Cell::new(None); asm.meshes.len()];
     let scale = vec![1.0; 2 * n];
-    let (friction, forces) = (vec![0.0; asm.meshes.len()], vec![Cell::new(0.0); asm.meshes.len()]);
+    let (friction, forces) = (vec![0.0; asm.meshes.len()], vec![Cell::new([0.0; 2]); asm.meshes.len()]);
     let dynamics = Dynamics {
         assembly: &asm,
         waveforms: &waveforms,

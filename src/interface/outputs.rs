@@ -107,7 +107,7 @@ static MESH: [OutputRow; 11] = [
         |s, m| s.mesh_friction_force(m)
     ),
     row!(
-        "friction_coefficient_now",
+        "friction_coefficient_used",
         |_, _| "friction coefficient of the teeth in this communication step (ISO/TR 14179-2's follows the last step's load and the speed)".into(),
         Unit::One,
         None,

@@ -202,8 +202,9 @@ pub struct Dynamics<'a> {
     pub level_phases: &'a [Cell<Option<f64>>],
     /// Per mesh, its friction coefficient over the step (0: none).
     pub friction: &'a [f64],
-    /// Per mesh, its normal force in the evaluation under way (a buffer: the bearings' loads).
-    pub mesh_forces: &'a [Cell<f64>],
+    /// Per mesh, its normal force and its friction force across the line of action in the
+    /// evaluation under way (a buffer: the bearings' loads).
+    pub mesh_forces: &'a [Cell<[f64; 2]>],
 }
 
 impl Dynamics<'_> {
@@ -272,11 +273,12 @@ impl OdeSystem for Dynamics<'_> {
             }
             let reaction = s.phase_reaction();
             if reaction != 0.0 {
-                for &(i, w) in &m.phase_terms {
-                    acc[i] += reaction * w;
+                for &(i, weight) in &m.phase_terms {
+                    acc[i] += reaction * weight;
                 }
             }
             let mut loss = m.damping * s.deformation_rate * s.deformation_rate;
+            let mut across = 0.0;
             if let Some((f, arms)) = mesh_friction(m, w, &s, self.friction[mi], omega, level.get()) {
                 let friction = m.friction.as_ref().expect("a mesh with friction has its vectors");
                 // Q = -f (A_0 g_0 + A_1 g_s + A_2 g_z); its loss -Q . (r Omega + u').
@@ -288,8 +290,9 @@ impl OdeSystem for Dynamics<'_> {
                     }
                 }
                 loss += f * sliding;
+                across = f * arms.sliding;
             }
-            self.mesh_forces[mi].set(s.force);
+            self.mesh_forces[mi].set([s.force, across]);
             losses[ledger.mesh(mi)] = loss;
             dissipation += loss;
         }
@@ -305,8 +308,9 @@ impl OdeSystem for Dynamics<'_> {
                     load[axis] = spring.force(u, du);
                 }
             }
-            for &(mesh, axis, c) in &bearing.rigid_loads {
-                load[axis] += c * self.mesh_forces[mesh].get();
+            for &(mesh, axis, normal, across) in &bearing.rigid_loads {
+                let [force, friction] = self.mesh_forces[mesh].get();
+                load[axis] += normal * force + across * friction;
             }
             let torque = sense * friction.torque((load[0] * load[0] + load[1] * load[1] + load[2] * load[2]).sqrt());
             acc[friction.rotation] -= torque;

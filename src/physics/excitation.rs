@@ -166,7 +166,7 @@ impl Polyline {
 
 /// Value and slope at x in [0, 1) of values v_0 .. v_n at x = i / n, linear between them.
 #[inline(always)]
-fn on_grid(values: &[f64], x: f64) -> (f64, f64) {
+pub(super) fn on_grid(values: &[f64], x: f64) -> (f64, f64) {
     let n = values.len() - 1;
     let cell = x * n as f64;
     let i = (cell as usize).min(n - 1);

@@ -19,6 +19,8 @@
 //! bearing makers, [SKF 2018], F the bearing's load, d_m its mean diameter) against its body's
 //! spin.
 
+use super::excitation::on_grid;
+
 /// The sums A = sum_i w_i sgn(s_i) (1, s_i, z_i) over the points of a contact, per unit of its
 /// normal force: what the friction force, its moments about the gears and across the face take.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -103,7 +105,8 @@ impl ContactPattern {
                     sums.across += sign * z;
                 }
             }
-            let share = 1.0 / length;
+            // No line on the face (a total contact ratio of exactly 1, at one phase): no sliding.
+            let share = if length > 0.0 { 1.0 / length } else { 0.0 };
             FrictionArms { sliding: sums.sliding * share, lever: sums.lever * share, across: sums.across * share }
         };
         let arms: Vec<FrictionArms> = (0..=GRID_POINTS).map(|i| arms_at(i as f64 / GRID_POINTS as f64)).collect();
@@ -141,12 +144,12 @@ impl FrictionLaw {
         FrictionLaw::IsoTr14179 { factor }
     }
 
-    /// The coefficient at the transverse tooth force F_bt (N) and the sum velocity at the pitch
-    /// point v_Sigma,C (m/s).
+    /// The coefficient at the transverse tooth force F_bt (N, either sign: a reversed load
+    /// slides alike) and the sum velocity at the pitch point v_Sigma,C (m/s).
     pub fn coefficient(&self, transverse_force: f64, sum_velocity: f64) -> f64 {
         match *self {
             FrictionLaw::Constant(mu) => mu,
-            FrictionLaw::IsoTr14179 { factor } => factor * (transverse_force.max(0.0) / sum_velocity.abs().max(ISO_MINIMUM_SUM_VELOCITY)).powf(0.2),
+            FrictionLaw::IsoTr14179 { factor } => factor * (transverse_force.abs() / sum_velocity.abs().max(ISO_MINIMUM_SUM_VELOCITY)).powf(0.2),
         }
     }
 }
@@ -173,6 +176,9 @@ pub struct MeshFriction {
     pub sin_working_pressure_angle: f64,
     pub cos_base_helix: f64,
     pub pattern: ContactPattern,
+    /// t = e_z x l in the mesh's frame (x, y): the direction of the friction force the first gear
+    /// exerts on the second per unit of mu |F| sigma A_0.
+    pub across: [f64; 2],
 }
 
 impl MeshFriction {
@@ -209,14 +215,10 @@ impl MeshFriction {
                 }
                 FrictionArms { sliding: sums.sliding / pairs, lever: sums.lever / pairs, across: 0.0 }
             }
-            ContactPattern::Grid { sliding, lever, across } => {
-                let x = phi - phi.floor();
-                FrictionArms { sliding: on_grid(sliding, x), lever: on_grid(lever, x), across: on_grid(across, x) }
-            }
+            ContactPattern::Grid { sliding, lever, across } => grid_arms([sliding, lever, across], phi),
             ContactPattern::Flanks => {
                 let [sliding, lever, across] = flank_arms.expect("a flanks mesh's waveforms carry its arms");
-                let x = phi - phi.floor();
-                FrictionArms { sliding: on_grid(sliding, x), lever: on_grid(lever, x), across: on_grid(across, x) }
+                grid_arms([sliding, lever, across], phi)
             }
         }
     }
@@ -238,13 +240,11 @@ impl MeshFriction {
     }
 }
 
-/// Values v_0 .. v_n at x = i / n over [0, 1], linear between them.
+/// The arms at phase phi from their closed grids over the cycle, linear between the points.
 #[inline(always)]
-fn on_grid(values: &[f64], x: f64) -> f64 {
-    let n = values.len() - 1;
-    let cell = x * n as f64;
-    let i = (cell as usize).min(n - 1);
-    values[i] + (cell - i as f64) * (values[i + 1] - values[i])
+fn grid_arms([sliding, lever, across]: [&[f64]; 3], phi: f64) -> FrictionArms {
+    let x = phi - phi.floor();
+    FrictionArms { sliding: on_grid(sliding, x).0, lever: on_grid(lever, x).0, across: on_grid(across, x).0 }
 }
 
 /// The losses of one bearing: a torque against its body's spin.

@@ -83,8 +83,9 @@ impl Equations {
         let mode_energies = modes.iter().map(|m| mode_energy(&assembly, m, model)).collect();
         let n = assembly.dimension();
         let omega_max = 2.0 * std::f64::consts::PI * highest_frequency(&modes);
-        // The ledger's integrals after u, u' are not controlled (`Dynamics::controlled`).
-        let mut error_scale = vec![1.0; 2 * n + crate::physics::dynamics::Ledger::of(&assembly).count()];
+        // The ledger's integrals after u, u' are not controlled (`Dynamics::controlled`); for an
+        // integrator that controls every component, their weight is nil.
+        let mut error_scale = vec![1e30; 2 * n + crate::physics::dynamics::Ledger::of(&assembly).count()];
         for (i, dof) in assembly.dofs.iter().enumerate() {
             let length_per_unit = match *dof {
                 // A tilt theta moves the teeth at radius r by r theta.

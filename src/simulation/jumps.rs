@@ -4,7 +4,7 @@
 //! small vibratory part of the phase does.
 
 use crate::physics::assembly::MeshElement;
-use crate::physics::dynamics::{mesh_state_at_level, PortDrive};
+use crate::physics::dynamics::{mesh_state_at_level, Ledger, PortDrive};
 use crate::physics::excitation::Waveforms;
 use crate::solver::driver::Events;
 use std::cell::Cell;
@@ -62,9 +62,11 @@ pub struct MeshJumps<'a> {
     pub intervals: &'a mut [Option<JumpInterval>],
     /// Per mesh, the phase its wave's level is taken at (shared with the right-hand side).
     pub levels: &'a [Cell<Option<f64>>],
-    /// Per mesh, its waveforms; per coordinate 1 / M_ii (the impulse of a jump).
+    /// Per mesh, its waveforms; per coordinate 1 / M_ii (the impulse of a jump); the ledger's
+    /// layout (what an impulse cannot pay).
     pub waveforms: &'a [Waveforms],
     pub inverse_mass: &'a [f64],
+    pub ledger: Ledger,
 }
 
 impl MeshJumps<'_> {
@@ -121,20 +123,30 @@ impl Events for MeshJumps<'_> {
         self.levels[m].set(self.intervals[m].map(|i| i.level));
         let (Some(before), Some(after)) = (before, self.levels[m].get()) else { return };
         let n = self.dimension;
-        let (u, du) = y.split_at_mut(n);
         let w = &self.waveforms[m];
-        let s = mesh_state_at_level(mesh, w, self.drive.theta(t), self.drive.omega(t), u, &du[..n], Some(before));
+        let s = mesh_state_at_level(mesh, w, self.drive.theta(t), self.drive.omega(t), &y[..n], &y[n..2 * n], Some(before));
         let jump = mesh.excitation.at_level(w, s.phase, after).stiffness - s.stiffness;
         if jump == 0.0 || s.phase_rate == 0.0 {
             return;
         }
         // The impulse p w_j changes the kinetic energy by p phi' + a p^2, a = sum w_j^2 / (2 M_j):
-        // it takes exactly dV (the root near -dV / phi'; the first-order one where the motion
-        // has too little energy for that).
+        // it takes exactly dV (the root near -dV / phi'). Where the phase's motion holds less
+        // (a stiffer wave met at a crawl), p = -phi' / (2 a) takes all it holds and stops the
+        // phase; the ledger books the rest, dV - phi'^2 / (4 a), as a negative loss so that the
+        // balance stays whole.
         let energy = 0.5 * jump * s.compression * s.compression;
         let a: f64 = mesh.phase_terms.iter().map(|&(i, weight)| 0.5 * weight * weight * self.inverse_mass[i]).sum();
         let discriminant = s.phase_rate * s.phase_rate - 4.0 * a * energy;
-        let impulse = if discriminant >= 0.0 { -2.0 * energy / (s.phase_rate + s.phase_rate.signum() * discriminant.sqrt()) } else { -energy / s.phase_rate };
+        let impulse = if discriminant >= 0.0 {
+            -2.0 * energy / (s.phase_rate + s.phase_rate.signum() * discriminant.sqrt())
+        } else {
+            let unpaid = energy - s.phase_rate * s.phase_rate / (4.0 * a);
+            let ledger = &mut y[2 * n..];
+            ledger[self.ledger.mesh(m)] -= unpaid;
+            ledger[self.ledger.total()] -= unpaid;
+            -s.phase_rate / (2.0 * a)
+        };
+        let du = &mut y[n..2 * n];
         for &(i, weight) in &mesh.phase_terms {
             du[i] += impulse * weight * self.inverse_mass[i];
         }

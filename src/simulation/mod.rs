@@ -72,8 +72,9 @@ struct Workspace {
     crossings: Vec<Option<(f64, f64)>>,
     /// The run before the step, for a train whose stiffness jumps may outrun their count.
     before: Option<RunState>,
-    /// Per mesh, its normal force in the evaluation under way (a buffer of the right-hand side).
-    mesh_forces: Vec<Cell<f64>>,
+    /// Per mesh, its normal and friction forces in the evaluation under way (a buffer of the
+    /// right-hand side).
+    mesh_forces: Vec<Cell<[f64; 2]>>,
 }
 
 impl Workspace {
@@ -95,7 +96,7 @@ impl Workspace {
             segments: 0,
             jump_times: meshes.iter().any(|m| !m.jumps().is_empty()),
             warnings: Vec::new(),
-            mesh_forces: vec![Cell::new(0.0); meshes.len()],
+            mesh_forces: vec![Cell::new([0.0; 2]); meshes.len()],
         }
     }
 }
@@ -507,7 +508,8 @@ impl Simulation {
                 None => true,
             }
         };
-        let mut events = MeshJumps { meshes: &asm.meshes, dimension: n, drive, intervals, levels, waveforms, inverse_mass: &asm.inverse_mass };
+        let mut events =
+            MeshJumps { meshes: &asm.meshes, dimension: n, drive, intervals, levels, waveforms, inverse_mass: &asm.inverse_mass, ledger: Ledger::of(asm) };
         let result = driver::advance(integrator, &dynamics, &mut events, due, self.run.time, &mut self.run.state, t_end, &mut observe, segment_limit);
         for (m, &first) in crossings.iter().enumerate() {
             if let (Some((time, force)), false) = (first, flank_change_seen[m]) {
@@ -564,7 +566,7 @@ impl Simulation {
     /// the step before (the static force at the start) and the reference speed.
     fn take_friction_coefficients(&mut self) {
         for ((mu, m), stats) in self.run.friction.iter_mut().zip(&self.equations.assembly.meshes).zip(&self.run.statistics) {
-            *mu = m.friction.as_ref().map_or(0.0, |f| f.coefficient(stats.force_mean(), self.run.omega));
+            *mu = m.friction.as_ref().map_or(0.0, |f| f.coefficient(stats.force_mean().abs(), self.run.omega));
         }
     }
 
@@ -782,7 +784,8 @@ impl Simulation {
     }
 
     /// The force (N, housing axes) a body passes to the housing along a direction in which it
-    /// is held rigidly: the loads of its meshes, and of the planet pins on a carrier's body.
+    /// is held rigidly: the loads of its meshes (their normal and friction forces), and of the
+    /// planet pins on a carrier's body.
     pub fn support_force(&self, body: BodyId, axis: Axis) -> f64 {
         let (u, du) = self.split_state();
         let asm = self.assembly();
@@ -794,6 +797,14 @@ impl Simulation {
                 let force = sign * self.mesh(mi).force;
                 for (l, n) in load.iter_mut().zip(normal) {
                     *l += force * n;
+                }
+                if let Some(friction) = &m.friction {
+                    let [tx, ty] = friction.across;
+                    let across = self.to_housing([tx, ty, 0.0], m.frame_rate);
+                    let force = sign * self.mesh_friction_force(mi);
+                    for (l, t) in load.iter_mut().zip(across) {
+                        *l += force * t;
+                    }
                 }
             }
         }

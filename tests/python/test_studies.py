@@ -545,15 +545,20 @@ def test_efficiency_map_of_the_ev_reducer(ev, tmp_path):
 
 
 def test_iso_friction_makes_the_map_follow_speed_and_load(ev, tmp_path, capsys):
-    # ISO/TR 14179-2's coefficient falls with the sliding speed (v^-0.2) and grows with the load
-    # (F^0.2); a drag torque weighs most at light load.
+    # ISO/TR 14179-2's coefficient grows with the load (F^0.2) and falls with the sliding speed
+    # (v^-0.2): the first stage's tooth loss over the input power by (1500/200)^0.2 = 1.50 from
+    # 200 to 1500 N m and by 11^-0.2 = 0.62 from 1000 to 11000 rpm; the input bearing's drag
+    # torque loses T_0 omega.
     argv = ["efficiency", "--fmu", ev, "--out", str(tmp_path), "--speeds", "1000:11000:5000", "--torques=-200,-1500", "--oil-viscosity", "0.03", "--roughness", "4e-7", "--set", "input_bearing.drag_torque=0.1"]
     code, out, _ = run_command(argv, capsys)
     assert code == 0, out
     rows = list(csv.DictReader(open(tmp_path / "efficiency_map.csv")))
-    eff = {(float(r["rpm"]), float(r["load_torque_Nm"])): float(r["efficiency"]) for r in rows}
-    assert eff[(11000.0, -1500.0)] > eff[(1000.0, -1500.0)]
-    assert eff[(1000.0, -1500.0)] > eff[(1000.0, -200.0)]
+    point = {(float(r["rpm"]), float(r["load_torque_Nm"])): r for r in rows}
+    share = {k: float(r["first_contact.power_loss_W"]) / float(r["power_in_W"]) for k, r in point.items()}
+    assert share[(1000.0, -1500.0)] / share[(1000.0, -200.0)] == pytest.approx((1500 / 200) ** 0.2, rel=0.05)
+    assert share[(11000.0, -1500.0)] / share[(1000.0, -1500.0)] == pytest.approx(11**-0.2, rel=0.05)
+    for (rpm, _), r in point.items():
+        assert float(r["input_bearing.power_loss_W"]) == pytest.approx(0.1 * rpm * math.pi / 30, rel=0.01)
     assert (tmp_path / "EvReducer_efficiency.png").exists()
     code, _, err = run_command(["efficiency", "--fmu", ev, "--out", str(tmp_path), "--oil-viscosity", "0.03"], capsys)
     assert code == 2 and "--roughness" in err, err

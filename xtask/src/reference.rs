@@ -424,8 +424,9 @@ contact lines of a helical one). A spur mesh's friction jumps where a pair enter
 passes the pitch point, exactly there; a helical mesh's changes gradually; a flanks mesh's
 follows its grid of 64 phases. Instead of a constant coefficient, `oil_viscosity` with
 `roughness` (and `lubricant_factor`) gives ISO/TR 14179-2's mean coefficient, taken at each
-communication step from the last step's mean load and the speed. Friction acts on the driving
-flanks; a face-gear mesh takes none. A bearing loses `drag_torque` and `friction_coefficient`
+communication step from the last step's mean load and the speed. Friction acts with the force's
+magnitude whichever flanks carry it, on the mesh's one line of action and path (as the mesh's
+spring does: the back flanks' own geometry is not modelled); a face-gear mesh takes none. A bearing loses `drag_torque` and `friction_coefficient`
 times its load times half its `mean_diameter` against its body's spin.
 
 The mesh stiffness and the static TE vary with the mesh phase, and so does the tooth spring's

@@ -297,6 +297,7 @@ impl Builder<'_> {
             sin_working_pressure_angle: geom.working_pressure_angle.sin(),
             cos_base_helix: geom.base_helix_angle.cos(),
             pattern,
+            across: t,
         }))
     }
 

@@ -259,15 +259,20 @@ impl<'a> Builder<'a> {
             let in_frame = |f: &&RotatingFrame| f.bodies.iter().any(|b| Some(b.x) == bearing.translation[0]);
             bearing.frame_rate = frames.iter().find(in_frame).map_or(0.0, |f| f.rate_per_theta);
             let Some(friction) = &mut bearing.friction else { continue };
-            // The spin against the bearing's frame, in the rotation coordinate's sense.
+            // The spin against the housing, which the bearing holds it in, in the rotation
+            // coordinate's sense (the frame is only where its translations are taken).
             let owner = self.model.bodies[bearing.body].members[0];
-            friction.relative_rate = self.kinematics.ratio[owner.0] - self.kinematics.sense[owner.0] * bearing.frame_rate;
+            friction.relative_rate = self.kinematics.ratio[owner.0];
             for (mi, m) in self.meshes.iter().enumerate() {
                 let on_body = |side: usize| self.model.body_of(m.gears[side].into()) == bearing.body;
-                // The first gear takes -F n, the second +F n.
+                // The first gear takes -F n (and minus the friction across), the second +.
                 let sign = f64::from(u8::from(on_body(1))) - f64::from(u8::from(on_body(0)));
-                for axis in (0..3).filter(|&a| bearing.carries_rigid[a] && m.normal[a] != 0.0 && sign != 0.0) {
-                    bearing.rigid_loads.push((mi, axis, sign * m.normal[axis]));
+                let across = m.friction.as_ref().map_or([0.0; 2], |f| f.across);
+                for axis in (0..3).filter(|&a| bearing.carries_rigid[a] && sign != 0.0) {
+                    let t = if axis < 2 { across[axis] } else { 0.0 };
+                    if m.normal[axis] != 0.0 || t != 0.0 {
+                        bearing.rigid_loads.push((mi, axis, sign * m.normal[axis], sign * t));
+                    }
                 }
             }
         }

@@ -51,9 +51,10 @@ pub struct BearingElement {
     pub frame_rate: f64,
     /// Its losses against the body's spin, where it has any.
     pub friction: Option<BearingFriction>,
-    /// The load of its rigid directions: (mesh, axis, coefficient) of the mesh forces on its
-    /// body (the meshes' normals), for the load-dependent loss.
-    pub rigid_loads: Vec<(usize, usize, f64)>,
+    /// The load of its rigid directions: (mesh, axis, coefficient of the normal force,
+    /// coefficient of the friction force across the line of action) of the meshes on its body,
+    /// for the load-dependent loss.
+    pub rigid_loads: Vec<(usize, usize, f64, f64)>,
 }
 
 /// A planet's pin on its carrier: the springs whose reactions load the carrier.
