@@ -189,21 +189,28 @@ fn a_helical_pair_loses_what_its_contact_lines_slide() {
     assert!(geometry.uniform_lines() / geometry.niemann() > 1.15);
 }
 
+/// A preset with friction mu on every cylindrical mesh, its planetary sets' included (a
+/// face-gear mesh takes none).
+fn with_friction(name: &str, mu: f64) -> Train {
+    let mut train = Train::parse(preset_text(name).unwrap(), name).unwrap();
+    let face: Vec<String> = train.gears.iter().filter(|g| g.face.is_some()).map(|g| g.name.clone()).collect();
+    for m in train.meshes.iter_mut().filter(|m| !m.gears.iter().any(|g| face.contains(g))) {
+        m.friction_coefficient = mu;
+    }
+    for s in train.planetary_sets.iter_mut() {
+        s.sun_mesh.friction_coefficient = mu;
+        s.ring_mesh.friction_coefficient = mu;
+    }
+    train
+}
+
 /// Every cylindrical mesh of every preset, given friction: its sliding vanishes at the pitch
 /// point (external, internal, planets in their carriers' frames) and grows along the path as
 /// the two gears' rates relative to the mesh's frame give.
 #[test]
 fn the_sliding_reverses_at_the_pitch_point_in_every_kind_of_mesh() {
     for name in PRESET_NAMES {
-        let mut train = Train::parse(preset_text(name).unwrap(), name).unwrap();
-        let face: Vec<String> = train.gears.iter().filter(|g| g.face.is_some()).map(|g| g.name.clone()).collect();
-        for m in train.meshes.iter_mut().filter(|m| !m.gears.iter().any(|g| face.contains(g))) {
-            m.friction_coefficient = 0.05;
-        }
-        for s in train.planetary_sets.iter_mut() {
-            s.sun_mesh.friction_coefficient = 0.05;
-            s.ring_mesh.friction_coefficient = 0.05;
-        }
+        let train = with_friction(name, 0.05);
         let model = common::model(&train).unwrap();
         let asm = Assembly::new(&model).unwrap();
         let mut kinds = std::collections::BTreeSet::new();
@@ -411,9 +418,7 @@ fn line(x: &[f64], dt: f64, frequency: f64) -> f64 {
 /// ports' powers, and per bearing the force across its mesh's line of action (the input bearing
 /// the first mesh's, the others the second's) sampled every dt.
 fn ev_reducer(mu: f64, dt: f64, samples: usize) -> (Vec<f64>, Vec<f64>, Vec<Vec<f64>>) {
-    let mut train = Train::parse(preset_text("EvReducer").unwrap(), "EvReducer").unwrap();
-    train.meshes.iter_mut().for_each(|m| m.friction_coefficient = mu);
-    let mut sim = simulation(&train).unwrap();
+    let mut sim = simulation(&with_friction("EvReducer", mu)).unwrap();
     sim.initialize(0.0).unwrap();
     let (loss, power) = means(&mut sim, 1e-4, 200, 200);
     let mut across = vec![Vec::new(); 3];
@@ -524,15 +529,7 @@ fn planetary_and_face_gear_trains_run_with_friction_and_lose_a_plausible_share()
     // a face-gear mesh takes none) with mu = 0.05: each mesh loses a few per cent of a per cent
     // to a per cent of the power, the train as a whole 1-5 %.
     for name in ["AutomaticD4", "FaceGearSplit"] {
-        let mut train = Train::parse(preset_text(name).unwrap(), name).unwrap();
-        let face: Vec<String> = train.gears.iter().filter(|g| g.face.is_some()).map(|g| g.name.clone()).collect();
-        for m in train.meshes.iter_mut().filter(|m| !m.gears.iter().any(|g| face.contains(g))) {
-            m.friction_coefficient = 0.05;
-        }
-        for s in train.planetary_sets.iter_mut() {
-            s.sun_mesh.friction_coefficient = 0.05;
-            s.ring_mesh.friction_coefficient = 0.05;
-        }
+        let train = with_friction(name, 0.05);
         let mut sim = simulation(&train).unwrap();
         sim.initialize(0.0).unwrap();
         // Past the start, over the slow swing of the input shaft (0.3 s in AutomaticD4): the
