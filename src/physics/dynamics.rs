@@ -298,10 +298,12 @@ impl OdeSystem for Dynamics<'_> {
         }
         for (b, bearing) in asm.bearings.iter().enumerate() {
             let Some(friction) = &bearing.friction else { continue };
-            let sense = friction.sense(omega);
-            if sense == 0.0 {
+            // Against the body's spin r Omega (a body that stands still loses nothing).
+            let spin = asm.rigid[friction.rotation] * omega;
+            if spin == 0.0 {
                 continue;
             }
+            let sense = spin.signum();
             let mut load = [0.0; 3];
             for (axis, spring) in bearing.springs.iter().enumerate() {
                 if let Some(spring) = spring {
@@ -314,7 +316,7 @@ impl OdeSystem for Dynamics<'_> {
             }
             let torque = sense * friction.torque((load[0] * load[0] + load[1] * load[1] + load[2] * load[2]).sqrt());
             acc[friction.rotation] -= torque;
-            let loss = torque * (asm.rigid[friction.rotation] * omega + du[friction.rotation]);
+            let loss = torque * (spin + du[friction.rotation]);
             losses[ledger.bearing(b)] = loss;
             dissipation += loss;
         }

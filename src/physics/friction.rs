@@ -254,20 +254,13 @@ pub struct BearingFriction {
     pub drag_torque: f64,
     pub coefficient: f64,
     pub mean_diameter: f64,
-    /// The rotation coordinate of the body's spin, and its rigid rate relative to the frame the
-    /// bearing stands in per unit reference speed.
+    /// The rotation coordinate of the body's spin (against the housing, which holds the bearing).
     pub rotation: usize,
-    pub relative_rate: f64,
 }
 
 impl BearingFriction {
     /// The torque T_0 + mu_b |F| d_m / 2 at the bearing load |F| (N), N m.
     pub fn torque(&self, load: f64) -> f64 {
         self.drag_torque + self.coefficient * load * 0.5 * self.mean_diameter
-    }
-
-    /// The sense of the spin at reference speed Omega (0 where the body stands still).
-    pub fn sense(&self, omega: f64) -> f64 {
-        sliding_sign(self.relative_rate * omega)
     }
 }

@@ -294,10 +294,19 @@ pub enum ToothFriction {
 const OIL_VISCOSITY: (f64, f64) = (5e-4, 2.0);
 const FLANK_ROUGHNESS: (f64, f64) = (2e-8, 1e-5);
 
+/// A value of `key` inside its plausible `range` (of `what`), or why not with the unit slip
+/// that would bring it there.
+fn inside(key: &str, value: f64, unit: &str, (lo, hi): (f64, f64), what: &str) -> std::result::Result<(), String> {
+    let plausible = |v: f64| (lo..=hi).contains(&v);
+    if plausible(value) {
+        return Ok(());
+    }
+    Err(format!("{key} = {} {unit} lies outside [{}, {}] {unit}, {what}{}", readable(value), readable(lo), readable(hi), slip(value, plausible, unit)))
+}
+
 /// The friction a mesh's numbers give: none, a constant coefficient, or ISO/TR 14179-2's with
 /// a plausible viscosity and roughness.
 pub fn check_tooth_friction(m: &Mesh) -> std::result::Result<Option<ToothFriction>, String> {
-    let within = |(lo, hi): (f64, f64)| move |v: f64| (lo..=hi).contains(&v);
     let given = |x: f64| (x != 0.0).then_some(x);
     match (m.friction_coefficient, given(m.oil_viscosity), given(m.roughness)) {
         (0.0, None, _) => Ok(None),
@@ -308,24 +317,8 @@ pub fn check_tooth_friction(m: &Mesh) -> std::result::Result<Option<ToothFrictio
         )),
         (_, Some(_), None) => Err("oil_viscosity needs roughness, the flanks' mean arithmetic roughness Ra in m (ground flanks: about 0.4 um = 4e-7 m)".into()),
         (_, Some(eta), Some(ra)) => {
-            if !within(OIL_VISCOSITY)(eta) {
-                return Err(format!(
-                    "oil_viscosity = {} Pa s lies outside [{}, {}] Pa s, a gear oil's dynamic viscosity at its running temperature (30 mPa s is 0.03 Pa s){}",
-                    readable(eta),
-                    readable(OIL_VISCOSITY.0),
-                    readable(OIL_VISCOSITY.1),
-                    slip(eta, within(OIL_VISCOSITY), "Pa s")
-                ));
-            }
-            if !within(FLANK_ROUGHNESS)(ra) {
-                return Err(format!(
-                    "roughness = {} m lies outside [{}, {}] m, the mean roughness Ra of gear flanks (0.4 um is 4e-7 m){}",
-                    readable(ra),
-                    readable(FLANK_ROUGHNESS.0),
-                    readable(FLANK_ROUGHNESS.1),
-                    slip(ra, within(FLANK_ROUGHNESS), "m")
-                ));
-            }
+            inside("oil_viscosity", eta, "Pa s", OIL_VISCOSITY, "a gear oil's dynamic viscosity at its running temperature (30 mPa s is 0.03 Pa s)")?;
+            inside("roughness", ra, "m", FLANK_ROUGHNESS, "the mean roughness Ra of gear flanks (0.4 um is 4e-7 m)")?;
             Ok(Some(ToothFriction::Iso { viscosity: eta, roughness: ra }))
         }
     }
@@ -345,20 +338,11 @@ pub fn check_bearing_friction(b: &Bearing) -> Result<Option<(f64, f64, f64)>> {
         (mu, None) if mu > 0.0 => {
             return Err(Error::invalid(entry(), "friction_coefficient needs mean_diameter, the bearing's mean diameter d_m in m (its loss is mu |F| d_m / 2)"));
         }
-        (_, Some(d)) if !(BEARING_DIAMETER.0..=BEARING_DIAMETER.1).contains(&d) => {
-            let plausible = |v: f64| (BEARING_DIAMETER.0..=BEARING_DIAMETER.1).contains(&v);
-            return Err(Error::invalid(
-                entry(),
-                format!(
-                    "mean_diameter = {} m lies outside [{}, {}] m, the mean diameters of rolling bearings{}",
-                    readable(d),
-                    readable(BEARING_DIAMETER.0),
-                    readable(BEARING_DIAMETER.1),
-                    slip(d, plausible, "m")
-                ),
-            ));
+        (_, Some(d)) => {
+            inside("mean_diameter", d, "m", BEARING_DIAMETER, "the mean diameters of rolling bearings").map_err(|e| Error::invalid(entry(), e))?;
+            d
         }
-        (_, d) => d.unwrap_or(0.0),
+        (_, None) => 0.0,
     };
     Ok(Some((b.drag_torque, b.friction_coefficient, diameter)))
 }

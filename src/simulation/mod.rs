@@ -794,14 +794,15 @@ impl Simulation {
             let sign = f64::from(u8::from(asm.body_of_member[m.gears[1].0] == body)) - f64::from(u8::from(asm.body_of_member[m.gears[0].0] == body));
             if sign != 0.0 {
                 let normal = self.to_housing(m.normal, m.frame_rate);
-                let force = sign * self.mesh(mi).force;
+                let state = self.mesh(mi);
+                let force = sign * state.force;
                 for (l, n) in load.iter_mut().zip(normal) {
                     *l += force * n;
                 }
                 if let Some(friction) = &m.friction {
                     let [tx, ty] = friction.across;
                     let across = self.to_housing([tx, ty, 0.0], m.frame_rate);
-                    let force = sign * self.mesh_friction_force(mi);
+                    let force = sign * self.friction_force_in(mi, &state);
                     for (l, t) in load.iter_mut().zip(across) {
                         *l += force * t;
                     }
@@ -916,10 +917,13 @@ impl Simulation {
     /// The friction force of mesh i now, N: across the line of action in the transverse plane,
     /// the force the first gear exerts on the second along e_z x l (l the line of action).
     pub fn mesh_friction_force(&self, i: usize) -> f64 {
-        let (u, du) = self.split_state();
+        self.friction_force_in(i, &self.mesh(i))
+    }
+
+    /// The friction force of mesh i in its state s (`mesh_friction_force`).
+    fn friction_force_in(&self, i: usize, s: &MeshState) -> f64 {
         let (m, w) = (&self.assembly().meshes[i], &self.work.waveforms[i]);
-        let s = mesh_state(m, w, self.run.theta, self.run.omega, u, du);
-        mesh_friction(m, w, &s, self.run.friction[i], self.run.omega, None).map_or(0.0, |(f, arms)| f * arms.sliding)
+        mesh_friction(m, w, s, self.run.friction[i], self.run.omega, None).map_or(0.0, |(f, arms)| f * arms.sliding)
     }
 
     /// The friction coefficient mesh i runs with in this step, 1.

@@ -258,11 +258,9 @@ impl<'a> Builder<'a> {
         for bearing in &mut self.bearings {
             let in_frame = |f: &&RotatingFrame| f.bodies.iter().any(|b| Some(b.x) == bearing.translation[0]);
             bearing.frame_rate = frames.iter().find(in_frame).map_or(0.0, |f| f.rate_per_theta);
-            let Some(friction) = &mut bearing.friction else { continue };
-            // The spin against the housing, which the bearing holds it in, in the rotation
-            // coordinate's sense (the frame is only where its translations are taken).
-            let owner = self.model.bodies[bearing.body].members[0];
-            friction.relative_rate = self.kinematics.ratio[owner.0];
+            if bearing.friction.is_none() {
+                continue;
+            }
             for (mi, m) in self.meshes.iter().enumerate() {
                 let on_body = |side: usize| self.model.body_of(m.gears[side].into()) == bearing.body;
                 // The first gear takes -F n (and minus the friction across), the second +.

@@ -161,14 +161,13 @@ impl Builder<'_> {
                     *moment = Some(LinearSpring { extension: vec![(i, 1.0)], k, c });
                 }
             }
-            // The frame's rate, the spin against it and the rigid loads follow with the frames
-            // and the meshes (`Builder::finish`).
+            // The frame's rate and the rigid loads follow with the frames and the meshes
+            // (`Builder::finish`).
             let friction = check_bearing_friction(b)?.map(|(drag_torque, coefficient, mean_diameter)| BearingFriction {
                 drag_torque,
                 coefficient,
                 mean_diameter,
                 rotation: dofs.rotation,
-                relative_rate: 0.0,
             });
             self.bearings.push(BearingElement {
                 body,
