@@ -430,7 +430,7 @@ mod tests {
             .map(|p| component.model().parameter_name(p))
             .collect();
         let method = given.iter().position(|n| n == "solver.method").expect("the method is a parameter");
-        for (value, rule) in [(1.5, "integer"), (3.0, "must be"), (f64::NAN, "finite")] {
+        for (value, rule) in [(1.5, "integer"), (4.0, "must be"), (f64::NAN, "finite")] {
             let mut bad = numbers.clone();
             bad[method] = value;
             let refusal = component.from_numbers(&bad).err().expect("refused").to_string();

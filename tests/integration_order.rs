@@ -5,8 +5,9 @@ mod common;
 
 use common::{parse, simulation};
 
-use geartrain::solver::{DormandPrince, Integrator, Method, OdeSystem, TrBdf2};
+use geartrain::solver::{DormandPrince, Imex, Integrator, LinearPart, Method, OdeSystem, TrBdf2};
 use geartrain::train::{preset_text, Train};
+use std::sync::Arc;
 
 /// Two coupled undamped oscillators with a forcing term, y = [x1, x2, v1, v2].
 struct Oscillators {
@@ -60,6 +61,62 @@ fn dormand_prince_converges_at_fifth_order() {
 fn tr_bdf2_converges_at_second_order() {
     let (slope, errors) = order(&[0.01, 0.005, 0.0025, 0.00125], &|h| solve(&mut TrBdf2::new(1e30, h)));
     assert!((slope - 2.0).abs() < 0.5, "order {slope} from errors {errors:?}");
+}
+
+#[test]
+fn imex_converges_at_fourth_order() {
+    // Four fifths of the oscillators' stiffness implicit, the rest and the forcing explicit: the
+    // coupling conditions of the two tableaux count as well as each one's.
+    let entries = vec![(0, 0, 0.8 * 500.0, 0.0), (0, 1, -0.8 * 100.0, 0.0), (1, 0, -0.8 * 100.0, 0.0), (1, 1, 0.8 * 1000.0, 0.0)];
+    let part = Arc::new(LinearPart::new(vec![1.0, 1.0], entries, Vec::new()).expect("symmetric"));
+    let reference = solve(&mut DormandPrince::new(1e-13, 1e-4));
+    // Its steps divide the span equally, at most h each: the order is taken over the steps taken.
+    let (mut steps, mut errors) = (Vec::new(), Vec::new());
+    for h in [0.02, 0.01, 0.005, 0.0025] {
+        let mut imex = Imex::new(1e30, h, Some(part.clone()));
+        let y = solve(&mut imex);
+        steps.push(1.0 / imex.history().steps as f64);
+        errors.push(y.iter().zip(&reference).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max));
+    }
+    let slope = (errors[0] / errors[3]).ln() / (steps[0] / steps[3]).ln();
+    assert!((slope - 4.0).abs() < 0.5, "order {slope} from errors {errors:?} at steps {steps:?}");
+}
+
+#[test]
+fn imex_steps_over_stiff_bearings() {
+    // The stiff case of tr_bdf2_steps_over_stiff_bearings: the mean-stiffness system implicit,
+    // fourth order. Its error estimate is looser than Dormand-Prince's: at the preset's 3e-5
+    // the DTE errs by 1.2 % of the p-p, at 1e-6 by 5e-6.
+    let mut train = parse(preset_text("GearPair").unwrap(), "preset").unwrap();
+    for b in &mut train.bearings {
+        for k in [&mut b.kx, &mut b.ky, &mut b.kz] {
+            *k = k.map(|k| k * 1e5);
+        }
+    }
+    let mut reference = train.clone();
+    reference.solver.tolerance = 1e-11;
+    let (exact, _) = stiff_run(&reference);
+    let (_, explicit_steps) = stiff_run(&train);
+    let mut imex = train.clone();
+    imex.solver.method = Method::Imex;
+    imex.solver.tolerance = 1e-6;
+    let (dte, imex_steps) = stiff_run(&imex);
+    println!("IMEX {imex_steps} steps, Dormand-Prince {explicit_steps}, DTE error {:.2e}", relative_error(&dte, &exact));
+    assert!(relative_error(&dte, &exact) < 1e-4, "IMEX DTE error {}", relative_error(&dte, &exact));
+    assert!(imex_steps * 10 < explicit_steps, "IMEX {imex_steps} steps, Dormand-Prince {explicit_steps}");
+}
+
+/// 20 ms of a train at 1 ms steps: the first mesh's DTE after each, and the internal steps.
+fn stiff_run(train: &Train) -> (Vec<Vec<f64>>, u64) {
+    let mut sim = simulation(train).unwrap();
+    sim.initialize(0.0).unwrap();
+    let dte: Vec<Vec<f64>> = (0..20)
+        .map(|_| {
+            sim.step(1e-3).unwrap();
+            vec![sim.mesh(0).dte]
+        })
+        .collect();
+    (dte, sim.internal_steps())
 }
 
 /// The path error that drives the forced response, m.
@@ -204,23 +261,12 @@ fn tr_bdf2_steps_over_stiff_bearings() {
     }
     let mut reference = train.clone();
     reference.solver.tolerance = 1e-11;
-    let run = |train: &Train| {
-        let mut sim = simulation(train).unwrap();
-        sim.initialize(0.0).unwrap();
-        let dte: Vec<Vec<f64>> = (0..20)
-            .map(|_| {
-                sim.step(1e-3).unwrap();
-                vec![sim.mesh(0).dte]
-            })
-            .collect();
-        (dte, sim.internal_steps())
-    };
-    let (exact, _) = run(&reference);
-    let (_, explicit_steps) = run(&train);
+    let (exact, _) = stiff_run(&reference);
+    let (_, explicit_steps) = stiff_run(&train);
     let mut implicit = train.clone();
     implicit.solver.method = Method::TrBdf2;
     implicit.solver.tolerance = 1e-8;
-    let (dte, implicit_steps) = run(&implicit);
+    let (dte, implicit_steps) = stiff_run(&implicit);
     assert!(relative_error(&dte, &exact) < 1e-3, "TR-BDF2 DTE error {}", relative_error(&dte, &exact));
     assert!(implicit_steps * 10 < explicit_steps, "TR-BDF2 {implicit_steps} steps, Dormand-Prince {explicit_steps}");
 }

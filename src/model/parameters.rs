@@ -229,10 +229,10 @@ pub static SOLVER: [Field<SolverSettings>; 2] = [
         Info {
             key: "method",
             file_key: "method",
-            description: "integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings)",
+            description: "integration method: 1 Dormand-Prince 5(4) (explicit, the default), 2 TR-BDF2 (implicit, L-stable: for very stiff bearings), 3 ARK4(3)6L implicit-explicit (the mean-stiffness system implicit: for trains whose stiff modes set the step)",
             unit: Unit::One,
             display_unit: None,
-            range: Range::Within(1.0, 2.0),
+            range: Range::Within(1.0, 3.0),
             file_unit: FileUnit::Si,
             integer: true,
             derived: None,

@@ -7,6 +7,9 @@ use crate::physics::assembly::{Assembly, Dof};
 use crate::physics::geometry;
 use crate::physics::modal::{self, mode_energy, natural_modes, Mode, ModeEnergy};
 use crate::physics::plausibility;
+use crate::solver::{LinearPart, RankOne};
+use nalgebra::DMatrix;
+use std::sync::Arc;
 
 /// Displacement scale of the error control, m: errors are controlled relative to
 /// max(|u|, this) along the line of action (1 um, the scale of a transmission-error ripple).
@@ -42,6 +45,53 @@ pub struct Equations {
     /// and the start value of its input (speed or torque).
     pub start_speeds: Vec<f64>,
     pub start_inputs: Vec<f64>,
+    /// The part of the equations an implicit-explicit integrator takes implicitly.
+    pub linear_part: Option<Arc<LinearPart>>,
+    /// The largest step at which an explicit integrator keeps every mode stable, s.
+    pub explicit_step_limit: f64,
+}
+
+/// The constant linear part of the equations: M, K0 and C0 with each mesh's mean stiffness and
+/// its damping along its line of action. What varies (the stiffness ripple about the mean, the
+/// transmission error, the inertial forces of spinning bodies and frames, friction, the ports)
+/// is the rest.
+fn linear_part(asm: &Assembly) -> Option<Arc<LinearPart>> {
+    let meshes = asm.meshes.iter().map(|m| RankOne { v: m.v.clone(), stiffness: m.excitation.mean_stiffness(m.excitation.waveforms()), damping: m.damping });
+    LinearPart::new(asm.mass.iter().copied().collect(), asm.coupling.clone(), meshes.collect()).map(Arc::new)
+}
+
+/// K0 and C0 with each mesh's mean stiffness and damping along its line of action.
+fn mean_system(asm: &Assembly) -> (DMatrix<f64>, DMatrix<f64>) {
+    let n = asm.dimension();
+    let (mut k, mut c) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+    for &(i, j, kij, cij) in &asm.coupling {
+        k[(i, j)] += kij;
+        c[(i, j)] += cij;
+    }
+    for m in &asm.meshes {
+        let mean = m.excitation.mean_stiffness(m.excitation.waveforms());
+        for &(i, vi) in &m.v {
+            for &(j, vj) in &m.v {
+                k[(i, j)] += mean * vi * vj;
+                c[(i, j)] += m.damping * vi * vj;
+            }
+        }
+    }
+    (k, c)
+}
+
+/// The largest explicit step that keeps every mode stable (`solver::stable_step`), from each
+/// mode's damping ratio phi^T C phi / (2 omega phi^T M phi).
+fn explicit_step_limit(asm: &Assembly, modes: &[Mode]) -> f64 {
+    let (_, c) = mean_system(asm);
+    let quadratic = |a: &dyn Fn(usize, usize) -> f64, mode: &Mode| -> f64 {
+        mode.parts().map(|p| (0..p.len()).map(|i| (0..p.len()).map(|j| p[i] * a(i, j) * p[j]).sum::<f64>()).sum::<f64>()).sum()
+    };
+    let mass = |i: usize, j: usize| if i == j { asm.mass[i] } else { 0.0 };
+    crate::solver::stable_step(modes.iter().map(|mode| {
+        let omega = 2.0 * std::f64::consts::PI * mode.frequency;
+        (omega, quadratic(&|i, j| c[(i, j)], mode) / (2.0 * omega * quadratic(&mass, mode)))
+    }))
 }
 
 /// The highest natural frequency of ascending modes, Hz (1 Hz for a train without elastic modes).
@@ -97,7 +147,9 @@ impl Equations {
             error_scale[i] = DISPLACEMENT_SCALE / length_per_unit;
             error_scale[n + i] = omega_max * DISPLACEMENT_SCALE / length_per_unit;
         }
+        let explicit_step_limit = explicit_step_limit(&assembly, &modes);
         Ok(Equations {
+            explicit_step_limit,
             harmonics: assembly.meshes.iter().map(|m| m.excitation.harmonics()).max().unwrap_or(1),
             modes,
             mode_speed,
@@ -115,6 +167,7 @@ impl Equations {
             port_names: model.ports.values().map(|p| p.name.clone()).collect(),
             start_speeds: model.ports.values().map(|p| p.speed).collect(),
             start_inputs: model.ports.values().map(|p| p.start_input()).collect(),
+            linear_part: linear_part(&assembly),
             assembly,
         })
     }
@@ -124,7 +177,8 @@ impl Equations {
     pub fn at_speed(&self, model: &Model, omega: f64) -> Equations {
         let modes = natural_modes(&self.assembly, omega);
         let mode_energies = modes.iter().map(|m| mode_energy(&self.assembly, m, model)).collect();
-        Equations { modes, mode_energies, mode_speed: omega, ..self.clone() }
+        let explicit_step_limit = explicit_step_limit(&self.assembly, &modes);
+        Equations { modes, mode_energies, mode_speed: omega, explicit_step_limit, ..self.clone() }
     }
 
     /// The same equations with the misalignment grids of the tilting flanks meshes solved again

@@ -80,7 +80,7 @@ struct Workspace {
 impl Workspace {
     fn new(equations: &Equations, run: &RunState, solver: SolverSettings) -> Workspace {
         let meshes = &equations.assembly.meshes;
-        let mut integrator = Solver::new(solver.method, solver.tolerance);
+        let mut integrator = Solver::new(solver.method, solver.tolerance, equations.linear_part.clone());
         integrator.set_history(run.integrator);
         Workspace {
             integrator,
@@ -380,9 +380,9 @@ impl Simulation {
     /// The largest internal step at reference speed `omega`: a fraction of the shortest period of
     /// the excitation (the highest harmonic of the fastest mesh).
     fn max_step(&self, omega: f64) -> f64 {
-        // An explicit method resolves every mode (half a period of the highest); an L-stable
-        // implicit one damps what it does not resolve.
-        let modal_limit = if self.work.integrator.resolves_every_mode() { 0.5 / self.equations.highest_frequency() } else { f64::INFINITY };
+        // An explicit method keeps every mode inside its stability region; an L-stable implicit
+        // part damps what it does not resolve.
+        let modal_limit = if self.work.integrator.resolves_every_mode() { self.equations.explicit_step_limit } else { f64::INFINITY };
         let fastest_mesh = self.assembly().meshes.iter().map(|m| (m.cycles_per_theta * omega).abs()).fold(0.0, f64::max);
         if fastest_mesh > 0.0 {
             modal_limit.min(1.0 / (fastest_mesh * self.equations.harmonics as f64 * STEPS_PER_HARMONIC_PERIOD))

@@ -21,6 +21,37 @@ const FAC_MAX: f64 = 10.0;
 const BETA: f64 = 0.04;
 const ALPHA: f64 = 0.2 - 0.75 * BETA;
 
+/// Growth per step that counts as stable: over a million steps it multiplies round-off by e^10,
+/// which leaves it at round-off (a mode without damping grows this slowly at h omega = 0.9).
+const STABILITY_SLACK: f64 = 1e-5;
+
+/// The largest step at which every mode (natural frequency omega, rad/s, and damping ratio
+/// zeta, eigenvalues omega (-zeta +- i sqrt(1 - zeta^2))) stays inside the stability region
+/// |R(h lambda)| <= 1 of the method, R(z) = sum_k<=5 z^k / k! + z^6 / 600 (Hairer, Norsett,
+/// Wanner, "Solving ODEs I", sec. II.4; with FSAL the sixth power is the last stage's).
+/// Beyond it a mode grows from round-off until the error control holds it in a limit cycle.
+pub fn stable_step(modes: impl Iterator<Item = (f64, f64)>) -> f64 {
+    let growth = |z: nalgebra::Complex<f64>| {
+        let mut term = nalgebra::Complex::new(1.0, 0.0);
+        let mut sum = term;
+        for k in 1..=5 {
+            term *= z / k as f64;
+            sum += term;
+        }
+        (sum + z.powi(6) / 600.0).norm()
+    };
+    modes
+        .filter(|&(omega, _)| omega > 0.0)
+        .map(|(omega, zeta)| {
+            let zeta = zeta.clamp(0.0, 1.0);
+            let direction = nalgebra::Complex::new(-zeta, (1.0 - zeta * zeta).sqrt());
+            // The first h omega, in steps of 0.01, beyond which R leaves the region.
+            let reach = (1..=400).map(|i| 0.01 * i as f64).take_while(|&y| growth(direction * y) <= 1.0 + STABILITY_SLACK).last().unwrap_or(0.01);
+            reach / omega
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
 /// Error-controlled explicit Runge-Kutta of order 5; the step follows the dynamics (highest
 /// excited frequency) and never exceeds `max_step`, which the caller sets from the mesh
 /// frequencies.

@@ -122,14 +122,14 @@ mod tests {
             let period = if events == 0 { 4.0 } else { 1.0 / events as f64 };
             let mut clock = Clock { period, passed: 0, scale: [1.0] };
             let clock_system = Clock { period: clock.period, passed: 0, scale: [1.0] };
-            let mut solver = Solver::new(Method::DormandPrince, 1e-8);
+            let mut solver = Solver::new(Method::DormandPrince, 1e-8, None);
             let (mut y, mut due) = ([0.0], [0.0]);
             let segments = advance(&mut solver, &clock_system, &mut clock, &mut due, 0.0, &mut y, 1.0, &mut |_, _| true, 1000).unwrap();
             assert_eq!(clock.passed, events, "{events} events");
             assert_eq!(segments, 2 * events + 1, "{events} events");
             assert!((y[0] - 1.0).abs() < 1e-9);
             let refused = advance(
-                &mut Solver::new(Method::DormandPrince, 1e-8),
+                &mut Solver::new(Method::DormandPrince, 1e-8, None),
                 &clock_system,
                 &mut Clock { passed: 0, ..clock_system },
                 &mut due,

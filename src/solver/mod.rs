@@ -3,9 +3,14 @@
 
 mod dormand_prince;
 pub mod driver;
+mod imex;
+mod linear_part;
 mod tr_bdf2;
 
-pub use dormand_prince::DormandPrince;
+pub use dormand_prince::{stable_step, DormandPrince};
+pub use imex::Imex;
+pub use linear_part::{LinearPart, RankOne};
+use std::sync::Arc;
 pub use tr_bdf2::TrBdf2;
 
 /// The integration methods a train can pick (`[solver] method`, FMU parameter `solver.method`).
@@ -19,6 +24,10 @@ pub enum Method {
     /// Implicit, second order, L-stable, error-controlled: for trains whose stiffest modes
     /// (very stiff bearings on light bodies) would otherwise set the step.
     TrBdf2,
+    /// Implicit-explicit, fourth order, error-controlled (ARK4(3)6L[2]SA): the mean-stiffness
+    /// system implicit, the mesh ripple, the transmission error and the ports explicit; for
+    /// trains whose stiff modes, not their excitation, would set an explicit step.
+    Imex,
 }
 
 impl Method {
@@ -27,6 +36,7 @@ impl Method {
         match self {
             Method::DormandPrince => 1.0,
             Method::TrBdf2 => 2.0,
+            Method::Imex => 3.0,
         }
     }
 
@@ -34,6 +44,7 @@ impl Method {
         match value {
             1.0 => Some(Method::DormandPrince),
             2.0 => Some(Method::TrBdf2),
+            3.0 => Some(Method::Imex),
             _ => None,
         }
     }
@@ -45,13 +56,17 @@ impl Method {
 pub enum Solver {
     DormandPrince(DormandPrince),
     TrBdf2(TrBdf2),
+    Imex(Imex),
 }
 
 impl Solver {
-    pub fn new(method: Method, rtol: f64) -> Solver {
+    /// The integrator of `method`; `linear` is the system's constant linear part, which the
+    /// implicit-explicit method takes implicitly (None: it has none).
+    pub fn new(method: Method, rtol: f64, linear: Option<Arc<LinearPart>>) -> Solver {
         match method {
             Method::DormandPrince => Solver::DormandPrince(DormandPrince::new(rtol, f64::INFINITY)),
             Method::TrBdf2 => Solver::TrBdf2(TrBdf2::new(rtol, f64::INFINITY)),
+            Method::Imex => Solver::Imex(Imex::new(rtol, f64::INFINITY, linear)),
         }
     }
 
@@ -64,6 +79,7 @@ impl Solver {
         match self {
             Solver::DormandPrince(s) => s.max_step = h,
             Solver::TrBdf2(s) => s.max_step = h,
+            Solver::Imex(s) => s.max_step = h,
         }
     }
 
@@ -73,6 +89,7 @@ impl Solver {
         match self {
             Solver::DormandPrince(s) => s.restart(),
             Solver::TrBdf2(s) => s.restart(),
+            Solver::Imex(s) => s.restart(),
         }
     }
 
@@ -81,6 +98,7 @@ impl Solver {
         match self {
             Solver::DormandPrince(s) => s.restart(),
             Solver::TrBdf2(s) => s.new_segment(),
+            Solver::Imex(s) => s.new_segment(),
         }
     }
 
@@ -88,6 +106,7 @@ impl Solver {
         match self {
             Solver::DormandPrince(s) => s.history(),
             Solver::TrBdf2(s) => s.history(),
+            Solver::Imex(s) => s.history(),
         }
     }
 
@@ -95,6 +114,7 @@ impl Solver {
         match self {
             Solver::DormandPrince(s) => s.set_history(history),
             Solver::TrBdf2(s) => s.set_history(history),
+            Solver::Imex(s) => s.set_history(history),
         }
     }
 }
@@ -104,6 +124,7 @@ impl Integrator for Solver {
         match self {
             Solver::DormandPrince(s) => s.advance(system, t, y, t_end, observe),
             Solver::TrBdf2(s) => s.advance(system, t, y, t_end, observe),
+            Solver::Imex(s) => s.advance(system, t, y, t_end, observe),
         }
     }
 }

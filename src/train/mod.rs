@@ -194,7 +194,7 @@ pub struct SolverSettings {
     /// Relative tolerance of the error-controlled integrator.
     #[serde(default = "default_tolerance")]
     pub tolerance: f64,
-    /// "dormand_prince" (default) or "tr_bdf2".
+    /// "dormand_prince" (default), "tr_bdf2" or "imex".
     #[serde(default)]
     pub method: crate::solver::Method,
 }

@@ -213,8 +213,8 @@ def test_bad_input_is_refused_with_a_message(gear_pair):
     assert any("pinion_bearing.kx" in m and "[1e0, 1e14]" in m for m in slave.errors()), slave.messages
     # An integration method that does not exist, and a negative backlash.
     with pytest.raises(FMICallException):
-        slave.set({"solver.method": 3})
-    assert any("solver.method" in m and "[1e0, 2e0]" in m for m in slave.errors()), slave.messages
+        slave.set({"solver.method": 4})
+    assert any("solver.method" in m and "[1e0, 3e0]" in m for m in slave.errors()), slave.messages
     with pytest.raises(FMICallException):
         slave.set({"mesh.backlash": -1e-6})
     assert any("mesh.backlash" in m for m in slave.errors()), slave.messages

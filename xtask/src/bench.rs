@@ -372,7 +372,7 @@ pub fn bench(args: &[String]) -> Result<(), String> {
     let mut tight = stiff.clone();
     tight.solver.tolerance = 1e-11;
     let (reference, ..) = run(&tight, sizes.duration);
-    for (method, tolerance) in [(Method::DormandPrince, stiff.solver.tolerance), (Method::TrBdf2, 1e-8)] {
+    for (method, tolerance) in [(Method::DormandPrince, stiff.solver.tolerance), (Method::TrBdf2, 1e-8), (Method::Imex, 1e-6)] {
         let mut train = stiff.clone();
         train.solver.method = method;
         train.solver.tolerance = tolerance;

@@ -92,7 +92,7 @@ static TABLES: &[Table] = &[
         descriptions: || infos(&catalogue::SOLVER),
         keys: &[
             key("tolerance", NUMBER, "1e-5", "relative tolerance of the error control"),
-            key("method", TEXT, "\"dormand_prince\"", "\"dormand_prince\" (explicit, fifth order) or \"tr_bdf2\" (implicit, L-stable: very stiff bearings)"),
+            key("method", TEXT, "\"dormand_prince\"", "\"dormand_prince\" (explicit, fifth order), \"tr_bdf2\" (implicit, L-stable: very stiff bearings) or \"imex\" (implicit-explicit ARK4(3)6L, fourth order: the mean-stiffness system implicit, for trains whose stiff modes set the step; give it a tolerance near 1e-6)"),
         ],
     },
     Table {
