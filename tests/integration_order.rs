@@ -87,6 +87,19 @@ fn imex_steps_over_stiff_bearings() {
     // The stiff case of tr_bdf2_steps_over_stiff_bearings: the mean-stiffness system implicit,
     // fourth order. Its error estimate is looser than Dormand-Prince's: at the preset's 3e-5
     // the DTE errs by 1.2 % of the p-p, at 1e-6 by 5e-6.
+    let (train, exact, explicit_steps) = stiff_gear_pair();
+    let mut imex = train.clone();
+    imex.solver.method = Method::Imex;
+    imex.solver.tolerance = 1e-6;
+    let (dte, imex_steps) = stiff_run(&imex);
+    println!("IMEX {imex_steps} steps, Dormand-Prince {explicit_steps}, DTE error {:.2e}", relative_error(&dte, &exact));
+    assert!(relative_error(&dte, &exact) < 1e-4, "IMEX DTE error {}", relative_error(&dte, &exact));
+    assert!(imex_steps * 10 < explicit_steps, "IMEX {imex_steps} steps, Dormand-Prince {explicit_steps}");
+}
+
+/// GearPair with bearings 1e5 times stiffer, its converged DTE over 20 ms (tolerance 1e-11)
+/// and the steps Dormand-Prince takes at the preset's tolerance.
+fn stiff_gear_pair() -> (Train, Vec<Vec<f64>>, u64) {
     let mut train = parse(preset_text("GearPair").unwrap(), "preset").unwrap();
     for b in &mut train.bearings {
         for k in [&mut b.kx, &mut b.ky, &mut b.kz] {
@@ -97,13 +110,7 @@ fn imex_steps_over_stiff_bearings() {
     reference.solver.tolerance = 1e-11;
     let (exact, _) = stiff_run(&reference);
     let (_, explicit_steps) = stiff_run(&train);
-    let mut imex = train.clone();
-    imex.solver.method = Method::Imex;
-    imex.solver.tolerance = 1e-6;
-    let (dte, imex_steps) = stiff_run(&imex);
-    println!("IMEX {imex_steps} steps, Dormand-Prince {explicit_steps}, DTE error {:.2e}", relative_error(&dte, &exact));
-    assert!(relative_error(&dte, &exact) < 1e-4, "IMEX DTE error {}", relative_error(&dte, &exact));
-    assert!(imex_steps * 10 < explicit_steps, "IMEX {imex_steps} steps, Dormand-Prince {explicit_steps}");
+    (train, exact, explicit_steps)
 }
 
 /// 20 ms of a train at 1 ms steps: the first mesh's DTE after each, and the internal steps.
@@ -253,16 +260,7 @@ fn tr_bdf2_steps_over_stiff_bearings() {
     // GearPair with bearings 1e5 times stiffer: modes up to ~0.2 MHz that the mesh barely
     // excites. Dormand-Prince must resolve them (half a period per step at most); TR-BDF2
     // damps them and steps at the pace of the mesh, at the DTE accuracy target.
-    let mut train = parse(preset_text("GearPair").unwrap(), "preset").unwrap();
-    for b in &mut train.bearings {
-        for k in [&mut b.kx, &mut b.ky, &mut b.kz] {
-            *k = k.map(|k| k * 1e5);
-        }
-    }
-    let mut reference = train.clone();
-    reference.solver.tolerance = 1e-11;
-    let (exact, _) = stiff_run(&reference);
-    let (_, explicit_steps) = stiff_run(&train);
+    let (train, exact, explicit_steps) = stiff_gear_pair();
     let mut implicit = train.clone();
     implicit.solver.method = Method::TrBdf2;
     implicit.solver.tolerance = 1e-8;
