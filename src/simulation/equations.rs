@@ -8,7 +8,7 @@ use crate::physics::geometry;
 use crate::physics::modal::{self, mode_energy, natural_modes, Mode, ModeEnergy};
 use crate::physics::plausibility;
 use crate::solver::{LinearPart, RankOne};
-use nalgebra::DMatrix;
+use nalgebra::DVector;
 use std::sync::Arc;
 
 /// Displacement scale of the error control, m: errors are controlled relative to
@@ -54,43 +54,25 @@ pub struct Equations {
 /// The constant linear part of the equations: M, K0 and C0 with each mesh's mean stiffness and
 /// its damping along its line of action. What varies (the stiffness ripple about the mean, the
 /// transmission error, the inertial forces of spinning bodies and frames, friction, the ports)
-/// is the rest.
+/// is the rest. The mean is the no-load waveform's: a flanks mesh's load moves it a little,
+/// and the explicit part carries the difference.
 fn linear_part(asm: &Assembly) -> Option<Arc<LinearPart>> {
     let meshes = asm.meshes.iter().map(|m| RankOne { v: m.v.clone(), stiffness: m.excitation.mean_stiffness(m.excitation.waveforms()), damping: m.damping });
     LinearPart::new(asm.mass.iter().copied().collect(), asm.coupling.clone(), meshes.collect()).map(Arc::new)
 }
 
-/// K0 and C0 with each mesh's mean stiffness and damping along its line of action.
-fn mean_system(asm: &Assembly) -> (DMatrix<f64>, DMatrix<f64>) {
-    let n = asm.dimension();
-    let (mut k, mut c) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
-    for &(i, j, kij, cij) in &asm.coupling {
-        k[(i, j)] += kij;
-        c[(i, j)] += cij;
-    }
-    for m in &asm.meshes {
-        let mean = m.excitation.mean_stiffness(m.excitation.waveforms());
-        for &(i, vi) in &m.v {
-            for &(j, vj) in &m.v {
-                k[(i, j)] += mean * vi * vj;
-                c[(i, j)] += m.damping * vi * vj;
-            }
-        }
-    }
-    (k, c)
-}
-
 /// The largest explicit step that keeps every mode stable (`solver::stable_step`), from each
 /// mode's damping ratio phi^T C phi / (2 omega phi^T M phi).
 fn explicit_step_limit(asm: &Assembly, modes: &[Mode]) -> f64 {
-    let (_, c) = mean_system(asm);
-    let quadratic = |a: &dyn Fn(usize, usize) -> f64, mode: &Mode| -> f64 {
-        mode.parts().map(|p| (0..p.len()).map(|i| (0..p.len()).map(|j| p[i] * a(i, j) * p[j]).sum::<f64>()).sum::<f64>()).sum()
+    // phi^T C phi with C = C0 + sum_i c_i v_i v_i^T, phi^T M phi, over the shape's parts.
+    let damping = |p: &[f64]| {
+        let shape = DVector::from_column_slice(p);
+        (&asm.c0 * &shape).dot(&shape) + asm.meshes.iter().map(|m| m.damping * m.project(p).powi(2)).sum::<f64>()
     };
-    let mass = |i: usize, j: usize| if i == j { asm.mass[i] } else { 0.0 };
+    let mass = |p: &[f64]| p.iter().zip(&asm.mass).map(|(x, m)| m * x * x).sum::<f64>();
     crate::solver::stable_step(modes.iter().map(|mode| {
         let omega = 2.0 * std::f64::consts::PI * mode.frequency;
-        (omega, quadratic(&|i, j| c[(i, j)], mode) / (2.0 * omega * quadratic(&mass, mode)))
+        (omega, mode.parts().map(damping).sum::<f64>() / (2.0 * omega * mode.parts().map(mass).sum::<f64>()))
     }))
 }
 

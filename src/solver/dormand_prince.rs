@@ -22,7 +22,7 @@ const BETA: f64 = 0.04;
 const ALPHA: f64 = 0.2 - 0.75 * BETA;
 
 /// Growth per step that counts as stable: over a million steps it multiplies round-off by e^10,
-/// which leaves it at round-off (a mode without damping grows this slowly at h omega = 0.9).
+/// which leaves it at round-off (a mode without damping keeps within it up to h omega = 1.0).
 const STABILITY_SLACK: f64 = 1e-5;
 
 /// The largest step at which every mode (natural frequency omega, rad/s, and damping ratio
@@ -59,10 +59,8 @@ pub fn stable_step(modes: impl Iterator<Item = (f64, f64)>) -> f64 {
 pub struct DormandPrince {
     pub rtol: f64,
     pub max_step: f64,
-    h: Option<f64>,
-    err_old: f64,
-    steps: u64,
-    rejected: u64,
+    /// The next step size, the last error and the counts.
+    record: History,
     k: Vec<Vec<f64>>,
     stage: Vec<f64>,
     fsal_valid: bool,
@@ -70,36 +68,24 @@ pub struct DormandPrince {
 
 impl DormandPrince {
     pub fn new(rtol: f64, max_step: f64) -> DormandPrince {
-        DormandPrince { rtol, max_step, h: None, err_old: 1e-4, steps: 0, rejected: 0, k: Vec::new(), stage: Vec::new(), fsal_valid: false }
+        DormandPrince { rtol, max_step, record: History::new(), k: Vec::new(), stage: Vec::new(), fsal_valid: false }
     }
 
     /// The step-size history, for saving a state; the FSAL derivative is recomputed after
     /// `set_history`, which gives the same numbers.
     pub fn history(&self) -> History {
-        History { next_step: self.h, last_error: self.err_old, steps: self.steps, rejected: self.rejected }
+        self.record
     }
 
     pub fn set_history(&mut self, history: History) {
-        self.h = history.next_step;
-        self.err_old = history.last_error;
-        self.steps = history.steps;
-        self.rejected = history.rejected;
+        self.record = history;
         self.fsal_valid = false;
     }
 
     /// Forget the step history (after the state was changed from outside).
     pub fn restart(&mut self) {
         self.fsal_valid = false;
-        self.err_old = 1e-4;
-    }
-
-    fn initial_step(&self, system: &dyn OdeSystem, y: &[f64], f0: &[f64], span: f64) -> f64 {
-        let scale = &system.error_scale()[..system.controlled()];
-        let norm = |x: &[f64]| (x.iter().zip(y).zip(scale).map(|((v, yi), s)| (v / (s + yi.abs())).powi(2)).sum::<f64>() / scale.len() as f64).sqrt();
-        let d0 = norm(y);
-        let d1 = norm(f0);
-        let h = if d1 > 1e-300 { 0.01 * d0.max(1.0) / d1 } else { span };
-        h.min(self.max_step).min(span)
+        self.record.restart();
     }
 }
 
@@ -147,9 +133,9 @@ impl Integrator for DormandPrince {
         }
         let scale = system.error_scale();
         let controlled = system.controlled();
-        let mut h = match self.h {
+        let mut h = match self.record.next_step {
             Some(h) => h.min(self.max_step),
-            None => self.initial_step(system, y, &self.k[0], t_end - t),
+            None => super::initial_step(system, y, &self.k[0], t_end - t, self.max_step),
         };
         while t < t_end {
             let last = t + 1.01 * h >= t_end;
@@ -176,12 +162,12 @@ impl Integrator for DormandPrince {
                 return Err(SolverError::NonFinite { time: t });
             }
             if err <= 1.0 {
-                let fac = (SAFETY * err.max(1e-10).powf(-ALPHA) * self.err_old.powf(BETA)).clamp(FAC_MIN, FAC_MAX);
-                self.err_old = err.max(1e-4);
+                let fac = (SAFETY * err.max(1e-10).powf(-ALPHA) * self.record.last_error.powf(BETA)).clamp(FAC_MIN, FAC_MAX);
+                self.record.last_error = err.max(super::ERROR_FLOOR);
                 t = if last { t_end } else { t + h_try };
                 y.copy_from_slice(y_new);
                 self.k.swap(0, 6);
-                self.steps += 1;
+                self.record.steps += 1;
                 if !observe(t, y) {
                     self.fsal_valid = false;
                     return Err(SolverError::Stopped { time: t });
@@ -192,13 +178,13 @@ impl Integrator for DormandPrince {
             } else {
                 let fac = (SAFETY * err.powf(-ALPHA)).clamp(FAC_MIN, 1.0);
                 h = h_try * fac;
-                self.rejected += 1;
+                self.record.rejected += 1;
                 if let Some(refusal) = super::collapsed(t, h, err) {
                     return Err(refusal);
                 }
             }
         }
-        self.h = Some(h);
+        self.record.next_step = Some(h);
         Ok(())
     }
 }

@@ -60,10 +60,8 @@ pub struct Imex {
     pub rtol: f64,
     pub max_step: f64,
     linear: Option<Arc<LinearPart>>,
-    h: Option<f64>,
-    err_old: f64,
-    steps: u64,
-    rejected: u64,
+    /// The next step size, the last error and the counts.
+    record: History,
     /// Per stage, f(z_i) and its linear part L z_i.
     f: Vec<Vec<f64>>,
     fi: Vec<Vec<f64>>,
@@ -83,10 +81,7 @@ impl Imex {
             rtol,
             max_step,
             linear,
-            h: None,
-            err_old: 1e-4,
-            steps: 0,
-            rejected: 0,
+            record: History::new(),
             f: Vec::new(),
             fi: Vec::new(),
             stage: Vec::new(),
@@ -99,21 +94,18 @@ impl Imex {
     }
 
     pub fn history(&self) -> History {
-        History { next_step: self.h, last_error: self.err_old, steps: self.steps, rejected: self.rejected }
+        self.record
     }
 
     pub fn set_history(&mut self, history: History) {
-        self.h = history.next_step;
-        self.err_old = history.last_error;
-        self.steps = history.steps;
-        self.rejected = history.rejected;
+        self.record = history;
         self.f0_valid = false;
     }
 
     /// Forget the step history (after the state was changed from outside).
     pub fn restart(&mut self) {
         self.f0_valid = false;
-        self.err_old = 1e-4;
+        self.record.restart();
     }
 
     /// A new integration segment (the right-hand side changed its law): the first stage anew.
@@ -137,14 +129,6 @@ impl Imex {
         };
         self.factors[slot].1 = self.turn;
         self.factors[slot].0.factor(linear, a).then_some(slot)
-    }
-
-    fn initial_step(&self, system: &dyn OdeSystem, y: &[f64], f0: &[f64], span: f64) -> f64 {
-        let scale = &system.error_scale()[..system.controlled()];
-        let norm = |x: &[f64]| (x.iter().zip(y).zip(scale).map(|((v, yi), s)| (v / (s + yi.abs())).powi(2)).sum::<f64>() / scale.len() as f64).sqrt();
-        let d1 = norm(f0);
-        let h = if d1 > 1e-300 { 0.01 * norm(y).max(1.0) / d1 } else { span };
-        h.min(self.max_step).min(span)
     }
 }
 
@@ -174,9 +158,9 @@ impl Integrator for Imex {
         if !self.f0_valid {
             system.derivative(t, y, &mut self.f[0]);
         }
-        let mut h = match self.h {
+        let mut h = match self.record.next_step {
             Some(h) => h.min(self.max_step),
-            None => self.initial_step(system, y, &self.f[0], t_end - t),
+            None => super::initial_step(system, y, &self.f[0], t_end - t, self.max_step),
         };
         // The span in equal steps of a planned count; the last one lands on t_end.
         let (mut h_try, mut left) = planned_steps(t_end - t, h);
@@ -246,13 +230,13 @@ impl Integrator for Imex {
                 return Err(SolverError::NonFinite { time: t });
             }
             if err <= 1.0 {
-                let fac = (SAFETY * err.max(1e-10).powf(-ALPHA) * self.err_old.powf(BETA)).clamp(FAC_MIN, FAC_MAX);
-                self.err_old = err.max(1e-4);
+                let fac = (SAFETY * err.max(1e-10).powf(-ALPHA) * self.record.last_error.powf(BETA)).clamp(FAC_MIN, FAC_MAX);
+                self.record.last_error = err.max(super::ERROR_FLOOR);
                 t = if left == 1 { t_end } else { t + h_try };
                 left -= 1;
                 y.copy_from_slice(&self.stage);
                 self.f0_valid = false;
-                self.steps += 1;
+                self.record.steps += 1;
                 if !observe(t, y) {
                     return Err(SolverError::Stopped { time: t });
                 }
@@ -264,14 +248,14 @@ impl Integrator for Imex {
                 }
             } else {
                 h = h_try * (SAFETY * err.powf(-0.25)).clamp(FAC_MIN, 1.0);
-                self.rejected += 1;
+                self.record.rejected += 1;
                 if let Some(refusal) = super::collapsed(t, h, err) {
                     return Err(refusal);
                 }
                 (h_try, left) = planned_steps(t_end - t, h);
             }
         }
-        self.h = Some(h);
+        self.record.next_step = Some(h);
         Ok(())
     }
 }

@@ -125,7 +125,7 @@ fn minimum_degree_order(n: usize, entries: &[(usize, usize, f64, f64)], rank_one
 /// kept as their nonzeros. Refactoring for another a reuses every buffer.
 #[derive(Debug, Clone, Default)]
 pub struct StageFactor {
-    pub a: f64,
+    pub(super) a: f64,
     dense: Vec<f64>,
     /// Row k of L below the diagonal: columns[starts[k]..starts[k + 1]] and values.
     starts: Vec<usize>,

@@ -156,6 +156,16 @@ pub struct History {
 impl History {
     pub const NUMBERS: usize = 4;
 
+    /// A fresh history: no step size yet, and the error a PI controller starts from.
+    fn new() -> History {
+        History { next_step: None, last_error: ERROR_FLOOR, steps: 0, rejected: 0 }
+    }
+
+    /// Forget the last error (the state was changed from outside); the counts stay.
+    fn restart(&mut self) {
+        self.last_error = ERROR_FLOOR;
+    }
+
     pub fn save(&self, out: &mut Vec<f64>) {
         out.extend([self.next_step.unwrap_or(f64::NAN), self.last_error, self.steps as f64, self.rejected as f64]);
     }
@@ -189,6 +199,20 @@ impl SolverError {
             | SolverError::TooManySegments { time, .. } => time,
         }
     }
+}
+
+/// The smallest last error a PI controller remembers, and the one it starts from.
+const ERROR_FLOOR: f64 = 1e-4;
+
+/// A first step for an explicit start from y with derivative f0: a hundredth of the time the
+/// derivative takes to move y by its own size ([Hairer et al. 1993], sec. II.4), within `max_step`
+/// and `span`.
+fn initial_step(system: &dyn OdeSystem, y: &[f64], f0: &[f64], span: f64, max_step: f64) -> f64 {
+    let scale = &system.error_scale()[..system.controlled()];
+    let norm = |x: &[f64]| (x.iter().zip(y).zip(scale).map(|((v, yi), s)| (v / (s + yi.abs())).powi(2)).sum::<f64>() / scale.len() as f64).sqrt();
+    let d1 = norm(f0);
+    let h = if d1 > 1e-300 { 0.01 * norm(y).max(1.0) / d1 } else { span };
+    h.min(max_step).min(span)
 }
 
 /// The refusal of a step size that shrank to nothing; None while the step is still usable.

@@ -46,7 +46,7 @@ def test_default_experiment_runs_independently_of_the_communication_step(gear_pa
     assert abs(result["mesh.dte"][-1] - reference["mesh.dte"][-1]) < 1e-3 * ripple
 
 
-@pytest.mark.parametrize("method", [1, 2], ids=["dormand_prince", "tr_bdf2"])
+@pytest.mark.parametrize("method", [1, 2, 3], ids=["dormand_prince", "tr_bdf2", "imex"])
 def test_static_mesh_force_loaded_te_and_torque_ratio(gear_pair, method):
     p = parameter_values(gear_pair)
     r_b, beta_b, _ = geometry(p)
@@ -83,7 +83,7 @@ def test_mean_force_holds_with_stiffness_ripple(gear_pair):
     assert y[window, 0].mean() == pytest.approx(torque / (r_b[1] * math.cos(beta_b)), rel=0.01)
 
 
-@pytest.mark.parametrize("method", [1, 2], ids=["dormand_prince", "tr_bdf2"])
+@pytest.mark.parametrize("method", [1, 2, 3], ids=["dormand_prince", "tr_bdf2", "imex"])
 def test_speed_ratio_at_steady_state(gear_pair, method):
     slave = Slave(gear_pair)
     slave.initialize({"solver.method": method})
