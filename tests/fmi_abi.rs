@@ -176,6 +176,11 @@ fn bad_models_are_refused_at_exit_initialization_with_the_variable_named() {
     }
     assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Error);
     assert!(inst.last_error().contains("contact ratio") && inst.last_error().contains("mesh 'mesh'"), "{}", inst.last_error());
+    // The error leaves the instance in the error state (FMI 2.0.4 sec. 2.1.3), where it is
+    // terminated and freed, or reset.
+    assert_eq!(inst.set(&[fmu.vr["wheel.mass"]], &[1.0]), Fmi2Status::Error);
+    assert!(inst.last_error().contains("not allowed in state Error"), "{}", inst.last_error());
+    assert_eq!(unsafe { fmi2Reset(inst.c) }, Fmi2Status::Ok);
     // A non-positive mass is refused when set, with the bound.
     assert_eq!(inst.set(&[fmu.vr["wheel.mass"]], &[0.0]), Fmi2Status::Error);
     assert!(inst.last_error().contains("wheel.mass = 0 refused") && inst.last_error().contains("[1e-6, 1e7]"), "{}", inst.last_error());
@@ -212,15 +217,16 @@ fn a_parametric_instability_ends_in_an_error_naming_time_and_mesh() {
     let speed = 2.0 * f_n / train.gears[0].teeth as f64 * 2.0 * std::f64::consts::PI;
     set("input.speed", speed);
     assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Ok, "{}", inst.last_error());
-    let (mut status, mut warned) = (Fmi2Status::Ok, false);
+    let mut status = Fmi2Status::Ok;
     let mut t = 0.0;
-    while matches!(status, Fmi2Status::Ok | Fmi2Status::Warning) && t < 2.0 {
+    while status == Fmi2Status::Ok && t < 2.0 {
         status = inst.step(t, 1e-3);
-        warned |= status == Fmi2Status::Warning;
         t += 1e-3;
     }
     assert_eq!(status, Fmi2Status::Error, "the run must end in an error");
-    // On the way, the growing swing made the tooth force negative: warned before the end.
+    // On the way, the growing swing made the tooth force negative: the logger heard it (as a
+    // warning, from a step that returned fmi2OK) before the end.
+    let warned = log.messages.lock().unwrap().iter().any(|(s, m)| *s == Fmi2Status::Warning && m.contains("changed sign"));
     assert!(warned, "the teeth parted without a warning");
     let e = inst.last_error();
     assert!(e.contains("mesh 'mesh'") && e.contains("grows without bound") && e.contains("t = ") && e.contains("docs/co-simulation.md"), "{e}");
@@ -287,12 +293,18 @@ fn status_queries_log_formats_and_categories_are_as_the_standard_asks() {
     let before = log.count.load(Ordering::SeqCst);
     assert_eq!(inst.step(99.0, 1e-3), Fmi2Status::Error);
     assert_eq!(log.count.load(Ordering::SeqCst), before, "logStatusError was switched off");
+    let again = || {
+        assert_eq!(unsafe { fmi2Reset(inst.c) }, Fmi2Status::Ok);
+        inst.init();
+    };
+    again();
     assert_eq!(unsafe { fmi2SetDebugLogging(inst.c, 1, 1, [errors.as_ptr()].as_ptr()) }, Fmi2Status::Ok);
     assert_eq!(inst.step(99.0, 1e-3), Fmi2Status::Error);
     assert!(log.last_refusal().contains("does not match"), "{}", log.last_refusal());
     // Muted again by name, then every category on (no names): heard.
     assert_eq!(unsafe { fmi2SetDebugLogging(inst.c, 0, 1, [errors.as_ptr()].as_ptr()) }, Fmi2Status::Ok);
     assert_eq!(unsafe { fmi2SetDebugLogging(inst.c, 1, 0, std::ptr::null()) }, Fmi2Status::Ok);
+    again();
     let before = log.count.load(Ordering::SeqCst);
     assert_eq!(inst.step(98.0, 1e-3), Fmi2Status::Error);
     assert_eq!(log.count.load(Ordering::SeqCst), before + 1, "every category on must unmute logStatusError");
@@ -424,6 +436,8 @@ fn debug_logging_categories_are_honoured_and_null_instances_refused() {
     assert_eq!(unsafe { fmi2SetDebugLogging(inst.c, 1, 1, unknown.as_ptr()) }, Fmi2Status::Error);
     assert!(inst.last_error().contains("logNothing"));
     // Errors are logged whatever the setting; a NULL instance is refused without a crash.
+    assert_eq!(unsafe { fmi2Reset(inst.c) }, Fmi2Status::Ok);
+    inst.init();
     assert_eq!(unsafe { fmi2SetDebugLogging(inst.c, 0, 0, std::ptr::null()) }, Fmi2Status::Ok);
     assert_eq!(inst.step(5.0, 1e-3), Fmi2Status::Error);
     assert!(inst.last_error().contains("does not match"));
@@ -433,6 +447,10 @@ fn debug_logging_categories_are_honoured_and_null_instances_refused() {
     let mut last = 0.0;
     assert_eq!(unsafe { fmi2GetRealStatus(inst.c, 2, &mut last) }, Fmi2Status::Ok);
     let mut terminated = 1;
+    assert_eq!(unsafe { fmi2GetBooleanStatus(inst.c, 3, &mut terminated) }, Fmi2Status::Ok);
+    assert_eq!(terminated, 1, "after fmi2Error the slave wants the run to end");
+    assert_eq!(unsafe { fmi2Reset(inst.c) }, Fmi2Status::Ok);
+    inst.init();
     assert_eq!(unsafe { fmi2GetBooleanStatus(inst.c, 3, &mut terminated) }, Fmi2Status::Ok);
     assert_eq!(terminated, 0);
     assert_eq!(unsafe { fmi2CancelStep(inst.c) }, Fmi2Status::Error);
@@ -534,6 +552,12 @@ fn a_planet_mesh_takes_its_centre_distance_and_direction_from_the_set() {
     assert!((a_sun - a_ring).abs() < 1e-12 * a_sun, "one carrier radius: {a_sun} and {a_ring}");
     assert_eq!(inst.set(&[sun], &[1.001 * a_sun]), Fmi2Status::Error);
     assert!(inst.last_error().contains("P1.sun_planet[1].center_distance") && inst.last_error().contains("calculated parameter"), "{}", inst.last_error());
+    let again = || {
+        assert_eq!(unsafe { fmi2Reset(inst.c) }, Fmi2Status::Ok);
+        assert_eq!(unsafe { fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(inst.c) }, Fmi2Status::Ok);
+    };
+    again();
     // Its direction too: the set spaces its planets evenly (planet 2 of P1's three at 120
     // degrees from planet 1), and the direction is no parameter to set.
     let count = (1..).take_while(|i| fmu.vr.contains_key(&format!("P1.sun_planet[{i}].installation_angle"))).count();
@@ -543,6 +567,7 @@ fn a_planet_mesh_takes_its_centre_distance_and_direction_from_the_set() {
     assert!(count >= 2 && (spacing - 2.0 * std::f64::consts::PI / count as f64).abs() < 1e-12, "{count} planets, spacing {spacing}");
     assert_eq!(inst.set(&[psi_2], &[psi_2_value + 0.1]), Fmi2Status::Error);
     assert!(inst.last_error().contains("P1.sun_planet[2].installation_angle") && inst.last_error().contains("calculated parameter"), "{}", inst.last_error());
+    again();
     assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Ok);
     assert_eq!(inst.get(&[sun])[0], a_sun);
 }
@@ -595,13 +620,20 @@ fn a_step_too_long_is_discarded_and_a_shorter_one_follows() {
     run(&reference, 0.0, 0.01, 1e-3);
     run(&reference, 0.01, 0.02, 1e-3);
     assert!(outputs(&fmu, &inst) == outputs(&fmu, &reference));
-    // A master that repeats the refused step unchanged gets fmi2Error instead of a loop.
+    // A master that repeats the refused step unchanged gets fmi2Error instead of a loop; the
+    // instance is then in the error state, from which a saved FMU state brings it back.
+    let mut saved: Fmi2FmuState = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(inst.c, &mut saved) }, Fmi2Status::Ok);
     assert_eq!(inst.step(0.02, 1000.0), Fmi2Status::Discard);
     assert_eq!(inst.step(0.02, 1000.0), Fmi2Status::Error);
     assert!(inst.last_error().contains("repeated unchanged"), "{}", inst.last_error());
-    // With an input set in between it is a new request: refused again as too long, not as a
-    // repetition.
-    assert_eq!(inst.step(0.02, 1000.0), Fmi2Status::Error);
+    assert_eq!(inst.step(0.02, 1e-3), Fmi2Status::Error);
+    assert!(inst.last_error().contains("not allowed in state Error"), "{}", inst.last_error());
+    assert_eq!(unsafe { fmi2SetFMUstate(inst.c, saved) }, Fmi2Status::Ok);
+    unsafe { fmi2FreeFMUstate(inst.c, &mut saved) };
+    // Refused once more; with an input set in between it is a new request: refused again as
+    // too long, not as a repetition.
+    assert_eq!(inst.step(0.02, 1000.0), Fmi2Status::Discard);
     let speed = fmu.vr["input.speed"];
     let w = inst.get(&[speed])[0];
     assert_eq!(inst.set(&[speed], &[w]), Fmi2Status::Ok);
@@ -745,7 +777,8 @@ fn the_masters_tolerance_governs_the_integrator() {
     let (status, taken, _) = run_with(false, 0.0);
     assert!(status == Fmi2Status::Ok && taken == file_tolerance, "{status:?} {taken}");
     let (status, taken, _) = run_with(true, 0.5);
-    assert!(status == Fmi2Status::Warning && taken == 1e-2, "{status:?} {taken}");
+    // Outside the range the tolerance is taken within it: said in the log, the call fmi2OK.
+    assert!(status == Fmi2Status::Ok && taken == 1e-2, "{status:?} {taken}");
     let (_, _, reference) = run_with(true, 1e-12);
     let (status, taken, loose) = run_with(true, 1e-3);
     let (_, _, tight) = run_with(true, 1e-8);
@@ -755,8 +788,9 @@ fn the_masters_tolerance_governs_the_integrator() {
 
 #[test]
 fn a_load_that_passes_to_the_other_flanks_is_reported_once_with_a_warning() {
-    // GearPair with a tooth force that changes sign: the step that first shows it returns
-    // fmi2Warning with the mesh, the time and the force, and later steps do not repeat it.
+    // GearPair with a tooth force that changes sign: the step that first shows it logs a
+    // warning with the mesh, the time and the force (and returns fmi2OK: advice is no status),
+    // and later steps do not repeat it.
     let fmu = unpack("GearPair");
     let torque = fmu.vr["output.torque"];
     let warnings = |log: &Log| log.messages.lock().unwrap().iter().filter(|(s, _)| *s == Fmi2Status::Warning).map(|(_, m)| m.clone()).collect::<Vec<_>>();
@@ -775,8 +809,9 @@ fn a_load_that_passes_to_the_other_flanks_is_reported_once_with_a_warning() {
                 inst.step(i as f64 * 1e-3, 1e-3)
             })
             .collect();
-        assert!(statuses.iter().all(|s| matches!(s, Fmi2Status::Ok | Fmi2Status::Warning)), "{statuses:?}");
-        (statuses.iter().filter(|&&s| s == Fmi2Status::Warning).count(), warnings(&log))
+        assert!(statuses.iter().all(|&s| s == Fmi2Status::Ok), "{statuses:?}");
+        let messages = warnings(&log);
+        (messages.len(), messages)
     };
     // A tenth of a newton metre: the start's transient already swings the force through zero;
     // the warning says so, without co-simulation advice.
@@ -797,5 +832,61 @@ fn a_load_that_passes_to_the_other_flanks_is_reported_once_with_a_warning() {
     // carry it throughout), the force keeps its sign: no warning.
     for load in [-424.1, 424.1] {
         assert_eq!(run_at(load, load).0, 0, "{load} N m");
+    }
+}
+
+#[test]
+fn after_an_error_in_any_state_terminate_and_free_are_taken() {
+    // FMI 2.0.4 sec. 2.1.3: after fmi2Error the instance cannot go on; the master terminates
+    // and frees it (or resets it, or sets a saved FMU state). Each state, with an error raised
+    // there: a call of the wrong state, a bad value, a train that does not start, a step from
+    // the wrong time.
+    let fmu = unpack("GearPair");
+    let mass = fmu.vr["wheel.mass"];
+    type Provoke = fn(&Instance, u32);
+    let cases: [(&str, Provoke); 5] = [
+        ("instantiated", |inst, _| assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Error)),
+        ("initialization mode", |inst, mass| {
+            unsafe {
+                assert_eq!(fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
+                assert_eq!(fmi2EnterInitializationMode(inst.c), Fmi2Status::Ok);
+            }
+            assert_eq!(inst.set(&[mass], &[f64::NAN]), Fmi2Status::Error);
+        }),
+        ("exit initialization", |inst, _| {
+            unsafe {
+                assert_eq!(fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
+                assert_eq!(fmi2EnterInitializationMode(inst.c), Fmi2Status::Ok);
+            }
+            // A parameter set that forms no train: a spur pair shortened below contact ratio 1.
+            let fmu = unpack("GearPair");
+            for (name, value) in
+                [("pinion.helix_angle", 0.0), ("wheel.helix_angle", 0.0), ("pinion.addendum_coefficient", 0.3), ("wheel.addendum_coefficient", 0.3)]
+            {
+                assert_eq!(inst.set(&[fmu.vr[name]], &[value]), Fmi2Status::Ok);
+            }
+            assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Error);
+        }),
+        ("step complete", |inst, _| {
+            inst.init();
+            assert_eq!(inst.step(1.0, 1e-3), Fmi2Status::Error);
+        }),
+        ("terminated", |inst, _| {
+            inst.init();
+            assert_eq!(unsafe { fmi2Terminate(inst.c) }, Fmi2Status::Ok);
+            assert_eq!(inst.step(0.0, 1e-3), Fmi2Status::Error);
+        }),
+    ];
+    for (state, provoke) in cases {
+        let log = Log::default();
+        let inst = Instance::new(&fmu, &log);
+        provoke(&inst, mass);
+        // Get* still answers; Terminate is taken; Reset gives the instance back, and freeing
+        // (when `inst` drops) is taken too.
+        assert_eq!(inst.get(&[mass]).len(), 1, "{state}");
+        assert_eq!(unsafe { fmi2Terminate(inst.c) }, Fmi2Status::Ok, "{state}: {}", inst.last_error());
+        assert_eq!(unsafe { fmi2Reset(inst.c) }, Fmi2Status::Ok, "{state}");
+        inst.init();
+        run(&inst, 0.0, 2e-3, 1e-3);
     }
 }

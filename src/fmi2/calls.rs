@@ -12,7 +12,8 @@ pub enum State {
     Instantiated,
     InitializationMode,
     StepComplete,
-    /// A step failed (fmi2Error from DoStep, or a panic): Get*, Terminate, Reset, FMU states.
+    /// A call returned fmi2Error (any call, in any state; or a panic): Get*, Terminate, Reset,
+    /// FMU states.
     Error,
     Terminated,
 }

@@ -31,7 +31,10 @@ fn panic_text(payload: Box<dyn std::any::Any + Send>) -> String {
     payload.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| payload.downcast_ref::<String>().cloned()).unwrap_or_else(|| "unknown panic".into())
 }
 
-/// Runs `f` on the instance behind `c`; NULL is an error, a panic poisons the instance.
+/// Runs `f` on the instance behind `c`; NULL is an error, a panic poisons the instance. Any
+/// call that returns fmi2Error leaves the instance in the error state (FMI 2.0.4 sec. 2.1.3:
+/// "the simulation cannot be continued with this FMU instance"), whatever state it was in:
+/// from there Get*, fmi2Terminate, fmi2Reset, fmi2FreeInstance and fmi2SetFMUstate go on.
 ///
 /// # Safety
 /// `c` is NULL or a live component of this library, used by one thread at a time.
@@ -42,6 +45,10 @@ unsafe fn with_instance(c: Fmi2Component, f: impl FnOnce(&mut Instance) -> Fmi2S
     // SAFETY: the caller's contract: a live component of this library, not shared.
     let instance = unsafe { &mut *(c as *mut Instance) };
     match catch_unwind(AssertUnwindSafe(|| f(instance))) {
+        Ok(Fmi2Status::Error) => {
+            instance.state = State::Error;
+            Fmi2Status::Error
+        }
         Ok(status) => status,
         Err(payload) => {
             instance.state = State::Error;

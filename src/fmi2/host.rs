@@ -146,13 +146,13 @@ impl<'a> Host<'a> {
         unsafe { fmi2DoStep(self.c, t, h, 1) }
     }
 
-    /// Steps from `from` to `to` at h; every step must succeed (fmi2Warning counts: a warning,
-    /// such as a tooth force changing sign in a start transient, leaves the run going).
+    /// Steps from `from` to `to` at h; every step must return fmi2OK, as strict masters ask
+    /// (advice such as a tooth force changing sign in a start transient goes to the logger).
     pub fn run(&self, from: f64, to: f64, h: f64) {
         let n = ((to - from) / h).round() as usize;
         for i in 0..n {
             let status = self.step(from + i as f64 * h, h);
-            assert!(matches!(status, Fmi2Status::Ok | Fmi2Status::Warning), "{status:?}: {}", self.last_error());
+            assert_eq!(status, Fmi2Status::Ok, "{}", self.last_error());
         }
     }
 

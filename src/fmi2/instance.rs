@@ -50,16 +50,14 @@ impl Instance {
         self.logger.error(message)
     }
 
-    /// Logs each warning: fmi2Warning if there is one, else fmi2OK.
-    fn warn(&self, warnings: &[String]) -> Fmi2Status {
-        for w in warnings {
-            self.logger.log(Fmi2Status::Warning, Category::StatusWarning, w);
+    /// Logs each piece of advice as a warning and returns fmi2OK: advice tells the user about
+    /// the physics; it is no status of the call, which did all it was asked (strict masters such
+    /// as OMSimulator end a run on any status but fmi2OK).
+    fn advise(&self, advice: &[String]) -> Fmi2Status {
+        for a in advice {
+            self.logger.log(Fmi2Status::Warning, Category::Advice, a);
         }
-        if warnings.is_empty() {
-            Fmi2Status::Ok
-        } else {
-            Fmi2Status::Warning
-        }
+        Fmi2Status::Ok
     }
 
     pub fn event(&self, message: &str) {
@@ -106,7 +104,7 @@ impl Instance {
         // The master's tolerance governs the integrator (a later fmi2SetReal of
         // solver.tolerance overrides it); without one, the train file's.
         match tolerance.map(|t| (t, self.component.use_tolerance(t))) {
-            Some((asked, (taken, true))) => self.warn(&[format!(
+            Some((asked, (taken, true))) => self.advise(&[format!(
                 "fmi2SetupExperiment: tolerance = {asked} lies outside the integrator's range of solver.tolerance: the relative tolerance is {taken}"
             )]),
             Some((_, (taken, false))) => {
@@ -140,7 +138,7 @@ impl Instance {
                 self.state = State::StepComplete;
                 self.event(&format!("initialization done; the integrator's relative tolerance is {}", self.component.model().solver.tolerance));
                 let warnings: Vec<String> = self.component.warnings().iter().map(|w| format!("fmi2ExitInitializationMode: {w}")).collect();
-                self.warn(&warnings)
+                self.advise(&warnings)
             }
             Err(e) => self.error(&format!("fmi2ExitInitializationMode: the parameters and inputs do not form a valid gear train: {e}")),
         }
@@ -318,7 +316,7 @@ impl Instance {
                 self.refused = None;
                 let advice = |w: &crate::simulation::StepWarning| if w.from_inputs { format!(". {COUPLING_ADVICE}") } else { String::new() };
                 let warnings: Vec<String> = warnings.iter().map(|w| format!("fmi2DoStep from t = {time} s: {}{}", w.message, advice(w))).collect();
-                self.warn(&warnings)
+                self.advise(&warnings)
             }
             Err(e) if e.refuses_step() && self.refused == Some((current, h)) => self.error(&format!(
                 "fmi2DoStep from t = {time} s: {e}; this step was refused before (fmi2Discard) and is repeated unchanged: nothing was computed, the instance is still at t = {time} s"
@@ -329,7 +327,6 @@ impl Instance {
                 self.logger.discard(&format!("fmi2DoStep from t = {time} s: {e} (refused before it ran: fmi2LastSuccessfulTime is {time} s and {next} may follow)"))
             }
             Err(e) => {
-                self.state = State::Error;
                 let advice = if matches!(e, Error::Diverged { mesh: Some(_), .. }) { format!(". {COUPLING_ADVICE}") } else { String::new() };
                 self.error(&format!("fmi2DoStep from t = {time} s: {e}{advice}"))
             }

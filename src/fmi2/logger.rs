@@ -2,10 +2,11 @@
 //! the call through the master's variadic C function.
 //!
 //! Categories: lifecycle events are debug messages, logged when fmi2Instantiate's loggingOn or
-//! fmi2SetDebugLogging switches them on (by name, or all with no names or logAll). Messages that
-//! explain a status other than fmi2OK (warning, discard, error, fatal) are logged whatever
-//! loggingOn says, because the master needs their reason, unless the master switches their
-//! category off by name. No category logs the single Set/Get calls: logAll gives the
+//! fmi2SetDebugLogging switches them on (by name, or all with no names or logAll). Advice about
+//! the physics (logged with status fmi2Warning while the call returns fmi2OK: FMI 2.0.4 sec.
+//! 2.1.5 lets the logger's status differ from the call's) and the messages that explain a status
+//! other than fmi2OK (discard, error, fatal) are logged whatever loggingOn says, because the
+//! master needs them, unless the master switches their category off by name. No category logs the single Set/Get calls: logAll gives the
 //! lifecycle and the statuses, never a message per call.
 
 use super::types::*;
@@ -14,7 +15,7 @@ use std::ffi::CString;
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Category {
     Events,
-    StatusWarning,
+    Advice,
     StatusDiscard,
     StatusError,
     StatusFatal,
@@ -24,7 +25,11 @@ pub enum Category {
 /// The log categories declared in modelDescription.xml: (category, name, description).
 pub const CATEGORIES: [(Category, &str, &str); 6] = [
     (Category::Events, "logEvents", "lifecycle and step events"),
-    (Category::StatusWarning, "logStatusWarning", "calls that returned fmi2Warning"),
+    (
+        Category::Advice,
+        "logAdvice",
+        "advice about the physics and the numbers (what real gears would not do, an unusual value, a tolerance taken within its range): logged as warnings, the call returns fmi2OK",
+    ),
     (Category::StatusDiscard, "logStatusDiscard", "steps refused before they ran (fmi2Discard), with the reason"),
     (Category::StatusError, "logStatusError", "calls that returned fmi2Error, with the reason"),
     (Category::StatusFatal, "logStatusFatal", "calls that returned fmi2Fatal"),
