@@ -52,7 +52,7 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="lifecycle and step events"/>
-    <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
+    <Category name="logAdvice" description="advice about the physics and the numbers (what real gears would not do, an unusual value, a tolerance taken within its range): logged as warnings, the call returns fmi2OK"/>
     <Category name="logStatusDiscard" description="steps refused before they ran (fmi2Discard), with the reason"/>
     <Category name="logStatusError" description="calls that returned fmi2Error, with the reason"/>
     <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
@@ -2470,485 +2470,485 @@
       <Unknown index="741" dependencies="5" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="2"/>
-      <Unknown index="3"/>
-      <Unknown index="4"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
-      <Unknown index="96"/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
-      <Unknown index="108"/>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
-      <Unknown index="113"/>
-      <Unknown index="114"/>
-      <Unknown index="115"/>
-      <Unknown index="116"/>
-      <Unknown index="117"/>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
-      <Unknown index="120"/>
-      <Unknown index="121"/>
-      <Unknown index="122"/>
-      <Unknown index="123"/>
-      <Unknown index="124"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
-      <Unknown index="127"/>
-      <Unknown index="128"/>
-      <Unknown index="129"/>
-      <Unknown index="130"/>
-      <Unknown index="131"/>
-      <Unknown index="132"/>
-      <Unknown index="133"/>
-      <Unknown index="134"/>
-      <Unknown index="135"/>
-      <Unknown index="136"/>
-      <Unknown index="137"/>
-      <Unknown index="138"/>
-      <Unknown index="139"/>
-      <Unknown index="140"/>
-      <Unknown index="141"/>
-      <Unknown index="142"/>
-      <Unknown index="143"/>
-      <Unknown index="144"/>
-      <Unknown index="145"/>
-      <Unknown index="146"/>
-      <Unknown index="147"/>
-      <Unknown index="148"/>
-      <Unknown index="149"/>
-      <Unknown index="150"/>
-      <Unknown index="151"/>
-      <Unknown index="152"/>
-      <Unknown index="153"/>
-      <Unknown index="154"/>
-      <Unknown index="155"/>
-      <Unknown index="156"/>
-      <Unknown index="157"/>
-      <Unknown index="158"/>
-      <Unknown index="159"/>
-      <Unknown index="160"/>
-      <Unknown index="161"/>
-      <Unknown index="162"/>
-      <Unknown index="163"/>
-      <Unknown index="164"/>
-      <Unknown index="165"/>
-      <Unknown index="166"/>
-      <Unknown index="167"/>
-      <Unknown index="168"/>
-      <Unknown index="169"/>
-      <Unknown index="170"/>
-      <Unknown index="171"/>
-      <Unknown index="172"/>
-      <Unknown index="173"/>
-      <Unknown index="174"/>
-      <Unknown index="175"/>
-      <Unknown index="176"/>
-      <Unknown index="177"/>
-      <Unknown index="178"/>
-      <Unknown index="179"/>
-      <Unknown index="180"/>
-      <Unknown index="181"/>
-      <Unknown index="182"/>
-      <Unknown index="183"/>
-      <Unknown index="184"/>
-      <Unknown index="185"/>
-      <Unknown index="186"/>
-      <Unknown index="187"/>
-      <Unknown index="188"/>
-      <Unknown index="189"/>
-      <Unknown index="190"/>
-      <Unknown index="191"/>
-      <Unknown index="192"/>
-      <Unknown index="193"/>
-      <Unknown index="194"/>
-      <Unknown index="195"/>
-      <Unknown index="196"/>
-      <Unknown index="197"/>
-      <Unknown index="198"/>
-      <Unknown index="199"/>
-      <Unknown index="200"/>
-      <Unknown index="201"/>
-      <Unknown index="202"/>
-      <Unknown index="203"/>
-      <Unknown index="204"/>
-      <Unknown index="205"/>
-      <Unknown index="206"/>
-      <Unknown index="207"/>
-      <Unknown index="208"/>
-      <Unknown index="209"/>
-      <Unknown index="210"/>
-      <Unknown index="211"/>
-      <Unknown index="212"/>
-      <Unknown index="213"/>
-      <Unknown index="214"/>
-      <Unknown index="215"/>
-      <Unknown index="216"/>
-      <Unknown index="217"/>
-      <Unknown index="218"/>
-      <Unknown index="219"/>
-      <Unknown index="220"/>
-      <Unknown index="221"/>
-      <Unknown index="222"/>
-      <Unknown index="223"/>
-      <Unknown index="224"/>
-      <Unknown index="225"/>
-      <Unknown index="226"/>
-      <Unknown index="227"/>
-      <Unknown index="228"/>
-      <Unknown index="229"/>
-      <Unknown index="230"/>
-      <Unknown index="231"/>
-      <Unknown index="232"/>
-      <Unknown index="233"/>
-      <Unknown index="234"/>
-      <Unknown index="235"/>
-      <Unknown index="236"/>
-      <Unknown index="237"/>
-      <Unknown index="238"/>
-      <Unknown index="239"/>
-      <Unknown index="240"/>
-      <Unknown index="241"/>
-      <Unknown index="242"/>
-      <Unknown index="243"/>
-      <Unknown index="244"/>
-      <Unknown index="245"/>
-      <Unknown index="246"/>
-      <Unknown index="247"/>
-      <Unknown index="248"/>
-      <Unknown index="249"/>
-      <Unknown index="250"/>
-      <Unknown index="251"/>
-      <Unknown index="252"/>
-      <Unknown index="253"/>
-      <Unknown index="254"/>
-      <Unknown index="255"/>
-      <Unknown index="256"/>
-      <Unknown index="257"/>
-      <Unknown index="258"/>
-      <Unknown index="259"/>
-      <Unknown index="260"/>
-      <Unknown index="261"/>
-      <Unknown index="262"/>
-      <Unknown index="263"/>
-      <Unknown index="264"/>
-      <Unknown index="265"/>
-      <Unknown index="266"/>
-      <Unknown index="267"/>
-      <Unknown index="268"/>
-      <Unknown index="269"/>
-      <Unknown index="270"/>
-      <Unknown index="271"/>
-      <Unknown index="272"/>
-      <Unknown index="273"/>
-      <Unknown index="274"/>
-      <Unknown index="275"/>
-      <Unknown index="276"/>
-      <Unknown index="277"/>
-      <Unknown index="278"/>
-      <Unknown index="279"/>
-      <Unknown index="280"/>
-      <Unknown index="281"/>
-      <Unknown index="282"/>
-      <Unknown index="283"/>
-      <Unknown index="284"/>
-      <Unknown index="285"/>
-      <Unknown index="286"/>
-      <Unknown index="287"/>
-      <Unknown index="288"/>
-      <Unknown index="289"/>
-      <Unknown index="290"/>
-      <Unknown index="291"/>
-      <Unknown index="292"/>
-      <Unknown index="293"/>
-      <Unknown index="294"/>
-      <Unknown index="295"/>
-      <Unknown index="296"/>
-      <Unknown index="297"/>
-      <Unknown index="298"/>
-      <Unknown index="299"/>
-      <Unknown index="300"/>
-      <Unknown index="301"/>
-      <Unknown index="302"/>
-      <Unknown index="303"/>
-      <Unknown index="304"/>
-      <Unknown index="305"/>
-      <Unknown index="306"/>
-      <Unknown index="307"/>
-      <Unknown index="308"/>
-      <Unknown index="309"/>
-      <Unknown index="310"/>
-      <Unknown index="311"/>
-      <Unknown index="312"/>
-      <Unknown index="313"/>
-      <Unknown index="314"/>
-      <Unknown index="315"/>
-      <Unknown index="316"/>
-      <Unknown index="317"/>
-      <Unknown index="318"/>
-      <Unknown index="319"/>
-      <Unknown index="320"/>
-      <Unknown index="321"/>
-      <Unknown index="322"/>
-      <Unknown index="323"/>
-      <Unknown index="324"/>
-      <Unknown index="325"/>
-      <Unknown index="326"/>
-      <Unknown index="327"/>
-      <Unknown index="328"/>
-      <Unknown index="329"/>
-      <Unknown index="330"/>
-      <Unknown index="331"/>
-      <Unknown index="332"/>
-      <Unknown index="333"/>
-      <Unknown index="334"/>
-      <Unknown index="335"/>
-      <Unknown index="336"/>
-      <Unknown index="337"/>
-      <Unknown index="338"/>
-      <Unknown index="339"/>
-      <Unknown index="340"/>
-      <Unknown index="341"/>
-      <Unknown index="342"/>
-      <Unknown index="343"/>
-      <Unknown index="344"/>
-      <Unknown index="345"/>
-      <Unknown index="346"/>
-      <Unknown index="347"/>
-      <Unknown index="348"/>
-      <Unknown index="349"/>
-      <Unknown index="350"/>
-      <Unknown index="351"/>
-      <Unknown index="352"/>
-      <Unknown index="353"/>
-      <Unknown index="354"/>
-      <Unknown index="355"/>
-      <Unknown index="356"/>
-      <Unknown index="357"/>
-      <Unknown index="358"/>
-      <Unknown index="359"/>
-      <Unknown index="360"/>
-      <Unknown index="361"/>
-      <Unknown index="362"/>
-      <Unknown index="363"/>
-      <Unknown index="364"/>
-      <Unknown index="365"/>
-      <Unknown index="366"/>
-      <Unknown index="367"/>
-      <Unknown index="368"/>
-      <Unknown index="369"/>
-      <Unknown index="370"/>
-      <Unknown index="371"/>
-      <Unknown index="372"/>
-      <Unknown index="373"/>
-      <Unknown index="374"/>
-      <Unknown index="375"/>
-      <Unknown index="376"/>
-      <Unknown index="377"/>
-      <Unknown index="378"/>
-      <Unknown index="379"/>
-      <Unknown index="380"/>
-      <Unknown index="381"/>
-      <Unknown index="382"/>
-      <Unknown index="383"/>
-      <Unknown index="384"/>
-      <Unknown index="385"/>
-      <Unknown index="386"/>
-      <Unknown index="387"/>
-      <Unknown index="388"/>
-      <Unknown index="389"/>
-      <Unknown index="390"/>
-      <Unknown index="391"/>
-      <Unknown index="392"/>
-      <Unknown index="393"/>
-      <Unknown index="394"/>
-      <Unknown index="395"/>
-      <Unknown index="396"/>
-      <Unknown index="397"/>
-      <Unknown index="398"/>
-      <Unknown index="399"/>
-      <Unknown index="400"/>
-      <Unknown index="401"/>
-      <Unknown index="402"/>
-      <Unknown index="403"/>
-      <Unknown index="404"/>
-      <Unknown index="405"/>
-      <Unknown index="406"/>
-      <Unknown index="407"/>
-      <Unknown index="408"/>
-      <Unknown index="409"/>
-      <Unknown index="410"/>
-      <Unknown index="411"/>
-      <Unknown index="412"/>
-      <Unknown index="413"/>
-      <Unknown index="414"/>
-      <Unknown index="415"/>
-      <Unknown index="416"/>
-      <Unknown index="417"/>
-      <Unknown index="418"/>
-      <Unknown index="419"/>
-      <Unknown index="420"/>
-      <Unknown index="421"/>
-      <Unknown index="422"/>
-      <Unknown index="423"/>
-      <Unknown index="424"/>
-      <Unknown index="425"/>
-      <Unknown index="426"/>
-      <Unknown index="427"/>
-      <Unknown index="428"/>
-      <Unknown index="429"/>
-      <Unknown index="430"/>
-      <Unknown index="431"/>
-      <Unknown index="432"/>
-      <Unknown index="433"/>
-      <Unknown index="434"/>
-      <Unknown index="435"/>
-      <Unknown index="436"/>
-      <Unknown index="437"/>
-      <Unknown index="438"/>
-      <Unknown index="439"/>
-      <Unknown index="440"/>
-      <Unknown index="441"/>
-      <Unknown index="442"/>
-      <Unknown index="451"/>
-      <Unknown index="452"/>
-      <Unknown index="461"/>
-      <Unknown index="462"/>
-      <Unknown index="471"/>
-      <Unknown index="472"/>
-      <Unknown index="481"/>
-      <Unknown index="482"/>
-      <Unknown index="491"/>
-      <Unknown index="492"/>
-      <Unknown index="501"/>
-      <Unknown index="502"/>
-      <Unknown index="511"/>
-      <Unknown index="512"/>
-      <Unknown index="521"/>
-      <Unknown index="522"/>
-      <Unknown index="531"/>
-      <Unknown index="532"/>
-      <Unknown index="541"/>
-      <Unknown index="542"/>
-      <Unknown index="551"/>
-      <Unknown index="552"/>
-      <Unknown index="604"/>
-      <Unknown index="605"/>
-      <Unknown index="620"/>
-      <Unknown index="621"/>
-      <Unknown index="636"/>
-      <Unknown index="637"/>
-      <Unknown index="652"/>
-      <Unknown index="653"/>
-      <Unknown index="668"/>
-      <Unknown index="669"/>
-      <Unknown index="684"/>
-      <Unknown index="685"/>
-      <Unknown index="700"/>
-      <Unknown index="701"/>
-      <Unknown index="716"/>
-      <Unknown index="717"/>
-      <Unknown index="740"/>
-      <Unknown index="741"/>
+      <Unknown index="2" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="3" dependencies="" dependenciesKind=""/>
+      <Unknown index="4" dependencies="" dependenciesKind=""/>
+      <Unknown index="6" dependencies="1 5 9" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="7" dependencies="" dependenciesKind=""/>
+      <Unknown index="8" dependencies="" dependenciesKind=""/>
+      <Unknown index="10" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="11" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="12" dependencies="" dependenciesKind=""/>
+      <Unknown index="13" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="14" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="15" dependencies="" dependenciesKind=""/>
+      <Unknown index="16" dependencies="" dependenciesKind=""/>
+      <Unknown index="17" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="18" dependencies="" dependenciesKind=""/>
+      <Unknown index="19" dependencies="" dependenciesKind=""/>
+      <Unknown index="20" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="21" dependencies="" dependenciesKind=""/>
+      <Unknown index="22" dependencies="" dependenciesKind=""/>
+      <Unknown index="23" dependencies="" dependenciesKind=""/>
+      <Unknown index="24" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="25" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="26" dependencies="" dependenciesKind=""/>
+      <Unknown index="27" dependencies="" dependenciesKind=""/>
+      <Unknown index="28" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="29" dependencies="" dependenciesKind=""/>
+      <Unknown index="30" dependencies="" dependenciesKind=""/>
+      <Unknown index="31" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="32" dependencies="" dependenciesKind=""/>
+      <Unknown index="33" dependencies="" dependenciesKind=""/>
+      <Unknown index="34" dependencies="" dependenciesKind=""/>
+      <Unknown index="35" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="36" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="37" dependencies="" dependenciesKind=""/>
+      <Unknown index="38" dependencies="" dependenciesKind=""/>
+      <Unknown index="39" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="40" dependencies="" dependenciesKind=""/>
+      <Unknown index="41" dependencies="" dependenciesKind=""/>
+      <Unknown index="42" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="43" dependencies="" dependenciesKind=""/>
+      <Unknown index="44" dependencies="" dependenciesKind=""/>
+      <Unknown index="45" dependencies="" dependenciesKind=""/>
+      <Unknown index="46" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="47" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="48" dependencies="" dependenciesKind=""/>
+      <Unknown index="49" dependencies="" dependenciesKind=""/>
+      <Unknown index="50" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="51" dependencies="" dependenciesKind=""/>
+      <Unknown index="52" dependencies="" dependenciesKind=""/>
+      <Unknown index="53" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="54" dependencies="" dependenciesKind=""/>
+      <Unknown index="55" dependencies="" dependenciesKind=""/>
+      <Unknown index="56" dependencies="" dependenciesKind=""/>
+      <Unknown index="57" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="58" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="59" dependencies="" dependenciesKind=""/>
+      <Unknown index="60" dependencies="" dependenciesKind=""/>
+      <Unknown index="61" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="62" dependencies="" dependenciesKind=""/>
+      <Unknown index="63" dependencies="" dependenciesKind=""/>
+      <Unknown index="64" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="65" dependencies="" dependenciesKind=""/>
+      <Unknown index="66" dependencies="" dependenciesKind=""/>
+      <Unknown index="67" dependencies="" dependenciesKind=""/>
+      <Unknown index="68" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="69" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="70" dependencies="" dependenciesKind=""/>
+      <Unknown index="71" dependencies="" dependenciesKind=""/>
+      <Unknown index="72" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="73" dependencies="" dependenciesKind=""/>
+      <Unknown index="74" dependencies="" dependenciesKind=""/>
+      <Unknown index="75" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="76" dependencies="" dependenciesKind=""/>
+      <Unknown index="77" dependencies="" dependenciesKind=""/>
+      <Unknown index="78" dependencies="" dependenciesKind=""/>
+      <Unknown index="79" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="80" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="81" dependencies="" dependenciesKind=""/>
+      <Unknown index="82" dependencies="" dependenciesKind=""/>
+      <Unknown index="83" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="84" dependencies="" dependenciesKind=""/>
+      <Unknown index="85" dependencies="" dependenciesKind=""/>
+      <Unknown index="86" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="87" dependencies="" dependenciesKind=""/>
+      <Unknown index="88" dependencies="" dependenciesKind=""/>
+      <Unknown index="89" dependencies="" dependenciesKind=""/>
+      <Unknown index="90" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="91" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="92" dependencies="" dependenciesKind=""/>
+      <Unknown index="93" dependencies="" dependenciesKind=""/>
+      <Unknown index="94" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="95" dependencies="" dependenciesKind=""/>
+      <Unknown index="96" dependencies="" dependenciesKind=""/>
+      <Unknown index="97" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="98" dependencies="" dependenciesKind=""/>
+      <Unknown index="99" dependencies="" dependenciesKind=""/>
+      <Unknown index="100" dependencies="" dependenciesKind=""/>
+      <Unknown index="101" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="102" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="103" dependencies="" dependenciesKind=""/>
+      <Unknown index="104" dependencies="" dependenciesKind=""/>
+      <Unknown index="105" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="106" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="107" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="108" dependencies="" dependenciesKind=""/>
+      <Unknown index="109" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="110" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="111" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="112" dependencies="" dependenciesKind=""/>
+      <Unknown index="113" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="114" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="115" dependencies="" dependenciesKind=""/>
+      <Unknown index="116" dependencies="" dependenciesKind=""/>
+      <Unknown index="117" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="118" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="119" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="120" dependencies="" dependenciesKind=""/>
+      <Unknown index="121" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="122" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="123" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="124" dependencies="" dependenciesKind=""/>
+      <Unknown index="125" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="126" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="127" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="128" dependencies="" dependenciesKind=""/>
+      <Unknown index="129" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="130" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="131" dependencies="" dependenciesKind=""/>
+      <Unknown index="132" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="133" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="134" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="135" dependencies="" dependenciesKind=""/>
+      <Unknown index="136" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="137" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="138" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="139" dependencies="" dependenciesKind=""/>
+      <Unknown index="140" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="141" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="142" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="143" dependencies="" dependenciesKind=""/>
+      <Unknown index="144" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="145" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="146" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="147" dependencies="" dependenciesKind=""/>
+      <Unknown index="148" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="149" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="150" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="151" dependencies="" dependenciesKind=""/>
+      <Unknown index="152" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="153" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="154" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="155" dependencies="" dependenciesKind=""/>
+      <Unknown index="156" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="157" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="158" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="159" dependencies="" dependenciesKind=""/>
+      <Unknown index="160" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="161" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="162" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="163" dependencies="" dependenciesKind=""/>
+      <Unknown index="164" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="165" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="166" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="167" dependencies="" dependenciesKind=""/>
+      <Unknown index="168" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="169" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="170" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="171" dependencies="" dependenciesKind=""/>
+      <Unknown index="172" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="173" dependencies="" dependenciesKind=""/>
+      <Unknown index="174" dependencies="" dependenciesKind=""/>
+      <Unknown index="175" dependencies="" dependenciesKind=""/>
+      <Unknown index="176" dependencies="" dependenciesKind=""/>
+      <Unknown index="177" dependencies="" dependenciesKind=""/>
+      <Unknown index="178" dependencies="" dependenciesKind=""/>
+      <Unknown index="179" dependencies="" dependenciesKind=""/>
+      <Unknown index="180" dependencies="" dependenciesKind=""/>
+      <Unknown index="181" dependencies="" dependenciesKind=""/>
+      <Unknown index="182" dependencies="" dependenciesKind=""/>
+      <Unknown index="183" dependencies="" dependenciesKind=""/>
+      <Unknown index="184" dependencies="" dependenciesKind=""/>
+      <Unknown index="185" dependencies="" dependenciesKind=""/>
+      <Unknown index="186" dependencies="" dependenciesKind=""/>
+      <Unknown index="187" dependencies="" dependenciesKind=""/>
+      <Unknown index="188" dependencies="" dependenciesKind=""/>
+      <Unknown index="189" dependencies="" dependenciesKind=""/>
+      <Unknown index="190" dependencies="" dependenciesKind=""/>
+      <Unknown index="191" dependencies="" dependenciesKind=""/>
+      <Unknown index="192" dependencies="" dependenciesKind=""/>
+      <Unknown index="193" dependencies="" dependenciesKind=""/>
+      <Unknown index="194" dependencies="" dependenciesKind=""/>
+      <Unknown index="195" dependencies="" dependenciesKind=""/>
+      <Unknown index="196" dependencies="" dependenciesKind=""/>
+      <Unknown index="197" dependencies="" dependenciesKind=""/>
+      <Unknown index="198" dependencies="" dependenciesKind=""/>
+      <Unknown index="199" dependencies="" dependenciesKind=""/>
+      <Unknown index="200" dependencies="" dependenciesKind=""/>
+      <Unknown index="201" dependencies="" dependenciesKind=""/>
+      <Unknown index="202" dependencies="" dependenciesKind=""/>
+      <Unknown index="203" dependencies="" dependenciesKind=""/>
+      <Unknown index="204" dependencies="" dependenciesKind=""/>
+      <Unknown index="205" dependencies="" dependenciesKind=""/>
+      <Unknown index="206" dependencies="" dependenciesKind=""/>
+      <Unknown index="207" dependencies="" dependenciesKind=""/>
+      <Unknown index="208" dependencies="" dependenciesKind=""/>
+      <Unknown index="209" dependencies="" dependenciesKind=""/>
+      <Unknown index="210" dependencies="" dependenciesKind=""/>
+      <Unknown index="211" dependencies="" dependenciesKind=""/>
+      <Unknown index="212" dependencies="" dependenciesKind=""/>
+      <Unknown index="213" dependencies="" dependenciesKind=""/>
+      <Unknown index="214" dependencies="" dependenciesKind=""/>
+      <Unknown index="215" dependencies="" dependenciesKind=""/>
+      <Unknown index="216" dependencies="" dependenciesKind=""/>
+      <Unknown index="217" dependencies="" dependenciesKind=""/>
+      <Unknown index="218" dependencies="" dependenciesKind=""/>
+      <Unknown index="219" dependencies="" dependenciesKind=""/>
+      <Unknown index="220" dependencies="" dependenciesKind=""/>
+      <Unknown index="221" dependencies="" dependenciesKind=""/>
+      <Unknown index="222" dependencies="" dependenciesKind=""/>
+      <Unknown index="223" dependencies="" dependenciesKind=""/>
+      <Unknown index="224" dependencies="" dependenciesKind=""/>
+      <Unknown index="225" dependencies="" dependenciesKind=""/>
+      <Unknown index="226" dependencies="" dependenciesKind=""/>
+      <Unknown index="227" dependencies="" dependenciesKind=""/>
+      <Unknown index="228" dependencies="" dependenciesKind=""/>
+      <Unknown index="229" dependencies="" dependenciesKind=""/>
+      <Unknown index="230" dependencies="" dependenciesKind=""/>
+      <Unknown index="231" dependencies="" dependenciesKind=""/>
+      <Unknown index="232" dependencies="" dependenciesKind=""/>
+      <Unknown index="233" dependencies="" dependenciesKind=""/>
+      <Unknown index="234" dependencies="" dependenciesKind=""/>
+      <Unknown index="235" dependencies="" dependenciesKind=""/>
+      <Unknown index="236" dependencies="" dependenciesKind=""/>
+      <Unknown index="237" dependencies="" dependenciesKind=""/>
+      <Unknown index="238" dependencies="" dependenciesKind=""/>
+      <Unknown index="239" dependencies="" dependenciesKind=""/>
+      <Unknown index="240" dependencies="" dependenciesKind=""/>
+      <Unknown index="241" dependencies="" dependenciesKind=""/>
+      <Unknown index="242" dependencies="" dependenciesKind=""/>
+      <Unknown index="243" dependencies="" dependenciesKind=""/>
+      <Unknown index="244" dependencies="" dependenciesKind=""/>
+      <Unknown index="245" dependencies="" dependenciesKind=""/>
+      <Unknown index="246" dependencies="" dependenciesKind=""/>
+      <Unknown index="247" dependencies="" dependenciesKind=""/>
+      <Unknown index="248" dependencies="" dependenciesKind=""/>
+      <Unknown index="249" dependencies="" dependenciesKind=""/>
+      <Unknown index="250" dependencies="" dependenciesKind=""/>
+      <Unknown index="251" dependencies="" dependenciesKind=""/>
+      <Unknown index="252" dependencies="" dependenciesKind=""/>
+      <Unknown index="253" dependencies="" dependenciesKind=""/>
+      <Unknown index="254" dependencies="" dependenciesKind=""/>
+      <Unknown index="255" dependencies="" dependenciesKind=""/>
+      <Unknown index="256" dependencies="" dependenciesKind=""/>
+      <Unknown index="257" dependencies="" dependenciesKind=""/>
+      <Unknown index="258" dependencies="" dependenciesKind=""/>
+      <Unknown index="259" dependencies="" dependenciesKind=""/>
+      <Unknown index="260" dependencies="" dependenciesKind=""/>
+      <Unknown index="261" dependencies="" dependenciesKind=""/>
+      <Unknown index="262" dependencies="" dependenciesKind=""/>
+      <Unknown index="263" dependencies="" dependenciesKind=""/>
+      <Unknown index="264" dependencies="" dependenciesKind=""/>
+      <Unknown index="265" dependencies="" dependenciesKind=""/>
+      <Unknown index="266" dependencies="" dependenciesKind=""/>
+      <Unknown index="267" dependencies="" dependenciesKind=""/>
+      <Unknown index="268" dependencies="" dependenciesKind=""/>
+      <Unknown index="269" dependencies="" dependenciesKind=""/>
+      <Unknown index="270" dependencies="" dependenciesKind=""/>
+      <Unknown index="271" dependencies="" dependenciesKind=""/>
+      <Unknown index="272" dependencies="" dependenciesKind=""/>
+      <Unknown index="273" dependencies="" dependenciesKind=""/>
+      <Unknown index="274" dependencies="" dependenciesKind=""/>
+      <Unknown index="275" dependencies="" dependenciesKind=""/>
+      <Unknown index="276" dependencies="" dependenciesKind=""/>
+      <Unknown index="277" dependencies="" dependenciesKind=""/>
+      <Unknown index="278" dependencies="" dependenciesKind=""/>
+      <Unknown index="279" dependencies="" dependenciesKind=""/>
+      <Unknown index="280" dependencies="" dependenciesKind=""/>
+      <Unknown index="281" dependencies="" dependenciesKind=""/>
+      <Unknown index="282" dependencies="" dependenciesKind=""/>
+      <Unknown index="283" dependencies="" dependenciesKind=""/>
+      <Unknown index="284" dependencies="" dependenciesKind=""/>
+      <Unknown index="285" dependencies="" dependenciesKind=""/>
+      <Unknown index="286" dependencies="" dependenciesKind=""/>
+      <Unknown index="287" dependencies="" dependenciesKind=""/>
+      <Unknown index="288" dependencies="" dependenciesKind=""/>
+      <Unknown index="289" dependencies="" dependenciesKind=""/>
+      <Unknown index="290" dependencies="" dependenciesKind=""/>
+      <Unknown index="291" dependencies="" dependenciesKind=""/>
+      <Unknown index="292" dependencies="" dependenciesKind=""/>
+      <Unknown index="293" dependencies="" dependenciesKind=""/>
+      <Unknown index="294" dependencies="" dependenciesKind=""/>
+      <Unknown index="295" dependencies="" dependenciesKind=""/>
+      <Unknown index="296" dependencies="" dependenciesKind=""/>
+      <Unknown index="297" dependencies="" dependenciesKind=""/>
+      <Unknown index="298" dependencies="" dependenciesKind=""/>
+      <Unknown index="299" dependencies="" dependenciesKind=""/>
+      <Unknown index="300" dependencies="" dependenciesKind=""/>
+      <Unknown index="301" dependencies="" dependenciesKind=""/>
+      <Unknown index="302" dependencies="" dependenciesKind=""/>
+      <Unknown index="303" dependencies="" dependenciesKind=""/>
+      <Unknown index="304" dependencies="" dependenciesKind=""/>
+      <Unknown index="305" dependencies="" dependenciesKind=""/>
+      <Unknown index="306" dependencies="" dependenciesKind=""/>
+      <Unknown index="307" dependencies="" dependenciesKind=""/>
+      <Unknown index="308" dependencies="" dependenciesKind=""/>
+      <Unknown index="309" dependencies="" dependenciesKind=""/>
+      <Unknown index="310" dependencies="" dependenciesKind=""/>
+      <Unknown index="311" dependencies="" dependenciesKind=""/>
+      <Unknown index="312" dependencies="" dependenciesKind=""/>
+      <Unknown index="313" dependencies="" dependenciesKind=""/>
+      <Unknown index="314" dependencies="" dependenciesKind=""/>
+      <Unknown index="315" dependencies="" dependenciesKind=""/>
+      <Unknown index="316" dependencies="" dependenciesKind=""/>
+      <Unknown index="317" dependencies="" dependenciesKind=""/>
+      <Unknown index="318" dependencies="" dependenciesKind=""/>
+      <Unknown index="319" dependencies="" dependenciesKind=""/>
+      <Unknown index="320" dependencies="" dependenciesKind=""/>
+      <Unknown index="321" dependencies="" dependenciesKind=""/>
+      <Unknown index="322" dependencies="" dependenciesKind=""/>
+      <Unknown index="323" dependencies="" dependenciesKind=""/>
+      <Unknown index="324" dependencies="" dependenciesKind=""/>
+      <Unknown index="325" dependencies="" dependenciesKind=""/>
+      <Unknown index="326" dependencies="" dependenciesKind=""/>
+      <Unknown index="327" dependencies="" dependenciesKind=""/>
+      <Unknown index="328" dependencies="" dependenciesKind=""/>
+      <Unknown index="329" dependencies="" dependenciesKind=""/>
+      <Unknown index="330" dependencies="" dependenciesKind=""/>
+      <Unknown index="331" dependencies="" dependenciesKind=""/>
+      <Unknown index="332" dependencies="" dependenciesKind=""/>
+      <Unknown index="333" dependencies="" dependenciesKind=""/>
+      <Unknown index="334" dependencies="" dependenciesKind=""/>
+      <Unknown index="335" dependencies="" dependenciesKind=""/>
+      <Unknown index="336" dependencies="" dependenciesKind=""/>
+      <Unknown index="337" dependencies="" dependenciesKind=""/>
+      <Unknown index="338" dependencies="" dependenciesKind=""/>
+      <Unknown index="339" dependencies="" dependenciesKind=""/>
+      <Unknown index="340" dependencies="" dependenciesKind=""/>
+      <Unknown index="341" dependencies="" dependenciesKind=""/>
+      <Unknown index="342" dependencies="" dependenciesKind=""/>
+      <Unknown index="343" dependencies="" dependenciesKind=""/>
+      <Unknown index="344" dependencies="" dependenciesKind=""/>
+      <Unknown index="345" dependencies="" dependenciesKind=""/>
+      <Unknown index="346" dependencies="" dependenciesKind=""/>
+      <Unknown index="347" dependencies="" dependenciesKind=""/>
+      <Unknown index="348" dependencies="" dependenciesKind=""/>
+      <Unknown index="349" dependencies="" dependenciesKind=""/>
+      <Unknown index="350" dependencies="" dependenciesKind=""/>
+      <Unknown index="351" dependencies="" dependenciesKind=""/>
+      <Unknown index="352" dependencies="" dependenciesKind=""/>
+      <Unknown index="353" dependencies="" dependenciesKind=""/>
+      <Unknown index="354" dependencies="" dependenciesKind=""/>
+      <Unknown index="355" dependencies="" dependenciesKind=""/>
+      <Unknown index="356" dependencies="" dependenciesKind=""/>
+      <Unknown index="357" dependencies="" dependenciesKind=""/>
+      <Unknown index="358" dependencies="" dependenciesKind=""/>
+      <Unknown index="359" dependencies="" dependenciesKind=""/>
+      <Unknown index="360" dependencies="" dependenciesKind=""/>
+      <Unknown index="361" dependencies="" dependenciesKind=""/>
+      <Unknown index="362" dependencies="" dependenciesKind=""/>
+      <Unknown index="363" dependencies="" dependenciesKind=""/>
+      <Unknown index="364" dependencies="" dependenciesKind=""/>
+      <Unknown index="365" dependencies="" dependenciesKind=""/>
+      <Unknown index="366" dependencies="" dependenciesKind=""/>
+      <Unknown index="367" dependencies="" dependenciesKind=""/>
+      <Unknown index="368" dependencies="" dependenciesKind=""/>
+      <Unknown index="369" dependencies="" dependenciesKind=""/>
+      <Unknown index="370" dependencies="" dependenciesKind=""/>
+      <Unknown index="371" dependencies="" dependenciesKind=""/>
+      <Unknown index="372" dependencies="" dependenciesKind=""/>
+      <Unknown index="373" dependencies="" dependenciesKind=""/>
+      <Unknown index="374" dependencies="" dependenciesKind=""/>
+      <Unknown index="375" dependencies="" dependenciesKind=""/>
+      <Unknown index="376" dependencies="" dependenciesKind=""/>
+      <Unknown index="377" dependencies="" dependenciesKind=""/>
+      <Unknown index="378" dependencies="" dependenciesKind=""/>
+      <Unknown index="379" dependencies="" dependenciesKind=""/>
+      <Unknown index="380" dependencies="" dependenciesKind=""/>
+      <Unknown index="381" dependencies="" dependenciesKind=""/>
+      <Unknown index="382" dependencies="" dependenciesKind=""/>
+      <Unknown index="383" dependencies="" dependenciesKind=""/>
+      <Unknown index="384" dependencies="" dependenciesKind=""/>
+      <Unknown index="385" dependencies="" dependenciesKind=""/>
+      <Unknown index="386" dependencies="" dependenciesKind=""/>
+      <Unknown index="387" dependencies="" dependenciesKind=""/>
+      <Unknown index="388" dependencies="" dependenciesKind=""/>
+      <Unknown index="389" dependencies="" dependenciesKind=""/>
+      <Unknown index="390" dependencies="" dependenciesKind=""/>
+      <Unknown index="391" dependencies="" dependenciesKind=""/>
+      <Unknown index="392" dependencies="" dependenciesKind=""/>
+      <Unknown index="393" dependencies="" dependenciesKind=""/>
+      <Unknown index="394" dependencies="" dependenciesKind=""/>
+      <Unknown index="395" dependencies="" dependenciesKind=""/>
+      <Unknown index="396" dependencies="" dependenciesKind=""/>
+      <Unknown index="397" dependencies="" dependenciesKind=""/>
+      <Unknown index="398" dependencies="" dependenciesKind=""/>
+      <Unknown index="399" dependencies="" dependenciesKind=""/>
+      <Unknown index="400" dependencies="" dependenciesKind=""/>
+      <Unknown index="401" dependencies="" dependenciesKind=""/>
+      <Unknown index="402" dependencies="" dependenciesKind=""/>
+      <Unknown index="403" dependencies="" dependenciesKind=""/>
+      <Unknown index="404" dependencies="" dependenciesKind=""/>
+      <Unknown index="405" dependencies="" dependenciesKind=""/>
+      <Unknown index="406" dependencies="" dependenciesKind=""/>
+      <Unknown index="407" dependencies="" dependenciesKind=""/>
+      <Unknown index="408" dependencies="" dependenciesKind=""/>
+      <Unknown index="409" dependencies="" dependenciesKind=""/>
+      <Unknown index="410" dependencies="" dependenciesKind=""/>
+      <Unknown index="411" dependencies="" dependenciesKind=""/>
+      <Unknown index="412" dependencies="" dependenciesKind=""/>
+      <Unknown index="413" dependencies="" dependenciesKind=""/>
+      <Unknown index="414" dependencies="" dependenciesKind=""/>
+      <Unknown index="415" dependencies="" dependenciesKind=""/>
+      <Unknown index="416" dependencies="" dependenciesKind=""/>
+      <Unknown index="417" dependencies="" dependenciesKind=""/>
+      <Unknown index="418" dependencies="" dependenciesKind=""/>
+      <Unknown index="419" dependencies="" dependenciesKind=""/>
+      <Unknown index="420" dependencies="" dependenciesKind=""/>
+      <Unknown index="421" dependencies="" dependenciesKind=""/>
+      <Unknown index="422" dependencies="" dependenciesKind=""/>
+      <Unknown index="423" dependencies="" dependenciesKind=""/>
+      <Unknown index="424" dependencies="" dependenciesKind=""/>
+      <Unknown index="425" dependencies="" dependenciesKind=""/>
+      <Unknown index="426" dependencies="" dependenciesKind=""/>
+      <Unknown index="427" dependencies="" dependenciesKind=""/>
+      <Unknown index="428" dependencies="" dependenciesKind=""/>
+      <Unknown index="429" dependencies="" dependenciesKind=""/>
+      <Unknown index="430" dependencies="" dependenciesKind=""/>
+      <Unknown index="431" dependencies="" dependenciesKind=""/>
+      <Unknown index="432" dependencies="" dependenciesKind=""/>
+      <Unknown index="433" dependencies="" dependenciesKind=""/>
+      <Unknown index="434" dependencies="" dependenciesKind=""/>
+      <Unknown index="435" dependencies="" dependenciesKind=""/>
+      <Unknown index="436" dependencies="" dependenciesKind=""/>
+      <Unknown index="437" dependencies="" dependenciesKind=""/>
+      <Unknown index="438" dependencies="" dependenciesKind=""/>
+      <Unknown index="439" dependencies="" dependenciesKind=""/>
+      <Unknown index="440" dependencies="" dependenciesKind=""/>
+      <Unknown index="441" dependencies="" dependenciesKind=""/>
+      <Unknown index="442" dependencies="" dependenciesKind=""/>
+      <Unknown index="451" dependencies="" dependenciesKind=""/>
+      <Unknown index="452" dependencies="" dependenciesKind=""/>
+      <Unknown index="461" dependencies="" dependenciesKind=""/>
+      <Unknown index="462" dependencies="" dependenciesKind=""/>
+      <Unknown index="471" dependencies="" dependenciesKind=""/>
+      <Unknown index="472" dependencies="" dependenciesKind=""/>
+      <Unknown index="481" dependencies="" dependenciesKind=""/>
+      <Unknown index="482" dependencies="" dependenciesKind=""/>
+      <Unknown index="491" dependencies="" dependenciesKind=""/>
+      <Unknown index="492" dependencies="" dependenciesKind=""/>
+      <Unknown index="501" dependencies="" dependenciesKind=""/>
+      <Unknown index="502" dependencies="" dependenciesKind=""/>
+      <Unknown index="511" dependencies="" dependenciesKind=""/>
+      <Unknown index="512" dependencies="" dependenciesKind=""/>
+      <Unknown index="521" dependencies="" dependenciesKind=""/>
+      <Unknown index="522" dependencies="" dependenciesKind=""/>
+      <Unknown index="531" dependencies="" dependenciesKind=""/>
+      <Unknown index="532" dependencies="" dependenciesKind=""/>
+      <Unknown index="541" dependencies="" dependenciesKind=""/>
+      <Unknown index="542" dependencies="" dependenciesKind=""/>
+      <Unknown index="551" dependencies="" dependenciesKind=""/>
+      <Unknown index="552" dependencies="" dependenciesKind=""/>
+      <Unknown index="604" dependencies="" dependenciesKind=""/>
+      <Unknown index="605" dependencies="" dependenciesKind=""/>
+      <Unknown index="620" dependencies="" dependenciesKind=""/>
+      <Unknown index="621" dependencies="" dependenciesKind=""/>
+      <Unknown index="636" dependencies="" dependenciesKind=""/>
+      <Unknown index="637" dependencies="" dependenciesKind=""/>
+      <Unknown index="652" dependencies="" dependenciesKind=""/>
+      <Unknown index="653" dependencies="" dependenciesKind=""/>
+      <Unknown index="668" dependencies="" dependenciesKind=""/>
+      <Unknown index="669" dependencies="" dependenciesKind=""/>
+      <Unknown index="684" dependencies="" dependenciesKind=""/>
+      <Unknown index="685" dependencies="" dependenciesKind=""/>
+      <Unknown index="700" dependencies="" dependenciesKind=""/>
+      <Unknown index="701" dependencies="" dependenciesKind=""/>
+      <Unknown index="716" dependencies="" dependenciesKind=""/>
+      <Unknown index="717" dependencies="" dependenciesKind=""/>
+      <Unknown index="740" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="741" dependencies="1 5 9" dependenciesKind="dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -52,7 +52,7 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="lifecycle and step events"/>
-    <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
+    <Category name="logAdvice" description="advice about the physics and the numbers (what real gears would not do, an unusual value, a tolerance taken within its range): logged as warnings, the call returns fmi2OK"/>
     <Category name="logStatusDiscard" description="steps refused before they ran (fmi2Discard), with the reason"/>
     <Category name="logStatusError" description="calls that returned fmi2Error, with the reason"/>
     <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
@@ -633,125 +633,125 @@
       <Unknown index="177" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="2"/>
-      <Unknown index="3"/>
-      <Unknown index="4"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
-      <Unknown index="96"/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
-      <Unknown index="108"/>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
-      <Unknown index="113"/>
-      <Unknown index="114"/>
-      <Unknown index="115"/>
-      <Unknown index="116"/>
-      <Unknown index="117"/>
-      <Unknown index="127"/>
-      <Unknown index="137"/>
-      <Unknown index="153"/>
-      <Unknown index="177"/>
+      <Unknown index="2" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="3" dependencies="" dependenciesKind=""/>
+      <Unknown index="4" dependencies="" dependenciesKind=""/>
+      <Unknown index="6" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="7" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="8" dependencies="" dependenciesKind=""/>
+      <Unknown index="9" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="10" dependencies="1 5" dependenciesKind="dependent dependent"/>
+      <Unknown index="11" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="12" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="13" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="14" dependencies="" dependenciesKind=""/>
+      <Unknown index="15" dependencies="" dependenciesKind=""/>
+      <Unknown index="16" dependencies="1 5" dependenciesKind="dependent dependent"/>
+      <Unknown index="17" dependencies="" dependenciesKind=""/>
+      <Unknown index="18" dependencies="" dependenciesKind=""/>
+      <Unknown index="19" dependencies="" dependenciesKind=""/>
+      <Unknown index="20" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="21" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="22" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="23" dependencies="" dependenciesKind=""/>
+      <Unknown index="24" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="25" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="26" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="27" dependencies="" dependenciesKind=""/>
+      <Unknown index="28" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="29" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="30" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="31" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="32" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="33" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="34" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="35" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="36" dependencies="" dependenciesKind=""/>
+      <Unknown index="37" dependencies="" dependenciesKind=""/>
+      <Unknown index="38" dependencies="" dependenciesKind=""/>
+      <Unknown index="39" dependencies="" dependenciesKind=""/>
+      <Unknown index="40" dependencies="" dependenciesKind=""/>
+      <Unknown index="41" dependencies="" dependenciesKind=""/>
+      <Unknown index="42" dependencies="" dependenciesKind=""/>
+      <Unknown index="43" dependencies="" dependenciesKind=""/>
+      <Unknown index="44" dependencies="" dependenciesKind=""/>
+      <Unknown index="45" dependencies="" dependenciesKind=""/>
+      <Unknown index="46" dependencies="" dependenciesKind=""/>
+      <Unknown index="47" dependencies="" dependenciesKind=""/>
+      <Unknown index="48" dependencies="" dependenciesKind=""/>
+      <Unknown index="49" dependencies="" dependenciesKind=""/>
+      <Unknown index="50" dependencies="" dependenciesKind=""/>
+      <Unknown index="51" dependencies="" dependenciesKind=""/>
+      <Unknown index="52" dependencies="" dependenciesKind=""/>
+      <Unknown index="53" dependencies="" dependenciesKind=""/>
+      <Unknown index="54" dependencies="" dependenciesKind=""/>
+      <Unknown index="55" dependencies="" dependenciesKind=""/>
+      <Unknown index="56" dependencies="" dependenciesKind=""/>
+      <Unknown index="57" dependencies="" dependenciesKind=""/>
+      <Unknown index="58" dependencies="" dependenciesKind=""/>
+      <Unknown index="59" dependencies="" dependenciesKind=""/>
+      <Unknown index="60" dependencies="" dependenciesKind=""/>
+      <Unknown index="61" dependencies="" dependenciesKind=""/>
+      <Unknown index="62" dependencies="" dependenciesKind=""/>
+      <Unknown index="63" dependencies="" dependenciesKind=""/>
+      <Unknown index="64" dependencies="" dependenciesKind=""/>
+      <Unknown index="65" dependencies="" dependenciesKind=""/>
+      <Unknown index="66" dependencies="" dependenciesKind=""/>
+      <Unknown index="67" dependencies="" dependenciesKind=""/>
+      <Unknown index="68" dependencies="" dependenciesKind=""/>
+      <Unknown index="69" dependencies="" dependenciesKind=""/>
+      <Unknown index="70" dependencies="" dependenciesKind=""/>
+      <Unknown index="71" dependencies="" dependenciesKind=""/>
+      <Unknown index="72" dependencies="" dependenciesKind=""/>
+      <Unknown index="73" dependencies="" dependenciesKind=""/>
+      <Unknown index="74" dependencies="" dependenciesKind=""/>
+      <Unknown index="75" dependencies="" dependenciesKind=""/>
+      <Unknown index="76" dependencies="" dependenciesKind=""/>
+      <Unknown index="77" dependencies="" dependenciesKind=""/>
+      <Unknown index="78" dependencies="" dependenciesKind=""/>
+      <Unknown index="79" dependencies="" dependenciesKind=""/>
+      <Unknown index="80" dependencies="" dependenciesKind=""/>
+      <Unknown index="81" dependencies="" dependenciesKind=""/>
+      <Unknown index="82" dependencies="" dependenciesKind=""/>
+      <Unknown index="83" dependencies="" dependenciesKind=""/>
+      <Unknown index="84" dependencies="" dependenciesKind=""/>
+      <Unknown index="85" dependencies="" dependenciesKind=""/>
+      <Unknown index="86" dependencies="" dependenciesKind=""/>
+      <Unknown index="87" dependencies="" dependenciesKind=""/>
+      <Unknown index="88" dependencies="" dependenciesKind=""/>
+      <Unknown index="89" dependencies="" dependenciesKind=""/>
+      <Unknown index="90" dependencies="" dependenciesKind=""/>
+      <Unknown index="91" dependencies="" dependenciesKind=""/>
+      <Unknown index="92" dependencies="" dependenciesKind=""/>
+      <Unknown index="93" dependencies="" dependenciesKind=""/>
+      <Unknown index="94" dependencies="" dependenciesKind=""/>
+      <Unknown index="95" dependencies="" dependenciesKind=""/>
+      <Unknown index="96" dependencies="" dependenciesKind=""/>
+      <Unknown index="97" dependencies="" dependenciesKind=""/>
+      <Unknown index="98" dependencies="" dependenciesKind=""/>
+      <Unknown index="99" dependencies="" dependenciesKind=""/>
+      <Unknown index="100" dependencies="" dependenciesKind=""/>
+      <Unknown index="101" dependencies="" dependenciesKind=""/>
+      <Unknown index="102" dependencies="" dependenciesKind=""/>
+      <Unknown index="103" dependencies="" dependenciesKind=""/>
+      <Unknown index="104" dependencies="" dependenciesKind=""/>
+      <Unknown index="105" dependencies="" dependenciesKind=""/>
+      <Unknown index="106" dependencies="" dependenciesKind=""/>
+      <Unknown index="107" dependencies="" dependenciesKind=""/>
+      <Unknown index="108" dependencies="" dependenciesKind=""/>
+      <Unknown index="109" dependencies="" dependenciesKind=""/>
+      <Unknown index="110" dependencies="" dependenciesKind=""/>
+      <Unknown index="111" dependencies="" dependenciesKind=""/>
+      <Unknown index="112" dependencies="" dependenciesKind=""/>
+      <Unknown index="113" dependencies="" dependenciesKind=""/>
+      <Unknown index="114" dependencies="" dependenciesKind=""/>
+      <Unknown index="115" dependencies="" dependenciesKind=""/>
+      <Unknown index="116" dependencies="" dependenciesKind=""/>
+      <Unknown index="117" dependencies="" dependenciesKind=""/>
+      <Unknown index="127" dependencies="" dependenciesKind=""/>
+      <Unknown index="137" dependencies="" dependenciesKind=""/>
+      <Unknown index="153" dependencies="" dependenciesKind=""/>
+      <Unknown index="177" dependencies="5" dependenciesKind="dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

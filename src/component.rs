@@ -67,6 +67,16 @@ impl Component {
         Component { original, model, variables, equations, inputs, input_rates, simulation: None, start_warnings: Vec::new(), start_time: 0.0, started: false }
     }
 
+    /// A component of the same parameters, equations, inputs and start time whose static start
+    /// is yet to be taken: what probes the start at other inputs works on.
+    pub fn before_start(&self) -> Component {
+        let mut c = Component::with(self.original.clone(), self.model.clone(), self.variables.clone(), self.equations.clone());
+        c.inputs.clone_from(&self.inputs);
+        c.input_rates.clone_from(&self.input_rates);
+        c.start_time = self.start_time;
+        c
+    }
+
     /// The component as it was made: parameters, inputs and time of its file.
     pub fn reset(&mut self) {
         // The equations stay those of the file when only the integrator's settings changed, and

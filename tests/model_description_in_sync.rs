@@ -11,7 +11,7 @@ use std::path::Path;
 fn checked_in_model_descriptions_match_the_generated_ones() {
     for name in PRESET_NAMES {
         let component = Component::new(Model::preset(name).expect("listed preset")).expect("presets assemble");
-        let generated = model_description(component.model(), component.variables());
+        let generated = model_description(&component);
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("modelDescription/{name}.xml"));
         let checked_in = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         assert!(checked_in == generated, "{} is out of date: run `cargo xtask model-descriptions` and review the diff", path.display());

@@ -1,8 +1,8 @@
 //! modelDescription.xml (FMI 2.0 Co-Simulation), written from the variable table.
 
 use super::logger::CATEGORIES;
+use crate::component::Component;
 use crate::interface::{guid, Binding, Causality, Initial, ValueType, Variability, Variable};
-use crate::model::Model;
 use crate::units::{shortest as real, UnitDefinition, UNITS};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
@@ -119,31 +119,97 @@ impl Xml {
 
     /// ModelStructure: the outputs with the inputs they follow at once (none for most: they
     /// change through the steps only), and the initial unknowns (calculated outputs and
-    /// parameters), by their 1-based index in ModelVariables.
-    fn model_structure(&mut self, variables: &[Variable]) {
+    /// parameters) with the inputs they follow at initialisation, by their 1-based index in
+    /// ModelVariables.
+    fn model_structure(&mut self, variables: &[Variable], initial: &InitialUnknowns) {
         let index_of = |pred: &dyn Fn(&Variable) -> bool| -> Vec<usize> { variables.iter().enumerate().filter(|(_, v)| pred(v)).map(|(i, _)| i + 1).collect() };
         self.open("ModelStructure", &[]);
         self.open("Outputs", &[]);
         for i in index_of(&|v| v.causality == Causality::Output) {
             let inputs = variables[i - 1].direct_input.map_or_else(Vec::new, |port| index_of(&|v| matches!(v.binding, Binding::PortInput(q) if q == port)));
-            let list = |f: &dyn Fn(&usize) -> String| inputs.iter().map(f).collect::<Vec<_>>().join(" ");
-            self.empty(
-                "Unknown",
-                &[("index", i.to_string()), ("dependencies", list(&|j| j.to_string())), ("dependenciesKind", list(&|_| "dependent".to_string()))],
-            );
+            self.unknown(i, Some(&inputs));
         }
         self.close("Outputs");
         self.open("InitialUnknowns", &[]);
-        for i in index_of(&|v| v.causality == Causality::CalculatedParameter || (v.causality == Causality::Output && v.initial == Some(Initial::Calculated))) {
-            self.empty("Unknown", &[("index", i.to_string())]);
+        for (k, &vr) in initial.unknowns.iter().enumerate() {
+            let inputs = initial.dependencies.as_ref().map(|d| d[k].iter().map(|&j| j + 1).collect::<Vec<_>>());
+            self.unknown(vr + 1, inputs.as_deref());
         }
         self.close("InitialUnknowns");
         self.close("ModelStructure");
     }
+
+    /// One Unknown of ModelStructure: its index and the indices of the inputs it depends on
+    /// (none: it depends on every known, FMI 2.0.4 sec. 2.2.8).
+    fn unknown(&mut self, index: usize, inputs: Option<&[usize]>) {
+        let mut attributes = vec![("index", index.to_string())];
+        if let Some(inputs) = inputs {
+            attributes.push(("dependencies", inputs.iter().map(usize::to_string).collect::<Vec<_>>().join(" ")));
+            attributes.push(("dependenciesKind", inputs.iter().map(|_| "dependent").collect::<Vec<_>>().join(" ")));
+        }
+        self.empty("Unknown", &attributes);
+    }
+}
+
+/// The initial unknowns (outputs and calculated parameters, by value reference) and, for each,
+/// the inputs (by value reference) it follows at initialisation.
+struct InitialUnknowns {
+    unknowns: Vec<usize>,
+    /// None where the static start cannot be taken at the file's values: each unknown then
+    /// depends on every known.
+    dependencies: Option<Vec<Vec<usize>>>,
+}
+
+/// Relative changes by which the probe moves an input: the first, or where the train refuses it
+/// (a second speed-driven port must follow the gear ratios to 1e-9) the second.
+const PROBE_STEPS: [f64; 2] = [1e-6, 1e-10];
+
+/// The relative change of an unknown beyond which it follows the input it was probed with:
+/// far above the rounding of the static start (1e-16 to 1e-14), so that an unknown follows an
+/// input when its sensitivity d ln y / d ln x exceeds 1e-6 at the larger probe step.
+const FOLLOWS: f64 = 1e-12;
+
+impl InitialUnknowns {
+    /// Which inputs each initial unknown follows, found as a master would see it: the static
+    /// start at the file's inputs, then again with each input moved by a probe step, and an
+    /// unknown follows an input when it changes by more than FOLLOWS of its size. The
+    /// parameters, which every unknown follows and a master sets before initialisation, are not
+    /// listed: the lists name what a master needs to order its couplings (all knowns would be
+    /// parameters x unknowns entries).
+    fn of(component: &Component) -> InitialUnknowns {
+        let variables = component.variables();
+        let of_causality = |pred: &dyn Fn(&Variable) -> bool| -> Vec<usize> { variables.iter().enumerate().filter(|(_, v)| pred(v)).map(|(i, _)| i).collect() };
+        let unknowns =
+            of_causality(&|v| v.causality == Causality::CalculatedParameter || (v.causality == Causality::Output && v.initial == Some(Initial::Calculated)));
+        let inputs = of_causality(&|v| v.causality == Causality::Input);
+        let started = |c: &mut Component| -> Option<Vec<f64>> {
+            c.start().ok()?;
+            unknowns.iter().map(|&vr| c.get(vr as u32).ok()).collect()
+        };
+        let moved = |input: usize, step: f64| -> Option<Vec<f64>> {
+            let mut c = component.before_start();
+            let value = c.get(input as u32).ok()?;
+            c.set(input as u32, value + step * value.abs().max(1.0)).ok()?;
+            started(&mut c)
+        };
+        let changed = |a: f64, b: f64| if a.is_nan() || b.is_nan() { a.is_nan() != b.is_nan() } else { (a - b).abs() > FOLLOWS * a.abs().max(b.abs()) };
+        let dependencies = started(&mut component.before_start()).and_then(|base| {
+            let mut follows = vec![Vec::new(); unknowns.len()];
+            for &input in &inputs {
+                let values = PROBE_STEPS.iter().find_map(|&step| moved(input, step))?;
+                for (k, _) in base.iter().zip(&values).enumerate().filter(|(_, (&a, &b))| changed(a, b)) {
+                    follows[k].push(input);
+                }
+            }
+            Some(follows)
+        });
+        InitialUnknowns { unknowns, dependencies }
+    }
 }
 
 /// The whole modelDescription.xml of a train's FMU.
-pub fn model_description(model: &Model, variables: &[Variable]) -> String {
+pub fn model_description(component: &Component) -> String {
+    let (model, variables) = (component.model(), component.variables());
     let mut x = Xml::new();
     x.open(
         "fmiModelDescription",
@@ -182,7 +248,7 @@ pub fn model_description(model: &Model, variables: &[Variable]) -> String {
         x.variable(vr, v);
     }
     x.close("ModelVariables");
-    x.model_structure(variables);
+    x.model_structure(variables, &InitialUnknowns::of(component));
     x.close("fmiModelDescription");
     x.finish()
 }

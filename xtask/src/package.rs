@@ -184,7 +184,7 @@ fn write_fmu(path: &PathBuf, mut source: TrainSource, binary: &[u8], extra: &[(S
     let file = std::fs::File::create(path).map_err(|e| e.to_string())?;
     let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    let xml = model_description(component.model(), component.variables());
+    let xml = model_description(component);
     let html = documentation(component.model(), &equations, component.variables(), &source.text);
     let mut entries: Vec<(String, &[u8])> = vec![
         ("modelDescription.xml".into(), xml.as_bytes()),
@@ -213,7 +213,7 @@ pub fn write_model_descriptions() -> Result<(), String> {
     for name in PRESET_NAMES {
         let path = folder.join(format!("{name}.xml"));
         let component = preset_source(name)?.component;
-        std::fs::write(&path, model_description(component.model(), component.variables())).map_err(|e| format!("{}: {e}", path.display()))?;
+        std::fs::write(&path, model_description(&component)).map_err(|e| format!("{}: {e}", path.display()))?;
         println!("wrote {}", path.display());
     }
     Ok(())
