@@ -202,32 +202,44 @@ def test_libcosimpy_runs_the_fmu_and_agrees_with_fmpy(gear_pair):
 
 
 def test_bad_input_is_refused_with_a_message(gear_pair):
-    # fmi2DoStep before initialization.
+    # Each refusal is fmi2Error with a message that names the variable and the bound; it leaves
+    # the instance in the error state (FMI 2.0.4 sec. 2.1.3), where Get* still shows that the
+    # refused value was not taken, and fmi2Reset gives the instance back.
     slave = Slave(gear_pair)
+
+    def refused(values, *words):
+        name = next(iter(values))
+        before = slave.get([name])[0] if initialised[0] else None
+        with pytest.raises(FMICallException):
+            slave.set(values)
+        assert any(all(w in m for w in words) for m in slave.errors()), slave.messages
+        if before is not None:
+            assert slave.get([name])[0] == before, name
+        slave.fmu.reset()
+
+    initialised = [False]
+    # fmi2DoStep before initialization.
     with pytest.raises(FMICallException):
         slave.fmu.doStep(0.0, 1e-3)
     assert any("fmi2DoStep is not allowed" in m for m in slave.errors()), slave.messages
-    # A negative stiffness parameter names the variable and the bound.
-    with pytest.raises(FMICallException):
-        slave.set({"pinion_bearing.kx": -1.0e8})
-    assert any("pinion_bearing.kx" in m and "[1e0, 1e14]" in m for m in slave.errors()), slave.messages
-    # An integration method that does not exist, and a negative backlash.
-    with pytest.raises(FMICallException):
-        slave.set({"solver.method": 4})
-    assert any("solver.method" in m and "[1e0, 3e0]" in m for m in slave.errors()), slave.messages
-    with pytest.raises(FMICallException):
-        slave.set({"mesh.backlash": -1e-6})
-    assert any("mesh.backlash" in m for m in slave.errors()), slave.messages
+    slave.fmu.reset()
+    # A negative stiffness parameter names the variable and the bound; an integration method
+    # that does not exist, and a negative backlash.
+    refused({"pinion_bearing.kx": -1.0e8}, "pinion_bearing.kx", "[1e0, 1e14]")
+    refused({"solver.method": 4}, "solver.method", "[1e0, 3e0]")
+    refused({"mesh.backlash": -1e-6}, "mesh.backlash")
     slave.initialize()
-    # A NaN input names the variable.
-    with pytest.raises(FMICallException):
-        slave.set({"output.torque": float("nan")})
-    assert any("output.torque" in m and "finite" in m for m in slave.errors()), slave.messages
+    initialised[0] = True
+    # A NaN input names the variable, and is not taken.
+    refused({"output.torque": float("nan")}, "output.torque", "finite")
+    slave.initialize()
     # An unknown value reference.
     with pytest.raises(FMICallException):
         slave.fmu.getReal([99999])
     assert any("unknown value reference 99999" in m for m in slave.errors()), slave.messages
-    # Nothing was corrupted: the instance still steps to the static loaded TE.
+    slave.fmu.reset()
+    slave.initialize()
+    # Nothing was corrupted: the instance steps to the static loaded TE.
     t, y = slave.run(0.01, 1e-3, ["mesh.dte", "mesh.force", "mesh.k_mean"])
     assert y[-1, 0] == pytest.approx(y[-1, 1] / y[-1, 2], rel=0.1)
     slave.close()

@@ -78,6 +78,9 @@ def test_a_source_fmu_builds_offline_into_bit_identical_results(tmp_path):
     out = tmp_path / "packaged"
     subprocess.run(["cargo", "xtask", "fmu", "--preset", "GearPair", "--sources", "--out", str(out)], cwd=ROOT, check=True)
     packaged = out / "GearPair.fmu"
+    # fmu-manipulation-toolbox's checker takes the source FMU as compliant.
+    check = subprocess.run([str(ROOT / ".venv" / "bin" / "fmutool"), "-input", str(packaged), "-check"], capture_output=True, text=True)
+    assert check.returncode == 0 and "CRITICAL" not in check.stdout + check.stderr and "No semantic error" in check.stdout + check.stderr, check.stdout + check.stderr
     unpacked = tmp_path / "GearPair"
     with zipfile.ZipFile(packaged) as z:
         z.extractall(unpacked)
