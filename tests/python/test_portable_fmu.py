@@ -89,9 +89,11 @@ def test_a_source_fmu_builds_offline_into_bit_identical_results(tmp_path):
     env = dict(os.environ, CARGO_HOME=str(tmp_path / "empty-cargo-home"), CARGO_NET_OFFLINE="true")
     env.pop("CARGO_TARGET_DIR", None)
     rebuilt = tmp_path / "rebuilt.fmu"
-    command = (unpacked / "sources" / "README.md").read_text()
+    sources = unpacked / "extra" / "rust-sources"
+    assert not (unpacked / "sources").exists(), "sources/ is for C sources that FMI tools compile"
+    command = (sources / "README.md").read_text()
     assert "cargo run --release --offline -p fmu-binary" in command
-    subprocess.run(["cargo", "run", "--release", "--offline", "-p", "fmu-binary", "--", "--fmu", str(rebuilt)], cwd=unpacked / "sources", env=env, check=True)
+    subprocess.run(["cargo", "run", "--release", "--offline", "-p", "fmu-binary", "--", "--fmu", str(rebuilt)], cwd=sources, env=env, check=True)
     assert (unpacked / "binaries" / "linux64" / "GearPair.so").exists()
     outputs = [v.name for v in read_model_description(str(packaged)).modelVariables if v.causality == "output"]
     a = simulate_fmu(str(packaged), stop_time=0.05, output_interval=1e-4, output=outputs)

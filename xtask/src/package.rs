@@ -10,7 +10,7 @@ another folder.
 
 The Linux binary is linked with zig (cargo-zigbuild, installed into .venv on first use) against
 glibc 2.17, so that it loads on every Linux since RHEL 7; where zig cannot be installed, the
-plain build is used and a warning says so. --sources adds the Rust sources under sources/ (the
+plain build is used and a warning says so. --sources adds the Rust sources under extra/rust-sources/ (the
 model crate, a vendored copy of every dependency, the train file and a README with the one
 command that builds the binary for Windows, macOS or Linux, offline).
 
@@ -164,7 +164,7 @@ pub fn fmu_command(args: &[String]) -> Result<Vec<PathBuf>, String> {
         let mut extra: Vec<(String, Vec<u8>)> = vec![("OspModelDescription.xml".into(), osp.clone().into_bytes())];
         if with_sources {
             extra.extend(crate_sources.iter().cloned());
-            extra.push((format!("sources/{name}.toml"), train.text.clone().into_bytes()));
+            extra.push((format!("{}/{name}.toml", source_fmu::FOLDER), train.text.clone().into_bytes()));
         }
         write_fmu(&path, train, &binary, &extra).map_err(|e| format!("{}: {e}", path.display()))?;
         let beside = folder.join(format!("{name}_OspModelDescription.xml"));

@@ -1,6 +1,11 @@
-//! The Rust sources a source FMU carries under sources/ (`cargo xtask fmu --sources`): the model
-//! crate, the builder of its binary (xtask/source-fmu/fmu-binary), a vendored copy of every
-//! crate they depend on, and a README with the one command that builds the binary offline.
+//! The Rust sources a source FMU carries under extra/rust-sources/ (`cargo xtask fmu
+//! --sources`): the model crate, the builder of its binary (xtask/source-fmu/fmu-binary), a
+//! vendored copy of every crate they depend on, and a README with the one command that builds
+//! the binary offline. Not under sources/: FMI 2.0 tools that build source FMUs (fmpy,
+//! fmu-manipulation-toolbox) take that folder for C sources listed in `<SourceFiles>`.
+
+/// The folder of the Rust sources in the FMU archive.
+pub const FOLDER: &str = "extra/rust-sources";
 
 use crate::{root, run};
 use std::path::{Path, PathBuf};
@@ -57,13 +62,13 @@ fn entries(folder: &Path, below: &Path, out: &mut Vec<(String, Vec<u8>)>) -> Res
         } else {
             let relative = path.strip_prefix(folder).expect("below the folder");
             let name = relative.components().map(|c| c.as_os_str().to_string_lossy()).collect::<Vec<_>>().join("/");
-            out.push((format!("sources/{name}"), std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?));
+            out.push((format!("{FOLDER}/{name}"), std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?));
         }
     }
     Ok(())
 }
 
-/// The sources/ entries of a source FMU (the same for every train; the train file is added
+/// The entries of a source FMU's Rust sources (the same for every train; the train file is added
 /// per FMU): staged in target/source-fmu, vendored there with `cargo vendor`.
 pub fn crate_sources() -> Result<Vec<(String, Vec<u8>)>, String> {
     let stage = root().join("target/source-fmu");
@@ -93,7 +98,7 @@ pub fn crate_sources() -> Result<Vec<(String, Vec<u8>)>, String> {
         return Err(format!("cargo vendor failed: {}", String::from_utf8_lossy(&output.stderr)));
     }
     // What cargo vendor prints is the source replacement, with the vendor folder's full path:
-    // the FMU's is relative to sources/.
+    // the FMU's is relative to the sources' folder.
     let config = "[source.crates-io]\nreplace-with = \"vendored-sources\"\n\n[source.vendored-sources]\ndirectory = \"vendor\"\n";
     std::fs::create_dir_all(stage.join(".cargo")).map_err(|e| e.to_string())?;
     std::fs::write(stage.join(".cargo/config.toml"), config).map_err(|e| e.to_string())?;

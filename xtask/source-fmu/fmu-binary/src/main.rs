@@ -1,8 +1,9 @@
-//! Builds a source FMU's binary for this platform: the model crate `geartrain` in sources/ is
-//! compiled (release, offline: its dependencies are vendored in sources/vendor) and its library
-//! copied to `binaries/<platform>/<modelIdentifier>.<dll|so|dylib>` of the FMU folder that holds
-//! sources/. With `--fmu FILE` the FMU folder is then packed into the archive FILE. Run in
-//! sources/, where cargo finds the configuration that points it to the vendored crates:
+//! Builds a source FMU's binary for this platform: the model crate `geartrain` in
+//! extra/rust-sources/ is compiled (release, offline: its dependencies are vendored in
+//! extra/rust-sources/vendor) and its library copied to
+//! `binaries/<platform>/<modelIdentifier>.<dll|so|dylib>` of the FMU folder that holds extra/.
+//! With `--fmu FILE` the FMU folder is then packed into the archive FILE. Run in
+//! extra/rust-sources/, where cargo finds the configuration that points it to the vendored crates:
 //!
 //!     cargo run --release --offline -p fmu-binary [-- --fmu FILE]
 
@@ -40,16 +41,16 @@ fn model_identifier(fmu: &Path) -> Result<String, String> {
     Ok(text[start..start + end].to_string())
 }
 
-/// Every file below `folder`, relative to it, in a stable order.
-fn files(folder: &Path, below: &Path, out: &mut Vec<PathBuf>) -> std::io::Result<()> {
+/// Every file below `folder`, relative to it, in a stable order, but those below `skip`.
+fn files(folder: &Path, below: &Path, skip: &Path, out: &mut Vec<PathBuf>) -> std::io::Result<()> {
     let mut entries: Vec<_> = std::fs::read_dir(below)?.collect::<Result<_, _>>()?;
     entries.sort_by_key(|e| e.file_name());
     for entry in entries {
         let path = entry.path();
         if path.is_dir() {
             // The build's own output is no part of the FMU.
-            if path != folder.join("sources").join("target") {
-                files(folder, &path, out)?;
+            if path != skip {
+                files(folder, &path, skip, out)?;
             }
         } else {
             out.push(path.strip_prefix(folder).expect("below the folder").to_path_buf());
@@ -58,10 +59,10 @@ fn files(folder: &Path, below: &Path, out: &mut Vec<PathBuf>) -> std::io::Result
     Ok(())
 }
 
-/// The FMU folder packed into `archive`.
-fn pack(fmu: &Path, archive: &Path) -> Result<(), String> {
+/// The FMU folder packed into `archive`, without the build's output `target`.
+fn pack(fmu: &Path, target: &Path, archive: &Path) -> Result<(), String> {
     let mut list = Vec::new();
-    files(fmu, fmu, &mut list).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    files(fmu, fmu, target, &mut list).map_err(|e| format!("{}: {e}", fmu.display()))?;
     let file = std::fs::File::create(archive).map_err(|e| format!("{}: {e}", archive.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
@@ -82,12 +83,12 @@ fn build() -> Result<(), String> {
     let archive = match args.as_slice() {
         [] => None,
         [flag, file] if flag == "--fmu" => Some(PathBuf::from(file)),
-        _ => return Err("usage (in sources/): cargo run --release --offline -p fmu-binary [-- --fmu FILE]".into()),
+        _ => return Err("usage (in extra/rust-sources/): cargo run --release --offline -p fmu-binary [-- --fmu FILE]".into()),
     };
-    let sources = Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("fmu-binary lies in sources/");
-    let fmu = sources.parent().expect("sources/ lies in the FMU folder");
+    let sources = Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("fmu-binary lies in extra/rust-sources/");
+    let fmu = sources.parent().and_then(Path::parent).expect("extra/rust-sources/ lies in the FMU folder");
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    // In sources/: cargo's configuration (the vendored crates) is found from the working folder.
+    // In extra/rust-sources/: cargo's configuration (the vendored crates) is found from the working folder.
     // The output folder is named, and a target set in the environment dropped, so that the
     // library is where it is copied from.
     let target = sources.join("target");
@@ -109,7 +110,7 @@ fn build() -> Result<(), String> {
     std::fs::copy(&library, &binary).map_err(|e| format!("{} -> {}: {e}", library.display(), binary.display()))?;
     println!("wrote {}", binary.display());
     if let Some(archive) = archive {
-        pack(fmu, &archive)?;
+        pack(fmu, &target, &archive)?;
         println!("packed {} into {}", fmu.display(), archive.display());
     }
     Ok(())
