@@ -297,9 +297,10 @@ fn split_torque_ports_pay_its_damping() {
 
 #[test]
 fn the_friction_force_turns_where_the_contact_passes_the_pitch_point() {
-    // Anchor 3: a slow spur pair; the net friction of its pairs jumps where a pair passes the
+    // Anchor 3: a slow spur pair; the net friction of its pairs turns where a pair passes the
     // pitch point, eps_2 base pitches after it entered the path (where the rectangular wave
-    // rises), and the bearings see the jump across the line of action.
+    // rises), once the flanks' stick there has ended, and the bearings see the turn across the
+    // line of action.
     let mu = 0.05;
     let rpm = 60.0;
     // Bearings damped heavily, so that their forces follow the friction within a few samples.
@@ -320,7 +321,7 @@ fn the_friction_force_turns_where_the_contact_passes_the_pitch_point() {
     let (mut friction, mut across, mut phases, mut forces) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     // The line of action of this mesh runs along (sin(alpha), cos(alpha)) (installation angle 0,
     // pinion turning counter-clockwise): its normal across it along e_z x l.
-    for _ in 0..samples {
+    for _ in 0..3 * samples / 2 {
         sim.step(h).unwrap();
         phases.push(sim.mesh(0).phase);
         friction.push(sim.mesh_friction_force(0));
@@ -333,23 +334,38 @@ fn the_friction_force_turns_where_the_contact_passes_the_pitch_point() {
     let force = forces[0];
     // The pitch point lies eps_2 after the entry; a pair passes it in double or single contact.
     let pitch = e2 - e2.floor();
-    // The single pair passes it: the net friction jumps from -mu F to +mu F (a pair entering or
-    // leaving changes it by mu F / 2 or mu F).
-    let crossing = (1..samples).find(|&i| (friction[i] - friction[i - 1]).abs() > 1.5 * mu * force);
-    let i = crossing.expect("the friction force jumps");
-    let at = phases[i] - phases[i].floor();
-    assert!((at - pitch).abs() < 2.0 / samples as f64, "the friction jumps at phase {at}, the pitch point lies at {pitch}");
-    // In single contact (eps_alpha - 1 < pitch < 1) the jump is 2 mu F; the wheel's bearing
-    // takes it across the line of action.
+    // The single pair passes it: the net friction turns from -mu F to +mu F (a pair entering or
+    // leaving changes it by mu F / 2 or mu F). Friction follows the actual sliding: where a pair
+    // enters, the rectangular wave's impulse sets the mesh swinging, and the sliding with it; the
+    // pitch point is passed in single contact, half a cycle from there.
+    let single_contact = |i: usize| (phases[i] - phases[i].floor() - pitch).abs() < 0.25 * (1.0 - (eps_alpha - 1.0));
     assert!(eps_alpha - 1.0 < pitch && pitch < 1.0, "the pitch point in single contact for this pair");
+    let at_pitch = (1..phases.len()).find(|&i| single_contact(i) && phases[i] - phases[i].floor() >= pitch).expect("the pitch point is passed");
+    // Past the pitch point the flanks stick while the friction turns: the sliding a + b s stays at
+    // zero (within `friction::SLIDING_THRESHOLD`) as the bearings give way across the line of
+    // action by delta = 2 mu F (1 / k_1 + 1 / k_2), the rolling b s being taken up by their
+    // motion a: delta = b s^2 / (2 s'), so the stick ends s = sqrt(2 s' delta / b) past the pitch
+    // point (s' the contact's speed along the path, b the rolling's sliding per metre of it).
+    let k_bearing = train.bearings[0].kx.expect("the pinion bearing's stiffness");
+    assert!(train.bearings.iter().all(|b| b.kx == Some(k_bearing) && b.ky == Some(k_bearing)), "isotropic bearings, all alike");
+    let delta = 2.0 * mu * force * 2.0 / k_bearing;
+    let base_pitch = std::f64::consts::PI * 2.5e-3 * 20f64.to_radians().cos();
+    let contact_speed = base_pitch / mesh_period;
+    let rolling = sim.assembly().meshes[0].friction.as_ref().unwrap().sliding_rate * rpm * std::f64::consts::PI / 30.0;
+    let stick = (2.0 * contact_speed * delta / rolling).sqrt() / base_pitch;
+    let end = (at_pitch..phases.len()).find(|&i| friction[i] >= 0.999 * mu * forces[i]).expect("the friction turns");
+    let turned = phases[end] - phases[end].floor() - pitch;
+    assert!((turned / stick - 1.0).abs() < 0.15, "the friction has turned {turned} cycles past the pitch point, the stick ends {stick} past it");
     // From -mu F to +mu F, the normal force itself changing with the friction's moments.
-    let jump = friction[i] - friction[i - 1];
-    let expected = mu * (forces[i] + forces[i - 1]);
+    let before = at_pitch - 5;
+    let jump = friction[end] - friction[before];
+    let expected = mu * (forces[end] + forces[before]);
     assert!((jump / expected - 1.0).abs() < 1e-3, "friction jump {jump} N against mu (F- + F+) = {expected} N");
-    // The wheel takes +jump at the contact and passes it to its bearing (1 ms to 5 ms after the
-    // jump against 5 ms to 1 ms before).
+    // The wheel takes the jump at the contact and passes it to its bearing (1 ms to 2.6 ms after
+    // the turn against 2.6 ms to 1 ms before the pitch point; the next pair enters 2.8 ms after
+    // the turn).
     let mean = |range: std::ops::Range<usize>| range.clone().map(|j| across[j]).sum::<f64>() / range.len() as f64;
-    let bearing_jump = mean(i + 40..i + 190) - mean(i - 190..i - 40);
+    let bearing_jump = mean(end + 40..end + 100) - mean(before - 100..before - 40);
     assert!((bearing_jump / jump - 1.0).abs() < 0.05, "the wheel bearing's force across the line of action jumps {bearing_jump} N, the friction {jump} N");
 }
 
@@ -539,4 +555,147 @@ fn planetary_and_face_gear_trains_run_with_friction_and_lose_a_plausible_share()
         println!("{name}: efficiency {efficiency:.5} with mu = 0.05 on its cylindrical meshes");
         assert!((0.95..0.995).contains(&efficiency), "{name}: efficiency {efficiency}");
     }
+}
+
+/// A pair with tooth friction and bearing drag and friction, at `rpm`, with a load of `load` N m:
+/// spur with a constant stiffness, helical with its contact lines' (waves without jumps: a
+/// stiffness jump met at a crawl books the energy the phase's motion cannot pay as a negative
+/// loss, `simulation::jumps`).
+fn lossy_pair(helix: f64, rpm: f64, load: f64) -> Simulation {
+    let mut train = pair(helix, if helix == 0.0 { "fourier" } else { "contact_lines" }, 0.05, rpm);
+    for b in &mut train.bearings {
+        b.drag_torque = 0.2;
+        b.friction_coefficient = 0.002;
+        b.mean_diameter = 0.05;
+    }
+    let mut sim = simulation(&train).unwrap();
+    let output = sim.assembly().torque_ports[0].port.0;
+    sim.set_port_input(output, -load);
+    sim.initialize(0.0).unwrap();
+    sim
+}
+
+/// Steps `steps` times h, `drive(sim, i)` before each step; asserts that no mesh's and no
+/// bearing's loss is below zero (to the quadrature, below) against the throughput (the mean of
+/// the ports' absolute powers over the run); returns the throughput and the mean magnitude of
+/// the first mesh's friction force.
+fn never_negative(sim: &mut Simulation, h: f64, steps: usize, mut drive: impl FnMut(&mut Simulation, usize)) -> (f64, f64) {
+    let ports = sim.assembly().speed_ports.len() + sim.assembly().torque_ports.len();
+    let (mut losses, mut throughput, mut friction) = (Vec::new(), 0.0, 0.0);
+    for i in 0..steps {
+        drive(sim, i);
+        sim.step(h).unwrap();
+        throughput += (0..ports).map(|p| sim.port_power(p).abs()).sum::<f64>() / steps as f64;
+        friction += sim.mesh_friction_force(0).abs() / steps as f64;
+        let bearings = sim.assembly().bearings.len();
+        losses.extend((0..sim.assembly().meshes.len()).map(|m| sim.mesh_power_loss(m)).chain((0..bearings).map(|b| sim.bearing_power_loss(b))));
+    }
+    let lowest = losses.iter().cloned().fold(f64::INFINITY, f64::min);
+    // Each evaluation's loss is never negative; a step's is its quadrature, whose Dormand-Prince
+    // weights hold one negative (b_5 = -2187/6784): over a step where the loss changes fast it
+    // reads below zero by up to 2e-5 of the throughput, dampers alone by 4e-8. Friction from the
+    // reference speed's sense read -0.09 of it here.
+    assert!(lowest >= -1e-4 * throughput, "a loss of {lowest} W against a throughput of {throughput} W");
+    (throughput, friction)
+}
+
+#[test]
+fn friction_opposes_the_actual_sliding_when_the_gears_reverse_start_and_idle() {
+    // Friction takes its sign from each point's actual sliding, not from the reference speed's
+    // sense: no loss is ever negative. A spur pair (its pairs) and a helical one (its contact
+    // lines), both with bearing drag and friction.
+    for helix in [0.0, 20.0] {
+        // A slow pair whose load drops from 400 to 20 N m: the wheel swings backwards.
+        let mut sim = lossy_pair(helix, 5.0, 400.0);
+        let output = sim.assembly().torque_ports[0].port.0;
+        let wheel = sim.assembly().torque_ports[0].node;
+        let mut backwards = 0;
+        never_negative(&mut sim, 1e-4, 1500, |sim, i| {
+            if i == 100 {
+                sim.set_port_input(output, -20.0);
+            }
+            backwards += usize::from(sim.state()[sim.assembly().dimension() + wheel] < -(5.0 * PI / 30.0) * 19.0 / 51.0);
+        });
+        assert!(backwards > 0, "helix {helix}: the wheel never turned backwards: the run tests nothing");
+        // From rest: the input speed ramps up from 0 at 2000 rad/s^2.
+        let mut sim = lossy_pair(helix, 0.0, 100.0);
+        let input = sim.assembly().speed_ports[0].port.0;
+        never_negative(&mut sim, 1e-4, 300, |sim, i| {
+            if i == 0 {
+                sim.set_port_input_rate(input, 2000.0);
+            }
+        });
+        // At rest, the load stepping between 200 and 0 N m every 2 ms: the gears swing within
+        // their compliance, and friction acts against it (it did not at all before).
+        let mut sim = lossy_pair(helix, 0.0, 100.0);
+        let (_, friction) = never_negative(&mut sim, 1e-4, 300, |sim, i| sim.set_port_input(output, if (i / 20) % 2 == 0 { -200.0 } else { 0.0 }));
+        assert!(friction > 1.0, "helix {helix}: the idling gears swing without friction ({friction} N)");
+        assert!(sim.train_heat() > 0.0, "helix {helix}: idling dissipates nothing");
+    }
+}
+
+#[test]
+fn a_disc_coasting_on_its_bearing_drag_stops_when_its_momentum_is_spent() {
+    // A steel disc on a bearing with drag torque T_d, driving an idler on a bearing without drag,
+    // its port free (0 N m): it slows at T_d / J and stops at t = J omega_0 / T_d (J: the disc,
+    // the idler and the port node, each at its ratio), to 1 %.
+    let text = r#"
+        name = "CoastingDisc"
+        [[gear]]
+        name = "disc"
+        teeth = 40
+        normal_module = 2.5e-3
+        face_width = 0.02
+        [[gear]]
+        name = "idler"
+        teeth = 40
+        normal_module = 2.5e-3
+        face_width = 0.02
+        [[bearing]]
+        name = "disc_bearing"
+        gear = "disc"
+        kx = 2.0e8
+        ky = 2.0e8
+        drag_torque = 0.5
+        [[bearing]]
+        name = "idler_bearing"
+        gear = "idler"
+        kx = 2.0e8
+        ky = 2.0e8
+        [[mesh]]
+        name = "mesh"
+        gears = ["disc", "idler"]
+        [[port]]
+        name = "shaft"
+        gear = "disc"
+        drive = "torque"
+        torque = 0.0
+        speed_rpm = 300.0
+        inertia = 1.0e-3
+        shaft_k = 1.0e4
+    "#;
+    let train = parse(text, "coasting disc").unwrap();
+    let mut sim = simulation(&train).unwrap();
+    sim.initialize(0.0).unwrap();
+    let asm = sim.assembly();
+    let inertia: f64 = (0..asm.dimension()).filter(|&i| asm.rigid[i] != 0.0).map(|i| asm.mass[i] * asm.rigid[i] * asm.rigid[i]).sum();
+    let omega_0 = 300.0 * PI / 30.0;
+    let stop = inertia * omega_0 / 0.5;
+    let h = stop / 2000.0;
+    let mut stopped = None;
+    for i in 0..2400 {
+        sim.step(h).unwrap();
+        let speed = sim.port_speed(0);
+        if stopped.is_none() && speed.abs() < 1e-3 * omega_0 {
+            stopped = Some((i + 1) as f64 * h);
+        }
+        assert!(speed > -1e-3 * omega_0, "the disc turns backwards at {speed} rad/s");
+    }
+    let stopped = stopped.expect("the disc never stopped");
+    assert!((stopped / stop - 1.0).abs() < 0.01, "stopped at {stopped} s, J omega_0 / T_d = {stop} s");
+    // It comes to rest (within the threshold its drag creeps to zero: no chatter about it), and
+    // the heat is the kinetic energy it had.
+    assert!(sim.port_speed(0).abs() < 1e-6 * omega_0, "still turning at {} rad/s", sim.port_speed(0));
+    let energy = 0.5 * inertia * omega_0 * omega_0;
+    assert!((sim.train_heat() / energy - 1.0).abs() < 0.01, "heat {} J against J omega_0^2 / 2 = {energy} J", sim.train_heat());
 }

@@ -3,7 +3,7 @@
 
 use super::assembly::{Assembly, MeshElement};
 use super::excitation::Waveforms;
-use super::friction::FrictionArms;
+use super::friction::{regularised_sign, FrictionArms, Sliding, SPIN_THRESHOLD};
 use crate::solver::OdeSystem;
 use std::cell::Cell;
 
@@ -137,18 +137,33 @@ pub fn mesh_state_at_level(m: &MeshElement, w: &Waveforms, theta: f64, omega: f6
     }
 }
 
-/// The sliding friction of a mesh in state `s` with coefficient mu at reference speed omega:
-/// mu |F| sigma and the arms (`friction`), where it acts: while the teeth touch, the gears
-/// turning. A force against the mesh's sense (the listed driving gear driven, or the back
-/// flanks) slides on the same line of action, as the mesh's spring acts on it.
+/// The sliding friction of a mesh in state `s` with coefficient mu at reference speed omega and
+/// deviation rates u': mu |F|, the arms under the actual sliding (`friction`) and that sliding,
+/// while the teeth touch. A force against the mesh's sense (the listed driving gear driven, or
+/// the back flanks) slides on the same line of action, as the mesh's spring acts on it.
 #[inline]
-pub fn mesh_friction(m: &MeshElement, w: &Waveforms, s: &MeshState, mu: f64, omega: f64, level_phase: Option<f64>) -> Option<(f64, FrictionArms)> {
+pub fn mesh_friction(
+    m: &MeshElement,
+    w: &Waveforms,
+    s: &MeshState,
+    mu: f64,
+    omega: f64,
+    du: &[f64],
+    level_phase: Option<f64>,
+) -> Option<(f64, FrictionArms, Sliding)> {
     let friction = m.friction.as_ref()?;
-    let sense = friction.sense(omega);
-    if mu == 0.0 || s.contact == 0.0 || sense == 0.0 {
+    if mu == 0.0 || s.contact == 0.0 {
         return None;
     }
-    Some((mu * s.force.abs() * sense, friction.arms(s.phase, level_phase.unwrap_or(s.phase), w.friction_arms())))
+    let rate = |terms: &[(usize, f64)]| terms.iter().map(|&(i, g)| g * du[i]).sum::<f64>();
+    // v_s = (g_0 + s g_s + z g_z) . (r Omega + u'); g_z . r is zero (tilts have no rigid motion).
+    let sliding = Sliding {
+        at_pitch_point: omega * friction.base_rate + rate(&friction.base),
+        along_path: omega * friction.sliding_rate + rate(&friction.along_path),
+        across_face: rate(&friction.across_face),
+    };
+    let arms = friction.arms(s.phase, level_phase.unwrap_or(s.phase), w.friction_arms(), &sliding);
+    Some((mu * s.force.abs(), arms, sliding))
 }
 
 /// The integrals a communication step accumulates beside the state (J), at the end of y: per
@@ -279,17 +294,15 @@ impl OdeSystem for Dynamics<'_> {
             }
             let mut loss = m.damping * s.deformation_rate * s.deformation_rate;
             let mut across = 0.0;
-            if let Some((f, arms)) = mesh_friction(m, w, &s, self.friction[mi], omega, level.get()) {
+            if let Some((f, arms, sliding)) = mesh_friction(m, w, &s, self.friction[mi], omega, du, level.get()) {
                 let friction = m.friction.as_ref().expect("a mesh with friction has its vectors");
-                // Q = -f (A_0 g_0 + A_1 g_s + A_2 g_z); its loss -Q . (r Omega + u').
-                let mut sliding = omega * (arms.sliding * friction.base_rate + arms.lever * friction.sliding_rate);
+                // Q = -f (A_0 g_0 + A_1 g_s + A_2 g_z); its loss -Q . (r Omega + u') = f sum w sigma v.
                 for (terms, arm) in [(&friction.base, arms.sliding), (&friction.along_path, arms.lever), (&friction.across_face, arms.across)] {
                     for &(i, g) in terms {
                         acc[i] -= f * arm * g;
-                        sliding += arm * g * du[i];
                     }
                 }
-                loss += f * sliding;
+                loss += f * sliding.power(&arms);
                 across = f * arms.sliding;
             }
             self.mesh_forces[mi].set([s.force, across]);
@@ -298,12 +311,12 @@ impl OdeSystem for Dynamics<'_> {
         }
         for (b, bearing) in asm.bearings.iter().enumerate() {
             let Some(friction) = &bearing.friction else { continue };
-            // Against the body's spin r Omega (a body that stands still loses nothing).
-            let spin = asm.rigid[friction.rotation] * omega;
+            // Against the body's actual spin r Omega + u' (a body that stands still loses nothing).
+            let spin = asm.rigid[friction.rotation] * omega + du[friction.rotation];
             if spin == 0.0 {
                 continue;
             }
-            let sense = spin.signum();
+            let sense = regularised_sign(spin, SPIN_THRESHOLD);
             let mut load = [0.0; 3];
             for (axis, spring) in bearing.springs.iter().enumerate() {
                 if let Some(spring) = spring {
@@ -316,7 +329,7 @@ impl OdeSystem for Dynamics<'_> {
             }
             let torque = sense * friction.torque((load[0] * load[0] + load[1] * load[1] + load[2] * load[2]).sqrt());
             acc[friction.rotation] -= torque;
-            let loss = torque * (spin + du[friction.rotation]);
+            let loss = torque * spin;
             losses[ledger.bearing(b)] = loss;
             dissipation += loss;
         }

@@ -6,40 +6,99 @@
 //! friction mu F_i acts against it on each gear, across the line of action in the transverse
 //! plane ([Vaishya & Singh 2001]'s model of the spur mesh, per contact line of a helical pair).
 //! v_s is linear in the coordinates and in s, z (the place across the face): v_s = g(s, z) . q'
-//! with g = g_0 + s g_s + z g_z, so that over the pairs in contact with shares w_i of the normal
-//! force F the generalized friction force is
+//! with g = g_0 + s g_s + z g_z, so that with the actual motion q' = r Omega + u' it is
+//! v_s = a + b s + c z (a = g_0 . q', b = g_s . q', c = g_z . q': `Sliding`). Friction opposes
+//! the actual sliding of each point: over the pairs in contact with shares w_i of the normal force
+//! F the generalized friction force is
 //!
-//!   Q = -mu F sigma (A_0 g_0 + A_1 g_s + A_2 g_z),  A = sum_i w_i sgn(s_i) (1, s_i, z_i),
+//!   Q = -mu F (A_0 g_0 + A_1 g_s + A_2 g_z),  A = sum_i w_i sigma(v_i) (1, s_i, z_i),
 //!
-//! sigma the sense of the rigid sliding (its sign at s > 0), and the friction loss -Q . q'. The
-//! shares: the solved loads of a flanks mesh; for every other waveform a load uniform per unit
-//! contact length (the pairs of a spur mesh alike, the contact lines of a helical one).
+//! sigma the sign of the sliding, regularised: v / v_t within the threshold v_t, the sign beyond
+//! (`regularised_sign`). Its loss -Q . q' = mu F sum_i w_i sigma(v_i) v_i is never negative, at
+//! rest with vibration, when the gears run backwards and when the sliding reverses. The shares:
+//! for a spur pair and the contact lines of a helical one a load uniform per unit contact length,
+//! each point's sliding taken exactly (the lines' integrals split where v_s passes the
+//! threshold); for a flanks mesh its solved loads, whose arms are tabulated with the sign of the
+//! rigid sliding, sgn(s_i), and take the regularised sign of the actual rolling b (exact while the
+//! rolling dominates the sliding, as it does in running gears).
 //!
 //! A bearing loses the drag torque T_0 and mu_b |F| d_m / 2 (the simplified form of the rolling
 //! bearing makers, [SKF 2018], F the bearing's load, d_m its mean diameter) against its body's
-//! spin.
+//! actual spin, with the regularised sign.
 
 use super::excitation::on_grid;
 
-/// The sums A = sum_i w_i sgn(s_i) (1, s_i, z_i) over the points of a contact, per unit of its
-/// normal force: what the friction force, its moments about the gears and across the face take.
+/// The sliding speed below which tooth friction grows in proportion to the sliding instead of
+/// keeping its full value, m/s: the linear branch of the traction curve of a lubricated contact at
+/// small slip, and the regularisation of Coulomb's sign (as Simscape's friction velocity
+/// threshold). Running gears slide at m/s; within 0.1 mm/s of zero sliding lies a tenth of a
+/// micrometre of the path about the pitch point at 1000 rpm, 12 um at 60 rpm.
+pub const SLIDING_THRESHOLD: f64 = 1e-4;
+
+/// The spin below which a bearing's friction torque grows in proportion to it, rad/s (0.1 rad/s
+/// is 1 rpm): a coasting shaft comes to rest in the time T_0 / J predicts, to the threshold over
+/// its start speed, and then creeps to zero instead of chattering.
+pub const SPIN_THRESHOLD: f64 = 0.1;
+
+/// The sign of a velocity v, regularised: v / threshold within it, the sign beyond.
+#[inline(always)]
+pub fn regularised_sign(v: f64, threshold: f64) -> f64 {
+    (v / threshold).clamp(-1.0, 1.0)
+}
+
+/// The sliding velocity v_s = a + b s + c z of the actual motion at a place s from the pitch
+/// point along the path and z across the face: a = g_0 . q' (m/s), b = g_s . q' (1/s), c = g_z .
+/// q' (1/s).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Sliding {
+    pub at_pitch_point: f64,
+    pub along_path: f64,
+    pub across_face: f64,
+}
+
+impl Sliding {
+    #[inline(always)]
+    fn at(&self, s: f64, z: f64) -> f64 {
+        self.at_pitch_point + self.along_path * s + self.across_face * z
+    }
+
+    /// The loss per unit mu F of the arms A: sum_i w_i sigma_i v_i = a A_0 + b A_1 + c A_2.
+    #[inline(always)]
+    pub fn power(&self, arms: &FrictionArms) -> f64 {
+        self.at_pitch_point * arms.sliding + self.along_path * arms.lever + self.across_face * arms.across
+    }
+}
+
+/// The sums A = sum_i w_i sigma_i (1, s_i, z_i) over the points of a contact, per unit of its
+/// normal force, sigma_i the sign of the point's sliding: what the friction force, its moments
+/// about the gears and across the face take.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct FrictionArms {
-    /// sum w sgn(s): the net friction force per unit mu F.
+    /// sum w sigma: the net friction force per unit mu F.
     pub sliding: f64,
-    /// sum w |s|, m: the lever of the sliding about the pitch point.
+    /// sum w sigma s, m: the lever of the sliding about the pitch point.
     pub lever: f64,
-    /// sum w sgn(s) z, m: the lever across the face width.
+    /// sum w sigma z, m: the lever across the face width.
     pub across: f64,
 }
 
 impl FrictionArms {
-    /// Adds a point with share w at s from the pitch point and z across the face (m).
+    /// Adds a point with share w at s from the pitch point and z across the face (m), with the
+    /// sign of the rigid sliding (beyond the pitch point positive): a flanks mesh's tables.
     pub fn add(&mut self, w: f64, s: f64, z: f64) {
-        let sign = sliding_sign(s);
-        self.sliding += w * sign;
-        self.lever += w * sign * s;
-        self.across += w * sign * z;
+        self.add_sliding(w * sliding_sign(s), s, z);
+    }
+
+    /// Adds a point at s, z whose share times the sign of its sliding is w_sigma.
+    #[inline(always)]
+    fn add_sliding(&mut self, w_sigma: f64, s: f64, z: f64) {
+        self.sliding += w_sigma;
+        self.lever += w_sigma * s;
+        self.across += w_sigma * z;
+    }
+
+    fn scaled(&self, factor: f64) -> FrictionArms {
+        FrictionArms { sliding: self.sliding * factor, lever: self.lever * factor, across: self.across * factor }
     }
 }
 
@@ -61,60 +120,85 @@ pub enum ContactPattern {
     /// touches while 0 <= xi <= eps_alpha, and the pairs that touch share the force equally.
     /// Its arms jump where a pair enters, leaves or passes the pitch point: evaluated exactly.
     Pairs { eps_alpha: f64 },
-    /// A helical pair: the arms of its contact lines on a uniform grid over the cycle, closed
-    /// (they change continuously: each line passes the pitch point gradually).
-    Grid { sliding: Vec<f64>, lever: Vec<f64>, across: Vec<f64> },
+    /// A helical pair: its contact lines.
+    Lines(ContactLines),
     /// A flanks mesh: the arms of its solved loads, which follow its load (its waveforms).
     Flanks,
 }
 
-/// Points of the grid of a helical pair's arms over one mesh cycle.
-const GRID_POINTS: usize = 512;
-
-impl ContactPattern {
-    /// The contact lines of a helical pair with a load uniform along them: line k lies at
-    /// xi = frac(phi) + k + eps_beta u over the face u in [0, 1] (`excitation`'s contact lines),
-    /// touches where 0 <= xi <= eps_alpha, at z = lean (u - 1/2) b. The integrals along each line
-    /// are exact (split at the pitch point), each line's share its length in the plane of action.
-    pub fn contact_lines(eps_alpha: f64, eps_beta: f64, pitch_point: f64, base_pitch: f64, width: f64, lean: f64) -> ContactPattern {
-        let arms_at = |phi: f64| {
-            let mut sums = FrictionArms::default();
-            let mut length = 0.0;
-            let first = (-phi - eps_beta).ceil() as i64;
-            let last = (eps_alpha - phi).floor() as i64;
-            for k in first..=last {
-                let start = phi + k as f64;
-                // u where the line is on the path, and where it passes the pitch point.
-                let (u0, u1) = (((0.0 - start) / eps_beta).max(0.0), ((eps_alpha - start) / eps_beta).min(1.0));
-                if u1 <= u0 {
-                    continue;
-                }
-                length += u1 - u0;
-                let pitch = ((pitch_point - start) / eps_beta).clamp(u0, u1);
-                for (lo, hi) in [(u0, pitch), (pitch, u1)] {
-                    if hi <= lo {
-                        continue;
-                    }
-                    // Integrals over u of 1, s = (start + eps_beta u - xi_P) p_bt, z = lean (u - 1/2) b.
-                    let (du, du2) = (hi - lo, 0.5 * (hi * hi - lo * lo));
-                    let s = base_pitch * ((start - pitch_point) * du + eps_beta * du2);
-                    let z = lean * width * (du2 - 0.5 * du);
-                    let sign = sliding_sign(start + eps_beta * 0.5 * (lo + hi) - pitch_point);
-                    sums.sliding += sign * du;
-                    sums.lever += sign * s;
-                    sums.across += sign * z;
-                }
-            }
-            // No line on the face (a total contact ratio of exactly 1, at one phase): no sliding.
-            let share = if length > 0.0 { 1.0 / length } else { 0.0 };
-            FrictionArms { sliding: sums.sliding * share, lever: sums.lever * share, across: sums.across * share }
-        };
-        let arms: Vec<FrictionArms> = (0..=GRID_POINTS).map(|i| arms_at(i as f64 / GRID_POINTS as f64)).collect();
-        ContactPattern::Grid {
-            sliding: arms.iter().map(|a| a.sliding).collect(),
-            lever: arms.iter().map(|a| a.lever).collect(),
-            across: arms.iter().map(|a| a.across).collect(),
+/// The integrals over u in [lo, hi] of sigma(alpha + beta u) and of sigma(alpha + beta u) u,
+/// sigma the regularised sign at `threshold`: split where the sliding passes -threshold and
+/// +threshold, constant beyond them and linear between.
+fn regularised_moments(alpha: f64, beta: f64, threshold: f64, lo: f64, hi: f64) -> (f64, f64) {
+    let mut cuts = [lo, hi, hi, hi];
+    if beta != 0.0 {
+        for (slot, v) in [(1, -threshold), (2, threshold)] {
+            cuts[slot] = ((v - alpha) / beta).clamp(lo, hi);
         }
+        cuts[1..3].sort_by(f64::total_cmp);
+    }
+    let (mut first, mut second) = (0.0, 0.0);
+    for pair in cuts.windows(2) {
+        let (a, b) = (pair[0], pair[1]);
+        if b <= a {
+            continue;
+        }
+        let (d1, d2, d3) = (b - a, 0.5 * (b * b - a * a), (b * b * b - a * a * a) / 3.0);
+        let middle = alpha + beta * 0.5 * (a + b);
+        if middle.abs() >= threshold {
+            let sign = middle.signum();
+            first += sign * d1;
+            second += sign * d2;
+        } else {
+            first += (alpha * d1 + beta * d2) / threshold;
+            second += (alpha * d2 + beta * d3) / threshold;
+        }
+    }
+    (first, second)
+}
+
+/// The contact lines of a helical pair: line k lies at xi = frac(phi) + k + eps_beta u over the
+/// face u in [0, 1] (`excitation`'s contact lines), touches where 0 <= xi <= eps_alpha, at
+/// z = lean (u - 1/2) b (b the face width), with a load uniform along it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactLines {
+    pub eps_alpha: f64,
+    pub eps_beta: f64,
+    pub width: f64,
+    pub lean: f64,
+}
+
+impl ContactLines {
+    /// The arms at mesh phase phi (cycles) under the actual sliding, the pitch point
+    /// `pitch_point` base pitches of `base_pitch` (m) from the start of the path: each line's
+    /// integrals exact, each line's share its length in the plane of action.
+    fn arms(&self, pitch_point: f64, base_pitch: f64, phi: f64, sliding: &Sliding) -> FrictionArms {
+        let ContactLines { eps_alpha, eps_beta, width, lean } = *self;
+        let phi = phi - phi.floor();
+        let mut sums = FrictionArms::default();
+        let mut length = 0.0;
+        let first = (-phi - eps_beta).ceil() as i64;
+        let last = (eps_alpha - phi).floor() as i64;
+        for k in first..=last {
+            let start = phi + k as f64;
+            // u where the line is on the path.
+            let (u0, u1) = (((0.0 - start) / eps_beta).max(0.0), ((eps_alpha - start) / eps_beta).min(1.0));
+            if u1 <= u0 {
+                continue;
+            }
+            length += u1 - u0;
+            // s = s_0 + s_1 u and z = z_0 + z_1 u along the line, so v = alpha + beta u.
+            let (s0, s1) = ((start - pitch_point) * base_pitch, eps_beta * base_pitch);
+            let (z0, z1) = (-0.5 * lean * width, lean * width);
+            let alpha = sliding.at(s0, z0);
+            let beta = sliding.along_path * s1 + sliding.across_face * z1;
+            let (m0, m1) = regularised_moments(alpha, beta, SLIDING_THRESHOLD, u0, u1);
+            sums.sliding += m0;
+            sums.lever += s0 * m0 + s1 * m1;
+            sums.across += z0 * m0 + z1 * m1;
+        }
+        // No line on the face (a total contact ratio of exactly 1, at one phase): no sliding.
+        sums.scaled(if length > 0.0 { 1.0 / length } else { 0.0 })
     }
 }
 
@@ -188,17 +272,11 @@ impl MeshFriction {
         self.law.coefficient(force * self.cos_base_helix, sum_velocity)
     }
 
-    /// The sense of the sliding at reference speed Omega: sgn of the rigid sliding beyond the
-    /// pitch point (0 at rest).
-    pub fn sense(&self, omega: f64) -> f64 {
-        sliding_sign(self.sliding_rate * omega)
-    }
-
-    /// The arms at mesh phase phi (cycles), the pairs in contact and their sides of the pitch
-    /// point taken at `level` (a phase between the same jumps, `jumps`), the flanks' arms from
-    /// `flank_arms` (a flanks mesh's waveforms: the closed grid of each).
+    /// The arms at mesh phase phi (cycles) under the actual sliding: the pairs in contact taken
+    /// at `level` (a phase between the same jumps, `jumps`), the flanks' arms from `flank_arms` (a
+    /// flanks mesh's waveforms: the closed grid of each).
     #[inline]
-    pub fn arms(&self, phi: f64, level: f64, flank_arms: Option<&[Vec<f64>; 3]>) -> FrictionArms {
+    pub fn arms(&self, phi: f64, level: f64, flank_arms: Option<&[Vec<f64>; 3]>, sliding: &Sliding) -> FrictionArms {
         match &self.pattern {
             ContactPattern::Pairs { eps_alpha } => {
                 let x = level - level.floor();
@@ -207,25 +285,26 @@ impl MeshFriction {
                 let mut pairs = 0.0;
                 let mut xi = x;
                 while xi <= *eps_alpha {
-                    let sign = sliding_sign(xi - self.pitch_point);
-                    sums.sliding += sign;
-                    sums.lever += sign * (xi + offset - self.pitch_point) * self.base_pitch;
+                    let s = (xi + offset - self.pitch_point) * self.base_pitch;
+                    sums.add_sliding(regularised_sign(sliding.at(s, 0.0), SLIDING_THRESHOLD), s, 0.0);
                     pairs += 1.0;
                     xi += 1.0;
                 }
-                FrictionArms { sliding: sums.sliding / pairs, lever: sums.lever / pairs, across: 0.0 }
+                sums.scaled(1.0 / pairs)
             }
-            ContactPattern::Grid { sliding, lever, across } => grid_arms([sliding, lever, across], phi),
+            ContactPattern::Lines(lines) => lines.arms(self.pitch_point, self.base_pitch, phi, sliding),
             ContactPattern::Flanks => {
-                let [sliding, lever, across] = flank_arms.expect("a flanks mesh's waveforms carry its arms");
-                grid_arms([sliding, lever, across], phi)
+                let [s, lever, across] = flank_arms.expect("a flanks mesh's waveforms carry its arms");
+                // The tables' signs are the rigid sliding's (beyond the pitch point positive): the
+                // actual rolling b sets their sense.
+                grid_arms([s, lever, across], phi).scaled(regularised_sign(sliding.along_path * self.base_pitch, SLIDING_THRESHOLD))
             }
         }
     }
 
     /// The phases (fractions of the cycle) where a spur pair's arms jump: a pair enters (0),
-    /// leaves (eps_alpha) or passes the pitch point; none for a pattern that changes
-    /// continuously.
+    /// leaves (eps_alpha) or passes the pitch point (where, in running gears, its sliding
+    /// reverses within micrometres); none for a pattern that changes continuously.
     pub fn jumps(&self) -> Vec<f64> {
         match &self.pattern {
             ContactPattern::Pairs { eps_alpha } => {
@@ -240,7 +319,8 @@ impl MeshFriction {
     }
 }
 
-/// The arms at phase phi from their closed grids over the cycle, linear between the points.
+/// The arms at phase phi from their closed grids over the cycle, linear between the points (a
+/// flanks mesh's tables).
 #[inline(always)]
 fn grid_arms([sliding, lever, across]: [&[f64]; 3], phi: f64) -> FrictionArms {
     let x = phi - phi.floor();

@@ -923,7 +923,8 @@ impl Simulation {
     /// The friction force of mesh i in its state s (`mesh_friction_force`).
     fn friction_force_in(&self, i: usize, s: &MeshState) -> f64 {
         let (m, w) = (&self.assembly().meshes[i], &self.work.waveforms[i]);
-        mesh_friction(m, w, s, self.run.friction[i], self.run.omega, None).map_or(0.0, |(f, arms)| f * arms.sliding)
+        let (_, du) = self.split_state();
+        mesh_friction(m, w, s, self.run.friction[i], self.run.omega, du, None).map_or(0.0, |(f, arms, _)| f * arms.sliding)
     }
 
     /// The friction coefficient mesh i runs with in this step, 1.

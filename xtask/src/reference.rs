@@ -416,18 +416,25 @@ natural frequencies take the stiffness of the middle block (a nominal contact st
 
 A mesh's `friction_coefficient` mu puts the sliding friction mu F_i on each tooth pair in
 contact, F_i its share of the normal force: across the line of action in the transverse plane,
-against the sliding of the flanks, which reverses where the pair passes the pitch point, with
-its moment arms on both gears from the contact's place on the path (and, where the gears tilt,
-its moments about their tilts). The shares: the solved loads of a flanks mesh (per slice); for
-every other waveform a load uniform per unit contact length (equal pairs of a spur mesh, the
-contact lines of a helical one). A spur mesh's friction jumps where a pair enters, leaves or
-passes the pitch point, exactly there; a helical mesh's changes gradually; a flanks mesh's
-follows its grid of 64 phases. Instead of a constant coefficient, `oil_viscosity` with
+against the actual sliding of the flanks at that point (the gears' rolling and every vibration,
+backwards running and idling included), with its moment arms on both gears from the contact's
+place on the path (and, where the gears tilt, its moments about their tilts). In running gears
+the sliding reverses where the pair passes the pitch point; within 0.1 mm/s of zero sliding
+the friction grows in proportion to it (the regularisation of its sign, the linear branch of a
+lubricated contact's traction at small slip), so that the flanks stick there while the bearings
+take up the friction's reversal, and its loss is never negative. The shares: for a spur mesh
+equal pairs, for a helical one a load uniform along its contact lines, each point's sliding
+taken exactly; a flanks mesh's solved loads (per slice), whose arms follow its grid of 64
+phases with the sign of the sliding in rolling gears and the sense of the actual rolling (exact
+while the rolling dominates the sliding, as in running gears; at rest with vibration, or at a
+crawl, its loss may read below zero). Instead of a constant coefficient, `oil_viscosity` with
 `roughness` (and `lubricant_factor`) gives ISO/TR 14179-2's mean coefficient, taken at each
 communication step from the last step's mean load and the speed. Friction acts with the force's
 magnitude whichever flanks carry it, on the mesh's one line of action and path (as the mesh's
 spring does: the back flanks' own geometry is not modelled); a face-gear mesh takes none. A bearing loses `drag_torque` and `friction_coefficient`
-times its load times half its `mean_diameter` against its body's spin.
+times its load times half its `mean_diameter` against its body's actual spin, in proportion to
+it within 0.1 rad/s of rest: a coasting shaft stops when its drag has taken its kinetic energy,
+and then stays at rest.
 
 The mesh stiffness and the static TE vary with the mesh phase, and so does the tooth spring's
 energy k f^2 / 2: its reaction F e'(phi) - k'(phi) f^2 / 2 acts on the gears' rotations (where a

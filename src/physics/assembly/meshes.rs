@@ -7,7 +7,7 @@ use crate::error::{Error, Result};
 use crate::model::{GearId, MeshId, Waveform};
 use crate::physics::excitation::{MeshExcitation, MisalignmentGrid};
 use crate::physics::flank_contact;
-use crate::physics::friction::{ContactPattern, FrictionLaw, MeshFriction};
+use crate::physics::friction::{ContactLines, ContactPattern, FrictionLaw, MeshFriction};
 use crate::physics::geometry::MeshGeometry;
 use crate::physics::mesh::{MeshKind, NormalFrame};
 use crate::physics::plausibility;
@@ -256,14 +256,12 @@ impl Builder<'_> {
         let pattern = match m.waveform {
             Waveform::Flanks { .. } => ContactPattern::Flanks,
             _ if geom.overlap_ratio == 0.0 => ContactPattern::Pairs { eps_alpha: geom.transverse_contact_ratio },
-            _ => ContactPattern::contact_lines(
-                geom.transverse_contact_ratio,
-                geom.overlap_ratio,
-                geom.approach_path / geom.transverse_base_pitch,
-                geom.transverse_base_pitch,
+            _ => ContactPattern::Lines(ContactLines {
+                eps_alpha: geom.transverse_contact_ratio,
+                eps_beta: geom.overlap_ratio,
                 width,
-                flank_contact::lean(frame.hand, frame.sense),
-            ),
+                lean: flank_contact::lean(frame.hand, frame.sense),
+            }),
         };
         let frame_rate = m.planet_of.map_or(0.0, |p| self.kinematics.rate(self.model.carrier_member(p.set)));
         let working_radius = geom.base_radius[0] / geom.working_pressure_angle.cos();
