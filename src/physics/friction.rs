@@ -266,6 +266,11 @@ pub struct MeshFriction {
 }
 
 impl MeshFriction {
+    /// Whether the coefficient follows the load (ISO/TR 14179-2's), not a constant.
+    pub fn follows_load(&self) -> bool {
+        matches!(self.law, FrictionLaw::IsoTr14179 { .. })
+    }
+
     /// The coefficient at the normal tooth force F (N) and reference speed Omega (rad/s).
     pub fn coefficient(&self, force: f64, omega: f64) -> f64 {
         let sum_velocity = 2.0 * self.pitch_line_speed * omega * self.sin_working_pressure_angle;

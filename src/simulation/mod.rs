@@ -33,6 +33,14 @@ const MAX_JUMPS: usize = 200_000;
 /// largest static TE (and 1 um): no gear pair survives that, and a linear model with
 /// parametric excitation can ([Rashidi & Krantz 1992], "Results and discussion").
 const RUNAWAY_FACTOR: f64 = 1e3;
+
+/// The interval of the tables' schedule, s: tables that follow the load (flanks meshes, tables
+/// with more than one torque), the misalignment a tilting flanks mesh's gears add, and ISO/TR
+/// 14179-2's friction coefficient are taken at whole intervals from the start, each at the mean
+/// of the interval before, whatever steps the master takes (the default communication step, a
+/// fifth of a mesh period at 6000 rpm on 19 teeth). A train with none of them integrates each
+/// communication step whole.
+pub const TABLE_INTERVAL: f64 = 1e-4;
 /// A communication step that needs more internal steps than this is refused (it would run
 /// for minutes) rather than started.
 const MAX_INTERNAL_STEPS: f64 = 2e6;
@@ -126,6 +134,7 @@ impl Simulation {
             state: vec![0.0; 2 * n + Ledger::of(asm).count()],
             integrator: Default::default(),
             statistics: vec![StepStatistics::default(); asm.meshes.len()],
+            table_load: vec![StepStatistics::default(); asm.meshes.len()],
             stages: equations.stages.iter().map(|meshes| LoadSharing::new(meshes.iter().map(|m| m.0).collect())).collect(),
             table_torque: vec![0.0; asm.meshes.len()],
             table_misalignment: vec![0.0; asm.meshes.len()],
@@ -286,6 +295,7 @@ impl Simulation {
         self.run.ledger_means.iter_mut().for_each(|w| *w = 0.0);
         self.run.heat = 0.0;
         self.reset_statistics();
+        self.start_table_load(self.run.time, self.run.theta, self.run.omega);
         self.take_friction_coefficients();
         let states: Vec<MeshState> = (0..asm.meshes.len()).map(|i| self.mesh(i)).collect();
         for stage in &mut self.run.stages {
@@ -368,6 +378,16 @@ impl Simulation {
         Ok(())
     }
 
+    /// The tables' load from time t on, at reference angle theta and speed omega: its
+    /// statistics start at the state now.
+    fn start_table_load(&mut self, t: f64, theta: f64, omega: f64) {
+        let n = self.assembly().dimension();
+        let (u, du) = (&self.run.state[..n], &self.run.state[n..2 * n]);
+        for ((m, w), load) in self.equations.assembly.meshes.iter().zip(&self.work.waveforms).zip(self.run.table_load.iter_mut()) {
+            load.start(t, &mesh_state(m, w, theta, omega, u, du), m.tilt_misalignment(u));
+        }
+    }
+
     fn reset_statistics(&mut self) {
         let (t, theta, omega) = (self.run.time, self.run.theta, self.run.omega);
         let n = self.assembly().dimension();
@@ -435,14 +455,13 @@ impl Simulation {
         self.work.integrator.set_history(self.run.integrator);
         self.work.integrator.restart();
         self.work.integrator.set_max_step(max_step);
-        self.take_friction_coefficients();
         let n = self.assembly().dimension();
         self.run.state[2 * n..].iter_mut().for_each(|w| *w = 0.0);
         self.reset_statistics();
         self.fill_drive();
         let t_end = self.run.time + h;
         let warned = self.work.warnings.len();
-        let outcome = self.integrate(t_end, segment_limit);
+        let outcome = self.integrate_on_schedule(t_end, segment_limit);
         self.run.integrator = self.work.integrator.history();
         self.work.segments = *outcome.as_ref().unwrap_or(&0);
         if outcome.is_err() {
@@ -457,18 +476,65 @@ impl Simulation {
         Ok(())
     }
 
-    /// Integrates the run from its time to t_end with the statistics sampled at every internal
+    /// Integrates the run from its time to t_end, stopping at each point of the tables' schedule
+    /// on the way to take the tables and friction coefficients there: the segments taken.
+    fn integrate_on_schedule(&mut self, t_end: f64, segment_limit: usize) -> Result<usize> {
+        let (mut from, mut segments) = (self.run.time, 0);
+        let scheduled = self.assembly().meshes.iter().any(|m| m.excitation.follows_torque() || m.friction.as_ref().is_some_and(|f| f.follows_load()));
+        if !scheduled {
+            return self.integrate(from, t_end, segment_limit);
+        }
+        loop {
+            // The schedule's points lie at whole intervals from the start, whatever the master's
+            // steps (a point within rounding of the step's end is the end).
+            let done = ((from - self.run.start_time) / TABLE_INTERVAL + 1e-6).floor();
+            let point = self.run.start_time + (done + 1.0) * TABLE_INTERVAL;
+            let until = if point < t_end - 1e-6 * TABLE_INTERVAL { point } else { t_end };
+            segments += self.integrate(from, until, segment_limit)?;
+            if (point - until).abs() <= 1e-6 * TABLE_INTERVAL {
+                self.take_tables(until);
+            }
+            if until == t_end {
+                return Ok(segments);
+            }
+            from = until;
+        }
+    }
+
+    /// At a point of the tables' schedule, time t: tables that follow the torque take the mean
+    /// load since the last point, a flanks mesh whose gears tilt the mean misalignment they
+    /// added, and the friction laws the mean load; the integrator starts afresh on the new
+    /// right-hand side.
+    fn take_tables(&mut self, t: f64) {
+        for (i, (m, load)) in self.equations.assembly.meshes.iter().zip(&self.run.table_load).enumerate() {
+            if m.excitation.follows_torque() {
+                self.run.table_torque[i] = load.force_mean() * m.driving_torque_per_force();
+                self.run.table_misalignment[i] = load.misalignment_mean();
+            }
+        }
+        self.refresh_waveforms();
+        self.take_friction_coefficients();
+        self.start_table_load(t, self.work.drive.theta(t), self.work.drive.omega(t));
+        self.work.integrator.restart();
+    }
+
+    /// Integrates the run from `from` to t_end with the statistics sampled at every internal
     /// step; a dynamic TE beyond the runaway limit ends it with the mesh named.
-    fn integrate(&mut self, t_end: f64, segment_limit: usize) -> Result<usize> {
+    fn integrate(&mut self, from: f64, t_end: f64, segment_limit: usize) -> Result<usize> {
         let equations = &*self.equations;
         let Workspace { integrator, waveforms, mesh_states, levels, intervals, due, drive, warnings, runaway_limits, crossings, mesh_forces, .. } =
             &mut self.work;
         let asm = &equations.assembly;
         let n = asm.dimension();
-        MeshJumps::start(&asm.meshes, n, drive, &self.run.state, intervals, levels);
+        // The jumps' intervals and levels follow the run through the events; a stop of the
+        // tables' schedule inside the step keeps them (taken again from the phase, a phase that
+        // vibrates back across a jump would pass it twice).
+        if from == self.run.time {
+            MeshJumps::start(&asm.meshes, n, drive, &self.run.state, intervals, levels);
+        }
         let dynamics =
             Dynamics { assembly: asm, waveforms, drive, error_scale: &equations.error_scale, level_phases: levels, friction: &self.run.friction, mesh_forces };
-        let (statistics, stages) = (&mut self.run.statistics, &mut self.run.stages);
+        let (statistics, table_load, stages) = (&mut self.run.statistics, &mut self.run.table_load, &mut self.run.stages);
         // A run grows without bound when a DTE passes 1000 times the largest static one, or the
         // teeth: its mesh's module.
         let runaway = RUNAWAY_FACTOR * self.run.static_dte.iter().map(|d| d.abs()).fold(1e-6, f64::max);
@@ -488,8 +554,10 @@ impl Simulation {
             mesh_states.clear();
             mesh_states.extend((0..asm.meshes.len()).map(|m| dynamics.mesh_state(m, t, u, du)));
             // The tilts' misalignment here, not in the right-hand side, which does not need it.
-            for ((s, stats), m) in mesh_states.iter().zip(statistics.iter_mut()).zip(&asm.meshes) {
-                stats.add(t, s, m.tilt_misalignment(u));
+            for (((s, stats), load), m) in mesh_states.iter().zip(statistics.iter_mut()).zip(table_load.iter_mut()).zip(&asm.meshes) {
+                let misalignment = m.tilt_misalignment(u);
+                stats.add(t, s, misalignment);
+                load.add(t, s, misalignment);
             }
             for stage in stages.iter_mut() {
                 stage.add(mesh_states);
@@ -510,7 +578,7 @@ impl Simulation {
         };
         let mut events =
             MeshJumps { meshes: &asm.meshes, dimension: n, drive, intervals, levels, waveforms, inverse_mass: &asm.inverse_mass, ledger: Ledger::of(asm) };
-        let result = driver::advance(integrator, &dynamics, &mut events, due, self.run.time, &mut self.run.state, t_end, &mut observe, segment_limit);
+        let result = driver::advance(integrator, &dynamics, &mut events, due, from, &mut self.run.state, t_end, &mut observe, segment_limit);
         for (m, &first) in crossings.iter().enumerate() {
             if let (Some((time, force)), false) = (first, flank_change_seen[m]) {
                 flank_change_seen[m] = true;
@@ -562,10 +630,11 @@ impl Simulation {
         std::mem::take(&mut self.work.warnings)
     }
 
-    /// Each mesh's friction coefficient for the next step: its law at the mean tooth force of
-    /// the step before (the static force at the start) and the reference speed.
+    /// Each mesh's friction coefficient until the next point of the tables' schedule: its law at
+    /// the mean tooth force since the last point (the static force at the start) and the
+    /// reference speed.
     fn take_friction_coefficients(&mut self) {
-        for ((mu, m), stats) in self.run.friction.iter_mut().zip(&self.equations.assembly.meshes).zip(&self.run.statistics) {
+        for ((mu, m), stats) in self.run.friction.iter_mut().zip(&self.equations.assembly.meshes).zip(&self.run.table_load) {
             *mu = m.friction.as_ref().map_or(0.0, |f| f.coefficient(stats.force_mean().abs(), self.run.omega));
         }
     }
@@ -601,15 +670,6 @@ impl Simulation {
         if self.equations.assembly.is_free() {
             self.rebase_rigid_motion();
         }
-        // Tables that follow the torque take the mean load of the step just done, and a flanks
-        // mesh whose gears tilt the mean misalignment they added.
-        for (i, (m, stats)) in self.equations.assembly.meshes.iter().zip(&self.run.statistics).enumerate() {
-            if m.excitation.follows_torque() {
-                self.run.table_torque[i] = stats.force_mean() * m.driving_torque_per_force();
-                self.run.table_misalignment[i] = stats.misalignment_mean();
-            }
-        }
-        self.refresh_waveforms();
     }
 
     /// A prescribed reference speed that differs from the current one takes effect: the bodies

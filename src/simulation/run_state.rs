@@ -24,6 +24,9 @@ pub struct RunState {
     pub state: Vec<f64>,
     pub integrator: History,
     pub statistics: Vec<StepStatistics>,
+    /// Per mesh, its statistics since the last point of the tables' schedule
+    /// (`simulation::TABLE_INTERVAL`): the mean load and misalignment the next point takes.
+    pub table_load: Vec<StepStatistics>,
     pub stages: Vec<LoadSharing>,
     /// Per mesh, the driving-gear torque its tables were last interpolated at, N m, and the
     /// misalignment its gears' tilts added then, m (a flanks mesh whose gears tilt).
@@ -62,6 +65,7 @@ impl RunState {
             state,
             integrator,
             statistics,
+            table_load,
             stages,
             table_torque,
             table_misalignment,
@@ -82,6 +86,7 @@ impl RunState {
         self.speed_offset.clone_from(speed_offset);
         self.state.clone_from(state);
         self.statistics.clone_from(statistics);
+        self.table_load.clone_from(table_load);
         self.table_torque.clone_from(table_torque);
         self.table_misalignment.clone_from(table_misalignment);
         self.static_dte.clone_from(static_dte);
@@ -102,7 +107,7 @@ impl RunState {
         out.extend(&self.speed_offset);
         out.extend(&self.state);
         self.integrator.save(out);
-        for s in &self.statistics {
+        for s in self.statistics.iter().chain(&self.table_load) {
             s.save(out);
         }
         for s in &self.stages {
@@ -132,7 +137,7 @@ impl RunState {
         let mut history = [0.0; History::NUMBERS];
         r.fill(&mut history)?;
         self.integrator = History::from_numbers(history);
-        for s in &mut self.statistics {
+        for s in self.statistics.iter_mut().chain(&mut self.table_load) {
             s.load(r)?;
         }
         for s in &mut self.stages {
