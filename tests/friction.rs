@@ -501,11 +501,11 @@ fn iso_tr_14179_2_takes_its_coefficient_from_the_load_and_the_speed() {
     println!("ISO/TR 14179-2 on GearPair at 6000 rpm, 30 mPa s, Ra 0.4 um: mu = {mu:.5}");
     assert!((mu / expected - 1.0).abs() < 1e-9, "mu {mu} against {expected}");
     assert!((0.02..0.08).contains(&mu), "a gear oil's mean coefficient: {mu}");
-    // At each point of the tables' schedule (every 0.1 ms from the start, here the end of each
+    // At each point of the tables' schedule (every 0.5 ms from the start, here the end of each
     // step) the coefficient takes the mean load of the interval before.
-    assert_eq!(geartrain::simulation::TABLE_INTERVAL, 1e-4);
+    let interval = geartrain::simulation::TABLE_INTERVAL;
     for _ in 0..2 {
-        sim.step(1e-4).unwrap();
+        sim.step(interval).unwrap();
         let mean = sim.mesh_statistics(0).force_mean();
         assert!((sim.mesh_friction_coefficient(0) / (expected * (mean / force).powf(0.2)) - 1.0).abs() < 1e-9);
     }

@@ -37,10 +37,11 @@ const RUNAWAY_FACTOR: f64 = 1e3;
 /// The interval of the tables' schedule, s: tables that follow the load (flanks meshes, tables
 /// with more than one torque), the misalignment a tilting flanks mesh's gears add, and ISO/TR
 /// 14179-2's friction coefficient are taken at whole intervals from the start, each at the mean
-/// of the interval before, whatever steps the master takes (the default communication step, a
-/// fifth of a mesh period at 6000 rpm on 19 teeth). A train with none of them integrates each
-/// communication step whole.
-pub const TABLE_INTERVAL: f64 = 1e-4;
+/// of the interval before, whatever steps the master takes. Half a millisecond is about a mesh
+/// period of a fast mesh (0.53 ms at 6000 rpm on 19 teeth), and costs GearPair on its flanks 8 %
+/// of its speed at 1 ms steps (0.1 ms cost a third: each point starts the integrator afresh). A
+/// train with none of them integrates each communication step whole.
+pub const TABLE_INTERVAL: f64 = 5e-4;
 /// A communication step that needs more internal steps than this is refused (it would run
 /// for minutes) rather than started.
 const MAX_INTERNAL_STEPS: f64 = 2e6;

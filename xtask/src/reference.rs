@@ -372,8 +372,8 @@ resources). `#` starts a comment; a header names the columns:
     torque,position,stiffness,ste     one block per torque (N m on the driving gear), ascending
 
 Every block holds the same positions, strictly increasing; the FMU interpolates linearly in
-position (periodically) and in the torque the mesh carries: its mean over the last 0.1 ms,
-taken every 0.1 ms from the start of the run whatever steps the master takes.
+position (periodically) and in the torque the mesh carries: its mean over the last 0.5 ms,
+taken every 0.5 ms from the start of the run whatever steps the master takes.
 
 ## Flank contact
 
@@ -429,8 +429,8 @@ taken exactly; a flanks mesh's solved loads (per slice), whose arms follow its g
 phases with the sign of the sliding in rolling gears and the sense of the actual rolling (exact
 while the rolling dominates the sliding, as in running gears; at rest with vibration, or at a
 crawl, its loss may read below zero). Instead of a constant coefficient, `oil_viscosity` with
-`roughness` (and `lubricant_factor`) gives ISO/TR 14179-2's mean coefficient, taken every 0.1 ms
-from the start of the run from the mean load of the 0.1 ms before and the speed (whatever steps
+`roughness` (and `lubricant_factor`) gives ISO/TR 14179-2's mean coefficient, taken every 0.5 ms
+from the start of the run from the mean load of the 0.5 ms before and the speed (whatever steps
 the master takes: a run at 1 or 5 ms steps equals the run at 0.1 ms). Friction acts with the force's
 magnitude whichever flanks carry it, on the mesh's one line of action and path (as the mesh's
 spring does: the back flanks' own geometry is not modelled); a face-gear mesh takes none. A bearing loses `drag_torque` and `friction_coefficient`
