@@ -217,6 +217,19 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
             &["pinion", "pitch_errors", "21"],
         ),
         (
+            "a rectangular wave on a helical pair below one pair in contact",
+            edit(
+                &edit(
+                    &pair("waveform = \"contact_lines\"", "waveform = \"rectangular\""),
+                    "face_width = 0.025\n\n[[gear]]",
+                    "face_width = 0.025\naddendum_coefficient = 0.4\n\n[[gear]]",
+                ),
+                "face_width = 0.025\n\n[[bearing]]",
+                "face_width = 0.025\naddendum_coefficient = 0.4\n\n[[bearing]]",
+            ),
+            &["mesh 'mesh'", "rectangular", "eps_alpha = 0.", "contact_lines", "!NaN", "!inf"],
+        ),
+        (
             "flank keys on a contact-line mesh",
             pair("face_width = 0.025\n\n[[gear]]", "face_width = 0.025\ntip_relief = 10e-6\ntip_relief_length = 2e-3\n\n[[gear]]"),
             &["pinion", "waveform = \"flanks\" only"],
@@ -302,4 +315,21 @@ fn every_bad_file_gets_a_clear_answer_and_none_panics() {
         }
     }
     assert!(failures.is_empty(), "{} of {} cases answered badly:\n{}", failures.len(), cases().len(), failures.join("\n"));
+}
+
+#[test]
+fn a_tooth_count_set_through_fmi_meets_the_pitch_errors_check_of_the_file() {
+    // A flanks pinion with one pitch error per tooth (21), its tooth count then set to 22 as a
+    // master sets a parameter: refused with the gear and the counts named, as the file would be.
+    let errors: Vec<String> = (0..21).map(|i| format!("{:e}", 1e-6 * ((i % 3) as f64 - 1.0))).collect();
+    let text = FLANK_PAIR.replacen(
+        "lead_crowning = 4.0e-6       # m at both ends of the face width",
+        &format!("lead_crowning = 4.0e-6\npitch_errors = [{}]", errors.join(", ")),
+        1,
+    );
+    let mut component = Model::from_toml(&text, "pitch.toml").and_then(Component::new).expect("21 errors for 21 teeth");
+    let vr = component.variables().iter().position(|v| v.name == "pinion.teeth").expect("teeth is a parameter") as u32;
+    component.set(vr, 22.0).expect("a whole number in its range");
+    let refusal = component.prepare().err().expect("refused").to_string();
+    assert!(refusal.contains("gear 'pinion'") && refusal.contains("pitch_errors holds 21 values") && refusal.contains("22 for this gear"), "{refusal}");
 }

@@ -225,12 +225,6 @@ impl Resolver<'_> {
                 None => format!("gear '{}'", gear.name),
             };
             let errors = gear.tooth_errors.as_ref().expect("set by `gear`");
-            if !errors.pitch_errors.is_empty() && errors.pitch_errors.len() != gear.teeth as usize {
-                return Err(Error::invalid(
-                    entry,
-                    format!("pitch_errors holds {} values: one per tooth, {} for this gear", errors.pitch_errors.len(), gear.teeth),
-                ));
-            }
             if !keep {
                 if gear.flanks.is_some_and(|f| f != FlankModifications::default()) || !errors.is_none() {
                     return Err(Error::invalid(

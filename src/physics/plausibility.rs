@@ -98,6 +98,10 @@ pub fn tip_thickness(g: &Gear) -> f64 {
 /// teeth that are not pointed. Returns the warnings.
 pub fn check_gear(g: &Gear) -> Result<Vec<String>> {
     let entry = format!("gear '{}'", g.name);
+    // At every assembly, so that a tooth count set through FMI meets it as a file's does.
+    if let Some(errors) = g.tooth_errors.as_ref().filter(|e| !e.pitch_errors.is_empty() && e.pitch_errors.len() != g.teeth as usize) {
+        return Err(Error::invalid(&entry, format!("pitch_errors holds {} values: one per tooth, {} for this gear", errors.pitch_errors.len(), g.teeth)));
+    }
     let m = g.normal_module;
     let in_range = |x: f64| x >= MODULES.0 && x <= MODULES.1;
     if !in_range(m) {

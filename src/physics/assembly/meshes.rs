@@ -105,6 +105,16 @@ impl Builder<'_> {
                 physics.check(model, m).map_err(|e| Error::invalid(entry(), e))?;
                 let [a, b] = m.gears.map(|g| &model.gears[g]);
                 let geometry = physics.geometry(a, b, m.center_distance).map_err(|e| Error::invalid(entry(), e))?;
+                let eps_alpha = geometry.transverse_contact_ratio;
+                if matches!(m.waveform, Waveform::Rectangular { .. }) && eps_alpha < 1.0 {
+                    return Err(Error::invalid(
+                        entry(),
+                        format!(
+                            "waveform = \"rectangular\" alternates between n and n + 1 tooth pairs in contact, n the whole part of the transverse contact ratio, which must be 1 or more: eps_alpha = {eps_alpha:.4} (a helical pair that meshes through its overlap, eps_alpha + eps_beta = {:.4}, takes waveform = \"contact_lines\")",
+                            eps_alpha + geometry.overlap_ratio
+                        ),
+                    ));
+                }
                 let k_mean = m.k_mean.or_else(|| physics.iso_stiffness(a, b, &geometry)).expect("a kind without ISO stiffness requires k_mean");
                 Ok(MeshBasis { kind, geometry, k_mean })
             })
