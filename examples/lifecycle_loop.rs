@@ -28,9 +28,9 @@ fn main() {
             assert_eq!(fmi2SetFMUstate(c, copy), Fmi2Status::Ok);
             assert_eq!(fmi2FreeFMUstate(c, &mut state), Fmi2Status::Ok);
             assert_eq!(fmi2FreeFMUstate(c, &mut copy), Fmi2Status::Ok);
-            // A refused call and a refused step with no logger.
-            assert_eq!(fmi2DoStep(c, 99.0, 1e-4, 1), Fmi2Status::Error);
+            // A refused step and a refused call with no logger; after the error, terminate.
             assert_eq!(fmi2DoStep(c, 5e-4, 1e6, 1), Fmi2Status::Discard);
+            assert_eq!(fmi2DoStep(c, 99.0, 1e-4, 1), Fmi2Status::Error);
             assert_eq!(fmi2Terminate(c), Fmi2Status::Ok);
         }
     }

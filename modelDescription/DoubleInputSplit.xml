@@ -603,7 +603,7 @@
     <ScalarVariable name="train.power_loss" valueReference="180" description="mean power the whole train lost over the last communication step: teeth friction, bearing losses and every damper" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
     </ScalarVariable>
-    <ScalarVariable name="train.efficiency" valueReference="181" description="power out over power in at the ports, means over the last communication step (0 while no power flows in)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="train.efficiency" valueReference="181" description="1 - loss / (power the ports put in), means over the last communication step, whichever way the power flows: never above 1; the ports&apos; power out over in over whole mesh cycles of steady running; 0 while no power flows in or the stored energy pays the losses" causality="output" variability="continuous" initial="calculated">
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="train.heat" valueReference="182" description="heat the train&apos;s losses made since the start" causality="output" variability="continuous" initial="calculated">

@@ -330,6 +330,7 @@ fn a_tooth_count_set_through_fmi_meets_the_pitch_errors_check_of_the_file() {
     let mut component = Model::from_toml(&text, "pitch.toml").and_then(Component::new).expect("21 errors for 21 teeth");
     let vr = component.variables().iter().position(|v| v.name == "pinion.teeth").expect("teeth is a parameter") as u32;
     component.set(vr, 22.0).expect("a whole number in its range");
-    let refusal = component.prepare().err().expect("refused").to_string();
+    let Err(refusal) = component.prepare().map(|_| ()) else { panic!("22 teeth with 21 pitch errors accepted") };
+    let refusal = refusal.to_string();
     assert!(refusal.contains("gear 'pinion'") && refusal.contains("pitch_errors holds 21 values") && refusal.contains("22 for this gear"), "{refusal}");
 }

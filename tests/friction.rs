@@ -702,3 +702,67 @@ fn a_disc_coasting_on_its_bearing_drag_stops_when_its_momentum_is_spent() {
     let energy = 0.5 * inertia * omega_0 * omega_0;
     assert!((sim.train_heat() / energy - 1.0).abs() < 0.01, "heat {} J against J omega_0^2 / 2 = {energy} J", sim.train_heat());
 }
+
+#[test]
+fn the_efficiency_never_exceeds_one_and_is_the_port_energies_ratio_over_whole_mesh_cycles() {
+    // GearPair with tooth and bearing friction in steady running: at every communication point,
+    // at steps from 1e-5 s to 1e-2 s, 1 - loss / input <= 1 (the ports' out over in swings
+    // about it at short steps, with the energy the train stores within each); at a step of
+    // whole mesh cycles the two agree within 1e-4. The port shafts damped, so that the load's
+    // slow mode (112 Hz, 1 % damping: it rings for a second) has settled: running steady.
+    let mut text = preset_text("GearPair").unwrap().replace("stiffness_cos = [1.15e7]", "stiffness_cos = [1.15e7]\nfriction_coefficient = 0.06");
+    text = text.replace("shaft_damping_ratio = 0.01", "shaft_damping_ratio = 0.3");
+    text = text.replace("damping_ratio = 0.02  #", "drag_torque = 0.05\nfriction_coefficient = 0.0015\nmean_diameter = 0.04\ndamping_ratio = 0.02  #");
+    let train = parse(&text, "lossy pair").unwrap();
+    let mesh_period = 60.0 / (6000.0 * f64::from(train.gears[0].teeth));
+    let settled = |h: f64| {
+        let mut sim = simulation(&train).unwrap();
+        sim.initialize(0.0).unwrap();
+        for _ in 0..(0.1 / h).round() as usize {
+            sim.step(h).unwrap();
+        }
+        sim
+    };
+    let ratio = |sim: &Simulation| {
+        let powers: Vec<f64> = (0..2).map(|p| sim.port_power(p)).collect();
+        -powers.iter().filter(|&&p| p < 0.0).sum::<f64>() / powers.iter().filter(|&&p| p > 0.0).sum::<f64>()
+    };
+    for h in [1e-5, 1e-4, 1e-3, 1e-2] {
+        let mut sim = settled(h);
+        let (mut highest, mut highest_ratio) = (0.0f64, 0.0f64);
+        for _ in 0..((0.02 / h).round() as usize).max(2) {
+            sim.step(h).unwrap();
+            highest = highest.max(sim.train_efficiency());
+            highest_ratio = highest_ratio.max(ratio(&sim));
+        }
+        println!("h = {h:e}: efficiency at most {highest:.6}, the ports' out over in at most {highest_ratio:.6}");
+        assert!(highest <= 1.0 && highest > 0.9, "h = {h}: efficiency {highest}");
+    }
+    // A two-stage reducer with friction at the default 0.1 ms step: the ports' out over in,
+    // the efficiency before, swung from 0.962 to 1.009 here.
+    let two_stage =
+        include_str!("../examples/minimal/two_stage.toml").replace("waveform = \"contact_lines\"", "waveform = \"contact_lines\"\nfriction_coefficient = 0.05");
+    let mut sim = simulation(&parse(&two_stage, "two-stage reducer with friction").unwrap()).unwrap();
+    sim.initialize(0.0).unwrap();
+    let (mut lowest, mut highest) = (1.0f64, 0.0f64);
+    for i in 0..1000 {
+        sim.step(1e-4).unwrap();
+        if i >= 200 {
+            (lowest, highest) = (lowest.min(sim.train_efficiency()), highest.max(sim.train_efficiency()));
+        }
+    }
+    println!("two-stage reducer at 0.1 ms: efficiency {lowest:.5} to {highest:.5}");
+    assert!(highest <= 1.0 && lowest > 0.9, "two-stage reducer: efficiency {lowest} to {highest}");
+    let h = 100.0 * mesh_period;
+    let mut sim = settled(h);
+    for _ in 0..3 {
+        sim.step(h).unwrap();
+        println!("over 100 mesh cycles: efficiency {:.6}, the ports' out over in {:.6}", sim.train_efficiency(), ratio(&sim));
+        assert!(
+            (sim.train_efficiency() - ratio(&sim)).abs() < 1e-4,
+            "over 100 mesh cycles: efficiency {} against the ports' {}",
+            sim.train_efficiency(),
+            ratio(&sim)
+        );
+    }
+}

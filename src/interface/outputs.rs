@@ -126,7 +126,9 @@ static TRAIN: [OutputRow; 3] = [
     ),
     row!(
         "efficiency",
-        |_, _| "power out over power in at the ports, means over the last communication step (0 while no power flows in)".into(),
+        |_, _| {
+            "1 - loss / (power the ports put in), means over the last communication step, whichever way the power flows: never above 1; the ports' power out over in over whole mesh cycles of steady running; 0 while no power flows in or the stored energy pays the losses".into()
+        },
         Unit::One,
         None,
         |s, _| s.train_efficiency()

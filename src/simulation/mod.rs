@@ -1011,14 +1011,16 @@ impl Simulation {
         self.run.ledger_means[self.ledger().port(p)]
     }
 
-    /// The train's efficiency over the last communication step: the power its ports took out
-    /// over the power they put in (0 while no power flows in).
+    /// The train's efficiency over the last communication step, 1 - loss / (the power its ports
+    /// put in), whichever way the power flows (a motor driving, a wheel regenerating): never
+    /// above 1, as no loss is negative, where the ports' power out over in also counts the
+    /// energy the train stored within the step; over whole mesh cycles of steady running the two
+    /// agree. 0 while no power flows in, or where the losses exceed it (the stored energy pays
+    /// them: a coast-down).
     pub fn train_efficiency(&self) -> f64 {
-        let ledger = self.ledger();
-        let powers = (0..ledger.ports).map(|p| self.port_power(p));
-        let (input, output) = powers.fold((0.0, 0.0), |(i, o), p| if p > 0.0 { (i + p, o) } else { (i, o - p) });
+        let input: f64 = (0..self.ledger().ports).map(|p| self.port_power(p).max(0.0)).sum();
         if input > 0.0 {
-            output / input
+            (1.0 - self.train_power_loss() / input).clamp(0.0, 1.0)
         } else {
             0.0
         }

@@ -32,9 +32,12 @@ def test_the_master_sets_friction_and_reads_the_losses(gear_pair):
     h_v = contact_line_loss_factor((Z1, Z2), p["pinion.normal_module"], p["pinion.normal_pressure_angle"], p["pinion.helix_angle"])
     assert np.mean(mesh_loss[window]) / (mu * np.mean(p_in[window])) == pytest.approx(h_v, rel=0.02)
     # The ports pay for the losses: over the window their mean powers differ by the mean loss
-    # (the stored energy returns to itself), and the efficiency is out over in.
+    # (the stored energy returns to itself); the efficiency is 1 - loss / input each step, and
+    # over the window the ports' out over in.
     assert np.mean(p_in[window] + p_out[window]) == pytest.approx(np.mean(loss[window]), rel=0.01)
-    assert efficiency[-1] == pytest.approx(-p_out[-1] / p_in[-1], rel=1e-12)
+    assert efficiency[-1] == pytest.approx(1 - loss[-1] / p_in[-1], rel=1e-12)
+    assert np.mean(efficiency[window]) == pytest.approx(-np.mean(p_out[window]) / np.mean(p_in[window]), abs=1e-3)
+    assert np.all(efficiency <= 1.0)
     assert 0.98 < efficiency[-1] < 1.0 - mu * h_v * 0.9
     # The heat integrates the loss: step by step, the mean loss times the step.
     np.testing.assert_allclose(np.diff(heat), loss[1:] * step, rtol=1e-9, atol=1e-12)
