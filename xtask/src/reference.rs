@@ -443,7 +443,12 @@ energy k f^2 / 2: its reaction F e'(phi) - k'(phi) f^2 / 2 acts on the gears' ro
 rectangular wave jumps, as an impulse), so that the ports pay for what the waves do, and for
 every loss. `<mesh>.power_loss`, `<bearing>.power_loss`, `train.power_loss` (friction and every
 damper), `<port>.power`, `train.efficiency` (means over the last communication step) and
-`train.heat` (since the start) report it.
+`train.heat` (since the start) report it. `train.efficiency` is 1 - loss / (the power the ports
+put in), whichever way the power flows (a motor driving, or a wheel regenerating): never above
+1, and over whole mesh cycles of steady running the ports' power out over in (within a shorter
+step the ports' powers also carry the energy the train stores and gives back); it reads 0 while
+no power flows in, or where the losses exceed it (the stored energy pays them, as in a
+coast-down).
 
 ";
 
