@@ -646,11 +646,17 @@ def part_names(fmu_file):
     return [item.split(" = ", 1)[1] for item in text.split(": ", 1)[1].split(", ")]
 
 
+# The kinds of motion of a mode (its share of kinetic energy in each), with their colours.
+MOTIONS = {"torsional": "tab:blue", "lateral": "tab:green", "axial": "tab:purple", "tilt": "tab:orange"}
+
+
 def mode_label(mode, parts):
-    """Where a mode's energy sits, in words: kind of motion, kind of spring, main part."""
-    motion = max(("torsional", "lateral", "axial", "tilt"), key=lambda k: mode[k])
+    """Where a mode's energy sits, in words: kind of motion, kind of spring (the rest of the
+    strain energy beside the meshes' and the bearings' lies in the shafts and the planet pins),
+    main part."""
+    motion = max(MOTIONS, key=lambda k: mode[k])
     shaft = 1 - mode["mesh_strain"] - mode["bearing_strain"]
-    spring = max((("mesh", mode["mesh_strain"]), ("bearing", mode["bearing_strain"]), ("shaft", shaft)), key=lambda s: s[1])[0]
+    spring = max((("mesh", mode["mesh_strain"]), ("bearing", mode["bearing_strain"]), ("shaft-and-pin", shaft)), key=lambda s: s[1])[0]
     return f"{motion} {spring} mode, mostly {parts[int(mode['part']) - 1]}"
 
 
@@ -731,7 +737,7 @@ def plot_campbell(rpms, modes, orders, crossings, fmu_file, path, speed_range=No
     left = min([rpms.min()] + [c["rpm"] for c in crossings])
     right = max([rpms.max()] + [c["rpm"] for c in crossings])
     top = 1.15 * ORDERS[-1] * max(orders.values()) * right
-    colours = {"torsional": "tab:blue", "lateral": "tab:green", "axial": "tab:purple"}
+    colours = MOTIONS
     fig, ax = plt.subplots(figsize=(12, 7))
     shown = []
     for n in range(len(modes[0])):

@@ -65,7 +65,7 @@ def test_campbell_crossings_are_where_the_sweep_resonates(ev, tmp_path):
     # Mode labels: the highest modes are the tooth-spring (mesh) modes, the lowest the load's
     # torsional mode on the output shaft, as their energies say.
     parts = studies.part_names(ev)
-    assert studies.mode_label(modes[0][0], parts) == "torsional shaft mode, mostly output"
+    assert studies.mode_label(modes[0][0], parts) == "torsional shaft-and-pin mode, mostly output"
     assert "mesh mode" in studies.mode_label(modes[0][-1], parts)
     # The first contact's orders crossing a tooth-spring mode of its own gears must show as a
     # resonance peak of that order in its DTE, at the crossing speed within the grid.
@@ -81,6 +81,18 @@ def test_campbell_crossings_are_where_the_sweep_resonates(ev, tmp_path):
     assert len((tmp_path / "campbell_crossings.csv").read_text().splitlines()) == 1 + len(crossings)
     png = tmp_path / "campbell.png"
     studies.plot_campbell(rpms, modes, orders, crossings, ev, png)
+    assert_png(png, min_bytes=30_000, width=1200, height=700)
+
+
+def test_campbell_of_a_train_whose_shafts_tilt_labels_and_plots_its_tilt_modes(tilting_pair, tmp_path):
+    # examples/minimal/tilting_pair.toml: its pinion tilts between two bearings; the study
+    # once stopped at the first tilt mode (KeyError: 'tilt'), with its CSVs written and no plot.
+    rpms = [1000.0, 3000.0, 5000.0]
+    modes, orders, crossings = studies.campbell(tilting_pair, rpms, progress=False)
+    labels = [studies.mode_label(m, studies.part_names(tilting_pair)) for m in modes[0]]
+    assert any(label.startswith("tilt ") for label in labels), labels
+    png = tmp_path / "campbell.png"
+    studies.plot_campbell(rpms, modes, orders, crossings, tilting_pair, png)
     assert_png(png, min_bytes=30_000, width=1200, height=700)
 
 
