@@ -31,6 +31,19 @@ fn root() -> PathBuf {
     })
 }
 
+/// Where cargo puts its builds: `CARGO_TARGET_DIR` when set (relative to the checkout when
+/// relative, as cargo reads it from there), else target/ of the checkout.
+fn target_dir() -> PathBuf {
+    target_dir_of(&root(), std::env::var_os("CARGO_TARGET_DIR"))
+}
+
+fn target_dir_of(root: &std::path::Path, variable: Option<std::ffi::OsString>) -> PathBuf {
+    match variable.filter(|v| !v.is_empty()) {
+        Some(dir) => root.join(dir),
+        None => root.join("target"),
+    }
+}
+
 fn run(command: &mut Command) -> Result<(), String> {
     let status = command.status().map_err(|e| format!("cannot start {command:?}: {e}"))?;
     if status.success() {
@@ -106,7 +119,7 @@ fn memory_check() -> Result<(), String> {
     println!("valgrind: FMI lifecycle and FMU states");
     run(Command::new("valgrind")
         .args(["--leak-check=full", "--errors-for-leak-kinds=definite", "--error-exitcode=3", "-q"])
-        .arg(root().join("target/release/examples/lifecycle_loop"))
+        .arg(target_dir().join("release/examples/lifecycle_loop"))
         .arg("20"))
 }
 
@@ -127,7 +140,16 @@ fn test() -> Result<(), String> {
 
 #[cfg(test)]
 mod tests {
-    use super::find_root;
+    use super::{find_root, target_dir_of};
+
+    #[test]
+    fn builds_are_looked_for_where_cargo_target_dir_puts_them() {
+        let root = std::path::Path::new("/checkout");
+        assert_eq!(target_dir_of(root, None), root.join("target"));
+        assert_eq!(target_dir_of(root, Some("".into())), root.join("target"));
+        assert_eq!(target_dir_of(root, Some("/elsewhere/build".into())), std::path::PathBuf::from("/elsewhere/build"));
+        assert_eq!(target_dir_of(root, Some("out".into())), root.join("out"));
+    }
 
     #[test]
     fn the_root_is_found_from_the_working_directory_not_from_where_xtask_was_built() {

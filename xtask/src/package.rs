@@ -21,7 +21,7 @@ the name of a preset is refused when its FMU would go where the preset's goes (r
 give --out), and two trains of one name in one call are refused.";
 
 use crate::documentation::documentation;
-use crate::{root, run, setup, source_fmu};
+use crate::{root, run, setup, source_fmu, target_dir};
 use geartrain::component::Component;
 use geartrain::fmi2::exports::TRAIN_FILE;
 use geartrain::fmi2::model_description::model_description;
@@ -139,12 +139,12 @@ fn linux_binary() -> Result<Vec<u8>, String> {
                 .env("PATH", path)
                 .current_dir(root()))?;
             let triple = target.rsplit_once(".2.17").map_or(target.as_str(), |(t, _)| t).to_string();
-            root().join("target").join(triple).join("release/libgeartrain.so")
+            target_dir().join(triple).join("release/libgeartrain.so")
         }
         Err(why) => {
             eprintln!("warning: the zig linker is not available ({why}): the FMU's binary is built for this machine's glibc and may not load on older Linux (RHEL 8, Ubuntu 20.04)");
             run(Command::new(env!("CARGO")).args(["build", "--release", "--lib", "-p", "geartrain"]).current_dir(root()))?;
-            root().join("target/release/libgeartrain.so")
+            target_dir().join("release/libgeartrain.so")
         }
     };
     std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))

@@ -71,7 +71,7 @@ fn entries(folder: &Path, below: &Path, out: &mut Vec<(String, Vec<u8>)>) -> Res
 /// The entries of a source FMU's Rust sources (the same for every train; the train file is added
 /// per FMU): staged in target/source-fmu, vendored there with `cargo vendor`.
 pub fn crate_sources() -> Result<Vec<(String, Vec<u8>)>, String> {
-    let stage = root().join("target/source-fmu");
+    let stage = crate::target_dir().join("source-fmu");
     if stage.exists() {
         std::fs::remove_dir_all(&stage).map_err(|e| format!("{}: {e}", stage.display()))?;
     }
