@@ -66,11 +66,31 @@ const COMMANDS: &[(&str, &str)] = &[
     ("bench", "cargo xtask bench [--smoke]\n\nSpeed and memory of every preset, side by side (xtask/src/bench.rs says what it measures); --smoke runs everything short."),
 ];
 
+/// The first sentence of a command's description (its help's second paragraph), whole.
+fn summary(help: &str) -> String {
+    let paragraph = help.split("\n\n").nth(1).unwrap_or("").split_whitespace().collect::<Vec<_>>().join(" ");
+    match paragraph.find(". ") {
+        Some(end) => paragraph[..=end].to_string(),
+        None => paragraph,
+    }
+}
+
 fn usage() -> String {
     let mut text = String::from("usage: cargo xtask <command> [options]; cargo xtask <command> --help explains one\n\ncommands:\n");
     for (name, help) in COMMANDS {
-        let summary = help.split("\n\n").nth(1).and_then(|s| s.lines().next()).unwrap_or("");
-        text += &format!("  {name:<20}{summary}\n");
+        // Wrapped at 100 columns, the continuation under the summary's start.
+        let mut line = format!("  {name:<20}");
+        for word in summary(help).split(' ') {
+            if line.len() + word.len() > 100 && !line.trim_end().ends_with(name) {
+                text += line.trim_end();
+                text.push('\n');
+                line = " ".repeat(22);
+            }
+            line += word;
+            line.push(' ');
+        }
+        text += line.trim_end();
+        text.push('\n');
     }
     text
 }
@@ -140,7 +160,18 @@ fn test() -> Result<(), String> {
 
 #[cfg(test)]
 mod tests {
-    use super::{find_root, target_dir_of};
+    use super::{find_root, summary, target_dir_of, usage, COMMANDS};
+
+    #[test]
+    fn help_gives_each_command_its_first_sentence_whole() {
+        let text = usage().split_whitespace().collect::<Vec<_>>().join(" ");
+        for (name, help) in COMMANDS {
+            let first = summary(help);
+            assert!(first.ends_with('.') && first.len() > 20, "{name}: {first}");
+            assert!(text.contains(&first), "{name}: help shows no whole \"{first}\"");
+        }
+        assert!(usage().lines().all(|l| l.len() <= 100), "{}", usage());
+    }
 
     #[test]
     fn builds_are_looked_for_where_cargo_target_dir_puts_them() {
