@@ -12,7 +12,8 @@ pub const USAGE: &str = "cargo xtask info FMU [--all]
 Lists the parameters of an FMU packaged by `cargo xtask fmu` (its gear-train file, read from
 resources/): name, causality (parameter: given in the file; calculated: derived by the FMU),
 start value (for a calculated parameter, its value at the file's parameters, after '='), min,
-max, unit and meaning. --all lists the inputs and outputs too.";
+max, unit and meaning. The natural frequencies mode[n].frequency are calculated parameters
+too; their labels (mode[n].torsional, ... .part) and the inputs and outputs only with --all.";
 
 /// The FMU's resources unpacked into a temporary folder; the component of its train file.
 fn component(fmu: &Path) -> Result<Component, String> {
@@ -60,6 +61,13 @@ fn row(v: &Variable, calculated: Option<f64>) -> String {
     )
 }
 
+/// Whether `info` without --all lists a variable: every parameter and calculated parameter,
+/// the natural frequencies among them, but not the modes' labels.
+fn listed(v: &Variable) -> bool {
+    let mode_label = v.name.starts_with("mode[") && !v.name.ends_with(".frequency");
+    matches!(v.causality, Causality::Parameter | Causality::CalculatedParameter) && !mode_label
+}
+
 pub fn info(args: &[String]) -> Result<(), String> {
     let all = args.iter().any(|a| a == "--all");
     let files: Vec<&String> = args.iter().filter(|a| !a.starts_with("--")).collect();
@@ -71,12 +79,26 @@ pub fn info(args: &[String]) -> Result<(), String> {
         println!("{}: {} ({} variables)", fmu, component.model().name, component.variables().len());
         println!("{:<44} {:<11} {:>14} {:>10} {:>10} {:<8} meaning", "variable", "causality", "start", "min", "max", "unit");
         for (vr, v) in component.variables().to_vec().iter().enumerate() {
-            let parameter = matches!(v.causality, Causality::Parameter | Causality::CalculatedParameter) && !v.name.starts_with("mode[");
-            if all || parameter {
+            if all || listed(v) {
                 let calculated = (v.causality == Causality::CalculatedParameter).then(|| component.get(vr as u32).ok()).flatten();
                 println!("{}", row(v, calculated));
             }
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::listed;
+    use geartrain::component::Component;
+    use geartrain::model::Model;
+
+    #[test]
+    fn info_lists_the_natural_frequencies_with_the_calculated_parameters() {
+        let component = Component::new(Model::preset("GearPair").expect("a preset")).expect("valid");
+        let names: Vec<&str> = component.variables().iter().filter(|v| listed(v)).map(|v| v.name.as_str()).collect();
+        assert!(names.contains(&"mode[1].frequency") && names.contains(&"pinion.base_radius") && names.contains(&"mesh.k_mean"), "{names:?}");
+        assert!(!names.iter().any(|n| n.ends_with(".torsional") || n.ends_with(".dte") || *n == "input.speed"), "{names:?}");
+    }
 }
