@@ -17,8 +17,11 @@ pub fn python_environment() -> Result<PathBuf, String> {
 }
 
 /// cargo-zigbuild and zig in `.venv`, brought up to xtask/portable-requirements.txt; returns
-/// the folder of their programs.
+/// the folder of their programs. The environment gets tests/python/requirements.txt first:
+/// whichever command makes `.venv`, it runs every script the README names (the studies after
+/// `cargo xtask fmu` among them).
 pub fn zig_build_tools() -> Result<PathBuf, String> {
+    python_environment()?;
     let python = install_requirements(PORTABLE_REQUIREMENTS, "installed-portable-requirements.txt")?;
     Ok(python.parent().expect("python lies in .venv/bin").to_path_buf())
 }
