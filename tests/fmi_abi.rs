@@ -817,6 +817,16 @@ fn a_load_that_passes_to_the_other_flanks_is_reported_once_with_a_warning() {
     // the warning says so, without co-simulation advice.
     let (count, messages) = run_at(-0.1, -0.1);
     assert_eq!(count, 1, "{messages:?}");
+    // The force it quotes for the static start is the static mean force, 0.1 N m over the
+    // wheel's base radius and cos(beta_b) (not the wave's force at the start's phase).
+    let quoted: f64 =
+        messages[0].split("changed sign, from ").nth(1).and_then(|r| r.split(" N at the static start").next()).and_then(|x| x.parse().ok()).expect("a force");
+    let log = Log::default();
+    let inst = Instance::new(&fmu, &log);
+    inst.init();
+    let [base_radius, helix] = inst.get(&[fmu.vr["wheel.base_radius"], fmu.vr["mesh.base_helix_angle"]])[..] else { unreachable!() };
+    let mean = 0.1 / (base_radius * helix.cos());
+    assert!((quoted / mean - 1.0).abs() < 0.01, "quoted {quoted} N at the static start, mean {mean} N");
     assert!(messages[0].contains("mesh 'mesh'") && messages[0].contains("changed sign") && messages[0].contains("start's transient"), "{}", messages[0]);
     assert!(!messages[0].contains("docs/co-simulation.md"), "{}", messages[0]);
     // The load reversed at once at 10 ms: the force changes sign then, and the warning says what

@@ -13,7 +13,7 @@ pub use run_state::RunState;
 use crate::error::{Error, Result};
 use crate::model::{BodyId, Model, PortId, SolverSettings};
 use crate::physics::assembly::{Assembly, Axis, Dof};
-use crate::physics::dynamics::{mesh_friction, mesh_state, Dynamics, Ledger, MeshState, PortDrive};
+use crate::physics::dynamics::{dead_zone, mesh_friction, mesh_state, Dynamics, Ledger, MeshState, PortDrive};
 use crate::physics::excitation::Waveforms;
 use crate::physics::modal::{Mode, ModeEnergy};
 use crate::signals::{LoadSharing, StepStatistics};
@@ -304,7 +304,12 @@ impl Simulation {
         }
         self.run.start_time = t0;
         self.run.static_dte = states.iter().map(|s| s.dte).collect();
-        self.run.static_force = states.iter().map(|s| s.force).collect();
+        // The static force is the mean stiffness's at the mean TE (the equilibrium's own), not
+        // the force the waves give at the start's phase.
+        let u = &self.run.state[..n];
+        self.run.static_force = (asm.meshes.iter().zip(&self.work.waveforms))
+            .map(|(m, w)| m.excitation.mean_stiffness(w) * dead_zone(m.project(u) - m.excitation.mean_ste(w), m.backlash).0)
+            .collect();
         self.run.flank_change_seen.iter_mut().for_each(|seen| *seen = false);
         self.check_port_speeds()?;
         let mut warnings = self.check_static_load(&states)?;
