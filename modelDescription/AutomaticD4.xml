@@ -1119,7 +1119,7 @@
     <ScalarVariable name="P1.planet[1].z" valueReference="352" description="translation of the centre of mass of the body of gear P1.planet[1] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[1].speed" valueReference="353" description="speed of gear P1.planet[1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.planet[1].speed" valueReference="353" description="speed of gear P1.planet[1], absolute: against the housing, in the planet&apos;s own forward sense (its spin against H1 is the difference of the two absolute speeds taken in one direction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[2].x" valueReference="354" description="translation of the centre of mass of the body of gear P1.planet[2] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
@@ -1131,7 +1131,7 @@
     <ScalarVariable name="P1.planet[2].z" valueReference="356" description="translation of the centre of mass of the body of gear P1.planet[2] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[2].speed" valueReference="357" description="speed of gear P1.planet[2]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.planet[2].speed" valueReference="357" description="speed of gear P1.planet[2], absolute: against the housing, in the planet&apos;s own forward sense (its spin against H1 is the difference of the two absolute speeds taken in one direction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[3].x" valueReference="358" description="translation of the centre of mass of the body of gear P1.planet[3] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
@@ -1143,7 +1143,7 @@
     <ScalarVariable name="P1.planet[3].z" valueReference="360" description="translation of the centre of mass of the body of gear P1.planet[3] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.planet[3].speed" valueReference="361" description="speed of gear P1.planet[3]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P1.planet[3].speed" valueReference="361" description="speed of gear P1.planet[3], absolute: against the housing, in the planet&apos;s own forward sense (its spin against H1 is the difference of the two absolute speeds taken in one direction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[1].x" valueReference="362" description="translation of the centre of mass of the body of gear P2.planet[1] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
@@ -1155,7 +1155,7 @@
     <ScalarVariable name="P2.planet[1].z" valueReference="364" description="translation of the centre of mass of the body of gear P2.planet[1] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[1].speed" valueReference="365" description="speed of gear P2.planet[1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.planet[1].speed" valueReference="365" description="speed of gear P2.planet[1], absolute: against the housing, in the planet&apos;s own forward sense (its spin against H2 is the difference of the two absolute speeds taken in one direction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[2].x" valueReference="366" description="translation of the centre of mass of the body of gear P2.planet[2] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
@@ -1167,7 +1167,7 @@
     <ScalarVariable name="P2.planet[2].z" valueReference="368" description="translation of the centre of mass of the body of gear P2.planet[2] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[2].speed" valueReference="369" description="speed of gear P2.planet[2]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.planet[2].speed" valueReference="369" description="speed of gear P2.planet[2], absolute: against the housing, in the planet&apos;s own forward sense (its spin against H2 is the difference of the two absolute speeds taken in one direction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[3].x" valueReference="370" description="translation of the centre of mass of the body of gear P2.planet[3] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
@@ -1179,7 +1179,7 @@
     <ScalarVariable name="P2.planet[3].z" valueReference="372" description="translation of the centre of mass of the body of gear P2.planet[3] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.planet[3].speed" valueReference="373" description="speed of gear P2.planet[3]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P2.planet[3].speed" valueReference="373" description="speed of gear P2.planet[3], absolute: against the housing, in the planet&apos;s own forward sense (its spin against H2 is the difference of the two absolute speeds taken in one direction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[1].x" valueReference="374" description="translation of the centre of mass of the body of gear P3.planet[1] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
@@ -1191,7 +1191,7 @@
     <ScalarVariable name="P3.planet[1].z" valueReference="376" description="translation of the centre of mass of the body of gear P3.planet[1] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[1].speed" valueReference="377" description="speed of gear P3.planet[1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.planet[1].speed" valueReference="377" description="speed of gear P3.planet[1], absolute: against the housing, in the planet&apos;s own forward sense (its spin against H3 is the difference of the two absolute speeds taken in one direction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[2].x" valueReference="378" description="translation of the centre of mass of the body of gear P3.planet[2] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
@@ -1203,7 +1203,7 @@
     <ScalarVariable name="P3.planet[2].z" valueReference="380" description="translation of the centre of mass of the body of gear P3.planet[2] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[2].speed" valueReference="381" description="speed of gear P3.planet[2]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.planet[2].speed" valueReference="381" description="speed of gear P3.planet[2], absolute: against the housing, in the planet&apos;s own forward sense (its spin against H3 is the difference of the two absolute speeds taken in one direction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[3].x" valueReference="382" description="translation of the centre of mass of the body of gear P3.planet[3] along x in the carrier frame" causality="output" variability="continuous" initial="calculated">
@@ -1215,7 +1215,7 @@
     <ScalarVariable name="P3.planet[3].z" valueReference="384" description="translation of the centre of mass of the body of gear P3.planet[3] along z in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="P3.planet[3].speed" valueReference="385" description="speed of gear P3.planet[3]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P3.planet[3].speed" valueReference="385" description="speed of gear P3.planet[3], absolute: against the housing, in the planet&apos;s own forward sense (its spin against H3 is the difference of the two absolute speeds taken in one direction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <ScalarVariable name="H1.x" valueReference="386" description="translation of the body of carrier H1 along x in the carrier frame" causality="output" variability="continuous" initial="calculated">

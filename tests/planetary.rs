@@ -46,6 +46,22 @@ fn speeds_follow_willis_equation() {
 }
 
 #[test]
+fn a_planets_speed_output_is_absolute_and_says_so() {
+    // The FMU's planet speed is against the housing: Willis's w_c - (z_s / z_p) (w_s - w_c) at
+    // the static start (negative here, the planet turning against the sun: the output is in its
+    // own forward sense), and its description says so.
+    let mut component = geartrain::component::Component::from_file(&Path::new(env!("CARGO_MANIFEST_DIR")).join(EXAMPLE)).unwrap();
+    let vr = |c: &geartrain::component::Component, name: &str| c.variables().iter().position(|v| v.name == name).unwrap_or_else(|| panic!("{name}")) as u32;
+    let [planet, sun, carrier] = ["set.planet[1].speed", "sun.speed", "carrier.speed"].map(|n| vr(&component, n));
+    let description = component.variable(planet).unwrap().description.clone();
+    assert!(description.contains("absolute: against the housing") && description.contains("carrier"), "{description}");
+    let [w_p, w_s, w_c] = [planet, sun, carrier].map(|v| component.get(v).unwrap());
+    let (zs, zp) = (24.0, 24.0);
+    let willis = w_c - zs / zp * (w_s - w_c);
+    assert!(w_c != 0.0 && (w_p - willis.abs()).abs() < 1e-9 * w_s.abs(), "planet {w_p}, sun {w_s}, carrier {w_c}: Willis {willis}");
+}
+
+#[test]
 fn the_rigid_rotation_loads_no_element() {
     // In the carrier frame a rigid rotation moves each planet along its tangent by R_c w_c:
     // no mesh, pin, bearing, shaft, clutch or brake may see it (speed-port shafts ground it).

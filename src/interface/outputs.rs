@@ -204,6 +204,19 @@ fn member_words(model: &Model, m: usize) -> (String, &'static str) {
     (format!("{kind} {name}"), if in_set || planet { " in the carrier frame" } else { "" })
 }
 
+/// For a planet: that its speed is absolute, and how to have it against the carrier.
+fn planet_speed_words(model: &Model, m: usize) -> String {
+    match model.member(MemberId(m)) {
+        Member::Gear(g) => model.gears[g].planet_of.map_or(String::new(), |p| {
+            format!(
+                ", absolute: against the housing, in the planet's own forward sense (its spin against {} is the difference of the two absolute speeds taken in one direction)",
+                model.sets[p.set].carrier
+            )
+        }),
+        Member::Carrier(_) => String::new(),
+    }
+}
+
 /// What a member's translations are of: its body, the body's centre of mass where it tilts.
 fn body_point(model: &Model, m: usize) -> &'static str {
     if model.bodies[model.body_of(MemberId(m))].tilts {
@@ -244,7 +257,7 @@ static MEMBER: [OutputRow; 4] = [
         UM,
         |s, i| s.gear_translation(i, Axis::Z)
     ),
-    row!("speed", |m, i| format!("speed of {}", member_words(m, i).0), Unit::RadianPerSecond, Some("rpm"), |s, i| s.gear_speed(i)),
+    row!("speed", |m, i| format!("speed of {}{}", member_words(m, i).0, planet_speed_words(m, i)), Unit::RadianPerSecond, Some("rpm"), |s, i| s.gear_speed(i)),
 ];
 
 static GEAR_TILT: [OutputRow; 2] = [
