@@ -67,7 +67,7 @@
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
     <ScalarVariable name="engine.angle" valueReference="2" description="angle of port node engine" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="engine.power" valueReference="3" description="mean power the port engine put into the train over the last communication step (negative: taken out)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
@@ -79,7 +79,7 @@
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <ScalarVariable name="wheels.angle" valueReference="6" description="angle of port node wheels" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="wheels.power" valueReference="7" description="mean power the port wheels put into the train over the last communication step (negative: taken out)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
@@ -1288,88 +1288,88 @@
       <Real min="-1e6" max="1e6"/>
     </ScalarVariable>
     <ScalarVariable name="G5.rx" valueReference="409" description="tilt of the body of gear G5 about x (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G5.ry" valueReference="410" description="tilt of the body of gear G5 about y (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G6.rx" valueReference="411" description="tilt of the body of gear G6 about x (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G6.ry" valueReference="412" description="tilt of the body of gear G6 about y (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G1.rx" valueReference="413" description="tilt of the body of gear G1 about x (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G1.ry" valueReference="414" description="tilt of the body of gear G1 about y (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G2.rx" valueReference="415" description="tilt of the body of gear G2 about x (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G2.ry" valueReference="416" description="tilt of the body of gear G2 about y (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G11.rx" valueReference="417" description="tilt of the body of gear G11 about x (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G11.ry" valueReference="418" description="tilt of the body of gear G11 about y (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[1].rx" valueReference="419" description="tilt of the body of gear P1.planet[1] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[1].ry" valueReference="420" description="tilt of the body of gear P1.planet[1] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[2].rx" valueReference="421" description="tilt of the body of gear P1.planet[2] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[2].ry" valueReference="422" description="tilt of the body of gear P1.planet[2] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[3].rx" valueReference="423" description="tilt of the body of gear P1.planet[3] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P1.planet[3].ry" valueReference="424" description="tilt of the body of gear P1.planet[3] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[1].rx" valueReference="425" description="tilt of the body of gear P2.planet[1] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[1].ry" valueReference="426" description="tilt of the body of gear P2.planet[1] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[2].rx" valueReference="427" description="tilt of the body of gear P2.planet[2] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[2].ry" valueReference="428" description="tilt of the body of gear P2.planet[2] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[3].rx" valueReference="429" description="tilt of the body of gear P2.planet[3] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P2.planet[3].ry" valueReference="430" description="tilt of the body of gear P2.planet[3] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[1].rx" valueReference="431" description="tilt of the body of gear P3.planet[1] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[1].ry" valueReference="432" description="tilt of the body of gear P3.planet[1] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[2].rx" valueReference="433" description="tilt of the body of gear P3.planet[2] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[2].ry" valueReference="434" description="tilt of the body of gear P3.planet[2] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[3].rx" valueReference="435" description="tilt of the body of gear P3.planet[3] about x in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="P3.planet[3].ry" valueReference="436" description="tilt of the body of gear P3.planet[3] about y in the carrier frame (right-handed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G5_bearing.mx" valueReference="437" description="moment bearing G5_bearing transmits to the housing about x (its k_tilt)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>

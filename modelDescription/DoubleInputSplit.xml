@@ -67,7 +67,7 @@
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
     <ScalarVariable name="right_input.angle" valueReference="2" description="angle of port node right_input" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="right_input.power" valueReference="3" description="mean power the port right_input put into the train over the last communication step (negative: taken out)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
@@ -79,7 +79,7 @@
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
     <ScalarVariable name="left_input.angle" valueReference="6" description="angle of port node left_input" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="left_input.power" valueReference="7" description="mean power the port left_input put into the train over the last communication step (negative: taken out)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
@@ -91,7 +91,7 @@
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <ScalarVariable name="rotor.angle" valueReference="10" description="angle of port node rotor" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="rotor.power" valueReference="11" description="mean power the port rotor put into the train over the last communication step (negative: taken out)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>

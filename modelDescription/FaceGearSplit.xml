@@ -67,7 +67,7 @@
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
     <ScalarVariable name="input.angle" valueReference="2" description="angle of port node input" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="input.power" valueReference="3" description="mean power the port input put into the train over the last communication step (negative: taken out)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>
@@ -79,7 +79,7 @@
       <Real unit="rad/s" displayUnit="rpm" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <ScalarVariable name="output_shaft.angle" valueReference="6" description="angle of port node output_shaft" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" min="-1e4" max="1e4"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="output_shaft.power" valueReference="7" description="mean power the port output_shaft put into the train over the last communication step (negative: taken out)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW" min="-1e12" max="1e12"/>

@@ -900,3 +900,28 @@ fn after_an_error_in_any_state_terminate_and_free_are_taken() {
         run(&inst, 0.0, 2e-3, 1e-3);
     }
 }
+
+#[test]
+fn every_output_stays_within_its_declared_bounds_on_a_long_run() {
+    // GearPair at 6000 rpm for 17 s: the input's angle passes 1e4 rad at 15.9 s (once its
+    // declared max). An angle an output reports has no bound in modelDescription.xml; every
+    // other output stays within its min and max.
+    let fmu = unpack("GearPair");
+    let log = Log::default();
+    let inst = Instance::new(&fmu, &log);
+    inst.init();
+    let outputs: Vec<u32> = fmu.reals().into_iter().filter(|&vr| fmu.variables[vr as usize].causality == geartrain::interface::Causality::Output).collect();
+    let angle = fmu.vr["input.angle"];
+    assert!(!fmu.variables[angle as usize].bound.1.is_finite(), "input.angle declares a max");
+    let h = 1e-2;
+    for i in 0..1700 {
+        assert_eq!(inst.step(i as f64 * h, h), Fmi2Status::Ok, "{}", inst.last_error());
+        if i % 100 == 99 {
+            for (&vr, value) in outputs.iter().zip(inst.get(&outputs)) {
+                let v = &fmu.variables[vr as usize];
+                assert!(v.bound.admits(value), "{} = {value} outside its declared [{}, {}] at {} s", v.name, v.bound.0, v.bound.1, (i + 1) as f64 * h);
+            }
+        }
+    }
+    assert!(inst.get(&[angle])[0] > 1e4);
+}

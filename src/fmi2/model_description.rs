@@ -108,8 +108,13 @@ impl Xml {
         }
         let integer = v.value_type == ValueType::Integer;
         let number = |x: f64| if integer { format!("{}", x as i64) } else { real(x) };
-        type_attributes.push(("min", number(v.bound.0)));
-        type_attributes.push(("max", number(v.bound.1)));
+        // An unbounded side has no attribute (the XML cannot hold an infinity).
+        if v.bound.0.is_finite() {
+            type_attributes.push(("min", number(v.bound.0)));
+        }
+        if v.bound.1.is_finite() {
+            type_attributes.push(("max", number(v.bound.1)));
+        }
         if let Some(s) = v.start {
             type_attributes.push(("start", number(s)));
         }

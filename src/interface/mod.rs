@@ -132,7 +132,8 @@ impl Variable {
             unit,
             display_unit,
             start: None,
-            bound: unit.physical_range(false),
+            // An angle an output reports grows without bound as the train turns: no limit.
+            bound: if causality == Causality::Output && unit == Unit::Radian { Bound(f64::NEG_INFINITY, f64::INFINITY) } else { unit.physical_range(false) },
             binding,
             direct_input: None,
         }
