@@ -26,7 +26,7 @@ pub enum Error {
     /// A calculated value or an output that needs the model built, which failed.
     CannotCompute { variable: String, cause: Box<Error> },
     /// Speed-driven ports prescribe speeds that the gear ratios do not allow.
-    PortSpeeds { message: String },
+    PortSpeeds { port: String, message: String },
     /// A communication step that needs more internal steps than `limit`: refused before it runs.
     StepTooLong { step: f64, internal_step: f64, limit: f64 },
     /// A communication step that meets more stiffness jumps than `limit`: refused before it runs.
@@ -75,6 +75,8 @@ impl Error {
     pub fn in_file(self, origin: &str) -> Error {
         match self {
             Error::InvalidTrain { file: None, entry, message } => Error::InvalidTrain { file: Some(origin.to_string()), entry, message },
+            // A file whose start speeds the ratios do not allow: refused as the file's.
+            Error::PortSpeeds { port, message } => Error::InvalidTrain { file: Some(origin.to_string()), entry: format!("port '{port}'"), message },
             other => other,
         }
     }
@@ -100,7 +102,7 @@ impl fmt::Display for Error {
             Error::NotSettable { variable, reason } => write!(f, "{variable} {reason}"),
             Error::NoDerivative { variable, reason } => write!(f, "{variable}: no derivative: it {reason}"),
             Error::CannotCompute { variable, cause } => write!(f, "{variable} cannot be computed: {cause}"),
-            Error::PortSpeeds { message } => write!(f, "{message}"),
+            Error::PortSpeeds { port, message } => write!(f, "port '{port}': {message}"),
             Error::StepTooLong { step, internal_step, limit } => write!(
                 f,
                 "a step of {step} s needs over {limit:e} internal steps (the dynamics need steps below {internal_step:.3e} s): use shorter communication steps"

@@ -283,6 +283,16 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
         ("tilt of a sun", planetary("ky = 1.0e8\n", "ky = 1.0e8\nk_tilt = 1.0e5\n"), &["body 'sun'", "sun, ring or carrier", "not modelled"]),
         ("negative pin_k_tilt", planetary("pin_k = 1.0e8\n", "pin_k = 1.0e8\npin_k_tilt = -5.0e3\n"), &["planetary set 'set'", "pin_k_tilt", "> 0"]),
         ("a bearing of tilt alone", pair("kz = 2.0e8\n", "kz = 2.0e8\nk_tilt = 2.0e5\n"), &["accepted"]),
+        // Two engines whose start speeds the ratios do not allow: the port named, in rpm, and
+        // the speed that fits.
+        (
+            "a second engine at a speed the ratios do not allow",
+            geartrain::train::preset_text("DoubleInputSplit").unwrap().replace(
+                "name = \"left_input\"\ngear = \"left_pinion\"\ndrive = \"speed\"\nspeed_rpm = 10000.0",
+                "name = \"left_input\"\ngear = \"left_pinion\"\ndrive = \"speed\"\nspeed_rpm = 9000.0",
+            ),
+            &["port 'left_input'", "9000.000000 rpm", "10000.000000 rpm", "speed_rpm = 10000.000000 for port 'left_input'", "'right_input'"],
+        ),
         // The base files themselves are good.
         ("the pair as given", PAIR.to_string(), &["accepted"]),
         ("the planetary set as given", PLANETARY.to_string(), &["accepted"]),

@@ -373,10 +373,17 @@ impl Simulation {
             let expected = sp.ratio * reference;
             let speed = self.run.port_input[sp.port.0];
             if (speed - expected).abs() > 1e-9 * expected.abs().max(1e-3) {
+                let rpm = |w: f64| w * 30.0 / std::f64::consts::PI;
+                let (port, first) = (&names[sp.port.0], &names[asm.kinematics.reference_port]);
                 return Err(Error::PortSpeeds {
+                    port: port.clone(),
                     message: format!(
-                        "the speed-driven ports disagree with the gear ratios: {}.speed must be {expected} rad/s ({} times {}.speed = {reference} rad/s), not {speed} rad/s",
-                        names[sp.port.0], sp.ratio, names[asm.kinematics.reference_port]
+                        "the speed-driven ports disagree with the gear ratios: {port}.speed is {:.6} rpm ({speed} rad/s) where the ratios give {:.6} rpm ({expected} rad/s), {} times the speed of '{first}', the train's first speed-driven port ({:.6} rpm); in a gear-train file, speed_rpm = {:.6} for port '{port}'",
+                        rpm(speed),
+                        rpm(expected),
+                        sp.ratio,
+                        rpm(reference),
+                        rpm(expected)
                     ),
                 });
             }
