@@ -61,7 +61,7 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
         ("unknown gear key", pair("face_width = 0.025\n\n[[gear]]", "face_width = 0.025\nteth = 3\n\n[[gear]]"), &["teth", "teeth"]),
         ("teeth as text", pair("teeth = 21", "teeth = \"21\""), &["teeth", "a whole number"]),
         ("fractional teeth", pair("teeth = 21", "teeth = 21.5"), &["teeth", "a whole number"]),
-        ("negative teeth", pair("teeth = 21", "teeth = -21"), &["teeth", "a whole number"]),
+        ("negative teeth", pair("teeth = 21", "teeth = -21"), &["teeth", "a whole number from 3 to 1000000", "!0 or more"]),
         ("module as text", pair("normal_module = 2.0e-3      # m, not mm", "normal_module = \"2 mm\""), &["normal_module", "a number"]),
         ("unknown drive", pair("drive = \"speed\"", "drive = \"velocity\""), &["velocity", "speed", "torque"]),
         ("unknown waveform", pair("waveform = \"contact_lines\"", "waveform = \"sine\""), &["sine", "contact_lines"]),

@@ -373,17 +373,39 @@ pub enum Member {
     Carrier(SetId),
 }
 
+/// A syntax error at a whole-number key (a negative or fractional tooth count, say) names the
+/// key's own bound, where the file's reader knows only that it takes whole numbers.
+fn with_integer_bound(error: Error) -> Error {
+    const ANY_WHOLE: &str = "expected a whole number, 0 or more";
+    let Error::Syntax { file, message } = error else { return error };
+    // The key on the source line the message shows ("10 | teeth = -21").
+    let key = message.lines().filter_map(|l| l.split_once('|')).filter_map(|(_, code)| code.split_once('=')).map(|(k, _)| k.trim()).last();
+    let info = key.and_then(|k| {
+        let mut infos =
+            parameters::GEAR.iter().map(|f| f.info()).chain(parameters::MESH.iter().map(|f| f.info())).chain(parameters::SET.iter().map(|f| f.info()));
+        infos.find(|i| i.integer && i.file_key == k)
+    });
+    let message = match info {
+        Some(i) if message.contains(ANY_WHOLE) => {
+            let crate::units::Bound(lo, hi) = i.bound();
+            message.replace(ANY_WHOLE, &format!("expected a whole number from {lo} to {hi} ({}: {})", i.file_key, i.description))
+        }
+        _ => message,
+    };
+    Error::Syntax { file, message }
+}
+
 impl Model {
     /// Reads a gear-train file and the tables it names (beside it) and resolves it; errors
     /// name the file.
     pub fn from_file(path: &Path) -> Result<Model> {
-        let train = Train::read(path)?;
+        let train = Train::read(path).map_err(with_integer_bound)?;
         Model::from_train(&train, &path.display().to_string(), path.parent())
     }
 
     /// Resolves gear-train TOML without tables; `origin` names the source in errors.
     pub fn from_toml(text: &str, origin: &str) -> Result<Model> {
-        Model::from_train(&Train::parse(text, origin)?, origin, None)
+        Model::from_train(&Train::parse(text, origin).map_err(with_integer_bound)?, origin, None)
     }
 
     /// Resolves a parsed file: tables are read from `folder` (None: a train without tables).
