@@ -925,3 +925,53 @@ fn every_output_stays_within_its_declared_bounds_on_a_long_run() {
     }
     assert!(inst.get(&[angle])[0] > 1e4);
 }
+
+#[test]
+fn each_change_of_the_tooth_force_sign_is_told_and_a_load_reversal_is_no_coupling_fault() {
+    // GearPair at 6000 rpm. A load ramped from -424 to +424 N m over 0.5 s (regenerative
+    // braking, say) passes through zero: told as the drive reversing, without the coupling's
+    // advice. The start's transient, told first, does not use up the telling: an abrupt load
+    // step 0.3 s later is told too.
+    let fmu = unpack("GearPair");
+    let torque = fmu.vr["output.torque"];
+    let advice = |log: &Log| log.messages.lock().unwrap().iter().filter(|(s, _)| *s == Fmi2Status::Warning).map(|(_, m)| m.clone()).collect::<Vec<_>>();
+    let log = Log::default();
+    let inst = Instance::new(&fmu, &log);
+    assert_eq!(unsafe { fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(inst.c) }, Fmi2Status::Ok);
+    assert_eq!(inst.set(&[torque], &[-424.1]), Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Ok);
+    let h = 1e-3;
+    for i in 0..700 {
+        let t = i as f64 * h;
+        let load = if t < 0.1 { -424.1 } else { (-424.1 + 848.2 * (t - 0.1) / 0.5).min(424.1) };
+        assert_eq!(inst.set(&[torque], &[load]), Fmi2Status::Ok);
+        assert_eq!(inst.step(t, h), Fmi2Status::Ok, "{}", inst.last_error());
+    }
+    let told = advice(&log);
+    let reversal: Vec<&String> = told.iter().filter(|m| m.contains("passed through zero")).collect();
+    assert_eq!(reversal.len(), 1, "{told:?}");
+    assert!(!reversal[0].contains("docs/co-simulation.md") && !reversal[0].contains("too abruptly"), "{}", reversal[0]);
+    // Started under a light load, the start's transient swings the tooth force through zero
+    // (told); the load then rises to the nominal one, and its abrupt reversal at 0.3 s is told
+    // again, with what may cause it (it once went unreported: the start had used up the one
+    // telling of the run).
+    let log = Log::default();
+    let inst = Instance::new(&fmu, &log);
+    assert_eq!(unsafe { fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(inst.c) }, Fmi2Status::Ok);
+    assert_eq!(inst.set(&[torque], &[-0.1]), Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(inst.c) }, Fmi2Status::Ok);
+    for i in 0..400 {
+        if i == 20 {
+            assert_eq!(inst.set(&[torque], &[-424.1]), Fmi2Status::Ok);
+        }
+        if i == 300 {
+            assert_eq!(inst.set(&[torque], &[424.1]), Fmi2Status::Ok);
+        }
+        assert_eq!(inst.step(i as f64 * h, h), Fmi2Status::Ok, "{}", inst.last_error());
+    }
+    let told = advice(&log);
+    assert!(told.iter().any(|m| m.contains("start's transient")), "{told:?}");
+    assert!(told.iter().any(|m| m.contains("at t = 0.30") && m.contains("too abruptly")), "{told:?}");
+}

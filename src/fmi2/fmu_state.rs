@@ -10,7 +10,7 @@ use crate::error::{Error, Result};
 
 const MAGIC: &[u8; 8] = b"GTFMUST\0";
 /// 2: the integrator's history holds its rejected steps.
-const VERSION: u32 = 3;
+const VERSION: u32 = 4;
 
 /// A saved instance.
 #[derive(Clone)]

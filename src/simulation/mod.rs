@@ -34,6 +34,10 @@ const MAX_JUMPS: usize = 200_000;
 /// parametric excitation can ([Rashidi & Krantz 1992], "Results and discussion").
 const RUNAWAY_FACTOR: f64 = 1e3;
 
+/// The least time between two tellings of a mesh's tooth force changing sign, s: each event is
+/// told, a rattle not once a step.
+const ADVICE_INTERVAL: f64 = 0.1;
+
 /// The interval of the tables' schedule, s: tables that follow the load (flanks meshes, tables
 /// with more than one torque), the misalignment a tilting flanks mesh's gears add, and ISO/TR
 /// 14179-2's friction coefficient are taken at whole intervals from the start, each at the mean
@@ -142,7 +146,9 @@ impl Simulation {
             start_time: 0.0,
             static_dte: vec![0.0; asm.meshes.len()],
             static_force: vec![0.0; asm.meshes.len()],
-            flank_change_seen: vec![false; asm.meshes.len()],
+            load_reference: vec![0.0; asm.meshes.len()],
+            largest_load: vec![0.0; asm.meshes.len()],
+            flank_change_reported: vec![f64::NEG_INFINITY; asm.meshes.len()],
             friction: vec![0.0; asm.meshes.len()],
             ledger_means: vec![0.0; Ledger::of(asm).count()],
             heat: 0.0,
@@ -310,7 +316,9 @@ impl Simulation {
         self.run.static_force = (asm.meshes.iter().zip(&self.work.waveforms))
             .map(|(m, w)| m.excitation.mean_stiffness(w) * dead_zone(m.project(u) - m.excitation.mean_ste(w), m.backlash).0)
             .collect();
-        self.run.flank_change_seen.iter_mut().for_each(|seen| *seen = false);
+        self.run.load_reference.clone_from(&self.run.static_force);
+        self.run.largest_load = self.run.static_force.iter().map(|f| f.abs()).collect();
+        self.run.flank_change_reported.iter_mut().for_each(|t| *t = f64::NEG_INFINITY);
         self.check_port_speeds()?;
         let mut warnings = self.check_static_load(&states)?;
         if let Some((change, moved)) = unsettled.filter(|&(c, moved)| c > 1e-9 || moved > 1e-12) {
@@ -556,10 +564,10 @@ impl Simulation {
         }
         let limits = &*runaway_limits;
         let mut stopped = None;
-        // A mesh without backlash whose tooth force changes sign passes to its other flanks at
-        // once, where real teeth cross their backlash with impacts: the first time in a run, say
-        // when and how much.
-        let (static_force, flank_change_seen) = (&self.run.static_force, &mut self.run.flank_change_seen);
+        // A mesh without backlash whose tooth force changes sign against the load it carried over
+        // the step before passes to its other flanks at once, where real teeth cross their
+        // backlash with impacts: say when and how much, at most once per ADVICE_INTERVAL a mesh.
+        let (load_reference, largest_load, reported) = (&self.run.load_reference, &self.run.largest_load, &mut self.run.flank_change_reported);
         crossings.iter_mut().for_each(|c| *c = None);
         let crossing = &mut *crossings;
         let mut observe = |t: f64, y: &[f64]| {
@@ -575,8 +583,8 @@ impl Simulation {
             for stage in stages.iter_mut() {
                 stage.add(mesh_states);
             }
-            for (((c, s), m), &start) in crossing.iter_mut().zip(mesh_states.iter()).zip(&asm.meshes).zip(static_force) {
-                if c.is_none() && m.backlash == 0.0 && s.force * start < 0.0 {
+            for (((c, s), m), &reference) in crossing.iter_mut().zip(mesh_states.iter()).zip(&asm.meshes).zip(load_reference) {
+                if c.is_none() && m.backlash == 0.0 && s.force * reference < 0.0 {
                     *c = Some((t, s.force));
                 }
             }
@@ -593,25 +601,31 @@ impl Simulation {
             MeshJumps { meshes: &asm.meshes, dimension: n, drive, intervals, levels, waveforms, inverse_mass: &asm.inverse_mass, ledger: Ledger::of(asm) };
         let result = driver::advance(integrator, &dynamics, &mut events, due, from, &mut self.run.state, t_end, &mut observe, segment_limit);
         for (m, &first) in crossings.iter().enumerate() {
-            if let (Some((time, force)), false) = (first, flank_change_seen[m]) {
-                flank_change_seen[m] = true;
-                // Within the first two mesh periods it is the start's transient: the static start
-                // is the equilibrium at the mean stiffness and TE, which a wave leaves at once.
-                let period = 1.0 / (asm.meshes[m].cycles_per_theta * self.run.omega).abs().max(f64::MIN_POSITIVE);
-                let in_start = time - self.run.start_time < 2.0 * period;
-                let cause = if in_start {
-                    format!("It happened in the start's transient, {:.2} mesh periods in: the static start is the equilibrium at the mean stiffness and TE, which the stiffness wave leaves at once; discard the first periods, or give more damping", (time - self.run.start_time) / period)
-                } else {
-                    "A dynamic force beyond the static load does this (little load, a resonance), and so does an input that changes too abruptly, such as one exchanged with a coupled model at too long intervals".to_string()
-                };
-                warnings.push(StepWarning {
-                    message: format!(
-                        "mesh '{}': at t = {time} s its tooth force changed sign, from {:.3e} N at the static start to {force:.3e} N: the load passed to the other flanks, which real teeth reach across their backlash with an impact, and this mesh (backlash 0) at once; give it its backlash to follow that. {cause}",
-                        equations.mesh_names[m], static_force[m]
-                    ),
-                    from_inputs: !in_start,
-                });
-            }
+            let Some((time, force)) = first.filter(|&(time, _)| time - reported[m] >= ADVICE_INTERVAL) else { continue };
+            reported[m] = time;
+            let reference = load_reference[m];
+            // Within the first two mesh periods it is the start's transient: the static start
+            // is the equilibrium at the mean stiffness and TE, which a wave leaves at once.
+            let period = 1.0 / (asm.meshes[m].cycles_per_theta * self.run.omega).abs().max(f64::MIN_POSITIVE);
+            let in_start = time - self.run.start_time < 2.0 * period;
+            // A load near zero (within 5 % of the largest mean the mesh carried) that passes
+            // through it is the drive reversing (regeneration, coasting), no fault of the run.
+            let through_zero = !in_start && reference.abs() < 0.05 * largest_load[m];
+            let cause = if in_start {
+                format!("It happened in the start's transient, {:.2} mesh periods in: the static start is the equilibrium at the mean stiffness and TE, which the stiffness wave leaves at once; discard the first periods, or give more damping", (time - self.run.start_time) / period)
+            } else if through_zero {
+                "The load itself passed through zero (the drive reversing: regeneration, coasting): the other flanks carry it from here".to_string()
+            } else {
+                "A dynamic force beyond the static load does this (little load, a resonance), and so does an input that changes too abruptly, such as one exchanged with a coupled model at too long intervals".to_string()
+            };
+            let before = if self.run.time == self.run.start_time { "at the static start" } else { "over the step before" };
+            warnings.push(StepWarning {
+                message: format!(
+                    "mesh '{}': at t = {time} s its tooth force changed sign, from {reference:.3e} N {before} to {force:.3e} N: the load passed to the other flanks, which real teeth reach across their backlash with an impact, and this mesh (backlash 0) at once; give it its backlash to follow that. {cause}",
+                    equations.mesh_names[m]
+                ),
+                from_inputs: !in_start && !through_zero,
+            });
         }
         if let Some((time, m, dte)) = stopped {
             return Err(Error::Diverged { time, mesh: Some(equations.mesh_names[m].clone()), reason: self.runaway_reason(time, m, dte) });
@@ -682,6 +696,11 @@ impl Simulation {
         }
         if self.equations.assembly.is_free() {
             self.rebase_rigid_motion();
+        }
+        // The load each mesh carried over the step: what its next change of sign is told against.
+        for ((reference, largest), stats) in self.run.load_reference.iter_mut().zip(self.run.largest_load.iter_mut()).zip(&self.run.statistics) {
+            *reference = stats.force_mean();
+            *largest = largest.max(reference.abs());
         }
     }
 

@@ -36,10 +36,13 @@ pub struct RunState {
     /// grows without bound is measured against.
     pub start_time: f64,
     pub static_dte: Vec<f64>,
-    /// Per mesh, the tooth force at the static start, N, and whether the run has since seen it
-    /// change sign (reported once per run).
+    /// Per mesh, the tooth force at the static start, N; the mean force of the last step (the
+    /// static force before any), which a change of sign is told against, and the largest such
+    /// mean since the start; when a change of sign was last told (-inf: never).
     pub static_force: Vec<f64>,
-    pub flank_change_seen: Vec<bool>,
+    pub load_reference: Vec<f64>,
+    pub largest_load: Vec<f64>,
+    pub flank_change_reported: Vec<f64>,
     /// Per mesh, its friction coefficient over the next step (taken at the last step's mean
     /// load and the speed).
     pub friction: Vec<f64>,
@@ -72,7 +75,9 @@ impl RunState {
             start_time,
             static_dte,
             static_force,
-            flank_change_seen,
+            load_reference,
+            largest_load,
+            flank_change_reported,
             friction,
             ledger_means,
             heat,
@@ -91,7 +96,9 @@ impl RunState {
         self.table_misalignment.clone_from(table_misalignment);
         self.static_dte.clone_from(static_dte);
         self.static_force.clone_from(static_force);
-        self.flank_change_seen.clone_from(flank_change_seen);
+        self.load_reference.clone_from(load_reference);
+        self.largest_load.clone_from(largest_load);
+        self.flank_change_reported.clone_from(flank_change_reported);
         if self.stages.len() == stages.len() {
             self.stages.iter_mut().zip(stages).for_each(|(mine, theirs)| mine.copy_from(theirs));
         } else {
@@ -117,7 +124,9 @@ impl RunState {
         out.extend(&self.table_misalignment);
         out.extend(&self.static_dte);
         out.extend(&self.static_force);
-        out.extend(self.flank_change_seen.iter().map(|&seen| f64::from(u8::from(seen))));
+        out.extend(&self.load_reference);
+        out.extend(&self.largest_load);
+        out.extend(&self.flank_change_reported);
         out.extend(&self.friction);
         out.extend(&self.ledger_means);
     }
@@ -147,9 +156,9 @@ impl RunState {
         r.fill(&mut self.table_misalignment)?;
         r.fill(&mut self.static_dte)?;
         r.fill(&mut self.static_force)?;
-        for seen in &mut self.flank_change_seen {
-            *seen = r.number()? != 0.0;
-        }
+        r.fill(&mut self.load_reference)?;
+        r.fill(&mut self.largest_load)?;
+        r.fill(&mut self.flank_change_reported)?;
         r.fill(&mut self.friction)?;
         r.fill(&mut self.ledger_means)?;
         if !(self.time.is_finite() && self.state.iter().all(|x| x.is_finite())) {

@@ -394,7 +394,9 @@ mod tests {
             let row =
                 html.lines().find(|l| l.starts_with(&format!("<tr><td><code>{}</code>", escape(&v.name)))).unwrap_or_else(|| panic!("{} has a row", v.name));
             let start = v.start.map_or(String::new(), shortest);
-            assert!(row.contains(&format!("<td>{start}</td><td>{}</td><td>{}</td>", shortest(v.bound.0), shortest(v.bound.1))), "{row}");
+            // An unbounded side (an angle an output reports) is an empty cell.
+            let number = |x: f64| if x.is_finite() { shortest(x) } else { String::new() };
+            assert!(row.contains(&format!("<td>{start}</td><td>{}</td><td>{}</td>", number(v.bound.0), number(v.bound.1))), "{row}");
         }
     }
 
