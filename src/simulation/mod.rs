@@ -652,7 +652,7 @@ impl Simulation {
     }
 
     /// The warnings of the steps since the last call: what the run showed that real gears would
-    /// not do, once per mesh and run.
+    /// not do, at most every ADVICE_INTERVAL a mesh.
     pub fn take_warnings(&mut self) -> Vec<StepWarning> {
         std::mem::take(&mut self.work.warnings)
     }
