@@ -379,7 +379,7 @@ fn with_integer_bound(error: Error) -> Error {
     const ANY_WHOLE: &str = "expected a whole number, 0 or more";
     let Error::Syntax { file, message } = error else { return error };
     // The key on the source line the message shows ("10 | teeth = -21").
-    let key = message.lines().filter_map(|l| l.split_once('|')).filter_map(|(_, code)| code.split_once('=')).map(|(k, _)| k.trim()).last();
+    let key = message.lines().filter_map(|l| l.split_once('|')).filter_map(|(_, code)| code.split_once('=')).map(|(k, _)| k.trim()).next_back();
     let info = key.and_then(|k| {
         let mut infos =
             parameters::GEAR.iter().map(|f| f.info()).chain(parameters::MESH.iter().map(|f| f.info())).chain(parameters::SET.iter().map(|f| f.info()));

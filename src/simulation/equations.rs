@@ -41,6 +41,7 @@ pub struct Equations {
     /// force, Pa/N^0.5 (None where the standard does not cover the kind).
     pub contact_stress_per_root_force: Vec<Option<f64>>,
     pub port_names: Vec<String>,
+    pub bearing_names: Vec<String>,
     /// Per port, its start speed, rad/s (the reference speed of a train without a speed port),
     /// and the start value of its input (speed or torque).
     pub start_speeds: Vec<f64>,
@@ -139,6 +140,7 @@ impl Equations {
             error_scale,
             stages: model.stages.values().map(|s| s.meshes.clone()).collect(),
             mesh_names: model.meshes.values().map(|m| m.name.clone()).collect(),
+            bearing_names: model.bearings.values().map(|b| b.name.clone()).collect(),
             mesh_modules: model.meshes.values().map(|m| model.gears[m.gears[0]].normal_module).collect(),
             contact_stress_per_root_force: model
                 .meshes

@@ -34,6 +34,10 @@ const MAX_JUMPS: usize = 200_000;
 /// parametric excitation can ([Rashidi & Krantz 1992], "Results and discussion").
 const RUNAWAY_FACTOR: f64 = 1e3;
 
+/// The radial stiffness below which no rolling bearing is, N/m: a small deep-groove ball
+/// bearing's is of order 1e7 to 1e8 N/m, the presets' 1e8 to 1e9 N/m.
+const SOFTEST_BEARING: f64 = 1e7;
+
 /// The least time between two tellings of a mesh's tooth force changing sign, s: each event is
 /// told, a rattle not once a step.
 const ADVICE_INTERVAL: f64 = 0.1;
@@ -334,13 +338,19 @@ impl Simulation {
     fn check_static_load(&self, states: &[MeshState]) -> Result<Vec<String>> {
         let e = &self.equations;
         let mut warnings = Vec::new();
+        // A bearing that gives way more than a module has moved its gear out of mesh, though the
+        // teeth may still bear the load (a speed-driven pinion rolls along): named first.
+        let module = e.mesh_modules.iter().cloned().fold(f64::INFINITY, f64::min);
+        if let Some(error) = self.support_out_of_place(module) {
+            return Err(error);
+        }
         for (m, s) in states.iter().enumerate() {
             if s.dte.abs() > e.mesh_modules[m] {
                 return Err(Error::invalid(
                     format!("mesh '{}'", e.mesh_names[m]),
                     format!(
                         "at the static start its teeth deflect {:.3e} m along the tooth normal, more than the normal module {:.3e} m (tooth force {:.3e} N): a load, a stiffness or a static TE is far out, perhaps by a unit (N m, N/m, m)",
-                        s.dte, e.mesh_modules[m], s.force
+                        s.compression, e.mesh_modules[m], s.force
                     ),
                 ));
             }
@@ -357,6 +367,30 @@ impl Simulation {
             }
         }
         Ok(warnings)
+    }
+
+    /// The bearing that gives way most at the static start, where that is more than `module`
+    /// (the smallest normal module of the train's meshes) and its stiffness below a rolling
+    /// bearing's (where it is not, the load is off, and the teeth say so), named with its
+    /// stiffness and the unit it may have been meant in.
+    fn support_out_of_place(&self, module: f64) -> Option<Error> {
+        let n = self.assembly().dimension();
+        let u = &self.run.state[..n];
+        let (b, axis, extension, k) = (self.assembly().bearings.iter().enumerate())
+            .flat_map(|(b, bearing)| bearing.springs.iter().enumerate().filter_map(move |(axis, s)| s.as_ref().map(|s| (b, axis, s))))
+            .map(|(b, axis, spring)| (b, axis, spring.extension_of(u), spring.k))
+            .max_by(|a, b| a.2.abs().total_cmp(&b.2.abs()))?;
+        (extension.abs() > module && k < SOFTEST_BEARING).then(|| {
+            Error::invalid(
+                format!("bearing '{}'", self.equations.bearing_names[b]),
+                format!(
+                    "at the static start it gives way {extension:.3e} m along {} under {:.3e} N (its stiffness {k:e} N/m), more than the normal module {module:.3e} m: its gear leaves the mesh; a rolling bearing holds about 1e7 to 1e10 N/m ({:e} N/m if {k:e} was meant in N/mm)",
+                    ["x", "y", "z"][axis],
+                    (k * extension).abs(),
+                    k * 1e3
+                ),
+            )
+        })
     }
 
     /// The waveforms of the meshes whose tables follow the torque, at their run's torques and
