@@ -1144,8 +1144,30 @@ def write_efficiency(results, out=OUT):
             w.writerow([f"{t:g}"] + [f"{table[(x, t)]:.6f}" for x in rpms])
 
 
+# An efficiency map whose points span less than this (percentage points) is flat: drawn as one
+# level and said so, not as contours of its last digits.
+FLAT_EFFICIENCY = 0.05
+
+
+def efficiency_levels(z):
+    """Contour levels a person reads for efficiencies z (%): whole steps of 1, 2 or 5 times a
+    power of ten, 4 to 12 of them, and the decimals they need; None where the map is flat
+    (spans less than FLAT_EFFICIENCY), with the note that says so."""
+    low, high = float(np.min(z)), float(np.max(z))
+    span = high - low
+    if span < FLAT_EFFICIENCY:
+        return None, 0, f"flat within {span:.3f} % (from {low:.2f} to {high:.2f} %)"
+    for step in (s * 10.0**e for e in range(-3, 3) for s in (1, 2, 5)):
+        if span / step <= 12:
+            break
+    levels = np.arange(math.floor(low / step) * step, math.ceil(high / step) * step + step / 2, step)
+    decimals = max(0, -math.floor(math.log10(step) + 1e-9))
+    return levels, decimals, f"from {low:.{decimals}f} to {high:.{decimals}f} %"
+
+
 def plot_efficiency(results, path, title=None):
-    """Efficiency (%) over speed (rpm) and load torque (|N m|), filled contours and labelled lines."""
+    """Efficiency (%) over speed (rpm) and load torque (|N m|): filled contours at levels a
+    person reads, labelled lines, or one colour and the word where the map is flat."""
     plt = pyplot()
     rpms = sorted({r["rpm"] for r in results})
     torques = sorted({r["torque"] for r in results}, key=abs)
@@ -1153,16 +1175,19 @@ def plot_efficiency(results, path, title=None):
     z = np.array([[100 * table[(x, t)] for x in rpms] for t in torques])
     fig, ax = plt.subplots(figsize=(10, 6))
     x, y = np.array(rpms), np.abs(np.array(torques))
-    if len(rpms) > 1 and len(torques) > 1:
-        filled = ax.contourf(x, y, z, levels=20, cmap="viridis")
-        fig.colorbar(filled, ax=ax, label="efficiency, %")
-        lines = ax.contour(x, y, z, levels=10, colors="white", linewidths=0.6)
-        ax.clabel(lines, fmt="%.2f", fontsize=7)
+    levels, decimals, note = efficiency_levels(z)
+    if len(rpms) > 1 and len(torques) > 1 and levels is not None:
+        filled = ax.contourf(x, y, z, levels=levels, cmap="viridis")
+        fig.colorbar(filled, ax=ax, label="efficiency, %", format=f"%.{decimals}f")
+        lines = ax.contour(x, y, z, levels=levels, colors="white", linewidths=0.6)
+        ax.clabel(lines, fmt=f"%.{decimals}f", fontsize=7)
+    elif len(rpms) > 1 and len(torques) > 1:
+        ax.pcolormesh(x, y, np.zeros_like(z), cmap="viridis", shading="nearest", vmin=-1, vmax=1)
     else:
         ax.plot(x if len(rpms) > 1 else y, z.ravel(), "o-")
     ax.set_xlabel("input speed, rpm")
     ax.set_ylabel("load torque, N m")
-    ax.set_title(title or "efficiency map")
+    ax.set_title(f"{title or 'efficiency map'}\n{note}")
     save(fig, path)
 
 

@@ -283,6 +283,12 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
         ("tilt of a sun", planetary("ky = 1.0e8\n", "ky = 1.0e8\nk_tilt = 1.0e5\n"), &["body 'sun'", "sun, ring or carrier", "not modelled"]),
         ("negative pin_k_tilt", planetary("pin_k = 1.0e8\n", "pin_k = 1.0e8\npin_k_tilt = -5.0e3\n"), &["planetary set 'set'", "pin_k_tilt", "> 0"]),
         ("a bearing of tilt alone", pair("kz = 2.0e8\n", "kz = 2.0e8\nk_tilt = 2.0e5\n"), &["accepted"]),
+        // A friction coefficient of dry steel on lubricated gears: warned, with the range.
+        (
+            "a dry friction coefficient",
+            pair("waveform = \"contact_lines\"", "waveform = \"contact_lines\"\nfriction_coefficient = 0.3"),
+            &["warning:mesh 'mesh'", "friction_coefficient = 0.3", "0.02 to 0.1"],
+        ),
         // A bearing's stiffness in N/mm: the bearing named with its stiffness, not the mesh.
         (
             "bearing stiffness in N/mm",

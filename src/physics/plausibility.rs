@@ -192,6 +192,12 @@ pub fn check_mesh(model: &Model, mesh: &Mesh, k_mean: f64, iso: Option<f64>) -> 
     let entry = format!("mesh '{}'", mesh.name);
     let module = model.gears[mesh.gears[0]].normal_module;
     let mut warnings = Vec::new();
+    if mesh.friction_coefficient > LUBRICATED_FRICTION {
+        warnings.push(format!(
+            "{entry}: friction_coefficient = {} is beyond the {LUBRICATED_FRICTION} that lubricated steel gears reach (their mean coefficient lies about 0.02 to 0.1: ISO/TR 14179-2's for gear oils); the sliding friction here takes an oil film, which a dry contact does not have",
+            readable(mesh.friction_coefficient)
+        ));
+    }
     if let Some(iso) = iso {
         let ratio = k_mean / iso;
         let what = if matches!(mesh.waveform, Waveform::Table { .. }) { "the table's mean stiffness" } else { "k_mean" };
@@ -307,6 +313,10 @@ fn inside(key: &str, value: f64, unit: &str, (lo, hi): (f64, f64), what: &str) -
     }
     Err(format!("{key} = {} {unit} lies outside [{}, {}] {unit}, {what}{}", readable(value), readable(lo), readable(hi), slip(value, plausible, unit)))
 }
+
+/// The largest mean tooth friction coefficient of lubricated steel gears: ISO/TR 14179-2's mean
+/// coefficient for gear oils lies about 0.02 to 0.1 ([ISO/TR 14179-2]).
+const LUBRICATED_FRICTION: f64 = 0.15;
 
 /// The friction a mesh's numbers give: none, a constant coefficient, or ISO/TR 14179-2's with
 /// a plausible viscosity and roughness.

@@ -556,6 +556,18 @@ def test_efficiency_map_of_the_ev_reducer(ev, tmp_path):
     assert_png(png, min_bytes=20_000, width=1000, height=600)
 
 
+def test_the_efficiency_map_draws_levels_a_person_reads():
+    # A map flat to 0.0144 points (EvReducer's at one mu) once drew its colour scale over
+    # 99.2848-99.2992 % with contours of noise: now it says it is flat; a map of 97.8-98.9 %
+    # gets levels every 0.1 %, labelled with one decimal.
+    levels, _, note = studies.efficiency_levels(np.array([[99.2848, 99.2992], [99.29, 99.2901]]))
+    assert levels is None and note.startswith("flat within 0.014 %"), note
+    levels, decimals, note = studies.efficiency_levels(np.array([[97.83, 98.41], [98.12, 98.87]]))
+    assert decimals == 1 and np.allclose(np.diff(levels), 0.1) and levels[0] <= 97.83 and levels[-1] >= 98.87, levels
+    assert np.allclose(levels * 10, np.round(levels * 10)), levels
+    assert note == "from 97.8 to 98.9 %", note
+
+
 def test_iso_friction_makes_the_map_follow_speed_and_load(ev, tmp_path, capsys):
     # ISO/TR 14179-2's coefficient grows with the load (F^0.2) and falls with the sliding speed
     # (v^-0.2): the first stage's tooth loss over the input power by (1500/200)^0.2 = 1.50 from
