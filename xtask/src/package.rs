@@ -54,8 +54,50 @@ fn started(mut component: Component) -> geartrain::error::Result<Component> {
     for warning in component.warnings() {
         eprintln!("warning: {}: {warning}", component.model().name);
     }
+    let (flow, warning) = power_flow(&mut component)?;
+    println!("{}: {flow}", component.model().name);
+    if let Some(warning) = warning {
+        eprintln!("warning: {}: {warning}", component.model().name);
+    }
     component.reset();
     Ok(component)
+}
+
+/// How the power flows at the static start, port by port (T omega: positive into the train),
+/// so that a load of the wrong sign shows; a warning where no port puts power in, or none
+/// takes it out.
+fn power_flow(component: &mut Component) -> geartrain::error::Result<(String, Option<String>)> {
+    let ports: Vec<String> = component.model().ports.values().map(|p| p.name.clone()).collect();
+    let value = |c: &mut Component, name: String| -> geartrain::error::Result<f64> {
+        let vr = c.variables().iter().position(|v| v.name == name).expect("every port has its torque and speed") as u32;
+        c.get(vr)
+    };
+    let mut flows = Vec::new();
+    for port in &ports {
+        let (torque, speed) = (value(component, format!("{port}.torque"))?, value(component, format!("{port}.speed"))?);
+        flows.push((port.as_str(), torque * speed, speed * 30.0 / std::f64::consts::PI));
+    }
+    let words: Vec<String> = flows
+        .iter()
+        .map(|(port, power, rpm)| format!("{port} {} {:.3} kW at {rpm:.1} rpm", if *power >= 0.0 { "puts" } else { "takes" }, power.abs() / 1e3))
+        .collect();
+    let names = |into: bool| flows.iter().filter(|f| (f.1 > 0.0) == into && f.1 != 0.0).map(|f| f.0).collect::<Vec<_>>().join(", ");
+    let (sources, sinks) = (names(true), names(false));
+    let text = format!("at the static start {}; the power flows from {} to {}", words.join(", "), or_none(&sources), or_none(&sinks));
+    let warning = match (sources.is_empty(), sinks.is_empty(), flows.iter().any(|f| f.1 != 0.0)) {
+        (_, true, true) => Some("no port takes power out: every port drives the train (a load is a negative torque: torque = -T)".to_string()),
+        (true, _, true) => Some("no port puts power in: every port brakes the train".to_string()),
+        _ => None,
+    };
+    Ok((text, warning))
+}
+
+fn or_none(names: &str) -> &str {
+    if names.is_empty() {
+        "no port"
+    } else {
+        names
+    }
 }
 
 fn file_source(path: &Path) -> Result<TrainSource, String> {
@@ -217,4 +259,31 @@ pub fn write_model_descriptions() -> Result<(), String> {
         println!("wrote {}", path.display());
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::power_flow;
+    use geartrain::component::Component;
+    use geartrain::model::Model;
+
+    #[test]
+    fn packaging_says_which_way_the_power_flows_so_a_load_of_the_wrong_sign_shows() {
+        let text = geartrain::train::preset_text("GearPair").unwrap();
+        let mut component = Component::new(Model::from_toml(text, "GearPair").unwrap()).unwrap();
+        let (flow, warning) = power_flow(&mut component).unwrap();
+        assert!(flow.contains("input puts 99.") && flow.contains("from input to output") && warning.is_none(), "{flow}");
+        // The load given as a positive torque: the output drives, the input brakes.
+        let wrong = text.replace("torque = -424.1", "torque = 424.1");
+        let mut component = Component::new(Model::from_toml(&wrong, "GearPair").unwrap()).unwrap();
+        let (flow, _) = power_flow(&mut component).unwrap();
+        assert!(flow.contains("from output to input"), "{flow}");
+        // Both ports driving (a second speed-driven port would have to follow the ratios): the
+        // warning names the slip.
+        let both = text.replace("drive = \"speed\"", "drive = \"torque\"\ntorque = 158.0\ninertia = 0.01").replace("torque = -424.1", "torque = 424.1");
+        let mut component = Component::new(Model::from_toml(&both, "GearPair").unwrap()).unwrap();
+        let (flow, warning) = power_flow(&mut component).unwrap();
+        println!("{flow}");
+        assert!(warning.is_some_and(|w| w.contains("no port takes power out")), "{flow}");
+    }
 }
