@@ -306,7 +306,7 @@ impl Simulation {
         self.run.ledger_means.iter_mut().for_each(|w| *w = 0.0);
         self.run.heat = 0.0;
         self.reset_statistics();
-        self.start_table_load(self.run.time, self.run.theta, self.run.omega);
+        self.start_statistics(|run| &mut run.table_load, self.run.time, self.run.theta, self.run.omega);
         self.take_friction_coefficients();
         let states: Vec<MeshState> = (0..asm.meshes.len()).map(|i| self.mesh(i)).collect();
         for stage in &mut self.run.stages {
@@ -433,23 +433,22 @@ impl Simulation {
         Ok(())
     }
 
-    /// The tables' load from time t on, at reference angle theta and speed omega: its
-    /// statistics start at the state now.
-    fn start_table_load(&mut self, t: f64, theta: f64, omega: f64) {
-        let n = self.assembly().dimension();
+    /// Per mesh statistics (`pick`: the step's, or the tables' load) started at time t, reference
+    /// angle theta and speed omega, at the state now.
+    fn start_statistics(&mut self, pick: fn(&mut RunState) -> &mut Vec<StepStatistics>, t: f64, theta: f64, omega: f64) {
+        let n = self.equations.assembly.dimension();
+        // Taken out of the run while the run's state is read, and put back: no copy.
+        let mut statistics = std::mem::take(pick(&mut self.run));
         let (u, du) = (&self.run.state[..n], &self.run.state[n..2 * n]);
-        for ((m, w), load) in self.equations.assembly.meshes.iter().zip(&self.work.waveforms).zip(self.run.table_load.iter_mut()) {
-            load.start(t, &mesh_state(m, w, theta, omega, u, du), m.tilt_misalignment(u));
+        for ((m, w), stats) in self.equations.assembly.meshes.iter().zip(&self.work.waveforms).zip(statistics.iter_mut()) {
+            stats.start(t, &mesh_state(m, w, theta, omega, u, du), m.tilt_misalignment(u));
         }
+        *pick(&mut self.run) = statistics;
     }
 
     fn reset_statistics(&mut self) {
         let (t, theta, omega) = (self.run.time, self.run.theta, self.run.omega);
-        let n = self.assembly().dimension();
-        let (u, du) = (&self.run.state[..n], &self.run.state[n..2 * n]);
-        for ((m, w), stats) in self.equations.assembly.meshes.iter().zip(&self.work.waveforms).zip(self.run.statistics.iter_mut()) {
-            stats.start(t, &mesh_state(m, w, theta, omega, u, du), m.tilt_misalignment(u));
-        }
+        self.start_statistics(|run| &mut run.statistics, t, theta, omega);
     }
 
     /// The largest internal step at reference speed `omega`: a fraction of the shortest period of
@@ -569,7 +568,7 @@ impl Simulation {
         }
         self.refresh_waveforms();
         self.take_friction_coefficients();
-        self.start_table_load(t, self.work.drive.theta(t), self.work.drive.omega(t));
+        self.start_statistics(|run| &mut run.table_load, t, self.work.drive.theta(t), self.work.drive.omega(t));
         self.work.integrator.restart();
     }
 
