@@ -410,7 +410,7 @@ fn the_hand_of_the_helix_sets_which_end_leads() {
         let model = model(&text);
         let sim = Simulation::new(&model).unwrap();
         let e = &sim.assembly().meshes[0].excitation;
-        let w = e.waveforms_at(500.0, 0.0);
+        let w = e.waveforms_at(500.0, 0.0, None);
         (0..256).map(|i| e.at(&w, (i as f64 + 0.3) / 256.0).1).collect::<Vec<f64>>()
     };
     let relief = |slope: f64| format!("helix_slope = {slope}");
@@ -476,4 +476,153 @@ fn the_pitch_share_weighting_matches_a_re_solved_contact() {
             );
         }
     }
+}
+
+/// A small generator of uniform numbers in [0, 1) (xorshift64*), so that the points differ from
+/// any grid of the code's.
+struct Uniform(u64);
+
+impl Uniform {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Spur pair z 25/41 with [Harris 1958]'s long tip relief designed for `design_force` on both gears
+/// (as `a_long_tip_relief_makes_the_loaded_te_flattest_at_its_design_load`).
+fn harris_relief(design_force: f64) -> String {
+    let unmodified = model(&pair(0.0, 0.0, "", ""));
+    let eps = eps_alpha(&unmodified);
+    let g = &Assembly::new(&unmodified).unwrap().meshes[0].geometry;
+    let length = (eps - 1.0) * 2.0 * std::f64::consts::PI * g.base_radius[0] / 25.0;
+    let amount = contact_of(&unmodified).at(eps - 1.0 + 1e-9, design_force).approach;
+    format!("tip_relief = {amount}\ntip_relief_length = {length}")
+}
+
+/// Four trains of one's own run slowly under an output torque that walks at random within a band
+/// from one communication step to the next (each step a random part of a mesh period). At each of 250 points the running mesh's DTE,
+/// stiffness, K_Hbeta and loaded contact ratio equal the contact solved at its phase and force
+/// by `FlankContact::at` (the force sorted onto the points: another solution than the running
+/// mesh's, which takes the approach), the force the spring's (the mesh force less its damper's
+/// c delta'): TE within 1 % of its p-p over the cycle at that force, the others within 1 %. The trains: spur with a tip relief across its Harris minimum, helical
+/// under misalignment at light load, helical with lead and profile crowning, and the spur pair
+/// driven backwards (its back flanks, solved alike).
+#[test]
+fn the_running_mesh_is_its_contact_at_random_phases_and_forces() {
+    let design = 8000.0;
+    let trains = [
+        ("spur, Harris relief", pair(0.0, 0.0, &harris_relief(design), ""), 0.3..1.6),
+        ("helical, misaligned, light", pair(15.0, 1.3, "", "misalignment = 15e-6"), 0.05..0.35),
+        ("helical, crowned", pair(15.0, 1.3, "lead_crowning = 6e-6\nprofile_crowning = 3e-6", ""), 0.2..1.5),
+        ("spur, driven backwards", pair(0.0, 0.0, &harris_relief(design), ""), -1.5..-0.3),
+    ];
+    let mut random = Uniform(0x9e37_79b9_7f4a_7c15);
+    for (name, text, loads) in trains {
+        let model = model(&text);
+        let contact = contact_of(&model);
+        let back = contact.back_flanks();
+        let mut sim = Simulation::new(&model).unwrap();
+        // The wheel's torque for a normal force: r_b,wheel cos(beta_b) per N.
+        let torque_per_force = {
+            let g = &sim.assembly().meshes[0].geometry;
+            g.base_radius[1] * g.base_helix_angle.cos()
+        };
+        sim.set_port_input(1, -design * loads.start * torque_per_force);
+        sim.initialize(0.0).unwrap();
+        let mesh_period = 60.0 / (100.0 * 25.0);
+        sim.step(5.0 * mesh_period).unwrap();
+        let damping = sim.assembly().meshes[0].damping;
+        let (mut worst_te, mut worst_k, mut worst_factor, mut worst_pairs) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
+        let mut reversed = 0;
+        let mut load = loads.start;
+        for _ in 0..250 {
+            load = (load + 0.1 * (random.next() - 0.5) * (loads.end - loads.start).abs()).clamp(loads.start.min(loads.end), loads.start.max(loads.end));
+            sim.set_port_input(1, -design * load * torque_per_force);
+            sim.step(mesh_period * (0.05 + 0.9 * random.next())).unwrap();
+            let state = sim.mesh(0);
+            let spring = state.force - damping * state.deformation_rate;
+            assert!(spring != 0.0, "{name}: the teeth parted at a load of {load} times the design load");
+            let phase = state.phase - state.phase.floor();
+            let (flanks, force, te) = if spring > 0.0 { (&contact, spring, state.dte) } else { (&back, -spring, -state.dte) };
+            reversed += usize::from(spring < 0.0);
+            let exact = flanks.at(phase, force);
+            let te_range = te_peak_to_peak(flanks, force);
+            worst_te = worst_te.max((te - exact.approach).abs() / te_range);
+            worst_k = worst_k.max((state.stiffness / exact.stiffness - 1.0).abs());
+            let (factor, pairs) = sim.flank_indicators(0).unwrap();
+            worst_factor = worst_factor.max((factor / exact.face_load_factor - 1.0).abs());
+            worst_pairs = worst_pairs.max((pairs / exact.pairs_in_contact - 1.0).abs());
+        }
+        assert!(worst_te < 0.01, "{name}: DTE off the loaded TE by {:.3} % of its p-p", 100.0 * worst_te);
+        assert!(worst_k < 0.01, "{name}: stiffness off by {:.3} %", 100.0 * worst_k);
+        assert!(worst_factor < 0.01, "{name}: K_Hbeta off by {:.3} %", 100.0 * worst_factor);
+        assert!(worst_pairs < 0.01, "{name}: contact ratio off by {:.3} %", 100.0 * worst_pairs);
+        assert!(if loads.start < 0.0 { reversed > 200 } else { reversed < 50 }, "{name}: {reversed} of 250 points on the back flanks");
+        // Both flanks of a tooth carry the same modifications: the back flanks' loaded TE over a
+        // cycle is the driving flanks' run the other way (the same least, largest and mean).
+        let summary = |c: &FlankContact| -> [f64; 3] {
+            let te: Vec<f64> = (0..4096).map(|i| c.at(i as f64 / 4096.0, design).approach).collect();
+            [te.iter().copied().fold(f64::MAX, f64::min), te.iter().copied().fold(f64::MIN, f64::max), te.iter().sum::<f64>() / te.len() as f64]
+        };
+        let (driving_te, back_te) = (summary(&contact), summary(&back));
+        let range = driving_te[1] - driving_te[0];
+        assert!(
+            driving_te.iter().zip(&back_te).all(|(a, b)| (a - b).abs() < 0.01 * range),
+            "{name}: least, largest and mean TE {driving_te:?} driving, {back_te:?} back"
+        );
+        eprintln!("{name}: worst TE {worst_te:.2e} of p-p, stiffness {worst_k:.1e}, K_Hbeta {worst_factor:.1e}, contact ratio {worst_pairs:.1e}, {reversed} on the back flanks");
+    }
+}
+
+/// [Harris 1958]'s map as a user draws it from running the FMU: the DTE p-p of the spur pair with
+/// the long tip relief, run slowly (20 rpm) at loads about its design load, against the loaded TE
+/// p-p that the contact gives at each load. The map's minimum, what the relief is designed for,
+/// at the contact's load and within 5 % of its depth. (Further beyond the design load a tooth
+/// meets its partner as it enters the path, a step in the TE: the DTE then overshoots as any
+/// step response does, at any speed.)
+#[test]
+fn the_harris_map_of_a_running_mesh_is_its_contacts() {
+    let design = 8000.0;
+    // The load on a soft, well-damped shaft behind a large inertia (its mode at 1.6 Hz, below the
+    // 8.3 Hz mesh frequency), so that the tooth force stays the load's.
+    let text = pair(0.0, 0.0, &harris_relief(design), "")
+        .replace("speed_rpm = 100.0", "speed_rpm = 20.0\nshaft_damping_ratio = 0.5")
+        .replace("inertia = 0.1\nshaft_k = 1.0e5", "inertia = 10.0\nshaft_k = 1.0e3\nshaft_damping_ratio = 0.5");
+    let model = model(&text);
+    let contact = contact_of(&model);
+    let mesh_period = 60.0 / (20.0 * 25.0);
+    let (mut running, mut exact) = (Vec::new(), Vec::new());
+    for i in 0..11 {
+        let force = design * (0.8 + 0.05 * i as f64);
+        let mut sim = Simulation::new(&model).unwrap();
+        let torque_per_force = {
+            let g = &sim.assembly().meshes[0].geometry;
+            g.base_radius[1] * g.base_helix_angle.cos()
+        };
+        sim.set_port_input(1, -force * torque_per_force);
+        sim.initialize(0.0).unwrap();
+        sim.step(30.0 * mesh_period).unwrap();
+        let dte: Vec<f64> = (0..400)
+            .map(|_| {
+                sim.step(mesh_period / 200.0).unwrap();
+                sim.mesh(0).dte
+            })
+            .collect();
+        running.push(dte.iter().copied().fold(f64::MIN, f64::max) - dte.iter().copied().fold(f64::MAX, f64::min));
+        exact.push(te_peak_to_peak(&contact, force));
+    }
+    let least = |map: &[f64]| (0..map.len()).min_by(|&i, &j| map[i].total_cmp(&map[j])).unwrap();
+    let (best, best_exact) = (least(&running), least(&exact));
+    assert_eq!(
+        best,
+        best_exact,
+        "the running map's minimum at {} of the design load, the contact's at {}: {running:?} against {exact:?}",
+        0.8 + 0.05 * best as f64,
+        0.8 + 0.05 * best_exact as f64
+    );
+    assert!((running[best] / exact[best] - 1.0).abs() < 0.05, "the minimum: DTE p-p {:e} m against the contact's {:e} m", running[best], exact[best]);
+    eprintln!("Harris map, DTE p-p against the contact's (um): {:?}", running.iter().zip(&exact).map(|(r, e)| (1e6 * r, 1e6 * e)).collect::<Vec<_>>());
 }

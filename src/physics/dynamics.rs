@@ -75,20 +75,21 @@ pub struct MeshState {
     pub force: f64,
     /// Which flanks touch: 1 the driving flanks, 0 none (inside the backlash), -1 the back flanks.
     pub contact: f64,
+    /// The stored energy of the tooth spring V, J.
+    pub energy: f64,
+    /// The reaction of the mesh's phase-dependent energy and damping on its phase, the
+    /// generalized force per unit phase (N m per cycle): -dV/dphi - dR/dphi' with R the
+    /// damping's c delta'^2 / 2. It acts on the phase's coordinates (phi = w . q): the shafts
+    /// then pay for the work the waves do.
+    pub phase_reaction: f64,
+    /// A solved flanks contact's friction arms under the actual sliding (`friction`).
+    pub arms: Option<FrictionArms>,
 }
 
 impl MeshState {
-    /// The reaction of the mesh's phase-dependent energy and damping on its phase, the
-    /// generalized force per unit phase (N m per cycle): with V = k(phi) f^2 / 2 and the
-    /// damping's c delta'^2 / 2, -dV/dphi - dR/dphi' = F e'(phi) - k'(phi) f^2 / 2. It acts on
-    /// the phase's coordinates (phi = w . q): the shafts then pay for the work the waves do.
-    pub fn phase_reaction(&self) -> f64 {
-        self.force * self.ste_slope - 0.5 * self.stiffness_slope * self.compression * self.compression
-    }
-
-    /// The stored energy of the tooth spring, k f^2 / 2, J.
+    /// The stored energy of the tooth spring, J.
     pub fn energy(&self) -> f64 {
-        0.5 * self.stiffness * self.compression * self.compression
+        self.energy
     }
 }
 
@@ -117,8 +118,12 @@ pub fn mesh_state(m: &MeshElement, w: &Waveforms, theta: f64, omega: f64, u: &[f
 #[inline(always)]
 pub fn mesh_state_at_level(m: &MeshElement, w: &Waveforms, theta: f64, omega: f64, u: &[f64], du: &[f64], level_phase: Option<f64>) -> MeshState {
     let (phase, phase_rate) = m.phase(theta, omega, u, du);
-    let x = m.excitation.at_level(w, phase, level_phase.unwrap_or(phase));
+    let level = level_phase.unwrap_or(phase);
     let dte = m.project(u);
+    if m.excitation.solves_contact() {
+        return solved_contact_state(m, w, (phase, phase_rate), level, dte, omega, du);
+    }
+    let x = m.excitation.at_level(w, phase, level);
     let deformation_rate = m.project(du) - x.ste_slope * phase_rate;
     let (compression, contact) = dead_zone(dte - x.ste, m.backlash);
     let force = x.stiffness * compression + m.damping * deformation_rate;
@@ -134,6 +139,37 @@ pub fn mesh_state_at_level(m: &MeshElement, w: &Waveforms, theta: f64, omega: f6
         deformation_rate,
         force,
         contact,
+        // V = k(phi) f^2 / 2 and R = c delta'^2 / 2: -dV/dphi - dR/dphi' = F e'(phi) - k'(phi) f^2 / 2.
+        energy: 0.5 * x.stiffness * compression * compression,
+        phase_reaction: force * x.ste_slope - 0.5 * x.stiffness_slope * compression * compression,
+        arms: None,
+    }
+}
+
+/// The state of a flanks mesh whose contact is solved where the integrator is (`excitation::
+/// MeshExcitation::engage`): the spring's force from its potential V(dte, phi), and the reaction
+/// -dV/dphi + c delta' e'(phi) on the phase.
+#[inline(never)]
+fn solved_contact_state(m: &MeshElement, w: &Waveforms, (phase, phase_rate): (f64, f64), level: f64, dte: f64, omega: f64, du: &[f64]) -> MeshState {
+    let sliding = m.friction.as_ref().map(|f| f.sliding(omega, du));
+    let c = m.excitation.engage(w, phase, level, dte, m.backlash, sliding.as_ref()).expect("a mesh that solves its contact");
+    let deformation_rate = m.project(du) - c.ste_slope * phase_rate;
+    let force = c.spring_force + m.damping * deformation_rate;
+    MeshState {
+        phase,
+        phase_rate,
+        stiffness: c.stiffness,
+        stiffness_slope: 0.0,
+        ste: c.ste,
+        ste_slope: c.ste_slope,
+        dte,
+        compression: c.spring_force / c.stiffness,
+        deformation_rate,
+        force,
+        contact: c.contact,
+        energy: c.energy,
+        phase_reaction: c.phase_force + m.damping * deformation_rate * c.ste_slope,
+        arms: sliding.map(|_| c.arms),
     }
 }
 
@@ -155,14 +191,8 @@ pub fn mesh_friction(
     if mu == 0.0 || s.contact == 0.0 {
         return None;
     }
-    let rate = |terms: &[(usize, f64)]| terms.iter().map(|&(i, g)| g * du[i]).sum::<f64>();
-    // v_s = (g_0 + s g_s + z g_z) . (r Omega + u'); g_z . r is zero (tilts have no rigid motion).
-    let sliding = Sliding {
-        at_pitch_point: omega * friction.base_rate + rate(&friction.base),
-        along_path: omega * friction.sliding_rate + rate(&friction.along_path),
-        across_face: rate(&friction.across_face),
-    };
-    let arms = friction.arms(s.phase, level_phase.unwrap_or(s.phase), w.friction_arms(), &sliding);
+    let sliding = friction.sliding(omega, du);
+    let arms = s.arms.unwrap_or_else(|| friction.arms(s.phase, level_phase.unwrap_or(s.phase), w.friction_arms(), &sliding));
     Some((mu * s.force.abs(), arms, sliding))
 }
 
@@ -286,7 +316,7 @@ impl OdeSystem for Dynamics<'_> {
             for &(i, c) in &m.v {
                 acc[i] -= c * s.force;
             }
-            let reaction = s.phase_reaction();
+            let reaction = s.phase_reaction;
             if reaction != 0.0 {
                 for &(i, weight) in &m.phase_terms {
                     acc[i] += reaction * weight;

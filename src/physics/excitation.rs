@@ -9,13 +9,16 @@
 //! On top: the scales of a parameter study and a first-harmonic manufacturing/assembly error
 //! per path, te_amplitude sin(2 pi phi + te_phase) ([Double-input split n.d.]).
 
-use super::flank_contact::{ContactSolver, FlankTables};
+use super::flank_contact::{ContactSolver, FlankContact, FlankTables};
+use super::friction::{FrictionArms, Sliding};
 use super::geometry::MeshGeometry;
+use super::running_contact::{Engagement, RunningFlanks};
 use super::tooth_errors::MeshToothErrors;
 use crate::model::{Mesh, Waveform};
 use crate::train::table::MeshTable;
 use crate::train::TableTe;
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 /// A real Fourier series f(phi) = mean + sum_n a_n cos(2 pi n phi) + b_n sin(2 pi n phi).
 #[derive(Debug, Clone, PartialEq)]
@@ -395,6 +398,12 @@ pub struct Waveforms {
     friction_arms: Option<[Vec<f64>; 3]>,
     stiffness_mean: f64,
     ste_mean: f64,
+    /// A tilting flanks mesh: the misalignment its gears' tilts add, m, at which these waveforms
+    /// are taken.
+    misalignment: f64,
+    /// A mesh that solves its contact in the right-hand side: its driving and back flanks ready for
+    /// that misalignment.
+    running: Option<Arc<[RunningFlanks; 2]>>,
     /// Whether k(phi) or e(phi) has a harmonic (a Fourier series with terms, the sinusoidal TE):
     /// without one the right-hand side needs no sine of the phase.
     harmonic: bool,
@@ -406,6 +415,8 @@ impl Waveforms {
         Waveforms {
             pair_shares,
             friction_arms: None,
+            misalignment: 0.0,
+            running: None,
             stiffness_mean: stiffness.mean(),
             ste_mean: ste.mean(),
             harmonic: te_amplitude != 0.0 || harmonic(&stiffness) || harmonic(&ste),
@@ -445,6 +456,53 @@ pub struct MeshExcitation {
     jump_phases: Vec<f64>,
     /// A flanks mesh whose gears tilt: its contact at misalignment offsets about a centre.
     misalignment: Option<MisalignmentGrid>,
+    /// A flanks mesh at the study scales' 1: its contact, solved where the integrator is.
+    contact: Option<Box<ExactContact>>,
+}
+
+/// A flanks mesh's contact solved in the right-hand side, at the instantaneous phase and approach:
+/// both flanks of its teeth, and both ready for the right-hand side at the file's misalignment.
+#[derive(Debug, Clone, PartialEq)]
+struct ExactContact {
+    driving: FlankContact,
+    back: FlankContact,
+    running: Arc<[RunningFlanks; 2]>,
+}
+
+impl ExactContact {
+    fn new(driving: FlankContact) -> ExactContact {
+        let back = driving.back_flanks();
+        let running = Arc::new([RunningFlanks::new(&driving, 0.0), RunningFlanks::new(&back, 0.0)]);
+        ExactContact { driving, back, running }
+    }
+
+    /// Both flanks ready for the misalignment offset (m), taken from `previous` where that serves
+    /// it.
+    fn running_at(&self, offset: f64, previous: Option<&Arc<[RunningFlanks; 2]>>) -> Arc<[RunningFlanks; 2]> {
+        match previous {
+            Some(p) if p[0].serves(offset) => p.clone(),
+            _ if self.running[0].serves(offset) => self.running.clone(),
+            _ => Arc::new([RunningFlanks::new(&self.driving, offset), RunningFlanks::new(&self.back, offset)]),
+        }
+    }
+}
+
+/// A flanks mesh's contact at one instant, in the terms of the mesh's state: the spring's force
+/// (N, negative on the back flanks) is k (dte - e) with k its stiffness and e the TE at which the
+/// tangent at the instant meets zero force.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactValue {
+    pub spring_force: f64,
+    pub stiffness: f64,
+    pub ste: f64,
+    /// de/dphi: the rate of the touching gaps (where none touch, the nearest's), m per cycle.
+    pub ste_slope: f64,
+    /// The potential V, J, and -dV/dphi at the approach held, N m per cycle.
+    pub energy: f64,
+    pub phase_force: f64,
+    /// 1 the driving flanks touch, -1 the back flanks, 0 none.
+    pub contact: f64,
+    pub arms: FrictionArms,
 }
 
 /// A rectangular wave between n and n + 1 pairs in contact with mean k_mean, the second level
@@ -469,6 +527,7 @@ impl MeshExcitation {
         let mut pair_shares = None;
         let mut friction_arms = None;
         let mut reference_torque = 0.0;
+        let mut contact = None;
         let force_per_torque = 1.0 / (geometry.base_radius[0] * geometry.base_helix_angle.cos());
         let (stiffness, ste) = match &m.waveform {
             Waveform::Fourier { cos, sin } => (Shape::Fourier(FourierSeries { mean: k_mean, cos: cos.clone(), sin: sin.clone() }), fourier_ste),
@@ -498,13 +557,23 @@ impl MeshExcitation {
                     pair_shares = Some((flanks.first_pair, flanks.pair_shares));
                 }
                 tooth_errors = flanks.tooth_errors;
+                // The study scales act on waveforms about their means: a mesh that sets them
+                // runs on its tables.
+                if m.ripple_scale == 1.0 && m.te_scale == 1.0 {
+                    contact = Some(Box::new(ExactContact::new(flanks.contact)));
+                }
                 shapes
             }
         };
-        let jump_phases = match stiffness {
+        let mut jump_phases = match stiffness {
             Shape::Rectangular { duty, .. } if duty > 0.0 => vec![0.0, duty],
             _ => Vec::new(),
         };
+        if let Some(c) = &contact {
+            jump_phases = c.driving.jumps(false).into_iter().chain(c.back.jumps(false)).collect();
+            jump_phases.sort_by(f64::total_cmp);
+            jump_phases.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
+        }
         let mut excitation = MeshExcitation {
             waveforms: Waveforms::new(stiffness, ste, m.te_amplitude, Vec::new()),
             jump_phases,
@@ -519,7 +588,9 @@ impl MeshExcitation {
             pair_shares,
             friction_arms,
             misalignment,
+            contact,
         };
+        excitation.waveforms.running = excitation.contact.as_ref().map(|c| c.running.clone());
         excitation.waveforms.pair_shares = excitation.shares_at(reference_torque, 0.0);
         excitation.waveforms.friction_arms = excitation.arms_at(reference_torque, 0.0);
         excitation
@@ -573,6 +644,104 @@ impl MeshExcitation {
         self.tooth_errors.as_ref().map_or(phi, |e| e.shifted_phase(phi).0)
     }
 
+    /// Whether the mesh's contact is solved where the integrator is (`engage`).
+    pub fn solves_contact(&self) -> bool {
+        self.contact.is_some()
+    }
+
+    /// The phases where a solved spur contact's sliding reverses (its pairs pass the pitch point on
+    /// either flank): the jumps its friction adds.
+    pub fn contact_friction_jumps(&self) -> Vec<f64> {
+        self.contact.as_ref().map_or_else(Vec::new, |c| c.driving.jumps(true).into_iter().chain(c.back.jumps(true)).collect())
+    }
+
+    /// The contact phase q, dq/dphi, and the TE common to all pairs (the run-outs' and the
+    /// sinusoidal error's) with its rate d/dphi. The pitch deviations go to a spur mesh's pairs
+    /// one by one (the errors returned); a helical mesh's tabulated contact takes them as a TE
+    /// too, their sum weighed by the pairs' shares of the stiffness (`tooth_errors`).
+    #[inline(always)]
+    fn contact_te(&self, w: &Waveforms, phi: f64) -> (f64, f64, f64, f64, Option<&MeshToothErrors>) {
+        let (q, dq, mut te, mut rate) = self.tooth_errors.as_ref().map_or((phi, 1.0, 0.0, 0.0), |e| e.shifted_phase(phi));
+        if self.te_amplitude != 0.0 {
+            let (sp, cp) = self.te_phase;
+            let (s1, c1) = (2.0 * PI * fraction(phi)).sin_cos();
+            te += self.te_amplitude * (s1 * cp + c1 * sp);
+            rate += 2.0 * PI * self.te_amplitude * (c1 * cp - s1 * sp);
+        }
+        let mut per_pair = self.tooth_errors.as_ref().filter(|e| e.has_pitch_errors());
+        if let (Some(errors), Some([RunningFlanks::Helical(_), _])) = (per_pair, w.running.as_deref()) {
+            let first_pair = self.pair_shares.as_ref().map_or(0, |(first, _)| *first);
+            let (pitch_te, pitch_slope) = errors.pitch_te(q, first_pair, w.pair_shares.len(), |slot, x| on_grid(&w.pair_shares[slot], x));
+            te += pitch_te;
+            rate += pitch_slope * dq;
+            per_pair = None;
+        }
+        (q, dq, te, rate, per_pair)
+    }
+
+    /// A solved flanks mesh's contact at mesh phase phi (a spur mesh's pairs at `level`), dynamic
+    /// TE `dte` and clearance `backlash` (m) with its waveforms' misalignment: the driving flanks
+    /// where they touch, else the back flanks; where neither touches, the nearer. The friction
+    /// arms under `sliding`. The back flanks take no pitch deviations.
+    #[inline]
+    pub fn engage(&self, w: &Waveforms, phi: f64, level: f64, dte: f64, backlash: f64, sliding: Option<&Sliding>) -> Option<ContactValue> {
+        let contact = self.contact.as_ref()?;
+        let (q, dq, common, common_rate, per_pair) = self.contact_te(w, phi);
+        let level = level + (q - phi);
+        let pitch = per_pair.map(|e| move |tooth: i64| e.pair_gap(tooth));
+        let pitch = pitch.as_ref().map(|f| f as &dyn Fn(i64) -> f64);
+        let approach = dte - common;
+        let ks = self.k_scale;
+        let [driving_flanks, back_flanks] = &**w.running.as_ref().expect("the waveforms of a mesh that solves its contact carry it");
+        let driving = driving_flanks.engage(&contact.driving, q, level, approach, w.misalignment, pitch, sliding);
+        let value = |e: &Engagement, sign: f64, contact: f64| {
+            // The back flanks' approach is -(dte - common) - backlash: dV/dphi takes the common
+            // TE's rate with the opposite sign, and e = dte + F / k.
+            let spring_force = sign * ks * e.force;
+            let (stiffness, ste) = if e.stiffness > 0.0 {
+                (ks * e.stiffness, dte - spring_force / (ks * e.stiffness))
+            } else {
+                (ks * e.nearest_stiffness, common + sign * (e.nearest_gap + (1.0 - sign) * 0.5 * backlash))
+            };
+            ContactValue {
+                spring_force,
+                stiffness,
+                ste,
+                ste_slope: sign * dq * e.gap_rate + common_rate,
+                energy: ks * e.energy,
+                phase_force: ks * (sign * e.force * common_rate - dq * e.energy_rate),
+                contact,
+                arms: e.arms,
+            }
+        };
+        if driving.force > 0.0 {
+            return Some(value(&driving, 1.0, 1.0));
+        }
+        let back = back_flanks.engage(&contact.back, q, level, -approach - backlash, w.misalignment, None, sliding);
+        if back.force > 0.0 {
+            return Some(value(&back, -1.0, -1.0));
+        }
+        // Apart: the flanks nearer to meeting.
+        let (to_driving, to_back) = (driving.nearest_gap - approach, back.nearest_gap + approach + backlash);
+        Some(if to_driving <= to_back { value(&driving, 1.0, 0.0) } else { value(&back, -1.0, 0.0) })
+    }
+
+    /// A solved flanks mesh's K_Hbeta and loaded contact ratio at the state of `engage`, on the
+    /// flanks `contact` (of its `ContactValue`: negative the back flanks) says touch.
+    pub fn contact_indicators(&self, w: &Waveforms, phi: f64, level: f64, dte: f64, backlash: f64, contact_side: f64) -> Option<(f64, f64)> {
+        let contact = self.contact.as_ref()?;
+        let (q, _, common, _, per_pair) = self.contact_te(w, phi);
+        let level = level + (q - phi);
+        let pitch = per_pair.map(|e| move |tooth: i64| e.pair_gap(tooth));
+        let pitch = pitch.as_ref().map(|f| f as &dyn Fn(i64) -> f64);
+        let approach = dte - common;
+        if contact_side >= 0.0 {
+            Some(contact.driving.indicators(q, level, approach, w.misalignment, pitch))
+        } else {
+            Some(contact.back.indicators(q, level, -approach - backlash, w.misalignment, None))
+        }
+    }
+
     /// A flanks mesh's face load factor K_Hbeta and loaded contact ratio at a driving-gear
     /// torque (held at the first and last block outside the grid), misalignment offset and phase
     /// phi, linear between the grid's points; None for another waveform.
@@ -603,7 +772,9 @@ impl MeshExcitation {
     /// The waveforms at a driving-gear torque, N m, and misalignment offset, m: tables
     /// interpolated between their blocks (and between the misalignments of a flanks mesh whose
     /// gears tilt), every other waveform as it is.
-    pub fn waveforms_at(&self, torque: f64, misalignment: f64) -> Waveforms {
+    /// A mesh that solves its contact takes it from `previous` where that was solved at the same
+    /// rounded misalignment.
+    pub fn waveforms_at(&self, torque: f64, misalignment: f64, previous: Option<&Waveforms>) -> Waveforms {
         match &self.tables {
             Some(tables) if self.follows_torque() => {
                 let (k, e) = match self.grid() {
@@ -621,6 +792,8 @@ impl MeshExcitation {
                 };
                 let mut waveforms = Waveforms::new(k, e, self.te_amplitude, self.shares_at(torque, misalignment));
                 waveforms.friction_arms = self.arms_at(torque, misalignment);
+                waveforms.misalignment = misalignment;
+                waveforms.running = self.contact.as_ref().map(|c| c.running_at(misalignment, previous.and_then(|p| p.running.as_ref())));
                 waveforms
             }
             _ => self.waveforms.clone(),

@@ -52,6 +52,8 @@ pub struct FlankTables {
     pub friction_arms: [Vec<Vec<f64>>; 3],
     /// The gears' tooth errors, which the running mesh adds (`ContactSolver` gives them).
     pub tooth_errors: Option<MeshToothErrors>,
+    /// The contact itself, which a running mesh solves where the integrator is.
+    pub contact: FlankContact,
     /// The common face width the contact lines run across, m.
     pub width: f64,
 }
@@ -122,6 +124,23 @@ pub struct FlankContact {
     face_widths: [f64; 2],
     misalignment: f64,
     lean: f64,
+    /// The back flanks (`back_flanks`): their path runs from the driving gear's tip, `phase_offset`
+    /// cycles on from the driving flanks' phase.
+    back: bool,
+    phase_offset: f64,
+}
+
+/// A tooth pair of a spur mesh at one phase (`FlankContact::spur_pairs`): its stiffness per slice
+/// (N/m) and the profiles' separation (m) with their rates along the phase (per cycle), and its
+/// place from the pitch point (m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct SpurPair {
+    pub pair: i64,
+    pub stiffness: f64,
+    pub stiffness_rate: f64,
+    pub gap: f64,
+    pub gap_rate: f64,
+    pub from_pitch_point: f64,
 }
 
 /// The integral of 1 - a (2x - 1)^2 from x0 to x1, Delta (1 - a ((2 x_m - 1)^2 + Delta^2 / 3))
@@ -129,6 +148,19 @@ pub struct FlankContact {
 fn arch_integral(x0: f64, x1: f64, arch: f64) -> f64 {
     let (delta, middle) = (x1 - x0, 0.5 * (x0 + x1));
     delta * (1.0 - arch * ((2.0 * middle - 1.0).powi(2) + delta * delta / 3.0))
+}
+
+/// K_Hbeta of the slices' (load, stiffness) under the force F of total stiffness sum k: a slice's
+/// load over its share of the force by its stiffness, F k_j / sum k. With the stiffness uniform
+/// across the face (a spur pair) that is the load per unit face width over the mean, ISO
+/// 6336-1's definition; a helical pair's instantaneous contact lines, whose stiffness differs
+/// between slices, then count 1.
+fn face_load_factor(slices: &[(f64, f64)], force: f64, total_stiffness: f64) -> f64 {
+    if force > 0.0 {
+        slices.iter().filter(|s| s.1 > 0.0).map(|&(load, k)| load / (force * k / total_stiffness)).fold(0.0, f64::max)
+    } else {
+        1.0
+    }
 }
 
 /// What a mesh sets of its contact.
@@ -158,13 +190,22 @@ pub fn lean(hand: f64, sense: f64) -> f64 {
 }
 
 /// The separation a profile modification makes at x_g along the gear's active profile (0 at the
-/// start of its active profile, 1 at its tip), transverse, m.
-fn profile_separation(f: &FlankModifications, x_g: f64, path_length: f64) -> f64 {
-    let linear = |amount: f64, length: f64, distance: f64| if amount == 0.0 { 0.0 } else { amount * (1.0 - distance / length).max(0.0) };
-    linear(f.tip_relief, f.tip_relief_length, (1.0 - x_g) * path_length)
-        + linear(f.root_relief, f.root_relief_length, x_g * path_length)
-        + f.profile_crowning * (2.0 * x_g - 1.0).powi(2)
-        + f.profile_slope * (x_g - 0.5)
+/// start of its active profile, 1 at its tip), transverse, m, and its derivative in x_g.
+fn profile_separation(f: &FlankModifications, x_g: f64, path_length: f64) -> (f64, f64) {
+    // A linear relief of `amount` over `length` at `distance` from its end of the profile, and
+    // its rate per unit of that distance.
+    let linear = |amount: f64, length: f64, distance: f64| {
+        if amount == 0.0 || distance >= length {
+            (0.0, 0.0)
+        } else {
+            (amount * (1.0 - distance / length), -amount / length)
+        }
+    };
+    let (tip, tip_rate) = linear(f.tip_relief, f.tip_relief_length, (1.0 - x_g) * path_length);
+    let (root, root_rate) = linear(f.root_relief, f.root_relief_length, x_g * path_length);
+    let value = tip + root + f.profile_crowning * (2.0 * x_g - 1.0).powi(2) + f.profile_slope * (x_g - 0.5);
+    let rate = (root_rate - tip_rate) * path_length + 4.0 * f.profile_crowning * (2.0 * x_g - 1.0) + f.profile_slope;
+    (value, rate)
 }
 
 /// The separation a lead modification makes at z from the middle of the gear's face width b_g, m.
@@ -261,7 +302,55 @@ impl FlankContact {
             face_widths: [a.face_width, b.face_width],
             misalignment,
             lean,
+            back: false,
+            phase_offset: 0.0,
         })
+    }
+
+    /// The back flanks of the same teeth, which touch when the load reverses (coast,
+    /// regeneration): the same modifications and stiffness, their path of contact run the other
+    /// way (from the driving gear's tip to its root as the gears turn on) and the misalignment
+    /// mirrored. A pair's back flanks pass their pitch point half a base pitch after its driving
+    /// flanks pass theirs, as teeth of equal thickness and space on the working pitch circle do
+    /// (profile shifts and the backlash move that by a small part of a cycle).
+    pub fn back_flanks(&self) -> FlankContact {
+        let pitch_point = self.eps_alpha - self.pitch_point;
+        let offset = pitch_point - self.pitch_point - 0.5;
+        FlankContact { back: true, pitch_point, phase_offset: offset - offset.floor(), ..self.clone() }
+    }
+
+    /// The phases (fractions of the cycle) where a spur mesh's pairs enter and leave the path, and
+    /// with `pitch_point` where they pass the pitch point (their sliding reverses): its
+    /// right-hand side's jumps. None for a helical mesh, whose lines enter gradually.
+    pub fn jumps(&self, pitch_point: bool) -> Vec<f64> {
+        if self.eps_beta != 0.0 {
+            return Vec::new();
+        }
+        let mut places = vec![0.0, self.eps_alpha];
+        if pitch_point {
+            places.push(self.pitch_point);
+        }
+        places.into_iter().map(|p| p - self.phase_offset).map(|p| p - p.floor()).collect()
+    }
+
+    /// K_Hbeta and the loaded contact ratio at mesh phase phi and approach delta (a spur mesh's
+    /// pairs at `level`, the misalignment `offset` added, each pair's gap raised by `pair_gap` of
+    /// the number of the teeth it joins): what `solve` gives at the force the approach makes.
+    pub fn indicators(&self, phi: f64, level: f64, approach: f64, offset: f64, pair_gap: Option<&dyn Fn(i64) -> f64>) -> (f64, f64) {
+        let cycle = self.cycle(phi, level) as i64;
+        let (mut slices, mut force, mut total, mut width) = (vec![(0.0, 0.0); self.slices], 0.0, 0.0, 0.0);
+        self.walk(phi, level, offset, |p| {
+            let gap = p.gap + pair_gap.map_or(0.0, |g| g(cycle - p.pair));
+            let load = p.stiffness * (approach - gap).max(0.0);
+            if load > 0.0 {
+                width += p.width;
+            }
+            slices[p.slice].0 += load;
+            slices[p.slice].1 += p.stiffness;
+            force += load;
+            total += p.stiffness;
+        });
+        (face_load_factor(&slices, force, total), width / self.width)
     }
 
     /// The single-pair stiffness per unit face width at x along the path of contact, normal
@@ -271,51 +360,163 @@ impl FlankContact {
     }
 
     /// The initial separation along the tooth normal at x along the path of contact (0 its start,
-    /// where the driven gear's tip meets the driving gear's flank; 1 its end, the driving gear's
-    /// tip) and z from the middle of the face width, m.
+    /// 1 its end) and z from the middle of the face width, m. On the driving flanks the path runs
+    /// from the driven gear's tip (the driving gear's root) to the driving gear's tip; on the back
+    /// flanks the other way, and the misalignment that opens one flank closes the other.
     pub fn separation(&self, x: f64, z: f64) -> f64 {
+        self.separation_at(x, z, 0.0)
+    }
+
+    /// The separation with `offset` added to the misalignment.
+    fn separation_at(&self, x: f64, z: f64, offset: f64) -> f64 {
+        self.profile_gap(x).0 + self.lead_gap(z, offset)
+    }
+
+    /// The part of the separation the profiles make at x along the path, normal plane, m, and its
+    /// derivative in x.
+    pub(crate) fn profile_gap(&self, x: f64) -> (f64, f64) {
         let [a, b] = &self.flanks;
-        let profile = profile_separation(a, x, self.path_length) + profile_separation(b, 1.0 - x, self.path_length);
-        let lead = lead_separation(a, z, self.face_widths[0]) + lead_separation(b, z, self.face_widths[1]);
-        self.cos_beta_b * (profile + lead + self.misalignment * z / self.width)
+        // The driving gear's place on its profile, and its rate along the path.
+        let (x_a, along) = if self.back { (1.0 - x, -1.0) } else { (x, 1.0) };
+        let ((pa, dpa), (pb, dpb)) = (profile_separation(a, x_a, self.path_length), profile_separation(b, 1.0 - x_a, self.path_length));
+        (self.cos_beta_b * (pa + pb), self.cos_beta_b * along * (dpa - dpb))
+    }
+
+    /// The part the leads and the misalignment (`offset` added) make at z across the face, normal
+    /// plane, m.
+    pub(crate) fn lead_gap(&self, z: f64, offset: f64) -> f64 {
+        let [a, b] = &self.flanks;
+        let misalignment = if self.back { -(self.misalignment + offset) } else { self.misalignment + offset };
+        self.cos_beta_b * (lead_separation(a, z, self.face_widths[0]) + lead_separation(b, z, self.face_widths[1]) + misalignment * z / self.width)
+    }
+
+    /// Per slice of a spur mesh, its place z across the face (m) and the part of the separation
+    /// the leads and the misalignment (`offset` added) make there: the same at every phase.
+    pub(crate) fn slice_leads(&self, offset: f64) -> Vec<(f64, f64)> {
+        let n = self.slices;
+        (0..n)
+            .map(|slice| {
+                let z = self.lean * ((slice as f64 + 0.5) / n as f64 - 0.5) * self.width;
+                (z, self.lead_gap(z, offset))
+            })
+            .collect()
+    }
+
+    /// Each pair of a spur mesh in contact at phase phi (the pairs at `level`, see `walk`): the
+    /// pair k, its place x on the path, its stiffness per slice and that stiffness's rate along
+    /// the phase, the profiles' separation and its rate, and its place from the pitch point (m).
+    #[inline(always)]
+    pub(crate) fn spur_pairs(&self, phi: f64, level: f64, mut visit: impl FnMut(SpurPair)) {
+        let ea = self.eps_alpha;
+        let base = self.cycle(phi, level);
+        let (phi, x_level) = (phi + self.phase_offset - base, level + self.phase_offset - base);
+        let slice_width = self.width / self.slices as f64;
+        for pair in 0..=((ea - x_level).floor() as i64) {
+            let x = (phi + pair as f64) / ea;
+            let (gap, gap_x) = self.profile_gap(x);
+            let from_pitch_point = (x * ea - self.pitch_point) * self.base_pitch;
+            visit(SpurPair {
+                pair,
+                stiffness: self.pair_stiffness(x) * slice_width,
+                stiffness_rate: -4.0 * self.peak * self.arch * (2.0 * x - 1.0) / ea * slice_width,
+                gap,
+                gap_rate: gap_x / ea,
+                from_pitch_point: if self.back { -from_pitch_point } else { from_pitch_point },
+            });
+        }
+    }
+
+    /// The pairs k of `walk` count from cycle(phi, level): pair k joins the teeth of number
+    /// cycle - k.
+    pub(crate) fn pair_cycle(&self, phi: f64, level: f64) -> i64 {
+        self.cycle(phi, level) as i64
+    }
+
+    pub(crate) fn is_spur(&self) -> bool {
+        self.eps_beta == 0.0
     }
 
     /// The points of contact at mesh phase phi (cycles), into `points` (cleared first).
     pub fn points(&self, phi: f64, points: &mut Vec<ContactPoint>) {
         points.clear();
-        let phi = phi - phi.floor();
+        self.walk(phi, phi, 0.0, |p| points.push(p));
+    }
+
+    /// The whole cycles the pairs of `walk` count from: pair k entered the path as the teeth of
+    /// number cycle(phi, level) - k came into mesh.
+    fn cycle(&self, phi: f64, level: f64) -> f64 {
+        if self.eps_beta == 0.0 {
+            (level + self.phase_offset).floor()
+        } else {
+            (phi + self.phase_offset).floor()
+        }
+    }
+
+    /// Each point of contact at mesh phase phi, the misalignment `offset` added. The pairs of a
+    /// spur mesh, which enter and leave the path at once (their stiffness jumps), are those at
+    /// `level`, a phase between the same jumps (`simulation::jumps`), placed at phi; a helical
+    /// pair's lines enter and leave gradually.
+    #[inline]
+    fn walk(&self, phi: f64, level: f64, offset: f64, mut visit: impl FnMut(ContactPoint)) {
         let (n, b, ea, eb) = (self.slices, self.width, self.eps_alpha, self.eps_beta);
-        let slice_width = b / n as f64;
-        let first = (-phi - eb).ceil() as i64;
-        let last = (ea - phi).floor() as i64;
+        if eb == 0.0 {
+            // Spur: each pair's line lies across the whole face at one place on the path.
+            let leads = self.slice_leads(offset);
+            self.spur_pairs(phi, level, |p| {
+                for (slice, &(z, lead)) in leads.iter().enumerate() {
+                    let (stiffness, gap, width) = (p.stiffness, p.gap + lead, b / n as f64);
+                    visit(ContactPoint { stiffness, gap, slice, width, pair: p.pair, from_pitch_point: p.from_pitch_point, z });
+                }
+            });
+            return;
+        }
+        let phi = phi + self.phase_offset - self.cycle(phi, level);
+        let (first, last) = ((-phi - eb).ceil() as i64, (ea - phi).floor() as i64);
         for pair in first..=last {
-            let start = phi + pair as f64;
             for slice in 0..n {
-                let (u0, u1) = (slice as f64 / n as f64, (slice + 1) as f64 / n as f64);
-                let point = if eb == 0.0 {
-                    // Spur: the line lies across the whole slice at one place on the path.
-                    (0.0..=ea).contains(&start).then(|| {
-                        let x = start / ea;
-                        (self.pair_stiffness(x) * slice_width, slice_width, x, 0.5 * (u0 + u1))
-                    })
-                } else {
-                    // xi = start + eps_beta u over the slice, clipped to the path [0, eps_alpha].
-                    let (lo, hi) = ((start + eb * u0).max(0.0), (start + eb * u1).min(ea));
-                    (hi > lo).then(|| {
-                        let integral = self.peak * ea * arch_integral(lo / ea, hi / ea, self.arch);
-                        let middle = 0.5 * (lo + hi);
-                        (integral * b / eb, (hi - lo) * b / eb, middle / ea, (middle - start) / eb)
-                    })
-                };
-                if let Some((stiffness, width, x, u)) = point {
-                    // u runs along the line toward larger xi: toward +z when the lines lean so.
-                    let z = self.lean * (u - 0.5) * b;
-                    let gap = self.separation(x, z);
-                    let from_pitch_point = (x * ea - self.pitch_point) * self.base_pitch;
-                    points.push(ContactPoint { stiffness, gap, slice, width, pair, from_pitch_point, z });
+                let (point, on_path) = self.helical_point(phi + pair as f64, slice, offset);
+                if on_path {
+                    visit(ContactPoint { pair, ..point });
                 }
             }
         }
+    }
+
+    /// The point of a helical mesh's line at `start` (xi = start + eps_beta u, base pitches, the
+    /// back flanks' phase offset included) in `slice`, the misalignment `offset` added, and
+    /// whether the line crosses the slice within the path of contact. Off the path it has no
+    /// stiffness, and the gap and place of the line's end nearest the path (where it enters).
+    pub(crate) fn helical_point(&self, start: f64, slice: usize, offset: f64) -> (ContactPoint, bool) {
+        let (n, b, ea, eb) = (self.slices, self.width, self.eps_alpha, self.eps_beta);
+        // xi = start + eps_beta u over the slice, clipped to the path [0, eps_alpha].
+        let (u0, u1) = (slice as f64 / n as f64, (slice + 1) as f64 / n as f64);
+        let (lo, hi) = ((start + eb * u0).max(0.0), (start + eb * u1).min(ea));
+        let on_path = hi > lo;
+        let (stiffness, middle, width) = if on_path {
+            (self.peak * ea * arch_integral(lo / ea, hi / ea, self.arch) * b / eb, 0.5 * (lo + hi), (hi - lo) * b / eb)
+        } else {
+            (0.0, (start + eb * 0.5 * (u0 + u1)).clamp(0.0, ea), 0.0)
+        };
+        let x = middle / ea;
+        // u runs along the line toward larger xi: toward +z when the lines lean so.
+        let z = self.lean * (((middle - start) / eb).clamp(u0, u1) - 0.5) * b;
+        let gap = self.separation_at(x, z, offset);
+        let from_pitch_point = (x * ea - self.pitch_point) * self.base_pitch;
+        let from_pitch_point = if self.back { -from_pitch_point } else { from_pitch_point };
+        (ContactPoint { stiffness, gap, slice, width, pair: 0, from_pitch_point, z }, on_path)
+    }
+
+    /// The pairs k of a helical mesh's lines that may touch at a phase in [0, 1], and the phase
+    /// offset of its flanks: pair k's line starts at phase + offset + k.
+    pub(crate) fn helical_pairs(&self) -> (std::ops::RangeInclusive<i64>, f64) {
+        ((-1.0 - self.eps_beta).ceil() as i64..=(self.eps_alpha + 1.0).floor() as i64, self.phase_offset)
+    }
+
+    /// The gap a misalignment of 1 m adds at z across the face, along the normal (m per m): the
+    /// back flanks close where the driving ones open.
+    pub(crate) fn misalignment_gap(&self, z: f64) -> f64 {
+        let sign = if self.back { -1.0 } else { 1.0 };
+        sign * self.cos_beta_b * z / self.width
     }
 
     /// The loaded contact of `points` sorted by ascending gap under the normal force `force` >= 0.
@@ -345,12 +546,7 @@ impl FlankContact {
             slices[p.slice].1 += p.stiffness;
             total_stiffness += p.stiffness;
         }
-        // K_Hbeta: a slice's load over its share of the force by its stiffness, F k_j / sum k. With
-        // the stiffness uniform across the face (a spur pair) that is the load per unit face width
-        // over the mean, ISO 6336-1's definition; a helical pair's instantaneous contact lines,
-        // whose stiffness differs between slices, then count 1.
-        let face_load_factor =
-            if force > 0.0 { slices.iter().filter(|s| s.1 > 0.0).map(|&(load, k)| load / (force * k / total_stiffness)).fold(0.0, f64::max) } else { 1.0 };
+        let face_load_factor = face_load_factor(slices, force, total_stiffness);
         LoadedContact { approach, stiffness, face_load_factor, pairs_in_contact: width / self.width, touching }
     }
 
@@ -426,6 +622,7 @@ impl FlankContact {
             pair_shares,
             tooth_errors,
             width: self.width,
+            contact: self.clone(),
         }
     }
 }

@@ -58,7 +58,7 @@ pub struct Sliding {
 
 impl Sliding {
     #[inline(always)]
-    fn at(&self, s: f64, z: f64) -> f64 {
+    pub fn at(&self, s: f64, z: f64) -> f64 {
         self.at_pitch_point + self.along_path * s + self.across_face * z
     }
 
@@ -89,6 +89,13 @@ impl FrictionArms {
         self.add_sliding(w * sliding_sign(s), s, z);
     }
 
+    /// Adds a point with share w at s from the pitch point and z across the face (m) under the
+    /// actual sliding: a flanks mesh's contact, solved in the right-hand side.
+    #[inline(always)]
+    pub fn add_at(&mut self, w: f64, s: f64, z: f64, sliding: &Sliding) {
+        self.add_sliding(w * regularised_sign(sliding.at(s, z), SLIDING_THRESHOLD), s, z);
+    }
+
     /// Adds a point at s, z whose share times the sign of its sliding is w_sigma.
     #[inline(always)]
     fn add_sliding(&mut self, w_sigma: f64, s: f64, z: f64) {
@@ -97,7 +104,7 @@ impl FrictionArms {
         self.across += w_sigma * z;
     }
 
-    fn scaled(&self, factor: f64) -> FrictionArms {
+    pub fn scaled(&self, factor: f64) -> FrictionArms {
         FrictionArms { sliding: self.sliding * factor, lever: self.lever * factor, across: self.across * factor }
     }
 }
@@ -269,6 +276,18 @@ impl MeshFriction {
     /// Whether the coefficient follows the load (ISO/TR 14179-2's), not a constant.
     pub fn follows_load(&self) -> bool {
         matches!(self.law, FrictionLaw::IsoTr14179 { .. })
+    }
+
+    /// The sliding of the actual motion at reference speed Omega (rad/s) and deviation rates u':
+    /// v_s = (g_0 + s g_s + z g_z) . (r Omega + u'); g_z . r is zero (tilts have no rigid motion).
+    #[inline(always)]
+    pub fn sliding(&self, omega: f64, du: &[f64]) -> Sliding {
+        let rate = |terms: &[(usize, f64)]| terms.iter().map(|&(i, g)| g * du[i]).sum::<f64>();
+        Sliding {
+            at_pitch_point: omega * self.base_rate + rate(&self.base),
+            along_path: omega * self.sliding_rate + rate(&self.along_path),
+            across_face: rate(&self.across_face),
+        }
     }
 
     /// The coefficient at the normal tooth force F (N) and reference speed Omega (rad/s).

@@ -10,5 +10,6 @@ pub mod kinematics;
 pub mod mesh;
 pub mod modal;
 pub mod plausibility;
+pub mod running_contact;
 pub mod stiffness;
 pub mod tooth_errors;

@@ -108,11 +108,17 @@ impl MeshToothErrors {
                 continue;
             }
             // Pair k entered the path k cycles ago: its teeth came into mesh as number floor(q) - k.
-            let pair = whole as i64 - (first_pair + slot as i64);
-            let eps: f64 = (0..2).filter(|&g| !self.places[g].is_empty()).map(|g| self.places[g][pair.rem_euclid(self.teeth[g] as i64) as usize]).sum();
+            let eps = self.pair_gap(whole as i64 - (first_pair + slot as i64));
             te += w * eps;
             slope += dw * eps;
         }
-        (self.cos_beta_b * te, self.cos_beta_b * slope)
+        (te, slope)
+    }
+
+    /// The normal-plane separation cos(beta_b) (F_a + F_b) of the flanks of the teeth that came
+    /// into mesh as number `tooth` (counted on from tooth 0 of either gear), m.
+    pub fn pair_gap(&self, tooth: i64) -> f64 {
+        let eps: f64 = (0..2).filter(|&g| !self.places[g].is_empty()).map(|g| self.places[g][tooth.rem_euclid(self.teeth[g] as i64) as usize]).sum();
+        self.cos_beta_b * eps
     }
 }

@@ -52,6 +52,20 @@ impl JumpInterval {
     }
 }
 
+/// The interval between jumps a mesh at `phase` is in, turning at reference speed omega: None
+/// without jumps or at rest.
+fn interval_at(m: &MeshElement, omega: f64, phase: f64) -> Option<JumpInterval> {
+    let jumps = m.jumps();
+    let direction = (m.cycles_per_theta * omega).signum();
+    (!jumps.is_empty() && omega != 0.0).then(|| JumpInterval::at(jumps, phase, direction))
+}
+
+/// The level a mesh's jumping right-hand side takes at `phase` (None without jumps): what a step
+/// that starts there integrates, and so what its outputs show.
+pub fn level_at(m: &MeshElement, omega: f64, phase: f64) -> Option<f64> {
+    interval_at(m, omega, phase).map(|i| i.level)
+}
+
 /// The jumps of every mesh over one communication step.
 pub struct MeshJumps<'a> {
     pub meshes: &'a [MeshElement],
@@ -75,9 +89,7 @@ impl MeshJumps<'_> {
     pub fn start(meshes: &[MeshElement], n: usize, drive: &PortDrive, y: &[f64], intervals: &mut [Option<JumpInterval>], levels: &[Cell<Option<f64>>]) {
         let (u, du) = (&y[..n], &y[n..2 * n]);
         for ((m, interval), level) in meshes.iter().zip(intervals.iter_mut()).zip(levels) {
-            let jumps = m.jumps();
-            let direction = (m.cycles_per_theta * drive.omega0).signum();
-            *interval = (!jumps.is_empty() && drive.omega0 != 0.0).then(|| JumpInterval::at(jumps, m.phase(drive.theta0, drive.omega0, u, du).0, direction));
+            *interval = interval_at(m, drive.omega0, m.phase(drive.theta0, drive.omega0, u, du).0);
             level.set(interval.map(|i| i.level));
         }
     }
@@ -124,9 +136,10 @@ impl Events for MeshJumps<'_> {
         let (Some(before), Some(after)) = (before, self.levels[m].get()) else { return };
         let n = self.dimension;
         let w = &self.waveforms[m];
-        let s = mesh_state_at_level(mesh, w, self.drive.theta(t), self.drive.omega(t), &y[..n], &y[n..2 * n], Some(before));
-        let jump = mesh.excitation.at_level(w, s.phase, after).stiffness - s.stiffness;
-        if jump == 0.0 || s.phase_rate == 0.0 {
+        let (theta, omega, u, du) = (self.drive.theta(t), self.drive.omega(t), &y[..n], &y[n..2 * n]);
+        let s = mesh_state_at_level(mesh, w, theta, omega, u, du, Some(before));
+        let energy = mesh_state_at_level(mesh, w, theta, omega, u, du, Some(after)).energy - s.energy;
+        if energy == 0.0 || s.phase_rate == 0.0 {
             return;
         }
         // The impulse p w_j changes the kinetic energy by p phi' + a p^2, a = sum w_j^2 / (2 M_j):
@@ -134,7 +147,6 @@ impl Events for MeshJumps<'_> {
         // (a stiffer wave met at a crawl), p = -phi' / (2 a) takes all it holds and stops the
         // phase; the ledger books the rest, dV - phi'^2 / (4 a), as a negative loss so that the
         // balance stays whole.
-        let energy = 0.5 * jump * s.compression * s.compression;
         let a: f64 = mesh.phase_terms.iter().map(|&(i, weight)| 0.5 * weight * weight * self.inverse_mass[i]).sum();
         let discriminant = s.phase_rate * s.phase_rate - 4.0 * a * energy;
         let impulse = if discriminant >= 0.0 {

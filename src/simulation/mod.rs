@@ -13,7 +13,7 @@ pub use run_state::RunState;
 use crate::error::{Error, Result};
 use crate::model::{BodyId, Model, PortId, SolverSettings};
 use crate::physics::assembly::{Assembly, Axis, Dof};
-use crate::physics::dynamics::{dead_zone, mesh_friction, mesh_state, Dynamics, Ledger, MeshState, PortDrive};
+use crate::physics::dynamics::{dead_zone, mesh_friction, mesh_state, mesh_state_at_level, Dynamics, Ledger, MeshState, PortDrive};
 use crate::physics::excitation::Waveforms;
 use crate::physics::modal::{Mode, ModeEnergy};
 use crate::signals::{LoadSharing, StepStatistics};
@@ -101,7 +101,7 @@ impl Workspace {
         integrator.set_history(run.integrator);
         Workspace {
             integrator,
-            waveforms: meshes.iter().enumerate().map(|(i, m)| m.excitation.waveforms_at(run.table_torque[i], run.table_misalignment[i])).collect(),
+            waveforms: meshes.iter().enumerate().map(|(i, m)| m.excitation.waveforms_at(run.table_torque[i], run.table_misalignment[i], None)).collect(),
             mesh_states: Vec::with_capacity(meshes.len()),
             levels: vec![Cell::new(None); meshes.len()],
             intervals: vec![None; meshes.len()],
@@ -398,7 +398,7 @@ impl Simulation {
     fn refresh_waveforms(&mut self) {
         for (i, (m, w)) in self.equations.assembly.meshes.iter().zip(&mut self.work.waveforms).enumerate() {
             if m.excitation.follows_torque() {
-                *w = m.excitation.waveforms_at(self.run.table_torque[i], self.run.table_misalignment[i]);
+                *w = m.excitation.waveforms_at(self.run.table_torque[i], self.run.table_misalignment[i], Some(&*w));
             }
         }
     }
@@ -830,9 +830,13 @@ impl Simulation {
         (&self.run.state[..n], &self.run.state[n..2 * n])
     }
 
+    /// A mesh's state now, its jumping parts (a rectangular wave's level, a spur contact's pairs)
+    /// at the level the next step integrates from (`jumps::level_at`).
     pub fn mesh(&self, i: usize) -> MeshState {
         let (u, du) = self.split_state();
-        mesh_state(&self.assembly().meshes[i], &self.work.waveforms[i], self.run.theta, self.run.omega, u, du)
+        let m = &self.assembly().meshes[i];
+        let level = jumps::level_at(m, self.run.omega, m.phase(self.run.theta, self.run.omega, u, du).0);
+        mesh_state_at_level(m, &self.work.waveforms[i], self.run.theta, self.run.omega, u, du, level)
     }
 
     /// A flanks mesh's face load factor K_Hbeta and loaded contact ratio at the force and
@@ -841,6 +845,11 @@ impl Simulation {
         let m = &self.assembly().meshes[i];
         let state = self.mesh(i);
         let (u, _) = self.split_state();
+        if m.excitation.solves_contact() {
+            let level = jumps::level_at(m, self.run.omega, state.phase).unwrap_or(state.phase);
+            let indicators = m.excitation.contact_indicators(&self.work.waveforms[i], state.phase, level, state.dte, m.backlash, state.contact)?;
+            return Some(if state.contact != 0.0 && state.force != 0.0 { indicators } else { (1.0, 0.0) });
+        }
         let torque = state.force * m.driving_torque_per_force();
         let (factor, pairs) = m.excitation.flank_indicators(torque, m.tilt_misalignment(u), m.excitation.contact_phase(state.phase))?;
         Some(if state.contact > 0.0 && state.force > 0.0 { (factor, pairs) } else { (1.0, 0.0) })
@@ -1049,7 +1058,8 @@ impl Simulation {
     fn friction_force_in(&self, i: usize, s: &MeshState) -> f64 {
         let (m, w) = (&self.assembly().meshes[i], &self.work.waveforms[i]);
         let (_, du) = self.split_state();
-        mesh_friction(m, w, s, self.run.friction[i], self.run.omega, du, None).map_or(0.0, |(f, arms, _)| f * arms.sliding)
+        let level = jumps::level_at(m, self.run.omega, s.phase);
+        mesh_friction(m, w, s, self.run.friction[i], self.run.omega, du, level).map_or(0.0, |(f, arms, _)| f * arms.sliding)
     }
 
     /// The friction coefficient mesh i runs with in this step, 1.

@@ -190,6 +190,9 @@ impl Builder<'_> {
             warnings.extend(plausibility::check_mesh(self.model, m, file_stiffness, physics.iso_stiffness(ga, gb, geom))?);
             let friction = self.mesh_friction(m, &basis, &frame, pitch_point, normal)?;
             let mut jump_phases: Vec<f64> = excitation.jumps().iter().copied().chain(friction.iter().flat_map(MeshFriction::jumps)).collect();
+            if friction.is_some() {
+                jump_phases.extend(excitation.contact_friction_jumps());
+            }
             jump_phases.sort_by(f64::total_cmp);
             jump_phases.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
             let phase = self.model.angle_of(&format!("mesh '{}'", m.name), "phase_deg", &m.phase)?;
