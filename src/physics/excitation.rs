@@ -4,7 +4,8 @@
 //! - rectangular wave between n and n + 1 tooth pairs in contact, from eps_alpha (spur);
 //! - total contact-line length in the plane of action, from eps_alpha and eps_beta (helical);
 //! - tables over the mesh cycle, one per torque, interpolated in torque ([Nilsson 2013] sec. 3.3);
-//! - the loaded contact of the flanks (`flank_contact`), solved onto such tables.
+//! - the loaded contact of the flanks (`flank_contact`), solved onto such tables for the static
+//!   start and the modes, and in the right-hand side where the integrator is (`running_contact`).
 //!
 //! On top: the scales of a parameter study and a first-harmonic manufacturing/assembly error
 //! per path, te_amplitude sin(2 pi phi + te_phase) ([Double-input split n.d.]).

@@ -18,6 +18,9 @@
 //! a = 0.75 (eps_alpha - 1) / eps_alpha. A given `k_mean` scales c to it. Stiffnesses are taken
 //! in the normal plane (c / cos^2 beta_b per unit face width, as `stiffness::mean_mesh_stiffness`),
 //! separations along the tooth normal (cos beta_b times the transverse modification).
+//!
+//! The back flanks (`back_flanks`), which touch when the load reverses, are a contact like the
+//! driving flanks with the same modifications, their path run the other way.
 
 use super::friction::FrictionArms;
 use super::geometry::MeshGeometry;

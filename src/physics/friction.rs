@@ -18,9 +18,10 @@
 //! rest with vibration, when the gears run backwards and when the sliding reverses. The shares:
 //! for a spur pair and the contact lines of a helical one a load uniform per unit contact length,
 //! each point's sliding taken exactly (the lines' integrals split where v_s passes the
-//! threshold); for a flanks mesh its solved loads, whose arms are tabulated with the sign of the
-//! rigid sliding, sgn(s_i), and take the regularised sign of the actual rolling b (exact while the
-//! rolling dominates the sliding, as it does in running gears).
+//! threshold); for a flanks mesh its solved loads, each point's sliding taken at its place
+//! (`running_contact`; a spur pair's at mid-face), or on its tables (study scales away from 1)
+//! arms tabulated with the sign of the rigid sliding, sgn(s_i), that take the regularised sign of
+//! the actual rolling b (exact while the rolling dominates the sliding, as in running gears).
 //!
 //! A bearing loses the drag torque T_0 and mu_b |F| d_m / 2 (the simplified form of the rolling
 //! bearing makers, [SKF 2018], F the bearing's load, d_m its mean diameter) against its body's

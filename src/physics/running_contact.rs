@@ -57,26 +57,36 @@ pub struct SpurFace {
 /// A helical mesh's points over the NODES cells of its cycle. Each point (a pair's line in a
 /// slice) has its stiffness k, gap g, place s from the pitch point and z across the face exact at
 /// the cells' ends and linear between: which points touch is decided at the instantaneous phase,
-/// not at a node's. Per cell the points are sorted by their largest gap over it, with the sums
-/// over the first j that make the contact of the points touching throughout the cell a
-/// polynomial in the approach and the phase (`Sums`): an evaluation is a search, those sums,
-/// and the few points whose gap crosses the approach within the cell one by one.
+/// not at a node's. Per cell the points that stay at one z (the line crosses the whole slice)
+/// are sorted by their largest gap over it, with the sums over the first j that make the contact
+/// of the points touching throughout the cell a polynomial in the approach, the phase and the
+/// misalignment offset (`Sums`): an evaluation is a search, those sums, and one by one the few
+/// points whose gap the approach lies within over the cell and the points where a line enters
+/// or leaves the path.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PhaseNodes {
-    /// Per cell, its points on the path at either end, sorted: `Point`.
+    /// Per cell, its points at one z, sorted: `Point`; their largest gaps beside (what the search
+    /// reads).
     points: Vec<Point>,
+    highs: Vec<f64>,
     /// Per cell, per count j of its sorted points (0 to n), the sums over the first j.
     sums: Vec<Sums>,
     /// Where each cell's points start in `points` (and the end); its sums start at cells[i] + i.
     cells: Vec<usize>,
+    /// Per cell, the points where a line enters or leaves the path (their z moves), and where
+    /// each cell's start in it.
+    ends: Vec<Point>,
+    end_cells: Vec<usize>,
     /// Per cell, the largest change of a point's gap over it, m.
     spread: Vec<f64>,
-    /// The gap a misalignment offset of 1 m adds per m of z (`FlankContact::misalignment_gap`).
+    /// The gap a misalignment offset of 1 m adds per m of z (`FlankContact::misalignment_gap`),
+    /// and the largest |z|, m.
     tilt: f64,
+    half_width: f64,
 }
 
 /// A point over one cell: k, g, s, z at the cell's start and their changes over it, and its gap's
-/// largest and least value over the cell.
+/// largest and least value over the cell (without a misalignment offset).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Point {
     k: f64,
@@ -91,13 +101,14 @@ struct Point {
     low: f64,
 }
 
-/// Sums over points of k0 (1, g0, g0^2, dg, g0 dg, dg^2) and of dk times the same: with
-/// k = k0 + w dk and d = delta - g0 - w dg at w in the cell, sum k d, sum k, sum k d^2,
-/// sum dk d^2 and sum k d dg are polynomials in delta and w with these coefficients.
-type Sums = [f64; 12];
+/// Sums over points at one z of k0 (1, g0, g0^2, dg, g0 dg, dg^2, z, g0 z, z^2, z dg) and of dk
+/// times the same: with k = k0 + w dk and d = delta - (g0 + t z) - w dg at w in the cell and the
+/// misalignment's gap t per m of z, sum k d, sum k, sum k d^2, sum dk d^2 and sum k d dg are
+/// polynomials in delta, w and t with these coefficients.
+type Sums = [f64; 20];
 
 /// The sums a cell's contact takes, per point or all at once: sum k d, sum k, sum k d^2,
-/// sum dk d^2 and sum k d dg (the last two per unit of the cell's w).
+/// sum dk d^2 and sum k d g' (the last two per unit of the cell's w).
 #[derive(Debug, Clone, Copy, Default)]
 struct Contact {
     force: f64,
@@ -126,10 +137,17 @@ impl Point {
 }
 
 impl Contact {
-    /// The points of `sums` touching throughout the cell, at w.
-    fn of(sums: &Sums, w: f64, delta: f64) -> Contact {
-        let [k, kg, kg2, kdg, kgdg, kdg2, dk, dkg, dkg2, dkdg, dkgdg, dkdg2] = *sums;
-        // With D = delta - g0: sum k0 D = delta k - kg, sum k0 D^2 = delta^2 k - 2 delta kg + kg2,
+    /// The points of `sums` touching throughout the cell, at w with the misalignment's gap t per m
+    /// of z.
+    fn of(sums: &Sums, w: f64, delta: f64, t: f64) -> Contact {
+        // The sums of the gap G = g0 + t z in place of g0 (dG = dg: these points keep their z).
+        let shifted = |s: &[f64]| -> [f64; 6] {
+            let [one, g, g2, dg, gdg, dg2, z, gz, z2, zdg] = s.try_into().expect("ten sums per weight");
+            [one, g + t * z, g2 + 2.0 * t * gz + t * t * z2, dg, gdg + t * zdg, dg2]
+        };
+        let [k, kg, kg2, kdg, kgdg, kdg2] = shifted(&sums[..10]);
+        let [dk, dkg, dkg2, dkdg, dkgdg, dkdg2] = shifted(&sums[10..]);
+        // With D = delta - G0: sum k0 D = delta k - kg, sum k0 D^2 = delta^2 k - 2 delta kg + kg2,
         // sum k0 D dg = delta kdg - kgdg; and alike for dk.
         let (kd, dkd) = (delta * k - kg, delta * dk - dkg);
         let (kd2, dkd2) = (delta * delta * k - 2.0 * delta * kg + kg2, delta * delta * dk - 2.0 * delta * dkg + dkg2);
@@ -174,8 +192,9 @@ impl RunningFlanks {
         };
         let nodes: Vec<Vec<[f64; 4]>> = (0..=NODES).map(node).collect();
         let (mut points, mut sums, mut cells, mut spread) = (Vec::new(), Vec::new(), vec![0], Vec::new());
+        let (mut ends, mut end_cells) = (Vec::new(), vec![0]);
         for pair in nodes.windows(2) {
-            let mut cell: Vec<Point> = pair[0]
+            let cell: Vec<Point> = pair[0]
                 .iter()
                 .zip(&pair[1])
                 .filter(|(a, b)| a[0] > 0.0 || b[0] > 0.0)
@@ -192,22 +211,31 @@ impl RunningFlanks {
                     low: a[1].min(b[1]),
                 })
                 .collect();
-            cell.sort_by(|a, b| a.high.total_cmp(&b.high));
-            let mut sum = [0.0; 12];
+            // A line that crosses the whole slice at both ends of the cell keeps its z (to
+            // rounding: the place is computed at each end).
+            let keeps_z = |p: &Point| p.dz.abs() <= 1e-12 * contact.width();
+            let (mut whole, moving): (Vec<Point>, Vec<Point>) =
+                cell.into_iter().map(|p| if keeps_z(&p) { Point { dz: 0.0, ..p } } else { p }).partition(|p| p.dz == 0.0);
+            whole.sort_by(|a, b| a.high.total_cmp(&b.high));
+            let mut sum = [0.0; 20];
             sums.push(sum);
-            for p in &cell {
-                let terms = [1.0, p.g, p.g * p.g, p.dg, p.g * p.dg, p.dg * p.dg];
+            for p in &whole {
+                let terms = [1.0, p.g, p.g * p.g, p.dg, p.g * p.dg, p.dg * p.dg, p.z, p.g * p.z, p.z * p.z, p.z * p.dg];
                 for (t, term) in terms.iter().enumerate() {
                     sum[t] += p.k * term;
-                    sum[6 + t] += p.dk * term;
+                    sum[10 + t] += p.dk * term;
                 }
                 sums.push(sum);
             }
-            spread.push(cell.iter().map(|p| p.high - p.low).fold(0.0, f64::max));
-            points.extend(cell);
+            spread.push(whole.iter().map(|p| p.high - p.low).fold(0.0, f64::max));
+            points.extend(whole);
             cells.push(points.len());
+            ends.extend(moving);
+            end_cells.push(ends.len());
         }
-        RunningFlanks::Helical(PhaseNodes { points, sums, cells, spread, tilt: contact.misalignment_gap(1.0) })
+        let half_width = 0.5 * contact.width();
+        let highs = points.iter().map(|p| p.high).collect();
+        RunningFlanks::Helical(PhaseNodes { points, highs, sums, cells, ends, end_cells, spread, tilt: contact.misalignment_gap(1.0), half_width })
     }
 
     /// Whether it serves the misalignment offset (m): a spur mesh's face is sorted for one.
@@ -303,23 +331,21 @@ impl PhaseNodes {
         let w = cell - i as f64;
         let tilt = self.tilt * offset;
         let points = &self.points[self.cells[i]..self.cells[i + 1]];
-        let (c, touching) = if tilt == 0.0 {
-            // The points touching throughout the cell from the sums, then those whose gap the
-            // approach lies within over the cell (beyond them none touches).
-            let j = points.partition_point(|p| p.high < approach);
-            let mut c = Contact::of(&self.sums[self.cells[i] + i + j], w, approach);
-            for p in points[j..].iter().take_while(|p| p.high < approach + self.spread[i]) {
-                if p.low < approach {
-                    p.add(w, approach, 0.0, &mut c);
-                }
-            }
-            (c, &points[..j + points[j..].iter().take_while(|p| p.high < approach + self.spread[i]).count()])
-        } else {
-            // A misalignment offset reorders the gaps: every point.
-            let mut c = Contact::default();
-            points.iter().for_each(|p| p.add(w, approach, tilt, &mut c));
-            (c, points)
-        };
+        let ends = &self.ends[self.end_cells[i]..self.end_cells[i + 1]];
+        // The points touching throughout the cell (whatever their z makes of the misalignment)
+        // from the sums, then one by one those whose gap the approach may lie within over the
+        // cell (beyond them none touches), and the lines' ends.
+        let margin = tilt.abs() * self.half_width;
+        let highs = &self.highs[self.cells[i]..self.cells[i + 1]];
+        // Under load most points touch throughout: no search then.
+        let sure = if highs.last().is_some_and(|&h| h < approach - margin) { highs.len() } else { highs.partition_point(|&h| h < approach - margin) };
+        let mut c = Contact::of(&self.sums[self.cells[i] + i + sure], w, approach, tilt);
+        let reach = approach + self.spread[i] + margin;
+        let near = highs[sure..].iter().take_while(|&&h| h < reach).count();
+        for p in points[sure..sure + near].iter().chain(ends) {
+            p.add(w, approach, tilt, &mut c);
+        }
+        let touching = points[..sure + near].iter().chain(ends);
         let per_cycle = NODES as f64;
         let mut e = Engagement {
             force: c.force,
@@ -345,7 +371,7 @@ impl PhaseNodes {
         }
         // Apart: the nearest point on the path.
         e.nearest_gap = f64::INFINITY;
-        for p in points {
+        for p in points.iter().chain(ends) {
             let (k, gap) = (p.k + w * p.dk, p.g + w * p.dg + tilt * (p.z + w * p.dz));
             if k > 0.0 && gap < e.nearest_gap {
                 (e.nearest_gap, e.nearest_stiffness, e.gap_rate) = (gap, k, per_cycle * (p.dg + tilt * p.dz));

@@ -144,7 +144,7 @@ static TABLES: &[Table] = &[
             key("end_relief_length", NUMBER, "0", "the length from each end of the face width the end relief runs over"),
             key("runout", NUMBER, "0", "flanks meshes: eccentricity of the pitch circle (teeth numbered as they come into mesh, tooth 0 at the mesh's phase 0)"),
             key("runout_phase_deg", NUMBER, "0", "the angle of the run-out's largest excursion along the line of action from tooth 0"),
-            key("pitch_errors", "list of numbers", "[]", "flanks meshes: the single pitch deviation f_pt of each tooth (z values; their mean is taken out); + puts the flank behind its place"),
+            key("pitch_errors", "list of numbers", "[]", "flanks meshes: the single pitch deviation f_pt of each tooth (z values; their mean is taken out); + puts the flank behind its place, away from the mating flank, on the driving and the driven gear alike: it opens the pair's separation and adds to the TE"),
             key("cumulative_pitch", NUMBER, "0", "flanks meshes: amplitude of a sinusoidal cumulative pitch deviation (ISO 1328-1's F_p is twice it)"),
             key("cumulative_pitch_phase_deg", NUMBER, "0", "the tooth angle of its largest excursion from tooth 0"),
         ],
@@ -402,16 +402,38 @@ pair whose flanks lie eps behind their places adds eps to all its separations; t
 pairs' eps weighed by their shares of the mesh stiffness (exact while the touching points stay).
 `te_scale` scales the tooth errors' TE with the rest of the static TE.
 
-The FMU solves the contact when it is instantiated, and again when it leaves initialization mode
-after a parameter changed, on 64 phases of the mesh cycle and 16 normal forces up to the one at which ISO 6336-2's
-nominal contact stress reaches 2500 MPa (uniform steps in contact stress), and runs on these
-tables as on a table with a torque column: the stiffness and the static TE of the load the mesh
-carries, linearised about it. A reversed load takes the lightest block. `<mesh>.face_load_factor`
-(K_Hbeta: the largest load of a slice over its share of the mesh force by stiffness, which is
-ISO 6336-1's largest over mean load per unit face width where the stiffness is uniform across
-the face, and 1 for aligned unmodified flanks of any helix) and `<mesh>.pairs_in_contact` (the
-loaded contact-line width over the face width) report the contact now. The
-natural frequencies take the stiffness of the middle block (a nominal contact stress of 1250 MPa).
+The running mesh solves its contact where the integrator is: at the instantaneous mesh phase
+and approach delta (the dynamic TE less the run-outs' and the path error's), the force
+F = sum k_i max(0, delta - g_i) of its pieces and the stiffness of those that touch, from one
+potential whose change along the phase acts back on the gears. A spur mesh exactly: each pair's
+line lies across the face at one place on the path, its pieces' separations that place's
+profile separation plus the slices' lead separations; its pairs enter and leave the path at
+once, as events of the integration. A helical mesh piece by piece, each piece's stiffness and
+separation exact at 128 phases of the mesh cycle and linear between (which pieces touch is
+decided at the instantaneous phase: within rounding of the exact contact where the profiles are
+smooth, within a few nanometres across a relief's start). The back flanks (a reversed load:
+coast, regeneration; with `backlash` beyond the clearance) are a contact like the driving ones,
+with the same modifications, their path run from the driving gear's tip to its root and the
+misalignment mirrored; a pair's back flanks pass their pitch point half a base pitch after its
+driving flanks pass theirs (teeth of equal thickness and space on the working pitch circle).
+Pitch deviations move each pair of a spur mesh by its own; a helical mesh takes their sum
+weighed by the pairs' shares of the stiffness at the load on the tables below, and the back
+flanks take none. A mesh whose gears tilt takes the mean misalignment of every 0.5 ms of the run
+(whatever the master's steps).
+
+The FMU also solves the contact onto tables when it is instantiated, and again when it leaves
+initialization mode after a parameter changed: on 64 phases of the mesh cycle and 16 normal
+forces up to the one at which ISO 6336-2's nominal contact stress reaches 2500 MPa (uniform
+steps in contact stress). The static start takes from them the mean stiffness and TE of the load
+the mesh carries, the natural frequencies the stiffness of the middle block (a nominal contact
+stress of 1250 MPa), and a mesh whose `ripple_scale` or `te_scale` is not 1 runs on them (the
+study scales act on waveforms about their means), as on a table with a torque column: the
+stiffness and the static TE of the load the mesh carries, linearised about it.
+`<mesh>.face_load_factor` (K_Hbeta: the largest load of a slice over its share of the mesh force
+by stiffness, which is ISO 6336-1's largest over mean load per unit face width where the
+stiffness is uniform across the face, and 1 for aligned unmodified flanks of any helix) and
+`<mesh>.pairs_in_contact` (the loaded contact-line width over the face width) report the contact
+now, on the flanks that touch.
 
 ## Friction and losses
 
@@ -425,15 +447,16 @@ the friction grows in proportion to it (the regularisation of its sign, the line
 lubricated contact's traction at small slip), so that the flanks stick there while the bearings
 take up the friction's reversal, and its loss is never negative. The shares: for a spur mesh
 equal pairs, for a helical one a load uniform along its contact lines, each point's sliding
-taken exactly; a flanks mesh's solved loads (per slice), whose arms follow its grid of 64
-phases with the sign of the sliding in rolling gears and the sense of the actual rolling (exact
-while the rolling dominates the sliding, as in running gears; at rest with vibration, or at a
-crawl, its loss may read below zero). Instead of a constant coefficient, `oil_viscosity` with
+taken exactly; a flanks mesh's solved loads (per slice), each against its own actual sliding
+(a spur pair's taken at the middle of the face; a flanks mesh on its tables, with study scales
+away from 1, takes its tables' arms, the sign of the sliding in rolling gears with the sense of
+the actual rolling: exact while the rolling dominates the sliding, as in running gears). Instead of a constant coefficient, `oil_viscosity` with
 `roughness` (and `lubricant_factor`) gives ISO/TR 14179-2's mean coefficient, taken every 0.5 ms
 from the start of the run from the mean load of the 0.5 ms before and the speed (whatever steps
 the master takes: a run at 1 or 5 ms steps equals the run at 0.1 ms). Friction acts with the force's
 magnitude whichever flanks carry it, on the mesh's one line of action and path (as the mesh's
-spring does: the back flanks' own geometry is not modelled); a face-gear mesh takes none. A bearing loses `drag_torque` and `friction_coefficient`
+spring does: the back flanks' own line of action is not modelled; a flanks mesh's back flanks
+take their places on their own path); a face-gear mesh takes none. A bearing loses `drag_torque` and `friction_coefficient`
 times its load times half its `mean_diameter` against its body's actual spin, in proportion to
 it within 0.1 rad/s of rest: a coasting shaft stops when its drag has taken its kinetic energy,
 and then stays at rest.
