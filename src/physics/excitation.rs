@@ -488,6 +488,20 @@ impl ExactContact {
     }
 }
 
+/// Where a solved contact is: the contact phase q (the mesh phase shifted by the run-outs) and
+/// dq/dphi, the level of a spur mesh's pairs at q, the TE common to all pairs (the run-outs', the
+/// sinusoidal error's, a helical mesh's pitch deviations') with its rate d/dphi, the approach
+/// dte less it, and the pitch deviations a spur mesh's pairs take one by one.
+struct ContactFrame<'a> {
+    q: f64,
+    dq: f64,
+    level: f64,
+    approach: f64,
+    common: f64,
+    common_rate: f64,
+    per_pair: Option<&'a MeshToothErrors>,
+}
+
 /// A flanks mesh's contact at one instant, in the terms of the mesh's state: the spring's force
 /// (N, negative on the back flanks) is k (dte - e) with k its stiffness and e the TE at which the
 /// tangent at the instant meets zero force.
@@ -656,12 +670,12 @@ impl MeshExcitation {
         self.contact.as_ref().map_or_else(Vec::new, |c| c.driving.jumps(true).into_iter().chain(c.back.jumps(true)).collect())
     }
 
-    /// The contact phase q, dq/dphi, and the TE common to all pairs (the run-outs' and the
-    /// sinusoidal error's) with its rate d/dphi. The pitch deviations go to a spur mesh's pairs
-    /// one by one (the errors returned); a helical mesh's tabulated contact takes them as a TE
-    /// too, their sum weighed by the pairs' shares of the stiffness (`tooth_errors`).
+    /// Where a solved contact is at mesh phase phi (a spur mesh's pairs at `level`) and dynamic TE
+    /// `dte` (`ContactFrame`). The pitch deviations go to a spur mesh's pairs one by one (the
+    /// errors returned); a helical mesh's takes them as a TE too, their sum weighed by the pairs'
+    /// shares of the stiffness (`tooth_errors`).
     #[inline(always)]
-    fn contact_te(&self, w: &Waveforms, phi: f64) -> (f64, f64, f64, f64, Option<&MeshToothErrors>) {
+    fn contact_frame(&self, w: &Waveforms, phi: f64, level: f64, dte: f64) -> ContactFrame<'_> {
         let (q, dq, mut te, mut rate) = self.tooth_errors.as_ref().map_or((phi, 1.0, 0.0, 0.0), |e| e.shifted_phase(phi));
         if self.te_amplitude != 0.0 {
             let (sp, cp) = self.te_phase;
@@ -677,7 +691,7 @@ impl MeshExcitation {
             rate += pitch_slope * dq;
             per_pair = None;
         }
-        (q, dq, te, rate, per_pair)
+        ContactFrame { q, dq, level: level + (q - phi), approach: dte - te, common: te, common_rate: rate, per_pair }
     }
 
     /// A solved flanks mesh's contact at mesh phase phi (a spur mesh's pairs at `level`), dynamic
@@ -687,11 +701,9 @@ impl MeshExcitation {
     #[inline]
     pub fn engage(&self, w: &Waveforms, phi: f64, level: f64, dte: f64, backlash: f64, sliding: Option<&Sliding>) -> Option<ContactValue> {
         let contact = self.contact.as_ref()?;
-        let (q, dq, common, common_rate, per_pair) = self.contact_te(w, phi);
-        let level = level + (q - phi);
+        let ContactFrame { q, dq, level, approach, common, common_rate, per_pair } = self.contact_frame(w, phi, level, dte);
         let pitch = per_pair.map(|e| move |tooth: i64| e.pair_gap(tooth));
         let pitch = pitch.as_ref().map(|f| f as &dyn Fn(i64) -> f64);
-        let approach = dte - common;
         let ks = self.k_scale;
         let [driving_flanks, back_flanks] = &**w.running.as_ref().expect("the waveforms of a mesh that solves its contact carry it");
         let driving = driving_flanks.engage(&contact.driving, q, level, approach, w.misalignment, pitch, sliding);
@@ -731,11 +743,9 @@ impl MeshExcitation {
     /// flanks `contact` (of its `ContactValue`: negative the back flanks) says touch.
     pub fn contact_indicators(&self, w: &Waveforms, phi: f64, level: f64, dte: f64, backlash: f64, contact_side: f64) -> Option<(f64, f64)> {
         let contact = self.contact.as_ref()?;
-        let (q, _, common, _, per_pair) = self.contact_te(w, phi);
-        let level = level + (q - phi);
+        let ContactFrame { q, level, approach, per_pair, .. } = self.contact_frame(w, phi, level, dte);
         let pitch = per_pair.map(|e| move |tooth: i64| e.pair_gap(tooth));
         let pitch = pitch.as_ref().map(|f| f as &dyn Fn(i64) -> f64);
-        let approach = dte - common;
         if contact_side >= 0.0 {
             Some(contact.driving.indicators(q, level, approach, w.misalignment, pitch))
         } else {
