@@ -20,6 +20,7 @@ use crate::train::table::MeshTable;
 use crate::train::TableTe;
 use std::f64::consts::PI;
 use std::sync::Arc;
+use std::sync::OnceLock;
 
 /// A real Fourier series f(phi) = mean + sum_n a_n cos(2 pi n phi) + b_n sin(2 pi n phi).
 #[derive(Debug, Clone, PartialEq)]
@@ -402,9 +403,9 @@ pub struct Waveforms {
     /// A tilting flanks mesh: the misalignment its gears' tilts add, m, at which these waveforms
     /// are taken.
     misalignment: f64,
-    /// A mesh that solves its contact in the right-hand side: its driving and back flanks ready for
-    /// that misalignment.
-    running: Option<Arc<[RunningFlanks; 2]>>,
+    /// A mesh that solves its contact in the right-hand side: its flanks ready for that
+    /// misalignment.
+    running: Option<Arc<RunningPair>>,
     /// Whether k(phi) or e(phi) has a harmonic (a Fourier series with terms, the sinusoidal TE):
     /// without one the right-hand side needs no sine of the phase.
     harmonic: bool,
@@ -467,23 +468,43 @@ pub struct MeshExcitation {
 struct ExactContact {
     driving: FlankContact,
     back: FlankContact,
-    running: Arc<[RunningFlanks; 2]>,
+    running: Arc<RunningPair>,
+}
+
+/// Both flanks of a solved contact ready for the right-hand side at a misalignment offset: the
+/// driving flanks at once, the back flanks when the load first reverses (a running contact takes
+/// megabytes; a run that never reverses needs half).
+#[derive(Debug, PartialEq)]
+struct RunningPair {
+    offset: f64,
+    driving: RunningFlanks,
+    back: OnceLock<RunningFlanks>,
+}
+
+impl RunningPair {
+    fn new(driving: &FlankContact, offset: f64) -> RunningPair {
+        RunningPair { offset, driving: RunningFlanks::new(driving, offset), back: OnceLock::new() }
+    }
+
+    /// The back flanks, `back` ready at this offset.
+    fn back(&self, back: &FlankContact) -> &RunningFlanks {
+        self.back.get_or_init(|| RunningFlanks::new(back, self.offset))
+    }
 }
 
 impl ExactContact {
     fn new(driving: FlankContact) -> ExactContact {
-        let back = driving.back_flanks();
-        let running = Arc::new([RunningFlanks::new(&driving, 0.0), RunningFlanks::new(&back, 0.0)]);
-        ExactContact { driving, back, running }
+        let running = Arc::new(RunningPair::new(&driving, 0.0));
+        ExactContact { back: driving.back_flanks(), driving, running }
     }
 
     /// Both flanks ready for the misalignment offset (m), taken from `previous` where that serves
     /// it.
-    fn running_at(&self, offset: f64, previous: Option<&Arc<[RunningFlanks; 2]>>) -> Arc<[RunningFlanks; 2]> {
+    fn running_at(&self, offset: f64, previous: Option<&Arc<RunningPair>>) -> Arc<RunningPair> {
         match previous {
-            Some(p) if p[0].serves(offset) => p.clone(),
-            _ if self.running[0].serves(offset) => self.running.clone(),
-            _ => Arc::new([RunningFlanks::new(&self.driving, offset), RunningFlanks::new(&self.back, offset)]),
+            Some(p) if p.driving.serves(offset) => p.clone(),
+            _ if self.running.driving.serves(offset) => self.running.clone(),
+            _ => Arc::new(RunningPair::new(&self.driving, offset)),
         }
     }
 }
@@ -684,7 +705,7 @@ impl MeshExcitation {
             rate += 2.0 * PI * self.te_amplitude * (c1 * cp - s1 * sp);
         }
         let mut per_pair = self.tooth_errors.as_ref().filter(|e| e.has_pitch_errors());
-        if let (Some(errors), Some([RunningFlanks::Helical(_), _])) = (per_pair, w.running.as_deref()) {
+        if let (Some(errors), Some(RunningFlanks::Helical(_))) = (per_pair, w.running.as_deref().map(|r| &r.driving)) {
             let first_pair = self.pair_shares.as_ref().map_or(0, |(first, _)| *first);
             let (pitch_te, pitch_slope) = errors.pitch_te(q, first_pair, w.pair_shares.len(), |slot, x| on_grid(&w.pair_shares[slot], x));
             te += pitch_te;
@@ -705,8 +726,8 @@ impl MeshExcitation {
         let pitch = per_pair.map(|e| move |tooth: i64| e.pair_gap(tooth));
         let pitch = pitch.as_ref().map(|f| f as &dyn Fn(i64) -> f64);
         let ks = self.k_scale;
-        let [driving_flanks, back_flanks] = &**w.running.as_ref().expect("the waveforms of a mesh that solves its contact carry it");
-        let driving = driving_flanks.engage(&contact.driving, q, level, approach, w.misalignment, pitch, sliding);
+        let running = w.running.as_deref().expect("the waveforms of a mesh that solves its contact carry it");
+        let driving = running.driving.engage(&contact.driving, q, level, approach, w.misalignment, pitch, sliding);
         let value = |e: &Engagement, sign: f64, contact: f64| {
             // The back flanks' approach is -(dte - common) - backlash: dV/dphi takes the common
             // TE's rate with the opposite sign, and e = dte + F / k.
@@ -730,7 +751,7 @@ impl MeshExcitation {
         if driving.force > 0.0 {
             return Some(value(&driving, 1.0, 1.0));
         }
-        let back = back_flanks.engage(&contact.back, q, level, -approach - backlash, w.misalignment, None, sliding);
+        let back = running.back(&contact.back).engage(&contact.back, q, level, -approach - backlash, w.misalignment, None, sliding);
         if back.force > 0.0 {
             return Some(value(&back, -1.0, -1.0));
         }
