@@ -1,7 +1,7 @@
 //! Derived outputs that need more than the current state.
 
 use crate::physics::dynamics::MeshState;
-use crate::snapshot::Reader;
+use crate::snapshot::{Numbers, Pass};
 
 /// Statistics of one mesh over the last communication step, sampled at every accepted
 /// internal step (so that a master stepping at 1 ms still sees kHz mesh dynamics: README, Interface, `<mesh>.dte_rms`, `.dte_pp`, `.force_max`).
@@ -22,29 +22,9 @@ pub struct StepStatistics {
     misalignment_integral: f64,
 }
 
-impl StepStatistics {
-    pub fn save(&self, out: &mut Vec<f64>) {
-        out.extend([
-            self.t_last,
-            self.dte_last,
-            self.t_start,
-            self.dte_min,
-            self.dte_max,
-            self.dte_square_integral,
-            self.force_last,
-            self.force_integral,
-            self.force_max,
-            self.misalignment_last,
-            self.misalignment_integral,
-        ]);
-    }
-
-    pub fn load(&mut self, r: &mut Reader) -> crate::error::Result<()> {
-        let mut v = [0.0; 11];
-        r.fill(&mut v)?;
-        let [t_last, dte_last, t_start, dte_min, dte_max, dte_square_integral, force_last, force_integral, force_max, misalignment_last, misalignment_integral] =
-            v;
-        *self = StepStatistics {
+impl Numbers for StepStatistics {
+    fn each_number(&mut self, pass: &mut dyn Pass) -> crate::error::Result<()> {
+        let StepStatistics {
             t_last,
             dte_last,
             t_start,
@@ -56,10 +36,17 @@ impl StepStatistics {
             force_max,
             misalignment_last,
             misalignment_integral,
-        };
+        } = self;
+        for x in
+            [t_last, dte_last, t_start, dte_min, dte_max, dte_square_integral, force_last, force_integral, force_max, misalignment_last, misalignment_integral]
+        {
+            pass.number(x)?;
+        }
         Ok(())
     }
+}
 
+impl StepStatistics {
     /// Starts a step at the mesh's state and the misalignment its gears' tilts add, m.
     pub fn start(&mut self, t: f64, s: &MeshState, misalignment: f64) {
         *self = StepStatistics {
@@ -141,6 +128,15 @@ pub struct LoadSharing {
     omega: f64,
 }
 
+impl Numbers for LoadSharing {
+    fn each_number(&mut self, pass: &mut dyn Pass) -> crate::error::Result<()> {
+        for x in [&mut self.period, &mut self.last_period, &mut self.omega] {
+            pass.number(x)?;
+        }
+        pass.numbers(&mut self.period_max)
+    }
+}
+
 impl LoadSharing {
     pub fn new(meshes: Vec<usize>) -> LoadSharing {
         let n = meshes.len();
@@ -191,18 +187,6 @@ impl LoadSharing {
 
     pub fn coefficient(&self) -> f64 {
         self.omega
-    }
-
-    pub fn save(&self, out: &mut Vec<f64>) {
-        out.extend([self.period, self.last_period, self.omega]);
-        out.extend(&self.period_max);
-    }
-
-    pub fn load(&mut self, r: &mut Reader) -> crate::error::Result<()> {
-        self.period = r.number()?;
-        self.last_period = r.number()?;
-        self.omega = r.number()?;
-        r.fill(&mut self.period_max)
     }
 
     pub fn last_period(&self) -> f64 {

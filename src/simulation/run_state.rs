@@ -1,10 +1,11 @@
 //! The state of a run, apart from the fixed equations it runs: time, reference angle and speed,
 //! coordinates, the integrator's history, the statistics of the last communication step, the
-//! inputs and their rates. An FMU state holds a copy of it; its numbers are the serialized form.
+//! inputs and their rates. An FMU state holds a copy of it; its numbers are the serialized form,
+//! described once (`Numbers`) for writing and reading.
 
 use crate::error::{Error, Result};
 use crate::signals::{LoadSharing, StepStatistics};
-use crate::snapshot::Reader;
+use crate::snapshot::{Numbers, Pass, Reader};
 use crate::solver::History;
 
 #[derive(Debug, Clone, PartialEq)]
@@ -108,62 +109,102 @@ impl RunState {
 
     /// The numbers of the state, in the order `load` reads them.
     pub fn save(&self, out: &mut Vec<f64>) {
-        out.extend([self.time, self.theta, self.theta_compensation, self.omega, self.start_time, self.heat]);
-        out.extend(&self.port_input);
-        out.extend(&self.port_input_rate);
-        out.extend(&self.speed_offset);
-        out.extend(&self.state);
-        self.integrator.save(out);
-        for s in self.statistics.iter().chain(&self.table_load) {
-            s.save(out);
-        }
-        for s in &self.stages {
-            s.save(out);
-        }
-        out.extend(&self.table_torque);
-        out.extend(&self.table_misalignment);
-        out.extend(&self.static_dte);
-        out.extend(&self.static_force);
-        out.extend(&self.load_reference);
-        out.extend(&self.largest_load);
-        out.extend(&self.flank_change_reported);
-        out.extend(&self.friction);
-        out.extend(&self.ledger_means);
+        Numbers::save(self, out);
     }
 
     /// Reads the numbers `save` wrote into a state of the same equations (its sizes).
     pub fn load(&mut self, r: &mut Reader) -> Result<()> {
-        self.time = r.number()?;
-        self.theta = r.number()?;
-        self.theta_compensation = r.number()?;
-        self.omega = r.number()?;
-        self.start_time = r.number()?;
-        self.heat = r.number()?;
-        r.fill(&mut self.port_input)?;
-        r.fill(&mut self.port_input_rate)?;
-        r.fill(&mut self.speed_offset)?;
-        r.fill(&mut self.state)?;
-        let mut history = [0.0; History::NUMBERS];
-        r.fill(&mut history)?;
-        self.integrator = History::from_numbers(history);
-        for s in self.statistics.iter_mut().chain(&mut self.table_load) {
-            s.load(r)?;
-        }
-        for s in &mut self.stages {
-            s.load(r)?;
-        }
-        r.fill(&mut self.table_torque)?;
-        r.fill(&mut self.table_misalignment)?;
-        r.fill(&mut self.static_dte)?;
-        r.fill(&mut self.static_force)?;
-        r.fill(&mut self.load_reference)?;
-        r.fill(&mut self.largest_load)?;
-        r.fill(&mut self.flank_change_reported)?;
-        r.fill(&mut self.friction)?;
-        r.fill(&mut self.ledger_means)?;
+        Numbers::load(self, r)?;
         if !(self.time.is_finite() && self.state.iter().all(|x| x.is_finite())) {
             return Err(Error::SavedState { reason: "the state holds a time or coordinates that are not finite".into() });
         }
         Ok(())
+    }
+}
+
+/// The run state's numbers, each once in its order: what a saved FMU state holds.
+impl Numbers for RunState {
+    fn each_number(&mut self, pass: &mut dyn Pass) -> Result<()> {
+        let RunState {
+            time,
+            theta,
+            theta_compensation,
+            omega,
+            port_input,
+            port_input_rate,
+            speed_offset,
+            state,
+            integrator,
+            statistics,
+            table_load,
+            stages,
+            table_torque,
+            table_misalignment,
+            start_time,
+            static_dte,
+            static_force,
+            load_reference,
+            largest_load,
+            flank_change_reported,
+            friction,
+            ledger_means,
+            heat,
+        } = self;
+        for x in [time, theta, theta_compensation, omega, start_time, heat] {
+            pass.number(x)?;
+        }
+        for xs in [port_input, port_input_rate, speed_offset, state] {
+            pass.numbers(xs)?;
+        }
+        integrator.each_number(pass)?;
+        for s in statistics.iter_mut().chain(table_load.iter_mut()) {
+            s.each_number(pass)?;
+        }
+        for s in stages.iter_mut() {
+            s.each_number(pass)?;
+        }
+        for xs in [table_torque, table_misalignment, static_dte, static_force, load_reference, largest_load, flank_change_reported, friction, ledger_means] {
+            pass.numbers(xs)?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Model;
+    use crate::simulation::Simulation;
+
+    /// Sets each number to its place in the order, 1, 2, 3, ...
+    struct Count(f64);
+
+    impl Pass for Count {
+        fn number(&mut self, x: &mut f64) -> Result<()> {
+            self.0 += 1.0;
+            *x = self.0;
+            Ok(())
+        }
+    }
+
+    /// Every number of a run state (of a train with speed and torque ports, statistics and a
+    /// load-sharing stage) is written in its place of the one order and read back into it: a
+    /// state of the same train whose numbers were all zero becomes the one saved.
+    #[test]
+    fn every_number_of_a_run_state_round_trips_in_its_place() {
+        let text = crate::train::preset_text("DoubleInputSplit").expect("a preset");
+        let sim = Simulation::new(&Model::from_toml(text, "DoubleInputSplit").expect("valid")).expect("valid");
+        let mut run = sim.run_state().clone();
+        assert!(!run.stages.is_empty() && !run.statistics.is_empty());
+        run.each_number(&mut Count(0.0)).expect("counted");
+        let mut out = Vec::new();
+        run.save(&mut out);
+        assert_eq!(out, (1..=out.len()).map(|i| i as f64).collect::<Vec<_>>());
+        let mut back = sim.run_state().clone();
+        back.each_number(&mut Count(f64::NEG_INFINITY)).expect("cleared");
+        let mut reader = Reader::new(&out);
+        back.load(&mut reader).expect("read back");
+        assert!(reader.finished());
+        assert_eq!(back, run);
     }
 }

@@ -154,8 +154,6 @@ pub struct History {
 }
 
 impl History {
-    pub const NUMBERS: usize = 4;
-
     /// A fresh history: no step size yet, and the error a PI controller starts from.
     fn new() -> History {
         History { next_step: None, last_error: ERROR_FLOOR, steps: 0, rejected: 0 }
@@ -165,13 +163,16 @@ impl History {
     fn restart(&mut self) {
         self.last_error = ERROR_FLOOR;
     }
+}
 
-    pub fn save(&self, out: &mut Vec<f64>) {
-        out.extend([self.next_step.unwrap_or(f64::NAN), self.last_error, self.steps as f64, self.rejected as f64]);
-    }
-
-    pub fn from_numbers([next_step, last_error, steps, rejected]: [f64; 4]) -> History {
-        History { next_step: (!next_step.is_nan()).then_some(next_step), last_error, steps: steps as u64, rejected: rejected as u64 }
+impl crate::snapshot::Numbers for History {
+    /// Its step size (NaN: none yet), last error and counts as numbers.
+    fn each_number(&mut self, pass: &mut dyn crate::snapshot::Pass) -> crate::error::Result<()> {
+        let mut numbers = [self.next_step.unwrap_or(f64::NAN), self.last_error, self.steps as f64, self.rejected as f64];
+        pass.numbers(&mut numbers)?;
+        let [next_step, last_error, steps, rejected] = numbers;
+        *self = History { next_step: (!next_step.is_nan()).then_some(next_step), last_error, steps: steps as u64, rejected: rejected as u64 };
+        Ok(())
     }
 }
 
