@@ -114,7 +114,7 @@
     <ScalarVariable name="right_split_1.dte_pp" valueReference="17" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_1.contact" valueReference="18" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="right_split_1.contact" valueReference="18" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash, or pressed by less than 10 nm), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="right_split_1.force_max" valueReference="19" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
@@ -147,7 +147,7 @@
     <ScalarVariable name="right_split_2.dte_pp" valueReference="28" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_split_2.contact" valueReference="29" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="right_split_2.contact" valueReference="29" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash, or pressed by less than 10 nm), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="right_split_2.force_max" valueReference="30" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
@@ -180,7 +180,7 @@
     <ScalarVariable name="left_split_1.dte_pp" valueReference="39" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_1.contact" valueReference="40" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="left_split_1.contact" valueReference="40" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash, or pressed by less than 10 nm), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="left_split_1.force_max" valueReference="41" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
@@ -213,7 +213,7 @@
     <ScalarVariable name="left_split_2.dte_pp" valueReference="50" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_split_2.contact" valueReference="51" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="left_split_2.contact" valueReference="51" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash, or pressed by less than 10 nm), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="left_split_2.force_max" valueReference="52" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
@@ -246,7 +246,7 @@
     <ScalarVariable name="right_confluence_1.dte_pp" valueReference="61" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_1.contact" valueReference="62" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="right_confluence_1.contact" valueReference="62" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash, or pressed by less than 10 nm), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="right_confluence_1.force_max" valueReference="63" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
@@ -279,7 +279,7 @@
     <ScalarVariable name="right_confluence_2.dte_pp" valueReference="72" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="right_confluence_2.contact" valueReference="73" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="right_confluence_2.contact" valueReference="73" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash, or pressed by less than 10 nm), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="right_confluence_2.force_max" valueReference="74" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
@@ -312,7 +312,7 @@
     <ScalarVariable name="left_confluence_1.dte_pp" valueReference="83" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_1.contact" valueReference="84" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="left_confluence_1.contact" valueReference="84" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash, or pressed by less than 10 nm), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="left_confluence_1.force_max" valueReference="85" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">
@@ -345,7 +345,7 @@
     <ScalarVariable name="left_confluence_2.dte_pp" valueReference="94" description="peak-to-peak of dte over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um" min="-100" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="left_confluence_2.contact" valueReference="95" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="left_confluence_2.contact" valueReference="95" description="flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash, or pressed by less than 10 nm), -1 the back flanks" causality="output" variability="discrete" initial="calculated">
       <Integer min="-1000000" max="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="left_confluence_2.force_max" valueReference="96" description="largest tooth force over the last communication step" causality="output" variability="continuous" initial="calculated">

@@ -49,3 +49,33 @@ fn every_preset_stays_at_rest_with_every_method() {
     }
     assert!(failures.is_empty(), "moved from rest: {failures:?}");
 }
+
+/// A mesh without backlash resting unloaded: GearPair at 0 rpm under an output torque of
+/// +-0.1 N m that changes sign every step (tooth forces of a few newtons, nanometres of
+/// compression) reports no flanks in contact once its start's transient has died away (the
+/// static start is the equilibrium at the mean TE, which the TE at the start's phase is not),
+/// instead of the sign of each nanometre; under its load it reports the driving flanks at every
+/// step.
+#[test]
+fn a_mesh_resting_unloaded_reports_no_flanks_in_contact() {
+    for (torque, expected) in [(0.1_f64, 0.0), (-424.1, 1.0)] {
+        let mut model = Model::preset("GearPair").expect("a preset");
+        for p in model.ports.values_mut() {
+            p.speed = 0.0;
+        }
+        assert_eq!(model.meshes.values().next().expect("a mesh").backlash, 0.0);
+        let mut sim = Simulation::new(&model).expect("valid");
+        sim.set_port_input(1, torque);
+        sim.initialize(0.0).expect("it starts at rest");
+        let mut seen = Vec::new();
+        for i in 0..200 {
+            let sign = if torque.abs() < 1.0 && i % 2 == 1 { -1.0 } else { 1.0 };
+            sim.set_port_input(1, sign * torque);
+            sim.step(1e-3).expect("it runs");
+            let s = sim.mesh(0);
+            assert!(i < 50 || torque.abs() > 1.0 || (s.stiffness * s.compression).abs() < 10.0, "a few newtons: {} N", s.stiffness * s.compression);
+            seen.push(s.loaded_flanks());
+        }
+        assert!(seen[50..].iter().all(|&c| c == expected), "output torque {torque} N m: contact {seen:?}");
+    }
+}

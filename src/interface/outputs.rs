@@ -83,11 +83,13 @@ static MESH: [OutputRow; 11] = [
     row!("dte_pp", |_, _| "peak-to-peak of dte over the last communication step".into(), Unit::Metre, UM, |s, m| s.mesh_statistics(m).dte_peak_to_peak()),
     OutputRow {
         key: "contact",
-        describe: |_, _| "flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash), -1 the back flanks".into(),
+        describe: |_, _| {
+            "flanks in contact: 1 the driving flanks, 0 none (the teeth apart inside the backlash, or pressed by less than 10 nm), -1 the back flanks".into()
+        },
         unit: Unit::One,
         display_unit: None,
         integer: true,
-        value: Evaluation { now: |s, m| s.mesh(m).contact, rate: None },
+        value: Evaluation { now: |s, m| s.mesh(m).loaded_flanks(), rate: None },
     },
     row!("force_max", |_, _| "largest tooth force over the last communication step".into(), Unit::Newton, KN, |s, m| s.mesh_statistics(m).force_max()),
     row!(

@@ -86,10 +86,26 @@ pub struct MeshState {
     pub arms: Option<FrictionArms>,
 }
 
+/// The compression below which touching flanks are reported as carrying nothing (`<mesh>.contact`
+/// 0), m: 10 nm, a hundredth of a tooth's deflection under the lightest load a mesh is built for.
+/// A mesh without backlash that rests unloaded otherwise reports each nanometre of vibration as
+/// the load passing from one flank to the other.
+pub const CONTACT_COMPRESSION: f64 = 1e-8;
+
 impl MeshState {
     /// The stored energy of the tooth spring, J.
     pub fn energy(&self) -> f64 {
         self.energy
+    }
+
+    /// Which flanks carry the load, as `<mesh>.contact` reports it: `contact`, and 0 where the
+    /// flanks touch under less than `CONTACT_COMPRESSION`.
+    pub fn loaded_flanks(&self) -> f64 {
+        if self.compression.abs() < CONTACT_COMPRESSION {
+            0.0
+        } else {
+            self.contact
+        }
     }
 }
 
