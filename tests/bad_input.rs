@@ -305,6 +305,19 @@ fn cases() -> Vec<(&'static str, String, &'static [&'static str])> {
             ),
             &["port 'left_input'", "9000.000000 rpm", "10000.000000 rpm", "speed_rpm = 10000.000000 for port 'left_input'", "'right_input'"],
         ),
+        // A start speed on a torque-driven port that is not the train's reference: refused, the
+        // port named with the one the speed comes from.
+        (
+            "a start speed on the load's torque-driven port",
+            pair("torque = -300.0              # N m: a load is negative", "torque = -300.0\nspeed_rpm = 1000.0"),
+            &["port 'output'", "speed_rpm = 1000 is ignored", "port 'input'", "leave it out"],
+        ),
+        (
+            "a second start speed in a train that only torques drive",
+            pair("drive = \"speed\"\nspeed_rpm = 3000.0", "drive = \"torque\"\ninertia = 0.01\nspeed_rpm = 3000.0")
+                .replace("torque = -300.0              # N m: a load is negative", "torque = -300.0\nspeed_rpm = 1000.0"),
+            &["port 'output'", "is ignored", "port 'input'", "only torques drive"],
+        ),
         // The base files themselves are good.
         ("the pair as given", PAIR.to_string(), &["accepted"]),
         ("the planetary set as given", PLANETARY.to_string(), &["accepted"]),

@@ -419,6 +419,12 @@ impl Model {
         Some(Model::from_toml(text, &format!("preset {name}")).expect("built-in presets resolve"))
     }
 
+    /// The port whose speed the train's reference rotation follows: the first speed-driven port,
+    /// or the first port of a train that only torques drive (its start speed is that port's).
+    pub fn reference_port(&self) -> PortId {
+        self.ports.position(|p| p.drive == Drive::Speed).unwrap_or(PortId(0))
+    }
+
     /// Members are what turns: the gears, then the carriers of the planetary sets.
     pub fn member_count(&self) -> usize {
         self.gears.len() + self.sets.len()

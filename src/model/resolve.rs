@@ -659,6 +659,22 @@ impl Resolver<'_> {
                 shaft_damping_ratio: p.shaft_damping_ratio,
             });
         }
+        // A torque-driven port turns as the train does: a start speed given on one that is not
+        // the reference would be ignored.
+        let reference = self.model.reference_port();
+        let ignored = self.model.ports.iter().find(|(id, p)| *id != reference && p.drive == Drive::Torque && p.speed != 0.0);
+        if let Some((_, p)) = ignored {
+            let from = &self.model.ports[reference];
+            let source = if from.drive == Drive::Speed { "its speed input" } else { "its speed_rpm: the first port's, in a train that only torques drive" };
+            return Err(Error::invalid(
+                format!("port '{}'", p.name),
+                format!(
+                    "speed_rpm = {} is ignored: a torque-driven port turns as the train does, whose start speed comes from port '{}' ({source}); leave it out",
+                    FileUnit::Rpm.from_si(p.speed),
+                    from.name
+                ),
+            ));
+        }
         Ok(())
     }
 

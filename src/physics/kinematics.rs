@@ -16,7 +16,6 @@
 use super::mesh::MeshKind;
 use crate::error::{Error, Result};
 use crate::model::{MemberId, MeshId, Model};
-use crate::train::Drive;
 use nalgebra::{DMatrix, DVector};
 
 #[derive(Debug, Clone, PartialEq)]
@@ -66,7 +65,7 @@ fn constraints(model: &Model, kinds: &[MeshKind]) -> Vec<Constraint> {
 
 impl Kinematics {
     pub fn new(model: &Model, kinds: &[MeshKind]) -> Result<Kinematics> {
-        let reference_port = model.ports.position(|p| p.drive == Drive::Speed).map_or(0, |p| p.0);
+        let reference_port = model.reference_port().0;
         let root = model.ports.values().nth(reference_port).expect("a train has a port").member.0;
         let constraints = constraints(model, kinds);
         let n = model.member_count();

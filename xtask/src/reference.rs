@@ -226,7 +226,7 @@ static TABLES: &[Table] = &[
             key("name", TEXT, REQUIRED, "the port's name"),
             key("gear", TEXT, REQUIRED, "the member it drives: a gear or a carrier"),
             key("drive", TEXT, REQUIRED, "\"speed\" or \"torque\""),
-            key("speed_rpm", NUMBER, "0", "start value of the speed input (speed), the start speed (torque)"),
+            key("speed_rpm", NUMBER, "0", "start value of the speed input (speed); the train's start speed on the first port of a train that only torques drive (torque), refused on any other torque-driven port, which turns as the train does"),
             key("torque", NUMBER, "0", "start value of the torque input (torque-driven; a load is negative)"),
             key("inertia", NUMBER, "required when torque-driven", "inertia of the port node; a speed-driven port takes none"),
             key("shaft_k", NUMBER, REQUIRED, "torsional stiffness of the port shaft"),
