@@ -7,7 +7,7 @@
 
 use crate::error::{Error, Result, ValueRule};
 use crate::interface::{self, Binding, Causality, ValueType, Variable};
-use crate::model::parameters::{info_of, Owner, Presence};
+use crate::model::parameters::{info_of, Owner, Presence, SOLVER_TOLERANCE};
 use crate::model::Model;
 use crate::simulation::{Equations, RunState, Simulation, StepWarning};
 use crate::snapshot::Reader;
@@ -107,8 +107,7 @@ impl Component {
     /// bound of the `solver.tolerance` parameter: the tolerance taken, and whether the bound
     /// changed it.
     pub fn use_tolerance(&mut self, tolerance: f64) -> (f64, bool) {
-        let p =
-            self.model.all_parameters().into_iter().find(|&p| p.owner == Owner::Solver && info_of(p).key == "tolerance").expect("the solver has a tolerance");
+        let p = SOLVER_TOLERANCE;
         let bound = info_of(p).bound();
         let taken = if tolerance.is_finite() { tolerance.clamp(bound.0, bound.1) } else { self.model.solver.tolerance };
         if taken != self.model.solver.tolerance {

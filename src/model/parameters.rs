@@ -219,6 +219,9 @@ macro_rules! scalar {
     };
 }
 
+/// The solver's tolerance: what fmi2SetupExperiment's tolerance sets, within its bound.
+pub const SOLVER_TOLERANCE: ParameterId = ParameterId { owner: Owner::Solver, field: 0, element: None };
+
 pub static SOLVER: [Field<SolverSettings>; 2] = [
     scalar!(
         info("tolerance", "relative tolerance of the error-controlled integrator", Unit::One, None, Range::Within(1e-14, 1e-2)),
@@ -858,5 +861,16 @@ pub fn bound_message(info: &Info, value_si: f64) -> String {
         format!("{key} = {value}{unit} must be finite")
     } else {
         format!("{key} = {value}{unit} must lie in [{}, {}]{unit}", shown(bound.0), shown(bound.1))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_solver_tolerance_names_the_tolerance() {
+        let info = info_of(SOLVER_TOLERANCE);
+        assert_eq!((info.key, info.unit), ("tolerance", Unit::One));
     }
 }

@@ -613,12 +613,17 @@ impl Resolver<'_> {
                 SetDriver::Sun => ([sun, planet], psi, [planet, ring], psi + 180.0),
                 SetDriver::Ring => ([planet, sun], psi + 180.0, [ring, planet], psi),
             };
-            for (kind, template, gears, angle) in [("sun", &set.sun_mesh, sun_gears, sun_angle), ("ring", &set.ring_mesh, ring_gears, ring_angle)] {
+            // Each central member's meshes, and the set's list of them.
+            type Meshes = fn(&mut PlanetarySet) -> &mut Vec<MeshId>;
+            let central: [(&str, _, _, _, Meshes); 2] = [
+                ("sun", &set.sun_mesh, sun_gears, sun_angle, |set| &mut set.sun_meshes),
+                ("ring", &set.ring_mesh, ring_gears, ring_angle, |set| &mut set.ring_meshes),
+            ];
+            for (kind, template, gears, angle, meshes) in central {
                 let name = format!("{}.{kind}_planet[{}]", set.name, n + 1);
                 let mesh = self.mesh(&entry, template, &name, gears, AngleValue::Placed(angle.to_radians()), planet_of)?;
                 let id = self.model.meshes.push(mesh);
-                let list = if kind == "sun" { &mut self.model.sets[s].sun_meshes } else { &mut self.model.sets[s].ring_meshes };
-                list.push(id);
+                meshes(&mut self.model.sets[s]).push(id);
             }
         }
         Ok(())
