@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AutomaticD4" guid="{eb180d16-ea58-e077-3330-ab6e33543586}" description="Eight-speed automatic transmission in D4 ([Su et al. 2019]): sets P1-P3, helical pairs G58, G47, G61, G2-11, clutches C2, C3, C4 closed" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AutomaticD4" guid="{1231a155-b229-71c2-7064-243f0ac0bff1}" description="Eight-speed automatic transmission in D4 ([Su et al. 2019]): sets P1-P3, helical pairs G58, G47, G61, G2-11, clutches C2, C3, C4 closed" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AutomaticD4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -6438,6 +6438,9 @@
     <ScalarVariable name="engine.reaction_torque" valueReference="2125" description="torque the train applies through port engine to what drives it, -engine.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of engine)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
+    <ScalarVariable name="wheels.shaft_torque" valueReference="2126" description="torque the shaft of torque-driven port wheels applies to the train, in the sense of wheels.torque: the input torque less what the port node&apos;s inertia takes (a motor&apos;s shaft torque)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -6890,6 +6893,7 @@
       <Unknown index="449" dependencies="" dependenciesKind=""/>
       <Unknown index="450" dependencies="" dependenciesKind=""/>
       <Unknown index="2126" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="2127" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2" dependencies="1 5" dependenciesKind="dependent dependent"/>
@@ -8398,6 +8402,7 @@
       <Unknown index="2104" dependencies="" dependenciesKind=""/>
       <Unknown index="2105" dependencies="" dependenciesKind=""/>
       <Unknown index="2126" dependencies="1 5" dependenciesKind="dependent dependent"/>
+      <Unknown index="2127" dependencies="5" dependenciesKind="dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DoubleInputSplit" guid="{62f44838-05ed-c647-d188-524e2360d6b6}" description="Double-input split-torque transmission ([Double-input split n.d.] Table 1): two speed-driven engines, torque-driven rotor" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DoubleInputSplit" guid="{2dbd8fc8-134b-fe44-9794-fb909c437815}" description="Double-input split-torque transmission ([Double-input split n.d.] Table 1): two speed-driven engines, torque-driven rotor" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DoubleInputSplit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -2283,6 +2283,9 @@
     <ScalarVariable name="left_input.reaction_torque" valueReference="740" description="torque the train applies through port left_input to what drives it, -left_input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of left_input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
+    <ScalarVariable name="rotor.shaft_torque" valueReference="741" description="torque the shaft of torque-driven port rotor applies to the train, in the sense of rotor.torque: the input torque less what the port node&apos;s inertia takes (a motor&apos;s shaft torque)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -2468,6 +2471,7 @@
       <Unknown index="183" dependencies="" dependenciesKind=""/>
       <Unknown index="740" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="741" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="742" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2" dependencies="9" dependenciesKind="dependent"/>
@@ -2949,6 +2953,7 @@
       <Unknown index="717" dependencies="" dependenciesKind=""/>
       <Unknown index="740" dependencies="9" dependenciesKind="dependent"/>
       <Unknown index="741" dependencies="1 5 9" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="742" dependencies="9" dependenciesKind="dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

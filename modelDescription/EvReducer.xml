@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EvReducer" guid="{447db452-572a-35d1-d35a-e726ef08ac92}" description="Two-stage helical EV reducer z 19/51 and 23/83 ([Nilsson 2013]): speed-driven motor input, torque-driven differential output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="EvReducer" guid="{6fa7fceb-cc06-bf47-a37f-57bdadd41ef6}" description="Two-stage helical EV reducer z 19/51 and 23/83 ([Nilsson 2013]): speed-driven motor input, torque-driven differential output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="EvReducer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -942,6 +942,9 @@
     <ScalarVariable name="input.reaction_torque" valueReference="293" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
+    <ScalarVariable name="output.shaft_torque" valueReference="294" description="torque the shaft of torque-driven port output applies to the train, in the sense of output.torque: the input torque less what the port node&apos;s inertia takes (a motor&apos;s shaft torque)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1005,6 +1008,7 @@
       <Unknown index="60" dependencies="" dependenciesKind=""/>
       <Unknown index="61" dependencies="" dependenciesKind=""/>
       <Unknown index="294" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="295" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2" dependencies="5" dependenciesKind="dependent"/>
@@ -1199,6 +1203,7 @@
       <Unknown index="252" dependencies="" dependenciesKind=""/>
       <Unknown index="270" dependencies="" dependenciesKind=""/>
       <Unknown index="294" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="295" dependencies="5" dependenciesKind="dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GearPair" guid="{47545380-557d-2008-f599-6bd7ed7dcd53}" description="Helical gear pair z 19/51 ([Nilsson 2013], first contact): speed-driven input, torque-driven output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GearPair" guid="{43a5e6a7-0b29-f1f0-1cd8-83d5333a0a15}" description="Helical gear pair z 19/51 ([Nilsson 2013], first contact): speed-driven input, torque-driven output" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="GearPair" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -591,6 +591,9 @@
     <ScalarVariable name="input.reaction_torque" valueReference="176" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
+    <ScalarVariable name="output.shaft_torque" valueReference="177" description="torque the shaft of torque-driven port output applies to the train, in the sense of output.torque: the input torque less what the port node&apos;s inertia takes (a motor&apos;s shaft torque)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -631,6 +634,7 @@
       <Unknown index="37" dependencies="" dependenciesKind=""/>
       <Unknown index="38" dependencies="" dependenciesKind=""/>
       <Unknown index="177" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="178" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2" dependencies="5" dependenciesKind="dependent"/>
@@ -752,6 +756,7 @@
       <Unknown index="137" dependencies="" dependenciesKind=""/>
       <Unknown index="153" dependencies="" dependenciesKind=""/>
       <Unknown index="177" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="178" dependencies="5" dependenciesKind="dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

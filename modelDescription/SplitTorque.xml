@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SplitTorque" guid="{bab9646f-5e91-f728-5964-ce33923d6abb}" description="Split-torque helicopter transmission with balance beam ([Rashidi &amp; Krantz 1992]): speed-driven pinion, torque-driven bull gear" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SplitTorque" guid="{edaa0f61-7e7a-4b50-dcd9-c28498eb248d}" description="Split-torque helicopter transmission with balance beam ([Rashidi &amp; Krantz 1992]): speed-driven pinion, torque-driven bull gear" generationTool="geartrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SplitTorque" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -1773,6 +1773,9 @@
     <ScalarVariable name="input.reaction_torque" valueReference="570" description="torque the train applies through port input to what drives it, -input.torque: the torque input of a torque-driven port of another FMU connected to this one (the OSP port group of input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" min="-1e10" max="1e10"/>
     </ScalarVariable>
+    <ScalarVariable name="output.shaft_torque" valueReference="571" description="torque the shaft of torque-driven port output applies to the train, in the sense of output.torque: the input torque less what the port node&apos;s inertia takes (a motor&apos;s shaft torque)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" min="-1e10" max="1e10"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1876,6 +1879,7 @@
       <Unknown index="100" dependencies="" dependenciesKind=""/>
       <Unknown index="101" dependencies="" dependenciesKind=""/>
       <Unknown index="571" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="572" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2" dependencies="5" dependenciesKind="dependent"/>
@@ -2185,6 +2189,7 @@
       <Unknown index="509" dependencies="" dependenciesKind=""/>
       <Unknown index="510" dependencies="" dependenciesKind=""/>
       <Unknown index="571" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="572" dependencies="5" dependenciesKind="dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -363,3 +363,33 @@ fn a_mesh_damping_ratio_is_the_damping_ratio_of_its_mesh_mode() {
         );
     }
 }
+
+/// A torque-driven port's shaft torque (`<port>.shaft_torque`): at the static start it is the
+/// input torque; while the port node accelerates it is the input less J_node times the node's
+/// acceleration (Newton on the node), here after a step of the load on examples/minimal/pair.toml.
+#[test]
+fn a_torque_driven_ports_shaft_torque_is_its_input_less_the_nodes_inertia_times_its_acceleration() {
+    let model = geartrain::model::Model::from_toml(include_str!("../examples/minimal/pair.toml"), "pair").unwrap();
+    let output = model.ports.values().position(|p| p.name == "output").unwrap();
+    let inertia = model.ports.values().nth(output).unwrap().inertia.unwrap();
+    let mut sim = geartrain::simulation::Simulation::new(&model).unwrap();
+    sim.initialize(0.0).unwrap();
+    let load = sim.port_input(output);
+    let shaft = sim.port_shaft_torque(output).unwrap();
+    assert!((shaft / load - 1.0).abs() < 1e-9, "static start: shaft {shaft} N m, input {load} N m");
+    assert_eq!(sim.port_shaft_torque(0), None, "the speed-driven input has no shaft-torque output");
+    sim.set_port_input(output, 2.0 * load);
+    sim.step(2e-3).unwrap();
+    let h = 1e-6;
+    let mut speeds = Vec::new();
+    let mut shaft_torques = Vec::new();
+    for _ in 0..3 {
+        speeds.push(sim.port_speed(output));
+        shaft_torques.push(sim.port_shaft_torque(output).unwrap());
+        sim.step(h).unwrap();
+    }
+    let acceleration = (speeds[2] - speeds[0]) / (2.0 * h);
+    let residual = 2.0 * load - shaft_torques[1] - inertia * acceleration;
+    assert!(residual.abs() < 1e-3 * load.abs(), "input {} N m, shaft {} N m, J a {} N m", 2.0 * load, shaft_torques[1], inertia * acceleration);
+    assert!((shaft_torques[1] - 2.0 * load).abs() > 1e-2 * load.abs(), "the node accelerates: the shaft torque differs from the input");
+}

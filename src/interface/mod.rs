@@ -154,6 +154,7 @@ pub fn variables(model: &Model, equations: &Equations) -> Vec<Variable> {
     table.extend(calculated::calculated(model, equations));
     table.extend(parameters::parameters(model));
     table.extend(outputs::port_reactions(model));
+    table.extend(outputs::port_shaft_torques(model));
     table
 }
 

@@ -49,6 +49,16 @@ static PORT_REACTION_TORQUE: OutputRow = row!(
     |s, p| -s.port_torque(p),
     rate: |s, p| -s.port_rates(p)[2]
 );
+static PORT_SHAFT_TORQUE: OutputRow = row!(
+    "shaft_torque",
+    |m, p| {
+        let name = &m.ports[PortId(p)].name;
+        format!("torque the shaft of torque-driven port {name} applies to the train, in the sense of {name}.torque: the input torque less what the port node's inertia takes (a motor's shaft torque)")
+    },
+    Unit::NewtonMetre,
+    None,
+    |s, p| s.port_shaft_torque(p).expect("a torque-driven port")
+);
 static PORT_SPEED: OutputRow = row!(
     "speed",
     |m, p| format!("speed of port node {}", m.ports[PortId(p)].name),
@@ -354,6 +364,13 @@ pub fn port_outputs(model: &Model, p: PortId) -> Vec<Variable> {
 pub fn port_reactions(model: &Model) -> Vec<Variable> {
     let speed_driven = model.ports.ids().filter(|&p| model.ports[p].drive == Drive::Speed);
     speed_driven.map(|p| Variable { direct_input: Some(p), ..variable(model, &model.ports[p].name, &PORT_REACTION_TORQUE, p.0) }).collect()
+}
+
+/// The shaft torque of each torque-driven port (after every other variable, so that the
+/// interfaces before it keep their value references).
+pub fn port_shaft_torques(model: &Model) -> Vec<Variable> {
+    let torque_driven = model.ports.ids().filter(|&p| model.ports[p].drive == Drive::Torque);
+    torque_driven.map(|p| variable(model, &model.ports[p].name, &PORT_SHAFT_TORQUE, p.0)).collect()
 }
 
 /// The outputs of meshes, bearings, members, clutches, brakes, beams and stages, then those of

@@ -1000,6 +1000,15 @@ impl Simulation {
         }
     }
 
+    /// The torque a torque-driven port's shaft applies to the train now, N m, in the sense of
+    /// `port_torque`: k (u_node - u_gear) + c (u_node' - u_gear'), which differs from the input
+    /// torque by what the port node's inertia takes (a motor's shaft torque).
+    pub fn port_shaft_torque(&self, port: usize) -> Option<f64> {
+        let tp = self.assembly().torque_ports.iter().find(|tp| tp.port.0 == port)?;
+        let (u, du) = self.split_state();
+        Some(tp.k * (u[tp.node] - u[tp.gear_rotation]) + tp.c * (du[tp.node] - du[tp.gear_rotation]))
+    }
+
     /// The rate of the state now, (u', u''), with the inputs as they are set and ramped (what
     /// the next step starts from).
     fn state_rate(&self) -> Vec<f64> {

@@ -116,7 +116,9 @@ pub struct TorquePort {
     pub node: usize,
     pub gear_rotation: usize,
     pub ratio: f64,
+    /// The port shaft's stiffness and damper, N m/rad and N m s/rad.
     pub k: f64,
+    pub c: f64,
 }
 
 impl Builder<'_> {
@@ -283,8 +285,9 @@ impl Builder<'_> {
                     let j_port = self.mass[node];
                     let j_eq = j_port * self.member_inertia[m.0] / (j_port + self.member_inertia[m.0]);
                     add_spring(&mut self.k0, ig, Some(node), port.shaft_k);
-                    add_spring(&mut self.c0, ig, Some(node), element_damping(port.shaft_damping_ratio, port.shaft_k, j_eq));
-                    self.torque_ports.push(TorquePort { port: p, node, gear_rotation: ig, ratio, k: port.shaft_k });
+                    let c = element_damping(port.shaft_damping_ratio, port.shaft_k, j_eq);
+                    add_spring(&mut self.c0, ig, Some(node), c);
+                    self.torque_ports.push(TorquePort { port: p, node, gear_rotation: ig, ratio, k: port.shaft_k, c });
                 }
                 _ => {
                     let c = element_damping(port.shaft_damping_ratio, port.shaft_k, self.member_inertia[m.0]);
