@@ -626,3 +626,44 @@ fn the_harris_map_of_a_running_mesh_is_its_contacts() {
     assert!((running[best] / exact[best] - 1.0).abs() < 0.05, "the minimum: DTE p-p {:e} m against the contact's {:e} m", running[best], exact[best]);
     eprintln!("Harris map, DTE p-p against the contact's (um): {:?}", running.iter().zip(&exact).map(|(r, e)| (1e6 * r, 1e6 * e)).collect::<Vec<_>>());
 }
+
+/// The phase of a run-out's TE and which gear's turning it follows, against the hand calculation
+/// of the file reference: a run-out e whose largest excursion lies at runout_phase_deg psi from
+/// tooth 0 moves the involute along the line of action by e cos(theta - psi), theta the gear's
+/// angle from tooth 0 in mesh at phase 0 (2 pi phi / z after phi mesh cycles), which adds
+/// cos(beta_b) e cos(theta - psi) to the TE. On
+/// a helical pair with a whole overlap ratio (no ripple of its own) run slowly, the DTE less its
+/// mean is that, turn by turn of the gear that runs out: on the pinion, then on the wheel.
+#[test]
+fn a_run_out_adds_its_te_at_its_phase_and_with_its_gears_turning() {
+    let (runout, psi) = (10e-6, 30.0_f64);
+    for (gear, teeth) in [("pinion", 25.0), ("wheel", 41.0)] {
+        let keys = format!("runout = {runout}\nrunout_phase_deg = {psi}\nface_width");
+        let text = pair(20.0, 2.0, "", "");
+        let at = text.find(&format!("name = \"{gear}\"")).unwrap();
+        let text = format!("{}{}", &text[..at], text[at..].replacen("face_width", &keys, 1));
+        let model = model(&text);
+        let cos_beta_b = Assembly::new(&model).unwrap().meshes[0].geometry.base_helix_angle.cos();
+        let mut sim = Simulation::new(&model).unwrap();
+        sim.initialize(0.0).unwrap();
+        let mesh_period = 60.0 / (100.0 * 25.0);
+        sim.step(20.0 * mesh_period).unwrap();
+        // Over two turns of the gear, the DTE against sin and cos of its angle (least squares).
+        let (mut rows, mut values) = (Vec::new(), Vec::new());
+        for _ in 0..(2.0 * teeth * 16.0) as usize {
+            sim.step(mesh_period / 16.0).unwrap();
+            let s = sim.mesh(0);
+            let theta = 2.0 * std::f64::consts::PI * s.phase / teeth;
+            rows.push([1.0, theta.sin(), theta.cos()]);
+            values.push(s.dte);
+        }
+        let a = nalgebra::DMatrix::from_fn(rows.len(), 3, |i, j| rows[i][j]);
+        let b = nalgebra::DVector::from_vec(values);
+        let fit = a.clone().svd(true, true).solve(&b, 1e-15).unwrap();
+        // e cos(theta - psi) = e sin(psi) sin(theta) + e cos(psi) cos(theta).
+        let expected = [cos_beta_b * runout * psi.to_radians().sin(), cos_beta_b * runout * psi.to_radians().cos()];
+        for (k, e) in expected.iter().enumerate() {
+            assert!((fit[1 + k] - e).abs() < 0.02 * cos_beta_b * runout, "{gear}: sin, cos terms {:e} {:e}, expected {expected:?}", fit[1], fit[2]);
+        }
+    }
+}

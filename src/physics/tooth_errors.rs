@@ -7,7 +7,8 @@
 //! pair k of the contact (`flank_contact`), which entered the path k cycles ago, joins tooth
 //! (floor(phi) - k) mod z of either gear, and the gear has turned 2 pi phi / z from tooth 0.
 //! - Run-out: the pitch circle's centre, e from the axis, moves the involute along the line of
-//!   action by s = e sin(2 pi phi / z + psi). A translation of an involute along the line of
+//!   action by s = e cos(2 pi phi / z - psi), largest at the angle psi from tooth 0. A
+//!   translation of an involute along the line of
 //!   action is a rotation of it: s adds to the transmission error and shifts the contact by
 //!   s / p_bt mesh cycles, which modulates the mesh's own waveforms (the sidebands
 //!   f_mesh +- f_gear).
@@ -80,9 +81,10 @@ impl MeshToothErrors {
         for g in 0..2 {
             if self.runout[g] != 0.0 {
                 let w = 2.0 * PI / self.teeth[g];
-                let (sin, cos) = (w * phi + self.runout_phase[g]).sin_cos();
-                s += self.runout[g] * sin;
-                slope += self.runout[g] * w * cos;
+                // Largest where the gear's angle from tooth 0 is the run-out's phase.
+                let (sin, cos) = (w * phi - self.runout_phase[g]).sin_cos();
+                s += self.runout[g] * cos;
+                slope -= self.runout[g] * w * sin;
             }
         }
         (s, slope)

@@ -396,7 +396,8 @@ Tooth errors (run-out, pitch deviations) make the excitation follow which teeth 
 periodic in both gears' rotations (the hunting-tooth period). Teeth are numbered as they come
 into mesh, tooth 0 in mesh at the mesh's phase 0; a gear in two meshes (a planet, an idler)
 counts them from each mesh's phase 0. A run-out e moves the involute along the line of action by
-e sin(angle of the gear + runout_phase): it adds to the transmission error and shifts the
+e cos(angle of the gear - runout_phase), largest where the gear has turned by `runout_phase_deg`
+from tooth 0: it adds to the transmission error and shifts the
 contact by as many base pitches, which modulates the mesh (sidebands f_mesh +- f_gear). A tooth
 pair whose flanks lie eps behind their places adds eps to all its separations; the TE gains the
 pairs' eps weighed by their shares of the mesh stiffness (exact while the touching points stay).
