@@ -564,8 +564,8 @@ fn planetary_and_face_gear_trains_run_with_friction_and_lose_a_plausible_share()
 /// spur with a constant stiffness, helical with its contact lines' (waves without jumps: a
 /// stiffness jump met at a crawl books the energy the phase's motion cannot pay as a negative
 /// loss, `simulation::jumps`).
-fn lossy_pair(helix: f64, rpm: f64, load: f64) -> Simulation {
-    let mut train = pair(helix, if helix == 0.0 { "fourier" } else { "contact_lines" }, 0.05, rpm);
+fn lossy_pair(helix: f64, waveform: &str, rpm: f64, load: f64) -> Simulation {
+    let mut train = pair(helix, waveform, 0.05, rpm);
     for b in &mut train.bearings {
         b.drag_torque = 0.2;
         b.friction_coefficient = 0.002;
@@ -606,10 +606,11 @@ fn never_negative(sim: &mut Simulation, h: f64, steps: usize, mut drive: impl Fn
 fn friction_opposes_the_actual_sliding_when_the_gears_reverse_start_and_idle() {
     // Friction takes its sign from each point's actual sliding, not from the reference speed's
     // sense: no loss is ever negative. A spur pair (its pairs) and a helical one (its contact
-    // lines), both with bearing drag and friction.
-    for helix in [0.0, 20.0] {
+    // lines), and both on their flanks (their contact solved in the right-hand side), all with
+    // bearing drag and friction.
+    for (helix, waveform) in [(0.0, "fourier"), (20.0, "contact_lines"), (20.0, "flanks")] {
         // A slow pair whose load drops from 400 to 20 N m: the wheel swings backwards.
-        let mut sim = lossy_pair(helix, 5.0, 400.0);
+        let mut sim = lossy_pair(helix, waveform, 5.0, 400.0);
         let output = sim.assembly().torque_ports[0].port.0;
         let wheel = sim.assembly().torque_ports[0].node;
         let mut backwards = 0;
@@ -619,9 +620,9 @@ fn friction_opposes_the_actual_sliding_when_the_gears_reverse_start_and_idle() {
             }
             backwards += usize::from(sim.state()[sim.assembly().dimension() + wheel] < -(5.0 * PI / 30.0) * 19.0 / 51.0);
         });
-        assert!(backwards > 0, "helix {helix}: the wheel never turned backwards: the run tests nothing");
+        assert!(backwards > 0, "helix {helix} {waveform}: the wheel never turned backwards: the run tests nothing");
         // From rest: the input speed ramps up from 0 at 2000 rad/s^2.
-        let mut sim = lossy_pair(helix, 0.0, 100.0);
+        let mut sim = lossy_pair(helix, waveform, 0.0, 100.0);
         let input = sim.assembly().speed_ports[0].port.0;
         never_negative(&mut sim, 1e-4, 300, |sim, i| {
             if i == 0 {
@@ -630,10 +631,10 @@ fn friction_opposes_the_actual_sliding_when_the_gears_reverse_start_and_idle() {
         });
         // At rest, the load stepping between 200 and 0 N m every 2 ms: the gears swing within
         // their compliance, and friction acts against it (it did not at all before).
-        let mut sim = lossy_pair(helix, 0.0, 100.0);
+        let mut sim = lossy_pair(helix, waveform, 0.0, 100.0);
         let (_, friction) = never_negative(&mut sim, 1e-4, 300, |sim, i| sim.set_port_input(output, if (i / 20) % 2 == 0 { -200.0 } else { 0.0 }));
-        assert!(friction > 1.0, "helix {helix}: the idling gears swing without friction ({friction} N)");
-        assert!(sim.train_heat() > 0.0, "helix {helix}: idling dissipates nothing");
+        assert!(friction > 1.0, "helix {helix} {waveform}: the idling gears swing without friction ({friction} N)");
+        assert!(sim.train_heat() > 0.0, "helix {helix} {waveform}: idling dissipates nothing");
     }
 }
 

@@ -60,8 +60,6 @@ pub struct MeshState {
     pub phase: f64,
     pub phase_rate: f64,
     pub stiffness: f64,
-    /// dk/dphi, N/m per cycle.
-    pub stiffness_slope: f64,
     /// Static transmission error e(phi), m, and de/dphi, m per cycle.
     pub ste: f64,
     pub ste_slope: f64,
@@ -147,7 +145,6 @@ pub fn mesh_state_at_level(m: &MeshElement, w: &Waveforms, theta: f64, omega: f6
         phase,
         phase_rate,
         stiffness: x.stiffness,
-        stiffness_slope: x.stiffness_slope,
         ste: x.ste,
         ste_slope: x.ste_slope,
         dte,
@@ -175,7 +172,6 @@ fn solved_contact_state(m: &MeshElement, w: &Waveforms, (phase, phase_rate): (f6
         phase,
         phase_rate,
         stiffness: c.stiffness,
-        stiffness_slope: 0.0,
         ste: c.ste,
         ste_slope: c.ste_slope,
         dte,

@@ -429,12 +429,6 @@ impl FlankContact {
         }
     }
 
-    /// The pairs k of `walk` count from cycle(phi, level): pair k joins the teeth of number
-    /// cycle - k.
-    pub(crate) fn pair_cycle(&self, phi: f64, level: f64) -> i64 {
-        self.cycle(phi, level) as i64
-    }
-
     pub(crate) fn is_spur(&self) -> bool {
         self.eps_beta == 0.0
     }
@@ -447,7 +441,7 @@ impl FlankContact {
 
     /// The whole cycles the pairs of `walk` count from: pair k entered the path as the teeth of
     /// number cycle(phi, level) - k came into mesh.
-    fn cycle(&self, phi: f64, level: f64) -> f64 {
+    pub(crate) fn cycle(&self, phi: f64, level: f64) -> f64 {
         if self.eps_beta == 0.0 {
             (level + self.phase_offset).floor()
         } else {

@@ -19,7 +19,7 @@
 //! for a spur pair and the contact lines of a helical one a load uniform per unit contact length,
 //! each point's sliding taken exactly (the lines' integrals split where v_s passes the
 //! threshold); for a flanks mesh its solved loads, each point's sliding taken at its place
-//! (`running_contact`; a spur pair's at mid-face), or on its tables (study scales away from 1)
+//! (`running_contact`), or on its tables (study scales away from 1)
 //! arms tabulated with the sign of the rigid sliding, sgn(s_i), that take the regularised sign of
 //! the actual rolling b (exact while the rolling dominates the sliding, as in running gears).
 //!

@@ -12,7 +12,7 @@
 //!   and which points touch is decided at the instantaneous phase and approach.
 
 use super::flank_contact::FlankContact;
-use super::friction::{regularised_sign, FrictionArms, Sliding, SLIDING_THRESHOLD};
+use super::friction::{FrictionArms, Sliding};
 
 /// Phase nodes over the cycle of a helical mesh: a point's gap, linear between them, is within
 /// rounding of the exact one where the profiles are smooth, and within a few nanometres across a
@@ -46,12 +46,13 @@ pub enum RunningFlanks {
 }
 
 /// A spur mesh's slices: their lead separations sorted, with per count j the sums over the first
-/// j of L, L^2, z and z L.
+/// j of L and L^2, and each slice's place z across the face.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpurFace {
     offset: f64,
     leads: Vec<f64>,
-    sums: Vec<[f64; 4]>,
+    sums: Vec<[f64; 2]>,
+    places: Vec<f64>,
 }
 
 /// A helical mesh's points over the NODES cells of its cycle. Each point (a pair's line in a
@@ -171,12 +172,13 @@ impl RunningFlanks {
         if contact.is_spur() {
             let mut slices = contact.slice_leads(offset);
             slices.sort_by(|a, b| a.1.total_cmp(&b.1));
-            let mut sums = vec![[0.0; 4]];
-            for &(z, lead) in &slices {
-                let [l, l2, zs, zl] = *sums.last().expect("starts with zeros");
-                sums.push([l + lead, l2 + lead * lead, zs + z, zl + z * lead]);
+            let mut sums = vec![[0.0; 2]];
+            for &(_, lead) in &slices {
+                let [l, l2] = *sums.last().expect("starts with zeros");
+                sums.push([l + lead, l2 + lead * lead]);
             }
-            return RunningFlanks::Spur(SpurFace { offset, leads: slices.iter().map(|s| s.1).collect(), sums });
+            let (places, leads) = slices.into_iter().unzip();
+            return RunningFlanks::Spur(SpurFace { offset, leads, sums, places });
         }
         let (pairs, phase_offset) = contact.helical_pairs();
         let slices = contact.slice_leads(0.0).len();
@@ -282,7 +284,7 @@ impl SpurFace {
     ) -> Engagement {
         let mut e = Engagement { nearest_gap: f64::INFINITY, ..Engagement::default() };
         let (mut weighted_rate, mut nearest_rate) = (0.0, 0.0);
-        let cycle = contact.pair_cycle(phi, level);
+        let cycle = contact.cycle(phi, level) as i64;
         let first_lead = self.leads[0];
         contact.spur_pairs(phi, level, |p| {
             let gap = p.gap + pair_gap.map_or(0.0, |g| g(cycle - p.pair));
@@ -294,7 +296,7 @@ impl SpurFace {
                 return;
             }
             let j = self.leads.partition_point(|&l| l < d);
-            let [l, l2, zs, zl] = self.sums[j];
+            let [l, l2] = self.sums[j];
             let touching = j as f64;
             // S = sum (d - L_s) and Q = sum (d - L_s)^2 / 2 over the touching slices.
             let (s, q) = (touching * d - l, 0.5 * (touching * d * d - 2.0 * d * l + l2));
@@ -306,11 +308,11 @@ impl SpurFace {
             e.energy_rate += p.stiffness_rate * q - p.stiffness * p.gap_rate * s;
             weighted_rate += load * p.gap_rate;
             if let Some(sliding) = sliding {
-                // The pair's line slides alike across the face (its sliding at mid-face).
-                let sigma = regularised_sign(sliding.at(p.from_pitch_point, 0.0), SLIDING_THRESHOLD);
-                e.arms.sliding += sigma * load;
-                e.arms.lever += sigma * load * p.from_pitch_point;
-                e.arms.across += sigma * p.stiffness * (d * zs - zl);
+                // Each touching slice against its own sliding (tilts slide the face's ends
+                // apart): its loss is never negative.
+                for (lead, &z) in self.leads[..j].iter().zip(&self.places) {
+                    e.arms.add_at(p.stiffness * (d - lead), p.from_pitch_point, z, sliding);
+                }
             }
         });
         if e.force > 0.0 {

@@ -409,7 +409,9 @@ F = sum k_i max(0, delta - g_i) of its pieces and the stiffness of those that to
 potential whose change along the phase acts back on the gears. A spur mesh exactly: each pair's
 line lies across the face at one place on the path, its pieces' separations that place's
 profile separation plus the slices' lead separations; its pairs enter and leave the path at
-once, as events of the integration. A helical mesh piece by piece, each piece's stiffness and
+once, as events of the integration: where a pair meets its partner as it enters (no relief, or a
+load beyond the relief's), the stored energy jumps, which the gears' motion pays; at a crawl, where
+that motion holds less, the rest is booked as a negative loss of the mesh for that step. A helical mesh piece by piece, each piece's stiffness and
 separation exact at 128 phases of the mesh cycle and linear between (which pieces touch is
 decided at the instantaneous phase: within rounding of the exact contact where the profiles are
 smooth, within a few nanometres across a relief's start). The back flanks (a reversed load:
@@ -449,7 +451,7 @@ lubricated contact's traction at small slip), so that the flanks stick there whi
 take up the friction's reversal, and its loss is never negative. The shares: for a spur mesh
 equal pairs, for a helical one a load uniform along its contact lines, each point's sliding
 taken exactly; a flanks mesh's solved loads (per slice), each against its own actual sliding
-(a spur pair's taken at the middle of the face; a flanks mesh on its tables, with study scales
+(a flanks mesh on its tables, with study scales
 away from 1, takes its tables' arms, the sign of the sliding in rolling gears with the sense of
 the actual rolling: exact while the rolling dominates the sliding, as in running gears). Instead of a constant coefficient, `oil_viscosity` with
 `roughness` (and `lubricant_factor`) gives ISO/TR 14179-2's mean coefficient, taken every 0.5 ms
